@@ -1,0 +1,56 @@
+# wedgebake: `make demo` and `make test` do all set-up on a fresh Debian 12 machine.
+BUILD_DIR ?= build
+OUT_DIR   ?= out
+JOBS      ?= $(shell nproc)
+PACKAGES  := $(shell grep -v '^\s*\#' .ci/debian-packages.txt)
+SUDO      := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+LUTGEN    := $(BUILD_DIR)/lutgen/lutgen
+
+.PHONY: deps configure build demo test bench format clean
+
+# Installs only the packages that are missing; does nothing when all are present.
+deps:
+	@missing=""; for p in $(PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "wedgebake: installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+configure: deps
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DWEDGE_WERROR=ON \
+	  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The main job on embedded defaults: bake every table kind, verify them, compare the
+# methods on the bundled square-occluder scene, and chart speed against accuracy.
+demo: build
+	mkdir -p $(OUT_DIR)
+	$(LUTGEN) bake sphere3d --param thesis -n 32 -o $(OUT_DIR)/sphere3d_thesis_32.exr
+	$(LUTGEN) bake sphere3d --param angle-sorted -n 32 -o $(OUT_DIR)/sphere3d_angle-sorted_32.exr
+	$(LUTGEN) bake ama4d --light disk -n 32 -o $(OUT_DIR)/ama4d_disk_32.exr
+	$(LUTGEN) bake atan2cube -n 64 -o $(OUT_DIR)/atan2cube_64.exr
+	$(LUTGEN) verify $(OUT_DIR)/sphere3d_angle-sorted_32.exr --json $(OUT_DIR)/verify_angle-sorted_32.json
+	$(LUTGEN) verify $(OUT_DIR)/sphere3d_thesis_32.exr --json $(OUT_DIR)/verify_thesis_32.json
+	$(LUTGEN) fit --max-error 0.002 -o $(OUT_DIR)/fit --json $(OUT_DIR)/fit.json
+	$(LUTGEN) compare data/scenes/square_h2_r0.5.json --table $(OUT_DIR)/sphere3d_thesis_32.exr \
+	  --table $(OUT_DIR)/sphere3d_angle-sorted_32.exr --table $(OUT_DIR)/ama4d_disk_32.exr \
+	  --csv $(OUT_DIR)/compare_square.csv --json $(OUT_DIR)/compare_square.json
+	$(LUTGEN) chart -o $(OUT_DIR)/charts
+	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD_DIR)/bench/wedge_bench
+
+format:
+	clang-format -i $$(git ls-files '*.h' '*.cpp')
+
+clean:
+	rm -rf $(BUILD_DIR) $(OUT_DIR)

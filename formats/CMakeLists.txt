@@ -1,0 +1,9 @@
+# formats: every on-disk format (ARCHITECTURE.md). Nothing here includes lutgen/meshprep/viewer.
+add_library(wedge_formats STATIC
+  atomic_file.cpp
+  exr_table.cpp
+  light_texture.cpp
+  sha256.cpp)
+target_include_directories(wedge_formats PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wedge_formats PUBLIC OpenEXR::OpenEXR Imath::Imath
+  PRIVATE PNG::PNG OpenSSL::Crypto)

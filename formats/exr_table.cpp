@@ -1,0 +1,183 @@
+#include "formats/exr_table.h"
+
+#include <ImfChannelList.h>
+#include <ImfEnvmapAttribute.h>
+#include <ImfFloatAttribute.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfIntAttribute.h>
+#include <ImfOutputFile.h>
+#include <ImfStandardAttributes.h>
+#include <ImfStringAttribute.h>
+#include <half.h>
+
+#include <algorithm>
+
+#include "formats/atomic_file.h"
+#include "formats/errors.h"
+
+namespace wedge {
+
+namespace {
+
+const char* const kKnownKinds[] = {"sphere3d", "ama4d", "atan2cube"};
+
+void put_string(Imf::Header& header, const std::string& name, const std::string& value) {
+  if (!value.empty()) header.insert(name, Imf::StringAttribute(value));
+}
+
+Imf::Header make_header(const ExrTable& table) {
+  Imf::Header header(table.width, table.height);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  const TableAttributes& a = table.attributes;
+  put_string(header, "wedge.kind", a.kind);
+  header.insert("wedge.formatVersion", Imf::IntAttribute(a.format_version));
+  put_string(header, "wedge.dims", a.dims);
+  put_string(header, "wedge.param", a.param);
+  put_string(header, "wedge.paramMapping", a.param_mapping);
+  put_string(header, "wedge.light", a.light);
+  put_string(header, "wedge.sampling", a.sampling);
+  put_string(header, "wedge.generator", a.generator);
+  header.insert("wedge.maxAbsError", Imf::FloatAttribute(static_cast<float>(a.max_abs_error)));
+  header.insert("wedge.rmsError", Imf::FloatAttribute(static_cast<float>(a.rms_error)));
+  for (const auto& [name, value] : a.extra) put_string(header, name, value);
+  if (table.cube_envmap) Imf::addEnvmap(header, Imf::ENVMAP_CUBE);
+  const Imf::PixelType type =
+      table.storage == PixelStorage::half ? Imf::HALF : Imf::FLOAT;
+  for (const std::string& name : table.channel_names) header.channels().insert(name, Imf::Channel(type));
+  return header;
+}
+
+std::string string_attribute(const Imf::Header& header, const char* name) {
+  const auto* attribute = header.findTypedAttribute<Imf::StringAttribute>(name);
+  return attribute ? attribute->value() : std::string();
+}
+
+float float_attribute(const Imf::Header& header, const char* name) {
+  const auto* attribute = header.findTypedAttribute<Imf::FloatAttribute>(name);
+  return attribute ? attribute->value() : 0.0f;
+}
+
+TableAttributes read_attributes(const Imf::Header& header, const std::string& file) {
+  TableAttributes a;
+  a.kind = string_attribute(header, "wedge.kind");
+  if (a.kind.empty()) {
+    throw InputError(file + ": attribute wedge.kind: expected one of sphere3d, ama4d, "
+                            "atan2cube, found none (not a wedgebake table)");
+  }
+  if (std::find(std::begin(kKnownKinds), std::end(kKnownKinds), a.kind) == std::end(kKnownKinds)) {
+    throw InputError(file + ": attribute wedge.kind: expected sphere3d, ama4d or atan2cube, found '" +
+                     a.kind + "'");
+  }
+  const auto* version = header.findTypedAttribute<Imf::IntAttribute>("wedge.formatVersion");
+  if (!version || version->value() != kTableFormatVersion) {
+    throw InputError(file + ": attribute wedge.formatVersion: expected " +
+                     std::to_string(kTableFormatVersion) + ", found " +
+                     (version ? std::to_string(version->value()) : std::string("none")));
+  }
+  a.format_version = version->value();
+  a.dims = string_attribute(header, "wedge.dims");
+  a.param = string_attribute(header, "wedge.param");
+  a.param_mapping = string_attribute(header, "wedge.paramMapping");
+  a.light = string_attribute(header, "wedge.light");
+  a.sampling = string_attribute(header, "wedge.sampling");
+  a.generator = string_attribute(header, "wedge.generator");
+  a.max_abs_error = float_attribute(header, "wedge.maxAbsError");
+  a.rms_error = float_attribute(header, "wedge.rmsError");
+  for (auto it = header.begin(); it != header.end(); ++it) {
+    const std::string name = it.name();
+    if (name.rfind("wedge.texture", 0) != 0) continue;
+    if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) {
+      a.extra[name] = s->value();
+    }
+  }
+  return a;
+}
+
+}  // namespace
+
+const std::vector<float>& ExrTable::channel(const std::string& name,
+                                            const std::string& source) const {
+  for (size_t i = 0; i < channel_names.size(); ++i) {
+    if (channel_names[i] == name) return channels[i];
+  }
+  throw InputError(source + ": expected a channel named '" + name + "', found none");
+}
+
+float round_to_storage(float value, PixelStorage storage) {
+  return storage == PixelStorage::half ? static_cast<float>(half(value)) : value;
+}
+
+void write_exr_table(const std::filesystem::path& file, const ExrTable& table) {
+  write_atomically(file, [&](const std::filesystem::path& temporary) {
+    try {
+      Imf::Header header = make_header(table);
+      std::vector<std::vector<half>> halves;
+      Imf::FrameBuffer frame;
+      for (size_t c = 0; c < table.channel_names.size(); ++c) {
+        if (table.storage == PixelStorage::half) {
+          halves.emplace_back(table.channels[c].begin(), table.channels[c].end());
+          frame.insert(table.channel_names[c],
+                       Imf::Slice(Imf::HALF, reinterpret_cast<char*>(halves.back().data()),
+                                  sizeof(half), sizeof(half) * static_cast<size_t>(table.width)));
+        } else {
+          frame.insert(table.channel_names[c],
+                       Imf::Slice(Imf::FLOAT,
+                                  reinterpret_cast<char*>(const_cast<float*>(table.channels[c].data())),
+                                  sizeof(float), sizeof(float) * static_cast<size_t>(table.width)));
+        }
+      }
+      Imf::OutputFile out(temporary.c_str(), header);
+      out.setFrameBuffer(frame);
+      out.writePixels(table.height);
+    } catch (const WedgeError&) {
+      throw;
+    } catch (const std::exception& error) {
+      throw OutputError(file.string() + ": cannot write EXR: " + error.what());
+    }
+  });
+}
+
+ExrTable read_exr_table(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such file");
+  try {
+    Imf::InputFile in(file.c_str());
+    const Imf::Header& header = in.header();
+    ExrTable table;
+    table.attributes = read_attributes(header, name);
+    const Imath::Box2i window = header.dataWindow();
+    table.width = window.max.x - window.min.x + 1;
+    table.height = window.max.y - window.min.y + 1;
+    table.cube_envmap = Imf::hasEnvmap(header) && Imf::envmap(header) == Imf::ENVMAP_CUBE;
+    const size_t pixels = static_cast<size_t>(table.width) * static_cast<size_t>(table.height);
+    Imf::FrameBuffer frame;
+    bool all_half = true;
+    for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+      table.channel_names.push_back(it.name());
+      all_half = all_half && it.channel().type == Imf::HALF;
+    }
+    table.storage = all_half ? PixelStorage::half : PixelStorage::full_float;
+    table.channels.assign(table.channel_names.size(), std::vector<float>(pixels));
+    for (size_t c = 0; c < table.channel_names.size(); ++c) {
+      char* base = reinterpret_cast<char*>(table.channels[c].data()) -
+                   (static_cast<ptrdiff_t>(window.min.x) +
+                    static_cast<ptrdiff_t>(window.min.y) * table.width) *
+                       static_cast<ptrdiff_t>(sizeof(float));
+      frame.insert(table.channel_names[c],
+                   Imf::Slice(Imf::FLOAT, base, sizeof(float),
+                              sizeof(float) * static_cast<size_t>(table.width)));
+    }
+    in.setFrameBuffer(frame);
+    if (!in.isComplete()) throw InputError(name + ": truncated EXR (not all scan lines present)");
+    in.readPixels(window.min.y, window.max.y);
+    return table;
+  } catch (const WedgeError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw InputError(name + ": not a readable EXR table: " + error.what());
+  }
+}
+
+}  // namespace wedge

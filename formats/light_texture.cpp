@@ -1,0 +1,90 @@
+#include "formats/light_texture.h"
+
+#include <ImfArray.h>
+#include <ImfRgbaFile.h>
+#include <png.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "formats/errors.h"
+
+namespace wedge {
+
+namespace {
+
+bool has_png_signature(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  unsigned char signature[8] = {};
+  in.read(reinterpret_cast<char*>(signature), 8);
+  return in.gcount() == 8 && png_sig_cmp(signature, 0, 8) == 0;
+}
+
+LightTexture load_png(const std::filesystem::path& file) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, file.c_str())) {
+    throw InputError(file.string() + ": not a readable PNG: " + image.message);
+  }
+  image.format = PNG_FORMAT_LINEAR_Y;  // 16-bit linear luminance
+  std::vector<png_uint_16> pixels(PNG_IMAGE_SIZE(image) / sizeof(png_uint_16));
+  if (!png_image_finish_read(&image, nullptr, pixels.data(), 0, nullptr)) {
+    const std::string message = image.message;
+    png_image_free(&image);
+    throw InputError(file.string() + ": corrupt PNG: " + message);
+  }
+  LightTexture texture;
+  texture.width = static_cast<int>(image.width);
+  texture.height = static_cast<int>(image.height);
+  texture.texels.reserve(pixels.size());
+  for (png_uint_16 value : pixels) texture.texels.push_back(value / 65535.0);
+  return texture;
+}
+
+LightTexture load_exr(const std::filesystem::path& file) {
+  try {
+    Imf::RgbaInputFile in(file.c_str());
+    const Imath::Box2i window = in.dataWindow();
+    LightTexture texture;
+    texture.width = window.max.x - window.min.x + 1;
+    texture.height = window.max.y - window.min.y + 1;
+    Imf::Array2D<Imf::Rgba> pixels(texture.height, texture.width);
+    in.setFrameBuffer(&pixels[0][0] - window.min.x - window.min.y * texture.width, 1,
+                      static_cast<size_t>(texture.width));
+    in.readPixels(window.min.y, window.max.y);
+    texture.texels.reserve(static_cast<size_t>(texture.width) * texture.height);
+    for (int y = 0; y < texture.height; ++y) {
+      for (int x = 0; x < texture.width; ++x) {
+        const Imf::Rgba& p = pixels[y][x];
+        texture.texels.push_back(0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b);
+      }
+    }
+    return texture;
+  } catch (const std::exception& error) {
+    throw InputError(file.string() + ": not a readable EXR texture: " + error.what());
+  }
+}
+
+}  // namespace
+
+LightTexture load_light_texture(const std::filesystem::path& file) {
+  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  LightTexture texture = has_png_signature(file) ? load_png(file) : load_exr(file);
+  if (texture.width <= 0 || texture.height <= 0 || texture.texels.empty()) {
+    throw InputError(file.string() + ": texture has no texels");
+  }
+  double total = 0;
+  for (size_t i = 0; i < texture.texels.size(); ++i) {
+    const double value = texture.texels[i];
+    if (!std::isfinite(value) || value < 0) {
+      throw InputError(file.string() + ": texel (" + std::to_string(i % texture.width) + ", " +
+                       std::to_string(i / texture.width) +
+                       "): expected a finite non-negative weight, found " + std::to_string(value));
+    }
+    total += value;
+  }
+  if (total <= 0) throw InputError(file.string() + ": texture is black everywhere (emits no light)");
+  return texture;
+}
+
+}  // namespace wedge

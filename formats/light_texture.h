@@ -1,0 +1,26 @@
+// A light's emission texture for textured ama4d tables (AAM03, LUT-CONVENTIONS section 3):
+// one non-negative weight per texel, piecewise constant over the texel.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+namespace wedge {
+
+/// Texel weights, row-major with row 0 at the top of the image (the light's +y edge).
+struct LightTexture {
+  int width = 0;
+  int height = 0;
+  std::vector<double> texels;  ///< linear luminance, >= 0, size width*height
+
+  /// Weight of texel (column, row).
+  double at(int column, int row) const { return texels[static_cast<size_t>(row) * width + column]; }
+};
+
+/// Loads an EXR (any RGB/Y layout; luminance 0.2126 R + 0.7152 G + 0.0722 B) or a PNG
+/// (decoded by libpng to linear light, sRGB gamma removed). Throws InputError naming the
+/// file when it is unreadable, has no texels, holds a negative or non-finite value, or
+/// sums to zero (a light that emits nothing).
+LightTexture load_light_texture(const std::filesystem::path& file);
+
+}  // namespace wedge

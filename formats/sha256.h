@@ -1,0 +1,14 @@
+// SHA-256 of a file, used to pin the light texture a textured ama4d table was baked from
+// (LUT-CONVENTIONS section 3).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace wedge {
+
+/// Lower-case hex SHA-256 of the file's bytes (OpenSSL EVP). Throws InputError if the
+/// file cannot be read.
+std::string sha256_of_file(const std::filesystem::path& file);
+
+}  // namespace wedge

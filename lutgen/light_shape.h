@@ -1,0 +1,113 @@
+// Light shapes Q in the light's 2D frame (LUT-CONVENTIONS section 1) and their exact
+// per-edge term E(A, B) = mu(Q ∩ S ∩ H) / mu(Q). The disk uses its closed form; the
+// square and the textured square clip convex polygons exactly.
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "formats/light_texture.h"
+#include "lutgen/convex_polygon.h"
+
+namespace wedge {
+
+/// A light shape Q with measure mu. O, the light's centre, is the origin.
+class LightShape {
+ public:
+  virtual ~LightShape() = default;
+
+  /// `disk`, `rect` or `textured`: the `wedge.light` attribute value.
+  virtual std::string name() const = 0;
+
+  /// E(A, B) with the limiting values of LUT-CONVENTIONS section 1: 0 when A = B, A = O
+  /// or B = O; mu(Q ∩ half-plane right of A->B)/mu(Q) when O lies on the line between A
+  /// and B; 0 when O lies on the line outside [A, B]. This is what a table stores.
+  double edge_term(glm::dvec2 a, glm::dvec2 b) const;
+
+  /// mu(Q ∩ {x : dot(normal, x) > 0}) / mu(Q): a half-plane through O.
+  virtual double half_plane_fraction(glm::dvec2 normal) const = 0;
+
+  /// mu(Q ∩ sector) / mu(Q) for the sector swept counter-clockwise from direction `from`
+  /// to direction `to`, which must be less than pi apart.
+  virtual double sector_fraction(glm::dvec2 from, glm::dvec2 to) const = 0;
+
+  /// Moves a point into Q the way the ama4d baker clamps texel centres (section 3):
+  /// radially for the disk, coordinate-wise for the square.
+  virtual glm::dvec2 clamp_into(glm::dvec2 point) const = 0;
+
+  /// True when the point lies in Q (boundary included).
+  virtual bool contains(glm::dvec2 point) const = 0;
+
+ protected:
+  /// E for A != B, both != O, and O not on the line through them (cross(A, B) != 0).
+  virtual double general_edge_term(glm::dvec2 a, glm::dvec2 b) const = 0;
+};
+
+/// The uniform unit disk: a sphere light seen from the fragment. Closed form E.
+class DiskLight final : public LightShape {
+ public:
+  std::string name() const override { return "disk"; }
+  double half_plane_fraction(glm::dvec2 normal) const override;
+  double sector_fraction(glm::dvec2 from, glm::dvec2 to) const override;
+  glm::dvec2 clamp_into(glm::dvec2 point) const override;
+  bool contains(glm::dvec2 point) const override;
+
+ protected:
+  double general_edge_term(glm::dvec2 a, glm::dvec2 b) const override;
+};
+
+/// Lights over the square [-1,1]^2 whose measure of a convex polygon is computed exactly.
+class SquareLightBase : public LightShape {
+ public:
+  double half_plane_fraction(glm::dvec2 normal) const override;
+  double sector_fraction(glm::dvec2 from, glm::dvec2 to) const override;
+  glm::dvec2 clamp_into(glm::dvec2 point) const override;
+  bool contains(glm::dvec2 point) const override;
+
+  /// mu(polygon) / mu(Q) for a convex polygon already inside the square.
+  virtual double fraction_of(const Polygon2& convex_inside_square) const = 0;
+
+ protected:
+  double general_edge_term(glm::dvec2 a, glm::dvec2 b) const override;
+};
+
+/// The uniform square light [-1,1]^2 (`rect`): measure is area.
+class RectLight final : public SquareLightBase {
+ public:
+  std::string name() const override { return "rect"; }
+  double fraction_of(const Polygon2& convex_inside_square) const override;
+};
+
+/// A square light weighted by a texture that is piecewise constant over its texels
+/// (AAM03's textured light). Texel (column c, row r) covers
+/// x in [-1 + 2c/W, -1 + 2(c+1)/W], y in [1 - 2(r+1)/H, 1 - 2r/H] (row 0 at the top).
+/// Integration is exact: a summed-area table covers the texels fully inside a polygon and
+/// the partial texels are clipped exactly.
+class TexturedLight final : public SquareLightBase {
+ public:
+  /// Takes the texel weights; `texture` must be non-empty with a positive sum.
+  explicit TexturedLight(LightTexture texture);
+  std::string name() const override { return "textured"; }
+  double fraction_of(const Polygon2& convex_inside_square) const override;
+  /// The texture integrated over the whole square, in weight x area units.
+  double total_measure() const { return total_; }
+
+ private:
+  /// Sum of texel weights in row `row`, columns [first, last).
+  double row_sum(int row, int first, int last) const;
+  /// Exact measure of polygon ∩ texel rectangle.
+  double texel_measure(const Polygon2& row_polygon, int column, int row) const;
+
+  LightTexture texture_;
+  std::vector<double> summed_area_;  // (H+1) x (W+1), summed_area_[r][c] = sum above-left
+  double texel_area_ = 0;
+  double total_ = 0;
+};
+
+/// Builds the shape named by `wedge.light`: "disk", "rect", or "textured" (which needs
+/// the texture). Throws UsageError for another name.
+std::unique_ptr<LightShape> make_light_shape(const std::string& name, const LightTexture* texture);
+
+}  // namespace wedge

@@ -1,0 +1,91 @@
+#include "lutgen/projection.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace wedge {
+
+std::optional<CommonPlaneFrame> common_plane_frame(glm::dvec3 p, const SphereLight& light) {
+  const glm::dvec3 to_light = light.center - p;
+  const double distance = glm::length(to_light);
+  if (!(distance > light.radius)) return std::nullopt;
+  CommonPlaneFrame frame;
+  frame.fragment = p;
+  frame.center = light.center;
+  frame.distance = distance;
+  frame.w = to_light / distance;
+  // Any orthonormal (u, v) works: the disk's coverage is rotation invariant. Pick the
+  // axis least aligned with w for a well-conditioned cross product.
+  const glm::dvec3 a = std::abs(frame.w.x) < 0.6 ? glm::dvec3(1, 0, 0)
+                       : std::abs(frame.w.y) < 0.6 ? glm::dvec3(0, 1, 0)
+                                                   : glm::dvec3(0, 0, 1);
+  frame.u = glm::normalize(glm::cross(a, frame.w));
+  frame.v = glm::cross(frame.w, frame.u);
+  const double r = light.radius;
+  frame.rho = r * distance / std::sqrt((distance - r) * (distance + r));
+  return frame;
+}
+
+Loop3 clip_in_front(const CommonPlaneFrame& frame, const Loop3& loop) {
+  // Keep depth along w of at least a tiny fraction of D so the central projection is
+  // finite; a vertex there projects far outside the light, where E no longer changes.
+  const double near = 1e-9 * frame.distance;
+  Loop3 result;
+  for (size_t i = 0, n = loop.size(); i < n; ++i) {
+    const glm::dvec3 p = loop[i];
+    const glm::dvec3 q = loop[(i + 1) % n];
+    const double sp = glm::dot(p - frame.fragment, frame.w) - near;
+    const double sq = glm::dot(q - frame.fragment, frame.w) - near;
+    if (sp >= 0) result.push_back(p);
+    if ((sp >= 0) != (sq >= 0)) result.push_back(p + (q - p) * (sp / (sp - sq)));
+  }
+  return result;
+}
+
+Polygon2 project_to_common_plane(const CommonPlaneFrame& frame, const Loop3& clipped_loop) {
+  Polygon2 result;
+  result.reserve(clipped_loop.size());
+  for (const glm::dvec3& q : clipped_loop) {
+    const glm::dvec3 ray = q - frame.fragment;
+    const glm::dvec3 on_plane = ray * (frame.distance / glm::dot(ray, frame.w));
+    const glm::dvec3 offset = on_plane - (frame.center - frame.fragment);
+    result.emplace_back(glm::dot(offset, frame.u) / frame.rho, glm::dot(offset, frame.v) / frame.rho);
+  }
+  return result;
+}
+
+ThesisEdge project_thesis_edge(glm::dvec3 p, const SphereLight& light, glm::dvec3 e0,
+                               glm::dvec3 e1) {
+  // Unit-sphere space: scale everything by 1/R (thesis eq. 4.2).
+  const double scale = 1.0 / light.radius;
+  const glm::dvec3 fragment = p * scale;
+  const glm::dvec3 center = light.center * scale;
+  const glm::dvec3 a = e0 * scale;
+  const glm::dvec3 b = e1 * scale;
+  ThesisEdge edge;
+  const glm::dvec3 normal_raw = glm::cross(a - fragment, b - fragment);
+  const double normal_length = glm::length(normal_raw);
+  if (!(normal_length > 0)) return edge;  // edge collinear with the fragment: no plane
+  const glm::dvec3 geo_normal = normal_raw / normal_length;
+  edge.d0 = glm::dot(center - a, geo_normal);
+  const glm::dvec3 base = center - edge.d0 * geo_normal;
+  const glm::dvec3 towards_fragment = fragment - base;
+  const double towards_length = glm::length(towards_fragment);
+  if (!(towards_length > 0)) return edge;
+  const glm::dvec3 light_normal = towards_fragment / towards_length;
+  const glm::dvec3 a_projected = a - glm::dot(a - base, light_normal) * light_normal;
+  const glm::dvec3 b_projected = b - glm::dot(b - base, light_normal) * light_normal;
+  const glm::dvec3 base_to_a = a_projected - base;
+  const glm::dvec3 base_to_b = b_projected - base;
+  edge.d1 = glm::length(base_to_a);
+  edge.d2 = glm::length(base_to_b);
+  edge.same = glm::dot(base_to_a, base_to_b) > 0;  // a zero product counts as "diff" (thesis 4.2.2)
+  return edge;
+}
+
+std::pair<glm::dvec2, glm::dvec2> thesis_edge_segment(const ThesisEdge& edge) {
+  const double height = std::abs(edge.d0);
+  return {{edge.same ? edge.d1 : -edge.d1, height}, {edge.d2, height}};
+}
+
+}  // namespace wedge

@@ -1,0 +1,31 @@
+// Texture filtering exactly as a GPU does it (OpenGL 4.5 core, section 8.14): texel
+// centres at (i + 0.5)/N, clamp-to-edge, linear weights from the fractional position.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace wedge {
+
+/// The two texels and the weight of the second for linear filtering along one axis of N
+/// texels at normalized coordinate t, with clamp-to-edge wrapping.
+struct LinearTap {
+  int first = 0;
+  int second = 0;
+  double weight = 0;  ///< of `second`; `first` gets 1 - weight
+};
+
+/// Computes the linear tap for coordinate t on an axis of n texels.
+inline LinearTap linear_tap(double t, int n) {
+  const double x = t * n - 0.5;
+  const double floor_x = std::floor(x);
+  const int i = static_cast<int>(std::clamp(floor_x, -1.0, static_cast<double>(n)));
+  return {std::clamp(i, 0, n - 1), std::clamp(i + 1, 0, n - 1), x - floor_x};
+}
+
+/// The texel that nearest filtering picks at coordinate t on an axis of n texels.
+inline int nearest_texel(double t, int n) {
+  return static_cast<int>(std::clamp(std::floor(t * n), 0.0, static_cast<double>(n - 1)));
+}
+
+}  // namespace wedge
