@@ -3,14 +3,28 @@ add_library(wedge_lutgen STATIC
   ama4d.cpp
   atan2cube.cpp
   convex_polygon.cpp
+  error_stats.cpp
   ground_truth.cpp
   light_shape.cpp
   loop_coverage.cpp
+  progress.cpp
   projection.cpp
   sphere3d.cpp
   sphere3d_params.cpp
+  table_file.cpp
   triangulate.cpp
+  verify.cpp
   version.cpp)
 target_include_directories(wedge_lutgen PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wedge_lutgen PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
 target_link_libraries(wedge_lutgen PUBLIC wedge_formats glm::glm TBB::tbb nlohmann_json::nlohmann_json)
+
+add_executable(lutgen
+  cli/bake.cpp
+  cli/chart.cpp
+  cli/common.cpp
+  cli/compare.cpp
+  cli/fit.cpp
+  cli/main.cpp
+  cli/verify.cpp)
+target_link_libraries(lutgen PRIVATE wedge_lutgen CLI11::CLI11)

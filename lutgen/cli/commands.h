@@ -1,0 +1,29 @@
+// The lutgen subcommands. Each registers itself on the CLI11 app and runs from its
+// callback; errors are WedgeError exceptions that main() maps to exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace wedge::cli {
+
+/// `lutgen bake sphere3d|ama4d|atan2cube`.
+void add_bake_command(CLI::App& app);
+/// `lutgen verify FILE`.
+void add_verify_command(CLI::App& app);
+/// `lutgen fit --max-error E`.
+void add_fit_command(CLI::App& app);
+/// `lutgen compare SCENE.json`.
+void add_compare_command(CLI::App& app);
+/// `lutgen chart -o DIR`.
+void add_chart_command(CLI::App& app);
+
+/// Writes `report` to `file` atomically, pretty-printed, when `file` is not empty.
+void write_json_report(const std::filesystem::path& file, const nlohmann::json& report);
+
+/// The exit code a command asks main() to return when it finished without error but
+/// with a failed check (3 when a table or method falls short).
+int& pending_exit_code();
+
+}  // namespace wedge::cli

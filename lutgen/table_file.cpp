@@ -1,0 +1,68 @@
+#include "lutgen/table_file.h"
+
+#include "formats/errors.h"
+#include "formats/sha256.h"
+
+namespace wedge {
+
+namespace {
+
+VerifyReport verify_any(const AnyTable& table, const LightShape* shape, const VerifyOptions& options) {
+  if (const auto* sphere = std::get_if<Sphere3dTable>(&table)) return verify_sphere3d(*sphere, options);
+  if (const auto* ama = std::get_if<Ama4dTable>(&table)) return verify_ama4d(*ama, *shape, options);
+  return verify_atan2cube(std::get<Atan2Cube>(table), options);
+}
+
+}  // namespace
+
+LoadedTable load_table(const std::filesystem::path& file) {
+  LoadedTable loaded{file, read_exr_table(file), Atan2Cube{}};
+  const std::string& kind = loaded.image.attributes.kind;
+  const std::string name = file.string();
+  if (kind == "sphere3d") {
+    loaded.table = sphere3d_from_exr(loaded.image, name);
+  } else if (kind == "ama4d") {
+    loaded.table = ama4d_from_exr(loaded.image, name);
+  } else {
+    loaded.table = atan2cube_from_exr(loaded.image, name);
+  }
+  return loaded;
+}
+
+std::unique_ptr<LightShape> light_shape_for(const LoadedTable& loaded,
+                                            const std::optional<std::filesystem::path>& texture_override) {
+  const auto& ama = std::get<Ama4dTable>(loaded.table);
+  if (ama.light != "textured") return make_light_shape(ama.light, nullptr);
+  const std::filesystem::path texture_file =
+      texture_override ? *texture_override : loaded.file.parent_path() / ama.texture_file;
+  if (!std::filesystem::exists(texture_file)) {
+    throw InputError(loaded.file.string() + ": textured table needs its texture '" +
+                     ama.texture_file + "' (looked for " + texture_file.string() +
+                     "; pass --texture IMG)");
+  }
+  const std::string sha = sha256_of_file(texture_file);
+  if (sha != ama.texture_sha256) {
+    throw InputError(texture_file.string() + ": SHA-256 " + sha + " does not match " +
+                     loaded.file.string() + "'s wedge.textureSha256 " + ama.texture_sha256);
+  }
+  const LightTexture texture = load_light_texture(texture_file);
+  return make_light_shape("textured", &texture);
+}
+
+VerifyReport verify_loaded(const LoadedTable& loaded, const VerifyOptions& options,
+                           const std::optional<std::filesystem::path>& texture_override) {
+  std::unique_ptr<LightShape> shape;
+  if (std::holds_alternative<Ama4dTable>(loaded.table)) shape = light_shape_for(loaded, texture_override);
+  return verify_any(loaded.table, shape.get(), options);
+}
+
+VerifyReport measure_and_write(const std::filesystem::path& file, ExrTable image, const AnyTable& table,
+                               const LightShape* shape, const VerifyOptions& options) {
+  const VerifyReport report = verify_any(table, shape, options);
+  image.attributes.max_abs_error = report.max_error();
+  image.attributes.rms_error = report.random.rms;
+  write_exr_table(file, image);
+  return report;
+}
+
+}  // namespace wedge
