@@ -7,3 +7,6 @@ function(wedge_test name)
 endfunction()
 
 wedge_test(lutgen_coverage_test lutgen_coverage_test.cpp)
+wedge_test(lutgen_tables_test lutgen_tables_test.cpp)
+wedge_test(formats_test formats_test.cpp)
+target_link_libraries(formats_test PRIVATE PNG::PNG)

@@ -1,0 +1,240 @@
+// On-disk formats: EXR table layout and attributes read back by OpenEXR directly, reader
+// refusals, atomic writes, and light textures.
+#include <ImfChannelList.h>
+#include <ImfEnvmapAttribute.h>
+#include <ImfStandardAttributes.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfFloatAttribute.h>
+#include <ImfInputFile.h>
+#include <ImfStringAttribute.h>
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "formats/atomic_file.h"
+#include "formats/errors.h"
+#include "formats/exr_table.h"
+#include "formats/light_texture.h"
+#include "formats/sha256.h"
+#include "lutgen/ama4d.h"
+#include "lutgen/atan2cube.h"
+#include "lutgen/sphere3d.h"
+#include "lutgen/table_file.h"
+
+namespace wedge {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("wedge_formats_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+// Reads one channel of an EXR with OpenEXR alone, independent of read_exr_table.
+std::vector<float> raw_channel(const fs::path& file, const char* channel, int& width, int& height) {
+  Imf::InputFile in(file.c_str());
+  const Imath::Box2i window = in.header().dataWindow();
+  width = window.max.x - window.min.x + 1;
+  height = window.max.y - window.min.y + 1;
+  std::vector<float> pixels(static_cast<size_t>(width) * height);
+  Imf::FrameBuffer frame;
+  frame.insert(channel, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data()), sizeof(float),
+                                   sizeof(float) * width));
+  in.setFrameBuffer(frame);
+  in.readPixels(window.min.y, window.max.y);
+  return pixels;
+}
+
+std::string raw_string(const fs::path& file, const char* name) {
+  Imf::InputFile in(file.c_str());
+  const auto* attribute = in.header().findTypedAttribute<Imf::StringAttribute>(name);
+  return attribute ? attribute->value() : "";
+}
+
+TEST(ExrTable, Sphere3dAtlasLayoutAndAttributes) {
+  const Sphere3dDims dims{7, 5, 3};
+  const Sphere3dTable table = bake_sphere3d(sphere3d_parameterization("thesis"), dims, PixelStorage::half);
+  const fs::path file = scratch("sphere.exr");
+  measure_and_write(file, sphere3d_to_exr(table), table, nullptr, VerifyOptions{1000, 1});
+  int width = 0, height = 0;
+  const std::vector<float> same = raw_channel(file, "same", width, height);
+  const std::vector<float> diff = raw_channel(file, "diff", width, height);
+  ASSERT_EQ(width, 7);
+  ASSERT_EQ(height, 15);
+  const auto& param = sphere3d_parameterization("thesis");
+  for (int i = 0; i < 7; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 3; ++k) {
+        // Pixel (x, y) = (i, k*N1 + j), HALF-rounded texel value.
+        const size_t pixel = static_cast<size_t>(k * 5 + j) * 7 + i;
+        EXPECT_NEAR(same[pixel], param.texel_value(i, j, k, true, dims), 5e-4);
+        EXPECT_NEAR(diff[pixel], param.texel_value(i, j, k, false, dims), 5e-4);
+      }
+  EXPECT_EQ(raw_string(file, "wedge.kind"), "sphere3d");
+  EXPECT_EQ(raw_string(file, "wedge.dims"), "7x5x3");
+  EXPECT_EQ(raw_string(file, "wedge.param"), "thesis");
+  EXPECT_EQ(raw_string(file, "wedge.light"), "disk");
+  EXPECT_FALSE(raw_string(file, "wedge.sampling").empty());
+  EXPECT_FALSE(raw_string(file, "wedge.generator").empty());
+  Imf::InputFile in(file.c_str());
+  EXPECT_EQ(in.header().channels().findChannel("same")->type, Imf::HALF);
+  ASSERT_NE(in.header().findTypedAttribute<Imf::FloatAttribute>("wedge.maxAbsError"), nullptr);
+
+  const LoadedTable loaded = load_table(file);
+  const auto& back = std::get<Sphere3dTable>(loaded.table);
+  EXPECT_EQ(back.same, table.same);
+  EXPECT_EQ(back.diff, table.diff);
+  EXPECT_EQ(back.param->name(), "thesis");
+}
+
+TEST(ExrTable, Ama4dAtlasLayout) {
+  const Ama4dTable table = bake_ama4d(DiskLight(), 4, PixelStorage::full_float);
+  const fs::path file = scratch("ama.exr");
+  write_exr_table(file, ama4d_to_exr(table));
+  int width = 0, height = 0;
+  const std::vector<float> coverage = raw_channel(file, "coverage", width, height);
+  ASSERT_EQ(width, 16);
+  ASSERT_EQ(height, 16);
+  const DiskLight disk;
+  // Pixel (i1*N + i2, j1*N + j2) holds E(A', B') for centres (i1, j1) and (i2, j2).
+  const auto centre = [](int i) { return ama4d_texel_centre(i, 4); };
+  const glm::dvec2 a = disk.clamp_into({centre(3), centre(1)});
+  const glm::dvec2 b = disk.clamp_into({centre(0), centre(2)});
+  EXPECT_FLOAT_EQ(coverage[static_cast<size_t>(1 * 4 + 2) * 16 + (3 * 4 + 0)],
+                  static_cast<float>(disk.edge_term(a, b)));
+  EXPECT_EQ(raw_string(file, "wedge.dims"), "4x4x4x4");
+  EXPECT_EQ(raw_string(file, "wedge.light"), "disk");
+}
+
+TEST(ExrTable, Atan2CubeIsAStandardCubeEnvmap) {
+  const fs::path file = scratch("cube.exr");
+  write_exr_table(file, atan2cube_to_exr(bake_atan2cube(8, PixelStorage::full_float)));
+  Imf::InputFile in(file.c_str());
+  ASSERT_TRUE(Imf::hasEnvmap(in.header()));
+  EXPECT_EQ(Imf::envmap(in.header()), Imf::ENVMAP_CUBE);
+  int width = 0, height = 0;
+  const std::vector<float> values = raw_channel(file, "Y", width, height);
+  ASSERT_EQ(width, 8);
+  ASSERT_EQ(height, 48);
+  const Imath::Box2i window = in.header().dataWindow();
+  for (int f = 0; f < 6; ++f) {
+    for (int y = 0; y < 8; ++y) {
+      for (int x = 0; x < 8; ++x) {
+        const auto face = static_cast<Imf::CubeMapFace>(f);
+        const Imath::V2f in_face(static_cast<float>(x), static_cast<float>(y));
+        const Imath::V3f d = Imf::CubeMap::direction(face, window, in_face);
+        const Imath::V2f pixel = Imf::CubeMap::pixelPosition(face, window, in_face);
+        EXPECT_NEAR(values[static_cast<size_t>(pixel.y) * 8 + static_cast<size_t>(pixel.x)],
+                    std::atan2(d.y, d.x) / (2 * M_PI) + 0.5, 1e-6);
+      }
+    }
+  }
+  // +X face first: its centre direction has atan2 = 0, value 1/2.
+  EXPECT_NEAR(values[4 * 8 + 4], 0.5, 0.1);
+}
+
+void expect_input_error(const fs::path& file, const std::string& needle) {
+  try {
+    load_table(file);
+    ADD_FAILURE() << "expected InputError for " << file;
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find(needle), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(file.string()), std::string::npos) << error.what();
+  }
+}
+
+TEST(ExrTable, ReaderRefusesBadFiles) {
+  const Sphere3dTable table = bake_sphere3d(sphere3d_parameterization("thesis"), {4, 4, 4}, PixelStorage::half);
+  ExrTable image = sphere3d_to_exr(table);
+
+  image.attributes.kind = "sphere5d";
+  write_exr_table(scratch("kind.exr"), image);
+  expect_input_error(scratch("kind.exr"), "wedge.kind");
+
+  image.attributes.kind = "sphere3d";
+  image.attributes.format_version = 99;
+  write_exr_table(scratch("version.exr"), image);
+  expect_input_error(scratch("version.exr"), "wedge.formatVersion");
+
+  image.attributes.format_version = kTableFormatVersion;
+  image.attributes.dims = "4x4x5";
+  write_exr_table(scratch("dims.exr"), image);
+  expect_input_error(scratch("dims.exr"), "wedge.dims");
+
+  image.attributes.dims = "4x4x4";
+  image.attributes.param = "spiral";
+  write_exr_table(scratch("param.exr"), image);
+  expect_input_error(scratch("param.exr"), "wedge.param");
+
+  // Empty, truncated, not-an-EXR, missing.
+  std::ofstream(scratch("empty.exr")).close();
+  expect_input_error(scratch("empty.exr"), "EXR");
+  image.attributes.param = "thesis";
+  write_exr_table(scratch("whole.exr"), image);
+  std::vector<char> bytes(fs::file_size(scratch("whole.exr")));
+  std::ifstream(scratch("whole.exr"), std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(scratch("truncated.exr"), std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  expect_input_error(scratch("truncated.exr"), "EXR");
+  std::ofstream(scratch("text.exr")) << "hello, this is not an image";
+  expect_input_error(scratch("text.exr"), "EXR");
+  expect_input_error(scratch("missing.exr"), "no such file");
+}
+
+TEST(AtomicFile, FailedWriteLeavesNothing) {
+  const fs::path target = scratch("atomic.txt");
+  fs::remove(target);
+  EXPECT_THROW(write_atomically(target,
+                                [](const fs::path& temporary) {
+                                  std::ofstream(temporary) << "half";
+                                  throw OutputError("simulated failure");
+                                }),
+               OutputError);
+  EXPECT_FALSE(fs::exists(target));
+  for (const auto& entry : fs::directory_iterator(target.parent_path())) {
+    EXPECT_EQ(entry.path().string().find("atomic.txt.tmp"), std::string::npos);
+  }
+  write_text_atomically(target, "whole");
+  std::string contents;
+  std::ifstream(target) >> contents;
+  EXPECT_EQ(contents, "whole");
+  EXPECT_THROW(write_text_atomically("/proc/wedge_cannot_write_here/x.txt", "x"), OutputError);
+}
+
+void write_png(const fs::path& file, int width, int height, const std::vector<unsigned char>& gray) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(width);
+  image.height = static_cast<png_uint_32>(height);
+  image.format = PNG_FORMAT_GRAY;
+  ASSERT_TRUE(png_image_write_to_file(&image, file.c_str(), 0, gray.data(), 0, nullptr));
+}
+
+TEST(LightTexture, LoadsPngAsLinearLightAndRefusesBadTextures) {
+  const fs::path file = scratch("texture.png");
+  write_png(file, 2, 2, {0, 255, 128, 255});
+  const LightTexture texture = load_light_texture(file);
+  ASSERT_EQ(texture.width, 2);
+  EXPECT_NEAR(texture.at(0, 0), 0.0, 1e-6);
+  EXPECT_NEAR(texture.at(1, 0), 1.0, 1e-6);
+  // libpng decodes an untagged (sRGB) PNG with its gamma-2.2 curve.
+  EXPECT_NEAR(texture.at(0, 1), std::pow(128.0 / 255.0, 2.2), 1e-3);
+  write_png(scratch("black.png"), 2, 2, {0, 0, 0, 0});
+  EXPECT_THROW(load_light_texture(scratch("black.png")), InputError);
+  std::ofstream(scratch("broken.png"), std::ios::binary) << "\x89PNG\r\n\x1a\n garbage";
+  EXPECT_THROW(load_light_texture(scratch("broken.png")), InputError);
+  EXPECT_THROW(load_light_texture(scratch("nothing.png")), InputError);
+}
+
+TEST(Sha256, KnownDigest) {
+  std::ofstream(scratch("abc.txt"), std::ios::binary) << "abc";
+  EXPECT_EQ(sha256_of_file(scratch("abc.txt")),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+}  // namespace
+}  // namespace wedge
