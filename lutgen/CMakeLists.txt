@@ -1,14 +1,17 @@
 # lutgen: coverage math, baking, verification, comparison and charts (ARCHITECTURE.md).
 add_library(wedge_lutgen STATIC
   ama4d.cpp
+  compare.cpp
   atan2cube.cpp
   convex_polygon.cpp
   error_stats.cpp
   ground_truth.cpp
   light_shape.cpp
   loop_coverage.cpp
+  methods.cpp
   progress.cpp
   projection.cpp
+  scene.cpp
   sphere3d.cpp
   sphere3d_params.cpp
   table_file.cpp

@@ -8,6 +8,7 @@
 
 #include "formats/errors.h"
 #include "lutgen/disk_edge_term.h"
+#include "lutgen/edge_line.h"
 
 namespace wedge {
 
@@ -33,9 +34,8 @@ double LightShape::edge_term(glm::dvec2 a, glm::dvec2 b) const {
 // ---- disk -------------------------------------------------------------------------
 
 double DiskLight::general_edge_term(glm::dvec2 a, glm::dvec2 b) const {
-  const glm::dvec2 direction = glm::normalize(b - a);
-  const double d0 = std::abs(cross(a, direction));
-  return disk_edge_term(d0, glm::dot(a, direction), glm::dot(b, direction));
+  const EdgeLine line = edge_line(a, b);
+  return disk_edge_term(line.d0, line.a, line.b);
 }
 
 double DiskLight::half_plane_fraction(glm::dvec2) const { return 0.5; }

@@ -1,4 +1,47 @@
+// `lutgen compare SCENE.json`: every method against ray-traced truth.
+#include <iostream>
+
+#include "formats/atomic_file.h"
+#include "formats/errors.h"
 #include "lutgen/cli/commands.h"
+#include "lutgen/compare.h"
+
 namespace wedge::cli {
-void add_compare_command(CLI::App&) {}
+
+void add_compare_command(CLI::App& app) {
+  struct Options {
+    std::filesystem::path scene, csv, json;
+    std::vector<std::filesystem::path> tables;
+    int strata = 48;
+    double max_error = -1;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* compare = app.add_subcommand(
+      "compare", "evaluate every method on a scene and compare with ray-traced ground truth");
+  compare->add_option("scene", options->scene, "scene JSON (LUT-CONVENTIONS section 7)")->required();
+  compare->add_option("--table", options->tables, "a baked sphere-light table to evaluate (repeatable)");
+  compare->add_option("--csv", options->csv, "write per-point values as CSV");
+  compare->add_option("--json", options->json, "write the per-method summary as JSON");
+  compare->add_option("--strata", options->strata,
+                      "ground truth uses strata x strata stratified cone samples per point")
+      ->capture_default_str()->check(CLI::Range(1, 1024));
+  compare->add_option("--max-error", options->max_error,
+                      "exit 3 when common-exact's penumbra RMS error exceeds this");
+  compare->callback([options] {
+    const Scene scene = load_scene(options->scene);
+    const MethodSet set = build_method_set(options->tables);
+    const CompareResult result = run_compare(scene, set.methods, options->strata);
+    std::cout << options->scene.string() << ": " << result.to_text();
+    if (!options->csv.empty()) write_text_atomically(options->csv, result.csv());
+    nlohmann::json json = result.to_json();
+    json["scene"] = options->scene.string();
+    write_json_report(options->json, json);
+    if (options->max_error >= 0 && result.errors.front().penumbra.rms > options->max_error) {
+      std::cout << "FAIL: common-exact penumbra RMS " << result.errors.front().penumbra.rms << " > "
+                << options->max_error << "\n";
+      pending_exit_code() = 3;
+    }
+  });
 }
+
+}  // namespace wedge::cli

@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""Writes the bundled comparison scenes (LUT-CONVENTIONS section 7).
+
+The square scenes are the ACCURACY-BASELINE setup: a square occluder of side 2 parallel
+to the receiver plane z = 0, under a sphere light of radius R at height 4, occluder at
+height h. The grid spans the whole shadow: the outer penumbra reaches
+1 + (1 + R) h / (4 - h) from the centre.
+
+The tie scenes put occluder vertices and edges exactly in line with the light's centre
+for receivers on the grid (the grid holds x = 0 and y = 0), the failure points of
+ACCURACY-BASELINE's stability section.
+"""
+import json
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def write(name, scene):
+    with open(os.path.join(HERE, name), "w") as out:
+        json.dump(scene, out, indent=1)
+        out.write("\n")
+
+
+for h in (1, 2, 3):
+    for r in (0.5, 1.5):
+        extent = round(1 + (1 + r) * h / (4 - h) + 0.5, 3)
+        write(f"square_h{h}_r{r}.json", {
+            "light": {"center": [0, 0, 4], "radius": r},
+            "loops": [[[-1, -1, h], [1, -1, h], [1, 1, h], [-1, 1, h]]],
+            "receivers": {"grid": {"z": 0, "min": [-extent, -extent],
+                                   "max": [extent, extent], "n": 121}},
+        })
+
+# Corner of a square exactly above the light's centre's foot: edges along x = 0 and y = 0.
+write("tie_corner.json", {
+    "light": {"center": [0, 0, 4], "radius": 0.5},
+    "loops": [[[0, 0, 2], [2, 0, 2], [2, 2, 2], [0, 2, 2]]],
+    "receivers": {"grid": {"z": 0, "min": [-1.5, -1.5], "max": [1.5, 1.5], "n": 61}},
+})
+
+# A non-convex (L-shaped) occluder whose reflex vertex lies on the light's axis.
+write("tie_reflex.json", {
+    "light": {"center": [0, 0, 4], "radius": 0.5},
+    "loops": [[[-1.5, -1.5, 2], [1.5, -1.5, 2], [1.5, 0, 2], [0, 0, 2], [0, 1.5, 2],
+               [-1.5, 1.5, 2]]],
+    "receivers": {"grid": {"z": 0, "min": [-1.5, -1.5], "max": [1.5, 1.5], "n": 61}},
+})
+
+# Two overlapping squares: the additive rule over-darkens where penumbrae overlap.
+write("two_squares.json", {
+    "light": {"center": [0, 0, 4], "radius": 1.0},
+    "loops": [[[-1.5, -1, 2], [0.3, -1, 2], [0.3, 1, 2], [-1.5, 1, 2]],
+              [[-0.3, -1, 2.5], [1.5, -1, 2.5], [1.5, 1, 2.5], [-0.3, 1, 2.5]]],
+    "receivers": {"grid": {"z": 0, "min": [-4, -4], "max": [4, 4], "n": 61}},
+})

@@ -1,0 +1,32 @@
+// A projected edge described by its line (LUT-CONVENTIONS section 1): the distance d0 of
+// the line from O and the signed positions of the endpoints from the foot F.
+#pragma once
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "lutgen/convex_polygon.h"
+
+namespace wedge {
+
+/// The line through A and B, seen from O at the origin.
+struct EdgeLine {
+  double d0 = 0;           ///< distance from O to the line, >= 0
+  double a = 0, b = 0;     ///< positions of A and B along the line, from F
+  glm::dvec2 foot{0, 0};   ///< F, the foot of the perpendicular from O
+  glm::dvec2 direction{1, 0};  ///< unit direction from A towards B
+};
+
+/// Describes the line through a and b; a != b is required.
+inline EdgeLine edge_line(glm::dvec2 a, glm::dvec2 b) {
+  EdgeLine line;
+  line.direction = glm::normalize(b - a);
+  line.d0 = std::abs(cross(a, line.direction));
+  line.a = glm::dot(a, line.direction);
+  line.b = glm::dot(b, line.direction);
+  line.foot = a - line.a * line.direction;
+  return line;
+}
+
+}  // namespace wedge

@@ -1,0 +1,121 @@
+#include "lutgen/methods.h"
+
+#include <algorithm>
+
+#include "formats/errors.h"
+#include "lutgen/disk_edge_term.h"
+#include "lutgen/edge_line.h"
+#include "lutgen/loop_coverage.h"
+
+namespace wedge {
+
+namespace {
+
+constexpr double kTieBreakDelta = 1.0 / (1 << 20);
+const glm::dvec2 kTieBreakOffset(kTieBreakDelta, kTieBreakDelta * kTieBreakDelta);
+
+class ExactEdgeTerm final : public EdgeTerm {
+ public:
+  std::string name() const override { return "exact"; }
+  bool needs_tie_break() const override { return false; }
+  double evaluate(glm::dvec2 a, glm::dvec2 b) const override { return perturbed_edge_term(disk_, a, b); }
+
+ private:
+  DiskLight disk_;
+};
+
+// The shader's analytic form: the same closed form in float, with no special cases
+// beyond the d0 >= 1 branch a shader needs anyway.
+class AluEdgeTerm final : public EdgeTerm {
+ public:
+  std::string name() const override { return "alu"; }
+  double evaluate(glm::dvec2 a, glm::dvec2 b) const override {
+    const glm::vec2 fa(a), fb(b);
+    const glm::vec2 delta = fb - fa;
+    const float length = glm::length(delta);
+    if (!(length > 0)) return 0.0;
+    const glm::vec2 direction = delta / length;
+    const float d0 = std::abs(fa.x * direction.y - fa.y * direction.x);
+    return disk_edge_term(d0, glm::dot(fa, direction), glm::dot(fb, direction));
+  }
+};
+
+class TableEdgeTerm final : public EdgeTerm {
+ public:
+  TableEdgeTerm(LoadedTable table, std::string name) : table_(std::move(table)), name_(std::move(name)) {}
+  std::string name() const override { return name_; }
+  double evaluate(glm::dvec2 a, glm::dvec2 b) const override {
+    if (a == b) return 0.0;
+    const EdgeLine line = edge_line(a, b);
+    if (line.d0 >= 1) return 0.0;  // the edge's plane misses the light: a shader branches here
+    if (const auto* sphere = std::get_if<Sphere3dTable>(&table_.table)) {
+      return sphere->lookup(line.d0, std::abs(line.a), std::abs(line.b), line.a * line.b > 0);
+    }
+    // ama4d: clip the endpoints to the disk along the line first, as the AMA shader does.
+    const double h = std::sqrt(1 - line.d0 * line.d0);
+    const glm::dvec2 a_clipped = line.foot + std::clamp(line.a, -h, h) * line.direction;
+    const glm::dvec2 b_clipped = line.foot + std::clamp(line.b, -h, h) * line.direction;
+    return std::get<Ama4dTable>(table_.table).lookup(a_clipped, b_clipped);
+  }
+
+ private:
+  LoadedTable table_;
+  std::string name_;
+};
+
+}  // namespace
+
+std::unique_ptr<EdgeTerm> make_exact_edge_term() { return std::make_unique<ExactEdgeTerm>(); }
+
+std::unique_ptr<EdgeTerm> make_alu_edge_term() { return std::make_unique<AluEdgeTerm>(); }
+
+std::unique_ptr<EdgeTerm> make_table_edge_term(LoadedTable table, std::string name) {
+  const bool sphere = std::holds_alternative<Sphere3dTable>(table.table);
+  const auto* ama = std::get_if<Ama4dTable>(&table.table);
+  if (!sphere && !(ama && ama->light == "disk")) {
+    throw InputError(table.file.string() + ": attribute wedge.kind/wedge.light: compare needs a "
+                     "sphere-light table (sphere3d, or ama4d with light disk), found " +
+                     table.image.attributes.kind + " with light " + table.image.attributes.light);
+  }
+  return std::make_unique<TableEdgeTerm>(std::move(table), std::move(name));
+}
+
+ShadowMethod::ShadowMethod(Projection projection, const EdgeTerm& edge_term)
+    : projection_(projection), edge_term_(edge_term) {}
+
+std::string ShadowMethod::name() const {
+  return (projection_ == Projection::common_plane ? "common-" : "thesis-") + edge_term_.name();
+}
+
+double ShadowMethod::visible_fraction(const Scene& scene, glm::dvec3 receiver) const {
+  const auto frame = common_plane_frame(receiver, scene.light);
+  if (!frame) return 1.0;  // inside the light
+  double coverage = 0;
+  for (const Loop3& loop : scene.loops) {
+    const Loop3 clipped = clip_in_front(*frame, loop);
+    if (clipped.size() < 3) continue;
+    Polygon2 projected = project_to_common_plane(*frame, clipped);
+    if (edge_term_.needs_tie_break()) {
+      // A shader cannot take one-sided limits, so it moves O off every exact tie by a
+      // fixed (delta, delta^2) in the light frame: the numeric twin of the symbolic
+      // perturbation, costing at most about delta in coverage.
+      for (glm::dvec2& vertex : projected) vertex -= kTieBreakOffset;
+    }
+    if (projection_ == Projection::common_plane) {
+      coverage += loop_coverage(projected, [&](size_t, glm::dvec2 a, glm::dvec2 b) {
+        return edge_term_.evaluate(a, b);
+      });
+    } else {
+      coverage += loop_coverage(projected, [&](size_t i, glm::dvec2, glm::dvec2) {
+        const ThesisEdge edge = project_thesis_edge(receiver, scene.light, clipped[i],
+                                                    clipped[(i + 1) % clipped.size()]);
+        const auto [a, b] = thesis_edge_segment(edge);
+        return edge_term_.evaluate(a, b);
+      });
+    }
+  }
+  // The wedge methods' additive rule over loops (LUT-CONVENTIONS section 7).
+  return 1.0 - std::clamp(coverage, 0.0, 1.0);
+}
+
+}  // namespace wedge

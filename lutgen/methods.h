@@ -1,0 +1,58 @@
+// The shadow methods `lutgen compare` evaluates: a projection (common plane or the
+// thesis's lightPlane) paired with a per-edge term (exact, the shader's float ALU form,
+// or a baked table). Like RenderPark's plug-ins, each is one object behind one interface,
+// evaluated on the same scenes against the same ground truth.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "lutgen/scene.h"
+#include "lutgen/table_file.h"
+
+namespace wedge {
+
+/// Per-edge term in a unit-disk light frame: E for the segment from a to b.
+class EdgeTerm {
+ public:
+  virtual ~EdgeTerm() = default;
+  /// Short name used in method names: `exact`, `alu`, or the table's file stem.
+  virtual std::string name() const = 0;
+  /// E(a, b) for the disk, O at the origin.
+  virtual double evaluate(glm::dvec2 a, glm::dvec2 b) const = 0;
+  /// True for terms evaluated as a shader would (ALU, tables): they cannot take the
+  /// one-sided limits at exact ties, so the common-plane method moves O by a fixed
+  /// 2^-20 (1, 2^-20) in the light frame first. The exact term needs no such shift.
+  virtual bool needs_tie_break() const { return true; }
+};
+
+/// The closed form, with the symbolically perturbed limits at exact ties.
+std::unique_ptr<EdgeTerm> make_exact_edge_term();
+/// The closed form in single precision, as a shader's arithmetic evaluates it.
+std::unique_ptr<EdgeTerm> make_alu_edge_term();
+/// A baked disk table (sphere3d, or ama4d with light `disk`), looked up as a GPU would.
+/// Throws InputError for a table that is not for a sphere light.
+std::unique_ptr<EdgeTerm> make_table_edge_term(LoadedTable table, std::string name);
+
+/// Which projection a method uses (LUT-CONVENTIONS section 6).
+enum class Projection { common_plane, thesis };
+
+/// A projection plus an edge term: the visible fraction at a receiver point.
+class ShadowMethod {
+ public:
+  /// Combines `projection` with `edge_term` (not owned; must outlive the method).
+  ShadowMethod(Projection projection, const EdgeTerm& edge_term);
+  /// `common-<term>` or `thesis-<term>`.
+  std::string name() const;
+  /// 1 - clamp(sum over loops of C(P), 0, 1). Signs and [O inside P] always come from the
+  /// common-plane polygon under the symbolic perturbation, so both projections share one
+  /// consistent classification; the thesis projection changes only the E magnitudes.
+  double visible_fraction(const Scene& scene, glm::dvec3 receiver) const;
+
+ private:
+  Projection projection_;
+  const EdgeTerm& edge_term_;
+};
+
+}  // namespace wedge

@@ -1,0 +1,121 @@
+#include "lutgen/scene.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "formats/errors.h"
+
+namespace wedge {
+
+namespace {
+
+using nlohmann::json;
+
+// Reports a malformed value at `pointer` (a JSON pointer such as /loops/2/1).
+[[noreturn]] void fail(const std::string& source, const std::string& pointer, const std::string& expected,
+                       const json& found) {
+  std::string shown = found.dump();
+  if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
+  throw InputError(source + ": " + (pointer.empty() ? "/" : pointer) + ": expected " + expected +
+                   ", found " + shown);
+}
+
+const json& member(const json& object, const char* key, const std::string& source, const std::string& pointer) {
+  if (!object.is_object()) fail(source, pointer, "an object", object);
+  const auto it = object.find(key);
+  if (it == object.end()) fail(source, pointer + "/" + key, std::string("member \"") + key + "\"", json());
+  return *it;
+}
+
+double number(const json& value, const std::string& source, const std::string& pointer) {
+  if (!value.is_number() || !std::isfinite(value.get<double>())) fail(source, pointer, "a finite number", value);
+  return value.get<double>();
+}
+
+std::vector<double> numbers(const json& value, size_t count, const std::string& source,
+                            const std::string& pointer) {
+  if (!value.is_array() || value.size() != count) {
+    fail(source, pointer, "an array of " + std::to_string(count) + " numbers", value);
+  }
+  std::vector<double> result;
+  for (size_t i = 0; i < count; ++i) result.push_back(number(value[i], source, pointer + "/" + std::to_string(i)));
+  return result;
+}
+
+glm::dvec3 point(const json& value, const std::string& source, const std::string& pointer) {
+  const std::vector<double> v = numbers(value, 3, source, pointer);
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<glm::dvec3> grid(const json& spec, const std::string& source) {
+  const std::string at = "/receivers/grid";
+  const double z = number(member(spec, "z", source, at), source, at + "/z");
+  const std::vector<double> lo = numbers(member(spec, "min", source, at), 2, source, at + "/min");
+  const std::vector<double> hi = numbers(member(spec, "max", source, at), 2, source, at + "/max");
+  const json& n_value = member(spec, "n", source, at);
+  if (!n_value.is_number_integer() || n_value.get<long long>() < 1 || n_value.get<long long>() > 4096) {
+    fail(source, at + "/n", "an integer from 1 to 4096", n_value);
+  }
+  const int n = n_value.get<int>();
+  std::vector<glm::dvec3> points;
+  points.reserve(static_cast<size_t>(n) * n);
+  const auto along = [&](int i, int axis) {
+    return n == 1 ? lo[axis] : lo[axis] + (hi[axis] - lo[axis]) * i / (n - 1);
+  };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) points.emplace_back(along(i, 0), along(j, 1), z);
+  }
+  return points;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& json_text, const std::string& source) {
+  json document;
+  try {
+    document = json::parse(json_text);
+  } catch (const json::parse_error& error) {
+    throw InputError(source + ": byte " + std::to_string(error.byte) + ": not valid JSON: " + error.what());
+  }
+  Scene scene;
+  const json& light = member(document, "light", source, "");
+  scene.light.center = point(member(light, "center", source, "/light"), source, "/light/center");
+  scene.light.radius = number(member(light, "radius", source, "/light"), source, "/light/radius");
+  if (!(scene.light.radius > 0)) fail(source, "/light/radius", "a positive radius (metres)", light["radius"]);
+
+  const json& loops = member(document, "loops", source, "");
+  if (!loops.is_array() || loops.empty()) fail(source, "/loops", "a non-empty array of loops", loops);
+  for (size_t l = 0; l < loops.size(); ++l) {
+    const std::string at = "/loops/" + std::to_string(l);
+    if (!loops[l].is_array() || loops[l].size() < 3) fail(source, at, "a loop of at least 3 [x, y, z] points", loops[l]);
+    Loop3 loop;
+    for (size_t v = 0; v < loops[l].size(); ++v) loop.push_back(point(loops[l][v], source, at + "/" + std::to_string(v)));
+    scene.loops.push_back(std::move(loop));
+  }
+
+  const json& receivers = member(document, "receivers", source, "");
+  if (receivers.is_object() && receivers.contains("grid")) {
+    scene.receivers = grid(receivers["grid"], source);
+  } else if (receivers.is_object() && receivers.contains("points")) {
+    const json& points = receivers["points"];
+    if (!points.is_array() || points.empty()) fail(source, "/receivers/points", "a non-empty array of points", points);
+    for (size_t i = 0; i < points.size(); ++i) {
+      scene.receivers.push_back(point(points[i], source, "/receivers/points/" + std::to_string(i)));
+    }
+  } else {
+    fail(source, "/receivers", "{\"grid\": {...}} or {\"points\": [...]}", receivers);
+  }
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot open scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), file.string());
+}
+
+}  // namespace wedge
