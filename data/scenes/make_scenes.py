@@ -24,6 +24,8 @@ def write(name, scene):
 
 for h in (1, 2, 3):
     for r in (0.5, 1.5):
+        if 4 - h <= r:
+            continue  # the occluder would cut into the light sphere
         extent = round(1 + (1 + r) * h / (4 - h) + 0.5, 3)
         write(f"square_h{h}_r{r}.json", {
             "light": {"center": [0, 0, 4], "radius": r},

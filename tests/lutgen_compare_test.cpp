@@ -1,0 +1,163 @@
+// Scenes, ground truth and the methods of `lutgen compare` against ACCURACY-BASELINE.
+#include <gtest/gtest.h>
+
+#include "formats/errors.h"
+#include "lutgen/compare.h"
+
+namespace wedge {
+namespace {
+
+Scene square_scene(double occluder_height, double radius, int n) {
+  Scene scene;
+  scene.light = {{0, 0, 4}, radius};
+  const double h = occluder_height;
+  scene.loops = {{{-1, -1, h}, {1, -1, h}, {1, 1, h}, {-1, 1, h}}};
+  const double extent = 1 + (1 + radius) * h / (4 - h) + 0.5;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      scene.receivers.emplace_back(-extent + 2 * extent * i / (n - 1), -extent + 2 * extent * j / (n - 1), 0);
+  return scene;
+}
+
+const MethodErrors& errors_of(const CompareResult& result, const std::string& name) {
+  for (const MethodErrors& e : result.errors)
+    if (e.name == name) return e;
+  throw std::runtime_error("no method " + name);
+}
+
+TEST(SceneFile, ParsesGridWithXSlowestAndEndsIncluded) {
+  const Scene scene = parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5},
+      "loops": [[[-1, -1, 2], [1, -1, 2], [0, 1, 2]]],
+      "receivers": {"grid": {"z": 0.25, "min": [-2, -1], "max": [2, 1], "n": 3}}})", "s.json");
+  ASSERT_EQ(scene.receivers.size(), 9u);
+  EXPECT_EQ(scene.receivers[0], glm::dvec3(-2, -1, 0.25));
+  EXPECT_EQ(scene.receivers[1], glm::dvec3(-2, 0, 0.25));
+  EXPECT_EQ(scene.receivers[8], glm::dvec3(2, 1, 0.25));
+  EXPECT_EQ(scene.loops[0].size(), 3u);
+}
+
+void expect_scene_error(const std::string& text, const std::string& needle) {
+  try {
+    parse_scene(text, "bad.json");
+    ADD_FAILURE() << "accepted: " << text;
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("bad.json"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find(needle), std::string::npos) << error.what();
+  }
+}
+
+TEST(SceneFile, RejectsMalformedScenesNamingThePlace) {
+  const std::string loops = R"("loops": [[[0,0,1],[1,0,1],[0,1,1]]])";
+  const std::string receivers = R"("receivers": {"points": [[0,0,0]]})";
+  expect_scene_error("{" + loops + "," + receivers + "}", "/light");
+  expect_scene_error(R"({"light": {"center": [0,0], "radius": 1},)" + loops + "," + receivers + "}",
+                     "/light/center");
+  expect_scene_error(R"({"light": {"center": [0,0,4], "radius": -1},)" + loops + "," + receivers + "}",
+                     "/light/radius");
+  expect_scene_error(R"({"light": {"center": [0,0,4], "radius": 1}, "loops": [[[0,0,1],[1,0,1]]],)" +
+                         receivers + "}",
+                     "/loops/0");
+  expect_scene_error(R"({"light": {"center": [0,0,4], "radius": 1},)" + loops +
+                         R"(, "receivers": {"grid": {"z": 0, "min": [0,0], "max": [1,1], "n": 0}}})",
+                     "/receivers/grid/n");
+  expect_scene_error(R"({"light": {"center": [0,0,4], "radius": 1},)" + loops + R"(, "receivers": 3})",
+                     "/receivers");
+  expect_scene_error(R"({"light": )", "byte");
+  expect_scene_error("", "byte");
+}
+
+TEST(GroundTruth, ClosedFormCases) {
+  const SphereLight light{{0, 0, 4}, 1.0};
+  EXPECT_EQ(ground_truth_visibility({0, 0, 0}, light, {}, 16, 1).visible, 1.0);
+  // A huge occluder plane between: nothing visible.
+  const std::vector<Triangle> wall = {{{-100, -100, 2}, {100, -100, 2}, {0, 100, 2}}};
+  EXPECT_EQ(ground_truth_visibility({0, 0, 0}, light, wall, 16, 1).visible, 0.0);
+  // A half-plane occluder through the light's axis hides exactly half of the cone.
+  const std::vector<Triangle> half = {{{0, -100, 2}, {100, -100, 2}, {100, 100, 2}},
+                                      {{0, -100, 2}, {100, 100, 2}, {0, 100, 2}}};
+  const VisibilityEstimate estimate = ground_truth_visibility({0, 0, 0}, light, half, 64, 7);
+  EXPECT_NEAR(estimate.visible, 0.5, 4 * estimate.standard_error + 1e-3);
+  EXPECT_NEAR(estimate.standard_error, std::sqrt(0.25 / 4096), 1e-4);
+  // An occluder behind the light does not shadow.
+  const std::vector<Triangle> behind = {{{-100, -100, 6}, {100, -100, 6}, {0, 100, 6}}};
+  EXPECT_EQ(ground_truth_visibility({0, 0, 0}, light, behind, 16, 1).visible, 1.0);
+  // Deterministic per seed.
+  EXPECT_EQ(ground_truth_visibility({0.3, 0, 0}, light, half, 16, 5).visible,
+            ground_truth_visibility({0.3, 0, 0}, light, half, 16, 5).visible);
+}
+
+TEST(Compare, ReproducesTheSquareOccluderBaselines) {
+  // ACCURACY-BASELINE: common plane RMS 0.0013 - 0.0069, thesis lightPlane 0.028 - 0.128
+  // (on its own grids; on these, 0.015 - 0.055): the projection, not E, is the error.
+  const MethodSet set = build_method_set({});
+  for (const auto& [height, radius] : {std::pair{2.0, 0.5}, std::pair{1.0, 1.5}, std::pair{3.0, 0.5}}) {
+    const CompareResult result = run_compare(square_scene(height, radius, 41), set.methods, 40);
+    const MethodErrors& common = errors_of(result, "common-exact");
+    const MethodErrors& thesis = errors_of(result, "thesis-exact");
+    ASSERT_GT(result.penumbra_points, 100u);
+    // The truth's own noise adds in quadrature: allow for it.
+    const double noise = result.mean_truth_stderr;
+    EXPECT_LT(common.penumbra.rms, std::hypot(0.0075, 1.2 * noise)) << height << " " << radius;
+    EXPECT_GT(thesis.penumbra.rms, 0.01) << height << " " << radius;
+    EXPECT_GT(thesis.penumbra.rms, 3 * common.penumbra.rms) << height << " " << radius;
+    // The float ALU form (with the fixed tie-break) matches the exact term closely.
+    EXPECT_NEAR(errors_of(result, "common-alu").penumbra.rms, common.penumbra.rms, 2e-4);
+  }
+}
+
+TEST(Compare, ExactTiesOnAConvexAndANonConvexOccluder) {
+  // Receivers on x = 0 and y = 0 see occluder edges through the light's centre; (0,0,0)
+  // sees the corner (or the reflex vertex) exactly on it (ACCURACY-BASELINE, stability).
+  const MethodSet set = build_method_set({});
+  for (const Loop3& loop : {Loop3{{0, 0, 2}, {2, 0, 2}, {2, 2, 2}, {0, 2, 2}},
+                            Loop3{{-1.5, -1.5, 2}, {1.5, -1.5, 2}, {1.5, 0, 2}, {0, 0, 2}, {0, 1.5, 2}, {-1.5, 1.5, 2}}}) {
+    Scene scene;
+    scene.light = {{0, 0, 4}, 0.5};
+    scene.loops = {loop};
+    for (double t : {-0.5, -0.25, 0.0, 0.25, 0.5}) {
+      scene.receivers.emplace_back(0, t, 0);
+      scene.receivers.emplace_back(t, 0, 0);
+    }
+    const CompareResult result = run_compare(scene, set.methods, 96);
+    for (const char* name : {"common-exact", "common-alu"}) {
+      // Error bounded by the method's own small error plus the truth's noise.
+      EXPECT_LT(errors_of(result, name).all.max, 0.012 + 4 * std::sqrt(0.25 / (96 * 96))) << name;
+    }
+  }
+}
+
+TEST(Compare, AdditiveRuleOverDarkensWhereLoopsOverlapAndSaysSo) {
+  Scene scene;
+  scene.light = {{0, 0, 4}, 1.0};
+  scene.loops = {{{-1.5, -1, 2}, {0.3, -1, 2}, {0.3, 1, 2}, {-1.5, 1, 2}},
+                 {{-0.3, -1, 2.5}, {1.5, -1, 2.5}, {1.5, 1, 2.5}, {-0.3, 1, 2.5}}};
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j <= 20; ++j) scene.receivers.emplace_back(-3 + 0.3 * i, -3 + 0.3 * j, 0);
+  const MethodSet set = build_method_set({});
+  const CompareResult result = run_compare(scene, set.methods, 48);
+  double worst_darkening = 0;
+  for (size_t i = 0; i < result.points.size(); ++i) {
+    worst_darkening = std::max(worst_darkening, result.truth[i].visible - result.values[0][i]);
+  }
+  EXPECT_GT(worst_darkening, 0.05);
+  EXPECT_GT(errors_of(result, "common-exact").all.max, 0.05);
+}
+
+TEST(Compare, CsvHasTheContractColumns) {
+  Scene scene = square_scene(2, 0.5, 3);
+  const MethodSet set = build_method_set({});
+  const CompareResult result = run_compare(scene, set.methods, 4);
+  const std::string csv = result.csv();
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10);
+  // Orientation of a loop does not matter.
+  Scene reversed = scene;
+  std::reverse(reversed.loops[0].begin(), reversed.loops[0].end());
+  const CompareResult again = run_compare(reversed, set.methods, 4);
+  for (size_t m = 0; m < result.values.size(); ++m)
+    for (size_t i = 0; i < result.points.size(); ++i) EXPECT_NEAR(again.values[m][i], result.values[m][i], 1e-12);
+}
+
+}  // namespace
+}  // namespace wedge
