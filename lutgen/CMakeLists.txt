@@ -1,10 +1,13 @@
 # lutgen: coverage math, baking, verification, comparison and charts (ARCHITECTURE.md).
 add_library(wedge_lutgen STATIC
   ama4d.cpp
+  chart.cpp
   compare.cpp
   atan2cube.cpp
   convex_polygon.cpp
   error_stats.cpp
+  fit.cpp
+  gnuplot.cpp
   ground_truth.cpp
   light_shape.cpp
   loop_coverage.cpp

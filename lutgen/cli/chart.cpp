@@ -1,4 +1,29 @@
+// `lutgen chart -o DIR`: speed-against-accuracy plots with their CSV data.
+#include <iostream>
+
+#include "lutgen/chart.h"
 #include "lutgen/cli/commands.h"
+
 namespace wedge::cli {
-void add_chart_command(CLI::App&) {}
+
+void add_chart_command(CLI::App& app) {
+  struct Options {
+    ChartOptions chart;
+    std::filesystem::path json;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* chart = app.add_subcommand("chart", "plot error against table bytes and against cost");
+  chart->add_option("-o,--output", options->chart.output, "output folder")->capture_default_str();
+  chart->add_option("--json", options->json, "write an index of the charts as JSON");
+  chart->add_option("--verify-points", options->chart.verify_points, "random points per table")
+      ->capture_default_str();
+  chart->add_option("--strata", options->chart.strata, "ground-truth samples per axis")
+      ->capture_default_str()->check(CLI::Range(1, 256));
+  chart->callback([options] {
+    const nlohmann::json index = write_charts(options->chart);
+    for (const auto& entry : index) std::cout << entry["png"].get<std::string>() << "\n";
+    write_json_report(options->json, index);
+  });
 }
+
+}  // namespace wedge::cli

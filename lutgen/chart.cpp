@@ -1,0 +1,232 @@
+#include "lutgen/chart.h"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "formats/atomic_file.h"
+#include "lutgen/compare.h"
+#include "lutgen/disk_edge_term.h"
+#include "lutgen/gnuplot.h"
+#include "lutgen/progress.h"
+#include "lutgen/verify.h"
+
+namespace wedge {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+// The fastest of several timed runs of `body` over `count` items, in ns per item.
+// Timing is a report here, never a test (benchmarks live in bench/).
+template <typename Body>
+double ns_per_item(size_t count, const Body& body) {
+  double best = 1e300;
+  for (int run = 0; run < 5; ++run) {
+    const auto start = std::chrono::steady_clock::now();
+    body();
+    const auto stop = std::chrono::steady_clock::now();
+    best = std::min(best, std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(count));
+  }
+  return best;
+}
+
+// ---- error against bytes ----------------------------------------------------------------
+
+std::string error_vs_bytes(const ChartOptions& options, Progress& progress) {
+  VerifyOptions verify;
+  verify.random_points = options.verify_points;
+  std::ostringstream csv;
+  csv << "kind,param,n,bytes,max_error,rms_error\n";
+  for (const std::string& name : sphere3d_parameterization_names()) {
+    for (int n : {8, 12, 16, 24, 32, 48, 64}) {
+      const VerifyReport report =
+          verify_sphere3d(bake_sphere3d(sphere3d_parameterization(name), {n, n, n}, PixelStorage::half), verify);
+      csv << "sphere3d," << name << "," << n << "," << report.bytes << "," << number(report.max_error()) << ","
+          << number(report.random.rms) << "\n";
+      progress.advance();
+    }
+  }
+  const DiskLight disk;
+  for (int n : {8, 12, 16, 24, 32, 48}) {
+    const VerifyReport report = verify_ama4d(bake_ama4d(disk, n, PixelStorage::half), disk, verify);
+    csv << "ama4d,disk," << n << "," << report.bytes << "," << number(report.max_error()) << ","
+        << number(report.random.rms) << "\n";
+    progress.advance();
+  }
+  return csv.str();
+}
+
+const char* const kBytesScript = R"(
+set datafile separator ','
+set key outside right top box
+set logscale xy
+set grid
+set xlabel 'table size (bytes, HALF)'
+set ylabel 'abs error against the closed form'
+set title 'Coverage table error against size (solid: max, dashed: RMS); goal 1/256 at 128 KiB'
+set arrow from 131072, graph 0 to 131072, graph 1 nohead dt 3 lc rgb '#888888'
+set label '128 KiB (thesis budget)' at 131072, graph 0.05 offset 0.5,0 tc rgb '#666666'
+f = '%s'
+plot 1.0/256 w l dt 3 lc rgb '#aa0000' t '1/256', \
+  f u (strcol(2) eq 'thesis' ? $4 : 1/0):5 w lp lw 2 pt 7 lc 1 t 'sphere3d thesis max', \
+  f u (strcol(2) eq 'thesis' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 6 lc 1 t 'sphere3d thesis rms', \
+  f u (strcol(2) eq 'angle' ? $4 : 1/0):5 w lp lw 2 pt 7 lc 2 t 'sphere3d angle max', \
+  f u (strcol(2) eq 'angle' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 6 lc 2 t 'sphere3d angle rms', \
+  f u (strcol(2) eq 'angle-sorted' ? $4 : 1/0):5 w lp lw 2 pt 7 lc 3 t 'sphere3d angle-sorted max', \
+  f u (strcol(2) eq 'angle-sorted' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 6 lc 3 t 'sphere3d angle-sorted rms', \
+  f u (strcol(1) eq 'ama4d' ? $4 : 1/0):5 w lp lw 2 pt 5 lc 4 t 'ama4d disk max', \
+  f u (strcol(1) eq 'ama4d' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 4 lc 4 t 'ama4d disk rms'
+)";
+
+// ---- error against lookup cost ------------------------------------------------------------
+
+std::string error_vs_cost(const ChartOptions&, Progress& progress) {
+  // Random edges in the light frame, as the common-plane method produces them.
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> unit(-1.2, 1.2);
+  const size_t count = 200000;
+  std::vector<glm::dvec2> a(count), b(count);
+  for (size_t i = 0; i < count; ++i) {
+    a[i] = {unit(random), unit(random)};
+    b[i] = {unit(random), unit(random)};
+  }
+  std::vector<std::pair<std::string, std::unique_ptr<EdgeTerm>>> terms;
+  terms.emplace_back("analytic (float ALU)", make_alu_edge_term());
+  const auto bake_into = [&](const std::string& label, AnyTable table) {
+    LoadedTable loaded;
+    loaded.table = std::move(table);
+    terms.emplace_back(label, make_table_edge_term(std::move(loaded), label));
+  };
+  bake_into("3D table thesis 32^3",
+            bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
+  bake_into("3D table angle-sorted 32^3",
+            bake_sphere3d(sphere3d_parameterization("angle-sorted"), {32, 32, 32}, PixelStorage::half));
+  bake_into("3D table angle-sorted 16^3",
+            bake_sphere3d(sphere3d_parameterization("angle-sorted"), {16, 16, 16}, PixelStorage::half));
+  bake_into("4D table disk 32^4", bake_ama4d(DiskLight(), 32, PixelStorage::half));
+  const DiskLight disk;
+  std::vector<double> exact(count);
+  for (size_t i = 0; i < count; ++i) exact[i] = disk.edge_term(a[i], b[i]);
+  std::ostringstream csv;
+  csv << "method,ns_per_lookup,max_error,rms_error\n";
+  for (const auto& [label, term] : terms) {
+    std::vector<double> values(count);
+    const double ns = ns_per_item(count, [&] {
+      for (size_t i = 0; i < count; ++i) values[i] = term->evaluate(a[i], b[i]);
+    });
+    double max = 0, sum = 0;
+    for (size_t i = 0; i < count; ++i) {
+      const double e = std::abs(values[i] - exact[i]);
+      max = std::max(max, e);
+      sum += e * e;
+    }
+    csv << label << "," << number(ns) << "," << number(max) << "," << number(std::sqrt(sum / static_cast<double>(count))) << "\n";
+    progress.advance();
+  }
+  return csv.str();
+}
+
+const char* const kCostScript = R"(
+set datafile separator ','
+set key top right box opaque
+set logscale y
+set grid
+set xlabel 'CPU cost per edge term (ns, single thread, includes the line set-up)'
+set ylabel 'abs error against the closed form'
+set title 'Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)'
+set xrange [0:*]
+f = '%s'
+plot f u 2:3 w p pt 7 ps 2 lc rgb '#1f77b4' t 'max error', \
+  f u 2:4 w p pt 6 ps 2 lc rgb '#d62728' t 'rms error', \
+  f u 2:3:(stringcolumn(1)) w labels left rotate by 25 offset 0.8,0.6 font ',9' notitle
+)";
+
+// ---- method error against cost -----------------------------------------------------------
+
+std::string method_error_vs_cost(const ChartOptions& options, Progress& progress) {
+  Scene scene;
+  scene.light = {{0, 0, 4}, 0.5};
+  scene.loops = {{{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}};
+  for (int i = 0; i < 61; ++i)
+    for (int j = 0; j < 61; ++j) scene.receivers.emplace_back(-3 + 0.1 * i, -3 + 0.1 * j, 0);
+  MethodSet set = build_method_set({});
+  const auto add_table = [&](const std::string& label, AnyTable table) {
+    LoadedTable loaded;
+    loaded.table = std::move(table);
+    set.terms.push_back(make_table_edge_term(std::move(loaded), label));
+    set.methods.emplace_back(Projection::common_plane, *set.terms.back());
+    set.methods.emplace_back(Projection::thesis, *set.terms.back());
+  };
+  add_table("sphere3d-thesis-32", bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
+  add_table("sphere3d-angle-sorted-32",
+            bake_sphere3d(sphere3d_parameterization("angle-sorted"), {32, 32, 32}, PixelStorage::half));
+  add_table("ama4d-disk-32", bake_ama4d(DiskLight(), 32, PixelStorage::half));
+  const CompareResult result = run_compare(scene, set.methods, options.strata);
+  std::ostringstream csv;
+  csv << "method,ns_per_point,penumbra_rms_error,penumbra_max_error\n";
+  for (size_t m = 0; m < set.methods.size(); ++m) {
+    double sink = 0;
+    const double ns = ns_per_item(scene.receivers.size(), [&] {
+      for (const glm::dvec3& p : scene.receivers) sink += set.methods[m].visible_fraction(scene, p);
+    });
+    csv << result.errors[m].name << "," << number(ns) << "," << number(result.errors[m].penumbra.rms) << ","
+        << number(result.errors[m].penumbra.max) << "\n";
+    progress.advance();
+    if (!std::isfinite(sink)) csv << "# non-finite visible fraction in " << result.errors[m].name << "\n";
+  }
+  return csv.str();
+}
+
+const char* const kMethodScript = R"(
+set datafile separator ','
+set key top right box opaque
+set logscale y
+set grid
+set xlabel 'CPU cost per receiver point (ns, single thread)'
+set ylabel 'visible-fraction error against ray-traced truth (penumbra)'
+set title 'Shadow methods on a square occluder: error against cost (filled: RMS, open: max)'
+set xrange [0:*]
+f = '%s'
+plot f u 2:3 w p pt 7 ps 2 lc rgb '#1f77b4' t 'penumbra rms', \
+  f u 2:4 w p pt 6 ps 2 lc rgb '#d62728' t 'penumbra max', \
+  f u 2:3:(stringcolumn(1)) w labels left rotate by 25 offset 0.8,0.6 font ',8' notitle
+)";
+
+std::string fill(const char* pattern, const fs::path& csv) {
+  std::string script = pattern;
+  const size_t at = script.find("%s");
+  script.replace(at, 2, csv.string());
+  return script;
+}
+
+}  // namespace
+
+nlohmann::json write_charts(const ChartOptions& options) {
+  Progress progress("chart", 3 * 7 + 6 + 5 + 10);
+  nlohmann::json index = nlohmann::json::array();
+  const struct {
+    const char* stem;
+    std::string (*make)(const ChartOptions&, Progress&);
+    const char* script;
+  } charts[] = {{"error_vs_bytes", error_vs_bytes, kBytesScript},
+                {"error_vs_cost", error_vs_cost, kCostScript},
+                {"method_error_vs_cost", method_error_vs_cost, kMethodScript}};
+  for (const auto& chart : charts) {
+    const fs::path csv = options.output / (std::string(chart.stem) + ".csv");
+    const fs::path png = options.output / (std::string(chart.stem) + ".png");
+    write_text_atomically(csv, chart.make(options, progress));
+    render_gnuplot(png, fill(chart.script, csv));
+    index.push_back({{"chart", chart.stem}, {"csv", csv.string()}, {"png", png.string()}});
+  }
+  return index;
+}
+
+}  // namespace wedge

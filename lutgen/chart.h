@@ -1,0 +1,23 @@
+// `lutgen chart`: speed against accuracy, as PNG plots with their data as CSV beside them.
+//  - error (max, RMS) against table bytes, per parameterization and table kind;
+//  - error against CPU cost in ns per lookup: analytic ALU form, 3D table, 4D table;
+//  - method error against cost per receiver point on the square-occluder scene.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace wedge {
+
+/// Chart settings.
+struct ChartOptions {
+  std::filesystem::path output = "out/charts";
+  size_t verify_points = 100000;  ///< random points per table
+  int strata = 24;                ///< ground-truth samples per axis for the method chart
+};
+
+/// Writes error_vs_bytes.{csv,png}, error_vs_cost.{csv,png}, method_error_vs_cost.{csv,png}
+/// into `options.output` and returns a JSON index of what was written.
+nlohmann::json write_charts(const ChartOptions& options);
+
+}  // namespace wedge
