@@ -33,9 +33,13 @@ demo: build
 	$(LUTGEN) bake sphere3d --param thesis -n 32 -o $(OUT_DIR)/sphere3d_thesis_32.exr
 	$(LUTGEN) bake sphere3d --param angle-sorted -n 32 -o $(OUT_DIR)/sphere3d_angle-sorted_32.exr
 	$(LUTGEN) bake ama4d --light disk -n 32 -o $(OUT_DIR)/ama4d_disk_32.exr
+	cp data/textures/softbox.png $(OUT_DIR)/softbox.png
+	$(LUTGEN) bake ama4d --light textured --texture $(OUT_DIR)/softbox.png -n 32 -o $(OUT_DIR)/ama4d_textured_32.exr
 	$(LUTGEN) bake atan2cube -n 64 -o $(OUT_DIR)/atan2cube_64.exr
 	$(LUTGEN) verify $(OUT_DIR)/sphere3d_angle-sorted_32.exr --json $(OUT_DIR)/verify_angle-sorted_32.json
 	$(LUTGEN) verify $(OUT_DIR)/sphere3d_thesis_32.exr --json $(OUT_DIR)/verify_thesis_32.json
+	$(LUTGEN) verify $(OUT_DIR)/ama4d_textured_32.exr --json $(OUT_DIR)/verify_ama4d_textured_32.json
+	$(LUTGEN) verify $(OUT_DIR)/atan2cube_64.exr --json $(OUT_DIR)/verify_atan2cube_64.json
 	$(LUTGEN) fit --max-error 0.002 -o $(OUT_DIR)/fit --json $(OUT_DIR)/fit.json
 	$(LUTGEN) compare data/scenes/square_h2_r0.5.json --table $(OUT_DIR)/sphere3d_thesis_32.exr \
 	  --table $(OUT_DIR)/sphere3d_angle-sorted_32.exr --table $(OUT_DIR)/ama4d_disk_32.exr \

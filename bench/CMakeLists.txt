@@ -1,1 +1,3 @@
-
+# Google Benchmark programs: speed is measured here, never in a timed test.
+add_executable(wedge_bench coverage_bench.cpp)
+target_link_libraries(wedge_bench PRIVATE wedge_lutgen benchmark::benchmark)

@@ -69,6 +69,8 @@ set datafile separator ','
 set key outside right top box
 set logscale xy
 set grid
+set format y '10^{%L}'
+set offsets 0, graph 0.12, 0, 0
 set xlabel 'table size (bytes, HALF)'
 set ylabel 'abs error against the closed form'
 set title 'Coverage table error against size (solid: max, dashed: RMS); goal 1/256 at 128 KiB'
@@ -139,6 +141,8 @@ set datafile separator ','
 set key top right box opaque
 set logscale y
 set grid
+set format y '10^{%L}'
+set offsets 0, graph 0.12, 0, 0
 set xlabel 'CPU cost per edge term (ns, single thread, includes the line set-up)'
 set ylabel 'abs error against the closed form'
 set title 'Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)'
@@ -190,6 +194,8 @@ set datafile separator ','
 set key top right box opaque
 set logscale y
 set grid
+set format y '10^{%L}'
+set offsets 0, graph 0.12, 0, 0
 set xlabel 'CPU cost per receiver point (ns, single thread)'
 set ylabel 'visible-fraction error against ray-traced truth (penumbra)'
 set title 'Shadow methods on a square occluder: error against cost (filled: RMS, open: max)'

@@ -11,7 +11,9 @@ namespace wedge {
 
 namespace {
 
-constexpr double kTieBreakDelta = 1.0 / (1 << 20);
+// Moving O by delta changes the covered fraction of the unit disk by at most 2 delta / pi
+// (1.6e-4 here), while delta stays far above float rounding of light-frame coordinates.
+constexpr double kTieBreakDelta = 1.0 / (1 << 12);
 const glm::dvec2 kTieBreakOffset(kTieBreakDelta, kTieBreakDelta * kTieBreakDelta);
 
 class ExactEdgeTerm final : public EdgeTerm {

@@ -23,7 +23,7 @@ class EdgeTerm {
   virtual double evaluate(glm::dvec2 a, glm::dvec2 b) const = 0;
   /// True for terms evaluated as a shader would (ALU, tables): they cannot take the
   /// one-sided limits at exact ties, so the common-plane method moves O by a fixed
-  /// 2^-20 (1, 2^-20) in the light frame first. The exact term needs no such shift.
+  /// 2^-12 (1, 2^-12) in the light frame first. The exact term needs no such shift.
   virtual bool needs_tie_break() const { return true; }
 };
 

@@ -33,12 +33,18 @@ std::unique_ptr<LightShape> light_shape_for(const LoadedTable& loaded,
                                             const std::optional<std::filesystem::path>& texture_override) {
   const auto& ama = std::get<Ama4dTable>(loaded.table);
   if (ama.light != "textured") return make_light_shape(ama.light, nullptr);
-  const std::filesystem::path texture_file =
-      texture_override ? *texture_override : loaded.file.parent_path() / ama.texture_file;
+  std::filesystem::path texture_file;
+  if (texture_override) {
+    texture_file = *texture_override;
+  } else {
+    // The recorded file name, next to the table first, then in the working folder.
+    texture_file = loaded.file.parent_path() / ama.texture_file;
+    if (!std::filesystem::exists(texture_file)) texture_file = ama.texture_file;
+  }
   if (!std::filesystem::exists(texture_file)) {
     throw InputError(loaded.file.string() + ": textured table needs its texture '" +
-                     ama.texture_file + "' (looked for " + texture_file.string() +
-                     "; pass --texture IMG)");
+                     ama.texture_file + "' (looked next to the table and in the working folder; "
+                     "pass --texture IMG)");
   }
   const std::string sha = sha256_of_file(texture_file);
   if (sha != ama.texture_sha256) {

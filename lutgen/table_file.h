@@ -25,7 +25,8 @@ struct LoadedTable {
 LoadedTable load_table(const std::filesystem::path& file);
 
 /// The light shape a loaded ama4d table was baked for. A textured table needs its
-/// texture: `texture_override` if given, else the recorded file name next to the table,
+/// texture: `texture_override` if given, else the recorded file name next to the table or
+/// in the working folder,
 /// and its SHA-256 must match the header. Throws InputError otherwise.
 std::unique_ptr<LightShape> light_shape_for(const LoadedTable& loaded,
                                             const std::optional<std::filesystem::path>& texture_override);

@@ -12,3 +12,10 @@ wedge_test(formats_test formats_test.cpp)
 target_link_libraries(formats_test PRIVATE PNG::PNG)
 wedge_test(lutgen_compare_test lutgen_compare_test.cpp)
 wedge_test(lutgen_stability_test lutgen_stability_test.cpp)
+
+add_executable(cli_test cli_test.cpp)
+target_link_libraries(cli_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE WEDGE_LUTGEN_PATH="$<TARGET_FILE:lutgen>"
+  WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_dependencies(cli_test lutgen)
+gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,114 @@
+// Speed of the per-edge coverage paths, measured with Google Benchmark. Read the results
+// as ratios against BM_EdgeTerm_ThesisTable32, the thesis's own method, run in the
+// same process (`make bench`).
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "lutgen/ama4d.h"
+#include "lutgen/disk_edge_term.h"
+#include "lutgen/ground_truth.h"
+#include "lutgen/loop_coverage.h"
+#include "lutgen/methods.h"
+#include "lutgen/sphere3d.h"
+
+namespace wedge {
+namespace {
+
+struct Edges {
+  std::vector<glm::dvec2> a, b;
+  Edges() {
+    std::mt19937_64 random(11);
+    std::uniform_real_distribution<double> unit(-1.2, 1.2);
+    for (int i = 0; i < 4096; ++i) {
+      a.emplace_back(unit(random), unit(random));
+      b.emplace_back(unit(random), unit(random));
+    }
+  }
+};
+
+const Edges& edges() {
+  static const Edges instance;
+  return instance;
+}
+
+void run_term(benchmark::State& state, const EdgeTerm& term) {
+  const Edges& e = edges();
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(term.evaluate(e.a[i], e.b[i]));
+    i = (i + 1) & 4095;
+  }
+}
+
+std::unique_ptr<EdgeTerm> table_term(AnyTable table) {
+  LoadedTable loaded;
+  loaded.table = std::move(table);
+  return make_table_edge_term(std::move(loaded), "table");
+}
+
+void BM_EdgeTerm_ThesisTable32(benchmark::State& state) {
+  static const auto term =
+      table_term(bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
+  run_term(state, *term);
+}
+BENCHMARK(BM_EdgeTerm_ThesisTable32);
+
+void BM_EdgeTerm_AngleSortedTable32(benchmark::State& state) {
+  static const auto term =
+      table_term(bake_sphere3d(sphere3d_parameterization("angle-sorted"), {32, 32, 32}, PixelStorage::half));
+  run_term(state, *term);
+}
+BENCHMARK(BM_EdgeTerm_AngleSortedTable32);
+
+void BM_EdgeTerm_Ama4dDisk32(benchmark::State& state) {
+  static const auto term = table_term(bake_ama4d(DiskLight(), 32, PixelStorage::half));
+  run_term(state, *term);
+}
+BENCHMARK(BM_EdgeTerm_Ama4dDisk32);
+
+void BM_EdgeTerm_AnalyticFloat(benchmark::State& state) {
+  static const auto term = make_alu_edge_term();
+  run_term(state, *term);
+}
+BENCHMARK(BM_EdgeTerm_AnalyticFloat);
+
+void BM_EdgeTerm_ExactPerturbed(benchmark::State& state) {
+  static const auto term = make_exact_edge_term();
+  run_term(state, *term);
+}
+BENCHMARK(BM_EdgeTerm_ExactPerturbed);
+
+void BM_EdgeTerm_RectExactClipping(benchmark::State& state) {
+  const RectLight rect;
+  const Edges& e = edges();
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(rect.edge_term(e.a[i], e.b[i]));
+    i = (i + 1) & 4095;
+  }
+}
+BENCHMARK(BM_EdgeTerm_RectExactClipping);
+
+void BM_GroundTruth_SquarePoint(benchmark::State& state) {
+  const SphereLight light{{0, 0, 4}, 0.5};
+  const std::vector<Triangle> square = {{{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}}, {{-1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}};
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(ground_truth_visibility({1.9, 0.3, 0}, light, square, static_cast<int>(state.range(0)), seed++));
+  }
+}
+BENCHMARK(BM_GroundTruth_SquarePoint)->Arg(16)->Arg(48);
+
+void BM_Bake_Sphere3dAngleSorted32(benchmark::State& state) {
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        bake_sphere3d(sphere3d_parameterization("angle-sorted"), {32, 32, 32}, PixelStorage::half));
+  }
+}
+BENCHMARK(BM_Bake_Sphere3dAngleSorted32)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace wedge
+
+BENCHMARK_MAIN();

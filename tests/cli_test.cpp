@@ -1,0 +1,180 @@
+// End-to-end: the lutgen CLI's outputs, exit codes (ARCHITECTURE.md: 0 ok, 1 usage, 2 bad
+// input, 3 verification failed, 4 output error) and its refusal to leave partial files.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kLutgen = WEDGE_LUTGEN_PATH;
+const fs::path kData = WEDGE_DATA_DIR;
+
+fs::path work_dir() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::temp_directory_path() / ("wedge_cli_test_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// Runs lutgen with `arguments`; returns its exit code, stdout+stderr in `output`.
+int lutgen(const std::string& arguments, std::string* output = nullptr, const std::string& prefix = "") {
+  const fs::path log = work_dir() / "last.log";
+  const std::string command =
+      "cd " + work_dir().string() + " && " + prefix + kLutgen.string() + " " + arguments + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (output) *output = text.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_bytes(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+nlohmann::json read_json(const fs::path& file) { return nlohmann::json::parse(read_bytes(file)); }
+
+TEST(LutgenCli, BakeVerifyAndJsonReport) {
+  std::string output;
+  ASSERT_EQ(lutgen("bake sphere3d --param angle-sorted -n 24 -o s.exr --json bake.json", &output), 0) << output;
+  ASSERT_EQ(lutgen("verify s.exr --points 50000 --json verify.json --max-error 0.01", &output), 0) << output;
+  const nlohmann::json report = read_json(work_dir() / "verify.json");
+  EXPECT_EQ(report["kind"], "sphere3d");
+  EXPECT_EQ(report["dims"], "24x24x24");
+  EXPECT_EQ(report["param"], "angle-sorted");
+  EXPECT_TRUE(report["pass"].get<bool>());
+  EXPECT_LT(report["maxAbsError"].get<double>(), 0.01);
+  EXPECT_GT(report["categories"]["adversarial"]["count"].get<int>(), 100);
+  EXPECT_NE(output.find("worst at"), std::string::npos);
+  // The header records the bake's own measurement of the same figure.
+  EXPECT_NEAR(report["headerMaxAbsError"].get<double>(), read_json(work_dir() / "bake.json")["maxAbsError"].get<double>(),
+              1e-6);
+  // A table that falls short exits 3.
+  EXPECT_EQ(lutgen("verify s.exr --points 1000 --max-error 1e-9", &output), 3) << output;
+}
+
+TEST(LutgenCli, UsageErrorsExitOne) {
+  EXPECT_EQ(lutgen("bake sphere3d --param spiral -o x.exr"), 1);
+  EXPECT_EQ(lutgen("bake sphere3d -n 32"), 1);         // no -o
+  EXPECT_EQ(lutgen("bake sphere3d -n 1 -o x.exr"), 1);  // size out of range
+  EXPECT_EQ(lutgen("bake ama4d --light textured -o x.exr"), 1);
+  EXPECT_EQ(lutgen("frobnicate"), 1);
+  EXPECT_EQ(lutgen(""), 1);
+  EXPECT_FALSE(fs::exists(work_dir() / "x.exr"));
+  EXPECT_EQ(lutgen("--help"), 0);
+}
+
+TEST(LutgenCli, BadInputExitsTwoAndNamesTheFile) {
+  std::string output;
+  EXPECT_EQ(lutgen("verify missing.exr", &output), 2);
+  EXPECT_NE(output.find("missing.exr"), std::string::npos) << output;
+  std::ofstream(work_dir() / "empty.exr").close();
+  EXPECT_EQ(lutgen("verify empty.exr", &output), 2);
+  EXPECT_NE(output.find("empty.exr"), std::string::npos) << output;
+  std::ofstream(work_dir() / "scene.json") << R"({"light": {"center": [0, 0, 4]}, "loops": [], "receivers": {}})";
+  EXPECT_EQ(lutgen("compare scene.json", &output), 2);
+  EXPECT_NE(output.find("/light/radius"), std::string::npos) << output;
+  // A rect table has no meaning for a sphere light.
+  ASSERT_EQ(lutgen("bake ama4d --light rect -n 4 -o rect.exr"), 0);
+  EXPECT_EQ(lutgen("compare " + (kData / "scenes/tie_corner.json").string() + " --table rect.exr", &output), 2);
+  EXPECT_NE(output.find("rect.exr"), std::string::npos) << output;
+  // A PNG that is not one.
+  std::ofstream(work_dir() / "fake.png", std::ios::binary) << "\x89PNG\r\n\x1a\nnot really";
+  EXPECT_EQ(lutgen("bake ama4d --light textured --texture fake.png -n 4 -o t.exr", &output), 2);
+  EXPECT_FALSE(fs::exists(work_dir() / "t.exr"));
+}
+
+TEST(LutgenCli, OutputErrorExitsFourAndLeavesNothing) {
+  EXPECT_EQ(lutgen("bake atan2cube -n 8 -o /proc/wedge_no/cube.exr"), 4);
+  // A folder where the file should go: the rename fails, no temporary is left.
+  fs::create_directories(work_dir() / "occupied.exr" / "inside");
+  EXPECT_EQ(lutgen("bake atan2cube -n 8 -o occupied.exr"), 4);
+  for (const auto& entry : fs::directory_iterator(work_dir())) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  }
+}
+
+TEST(LutgenCli, TexturedTableRecordsAndChecksItsTexture) {
+  const fs::path texture = work_dir() / "softbox.png";
+  fs::copy_file(kData / "textures/softbox.png", texture, fs::copy_options::overwrite_existing);
+  std::string output;
+  ASSERT_EQ(lutgen("bake ama4d --light textured --texture softbox.png -n 8 -o tex.exr", &output), 0) << output;
+  ASSERT_EQ(lutgen("verify tex.exr --points 2000", &output), 0) << output;
+  std::ofstream(texture, std::ios::app) << "changed";
+  EXPECT_EQ(lutgen("verify tex.exr --points 2000", &output), 2);
+  EXPECT_NE(output.find("SHA-256"), std::string::npos) << output;
+}
+
+TEST(LutgenCli, OutputsAreIdenticalWhateverTheThreadCount) {
+  ASSERT_EQ(lutgen("bake ama4d --light disk -n 16 -o many.exr"), 0);
+  ASSERT_EQ(lutgen("bake ama4d --light disk -n 16 -o one.exr", nullptr, "taskset -c 0 "), 0);
+  EXPECT_EQ(read_bytes(work_dir() / "many.exr"), read_bytes(work_dir() / "one.exr"));
+  const std::string scene = (kData / "scenes/tie_reflex.json").string();
+  ASSERT_EQ(lutgen("compare " + scene + " --strata 8 --csv many.csv"), 0);
+  ASSERT_EQ(lutgen("compare " + scene + " --strata 8 --csv one.csv", nullptr, "taskset -c 0 "), 0);
+  EXPECT_EQ(read_bytes(work_dir() / "many.csv"), read_bytes(work_dir() / "one.csv"));
+}
+
+TEST(LutgenCli, CompareWritesTheContractCsv) {
+  ASSERT_EQ(lutgen("bake sphere3d --param thesis -n 16 -o thesis16.exr"), 0);
+  std::string output;
+  ASSERT_EQ(lutgen("compare " + (kData / "scenes/square_h2_r0.5.json").string() +
+                       " --strata 8 --table thesis16.exr --csv c.csv --json c.json --max-error 0.05",
+                   &output),
+            0)
+      << output;
+  const std::string csv = read_bytes(work_dir() / "c.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu,common-thesis16,thesis-thesis16");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 121 * 121 + 1);
+  EXPECT_EQ(read_json(work_dir() / "c.json")["methods"].size(), 6u);
+}
+
+TEST(LutgenCli, FitBakesTheSmallestTables) {
+  std::string output;
+  ASSERT_EQ(lutgen("fit --max-error 0.01 --max-size 48 --max-ama-size 8 --verify-points 20000 -o fit --json fit.json",
+                   &output),
+            0)
+      << output;
+  const nlohmann::json report = read_json(work_dir() / "fit.json");
+  bool sorted_met = false;
+  for (const auto& c : report["candidates"]) {
+    if (c["param"] == "angle-sorted") {
+      sorted_met = c["met"].get<bool>();
+      EXPECT_LE(c["maxAbsError"].get<double>(), 0.01);
+      EXPECT_TRUE(fs::exists(c["file"].get<std::string>().insert(0, work_dir().string() + "/")));
+    }
+    if (c["param"] == "thesis") {
+      EXPECT_FALSE(c["met"].get<bool>());  // the corner never resolves
+    }
+  }
+  EXPECT_TRUE(sorted_met);
+  EXPECT_NE(report["smallest"].get<std::string>().find("angle-sorted"), std::string::npos);
+  EXPECT_EQ(lutgen("fit --max-error 1e-9 --max-size 8 --max-ama-size 4 --verify-points 1000 -o fit2"), 3);
+}
+
+TEST(LutgenCli, ChartWritesPngsWithCsvBeside) {
+  std::string output;
+  ASSERT_EQ(lutgen("chart -o charts --verify-points 5000 --strata 4", &output), 0) << output;
+  for (const char* stem : {"error_vs_bytes", "error_vs_cost", "method_error_vs_cost"}) {
+    const std::string png = read_bytes(work_dir() / "charts" / (std::string(stem) + ".png"));
+    ASSERT_GT(png.size(), 1000u) << stem;
+    EXPECT_EQ(png.substr(1, 3), "PNG") << stem;
+    const std::string csv = read_bytes(work_dir() / "charts" / (std::string(stem) + ".csv"));
+    EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 4) << stem;
+  }
+}
+
+}  // namespace
