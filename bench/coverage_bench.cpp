@@ -41,11 +41,7 @@ void run_term(benchmark::State& state, const EdgeTerm& term) {
   }
 }
 
-std::unique_ptr<EdgeTerm> table_term(AnyTable table) {
-  LoadedTable loaded;
-  loaded.table = std::move(table);
-  return make_table_edge_term(std::move(loaded), "table");
-}
+std::unique_ptr<EdgeTerm> table_term(AnyTable table) { return make_table_edge_term(std::move(table), "table"); }
 
 void BM_EdgeTerm_ThesisTable32(benchmark::State& state) {
   static const auto term =

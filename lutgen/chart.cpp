@@ -103,9 +103,7 @@ std::string error_vs_cost(const ChartOptions&, Progress& progress) {
   std::vector<std::pair<std::string, std::unique_ptr<EdgeTerm>>> terms;
   terms.emplace_back("analytic (float ALU)", make_alu_edge_term());
   const auto bake_into = [&](const std::string& label, AnyTable table) {
-    LoadedTable loaded;
-    loaded.table = std::move(table);
-    terms.emplace_back(label, make_table_edge_term(std::move(loaded), label));
+    terms.emplace_back(label, make_table_edge_term(std::move(table), label));
   };
   bake_into("3D table thesis 32^3",
             bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
@@ -136,22 +134,23 @@ std::string error_vs_cost(const ChartOptions&, Progress& progress) {
   return csv.str();
 }
 
-const char* const kCostScript = R"(
+// A scatter plot of cost (column 2) against two error columns (3 and 4), labelled by
+// column 1.
+std::string cost_scatter_script(const char* xlabel, const char* ylabel, const char* title,
+                                const char* first, const char* second) {
+  return std::string(R"(
 set datafile separator ','
 set key top right box opaque
 set logscale y
 set grid
 set format y '10^{%L}'
 set offsets 0, graph 0.12, 0, 0
-set xlabel 'CPU cost per edge term (ns, single thread, includes the line set-up)'
-set ylabel 'abs error against the closed form'
-set title 'Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)'
 set xrange [0:*]
-f = '%s'
-plot f u 2:3 w p pt 7 ps 2 lc rgb '#1f77b4' t 'max error', \
-  f u 2:4 w p pt 6 ps 2 lc rgb '#d62728' t 'rms error', \
-  f u 2:3:(stringcolumn(1)) w labels left rotate by 25 offset 0.8,0.6 font ',9' notitle
-)";
+)") + "set xlabel '" + xlabel + "'\nset ylabel '" + ylabel + "'\nset title '" + title +
+         "'\nf = '%s'\nplot f u 2:3 w p pt 7 ps 2 lc rgb '#1f77b4' t '" + first +
+         "', \\\n  f u 2:4 w p pt 6 ps 2 lc rgb '#d62728' t '" + second +
+         "', \\\n  f u 2:3:(stringcolumn(1)) w labels left rotate by 25 offset 0.8,0.6 font ',8' notitle\n";
+}
 
 // ---- method error against cost -----------------------------------------------------------
 
@@ -163,9 +162,7 @@ std::string method_error_vs_cost(const ChartOptions& options, Progress& progress
     for (int j = 0; j < 61; ++j) scene.receivers.emplace_back(-3 + 0.1 * i, -3 + 0.1 * j, 0);
   MethodSet set = build_method_set({});
   const auto add_table = [&](const std::string& label, AnyTable table) {
-    LoadedTable loaded;
-    loaded.table = std::move(table);
-    set.terms.push_back(make_table_edge_term(std::move(loaded), label));
+    set.terms.push_back(make_table_edge_term(std::move(table), label));
     set.methods.emplace_back(Projection::common_plane, *set.terms.back());
     set.methods.emplace_back(Projection::thesis, *set.terms.back());
   };
@@ -177,36 +174,19 @@ std::string method_error_vs_cost(const ChartOptions& options, Progress& progress
   std::ostringstream csv;
   csv << "method,ns_per_point,penumbra_rms_error,penumbra_max_error\n";
   for (size_t m = 0; m < set.methods.size(); ++m) {
-    double sink = 0;
+    std::vector<double> values(scene.receivers.size());
     const double ns = ns_per_item(scene.receivers.size(), [&] {
-      for (const glm::dvec3& p : scene.receivers) sink += set.methods[m].visible_fraction(scene, p);
+      for (size_t i = 0; i < values.size(); ++i) values[i] = set.methods[m].visible_fraction(scene, scene.receivers[i]);
     });
     csv << result.errors[m].name << "," << number(ns) << "," << number(result.errors[m].penumbra.rms) << ","
         << number(result.errors[m].penumbra.max) << "\n";
     progress.advance();
-    if (!std::isfinite(sink)) csv << "# non-finite visible fraction in " << result.errors[m].name << "\n";
   }
   return csv.str();
 }
 
-const char* const kMethodScript = R"(
-set datafile separator ','
-set key top right box opaque
-set logscale y
-set grid
-set format y '10^{%L}'
-set offsets 0, graph 0.12, 0, 0
-set xlabel 'CPU cost per receiver point (ns, single thread)'
-set ylabel 'visible-fraction error against ray-traced truth (penumbra)'
-set title 'Shadow methods on a square occluder: error against cost (filled: RMS, open: max)'
-set xrange [0:*]
-f = '%s'
-plot f u 2:3 w p pt 7 ps 2 lc rgb '#1f77b4' t 'penumbra rms', \
-  f u 2:4 w p pt 6 ps 2 lc rgb '#d62728' t 'penumbra max', \
-  f u 2:3:(stringcolumn(1)) w labels left rotate by 25 offset 0.8,0.6 font ',8' notitle
-)";
 
-std::string fill(const char* pattern, const fs::path& csv) {
+std::string fill(const std::string& pattern, const fs::path& csv) {
   std::string script = pattern;
   const size_t at = script.find("%s");
   script.replace(at, 2, csv.string());
@@ -221,10 +201,19 @@ nlohmann::json write_charts(const ChartOptions& options) {
   const struct {
     const char* stem;
     std::string (*make)(const ChartOptions&, Progress&);
-    const char* script;
-  } charts[] = {{"error_vs_bytes", error_vs_bytes, kBytesScript},
-                {"error_vs_cost", error_vs_cost, kCostScript},
-                {"method_error_vs_cost", method_error_vs_cost, kMethodScript}};
+    std::string script;
+  } charts[] = {
+      {"error_vs_bytes", error_vs_bytes, kBytesScript},
+      {"error_vs_cost", error_vs_cost,
+       cost_scatter_script("CPU cost per edge term (ns, single thread, includes the line set-up)",
+                           "abs error against the closed form",
+                           "Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)",
+                           "max error", "rms error")},
+      {"method_error_vs_cost", method_error_vs_cost,
+       cost_scatter_script("CPU cost per receiver point (ns, single thread)",
+                           "visible-fraction error against ray-traced truth (penumbra)",
+                           "Shadow methods on a square occluder: error against cost (filled: RMS, open: max)",
+                           "penumbra rms", "penumbra max")}};
   for (const auto& chart : charts) {
     const fs::path csv = options.output / (std::string(chart.stem) + ".csv");
     const fs::path png = options.output / (std::string(chart.stem) + ".png");

@@ -82,6 +82,13 @@ std::unique_ptr<EdgeTerm> make_table_edge_term(LoadedTable table, std::string na
   return std::make_unique<TableEdgeTerm>(std::move(table), std::move(name));
 }
 
+std::unique_ptr<EdgeTerm> make_table_edge_term(AnyTable table, std::string name) {
+  LoadedTable loaded;
+  loaded.file = name;
+  loaded.table = std::move(table);
+  return make_table_edge_term(std::move(loaded), std::move(name));
+}
+
 ShadowMethod::ShadowMethod(Projection projection, const EdgeTerm& edge_term)
     : projection_(projection), edge_term_(edge_term) {}
 

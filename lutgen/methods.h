@@ -34,6 +34,8 @@ std::unique_ptr<EdgeTerm> make_alu_edge_term();
 /// A baked disk table (sphere3d, or ama4d with light `disk`), looked up as a GPU would.
 /// Throws InputError for a table that is not for a sphere light.
 std::unique_ptr<EdgeTerm> make_table_edge_term(LoadedTable table, std::string name);
+/// The same for a table baked in memory.
+std::unique_ptr<EdgeTerm> make_table_edge_term(AnyTable table, std::string name);
 
 /// Which projection a method uses (LUT-CONVENTIONS section 6).
 enum class Projection { common_plane, thesis };
