@@ -3,7 +3,9 @@ add_library(wedge_formats STATIC
   atomic_file.cpp
   exr_table.cpp
   light_texture.cpp
+  mesh_import.cpp
   sha256.cpp)
 target_include_directories(wedge_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_formats PUBLIC OpenEXR::OpenEXR Imath::Imath
+  PRIVATE OpenMeshCore
   PRIVATE PNG::PNG OpenSSL::Crypto)

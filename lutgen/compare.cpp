@@ -48,7 +48,7 @@ CompareResult run_compare(const Scene& scene, const std::vector<ShadowMethod>& m
   result.points = scene.receivers;
   result.samples_per_point = strata * strata;
   const size_t n = result.points.size();
-  std::vector<Triangle> occluders;
+  std::vector<Triangle> occluders = scene.mesh_triangles;
   for (const Loop3& loop : scene.loops) {
     const std::vector<Triangle> triangles = triangulate_polygon(loop);
     occluders.insert(occluders.end(), triangles.begin(), triangles.end());

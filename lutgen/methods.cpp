@@ -1,6 +1,7 @@
 #include "lutgen/methods.h"
 
 #include <algorithm>
+#include <glm/geometric.hpp>
 
 #include "formats/errors.h"
 #include "lutgen/disk_edge_term.h"
@@ -100,9 +101,9 @@ double ShadowMethod::visible_fraction(const Scene& scene, glm::dvec3 receiver) c
   const auto frame = common_plane_frame(receiver, scene.light);
   if (!frame) return 1.0;  // inside the light
   double coverage = 0;
-  for (const Loop3& loop : scene.loops) {
+  const auto add_loop = [&](const Loop3& loop) {
     const Loop3 clipped = clip_in_front(*frame, loop);
-    if (clipped.size() < 3) continue;
+    if (clipped.size() < 3) return;
     Polygon2 projected = project_to_common_plane(*frame, clipped);
     if (edge_term_.needs_tie_break()) {
       // A shader cannot take one-sided limits, so it moves O off every exact tie by a
@@ -122,6 +123,12 @@ double ShadowMethod::visible_fraction(const Scene& scene, glm::dvec3 receiver) c
         return edge_term_.evaluate(a, b);
       });
     }
+  };
+  for (const Loop3& loop : scene.loops) add_loop(loop);
+  // A closed mesh's faces turned towards the receiver cover its projection; as loops their
+  // shared edges cancel exactly (opposite sides, equal E), leaving its silhouette.
+  for (const Triangle& t : scene.mesh_triangles) {
+    if (glm::dot(glm::cross(t.b - t.a, t.c - t.a), receiver - t.a) > 0) add_loop({t.a, t.b, t.c});
   }
   // The wedge methods' additive rule over loops (LUT-CONVENTIONS section 7).
   return 1.0 - std::clamp(coverage, 0.0, 1.0);

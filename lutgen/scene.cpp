@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "formats/errors.h"
+#include "formats/mesh_import.h"
 
 namespace wedge {
 
@@ -70,9 +71,33 @@ std::vector<glm::dvec3> grid(const json& spec, const std::string& source) {
   return points;
 }
 
+void add_meshes(const json& meshes, const std::string& source, const std::filesystem::path& base_folder,
+                Scene& scene) {
+  if (!meshes.is_array()) fail(source, "/meshes", "an array of {\"file\": ...}", meshes);
+  for (size_t m = 0; m < meshes.size(); ++m) {
+    const std::string at = "/meshes/" + std::to_string(m);
+    const json& file = member(meshes[m], "file", source, at);
+    if (!file.is_string()) fail(source, at + "/file", "a file name", file);
+    const double scale = meshes[m].contains("scale") ? number(meshes[m]["scale"], source, at + "/scale") : 1.0;
+    const glm::dvec3 translate =
+        meshes[m].contains("translate") ? point(meshes[m]["translate"], source, at + "/translate") : glm::dvec3(0.0);
+    const TriangleMesh mesh = load_triangle_mesh(base_folder / file.get<std::string>());
+    if (const size_t open = mesh.boundary_edges()) {
+      throw InputError(source + ": " + at + ": mesh " + file.get<std::string>() + " is not closed (" +
+                       std::to_string(open) + " boundary edges); give open occluders as loops");
+    }
+    const auto place = [&](std::uint32_t index) {
+      const auto& p = mesh.positions[index];
+      return glm::dvec3(p[0], p[1], p[2]) * scale + translate;
+    };
+    for (const auto& t : mesh.triangles) scene.mesh_triangles.push_back({place(t[0]), place(t[1]), place(t[2])});
+  }
+}
+
 }  // namespace
 
-Scene parse_scene(const std::string& json_text, const std::string& source) {
+Scene parse_scene(const std::string& json_text, const std::string& source,
+                  const std::filesystem::path& base_folder) {
   json document;
   try {
     document = json::parse(json_text);
@@ -85,8 +110,11 @@ Scene parse_scene(const std::string& json_text, const std::string& source) {
   scene.light.radius = number(member(light, "radius", source, "/light"), source, "/light/radius");
   if (!(scene.light.radius > 0)) fail(source, "/light/radius", "a positive radius (metres)", light["radius"]);
 
+  if (document.contains("meshes")) add_meshes(document["meshes"], source, base_folder, scene);
   const json& loops = member(document, "loops", source, "");
-  if (!loops.is_array() || loops.empty()) fail(source, "/loops", "a non-empty array of loops", loops);
+  if (!loops.is_array() || (loops.empty() && scene.mesh_triangles.empty())) {
+    fail(source, "/loops", "a non-empty array of loops (or \"meshes\")", loops);
+  }
   for (size_t l = 0; l < loops.size(); ++l) {
     const std::string at = "/loops/" + std::to_string(l);
     if (!loops[l].is_array() || loops[l].size() < 3) fail(source, at, "a loop of at least 3 [x, y, z] points", loops[l]);
@@ -115,7 +143,7 @@ Scene load_scene(const std::filesystem::path& file) {
   if (!in) throw InputError(file.string() + ": cannot open scene file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scene(text.str(), file.string());
+  return parse_scene(text.str(), file.string(), file.parent_path().empty() ? "." : file.parent_path());
 }
 
 }  // namespace wedge

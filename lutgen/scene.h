@@ -1,5 +1,9 @@
 // The scene files of `lutgen compare` (LUT-CONVENTIONS section 7): a sphere light,
-// planar occluder loops, and receiver points (a grid on z = const, or a list).
+// planar occluder loops, and receiver points (a grid on z = const, or a list). As an
+// extension, "meshes" adds closed occluder meshes:
+//   "meshes": [{"file": "cube.obj", "scale": 1, "translate": [x, y, z]}]
+// (file relative to the scene's folder; scale and translate optional), and "loops" may
+// then be empty.
 #pragma once
 
 #include <filesystem>
@@ -7,6 +11,7 @@
 #include <vector>
 
 #include "lutgen/projection.h"
+#include "lutgen/triangulate.h"
 
 namespace wedge {
 
@@ -14,12 +19,15 @@ namespace wedge {
 struct Scene {
   SphereLight light;
   std::vector<Loop3> loops;
+  std::vector<Triangle> mesh_triangles;  ///< closed meshes, outward-facing winding
   std::vector<glm::dvec3> receivers;  ///< grid order: x varies slowest
 };
 
 /// Parses a scene from JSON text; `source` names it in errors, which give the JSON
-/// pointer of the offending value, what was expected and what was found.
-Scene parse_scene(const std::string& json_text, const std::string& source);
+/// pointer of the offending value, what was expected and what was found. Mesh files are
+/// looked up relative to `base_folder`; a mesh that is not closed is refused.
+Scene parse_scene(const std::string& json_text, const std::string& source,
+                  const std::filesystem::path& base_folder = ".");
 
 /// Reads and parses a scene file. Throws InputError.
 Scene load_scene(const std::filesystem::path& file);

@@ -18,6 +18,7 @@
 #include "formats/errors.h"
 #include "formats/exr_table.h"
 #include "formats/light_texture.h"
+#include "formats/mesh_import.h"
 #include "formats/sha256.h"
 #include "lutgen/ama4d.h"
 #include "lutgen/atan2cube.h"
@@ -228,6 +229,42 @@ TEST(LightTexture, LoadsPngAsLinearLightAndRefusesBadTextures) {
   std::ofstream(scratch("broken.png"), std::ios::binary) << "\x89PNG\r\n\x1a\n garbage";
   EXPECT_THROW(load_light_texture(scratch("broken.png")), InputError);
   EXPECT_THROW(load_light_texture(scratch("nothing.png")), InputError);
+}
+
+TEST(MeshImport, ReadsAndWeldsObjOffAndStl) {
+  const TriangleMesh cube = load_triangle_mesh(fs::path(WEDGE_DATA_DIR) / "meshes/cube.obj");
+  EXPECT_EQ(cube.positions.size(), 8u);
+  EXPECT_EQ(cube.triangles.size(), 12u);  // 6 quads, fan-triangulated
+  EXPECT_EQ(cube.boundary_edges(), 0u);
+  const TriangleMesh prism = load_triangle_mesh(fs::path(WEDGE_DATA_DIR) / "meshes/l_prism.off");
+  EXPECT_EQ(prism.boundary_edges(), 0u);
+  EXPECT_EQ(prism.triangles.size(), 8u + 12u);
+  // An ASCII STL repeats positions per facet: welding makes the tetrahedron closed.
+  std::ofstream stl(scratch("tetra.stl"));
+  stl << "solid t\n";
+  const double v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const auto& f : faces) {
+    stl << " facet normal 0 0 0\n  outer loop\n";
+    for (int k : f) stl << "   vertex " << v[k][0] << " " << v[k][1] << " " << v[k][2] << "\n";
+    stl << "  endloop\n endfacet\n";
+  }
+  stl << "endsolid t\n";
+  stl.close();
+  const TriangleMesh tetra = load_triangle_mesh(scratch("tetra.stl"));
+  EXPECT_EQ(tetra.positions.size(), 4u);
+  EXPECT_EQ(tetra.triangles.size(), 4u);
+  EXPECT_EQ(tetra.boundary_edges(), 0u);
+}
+
+TEST(MeshImport, RefusesBadMeshes) {
+  EXPECT_THROW(load_triangle_mesh(scratch("absent.obj")), InputError);
+  std::ofstream(scratch("mesh.xyz")) << "1 2 3";
+  EXPECT_THROW(load_triangle_mesh(scratch("mesh.xyz")), InputError);
+  std::ofstream(scratch("empty.obj")).close();
+  EXPECT_THROW(load_triangle_mesh(scratch("empty.obj")), InputError);
+  std::ofstream(scratch("open.obj")) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  EXPECT_EQ(load_triangle_mesh(scratch("open.obj")).boundary_edges(), 3u);
 }
 
 TEST(Sha256, KnownDigest) {

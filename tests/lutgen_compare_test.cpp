@@ -4,6 +4,8 @@
 #include "formats/errors.h"
 #include "lutgen/compare.h"
 
+#include <fstream>
+
 namespace wedge {
 namespace {
 
@@ -141,6 +143,49 @@ TEST(Compare, AdditiveRuleOverDarkensWhereLoopsOverlapAndSaysSo) {
   }
   EXPECT_GT(worst_darkening, 0.05);
   EXPECT_GT(errors_of(result, "common-exact").all.max, 0.05);
+}
+
+TEST(Compare, ClosedMeshesMatchTheirLoopsAndTheTruth) {
+  // A box of thickness 1e-7 under the light: its faces turned to the receiver cancel to
+  // the silhouette, so it must shade exactly like the square loop it bounds.
+  const std::string dir = WEDGE_DATA_DIR;
+  std::ofstream(testing::TempDir() + "/thin.obj")
+      << "v -1 -1 2\nv 1 -1 2\nv 1 1 2\nv -1 1 2\nv -1 -1 2.0000001\nv 1 -1 2.0000001\n"
+         "v 1 1 2.0000001\nv -1 1 2.0000001\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const std::string receivers = R"("receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 13}})";
+  const Scene mesh = parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5}, "loops": [],
+      "meshes": [{"file": "thin.obj"}], )" + receivers + "}", "mesh.json", testing::TempDir());
+  const Scene loop = parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5},
+      "loops": [[[-1, -1, 2], [1, -1, 2], [1, 1, 2], [-1, 1, 2]]], )" + receivers + "}", "loop.json");
+  const MethodSet set = build_method_set({});
+  for (const ShadowMethod& method : set.methods) {
+    // The float ALU form rounds the 1e-7 side faces' slivers differently per face.
+    const double tolerance = method.name().find("alu") != std::string::npos ? 2e-4 : 1e-5;
+    for (const glm::dvec3& p : mesh.receivers) {
+      EXPECT_NEAR(method.visible_fraction(mesh, p), method.visible_fraction(loop, p), tolerance) << method.name();
+    }
+  }
+  // Convex and non-convex closed meshes against ray-traced truth.
+  for (const char* name : {"cube_mesh.json", "l_prism_mesh.json"}) {
+    Scene scene = load_scene(dir + "/scenes/" + name);
+    ASSERT_FALSE(scene.mesh_triangles.empty());
+    std::vector<glm::dvec3> every_fifth;
+    for (size_t i = 0; i < scene.receivers.size(); i += 5) every_fifth.push_back(scene.receivers[i]);
+    scene.receivers = every_fifth;
+    const CompareResult result = run_compare(scene, set.methods, 40);
+    ASSERT_GT(result.penumbra_points, 50u) << name;
+    EXPECT_LT(errors_of(result, "common-exact").penumbra.rms, 0.006) << name;
+    EXPECT_LT(errors_of(result, "common-exact").all.max, 0.03) << name;
+  }
+  // An open mesh is refused with the reason.
+  std::ofstream(testing::TempDir() + "/open.obj") << "v 0 0 2\nv 1 0 2\nv 0 1 2\nf 1 2 3\n";
+  try {
+    parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5}, "loops": [],
+        "meshes": [{"file": "open.obj"}], )" + receivers + "}", "open.json", testing::TempDir());
+    ADD_FAILURE() << "open mesh accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("not closed"), std::string::npos) << error.what();
+  }
 }
 
 TEST(Compare, CsvHasTheContractColumns) {

@@ -56,3 +56,17 @@ write("two_squares.json", {
               [[-0.3, -1, 2.5], [1.5, -1, 2.5], [1.5, 1, 2.5], [-0.3, 1, 2.5]]],
     "receivers": {"grid": {"z": 0, "min": [-4, -4], "max": [4, 4], "n": 61}},
 })
+
+# Closed meshes as occluders: a cube (convex) and an L-shaped prism (non-convex).
+write("cube_mesh.json", {
+    "light": {"center": [0, 0, 5], "radius": 0.6},
+    "loops": [],
+    "meshes": [{"file": "../meshes/cube.obj", "scale": 0.8, "translate": [0, 0, 2]}],
+    "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
+})
+write("l_prism_mesh.json", {
+    "light": {"center": [0.3, 0.2, 5], "radius": 0.6},
+    "loops": [],
+    "meshes": [{"file": "../meshes/l_prism.off", "scale": 1.2, "translate": [0, 0, 2]}],
+    "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
+})

@@ -1,0 +1,26 @@
+// Mesh import for occluder models: OBJ, PLY, OFF and STL through OpenMesh. Faces are
+// triangulated and identical positions welded, so shared edges can be recognised.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace wedge {
+
+/// Triangles over shared, welded positions, in the file's winding order.
+struct TriangleMesh {
+  std::vector<std::array<double, 3>> positions;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+
+  /// Number of undirected edges used by exactly one triangle (0 for a closed mesh).
+  size_t boundary_edges() const;
+};
+
+/// Reads a mesh with OpenMesh (format from the extension: .obj, .ply, .off, .stl).
+/// Throws InputError naming the file when it cannot be read, has an unknown extension,
+/// holds no triangles, or holds a non-finite coordinate.
+TriangleMesh load_triangle_mesh(const std::filesystem::path& file);
+
+}  // namespace wedge
