@@ -16,8 +16,8 @@ double Ama4dTable::lookup(glm::dvec2 a, glm::dvec2 b) const {
   const int side = n * n;
   const int i1 = nearest_texel((a.x + 1) * 0.5, n);
   const int j1 = nearest_texel((a.y + 1) * 0.5, n);
-  const LinearTap x = linear_tap((b.x + 1) * 0.5, n);
-  const LinearTap y = linear_tap((b.y + 1) * 0.5, n);
+  const LinearTap x = linear_tap((b.x + 1) * 0.5, n, subtexel_bits);
+  const LinearTap y = linear_tap((b.y + 1) * 0.5, n, subtexel_bits);
   const auto at = [&](int i2, int j2) {
     return static_cast<double>(
         coverage[static_cast<size_t>(j1 * n + j2) * side + static_cast<size_t>(i1 * n + i2)]);
@@ -63,7 +63,7 @@ ExrTable ama4d_to_exr(const Ama4dTable& table) {
   a.param_mapping = "pixel (x, y) = (i1*N + i2, j1*N + j2); texel centre coordinate -1 + "
                     "2(idx+0.5)/N; A = (x1, y1) picks tile (i1, j1), B = (x2, y2) texel (i2, j2)";
   a.light = table.light;
-  a.sampling = "nearest in A (tile), bilinear in B clamped inside the tile; A and B clipped "
+  a.sampling = "nearest in A (tile), bilinear in B clamped inside the tile (8-bit sub-texel weights); A and B clipped "
                "to the light along the edge's line first";
   a.generator = generator_string();
   if (table.light == "textured") {

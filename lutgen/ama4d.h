@@ -20,6 +20,7 @@ struct Ama4dTable {
   std::vector<float> coverage;    ///< index y * (n*n) + x, x = i1*n + i2, y = j1*n + j2
   std::string texture_file;       ///< textured only: the texture's file name
   std::string texture_sha256;     ///< textured only
+  int subtexel_bits = 8;  ///< filtering precision of lookups (0: exact weights)
 
   /// E looked up with the papers' sampling: nearest tile for A, bilinear for B clamped
   /// inside the tile. A and B are in the light frame, already clipped to the light.

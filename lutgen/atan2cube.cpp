@@ -31,8 +31,8 @@ double Atan2Cube::lookup(glm::dvec3 direction) const {
       data_window(n), face, position);
   // position is in face pixels with texel centres at integers; convert to a normalized
   // coordinate so the shared GPU tap applies.
-  const LinearTap x = linear_tap((position.x + 0.5) / n, n);
-  const LinearTap y = linear_tap((position.y + 0.5) / n, n);
+  const LinearTap x = linear_tap((position.x + 0.5) / n, n, subtexel_bits);
+  const LinearTap y = linear_tap((position.y + 0.5) / n, n, subtexel_bits);
   const auto at = [&](int px, int py) {
     const Imath::V2f pixel = Imf::CubeMap::pixelPosition(face, data_window(n), Imath::V2f(
         static_cast<float>(px), static_cast<float>(py)));
@@ -79,7 +79,7 @@ ExrTable atan2cube_to_exr(const Atan2Cube& cube) {
   a.param_mapping = "value = atan2(y, x)/(2 pi) + 1/2 for the direction through the texel "
                     "centre (OpenEXR CubeMap convention, faces +X,-X,+Y,-Y,+Z,-Z)";
   a.light = "none";
-  a.sampling = "cube map: bilinear within the face, clamp-to-edge";
+  a.sampling = "cube map: bilinear within the face, clamp-to-edge, 8-bit sub-texel weights";
   a.generator = generator_string();
   return image;
 }

@@ -15,6 +15,7 @@ struct Atan2Cube {
   int n = 64;
   PixelStorage storage = PixelStorage::half;
   std::vector<float> values;
+  int subtexel_bits = 8;  ///< filtering precision of lookups (0: exact weights)
 
   /// Bilinear lookup inside the face the direction hits, clamp-to-edge at face borders.
   double lookup(glm::dvec3 direction) const;

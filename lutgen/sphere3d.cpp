@@ -19,9 +19,9 @@ std::string Sphere3dDims::text() const {
 double Sphere3dTable::lookup(double d0, double d1, double d2, bool same_side) const {
   const glm::dvec3 t = param->texcoord(d0, d1, d2, dims);
   const std::vector<float>& data = same_side ? same : diff;
-  const LinearTap x = linear_tap(t.x, dims.n0);
-  const LinearTap y = linear_tap(t.y, dims.n1);
-  const LinearTap z = linear_tap(t.z, dims.n2);
+  const LinearTap x = linear_tap(t.x, dims.n0, subtexel_bits);
+  const LinearTap y = linear_tap(t.y, dims.n1, subtexel_bits);
+  const LinearTap z = linear_tap(t.z, dims.n2, subtexel_bits);
   const auto at = [&](int i, int j, int k) {
     return static_cast<double>(data[(static_cast<size_t>(k) * dims.n1 + j) * dims.n0 + i]);
   };
@@ -75,7 +75,7 @@ ExrTable sphere3d_to_exr(const Sphere3dTable& table) {
   a.param = table.param->name();
   a.param_mapping = table.param->mapping();
   a.light = "disk";
-  a.sampling = "trilinear, clamp-to-edge, texel centres at (i+0.5)/N; channel same when "
+  a.sampling = "trilinear, clamp-to-edge, texel centres at (i+0.5)/N, 8-bit sub-texel weights; channel same when "
                "both endpoints lie on the same side of F, else diff; only |d0| < 1";
   a.generator = generator_string();
   return image;

@@ -52,6 +52,7 @@ struct Sphere3dTable {
   PixelStorage storage = PixelStorage::half;
   std::vector<float> same;  ///< atlas order: index (k * n1 + j) * n0 + i
   std::vector<float> diff;
+  int subtexel_bits = 8;  ///< filtering precision of lookups (0: exact weights)
 
   /// E looked up as a GPU would: channel by side, trilinear, clamp-to-edge. Only
   /// |d0| < 1 is meaningful (callers branch to E = 0 beyond, as a shader must).

@@ -1,5 +1,7 @@
 // Texture filtering exactly as a GPU does it (OpenGL 4.5 core, section 8.14): texel
 // centres at (i + 0.5)/N, clamp-to-edge, linear weights from the fractional position.
+// GPUs compute the weights in fixed point: D3D11 requires, and current GPUs and Mesa's
+// llvmpipe use, 8 fractional bits of texel position, so weights come in steps of 1/256.
 #pragma once
 
 #include <algorithm>
@@ -15,11 +17,20 @@ struct LinearTap {
   double weight = 0;  ///< of `second`; `first` gets 1 - weight
 };
 
-/// Computes the linear tap for coordinate t on an axis of n texels.
-inline LinearTap linear_tap(double t, int n) {
-  const double x = t * n - 0.5;
+/// Fractional bits of texel position a GPU keeps when filtering.
+inline constexpr int kGpuSubtexelBits = 8;
+
+/// Computes the linear tap for coordinate t on an axis of n texels. With subtexel_bits
+/// > 0 the texel position is rounded to that many fractional bits first, as a GPU does;
+/// 0 keeps full precision.
+inline LinearTap linear_tap(double t, int n, int subtexel_bits = kGpuSubtexelBits) {
+  double x = std::clamp(t * n - 0.5, -1.0, static_cast<double>(n));
+  if (subtexel_bits > 0) {
+    const double steps = std::ldexp(1.0, subtexel_bits);
+    x = std::round(x * steps) / steps;
+  }
   const double floor_x = std::floor(x);
-  const int i = static_cast<int>(std::clamp(floor_x, -1.0, static_cast<double>(n)));
+  const int i = static_cast<int>(floor_x);
   return {std::clamp(i, 0, n - 1), std::clamp(i + 1, 0, n - 1), x - floor_x};
 }
 

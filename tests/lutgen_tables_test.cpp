@@ -10,6 +10,7 @@
 #include "lutgen/atan2cube.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/sphere3d.h"
+#include "lutgen/texture_sampling.h"
 #include "lutgen/verify.h"
 
 namespace wedge {
@@ -69,6 +70,7 @@ TEST(Sphere3d, SamplerInterpolatesTrilinearlyWithClampToEdge) {
   for (int k = 0; k < 6; ++k)
     for (int j = 0; j < 5; ++j)
       for (int i = 0; i < 4; ++i) table.diff[(k * 5 + j) * 4 + i] = static_cast<float>(i + 10 * j + 100 * k);
+  table.subtexel_bits = 0;  // exact weights; the GPU's 8-bit snapping is tested below
   const auto linear = [](double t, int n) { return std::clamp(t * n - 0.5, 0.0, n - 1.0); };
   for (double t0 : {0.0, 0.1, 0.37, 0.5, 0.93, 1.0}) {
     for (double t1 : {0.0, 0.21, 0.6, 1.0}) {
@@ -78,6 +80,23 @@ TEST(Sphere3d, SamplerInterpolatesTrilinearlyWithClampToEdge) {
       }
     }
   }
+}
+
+TEST(TextureSampling, GpuWeightsComeInStepsOf256th) {
+  for (double t = 0; t <= 1; t += 0.0173) {
+    // The position the two taps interpolate to, in texels.
+    const auto position = [](const LinearTap& tap) { return (1 - tap.weight) * tap.first + tap.weight * tap.second; };
+    const double expected = std::clamp(t * 7 - 0.5, 0.0, 6.0);
+    const LinearTap tap = linear_tap(t, 7);
+    EXPECT_EQ(tap.weight * 256, std::round(tap.weight * 256)) << t;
+    EXPECT_NEAR(position(tap), expected, 1.0 / 512 + 1e-12) << t;
+    EXPECT_NEAR(position(linear_tap(t, 7, 0)), expected, 1e-12) << t;
+  }
+  // Clamp-to-edge: both taps on the edge texel beyond the outer centres.
+  EXPECT_EQ(linear_tap(0.0, 7).first, 0);
+  EXPECT_EQ(linear_tap(0.0, 7).second, 0);
+  EXPECT_EQ(linear_tap(1.0, 7).first, 6);
+  EXPECT_EQ(linear_tap(1.0, 7).second, 6);
 }
 
 TEST(Sphere3d, AccuracyMatchesTheBaselinesAndTheGoal) {

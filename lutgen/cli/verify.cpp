@@ -13,6 +13,7 @@ void add_verify_command(CLI::App& app) {
     double max_error = -1;
     size_t points = 400000;
     std::uint64_t seed = 20031;
+    int subtexel_bits = 8;
   };
   auto options = std::make_shared<Options>();
   CLI::App* verify = app.add_subcommand(
@@ -24,8 +25,12 @@ void add_verify_command(CLI::App& app) {
   verify->add_option("--points", options->points, "random points")->capture_default_str();
   verify->add_option("--seed", options->seed, "random seed")->capture_default_str();
   verify->add_option("--texture", options->texture, "texture of a textured ama4d table");
+  verify->add_option("--subtexel-bits", options->subtexel_bits,
+                     "fractional bits of texel position in filtering, as the GPU (0: exact)")
+      ->capture_default_str()->check(CLI::Range(0, 24));
   verify->callback([options] {
-    const LoadedTable loaded = load_table(options->file);
+    LoadedTable loaded = load_table(options->file);
+    std::visit([&](auto& table) { table.subtexel_bits = options->subtexel_bits; }, loaded.table);
     VerifyOptions verify_options;
     verify_options.random_points = options->points;
     verify_options.seed = options->seed;
