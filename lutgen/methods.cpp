@@ -101,14 +101,19 @@ double ShadowMethod::visible_fraction(const Scene& scene, glm::dvec3 receiver) c
   const auto frame = common_plane_frame(receiver, scene.light);
   if (!frame) return 1.0;  // inside the light
   double coverage = 0;
+  // A shader cannot take one-sided limits, so it moves O off every exact tie by a fixed
+  // (delta, delta^2) in the light frame: the numeric twin of the symbolic perturbation,
+  // costing at most 2 delta / pi in coverage. The thesis projection needs it whatever the
+  // edge term, since its per-edge lightPlane cannot carry the symbolic perturbation; it
+  // sees the same shift as a moved light centre.
+  const bool tie_break = projection_ == Projection::thesis || edge_term_.needs_tie_break();
+  SphereLight light = scene.light;
+  if (tie_break) light.center += frame->rho * (kTieBreakOffset.x * frame->u + kTieBreakOffset.y * frame->v);
   const auto add_loop = [&](const Loop3& loop) {
     const Loop3 clipped = clip_in_front(*frame, loop);
     if (clipped.size() < 3) return;
     Polygon2 projected = project_to_common_plane(*frame, clipped);
-    if (edge_term_.needs_tie_break()) {
-      // A shader cannot take one-sided limits, so it moves O off every exact tie by a
-      // fixed (delta, delta^2) in the light frame: the numeric twin of the symbolic
-      // perturbation, costing at most about delta in coverage.
+    if (tie_break) {
       for (glm::dvec2& vertex : projected) vertex -= kTieBreakOffset;
     }
     if (projection_ == Projection::common_plane) {
@@ -117,8 +122,8 @@ double ShadowMethod::visible_fraction(const Scene& scene, glm::dvec3 receiver) c
       });
     } else {
       coverage += loop_coverage(projected, [&](size_t i, glm::dvec2, glm::dvec2) {
-        const ThesisEdge edge = project_thesis_edge(receiver, scene.light, clipped[i],
-                                                    clipped[(i + 1) % clipped.size()]);
+        const ThesisEdge edge =
+            project_thesis_edge(receiver, light, clipped[i], clipped[(i + 1) % clipped.size()]);
         const auto [a, b] = thesis_edge_segment(edge);
         return edge_term_.evaluate(a, b);
       });

@@ -22,8 +22,8 @@ class EdgeTerm {
   /// E(a, b) for the disk, O at the origin.
   virtual double evaluate(glm::dvec2 a, glm::dvec2 b) const = 0;
   /// True for terms evaluated as a shader would (ALU, tables): they cannot take the
-  /// one-sided limits at exact ties, so the common-plane method moves O by a fixed
-  /// 2^-12 (1, 2^-12) in the light frame first. The exact term needs no such shift.
+  /// one-sided limits at exact ties, so the method moves O by a fixed 2^-12 (1, 2^-12)
+  /// in the light frame first. The exact term needs no such shift with the common plane.
   virtual bool needs_tie_break() const { return true; }
 };
 
@@ -50,6 +50,8 @@ class ShadowMethod {
   /// 1 - clamp(sum over loops of C(P), 0, 1). Signs and [O inside P] always come from the
   /// common-plane polygon under the symbolic perturbation, so both projections share one
   /// consistent classification; the thesis projection changes only the E magnitudes.
+  /// Shader-style terms and the thesis projection first shift O off exact ties (see
+  /// EdgeTerm::needs_tie_break).
   double visible_fraction(const Scene& scene, glm::dvec3 receiver) const;
 
  private:

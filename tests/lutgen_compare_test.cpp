@@ -125,6 +125,9 @@ TEST(Compare, ExactTiesOnAConvexAndANonConvexOccluder) {
       // Error bounded by the method's own small error plus the truth's noise.
       EXPECT_LT(errors_of(result, name).all.max, 0.012 + 4 * std::sqrt(0.25 / (96 * 96))) << name;
     }
+    // The thesis projection keeps its own error (about 0.15) but not the 0.72 tie fault.
+    EXPECT_LT(errors_of(result, "thesis-exact").all.max, 0.2);
+    EXPECT_LT(errors_of(result, "thesis-alu").all.max, 0.2);
   }
 }
 
