@@ -41,18 +41,20 @@ void run_term(benchmark::State& state, const EdgeTerm& term) {
   }
 }
 
-std::unique_ptr<EdgeTerm> table_term(AnyTable table) { return make_table_edge_term(std::move(table), "table"); }
+std::unique_ptr<EdgeTerm> table_term(AnyTable table) {
+  return make_table_edge_term(std::move(table), "table");
+}
 
 void BM_EdgeTerm_ThesisTable32(benchmark::State& state) {
-  static const auto term =
-      table_term(bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
+  static const auto term = table_term(
+      bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
   run_term(state, *term);
 }
 BENCHMARK(BM_EdgeTerm_ThesisTable32);
 
 void BM_EdgeTerm_AngleSortedTable32(benchmark::State& state) {
-  static const auto term =
-      table_term(bake_sphere3d(sphere3d_parameterization("angle-sorted"), {32, 32, 32}, PixelStorage::half));
+  static const auto term = table_term(
+      bake_sphere3d(sphere3d_parameterization("angle-sorted"), {32, 32, 32}, PixelStorage::half));
   run_term(state, *term);
 }
 BENCHMARK(BM_EdgeTerm_AngleSortedTable32);
@@ -88,10 +90,12 @@ BENCHMARK(BM_EdgeTerm_RectExactClipping);
 
 void BM_GroundTruth_SquarePoint(benchmark::State& state) {
   const SphereLight light{{0, 0, 4}, 0.5};
-  const std::vector<Triangle> square = {{{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}}, {{-1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}};
+  const std::vector<Triangle> square = {{{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}},
+                                        {{-1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}};
   std::uint64_t seed = 1;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(ground_truth_visibility({1.9, 0.3, 0}, light, square, static_cast<int>(state.range(0)), seed++));
+    benchmark::DoNotOptimize(ground_truth_visibility({1.9, 0.3, 0}, light, square,
+                                                     static_cast<int>(state.range(0)), seed++));
   }
 }
 BENCHMARK(BM_GroundTruth_SquarePoint)->Arg(16)->Arg(48);

@@ -10,8 +10,7 @@ namespace wedge {
 
 namespace fs = std::filesystem;
 
-void write_atomically(const fs::path& target,
-                      const std::function<void(const fs::path&)>& write) {
+void write_atomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
   std::error_code ec;
   if (target.has_parent_path()) {
     fs::create_directories(target.parent_path(), ec);
@@ -31,8 +30,8 @@ void write_atomically(const fs::path& target,
   fs::rename(temporary, target, ec);
   if (ec) {
     fs::remove(temporary, ec);
-    throw OutputError(target.string() + ": cannot move the finished file into place: " +
-                      ec.message());
+    throw OutputError(target.string() +
+                      ": cannot move the finished file into place: " + ec.message());
   }
 }
 

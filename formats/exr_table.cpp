@@ -43,9 +43,9 @@ Imf::Header make_header(const ExrTable& table) {
   header.insert("wedge.rmsError", Imf::FloatAttribute(static_cast<float>(a.rms_error)));
   for (const auto& [name, value] : a.extra) put_string(header, name, value);
   if (table.cube_envmap) Imf::addEnvmap(header, Imf::ENVMAP_CUBE);
-  const Imf::PixelType type =
-      table.storage == PixelStorage::half ? Imf::HALF : Imf::FLOAT;
-  for (const std::string& name : table.channel_names) header.channels().insert(name, Imf::Channel(type));
+  const Imf::PixelType type = table.storage == PixelStorage::half ? Imf::HALF : Imf::FLOAT;
+  for (const std::string& name : table.channel_names)
+    header.channels().insert(name, Imf::Channel(type));
   return header;
 }
 
@@ -63,11 +63,13 @@ TableAttributes read_attributes(const Imf::Header& header, const std::string& fi
   TableAttributes a;
   a.kind = string_attribute(header, "wedge.kind");
   if (a.kind.empty()) {
-    throw InputError(file + ": attribute wedge.kind: expected one of sphere3d, ama4d, "
-                            "atan2cube, found none (not a wedgebake table)");
+    throw InputError(file +
+                     ": attribute wedge.kind: expected one of sphere3d, ama4d, "
+                     "atan2cube, found none (not a wedgebake table)");
   }
   if (std::find(std::begin(kKnownKinds), std::end(kKnownKinds), a.kind) == std::end(kKnownKinds)) {
-    throw InputError(file + ": attribute wedge.kind: expected sphere3d, ama4d or atan2cube, found '" +
+    throw InputError(file +
+                     ": attribute wedge.kind: expected sphere3d, ama4d or atan2cube, found '" +
                      a.kind + "'");
   }
   const auto* version = header.findTypedAttribute<Imf::IntAttribute>("wedge.formatVersion");
@@ -122,10 +124,11 @@ void write_exr_table(const std::filesystem::path& file, const ExrTable& table) {
                        Imf::Slice(Imf::HALF, reinterpret_cast<char*>(halves.back().data()),
                                   sizeof(half), sizeof(half) * static_cast<size_t>(table.width)));
         } else {
-          frame.insert(table.channel_names[c],
-                       Imf::Slice(Imf::FLOAT,
-                                  reinterpret_cast<char*>(const_cast<float*>(table.channels[c].data())),
-                                  sizeof(float), sizeof(float) * static_cast<size_t>(table.width)));
+          frame.insert(
+              table.channel_names[c],
+              Imf::Slice(Imf::FLOAT,
+                         reinterpret_cast<char*>(const_cast<float*>(table.channels[c].data())),
+                         sizeof(float), sizeof(float) * static_cast<size_t>(table.width)));
         }
       }
       Imf::OutputFile out(temporary.c_str(), header);

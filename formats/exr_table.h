@@ -17,16 +17,16 @@ enum class PixelStorage { half, full_float };
 
 /// The `wedge.*` header attributes (LUT-CONVENTIONS section 5).
 struct TableAttributes {
-  std::string kind;           ///< `sphere3d`, `ama4d` or `atan2cube`
+  std::string kind;  ///< `sphere3d`, `ama4d` or `atan2cube`
   int format_version = kTableFormatVersion;
-  std::string dims;           ///< e.g. "32x32x32" (sphere3d), "32x32x32x32" (ama4d)
-  std::string param;          ///< parameterization name
-  std::string param_mapping;  ///< exact mapping, for anything but `thesis`
-  std::string light;          ///< light shape
-  std::string sampling;       ///< the sampling the table expects
-  std::string generator;      ///< tool and version
-  double max_abs_error = 0;   ///< measured under `sampling` against the closed form
-  double rms_error = 0;       ///< measured under the same sampling
+  std::string dims;                          ///< e.g. "32x32x32" (sphere3d), "32x32x32x32" (ama4d)
+  std::string param;                         ///< parameterization name
+  std::string param_mapping;                 ///< exact mapping, for anything but `thesis`
+  std::string light;                         ///< light shape
+  std::string sampling;                      ///< the sampling the table expects
+  std::string generator;                     ///< tool and version
+  double max_abs_error = 0;                  ///< measured under `sampling` against the closed form
+  double rms_error = 0;                      ///< measured under the same sampling
   std::map<std::string, std::string> extra;  ///< further string attributes, e.g. texture SHA
 };
 

@@ -83,7 +83,8 @@ LightTexture load_light_texture(const std::filesystem::path& file) {
     }
     total += value;
   }
-  if (total <= 0) throw InputError(file.string() + ": texture is black everywhere (emits no light)");
+  if (total <= 0)
+    throw InputError(file.string() + ": texture is black everywhere (emits no light)");
   return texture;
 }
 

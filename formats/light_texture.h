@@ -18,9 +18,9 @@ struct LightTexture {
 };
 
 /// Loads an EXR (any RGB/Y layout; luminance 0.2126 R + 0.7152 G + 0.0722 B) or a PNG
-/// (decoded by libpng's simplified API to linear light: its sRGB curve, gamma 2.2). Throws InputError naming the
-/// file when it is unreadable, has no texels, holds a negative or non-finite value, or
-/// sums to zero (a light that emits nothing).
+/// (decoded by libpng's simplified API to linear light: its sRGB curve, gamma 2.2). Throws
+/// InputError naming the file when it is unreadable, has no texels, holds a negative or non-finite
+/// value, or sums to zero (a light that emits nothing).
 LightTexture load_light_texture(const std::filesystem::path& file);
 
 }  // namespace wedge

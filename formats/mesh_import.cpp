@@ -24,7 +24,8 @@ size_t TriangleMesh::boundary_edges() const {
       ++uses[{std::min(a, b), std::max(a, b)}];
     }
   }
-  return static_cast<size_t>(std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
+  return static_cast<size_t>(
+      std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
 }
 
 TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
@@ -33,10 +34,12 @@ TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
   std::string extension = file.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
   if (extension != ".obj" && extension != ".ply" && extension != ".off" && extension != ".stl") {
-    throw InputError(name + ": expected a mesh in .obj, .ply, .off or .stl, found extension '" + extension + "'");
+    throw InputError(name + ": expected a mesh in .obj, .ply, .off or .stl, found extension '" +
+                     extension + "'");
   }
   PolyMesh mesh;
-  if (!OpenMesh::IO::read_mesh(mesh, name)) throw InputError(name + ": OpenMesh could not read the mesh");
+  if (!OpenMesh::IO::read_mesh(mesh, name))
+    throw InputError(name + ": OpenMesh could not read the mesh");
   TriangleMesh result;
   std::map<std::array<double, 3>, std::uint32_t> welded;
   std::vector<std::uint32_t> remap(mesh.n_vertices());
@@ -45,18 +48,22 @@ TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
     const std::array<double, 3> position = {p[0], p[1], p[2]};
     for (double c : position) {
       if (!std::isfinite(c)) {
-        throw InputError(name + ": vertex " + std::to_string(vertex.idx()) + ": expected finite coordinates");
+        throw InputError(name + ": vertex " + std::to_string(vertex.idx()) +
+                         ": expected finite coordinates");
       }
     }
-    const auto [it, inserted] = welded.emplace(position, static_cast<std::uint32_t>(result.positions.size()));
+    const auto [it, inserted] =
+        welded.emplace(position, static_cast<std::uint32_t>(result.positions.size()));
     if (inserted) result.positions.push_back(position);
     remap[static_cast<size_t>(vertex.idx())] = it->second;
   }
   for (const auto face : mesh.faces()) {
     std::vector<std::uint32_t> corners;
-    for (const auto vertex : mesh.fv_range(face)) corners.push_back(remap[static_cast<size_t>(vertex.idx())]);
+    for (const auto vertex : mesh.fv_range(face))
+      corners.push_back(remap[static_cast<size_t>(vertex.idx())]);
     // Fan triangulation, as OpenMesh's own triangulate() does for polygonal faces.
-    for (size_t k = 1; k + 1 < corners.size(); ++k) result.triangles.push_back({corners[0], corners[k], corners[k + 1]});
+    for (size_t k = 1; k + 1 < corners.size(); ++k)
+      result.triangles.push_back({corners[0], corners[k], corners[k + 1]});
   }
   if (result.triangles.empty()) throw InputError(name + ": the mesh holds no faces");
   return result;

@@ -60,11 +60,14 @@ ExrTable ama4d_to_exr(const Ama4dTable& table) {
   a.dims = std::to_string(table.n) + "x" + std::to_string(table.n) + "x" + std::to_string(table.n) +
            "x" + std::to_string(table.n);
   a.param = "endpoints";
-  a.param_mapping = "pixel (x, y) = (i1*N + i2, j1*N + j2); texel centre coordinate -1 + "
-                    "2(idx+0.5)/N; A = (x1, y1) picks tile (i1, j1), B = (x2, y2) texel (i2, j2)";
+  a.param_mapping =
+      "pixel (x, y) = (i1*N + i2, j1*N + j2); texel centre coordinate -1 + "
+      "2(idx+0.5)/N; A = (x1, y1) picks tile (i1, j1), B = (x2, y2) texel (i2, j2)";
   a.light = table.light;
-  a.sampling = "nearest in A (tile), bilinear in B clamped inside the tile (8-bit sub-texel weights); A and B clipped "
-               "to the light along the edge's line first";
+  a.sampling =
+      "nearest in A (tile), bilinear in B clamped inside the tile (8-bit sub-texel weights); A and "
+      "B clipped "
+      "to the light along the edge's line first";
   a.generator = generator_string();
   if (table.light == "textured") {
     a.extra["wedge.textureFile"] = table.texture_file;
@@ -78,9 +81,8 @@ Ama4dTable ama4d_from_exr(const ExrTable& image, const std::string& source) {
   std::istringstream in(image.attributes.dims);
   int n[4] = {};
   char x[3] = {};
-  if (!(in >> n[0] >> x[0] >> n[1] >> x[1] >> n[2] >> x[2] >> n[3]) || !in.eof() ||
-      x[0] != 'x' || x[1] != 'x' || x[2] != 'x' || n[0] < 2 || n[0] != n[1] || n[0] != n[2] ||
-      n[0] != n[3]) {
+  if (!(in >> n[0] >> x[0] >> n[1] >> x[1] >> n[2] >> x[2] >> n[3]) || !in.eof() || x[0] != 'x' ||
+      x[1] != 'x' || x[2] != 'x' || n[0] < 2 || n[0] != n[1] || n[0] != n[2] || n[0] != n[3]) {
     throw InputError(source + ": attribute wedge.dims: expected NxNxNxN with N >= 2, found '" +
                      image.attributes.dims + "'");
   }
@@ -102,8 +104,9 @@ Ama4dTable ama4d_from_exr(const ExrTable& image, const std::string& source) {
     const auto file = image.attributes.extra.find("wedge.textureFile");
     const auto sha = image.attributes.extra.find("wedge.textureSha256");
     if (file == image.attributes.extra.end() || sha == image.attributes.extra.end()) {
-      throw InputError(source + ": attributes wedge.textureFile and wedge.textureSha256: "
-                                "expected on a textured table, found none");
+      throw InputError(source +
+                       ": attributes wedge.textureFile and wedge.textureSha256: "
+                       "expected on a textured table, found none");
     }
     table.texture_file = file->second;
     table.texture_sha256 = sha->second;

@@ -14,13 +14,13 @@ namespace wedge {
 
 /// An ama4d table in memory. Values are already rounded to the storage type.
 struct Ama4dTable {
-  int n = 32;                     ///< texels per axis; the atlas is (n*n) x (n*n)
-  std::string light;              ///< `disk`, `rect` or `textured`
+  int n = 32;         ///< texels per axis; the atlas is (n*n) x (n*n)
+  std::string light;  ///< `disk`, `rect` or `textured`
   PixelStorage storage = PixelStorage::half;
-  std::vector<float> coverage;    ///< index y * (n*n) + x, x = i1*n + i2, y = j1*n + j2
-  std::string texture_file;       ///< textured only: the texture's file name
-  std::string texture_sha256;     ///< textured only
-  int subtexel_bits = 8;  ///< filtering precision of lookups (0: exact weights)
+  std::vector<float> coverage;  ///< index y * (n*n) + x, x = i1*n + i2, y = j1*n + j2
+  std::string texture_file;     ///< textured only: the texture's file name
+  std::string texture_sha256;   ///< textured only
+  int subtexel_bits = 8;        ///< filtering precision of lookups (0: exact weights)
 
   /// E looked up with the papers' sampling: nearest tile for A, bilinear for B clamped
   /// inside the tile. A and B are in the light frame, already clipped to the light.

@@ -14,7 +14,9 @@ namespace wedge {
 
 namespace {
 
-Imath::Box2i data_window(int n) { return Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(n - 1, 6 * n - 1)); }
+Imath::Box2i data_window(int n) {
+  return Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(n - 1, 6 * n - 1));
+}
 
 }  // namespace
 
@@ -34,9 +36,10 @@ double Atan2Cube::lookup(glm::dvec3 direction) const {
   const LinearTap x = linear_tap((position.x + 0.5) / n, n, subtexel_bits);
   const LinearTap y = linear_tap((position.y + 0.5) / n, n, subtexel_bits);
   const auto at = [&](int px, int py) {
-    const Imath::V2f pixel = Imf::CubeMap::pixelPosition(face, data_window(n), Imath::V2f(
-        static_cast<float>(px), static_cast<float>(py)));
-    return static_cast<double>(values[static_cast<size_t>(pixel.y) * n + static_cast<size_t>(pixel.x)]);
+    const Imath::V2f pixel = Imf::CubeMap::pixelPosition(
+        face, data_window(n), Imath::V2f(static_cast<float>(px), static_cast<float>(py)));
+    return static_cast<double>(
+        values[static_cast<size_t>(pixel.y) * n + static_cast<size_t>(pixel.x)]);
   };
   const double bottom = at(x.first, y.first) * (1 - x.weight) + at(x.second, y.first) * x.weight;
   const double top = at(x.first, y.second) * (1 - x.weight) + at(x.second, y.second) * x.weight;
@@ -76,8 +79,9 @@ ExrTable atan2cube_to_exr(const Atan2Cube& cube) {
   a.kind = "atan2cube";
   a.dims = std::to_string(cube.n) + "x" + std::to_string(cube.n) + "x6";
   a.param = "direction";
-  a.param_mapping = "value = atan2(y, x)/(2 pi) + 1/2 for the direction through the texel "
-                    "centre (OpenEXR CubeMap convention, faces +X,-X,+Y,-Y,+Z,-Z)";
+  a.param_mapping =
+      "value = atan2(y, x)/(2 pi) + 1/2 for the direction through the texel "
+      "centre (OpenEXR CubeMap convention, faces +X,-X,+Y,-Y,+Z,-Z)";
   a.light = "none";
   a.sampling = "cube map: bilinear within the face, clamp-to-edge, 8-bit sub-texel weights";
   a.generator = generator_string();
@@ -99,8 +103,8 @@ Atan2Cube atan2cube_from_exr(const ExrTable& image, const std::string& source) {
   }
   if (image.width != n1 || image.height != 6 * n1) {
     throw InputError(source + ": image is " + std::to_string(image.width) + "x" +
-                     std::to_string(image.height) + " but wedge.dims needs " +
-                     std::to_string(n1) + "x" + std::to_string(6 * n1));
+                     std::to_string(image.height) + " but wedge.dims needs " + std::to_string(n1) +
+                     "x" + std::to_string(6 * n1));
   }
   cube.n = n1;
   cube.storage = image.storage;

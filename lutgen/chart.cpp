@@ -33,7 +33,8 @@ double ns_per_item(size_t count, const Body& body) {
     const auto start = std::chrono::steady_clock::now();
     body();
     const auto stop = std::chrono::steady_clock::now();
-    best = std::min(best, std::chrono::duration<double, std::nano>(stop - start).count() / static_cast<double>(count));
+    best = std::min(best, std::chrono::duration<double, std::nano>(stop - start).count() /
+                              static_cast<double>(count));
   }
   return best;
 }
@@ -47,10 +48,10 @@ std::string error_vs_bytes(const ChartOptions& options, Progress& progress) {
   csv << "kind,param,n,bytes,max_error,rms_error\n";
   for (const std::string& name : sphere3d_parameterization_names()) {
     for (int n : {8, 12, 16, 24, 32, 48, 64}) {
-      const VerifyReport report =
-          verify_sphere3d(bake_sphere3d(sphere3d_parameterization(name), {n, n, n}, PixelStorage::half), verify);
-      csv << "sphere3d," << name << "," << n << "," << report.bytes << "," << number(report.max_error()) << ","
-          << number(report.random.rms) << "\n";
+      const VerifyReport report = verify_sphere3d(
+          bake_sphere3d(sphere3d_parameterization(name), {n, n, n}, PixelStorage::half), verify);
+      csv << "sphere3d," << name << "," << n << "," << report.bytes << ","
+          << number(report.max_error()) << "," << number(report.random.rms) << "\n";
       progress.advance();
     }
   }
@@ -107,10 +108,10 @@ std::string error_vs_cost(const ChartOptions&, Progress& progress) {
   };
   bake_into("3D table thesis 32^3",
             bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
-  bake_into("3D table angle-sorted 32^3",
-            bake_sphere3d(sphere3d_parameterization("angle-sorted"), {32, 32, 32}, PixelStorage::half));
-  bake_into("3D table angle-sorted 16^3",
-            bake_sphere3d(sphere3d_parameterization("angle-sorted"), {16, 16, 16}, PixelStorage::half));
+  bake_into("3D table angle-sorted 32^3", bake_sphere3d(sphere3d_parameterization("angle-sorted"),
+                                                        {32, 32, 32}, PixelStorage::half));
+  bake_into("3D table angle-sorted 16^3", bake_sphere3d(sphere3d_parameterization("angle-sorted"),
+                                                        {16, 16, 16}, PixelStorage::half));
   bake_into("4D table disk 32^4", bake_ama4d(DiskLight(), 32, PixelStorage::half));
   const DiskLight disk;
   std::vector<double> exact(count);
@@ -128,7 +129,8 @@ std::string error_vs_cost(const ChartOptions&, Progress& progress) {
       max = std::max(max, e);
       sum += e * e;
     }
-    csv << label << "," << number(ns) << "," << number(max) << "," << number(std::sqrt(sum / static_cast<double>(count))) << "\n";
+    csv << label << "," << number(ns) << "," << number(max) << ","
+        << number(std::sqrt(sum / static_cast<double>(count))) << "\n";
     progress.advance();
   }
   return csv.str();
@@ -146,10 +148,12 @@ set grid
 set format y '10^{%L}'
 set offsets 0, graph 0.12, 0, 0
 set xrange [0:*]
-)") + "set xlabel '" + xlabel + "'\nset ylabel '" + ylabel + "'\nset title '" + title +
+)") + "set xlabel '" +
+         xlabel + "'\nset ylabel '" + ylabel + "'\nset title '" + title +
          "'\nf = '%s'\nplot f u 2:3 w p pt 7 ps 2 lc rgb '#1f77b4' t '" + first +
          "', \\\n  f u 2:4 w p pt 6 ps 2 lc rgb '#d62728' t '" + second +
-         "', \\\n  f u 2:3:(stringcolumn(1)) w labels left rotate by 25 offset 0.8,0.6 font ',8' notitle\n";
+         "', \\\n  f u 2:3:(stringcolumn(1)) w labels left rotate by 25 offset 0.8,0.6 font ',8' "
+         "notitle\n";
 }
 
 // ---- method error against cost -----------------------------------------------------------
@@ -166,9 +170,10 @@ std::string method_error_vs_cost(const ChartOptions& options, Progress& progress
     set.methods.emplace_back(Projection::common_plane, *set.terms.back());
     set.methods.emplace_back(Projection::thesis, *set.terms.back());
   };
-  add_table("sphere3d-thesis-32", bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
-  add_table("sphere3d-angle-sorted-32",
-            bake_sphere3d(sphere3d_parameterization("angle-sorted"), {32, 32, 32}, PixelStorage::half));
+  add_table("sphere3d-thesis-32",
+            bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
+  add_table("sphere3d-angle-sorted-32", bake_sphere3d(sphere3d_parameterization("angle-sorted"),
+                                                      {32, 32, 32}, PixelStorage::half));
   add_table("ama4d-disk-32", bake_ama4d(DiskLight(), 32, PixelStorage::half));
   const CompareResult result = run_compare(scene, set.methods, options.strata);
   std::ostringstream csv;
@@ -176,15 +181,16 @@ std::string method_error_vs_cost(const ChartOptions& options, Progress& progress
   for (size_t m = 0; m < set.methods.size(); ++m) {
     std::vector<double> values(scene.receivers.size());
     const double ns = ns_per_item(scene.receivers.size(), [&] {
-      for (size_t i = 0; i < values.size(); ++i) values[i] = set.methods[m].visible_fraction(scene, scene.receivers[i]);
+      for (size_t i = 0; i < values.size(); ++i)
+        values[i] = set.methods[m].visible_fraction(scene, scene.receivers[i]);
     });
-    csv << result.errors[m].name << "," << number(ns) << "," << number(result.errors[m].penumbra.rms) << ","
-        << number(result.errors[m].penumbra.max) << "\n";
+    csv << result.errors[m].name << "," << number(ns) << ","
+        << number(result.errors[m].penumbra.rms) << "," << number(result.errors[m].penumbra.max)
+        << "\n";
     progress.advance();
   }
   return csv.str();
 }
-
 
 std::string fill(const std::string& pattern, const fs::path& csv) {
   std::string script = pattern;
@@ -205,15 +211,17 @@ nlohmann::json write_charts(const ChartOptions& options) {
   } charts[] = {
       {"error_vs_bytes", error_vs_bytes, kBytesScript},
       {"error_vs_cost", error_vs_cost,
-       cost_scatter_script("CPU cost per edge term (ns, single thread, includes the line set-up)",
-                           "abs error against the closed form",
-                           "Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)",
-                           "max error", "rms error")},
+       cost_scatter_script(
+           "CPU cost per edge term (ns, single thread, includes the line set-up)",
+           "abs error against the closed form",
+           "Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)", "max error",
+           "rms error")},
       {"method_error_vs_cost", method_error_vs_cost,
-       cost_scatter_script("CPU cost per receiver point (ns, single thread)",
-                           "visible-fraction error against ray-traced truth (penumbra)",
-                           "Shadow methods on a square occluder: error against cost (filled: RMS, open: max)",
-                           "penumbra rms", "penumbra max")}};
+       cost_scatter_script(
+           "CPU cost per receiver point (ns, single thread)",
+           "visible-fraction error against ray-traced truth (penumbra)",
+           "Shadow methods on a square occluder: error against cost (filled: RMS, open: max)",
+           "penumbra rms", "penumbra max")}};
   for (const auto& chart : charts) {
     const fs::path csv = options.output / (std::string(chart.stem) + ".csv");
     const fs::path png = options.output / (std::string(chart.stem) + ".png");

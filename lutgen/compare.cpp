@@ -23,7 +23,9 @@ ErrorStats errors_over(const CompareResult& result, const std::vector<double>& v
                        const std::vector<size_t>& indices) {
   return measure_errors(
       indices.size(),
-      [&](size_t i) { return ProbeResult{values[indices[i]], result.truth[indices[i]].visible}; },
+      [&](size_t i) {
+        return ProbeResult{values[indices[i]], result.truth[indices[i]].visible};
+      },
       [&](size_t i) { return describe_point(result.points[indices[i]]); });
 }
 
@@ -43,7 +45,8 @@ MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files
   return set;
 }
 
-CompareResult run_compare(const Scene& scene, const std::vector<ShadowMethod>& methods, int strata) {
+CompareResult run_compare(const Scene& scene, const std::vector<ShadowMethod>& methods,
+                          int strata) {
   CompareResult result;
   result.points = scene.receivers;
   result.samples_per_point = strata * strata;
@@ -76,7 +79,8 @@ CompareResult run_compare(const Scene& scene, const std::vector<ShadowMethod>& m
     }
   }
   result.penumbra_points = penumbra.size();
-  result.mean_truth_stderr = penumbra.empty() ? 0.0 : stderr_sum / static_cast<double>(penumbra.size());
+  result.mean_truth_stderr =
+      penumbra.empty() ? 0.0 : stderr_sum / static_cast<double>(penumbra.size());
   for (size_t m = 0; m < methods.size(); ++m) {
     result.errors.push_back({result.method_names[m], errors_over(result, result.values[m], all),
                              errors_over(result, result.values[m], penumbra)});
@@ -107,7 +111,8 @@ std::string CompareResult::csv() const {
 nlohmann::json CompareResult::to_json() const {
   nlohmann::json methods = nlohmann::json::array();
   for (const MethodErrors& e : errors) {
-    methods.push_back({{"name", e.name}, {"all", e.all.to_json()}, {"penumbra", e.penumbra.to_json()}});
+    methods.push_back(
+        {{"name", e.name}, {"all", e.all.to_json()}, {"penumbra", e.penumbra.to_json()}});
   }
   return {{"points", points.size()},
           {"penumbraPoints", penumbra_points},

@@ -21,7 +21,8 @@ Polygon2 clip(const Polygon2& polygon, const HalfPlane& plane) {
 
 double signed_area(const Polygon2& polygon) {
   double twice = 0;
-  for (size_t i = 0, n = polygon.size(); i < n; ++i) twice += cross(polygon[i], polygon[(i + 1) % n]);
+  for (size_t i = 0, n = polygon.size(); i < n; ++i)
+    twice += cross(polygon[i], polygon[(i + 1) % n]);
   return 0.5 * twice;
 }
 

@@ -12,9 +12,9 @@ namespace wedge {
 
 /// The line through A and B, seen from O at the origin.
 struct EdgeLine {
-  double d0 = 0;           ///< distance from O to the line, >= 0
-  double a = 0, b = 0;     ///< positions of A and B along the line, from F
-  glm::dvec2 foot{0, 0};   ///< F, the foot of the perpendicular from O
+  double d0 = 0;               ///< distance from O to the line, >= 0
+  double a = 0, b = 0;         ///< positions of A and B along the line, from F
+  glm::dvec2 foot{0, 0};       ///< F, the foot of the perpendicular from O
   glm::dvec2 direction{1, 0};  ///< unit direction from A towards B
 };
 

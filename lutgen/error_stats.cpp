@@ -13,8 +13,8 @@ nlohmann::json ErrorStats::to_json() const {
           {"worst", {{"at", worst_at}, {"table", worst_table}, {"exact", worst_exact}}}};
 }
 
-ErrorStats reduce_errors(const std::vector<ProbeResult>& results,
-                         const std::vector<double>& errors, size_t& worst_index) {
+ErrorStats reduce_errors(const std::vector<ProbeResult>& results, const std::vector<double>& errors,
+                         size_t& worst_index) {
   ErrorStats stats;
   stats.count = errors.size();
   if (errors.empty()) return stats;
@@ -31,9 +31,11 @@ ErrorStats reduce_errors(const std::vector<ProbeResult>& results,
   }
   stats.rms = std::sqrt(sum_squares / static_cast<double>(errors.size()));
   std::vector<double> sorted = errors;
-  const size_t rank = std::min(sorted.size() - 1,
-                               static_cast<size_t>(std::ceil(0.999 * static_cast<double>(sorted.size()))) - 1);
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(rank), sorted.end());
+  const size_t rank =
+      std::min(sorted.size() - 1,
+               static_cast<size_t>(std::ceil(0.999 * static_cast<double>(sorted.size()))) - 1);
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(rank),
+                   sorted.end());
   stats.p999 = sorted[rank];
   stats.worst_table = results[worst_index].table;
   stats.worst_exact = results[worst_index].exact;

@@ -13,10 +13,10 @@ struct ErrorStats {
   size_t count = 0;
   double max = 0;
   double rms = 0;
-  double p999 = 0;          ///< 99.9th percentile of the absolute error
-  std::string worst_at;     ///< the worst probe's coordinates, in words
-  double worst_table = 0;   ///< the table's value there
-  double worst_exact = 0;   ///< the closed form's value there
+  double p999 = 0;         ///< 99.9th percentile of the absolute error
+  std::string worst_at;    ///< the worst probe's coordinates, in words
+  double worst_table = 0;  ///< the table's value there
+  double worst_exact = 0;  ///< the closed form's value there
 
   /// {"count", "max", "rms", "p99.9", "worst": {"at", "table", "exact"}}.
   nlohmann::json to_json() const;
@@ -34,8 +34,8 @@ template <typename Evaluate, typename Describe>
 ErrorStats measure_errors(size_t count, const Evaluate& evaluate, const Describe& describe);
 
 /// The reduction step of measure_errors, exposed for reuse and testing.
-ErrorStats reduce_errors(const std::vector<ProbeResult>& results,
-                         const std::vector<double>& errors, size_t& worst_index);
+ErrorStats reduce_errors(const std::vector<ProbeResult>& results, const std::vector<double>& errors,
+                         size_t& worst_index);
 
 }  // namespace wedge
 

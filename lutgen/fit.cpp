@@ -7,8 +7,8 @@ namespace {
 // Sizes tried in order; error falls roughly monotonically along it.
 std::vector<int> size_ladder(int largest) {
   std::vector<int> sizes;
-  for (int n : {2, 3, 4, 5, 6, 8, 10, 12, 14, 16, 20, 24, 28, 32, 40, 48, 56, 64, 80, 96, 112, 128,
-                160, 192, 224, 256, 320, 384, 448, 512}) {
+  for (int n : {2,  3,  4,  5,  6,  8,   10,  12,  14,  16,  20,  24,  28,  32,  40,
+                48, 56, 64, 80, 96, 112, 128, 160, 192, 224, 256, 320, 384, 448, 512}) {
     if (n <= largest) sizes.push_back(n);
   }
   return sizes;
@@ -19,7 +19,8 @@ struct SphereTrial {
   VerifyReport report;
 };
 
-SphereTrial try_sphere(const Sphere3dParameterization& param, Sphere3dDims dims, const FitOptions& options) {
+SphereTrial try_sphere(const Sphere3dParameterization& param, Sphere3dDims dims,
+                       const FitOptions& options) {
   Sphere3dTable table = bake_sphere3d(param, dims, options.storage);
   VerifyReport report = verify_sphere3d(table, options.verify);
   return {std::move(table), std::move(report)};
@@ -28,9 +29,12 @@ SphereTrial try_sphere(const Sphere3dParameterization& param, Sphere3dDims dims,
 }  // namespace
 
 nlohmann::json FitCandidate::to_json() const {
-  return {{"kind", kind},       {"param", param},
-          {"met", met},         {"dims", dims},
-          {"bytes", bytes},     {"maxAbsError", report.max_error()},
+  return {{"kind", kind},
+          {"param", param},
+          {"met", met},
+          {"dims", dims},
+          {"bytes", bytes},
+          {"maxAbsError", report.max_error()},
           {"rmsError", report.random.rms}};
 }
 

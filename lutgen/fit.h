@@ -29,8 +29,8 @@ struct FitCandidate {
   bool met = false;   ///< false when even the largest size misses the target
   std::string dims;
   size_t bytes = 0;
-  VerifyReport report;                       ///< of the chosen (or the largest tried) table
-  std::optional<Sphere3dTable> sphere;       ///< the chosen table, when met
+  VerifyReport report;                  ///< of the chosen (or the largest tried) table
+  std::optional<Sphere3dTable> sphere;  ///< the chosen table, when met
   std::optional<Ama4dTable> ama;
 
   /// {"kind", "param", "met", "dims", "bytes", "maxAbsError", "rmsError"}.

@@ -13,8 +13,8 @@ namespace wedge {
 
 /// A visible fraction estimate.
 struct VisibilityEstimate {
-  double visible = 1;          ///< in [0, 1]
-  double standard_error = 0;   ///< sqrt(v (1 - v) / N), the binomial bound
+  double visible = 1;         ///< in [0, 1]
+  double standard_error = 0;  ///< sqrt(v (1 - v) / N), the binomial bound
   int samples = 0;
 };
 

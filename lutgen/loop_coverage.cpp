@@ -72,9 +72,8 @@ double loop_coverage(const Polygon2& loop, const EdgeTermFunction& edge_term) {
 }
 
 double exact_loop_coverage(const Polygon2& loop, const LightShape& shape) {
-  return loop_coverage(loop, [&](size_t, glm::dvec2 a, glm::dvec2 b) {
-    return perturbed_edge_term(shape, a, b);
-  });
+  return loop_coverage(
+      loop, [&](size_t, glm::dvec2 a, glm::dvec2 b) { return perturbed_edge_term(shape, a, b); });
 }
 
 }  // namespace wedge

@@ -15,13 +15,15 @@ namespace {
 // Moving O by delta changes the covered fraction of the unit disk by at most 2 delta / pi
 // (1.6e-4 here), while delta stays far above float rounding of light-frame coordinates.
 constexpr double kTieBreakDelta = 1.0 / (1 << 12);
-const glm::dvec2 kTieBreakOffset(kTieBreakDelta, kTieBreakDelta * kTieBreakDelta);
+const glm::dvec2 kTieBreakOffset(kTieBreakDelta, kTieBreakDelta* kTieBreakDelta);
 
 class ExactEdgeTerm final : public EdgeTerm {
  public:
   std::string name() const override { return "exact"; }
   bool needs_tie_break() const override { return false; }
-  double evaluate(glm::dvec2 a, glm::dvec2 b) const override { return perturbed_edge_term(disk_, a, b); }
+  double evaluate(glm::dvec2 a, glm::dvec2 b) const override {
+    return perturbed_edge_term(disk_, a, b);
+  }
 
  private:
   DiskLight disk_;
@@ -45,7 +47,8 @@ class AluEdgeTerm final : public EdgeTerm {
 
 class TableEdgeTerm final : public EdgeTerm {
  public:
-  TableEdgeTerm(LoadedTable table, std::string name) : table_(std::move(table)), name_(std::move(name)) {}
+  TableEdgeTerm(LoadedTable table, std::string name)
+      : table_(std::move(table)), name_(std::move(name)) {}
   std::string name() const override { return name_; }
   double evaluate(glm::dvec2 a, glm::dvec2 b) const override {
     if (a == b) return 0.0;
@@ -76,7 +79,8 @@ std::unique_ptr<EdgeTerm> make_table_edge_term(LoadedTable table, std::string na
   const bool sphere = std::holds_alternative<Sphere3dTable>(table.table);
   const auto* ama = std::get_if<Ama4dTable>(&table.table);
   if (!sphere && !(ama && ama->light == "disk")) {
-    throw InputError(table.file.string() + ": attribute wedge.kind/wedge.light: compare needs a "
+    throw InputError(table.file.string() +
+                     ": attribute wedge.kind/wedge.light: compare needs a "
                      "sphere-light table (sphere3d, or ama4d with light disk), found " +
                      table.image.attributes.kind + " with light " + table.image.attributes.light);
   }
@@ -108,7 +112,8 @@ double ShadowMethod::visible_fraction(const Scene& scene, glm::dvec3 receiver) c
   // sees the same shift as a moved light centre.
   const bool tie_break = projection_ == Projection::thesis || edge_term_.needs_tie_break();
   SphereLight light = scene.light;
-  if (tie_break) light.center += frame->rho * (kTieBreakOffset.x * frame->u + kTieBreakOffset.y * frame->v);
+  if (tie_break)
+    light.center += frame->rho * (kTieBreakOffset.x * frame->u + kTieBreakOffset.y * frame->v);
   const auto add_loop = [&](const Loop3& loop) {
     const Loop3 clipped = clip_in_front(*frame, loop);
     if (clipped.size() < 3) return;
@@ -117,9 +122,8 @@ double ShadowMethod::visible_fraction(const Scene& scene, glm::dvec3 receiver) c
       for (glm::dvec2& vertex : projected) vertex -= kTieBreakOffset;
     }
     if (projection_ == Projection::common_plane) {
-      coverage += loop_coverage(projected, [&](size_t, glm::dvec2 a, glm::dvec2 b) {
-        return edge_term_.evaluate(a, b);
-      });
+      coverage += loop_coverage(
+          projected, [&](size_t, glm::dvec2 a, glm::dvec2 b) { return edge_term_.evaluate(a, b); });
     } else {
       coverage += loop_coverage(projected, [&](size_t i, glm::dvec2, glm::dvec2) {
         const ThesisEdge edge =

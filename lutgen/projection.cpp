@@ -16,7 +16,7 @@ std::optional<CommonPlaneFrame> common_plane_frame(glm::dvec3 p, const SphereLig
   frame.w = to_light / distance;
   // Any orthonormal (u, v) works: the disk's coverage is rotation invariant. Pick the
   // axis least aligned with w for a well-conditioned cross product.
-  const glm::dvec3 a = std::abs(frame.w.x) < 0.6 ? glm::dvec3(1, 0, 0)
+  const glm::dvec3 a = std::abs(frame.w.x) < 0.6   ? glm::dvec3(1, 0, 0)
                        : std::abs(frame.w.y) < 0.6 ? glm::dvec3(0, 1, 0)
                                                    : glm::dvec3(0, 0, 1);
   frame.u = glm::normalize(glm::cross(a, frame.w));
@@ -49,7 +49,8 @@ Polygon2 project_to_common_plane(const CommonPlaneFrame& frame, const Loop3& cli
     const glm::dvec3 ray = q - frame.fragment;
     const glm::dvec3 on_plane = ray * (frame.distance / glm::dot(ray, frame.w));
     const glm::dvec3 offset = on_plane - (frame.center - frame.fragment);
-    result.emplace_back(glm::dot(offset, frame.u) / frame.rho, glm::dot(offset, frame.v) / frame.rho);
+    result.emplace_back(glm::dot(offset, frame.u) / frame.rho,
+                        glm::dot(offset, frame.v) / frame.rho);
   }
   return result;
 }

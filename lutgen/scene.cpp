@@ -15,23 +15,26 @@ namespace {
 using nlohmann::json;
 
 // Reports a malformed value at `pointer` (a JSON pointer such as /loops/2/1).
-[[noreturn]] void fail(const std::string& source, const std::string& pointer, const std::string& expected,
-                       const json& found) {
+[[noreturn]] void fail(const std::string& source, const std::string& pointer,
+                       const std::string& expected, const json& found) {
   std::string shown = found.dump();
   if (shown.size() > 60) shown = shown.substr(0, 57) + "...";
   throw InputError(source + ": " + (pointer.empty() ? "/" : pointer) + ": expected " + expected +
                    ", found " + shown);
 }
 
-const json& member(const json& object, const char* key, const std::string& source, const std::string& pointer) {
+const json& member(const json& object, const char* key, const std::string& source,
+                   const std::string& pointer) {
   if (!object.is_object()) fail(source, pointer, "an object", object);
   const auto it = object.find(key);
-  if (it == object.end()) fail(source, pointer + "/" + key, std::string("member \"") + key + "\"", json());
+  if (it == object.end())
+    fail(source, pointer + "/" + key, std::string("member \"") + key + "\"", json());
   return *it;
 }
 
 double number(const json& value, const std::string& source, const std::string& pointer) {
-  if (!value.is_number() || !std::isfinite(value.get<double>())) fail(source, pointer, "a finite number", value);
+  if (!value.is_number() || !std::isfinite(value.get<double>()))
+    fail(source, pointer, "a finite number", value);
   return value.get<double>();
 }
 
@@ -41,7 +44,8 @@ std::vector<double> numbers(const json& value, size_t count, const std::string& 
     fail(source, pointer, "an array of " + std::to_string(count) + " numbers", value);
   }
   std::vector<double> result;
-  for (size_t i = 0; i < count; ++i) result.push_back(number(value[i], source, pointer + "/" + std::to_string(i)));
+  for (size_t i = 0; i < count; ++i)
+    result.push_back(number(value[i], source, pointer + "/" + std::to_string(i)));
   return result;
 }
 
@@ -56,7 +60,8 @@ std::vector<glm::dvec3> grid(const json& spec, const std::string& source) {
   const std::vector<double> lo = numbers(member(spec, "min", source, at), 2, source, at + "/min");
   const std::vector<double> hi = numbers(member(spec, "max", source, at), 2, source, at + "/max");
   const json& n_value = member(spec, "n", source, at);
-  if (!n_value.is_number_integer() || n_value.get<long long>() < 1 || n_value.get<long long>() > 4096) {
+  if (!n_value.is_number_integer() || n_value.get<long long>() < 1 ||
+      n_value.get<long long>() > 4096) {
     fail(source, at + "/n", "an integer from 1 to 4096", n_value);
   }
   const int n = n_value.get<int>();
@@ -71,26 +76,30 @@ std::vector<glm::dvec3> grid(const json& spec, const std::string& source) {
   return points;
 }
 
-void add_meshes(const json& meshes, const std::string& source, const std::filesystem::path& base_folder,
-                Scene& scene) {
+void add_meshes(const json& meshes, const std::string& source,
+                const std::filesystem::path& base_folder, Scene& scene) {
   if (!meshes.is_array()) fail(source, "/meshes", "an array of {\"file\": ...}", meshes);
   for (size_t m = 0; m < meshes.size(); ++m) {
     const std::string at = "/meshes/" + std::to_string(m);
     const json& file = member(meshes[m], "file", source, at);
     if (!file.is_string()) fail(source, at + "/file", "a file name", file);
-    const double scale = meshes[m].contains("scale") ? number(meshes[m]["scale"], source, at + "/scale") : 1.0;
-    const glm::dvec3 translate =
-        meshes[m].contains("translate") ? point(meshes[m]["translate"], source, at + "/translate") : glm::dvec3(0.0);
+    const double scale =
+        meshes[m].contains("scale") ? number(meshes[m]["scale"], source, at + "/scale") : 1.0;
+    const glm::dvec3 translate = meshes[m].contains("translate")
+                                     ? point(meshes[m]["translate"], source, at + "/translate")
+                                     : glm::dvec3(0.0);
     const TriangleMesh mesh = load_triangle_mesh(base_folder / file.get<std::string>());
     if (const size_t open = mesh.boundary_edges()) {
-      throw InputError(source + ": " + at + ": mesh " + file.get<std::string>() + " is not closed (" +
-                       std::to_string(open) + " boundary edges); give open occluders as loops");
+      throw InputError(source + ": " + at + ": mesh " + file.get<std::string>() +
+                       " is not closed (" + std::to_string(open) +
+                       " boundary edges); give open occluders as loops");
     }
     const auto place = [&](std::uint32_t index) {
       const auto& p = mesh.positions[index];
       return glm::dvec3(p[0], p[1], p[2]) * scale + translate;
     };
-    for (const auto& t : mesh.triangles) scene.mesh_triangles.push_back({place(t[0]), place(t[1]), place(t[2])});
+    for (const auto& t : mesh.triangles)
+      scene.mesh_triangles.push_back({place(t[0]), place(t[1]), place(t[2])});
   }
 }
 
@@ -102,13 +111,15 @@ Scene parse_scene(const std::string& json_text, const std::string& source,
   try {
     document = json::parse(json_text);
   } catch (const json::parse_error& error) {
-    throw InputError(source + ": byte " + std::to_string(error.byte) + ": not valid JSON: " + error.what());
+    throw InputError(source + ": byte " + std::to_string(error.byte) +
+                     ": not valid JSON: " + error.what());
   }
   Scene scene;
   const json& light = member(document, "light", source, "");
   scene.light.center = point(member(light, "center", source, "/light"), source, "/light/center");
   scene.light.radius = number(member(light, "radius", source, "/light"), source, "/light/radius");
-  if (!(scene.light.radius > 0)) fail(source, "/light/radius", "a positive radius (metres)", light["radius"]);
+  if (!(scene.light.radius > 0))
+    fail(source, "/light/radius", "a positive radius (metres)", light["radius"]);
 
   if (document.contains("meshes")) add_meshes(document["meshes"], source, base_folder, scene);
   const json& loops = member(document, "loops", source, "");
@@ -117,9 +128,11 @@ Scene parse_scene(const std::string& json_text, const std::string& source,
   }
   for (size_t l = 0; l < loops.size(); ++l) {
     const std::string at = "/loops/" + std::to_string(l);
-    if (!loops[l].is_array() || loops[l].size() < 3) fail(source, at, "a loop of at least 3 [x, y, z] points", loops[l]);
+    if (!loops[l].is_array() || loops[l].size() < 3)
+      fail(source, at, "a loop of at least 3 [x, y, z] points", loops[l]);
     Loop3 loop;
-    for (size_t v = 0; v < loops[l].size(); ++v) loop.push_back(point(loops[l][v], source, at + "/" + std::to_string(v)));
+    for (size_t v = 0; v < loops[l].size(); ++v)
+      loop.push_back(point(loops[l][v], source, at + "/" + std::to_string(v)));
     scene.loops.push_back(std::move(loop));
   }
 
@@ -128,7 +141,8 @@ Scene parse_scene(const std::string& json_text, const std::string& source,
     scene.receivers = grid(receivers["grid"], source);
   } else if (receivers.is_object() && receivers.contains("points")) {
     const json& points = receivers["points"];
-    if (!points.is_array() || points.empty()) fail(source, "/receivers/points", "a non-empty array of points", points);
+    if (!points.is_array() || points.empty())
+      fail(source, "/receivers/points", "a non-empty array of points", points);
     for (size_t i = 0; i < points.size(); ++i) {
       scene.receivers.push_back(point(points[i], source, "/receivers/points/" + std::to_string(i)));
     }
@@ -143,7 +157,8 @@ Scene load_scene(const std::filesystem::path& file) {
   if (!in) throw InputError(file.string() + ": cannot open scene file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scene(text.str(), file.string(), file.parent_path().empty() ? "." : file.parent_path());
+  return parse_scene(text.str(), file.string(),
+                     file.parent_path().empty() ? "." : file.parent_path());
 }
 
 }  // namespace wedge

@@ -20,7 +20,7 @@ struct Scene {
   SphereLight light;
   std::vector<Loop3> loops;
   std::vector<Triangle> mesh_triangles;  ///< closed meshes, outward-facing winding
-  std::vector<glm::dvec3> receivers;  ///< grid order: x varies slowest
+  std::vector<glm::dvec3> receivers;     ///< grid order: x varies slowest
 };
 
 /// Parses a scene from JSON text; `source` names it in errors, which give the JSON

@@ -75,8 +75,10 @@ ExrTable sphere3d_to_exr(const Sphere3dTable& table) {
   a.param = table.param->name();
   a.param_mapping = table.param->mapping();
   a.light = "disk";
-  a.sampling = "trilinear, clamp-to-edge, texel centres at (i+0.5)/N, 8-bit sub-texel weights; channel same when "
-               "both endpoints lie on the same side of F, else diff; only |d0| < 1";
+  a.sampling =
+      "trilinear, clamp-to-edge, texel centres at (i+0.5)/N, 8-bit sub-texel weights; channel same "
+      "when "
+      "both endpoints lie on the same side of F, else diff; only |d0| < 1";
   a.generator = generator_string();
   return image;
 }
@@ -86,9 +88,10 @@ Sphere3dTable sphere3d_from_exr(const ExrTable& image, const std::string& source
   Sphere3dDims& dims = table.dims;
   char x1 = 0, x2 = 0;
   std::istringstream in(image.attributes.dims);
-  if (!(in >> dims.n0 >> x1 >> dims.n1 >> x2 >> dims.n2) || x1 != 'x' || x2 != 'x' ||
-      dims.n0 < 2 || dims.n1 < 2 || dims.n2 < 2 || !in.eof()) {
-    throw InputError(source + ": attribute wedge.dims: expected N0xN1xN2 with each N >= 2, found '" +
+  if (!(in >> dims.n0 >> x1 >> dims.n1 >> x2 >> dims.n2) || x1 != 'x' || x2 != 'x' || dims.n0 < 2 ||
+      dims.n1 < 2 || dims.n2 < 2 || !in.eof()) {
+    throw InputError(source +
+                     ": attribute wedge.dims: expected N0xN1xN2 with each N >= 2, found '" +
                      image.attributes.dims + "'");
   }
   if (image.width != dims.n0 || image.height != dims.n1 * dims.n2) {
@@ -99,7 +102,8 @@ Sphere3dTable sphere3d_from_exr(const ExrTable& image, const std::string& source
   try {
     table.param = &sphere3d_parameterization(image.attributes.param);
   } catch (const UsageError&) {
-    throw InputError(source + ": attribute wedge.param: expected thesis, angle or angle-sorted, found '" +
+    throw InputError(source +
+                     ": attribute wedge.param: expected thesis, angle or angle-sorted, found '" +
                      image.attributes.param + "'");
   }
   table.storage = image.storage;

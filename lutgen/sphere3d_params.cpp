@@ -103,7 +103,9 @@ class SortedAngleParameterization final : public Sphere3dParameterization {
 
  private:
   static double node(double s, int n) { return (0.5 + (n - 1) * s) / n; }
-  static double node_value(int index, int n) { return n > 1 ? static_cast<double>(index) / (n - 1) : 0.0; }
+  static double node_value(int index, int n) {
+    return n > 1 ? static_cast<double>(index) / (n - 1) : 0.0;
+  }
 };
 
 const ThesisParameterization kThesis;

@@ -7,8 +7,10 @@ namespace wedge {
 
 namespace {
 
-VerifyReport verify_any(const AnyTable& table, const LightShape* shape, const VerifyOptions& options) {
-  if (const auto* sphere = std::get_if<Sphere3dTable>(&table)) return verify_sphere3d(*sphere, options);
+VerifyReport verify_any(const AnyTable& table, const LightShape* shape,
+                        const VerifyOptions& options) {
+  if (const auto* sphere = std::get_if<Sphere3dTable>(&table))
+    return verify_sphere3d(*sphere, options);
   if (const auto* ama = std::get_if<Ama4dTable>(&table)) return verify_ama4d(*ama, *shape, options);
   return verify_atan2cube(std::get<Atan2Cube>(table), options);
 }
@@ -29,8 +31,8 @@ LoadedTable load_table(const std::filesystem::path& file) {
   return loaded;
 }
 
-std::unique_ptr<LightShape> light_shape_for(const LoadedTable& loaded,
-                                            const std::optional<std::filesystem::path>& texture_override) {
+std::unique_ptr<LightShape> light_shape_for(
+    const LoadedTable& loaded, const std::optional<std::filesystem::path>& texture_override) {
   const auto& ama = std::get<Ama4dTable>(loaded.table);
   if (ama.light != "textured") return make_light_shape(ama.light, nullptr);
   std::filesystem::path texture_file;
@@ -43,7 +45,8 @@ std::unique_ptr<LightShape> light_shape_for(const LoadedTable& loaded,
   }
   if (!std::filesystem::exists(texture_file)) {
     throw InputError(loaded.file.string() + ": textured table needs its texture '" +
-                     ama.texture_file + "' (looked next to the table and in the working folder; "
+                     ama.texture_file +
+                     "' (looked next to the table and in the working folder; "
                      "pass --texture IMG)");
   }
   const std::string sha = sha256_of_file(texture_file);
@@ -58,12 +61,14 @@ std::unique_ptr<LightShape> light_shape_for(const LoadedTable& loaded,
 VerifyReport verify_loaded(const LoadedTable& loaded, const VerifyOptions& options,
                            const std::optional<std::filesystem::path>& texture_override) {
   std::unique_ptr<LightShape> shape;
-  if (std::holds_alternative<Ama4dTable>(loaded.table)) shape = light_shape_for(loaded, texture_override);
+  if (std::holds_alternative<Ama4dTable>(loaded.table))
+    shape = light_shape_for(loaded, texture_override);
   return verify_any(loaded.table, shape.get(), options);
 }
 
-VerifyReport measure_and_write(const std::filesystem::path& file, ExrTable image, const AnyTable& table,
-                               const LightShape* shape, const VerifyOptions& options) {
+VerifyReport measure_and_write(const std::filesystem::path& file, ExrTable image,
+                               const AnyTable& table, const LightShape* shape,
+                               const VerifyOptions& options) {
   const VerifyReport report = verify_any(table, shape, options);
   image.attributes.max_abs_error = report.max_error();
   image.attributes.rms_error = report.random.rms;

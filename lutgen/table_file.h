@@ -28,8 +28,8 @@ LoadedTable load_table(const std::filesystem::path& file);
 /// texture: `texture_override` if given, else the recorded file name next to the table or
 /// in the working folder,
 /// and its SHA-256 must match the header. Throws InputError otherwise.
-std::unique_ptr<LightShape> light_shape_for(const LoadedTable& loaded,
-                                            const std::optional<std::filesystem::path>& texture_override);
+std::unique_ptr<LightShape> light_shape_for(
+    const LoadedTable& loaded, const std::optional<std::filesystem::path>& texture_override);
 
 /// Verifies any loaded table.
 VerifyReport verify_loaded(const LoadedTable& loaded, const VerifyOptions& options,
@@ -37,7 +37,8 @@ VerifyReport verify_loaded(const LoadedTable& loaded, const VerifyOptions& optio
 
 /// Verifies `table`, records the measured errors in `image`'s header and writes it
 /// atomically. Returns the report.
-VerifyReport measure_and_write(const std::filesystem::path& file, ExrTable image, const AnyTable& table,
-                               const LightShape* shape, const VerifyOptions& options);
+VerifyReport measure_and_write(const std::filesystem::path& file, ExrTable image,
+                               const AnyTable& table, const LightShape* shape,
+                               const VerifyOptions& options);
 
 }  // namespace wedge

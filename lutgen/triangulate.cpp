@@ -15,7 +15,8 @@ glm::dvec3 newell_normal(const Loop3& polygon) {
   for (size_t i = 0, count = polygon.size(); i < count; ++i) {
     const glm::dvec3 p = polygon[i];
     const glm::dvec3 q = polygon[(i + 1) % count];
-    n += glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x), (p.x - q.x) * (p.y + q.y));
+    n +=
+        glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x), (p.x - q.x) * (p.y + q.y));
   }
   return n;
 }

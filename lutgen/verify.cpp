@@ -58,13 +58,23 @@ std::vector<SphereProbe> sphere_random_probes(const VerifyOptions& options) {
 
 std::vector<SphereProbe> sphere_adversarial_probes() {
   std::vector<SphereProbe> probes;
-  const double d0s[] = {0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.01, 0.25, 0.5, 0.9, 0.99, 1 - 1e-6, 1 - 1e-12};
+  const double d0s[] = {0.0,  1e-12, 1e-9, 1e-6, 1e-3,     0.01,
+                        0.25, 0.5,   0.9,  0.99, 1 - 1e-6, 1 - 1e-12};
   for (double d0 : d0s) {
     const double h = std::sqrt(1 - d0 * d0);
     // Endpoint at F (0), on the light's boundary (h, just inside, just outside), at the
     // clamp (1), and at d1/d0 ratios of 0.1, 1, 10: in line with O as d0 -> 0.
-    const double ds[] = {0.0, 1e-9, h * (1 - 1e-9), h, std::min(1.0, h * (1 + 1e-9)), 1.0,
-                         0.1 * d0, d0, std::min(1.0, 10 * d0), 0.37, 0.77};
+    const double ds[] = {0.0,
+                         1e-9,
+                         h * (1 - 1e-9),
+                         h,
+                         std::min(1.0, h * (1 + 1e-9)),
+                         1.0,
+                         0.1 * d0,
+                         d0,
+                         std::min(1.0, 10 * d0),
+                         0.37,
+                         0.77};
     for (double d1 : ds) {
       for (double d2 : ds) {
         for (bool same : {true, false}) {
@@ -104,7 +114,8 @@ ErrorStats measure_edges(const Ama4dTable& table, const LightShape& shape,
       },
       [&](size_t i) {
         const EdgeProbe& p = probes[i];
-        return format("A=(%.9g, %.9g) ", p.a.x, p.a.y, 0) + format("B=(%.9g, %.9g)", p.b.x, p.b.y, 0);
+        return format("A=(%.9g, %.9g) ", p.a.x, p.a.y, 0) +
+               format("B=(%.9g, %.9g)", p.b.x, p.b.y, 0);
       });
 }
 
@@ -129,18 +140,19 @@ std::vector<EdgeProbe> edge_adversarial_probes(const LightShape& shape, std::uin
     // On the boundary: the unit circle, or the square's edge along that direction.
     const glm::dvec2 boundary =
         disk ? direction : direction / std::max(std::abs(direction.x), std::abs(direction.y));
-    probes.push_back({a, a});                         // A = B
-    probes.push_back({boundary, a});                  // an endpoint on the boundary
-    probes.push_back({boundary, -boundary});          // through O, both on the boundary
-    probes.push_back({a, -0.5 * a});                  // through O
-    probes.push_back({a * 1e-9, boundary});           // an endpoint next to O
+    probes.push_back({a, a});                 // A = B
+    probes.push_back({boundary, a});          // an endpoint on the boundary
+    probes.push_back({boundary, -boundary});  // through O, both on the boundary
+    probes.push_back({a, -0.5 * a});          // through O
+    probes.push_back({a * 1e-9, boundary});   // an endpoint next to O
     const glm::dvec2 normal(-direction.y, direction.x);
     for (double d0 : {1e-12, 1e-6, 0.5, 1 - 1e-6, 1 - 1e-12}) {
       // A chord at distance d0 (d0 near 0 and near 1), endpoints where it meets the
       // boundary or inside it.
       const double h = std::sqrt(1 - d0 * d0);
       const glm::dvec2 foot = d0 * normal;
-      probes.push_back({shape.clamp_into(foot - h * direction), shape.clamp_into(foot + h * direction)});
+      probes.push_back(
+          {shape.clamp_into(foot - h * direction), shape.clamp_into(foot + h * direction)});
       probes.push_back({foot, shape.clamp_into(foot + 0.5 * h * direction)});  // endpoint at F
     }
   }
@@ -163,9 +175,12 @@ std::vector<EdgeProbe> edge_singular_probes(const LightShape& shape) {
 ErrorStats measure_directions(const Atan2Cube& cube, const std::vector<glm::dvec3>& directions) {
   return measure_errors(
       directions.size(),
-      [&](size_t i) { return ProbeResult{cube.lookup(directions[i]), atan2cube_exact(directions[i])}; },
       [&](size_t i) {
-        return format("direction=(%.9g, %.9g, %.9g)", directions[i].x, directions[i].y, directions[i].z);
+        return ProbeResult{cube.lookup(directions[i]), atan2cube_exact(directions[i])};
+      },
+      [&](size_t i) {
+        return format("direction=(%.9g, %.9g, %.9g)", directions[i].x, directions[i].y,
+                      directions[i].z);
       });
 }
 
@@ -202,9 +217,10 @@ std::string VerifyReport::to_text() const {
       << " bytes=" << bytes << "\n";
   const auto line = [&](const char* name, const ErrorStats& s) {
     char text[400];
-    std::snprintf(text, sizeof text,
-                  "  %-12s n=%-8zu max=%.3e rms=%.3e p99.9=%.3e  worst at %s (table %.6g, exact %.6g)\n",
-                  name, s.count, s.max, s.rms, s.p999, s.worst_at.c_str(), s.worst_table, s.worst_exact);
+    std::snprintf(
+        text, sizeof text,
+        "  %-12s n=%-8zu max=%.3e rms=%.3e p99.9=%.3e  worst at %s (table %.6g, exact %.6g)\n",
+        name, s.count, s.max, s.rms, s.p999, s.worst_at.c_str(), s.worst_table, s.worst_exact);
     out << text;
   };
   line("random", random);
@@ -244,7 +260,8 @@ VerifyReport verify_ama4d(const Ama4dTable& table, const LightShape& shape,
     p.b = random_in_shape(random, shape);
   }
   report.random = measure_edges(table, shape, probes);
-  report.adversarial = measure_edges(table, shape, edge_adversarial_probes(shape, options.seed + 1));
+  report.adversarial =
+      measure_edges(table, shape, edge_adversarial_probes(shape, options.seed + 1));
   report.singular = measure_edges(table, shape, edge_singular_probes(shape));
   return report;
 }

@@ -25,10 +25,11 @@ fs::path work_dir() {
 }
 
 // Runs lutgen with `arguments`; returns its exit code, stdout+stderr in `output`.
-int lutgen(const std::string& arguments, std::string* output = nullptr, const std::string& prefix = "") {
+int lutgen(const std::string& arguments, std::string* output = nullptr,
+           const std::string& prefix = "") {
   const fs::path log = work_dir() / "last.log";
-  const std::string command =
-      "cd " + work_dir().string() + " && " + prefix + kLutgen.string() + " " + arguments + " > " + log.string() + " 2>&1";
+  const std::string command = "cd " + work_dir().string() + " && " + prefix + kLutgen.string() +
+                              " " + arguments + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   std::ifstream in(log);
   std::stringstream text;
@@ -48,8 +49,11 @@ nlohmann::json read_json(const fs::path& file) { return nlohmann::json::parse(re
 
 TEST(LutgenCli, BakeVerifyAndJsonReport) {
   std::string output;
-  ASSERT_EQ(lutgen("bake sphere3d --param angle-sorted -n 24 -o s.exr --json bake.json", &output), 0) << output;
-  ASSERT_EQ(lutgen("verify s.exr --points 50000 --json verify.json --max-error 0.01", &output), 0) << output;
+  ASSERT_EQ(lutgen("bake sphere3d --param angle-sorted -n 24 -o s.exr --json bake.json", &output),
+            0)
+      << output;
+  ASSERT_EQ(lutgen("verify s.exr --points 50000 --json verify.json --max-error 0.01", &output), 0)
+      << output;
   const nlohmann::json report = read_json(work_dir() / "verify.json");
   EXPECT_EQ(report["kind"], "sphere3d");
   EXPECT_EQ(report["dims"], "24x24x24");
@@ -59,15 +63,15 @@ TEST(LutgenCli, BakeVerifyAndJsonReport) {
   EXPECT_GT(report["categories"]["adversarial"]["count"].get<int>(), 100);
   EXPECT_NE(output.find("worst at"), std::string::npos);
   // The header records the bake's own measurement of the same figure.
-  EXPECT_NEAR(report["headerMaxAbsError"].get<double>(), read_json(work_dir() / "bake.json")["maxAbsError"].get<double>(),
-              1e-6);
+  EXPECT_NEAR(report["headerMaxAbsError"].get<double>(),
+              read_json(work_dir() / "bake.json")["maxAbsError"].get<double>(), 1e-6);
   // A table that falls short exits 3.
   EXPECT_EQ(lutgen("verify s.exr --points 1000 --max-error 1e-9", &output), 3) << output;
 }
 
 TEST(LutgenCli, UsageErrorsExitOne) {
   EXPECT_EQ(lutgen("bake sphere3d --param spiral -o x.exr"), 1);
-  EXPECT_EQ(lutgen("bake sphere3d -n 32"), 1);         // no -o
+  EXPECT_EQ(lutgen("bake sphere3d -n 32"), 1);          // no -o
   EXPECT_EQ(lutgen("bake sphere3d -n 1 -o x.exr"), 1);  // size out of range
   EXPECT_EQ(lutgen("bake ama4d --light textured -o x.exr"), 1);
   EXPECT_EQ(lutgen("frobnicate"), 1);
@@ -83,12 +87,15 @@ TEST(LutgenCli, BadInputExitsTwoAndNamesTheFile) {
   std::ofstream(work_dir() / "empty.exr").close();
   EXPECT_EQ(lutgen("verify empty.exr", &output), 2);
   EXPECT_NE(output.find("empty.exr"), std::string::npos) << output;
-  std::ofstream(work_dir() / "scene.json") << R"({"light": {"center": [0, 0, 4]}, "loops": [], "receivers": {}})";
+  std::ofstream(work_dir() / "scene.json")
+      << R"({"light": {"center": [0, 0, 4]}, "loops": [], "receivers": {}})";
   EXPECT_EQ(lutgen("compare scene.json", &output), 2);
   EXPECT_NE(output.find("/light/radius"), std::string::npos) << output;
   // A rect table has no meaning for a sphere light.
   ASSERT_EQ(lutgen("bake ama4d --light rect -n 4 -o rect.exr"), 0);
-  EXPECT_EQ(lutgen("compare " + (kData / "scenes/tie_corner.json").string() + " --table rect.exr", &output), 2);
+  EXPECT_EQ(lutgen("compare " + (kData / "scenes/tie_corner.json").string() + " --table rect.exr",
+                   &output),
+            2);
   EXPECT_NE(output.find("rect.exr"), std::string::npos) << output;
   // A PNG that is not one.
   std::ofstream(work_dir() / "fake.png", std::ios::binary) << "\x89PNG\r\n\x1a\nnot really";
@@ -110,7 +117,8 @@ TEST(LutgenCli, TexturedTableRecordsAndChecksItsTexture) {
   const fs::path texture = work_dir() / "softbox.png";
   fs::copy_file(kData / "textures/softbox.png", texture, fs::copy_options::overwrite_existing);
   std::string output;
-  ASSERT_EQ(lutgen("bake ama4d --light textured --texture softbox.png -n 8 -o tex.exr", &output), 0) << output;
+  ASSERT_EQ(lutgen("bake ama4d --light textured --texture softbox.png -n 8 -o tex.exr", &output), 0)
+      << output;
   ASSERT_EQ(lutgen("verify tex.exr --points 2000", &output), 0) << output;
   std::ofstream(texture, std::ios::app) << "changed";
   EXPECT_EQ(lutgen("verify tex.exr --points 2000", &output), 2);
@@ -130,21 +138,24 @@ TEST(LutgenCli, OutputsAreIdenticalWhateverTheThreadCount) {
 TEST(LutgenCli, CompareWritesTheContractCsv) {
   ASSERT_EQ(lutgen("bake sphere3d --param thesis -n 16 -o thesis16.exr"), 0);
   std::string output;
-  ASSERT_EQ(lutgen("compare " + (kData / "scenes/square_h2_r0.5.json").string() +
-                       " --strata 8 --table thesis16.exr --csv c.csv --json c.json --max-error 0.05",
-                   &output),
-            0)
+  ASSERT_EQ(
+      lutgen("compare " + (kData / "scenes/square_h2_r0.5.json").string() +
+                 " --strata 8 --table thesis16.exr --csv c.csv --json c.json --max-error 0.05",
+             &output),
+      0)
       << output;
   const std::string csv = read_bytes(work_dir() / "c.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu,common-thesis16,thesis-thesis16");
+            "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu,common-"
+            "thesis16,thesis-thesis16");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 121 * 121 + 1);
   EXPECT_EQ(read_json(work_dir() / "c.json")["methods"].size(), 6u);
 }
 
 TEST(LutgenCli, FitBakesTheSmallestTables) {
   std::string output;
-  ASSERT_EQ(lutgen("fit --max-error 0.01 --max-size 48 --max-ama-size 8 --verify-points 20000 -o fit --json fit.json",
+  ASSERT_EQ(lutgen("fit --max-error 0.01 --max-size 48 --max-ama-size 8 --verify-points 20000 -o "
+                   "fit --json fit.json",
                    &output),
             0)
       << output;
@@ -162,7 +173,8 @@ TEST(LutgenCli, FitBakesTheSmallestTables) {
   }
   EXPECT_TRUE(sorted_met);
   EXPECT_NE(report["smallest"].get<std::string>().find("angle-sorted"), std::string::npos);
-  EXPECT_EQ(lutgen("fit --max-error 1e-9 --max-size 8 --max-ama-size 4 --verify-points 1000 -o fit2"), 3);
+  EXPECT_EQ(
+      lutgen("fit --max-error 1e-9 --max-size 8 --max-ama-size 4 --verify-points 1000 -o fit2"), 3);
 }
 
 TEST(LutgenCli, ChartWritesPngsWithCsvBeside) {

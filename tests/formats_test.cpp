@@ -2,11 +2,11 @@
 // refusals, atomic writes, and light textures.
 #include <ImfChannelList.h>
 #include <ImfEnvmapAttribute.h>
-#include <ImfStandardAttributes.h>
+#include <ImfFloatAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
-#include <ImfFloatAttribute.h>
 #include <ImfInputFile.h>
+#include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
 #include <gtest/gtest.h>
 #include <png.h>
@@ -31,7 +31,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("wedge_formats_test_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("wedge_formats_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir / name;
 }
@@ -44,8 +45,8 @@ std::vector<float> raw_channel(const fs::path& file, const char* channel, int& w
   height = window.max.y - window.min.y + 1;
   std::vector<float> pixels(static_cast<size_t>(width) * height);
   Imf::FrameBuffer frame;
-  frame.insert(channel, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data()), sizeof(float),
-                                   sizeof(float) * width));
+  frame.insert(channel, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data()),
+                                   sizeof(float), sizeof(float) * width));
   in.setFrameBuffer(frame);
   in.readPixels(window.min.y, window.max.y);
   return pixels;
@@ -59,7 +60,8 @@ std::string raw_string(const fs::path& file, const char* name) {
 
 TEST(ExrTable, Sphere3dAtlasLayoutAndAttributes) {
   const Sphere3dDims dims{7, 5, 3};
-  const Sphere3dTable table = bake_sphere3d(sphere3d_parameterization("thesis"), dims, PixelStorage::half);
+  const Sphere3dTable table =
+      bake_sphere3d(sphere3d_parameterization("thesis"), dims, PixelStorage::half);
   const fs::path file = scratch("sphere.exr");
   measure_and_write(file, sphere3d_to_exr(table), table, nullptr, VerifyOptions{1000, 1});
   int width = 0, height = 0;
@@ -150,7 +152,8 @@ void expect_input_error(const fs::path& file, const std::string& needle) {
 }
 
 TEST(ExrTable, ReaderRefusesBadFiles) {
-  const Sphere3dTable table = bake_sphere3d(sphere3d_parameterization("thesis"), {4, 4, 4}, PixelStorage::half);
+  const Sphere3dTable table =
+      bake_sphere3d(sphere3d_parameterization("thesis"), {4, 4, 4}, PixelStorage::half);
   ExrTable image = sphere3d_to_exr(table);
 
   image.attributes.kind = "sphere5d";
@@ -178,8 +181,10 @@ TEST(ExrTable, ReaderRefusesBadFiles) {
   image.attributes.param = "thesis";
   write_exr_table(scratch("whole.exr"), image);
   std::vector<char> bytes(fs::file_size(scratch("whole.exr")));
-  std::ifstream(scratch("whole.exr"), std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  std::ofstream(scratch("truncated.exr"), std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  std::ifstream(scratch("whole.exr"), std::ios::binary)
+      .read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(scratch("truncated.exr"), std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
   expect_input_error(scratch("truncated.exr"), "EXR");
   std::ofstream(scratch("text.exr")) << "hello, this is not an image";
   expect_input_error(scratch("text.exr"), "EXR");
@@ -206,7 +211,8 @@ TEST(AtomicFile, FailedWriteLeavesNothing) {
   EXPECT_THROW(write_text_atomically("/proc/wedge_cannot_write_here/x.txt", "x"), OutputError);
 }
 
-void write_png(const fs::path& file, int width, int height, const std::vector<unsigned char>& gray) {
+void write_png(const fs::path& file, int width, int height,
+               const std::vector<unsigned char>& gray) {
   png_image image{};
   image.version = PNG_IMAGE_VERSION;
   image.width = static_cast<png_uint_32>(width);

@@ -1,10 +1,10 @@
 // Scenes, ground truth and the methods of `lutgen compare` against ACCURACY-BASELINE.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "formats/errors.h"
 #include "lutgen/compare.h"
-
-#include <fstream>
 
 namespace wedge {
 namespace {
@@ -17,7 +17,8 @@ Scene square_scene(double occluder_height, double radius, int n) {
   const double extent = 1 + (1 + radius) * h / (4 - h) + 0.5;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      scene.receivers.emplace_back(-extent + 2 * extent * i / (n - 1), -extent + 2 * extent * j / (n - 1), 0);
+      scene.receivers.emplace_back(-extent + 2 * extent * i / (n - 1),
+                                   -extent + 2 * extent * j / (n - 1), 0);
   return scene;
 }
 
@@ -30,7 +31,8 @@ const MethodErrors& errors_of(const CompareResult& result, const std::string& na
 TEST(SceneFile, ParsesGridWithXSlowestAndEndsIncluded) {
   const Scene scene = parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5},
       "loops": [[[-1, -1, 2], [1, -1, 2], [0, 1, 2]]],
-      "receivers": {"grid": {"z": 0.25, "min": [-2, -1], "max": [2, 1], "n": 3}}})", "s.json");
+      "receivers": {"grid": {"z": 0.25, "min": [-2, -1], "max": [2, 1], "n": 3}}})",
+                                  "s.json");
   ASSERT_EQ(scene.receivers.size(), 9u);
   EXPECT_EQ(scene.receivers[0], glm::dvec3(-2, -1, 0.25));
   EXPECT_EQ(scene.receivers[1], glm::dvec3(-2, 0, 0.25));
@@ -54,16 +56,20 @@ TEST(SceneFile, RejectsMalformedScenesNamingThePlace) {
   expect_scene_error("{" + loops + "," + receivers + "}", "/light");
   expect_scene_error(R"({"light": {"center": [0,0], "radius": 1},)" + loops + "," + receivers + "}",
                      "/light/center");
-  expect_scene_error(R"({"light": {"center": [0,0,4], "radius": -1},)" + loops + "," + receivers + "}",
-                     "/light/radius");
-  expect_scene_error(R"({"light": {"center": [0,0,4], "radius": 1}, "loops": [[[0,0,1],[1,0,1]]],)" +
-                         receivers + "}",
-                     "/loops/0");
-  expect_scene_error(R"({"light": {"center": [0,0,4], "radius": 1},)" + loops +
-                         R"(, "receivers": {"grid": {"z": 0, "min": [0,0], "max": [1,1], "n": 0}}})",
-                     "/receivers/grid/n");
-  expect_scene_error(R"({"light": {"center": [0,0,4], "radius": 1},)" + loops + R"(, "receivers": 3})",
-                     "/receivers");
+  expect_scene_error(
+      R"({"light": {"center": [0,0,4], "radius": -1},)" + loops + "," + receivers + "}",
+      "/light/radius");
+  expect_scene_error(
+      R"({"light": {"center": [0,0,4], "radius": 1}, "loops": [[[0,0,1],[1,0,1]]],)" + receivers +
+          "}",
+      "/loops/0");
+  expect_scene_error(
+      R"({"light": {"center": [0,0,4], "radius": 1},)" + loops +
+          R"(, "receivers": {"grid": {"z": 0, "min": [0,0], "max": [1,1], "n": 0}}})",
+      "/receivers/grid/n");
+  expect_scene_error(
+      R"({"light": {"center": [0,0,4], "radius": 1},)" + loops + R"(, "receivers": 3})",
+      "/receivers");
   expect_scene_error(R"({"light": )", "byte");
   expect_scene_error("", "byte");
 }
@@ -92,7 +98,8 @@ TEST(Compare, ReproducesTheSquareOccluderBaselines) {
   // ACCURACY-BASELINE: common plane RMS 0.0013 - 0.0069, thesis lightPlane 0.028 - 0.128
   // (on its own grids; on these, 0.015 - 0.055): the projection, not E, is the error.
   const MethodSet set = build_method_set({});
-  for (const auto& [height, radius] : {std::pair{2.0, 0.5}, std::pair{1.0, 1.5}, std::pair{3.0, 0.5}}) {
+  for (const auto& [height, radius] :
+       {std::pair{2.0, 0.5}, std::pair{1.0, 1.5}, std::pair{3.0, 0.5}}) {
     const CompareResult result = run_compare(square_scene(height, radius, 41), set.methods, 40);
     const MethodErrors& common = errors_of(result, "common-exact");
     const MethodErrors& thesis = errors_of(result, "thesis-exact");
@@ -111,8 +118,13 @@ TEST(Compare, ExactTiesOnAConvexAndANonConvexOccluder) {
   // Receivers on x = 0 and y = 0 see occluder edges through the light's centre; (0,0,0)
   // sees the corner (or the reflex vertex) exactly on it (ACCURACY-BASELINE, stability).
   const MethodSet set = build_method_set({});
-  for (const Loop3& loop : {Loop3{{0, 0, 2}, {2, 0, 2}, {2, 2, 2}, {0, 2, 2}},
-                            Loop3{{-1.5, -1.5, 2}, {1.5, -1.5, 2}, {1.5, 0, 2}, {0, 0, 2}, {0, 1.5, 2}, {-1.5, 1.5, 2}}}) {
+  for (const Loop3& loop :
+       {Loop3{{0, 0, 2}, {2, 0, 2}, {2, 2, 2}, {0, 2, 2}}, Loop3{{-1.5, -1.5, 2},
+                                                                 {1.5, -1.5, 2},
+                                                                 {1.5, 0, 2},
+                                                                 {0, 0, 2},
+                                                                 {0, 1.5, 2},
+                                                                 {-1.5, 1.5, 2}}}) {
     Scene scene;
     scene.light = {{0, 0, 4}, 0.5};
     scene.loops = {loop};
@@ -154,18 +166,25 @@ TEST(Compare, ClosedMeshesMatchTheirLoopsAndTheTruth) {
   const std::string dir = WEDGE_DATA_DIR;
   std::ofstream(testing::TempDir() + "/thin.obj")
       << "v -1 -1 2\nv 1 -1 2\nv 1 1 2\nv -1 1 2\nv -1 -1 2.0000001\nv 1 -1 2.0000001\n"
-         "v 1 1 2.0000001\nv -1 1 2.0000001\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
-  const std::string receivers = R"("receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 13}})";
+         "v 1 1 2.0000001\nv -1 1 2.0000001\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 "
+         "7\nf 4 1 5 8\n";
+  const std::string receivers =
+      R"("receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 13}})";
   const Scene mesh = parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5}, "loops": [],
-      "meshes": [{"file": "thin.obj"}], )" + receivers + "}", "mesh.json", testing::TempDir());
+      "meshes": [{"file": "thin.obj"}], )" +
+                                     receivers + "}",
+                                 "mesh.json", testing::TempDir());
   const Scene loop = parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5},
-      "loops": [[[-1, -1, 2], [1, -1, 2], [1, 1, 2], [-1, 1, 2]]], )" + receivers + "}", "loop.json");
+      "loops": [[[-1, -1, 2], [1, -1, 2], [1, 1, 2], [-1, 1, 2]]], )" +
+                                     receivers + "}",
+                                 "loop.json");
   const MethodSet set = build_method_set({});
   for (const ShadowMethod& method : set.methods) {
     // The float ALU form rounds the 1e-7 side faces' slivers differently per face.
     const double tolerance = method.name().find("alu") != std::string::npos ? 2e-4 : 1e-5;
     for (const glm::dvec3& p : mesh.receivers) {
-      EXPECT_NEAR(method.visible_fraction(mesh, p), method.visible_fraction(loop, p), tolerance) << method.name();
+      EXPECT_NEAR(method.visible_fraction(mesh, p), method.visible_fraction(loop, p), tolerance)
+          << method.name();
     }
   }
   // Convex and non-convex closed meshes against ray-traced truth.
@@ -173,7 +192,8 @@ TEST(Compare, ClosedMeshesMatchTheirLoopsAndTheTruth) {
     Scene scene = load_scene(dir + "/scenes/" + name);
     ASSERT_FALSE(scene.mesh_triangles.empty());
     std::vector<glm::dvec3> every_fifth;
-    for (size_t i = 0; i < scene.receivers.size(); i += 5) every_fifth.push_back(scene.receivers[i]);
+    for (size_t i = 0; i < scene.receivers.size(); i += 5)
+      every_fifth.push_back(scene.receivers[i]);
     scene.receivers = every_fifth;
     const CompareResult result = run_compare(scene, set.methods, 40);
     ASSERT_GT(result.penumbra_points, 50u) << name;
@@ -184,7 +204,9 @@ TEST(Compare, ClosedMeshesMatchTheirLoopsAndTheTruth) {
   std::ofstream(testing::TempDir() + "/open.obj") << "v 0 0 2\nv 1 0 2\nv 0 1 2\nf 1 2 3\n";
   try {
     parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5}, "loops": [],
-        "meshes": [{"file": "open.obj"}], )" + receivers + "}", "open.json", testing::TempDir());
+        "meshes": [{"file": "open.obj"}], )" +
+                    receivers + "}",
+                "open.json", testing::TempDir());
     ADD_FAILURE() << "open mesh accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("not closed"), std::string::npos) << error.what();
@@ -204,7 +226,8 @@ TEST(Compare, CsvHasTheContractColumns) {
   std::reverse(reversed.loops[0].begin(), reversed.loops[0].end());
   const CompareResult again = run_compare(reversed, set.methods, 4);
   for (size_t m = 0; m < result.values.size(); ++m)
-    for (size_t i = 0; i < result.points.size(); ++i) EXPECT_NEAR(again.values[m][i], result.values[m][i], 1e-12);
+    for (size_t i = 0; i < result.points.size(); ++i)
+      EXPECT_NEAR(again.values[m][i], result.values[m][i], 1e-12);
 }
 
 }  // namespace

@@ -63,9 +63,9 @@ TEST(DiskEdgeTerm, IsSymmetricAndRotationInvariant) {
 
 TEST(DiskEdgeTerm, LimitingValuesOfTheContract) {
   const DiskLight light;
-  EXPECT_EQ(light.edge_term({0.3, 0.2}, {0.3, 0.2}), 0.0);  // A = B
-  EXPECT_EQ(light.edge_term({0, 0}, {0.5, 0.2}), 0.0);      // A = O
-  EXPECT_EQ(light.edge_term({0.5, 0.2}, {0, 0}), 0.0);      // B = O
+  EXPECT_EQ(light.edge_term({0.3, 0.2}, {0.3, 0.2}), 0.0);           // A = B
+  EXPECT_EQ(light.edge_term({0, 0}, {0.5, 0.2}), 0.0);               // A = O
+  EXPECT_EQ(light.edge_term({0.5, 0.2}, {0, 0}), 0.0);               // B = O
   EXPECT_DOUBLE_EQ(light.edge_term({-0.5, -0.5}, {0.7, 0.7}), 0.5);  // O between A and B
   EXPECT_EQ(light.edge_term({0.2, 0.2}, {0.7, 0.7}), 0.0);           // O on L, outside
   EXPECT_EQ(light.edge_term({-2, 1.0}, {2, 1.0}), 0.0);              // d0 = 1: tangent line
@@ -164,7 +164,8 @@ TEST(LoopCoverage, ConvexLoopsEqualCoveredArea) {
   std::mt19937_64 random(6);
   for (int trial = 0; trial < 300; ++trial) {
     // A random triangle or quad, then made convex via its hull order (a triangle is).
-    Polygon2 loop = {random_point(random, 1.5), random_point(random, 1.5), random_point(random, 1.5)};
+    Polygon2 loop = {random_point(random, 1.5), random_point(random, 1.5),
+                     random_point(random, 1.5)};
     if (trial % 2) std::reverse(loop.begin(), loop.end());
     EXPECT_NEAR(exact_loop_coverage(loop, disk_light), covered_fraction_convex(disk, loop), 3e-6);
     EXPECT_NEAR(exact_loop_coverage(loop, rect_light), covered_fraction_convex(unit_square(), loop),

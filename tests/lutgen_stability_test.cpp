@@ -26,9 +26,11 @@ TEST(Stability, EdgeTermNearDZeroAndOne) {
   for (double d0 : {0.0, 1e-12, -1e-12, 1.0, -1.0, 1 - 1e-16, 1 + 1e-16}) {
     for (double a : {-2.0, -1.0, -1e-12, 0.0, 1e-12, 0.5, 1.0, 3.0}) {
       for (double b : {-1.0, 0.0, 1e-12, 0.7, 1.0, 1e6}) {
-        const std::string where = "d0=" + std::to_string(d0) + " a=" + std::to_string(a) + " b=" + std::to_string(b);
+        const std::string where =
+            "d0=" + std::to_string(d0) + " a=" + std::to_string(a) + " b=" + std::to_string(b);
         expect_in(disk_edge_term(std::abs(d0), a, b), 0, 0.5, "closed form " + where);
-        expect_in(disk_edge_term(static_cast<float>(std::abs(d0)), static_cast<float>(a), static_cast<float>(b)),
+        expect_in(disk_edge_term(static_cast<float>(std::abs(d0)), static_cast<float>(a),
+                                 static_cast<float>(b)),
                   0, 0.5, "float closed form " + where);
         // The same edge as 2D points: the line y = d0.
         const glm::dvec2 pa(a, d0), pb(b, d0);
@@ -45,7 +47,8 @@ TEST(Stability, EdgeTermNearDZeroAndOne) {
 
 TEST(Stability, Sphere3dLookupsAtTheEdgesOfTheDomain) {
   for (const std::string& name : sphere3d_parameterization_names()) {
-    const Sphere3dTable table = bake_sphere3d(sphere3d_parameterization(name), {16, 16, 16}, PixelStorage::half);
+    const Sphere3dTable table =
+        bake_sphere3d(sphere3d_parameterization(name), {16, 16, 16}, PixelStorage::half);
     for (double d0 : {0.0, 1e-12, 0.5, 1 - 1e-12}) {
       for (double d : {0.0, 1e-12, 0.5, 1.0, 1e6}) {
         for (bool same : {true, false}) {
@@ -82,7 +85,8 @@ void expect_all_methods_finite(const Scene& scene, const std::string& what) {
   }
   const std::vector<Triangle> triangles = triangulate_polygon(scene.loops[0]);
   for (const glm::dvec3& p : scene.receivers) {
-    expect_in(ground_truth_visibility(p, scene.light, triangles, 8, 1).visible, 0, 1, what + " truth");
+    expect_in(ground_truth_visibility(p, scene.light, triangles, 8, 1).visible, 0, 1,
+              what + " truth");
   }
 }
 
@@ -96,7 +100,8 @@ Scene one_loop(SphereLight light, Loop3 loop, std::vector<glm::dvec3> receivers)
 
 TEST(Stability, EdgeCollinearWithTheFragment) {
   // The edge from (0,0,1) to (0,0,2) points straight at the fragment at the origin.
-  const Scene scene = one_loop({{0.2, 0, 4}, 0.5}, {{0, 0, 1}, {0, 0, 2}, {1, 0, 2}}, {{0, 0, 0}, {0, 0, 1e-12}});
+  const Scene scene =
+      one_loop({{0.2, 0, 4}, 0.5}, {{0, 0, 1}, {0, 0, 2}, {1, 0, 2}}, {{0, 0, 0}, {0, 0, 1e-12}});
   expect_all_methods_finite(scene, "collinear edge");
   const ThesisEdge edge = project_thesis_edge({0, 0, 0}, scene.light, {0, 0, 1}, {0, 0, 2});
   expect_in(edge.d0, -1e9, 1e9, "thesis d0");
@@ -107,7 +112,8 @@ TEST(Stability, EdgeThroughTheLightsCentre) {
   // From the origin, the edge x = 0 at height 2 lies in line with the light's centre.
   std::vector<glm::dvec3> receivers;
   for (double t : kTiny) receivers.emplace_back(t, 0, 0);
-  const Scene scene = one_loop({{0, 0, 4}, 0.5}, {{0, -1, 2}, {0, 1, 2}, {-1, 1, 2}, {-1, -1, 2}}, receivers);
+  const Scene scene =
+      one_loop({{0, 0, 4}, 0.5}, {{0, -1, 2}, {0, 1, 2}, {-1, 1, 2}, {-1, -1, 2}}, receivers);
   expect_all_methods_finite(scene, "edge through centre");
   const MethodSet set = build_method_set({});
   // Exactly half the light is hidden at the origin.
@@ -115,8 +121,10 @@ TEST(Stability, EdgeThroughTheLightsCentre) {
 }
 
 TEST(Stability, FragmentOnTheOccluderPlane) {
-  std::vector<glm::dvec3> receivers = {{2, 0, 2}, {0, 0, 2}, {1, 0, 2}, {2, 0, 2 + 1e-12}, {2, 0, 2 - 1e-12}};
-  const Scene scene = one_loop({{0, 0, 4}, 0.5}, {{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}, receivers);
+  std::vector<glm::dvec3> receivers = {
+      {2, 0, 2}, {0, 0, 2}, {1, 0, 2}, {2, 0, 2 + 1e-12}, {2, 0, 2 - 1e-12}};
+  const Scene scene =
+      one_loop({{0, 0, 4}, 0.5}, {{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}, receivers);
   expect_all_methods_finite(scene, "fragment on occluder plane");
 }
 

@@ -69,7 +69,8 @@ TEST(Sphere3d, SamplerInterpolatesTrilinearlyWithClampToEdge) {
       bake_sphere3d(sphere3d_parameterization("thesis"), dims, PixelStorage::full_float);
   for (int k = 0; k < 6; ++k)
     for (int j = 0; j < 5; ++j)
-      for (int i = 0; i < 4; ++i) table.diff[(k * 5 + j) * 4 + i] = static_cast<float>(i + 10 * j + 100 * k);
+      for (int i = 0; i < 4; ++i)
+        table.diff[(k * 5 + j) * 4 + i] = static_cast<float>(i + 10 * j + 100 * k);
   table.subtexel_bits = 0;  // exact weights; the GPU's 8-bit snapping is tested below
   const auto linear = [](double t, int n) { return std::clamp(t * n - 0.5, 0.0, n - 1.0); };
   for (double t0 : {0.0, 0.1, 0.37, 0.5, 0.93, 1.0}) {
@@ -85,7 +86,9 @@ TEST(Sphere3d, SamplerInterpolatesTrilinearlyWithClampToEdge) {
 TEST(TextureSampling, GpuWeightsComeInStepsOf256th) {
   for (double t = 0; t <= 1; t += 0.0173) {
     // The position the two taps interpolate to, in texels.
-    const auto position = [](const LinearTap& tap) { return (1 - tap.weight) * tap.first + tap.weight * tap.second; };
+    const auto position = [](const LinearTap& tap) {
+      return (1 - tap.weight) * tap.first + tap.weight * tap.second;
+    };
     const double expected = std::clamp(t * 7 - 0.5, 0.0, 6.0);
     const LinearTap tap = linear_tap(t, 7);
     EXPECT_EQ(tap.weight * 256, std::round(tap.weight * 256)) << t;
@@ -103,10 +106,10 @@ TEST(Sphere3d, AccuracyMatchesTheBaselinesAndTheGoal) {
   // ACCURACY-BASELINE, 2 x 32^3 HALF: thesis RMS 0.0034, angle max 0.0147 / RMS 0.0008;
   // the goal at this budget is a max error of 1/256.
   const Sphere3dDims dims{32, 32, 32};
-  const VerifyReport thesis =
-      verify_sphere3d(bake_sphere3d(sphere3d_parameterization("thesis"), dims, PixelStorage::half), quick());
-  const VerifyReport angle =
-      verify_sphere3d(bake_sphere3d(sphere3d_parameterization("angle"), dims, PixelStorage::half), quick());
+  const VerifyReport thesis = verify_sphere3d(
+      bake_sphere3d(sphere3d_parameterization("thesis"), dims, PixelStorage::half), quick());
+  const VerifyReport angle = verify_sphere3d(
+      bake_sphere3d(sphere3d_parameterization("angle"), dims, PixelStorage::half), quick());
   const VerifyReport sorted = verify_sphere3d(
       bake_sphere3d(sphere3d_parameterization("angle-sorted"), dims, PixelStorage::half), quick());
   EXPECT_NEAR(thesis.random.rms, 0.0034, 0.0006);
@@ -140,8 +143,8 @@ TEST(Ama4d, TexelsHoldEOfTheClampedCentres) {
 
 TEST(Ama4d, AccuracyMatchesTheBaseline) {
   // ACCURACY-BASELINE: disk 32^4 nearest A / bilinear B: max 0.228, RMS 0.0088.
-  const VerifyReport report = verify_ama4d(bake_ama4d(DiskLight(), 32, PixelStorage::half), DiskLight(),
-                                           quick());
+  const VerifyReport report =
+      verify_ama4d(bake_ama4d(DiskLight(), 32, PixelStorage::half), DiskLight(), quick());
   EXPECT_NEAR(report.random.rms, 0.0088, 0.0015);
   EXPECT_GT(report.random.max, 0.1);
   EXPECT_LT(report.random.max, 0.3);
@@ -161,12 +164,14 @@ TEST(Atan2Cube, TexelCentresAndFiltering) {
 
 TEST(VerifyReport, CountsAndStatisticsAreConsistent) {
   const VerifyReport report = verify_sphere3d(
-      bake_sphere3d(sphere3d_parameterization("angle"), {16, 16, 16}, PixelStorage::half), quick(20000));
+      bake_sphere3d(sphere3d_parameterization("angle"), {16, 16, 16}, PixelStorage::half),
+      quick(20000));
   EXPECT_EQ(report.random.count, 20000u);
   EXPECT_GT(report.adversarial.count, 1000u);
   EXPECT_LE(report.random.rms, report.random.max);
   EXPECT_LE(report.random.p999, report.random.max);
-  EXPECT_NEAR(std::abs(report.random.worst_table - report.random.worst_exact), report.random.max, 1e-12);
+  EXPECT_NEAR(std::abs(report.random.worst_table - report.random.worst_exact), report.random.max,
+              1e-12);
   const nlohmann::json json = report.to_json();
   EXPECT_EQ(json["kind"], "sphere3d");
   EXPECT_DOUBLE_EQ(json["maxAbsError"].get<double>(), report.max_error());

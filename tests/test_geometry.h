@@ -13,7 +13,8 @@ namespace wedge::testing {
 /// equals pi (the disk's area), which makes its clipped areas approximate the disk's
 /// to O(1/n^2).
 inline Polygon2 disk_polygon(int n) {
-  const double area_scale = std::sqrt(std::numbers::pi / (0.5 * n * std::sin(2 * std::numbers::pi / n)));
+  const double area_scale =
+      std::sqrt(std::numbers::pi / (0.5 * n * std::sin(2 * std::numbers::pi / n)));
   Polygon2 polygon;
   for (int i = 0; i < n; ++i) {
     const double t = 2 * std::numbers::pi * i / n;

@@ -23,8 +23,9 @@ void add_common(CLI::App* command, BakeOptions& options) {
   command->add_option("-o,--output", options.output, "output EXR file")->required();
   command->add_flag("--float", options.full_float, "store FLOAT texels instead of HALF");
   command->add_option("--json", options.json, "write the measured accuracy as a JSON report");
-  command->add_option("--verify-points", options.verify_points,
-                      "random points for the accuracy recorded in the header")
+  command
+      ->add_option("--verify-points", options.verify_points,
+                   "random points for the accuracy recorded in the header")
       ->capture_default_str();
   command->add_flag("-v,--verbose", options.verbose, "print the verification report");
 }
@@ -61,7 +62,8 @@ void add_bake_command(CLI::App& app) {
   add_common(sphere, *sphere_options);
   sphere->add_option("--param", *param, "parameterization: thesis, angle or angle-sorted")
       ->capture_default_str();
-  sphere->add_option("-n,--size", *dims, "texels per axis: N, or N0 N1 N2")->expected(1, 3)
+  sphere->add_option("-n,--size", *dims, "texels per axis: N, or N0 N1 N2")
+      ->expected(1, 3)
       ->check(CLI::Range(2, 1024));
   sphere->callback([=] {
     if (dims->size() == 2) throw UsageError("--size takes one value (N) or three (N0 N1 N2)");
@@ -82,7 +84,8 @@ void add_bake_command(CLI::App& app) {
   ama->add_option("--light", *light, "light shape: disk, rect or textured")->capture_default_str();
   ama->add_option("--texture", *texture_file, "light texture (EXR or PNG) for --light textured");
   ama->add_option("-n,--size", *ama_size, "texels per axis N; the atlas is N*N square")
-      ->capture_default_str()->check(CLI::Range(2, 128));
+      ->capture_default_str()
+      ->check(CLI::Range(2, 128));
   ama->callback([=] {
     if (*light == "textured" && texture_file->empty()) {
       throw UsageError("bake ama4d --light textured needs --texture IMG");
@@ -92,7 +95,8 @@ void add_bake_command(CLI::App& app) {
     }
     std::optional<LightTexture> texture;
     if (!texture_file->empty()) texture = load_light_texture(*texture_file);
-    const std::unique_ptr<LightShape> shape = make_light_shape(*light, texture ? &*texture : nullptr);
+    const std::unique_ptr<LightShape> shape =
+        make_light_shape(*light, texture ? &*texture : nullptr);
     Ama4dTable table = bake_ama4d(*shape, *ama_size, storage_of(*ama_options));
     if (texture) {
       table.texture_file = texture_file->filename().string();
@@ -106,7 +110,8 @@ void add_bake_command(CLI::App& app) {
   auto cube_size = std::make_shared<int>(64);
   CLI::App* cube = bake->add_subcommand("atan2cube", "the atan2 cube map of the AMA shader");
   add_common(cube, *cube_options);
-  cube->add_option("-n,--size", *cube_size, "face size N (texels)")->capture_default_str()
+  cube->add_option("-n,--size", *cube_size, "face size N (texels)")
+      ->capture_default_str()
       ->check(CLI::Range(2, 4096));
   cube->callback([=] {
     const Atan2Cube table = bake_atan2cube(*cube_size, storage_of(*cube_options));

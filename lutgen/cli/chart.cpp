@@ -1,7 +1,8 @@
 // `lutgen chart -o DIR`: speed-against-accuracy plots with their CSV data.
+#include "lutgen/chart.h"
+
 #include <iostream>
 
-#include "lutgen/chart.h"
 #include "lutgen/cli/commands.h"
 
 namespace wedge::cli {
@@ -18,7 +19,8 @@ void add_chart_command(CLI::App& app) {
   chart->add_option("--verify-points", options->chart.verify_points, "random points per table")
       ->capture_default_str();
   chart->add_option("--strata", options->chart.strata, "ground-truth samples per axis")
-      ->capture_default_str()->check(CLI::Range(1, 256));
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   chart->callback([options] {
     const nlohmann::json index = write_charts(options->chart);
     for (const auto& entry : index) std::cout << entry["png"].get<std::string>() << "\n";

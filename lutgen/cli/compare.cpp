@@ -1,10 +1,11 @@
 // `lutgen compare SCENE.json`: every method against ray-traced truth.
+#include "lutgen/compare.h"
+
 #include <iostream>
 
 #include "formats/atomic_file.h"
 #include "formats/errors.h"
 #include "lutgen/cli/commands.h"
-#include "lutgen/compare.h"
 
 namespace wedge::cli {
 
@@ -18,13 +19,17 @@ void add_compare_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* compare = app.add_subcommand(
       "compare", "evaluate every method on a scene and compare with ray-traced ground truth");
-  compare->add_option("scene", options->scene, "scene JSON (LUT-CONVENTIONS section 7)")->required();
-  compare->add_option("--table", options->tables, "a baked sphere-light table to evaluate (repeatable)");
+  compare->add_option("scene", options->scene, "scene JSON (LUT-CONVENTIONS section 7)")
+      ->required();
+  compare->add_option("--table", options->tables,
+                      "a baked sphere-light table to evaluate (repeatable)");
   compare->add_option("--csv", options->csv, "write per-point values as CSV");
   compare->add_option("--json", options->json, "write the per-method summary as JSON");
-  compare->add_option("--strata", options->strata,
-                      "ground truth uses strata x strata stratified cone samples per point")
-      ->capture_default_str()->check(CLI::Range(1, 1024));
+  compare
+      ->add_option("--strata", options->strata,
+                   "ground truth uses strata x strata stratified cone samples per point")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
   compare->add_option("--max-error", options->max_error,
                       "exit 3 when common-exact's penumbra RMS error exceeds this");
   compare->callback([options] {

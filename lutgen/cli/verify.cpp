@@ -16,8 +16,8 @@ void add_verify_command(CLI::App& app) {
     int subtexel_bits = 8;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* verify = app.add_subcommand(
-      "verify", "check a table against the closed form, sampling as a GPU does");
+  CLI::App* verify =
+      app.add_subcommand("verify", "check a table against the closed form, sampling as a GPU does");
   verify->add_option("file", options->file, "table EXR")->required();
   verify->add_option("--json", options->json, "write the report as JSON");
   verify->add_option("--max-error", options->max_error,
@@ -25,9 +25,11 @@ void add_verify_command(CLI::App& app) {
   verify->add_option("--points", options->points, "random points")->capture_default_str();
   verify->add_option("--seed", options->seed, "random seed")->capture_default_str();
   verify->add_option("--texture", options->texture, "texture of a textured ama4d table");
-  verify->add_option("--subtexel-bits", options->subtexel_bits,
-                     "fractional bits of texel position in filtering, as the GPU (0: exact)")
-      ->capture_default_str()->check(CLI::Range(0, 24));
+  verify
+      ->add_option("--subtexel-bits", options->subtexel_bits,
+                   "fractional bits of texel position in filtering, as the GPU (0: exact)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 24));
   verify->callback([options] {
     LoadedTable loaded = load_table(options->file);
     std::visit([&](auto& table) { table.subtexel_bits = options->subtexel_bits; }, loaded.table);
