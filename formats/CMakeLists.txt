@@ -8,4 +8,4 @@ add_library(wedge_formats STATIC
 target_include_directories(wedge_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_formats PUBLIC OpenEXR::OpenEXR Imath::Imath
   PRIVATE OpenMeshCore
-  PRIVATE PNG::PNG OpenSSL::Crypto)
+  PRIVATE PkgConfig::PNG PkgConfig::CRYPTO)

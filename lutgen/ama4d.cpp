@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "formats/errors.h"
+#include "lutgen/progress.h"
 #include "lutgen/texture_sampling.h"
 #include "lutgen/version.h"
 
@@ -34,6 +35,7 @@ Ama4dTable bake_ama4d(const LightShape& shape, int n, PixelStorage storage) {
   table.storage = storage;
   const int side = n * n;
   table.coverage.resize(static_cast<size_t>(side) * side);
+  Progress progress("bake ama4d", static_cast<size_t>(side));
   tbb::parallel_for(0, side, [&](int y) {
     const int j1 = y / n;
     const int j2 = y % n;
@@ -45,6 +47,7 @@ Ama4dTable bake_ama4d(const LightShape& shape, int n, PixelStorage storage) {
       table.coverage[static_cast<size_t>(y) * side + x] =
           round_to_storage(static_cast<float>(shape.edge_term(a, b)), storage);
     }
+    progress.advance();
   });
   return table;
 }

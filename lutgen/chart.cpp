@@ -56,11 +56,16 @@ std::string error_vs_bytes(const ChartOptions& options, Progress& progress) {
     }
   }
   const DiskLight disk;
-  for (int n : {8, 12, 16, 24, 32, 48}) {
-    const VerifyReport report = verify_ama4d(bake_ama4d(disk, n, PixelStorage::half), disk, verify);
-    csv << "ama4d,disk," << n << "," << report.bytes << "," << number(report.max_error()) << ","
-        << number(report.random.rms) << "\n";
-    progress.advance();
+  const RectLight rect;
+  for (const LightShape* shape :
+       {static_cast<const LightShape*>(&disk), static_cast<const LightShape*>(&rect)}) {
+    for (int n : {8, 12, 16, 24, 32}) {
+      const VerifyReport report =
+          verify_ama4d(bake_ama4d(*shape, n, PixelStorage::half), *shape, verify);
+      csv << "ama4d," << shape->name() << "," << n << "," << report.bytes << ","
+          << number(report.max_error()) << "," << number(report.random.rms) << "\n";
+      progress.advance();
+    }
   }
   return csv.str();
 }
@@ -69,6 +74,7 @@ const char* const kBytesScript = R"(
 set datafile separator ','
 set key outside right top box
 set logscale xy
+set format x '10^{%L}'
 set grid
 set format y '10^{%L}'
 set offsets 0, graph 0.12, 0, 0
@@ -85,8 +91,10 @@ plot 1.0/256 w l dt 3 lc rgb '#aa0000' t '1/256', \
   f u (strcol(2) eq 'angle' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 6 lc 2 t 'sphere3d angle rms', \
   f u (strcol(2) eq 'angle-sorted' ? $4 : 1/0):5 w lp lw 2 pt 7 lc 3 t 'sphere3d angle-sorted max', \
   f u (strcol(2) eq 'angle-sorted' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 6 lc 3 t 'sphere3d angle-sorted rms', \
-  f u (strcol(1) eq 'ama4d' ? $4 : 1/0):5 w lp lw 2 pt 5 lc 4 t 'ama4d disk max', \
-  f u (strcol(1) eq 'ama4d' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 4 lc 4 t 'ama4d disk rms'
+  f u (strcol(2) eq 'disk' ? $4 : 1/0):5 w lp lw 2 pt 5 lc 4 t 'ama4d disk max', \
+  f u (strcol(2) eq 'disk' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 4 lc 4 t 'ama4d disk rms', \
+  f u (strcol(2) eq 'rect' ? $4 : 1/0):5 w lp lw 2 pt 5 lc 7 t 'ama4d rect max', \
+  f u (strcol(2) eq 'rect' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 4 lc 7 t 'ama4d rect rms'
 )";
 
 // ---- error against lookup cost ------------------------------------------------------------
@@ -202,7 +210,7 @@ std::string fill(const std::string& pattern, const fs::path& csv) {
 }  // namespace
 
 nlohmann::json write_charts(const ChartOptions& options) {
-  Progress progress("chart", 3 * 7 + 6 + 5 + 10);
+  Progress progress("chart", 3 * 7 + 2 * 5 + 5 + 10);
   nlohmann::json index = nlohmann::json::array();
   const struct {
     const char* stem;

@@ -6,6 +6,7 @@
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <ImfRgbaFile.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
 #include <gtest/gtest.h>
@@ -271,6 +272,29 @@ TEST(MeshImport, RefusesBadMeshes) {
   EXPECT_THROW(load_triangle_mesh(scratch("empty.obj")), InputError);
   std::ofstream(scratch("open.obj")) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   EXPECT_EQ(load_triangle_mesh(scratch("open.obj")).boundary_edges(), 3u);
+}
+
+TEST(LightTexture, LoadsExrAsLuminance) {
+  const fs::path file = scratch("texture.exr");
+  {
+    Imf::RgbaOutputFile out(file.c_str(), 3, 1, Imf::WRITE_RGBA);
+    Imf::Rgba pixels[3] = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0.5, 0.5, 0.5, 1}};
+    out.setFrameBuffer(pixels, 1, 3);
+    out.writePixels(1);
+  }
+  const LightTexture texture = load_light_texture(file);
+  ASSERT_EQ(texture.width, 3);
+  ASSERT_EQ(texture.height, 1);
+  EXPECT_NEAR(texture.at(0, 0), 0.2126, 1e-3);  // Rec. 709 luminance weights
+  EXPECT_NEAR(texture.at(1, 0), 0.7152, 1e-3);
+  EXPECT_NEAR(texture.at(2, 0), 0.5, 1e-3);
+  {
+    Imf::RgbaOutputFile out(scratch("negative.exr").c_str(), 1, 1, Imf::WRITE_RGBA);
+    Imf::Rgba pixel{-1, 0, 0, 1};
+    out.setFrameBuffer(&pixel, 1, 1);
+    out.writePixels(1);
+  }
+  EXPECT_THROW(load_light_texture(scratch("negative.exr")), InputError);
 }
 
 TEST(Sha256, KnownDigest) {

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "lutgen/cli/commands.h"
+#include "lutgen/progress.h"
 #include "lutgen/table_file.h"
 
 namespace wedge::cli {
@@ -37,10 +38,15 @@ void add_fit_command(CLI::App& app) {
   fit->callback([options] {
     if (options->full_float) options->fit.storage = PixelStorage::full_float;
     std::vector<FitCandidate> candidates;
-    for (const std::string& name : sphere3d_parameterization_names()) {
-      candidates.push_back(fit_sphere3d(sphere3d_parameterization(name), options->fit));
+    const std::vector<std::string> names = sphere3d_parameterization_names();
+    {
+      Progress progress("fit", names.size() + 1);
+      for (const std::string& name : names) {
+        candidates.push_back(fit_sphere3d(sphere3d_parameterization(name), options->fit));
+        progress.advance();
+      }
+      candidates.push_back(fit_ama4d_disk(options->fit));
     }
-    candidates.push_back(fit_ama4d_disk(options->fit));
     nlohmann::json report = {{"maxErrorTarget", options->fit.max_error},
                              {"candidates", nlohmann::json::array()}};
     const FitCandidate* smallest = nullptr;
