@@ -23,6 +23,10 @@ namespace {
 
 const char* const kKnownKinds[] = {"sphere3d", "ama4d", "atan2cube"};
 
+// The largest table the tools bake (ama4d at N = 128) has 2^28 texels; a header that
+// claims more is refused before anything is allocated.
+constexpr size_t kMaxTablePixels = size_t(1) << 28;
+
 void put_string(Imf::Header& header, const std::string& name, const std::string& value) {
   if (!value.empty()) header.insert(name, Imf::StringAttribute(value));
 }
@@ -154,7 +158,13 @@ ExrTable read_exr_table(const std::filesystem::path& file) {
     table.width = window.max.x - window.min.x + 1;
     table.height = window.max.y - window.min.y + 1;
     table.cube_envmap = Imf::hasEnvmap(header) && Imf::envmap(header) == Imf::ENVMAP_CUBE;
+    if (!in.isComplete()) throw InputError(name + ": truncated EXR (not all scan lines present)");
     const size_t pixels = static_cast<size_t>(table.width) * static_cast<size_t>(table.height);
+    if (table.width <= 0 || table.height <= 0 || pixels > kMaxTablePixels) {
+      throw InputError(name + ": data window " + std::to_string(table.width) + "x" +
+                       std::to_string(table.height) + ": expected at most " +
+                       std::to_string(kMaxTablePixels) + " texels");
+    }
     Imf::FrameBuffer frame;
     bool all_half = true;
     for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
@@ -173,7 +183,6 @@ ExrTable read_exr_table(const std::filesystem::path& file) {
                               sizeof(float) * static_cast<size_t>(table.width)));
     }
     in.setFrameBuffer(frame);
-    if (!in.isComplete()) throw InputError(name + ": truncated EXR (not all scan lines present)");
     in.readPixels(window.min.y, window.max.y);
     return table;
   } catch (const WedgeError&) {

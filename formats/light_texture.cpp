@@ -13,6 +13,18 @@ namespace wedge {
 
 namespace {
 
+// A light texture of more than 4096 x 4096 texels is refused before allocation.
+constexpr double kMaxTexels = 4096.0 * 4096.0;
+
+void check_size(const std::filesystem::path& file, double width, double height) {
+  if (width <= 0 || height <= 0 || width * height > kMaxTexels) {
+    throw InputError(file.string() + ": texture is " +
+                     std::to_string(static_cast<long long>(width)) + "x" +
+                     std::to_string(static_cast<long long>(height)) +
+                     ": expected between 1 and 4096x4096 texels");
+  }
+}
+
 bool has_png_signature(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   unsigned char signature[8] = {};
@@ -25,6 +37,12 @@ LightTexture load_png(const std::filesystem::path& file) {
   image.version = PNG_IMAGE_VERSION;
   if (!png_image_begin_read_from_file(&image, file.c_str())) {
     throw InputError(file.string() + ": not a readable PNG: " + image.message);
+  }
+  try {
+    check_size(file, image.width, image.height);
+  } catch (...) {
+    png_image_free(&image);
+    throw;
   }
   image.format = PNG_FORMAT_LINEAR_Y;  // 16-bit linear luminance
   std::vector<png_uint_16> pixels(PNG_IMAGE_SIZE(image) / sizeof(png_uint_16));
@@ -48,6 +66,8 @@ LightTexture load_exr(const std::filesystem::path& file) {
     LightTexture texture;
     texture.width = window.max.x - window.min.x + 1;
     texture.height = window.max.y - window.min.y + 1;
+    check_size(file, texture.width, texture.height);
+    if (!in.isComplete()) throw InputError(file.string() + ": truncated EXR texture");
     Imf::Array2D<Imf::Rgba> pixels(texture.height, texture.width);
     in.setFrameBuffer(&pixels[0][0] - window.min.x - window.min.y * texture.width, 1,
                       static_cast<size_t>(texture.width));
@@ -60,6 +80,8 @@ LightTexture load_exr(const std::filesystem::path& file) {
       }
     }
     return texture;
+  } catch (const WedgeError&) {
+    throw;
   } catch (const std::exception& error) {
     throw InputError(file.string() + ": not a readable EXR texture: " + error.what());
   }

@@ -6,11 +6,14 @@
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
+#include <ImfIntAttribute.h>
+#include <ImfOutputFile.h>
 #include <ImfRgbaFile.h>
 #include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
 #include <gtest/gtest.h>
 #include <png.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <fstream>
@@ -190,6 +193,15 @@ TEST(ExrTable, ReaderRefusesBadFiles) {
   std::ofstream(scratch("text.exr")) << "hello, this is not an image";
   expect_input_error(scratch("text.exr"), "EXR");
   expect_input_error(scratch("missing.exr"), "no such file");
+  // A header that claims an enormous image but holds no scan lines.
+  {
+    Imf::Header header(60000, 60000);
+    header.insert("wedge.kind", Imf::StringAttribute("sphere3d"));
+    header.insert("wedge.formatVersion", Imf::IntAttribute(kTableFormatVersion));
+    header.channels().insert("same", Imf::Channel(Imf::HALF));
+    Imf::OutputFile out(scratch("huge.exr").c_str(), header);
+  }
+  expect_input_error(scratch("huge.exr"), "truncated");
 }
 
 TEST(AtomicFile, FailedWriteLeavesNothing) {
@@ -236,6 +248,28 @@ TEST(LightTexture, LoadsPngAsLinearLightAndRefusesBadTextures) {
   std::ofstream(scratch("broken.png"), std::ios::binary) << "\x89PNG\r\n\x1a\n garbage";
   EXPECT_THROW(load_light_texture(scratch("broken.png")), InputError);
   EXPECT_THROW(load_light_texture(scratch("nothing.png")), InputError);
+  // A valid header claiming 65536 x 65536 texels is refused before any allocation.
+  const auto chunk = [](const std::string& kind, const std::string& data) {
+    std::string out;
+    for (int shift = 24; shift >= 0; shift -= 8)
+      out += static_cast<char>((data.size() >> shift) & 0xff);
+    const std::string body = kind + data;
+    const uLong crc =
+        crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
+    out += body;
+    for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((crc >> shift) & 0xff);
+    return out;
+  };
+  const std::string header{"\x00\x01\x00\x00\x00\x01\x00\x00\x08\x00\x00\x00\x00", 13};
+  std::ofstream(scratch("huge.png"), std::ios::binary)
+      << std::string("\x89PNG\r\n\x1a\n", 8) << chunk("IHDR", header)
+      << chunk("IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8)) << chunk("IEND", "");
+  try {
+    load_light_texture(scratch("huge.png"));
+    ADD_FAILURE() << "huge PNG accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("65536x65536"), std::string::npos) << error.what();
+  }
 }
 
 TEST(MeshImport, ReadsAndWeldsObjOffAndStl) {
