@@ -34,9 +34,10 @@ const Edges& edges() {
 
 void run_term(benchmark::State& state, const EdgeTerm& term) {
   const Edges& e = edges();
+  const CommonPlaneFrame frame = *common_plane_frame({0, 0, 0}, {{0, 0, 4}, 0.5});
   size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(term.evaluate(e.a[i], e.b[i]));
+    benchmark::DoNotOptimize(term.evaluate(e.a[i], e.b[i], frame));
     i = (i + 1) & 4095;
   }
 }
@@ -70,6 +71,12 @@ void BM_EdgeTerm_AnalyticFloat(benchmark::State& state) {
   run_term(state, *term);
 }
 BENCHMARK(BM_EdgeTerm_AnalyticFloat);
+
+void BM_EdgeTerm_SolidAngleFloat(benchmark::State& state) {
+  static const auto term = make_solid_angle_alu_edge_term();
+  run_term(state, *term);
+}
+BENCHMARK(BM_EdgeTerm_SolidAngleFloat);
 
 void BM_EdgeTerm_ExactPerturbed(benchmark::State& state) {
   static const auto term = make_exact_edge_term();

@@ -121,6 +121,8 @@ std::string error_vs_cost(const ChartOptions&, Progress& progress) {
   bake_into("3D table angle-sorted 16^3", bake_sphere3d(sphere3d_parameterization("angle-sorted"),
                                                         {16, 16, 16}, PixelStorage::half));
   bake_into("4D table disk 32^4", bake_ama4d(DiskLight(), 32, PixelStorage::half));
+  // Disk terms ignore the frame; any fragment's will do.
+  const CommonPlaneFrame frame = *common_plane_frame({0, 0, 0}, {{0, 0, 4}, 0.5});
   const DiskLight disk;
   std::vector<double> exact(count);
   for (size_t i = 0; i < count; ++i) exact[i] = disk.edge_term(a[i], b[i]);
@@ -129,7 +131,7 @@ std::string error_vs_cost(const ChartOptions&, Progress& progress) {
   for (const auto& [label, term] : terms) {
     std::vector<double> values(count);
     const double ns = ns_per_item(count, [&] {
-      for (size_t i = 0; i < count; ++i) values[i] = term->evaluate(a[i], b[i]);
+      for (size_t i = 0; i < count; ++i) values[i] = term->evaluate(a[i], b[i], frame);
     });
     double max = 0, sum = 0;
     for (size_t i = 0; i < count; ++i) {

@@ -35,6 +35,8 @@ MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files
   MethodSet set;
   set.terms.push_back(make_exact_edge_term());
   set.terms.push_back(make_alu_edge_term());
+  set.terms.push_back(make_solid_angle_edge_term());
+  set.terms.push_back(make_solid_angle_alu_edge_term());
   for (const std::filesystem::path& file : table_files) {
     set.terms.push_back(make_table_edge_term(load_table(file), file.stem().string()));
   }

@@ -19,7 +19,8 @@ struct MethodSet {
   std::vector<ShadowMethod> methods;
 };
 
-/// Builds common-exact, thesis-exact, common-alu, thesis-alu, then common-<stem> and
+/// Builds common-exact, thesis-exact, common-alu, thesis-alu, common-solid,
+/// thesis-solid, common-solid-alu, thesis-solid-alu, then common-<stem> and
 /// thesis-<stem> for each table file. Throws InputError for an unusable table.
 MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files);
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "formats/errors.h"
+#include "lutgen/cap_edge_term.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/edge_line.h"
 
@@ -38,19 +39,24 @@ double DiskLight::general_edge_term(glm::dvec2 a, glm::dvec2 b) const {
   return disk_edge_term(line.d0, line.a, line.b);
 }
 
-double DiskLight::half_plane_fraction(glm::dvec2) const { return 0.5; }
+double CapLight::general_edge_term(glm::dvec2 a, glm::dvec2 b) const {
+  const EdgeLine line = edge_line(a, b);
+  return cap_edge_term(line.d0, line.a, line.b, tan_cone_);
+}
 
-double DiskLight::sector_fraction(glm::dvec2 from, glm::dvec2 to) const {
+double RoundLight::half_plane_fraction(glm::dvec2) const { return 0.5; }
+
+double RoundLight::sector_fraction(glm::dvec2 from, glm::dvec2 to) const {
   const double angle = std::atan2(cross(from, to), glm::dot(from, to));
   return std::max(0.0, angle) / (2 * std::numbers::pi);
 }
 
-glm::dvec2 DiskLight::clamp_into(glm::dvec2 point) const {
+glm::dvec2 RoundLight::clamp_into(glm::dvec2 point) const {
   const double length = glm::length(point);
   return length > 1 ? point / length : point;
 }
 
-bool DiskLight::contains(glm::dvec2 point) const { return glm::dot(point, point) <= 1.0; }
+bool RoundLight::contains(glm::dvec2 point) const { return glm::dot(point, point) <= 1.0; }
 
 // ---- square-based lights ----------------------------------------------------------
 

@@ -45,17 +45,38 @@ class LightShape {
   virtual double general_edge_term(glm::dvec2 a, glm::dvec2 b) const = 0;
 };
 
-/// The uniform unit disk: a sphere light seen from the fragment. Closed form E.
-class DiskLight final : public LightShape {
+/// Rotationally symmetric lights over the unit disk: every half-plane through O holds half
+/// the measure and a sector its share of the full angle.
+class RoundLight : public LightShape {
  public:
-  std::string name() const override { return "disk"; }
   double half_plane_fraction(glm::dvec2 normal) const override;
   double sector_fraction(glm::dvec2 from, glm::dvec2 to) const override;
   glm::dvec2 clamp_into(glm::dvec2 point) const override;
   bool contains(glm::dvec2 point) const override;
+};
+
+/// The uniform unit disk: a sphere light seen from the fragment. Closed form E.
+class DiskLight final : public RoundLight {
+ public:
+  std::string name() const override { return "disk"; }
 
  protected:
   double general_edge_term(glm::dvec2 a, glm::dvec2 b) const override;
+};
+
+/// The sphere light measured in solid angle: the spherical cap of tan(theta_max) =
+/// tan_cone it subtends, seen through the unit disk of the common plane (cap_edge_term.h).
+class CapLight final : public RoundLight {
+ public:
+  /// tan_cone = rho / D for the fragment's common-plane frame; must be > 0.
+  explicit CapLight(double tan_cone) : tan_cone_(tan_cone) {}
+  std::string name() const override { return "cap"; }
+
+ protected:
+  double general_edge_term(glm::dvec2 a, glm::dvec2 b) const override;
+
+ private:
+  double tan_cone_;
 };
 
 /// Lights over the square [-1,1]^2 whose measure of a convex polygon is computed exactly.

@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 
 #include "formats/errors.h"
+#include "lutgen/cap_edge_term.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/edge_line.h"
 #include "lutgen/loop_coverage.h"
@@ -21,7 +22,7 @@ class ExactEdgeTerm final : public EdgeTerm {
  public:
   std::string name() const override { return "exact"; }
   bool needs_tie_break() const override { return false; }
-  double evaluate(glm::dvec2 a, glm::dvec2 b) const override {
+  double evaluate(glm::dvec2 a, glm::dvec2 b, const CommonPlaneFrame&) const override {
     return perturbed_edge_term(disk_, a, b);
   }
 
@@ -29,19 +30,34 @@ class ExactEdgeTerm final : public EdgeTerm {
   DiskLight disk_;
 };
 
-// The shader's analytic form: the same closed form in float, with no special cases
-// beyond the d0 >= 1 branch a shader needs anyway.
+class SolidAngleEdgeTerm final : public EdgeTerm {
+ public:
+  std::string name() const override { return "solid"; }
+  bool needs_tie_break() const override { return false; }
+  double evaluate(glm::dvec2 a, glm::dvec2 b, const CommonPlaneFrame& frame) const override {
+    return perturbed_edge_term(CapLight(frame.rho / frame.distance), a, b);
+  }
+};
+
+// A shader's analytic form: a closed form in float, with no special cases beyond the
+// d0 >= 1 branch a shader needs anyway; kSolidAngle selects the cap over the disk.
+template <bool kSolidAngle>
 class AluEdgeTerm final : public EdgeTerm {
  public:
-  std::string name() const override { return "alu"; }
-  double evaluate(glm::dvec2 a, glm::dvec2 b) const override {
+  std::string name() const override { return kSolidAngle ? "solid-alu" : "alu"; }
+  double evaluate(glm::dvec2 a, glm::dvec2 b, const CommonPlaneFrame& frame) const override {
     const glm::vec2 fa(a), fb(b);
     const glm::vec2 delta = fb - fa;
     const float length = glm::length(delta);
     if (!(length > 0)) return 0.0;
     const glm::vec2 direction = delta / length;
     const float d0 = std::abs(fa.x * direction.y - fa.y * direction.x);
-    return disk_edge_term(d0, glm::dot(fa, direction), glm::dot(fb, direction));
+    const float pa = glm::dot(fa, direction), pb = glm::dot(fb, direction);
+    if constexpr (kSolidAngle) {
+      return cap_edge_term(d0, pa, pb, static_cast<float>(frame.rho / frame.distance));
+    } else {
+      return disk_edge_term(d0, pa, pb);
+    }
   }
 };
 
@@ -50,7 +66,7 @@ class TableEdgeTerm final : public EdgeTerm {
   TableEdgeTerm(LoadedTable table, std::string name)
       : table_(std::move(table)), name_(std::move(name)) {}
   std::string name() const override { return name_; }
-  double evaluate(glm::dvec2 a, glm::dvec2 b) const override {
+  double evaluate(glm::dvec2 a, glm::dvec2 b, const CommonPlaneFrame&) const override {
     if (a == b) return 0.0;
     const EdgeLine line = edge_line(a, b);
     if (line.d0 >= 1) return 0.0;  // the edge's plane misses the light: a shader branches here
@@ -73,7 +89,15 @@ class TableEdgeTerm final : public EdgeTerm {
 
 std::unique_ptr<EdgeTerm> make_exact_edge_term() { return std::make_unique<ExactEdgeTerm>(); }
 
-std::unique_ptr<EdgeTerm> make_alu_edge_term() { return std::make_unique<AluEdgeTerm>(); }
+std::unique_ptr<EdgeTerm> make_alu_edge_term() { return std::make_unique<AluEdgeTerm<false>>(); }
+
+std::unique_ptr<EdgeTerm> make_solid_angle_edge_term() {
+  return std::make_unique<SolidAngleEdgeTerm>();
+}
+
+std::unique_ptr<EdgeTerm> make_solid_angle_alu_edge_term() {
+  return std::make_unique<AluEdgeTerm<true>>();
+}
 
 std::unique_ptr<EdgeTerm> make_table_edge_term(LoadedTable table, std::string name) {
   const bool sphere = std::holds_alternative<Sphere3dTable>(table.table);
@@ -122,14 +146,15 @@ double ShadowMethod::visible_fraction(const Scene& scene, glm::dvec3 receiver) c
       for (glm::dvec2& vertex : projected) vertex -= kTieBreakOffset;
     }
     if (projection_ == Projection::common_plane) {
-      coverage += loop_coverage(
-          projected, [&](size_t, glm::dvec2 a, glm::dvec2 b) { return edge_term_.evaluate(a, b); });
+      coverage += loop_coverage(projected, [&](size_t, glm::dvec2 a, glm::dvec2 b) {
+        return edge_term_.evaluate(a, b, *frame);
+      });
     } else {
       coverage += loop_coverage(projected, [&](size_t i, glm::dvec2, glm::dvec2) {
         const ThesisEdge edge =
             project_thesis_edge(receiver, light, clipped[i], clipped[(i + 1) % clipped.size()]);
         const auto [a, b] = thesis_edge_segment(edge);
-        return edge_term_.evaluate(a, b);
+        return edge_term_.evaluate(a, b, *frame);
       });
     }
   };

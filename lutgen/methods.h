@@ -19,8 +19,8 @@ class EdgeTerm {
   virtual ~EdgeTerm() = default;
   /// Short name used in method names: `exact`, `alu`, or the table's file stem.
   virtual std::string name() const = 0;
-  /// E(a, b) for the disk, O at the origin.
-  virtual double evaluate(glm::dvec2 a, glm::dvec2 b) const = 0;
+  /// E(a, b) for the light seen through the unit disk of `frame`, O at the origin.
+  virtual double evaluate(glm::dvec2 a, glm::dvec2 b, const CommonPlaneFrame& frame) const = 0;
   /// True for terms evaluated as a shader would (ALU, tables): they cannot take the
   /// one-sided limits at exact ties, so the method moves O by a fixed 2^-12 (1, 2^-12)
   /// in the light frame first. The exact term needs no such shift with the common plane.
@@ -31,6 +31,10 @@ class EdgeTerm {
 std::unique_ptr<EdgeTerm> make_exact_edge_term();
 /// The closed form in single precision, as a shader's arithmetic evaluates it.
 std::unique_ptr<EdgeTerm> make_alu_edge_term();
+/// The closed form in solid angle (cap_edge_term.h), with the perturbed limits: `solid`.
+std::unique_ptr<EdgeTerm> make_solid_angle_edge_term();
+/// The solid-angle closed form in single precision: `solid-alu`.
+std::unique_ptr<EdgeTerm> make_solid_angle_alu_edge_term();
 /// A baked disk table (sphere3d, or ama4d with light `disk`), looked up as a GPU would.
 /// Throws InputError for a table that is not for a sphere light.
 std::unique_ptr<EdgeTerm> make_table_edge_term(LoadedTable table, std::string name);

@@ -146,10 +146,11 @@ TEST(LutgenCli, CompareWritesTheContractCsv) {
       << output;
   const std::string csv = read_bytes(work_dir() / "c.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu,common-"
-            "thesis16,thesis-thesis16");
+            "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu,common-solid,"
+            "thesis-solid,"
+            "common-solid-alu,thesis-solid-alu,common-thesis16,thesis-thesis16");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 121 * 121 + 1);
-  EXPECT_EQ(read_json(work_dir() / "c.json")["methods"].size(), 6u);
+  EXPECT_EQ(read_json(work_dir() / "c.json")["methods"].size(), 10u);
 }
 
 TEST(LutgenCli, FitBakesTheSmallestTables) {

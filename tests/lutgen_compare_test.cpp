@@ -114,6 +114,19 @@ TEST(Compare, ReproducesTheSquareOccluderBaselines) {
   }
 }
 
+TEST(Compare, SolidAngleTermRemovesTheCommonPlaneError) {
+  // With a large light the flat disk's area measure is visibly off; the cap's solid-angle
+  // measure leaves only the truth's noise, measured here with 128^2 samples per point.
+  const MethodSet set = build_method_set({});
+  const CompareResult result = run_compare(square_scene(2.0, 1.5, 17), set.methods, 128);
+  const double flat = errors_of(result, "common-exact").penumbra.rms;
+  const double solid = errors_of(result, "common-solid").penumbra.rms;
+  EXPECT_GT(flat, 0.003);
+  EXPECT_LT(solid, 0.4 * flat);
+  EXPECT_LT(solid, 0.0015);
+  EXPECT_NEAR(errors_of(result, "common-solid-alu").penumbra.rms, solid, 1e-4);
+}
+
 TEST(Compare, ExactTiesOnAConvexAndANonConvexOccluder) {
   // Receivers on x = 0 and y = 0 see occluder edges through the light's centre; (0,0,0)
   // sees the corner (or the reflex vertex) exactly on it (ACCURACY-BASELINE, stability).
@@ -219,7 +232,8 @@ TEST(Compare, CsvHasTheContractColumns) {
   const CompareResult result = run_compare(scene, set.methods, 4);
   const std::string csv = result.csv();
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu");
+            "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu,common-solid,"
+            "thesis-solid,common-solid-alu,thesis-solid-alu");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10);
   // Orientation of a loop does not matter.
   Scene reversed = scene;

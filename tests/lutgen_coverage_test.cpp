@@ -5,6 +5,8 @@
 #include <glm/geometric.hpp>
 #include <random>
 
+#include "lutgen/cap_edge_term.h"
+#include "lutgen/disk_edge_term.h"
 #include "lutgen/loop_coverage.h"
 #include "test_geometry.h"
 
@@ -73,6 +75,53 @@ TEST(DiskEdgeTerm, LimitingValuesOfTheContract) {
   const double d0 = 0.6;
   EXPECT_NEAR(light.edge_term({-3, d0}, {3, d0}),
               (std::acos(d0) - d0 * std::sqrt(1 - d0 * d0)) / std::numbers::pi, 1e-15);
+}
+
+// The solid angle beyond the edge inside the cap, by Simpson quadrature over the azimuth
+// of cos(theta_edge) - cos(theta_max): the integrand before the antiderivative was taken.
+double cap_term_by_quadrature(double d0, double a, double b, double t) {
+  const double h = std::sqrt(1 - d0 * d0);
+  const double psi_a = std::atan2(std::clamp(std::min(a, b), -h, h), d0);
+  const double psi_b = std::atan2(std::clamp(std::max(a, b), -h, h), d0);
+  const double cos_max = 1 / std::sqrt(1 + t * t);
+  const int n = 4000;
+  double sum = 0;
+  for (int i = 0; i <= n; ++i) {
+    const double psi = psi_a + (psi_b - psi_a) * i / n;
+    const double tan_edge = d0 * t / std::cos(psi);
+    const double f = 1 / std::sqrt(1 + tan_edge * tan_edge) - cos_max;
+    sum += f * (i == 0 || i == n ? 1 : (i % 2 ? 4 : 2));
+  }
+  return sum * (psi_b - psi_a) / n / 3 / (2 * std::numbers::pi * (1 - cos_max));
+}
+
+TEST(CapEdgeTerm, MatchesQuadratureAndTendsToTheDisk) {
+  for (double t : {0.01, 0.2, 0.6, 1.5, 4.0}) {
+    for (double d0 : {0.0, 0.02, 0.3, 0.75, 0.98}) {
+      for (const auto& [a, b] : {std::pair{-0.5, 0.7}, std::pair{0.1, 0.4}, std::pair{-3.0, 3.0},
+                                 std::pair{0.9, -0.2}}) {
+        const double closed = cap_edge_term(d0, a, b, t);
+        EXPECT_NEAR(closed, cap_term_by_quadrature(d0, a, b, t), 1e-8)
+            << t << " " << d0 << " " << a << " " << b;
+        EXPECT_NEAR(cap_edge_term<float>(static_cast<float>(d0), static_cast<float>(a),
+                                         static_cast<float>(b), static_cast<float>(t)),
+                    closed, 2e-6);
+        // Small cones are flat: the disk's closed form is the limit.
+        EXPECT_NEAR(cap_edge_term(d0, a, b, 1e-5), disk_edge_term(d0, a, b), 1e-9);
+      }
+    }
+  }
+}
+
+TEST(CapEdgeTerm, LoopCoverageOfTheCap) {
+  const CapLight cap(0.8);
+  EXPECT_NEAR(exact_loop_coverage({{-3, -3}, {3, -3}, {3, 3}, {-3, 3}}, cap), 1.0, 1e-12);
+  EXPECT_NEAR(exact_loop_coverage({{-3, 0}, {3, 0}, {3, 3}, {-3, 3}}, cap), 0.5, 1e-12);
+  EXPECT_NEAR(exact_loop_coverage({{0, 0}, {3, 0}, {3, 3}, {0, 3}}, cap), 0.25, 1e-12);
+  // A strip |y| < 0.3 holds more of the cap than of the flat disk: the cap's measure
+  // concentrates towards its axis (solid angle ~ cos^3 of the plane's area element).
+  const Polygon2 strip = {{-3, -0.3}, {3, -0.3}, {3, 0.3}, {-3, 0.3}};
+  EXPECT_GT(exact_loop_coverage(strip, cap), exact_loop_coverage(strip, DiskLight()) + 0.01);
 }
 
 TEST(RectEdgeTerm, ClosedFormCases) {
