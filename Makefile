@@ -44,6 +44,7 @@ demo: build
 	$(LUTGEN) compare data/scenes/square_h2_r0.5.json --table $(OUT_DIR)/sphere3d_thesis_32.exr \
 	  --table $(OUT_DIR)/sphere3d_angle-sorted_32.exr --table $(OUT_DIR)/ama4d_disk_32.exr \
 	  --csv $(OUT_DIR)/compare_square.csv --json $(OUT_DIR)/compare_square.json
+	$(LUTGEN) compare data/scenes/two_squares.json --csv $(OUT_DIR)/compare_two_squares.csv --json $(OUT_DIR)/compare_two_squares.json
 	$(LUTGEN) compare data/scenes/l_prism_mesh.json --csv $(OUT_DIR)/compare_l_prism.csv --json $(OUT_DIR)/compare_l_prism.json
 	$(LUTGEN) chart -o $(OUT_DIR)/charts
 	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"

@@ -8,6 +8,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"lutgen: coverage lookup tables for penumbra-wedge soft shadows\n" +
                wedge::generator_string()};
+  app.set_version_flag("--version", wedge::generator_string());
   app.require_subcommand(1);
   wedge::cli::add_bake_command(app);
   wedge::cli::add_verify_command(app);
