@@ -78,6 +78,9 @@ TEST(LutgenCli, UsageErrorsExitOne) {
   EXPECT_EQ(lutgen(""), 1);
   EXPECT_FALSE(fs::exists(work_dir() / "x.exr"));
   EXPECT_EQ(lutgen("--help"), 0);
+  std::string version;
+  EXPECT_EQ(lutgen("--version", &version), 0);
+  EXPECT_NE(version.find("lutgen"), std::string::npos);
 }
 
 TEST(LutgenCli, BadInputExitsTwoAndNamesTheFile) {
