@@ -56,7 +56,6 @@ glm::dvec2 RoundLight::clamp_into(glm::dvec2 point) const {
   return length > 1 ? point / length : point;
 }
 
-bool RoundLight::contains(glm::dvec2 point) const { return glm::dot(point, point) <= 1.0; }
 
 // ---- square-based lights ----------------------------------------------------------
 
@@ -83,10 +82,6 @@ double SquareLightBase::sector_fraction(glm::dvec2 from, glm::dvec2 to) const {
 
 glm::dvec2 SquareLightBase::clamp_into(glm::dvec2 point) const {
   return glm::clamp(point, glm::dvec2(-1.0), glm::dvec2(1.0));
-}
-
-bool SquareLightBase::contains(glm::dvec2 point) const {
-  return std::abs(point.x) <= 1.0 && std::abs(point.y) <= 1.0;
 }
 
 double RectLight::fraction_of(const Polygon2& convex_inside_square) const {

@@ -37,9 +37,6 @@ class LightShape {
   /// radially for the disk, coordinate-wise for the square.
   virtual glm::dvec2 clamp_into(glm::dvec2 point) const = 0;
 
-  /// True when the point lies in Q (boundary included).
-  virtual bool contains(glm::dvec2 point) const = 0;
-
  protected:
   /// E for A != B, both != O, and O not on the line through them (cross(A, B) != 0).
   virtual double general_edge_term(glm::dvec2 a, glm::dvec2 b) const = 0;
@@ -52,7 +49,6 @@ class RoundLight : public LightShape {
   double half_plane_fraction(glm::dvec2 normal) const override;
   double sector_fraction(glm::dvec2 from, glm::dvec2 to) const override;
   glm::dvec2 clamp_into(glm::dvec2 point) const override;
-  bool contains(glm::dvec2 point) const override;
 };
 
 /// The uniform unit disk: a sphere light seen from the fragment. Closed form E.
@@ -85,7 +81,6 @@ class SquareLightBase : public LightShape {
   double half_plane_fraction(glm::dvec2 normal) const override;
   double sector_fraction(glm::dvec2 from, glm::dvec2 to) const override;
   glm::dvec2 clamp_into(glm::dvec2 point) const override;
-  bool contains(glm::dvec2 point) const override;
 
   /// mu(polygon) / mu(Q) for a convex polygon already inside the square.
   virtual double fraction_of(const Polygon2& convex_inside_square) const = 0;
@@ -112,8 +107,6 @@ class TexturedLight final : public SquareLightBase {
   explicit TexturedLight(LightTexture texture);
   std::string name() const override { return "textured"; }
   double fraction_of(const Polygon2& convex_inside_square) const override;
-  /// The texture integrated over the whole square, in weight x area units.
-  double total_measure() const { return total_; }
 
  private:
   /// Sum of texel weights in row `row`, columns [first, last).
