@@ -1,5 +1,5 @@
 // Light shapes Q in the light's 2D frame (LUT-CONVENTIONS section 1) and their exact
-// per-edge term E(A, B) = mu(Q ∩ S ∩ H) / mu(Q). The disk uses its closed form; the
+// per-edge term E(A, B) = mu(Q ∩ S ∩ H) / mu(Q). The disk and the cap use closed forms; the
 // square and the textured square clip convex polygons exactly.
 #pragma once
 
@@ -18,7 +18,7 @@ class LightShape {
  public:
   virtual ~LightShape() = default;
 
-  /// `disk`, `rect` or `textured`: the `wedge.light` attribute value.
+  /// `disk`, `rect` or `textured` (the `wedge.light` attribute value), or `cap`.
   virtual std::string name() const = 0;
 
   /// E(A, B) with the limiting values of LUT-CONVENTIONS section 1: 0 when A = B, A = O
