@@ -60,7 +60,8 @@ Real cap_edge_term(Real d0, Real a, Real b, Real tan_cone) {
   const Real t2 = tan_cone * tan_cone;
   const Real cos_max = Real(1) / std::sqrt(Real(1) + t2);
   const Real one_minus_cos = t2 * cos_max * cos_max / (Real(1) + cos_max);  // sin^2 / (1 + cos)
-  const Real deficit = detail::cap_deficit(psi_b, k, one_minus_k2) - detail::cap_deficit(psi_a, k, one_minus_k2);
+  const Real deficit =
+      detail::cap_deficit(psi_b, k, one_minus_k2) - detail::cap_deficit(psi_a, k, one_minus_k2);
   const Real e = ((psi_b - psi_a) - deficit / one_minus_cos) / (Real(2) * std::numbers::pi_v<Real>);
   return std::clamp(e, Real(0), Real(0.5));
 }

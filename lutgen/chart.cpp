@@ -170,10 +170,12 @@ set xrange [0:*]
 
 std::string method_error_vs_cost(const ChartOptions& options, Progress& progress) {
   Scene scene;
-  scene.light = {{0, 0, 4}, 0.5};
+  // ACCURACY-BASELINE's square under the large light (R = 1.5), where the flat disk's
+  // area measure and the cap's solid angle differ visibly.
+  scene.light = {{0, 0, 4}, 1.5};
   scene.loops = {{{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}};
-  for (int i = 0; i < 61; ++i)
-    for (int j = 0; j < 61; ++j) scene.receivers.emplace_back(-3 + 0.1 * i, -3 + 0.1 * j, 0);
+  for (int i = 0; i < 49; ++i)
+    for (int j = 0; j < 49; ++j) scene.receivers.emplace_back(-4 + i / 6.0, -4 + j / 6.0, 0);
   MethodSet set = build_method_set({});
   const auto add_table = [&](const std::string& label, AnyTable table) {
     set.terms.push_back(make_table_edge_term(std::move(table), label));
@@ -218,20 +220,19 @@ nlohmann::json write_charts(const ChartOptions& options) {
     const char* stem;
     std::string (*make)(const ChartOptions&, Progress&);
     std::string script;
-  } charts[] = {
-      {"error_vs_bytes", error_vs_bytes, kBytesScript},
-      {"error_vs_cost", error_vs_cost,
-       cost_scatter_script(
-           "CPU cost per edge term (ns, single thread, includes the line set-up)",
-           "abs error against the closed form",
-           "Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)", "max error",
-           "rms error")},
-      {"method_error_vs_cost", method_error_vs_cost,
-       cost_scatter_script(
-           "CPU cost per receiver point (ns, single thread)",
-           "visible-fraction error against ray-traced truth (penumbra)",
-           "Shadow methods on a square occluder: error against cost (filled: RMS, open: max)",
-           "penumbra rms", "penumbra max")}};
+  } charts[] = {{"error_vs_bytes", error_vs_bytes, kBytesScript},
+                {"error_vs_cost", error_vs_cost,
+                 cost_scatter_script(
+                     "CPU cost per edge term (ns, single thread, includes the line set-up)",
+                     "abs error against the closed form",
+                     "Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)",
+                     "max error", "rms error")},
+                {"method_error_vs_cost", method_error_vs_cost,
+                 cost_scatter_script("CPU cost per receiver point (ns, single thread)",
+                                     "visible-fraction error against ray-traced truth (penumbra)",
+                                     "Shadow methods, square occluder under a light of radius 1.5: "
+                                     "error against cost (filled: RMS, open: max)",
+                                     "penumbra rms", "penumbra max")}};
   for (const auto& chart : charts) {
     const fs::path csv = options.output / (std::string(chart.stem) + ".csv");
     const fs::path png = options.output / (std::string(chart.stem) + ".png");

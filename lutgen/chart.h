@@ -13,7 +13,7 @@ namespace wedge {
 struct ChartOptions {
   std::filesystem::path output = "out/charts";
   size_t verify_points = 100000;  ///< random points per table
-  int strata = 24;                ///< ground-truth samples per axis for the method chart
+  int strata = 48;                ///< ground-truth samples per axis for the method chart
 };
 
 /// Writes error_vs_bytes.{csv,png}, error_vs_cost.{csv,png}, method_error_vs_cost.{csv,png}

@@ -56,7 +56,6 @@ glm::dvec2 RoundLight::clamp_into(glm::dvec2 point) const {
   return length > 1 ? point / length : point;
 }
 
-
 // ---- square-based lights ----------------------------------------------------------
 
 double SquareLightBase::general_edge_term(glm::dvec2 a, glm::dvec2 b) const {
