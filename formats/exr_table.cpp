@@ -13,6 +13,7 @@
 #include <half.h>
 
 #include <algorithm>
+#include <cctype>
 
 #include "formats/atomic_file.h"
 #include "formats/errors.h"
@@ -109,6 +110,25 @@ const std::vector<float>& ExrTable::channel(const std::string& name,
     if (channel_names[i] == name) return channels[i];
   }
   throw InputError(source + ": expected a channel named '" + name + "', found none");
+}
+
+std::vector<int> parse_dims(const std::string& text) {
+  std::vector<int> dims;
+  size_t at = 0;
+  while (true) {
+    size_t end = at;
+    long long value = 0;
+    while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end])) &&
+           value < 1'000'000'000) {
+      value = value * 10 + (text[end] - '0');
+      ++end;
+    }
+    if (end == at || value <= 0 || value >= 1'000'000'000) return {};
+    dims.push_back(static_cast<int>(value));
+    if (end == text.size()) return dims;
+    if (text[end] != 'x') return {};
+    at = end + 1;
+  }
 }
 
 float round_to_storage(float value, PixelStorage storage) {

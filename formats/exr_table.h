@@ -45,6 +45,10 @@ struct ExrTable {
   const std::vector<float>& channel(const std::string& name, const std::string& source) const;
 };
 
+/// Parses a `wedge.dims` value such as "32x32x32": positive integers joined by 'x'.
+/// Returns an empty vector when the text is not of that form.
+std::vector<int> parse_dims(const std::string& text);
+
 /// Rounds `value` to what `storage` keeps (identity for FLOAT).
 float round_to_storage(float value, PixelStorage storage);
 

@@ -2,7 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include <sstream>
+#include <algorithm>
 
 #include "formats/errors.h"
 #include "lutgen/progress.h"
@@ -81,11 +81,8 @@ ExrTable ama4d_to_exr(const Ama4dTable& table) {
 
 Ama4dTable ama4d_from_exr(const ExrTable& image, const std::string& source) {
   Ama4dTable table;
-  std::istringstream in(image.attributes.dims);
-  int n[4] = {};
-  char x[3] = {};
-  if (!(in >> n[0] >> x[0] >> n[1] >> x[1] >> n[2] >> x[2] >> n[3]) || !in.eof() || x[0] != 'x' ||
-      x[1] != 'x' || x[2] != 'x' || n[0] < 2 || n[0] != n[1] || n[0] != n[2] || n[0] != n[3]) {
+  const std::vector<int> n = parse_dims(image.attributes.dims);
+  if (n.size() != 4 || n[0] < 2 || std::count(n.begin(), n.end(), n[0]) != 4) {
     throw InputError(source + ": attribute wedge.dims: expected NxNxNxN with N >= 2, found '" +
                      image.attributes.dims + "'");
   }

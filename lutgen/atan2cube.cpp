@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "formats/errors.h"
 #include "lutgen/texture_sampling.h"
@@ -90,23 +89,20 @@ ExrTable atan2cube_to_exr(const Atan2Cube& cube) {
 
 Atan2Cube atan2cube_from_exr(const ExrTable& image, const std::string& source) {
   Atan2Cube cube;
-  std::istringstream in(image.attributes.dims);
-  int n1 = 0, n2 = 0, six = 0;
-  char x1 = 0, x2 = 0;
-  if (!(in >> n1 >> x1 >> n2 >> x2 >> six) || !in.eof() || x1 != 'x' || x2 != 'x' || n1 != n2 ||
-      six != 6 || n1 < 2) {
+  const std::vector<int> n = parse_dims(image.attributes.dims);
+  if (n.size() != 3 || n[0] != n[1] || n[2] != 6 || n[0] < 2) {
     throw InputError(source + ": attribute wedge.dims: expected NxNx6, found '" +
                      image.attributes.dims + "'");
   }
   if (!image.cube_envmap) {
     throw InputError(source + ": attribute envmap: expected ENVMAP_CUBE, found none or latlong");
   }
-  if (image.width != n1 || image.height != 6 * n1) {
+  if (image.width != n[0] || image.height != 6 * n[0]) {
     throw InputError(source + ": image is " + std::to_string(image.width) + "x" +
-                     std::to_string(image.height) + " but wedge.dims needs " + std::to_string(n1) +
-                     "x" + std::to_string(6 * n1));
+                     std::to_string(image.height) + " but wedge.dims needs " +
+                     std::to_string(n[0]) + "x" + std::to_string(6 * n[0]));
   }
-  cube.n = n1;
+  cube.n = n[0];
   cube.storage = image.storage;
   cube.values = image.channel("Y", source);
   return cube;

@@ -30,6 +30,9 @@ double signed_area(const Polygon2& polygon);
 /// The square [-1,1]^2, counter-clockwise: the rectangular light of LUT-CONVENTIONS.
 Polygon2 unit_square();
 
+/// The normal pointing to the right of the direction a -> b (not normalized).
+inline glm::dvec2 right_normal(glm::dvec2 a, glm::dvec2 b) { return {b.y - a.y, a.x - b.x}; }
+
 /// The half-plane of points x with cross(a, x) >= 0 (left of the ray from O along a).
 HalfPlane left_of_ray(glm::dvec2 a);
 

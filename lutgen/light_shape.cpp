@@ -17,9 +17,6 @@ namespace {
 
 const glm::dvec2 kOrigin(0.0, 0.0);
 
-// The normal pointing to the right of the direction a->b.
-glm::dvec2 right_normal(glm::dvec2 a, glm::dvec2 b) { return {b.y - a.y, a.x - b.x}; }
-
 }  // namespace
 
 double LightShape::edge_term(glm::dvec2 a, glm::dvec2 b) const {

@@ -38,7 +38,7 @@ double perturbed_edge_term(const LightShape& shape, glm::dvec2 a, glm::dvec2 b) 
   if (cross(a, b) != 0.0) return shape.edge_term(a, b);
   if (glm::dot(a, b) > 0) return 0.0;  // O on the line, outside the segment
   // O on the segment: H is the open half-plane away from O'.
-  const glm::dvec2 right(b.y - a.y, a.x - b.x);
+  const glm::dvec2 right = right_normal(a, b);
   return shape.half_plane_fraction(perturbed_side(a, b) > 0 ? right : -right);
 }
 

@@ -2,8 +2,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "formats/errors.h"
 #include "lutgen/light_shape.h"
@@ -86,14 +86,13 @@ ExrTable sphere3d_to_exr(const Sphere3dTable& table) {
 Sphere3dTable sphere3d_from_exr(const ExrTable& image, const std::string& source) {
   Sphere3dTable table;
   Sphere3dDims& dims = table.dims;
-  char x1 = 0, x2 = 0;
-  std::istringstream in(image.attributes.dims);
-  if (!(in >> dims.n0 >> x1 >> dims.n1 >> x2 >> dims.n2) || x1 != 'x' || x2 != 'x' || dims.n0 < 2 ||
-      dims.n1 < 2 || dims.n2 < 2 || !in.eof()) {
+  const std::vector<int> n = parse_dims(image.attributes.dims);
+  if (n.size() != 3 || *std::min_element(n.begin(), n.end()) < 2) {
     throw InputError(source +
                      ": attribute wedge.dims: expected N0xN1xN2 with each N >= 2, found '" +
                      image.attributes.dims + "'");
   }
+  dims = {n[0], n[1], n[2]};
   if (image.width != dims.n0 || image.height != dims.n1 * dims.n2) {
     throw InputError(source + ": image is " + std::to_string(image.width) + "x" +
                      std::to_string(image.height) + " but attribute wedge.dims " + dims.text() +
