@@ -1,11 +1,16 @@
 # formats: every on-disk format (ARCHITECTURE.md). Nothing here includes lutgen/meshprep/viewer.
 add_library(wedge_formats STATIC
   atomic_file.cpp
+  draco_codec.cpp
   exr_table.cpp
+  gltf_accessors.cpp
+  gltf_import.cpp
   light_texture.cpp
   mesh_import.cpp
+  progress.cpp
+  scene_import.cpp
   sha256.cpp)
 target_include_directories(wedge_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_formats PUBLIC OpenEXR::OpenEXR Imath::Imath
-  PRIVATE OpenMeshCore
+  PRIVATE OpenMeshCore TinyGLTF::TinyGLTF draco::draco
   PRIVATE PkgConfig::PNG PkgConfig::CRYPTO)

@@ -4,7 +4,9 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <unordered_map>
 
 #include "formats/errors.h"
 
@@ -13,6 +15,21 @@ namespace wedge {
 namespace {
 
 using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble>;
+
+constexpr std::uint32_t kUnused = ~std::uint32_t{0};
+
+// Hash of a position's bit pattern (FNV-1a over the three doubles).
+struct PositionHash {
+  size_t operator()(const std::array<double, 3>& p) const {
+    std::uint64_t hash = 1469598103934665603ull;
+    for (double c : p) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &c, sizeof bits);
+      hash = (hash ^ bits) * 1099511628211ull;
+    }
+    return static_cast<size_t>(hash ^ (hash >> 29));
+  }
+};
 
 }  // namespace
 
@@ -28,6 +45,43 @@ size_t TriangleMesh::boundary_edges() const {
       std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
 }
 
+TriangleMesh make_welded_mesh(const std::vector<std::array<double, 3>>& positions,
+                              const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                              const std::string& where) {
+  TriangleMesh result;
+  std::unordered_map<std::array<double, 3>, std::uint32_t, PositionHash> welded;
+  welded.reserve(positions.size());
+  std::vector<std::uint32_t> remap(positions.size(), kUnused);
+  result.triangles.reserve(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    std::array<std::uint32_t, 3> triangle{};
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t index = triangles[t][k];
+      if (index >= positions.size()) {
+        throw InputError(where + ": triangle " + std::to_string(t) + " refers to vertex " +
+                         std::to_string(index) + " of " + std::to_string(positions.size()));
+      }
+      if (remap[index] == kUnused) {
+        std::array<double, 3> position = positions[index];
+        for (double& c : position) {
+          if (!std::isfinite(c)) {
+            throw InputError(where + ": vertex " + std::to_string(index) +
+                             ": expected finite coordinates");
+          }
+          c += 0.0;  // -0 welds with +0
+        }
+        const auto [it, inserted] =
+            welded.emplace(position, static_cast<std::uint32_t>(result.positions.size()));
+        if (inserted) result.positions.push_back(position);
+        remap[index] = it->second;
+      }
+      triangle[k] = remap[index];
+    }
+    result.triangles.push_back(triangle);
+  }
+  return result;
+}
+
 TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such file");
@@ -40,31 +94,21 @@ TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
   PolyMesh mesh;
   if (!OpenMesh::IO::read_mesh(mesh, name))
     throw InputError(name + ": OpenMesh could not read the mesh");
-  TriangleMesh result;
-  std::map<std::array<double, 3>, std::uint32_t> welded;
-  std::vector<std::uint32_t> remap(mesh.n_vertices());
+  std::vector<std::array<double, 3>> positions;
+  positions.reserve(mesh.n_vertices());
   for (const auto vertex : mesh.vertices()) {
     const auto p = mesh.point(vertex);
-    const std::array<double, 3> position = {p[0], p[1], p[2]};
-    for (double c : position) {
-      if (!std::isfinite(c)) {
-        throw InputError(name + ": vertex " + std::to_string(vertex.idx()) +
-                         ": expected finite coordinates");
-      }
-    }
-    const auto [it, inserted] =
-        welded.emplace(position, static_cast<std::uint32_t>(result.positions.size()));
-    if (inserted) result.positions.push_back(position);
-    remap[static_cast<size_t>(vertex.idx())] = it->second;
+    positions.push_back({p[0], p[1], p[2]});
   }
+  std::vector<std::array<std::uint32_t, 3>> triangles;
   for (const auto face : mesh.faces()) {
     std::vector<std::uint32_t> corners;
-    for (const auto vertex : mesh.fv_range(face))
-      corners.push_back(remap[static_cast<size_t>(vertex.idx())]);
+    for (const auto vertex : mesh.fv_range(face)) corners.push_back(static_cast<std::uint32_t>(vertex.idx()));
     // Fan triangulation, as OpenMesh's own triangulate() does for polygonal faces.
     for (size_t k = 1; k + 1 < corners.size(); ++k)
-      result.triangles.push_back({corners[0], corners[k], corners[k + 1]});
+      triangles.push_back({corners[0], corners[k], corners[k + 1]});
   }
+  TriangleMesh result = make_welded_mesh(positions, triangles, name);
   if (result.triangles.empty()) throw InputError(name + ": the mesh holds no faces");
   return result;
 }

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace wedge {
@@ -17,6 +18,14 @@ struct TriangleMesh {
   /// Number of undirected edges used by exactly one triangle (0 for a closed mesh).
   size_t boundary_edges() const;
 };
+
+/// Builds a mesh from triangles over `positions`, welding bit-identical positions (after
+/// turning -0 into +0) so that shared edges can be recognised. Welded vertices keep the
+/// order of their first use. Throws InputError starting with `where` for a non-finite
+/// coordinate or an index past the positions.
+TriangleMesh make_welded_mesh(const std::vector<std::array<double, 3>>& positions,
+                              const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                              const std::string& where);
 
 /// Reads a mesh with OpenMesh (format from the extension: .obj, .ply, .off, .stl).
 /// Throws InputError naming the file when it cannot be read, has an unknown extension,

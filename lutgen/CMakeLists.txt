@@ -12,7 +12,6 @@ add_library(wedge_lutgen STATIC
   light_shape.cpp
   loop_coverage.cpp
   methods.cpp
-  progress.cpp
   projection.cpp
   scene.cpp
   sphere3d.cpp

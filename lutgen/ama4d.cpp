@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "formats/errors.h"
-#include "lutgen/progress.h"
+#include "formats/progress.h"
 #include "lutgen/texture_sampling.h"
 #include "lutgen/version.h"
 

@@ -9,7 +9,7 @@
 #include "lutgen/compare.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/gnuplot.h"
-#include "lutgen/progress.h"
+#include "formats/progress.h"
 #include "lutgen/verify.h"
 
 namespace wedge {

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "lutgen/progress.h"
+#include "formats/progress.h"
 
 namespace wedge {
 

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "lutgen/cli/commands.h"
-#include "lutgen/progress.h"
+#include "formats/progress.h"
 #include "lutgen/table_file.h"
 
 namespace wedge::cli {

@@ -1,4 +1,4 @@
-#include "lutgen/progress.h"
+#include "formats/progress.h"
 
 #include <unistd.h>
 

@@ -1,0 +1,91 @@
+#include "formats/scene_import.h"
+
+#include <algorithm>
+#include <fstream>
+
+#include "formats/draco_codec.h"
+#include "formats/errors.h"
+#include "formats/gltf_import.h"
+
+namespace wedge {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A generous upper bound on the bytes one triangle takes in a mesh file (a text OBJ with
+// positions, normals and texture coordinates written at full precision stays below it).
+// A file larger than max_triangles times this cannot be a mesh within the limit, and is
+// refused before a parser allocates for it.
+constexpr std::uintmax_t kMaxBytesPerTriangle = 512;
+
+void check_file_size(const fs::path& file, const ImportOptions& options) {
+  const std::uintmax_t bytes = fs::file_size(file);
+  if (bytes / kMaxBytesPerTriangle > options.max_triangles) {
+    throw InputError(file.string() + ": " + std::to_string(bytes >> 20) +
+                     " MiB is more than a mesh of --max-triangles " +
+                     std::to_string(options.max_triangles) + " can take");
+  }
+}
+
+std::string lower_extension(const fs::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+void check_triangle_limit(size_t triangles, const std::string& name, const ImportOptions& options) {
+  if (triangles > options.max_triangles) {
+    throw InputError(name + ": " + std::to_string(triangles) + " triangles exceed --max-triangles " +
+                     std::to_string(options.max_triangles) + " (about " +
+                     std::to_string(estimated_memory_bytes(triangles) >> 20) + " MiB needed)");
+  }
+}
+
+ImportedScene import_draco(const fs::path& file, const ImportOptions& options) {
+  const std::string name = file.string();
+  check_file_size(file, options);
+  std::ifstream in(file, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  const DracoMesh decoded = decode_draco_mesh(bytes.data(), bytes.size(), -1, -1, name);
+  check_triangle_limit(decoded.triangles.size(), name, options);
+  std::vector<std::array<double, 3>> positions(decoded.positions.size());
+  for (size_t i = 0; i < positions.size(); ++i)
+    positions[i] = {decoded.positions[i][0], decoded.positions[i][1], decoded.positions[i][2]};
+  ImportedScene scene;
+  scene.meshes.push_back({file.stem().string(), make_welded_mesh(positions, decoded.triangles, name), true});
+  return scene;
+}
+
+}  // namespace
+
+size_t estimated_memory_bytes(size_t triangles) {
+  // Measured peaks run near 700 bytes per input triangle (polygon soup, CGAL's
+  // Surface_mesh, adjacency, shadow mesh and its encoding); 1 KiB leaves headroom.
+  return triangles * 1024;
+}
+
+ImportedScene import_scene(const fs::path& file, const ImportOptions& options) {
+  const std::string name = file.string();
+  std::error_code error;
+  if (!fs::is_regular_file(file, error)) throw InputError(name + ": no such file");
+  const std::string extension = lower_extension(file);
+  if (extension == ".gltf" || extension == ".glb") {
+    check_file_size(file, options);
+    return import_gltf(file, options);
+  }
+  if (extension == ".drc") return import_draco(file, options);
+  if (extension == ".obj" || extension == ".ply" || extension == ".off" || extension == ".stl") {
+    check_file_size(file, options);
+    ImportedScene scene;
+    scene.meshes.push_back({file.stem().string(), load_triangle_mesh(file), true});
+    check_triangle_limit(scene.meshes.back().mesh.triangles.size(), name, options);
+    return scene;
+  }
+  throw InputError(name + ": expected .obj, .ply, .off, .stl, .gltf, .glb or .drc, found '" +
+                   extension + "'");
+}
+
+}  // namespace wedge

@@ -1,0 +1,59 @@
+// Scene import for meshprep: every model format the pipeline accepts, read through the
+// library made for it (OpenMesh for OBJ/PLY/OFF/STL, tinygltf for glTF 2.0, Draco for .drc
+// and KHR_draco_mesh_compression), flattened into world-space caster meshes and lights.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "formats/mesh_import.h"
+
+namespace wedge {
+
+/// One object of an imported scene, in world space (metres).
+struct ImportedMesh {
+  /// The node's name (glTF) or the file's stem; unique within the scene.
+  std::string name;
+  /// Welded triangles of every triangle primitive that casts shadows.
+  TriangleMesh mesh;
+  /// False when glTF `extras.castShadows` is false on the node, or on every primitive.
+  bool casts_shadows = true;
+};
+
+/// A KHR_lights_punctual point light, placed by its node's world transform.
+struct ImportedLight {
+  std::string name;
+  std::array<double, 3> position{};
+  /// Sphere radius in metres, from `extras.radius` or ImportOptions::default_light_radius.
+  double radius = 0;
+  /// Range in metres; 0 means unlimited, as in KHR_lights_punctual.
+  double range = 0;
+};
+
+/// Everything one input file contributes to the asset.
+struct ImportedScene {
+  std::vector<ImportedMesh> meshes;
+  std::vector<ImportedLight> lights;
+  /// Parts of the file that were skipped (non-triangle primitives, non-point lights).
+  std::vector<std::string> warnings;
+};
+
+/// Limits and defaults of an import.
+struct ImportOptions {
+  /// Radius of a light that has no `extras.radius`, in metres.
+  double default_light_radius = 0.1;
+  /// Inputs with more triangles than this are refused before their data is read.
+  size_t max_triangles = 20'000'000;
+};
+
+/// Reads `file` by its extension: .obj .ply .off .stl .gltf .glb .drc. Throws InputError
+/// naming the file and the problem for anything unreadable, inconsistent or over the limits.
+ImportedScene import_scene(const std::filesystem::path& file, const ImportOptions& options);
+
+/// Bytes of working memory that repairing and baking `triangles` input triangles needs,
+/// an upper estimate used in refusals.
+size_t estimated_memory_bytes(size_t triangles);
+
+}  // namespace wedge

@@ -1,0 +1,115 @@
+// The shadow asset: one glTF 2.0 binary (.glb) per scene, whose shadow meshes are ordinary
+// primitives (POSITION plus _FACE_NORMAL) and whose adjacency, silhouette loops, scene
+// tree and bounds live in buffer views described by the WEDGE_shadow_asset extension.
+// The format is specified, with its version history, in formats/WEDGE_shadow_asset.md.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "formats/aabb.h"
+
+namespace wedge {
+
+/// Version of the WEDGE_shadow_asset extension this code writes and reads.
+inline constexpr int kShadowAssetVersion = 1;
+
+/// Marks a missing face on an edge of an open mesh (written only with --allow-open).
+inline constexpr std::uint32_t kNoFace = 0xffffffffu;
+
+/// One undirected edge: its welded vertices (v0 < v1), the faces on either side, and
+/// whether f0 runs v0 -> v1 (true) or v1 -> v0 (false). In a consistently oriented
+/// closed mesh f1 runs the other way.
+struct EdgeRecord {
+  std::uint32_t v0 = 0, v1 = 0, f0 = 0, f1 = 0;
+  bool f0_forward = true;
+  bool operator==(const EdgeRecord&) const = default;
+};
+
+/// The vertex-shader shadow mesh of thesis 3.3.3 and 6.5: every triangle with its own
+/// three vertices carrying its face normal, then two zero-area triangles per edge.
+struct ShadowMeshData {
+  std::vector<std::array<float, 3>> positions;     ///< 3t: corner k of face f at 3f + k
+  std::vector<std::array<float, 3>> face_normals;  ///< the same 3t vertices
+  std::vector<std::uint32_t> indices;              ///< t caps, then 2 triangles per edge
+  bool operator==(const ShadowMeshData&) const = default;
+};
+
+/// A caster and all of its tables.
+struct AssetMesh {
+  std::string name;
+  bool closed = true;  ///< false only for meshes written with --allow-open
+  std::vector<std::array<float, 3>> positions;          ///< welded vertices
+  std::vector<std::array<std::uint32_t, 3>> triangles;  ///< over the welded vertices
+  std::vector<EdgeRecord> edges;
+  std::vector<std::array<std::uint32_t, 3>> face_edges;  ///< edge of corners (k, k + 1)
+  ShadowMeshData shadow;
+  Aabb bounds;
+  std::uint32_t tree_node = 0;  ///< the scene-tree node that holds the mesh
+  bool operator==(const AssetMesh&) const = default;
+};
+
+/// A static spherical light (KHR_lights_punctual point light with a radius).
+struct AssetLight {
+  std::string name;
+  std::array<double, 3> position{};
+  double radius = 0;
+  double range = 0;            ///< 0: unlimited, as in KHR_lights_punctual
+  double effective_range = 0;  ///< the extrusion length the bounds assume (range or scene-wide)
+  bool operator==(const AssetLight&) const = default;
+};
+
+/// The silhouette loops of one caster as seen from one light.
+struct AssetLoops {
+  std::uint32_t light = 0, mesh = 0;
+  std::vector<std::uint32_t> offsets;  ///< loop i is edges[offsets[i] .. offsets[i + 1])
+  /// Edge id << 1, plus 1 when the loop runs the edge v1 -> v0.
+  std::vector<std::uint32_t> edges;
+  std::vector<std::uint8_t> flags;  ///< per loop: bit 0 = convex as seen from the light
+  Aabb shadow_bounds;               ///< thesis 5.2: the eight corners extruded
+  bool operator==(const AssetLoops&) const = default;
+};
+
+/// The preallocated scene tree of thesis 5.3: subdivided along X and Z down to the leaf
+/// size; node n of level l has index (4^l - 1) / 3 + iz * 2^l + ix.
+struct AssetTree {
+  Aabb bounds;
+  double leaf_size = 5;
+  std::uint32_t depth = 0;
+  bool operator==(const AssetTree&) const = default;
+};
+
+/// A whole scene's asset.
+struct ShadowAsset {
+  std::string generator;
+  std::vector<AssetMesh> meshes;
+  std::vector<AssetLight> lights;
+  std::vector<AssetLoops> loops;
+  AssetTree tree;
+  bool operator==(const ShadowAsset&) const = default;
+};
+
+/// Options of the writer.
+struct AssetWriteOptions {
+  /// Shadow meshes as KHR_draco_mesh_compression (sequential, order-preserving).
+  bool draco = false;
+};
+
+/// Writes `asset` to `file` atomically. Throws OutputError when it cannot be written.
+void write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file,
+                        const AssetWriteOptions& options);
+
+/// The bytes of the .glb that write_shadow_asset writes.
+std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset, const AssetWriteOptions& options);
+
+/// Reads an asset. Throws InputError naming the file and the problem for a truncated,
+/// corrupt or foreign file, a wrong version, or any size or index out of bounds.
+ShadowAsset read_shadow_asset(const std::filesystem::path& file);
+
+/// Decodes asset bytes; `name` is used in error messages.
+ShadowAsset decode_shadow_asset(const std::uint8_t* data, size_t size, const std::string& name);
+
+}  // namespace wedge

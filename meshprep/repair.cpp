@@ -1,0 +1,153 @@
+#include "meshprep/repair.h"
+
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+
+#include <algorithm>
+#include <array>
+
+#include "meshprep/cgal_mesh.h"
+
+namespace wedge::meshprep {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+using Face = SurfaceMesh::Face_index;
+using Halfedge = SurfaceMesh::Halfedge_index;
+
+// A polygon's points, for telling which polygons orient_polygon_soup reversed.
+std::vector<Point> polygon_points(const PolygonSoup& soup, size_t polygon) {
+  std::vector<Point> points;
+  for (size_t index : soup.polygons[polygon]) points.push_back(soup.points[index]);
+  return points;
+}
+
+// Each face's vertices rotated to start at the smallest index: equal before and after a
+// step exactly when the step kept the face's orientation.
+std::vector<std::array<std::uint32_t, 3>> face_signatures(const SurfaceMesh& mesh) {
+  std::vector<std::array<std::uint32_t, 3>> signatures;
+  for (Face f : mesh.faces()) {
+    std::array<std::uint32_t, 3> v{};
+    int k = 0;
+    for (auto vertex : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      if (k < 3) v[static_cast<size_t>(k)] = static_cast<std::uint32_t>(vertex.idx());
+      ++k;
+    }
+    std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
+    signatures.push_back(v);
+  }
+  return signatures;
+}
+
+void repair_soup(PolygonSoup& soup, RepairReport& report) {
+  const size_t points_before = soup.points.size(), polygons_before = soup.polygons.size();
+  // Duplicate polygons collapse to one copy whichever their orientation: a double-sided
+  // card becomes one sheet that the hole filling later closes.
+  PMP::repair_polygon_soup(soup.points, soup.polygons,
+                           CGAL::parameters::erase_all_duplicates(false).require_same_orientation(false));
+  report.points_merged = points_before - std::min(points_before, soup.points.size());
+  report.polygons_removed = polygons_before - soup.polygons.size();
+
+  PolygonSoup before = soup;
+  PMP::orient_polygon_soup(soup.points, soup.polygons);
+  report.points_split = soup.points.size() - before.points.size();
+  for (size_t p = 0; p < soup.polygons.size(); ++p)
+    if (polygon_points(soup, p) != polygon_points(before, p)) ++report.polygons_reoriented;
+}
+
+void fill_holes(SurfaceMesh& mesh, RepairReport& report) {
+  std::vector<Halfedge> borders;
+  PMP::extract_boundary_cycles(mesh, std::back_inserter(borders));
+  for (Halfedge border : borders) {
+    std::vector<Face> added;
+    // The 2D constrained Delaunay triangulation suits the near-planar holes of exports;
+    // CGAL falls back to its 3D search when the hole does not project to a plane.
+    PMP::triangulate_hole(mesh, border, std::back_inserter(added),
+                          CGAL::parameters::use_2d_constrained_delaunay_triangulation(true));
+    if (added.empty()) {
+      ++report.holes_unfilled;
+    } else {
+      ++report.holes_filled;
+      report.hole_triangles_added += added.size();
+    }
+  }
+}
+
+void orient_outward(SurfaceMesh& mesh, RepairReport& report) {
+  if (!CGAL::is_closed(mesh)) return;
+  const auto before = face_signatures(mesh);
+  PMP::orient_to_bound_a_volume(mesh);
+  const auto after = face_signatures(mesh);
+  for (size_t f = 0; f < before.size(); ++f)
+    if (before[f] != after[f]) ++report.faces_flipped_outward;
+}
+
+}  // namespace
+
+bool RepairReport::changed() const {
+  return points_merged + polygons_removed + polygons_reoriented + points_split +
+             border_edges_stitched + non_manifold_vertices_split + degenerate_faces_removed +
+             holes_filled + holes_unfilled + faces_flipped_outward >
+         0;
+}
+
+PolygonSoup to_soup(const TriangleMesh& mesh) {
+  PolygonSoup soup;
+  soup.points.reserve(mesh.positions.size());
+  for (const auto& p : mesh.positions) soup.points.emplace_back(p[0], p[1], p[2]);
+  soup.polygons.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) soup.polygons.push_back({t[0], t[1], t[2]});
+  return soup;
+}
+
+TriangleMesh to_triangle_mesh(const SurfaceMesh& mesh) {
+  TriangleMesh result;
+  result.positions.reserve(mesh.number_of_vertices());
+  for (auto v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    result.positions.push_back({p.x(), p.y(), p.z()});
+  }
+  result.triangles.reserve(mesh.number_of_faces());
+  for (Face f : mesh.faces()) {
+    std::array<std::uint32_t, 3> t{};
+    int k = 0;
+    for (auto vertex : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      if (k < 3) t[static_cast<size_t>(k++)] = static_cast<std::uint32_t>(vertex.idx());
+    result.triangles.push_back(t);
+  }
+  return result;
+}
+
+RepairResult repair_mesh(const TriangleMesh& input) {
+  RepairResult result;
+  RepairReport& report = result.report;
+  PolygonSoup soup = to_soup(input);
+  repair_soup(soup, report);
+  SurfaceMesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, mesh);
+  report.border_edges_stitched = PMP::stitch_borders(mesh);
+  report.non_manifold_vertices_split = PMP::duplicate_non_manifold_vertices(mesh);
+  const size_t faces_before = mesh.number_of_faces();
+  PMP::remove_degenerate_faces(mesh);
+  mesh.collect_garbage();
+  report.degenerate_faces_removed = faces_before - mesh.number_of_faces();
+  fill_holes(mesh, report);
+  // Hole filling adds only triangles; a polygonal soup face would still need splitting.
+  PMP::triangulate_faces(mesh);
+  orient_outward(mesh, report);
+  mesh.collect_garbage();
+  result.mesh = to_triangle_mesh(mesh);
+  return result;
+}
+
+}  // namespace wedge::meshprep

@@ -1,0 +1,43 @@
+// Bounds of vertex-shader shadow volumes (thesis 5.2) and the light culling of thesis
+// 5.4: lights against the view frustum, casters against a light's sphere of influence,
+// and shadow volumes against the view frustum.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "formats/aabb.h"
+#include "meshprep/scene_tree.h"
+
+namespace wedge::meshprep {
+
+/// The box of a caster's extruded shadow volume: the eight corners of `caster` and the
+/// eight corners moved as the 6.5 vertex shader moves a back-facing vertex (along
+/// p - light by max(0, range - |p - light|)). Never smaller than the true volume's box.
+Aabb extruded_shadow_bounds(const Aabb& caster, const std::array<double, 3>& light, double range);
+
+/// The extrusion length for a light whose range is unlimited (range 0): long enough that
+/// every extruded point of every caster leaves the scene bounds, i.e. the distance from
+/// the light to the farthest corner plus the scene's diagonal.
+double effective_range(const Aabb& scene, const std::array<double, 3>& light, double range);
+
+/// A point light for culling: its sphere of influence has radius `range`.
+struct CullingLight {
+  std::array<double, 3> position{};
+  double range = 0;  ///< effective range
+};
+
+/// Thesis 5.4 step (a): whether the light can affect anything in the frustum.
+bool light_affects_frustum(const CullingLight& light, const Frustum& frustum);
+
+/// Thesis 5.4 step (b): the tree objects in the light's sphere of influence.
+std::vector<SceneTree::Handle> casters_in_range(const SceneTree& tree, const CullingLight& light);
+
+/// Thesis 5.4 steps (a) and (b) together: of the casters in range, those whose shadow
+/// volume box (extruded from `caster_boxes[handle]`) meets the frustum. Empty when the
+/// light itself is culled.
+std::vector<SceneTree::Handle> visible_shadow_casters(const SceneTree& tree,
+                                                      const std::vector<Aabb>& caster_boxes,
+                                                      const CullingLight& light, const Frustum& frustum);
+
+}  // namespace wedge::meshprep
