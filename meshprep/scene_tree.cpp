@@ -55,12 +55,8 @@ bool contains(const Frustum& frustum, const Aabb& box) {
   return true;
 }
 
-namespace {
-
-bool intersects(const Aabb& a, const Aabb& b) { return a.intersects(b); }
-bool contains(const Aabb& outer, const Aabb& inner) { return outer.contains(inner); }
-
-}  // namespace
+bool intersects(const Aabb& box, const Aabb& other) { return box.intersects(other); }
+bool contains(const Aabb& outer, const Aabb& box) { return outer.contains(box); }
 
 SceneTree::SceneTree(const Aabb& bounds, double leaf_size) : bounds_(bounds), leaf_size_(leaf_size) {
   if (bounds.empty() || !(leaf_size > 0)) throw std::invalid_argument("scene tree needs bounds and a positive leaf size");

@@ -93,8 +93,10 @@ class SceneTree {
 };
 
 /// Which part of `box` lies in each volume (used by the queries and by light culling).
+bool intersects(const Aabb& box, const Aabb& other);
 bool intersects(const Aabb& box, const Sphere& sphere);
 bool intersects(const Aabb& box, const Frustum& frustum);
+bool contains(const Aabb& outer, const Aabb& box);
 bool contains(const Sphere& sphere, const Aabb& box);
 bool contains(const Frustum& frustum, const Aabb& box);
 

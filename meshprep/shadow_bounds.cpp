@@ -5,16 +5,39 @@
 namespace wedge::meshprep {
 
 Aabb extruded_shadow_bounds(const Aabb& caster, const std::array<double, 3>& light, double range) {
+  // A vertex p closer than `range` moves to light + range * (p - light) / |p - light|, a
+  // point of the sphere of radius `range`; farther vertices stay put, inside `caster`.
+  // Thesis 5.2 bounds the moved points by extruding the box's eight corners, but the
+  // sphere bulges past them (a box straight below the light extrudes its centre lower
+  // than any corner), so that box can be too small. Here the moved points are bounded by
+  // the spherical cap of directions within the box's bounding cone, which is exact for
+  // the cone and so never too small.
   Aabb bounds = caster;
-  for (int corner = 0; corner < 8; ++corner) {
-    const std::array<double, 3> p = {corner & 1 ? caster.max[0] : caster.min[0],
-                                     corner & 2 ? caster.max[1] : caster.min[1],
-                                     corner & 4 ? caster.max[2] : caster.min[2]};
-    const std::array<double, 3> d = {p[0] - light[0], p[1] - light[1], p[2] - light[2]};
-    const double distance = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (distance == 0) continue;
-    const double stretch = std::max(0.0, range - distance) / distance;
-    bounds.add(std::array<double, 3>{p[0] + d[0] * stretch, p[1] + d[1] * stretch, p[2] + d[2] * stretch});
+  std::array<double, 3> axis{}, half{};
+  double distance_squared = 0, radius_squared = 0;
+  for (int a = 0; a < 3; ++a) {
+    axis[a] = 0.5 * (caster.min[a] + caster.max[a]) - light[a];
+    half[a] = 0.5 * (caster.max[a] - caster.min[a]);
+    distance_squared += axis[a] * axis[a];
+    radius_squared += half[a] * half[a];
+  }
+  const double distance = std::sqrt(distance_squared);
+  const bool surrounds_light = distance_squared <= radius_squared;
+  const double sin_cone = surrounds_light ? 1 : std::sqrt(radius_squared) / distance;
+  const double cos_cone = std::sqrt(std::max(0.0, 1 - sin_cone * sin_cone));
+  std::array<double, 3> low{}, high{};
+  for (int a = 0; a < 3; ++a) {
+    const double c = surrounds_light ? 0 : axis[a] / distance;  // cos of the angle to +axis a
+    const double s = std::sqrt(std::max(0.0, 1 - c * c));
+    // The largest u_a over the cap is cos(angle - cone), or 1 when the cap reaches the axis.
+    high[a] = c >= cos_cone ? 1 : c * cos_cone + s * sin_cone;
+    low[a] = -c >= cos_cone ? -1 : c * cos_cone - s * sin_cone;
+  }
+  // Float vertex data may sit a rounding step outside the double box.
+  const double slack = 1e-6 * (range + distance + std::sqrt(radius_squared));
+  for (int a = 0; a < 3; ++a) {
+    bounds.min[a] = std::min(bounds.min[a], light[a] + range * low[a]) - slack;
+    bounds.max[a] = std::max(bounds.max[a], light[a] + range * high[a]) + slack;
   }
   return bounds;
 }

@@ -11,9 +11,11 @@
 
 namespace wedge::meshprep {
 
-/// The box of a caster's extruded shadow volume: the eight corners of `caster` and the
-/// eight corners moved as the 6.5 vertex shader moves a back-facing vertex (along
-/// p - light by max(0, range - |p - light|)). Never smaller than the true volume's box.
+/// The box of a caster's extruded shadow volume for the 6.5 vertex shader (back-facing
+/// vertices move along p - light by max(0, range - |p - light|)). Thesis 5.2 extrudes the
+/// eight corners of the caster's box, which can miss the bulge of the range sphere; this
+/// bound adds the cap of that sphere over the box's bounding cone, so it is never smaller
+/// than the true volume's box.
 Aabb extruded_shadow_bounds(const Aabb& caster, const std::array<double, 3>& light, double range);
 
 /// The extrusion length for a light whose range is unlimited (range 0): long enough that

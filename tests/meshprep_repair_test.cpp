@@ -1,0 +1,124 @@
+// Repair with CGAL's Polygon Mesh Processing: each defect a model export can have is
+// planted in a known closed mesh; the repair must report it by count and give back a
+// closed, outward mesh that the independent O(n) adjacency accepts.
+#include <gtest/gtest.h>
+
+#include "formats/errors.h"
+#include "meshprep/adjacency.h"
+#include "meshprep/repair.h"
+#include "mesh_fixtures.h"
+
+namespace wedge::meshprep {
+namespace {
+
+double signed_volume(const TriangleMesh& mesh) {
+  double volume = 0;
+  for (const auto& t : mesh.triangles)
+    volume += testing::dot3(mesh.positions[t[0]], testing::cross3(mesh.positions[t[1]], mesh.positions[t[2]])) / 6;
+  return volume;
+}
+
+void expect_sound(const TriangleMesh& mesh, double volume) {
+  const ClosureCheck check = check_closure(mesh, true);
+  EXPECT_TRUE(check.polygon_mesh);
+  EXPECT_TRUE(check.closed);
+  EXPECT_EQ(check.boundary_edges, 0u);
+  EXPECT_TRUE(check.bounds_volume);
+  EXPECT_EQ(check.self_intersections, 0u);
+  EXPECT_NO_THROW(build_adjacency(mesh, "repaired"));
+  EXPECT_NEAR(signed_volume(mesh), volume, 1e-9);
+}
+
+TEST(Repair, LeavesASoundMeshAlone) {
+  const TriangleMesh sphere = testing::sphere_mesh({0, 0, 0}, 1, 8, 12);
+  const RepairResult result = repair_mesh(sphere);
+  EXPECT_FALSE(result.report.changed());
+  EXPECT_EQ(result.mesh.triangles.size(), sphere.triangles.size());
+  expect_sound(result.mesh, signed_volume(sphere));
+}
+
+TEST(Repair, FillsAHoleWithTheConstrainedDelaunayTriangulation) {
+  TriangleMesh box = testing::box_mesh({0, 0, 0}, {2, 1, 1});
+  box.triangles.erase(box.triangles.begin(), box.triangles.begin() + 2);  // the -z face
+  const RepairResult result = repair_mesh(box);
+  EXPECT_EQ(result.report.holes_filled, 1u);
+  EXPECT_EQ(result.report.hole_triangles_added, 2u);
+  EXPECT_EQ(result.report.holes_unfilled, 0u);
+  expect_sound(result.mesh, 2.0);
+}
+
+TEST(Repair, TurnsAnInsideOutMeshAndAFlippedFaceOutward) {
+  TriangleMesh box = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+  for (auto& t : box.triangles) std::swap(t[1], t[2]);
+  std::swap(box.triangles[3][1], box.triangles[3][2]);  // and one face back the right way
+  const RepairResult result = repair_mesh(box);
+  EXPECT_EQ(result.report.polygons_reoriented, 1u);  // made to agree with its neighbours
+  EXPECT_EQ(result.report.faces_flipped_outward, 12u);
+  expect_sound(result.mesh, 1.0);
+}
+
+TEST(Repair, RemovesDuplicateAndDegenerateFaces) {
+  TriangleMesh box = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+  box.triangles.push_back(box.triangles[4]);                                      // duplicate
+  box.triangles.push_back({box.triangles[5][0], box.triangles[5][2], box.triangles[5][1]});  // reversed duplicate
+  box.triangles.push_back({0, 0, 1});                                             // repeated vertex
+  const RepairResult result = repair_mesh(box);
+  EXPECT_EQ(result.report.polygons_removed, 3u);
+  expect_sound(result.mesh, 1.0);
+}
+
+TEST(Repair, StitchesBordersOfUnweldedCopies) {
+  // Two halves of a box whose shared seam vertices are separate copies, as exporters
+  // write at material seams: the seam must be stitched (or merged) to close the box.
+  TriangleMesh box = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+  TriangleMesh split = box;
+  for (size_t f = 6; f < split.triangles.size(); ++f) {
+    for (auto& v : split.triangles[f]) {
+      split.positions.push_back(box.positions[v]);
+      v = static_cast<std::uint32_t>(split.positions.size() - 1);
+    }
+  }
+  const RepairResult result = repair_mesh(split);
+  EXPECT_GT(result.report.points_merged + result.report.border_edges_stitched, 0u);
+  expect_sound(result.mesh, 1.0);
+}
+
+TEST(Repair, SplitsANonManifoldEdgeIntoClosedPieces) {
+  // Two boxes sharing one edge: that edge has four faces.
+  TriangleMesh pair = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+  const TriangleMesh second = testing::box_mesh({1, 1, 0}, {2, 2, 1});
+  // Weld the shared edge x = y = 1 by reusing the first box's vertices.
+  std::vector<std::uint32_t> remap;
+  for (const auto& p : second.positions) {
+    auto it = std::find(pair.positions.begin(), pair.positions.end(), p);
+    if (it == pair.positions.end()) {
+      pair.positions.push_back(p);
+      remap.push_back(static_cast<std::uint32_t>(pair.positions.size() - 1));
+    } else {
+      remap.push_back(static_cast<std::uint32_t>(it - pair.positions.begin()));
+    }
+  }
+  for (const auto& t : second.triangles) pair.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  EXPECT_THROW(build_adjacency(pair, "pair"), InputError);
+  const RepairResult result = repair_mesh(pair);
+  EXPECT_GT(result.report.points_split + result.report.non_manifold_vertices_split, 0u);
+  const ClosureCheck check = check_closure(result.mesh, false);
+  EXPECT_TRUE(check.closed);
+  EXPECT_TRUE(check.bounds_volume);
+  EXPECT_NO_THROW(build_adjacency(result.mesh, "repaired"));
+  EXPECT_NEAR(signed_volume(result.mesh), 2.0, 1e-9);
+}
+
+TEST(ClosureCheck, CountsSelfIntersections) {
+  TriangleMesh pair = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+  const TriangleMesh second = testing::box_mesh({0.5, 0.5, 0.5}, {1.5, 1.5, 1.5});
+  const auto base = static_cast<std::uint32_t>(pair.positions.size());
+  pair.positions.insert(pair.positions.end(), second.positions.begin(), second.positions.end());
+  for (const auto& t : second.triangles) pair.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  const ClosureCheck check = check_closure(pair, true);
+  EXPECT_TRUE(check.closed);
+  EXPECT_GT(check.self_intersections, 0u);
+}
+
+}  // namespace
+}  // namespace wedge::meshprep
