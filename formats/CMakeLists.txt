@@ -5,12 +5,17 @@ add_library(wedge_formats STATIC
   exr_table.cpp
   gltf_accessors.cpp
   gltf_import.cpp
+  gltf_load.cpp
+  gltf_values.cpp
+  json_report.cpp
   light_texture.cpp
   mesh_import.cpp
   progress.cpp
   scene_import.cpp
+  shadow_asset_read.cpp
+  shadow_asset_write.cpp
   sha256.cpp)
 target_include_directories(wedge_formats PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wedge_formats PUBLIC OpenEXR::OpenEXR Imath::Imath
+target_link_libraries(wedge_formats PUBLIC OpenEXR::OpenEXR Imath::Imath nlohmann_json::nlohmann_json
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF draco::draco
   PRIVATE PkgConfig::PNG PkgConfig::CRYPTO)

@@ -37,9 +37,9 @@ std::vector<std::array<float, 3>> read_float3(const draco::Mesh& mesh,
   return values;
 }
 
-// Number of distinct grid cells the positions fall in at `bits` bits per axis, with the
-// grid Draco's quantizer uses: one range (the largest extent) for all three axes.
-size_t distinct_cells(const std::vector<std::array<float, 3>>& positions, int bits) {
+// The extent Draco's quantizer uses for all three axes: the largest one.
+double quantization_range(const std::vector<std::array<float, 3>>& positions) {
+  if (positions.empty()) return 1;
   std::array<float, 3> lo = positions[0], hi = positions[0];
   for (const auto& p : positions) {
     for (int a = 0; a < 3; ++a) {
@@ -47,8 +47,16 @@ size_t distinct_cells(const std::vector<std::array<float, 3>>& positions, int bi
       hi[a] = std::max(hi[a], p[a]);
     }
   }
-  const double range = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-30f});
-  const double scale = (std::ldexp(1.0, bits) - 1.0) / range;
+  return std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-30f});
+}
+
+// Number of distinct grid cells the positions fall in at `bits` bits per axis, with the
+// grid Draco's quantizer uses.
+size_t distinct_cells(const std::vector<std::array<float, 3>>& positions, int bits) {
+  std::array<float, 3> lo = positions[0];
+  for (const auto& p : positions)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]);
+  const double scale = (std::ldexp(1.0, bits) - 1.0) / quantization_range(positions);
   std::vector<std::array<std::int64_t, 3>> cells(positions.size());
   for (size_t i = 0; i < positions.size(); ++i) {
     for (int a = 0; a < 3; ++a)
@@ -60,6 +68,7 @@ size_t distinct_cells(const std::vector<std::array<float, 3>>& positions, int bi
 
 // The fewest bits in [14, 30] that keep distinct positions apart (Draco's limit is 30).
 int position_bits_for(const std::vector<std::array<float, 3>>& positions) {
+  if (positions.empty()) return 14;
   std::vector<std::array<float, 3>> unique_positions = positions;
   std::sort(unique_positions.begin(), unique_positions.end());
   unique_positions.erase(std::unique(unique_positions.begin(), unique_positions.end()),
@@ -136,6 +145,7 @@ DracoEncoded encode_draco_mesh(const std::vector<std::array<float, 3>>& position
                   draco::PointIndex(indices[i + 2])});
   }
   result.position_bits = position_bits_for(positions);
+  result.position_step = quantization_range(positions) / (std::ldexp(1.0, result.position_bits) - 1.0);
   draco::Encoder encoder;
   encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);
   encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, result.position_bits);

@@ -31,6 +31,8 @@ struct DracoEncoded {
   int extra_id = -1;
   /// Quantization bits chosen for POSITION.
   int position_bits = 0;
+  /// The quantization step in scene units: the largest extent over 2^bits - 1.
+  double position_step = 0;
 };
 
 /// Encodes triangles over `positions` with an optional float3 generic attribute `extra`

@@ -11,6 +11,7 @@
 #include "formats/draco_codec.h"
 #include "formats/errors.h"
 #include "formats/gltf_accessors.h"
+#include "formats/gltf_load.h"
 
 namespace wedge {
 
@@ -62,24 +63,15 @@ bool sandbox_write(std::string* err, const std::string&, const std::vector<unsig
   return false;
 }
 
-// Images play no part in shadows; they are neither decoded nor required to exist.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-                const unsigned char*, int, void*) {
-  return true;
-}
-
 tinygltf::Model load_model(const fs::path& file, const std::string& name) {
-  tinygltf::TinyGLTF loader;
   FolderSandbox sandbox{fs::weakly_canonical(fs::absolute(file).parent_path())};
-  loader.SetFsCallbacks({&sandbox_exists, &sandbox_expand, &sandbox_read, &sandbox_write, &sandbox});
-  loader.SetImageLoader(&skip_image, nullptr);
-  tinygltf::Model model;
-  std::string error, warning;
+  std::ifstream in(file, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::string extension = file.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  const bool ok = extension == ".glb" ? loader.LoadBinaryFromFile(&model, &error, &warning, name)
-                                      : loader.LoadASCIIFromFile(&model, &error, &warning, name);
-  if (!ok) throw InputError(name + ": not a readable glTF 2.0 file: " + error);
+  const tinygltf::Model model =
+      load_gltf(bytes, extension == ".glb", sandbox.folder.string(),
+                {&sandbox_exists, &sandbox_expand, &sandbox_read, &sandbox_write, &sandbox}, name);
   for (const auto& required : model.extensionsRequired) {
     if (!kSupportedRequired.count(required))
       throw InputError(name + ": requires the unsupported extension " + required);

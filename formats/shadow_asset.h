@@ -49,6 +49,10 @@ struct AssetMesh {
   ShadowMeshData shadow;
   Aabb bounds;
   std::uint32_t tree_node = 0;  ///< the scene-tree node that holds the mesh
+  /// The quantization step of `shadow.positions` when they were stored with Draco: each
+  /// lies within half a step of the exact `positions` it copies (coincident copies stay
+  /// coincident). 0 when stored exactly. Set by the reader.
+  double shadow_position_step = 0;
   bool operator==(const AssetMesh&) const = default;
 };
 

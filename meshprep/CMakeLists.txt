@@ -2,12 +2,21 @@
 # CGAL is confined to the repair, closure_check and facing translation units.
 add_library(wedge_meshprep STATIC
   adjacency.cpp
+  asset_check.cpp
+  caster.cpp
   closure_check.cpp
   facing.cpp
   repair.cpp
+  report.cpp
+  scene_build.cpp
   scene_tree.cpp
   shadow_bounds.cpp
   shadow_mesh.cpp
   silhouette.cpp)
 target_include_directories(wedge_meshprep PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wedge_meshprep PUBLIC wedge_formats TBB::tbb PRIVATE CGAL::CGAL)
+target_link_libraries(wedge_meshprep PUBLIC wedge_formats TBB::tbb nlohmann_json::nlohmann_json
+  PRIVATE CGAL::CGAL)
+
+add_executable(meshprep cli/build.cpp cli/inspect.cpp cli/main.cpp)
+target_compile_definitions(meshprep PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
+target_link_libraries(meshprep PRIVATE wedge_meshprep CLI11::CLI11)

@@ -94,11 +94,9 @@ void orient_outward(SurfaceMesh& mesh, RepairReport& report) {
 
 }  // namespace
 
-bool RepairReport::changed() const {
-  return points_merged + polygons_removed + polygons_reoriented + points_split +
-             border_edges_stitched + non_manifold_vertices_split + degenerate_faces_removed +
-             holes_filled + holes_unfilled + faces_flipped_outward >
-         0;
+size_t RepairReport::total() const {
+  return points_merged + polygons_removed + polygons_reoriented + points_split + border_edges_stitched +
+         non_manifold_vertices_split + degenerate_faces_removed + holes_filled + faces_flipped_outward;
 }
 
 PolygonSoup to_soup(const TriangleMesh& mesh) {

@@ -24,8 +24,10 @@ struct RepairReport {
   size_t holes_unfilled = 0;             ///< boundary loops triangulate_hole could not close
   size_t faces_flipped_outward = 0;      ///< orient_to_bound_a_volume
 
-  /// True when any step changed the mesh.
-  bool changed() const;
+  /// The number of changes made, over all steps.
+  size_t total() const;
+  /// True when any step changed the mesh or found a hole it could not fill.
+  bool changed() const { return total() > 0 || holes_unfilled > 0; }
 };
 
 /// A repaired mesh with its report.

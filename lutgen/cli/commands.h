@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "formats/json_report.h"
+
 namespace wedge::cli {
 
 /// `lutgen bake sphere3d|ama4d|atan2cube`.
@@ -18,9 +20,6 @@ void add_fit_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 /// `lutgen chart -o DIR`.
 void add_chart_command(CLI::App& app);
-
-/// Writes `report` to `file` atomically, pretty-printed, when `file` is not empty.
-void write_json_report(const std::filesystem::path& file, const nlohmann::json& report);
 
 /// The exit code a command asks main() to return when it finished without error but
 /// with a failed check (3 when a table or method falls short).

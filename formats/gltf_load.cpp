@@ -1,0 +1,94 @@
+#include "formats/gltf_load.h"
+
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "formats/errors.h"
+
+namespace wedge {
+
+namespace {
+
+// Images play no part in shadows; they are neither decoded nor required to exist.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
+                void*) {
+  return true;
+}
+
+std::uint32_t read_u32(const std::uint8_t* p) {
+  std::uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+void append_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  const auto* bytes = reinterpret_cast<const std::uint8_t*>(&v);
+  out.insert(out.end(), bytes, bytes + 4);
+}
+
+// tinygltf 2.7 built without TINYGLTF_ENABLE_DRACO (as Debian ships it) refuses any
+// primitive whose indices accessor has no buffer view, which KHR_draco_mesh_compression
+// primitives have by design. Their indices come from the Draco data anyway, so they are
+// dropped from the JSON before tinygltf sees it. Returns false when nothing changed.
+bool drop_draco_indices(nlohmann::json& document) {
+  bool changed = false;
+  if (!document.is_object() || !document.contains("meshes") || !document["meshes"].is_array()) return false;
+  for (auto& mesh : document["meshes"]) {
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+    for (auto& primitive : mesh["primitives"]) {
+      if (primitive.is_object() && primitive.contains("extensions") && primitive["extensions"].is_object() &&
+          primitive["extensions"].contains("KHR_draco_mesh_compression") && primitive.contains("indices")) {
+        primitive.erase("indices");
+        changed = true;
+      }
+    }
+  }
+  return changed;
+}
+
+std::vector<std::uint8_t> rewrite_glb(const std::vector<std::uint8_t>& glb, const std::string& name) {
+  if (glb.size() < 20 || std::memcmp(glb.data(), "glTF", 4) != 0) return glb;  // tinygltf reports it
+  const std::uint32_t json_length = read_u32(glb.data() + 12);
+  if (json_length > glb.size() - 20 || std::memcmp(glb.data() + 16, "JSON", 4) != 0) return glb;
+  nlohmann::json document = nlohmann::json::parse(glb.begin() + 20, glb.begin() + 20 + json_length, nullptr, false);
+  if (document.is_discarded()) throw InputError(name + ": the JSON chunk is not valid JSON");
+  if (!drop_draco_indices(document)) return glb;
+  std::string json = document.dump();
+  while (json.size() % 4 != 0) json.push_back(' ');
+  const size_t rest = 20 + json_length;
+  std::vector<std::uint8_t> out;
+  out.insert(out.end(), glb.begin(), glb.begin() + 8);
+  append_u32(out, static_cast<std::uint32_t>(20 + json.size() + (glb.size() - rest)));
+  append_u32(out, static_cast<std::uint32_t>(json.size()));
+  out.insert(out.end(), glb.begin() + 16, glb.begin() + 20);
+  out.insert(out.end(), json.begin(), json.end());
+  out.insert(out.end(), glb.begin() + static_cast<std::ptrdiff_t>(rest), glb.end());
+  return out;
+}
+
+}  // namespace
+
+tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary, const std::string& base_dir,
+                          const tinygltf::FsCallbacks& files, const std::string& name) {
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks(files);
+  loader.SetImageLoader(&skip_image, nullptr);
+  tinygltf::Model model;
+  std::string error, warning;
+  bool ok = false;
+  if (binary) {
+    const std::vector<std::uint8_t> glb = rewrite_glb(bytes, name);
+    if (glb.size() > 0xffffffffu) throw InputError(name + ": larger than a .glb can be");
+    ok = loader.LoadBinaryFromMemory(&model, &error, &warning, glb.data(), static_cast<unsigned int>(glb.size()), base_dir);
+  } else {
+    nlohmann::json document = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
+    if (document.is_discarded()) throw InputError(name + ": not valid JSON");
+    drop_draco_indices(document);
+    const std::string text = document.dump();
+    ok = loader.LoadASCIIFromString(&model, &error, &warning, text.c_str(), static_cast<unsigned int>(text.size()), base_dir);
+  }
+  if (!ok) throw InputError(name + ": not a readable glTF 2.0 file: " + error);
+  return model;
+}
+
+}  // namespace wedge

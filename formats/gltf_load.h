@@ -1,0 +1,21 @@
+// Loading glTF 2.0 through tinygltf 2.7, shared by the scene importer and the asset
+// reader: images are never decoded, external files go through the caller's callbacks,
+// and KHR_draco_mesh_compression primitives load although Debian's tinygltf is built
+// without Draco (see gltf_load.cpp).
+#pragma once
+
+#include <tiny_gltf.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wedge {
+
+/// Parses a .glb (`binary`) or .gltf file's bytes. `files` resolves external URIs
+/// relative to `base_dir`. Throws InputError starting with `name` when the bytes are not
+/// a readable glTF 2.0 file.
+tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary, const std::string& base_dir,
+                          const tinygltf::FsCallbacks& files, const std::string& name);
+
+}  // namespace wedge

@@ -1,0 +1,54 @@
+// Reading and writing the JSON values of glTF extensions (tinygltf::Value) with checks:
+// every member a reader needs is tested for presence and type, and failures name the
+// JSON path, so a corrupt or hostile asset gets a clear error instead of a crash.
+#pragma once
+
+#include <tiny_gltf.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "formats/aabb.h"
+
+namespace wedge {
+
+/// A JSON object under construction.
+using JsonObject = tinygltf::Value::Object;
+
+/// `value` as a tinygltf number array.
+tinygltf::Value number_array(const std::array<double, 3>& value);
+/// {"min": [...], "max": [...]}.
+tinygltf::Value aabb_value(const Aabb& box);
+
+/// Checked reads from an extension object. `path` names the object in errors
+/// (e.g. "WEDGE_shadow_asset.meshes[2]"); `where` starts every message (the file name).
+class ValueReader {
+ public:
+  ValueReader(const tinygltf::Value& object, std::string where, std::string path);
+
+  /// The member `key`, required to exist.
+  const tinygltf::Value& member(const std::string& key) const;
+  /// A non-negative integer member no larger than `limit`.
+  std::uint64_t count(const std::string& key, std::uint64_t limit) const;
+  /// A finite number member.
+  double number(const std::string& key) const;
+  bool boolean(const std::string& key) const;
+  std::string string(const std::string& key) const;
+  std::array<double, 3> vec3(const std::string& key) const;
+  Aabb aabb(const std::string& key) const;
+  /// The array member `key` (size checked by the caller through ValueReader::at).
+  size_t array_size(const std::string& key) const;
+  /// Element `index` of array member `key`, as a reader of its object.
+  ValueReader element(const std::string& key, size_t index) const;
+  /// A reader of the object member `key`.
+  ValueReader object(const std::string& key) const;
+  /// The message prefix "where: path.key".
+  std::string at(const std::string& key) const;
+
+ private:
+  const tinygltf::Value& object_;
+  std::string where_, path_;
+};
+
+}  // namespace wedge

@@ -1,0 +1,241 @@
+// Writer of the shadow asset (.glb), per formats/WEDGE_shadow_asset.md.
+#include <tiny_gltf.h>
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "formats/atomic_file.h"
+#include "formats/draco_codec.h"
+#include "formats/errors.h"
+#include "formats/gltf_values.h"
+#include "formats/shadow_asset.h"
+
+namespace wedge {
+
+namespace {
+
+constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
+
+class GlbBuilder {
+ public:
+  GlbBuilder() { model_.buffers.emplace_back(); }
+
+  // Appends `bytes` (4-byte aligned, as glTF 2.0 requires for every accessor type) as a
+  // new buffer view and returns its index.
+  int add_view(const void* bytes, size_t size, int target = 0) {
+    auto& data = model_.buffers[0].data;
+    while (data.size() % 4 != 0) data.push_back(0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = data.size();
+    view.byteLength = size;
+    view.target = target;
+    const auto* begin = static_cast<const unsigned char*>(bytes);
+    data.insert(data.end(), begin, begin + size);
+    model_.bufferViews.push_back(view);
+    return static_cast<int>(model_.bufferViews.size() - 1);
+  }
+
+  template <typename T>
+  int add_view(const std::vector<T>& values, int target = 0) {
+    return add_view(values.data(), values.size() * sizeof(T), target);
+  }
+
+  int add_accessor(int view, int component, int type, size_t count, const std::vector<double>& min = {},
+                   const std::vector<double>& max = {}) {
+    tinygltf::Accessor accessor;
+    accessor.bufferView = view;
+    accessor.componentType = component;
+    accessor.type = type;
+    accessor.count = count;
+    accessor.minValues = min;
+    accessor.maxValues = max;
+    model_.accessors.push_back(accessor);
+    return static_cast<int>(model_.accessors.size() - 1);
+  }
+
+  void use_extension(const std::string& name, bool required) {
+    auto add = [&](std::vector<std::string>& list) {
+      if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
+    };
+    add(model_.extensionsUsed);
+    if (required) add(model_.extensionsRequired);
+  }
+
+  tinygltf::Model& model() { return model_; }
+
+ private:
+  tinygltf::Model model_;
+};
+
+std::pair<std::vector<double>, std::vector<double>> float3_range(const std::vector<std::array<float, 3>>& values) {
+  std::vector<double> lo(3, 0), hi(3, 0);
+  for (size_t i = 0; i < values.size(); ++i) {
+    for (size_t a = 0; a < 3; ++a) {
+      lo[a] = i == 0 ? values[i][a] : std::min(lo[a], double(values[i][a]));
+      hi[a] = i == 0 ? values[i][a] : std::max(hi[a], double(values[i][a]));
+    }
+  }
+  return {lo, hi};
+}
+
+// The shadow mesh as an ordinary glTF primitive: POSITION, _FACE_NORMAL and indices,
+// plain or inside KHR_draco_mesh_compression.
+tinygltf::Primitive shadow_primitive(GlbBuilder& glb, const ShadowMeshData& shadow, bool draco, double& step) {
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  const auto [lo, hi] = float3_range(shadow.positions);
+  const size_t vertices = shadow.positions.size();
+  if (!draco) {
+    primitive.attributes["POSITION"] = glb.add_accessor(glb.add_view(shadow.positions, kArrayBuffer),
+                                                        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
+                                                        vertices, lo, hi);
+    primitive.attributes["_FACE_NORMAL"] = glb.add_accessor(glb.add_view(shadow.face_normals, kArrayBuffer),
+                                                            TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vertices);
+    primitive.indices = glb.add_accessor(glb.add_view(shadow.indices, kElementArrayBuffer),
+                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                         shadow.indices.size());
+    return primitive;
+  }
+  const DracoEncoded encoded = encode_draco_mesh(shadow.positions, shadow.face_normals, shadow.indices);
+  step = encoded.position_step;
+  const int view = glb.add_view(encoded.bytes.data(), encoded.bytes.size());
+  primitive.attributes["POSITION"] =
+      glb.add_accessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vertices, lo, hi);
+  primitive.attributes["_FACE_NORMAL"] =
+      glb.add_accessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vertices);
+  primitive.indices =
+      glb.add_accessor(-1, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, shadow.indices.size());
+  primitive.extensions["KHR_draco_mesh_compression"] = tinygltf::Value(JsonObject{
+      {"bufferView", tinygltf::Value(view)},
+      {"attributes", tinygltf::Value(JsonObject{{"POSITION", tinygltf::Value(encoded.position_id)},
+                                                {"_FACE_NORMAL", tinygltf::Value(encoded.extra_id)}})}});
+  glb.use_extension("KHR_draco_mesh_compression", true);
+  return primitive;
+}
+
+std::vector<std::uint32_t> flatten_edges(const std::vector<EdgeRecord>& edges) {
+  std::vector<std::uint32_t> words;
+  words.reserve(edges.size() * 5);
+  for (const EdgeRecord& e : edges) words.insert(words.end(), {e.v0, e.v1, e.f0, e.f1, e.f0_forward ? 1u : 0u});
+  return words;
+}
+
+// Adds `values` as a buffer view under `key`; an empty array gets no view (glTF forbids
+// zero-length views), and readers take a missing key as empty.
+template <typename T>
+void put_view(JsonObject& object, GlbBuilder& glb, const std::string& key, const std::vector<T>& values) {
+  if (!values.empty()) object[key] = tinygltf::Value(glb.add_view(values));
+}
+
+tinygltf::Value mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh, int node, double step) {
+  JsonObject entry{{"name", tinygltf::Value(mesh.name)},
+                   {"mesh", tinygltf::Value(gltf_mesh)},
+                   {"node", tinygltf::Value(node)},
+                   {"closed", tinygltf::Value(mesh.closed)},
+                   {"vertexCount", tinygltf::Value(static_cast<int>(mesh.positions.size()))},
+                   {"triangleCount", tinygltf::Value(static_cast<int>(mesh.triangles.size()))},
+                   {"edgeCount", tinygltf::Value(static_cast<int>(mesh.edges.size()))},
+                   {"bounds", aabb_value(mesh.bounds)},
+                   {"treeNode", tinygltf::Value(static_cast<int>(mesh.tree_node))},
+                   {"shadowPositionStep", tinygltf::Value(step)}};
+  put_view(entry, glb, "positions", mesh.positions);
+  put_view(entry, glb, "triangles", mesh.triangles);
+  put_view(entry, glb, "edges", flatten_edges(mesh.edges));
+  put_view(entry, glb, "faceEdges", mesh.face_edges);
+  return tinygltf::Value(entry);
+}
+
+tinygltf::Value loops_entry(GlbBuilder& glb, const AssetLoops& loops) {
+  JsonObject entry{{"light", tinygltf::Value(static_cast<int>(loops.light))},
+                   {"mesh", tinygltf::Value(static_cast<int>(loops.mesh))},
+                   {"loopCount", tinygltf::Value(static_cast<int>(loops.flags.size()))},
+                   {"edgeCount", tinygltf::Value(static_cast<int>(loops.edges.size()))},
+                   {"shadowBounds", aabb_value(loops.shadow_bounds)}};
+  put_view(entry, glb, "offsets", loops.offsets);
+  put_view(entry, glb, "edges", loops.edges);
+  put_view(entry, glb, "flags", loops.flags);
+  return tinygltf::Value(entry);
+}
+
+tinygltf::Value light_entry(const AssetLight& light, int node) {
+  return tinygltf::Value(JsonObject{{"name", tinygltf::Value(light.name)},
+                                    {"node", tinygltf::Value(node)},
+                                    {"position", number_array(light.position)},
+                                    {"radius", tinygltf::Value(light.radius)},
+                                    {"range", tinygltf::Value(light.range)},
+                                    {"effectiveRange", tinygltf::Value(light.effective_range)}});
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset, const AssetWriteOptions& options) {
+  GlbBuilder glb;
+  tinygltf::Model& model = glb.model();
+  model.asset.version = "2.0";
+  model.asset.generator = asset.generator;
+  tinygltf::Scene scene;
+  tinygltf::Value::Array meshes, lights, loops;
+  for (const AssetMesh& mesh : asset.meshes) {
+    tinygltf::Mesh gltf_mesh;
+    gltf_mesh.name = mesh.name;
+    double step = 0;
+    gltf_mesh.primitives.push_back(shadow_primitive(glb, mesh.shadow, options.draco, step));
+    model.meshes.push_back(gltf_mesh);
+    tinygltf::Node node;
+    node.name = mesh.name;
+    node.mesh = static_cast<int>(model.meshes.size() - 1);
+    model.nodes.push_back(node);
+    scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+    meshes.push_back(mesh_entry(glb, mesh, node.mesh, scene.nodes.back(), step));
+  }
+  for (const AssetLight& light : asset.lights) {
+    tinygltf::Light gltf_light;
+    gltf_light.name = light.name;
+    gltf_light.type = "point";
+    gltf_light.range = light.range;
+    gltf_light.color = {1, 1, 1};
+    gltf_light.extras = tinygltf::Value(JsonObject{{"radius", tinygltf::Value(light.radius)}});
+    model.lights.push_back(gltf_light);
+    tinygltf::Node node;
+    node.name = light.name;
+    node.translation = {light.position[0], light.position[1], light.position[2]};
+    node.extensions["KHR_lights_punctual"] =
+        tinygltf::Value(JsonObject{{"light", tinygltf::Value(static_cast<int>(model.lights.size() - 1))}});
+    model.nodes.push_back(node);
+    scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+    lights.push_back(light_entry(light, scene.nodes.back()));
+  }
+  for (const AssetLoops& entry : asset.loops) loops.push_back(loops_entry(glb, entry));
+  model.scenes.push_back(scene);
+  model.defaultScene = 0;
+  const AssetTree& tree = asset.tree;
+  model.extensions["WEDGE_shadow_asset"] = tinygltf::Value(JsonObject{
+      {"version", tinygltf::Value(kShadowAssetVersion)},
+      {"meshes", tinygltf::Value(meshes)},
+      {"lights", tinygltf::Value(lights)},
+      {"loops", tinygltf::Value(loops)},
+      {"sceneTree", tinygltf::Value(JsonObject{{"bounds", aabb_value(tree.bounds)},
+                                               {"leafSize", tinygltf::Value(tree.leaf_size)},
+                                               {"depth", tinygltf::Value(static_cast<int>(tree.depth))}})}});
+  glb.use_extension("WEDGE_shadow_asset", false);
+  if (!asset.lights.empty()) glb.use_extension("KHR_lights_punctual", false);
+  if (model.buffers[0].data.empty()) model.buffers.clear();  // glTF forbids empty buffers
+  std::ostringstream stream;
+  tinygltf::TinyGLTF writer;
+  if (!writer.WriteGltfSceneToStream(&model, stream, false, true)) throw OutputError("tinygltf could not serialise the asset");
+  const std::string bytes = stream.str();
+  return {bytes.begin(), bytes.end()};
+}
+
+void write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file, const AssetWriteOptions& options) {
+  const std::vector<std::uint8_t> bytes = encode_shadow_asset(asset, options);
+  write_atomically(file, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!out.flush()) throw OutputError(file.string() + ": could not write the asset");
+  });
+}
+
+}  // namespace wedge

@@ -1,0 +1,93 @@
+#include "meshprep/caster.h"
+
+#include "formats/errors.h"
+#include "meshprep/adjacency.h"
+#include "meshprep/shadow_mesh.h"
+
+namespace wedge::meshprep {
+
+namespace {
+
+std::string describe(const RepairReport& r) {
+  std::string text;
+  auto item = [&](size_t count, const char* what) {
+    if (count == 0) return;
+    text += (text.empty() ? "" : ", ") + std::to_string(count) + " " + what;
+  };
+  item(r.points_merged, "duplicate points merged");
+  item(r.polygons_removed, "degenerate or duplicate polygons removed");
+  item(r.polygons_reoriented, "polygons reoriented");
+  item(r.points_split, "points split at non-manifold edges");
+  item(r.border_edges_stitched, "border edges stitched");
+  item(r.non_manifold_vertices_split, "non-manifold vertices split");
+  item(r.degenerate_faces_removed, "degenerate faces removed");
+  item(r.holes_filled, "holes filled");
+  item(r.holes_unfilled, "holes left unfilled");
+  item(r.faces_flipped_outward, "faces turned outward");
+  return text;
+}
+
+std::array<float, 3> to_float(const std::array<double, 3>& p) {
+  return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
+}
+
+// The mesh as the asset stores it: float positions, and the doubles those floats are,
+// so everything derived later (facing, loops, bounds) sees exactly the stored geometry.
+TriangleMesh rounded_to_float(const TriangleMesh& mesh) {
+  TriangleMesh rounded = mesh;
+  for (auto& p : rounded.positions) {
+    const auto f = to_float(p);
+    p = {f[0], f[1], f[2]};
+  }
+  return rounded;
+}
+
+}  // namespace
+
+AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input, const CasterOptions& options,
+                         CasterReport& report) {
+  const std::string mesh = "mesh '" + name + "'";
+  report.name = name;
+  report.triangles_in = input.triangles.size();
+  TriangleMesh closed = input;
+  if (options.repair) {
+    RepairResult repaired = repair_mesh(input);
+    report.repairs = repaired.report;
+    if (options.strict && report.repairs.changed())
+      throw InputError(mesh + " needs repair, which --strict forbids: " + describe(report.repairs));
+    closed = std::move(repaired.mesh);
+  }
+  report.check = check_closure(closed, options.check_self_intersections);
+  const bool open = !report.check.closed || report.check.boundary_edges > 0;
+  if (open && !options.allow_open) {
+    if (report.repairs.holes_unfilled > 0)
+      throw InputError(mesh + ": " + std::to_string(report.repairs.holes_unfilled) + " boundary loops could not be filled");
+    throw InputError(mesh + ": not closed (" + std::to_string(report.check.boundary_edges) + " border edges" +
+                     (options.repair ? " remain after repair)" : "; --no-repair)"));
+  }
+  if (!report.check.polygon_mesh) throw InputError(mesh + ": not a 2-manifold after repair");
+  if (!open && !report.check.bounds_volume) throw InputError(mesh + ": does not bound a volume (inconsistent or inward orientation)");
+  if (report.check.self_intersections > 0)
+    throw InputError(mesh + ": self-intersections remain in " + std::to_string(report.check.self_intersections) + " face pairs");
+  if (open) report.warnings.push_back(mesh + " is open (" + std::to_string(report.check.boundary_edges) + " border edges); written with --allow-open");
+
+  const TriangleMesh stored = rounded_to_float(closed);
+  const Adjacency adjacency = build_adjacency(stored, mesh, options.allow_open);
+  AssetMesh asset;
+  asset.name = name;
+  asset.closed = !open;
+  for (const auto& p : stored.positions) {
+    asset.positions.push_back(to_float(p));
+    asset.bounds.add(p);
+  }
+  asset.triangles = stored.triangles;
+  asset.edges = adjacency.edges;
+  asset.face_edges = adjacency.face_edges;
+  asset.shadow = build_shadow_mesh(stored, adjacency);
+  report.shadow_triangles = asset.shadow.indices.size() / 3;
+  report.shadow_vertices = asset.shadow.positions.size();
+  report.edges = asset.edges.size();
+  return asset;
+}
+
+}  // namespace wedge::meshprep

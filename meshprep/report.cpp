@@ -1,0 +1,133 @@
+#include "meshprep/report.h"
+
+#include <sys/resource.h>
+
+#include <map>
+
+namespace wedge::meshprep {
+
+namespace {
+
+nlohmann::json repairs_json(const RepairReport& r) {
+  return {{"pointsMerged", r.points_merged},
+          {"polygonsRemoved", r.polygons_removed},
+          {"polygonsReoriented", r.polygons_reoriented},
+          {"pointsSplit", r.points_split},
+          {"borderEdgesStitched", r.border_edges_stitched},
+          {"nonManifoldVerticesSplit", r.non_manifold_vertices_split},
+          {"degenerateFacesRemoved", r.degenerate_faces_removed},
+          {"holesFilled", r.holes_filled},
+          {"holeTrianglesAdded", r.hole_triangles_added},
+          {"holesUnfilled", r.holes_unfilled},
+          {"facesFlippedOutward", r.faces_flipped_outward}};
+}
+
+size_t input_triangles(const SceneReport& report) {
+  size_t total = 0;
+  for (const CasterReport& c : report.casters) total += c.triangles_in;
+  return total;
+}
+
+std::map<std::string, const LoopTableReport*> tables_of(const SceneReport& report, const std::string& mesh) {
+  std::map<std::string, const LoopTableReport*> tables;
+  for (const LoopTableReport& t : report.loop_tables)
+    if (t.mesh == mesh) tables[t.light] = &t;
+  return tables;
+}
+
+double per_triangle(size_t bytes, size_t triangles) { return triangles == 0 ? 0.0 : double(bytes) / double(triangles); }
+
+}  // namespace
+
+size_t peak_memory_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<size_t>(usage.ru_maxrss) * 1024;
+}
+
+nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& figures) {
+  nlohmann::json meshes = nlohmann::json::array();
+  for (const CasterReport& c : report.casters) {
+    nlohmann::json loops = nlohmann::json::object();
+    for (const auto& [light, table] : tables_of(report, c.name))
+      loops[light] = {{"loops", table->loops}, {"convexLoops", table->convex_loops}, {"edges", table->edges}};
+    meshes.push_back({{"name", c.name},
+                      {"trianglesIn", c.triangles_in},
+                      {"repairs", repairs_json(c.repairs)},
+                      {"closed", c.check.closed},
+                      {"boundsVolume", c.check.bounds_volume},
+                      {"shadowTriangles", c.shadow_triangles},
+                      {"shadowVertices", c.shadow_vertices},
+                      {"edges", c.edges},
+                      {"loopsPerLight", loops}});
+  }
+  const size_t triangles = input_triangles(report);
+  return {{"source", report.source},
+          {"meshes", meshes},
+          {"skippedNoShadows", report.skipped},
+          {"lights", report.lights},
+          {"treeDepth", report.tree_depth},
+          {"warnings", report.warnings},
+          {"assetBytes", figures.asset_bytes},
+          {"assetBytesPerTriangle", per_triangle(figures.asset_bytes, triangles)},
+          {"peakMemoryBytes", figures.peak_memory_bytes},
+          {"peakMemoryBytesPerTriangle", per_triangle(figures.peak_memory_bytes, triangles)}};
+}
+
+void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildFigures& figures) {
+  std::fprintf(out, "%s: %zu casters, %zu lights, scene tree depth %u, asset %zu bytes\n", report.source.c_str(),
+               report.casters.size(), report.lights.size(), report.tree_depth, figures.asset_bytes);
+  for (const CasterReport& c : report.casters) {
+    const RepairReport& r = c.repairs;
+    const size_t repairs = r.total();
+    std::fprintf(out, "  %-24s %8zu triangles in, %6zu repairs, %8zu shadow triangles, %8zu edges", c.name.c_str(),
+                 c.triangles_in, repairs, c.shadow_triangles, c.edges);
+    for (const auto& [light, table] : tables_of(report, c.name))
+      std::fprintf(out, ", %zu loops for %s", table->loops, light.c_str());
+    std::fprintf(out, "\n");
+    if (r.holes_filled > 0) std::fprintf(out, "    filled %zu holes with %zu triangles\n", r.holes_filled, r.hole_triangles_added);
+  }
+  for (const std::string& name : report.skipped) std::fprintf(out, "  %-24s castShadows false: no shadow mesh\n", name.c_str());
+  for (const std::string& warning : report.warnings) std::fprintf(out, "  warning: %s\n", warning.c_str());
+  const size_t triangles = input_triangles(report);
+  std::fprintf(out, "  %.1f asset bytes and %.0f bytes of peak memory per input triangle\n",
+               per_triangle(figures.asset_bytes, triangles), per_triangle(figures.peak_memory_bytes, triangles));
+}
+
+nlohmann::json asset_info_json(const ShadowAsset& asset) {
+  nlohmann::json meshes = nlohmann::json::array();
+  for (const AssetMesh& m : asset.meshes) {
+    meshes.push_back({{"name", m.name},
+                      {"closed", m.closed},
+                      {"vertices", m.positions.size()},
+                      {"triangles", m.triangles.size()},
+                      {"edges", m.edges.size()},
+                      {"shadowTriangles", m.shadow.indices.size() / 3},
+                      {"bounds", {{"min", m.bounds.min}, {"max", m.bounds.max}}},
+                      {"treeNode", m.tree_node}});
+  }
+  nlohmann::json lights = nlohmann::json::array();
+  for (const AssetLight& l : asset.lights) {
+    lights.push_back({{"name", l.name}, {"position", l.position}, {"radius", l.radius}, {"range", l.range},
+                      {"effectiveRange", l.effective_range}});
+  }
+  nlohmann::json loops = nlohmann::json::array();
+  for (const AssetLoops& t : asset.loops) {
+    loops.push_back({{"light", asset.lights[t.light].name},
+                     {"mesh", asset.meshes[t.mesh].name},
+                     {"loops", t.flags.size()},
+                     {"convexLoops", std::count(t.flags.begin(), t.flags.end(), 1)},
+                     {"edges", t.edges.size()}});
+  }
+  return {{"generator", asset.generator},
+          {"formatVersion", kShadowAssetVersion},
+          {"meshes", meshes},
+          {"lights", lights},
+          {"loopTables", loops},
+          {"sceneTree",
+           {{"depth", asset.tree.depth},
+            {"leafSize", asset.tree.leaf_size},
+            {"bounds", {{"min", asset.tree.bounds.min}, {"max", asset.tree.bounds.max}}}}}};
+}
+
+}  // namespace wedge::meshprep

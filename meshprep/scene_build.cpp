@@ -1,0 +1,107 @@
+#include "meshprep/scene_build.h"
+
+#include "formats/errors.h"
+#include "formats/progress.h"
+#include "meshprep/adjacency.h"
+#include "meshprep/scene_tree.h"
+#include "meshprep/shadow_bounds.h"
+
+namespace wedge::meshprep {
+
+namespace {
+
+TriangleMesh stored_mesh(const AssetMesh& mesh) {
+  TriangleMesh result;
+  result.positions.reserve(mesh.positions.size());
+  for (const auto& p : mesh.positions) result.positions.push_back({p[0], p[1], p[2]});
+  result.triangles = mesh.triangles;
+  return result;
+}
+
+Aabb scene_bounds(const ShadowAsset& asset) {
+  Aabb bounds;
+  for (const AssetMesh& mesh : asset.meshes) bounds.add(mesh.bounds);
+  for (const AssetLight& light : asset.lights) bounds.add(light.position);
+  if (bounds.empty()) bounds.add(std::array<double, 3>{0, 0, 0});
+  // A scene flat in X or Z still gets a tree with area.
+  for (int a = 0; a < 3; ++a) {
+    if (bounds.max[a] - bounds.min[a] < 1e-3) {
+      bounds.min[a] -= 0.5e-3;
+      bounds.max[a] += 0.5e-3;
+    }
+  }
+  return bounds;
+}
+
+}  // namespace
+
+Silhouette silhouette_of(const AssetMesh& mesh, const std::array<double, 3>& light) {
+  const TriangleMesh triangles = stored_mesh(mesh);
+  Adjacency adjacency{mesh.edges, mesh.face_edges};
+  return find_silhouette(triangles, adjacency, light);
+}
+
+AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint32_t light_index,
+                      std::uint32_t mesh_index) {
+  AssetLoops table;
+  table.light = light_index;
+  table.mesh = mesh_index;
+  table.offsets.push_back(0);
+  for (const SilhouetteLoop& loop : silhouette_of(mesh, light.position).loops) {
+    for (size_t i = 0; i < loop.edges.size(); ++i) {
+      const bool reversed = loop.vertices[i] == mesh.edges[loop.edges[i]].v1;
+      table.edges.push_back(loop.edges[i] << 1 | (reversed ? 1u : 0u));
+    }
+    table.offsets.push_back(static_cast<std::uint32_t>(table.edges.size()));
+    table.flags.push_back(loop.convex ? 1 : 0);
+  }
+  table.shadow_bounds = extruded_shadow_bounds(mesh.bounds, light.position, light.effective_range);
+  return table;
+}
+
+ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options, SceneReport& report) {
+  report.source = input.filename().string();
+  ImportedScene scene = import_scene(input, options.import);
+  report.warnings = scene.warnings;
+  ShadowAsset asset;
+  {
+    Progress progress("meshprep " + report.source, scene.meshes.size());
+    for (const ImportedMesh& mesh : scene.meshes) {
+      progress.advance();
+      if (!mesh.casts_shadows) {
+        report.skipped.push_back(mesh.name);
+        continue;
+      }
+      CasterReport caster;
+      asset.meshes.push_back(prepare_caster(mesh.name, mesh.mesh, options.casters, caster));
+      report.warnings.insert(report.warnings.end(), caster.warnings.begin(), caster.warnings.end());
+      report.casters.push_back(std::move(caster));
+    }
+  }
+  for (const ImportedLight& light : scene.lights) {
+    asset.lights.push_back({light.name, light.position, light.radius, light.range, 0});
+    report.lights.push_back(light.name);
+  }
+  const Aabb bounds = scene_bounds(asset);
+  for (AssetLight& light : asset.lights) light.effective_range = effective_range(bounds, light.position, light.range);
+
+  SceneTree tree(bounds, options.leaf_size);
+  for (AssetMesh& mesh : asset.meshes) mesh.tree_node = tree.node_of(tree.insert(mesh.bounds));
+  asset.tree = {bounds, options.leaf_size, tree.depth()};
+  report.tree_depth = tree.depth();
+
+  for (std::uint32_t l = 0; l < asset.lights.size(); ++l) {
+    const AssetLight& light = asset.lights[l];
+    for (SceneTree::Handle m : casters_in_range(tree, {light.position, light.effective_range})) {
+      if (!asset.meshes[m].closed) continue;  // open meshes have no well-defined silhouette
+      asset.loops.push_back(loop_table(asset.meshes[m], light, l, m));
+      const AssetLoops& table = asset.loops.back();
+      report.loop_tables.push_back({light.name, asset.meshes[m].name, table.flags.size(),
+                                    static_cast<size_t>(std::count(table.flags.begin(), table.flags.end(), 1)),
+                                    table.edges.size()});
+    }
+  }
+  return asset;
+}
+
+}  // namespace wedge::meshprep

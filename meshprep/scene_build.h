@@ -1,0 +1,52 @@
+// A whole scene through meshprep: import, every caster prepared, the scene tree over
+// them, and silhouette-loop tables for each static light and each caster in its range
+// (thesis 5.4: only casters inside a light's sphere of influence cast shadows from it).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "formats/scene_import.h"
+#include "formats/shadow_asset.h"
+#include "meshprep/caster.h"
+#include "meshprep/silhouette.h"
+
+namespace wedge::meshprep {
+
+/// Everything `meshprep build` can be told.
+struct BuildOptions {
+  ImportOptions import;
+  CasterOptions casters;
+  double leaf_size = 5;  ///< scene-tree leaf side, metres
+};
+
+/// The loops of one caster for one light, in the asset's encoding.
+struct LoopTableReport {
+  std::string light, mesh;
+  size_t loops = 0, convex_loops = 0, edges = 0;
+};
+
+/// What `meshprep build` reports for one scene.
+struct SceneReport {
+  std::string source;
+  std::vector<CasterReport> casters;
+  std::vector<std::string> skipped;  ///< meshes with castShadows false
+  std::vector<std::string> lights;
+  std::vector<LoopTableReport> loop_tables;
+  std::uint32_t tree_depth = 0;
+  std::vector<std::string> warnings;
+};
+
+/// Builds the asset of the scene in `input`. Throws InputError for bad input (exit 2).
+ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options, SceneReport& report);
+
+/// The loop table of `mesh` as seen from `light` (thesis 3.2.1, 4.4), with its bounds.
+AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint32_t light_index,
+                      std::uint32_t mesh_index);
+
+/// The loops of an asset mesh for any light position, computed at run time (for moving
+/// lights in the viewer).
+Silhouette silhouette_of(const AssetMesh& mesh, const std::array<double, 3>& light);
+
+}  // namespace wedge::meshprep
