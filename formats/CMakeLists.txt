@@ -10,6 +10,7 @@ add_library(wedge_formats STATIC
   json_report.cpp
   light_texture.cpp
   mesh_import.cpp
+  openmesh_soup.cpp
   progress.cpp
   scene_import.cpp
   shadow_asset_read.cpp

@@ -1,7 +1,6 @@
 #include "formats/mesh_import.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -9,12 +8,11 @@
 #include <unordered_map>
 
 #include "formats/errors.h"
+#include "formats/openmesh_soup.h"
 
 namespace wedge {
 
 namespace {
-
-using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<OpenMesh::DefaultTraitsDouble>;
 
 constexpr std::uint32_t kUnused = ~std::uint32_t{0};
 
@@ -91,23 +89,17 @@ TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
     throw InputError(name + ": expected a mesh in .obj, .ply, .off or .stl, found extension '" +
                      extension + "'");
   }
-  PolyMesh mesh;
-  if (!OpenMesh::IO::read_mesh(mesh, name))
-    throw InputError(name + ": OpenMesh could not read the mesh");
-  std::vector<std::array<double, 3>> positions;
-  positions.reserve(mesh.n_vertices());
-  for (const auto vertex : mesh.vertices()) {
-    const auto p = mesh.point(vertex);
-    positions.push_back({p[0], p[1], p[2]});
-  }
+  SoupImporter soup;
+  OpenMesh::IO::Options options;
+  if (!OpenMesh::IO::IOManager().read(name, soup, options))
+    throw InputError(name + ": OpenMesh could not read the mesh (corrupt, truncated or an unsupported variant)");
   std::vector<std::array<std::uint32_t, 3>> triangles;
-  for (const auto face : mesh.faces()) {
-    std::vector<std::uint32_t> corners;
-    for (const auto vertex : mesh.fv_range(face)) corners.push_back(static_cast<std::uint32_t>(vertex.idx()));
+  for (const auto& corners : soup.polygons) {
     // Fan triangulation, as OpenMesh's own triangulate() does for polygonal faces.
     for (size_t k = 1; k + 1 < corners.size(); ++k)
       triangles.push_back({corners[0], corners[k], corners[k + 1]});
   }
+  const std::vector<std::array<double, 3>>& positions = soup.points;
   TriangleMesh result = make_welded_mesh(positions, triangles, name);
   if (result.triangles.empty()) throw InputError(name + ": the mesh holds no faces");
   return result;

@@ -66,9 +66,9 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input, con
                      (options.repair ? " remain after repair)" : "; --no-repair)"));
   }
   if (!report.check.polygon_mesh) throw InputError(mesh + ": not a 2-manifold after repair");
-  if (!open && !report.check.bounds_volume) throw InputError(mesh + ": does not bound a volume (inconsistent or inward orientation)");
   if (report.check.self_intersections > 0)
     throw InputError(mesh + ": self-intersections remain in " + std::to_string(report.check.self_intersections) + " face pairs");
+  if (!open && !report.check.bounds_volume) throw InputError(mesh + ": does not bound a volume (inconsistent or inward orientation)");
   if (open) report.warnings.push_back(mesh + " is open (" + std::to_string(report.check.boundary_edges) + " border edges); written with --allow-open");
 
   const TriangleMesh stored = rounded_to_float(closed);
