@@ -34,3 +34,8 @@ target_link_libraries(meshprep_adjacency_test PRIVATE OpenMeshCore)
 wedge_meshprep_test(meshprep_silhouette_test meshprep_silhouette_test.cpp)
 wedge_meshprep_test(meshprep_tree_test meshprep_tree_test.cpp)
 wedge_meshprep_test(meshprep_repair_test meshprep_repair_test.cpp)
+wedge_meshprep_test(formats_gltf_test formats_gltf_test.cpp)
+wedge_meshprep_test(meshprep_asset_test meshprep_asset_test.cpp)
+target_link_libraries(meshprep_asset_test PRIVATE OpenMeshCore)
+target_compile_definitions(meshprep_asset_test PRIVATE WEDGE_NODE_MODULES="${PROJECT_BINARY_DIR}/npm/node_modules"
+  WEDGE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")

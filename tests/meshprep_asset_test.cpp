@@ -1,0 +1,182 @@
+// The shadow asset (.glb): round trip, the Khronos validator, Draco through Draco's own
+// decoder, and the reader's refusals of truncated, corrupt, foreign and wrong-version files.
+#include <gtest/gtest.h>
+
+#include <OpenMesh/Core/IO/IOManager.hh>
+#include <cstdlib>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "formats/errors.h"
+#include "formats/openmesh_soup.h"
+#include "formats/shadow_asset.h"
+#include "meshprep/adjacency.h"
+#include "meshprep/asset_check.h"
+#include "meshprep/scene_build.h"
+#include "meshprep/shadow_mesh.h"
+#include "mesh_fixtures.h"
+
+namespace wedge::meshprep {
+namespace {
+
+namespace fs = std::filesystem;
+
+const ShadowAsset& courtyard() {
+  static const ShadowAsset asset = [] {
+    SceneReport report;
+    ShadowAsset built = build_scene(WEDGE_DATA_DIR "/scenes/courtyard.gltf", {}, report);
+    built.generator = "wedgebake test";
+    return built;
+  }();
+  return asset;
+}
+
+fs::path temporary(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("wedge_asset_" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  return folder / name;
+}
+
+void write_bytes(const fs::path& file, const std::vector<std::uint8_t>& bytes) {
+  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+std::string read_error(const std::vector<std::uint8_t>& bytes) {
+  try {
+    decode_shadow_asset(bytes.data(), bytes.size(), "asset.glb");
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// Replaces `from` by `to` (same length) in the asset's JSON chunk.
+std::vector<std::uint8_t> patched(std::vector<std::uint8_t> bytes, const std::string& from, const std::string& to) {
+  const std::string text(bytes.begin(), bytes.end());
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) std::copy(to.begin(), to.end(), bytes.begin() + std::ptrdiff_t(at));
+  return bytes;
+}
+
+TEST(ShadowAsset, CourtyardHasTablesOnlyForCastersInRange) {
+  const ShadowAsset& asset = courtyard();
+  ASSERT_EQ(asset.meshes.size(), 4u);  // the ground casts no shadow
+  ASSERT_EQ(asset.lights.size(), 2u);
+  // The sun (no range) sees all four casters; the lamp (6 m) misses crate_far at 15 m.
+  size_t sun = 0, lamp = 0;
+  for (const AssetLoops& t : asset.loops) (t.light == 0 ? sun : lamp)++;
+  EXPECT_EQ(sun, 4u);
+  EXPECT_EQ(lamp, 3u);
+  for (const AssetLoops& t : asset.loops) EXPECT_NE(asset.meshes[t.mesh].name, t.light == 1 ? "crate_far" : "");
+  for (const AssetMesh& mesh : asset.meshes) {
+    EXPECT_EQ(mesh.shadow.indices.size(), 3 * 4 * mesh.triangles.size());  // 4t triangles
+    EXPECT_EQ(mesh.shadow.positions.size(), 3 * mesh.triangles.size());    // 3t vertices
+  }
+  EXPECT_TRUE(check_asset(asset).failures.empty());
+}
+
+TEST(ShadowAsset, RoundTripsExactly) {
+  const std::vector<std::uint8_t> bytes = encode_shadow_asset(courtyard(), {});
+  const ShadowAsset read = decode_shadow_asset(bytes.data(), bytes.size(), "courtyard.glb");
+  EXPECT_EQ(read, courtyard());
+  EXPECT_EQ(encode_shadow_asset(read, {}), bytes);  // and writes the same bytes again
+}
+
+TEST(ShadowAsset, PassesTheKhronosValidator) {
+  for (bool draco : {false, true}) {
+    AssetWriteOptions options;
+    options.draco = draco;
+    const fs::path file = temporary(draco ? "draco.glb" : "plain.glb");
+    write_shadow_asset(courtyard(), file, options);
+    const fs::path report = temporary("validator.json");
+    const std::string command = "NODE_PATH='" WEDGE_NODE_MODULES "' node '" WEDGE_TOOLS_DIR "/validate_gltf.js' '" +
+                                file.string() + "' > '" + report.string() + "'";
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "validator errors in " << file << "; report in " << report;
+    std::ifstream in(report);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("\"numErrors\": 0"), std::string::npos) << text.substr(0, 2000);
+  }
+}
+
+// Draco's own decoder (the draco_decoder tool) reads the compressed shadow mesh back:
+// the same 3t vertices and 4t triangles, every quad still of zero area, and the extruded
+// volume still closed (integer winding numbers).
+TEST(ShadowAsset, DracoShadowMeshesSurviveDracosOwnDecoder) {
+  AssetWriteOptions options;
+  options.draco = true;
+  const std::vector<std::uint8_t> bytes = encode_shadow_asset(courtyard(), options);
+  const ShadowAsset read = decode_shadow_asset(bytes.data(), bytes.size(), "draco.glb");
+  const AssetMesh& ring = read.meshes[2];
+  ASSERT_EQ(ring.name, "ring");
+  EXPECT_GT(ring.shadow_position_step, 0);
+  // Find the Draco payload of the ring's primitive through the JSON chunk.
+  std::uint32_t json_length;
+  std::memcpy(&json_length, bytes.data() + 12, 4);
+  const auto json = nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + 20 + json_length);
+  const auto& primitive = json["meshes"][2]["primitives"][0];
+  const auto& view = json["bufferViews"][primitive["extensions"]["KHR_draco_mesh_compression"]["bufferView"].get<int>()];
+  const size_t bin = 20 + json_length + 8;
+  const size_t offset = bin + view.value("byteOffset", 0), length = view["byteLength"];
+  const fs::path drc = temporary("ring.drc"), ply = temporary("ring.ply");
+  write_bytes(drc, std::vector<std::uint8_t>(bytes.begin() + std::ptrdiff_t(offset), bytes.begin() + std::ptrdiff_t(offset + length)));
+  const std::string command = "draco_decoder -i '" + drc.string() + "' -o '" + ply.string() + "' > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  SoupImporter soup;
+  OpenMesh::IO::Options read_options;
+  ASSERT_TRUE(OpenMesh::IO::IOManager().read(ply.string(), soup, read_options));
+  const size_t t = ring.triangles.size();
+  ASSERT_EQ(soup.points.size(), 3 * t);
+  ASSERT_EQ(soup.polygons.size(), 4 * t);
+  ShadowMeshData decoded;
+  for (const auto& p : soup.points) decoded.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+  for (const auto& f : soup.polygons) decoded.indices.insert(decoded.indices.end(), f.begin(), f.end());
+  EXPECT_EQ(decoded.indices, ring.shadow.indices);  // sequential encoding keeps the order
+  for (size_t q = 3 * t; q < decoded.indices.size(); q += 6) {
+    ASSERT_EQ(decoded.positions[decoded.indices[q + 1]], decoded.positions[decoded.indices[q + 2]]);
+    ASSERT_EQ(decoded.positions[decoded.indices[q]], decoded.positions[decoded.indices[q + 5]]);
+  }
+  decoded.face_normals = ring.shadow.face_normals;
+  const std::array<double, 3> light = read.lights[0].position;
+  const auto extruded = extrude_shadow_mesh(decoded, light, 40);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> coordinate(-3, 3);
+  for (int i = 0; i < 50; ++i) {
+    const testing::Vec3 p = {2 + coordinate(random), coordinate(random) * 0.5, 1 + coordinate(random)};
+    const double w = testing::winding_number(extruded, decoded.indices, p);
+    EXPECT_NEAR(w, std::round(w), 1e-6);
+  }
+}
+
+TEST(ShadowAssetReader, RefusesTruncatedCorruptForeignAndWrongVersions) {
+  const std::vector<std::uint8_t> bytes = encode_shadow_asset(courtyard(), {});
+  EXPECT_NE(read_error({}).find("too short"), std::string::npos);
+  EXPECT_NE(read_error(std::vector<std::uint8_t>(bytes.begin(), bytes.end() - 100)).find("truncated"), std::string::npos);
+  EXPECT_NE(read_error(patched(bytes, "glTF", "gLTF")).find("not a .glb"), std::string::npos);
+  EXPECT_NE(read_error(patched(bytes, "\"WEDGE_shadow_asset\":{", "\"WEDGE_shadow_assez\":{")).find("not a wedgebake shadow asset"),
+            std::string::npos);
+  EXPECT_NE(read_error(patched(bytes, "\"version\":1", "\"version\":7")).find("version 7"), std::string::npos);
+  EXPECT_NE(read_error(patched(bytes, "\"treeNode\":", "\"treeNodX\":")).find("treeNode: missing"), std::string::npos);
+  EXPECT_NE(read_error(patched(bytes, "\"vertexCount\":8}", "\"vertexCount\":9}")).find("expected 9 records"),
+            std::string::npos);
+  const std::string corrupt = read_error(patched(bytes, "\"asset\":{", "\"asset\":["));
+  EXPECT_NE(corrupt.find("asset.glb"), std::string::npos) << corrupt;
+  // Random byte damage must give an InputError or a valid asset, never a crash.
+  std::mt19937 random(9);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<std::uint8_t> damaged = bytes;
+    for (int k = 0; k < 4; ++k) damaged[random() % damaged.size()] ^= std::uint8_t(1 + random() % 255);
+    try {
+      decode_shadow_asset(damaged.data(), damaged.size(), "damaged.glb");
+    } catch (const InputError&) {
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wedge::meshprep
