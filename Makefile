@@ -6,7 +6,11 @@ PACKAGES  := $(shell grep -v '^\s*\#' .ci/debian-packages.txt)
 SUDO      := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 LUTGEN    := $(BUILD_DIR)/lutgen/lutgen
 
-.PHONY: deps configure build demo test bench format clean
+MESHPREP  := $(BUILD_DIR)/meshprep/meshprep
+NPM_TOOLS := $(BUILD_DIR)/npm/node_modules/gltf-validator/package.json
+TESTDATA  := $(BUILD_DIR)/testdata/.ready
+
+.PHONY: deps tools testdata configure build demo test bench format clean
 
 # Installs only the packages that are missing; does nothing when all are present.
 deps:
@@ -18,6 +22,19 @@ deps:
 	  $(SUDO) apt-get update -qq && \
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
 	fi
+
+# The Khronos glTF validator, from the npm registry, for the asset tests.
+tools: $(NPM_TOOLS)
+$(NPM_TOOLS): tests/tools/package.json
+	@command -v npm >/dev/null || DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq nodejs npm
+	mkdir -p $(BUILD_DIR)/npm && cp tests/tools/package.json $(BUILD_DIR)/npm/
+	cd $(BUILD_DIR)/npm && npm install --no-audit --no-fund --silent
+	touch $@
+
+# Real models from Debian's libcgal-demo, and files derived from them by gltfpack and Draco.
+testdata: $(TESTDATA)
+$(TESTDATA): tests/tools/make_testdata.sh tests/tools/off_to_obj.py
+	tests/tools/make_testdata.sh $(BUILD_DIR)/testdata
 
 configure: deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DWEDGE_WERROR=ON \
@@ -47,9 +64,11 @@ demo: build
 	$(LUTGEN) compare data/scenes/two_squares.json --csv $(OUT_DIR)/compare_two_squares.csv --json $(OUT_DIR)/compare_two_squares.json
 	$(LUTGEN) compare data/scenes/l_prism_mesh.json --csv $(OUT_DIR)/compare_l_prism.csv --json $(OUT_DIR)/compare_l_prism.json
 	$(LUTGEN) chart -o $(OUT_DIR)/charts
+	$(MESHPREP) build data/scenes/courtyard.gltf -o $(OUT_DIR)/assets --json $(OUT_DIR)/assets/courtyard.json
+	$(MESHPREP) check $(OUT_DIR)/assets/courtyard.glb
 	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
 
-test: build
+test: build tools testdata
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 bench: build

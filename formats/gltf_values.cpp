@@ -79,6 +79,7 @@ Aabb ValueReader::aabb(const std::string& key) const {
 }
 
 size_t ValueReader::array_size(const std::string& key) const {
+  if (!object_.Has(key)) return 0;  // tinygltf writes no empty arrays, so absent means empty
   const tinygltf::Value& value = member(key);
   if (!value.IsArray()) throw InputError(at(key) + ": expected an array");
   return value.ArrayLen();

@@ -37,7 +37,7 @@ class ValueReader {
   std::string string(const std::string& key) const;
   std::array<double, 3> vec3(const std::string& key) const;
   Aabb aabb(const std::string& key) const;
-  /// The array member `key` (size checked by the caller through ValueReader::at).
+  /// The length of array member `key`; 0 when it is absent (writers drop empty arrays).
   size_t array_size(const std::string& key) const;
   /// Element `index` of array member `key`, as a reader of its object.
   ValueReader element(const std::string& key, size_t index) const;

@@ -31,14 +31,21 @@ std::array<float, 3> to_float(const std::array<double, 3>& p) {
   return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
 }
 
+// x rounded to the nearest float. The volatile is load-bearing: Debian's GCC 12.2 at -O2
+// and -O3 folds the round trip double -> float -> double over std::array elements into
+// nothing (seen with -O2 on `p = {f[0], f[1], f[2]}` and with -O3 on a per-component
+// loop), which left the stored floats and the geometry derived from them out of step.
+double float_rounded(double x) {
+  volatile float rounded = static_cast<float>(x);
+  return rounded;
+}
+
 // The mesh as the asset stores it: float positions, and the doubles those floats are,
 // so everything derived later (facing, loops, bounds) sees exactly the stored geometry.
 TriangleMesh rounded_to_float(const TriangleMesh& mesh) {
   TriangleMesh rounded = mesh;
-  for (auto& p : rounded.positions) {
-    const auto f = to_float(p);
-    p = {f[0], f[1], f[2]};
-  }
+  for (auto& p : rounded.positions)
+    for (double& c : p) c = float_rounded(c);
   return rounded;
 }
 

@@ -39,3 +39,11 @@ wedge_meshprep_test(meshprep_asset_test meshprep_asset_test.cpp)
 target_link_libraries(meshprep_asset_test PRIVATE OpenMeshCore)
 target_compile_definitions(meshprep_asset_test PRIVATE WEDGE_NODE_MODULES="${PROJECT_BINARY_DIR}/npm/node_modules"
   WEDGE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
+wedge_meshprep_test(meshprep_cli_test meshprep_cli_test.cpp)
+target_compile_definitions(meshprep_cli_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>")
+add_dependencies(meshprep_cli_test meshprep)
+wedge_meshprep_test(meshprep_e2e_test meshprep_e2e_test.cpp)
+target_compile_definitions(meshprep_e2e_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"
+  WEDGE_TESTDATA_DIR="${PROJECT_BINARY_DIR}/testdata" WEDGE_NODE_MODULES="${PROJECT_BINARY_DIR}/npm/node_modules"
+  WEDGE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
+add_dependencies(meshprep_e2e_test meshprep)

@@ -8,44 +8,23 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kLutgen = WEDGE_LUTGEN_PATH;
 const fs::path kData = WEDGE_DATA_DIR;
+const wedge::testing::CliRunner kRunner(WEDGE_LUTGEN_PATH, "wedge_cli_test");
 
-fs::path work_dir() {
-  static const fs::path dir = [] {
-    const fs::path d = fs::temp_directory_path() / ("wedge_cli_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+fs::path work_dir() { return kRunner.folder(); }
+
+int lutgen(const std::string& arguments, std::string* output = nullptr, const std::string& prefix = "") {
+  return kRunner.run(arguments, output, prefix);
 }
 
-// Runs lutgen with `arguments`; returns its exit code, stdout+stderr in `output`.
-int lutgen(const std::string& arguments, std::string* output = nullptr,
-           const std::string& prefix = "") {
-  const fs::path log = work_dir() / "last.log";
-  const std::string command = "cd " + work_dir().string() + " && " + prefix + kLutgen.string() +
-                              " " + arguments + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (output) *output = text.str();
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_bytes(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-nlohmann::json read_json(const fs::path& file) { return nlohmann::json::parse(read_bytes(file)); }
+using wedge::testing::read_bytes;
+using wedge::testing::read_json;
 
 TEST(LutgenCli, BakeVerifyAndJsonReport) {
   std::string output;

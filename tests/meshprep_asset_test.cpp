@@ -15,6 +15,7 @@
 #include "formats/shadow_asset.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/asset_check.h"
+#include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "meshprep/shadow_mesh.h"
 #include "mesh_fixtures.h"
@@ -77,6 +78,21 @@ TEST(ShadowAsset, CourtyardHasTablesOnlyForCastersInRange) {
     EXPECT_EQ(mesh.shadow.positions.size(), 3 * mesh.triangles.size());    // 3t vertices
   }
   EXPECT_TRUE(check_asset(asset).failures.empty());
+}
+
+// Positions that are not floats (cosines) must be rounded once, before anything is derived
+// from them, so the stored tables agree with the stored floats.
+TEST(ShadowAsset, TablesAgreeWithTheStoredFloats) {
+  CasterReport report;
+  ShadowAsset asset;
+  asset.meshes.push_back(prepare_caster("torus", testing::torus_mesh(1.3, 0.37, 30, 14), {}, report));
+  asset.tree = {asset.meshes[0].bounds, 5, 0};
+  for (const auto& p : asset.meshes[0].positions) {
+    const std::array<double, 3> widened = {p[0], p[1], p[2]};
+    EXPECT_TRUE(asset.meshes[0].bounds.contains(Aabb{widened, widened}));
+  }
+  const AssetCheck check = check_asset(asset);
+  EXPECT_TRUE(check.failures.empty()) << check.failures.front();
 }
 
 TEST(ShadowAsset, RoundTripsExactly) {
