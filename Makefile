@@ -10,7 +10,7 @@ MESHPREP  := $(BUILD_DIR)/meshprep/meshprep
 NPM_TOOLS := $(BUILD_DIR)/npm/node_modules/gltf-validator/package.json
 TESTDATA  := $(BUILD_DIR)/testdata/.ready
 
-.PHONY: deps tools testdata configure build demo test bench format clean
+.PHONY: deps tools testdata configure build demo test bench fuzz format clean
 
 # Installs only the packages that are missing; does nothing when all are present.
 deps:
@@ -73,6 +73,19 @@ test: build tools testdata
 
 bench: build
 	$(BUILD_DIR)/bench/wedge_bench
+	$(BUILD_DIR)/bench/meshprep_bench
+	bench/asset_figures.sh $(MESHPREP) $(BUILD_DIR)/bench-assets
+
+# Fuzzes the asset reader with libFuzzer for FUZZ_SECONDS (clang, address and UB sanitizers),
+# starting from the replay corpus that `make test` generates.
+FUZZ_SECONDS ?= 60
+fuzz: test
+	@command -v clang++ >/dev/null || DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq clang libclang-rt-14-dev
+	CC=clang CXX=clang++ cmake -S . -B $(BUILD_DIR)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWEDGE_FUZZ=ON \
+	  -DBUILD_TESTING=OFF -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+	cmake --build $(BUILD_DIR)-fuzz -j $(JOBS) --target asset_reader_fuzz
+	mkdir -p $(BUILD_DIR)-fuzz/corpus && cp $(BUILD_DIR)/tests/fuzz_corpus/*.glb $(BUILD_DIR)-fuzz/corpus/
+	$(BUILD_DIR)-fuzz/tests/fuzz/asset_reader_fuzz -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 $(BUILD_DIR)-fuzz/corpus
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')

@@ -62,9 +62,10 @@ ImportedScene import_draco(const fs::path& file, const ImportOptions& options) {
 }  // namespace
 
 size_t estimated_memory_bytes(size_t triangles) {
-  // Measured peaks run near 700 bytes per input triangle (polygon soup, CGAL's
-  // Surface_mesh, adjacency, shadow mesh and its encoding); 1 KiB leaves headroom.
-  return triangles * 1024;
+  // `make bench` measures about 1.3 KB of peak memory per input triangle on a closed
+  // 1M-triangle mesh (polygon soup, CGAL's Surface_mesh, adjacency, shadow mesh and the
+  // encoded asset); 2 KiB leaves headroom for meshes that need repair.
+  return triangles * 2048;
 }
 
 ImportedScene import_scene(const fs::path& file, const ImportOptions& options) {

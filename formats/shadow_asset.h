@@ -102,8 +102,9 @@ struct AssetWriteOptions {
   bool draco = false;
 };
 
-/// Writes `asset` to `file` atomically. Throws OutputError when it cannot be written.
-void write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file,
+/// Writes `asset` to `file` atomically and returns its size in bytes. Throws OutputError
+/// when it cannot be written.
+size_t write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file,
                         const AssetWriteOptions& options);
 
 /// The bytes of the .glb that write_shadow_asset writes.

@@ -229,13 +229,14 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset, const As
   return {bytes.begin(), bytes.end()};
 }
 
-void write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file, const AssetWriteOptions& options) {
+size_t write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file, const AssetWriteOptions& options) {
   const std::vector<std::uint8_t> bytes = encode_shadow_asset(asset, options);
   write_atomically(file, [&](const std::filesystem::path& temporary) {
     std::ofstream out(temporary, std::ios::binary);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     if (!out.flush()) throw OutputError(file.string() + ": could not write the asset");
   });
+  return bytes.size();
 }
 
 }  // namespace wedge

@@ -33,15 +33,12 @@ struct SceneResult {
 SceneResult build_one(const BuildCommand& command, const std::filesystem::path& input) {
   SceneResult result;
   try {
-    const ShadowAsset asset = build_scene(input, command.options, result.report);
-    ShadowAsset named = asset;
+    ShadowAsset named = build_scene(input, command.options, result.report);
     named.generator = std::string("wedgebake meshprep ") + WEDGE_VERSION;
     const std::filesystem::path file = command.output / (input.stem().string() + ".glb");
     AssetWriteOptions write;
     write.draco = command.draco;
-    const std::vector<std::uint8_t> bytes = encode_shadow_asset(named, write);
-    write_shadow_asset(named, file, write);
-    result.figures.asset_bytes = bytes.size();
+    result.figures.asset_bytes = write_shadow_asset(named, file, write);
   } catch (const WedgeError& error) {
     result.error = error.what();
     result.code = error.code();

@@ -1,0 +1,76 @@
+// Speed of meshprep's per-mesh work on an already closed 1M-triangle mesh (a 1000 x 500
+// torus), measured with Google Benchmark (`make bench`). Read the results as ratios:
+// adjacency against meshoptimizer's meshopt_generateAdjacencyIndexBuffer in the same
+// run; the shadow-mesh + adjacency + loops pipeline as input triangles per second.
+#include <benchmark/benchmark.h>
+#include <meshoptimizer.h>
+
+#include "meshprep/adjacency.h"
+#include "meshprep/shadow_mesh.h"
+#include "meshprep/silhouette.h"
+#include "tests/mesh_fixtures.h"
+
+namespace wedge::meshprep {
+namespace {
+
+const TriangleMesh& million() {
+  static const TriangleMesh mesh = testing::torus_mesh(10, 3, 1000, 500);
+  return mesh;
+}
+
+void BM_Adjacency_Meshoptimizer_1M(benchmark::State& state) {
+  const TriangleMesh& mesh = million();
+  std::vector<float> positions;
+  for (const auto& p : mesh.positions) positions.insert(positions.end(), {float(p[0]), float(p[1]), float(p[2])});
+  std::vector<unsigned int> indices;
+  for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
+  std::vector<unsigned int> adjacency(indices.size() * 2);
+  for (auto _ : state) {
+    meshopt_generateAdjacencyIndexBuffer(adjacency.data(), indices.data(), indices.size(), positions.data(),
+                                         mesh.positions.size(), sizeof(float) * 3);
+    benchmark::DoNotOptimize(adjacency.data());
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
+}
+BENCHMARK(BM_Adjacency_Meshoptimizer_1M)->Unit(benchmark::kMillisecond);
+
+void BM_Adjacency_Wedgebake_1M(benchmark::State& state) {
+  const TriangleMesh& mesh = million();
+  for (auto _ : state) benchmark::DoNotOptimize(build_adjacency(mesh, "torus"));
+  state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
+}
+BENCHMARK(BM_Adjacency_Wedgebake_1M)->Unit(benchmark::kMillisecond);
+
+// The target: adjacency, shadow mesh and the loops for one light, one core.
+void BM_ShadowMeshAdjacencyLoops_1M(benchmark::State& state) {
+  const TriangleMesh& mesh = million();
+  for (auto _ : state) {
+    const Adjacency adjacency = build_adjacency(mesh, "torus");
+    const ShadowMeshData shadow = build_shadow_mesh(mesh, adjacency);
+    const Silhouette silhouette = find_silhouette(mesh, adjacency, {4, 30, 2});
+    benchmark::DoNotOptimize(shadow.indices.data());
+    benchmark::DoNotOptimize(silhouette.loops.data());
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
+}
+BENCHMARK(BM_ShadowMeshAdjacencyLoops_1M)->Unit(benchmark::kMillisecond);
+
+void BM_ShadowMesh_1M(benchmark::State& state) {
+  const TriangleMesh& mesh = million();
+  const Adjacency adjacency = build_adjacency(mesh, "torus");
+  for (auto _ : state) benchmark::DoNotOptimize(build_shadow_mesh(mesh, adjacency).indices.data());
+  state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
+}
+BENCHMARK(BM_ShadowMesh_1M)->Unit(benchmark::kMillisecond);
+
+void BM_Silhouette_1M(benchmark::State& state) {
+  const TriangleMesh& mesh = million();
+  const Adjacency adjacency = build_adjacency(mesh, "torus");
+  for (auto _ : state) benchmark::DoNotOptimize(find_silhouette(mesh, adjacency, {4, 30, 2}).loops.data());
+  state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
+}
+BENCHMARK(BM_Silhouette_1M)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace wedge::meshprep
+BENCHMARK_MAIN();
