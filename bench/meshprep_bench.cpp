@@ -21,13 +21,15 @@ const TriangleMesh& million() {
 void BM_Adjacency_Meshoptimizer_1M(benchmark::State& state) {
   const TriangleMesh& mesh = million();
   std::vector<float> positions;
-  for (const auto& p : mesh.positions) positions.insert(positions.end(), {float(p[0]), float(p[1]), float(p[2])});
+  for (const auto& p : mesh.positions)
+    positions.insert(positions.end(), {float(p[0]), float(p[1]), float(p[2])});
   std::vector<unsigned int> indices;
   for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
   std::vector<unsigned int> adjacency(indices.size() * 2);
   for (auto _ : state) {
-    meshopt_generateAdjacencyIndexBuffer(adjacency.data(), indices.data(), indices.size(), positions.data(),
-                                         mesh.positions.size(), sizeof(float) * 3);
+    meshopt_generateAdjacencyIndexBuffer(adjacency.data(), indices.data(), indices.size(),
+                                         positions.data(), mesh.positions.size(),
+                                         sizeof(float) * 3);
     benchmark::DoNotOptimize(adjacency.data());
   }
   state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
@@ -66,7 +68,8 @@ BENCHMARK(BM_ShadowMesh_1M)->Unit(benchmark::kMillisecond);
 void BM_Silhouette_1M(benchmark::State& state) {
   const TriangleMesh& mesh = million();
   const Adjacency adjacency = build_adjacency(mesh, "torus");
-  for (auto _ : state) benchmark::DoNotOptimize(find_silhouette(mesh, adjacency, {4, 30, 2}).loops.data());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(find_silhouette(mesh, adjacency, {4, 30, 2}).loops.data());
   state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
 }
 BENCHMARK(BM_Silhouette_1M)->Unit(benchmark::kMillisecond);

@@ -33,7 +33,8 @@ std::vector<std::array<float, 3>> read_float3(const draco::Mesh& mesh,
                                               const draco::PointAttribute& attribute) {
   std::vector<std::array<float, 3>> values(mesh.num_points());
   for (std::uint32_t p = 0; p < mesh.num_points(); ++p)
-    attribute.ConvertValue<float, 3>(attribute.mapped_index(draco::PointIndex(p)), values[p].data());
+    attribute.ConvertValue<float, 3>(attribute.mapped_index(draco::PointIndex(p)),
+                                     values[p].data());
   return values;
 }
 
@@ -100,9 +101,9 @@ DracoMesh decode_draco_mesh(const std::uint8_t* data, size_t size, int position_
   auto geometry_type = draco::Decoder::GetEncodedGeometryType(&buffer);
   if (!geometry_type.ok() || geometry_type.value() != draco::TRIANGULAR_MESH) {
     throw InputError(where + ": expected a Draco triangle mesh, found " +
-                     (geometry_type.ok() ? std::string("a point cloud")
-                                         : "no Draco header (" +
-                                               geometry_type.status().error_msg_string() + ")"));
+                     (geometry_type.ok()
+                          ? std::string("a point cloud")
+                          : "no Draco header (" + geometry_type.status().error_msg_string() + ")"));
   }
   draco::Decoder decoder;
   auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
@@ -111,7 +112,8 @@ DracoMesh decode_draco_mesh(const std::uint8_t* data, size_t size, int position_
   const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
   DracoMesh result;
   result.positions = read_float3(*mesh, *find_attribute(*mesh, position_id, where, "POSITION"));
-  if (extra_id >= 0) result.extra = read_float3(*mesh, *find_attribute(*mesh, extra_id, where, "extra"));
+  if (extra_id >= 0)
+    result.extra = read_float3(*mesh, *find_attribute(*mesh, extra_id, where, "extra"));
   result.triangles.resize(mesh->num_faces());
   for (std::uint32_t f = 0; f < mesh->num_faces(); ++f) {
     const auto& face = mesh->face(draco::FaceIndex(f));
@@ -137,7 +139,8 @@ DracoEncoded encode_draco_mesh(const std::vector<std::array<float, 3>>& position
       add_float3_attribute(mesh, draco::GeometryAttribute::POSITION, positions);
   result.position_id = static_cast<int>(mesh.attribute(position_attribute)->unique_id());
   if (!extra.empty()) {
-    const int extra_attribute = add_float3_attribute(mesh, draco::GeometryAttribute::GENERIC, extra);
+    const int extra_attribute =
+        add_float3_attribute(mesh, draco::GeometryAttribute::GENERIC, extra);
     result.extra_id = static_cast<int>(mesh.attribute(extra_attribute)->unique_id());
   }
   for (size_t i = 0; i + 2 < indices.size(); i += 3) {
@@ -145,7 +148,8 @@ DracoEncoded encode_draco_mesh(const std::vector<std::array<float, 3>>& position
                   draco::PointIndex(indices[i + 2])});
   }
   result.position_bits = position_bits_for(positions);
-  result.position_step = quantization_range(positions) / (std::ldexp(1.0, result.position_bits) - 1.0);
+  result.position_step =
+      quantization_range(positions) / (std::ldexp(1.0, result.position_bits) - 1.0);
   draco::Encoder encoder;
   encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);
   encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, result.position_bits);

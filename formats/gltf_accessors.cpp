@@ -99,10 +99,12 @@ std::vector<std::array<float, 3>> read_vec3_accessor(const tinygltf::Model& mode
   const tinygltf::Accessor& accessor = accessor_at(model, index, where);
   if (accessor.type != TINYGLTF_TYPE_VEC3) throw InputError(where + ": expected a VEC3 accessor");
   const int type = accessor.componentType;
-  const size_t component = type == TINYGLTF_COMPONENT_TYPE_FLOAT ? 4
-                           : (type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) ? 1
-                           : (type == TINYGLTF_COMPONENT_TYPE_SHORT || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) ? 2
-                                                                                                                  : 0;
+  const size_t component =
+      type == TINYGLTF_COMPONENT_TYPE_FLOAT                                                     ? 4
+      : (type == TINYGLTF_COMPONENT_TYPE_BYTE || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) ? 1
+      : (type == TINYGLTF_COMPONENT_TYPE_SHORT || type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+          ? 2
+          : 0;
   if (component == 0) throw InputError(where + ": expected float, byte or short VEC3 components");
   size_t stride = 0;
   const std::uint8_t* base = element_base(model, accessor, 3 * component, stride, where);
@@ -119,10 +121,17 @@ std::vector<std::uint32_t> read_index_accessor(const tinygltf::Model& model, int
   const tinygltf::Accessor& accessor = accessor_at(model, index, where);
   size_t size = 0;
   switch (accessor.componentType) {
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: size = 1; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: size = 2; break;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: size = 4; break;
-    default: throw InputError(where + ": expected unsigned integer indices");
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      size = 1;
+      break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      size = 2;
+      break;
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      size = 4;
+      break;
+    default:
+      throw InputError(where + ": expected unsigned integer indices");
   }
   if (accessor.type != TINYGLTF_TYPE_SCALAR) throw InputError(where + ": expected SCALAR indices");
   size_t stride = 0;

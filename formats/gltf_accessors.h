@@ -12,7 +12,8 @@
 namespace wedge {
 
 /// The VEC3 values of accessor `index` as floats: float components, or byte and short
-/// ones (normalized or not, as KHR_mesh_quantization allows). Throws InputError starting with `where`.
+/// ones (normalized or not, as KHR_mesh_quantization allows). Throws InputError starting with
+/// `where`.
 std::vector<std::array<float, 3>> read_vec3_accessor(const tinygltf::Model& model, int index,
                                                      const std::string& where);
 

@@ -1,9 +1,9 @@
 #include "formats/gltf_import.h"
 
-#include <tiny_gltf.h>
-
 #include <Imath/ImathMatrix.h>
 #include <Imath/ImathQuat.h>
+#include <tiny_gltf.h>
+
 #include <fstream>
 #include <map>
 #include <set>
@@ -66,7 +66,8 @@ bool sandbox_write(std::string* err, const std::string&, const std::vector<unsig
 tinygltf::Model load_model(const fs::path& file, const std::string& name) {
   FolderSandbox sandbox{fs::weakly_canonical(fs::absolute(file).parent_path())};
   std::ifstream in(file, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
   std::string extension = file.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   const tinygltf::Model model =
@@ -88,7 +89,8 @@ Imath::M44d local_transform(const tinygltf::Node& node, const std::string& where
     return m;
   }
   Imath::M44d scale, rotation, translation;
-  if (node.scale.size() == 3) scale.setScale(Imath::V3d(node.scale[0], node.scale[1], node.scale[2]));
+  if (node.scale.size() == 3)
+    scale.setScale(Imath::V3d(node.scale[0], node.scale[1], node.scale[2]));
   if (node.rotation.size() == 4) {
     const Imath::Quatd q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
     if (q.length() == 0) throw InputError(where + ": rotation quaternion of length 0");
@@ -119,23 +121,27 @@ PrimitiveGeometry read_primitive(const tinygltf::Model& model, const tinygltf::P
     const tinygltf::Value& ext = draco->second;
     if (!ext.Has("bufferView") || !ext.Get("bufferView").IsInt() || !ext.Has("attributes") ||
         !ext.Get("attributes").Has("POSITION") || !ext.Get("attributes").Get("POSITION").IsInt()) {
-      throw InputError(where + ": KHR_draco_mesh_compression needs bufferView and attributes.POSITION");
+      throw InputError(where +
+                       ": KHR_draco_mesh_compression needs bufferView and attributes.POSITION");
     }
     const auto bytes = read_buffer_view(model, ext.Get("bufferView").Get<int>(), where);
     DracoMesh mesh = decode_draco_mesh(bytes.data(), bytes.size(),
                                        ext.Get("attributes").Get("POSITION").Get<int>(), -1, where);
     geometry.positions = std::move(mesh.positions);
-    for (const auto& t : mesh.triangles) geometry.indices.insert(geometry.indices.end(), t.begin(), t.end());
+    for (const auto& t : mesh.triangles)
+      geometry.indices.insert(geometry.indices.end(), t.begin(), t.end());
     return geometry;
   }
   const auto position = primitive.attributes.find("POSITION");
-  if (position == primitive.attributes.end()) throw InputError(where + ": the primitive has no POSITION");
+  if (position == primitive.attributes.end())
+    throw InputError(where + ": the primitive has no POSITION");
   geometry.positions = read_vec3_accessor(model, position->second, where);
   if (primitive.indices >= 0) {
     geometry.indices = read_index_accessor(model, primitive.indices, where);
   } else {
     geometry.indices.resize(geometry.positions.size());
-    for (size_t i = 0; i < geometry.indices.size(); ++i) geometry.indices[i] = static_cast<std::uint32_t>(i);
+    for (size_t i = 0; i < geometry.indices.size(); ++i)
+      geometry.indices[i] = static_cast<std::uint32_t>(i);
   }
   return geometry;
 }
@@ -145,11 +151,14 @@ std::vector<std::array<std::uint32_t, 3>> assemble_triangles(const std::vector<s
                                                              int mode) {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   if (mode == TINYGLTF_MODE_TRIANGLES || mode == -1) {
-    for (size_t i = 0; i + 2 < idx.size(); i += 3) triangles.push_back({idx[i], idx[i + 1], idx[i + 2]});
+    for (size_t i = 0; i + 2 < idx.size(); i += 3)
+      triangles.push_back({idx[i], idx[i + 1], idx[i + 2]});
   } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
     for (size_t i = 0; i + 2 < idx.size(); ++i) {
-      if (i % 2 == 0) triangles.push_back({idx[i], idx[i + 1], idx[i + 2]});
-      else triangles.push_back({idx[i + 1], idx[i], idx[i + 2]});
+      if (i % 2 == 0)
+        triangles.push_back({idx[i], idx[i + 1], idx[i + 2]});
+      else
+        triangles.push_back({idx[i + 1], idx[i], idx[i + 2]});
     }
   } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
     for (size_t i = 1; i + 1 < idx.size(); ++i) triangles.push_back({idx[0], idx[i], idx[i + 1]});
@@ -164,7 +173,8 @@ bool is_triangle_mode(int mode) {
 
 class SceneFlattener {
  public:
-  SceneFlattener(const tinygltf::Model& model, const std::string& file, const ImportOptions& options)
+  SceneFlattener(const tinygltf::Model& model, const std::string& file,
+                 const ImportOptions& options)
       : model_(model), file_(file), options_(options) {}
 
   ImportedScene flatten() {
@@ -172,11 +182,13 @@ class SceneFlattener {
     std::vector<int> roots;
     if (!model_.scenes.empty()) {
       const size_t scene = model_.defaultScene >= 0 ? static_cast<size_t>(model_.defaultScene) : 0;
-      if (scene >= model_.scenes.size()) throw InputError(file_ + ": the default scene does not exist");
+      if (scene >= model_.scenes.size())
+        throw InputError(file_ + ": the default scene does not exist");
       roots = model_.scenes[scene].nodes;
     } else {
       std::set<int> children;
-      for (const auto& node : model_.nodes) children.insert(node.children.begin(), node.children.end());
+      for (const auto& node : model_.nodes)
+        children.insert(node.children.begin(), node.children.end());
       for (int n = 0; n < static_cast<int>(model_.nodes.size()); ++n)
         if (!children.count(n)) roots.push_back(n);
     }
@@ -192,12 +204,16 @@ class SceneFlattener {
     for (const auto& mesh : model_.meshes) {
       for (const auto& primitive : mesh.primitives) {
         if (!is_triangle_mode(primitive.mode)) continue;
-        const int counted = primitive.indices >= 0 ? primitive.indices : primitive.attributes.count("POSITION") ? primitive.attributes.at("POSITION") : -1;
+        const int counted = primitive.indices >= 0 ? primitive.indices
+                            : primitive.attributes.count("POSITION")
+                                ? primitive.attributes.at("POSITION")
+                                : -1;
         if (counted >= 0) corners += accessor_count(model_, counted, file_);
       }
     }
     if (corners / 3 > options_.max_triangles) {
-      throw InputError(file_ + ": " + std::to_string(corners / 3) + " triangles exceed --max-triangles " +
+      throw InputError(file_ + ": " + std::to_string(corners / 3) +
+                       " triangles exceed --max-triangles " +
                        std::to_string(options_.max_triangles) + " (about " +
                        std::to_string(estimated_memory_bytes(corners / 3) >> 20) + " MiB needed)");
     }
@@ -232,7 +248,8 @@ class SceneFlattener {
       const tinygltf::Primitive& primitive = mesh.primitives[p];
       const std::string at = where + ", primitive " + std::to_string(p);
       if (!is_triangle_mode(primitive.mode)) {
-        scene_.warnings.push_back(at + ": not triangles (mode " + std::to_string(primitive.mode) + "), skipped");
+        scene_.warnings.push_back(at + ": not triangles (mode " + std::to_string(primitive.mode) +
+                                  "), skipped");
         continue;
       }
       if (!casts_shadows(primitive.extras)) continue;
@@ -250,7 +267,9 @@ class SceneFlattener {
       }
     }
     ImportedMesh imported;
-    imported.name = unique_name(!node.name.empty() ? node.name : !mesh.name.empty() ? mesh.name : "mesh" + std::to_string(node.mesh));
+    imported.name = unique_name(!node.name.empty()   ? node.name
+                                : !mesh.name.empty() ? mesh.name
+                                                     : "mesh" + std::to_string(node.mesh));
     imported.casts_shadows = any_caster && casts_shadows(node.extras);
     if (imported.casts_shadows) {
       imported.mesh = make_welded_mesh(positions, triangles, where);
@@ -261,17 +280,21 @@ class SceneFlattener {
 
   void add_light(const tinygltf::Node& node, const tinygltf::Value& ext, const Imath::M44d& world,
                  const std::string& where) {
-    if (!ext.Has("light") || !ext.Get("light").IsInt()) throw InputError(where + ": KHR_lights_punctual without a light index");
+    if (!ext.Has("light") || !ext.Get("light").IsInt())
+      throw InputError(where + ": KHR_lights_punctual without a light index");
     const int index = ext.Get("light").Get<int>();
     if (index < 0 || static_cast<size_t>(index) >= model_.lights.size())
       throw InputError(where + ": light " + std::to_string(index) + " does not exist");
     const tinygltf::Light& light = model_.lights[static_cast<size_t>(index)];
     if (light.type != "point") {
-      scene_.warnings.push_back(where + ": " + light.type + " light skipped (only point lights are spheres)");
+      scene_.warnings.push_back(where + ": " + light.type +
+                                " light skipped (only point lights are spheres)");
       return;
     }
     ImportedLight imported;
-    imported.name = unique_name(!node.name.empty() ? node.name : !light.name.empty() ? light.name : "light" + std::to_string(index));
+    imported.name = unique_name(!node.name.empty()    ? node.name
+                                : !light.name.empty() ? light.name
+                                                      : "light" + std::to_string(index));
     Imath::V3d origin(0, 0, 0);
     world.multVecMatrix(origin, origin);
     imported.position = {origin.x, origin.y, origin.z};

@@ -10,8 +10,8 @@ namespace wedge {
 namespace {
 
 // Images play no part in shadows; they are neither decoded nor required to exist.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int,
-                void*) {
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                const unsigned char*, int, void*) {
   return true;
 }
 
@@ -32,12 +32,16 @@ void append_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
 // dropped from the JSON before tinygltf sees it. Returns false when nothing changed.
 bool drop_draco_indices(nlohmann::json& document) {
   bool changed = false;
-  if (!document.is_object() || !document.contains("meshes") || !document["meshes"].is_array()) return false;
+  if (!document.is_object() || !document.contains("meshes") || !document["meshes"].is_array())
+    return false;
   for (auto& mesh : document["meshes"]) {
-    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array())
+      continue;
     for (auto& primitive : mesh["primitives"]) {
-      if (primitive.is_object() && primitive.contains("extensions") && primitive["extensions"].is_object() &&
-          primitive["extensions"].contains("KHR_draco_mesh_compression") && primitive.contains("indices")) {
+      if (primitive.is_object() && primitive.contains("extensions") &&
+          primitive["extensions"].is_object() &&
+          primitive["extensions"].contains("KHR_draco_mesh_compression") &&
+          primitive.contains("indices")) {
         primitive.erase("indices");
         changed = true;
       }
@@ -46,11 +50,14 @@ bool drop_draco_indices(nlohmann::json& document) {
   return changed;
 }
 
-std::vector<std::uint8_t> rewrite_glb(const std::vector<std::uint8_t>& glb, const std::string& name) {
-  if (glb.size() < 20 || std::memcmp(glb.data(), "glTF", 4) != 0) return glb;  // tinygltf reports it
+std::vector<std::uint8_t> rewrite_glb(const std::vector<std::uint8_t>& glb,
+                                      const std::string& name) {
+  if (glb.size() < 20 || std::memcmp(glb.data(), "glTF", 4) != 0)
+    return glb;  // tinygltf reports it
   const std::uint32_t json_length = read_u32(glb.data() + 12);
   if (json_length > glb.size() - 20 || std::memcmp(glb.data() + 16, "JSON", 4) != 0) return glb;
-  nlohmann::json document = nlohmann::json::parse(glb.begin() + 20, glb.begin() + 20 + json_length, nullptr, false);
+  nlohmann::json document =
+      nlohmann::json::parse(glb.begin() + 20, glb.begin() + 20 + json_length, nullptr, false);
   if (document.is_discarded()) throw InputError(name + ": the JSON chunk is not valid JSON");
   if (!drop_draco_indices(document)) return glb;
   std::string json = document.dump();
@@ -68,8 +75,9 @@ std::vector<std::uint8_t> rewrite_glb(const std::vector<std::uint8_t>& glb, cons
 
 }  // namespace
 
-tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary, const std::string& base_dir,
-                          const tinygltf::FsCallbacks& files, const std::string& name) {
+tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,
+                          const std::string& base_dir, const tinygltf::FsCallbacks& files,
+                          const std::string& name) {
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks(files);
   loader.SetImageLoader(&skip_image, nullptr);
@@ -79,13 +87,15 @@ tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary, c
   if (binary) {
     const std::vector<std::uint8_t> glb = rewrite_glb(bytes, name);
     if (glb.size() > 0xffffffffu) throw InputError(name + ": larger than a .glb can be");
-    ok = loader.LoadBinaryFromMemory(&model, &error, &warning, glb.data(), static_cast<unsigned int>(glb.size()), base_dir);
+    ok = loader.LoadBinaryFromMemory(&model, &error, &warning, glb.data(),
+                                     static_cast<unsigned int>(glb.size()), base_dir);
   } else {
     nlohmann::json document = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
     if (document.is_discarded()) throw InputError(name + ": not valid JSON");
     drop_draco_indices(document);
     const std::string text = document.dump();
-    ok = loader.LoadASCIIFromString(&model, &error, &warning, text.c_str(), static_cast<unsigned int>(text.size()), base_dir);
+    ok = loader.LoadASCIIFromString(&model, &error, &warning, text.c_str(),
+                                    static_cast<unsigned int>(text.size()), base_dir);
   }
   if (!ok) throw InputError(name + ": not a readable glTF 2.0 file: " + error);
   return model;

@@ -15,7 +15,8 @@ namespace wedge {
 /// Parses a .glb (`binary`) or .gltf file's bytes. `files` resolves external URIs
 /// relative to `base_dir`. Throws InputError starting with `name` when the bytes are not
 /// a readable glTF 2.0 file.
-tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary, const std::string& base_dir,
-                          const tinygltf::FsCallbacks& files, const std::string& name);
+tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,
+                          const std::string& base_dir, const tinygltf::FsCallbacks& files,
+                          const std::string& name);
 
 }  // namespace wedge

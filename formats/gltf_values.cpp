@@ -7,12 +7,13 @@
 namespace wedge {
 
 tinygltf::Value number_array(const std::array<double, 3>& value) {
-  return tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(value[0]), tinygltf::Value(value[1]),
-                                                tinygltf::Value(value[2])});
+  return tinygltf::Value(tinygltf::Value::Array{
+      tinygltf::Value(value[0]), tinygltf::Value(value[1]), tinygltf::Value(value[2])});
 }
 
 tinygltf::Value aabb_value(const Aabb& box) {
-  return tinygltf::Value(JsonObject{{"min", number_array(box.min)}, {"max", number_array(box.max)}});
+  return tinygltf::Value(
+      JsonObject{{"min", number_array(box.min)}, {"max", number_array(box.max)}});
 }
 
 ValueReader::ValueReader(const tinygltf::Value& object, std::string where, std::string path)
@@ -20,7 +21,9 @@ ValueReader::ValueReader(const tinygltf::Value& object, std::string where, std::
   if (!object_.IsObject()) throw InputError(where_ + ": " + path_ + ": expected a JSON object");
 }
 
-std::string ValueReader::at(const std::string& key) const { return where_ + ": " + path_ + "." + key; }
+std::string ValueReader::at(const std::string& key) const {
+  return where_ + ": " + path_ + "." + key;
+}
 
 const tinygltf::Value& ValueReader::member(const std::string& key) const {
   if (!object_.Has(key)) throw InputError(at(key) + ": missing");
@@ -32,15 +35,16 @@ std::uint64_t ValueReader::count(const std::string& key, std::uint64_t limit) co
   if (!value.IsNumber()) throw InputError(at(key) + ": expected an integer");
   const double number = value.GetNumberAsDouble();
   if (!(number >= 0) || number != std::floor(number) || number > static_cast<double>(limit)) {
-    throw InputError(at(key) + ": expected an integer in [0, " + std::to_string(limit) + "], found " +
-                     std::to_string(number));
+    throw InputError(at(key) + ": expected an integer in [0, " + std::to_string(limit) +
+                     "], found " + std::to_string(number));
   }
   return static_cast<std::uint64_t>(number);
 }
 
 double ValueReader::number(const std::string& key) const {
   const tinygltf::Value& value = member(key);
-  if (!value.IsNumber() || !std::isfinite(value.GetNumberAsDouble())) throw InputError(at(key) + ": expected a finite number");
+  if (!value.IsNumber() || !std::isfinite(value.GetNumberAsDouble()))
+    throw InputError(at(key) + ": expected a finite number");
   return value.GetNumberAsDouble();
 }
 
@@ -62,7 +66,8 @@ std::array<double, 3> ValueReader::vec3(const std::string& key) const {
   std::array<double, 3> result{};
   for (int i = 0; i < 3; ++i) {
     const tinygltf::Value& element = value.Get(i);
-    if (!element.IsNumber() || !std::isfinite(element.GetNumberAsDouble())) throw InputError(at(key) + ": expected 3 finite numbers");
+    if (!element.IsNumber() || !std::isfinite(element.GetNumberAsDouble()))
+      throw InputError(at(key) + ": expected 3 finite numbers");
     result[static_cast<size_t>(i)] = element.GetNumberAsDouble();
   }
   return result;
@@ -87,9 +92,12 @@ size_t ValueReader::array_size(const std::string& key) const {
 
 ValueReader ValueReader::element(const std::string& key, size_t index) const {
   if (index >= array_size(key)) throw InputError(at(key) + ": index past the end");
-  return ValueReader(member(key).Get(static_cast<int>(index)), where_, path_ + "." + key + "[" + std::to_string(index) + "]");
+  return ValueReader(member(key).Get(static_cast<int>(index)), where_,
+                     path_ + "." + key + "[" + std::to_string(index) + "]");
 }
 
-ValueReader ValueReader::object(const std::string& key) const { return ValueReader(member(key), where_, path_ + "." + key); }
+ValueReader ValueReader::object(const std::string& key) const {
+  return ValueReader(member(key), where_, path_ + "." + key);
+}
 
 }  // namespace wedge

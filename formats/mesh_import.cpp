@@ -92,7 +92,8 @@ TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
   SoupImporter soup;
   OpenMesh::IO::Options options;
   if (!OpenMesh::IO::IOManager().read(name, soup, options))
-    throw InputError(name + ": OpenMesh could not read the mesh (corrupt, truncated or an unsupported variant)");
+    throw InputError(
+        name + ": OpenMesh could not read the mesh (corrupt, truncated or an unsupported variant)");
   std::vector<std::array<std::uint32_t, 3>> triangles;
   for (const auto& corners : soup.polygons) {
     // Fan triangulation, as OpenMesh's own triangulate() does for polygonal faces.

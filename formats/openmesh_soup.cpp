@@ -20,7 +20,8 @@ OpenMesh::FaceHandle SoupImporter::add_face(const VHandles& corners) {
 }
 
 void SoupImporter::set_point(VertexHandle v, const OpenMesh::Vec3f& p) {
-  if (v.is_valid() && static_cast<size_t>(v.idx()) < points.size()) points[static_cast<size_t>(v.idx())] = {p[0], p[1], p[2]};
+  if (v.is_valid() && static_cast<size_t>(v.idx()) < points.size())
+    points[static_cast<size_t>(v.idx())] = {p[0], p[1], p[2]};
 }
 
 }  // namespace wedge

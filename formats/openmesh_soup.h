@@ -5,7 +5,6 @@
 #pragma once
 
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
-
 #include <array>
 #include <vector>
 

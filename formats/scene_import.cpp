@@ -37,9 +37,10 @@ std::string lower_extension(const fs::path& file) {
 
 void check_triangle_limit(size_t triangles, const std::string& name, const ImportOptions& options) {
   if (triangles > options.max_triangles) {
-    throw InputError(name + ": " + std::to_string(triangles) + " triangles exceed --max-triangles " +
-                     std::to_string(options.max_triangles) + " (about " +
-                     std::to_string(estimated_memory_bytes(triangles) >> 20) + " MiB needed)");
+    throw InputError(name + ": " + std::to_string(triangles) +
+                     " triangles exceed --max-triangles " + std::to_string(options.max_triangles) +
+                     " (about " + std::to_string(estimated_memory_bytes(triangles) >> 20) +
+                     " MiB needed)");
   }
 }
 
@@ -55,7 +56,8 @@ ImportedScene import_draco(const fs::path& file, const ImportOptions& options) {
   for (size_t i = 0; i < positions.size(); ++i)
     positions[i] = {decoded.positions[i][0], decoded.positions[i][1], decoded.positions[i][2]};
   ImportedScene scene;
-  scene.meshes.push_back({file.stem().string(), make_welded_mesh(positions, decoded.triangles, name), true});
+  scene.meshes.push_back(
+      {file.stem().string(), make_welded_mesh(positions, decoded.triangles, name), true});
   return scene;
 }
 

@@ -41,8 +41,8 @@ struct ShadowMeshData {
 /// A caster and all of its tables.
 struct AssetMesh {
   std::string name;
-  bool closed = true;  ///< false only for meshes written with --allow-open
-  std::vector<std::array<float, 3>> positions;          ///< welded vertices
+  bool closed = true;                           ///< false only for meshes written with --allow-open
+  std::vector<std::array<float, 3>> positions;  ///< welded vertices
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< over the welded vertices
   std::vector<EdgeRecord> edges;
   std::vector<std::array<std::uint32_t, 3>> face_edges;  ///< edge of corners (k, k + 1)
@@ -105,10 +105,11 @@ struct AssetWriteOptions {
 /// Writes `asset` to `file` atomically and returns its size in bytes. Throws OutputError
 /// when it cannot be written.
 size_t write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file,
-                        const AssetWriteOptions& options);
+                          const AssetWriteOptions& options);
 
 /// The bytes of the .glb that write_shadow_asset writes.
-std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset, const AssetWriteOptions& options);
+std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
+                                              const AssetWriteOptions& options);
 
 /// Reads an asset. Throws InputError naming the file and the problem for a truncated,
 /// corrupt or foreign file, a wrong version, or any size or index out of bounds.

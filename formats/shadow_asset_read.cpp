@@ -39,12 +39,16 @@ std::uint32_t read_u32(const std::uint8_t* p) {
 // The GLB container header (glTF 2.0 section 4.4), checked before tinygltf parses it so
 // that foreign and truncated files get a precise message.
 void check_glb_header(const std::uint8_t* data, size_t size, const std::string& name) {
-  if (size < 20) throw InputError(name + ": " + std::to_string(size) + " bytes is too short for a .glb header");
-  if (std::memcmp(data, "glTF", 4) != 0) throw InputError(name + ": not a .glb file (expected magic 'glTF')");
-  if (read_u32(data + 4) != 2) throw InputError(name + ": glTF container version " + std::to_string(read_u32(data + 4)) + ", expected 2");
+  if (size < 20)
+    throw InputError(name + ": " + std::to_string(size) + " bytes is too short for a .glb header");
+  if (std::memcmp(data, "glTF", 4) != 0)
+    throw InputError(name + ": not a .glb file (expected magic 'glTF')");
+  if (read_u32(data + 4) != 2)
+    throw InputError(name + ": glTF container version " + std::to_string(read_u32(data + 4)) +
+                     ", expected 2");
   if (read_u32(data + 8) != size) {
-    throw InputError(name + ": the header gives " + std::to_string(read_u32(data + 8)) + " bytes, the file has " +
-                     std::to_string(size) + " (truncated or padded)");
+    throw InputError(name + ": the header gives " + std::to_string(read_u32(data + 8)) +
+                     " bytes, the file has " + std::to_string(size) + " (truncated or padded)");
   }
   const std::uint32_t json_length = read_u32(data + 12);
   if (json_length > size - 20 || std::memcmp(data + 16, "JSON", 4) != 0)
@@ -53,7 +57,8 @@ void check_glb_header(const std::uint8_t* data, size_t size, const std::string& 
 
 class AssetDecoder {
  public:
-  AssetDecoder(const tinygltf::Model& model, const std::string& name) : model_(model), name_(name) {}
+  AssetDecoder(const tinygltf::Model& model, const std::string& name)
+      : model_(model), name_(name) {}
 
   ShadowAsset decode() {
     const auto ext = model_.extensions.find("WEDGE_shadow_asset");
@@ -62,29 +67,35 @@ class AssetDecoder {
     const ValueReader root(ext->second, name_, "WEDGE_shadow_asset");
     const std::uint64_t version = root.count("version", 1u << 20);
     if (version != kShadowAssetVersion) {
-      throw InputError(name_ + ": WEDGE_shadow_asset version " + std::to_string(version) + "; this reader knows version " +
-                       std::to_string(kShadowAssetVersion));
+      throw InputError(name_ + ": WEDGE_shadow_asset version " + std::to_string(version) +
+                       "; this reader knows version " + std::to_string(kShadowAssetVersion));
     }
     ShadowAsset asset;
     asset.generator = model_.asset.generator;
     asset.tree = read_tree(root.object("sceneTree"));
-    for (size_t i = 0; i < root.array_size("meshes"); ++i) asset.meshes.push_back(read_mesh(root.element("meshes", i), asset.tree));
-    for (size_t i = 0; i < root.array_size("lights"); ++i) asset.lights.push_back(read_light(root.element("lights", i)));
-    for (size_t i = 0; i < root.array_size("loops"); ++i) asset.loops.push_back(read_loops(root.element("loops", i), asset));
+    for (size_t i = 0; i < root.array_size("meshes"); ++i)
+      asset.meshes.push_back(read_mesh(root.element("meshes", i), asset.tree));
+    for (size_t i = 0; i < root.array_size("lights"); ++i)
+      asset.lights.push_back(read_light(root.element("lights", i)));
+    for (size_t i = 0; i < root.array_size("loops"); ++i)
+      asset.loops.push_back(read_loops(root.element("loops", i), asset));
     return asset;
   }
 
  private:
   // `count` records of N values of T from the view named by `key` (absent when count is 0).
   template <typename Record>
-  std::vector<Record> read_records(const ValueReader& entry, const std::string& key, std::uint64_t count) const {
+  std::vector<Record> read_records(const ValueReader& entry, const std::string& key,
+                                   std::uint64_t count) const {
     std::vector<Record> records;
     if (count == 0) return records;
-    const auto view = static_cast<int>(entry.count(key, model_.bufferViews.empty() ? 0 : model_.bufferViews.size() - 1));
+    const auto view = static_cast<int>(
+        entry.count(key, model_.bufferViews.empty() ? 0 : model_.bufferViews.size() - 1));
     const std::vector<std::uint8_t> bytes = read_buffer_view(model_, view, entry.at(key));
     if (bytes.size() != count * sizeof(Record)) {
-      throw InputError(entry.at(key) + ": buffer view of " + std::to_string(bytes.size()) + " bytes; expected " +
-                       std::to_string(count) + " records of " + std::to_string(sizeof(Record)) + " bytes");
+      throw InputError(entry.at(key) + ": buffer view of " + std::to_string(bytes.size()) +
+                       " bytes; expected " + std::to_string(count) + " records of " +
+                       std::to_string(sizeof(Record)) + " bytes");
     }
     records.resize(count);
     std::memcpy(records.data(), bytes.data(), bytes.size());
@@ -92,14 +103,17 @@ class AssetDecoder {
   }
 
   static void check_below(std::uint32_t value, std::uint64_t limit, const std::string& what) {
-    if (value >= limit) throw InputError(what + ": index " + std::to_string(value) + " out of range [0, " + std::to_string(limit) + ")");
+    if (value >= limit)
+      throw InputError(what + ": index " + std::to_string(value) + " out of range [0, " +
+                       std::to_string(limit) + ")");
   }
 
   AssetTree read_tree(const ValueReader& entry) const {
     AssetTree tree;
     tree.bounds = entry.aabb("bounds");
     tree.leaf_size = entry.number("leafSize");
-    if (!(tree.leaf_size > 0)) throw InputError(entry.at("leafSize") + ": expected a positive size");
+    if (!(tree.leaf_size > 0))
+      throw InputError(entry.at("leafSize") + ": expected a positive size");
     tree.depth = static_cast<std::uint32_t>(entry.count("depth", kMaxTreeDepth));
     return tree;
   }
@@ -133,12 +147,15 @@ class AssetDecoder {
       for (std::uint32_t e : fe) check_below(e, edges, entry.at("faceEdges"));
     mesh.shadow = read_shadow_mesh(entry, triangles, quads);
     mesh.shadow_position_step = entry.number("shadowPositionStep");
-    if (mesh.shadow_position_step < 0) throw InputError(entry.at("shadowPositionStep") + ": must not be negative");
+    if (mesh.shadow_position_step < 0)
+      throw InputError(entry.at("shadowPositionStep") + ": must not be negative");
     return mesh;
   }
 
-  ShadowMeshData read_shadow_mesh(const ValueReader& entry, std::uint64_t triangles, size_t quads) const {
-    const auto mesh_index = static_cast<size_t>(entry.count("mesh", model_.meshes.empty() ? 0 : model_.meshes.size() - 1));
+  ShadowMeshData read_shadow_mesh(const ValueReader& entry, std::uint64_t triangles,
+                                  size_t quads) const {
+    const auto mesh_index = static_cast<size_t>(
+        entry.count("mesh", model_.meshes.empty() ? 0 : model_.meshes.size() - 1));
     const std::string where = entry.at("mesh");
     if (mesh_index >= model_.meshes.size() || model_.meshes[mesh_index].primitives.size() != 1)
       throw InputError(where + ": expected a glTF mesh with one primitive");
@@ -150,25 +167,29 @@ class AssetDecoder {
       const ValueReader attributes = ext.object("attributes");
       const auto view = static_cast<int>(ext.count("bufferView", model_.bufferViews.size()));
       const std::vector<std::uint8_t> bytes = read_buffer_view(model_, view, where);
-      DracoMesh decoded = decode_draco_mesh(bytes.data(), bytes.size(), static_cast<int>(attributes.count("POSITION", 1u << 16)),
-                                            static_cast<int>(attributes.count("_FACE_NORMAL", 1u << 16)), where);
+      DracoMesh decoded = decode_draco_mesh(
+          bytes.data(), bytes.size(), static_cast<int>(attributes.count("POSITION", 1u << 16)),
+          static_cast<int>(attributes.count("_FACE_NORMAL", 1u << 16)), where);
       shadow.positions = std::move(decoded.positions);
       shadow.face_normals = std::move(decoded.extra);
-      for (const auto& t : decoded.triangles) shadow.indices.insert(shadow.indices.end(), t.begin(), t.end());
+      for (const auto& t : decoded.triangles)
+        shadow.indices.insert(shadow.indices.end(), t.begin(), t.end());
     } else {
       const auto position = primitive.attributes.find("POSITION");
       const auto normal = primitive.attributes.find("_FACE_NORMAL");
-      if (position == primitive.attributes.end() || normal == primitive.attributes.end() || primitive.indices < 0)
+      if (position == primitive.attributes.end() || normal == primitive.attributes.end() ||
+          primitive.indices < 0)
         throw InputError(where + ": the shadow primitive needs POSITION, _FACE_NORMAL and indices");
       shadow.positions = read_vec3_accessor(model_, position->second, where);
       shadow.face_normals = read_vec3_accessor(model_, normal->second, where);
       shadow.indices = read_index_accessor(model_, primitive.indices, where);
     }
     if (shadow.positions.size() != 3 * triangles || shadow.face_normals.size() != 3 * triangles)
-      throw InputError(where + ": the shadow mesh needs 3 vertices per triangle (" + std::to_string(3 * triangles) + ")");
+      throw InputError(where + ": the shadow mesh needs 3 vertices per triangle (" +
+                       std::to_string(3 * triangles) + ")");
     if (shadow.indices.size() != 3 * (triangles + 2 * quads)) {
-      throw InputError(where + ": the shadow mesh has " + std::to_string(shadow.indices.size()) + " indices; expected " +
-                       std::to_string(3 * (triangles + 2 * quads)));
+      throw InputError(where + ": the shadow mesh has " + std::to_string(shadow.indices.size()) +
+                       " indices; expected " + std::to_string(3 * (triangles + 2 * quads)));
     }
     for (std::uint32_t index : shadow.indices) check_below(index, 3 * triangles, where);
     return shadow;
@@ -182,14 +203,17 @@ class AssetDecoder {
     light.range = entry.number("range");
     light.effective_range = entry.number("effectiveRange");
     if (!(light.radius > 0) || light.range < 0 || !(light.effective_range > 0))
-      throw InputError(entry.at("radius") + ": radius and effective range must be positive, range not negative");
+      throw InputError(entry.at("radius") +
+                       ": radius and effective range must be positive, range not negative");
     return light;
   }
 
   AssetLoops read_loops(const ValueReader& entry, const ShadowAsset& asset) const {
     AssetLoops loops;
-    loops.light = static_cast<std::uint32_t>(entry.count("light", asset.lights.empty() ? 0 : asset.lights.size() - 1));
-    loops.mesh = static_cast<std::uint32_t>(entry.count("mesh", asset.meshes.empty() ? 0 : asset.meshes.size() - 1));
+    loops.light = static_cast<std::uint32_t>(
+        entry.count("light", asset.lights.empty() ? 0 : asset.lights.size() - 1));
+    loops.mesh = static_cast<std::uint32_t>(
+        entry.count("mesh", asset.meshes.empty() ? 0 : asset.meshes.size() - 1));
     if (loops.light >= asset.lights.size() || loops.mesh >= asset.meshes.size())
       throw InputError(entry.at("light") + ": names a light or mesh that does not exist");
     const std::uint64_t loop_count = entry.count("loopCount", kMaxElements);
@@ -201,8 +225,10 @@ class AssetDecoder {
     if (loops.offsets.front() != 0 || loops.offsets.back() != edge_count)
       throw InputError(entry.at("offsets") + ": must run from 0 to edgeCount");
     for (size_t i = 0; i + 1 < loops.offsets.size(); ++i)
-      if (loops.offsets[i + 1] < loops.offsets[i] + 3) throw InputError(entry.at("offsets") + ": a loop has fewer than 3 edges");
-    for (std::uint32_t e : loops.edges) check_below(e >> 1, asset.meshes[loops.mesh].edges.size(), entry.at("edges"));
+      if (loops.offsets[i + 1] < loops.offsets[i] + 3)
+        throw InputError(entry.at("offsets") + ": a loop has fewer than 3 edges");
+    for (std::uint32_t e : loops.edges)
+      check_below(e >> 1, asset.meshes[loops.mesh].edges.size(), entry.at("edges"));
     return loops;
   }
 
@@ -214,8 +240,9 @@ class AssetDecoder {
 
 ShadowAsset decode_shadow_asset(const std::uint8_t* data, size_t size, const std::string& name) {
   check_glb_header(data, size, name);
-  const tinygltf::Model model = load_gltf(std::vector<std::uint8_t>(data, data + size), true, "",
-                                          {&refuse_exists, &keep_path, &refuse_read, &refuse_write, nullptr}, name);
+  const tinygltf::Model model =
+      load_gltf(std::vector<std::uint8_t>(data, data + size), true, "",
+                {&refuse_exists, &keep_path, &refuse_read, &refuse_write, nullptr}, name);
   return AssetDecoder(model, name).decode();
 }
 
@@ -223,9 +250,11 @@ ShadowAsset read_shadow_asset(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) throw InputError(name + ": no such file");
-  if (std::filesystem::file_size(file) > (std::uintmax_t{1} << 32) - 1) throw InputError(name + ": larger than a .glb can be");
+  if (std::filesystem::file_size(file) > (std::uintmax_t{1} << 32) - 1)
+    throw InputError(name + ": larger than a .glb can be");
   std::ifstream in(file, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
   return decode_shadow_asset(bytes.data(), bytes.size(), name);
 }
 

@@ -42,8 +42,8 @@ class GlbBuilder {
     return add_view(values.data(), values.size() * sizeof(T), target);
   }
 
-  int add_accessor(int view, int component, int type, size_t count, const std::vector<double>& min = {},
-                   const std::vector<double>& max = {}) {
+  int add_accessor(int view, int component, int type, size_t count,
+                   const std::vector<double>& min = {}, const std::vector<double>& max = {}) {
     tinygltf::Accessor accessor;
     accessor.bufferView = view;
     accessor.componentType = component;
@@ -69,7 +69,8 @@ class GlbBuilder {
   tinygltf::Model model_;
 };
 
-std::pair<std::vector<double>, std::vector<double>> float3_range(const std::vector<std::array<float, 3>>& values) {
+std::pair<std::vector<double>, std::vector<double>> float3_range(
+    const std::vector<std::array<float, 3>>& values) {
   std::vector<double> lo(3, 0), hi(3, 0);
   for (size_t i = 0; i < values.size(); ++i) {
     for (size_t a = 0; a < 3; ++a) {
@@ -82,35 +83,39 @@ std::pair<std::vector<double>, std::vector<double>> float3_range(const std::vect
 
 // The shadow mesh as an ordinary glTF primitive: POSITION, _FACE_NORMAL and indices,
 // plain or inside KHR_draco_mesh_compression.
-tinygltf::Primitive shadow_primitive(GlbBuilder& glb, const ShadowMeshData& shadow, bool draco, double& step) {
+tinygltf::Primitive shadow_primitive(GlbBuilder& glb, const ShadowMeshData& shadow, bool draco,
+                                     double& step) {
   tinygltf::Primitive primitive;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   const auto [lo, hi] = float3_range(shadow.positions);
   const size_t vertices = shadow.positions.size();
   if (!draco) {
-    primitive.attributes["POSITION"] = glb.add_accessor(glb.add_view(shadow.positions, kArrayBuffer),
-                                                        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                                                        vertices, lo, hi);
-    primitive.attributes["_FACE_NORMAL"] = glb.add_accessor(glb.add_view(shadow.face_normals, kArrayBuffer),
-                                                            TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vertices);
+    primitive.attributes["POSITION"] =
+        glb.add_accessor(glb.add_view(shadow.positions, kArrayBuffer),
+                         TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vertices, lo, hi);
+    primitive.attributes["_FACE_NORMAL"] =
+        glb.add_accessor(glb.add_view(shadow.face_normals, kArrayBuffer),
+                         TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vertices);
     primitive.indices = glb.add_accessor(glb.add_view(shadow.indices, kElementArrayBuffer),
                                          TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
                                          shadow.indices.size());
     return primitive;
   }
-  const DracoEncoded encoded = encode_draco_mesh(shadow.positions, shadow.face_normals, shadow.indices);
+  const DracoEncoded encoded =
+      encode_draco_mesh(shadow.positions, shadow.face_normals, shadow.indices);
   step = encoded.position_step;
   const int view = glb.add_view(encoded.bytes.data(), encoded.bytes.size());
   primitive.attributes["POSITION"] =
       glb.add_accessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vertices, lo, hi);
   primitive.attributes["_FACE_NORMAL"] =
       glb.add_accessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vertices);
-  primitive.indices =
-      glb.add_accessor(-1, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, shadow.indices.size());
+  primitive.indices = glb.add_accessor(-1, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                                       TINYGLTF_TYPE_SCALAR, shadow.indices.size());
   primitive.extensions["KHR_draco_mesh_compression"] = tinygltf::Value(JsonObject{
       {"bufferView", tinygltf::Value(view)},
-      {"attributes", tinygltf::Value(JsonObject{{"POSITION", tinygltf::Value(encoded.position_id)},
-                                                {"_FACE_NORMAL", tinygltf::Value(encoded.extra_id)}})}});
+      {"attributes",
+       tinygltf::Value(JsonObject{{"POSITION", tinygltf::Value(encoded.position_id)},
+                                  {"_FACE_NORMAL", tinygltf::Value(encoded.extra_id)}})}});
   glb.use_extension("KHR_draco_mesh_compression", true);
   return primitive;
 }
@@ -118,18 +123,21 @@ tinygltf::Primitive shadow_primitive(GlbBuilder& glb, const ShadowMeshData& shad
 std::vector<std::uint32_t> flatten_edges(const std::vector<EdgeRecord>& edges) {
   std::vector<std::uint32_t> words;
   words.reserve(edges.size() * 5);
-  for (const EdgeRecord& e : edges) words.insert(words.end(), {e.v0, e.v1, e.f0, e.f1, e.f0_forward ? 1u : 0u});
+  for (const EdgeRecord& e : edges)
+    words.insert(words.end(), {e.v0, e.v1, e.f0, e.f1, e.f0_forward ? 1u : 0u});
   return words;
 }
 
 // Adds `values` as a buffer view under `key`; an empty array gets no view (glTF forbids
 // zero-length views), and readers take a missing key as empty.
 template <typename T>
-void put_view(JsonObject& object, GlbBuilder& glb, const std::string& key, const std::vector<T>& values) {
+void put_view(JsonObject& object, GlbBuilder& glb, const std::string& key,
+              const std::vector<T>& values) {
   if (!values.empty()) object[key] = tinygltf::Value(glb.add_view(values));
 }
 
-tinygltf::Value mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh, int node, double step) {
+tinygltf::Value mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh, int node,
+                           double step) {
   JsonObject entry{{"name", tinygltf::Value(mesh.name)},
                    {"mesh", tinygltf::Value(gltf_mesh)},
                    {"node", tinygltf::Value(node)},
@@ -170,7 +178,8 @@ tinygltf::Value light_entry(const AssetLight& light, int node) {
 
 }  // namespace
 
-std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset, const AssetWriteOptions& options) {
+std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
+                                              const AssetWriteOptions& options) {
   GlbBuilder glb;
   tinygltf::Model& model = glb.model();
   model.asset.version = "2.0";
@@ -201,8 +210,8 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset, const As
     tinygltf::Node node;
     node.name = light.name;
     node.translation = {light.position[0], light.position[1], light.position[2]};
-    node.extensions["KHR_lights_punctual"] =
-        tinygltf::Value(JsonObject{{"light", tinygltf::Value(static_cast<int>(model.lights.size() - 1))}});
+    node.extensions["KHR_lights_punctual"] = tinygltf::Value(
+        JsonObject{{"light", tinygltf::Value(static_cast<int>(model.lights.size() - 1))}});
     model.nodes.push_back(node);
     scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
     lights.push_back(light_entry(light, scene.nodes.back()));
@@ -216,24 +225,28 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset, const As
       {"meshes", tinygltf::Value(meshes)},
       {"lights", tinygltf::Value(lights)},
       {"loops", tinygltf::Value(loops)},
-      {"sceneTree", tinygltf::Value(JsonObject{{"bounds", aabb_value(tree.bounds)},
-                                               {"leafSize", tinygltf::Value(tree.leaf_size)},
-                                               {"depth", tinygltf::Value(static_cast<int>(tree.depth))}})}});
+      {"sceneTree",
+       tinygltf::Value(JsonObject{{"bounds", aabb_value(tree.bounds)},
+                                  {"leafSize", tinygltf::Value(tree.leaf_size)},
+                                  {"depth", tinygltf::Value(static_cast<int>(tree.depth))}})}});
   glb.use_extension("WEDGE_shadow_asset", false);
   if (!asset.lights.empty()) glb.use_extension("KHR_lights_punctual", false);
   if (model.buffers[0].data.empty()) model.buffers.clear();  // glTF forbids empty buffers
   std::ostringstream stream;
   tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, stream, false, true)) throw OutputError("tinygltf could not serialise the asset");
+  if (!writer.WriteGltfSceneToStream(&model, stream, false, true))
+    throw OutputError("tinygltf could not serialise the asset");
   const std::string bytes = stream.str();
   return {bytes.begin(), bytes.end()};
 }
 
-size_t write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file, const AssetWriteOptions& options) {
+size_t write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file,
+                          const AssetWriteOptions& options) {
   const std::vector<std::uint8_t> bytes = encode_shadow_asset(asset, options);
   write_atomically(file, [&](const std::filesystem::path& temporary) {
     std::ofstream out(temporary, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
     if (!out.flush()) throw OutputError(file.string() + ": could not write the asset");
   });
   return bytes.size();

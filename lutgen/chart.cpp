@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "formats/atomic_file.h"
+#include "formats/progress.h"
 #include "lutgen/compare.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/gnuplot.h"
-#include "formats/progress.h"
 #include "lutgen/verify.h"
 
 namespace wedge {

@@ -25,7 +25,8 @@ Adjacency build_adjacency(const TriangleMesh& mesh, const std::string& where, bo
   for (const auto& t : triangles) {
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (a >= vertex_count || b >= vertex_count) throw InputError(where + ": index past the vertices");
+      if (a >= vertex_count || b >= vertex_count)
+        throw InputError(where + ": index past the vertices");
       ++bucket_start[std::min(a, b) + 1];
     }
   }
@@ -48,7 +49,9 @@ Adjacency build_adjacency(const TriangleMesh& mesh, const std::string& where, bo
     if (adjacency.face_edges[face][corner] != kUnassigned) continue;
     const auto& t = triangles[face];
     const std::uint32_t a = t[corner], b = t[(corner + 1) % 3];
-    if (a == b) throw InputError(where + ": face " + std::to_string(face) + " repeats vertex " + std::to_string(a));
+    if (a == b)
+      throw InputError(where + ": face " + std::to_string(face) + " repeats vertex " +
+                       std::to_string(a));
     const std::uint32_t low = std::min(a, b), high = std::max(a, b);
     std::uint32_t twin = kUnassigned;
     size_t same_direction = 0, uses = 0;
@@ -65,7 +68,8 @@ Adjacency build_adjacency(const TriangleMesh& mesh, const std::string& where, bo
       }
     }
     if (uses + same_direction > 1) {
-      throw InputError(where + ": " + edge_name(low, high) + " has " + std::to_string(uses + same_direction + 1) +
+      throw InputError(where + ": " + edge_name(low, high) + " has " +
+                       std::to_string(uses + same_direction + 1) +
                        " faces; expected 2 (non-manifold)");
     }
     if (same_direction == 1) {
@@ -75,7 +79,9 @@ Adjacency build_adjacency(const TriangleMesh& mesh, const std::string& where, bo
     const auto edge = static_cast<std::uint32_t>(adjacency.edges.size());
     EdgeRecord record{low, high, face, kNoFace, a == low};
     if (twin == kUnassigned) {
-      if (!allow_open) throw InputError(where + ": " + edge_name(low, high) + " has 1 face; the mesh is not closed");
+      if (!allow_open)
+        throw InputError(where + ": " + edge_name(low, high) +
+                         " has 1 face; the mesh is not closed");
     } else {
       record.f1 = twin / 3;
       adjacency.face_edges[twin / 3][twin % 3] = edge;

@@ -28,7 +28,8 @@ bool same_shadow_mesh(const ShadowMeshData& derived, const ShadowMeshData& store
     return false;
   for (size_t v = 0; v < derived.positions.size(); ++v)
     for (int a = 0; a < 3; ++a)
-      if (std::abs(double(derived.positions[v][a]) - double(stored.positions[v][a])) > step) return false;
+      if (std::abs(double(derived.positions[v][a]) - double(stored.positions[v][a])) > step)
+        return false;
   return true;
 }
 
@@ -43,21 +44,25 @@ void check_mesh(const AssetMesh& mesh, const SceneTree& tree, AssetCheck& out) {
     fail(error.what());
     return;
   }
-  if (adjacency.edges != mesh.edges || adjacency.face_edges != mesh.face_edges) fail("stored adjacency differs from the triangles'");
-  if (!same_shadow_mesh(build_shadow_mesh(triangles, adjacency), mesh.shadow, mesh.shadow_position_step))
+  if (adjacency.edges != mesh.edges || adjacency.face_edges != mesh.face_edges)
+    fail("stored adjacency differs from the triangles'");
+  if (!same_shadow_mesh(build_shadow_mesh(triangles, adjacency), mesh.shadow,
+                        mesh.shadow_position_step))
     fail("stored shadow mesh differs from the one its triangles give");
   const auto& p = mesh.shadow.positions;
   const auto& idx = mesh.shadow.indices;
   for (size_t q = 3 * mesh.triangles.size(); q + 5 < idx.size(); q += 6) {
     ++out.quads;
     if (p[idx[q + 1]] != p[idx[q + 2]] || p[idx[q]] != p[idx[q + 5]]) {
-      fail("edge quad " + std::to_string((q - 3 * mesh.triangles.size()) / 6) + " has non-zero area");
+      fail("edge quad " + std::to_string((q - 3 * mesh.triangles.size()) / 6) +
+           " has non-zero area");
       break;
     }
   }
   if (mesh.closed) {
     const ClosureCheck closure = check_closure(triangles, false);
-    if (!closure.closed || !closure.bounds_volume) fail("marked closed, but CGAL finds it open or not bounding a volume");
+    if (!closure.closed || !closure.bounds_volume)
+      fail("marked closed, but CGAL finds it open or not bounding a volume");
   }
   Aabb bounds;
   for (const auto& v : triangles.positions) bounds.add(v);
@@ -71,7 +76,8 @@ void check_mesh(const AssetMesh& mesh, const SceneTree& tree, AssetCheck& out) {
 AssetCheck check_asset(const ShadowAsset& asset) {
   AssetCheck out;
   const SceneTree tree(asset.tree.bounds, asset.tree.leaf_size);
-  if (tree.depth() != asset.tree.depth) out.failures.push_back("scene tree depth differs from its bounds and leaf size");
+  if (tree.depth() != asset.tree.depth)
+    out.failures.push_back("scene tree depth differs from its bounds and leaf size");
   for (const AssetMesh& mesh : asset.meshes) {
     ++out.meshes;
     check_mesh(mesh, tree, out);
@@ -84,7 +90,8 @@ AssetCheck check_asset(const ShadowAsset& asset) {
     const AssetLight& light = asset.lights[l];
     for (SceneTree::Handle m : casters_in_range(placed, {light.position, light.effective_range})) {
       if (!asset.meshes[m].closed) continue;
-      const std::string what = "loops of mesh '" + asset.meshes[m].name + "' for light '" + light.name + "'";
+      const std::string what =
+          "loops of mesh '" + asset.meshes[m].name + "' for light '" + light.name + "'";
       if (next_table >= asset.loops.size()) {
         out.failures.push_back(what + ": missing");
         continue;
@@ -95,7 +102,8 @@ AssetCheck check_asset(const ShadowAsset& asset) {
     }
   }
   if (next_table != asset.loops.size())
-    out.failures.push_back(std::to_string(asset.loops.size() - next_table) + " loop tables for casters out of range");
+    out.failures.push_back(std::to_string(asset.loops.size() - next_table) +
+                           " loop tables for casters out of range");
   return out;
 }
 

@@ -51,8 +51,8 @@ TriangleMesh rounded_to_float(const TriangleMesh& mesh) {
 
 }  // namespace
 
-AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input, const CasterOptions& options,
-                         CasterReport& report) {
+AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
+                         const CasterOptions& options, CasterReport& report) {
   const std::string mesh = "mesh '" + name + "'";
   report.name = name;
   report.triangles_in = input.triangles.size();
@@ -68,15 +68,21 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input, con
   const bool open = !report.check.closed || report.check.boundary_edges > 0;
   if (open && !options.allow_open) {
     if (report.repairs.holes_unfilled > 0)
-      throw InputError(mesh + ": " + std::to_string(report.repairs.holes_unfilled) + " boundary loops could not be filled");
-    throw InputError(mesh + ": not closed (" + std::to_string(report.check.boundary_edges) + " border edges" +
+      throw InputError(mesh + ": " + std::to_string(report.repairs.holes_unfilled) +
+                       " boundary loops could not be filled");
+    throw InputError(mesh + ": not closed (" + std::to_string(report.check.boundary_edges) +
+                     " border edges" +
                      (options.repair ? " remain after repair)" : "; --no-repair)"));
   }
   if (!report.check.polygon_mesh) throw InputError(mesh + ": not a 2-manifold after repair");
   if (report.check.self_intersections > 0)
-    throw InputError(mesh + ": self-intersections remain in " + std::to_string(report.check.self_intersections) + " face pairs");
-  if (!open && !report.check.bounds_volume) throw InputError(mesh + ": does not bound a volume (inconsistent or inward orientation)");
-  if (open) report.warnings.push_back(mesh + " is open (" + std::to_string(report.check.boundary_edges) + " border edges); written with --allow-open");
+    throw InputError(mesh + ": self-intersections remain in " +
+                     std::to_string(report.check.self_intersections) + " face pairs");
+  if (!open && !report.check.bounds_volume)
+    throw InputError(mesh + ": does not bound a volume (inconsistent or inward orientation)");
+  if (open)
+    report.warnings.push_back(mesh + " is open (" + std::to_string(report.check.boundary_edges) +
+                              " border edges); written with --allow-open");
 
   const TriangleMesh stored = rounded_to_float(closed);
   const Adjacency adjacency = build_adjacency(stored, mesh, options.allow_open);

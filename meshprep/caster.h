@@ -32,7 +32,7 @@ struct CasterReport {
 /// Throws InputError (exit 2) naming the mesh and the reason when it cannot be closed
 /// (unless allow_open), when --strict or --no-repair finds a defect, or when
 /// self-intersections remain and were asked about. Fills `report` as it goes.
-AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input, const CasterOptions& options,
-                         CasterReport& report);
+AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
+                         const CasterOptions& options, CasterReport& report);
 
 }  // namespace wedge::meshprep

@@ -8,8 +8,8 @@
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
 #include <algorithm>
 #include <array>
@@ -53,8 +53,9 @@ void repair_soup(PolygonSoup& soup, RepairReport& report) {
   const size_t points_before = soup.points.size(), polygons_before = soup.polygons.size();
   // Duplicate polygons collapse to one copy whichever their orientation: a double-sided
   // card becomes one sheet that the hole filling later closes.
-  PMP::repair_polygon_soup(soup.points, soup.polygons,
-                           CGAL::parameters::erase_all_duplicates(false).require_same_orientation(false));
+  PMP::repair_polygon_soup(
+      soup.points, soup.polygons,
+      CGAL::parameters::erase_all_duplicates(false).require_same_orientation(false));
   report.points_merged = points_before - std::min(points_before, soup.points.size());
   report.polygons_removed = polygons_before - soup.polygons.size();
 
@@ -95,8 +96,9 @@ void orient_outward(SurfaceMesh& mesh, RepairReport& report) {
 }  // namespace
 
 size_t RepairReport::total() const {
-  return points_merged + polygons_removed + polygons_reoriented + points_split + border_edges_stitched +
-         non_manifold_vertices_split + degenerate_faces_removed + holes_filled + faces_flipped_outward;
+  return points_merged + polygons_removed + polygons_reoriented + points_split +
+         border_edges_stitched + non_manifold_vertices_split + degenerate_faces_removed +
+         holes_filled + faces_flipped_outward;
 }
 
 PolygonSoup to_soup(const TriangleMesh& mesh) {

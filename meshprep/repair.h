@@ -12,17 +12,17 @@ namespace wedge::meshprep {
 
 /// What each repair step changed, as counts (zero everywhere for a mesh that was sound).
 struct RepairReport {
-  size_t points_merged = 0;              ///< repair_polygon_soup: duplicate points merged
-  size_t polygons_removed = 0;           ///< repair_polygon_soup: degenerate or duplicate polygons
-  size_t polygons_reoriented = 0;        ///< orient_polygon_soup: polygons turned to agree
-  size_t points_split = 0;               ///< orient_polygon_soup: points duplicated at non-manifold edges
-  size_t border_edges_stitched = 0;      ///< stitch_borders: pairs of border halfedges merged
-  size_t non_manifold_vertices_split = 0;///< duplicate_non_manifold_vertices
-  size_t degenerate_faces_removed = 0;   ///< remove_degenerate_faces
-  size_t holes_filled = 0;               ///< triangulate_hole (2D constrained Delaunay first)
+  size_t points_merged = 0;        ///< repair_polygon_soup: duplicate points merged
+  size_t polygons_removed = 0;     ///< repair_polygon_soup: degenerate or duplicate polygons
+  size_t polygons_reoriented = 0;  ///< orient_polygon_soup: polygons turned to agree
+  size_t points_split = 0;         ///< orient_polygon_soup: points duplicated at non-manifold edges
+  size_t border_edges_stitched = 0;        ///< stitch_borders: pairs of border halfedges merged
+  size_t non_manifold_vertices_split = 0;  ///< duplicate_non_manifold_vertices
+  size_t degenerate_faces_removed = 0;     ///< remove_degenerate_faces
+  size_t holes_filled = 0;                 ///< triangulate_hole (2D constrained Delaunay first)
   size_t hole_triangles_added = 0;
-  size_t holes_unfilled = 0;             ///< boundary loops triangulate_hole could not close
-  size_t faces_flipped_outward = 0;      ///< orient_to_bound_a_volume
+  size_t holes_unfilled = 0;         ///< boundary loops triangulate_hole could not close
+  size_t faces_flipped_outward = 0;  ///< orient_to_bound_a_volume
 
   /// The number of changes made, over all steps.
   size_t total() const;
@@ -42,13 +42,13 @@ RepairResult repair_mesh(const TriangleMesh& input);
 
 /// The outcome of the checks a shadow mesh needs (ARCHITECTURE.md, CGAL's PMP).
 struct ClosureCheck {
-  bool polygon_mesh = false;       ///< the triangles form a valid halfedge mesh
-  bool closed = false;             ///< CGAL::is_closed
-  size_t boundary_edges = 0;       ///< edges with one face
+  bool polygon_mesh = false;  ///< the triangles form a valid halfedge mesh
+  bool closed = false;        ///< CGAL::is_closed
+  size_t boundary_edges = 0;  ///< edges with one face
   /// CGAL::Polygon_mesh_processing::does_bound_a_volume: every component outward-oriented,
   /// nested ones taken into account.
   bool bounds_volume = false;
-  size_t self_intersections = 0;   ///< face pairs, when asked for
+  size_t self_intersections = 0;  ///< face pairs, when asked for
 };
 
 /// Checks `mesh` with CGAL. Self-intersections are counted only when

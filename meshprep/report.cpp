@@ -28,14 +28,17 @@ size_t input_triangles(const SceneReport& report) {
   return total;
 }
 
-std::map<std::string, const LoopTableReport*> tables_of(const SceneReport& report, const std::string& mesh) {
+std::map<std::string, const LoopTableReport*> tables_of(const SceneReport& report,
+                                                        const std::string& mesh) {
   std::map<std::string, const LoopTableReport*> tables;
   for (const LoopTableReport& t : report.loop_tables)
     if (t.mesh == mesh) tables[t.light] = &t;
   return tables;
 }
 
-double per_triangle(size_t bytes, size_t triangles) { return triangles == 0 ? 0.0 : double(bytes) / double(triangles); }
+double per_triangle(size_t bytes, size_t triangles) {
+  return triangles == 0 ? 0.0 : double(bytes) / double(triangles);
+}
 
 }  // namespace
 
@@ -50,7 +53,8 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
   for (const CasterReport& c : report.casters) {
     nlohmann::json loops = nlohmann::json::object();
     for (const auto& [light, table] : tables_of(report, c.name))
-      loops[light] = {{"loops", table->loops}, {"convexLoops", table->convex_loops}, {"edges", table->edges}};
+      loops[light] = {
+          {"loops", table->loops}, {"convexLoops", table->convex_loops}, {"edges", table->edges}};
     meshes.push_back({{"name", c.name},
                       {"trianglesIn", c.triangles_in},
                       {"repairs", repairs_json(c.repairs)},
@@ -75,23 +79,29 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
 }
 
 void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildFigures& figures) {
-  std::fprintf(out, "%s: %zu casters, %zu lights, scene tree depth %u, asset %zu bytes\n", report.source.c_str(),
-               report.casters.size(), report.lights.size(), report.tree_depth, figures.asset_bytes);
+  std::fprintf(out, "%s: %zu casters, %zu lights, scene tree depth %u, asset %zu bytes\n",
+               report.source.c_str(), report.casters.size(), report.lights.size(),
+               report.tree_depth, figures.asset_bytes);
   for (const CasterReport& c : report.casters) {
     const RepairReport& r = c.repairs;
     const size_t repairs = r.total();
-    std::fprintf(out, "  %-24s %8zu triangles in, %6zu repairs, %8zu shadow triangles, %8zu edges", c.name.c_str(),
-                 c.triangles_in, repairs, c.shadow_triangles, c.edges);
+    std::fprintf(out, "  %-24s %8zu triangles in, %6zu repairs, %8zu shadow triangles, %8zu edges",
+                 c.name.c_str(), c.triangles_in, repairs, c.shadow_triangles, c.edges);
     for (const auto& [light, table] : tables_of(report, c.name))
       std::fprintf(out, ", %zu loops for %s", table->loops, light.c_str());
     std::fprintf(out, "\n");
-    if (r.holes_filled > 0) std::fprintf(out, "    filled %zu holes with %zu triangles\n", r.holes_filled, r.hole_triangles_added);
+    if (r.holes_filled > 0)
+      std::fprintf(out, "    filled %zu holes with %zu triangles\n", r.holes_filled,
+                   r.hole_triangles_added);
   }
-  for (const std::string& name : report.skipped) std::fprintf(out, "  %-24s castShadows false: no shadow mesh\n", name.c_str());
-  for (const std::string& warning : report.warnings) std::fprintf(out, "  warning: %s\n", warning.c_str());
+  for (const std::string& name : report.skipped)
+    std::fprintf(out, "  %-24s castShadows false: no shadow mesh\n", name.c_str());
+  for (const std::string& warning : report.warnings)
+    std::fprintf(out, "  warning: %s\n", warning.c_str());
   const size_t triangles = input_triangles(report);
   std::fprintf(out, "  %.1f asset bytes and %.0f bytes of peak memory per input triangle\n",
-               per_triangle(figures.asset_bytes, triangles), per_triangle(figures.peak_memory_bytes, triangles));
+               per_triangle(figures.asset_bytes, triangles),
+               per_triangle(figures.peak_memory_bytes, triangles));
 }
 
 nlohmann::json asset_info_json(const ShadowAsset& asset) {
@@ -108,7 +118,10 @@ nlohmann::json asset_info_json(const ShadowAsset& asset) {
   }
   nlohmann::json lights = nlohmann::json::array();
   for (const AssetLight& l : asset.lights) {
-    lights.push_back({{"name", l.name}, {"position", l.position}, {"radius", l.radius}, {"range", l.range},
+    lights.push_back({{"name", l.name},
+                      {"position", l.position},
+                      {"radius", l.radius},
+                      {"range", l.range},
                       {"effectiveRange", l.effective_range}});
   }
   nlohmann::json loops = nlohmann::json::array();

@@ -59,7 +59,8 @@ AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint3
   return table;
 }
 
-ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options, SceneReport& report) {
+ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
+                        SceneReport& report) {
   report.source = input.filename().string();
   ImportedScene scene = import_scene(input, options.import);
   report.warnings = scene.warnings;
@@ -83,7 +84,8 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
     report.lights.push_back(light.name);
   }
   const Aabb bounds = scene_bounds(asset);
-  for (AssetLight& light : asset.lights) light.effective_range = effective_range(bounds, light.position, light.range);
+  for (AssetLight& light : asset.lights)
+    light.effective_range = effective_range(bounds, light.position, light.range);
 
   SceneTree tree(bounds, options.leaf_size);
   for (AssetMesh& mesh : asset.meshes) mesh.tree_node = tree.node_of(tree.insert(mesh.bounds));
@@ -96,9 +98,10 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
       if (!asset.meshes[m].closed) continue;  // open meshes have no well-defined silhouette
       asset.loops.push_back(loop_table(asset.meshes[m], light, l, m));
       const AssetLoops& table = asset.loops.back();
-      report.loop_tables.push_back({light.name, asset.meshes[m].name, table.flags.size(),
-                                    static_cast<size_t>(std::count(table.flags.begin(), table.flags.end(), 1)),
-                                    table.edges.size()});
+      report.loop_tables.push_back(
+          {light.name, asset.meshes[m].name, table.flags.size(),
+           static_cast<size_t>(std::count(table.flags.begin(), table.flags.end(), 1)),
+           table.edges.size()});
     }
   }
   return asset;

@@ -39,7 +39,8 @@ struct SceneReport {
 };
 
 /// Builds the asset of the scene in `input`. Throws InputError for bad input (exit 2).
-ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options, SceneReport& report);
+ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
+                        SceneReport& report);
 
 /// The loop table of `mesh` as seen from `light` (thesis 3.2.1, 4.4), with its bounds.
 AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint32_t light_index,

@@ -11,7 +11,8 @@ namespace {
 std::uint32_t level_offset(std::uint32_t level) { return ((1u << (2 * level)) - 1) / 3; }
 
 // The box corner farthest along `normal` (positive vertex) or against it.
-std::array<double, 3> corner_along(const Aabb& box, const std::array<double, 3>& normal, bool positive) {
+std::array<double, 3> corner_along(const Aabb& box, const std::array<double, 3>& normal,
+                                   bool positive) {
   std::array<double, 3> p{};
   for (int a = 0; a < 3; ++a) p[a] = (normal[a] >= 0) == positive ? box.max[a] : box.min[a];
   return p;
@@ -36,7 +37,8 @@ bool intersects(const Aabb& box, const Sphere& sphere) {
 bool contains(const Sphere& sphere, const Aabb& box) {
   double squared = 0;
   for (int a = 0; a < 3; ++a) {
-    const double far = std::max(std::abs(box.min[a] - sphere.center[a]), std::abs(box.max[a] - sphere.center[a]));
+    const double far =
+        std::max(std::abs(box.min[a] - sphere.center[a]), std::abs(box.max[a] - sphere.center[a]));
     squared += far * far;
   }
   return squared <= sphere.radius * sphere.radius;
@@ -58,10 +60,13 @@ bool contains(const Frustum& frustum, const Aabb& box) {
 bool intersects(const Aabb& box, const Aabb& other) { return box.intersects(other); }
 bool contains(const Aabb& outer, const Aabb& box) { return outer.contains(box); }
 
-SceneTree::SceneTree(const Aabb& bounds, double leaf_size) : bounds_(bounds), leaf_size_(leaf_size) {
-  if (bounds.empty() || !(leaf_size > 0)) throw std::invalid_argument("scene tree needs bounds and a positive leaf size");
+SceneTree::SceneTree(const Aabb& bounds, double leaf_size)
+    : bounds_(bounds), leaf_size_(leaf_size) {
+  if (bounds.empty() || !(leaf_size > 0))
+    throw std::invalid_argument("scene tree needs bounds and a positive leaf size");
   const double side = std::max(bounds.max[0] - bounds.min[0], bounds.max[2] - bounds.min[2]);
-  while (depth_ < kMaxDepth && side / std::ldexp(1.0, static_cast<int>(depth_)) > leaf_size) ++depth_;
+  while (depth_ < kMaxDepth && side / std::ldexp(1.0, static_cast<int>(depth_)) > leaf_size)
+    ++depth_;
   heads_.assign(level_offset(depth_ + 1), kNil);
 }
 
@@ -95,7 +100,8 @@ std::uint32_t SceneTree::parent_of(std::uint32_t node) const {
 std::uint32_t SceneTree::child_of(std::uint32_t node, int quadrant) const {
   const std::uint32_t level = level_of(node);
   const std::uint32_t cells = 1u << level, index = node - level_offset(level);
-  const std::uint32_t ix = 2 * (index % cells) + (quadrant & 1), iz = 2 * (index / cells) + (quadrant >> 1);
+  const std::uint32_t ix = 2 * (index % cells) + (quadrant & 1),
+                      iz = 2 * (index / cells) + (quadrant >> 1);
   return level_offset(level + 1) + iz * (2 * cells) + ix;
 }
 
@@ -123,8 +129,10 @@ void SceneTree::link(Handle handle, std::uint32_t node) {
 
 void SceneTree::unlink(Handle handle) {
   Object& object = objects_[handle];
-  if (object.prev != kNil) objects_[object.prev].next = object.next;
-  else heads_[object.node] = object.next;
+  if (object.prev != kNil)
+    objects_[object.prev].next = object.next;
+  else
+    heads_[object.node] = object.next;
   if (object.next != kNil) objects_[object.next].prev = object.prev;
   object.node = object.prev = object.next = kNil;
 }
@@ -149,7 +157,8 @@ void SceneTree::update(Handle handle, const Aabb& box) {
 }
 
 template <typename Volume>
-void SceneTree::visit(std::uint32_t node, const Volume& volume, bool all_inside, std::vector<Handle>& out) const {
+void SceneTree::visit(std::uint32_t node, const Volume& volume, bool all_inside,
+                      std::vector<Handle>& out) const {
   // The root may hold boxes that stick out of the scene bounds, so its objects are
   // always tested one by one.
   const bool take_all = all_inside && node != 0;
@@ -177,7 +186,11 @@ std::vector<SceneTree::Handle> SceneTree::query_volume(const Volume& volume) con
 }
 
 std::vector<SceneTree::Handle> SceneTree::query(const Aabb& box) const { return query_volume(box); }
-std::vector<SceneTree::Handle> SceneTree::query(const Sphere& sphere) const { return query_volume(sphere); }
-std::vector<SceneTree::Handle> SceneTree::query(const Frustum& frustum) const { return query_volume(frustum); }
+std::vector<SceneTree::Handle> SceneTree::query(const Sphere& sphere) const {
+  return query_volume(sphere);
+}
+std::vector<SceneTree::Handle> SceneTree::query(const Frustum& frustum) const {
+  return query_volume(frustum);
+}
 
 }  // namespace wedge::meshprep

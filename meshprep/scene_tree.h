@@ -79,7 +79,8 @@ class SceneTree {
   template <typename Volume>
   std::vector<Handle> query_volume(const Volume& volume) const;
   template <typename Volume>
-  void visit(std::uint32_t node, const Volume& volume, bool all_inside, std::vector<Handle>& out) const;
+  void visit(std::uint32_t node, const Volume& volume, bool all_inside,
+             std::vector<Handle>& out) const;
   void link(Handle handle, std::uint32_t node);
   void unlink(Handle handle);
   std::uint32_t parent_of(std::uint32_t node) const;

@@ -53,13 +53,15 @@ double effective_range(const Aabb& scene, const std::array<double, 3>& light, do
     }
     farthest = std::max(farthest, std::sqrt(squared));
   }
-  for (int a = 0; a < 3; ++a) diagonal += (scene.max[a] - scene.min[a]) * (scene.max[a] - scene.min[a]);
+  for (int a = 0; a < 3; ++a)
+    diagonal += (scene.max[a] - scene.min[a]) * (scene.max[a] - scene.min[a]);
   return farthest + std::sqrt(diagonal);
 }
 
 bool light_affects_frustum(const CullingLight& light, const Frustum& frustum) {
   for (const Plane& plane : frustum) {
-    const double distance = plane.normal[0] * light.position[0] + plane.normal[1] * light.position[1] +
+    const double distance = plane.normal[0] * light.position[0] +
+                            plane.normal[1] * light.position[1] +
                             plane.normal[2] * light.position[2] + plane.d;
     if (distance < -light.range) return false;
   }
@@ -72,11 +74,13 @@ std::vector<SceneTree::Handle> casters_in_range(const SceneTree& tree, const Cul
 
 std::vector<SceneTree::Handle> visible_shadow_casters(const SceneTree& tree,
                                                       const std::vector<Aabb>& caster_boxes,
-                                                      const CullingLight& light, const Frustum& frustum) {
+                                                      const CullingLight& light,
+                                                      const Frustum& frustum) {
   std::vector<SceneTree::Handle> visible;
   if (!light_affects_frustum(light, frustum)) return visible;
   for (SceneTree::Handle handle : casters_in_range(tree, light)) {
-    if (intersects(extruded_shadow_bounds(caster_boxes[handle], light.position, light.range), frustum))
+    if (intersects(extruded_shadow_bounds(caster_boxes[handle], light.position, light.range),
+                   frustum))
       visible.push_back(handle);
   }
   return visible;

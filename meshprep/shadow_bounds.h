@@ -40,6 +40,7 @@ std::vector<SceneTree::Handle> casters_in_range(const SceneTree& tree, const Cul
 /// light itself is culled.
 std::vector<SceneTree::Handle> visible_shadow_casters(const SceneTree& tree,
                                                       const std::vector<Aabb>& caster_boxes,
-                                                      const CullingLight& light, const Frustum& frustum);
+                                                      const CullingLight& light,
+                                                      const Frustum& frustum);
 
 }  // namespace wedge::meshprep

@@ -12,7 +12,8 @@ std::array<float, 3> unit_normal(const TriangleMesh& mesh, const std::array<std:
   const auto& c = mesh.positions[t[2]];
   const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
   const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                       u[0] * v[1] - u[1] * v[0]};
   const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (length == 0) return {0, 0, 0};
   return {static_cast<float>(n[0] / length), static_cast<float>(n[1] / length),
@@ -52,7 +53,8 @@ ShadowMeshData build_shadow_mesh(const TriangleMesh& mesh, const Adjacency& adja
 }
 
 std::vector<std::array<double, 3>> extrude_shadow_mesh(const ShadowMeshData& shadow,
-                                                       const std::array<double, 3>& light, double range) {
+                                                       const std::array<double, 3>& light,
+                                                       double range) {
   std::vector<std::array<double, 3>> moved(shadow.positions.size());
   for (size_t v = 0; v < moved.size(); ++v) {
     const auto& p = shadow.positions[v];
@@ -60,7 +62,8 @@ std::vector<std::array<double, 3>> extrude_shadow_mesh(const ShadowMeshData& sha
     const double d[3] = {p[0] - light[0], p[1] - light[1], p[2] - light[2]};
     const double distance = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const double facing = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-    const double stretch = facing < 0 || distance == 0 ? 0 : std::max(0.0, range - distance) / distance;
+    const double stretch =
+        facing < 0 || distance == 0 ? 0 : std::max(0.0, range - distance) / distance;
     for (int a = 0; a < 3; ++a) moved[v][a] = p[a] + d[a] * stretch;
   }
   return moved;

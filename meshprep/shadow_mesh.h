@@ -23,6 +23,7 @@ ShadowMeshData build_shadow_mesh(const TriangleMesh& mesh, const Adjacency& adja
 /// The thesis 6.5 vertex shader on the CPU: vertices whose face normal points away from
 /// `light` (dot(n, p - light) >= 0) move along p - light by max(0, range - |p - light|).
 std::vector<std::array<double, 3>> extrude_shadow_mesh(const ShadowMeshData& shadow,
-                                                       const std::array<double, 3>& light, double range);
+                                                       const std::array<double, 3>& light,
+                                                       double range);
 
 }  // namespace wedge::meshprep

@@ -18,7 +18,8 @@ struct ContourStep {
 
 class LoopTracer {
  public:
-  LoopTracer(const TriangleMesh& mesh, const Adjacency& adjacency, const std::vector<std::uint8_t>& front)
+  LoopTracer(const TriangleMesh& mesh, const Adjacency& adjacency,
+             const std::vector<std::uint8_t>& front)
       : mesh_(mesh), adjacency_(adjacency), front_(front), used_(adjacency.edges.size(), 0) {}
 
   bool is_contour(std::uint32_t e) const {
@@ -87,7 +88,8 @@ std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<dou
 
 }  // namespace
 
-bool loop_is_convex(const std::vector<std::array<double, 3>>& loop, const std::array<double, 3>& light) {
+bool loop_is_convex(const std::vector<std::array<double, 3>>& loop,
+                    const std::array<double, 3>& light) {
   const size_t n = loop.size();
   if (n < 3) return false;
   // Exact turn signs: the light and three consecutive corners span a tetrahedron whose

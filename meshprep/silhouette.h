@@ -42,6 +42,7 @@ Silhouette find_silhouette(const TriangleMesh& mesh, const Adjacency& adjacency,
 /// True when the closed polygon `loop`, seen from `light`, is convex: it lies in an open
 /// hemisphere about the light, every turn has the same sign (exact predicate; straight
 /// runs allowed), and it winds once.
-bool loop_is_convex(const std::vector<std::array<double, 3>>& loop, const std::array<double, 3>& light);
+bool loop_is_convex(const std::vector<std::array<double, 3>>& loop,
+                    const std::array<double, 3>& light);
 
 }  // namespace wedge::meshprep

@@ -2,14 +2,15 @@
 // program, the exit code, and the combined output.
 #pragma once
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace wedge::testing {
 
@@ -22,7 +23,9 @@ inline std::string read_bytes(const std::filesystem::path& file) {
 }
 
 /// `file` parsed as JSON.
-inline nlohmann::json read_json(const std::filesystem::path& file) { return nlohmann::json::parse(read_bytes(file)); }
+inline nlohmann::json read_json(const std::filesystem::path& file) {
+  return nlohmann::json::parse(read_bytes(file));
+}
 
 /// Runs one executable in a working folder of its own.
 class CliRunner {
@@ -39,10 +42,12 @@ class CliRunner {
 
   /// Runs the binary with `arguments` (shell syntax) after `prefix` (e.g. "taskset -c 0 ");
   /// returns the exit code, with stdout and stderr together in `output`.
-  int run(const std::string& arguments, std::string* output = nullptr, const std::string& prefix = "") const {
+  int run(const std::string& arguments, std::string* output = nullptr,
+          const std::string& prefix = "") const {
     const std::filesystem::path log = folder_ / "last.log";
-    const std::string command = "cd '" + folder_.string() + "' && " + prefix + "'" + binary_.string() + "' " + arguments +
-                                " > '" + log.string() + "' 2>&1";
+    const std::string command = "cd '" + folder_.string() + "' && " + prefix + "'" +
+                                binary_.string() + "' " + arguments + " > '" + log.string() +
+                                "' 2>&1";
     const int status = std::system(command.c_str());
     if (output) *output = read_bytes(log);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -19,7 +19,8 @@ const wedge::testing::CliRunner kRunner(WEDGE_LUTGEN_PATH, "wedge_cli_test");
 
 fs::path work_dir() { return kRunner.folder(); }
 
-int lutgen(const std::string& arguments, std::string* output = nullptr, const std::string& prefix = "") {
+int lutgen(const std::string& arguments, std::string* output = nullptr,
+           const std::string& prefix = "") {
   return kRunner.run(arguments, output, prefix);
 }
 

@@ -64,27 +64,32 @@ TEST(GltfImport, FlattensTheCourtyardHierarchy) {
 class GltfFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    folder_ = fs::temp_directory_path() / ("wedge_gltf_" + std::to_string(::getpid()) + "_" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    folder_ = fs::temp_directory_path() /
+              ("wedge_gltf_" + std::to_string(::getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(folder_);
   }
   void TearDown() override { fs::remove_all(folder_); }
 
   // A glTF with one triangle list of a unit tetrahedron in an embedded buffer, and the
   // `nodes`, `extensions` and `extra` parts given by the test.
-  fs::path write(const std::string& nodes, const std::string& extra = "", const std::string& mode = "4") {
+  fs::path write(const std::string& nodes, const std::string& extra = "",
+                 const std::string& mode = "4") {
     // 4 float3 positions (48 bytes) then 12 uint16 indices (24 bytes), base64.
     const std::string buffer =
-        "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/AAACAAEAAAABAAMAAAADAAIAAQACAAMA";
+        "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/"
+        "AAACAAEAAAABAAMAAAADAAIAAQACAAMA";
     const fs::path file = folder_ / "scene.gltf";
-    std::ofstream(file) << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
-                        << R"("nodes":)" << nodes << ","
-                        << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":)" << mode << "}]}],"
-                        << R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},)"
-                        << R"({"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}],)"
-                        << R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":24}],)"
-                        << R"("buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,)" << buffer << R"("}])"
-                        << extra << "}";
+    std::ofstream(file)
+        << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+        << R"("nodes":)" << nodes << ","
+        << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":)" << mode
+        << "}]}],"
+        << R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},)"
+        << R"({"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}],)"
+        << R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":24}],)"
+        << R"("buffers":[{"byteLength":72,"uri":"data:application/octet-stream;base64,)" << buffer
+        << R"("}])" << extra << "}";
     return file;
   }
 
@@ -106,7 +111,9 @@ double signed_volume(const TriangleMesh& mesh) {
     const auto& a = mesh.positions[t[0]];
     const auto& b = mesh.positions[t[1]];
     const auto& c = mesh.positions[t[2]];
-    v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+    v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+          a[2] * (b[0] * c[1] - b[1] * c[0])) /
+         6;
   }
   return v;
 }
@@ -125,22 +132,28 @@ TEST_F(GltfFiles, HonoursCastShadowsAndReadsLightDefaults) {
   ImportOptions options;
   options.default_light_radius = 0.25;
   const ImportedScene scene = import_scene(
-      write(R"([{"mesh":0,"children":[1]},{"translation":[0,5,0],"extensions":{"KHR_lights_punctual":{"light":0}}}])", lights),
+      write(
+          R"([{"mesh":0,"children":[1]},{"translation":[0,5,0],"extensions":{"KHR_lights_punctual":{"light":0}}}])",
+          lights),
       options);
   ASSERT_EQ(scene.lights.size(), 1u);
   EXPECT_EQ(scene.lights[0].radius, 0.25);
   EXPECT_EQ(scene.lights[0].range, 4);
   EXPECT_EQ(scene.lights[0].position, (std::array<double, 3>{0, 5, 0}));
-  const ImportedScene off = import_scene(write(R"([{"mesh":0,"extras":{"castShadows":false}}])"), {});
+  const ImportedScene off =
+      import_scene(write(R"([{"mesh":0,"extras":{"castShadows":false}}])"), {});
   EXPECT_FALSE(off.meshes[0].casts_shadows);
 }
 
 TEST_F(GltfFiles, RefusesHostileAndBrokenFiles) {
   EXPECT_NE(import_error(write(R"([{"mesh":0,"children":[0]}])")).find("cycle"), std::string::npos);
-  EXPECT_NE(import_error(write(R"([{"mesh":7}])")).find("mesh 7 does not exist"), std::string::npos);
+  EXPECT_NE(import_error(write(R"([{"mesh":7}])")).find("mesh 7 does not exist"),
+            std::string::npos);
   const fs::path file = folder_ / "external.gltf";
-  std::ofstream(file) << R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":8,"uri":"../../../../etc/passwd"}]})";
-  EXPECT_NE(import_error(file).find("etc/passwd"), std::string::npos) << import_error(file);  // refused, named
+  std::ofstream(file)
+      << R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":8,"uri":"../../../../etc/passwd"}]})";
+  EXPECT_NE(import_error(file).find("etc/passwd"), std::string::npos)
+      << import_error(file);  // refused, named
   const fs::path empty = folder_ / "empty.glb";
   std::ofstream(empty) << "";
   EXPECT_NE(import_error(empty).find("empty.glb"), std::string::npos);

@@ -207,7 +207,8 @@ TEST(ExrTable, ReaderRefusesBadFiles) {
 TEST(ExrTable, ParsesDims) {
   EXPECT_EQ(parse_dims("32x16x8"), (std::vector<int>{32, 16, 8}));
   EXPECT_EQ(parse_dims("7"), (std::vector<int>{7}));
-  for (const char* bad : {"", "x", "32x", "x32", "32xx16", "32 x 16", "-4x4", "0x4", "32x16x", "4X4", "99999999999x2"}) {
+  for (const char* bad : {"", "x", "32x", "x32", "32xx16", "32 x 16", "-4x4", "0x4", "32x16x",
+                          "4X4", "99999999999x2"}) {
     EXPECT_TRUE(parse_dims(bad).empty()) << bad;
   }
 }

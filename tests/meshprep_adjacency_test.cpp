@@ -7,9 +7,9 @@
 #include <random>
 
 #include "formats/errors.h"
+#include "mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/shadow_mesh.h"
-#include "mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -22,14 +22,17 @@ TEST(Adjacency, MatchesOpenMeshHalfedgeStructure) {
   ASSERT_EQ(adjacency.edges.size(), torus.triangles.size() * 3 / 2);
 
   OpenMesh::TriMesh_ArrayKernelT<> reference;
-  for (const auto& p : torus.positions) reference.add_vertex({float(p[0]), float(p[1]), float(p[2])});
+  for (const auto& p : torus.positions)
+    reference.add_vertex({float(p[0]), float(p[1]), float(p[2])});
   for (const auto& t : torus.triangles)
-    reference.add_face(reference.vertex_handle(t[0]), reference.vertex_handle(t[1]), reference.vertex_handle(t[2]));
+    reference.add_face(reference.vertex_handle(t[0]), reference.vertex_handle(t[1]),
+                       reference.vertex_handle(t[2]));
   ASSERT_EQ(reference.n_edges(), adjacency.edges.size());
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<int, int>> faces_of_edge;
   for (const auto edge : reference.edges()) {
     const auto h0 = reference.halfedge_handle(edge, 0), h1 = reference.halfedge_handle(edge, 1);
-    auto a = std::uint32_t(reference.from_vertex_handle(h0).idx()), b = std::uint32_t(reference.to_vertex_handle(h0).idx());
+    auto a = std::uint32_t(reference.from_vertex_handle(h0).idx()),
+         b = std::uint32_t(reference.to_vertex_handle(h0).idx());
     int fa = reference.face_handle(h0).idx(), fb = reference.face_handle(h1).idx();
     if (a > b) std::swap(a, b), std::swap(fa, fb);  // fa runs low -> high
     faces_of_edge[{a, b}] = {fa, fb};
@@ -73,13 +76,16 @@ TEST(Adjacency, RefusesOpenNonManifoldAndInconsistentMeshes) {
         try {
           build_adjacency(open, "box");
         } catch (const InputError& e) {
-          EXPECT_NE(std::string(e.what()).find("has 1 face; the mesh is not closed"), std::string::npos);
+          EXPECT_NE(std::string(e.what()).find("has 1 face; the mesh is not closed"),
+                    std::string::npos);
           throw;
         }
       },
       InputError);
   const Adjacency with_open = build_adjacency(open, "box", true);
-  EXPECT_EQ(std::count_if(with_open.edges.begin(), with_open.edges.end(), [](const EdgeRecord& e) { return e.f1 == kNoFace; }), 3);
+  EXPECT_EQ(std::count_if(with_open.edges.begin(), with_open.edges.end(),
+                          [](const EdgeRecord& e) { return e.f1 == kNoFace; }),
+            3);
 
   TriangleMesh flipped = testing::box_mesh({0, 0, 0}, {1, 1, 1});
   std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
@@ -118,7 +124,8 @@ TEST(ShadowMesh, HasFourTimesTheTrianglesAndZeroAreaQuads) {
 // The extruded shadow mesh of the 6.5 vertex shader must bound exactly the shadow: at a
 // point within range, its winding number is an integer equal to the number of times the
 // segment from the light enters the caster (one per lit-face crossing).
-void expect_extrusion_is_the_shadow(const TriangleMesh& caster, const Vec3& light, double range, unsigned seed) {
+void expect_extrusion_is_the_shadow(const TriangleMesh& caster, const Vec3& light, double range,
+                                    unsigned seed) {
   const ShadowMeshData shadow = build_shadow_mesh(caster, build_adjacency(caster, "caster"));
   const std::vector<Vec3> extruded = extrude_shadow_mesh(shadow, light, range);
   std::mt19937 random(seed);
@@ -129,7 +136,8 @@ void expect_extrusion_is_the_shadow(const TriangleMesh& caster, const Vec3& ligh
     if (testing::norm3(testing::sub(p, light)) > 0.9 * range) continue;
     int entries = 0;
     for (const auto& t : caster.triangles) {
-      if (testing::segment_crossing(light, p, caster.positions[t[0]], caster.positions[t[1]], caster.positions[t[2]]) == 1)
+      if (testing::segment_crossing(light, p, caster.positions[t[0]], caster.positions[t[1]],
+                                    caster.positions[t[2]]) == 1)
         ++entries;
     }
     const double winding = testing::winding_number(extruded, shadow.indices, p);
@@ -140,7 +148,8 @@ void expect_extrusion_is_the_shadow(const TriangleMesh& caster, const Vec3& ligh
 }
 
 TEST(ShadowMesh, ExtrusionBoundsTheShadowOfABox) {
-  expect_extrusion_is_the_shadow(testing::box_mesh({-1, -0.5, -1}, {1, 0.5, 0.5}), {0.3, 5, 0.2}, 20, 1);
+  expect_extrusion_is_the_shadow(testing::box_mesh({-1, -0.5, -1}, {1, 0.5, 0.5}), {0.3, 5, 0.2},
+                                 20, 1);
 }
 
 TEST(ShadowMesh, ExtrusionBoundsTheShadowOfATorusWithOverlappingLayers) {

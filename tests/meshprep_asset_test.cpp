@@ -5,20 +5,20 @@
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <cstdlib>
 #include <cstring>
-#include <nlohmann/json.hpp>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "formats/errors.h"
 #include "formats/openmesh_soup.h"
 #include "formats/shadow_asset.h"
+#include "mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/asset_check.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "meshprep/shadow_mesh.h"
-#include "mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -42,7 +42,8 @@ fs::path temporary(const std::string& name) {
 }
 
 void write_bytes(const fs::path& file, const std::vector<std::uint8_t>& bytes) {
-  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
 }
 
 std::string read_error(const std::vector<std::uint8_t>& bytes) {
@@ -55,7 +56,8 @@ std::string read_error(const std::vector<std::uint8_t>& bytes) {
 }
 
 // Replaces `from` by `to` (same length) in the asset's JSON chunk.
-std::vector<std::uint8_t> patched(std::vector<std::uint8_t> bytes, const std::string& from, const std::string& to) {
+std::vector<std::uint8_t> patched(std::vector<std::uint8_t> bytes, const std::string& from,
+                                  const std::string& to) {
   const std::string text(bytes.begin(), bytes.end());
   const size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -72,7 +74,8 @@ TEST(ShadowAsset, CourtyardHasTablesOnlyForCastersInRange) {
   for (const AssetLoops& t : asset.loops) (t.light == 0 ? sun : lamp)++;
   EXPECT_EQ(sun, 4u);
   EXPECT_EQ(lamp, 3u);
-  for (const AssetLoops& t : asset.loops) EXPECT_NE(asset.meshes[t.mesh].name, t.light == 1 ? "crate_far" : "");
+  for (const AssetLoops& t : asset.loops)
+    EXPECT_NE(asset.meshes[t.mesh].name, t.light == 1 ? "crate_far" : "");
   for (const AssetMesh& mesh : asset.meshes) {
     EXPECT_EQ(mesh.shadow.indices.size(), 3 * 4 * mesh.triangles.size());  // 4t triangles
     EXPECT_EQ(mesh.shadow.positions.size(), 3 * mesh.triangles.size());    // 3t vertices
@@ -85,7 +88,8 @@ TEST(ShadowAsset, CourtyardHasTablesOnlyForCastersInRange) {
 TEST(ShadowAsset, TablesAgreeWithTheStoredFloats) {
   CasterReport report;
   ShadowAsset asset;
-  asset.meshes.push_back(prepare_caster("torus", testing::torus_mesh(1.3, 0.37, 30, 14), {}, report));
+  asset.meshes.push_back(
+      prepare_caster("torus", testing::torus_mesh(1.3, 0.37, 30, 14), {}, report));
   asset.tree = {asset.meshes[0].bounds, 5, 0};
   for (const auto& p : asset.meshes[0].positions) {
     const std::array<double, 3> widened = {p[0], p[1], p[2]};
@@ -109,7 +113,8 @@ TEST(ShadowAsset, PassesTheKhronosValidator) {
     const fs::path file = temporary(draco ? "draco.glb" : "plain.glb");
     write_shadow_asset(courtyard(), file, options);
     const fs::path report = temporary("validator.json");
-    const std::string command = "NODE_PATH='" WEDGE_NODE_MODULES "' node '" WEDGE_TOOLS_DIR "/validate_gltf.js' '" +
+    const std::string command = "NODE_PATH='" WEDGE_NODE_MODULES "' node '" WEDGE_TOOLS_DIR
+                                "/validate_gltf.js' '" +
                                 file.string() + "' > '" + report.string() + "'";
     const int status = std::system(command.c_str());
     ASSERT_TRUE(WIFEXITED(status));
@@ -136,12 +141,16 @@ TEST(ShadowAsset, DracoShadowMeshesSurviveDracosOwnDecoder) {
   std::memcpy(&json_length, bytes.data() + 12, 4);
   const auto json = nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + 20 + json_length);
   const auto& primitive = json["meshes"][2]["primitives"][0];
-  const auto& view = json["bufferViews"][primitive["extensions"]["KHR_draco_mesh_compression"]["bufferView"].get<int>()];
+  const auto& view =
+      json["bufferViews"]
+          [primitive["extensions"]["KHR_draco_mesh_compression"]["bufferView"].get<int>()];
   const size_t bin = 20 + json_length + 8;
   const size_t offset = bin + view.value("byteOffset", 0), length = view["byteLength"];
   const fs::path drc = temporary("ring.drc"), ply = temporary("ring.ply");
-  write_bytes(drc, std::vector<std::uint8_t>(bytes.begin() + std::ptrdiff_t(offset), bytes.begin() + std::ptrdiff_t(offset + length)));
-  const std::string command = "draco_decoder -i '" + drc.string() + "' -o '" + ply.string() + "' > /dev/null";
+  write_bytes(drc, std::vector<std::uint8_t>(bytes.begin() + std::ptrdiff_t(offset),
+                                             bytes.begin() + std::ptrdiff_t(offset + length)));
+  const std::string command =
+      "draco_decoder -i '" + drc.string() + "' -o '" + ply.string() + "' > /dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0);
   SoupImporter soup;
   OpenMesh::IO::Options read_options;
@@ -150,8 +159,10 @@ TEST(ShadowAsset, DracoShadowMeshesSurviveDracosOwnDecoder) {
   ASSERT_EQ(soup.points.size(), 3 * t);
   ASSERT_EQ(soup.polygons.size(), 4 * t);
   ShadowMeshData decoded;
-  for (const auto& p : soup.points) decoded.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
-  for (const auto& f : soup.polygons) decoded.indices.insert(decoded.indices.end(), f.begin(), f.end());
+  for (const auto& p : soup.points)
+    decoded.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+  for (const auto& f : soup.polygons)
+    decoded.indices.insert(decoded.indices.end(), f.begin(), f.end());
   EXPECT_EQ(decoded.indices, ring.shadow.indices);  // sequential encoding keeps the order
   for (size_t q = 3 * t; q < decoded.indices.size(); q += 6) {
     ASSERT_EQ(decoded.positions[decoded.indices[q + 1]], decoded.positions[decoded.indices[q + 2]]);
@@ -163,7 +174,8 @@ TEST(ShadowAsset, DracoShadowMeshesSurviveDracosOwnDecoder) {
   std::mt19937 random(3);
   std::uniform_real_distribution<double> coordinate(-3, 3);
   for (int i = 0; i < 50; ++i) {
-    const testing::Vec3 p = {2 + coordinate(random), coordinate(random) * 0.5, 1 + coordinate(random)};
+    const testing::Vec3 p = {2 + coordinate(random), coordinate(random) * 0.5,
+                             1 + coordinate(random)};
     const double w = testing::winding_number(extruded, decoded.indices, p);
     EXPECT_NEAR(w, std::round(w), 1e-6);
   }
@@ -172,13 +184,19 @@ TEST(ShadowAsset, DracoShadowMeshesSurviveDracosOwnDecoder) {
 TEST(ShadowAssetReader, RefusesTruncatedCorruptForeignAndWrongVersions) {
   const std::vector<std::uint8_t> bytes = encode_shadow_asset(courtyard(), {});
   EXPECT_NE(read_error({}).find("too short"), std::string::npos);
-  EXPECT_NE(read_error(std::vector<std::uint8_t>(bytes.begin(), bytes.end() - 100)).find("truncated"), std::string::npos);
+  EXPECT_NE(
+      read_error(std::vector<std::uint8_t>(bytes.begin(), bytes.end() - 100)).find("truncated"),
+      std::string::npos);
   EXPECT_NE(read_error(patched(bytes, "glTF", "gLTF")).find("not a .glb"), std::string::npos);
-  EXPECT_NE(read_error(patched(bytes, "\"WEDGE_shadow_asset\":{", "\"WEDGE_shadow_assez\":{")).find("not a wedgebake shadow asset"),
+  EXPECT_NE(read_error(patched(bytes, "\"WEDGE_shadow_asset\":{", "\"WEDGE_shadow_assez\":{"))
+                .find("not a wedgebake shadow asset"),
             std::string::npos);
-  EXPECT_NE(read_error(patched(bytes, "\"version\":1", "\"version\":7")).find("version 7"), std::string::npos);
-  EXPECT_NE(read_error(patched(bytes, "\"treeNode\":", "\"treeNodX\":")).find("treeNode: missing"), std::string::npos);
-  EXPECT_NE(read_error(patched(bytes, "\"vertexCount\":8}", "\"vertexCount\":9}")).find("expected 9 records"),
+  EXPECT_NE(read_error(patched(bytes, "\"version\":1", "\"version\":7")).find("version 7"),
+            std::string::npos);
+  EXPECT_NE(read_error(patched(bytes, "\"treeNode\":", "\"treeNodX\":")).find("treeNode: missing"),
+            std::string::npos);
+  EXPECT_NE(read_error(patched(bytes, "\"vertexCount\":8}", "\"vertexCount\":9}"))
+                .find("expected 9 records"),
             std::string::npos);
   const std::string corrupt = read_error(patched(bytes, "\"asset\":{", "\"asset\":["));
   EXPECT_NE(corrupt.find("asset.glb"), std::string::npos) << corrupt;
@@ -186,7 +204,8 @@ TEST(ShadowAssetReader, RefusesTruncatedCorruptForeignAndWrongVersions) {
   std::mt19937 random(9);
   for (int trial = 0; trial < 200; ++trial) {
     std::vector<std::uint8_t> damaged = bytes;
-    for (int k = 0; k < 4; ++k) damaged[random() % damaged.size()] ^= std::uint8_t(1 + random() % 255);
+    for (int k = 0; k < 4; ++k)
+      damaged[random() % damaged.size()] ^= std::uint8_t(1 + random() % 255);
     try {
       decode_shadow_asset(damaged.data(), damaged.size(), "damaged.glb");
     } catch (const InputError&) {

@@ -21,13 +21,15 @@ fs::path write_obj(const std::string& name, const TriangleMesh& mesh) {
   const fs::path file = kMeshprep.folder() / name;
   std::ofstream out(file);
   for (const auto& p : mesh.positions) out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
-  for (const auto& t : mesh.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  for (const auto& t : mesh.triangles)
+    out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
   return file;
 }
 
 TEST(MeshprepCli, BuildsTheCourtyardWithASummaryAndAJsonReport) {
   std::string output;
-  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o out --json out/report.json", &output), 0) << output;
+  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o out --json out/report.json", &output), 0)
+      << output;
   EXPECT_NE(output.find("ring"), std::string::npos);
   EXPECT_NE(output.find("castShadows false"), std::string::npos);
   const auto report = read_json(kMeshprep.folder() / "out/report.json")["scenes"][0];
@@ -64,7 +66,8 @@ TEST(MeshprepCli, OutputsAreByteIdenticalForAnyThreadCount) {
     const std::string one = read_bytes(kMeshprep.folder() / "j1" / name);
     EXPECT_FALSE(one.empty());
     EXPECT_EQ(one, read_bytes(kMeshprep.folder() / "j3plain" / name)) << name;
-    EXPECT_NE(one, read_bytes(kMeshprep.folder() / "j3" / name)) << name;  // Draco is a different encoding
+    EXPECT_NE(one, read_bytes(kMeshprep.folder() / "j3" / name))
+        << name;  // Draco is a different encoding
   }
 }
 
@@ -73,17 +76,26 @@ TEST(MeshprepCli, RepairsOrRefusesAnOpenBoxAsTheFlagsSay) {
   open_box.triangles.resize(10);  // the last face is missing
   const fs::path file = write_obj("open_box.obj", open_box);
   std::string output;
-  ASSERT_EQ(kMeshprep.run("build '" + file.string() + "' -o repaired --json repaired/r.json", &output), 0) << output;
-  const auto repairs = read_json(kMeshprep.folder() / "repaired/r.json")["scenes"][0]["meshes"][0]["repairs"];
+  ASSERT_EQ(
+      kMeshprep.run("build '" + file.string() + "' -o repaired --json repaired/r.json", &output), 0)
+      << output;
+  const auto repairs =
+      read_json(kMeshprep.folder() / "repaired/r.json")["scenes"][0]["meshes"][0]["repairs"];
   EXPECT_EQ(repairs["holesFilled"], 1);
   EXPECT_EQ(repairs["holeTrianglesAdded"], 2);
 
   EXPECT_EQ(kMeshprep.run("build '" + file.string() + "' -o strict --strict", &output), 2);
-  EXPECT_NE(output.find("mesh 'open_box' needs repair, which --strict forbids: 1 holes filled"), std::string::npos) << output;
+  EXPECT_NE(output.find("mesh 'open_box' needs repair, which --strict forbids: 1 holes filled"),
+            std::string::npos)
+      << output;
   EXPECT_FALSE(fs::exists(kMeshprep.folder() / "strict/open_box.glb"));
   EXPECT_EQ(kMeshprep.run("build '" + file.string() + "' -o norepair --no-repair", &output), 2);
-  EXPECT_NE(output.find("mesh 'open_box': not closed (4 border edges; --no-repair)"), std::string::npos) << output;
-  ASSERT_EQ(kMeshprep.run("build '" + file.string() + "' -o open --no-repair --allow-open", &output), 0) << output;
+  EXPECT_NE(output.find("mesh 'open_box': not closed (4 border edges; --no-repair)"),
+            std::string::npos)
+      << output;
+  ASSERT_EQ(
+      kMeshprep.run("build '" + file.string() + "' -o open --no-repair --allow-open", &output), 0)
+      << output;
   EXPECT_NE(output.find("warning: mesh 'open_box' is open"), std::string::npos) << output;
   const ShadowAsset open = read_shadow_asset(kMeshprep.folder() / "open/open_box.glb");
   EXPECT_FALSE(open.meshes[0].closed);
@@ -113,11 +125,12 @@ TEST(MeshprepCli, CheckFailsWithExitThreeOnATamperedAsset) {
   std::string output;
   ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o tamper", &output), 0) << output;
   ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "tamper/courtyard.glb");
-  asset.loops[0].flags[0] ^= 1;                   // a loop's convexity flag
+  asset.loops[0].flags[0] ^= 1;                     // a loop's convexity flag
   asset.meshes[1].shadow.positions[7][0] += 0.25f;  // and a shadow vertex moved off its copy
   write_shadow_asset(asset, kMeshprep.folder() / "tampered.glb", {});
   EXPECT_EQ(kMeshprep.run("check tampered.glb", &output), 3);
-  EXPECT_NE(output.find("mesh 'crate_far': stored shadow mesh differs"), std::string::npos) << output;
+  EXPECT_NE(output.find("mesh 'crate_far': stored shadow mesh differs"), std::string::npos)
+      << output;
   EXPECT_NE(output.find("non-zero area"), std::string::npos) << output;
 }
 

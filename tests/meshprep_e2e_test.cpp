@@ -25,8 +25,12 @@ TEST_P(RealModel, ComesOutClosedCheckedAndValid) {
   ASSERT_TRUE(fs::exists(input)) << input << " is missing: run `make testdata`";
   const std::string stem = input.stem().string();
   std::string output;
-  ASSERT_EQ(kMeshprep.run("build '" + input.string() + "' -o out --json 'out/" + stem + ".json'", &output), 0) << output;
-  const auto report = testing::read_json(kMeshprep.folder() / "out" / (stem + ".json"))["scenes"][0];
+  ASSERT_EQ(kMeshprep.run("build '" + input.string() + "' -o out --json 'out/" + stem + ".json'",
+                          &output),
+            0)
+      << output;
+  const auto report =
+      testing::read_json(kMeshprep.folder() / "out" / (stem + ".json"))["scenes"][0];
   for (const auto& mesh : report["meshes"]) {
     EXPECT_TRUE(mesh["closed"].get<bool>()) << mesh["name"];
     EXPECT_TRUE(mesh["boundsVolume"].get<bool>()) << mesh["name"];
@@ -38,18 +42,23 @@ TEST_P(RealModel, ComesOutClosedCheckedAndValid) {
     EXPECT_EQ(mesh.shadow.indices.size(), 12 * mesh.triangles.size());  // 4t triangles
   }
   EXPECT_EQ(kMeshprep.run("check '" + asset.string() + "'", &output), 0) << output;
-  EXPECT_EQ(kValidator.run("'" WEDGE_TOOLS_DIR "/validate_gltf.js' '" + asset.string() + "'", &output, "NODE_PATH='" WEDGE_NODE_MODULES "' "), 0)
+  EXPECT_EQ(kValidator.run("'" WEDGE_TOOLS_DIR "/validate_gltf.js' '" + asset.string() + "'",
+                           &output, "NODE_PATH='" WEDGE_NODE_MODULES "' "),
+            0)
       << output.substr(0, 3000);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     CgalDemoData, RealModel,
-    ::testing::Values("meshes/cube.off", "meshes/elephant.off", "meshes/knot1.off", "meshes/blobby.off", "meshes/sphere.ply",
-                      "meshes/sphere.stl", "meshes/couplingdown.off", "meshes/elephant-with-holes.off",
-                      "meshes/mesh_with_border.off", "meshes/blobby_3cc.off", "meshes/cube-ouvert.off", "meshes/open_cube.off",
-                      "meshes/fold.off", "meshes/tet-shuffled.off", "meshes/mech-holes-shark.off", "meshes/quads_to_stitch.off",
-                      "meshes/pig.stl", "derived/elephant_gltfpack.glb", "derived/shark_gltfpack.glb", "derived/elephant.drc",
-                      "derived/shark_draco.glb"),
+    ::testing::Values("meshes/cube.off", "meshes/elephant.off", "meshes/knot1.off",
+                      "meshes/blobby.off", "meshes/sphere.ply", "meshes/sphere.stl",
+                      "meshes/couplingdown.off", "meshes/elephant-with-holes.off",
+                      "meshes/mesh_with_border.off", "meshes/blobby_3cc.off",
+                      "meshes/cube-ouvert.off", "meshes/open_cube.off", "meshes/fold.off",
+                      "meshes/tet-shuffled.off", "meshes/mech-holes-shark.off",
+                      "meshes/quads_to_stitch.off", "meshes/pig.stl",
+                      "derived/elephant_gltfpack.glb", "derived/shark_gltfpack.glb",
+                      "derived/elephant.drc", "derived/shark_draco.glb"),
     [](const ::testing::TestParamInfo<std::string>& param) {
       std::string name = param.param;
       for (char& c : name)
@@ -61,10 +70,13 @@ TEST(RealModelRefusals, UnfillableHolesFailWithTheMeshAndTheReason) {
   std::string output;
   const fs::path input = kTestdata / "meshes/degtri_sliding.off";
   EXPECT_EQ(kMeshprep.run("build '" + input.string() + "' -o refused", &output), 2);
-  EXPECT_NE(output.find("mesh 'degtri_sliding': 2 boundary loops could not be filled"), std::string::npos) << output;
+  EXPECT_NE(output.find("mesh 'degtri_sliding': 2 boundary loops could not be filled"),
+            std::string::npos)
+      << output;
   EXPECT_FALSE(fs::exists(kMeshprep.folder() / "refused/degtri_sliding.glb"));
   // --allow-open writes it, marked open, with a warning.
-  ASSERT_EQ(kMeshprep.run("build '" + input.string() + "' -o open --allow-open", &output), 0) << output;
+  ASSERT_EQ(kMeshprep.run("build '" + input.string() + "' -o open --allow-open", &output), 0)
+      << output;
   EXPECT_NE(output.find("warning: mesh 'degtri_sliding' is open"), std::string::npos) << output;
   EXPECT_FALSE(read_shadow_asset(kMeshprep.folder() / "open/degtri_sliding.glb").meshes[0].closed);
 }
@@ -72,8 +84,11 @@ TEST(RealModelRefusals, UnfillableHolesFailWithTheMeshAndTheReason) {
 TEST(RealModelRefusals, SelfIntersectionsFailWhenAskedAbout) {
   std::string output;
   const fs::path input = kTestdata / "meshes/tetra_intersected_by_triangle.off";
-  EXPECT_EQ(kMeshprep.run("build '" + input.string() + "' -o si --check-self-intersections", &output), 2);
-  EXPECT_NE(output.find("mesh 'tetra_intersected_by_triangle': self-intersections remain in"), std::string::npos) << output;
+  EXPECT_EQ(
+      kMeshprep.run("build '" + input.string() + "' -o si --check-self-intersections", &output), 2);
+  EXPECT_NE(output.find("mesh 'tetra_intersected_by_triangle': self-intersections remain in"),
+            std::string::npos)
+      << output;
   EXPECT_EQ(kMeshprep.run("build '" + input.string() + "' -o si", &output), 2);
   EXPECT_NE(output.find("does not bound a volume"), std::string::npos) << output;
 }

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "formats/errors.h"
+#include "mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/repair.h"
-#include "mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -14,7 +14,9 @@ namespace {
 double signed_volume(const TriangleMesh& mesh) {
   double volume = 0;
   for (const auto& t : mesh.triangles)
-    volume += testing::dot3(mesh.positions[t[0]], testing::cross3(mesh.positions[t[1]], mesh.positions[t[2]])) / 6;
+    volume += testing::dot3(mesh.positions[t[0]],
+                            testing::cross3(mesh.positions[t[1]], mesh.positions[t[2]])) /
+              6;
   return volume;
 }
 
@@ -59,9 +61,10 @@ TEST(Repair, TurnsAnInsideOutMeshAndAFlippedFaceOutward) {
 
 TEST(Repair, RemovesDuplicateAndDegenerateFaces) {
   TriangleMesh box = testing::box_mesh({0, 0, 0}, {1, 1, 1});
-  box.triangles.push_back(box.triangles[4]);                                      // duplicate
-  box.triangles.push_back({box.triangles[5][0], box.triangles[5][2], box.triangles[5][1]});  // reversed duplicate
-  box.triangles.push_back({0, 0, 1});                                             // repeated vertex
+  box.triangles.push_back(box.triangles[4]);  // duplicate
+  box.triangles.push_back(
+      {box.triangles[5][0], box.triangles[5][2], box.triangles[5][1]});  // reversed duplicate
+  box.triangles.push_back({0, 0, 1});                                    // repeated vertex
   const RepairResult result = repair_mesh(box);
   EXPECT_EQ(result.report.polygons_removed, 3u);
   expect_sound(result.mesh, 1.0);
@@ -98,7 +101,8 @@ TEST(Repair, SplitsANonManifoldEdgeIntoClosedPieces) {
       remap.push_back(static_cast<std::uint32_t>(it - pair.positions.begin()));
     }
   }
-  for (const auto& t : second.triangles) pair.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  for (const auto& t : second.triangles)
+    pair.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
   EXPECT_THROW(build_adjacency(pair, "pair"), InputError);
   const RepairResult result = repair_mesh(pair);
   EXPECT_GT(result.report.points_split + result.report.non_manifold_vertices_split, 0u);
@@ -114,7 +118,8 @@ TEST(ClosureCheck, CountsSelfIntersections) {
   const TriangleMesh second = testing::box_mesh({0.5, 0.5, 0.5}, {1.5, 1.5, 1.5});
   const auto base = static_cast<std::uint32_t>(pair.positions.size());
   pair.positions.insert(pair.positions.end(), second.positions.begin(), second.positions.end());
-  for (const auto& t : second.triangles) pair.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (const auto& t : second.triangles)
+    pair.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
   const ClosureCheck check = check_closure(pair, true);
   EXPECT_TRUE(check.closed);
   EXPECT_GT(check.self_intersections, 0u);

@@ -7,10 +7,10 @@
 #include <set>
 
 #include "formats/mesh_import.h"
+#include "mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/facing.h"
 #include "meshprep/silhouette.h"
-#include "mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -29,7 +29,8 @@ void expect_valid_loops(const TriangleMesh& mesh, const Adjacency& adjacency, co
     for (size_t i = 0; i < loop.edges.size(); ++i) {
       used.insert(loop.edges[i]);
       const EdgeRecord& edge = adjacency.edges[loop.edges[i]];
-      const std::uint32_t from = loop.vertices[i], to = loop.vertices[(i + 1) % loop.vertices.size()];
+      const std::uint32_t from = loop.vertices[i],
+                          to = loop.vertices[(i + 1) % loop.vertices.size()];
       ASSERT_EQ(std::min(from, to), edge.v0);  // consecutive vertices are this edge's ends
       ASSERT_EQ(std::max(from, to), edge.v1);
       // The lit face runs the edge from -> to: the lit region is on the loop's left.
@@ -94,7 +95,8 @@ TEST(Silhouette, TorusOnItsAxisHasTwoConvexCircles) {
 TEST(Silhouette, StaysValidForManyLightsIncludingGrazingOnes) {
   const TriangleMesh torus = testing::torus_mesh(2, 0.5, 16, 8);
   const Adjacency adjacency = build_adjacency(torus, "torus");
-  for (const Vec3& light : std::vector<Vec3>{{5, 0, 0}, {5, 0, 0.5}, {2, 0, 3}, {0.3, 0.2, 0.1}, {3, 3, 0}, {2.5, 0, 0}}) {
+  for (const Vec3& light : std::vector<Vec3>{
+           {5, 0, 0}, {5, 0, 0.5}, {2, 0, 3}, {0.3, 0.2, 0.1}, {3, 3, 0}, {2.5, 0, 0}}) {
     SCOPED_TRACE(light[0]);
     expect_valid_loops(torus, adjacency, find_silhouette(torus, adjacency, light));
   }

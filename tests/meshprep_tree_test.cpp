@@ -4,11 +4,11 @@
 
 #include <random>
 
+#include "mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"
 #include "meshprep/shadow_mesh.h"
-#include "mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -31,12 +31,14 @@ std::vector<Aabb> random_boxes(unsigned seed, int count) {
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> position(0, 76), size(0.1, 4), height(0, 6);
   std::vector<Aabb> boxes;
-  for (int i = 0; i < count; ++i) boxes.push_back(box_at(position(random), height(random), position(random), size(random)));
+  for (int i = 0; i < count; ++i)
+    boxes.push_back(box_at(position(random), height(random), position(random), size(random)));
   return boxes;
 }
 
 template <typename Volume>
-std::vector<SceneTree::Handle> brute_force(const std::vector<Aabb>& boxes, const std::vector<bool>& alive, const Volume& volume) {
+std::vector<SceneTree::Handle> brute_force(const std::vector<Aabb>& boxes,
+                                           const std::vector<bool>& alive, const Volume& volume) {
   std::vector<SceneTree::Handle> hits;
   for (SceneTree::Handle h = 0; h < boxes.size(); ++h)
     if (alive[h] && intersects(boxes[h], volume)) hits.push_back(h);
@@ -90,8 +92,11 @@ TEST(SceneTree, QueriesMatchBruteForceThroughRemovalsAndMoves) {
     EXPECT_EQ(tree.query(box), brute_force(boxes, alive, box));
     // A frustum-like wedge: four planes through a point, facing +x, and a far plane.
     const double x0 = position(random), z0 = position(random);
-    const Frustum frustum = {{{1, 0, 0.5}, -(x0 + 0.5 * z0)}, {{1, 0, -0.5}, -(x0 - 0.5 * z0)},
-                             {{0, 1, 0}, 0}, {{0, -1, 0}, 10}, {{-1, 0, 0}, x0 + 20.0}};
+    const Frustum frustum = {{{1, 0, 0.5}, -(x0 + 0.5 * z0)},
+                             {{1, 0, -0.5}, -(x0 - 0.5 * z0)},
+                             {{0, 1, 0}, 0},
+                             {{0, -1, 0}, 10},
+                             {{-1, 0, 0}, x0 + 20.0}};
     EXPECT_EQ(tree.query(frustum), brute_force(boxes, alive, frustum));
   }
 }
@@ -101,7 +106,8 @@ TEST(ShadowBounds, HoldEveryExtrudedVertexOfTheShadowMesh) {
   const ShadowMeshData shadow = build_shadow_mesh(torus, build_adjacency(torus, "torus"));
   Aabb caster;
   for (const auto& p : shadow.positions) caster.add(std::array<double, 3>{p[0], p[1], p[2]});
-  for (const std::array<double, 3>& light : std::vector<std::array<double, 3>>{{0, 0, 4}, {3, 1, 0.2}, {0.1, 0, 0}, {-5, 2, 2}}) {
+  for (const std::array<double, 3>& light :
+       std::vector<std::array<double, 3>>{{0, 0, 4}, {3, 1, 0.2}, {0.1, 0, 0}, {-5, 2, 2}}) {
     const double range = 12;
     const Aabb bounds = extruded_shadow_bounds(caster, light, range);
     // Not much larger than needed either: within the box of the range sphere.
@@ -124,7 +130,8 @@ TEST(ShadowBounds, ThesisEightCornerBoxMissesTheRangeSphereBulge) {
   const double range = 10;
   double corner_low = 0;
   for (int corner = 0; corner < 8; ++corner) {
-    const std::array<double, 3> p = {corner & 1 ? 2.0 : -2.0, corner & 2 ? 2.0 : -2.0, corner & 4 ? 2.0 : -2.0};
+    const std::array<double, 3> p = {corner & 1 ? 2.0 : -2.0, corner & 2 ? 2.0 : -2.0,
+                                     corner & 4 ? 2.0 : -2.0};
     const auto d = testing::sub(p, light);
     corner_low = std::min(corner_low, light[2] + d[2] * range / testing::norm3(d));
   }
@@ -145,7 +152,8 @@ TEST(ShadowBounds, UnlimitedRangeExtrudesPastTheScene) {
   for (int corner = 0; corner < 8; ++corner) {
     // Any point of the scene, pushed along its ray from the light by the extrusion,
     // ends at least a scene diagonal beyond the farthest corner.
-    const std::array<double, 3> p = {corner & 1 ? 80.0 : 0.0, corner & 2 ? 10.0 : 0.0, corner & 4 ? 80.0 : 0.0};
+    const std::array<double, 3> p = {corner & 1 ? 80.0 : 0.0, corner & 2 ? 10.0 : 0.0,
+                                     corner & 4 ? 80.0 : 0.0};
     EXPECT_GT(range, testing::norm3(testing::sub(p, light)));
   }
   EXPECT_EQ(effective_range(scene, light, 7.5), 7.5);
@@ -153,7 +161,8 @@ TEST(ShadowBounds, UnlimitedRangeExtrudesPastTheScene) {
 
 TEST(LightCulling, SkipsLightsAndShadowsOutsideTheFrustum) {
   SceneTree tree(scene_bounds(), 5);
-  const std::vector<Aabb> boxes = {box_at(10, 0, 10, 1), box_at(30, 0, 10, 1), box_at(70, 0, 70, 1)};
+  const std::vector<Aabb> boxes = {box_at(10, 0, 10, 1), box_at(30, 0, 10, 1),
+                                   box_at(70, 0, 70, 1)};
   for (const auto& box : boxes) tree.insert(box);
   // The view looks at the slab x in [0, 20] only.
   const Frustum view = {{{1, 0, 0}, 0}, {{-1, 0, 0}, 20}};
@@ -167,7 +176,8 @@ TEST(LightCulling, SkipsLightsAndShadowsOutsideTheFrustum) {
   EXPECT_TRUE(visible_shadow_casters(tree, boxes, far_light, view).empty());
   // A light beyond x = 20 whose shadow of caster 1 is cast back into the view.
   const CullingLight behind{{40, 1, 10.5}, 40};
-  EXPECT_EQ(visible_shadow_casters(tree, boxes, behind, view), (std::vector<SceneTree::Handle>{0, 1}));
+  EXPECT_EQ(visible_shadow_casters(tree, boxes, behind, view),
+            (std::vector<SceneTree::Handle>{0, 1}));
 }
 
 }  // namespace

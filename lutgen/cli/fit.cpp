@@ -3,8 +3,8 @@
 
 #include <iostream>
 
-#include "lutgen/cli/commands.h"
 #include "formats/progress.h"
+#include "lutgen/cli/commands.h"
 #include "lutgen/table_file.h"
 
 namespace wedge::cli {

@@ -82,20 +82,35 @@ void run(const BuildCommand& command) {
 void add_build_command(CLI::App& app) {
   auto command = std::make_shared<BuildCommand>();
   CLI::App* build = app.add_subcommand("build", "build one shadow asset (.glb) per input scene");
-  build->add_option("inputs", command->inputs, ".obj .ply .off .stl .gltf .glb .drc files")->required()->check(CLI::ExistingFile);
+  build->add_option("inputs", command->inputs, ".obj .ply .off .stl .gltf .glb .drc files")
+      ->required()
+      ->check(CLI::ExistingFile);
   build->add_option("-o,--output", command->output, "output folder")->required();
   build->add_option("--json", command->json, "write the summary as JSON");
-  build->add_option("-j,--jobs", command->threads, "inputs processed in parallel")->capture_default_str()->check(CLI::Range(1, 256));
-  build->add_option("--leaf", command->options.leaf_size, "scene-tree leaf size in metres")->capture_default_str()->check(CLI::PositiveNumber);
-  build->add_option("--light-radius", command->options.import.default_light_radius,
-                    "radius in metres of lights without extras.radius")->capture_default_str()->check(CLI::PositiveNumber);
-  build->add_option("--max-triangles", command->options.import.max_triangles, "refuse inputs with more triangles")->capture_default_str();
+  build->add_option("-j,--jobs", command->threads, "inputs processed in parallel")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  build->add_option("--leaf", command->options.leaf_size, "scene-tree leaf size in metres")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  build
+      ->add_option("--light-radius", command->options.import.default_light_radius,
+                   "radius in metres of lights without extras.radius")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  build
+      ->add_option("--max-triangles", command->options.import.max_triangles,
+                   "refuse inputs with more triangles")
+      ->capture_default_str();
   build->add_flag("--no-repair", command->no_repair, "fail on defects instead of repairing them");
-  build->add_flag("--strict", command->options.casters.strict, "fail when any repair would be needed");
-  build->add_flag("--allow-open", command->options.casters.allow_open, "write meshes that cannot be closed, marked open");
+  build->add_flag("--strict", command->options.casters.strict,
+                  "fail when any repair would be needed");
+  build->add_flag("--allow-open", command->options.casters.allow_open,
+                  "write meshes that cannot be closed, marked open");
   build->add_flag("--check-self-intersections", command->options.casters.check_self_intersections,
                   "fail when self-intersections remain");
-  build->add_flag("--draco", command->draco, "compress shadow meshes with KHR_draco_mesh_compression");
+  build->add_flag("--draco", command->draco,
+                  "compress shadow meshes with KHR_draco_mesh_compression");
   build->add_flag("-v,--verbose", command->verbose, "verbose output");
   build->callback([command] { run(*command); });
 }

@@ -19,15 +19,17 @@ struct InspectCommand {
 void info(const InspectCommand& command) {
   const ShadowAsset asset = read_shadow_asset(command.asset);
   const nlohmann::json report = asset_info_json(asset);
-  std::printf("%s: %s, WEDGE_shadow_asset version %d\n", command.asset.string().c_str(), asset.generator.c_str(),
-              kShadowAssetVersion);
+  std::printf("%s: %s, WEDGE_shadow_asset version %d\n", command.asset.string().c_str(),
+              asset.generator.c_str(), kShadowAssetVersion);
   for (const AssetMesh& m : asset.meshes) {
-    std::printf("  mesh %-24s %8zu triangles, %8zu edges, %8zu shadow triangles, %s, tree node %u\n", m.name.c_str(),
-                m.triangles.size(), m.edges.size(), m.shadow.indices.size() / 3, m.closed ? "closed" : "open", m.tree_node);
+    std::printf(
+        "  mesh %-24s %8zu triangles, %8zu edges, %8zu shadow triangles, %s, tree node %u\n",
+        m.name.c_str(), m.triangles.size(), m.edges.size(), m.shadow.indices.size() / 3,
+        m.closed ? "closed" : "open", m.tree_node);
   }
   for (const AssetLight& l : asset.lights) {
-    std::printf("  light %-23s at (%g, %g, %g), radius %g m, range %g m\n", l.name.c_str(), l.position[0], l.position[1],
-                l.position[2], l.radius, l.range);
+    std::printf("  light %-23s at (%g, %g, %g), radius %g m, range %g m\n", l.name.c_str(),
+                l.position[0], l.position[1], l.position[2], l.radius, l.range);
   }
   for (const AssetLoops& t : asset.loops) {
     std::printf("  loops %s / %s: %zu loops, %zu edges\n", asset.lights[t.light].name.c_str(),
@@ -40,9 +42,11 @@ void info(const InspectCommand& command) {
 void check(const InspectCommand& command) {
   const ShadowAsset asset = read_shadow_asset(command.asset);
   const AssetCheck result = check_asset(asset);
-  for (const std::string& failure : result.failures) std::fprintf(stderr, "meshprep: check failed: %s\n", failure.c_str());
-  std::printf("%s: %zu meshes, %zu edge quads, %zu loop tables checked: %s\n", command.asset.string().c_str(),
-              result.meshes, result.quads, result.loop_tables, result.failures.empty() ? "ok" : "FAILED");
+  for (const std::string& failure : result.failures)
+    std::fprintf(stderr, "meshprep: check failed: %s\n", failure.c_str());
+  std::printf("%s: %zu meshes, %zu edge quads, %zu loop tables checked: %s\n",
+              command.asset.string().c_str(), result.meshes, result.quads, result.loop_tables,
+              result.failures.empty() ? "ok" : "FAILED");
   write_json_report(command.json, {{"asset", command.asset.string()},
                                    {"meshes", result.meshes},
                                    {"quads", result.quads},
@@ -52,7 +56,8 @@ void check(const InspectCommand& command) {
   if (!result.failures.empty()) exit_code() = static_cast<int>(ExitCode::verification_failed);
 }
 
-void add_inspect(CLI::App& app, const char* name, const char* description, void (*action)(const InspectCommand&)) {
+void add_inspect(CLI::App& app, const char* name, const char* description,
+                 void (*action)(const InspectCommand&)) {
   auto command = std::make_shared<InspectCommand>();
   CLI::App* sub = app.add_subcommand(name, description);
   sub->add_option("asset", command->asset, "a shadow asset (.glb)")->required();
@@ -64,7 +69,8 @@ void add_inspect(CLI::App& app, const char* name, const char* description, void 
 
 void add_info_command(CLI::App& app) { add_inspect(app, "info", "describe a shadow asset", &info); }
 void add_check_command(CLI::App& app) {
-  add_inspect(app, "check", "re-derive every table of an asset and compare (exit 3 on a mismatch)", &check);
+  add_inspect(app, "check", "re-derive every table of an asset and compare (exit 3 on a mismatch)",
+              &check);
 }
 
 }  // namespace wedge::meshprep::cli

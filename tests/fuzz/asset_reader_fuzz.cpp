@@ -4,8 +4,8 @@
 // runs over tests/fuzz/corpus in every `make test` through asset_reader_replay.
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 
 #include "formats/errors.h"
 #include "formats/shadow_asset.h"
