@@ -15,7 +15,8 @@ namespace wedge {
 /// the process exit code: help and version as CLI11 prints them, 1 for a parse error,
 /// the error's own code for a WedgeError (its message printed as "TOOL: error: ..."),
 /// 4 for any other exception, else `pending_exit_code` (a check that failed).
-inline int run_cli(CLI::App& app, int argc, char** argv, const char* tool, const int& pending_exit_code) {
+inline int run_cli(CLI::App& app, int argc, char** argv, const char* tool,
+                   const int& pending_exit_code) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& help) {

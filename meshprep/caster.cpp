@@ -8,25 +8,6 @@ namespace wedge::meshprep {
 
 namespace {
 
-std::string describe(const RepairReport& r) {
-  std::string text;
-  auto item = [&](size_t count, const char* what) {
-    if (count == 0) return;
-    text += (text.empty() ? "" : ", ") + std::to_string(count) + " " + what;
-  };
-  item(r.points_merged, "duplicate points merged");
-  item(r.polygons_removed, "degenerate or duplicate polygons removed");
-  item(r.polygons_reoriented, "polygons reoriented");
-  item(r.points_split, "points split at non-manifold edges");
-  item(r.border_edges_stitched, "border edges stitched");
-  item(r.non_manifold_vertices_split, "non-manifold vertices split");
-  item(r.degenerate_faces_removed, "degenerate faces removed");
-  item(r.holes_filled, "holes filled");
-  item(r.holes_unfilled, "holes left unfilled");
-  item(r.faces_flipped_outward, "faces turned outward");
-  return text;
-}
-
 std::array<float, 3> to_float(const std::array<double, 3>& p) {
   return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
 }
@@ -61,7 +42,8 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
     RepairResult repaired = repair_mesh(input);
     report.repairs = repaired.report;
     if (options.strict && report.repairs.changed())
-      throw InputError(mesh + " needs repair, which --strict forbids: " + describe(report.repairs));
+      throw InputError(mesh +
+                       " needs repair, which --strict forbids: " + report.repairs.describe());
     closed = std::move(repaired.mesh);
   }
   report.check = check_closure(closed, options.check_self_intersections);

@@ -101,6 +101,26 @@ size_t RepairReport::total() const {
          holes_filled + faces_flipped_outward;
 }
 
+std::string RepairReport::describe() const {
+  const RepairReport& r = *this;
+  std::string text;
+  auto item = [&](size_t count, const char* what) {
+    if (count == 0) return;
+    text += (text.empty() ? "" : ", ") + std::to_string(count) + " " + what;
+  };
+  item(r.points_merged, "duplicate points merged");
+  item(r.polygons_removed, "degenerate or duplicate polygons removed");
+  item(r.polygons_reoriented, "polygons reoriented");
+  item(r.points_split, "points split at non-manifold edges");
+  item(r.border_edges_stitched, "border edges stitched");
+  item(r.non_manifold_vertices_split, "non-manifold vertices split");
+  item(r.degenerate_faces_removed, "degenerate faces removed");
+  item(r.holes_filled, "holes filled");
+  item(r.holes_unfilled, "holes left unfilled");
+  item(r.faces_flipped_outward, "faces turned outward");
+  return text;
+}
+
 PolygonSoup to_soup(const TriangleMesh& mesh) {
   PolygonSoup soup;
   soup.points.reserve(mesh.positions.size());

@@ -26,6 +26,9 @@ struct RepairReport {
 
   /// The number of changes made, over all steps.
   size_t total() const;
+  /// The non-zero counts in words ("1 holes filled, 12 faces turned outward"); empty
+  /// when nothing changed.
+  std::string describe() const;
   /// True when any step changed the mesh or found a hole it could not fill.
   bool changed() const { return total() > 0 || holes_unfilled > 0; }
 };

@@ -78,7 +78,8 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
           {"peakMemoryBytesPerTriangle", per_triangle(figures.peak_memory_bytes, triangles)}};
 }
 
-void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildFigures& figures) {
+void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildFigures& figures,
+                         bool verbose) {
   std::fprintf(out, "%s: %zu casters, %zu lights, scene tree depth %u, asset %zu bytes\n",
                report.source.c_str(), report.casters.size(), report.lights.size(),
                report.tree_depth, figures.asset_bytes);
@@ -93,6 +94,12 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
     if (r.holes_filled > 0)
       std::fprintf(out, "    filled %zu holes with %zu triangles\n", r.holes_filled,
                    r.hole_triangles_added);
+    if (!verbose) continue;
+    if (r.changed()) std::fprintf(out, "    repairs: %s\n", r.describe().c_str());
+    for (const auto& [light, table] : tables_of(report, c.name)) {
+      std::fprintf(out, "    light %s: %zu loops (%zu convex), %zu silhouette edges\n",
+                   light.c_str(), table->loops, table->convex_loops, table->edges);
+    }
   }
   for (const std::string& name : report.skipped)
     std::fprintf(out, "  %-24s castShadows false: no shadow mesh\n", name.c_str());

@@ -20,8 +20,10 @@ struct BuildFigures {
 nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& figures);
 
 /// The human summary: one line per mesh with triangles in, repairs, shadow triangles,
-/// edges and loops per light, then the tree depth.
-void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildFigures& figures);
+/// edges and loops per light, then the tree depth. `verbose` adds each repair step's
+/// counts and each loop table's convex loops.
+void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildFigures& figures,
+                         bool verbose);
 
 /// The JSON description of an asset (`meshprep info`).
 nlohmann::json asset_info_json(const ShadowAsset& asset);

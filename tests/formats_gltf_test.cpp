@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "cli_runner.h"
 #include "formats/errors.h"
 #include "formats/scene_import.h"
 

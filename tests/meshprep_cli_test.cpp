@@ -83,6 +83,8 @@ TEST(MeshprepCli, RepairsOrRefusesAnOpenBoxAsTheFlagsSay) {
       read_json(kMeshprep.folder() / "repaired/r.json")["scenes"][0]["meshes"][0]["repairs"];
   EXPECT_EQ(repairs["holesFilled"], 1);
   EXPECT_EQ(repairs["holeTrianglesAdded"], 2);
+  ASSERT_EQ(kMeshprep.run("build '" + file.string() + "' -o verbose -v", &output), 0) << output;
+  EXPECT_NE(output.find("repairs: 1 holes filled"), std::string::npos) << output;
 
   EXPECT_EQ(kMeshprep.run("build '" + file.string() + "' -o strict --strict", &output), 2);
   EXPECT_NE(output.find("mesh 'open_box' needs repair, which --strict forbids: 1 holes filled"),

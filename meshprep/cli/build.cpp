@@ -71,7 +71,7 @@ void run(const BuildCommand& command) {
       report.push_back({{"source", result.report.source}, {"error", result.error}});
       continue;
     }
-    print_scene_summary(stdout, result.report, result.figures);
+    print_scene_summary(stdout, result.report, result.figures, command.verbose);
     report.push_back(scene_report_json(result.report, result.figures));
   }
   write_json_report(command.json, {{"scenes", report}});
@@ -111,7 +111,8 @@ void add_build_command(CLI::App& app) {
                   "fail when self-intersections remain");
   build->add_flag("--draco", command->draco,
                   "compress shadow meshes with KHR_draco_mesh_compression");
-  build->add_flag("-v,--verbose", command->verbose, "verbose output");
+  build->add_flag("-v,--verbose", command->verbose,
+                  "also print each repair step's counts and each loop table");
   build->callback([command] { run(*command); });
 }
 
