@@ -35,10 +35,11 @@ Aabb scene_bounds(const ShadowAsset& asset) {
 
 }  // namespace
 
-Silhouette silhouette_of(const AssetMesh& mesh, const std::array<double, 3>& light) {
-  const TriangleMesh triangles = stored_mesh(mesh);
-  Adjacency adjacency{mesh.edges, mesh.face_edges};
-  return find_silhouette(triangles, adjacency, light);
+RuntimeSilhouette::RuntimeSilhouette(const AssetMesh& mesh)
+    : mesh_(stored_mesh(mesh)), adjacency_{mesh.edges, mesh.face_edges} {}
+
+Silhouette RuntimeSilhouette::operator()(const std::array<double, 3>& light) const {
+  return find_silhouette(mesh_, adjacency_, light);
 }
 
 AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint32_t light_index,
@@ -47,7 +48,7 @@ AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint3
   table.light = light_index;
   table.mesh = mesh_index;
   table.offsets.push_back(0);
-  for (const SilhouetteLoop& loop : silhouette_of(mesh, light.position).loops) {
+  for (const SilhouetteLoop& loop : RuntimeSilhouette(mesh)(light.position).loops) {
     for (size_t i = 0; i < loop.edges.size(); ++i) {
       const bool reversed = loop.vertices[i] == mesh.edges[loop.edges[i]].v1;
       table.edges.push_back(loop.edges[i] << 1 | (reversed ? 1u : 0u));

@@ -9,6 +9,7 @@
 
 #include "formats/scene_import.h"
 #include "formats/shadow_asset.h"
+#include "meshprep/adjacency.h"
 #include "meshprep/caster.h"
 #include "meshprep/silhouette.h"
 
@@ -46,8 +47,19 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
 AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint32_t light_index,
                       std::uint32_t mesh_index);
 
-/// The loops of an asset mesh for any light position, computed at run time (for moving
-/// lights in the viewer).
-Silhouette silhouette_of(const AssetMesh& mesh, const std::array<double, 3>& light);
+/// The loops of one asset mesh for any light position, at run time (moving lights in the
+/// viewer): the mesh and its adjacency are prepared once, each query costs one exact
+/// facing test per face plus a walk over the contour.
+class RuntimeSilhouette {
+ public:
+  /// Prepares `mesh` (its stored floats, widened exactly, and its stored adjacency).
+  explicit RuntimeSilhouette(const AssetMesh& mesh);
+  /// The loops for a light at `light`, as find_silhouette gives them.
+  Silhouette operator()(const std::array<double, 3>& light) const;
+
+ private:
+  TriangleMesh mesh_;
+  Adjacency adjacency_;
+};
 
 }  // namespace wedge::meshprep

@@ -99,6 +99,27 @@ TEST(ShadowAsset, TablesAgreeWithTheStoredFloats) {
   EXPECT_TRUE(check.failures.empty()) << check.failures.front();
 }
 
+// The run-time API (for moving lights) agrees with the baked table at the static light.
+TEST(ShadowAsset, RuntimeLoopsMatchTheBakedTables) {
+  const ShadowAsset& asset = courtyard();
+  for (const AssetLoops& table : asset.loops) {
+    const Silhouette live =
+        RuntimeSilhouette(asset.meshes[table.mesh])(asset.lights[table.light].position);
+    ASSERT_EQ(live.loops.size(), table.flags.size());
+    for (size_t i = 0; i < live.loops.size(); ++i) {
+      const std::vector<std::uint32_t> baked(table.edges.begin() + table.offsets[i],
+                                             table.edges.begin() + table.offsets[i + 1]);
+      ASSERT_EQ(live.loops[i].edges.size(), baked.size());
+      for (size_t k = 0; k < baked.size(); ++k) EXPECT_EQ(live.loops[i].edges[k], baked[k] >> 1);
+      EXPECT_EQ(live.loops[i].convex, table.flags[i] == 1);
+    }
+  }
+  // A light moved over the ring's hole sees different loops than the sun does.
+  const Silhouette moved = RuntimeSilhouette(asset.meshes[2])({2, 5, 1});
+  EXPECT_EQ(moved.loops.size(), 2u);
+  EXPECT_TRUE(moved.loops[0].convex && moved.loops[1].convex);  // from straight above: two circles
+}
+
 TEST(ShadowAsset, RoundTripsExactly) {
   const std::vector<std::uint8_t> bytes = encode_shadow_asset(courtyard(), {});
   const ShadowAsset read = decode_shadow_asset(bytes.data(), bytes.size(), "courtyard.glb");

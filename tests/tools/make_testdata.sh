@@ -10,7 +10,12 @@ out="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 here="$(cd "$(dirname "$0")" && pwd)"
 [ -f "$out/.ready" ] && exit 0
 rm -rf "$out.tmp" && mkdir -p "$out.tmp" && cd "$out.tmp"
-apt-get download libcgal-demo >download.log 2>&1 || { cat download.log; exit 1; }
+# Package lists may be missing or stale on a machine where `make deps` had nothing to install.
+sudo=""
+[ "$(id -u)" = 0 ] || sudo=sudo
+apt-get download libcgal-demo >download.log 2>&1 ||
+  { $sudo apt-get update -qq && apt-get download libcgal-demo >download.log 2>&1; } ||
+  { cat download.log; exit 1; }
 dpkg-deb -x libcgal-demo_*.deb deb
 meshes="cube.off elephant.off knot1.off blobby.off sphere.ply sphere.stl couplingdown.off
   elephant-with-holes.off mesh_with_border.off blobby_3cc.off cube-ouvert.off open_cube.off fold.off
