@@ -19,6 +19,10 @@ if(WEDGE_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# Before any find_package: CGAL's config declares BUILD_TESTING with default OFF, which
+# would otherwise win on a fresh configure and silently drop every test.
+include(CTest)
+
 # Every dependency comes from its CMake config (Debian 12 packages, see .ci/debian-packages.txt).
 macro(wedge_require package debian)
   find_package(${package} CONFIG QUIET ${ARGN})
@@ -60,7 +64,6 @@ if(WEDGE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-include(CTest)
 if(BUILD_TESTING)
   wedge_require(GTest libgtest-dev)
   add_subdirectory(tests)
