@@ -69,7 +69,7 @@ demo: build
 	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
 
 test: build tools testdata
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && ctest --output-on-failure --no-tests=error -j $(JOBS)
 
 bench: build
 	$(BUILD_DIR)/bench/wedge_bench
