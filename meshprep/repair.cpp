@@ -23,6 +23,9 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 namespace {
 
 using Face = SurfaceMesh::Face_index;
+
+// Longest hole (in border edges) for which CGAL's cubic hole search may run.
+constexpr size_t kMaxCubicHoleLength = 200;
 using Halfedge = SurfaceMesh::Halfedge_index;
 
 // A polygon's points, for telling which polygons orient_polygon_soup reversed.
@@ -72,9 +75,14 @@ void fill_holes(SurfaceMesh& mesh, RepairReport& report) {
   for (Halfedge border : borders) {
     std::vector<Face> added;
     // The 2D constrained Delaunay triangulation suits the near-planar holes of exports;
-    // CGAL falls back to its 3D search when the hole does not project to a plane.
+    // CGAL falls back to a 3D Delaunay search, and for small holes to its cubic search
+    // over all triangulations. That last one is O(n^3) in the hole's length, so long
+    // holes skip it: repair stays bounded, and a hole neither Delaunay method fills is
+    // reported as unfilled.
+    const size_t length = CGAL::halfedges_around_face(border, mesh).size();
     PMP::triangulate_hole(mesh, border, std::back_inserter(added),
-                          CGAL::parameters::use_2d_constrained_delaunay_triangulation(true));
+                          CGAL::parameters::use_2d_constrained_delaunay_triangulation(true)
+                              .do_not_use_cubic_algorithm(length > kMaxCubicHoleLength));
     if (added.empty()) {
       ++report.holes_unfilled;
     } else {

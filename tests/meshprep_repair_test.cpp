@@ -3,6 +3,9 @@
 // closed, outward mesh that the independent O(n) adjacency accepts.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "formats/errors.h"
 #include "mesh_fixtures.h"
 #include "meshprep/adjacency.h"
@@ -47,6 +50,27 @@ TEST(Repair, FillsAHoleWithTheConstrainedDelaunayTriangulation) {
   EXPECT_EQ(result.report.hole_triangles_added, 2u);
   EXPECT_EQ(result.report.holes_unfilled, 0u);
   expect_sound(result.mesh, 2.0);
+}
+
+TEST(Repair, FillsLongHolesWithoutTheCubicSearch) {
+  // An open cylinder: two planar holes of 300 border edges each, past the cubic limit.
+  TriangleMesh tube;
+  const int n = 300;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * std::numbers::pi * i / n;
+    tube.positions.push_back({std::cos(a), std::sin(a), 0});
+    tube.positions.push_back({std::cos(a), std::sin(a), 1});
+  }
+  for (std::uint32_t i = 0; i < std::uint32_t(n); ++i) {
+    const std::uint32_t j = (i + 1) % n;
+    tube.triangles.push_back({2 * i, 2 * j, 2 * j + 1});
+    tube.triangles.push_back({2 * i, 2 * j + 1, 2 * i + 1});
+  }
+  const RepairResult result = repair_mesh(tube);
+  EXPECT_EQ(result.report.holes_filled, 2u);
+  EXPECT_EQ(result.report.hole_triangles_added, 2u * (n - 2));
+  const double volume = 0.5 * n * std::sin(2 * std::numbers::pi / n);  // the prism's volume
+  expect_sound(result.mesh, volume);
 }
 
 TEST(Repair, TurnsAnInsideOutMeshAndAFlippedFaceOutward) {
