@@ -108,6 +108,11 @@ bool casts_shadows(const tinygltf::Value& extras) {
            !extras.Get("castShadows").Get<bool>());
 }
 
+struct Geometry {
+  std::vector<std::array<double, 3>> positions;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+};
+
 struct PrimitiveGeometry {
   std::vector<std::array<float, 3>> positions;
   std::vector<std::uint32_t> indices;
@@ -241,9 +246,10 @@ class SceneFlattener {
     const tinygltf::Mesh& mesh = model_.meshes[static_cast<size_t>(node.mesh)];
     // A negative determinant mirrors the node, which flips its winding (glTF 2.0 3.7.4).
     const bool mirrored = world.determinant() < 0;
-    std::vector<std::array<double, 3>> positions;
-    std::vector<std::array<std::uint32_t, 3>> triangles;
-    bool any_caster = false;
+    // Casting primitives form the node's caster; the others (extras.castShadows false on
+    // the primitive or the node) form a receiver, drawn but casting no shadow.
+    const bool node_casts = casts_shadows(node.extras);
+    Geometry parts[2];  // [0] receiver, [1] caster
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
       const tinygltf::Primitive& primitive = mesh.primitives[p];
       const std::string at = where + ", primitive " + std::to_string(p);
@@ -252,30 +258,30 @@ class SceneFlattener {
                                   "), skipped");
         continue;
       }
-      if (!casts_shadows(primitive.extras)) continue;
-      any_caster = true;
+      Geometry& part = parts[node_casts && casts_shadows(primitive.extras) ? 1 : 0];
       const PrimitiveGeometry geometry = read_primitive(model_, primitive, at);
-      const auto base = static_cast<std::uint32_t>(positions.size());
+      const auto base = static_cast<std::uint32_t>(part.positions.size());
       for (const auto& p3 : geometry.positions) {
         Imath::V3d v(p3[0], p3[1], p3[2]);
         world.multVecMatrix(v, v);
-        positions.push_back({v.x, v.y, v.z});
+        part.positions.push_back({v.x, v.y, v.z});
       }
       for (auto t : assemble_triangles(geometry.indices, primitive.mode)) {
         if (mirrored) std::swap(t[1], t[2]);
-        triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+        part.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
       }
     }
-    ImportedMesh imported;
-    imported.name = unique_name(!node.name.empty()   ? node.name
-                                : !mesh.name.empty() ? mesh.name
-                                                     : "mesh" + std::to_string(node.mesh));
-    imported.casts_shadows = any_caster && casts_shadows(node.extras);
-    if (imported.casts_shadows) {
-      imported.mesh = make_welded_mesh(positions, triangles, where);
-      if (imported.mesh.triangles.empty()) imported.casts_shadows = false;
+    const std::string base_name = !node.name.empty()   ? node.name
+                                  : !mesh.name.empty() ? mesh.name
+                                                       : "mesh" + std::to_string(node.mesh);
+    for (int casts = 1; casts >= 0; --casts) {
+      if (parts[casts].triangles.empty()) continue;
+      ImportedMesh imported;
+      imported.name = unique_name(base_name);
+      imported.casts_shadows = casts == 1;
+      imported.mesh = make_welded_mesh(parts[casts].positions, parts[casts].triangles, where);
+      scene_.meshes.push_back(std::move(imported));
     }
-    scene_.meshes.push_back(std::move(imported));
   }
 
   void add_light(const tinygltf::Node& node, const tinygltf::Value& ext, const Imath::M44d& world,

@@ -14,11 +14,13 @@ namespace wedge {
 
 /// One object of an imported scene, in world space (metres).
 struct ImportedMesh {
-  /// The node's name (glTF) or the file's stem; unique within the scene.
+  /// The node's name (glTF) or the file's stem; unique within the scene ("#1" is added
+  /// to a repeated name, e.g. to a node's receiver part).
   std::string name;
-  /// Welded triangles of every triangle primitive that casts shadows.
+  /// Welded triangles of the node's primitives of this kind (casting or not).
   TriangleMesh mesh;
-  /// False when glTF `extras.castShadows` is false on the node, or on every primitive.
+  /// False for a receiver: primitives with glTF `extras.castShadows` false, or all of a
+  /// node's primitives when the node says so. Receivers are drawn but cast no shadow.
   bool casts_shadows = true;
 };
 

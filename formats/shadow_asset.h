@@ -56,6 +56,15 @@ struct AssetMesh {
   bool operator==(const AssetMesh&) const = default;
 };
 
+/// Geometry that receives shadows but casts none (glTF `extras.castShadows` false): an
+/// ordinary glTF mesh in the asset, with no shadow mesh or tables.
+struct AssetReceiver {
+  std::string name;
+  std::vector<std::array<float, 3>> positions;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  bool operator==(const AssetReceiver&) const = default;
+};
+
 /// A static spherical light (KHR_lights_punctual point light with a radius).
 struct AssetLight {
   std::string name;
@@ -90,6 +99,7 @@ struct AssetTree {
 struct ShadowAsset {
   std::string generator;
   std::vector<AssetMesh> meshes;
+  std::vector<AssetReceiver> receivers;
   std::vector<AssetLight> lights;
   std::vector<AssetLoops> loops;
   AssetTree tree;

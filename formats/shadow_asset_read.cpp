@@ -75,6 +75,8 @@ class AssetDecoder {
     asset.tree = read_tree(root.object("sceneTree"));
     for (size_t i = 0; i < root.array_size("meshes"); ++i)
       asset.meshes.push_back(read_mesh(root.element("meshes", i), asset.tree));
+    for (size_t i = 0; i < root.array_size("receivers"); ++i)
+      asset.receivers.push_back(read_receiver(root.element("receivers", i)));
     for (size_t i = 0; i < root.array_size("lights"); ++i)
       asset.lights.push_back(read_light(root.element("lights", i)));
     for (size_t i = 0; i < root.array_size("loops"); ++i)
@@ -193,6 +195,29 @@ class AssetDecoder {
     }
     for (std::uint32_t index : shadow.indices) check_below(index, 3 * triangles, where);
     return shadow;
+  }
+
+  // A receiver is an ordinary glTF mesh with one triangle primitive.
+  AssetReceiver read_receiver(const ValueReader& entry) const {
+    AssetReceiver receiver;
+    receiver.name = entry.string("name");
+    const auto mesh_index = static_cast<size_t>(
+        entry.count("mesh", model_.meshes.empty() ? 0 : model_.meshes.size() - 1));
+    const std::string where = entry.at("mesh");
+    if (mesh_index >= model_.meshes.size() || model_.meshes[mesh_index].primitives.size() != 1)
+      throw InputError(where + ": expected a glTF mesh with one primitive");
+    const tinygltf::Primitive& primitive = model_.meshes[mesh_index].primitives[0];
+    const auto position = primitive.attributes.find("POSITION");
+    if (position == primitive.attributes.end() || primitive.indices < 0)
+      throw InputError(where + ": the receiver primitive needs POSITION and indices");
+    receiver.positions = read_vec3_accessor(model_, position->second, where);
+    const std::vector<std::uint32_t> indices =
+        read_index_accessor(model_, primitive.indices, where);
+    if (indices.size() % 3 != 0) throw InputError(where + ": index count is not a multiple of 3");
+    for (std::uint32_t index : indices) check_below(index, receiver.positions.size(), where);
+    for (size_t i = 0; i < indices.size(); i += 3)
+      receiver.triangles.push_back({indices[i], indices[i + 1], indices[i + 2]});
+    return receiver;
   }
 
   AssetLight read_light(const ValueReader& entry) const {

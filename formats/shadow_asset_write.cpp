@@ -199,6 +199,30 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
     scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
     meshes.push_back(mesh_entry(glb, mesh, node.mesh, scene.nodes.back(), step));
   }
+  tinygltf::Value::Array receivers;
+  for (const AssetReceiver& receiver : asset.receivers) {
+    tinygltf::Mesh gltf_mesh;
+    gltf_mesh.name = receiver.name;
+    tinygltf::Primitive primitive;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    const auto [lo, hi] = float3_range(receiver.positions);
+    primitive.attributes["POSITION"] = glb.add_accessor(
+        glb.add_view(receiver.positions, kArrayBuffer), TINYGLTF_COMPONENT_TYPE_FLOAT,
+        TINYGLTF_TYPE_VEC3, receiver.positions.size(), lo, hi);
+    primitive.indices = glb.add_accessor(glb.add_view(receiver.triangles, kElementArrayBuffer),
+                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                         receiver.triangles.size() * 3);
+    gltf_mesh.primitives.push_back(primitive);
+    model.meshes.push_back(gltf_mesh);
+    tinygltf::Node node;
+    node.name = receiver.name;
+    node.mesh = static_cast<int>(model.meshes.size() - 1);
+    model.nodes.push_back(node);
+    scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+    receivers.push_back(tinygltf::Value(JsonObject{{"name", tinygltf::Value(receiver.name)},
+                                                   {"mesh", tinygltf::Value(node.mesh)},
+                                                   {"node", tinygltf::Value(scene.nodes.back())}}));
+  }
   for (const AssetLight& light : asset.lights) {
     tinygltf::Light gltf_light;
     gltf_light.name = light.name;
@@ -223,6 +247,7 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
   model.extensions["WEDGE_shadow_asset"] = tinygltf::Value(JsonObject{
       {"version", tinygltf::Value(kShadowAssetVersion)},
       {"meshes", tinygltf::Value(meshes)},
+      {"receivers", tinygltf::Value(receivers)},
       {"lights", tinygltf::Value(lights)},
       {"loops", tinygltf::Value(loops)},
       {"sceneTree",

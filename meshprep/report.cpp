@@ -102,7 +102,7 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
     }
   }
   for (const std::string& name : report.skipped)
-    std::fprintf(out, "  %-24s castShadows false: no shadow mesh\n", name.c_str());
+    std::fprintf(out, "  %-24s castShadows false: receiver only, no shadow mesh\n", name.c_str());
   for (const std::string& warning : report.warnings)
     std::fprintf(out, "  warning: %s\n", warning.c_str());
   const size_t triangles = input_triangles(report);

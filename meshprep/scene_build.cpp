@@ -72,6 +72,10 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
       progress.advance();
       if (!mesh.casts_shadows) {
         report.skipped.push_back(mesh.name);
+        AssetReceiver receiver{mesh.name, {}, mesh.mesh.triangles};
+        for (const auto& p : mesh.mesh.positions)
+          receiver.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+        asset.receivers.push_back(std::move(receiver));
         continue;
       }
       CasterReport caster;

@@ -32,7 +32,7 @@ struct LoopTableReport {
 struct SceneReport {
   std::string source;
   std::vector<CasterReport> casters;
-  std::vector<std::string> skipped;  ///< meshes with castShadows false
+  std::vector<std::string> skipped;  ///< receivers: meshes with castShadows false
   std::vector<std::string> lights;
   std::vector<LoopTableReport> loop_tables;
   std::uint32_t tree_depth = 0;

@@ -67,7 +67,10 @@ std::vector<std::uint8_t> patched(std::vector<std::uint8_t> bytes, const std::st
 
 TEST(ShadowAsset, CourtyardHasTablesOnlyForCastersInRange) {
   const ShadowAsset& asset = courtyard();
-  ASSERT_EQ(asset.meshes.size(), 4u);  // the ground casts no shadow
+  ASSERT_EQ(asset.meshes.size(), 4u);     // the ground casts no shadow
+  ASSERT_EQ(asset.receivers.size(), 1u);  // but is kept, to be drawn and shadowed
+  EXPECT_EQ(asset.receivers[0].name, "ground");
+  EXPECT_EQ(asset.receivers[0].triangles.size(), 2u);
   ASSERT_EQ(asset.lights.size(), 2u);
   // The sun (no range) sees all four casters; the lamp (6 m) misses crate_far at 15 m.
   size_t sun = 0, lamp = 0;
