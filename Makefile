@@ -7,6 +7,7 @@ SUDO      := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 LUTGEN    := $(BUILD_DIR)/lutgen/lutgen
 
 MESHPREP  := $(BUILD_DIR)/meshprep/meshprep
+WEDGEVIEW := $(BUILD_DIR)/viewer/wedgeview
 NPM_TOOLS := $(BUILD_DIR)/npm/node_modules/gltf-validator/package.json
 TESTDATA  := $(BUILD_DIR)/testdata/.ready
 
@@ -66,6 +67,12 @@ demo: build
 	$(LUTGEN) chart -o $(OUT_DIR)/charts
 	$(MESHPREP) build data/scenes/courtyard.gltf -o $(OUT_DIR)/assets --json $(OUT_DIR)/assets/courtyard.json
 	$(MESHPREP) check $(OUT_DIR)/assets/courtyard.glb
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method reference --samples 64 --size 480x360 \
+	  --dump-visibility $(OUT_DIR)/view/reference_vis.exr --screenshot $(OUT_DIR)/view/reference.png --json $(OUT_DIR)/view/reference.json
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method hard --size 480x360 --frames 20 \
+	  --screenshot $(OUT_DIR)/view/hard.png --dump-visibility $(OUT_DIR)/view/hard_vis.exr \
+	  --dump-position $(OUT_DIR)/view/position.exr --compare-to $(OUT_DIR)/view/reference_vis.exr \
+	  --difference $(OUT_DIR)/view/hard_vs_reference.png --json $(OUT_DIR)/view/hard.json
 	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
 
 test: build tools testdata

@@ -7,6 +7,7 @@ add_library(wedge_formats STATIC
   gltf_import.cpp
   gltf_load.cpp
   gltf_values.cpp
+  image_files.cpp
   json_report.cpp
   light_texture.cpp
   mesh_import.cpp

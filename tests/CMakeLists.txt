@@ -55,3 +55,16 @@ target_link_libraries(asset_reader_replay PRIVATE wedge_formats)
 add_test(NAME AssetReaderFuzzCorpus
   COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o fuzz_seed > /dev/null && python3 '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_corpus.py' fuzz_seed/courtyard.glb fuzz_corpus && $<TARGET_FILE:asset_reader_replay> fuzz_corpus/*.glb"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+add_executable(viewer_test viewer_test.cpp)
+target_link_libraries(viewer_test PRIVATE wedge_viewer GTest::gtest_main)
+target_include_directories(viewer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60)
+
+add_executable(viewer_cli_test viewer_cli_test.cpp)
+target_link_libraries(viewer_cli_test PRIVATE wedge_formats GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(viewer_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(viewer_cli_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"
+  WEDGE_WEDGEVIEW_PATH="$<TARGET_FILE:wedgeview>" WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_dependencies(viewer_cli_test meshprep wedgeview)
+gtest_discover_tests(viewer_cli_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,94 @@
+#include "formats/image_files.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <png.h>
+
+#include "formats/atomic_file.h"
+#include "formats/errors.h"
+
+namespace wedge {
+
+namespace {
+
+// Dumps are frames, never tables: a modest cap keeps a hostile header from allocating.
+constexpr size_t kMaxImagePixels = size_t{1} << 26;
+
+}  // namespace
+
+void write_float_exr(const std::filesystem::path& file, const FloatImage& image) {
+  write_atomically(file, [&](const std::filesystem::path& temporary) {
+    try {
+      Imf::Header header(image.width, image.height);
+      header.compression() = Imf::ZIP_COMPRESSION;
+      for (const auto& [key, value] : image.attributes) header.insert(key, Imf::StringAttribute(value));
+      Imf::FrameBuffer frame;
+      for (size_t c = 0; c < image.channel_names.size(); ++c) {
+        header.channels().insert(image.channel_names[c], Imf::Channel(Imf::FLOAT));
+        frame.insert(image.channel_names[c],
+                     Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.channels[c].data())),
+                                sizeof(float), sizeof(float) * static_cast<size_t>(image.width)));
+      }
+      Imf::OutputFile out(temporary.c_str(), header);
+      out.setFrameBuffer(frame);
+      out.writePixels(image.height);
+    } catch (const std::exception& error) {
+      throw OutputError(file.string() + ": cannot write EXR: " + error.what());
+    }
+  });
+}
+
+FloatImage read_float_exr(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such file");
+  try {
+    Imf::InputFile in(file.c_str());
+    const Imf::Header& header = in.header();
+    const Imath::Box2i window = header.dataWindow();
+    FloatImage image;
+    image.width = window.max.x - window.min.x + 1;
+    image.height = window.max.y - window.min.y + 1;
+    const size_t pixels = size_t(image.width) * size_t(image.height);
+    if (image.width <= 0 || image.height <= 0 || pixels > kMaxImagePixels)
+      throw InputError(name + ": image size " + std::to_string(image.width) + " x " + std::to_string(image.height) + " out of range");
+    if (!in.isComplete()) throw InputError(name + ": truncated EXR");
+    for (auto it = header.begin(); it != header.end(); ++it) {
+      if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) image.attributes[it.name()] = text->value();
+    }
+    Imf::FrameBuffer frame;
+    for (auto c = header.channels().begin(); c != header.channels().end(); ++c) {
+      image.channel_names.push_back(c.name());
+      image.channels.emplace_back(pixels);
+    }
+    for (size_t c = 0; c < image.channels.size(); ++c) {
+      char* base = reinterpret_cast<char*>(image.channels[c].data()) -
+                   (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * image.width) * ptrdiff_t(sizeof(float));
+      frame.insert(image.channel_names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * size_t(image.width)));
+    }
+    in.setFrameBuffer(frame);
+    in.readPixels(window.min.y, window.max.y);
+    return image;
+  } catch (const WedgeError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw InputError(name + ": not a readable EXR: " + error.what());
+  }
+}
+
+void write_rgb_png(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb) {
+  write_atomically(file, [&](const std::filesystem::path& temporary) {
+    png_image image{};
+    image.version = PNG_IMAGE_VERSION;
+    image.width = static_cast<png_uint_32>(width);
+    image.height = static_cast<png_uint_32>(height);
+    image.format = PNG_FORMAT_RGB;
+    if (!png_image_write_to_file(&image, temporary.c_str(), 0, rgb.data(), 0, nullptr))
+      throw OutputError(file.string() + ": cannot write PNG: " + image.message);
+  });
+}
+
+}  // namespace wedge

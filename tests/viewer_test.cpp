@@ -1,0 +1,179 @@
+// Headless GL (EGL surfaceless, Mesa llvmpipe): the hard stencil shadows against the
+// Embree reference and against shadows computed here independently, per pixel, from the
+// dumped world positions; the dumps' layout (LUT-CONVENTIONS section 8).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "formats/image_files.h"
+#include "meshprep/caster.h"
+#include "mesh_fixtures.h"
+#include "viewer/frame_files.h"
+#include "viewer/gl/context.h"
+#include "viewer/metrics.h"
+#include "viewer/render.h"
+
+namespace wedge::viewer {
+namespace {
+
+// A box caster over a ground receiver, with one light above.
+ShadowAsset box_over_ground(const std::array<double, 3>& light, double radius) {
+  ShadowAsset asset;
+  meshprep::CasterReport report;
+  asset.meshes.push_back(meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
+  asset.receivers.push_back({"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
+  asset.lights.push_back({"light", light, radius, 0, 40});
+  asset.tree.bounds = asset.meshes[0].bounds;
+  return asset;
+}
+
+// Whether the segment from `p` to the light crosses the box [lo, hi] (slab test).
+bool box_blocks(const glm::dvec3& p, const glm::dvec3& light, const glm::dvec3& lo, const glm::dvec3& hi) {
+  double enter = 1e-9, leave = 1 - 1e-9;
+  const glm::dvec3 d = light - p;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-15) {
+      if (p[a] < lo[a] || p[a] > hi[a]) return false;
+      continue;
+    }
+    double t0 = (lo[a] - p[a]) / d[a], t1 = (hi[a] - p[a]) / d[a];
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+  }
+  return enter < leave;
+}
+
+class HeadlessGl : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { context_ = new HeadlessContext(); }
+  static void TearDownTestSuite() { delete context_; }
+  static HeadlessContext* context_;
+};
+HeadlessContext* HeadlessGl::context_ = nullptr;
+
+// The share of surface pixels where `frame` says lit and the independent box test says
+// shadowed, or the other way round (pixels within range of nothing are skipped).
+double mismatch_against_box(const FrameResult& frame, const glm::dvec3& light) {
+  size_t surface = 0, wrong = 0;
+  for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
+    const glm::dvec3 x(frame.positions[4 * p], frame.positions[4 * p + 1], frame.positions[4 * p + 2]);
+    if (std::isnan(x.x)) continue;
+    ++surface;
+    const bool blocked = box_blocks(x, light, {-1, 1, -1}, {1, 2, 1});
+    wrong += (frame.visibility[0][p] < 0.5f) != blocked;
+  }
+  EXPECT_GT(surface, 1000u);
+  return double(wrong) / double(surface);
+}
+
+TEST_F(HeadlessGl, RunsOnAnOpenGl45CoreContext) {
+  const GLubyte* version = glGetString(GL_VERSION);
+  ASSERT_NE(version, nullptr);
+  EXPECT_EQ(std::string(reinterpret_cast<const char*>(version)).substr(0, 3), "4.5");
+  EXPECT_FALSE(context_->renderer().empty());
+}
+
+TEST_F(HeadlessGl, HardShadowsMatchAnIndependentSegmentTest) {
+  const std::array<double, 3> light = {1.5, 6, 0.7};
+  const ShadowAsset asset = box_over_ground(light, 0.01);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 160;
+  options.height = 120;
+  options.camera.eye = {6, 7, 9};
+  options.camera.target = {0, 0, 0};
+  const FrameResult frame = render_frame(asset, scene, options);
+  ASSERT_EQ(frame.visibility.size(), 1u);
+  // Only pixels straddling the shadow's edge may disagree: well under 1% of them.
+  EXPECT_LT(mismatch_against_box(frame, {light[0], light[1], light[2]}), 0.01);
+  size_t shadowed = 0;
+  for (float v : frame.visibility[0]) shadowed += v < 0.5f;
+  EXPECT_GT(shadowed, 300u);  // the box's shadow is in view
+}
+
+TEST_F(HeadlessGl, ZFailHoldsWithTheEyeInsideTheShadowVolume) {
+  const std::array<double, 3> light = {0, 8, 0};
+  const ShadowAsset asset = box_over_ground(light, 0.01);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 96;
+  options.height = 96;
+  options.camera.eye = {0.2, 0.6, 0.1};  // under the box, inside its shadow volume
+  options.camera.target = {3, 0, 2};
+  const FrameResult frame = render_frame(asset, scene, options);
+  EXPECT_LT(mismatch_against_box(frame, {light[0], light[1], light[2]}), 0.01);
+}
+
+TEST_F(HeadlessGl, HardShadowsAgreeWithTheEmbreeReferenceOnAPointLikeLight) {
+  const ShadowAsset asset = box_over_ground({-2, 5, 1}, 1e-4);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 128;
+  options.height = 96;
+  options.camera.eye = {5, 6, 8};
+  options.camera.target = {0, 0, 0};
+  const FrameResult hard = render_frame(asset, scene, options);
+  options.method = "reference";
+  options.samples = 4;
+  const FrameResult reference = render_frame(asset, scene, options);
+  FloatImage dump;
+  dump.width = reference.width;
+  dump.height = reference.height;
+  dump.channel_names = {"V0"};
+  dump.channels = {reference.visibility[0]};
+  const ErrorMetrics metrics = compare_visibility(hard, dump, asset.lights, "reference");
+  EXPECT_LT(metrics.share_over_0_05, 0.03);
+  // Every disagreement sits on the shadow's edge: a pixel whose 8 neighbours are not all
+  // of one value in the reference. A wrong volume would disagree in whole regions.
+  const auto& truth = reference.visibility[0];
+  size_t inner = 0;
+  for (int y = 1; y + 1 < hard.height; ++y) {
+    for (int x = 1; x + 1 < hard.width; ++x) {
+      const size_t p = size_t(y * hard.width + x);
+      if (std::isnan(hard.positions[4 * p]) || std::abs(hard.visibility[0][p] - truth[p]) <= 0.05f) continue;
+      bool edge = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) edge |= truth[size_t((y + dy) * hard.width + x + dx)] != truth[p];
+      inner += !edge;
+    }
+  }
+  EXPECT_EQ(inner, 0u) << "pixels away from any shadow edge disagree";
+  for (float e : reference.standard_error[0]) EXPECT_LE(e, 0.5f);
+}
+
+TEST_F(HeadlessGl, DumpsFollowTheContract) {
+  const ShadowAsset asset = box_over_ground({1, 6, 1}, 0.25);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 64;
+  options.height = 48;
+  options.camera.eye = {5, 6, 8};
+  const FrameResult frame = render_frame(asset, scene, options);
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("wedge_view_" + std::to_string(::getpid()));
+  write_visibility_dump(folder / "vis.exr", frame, asset, "hard", "box.glb");
+  write_position_dump(folder / "pos.exr", frame, asset, "hard", "box.glb");
+  write_screenshot(folder / "shot.png", frame, asset);
+  const FloatImage vis = read_float_exr(folder / "vis.exr");
+  const FloatImage pos = read_float_exr(folder / "pos.exr");
+  EXPECT_EQ(vis.channel_names, std::vector<std::string>{"V0"});
+  EXPECT_EQ(pos.channel_names, (std::vector<std::string>{"X", "Y", "Z"}));
+  EXPECT_EQ(vis.width, 64);
+  EXPECT_EQ(pos.height, 48);
+  EXPECT_EQ(vis.attributes.at("wedge.method"), "hard");
+  EXPECT_EQ(pos.attributes.at("wedge.scene"), "box.glb");
+  const auto lights = nlohmann::json::parse(vis.attributes.at("wedge.lights"));
+  EXPECT_EQ(lights[0]["center"], nlohmann::json::array({1, 6, 1}));
+  EXPECT_EQ(lights[0]["radius"], 0.25);
+  // Background pixels (the sky in the top row) hold NaN; the ground at the bottom does not.
+  EXPECT_TRUE(std::isnan(pos.channels[0][0]) && std::isnan(pos.channels[1][0]) && std::isnan(pos.channels[2][0]));
+  const size_t bottom = size_t(63 / 2 + 47 * 64);
+  EXPECT_FALSE(std::isnan(pos.channels[1][bottom]));
+  EXPECT_NEAR(pos.channels[1][bottom], 0, 1e-4);  // on the ground plane y = 0
+  EXPECT_TRUE(std::filesystem::file_size(folder / "shot.png") > 100);
+  std::filesystem::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace wedge::viewer

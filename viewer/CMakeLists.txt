@@ -1,0 +1,20 @@
+# viewer: the GL 4.5 renderer (EGL surfaceless for headless runs), the shadow methods
+# behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
+add_library(wedge_viewer STATIC
+  camera.cpp
+  frame_files.cpp
+  frame_targets.cpp
+  gl/context.cpp
+  gl/program.cpp
+  methods/hard_shadows.cpp
+  metrics.cpp
+  reference.cpp
+  render.cpp
+  scene_gpu.cpp)
+target_include_directories(wedge_viewer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wedge_viewer PUBLIC wedge_meshprep glm::glm PkgConfig::EPOXY PkgConfig::EGL
+  PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)
+
+add_executable(wedgeview cli/main.cpp)
+target_compile_definitions(wedgeview PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
+target_link_libraries(wedgeview PRIVATE wedge_viewer CLI11::CLI11)

@@ -1,0 +1,44 @@
+// The off-screen frame: world position and normal of the surface in each pixel (the
+// geometry pass), a depth-stencil buffer the shadow methods test against, and one 32-bit
+// float light-intensity buffer that a method fills per light.
+#pragma once
+
+#include <epoxy/gl.h>
+#include <glm/glm.hpp>
+
+#include <vector>
+
+#include "viewer/gl/program.h"
+#include "viewer/scene_gpu.h"
+
+namespace wedge::viewer {
+
+/// The framebuffer and its attachments for a `width` x `height` frame.
+class FrameTargets {
+ public:
+  FrameTargets(int width, int height);
+  ~FrameTargets();
+  FrameTargets(const FrameTargets&) = delete;
+  FrameTargets& operator=(const FrameTargets&) = delete;
+
+  /// Draws `scene.geometry` into position, normal and depth (background: NaN position).
+  void geometry_pass(const GpuScene& scene, const glm::mat4& view_projection);
+  /// Binds the framebuffer with only the light-intensity buffer as colour target, cleared
+  /// to `clear_value`, and the stencil cleared to 0; depth is kept.
+  void begin_intensity(float clear_value);
+  /// Reads an attachment back as floats, `components` per pixel, top row first.
+  std::vector<float> read_positions() const { return read(position_, 4); }
+  std::vector<float> read_normals() const { return read(normal_, 4); }
+  std::vector<float> read_intensity() const { return read(intensity_, 1); }
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  std::vector<float> read(GLuint texture, int components) const;
+
+  int width_, height_;
+  Program geometry_;
+  GLuint framebuffer_ = 0, position_ = 0, normal_ = 0, intensity_ = 0, depth_stencil_ = 0;
+};
+
+}  // namespace wedge::viewer

@@ -1,0 +1,66 @@
+#include "viewer/gl/program.h"
+
+#include <stdexcept>
+
+namespace wedge::viewer {
+
+namespace {
+
+GLuint compile(GLenum stage, const std::string& source, const std::string& name) {
+  const GLuint shader = glCreateShader(stage);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    glDeleteShader(shader);
+    throw std::runtime_error(name + (stage == GL_VERTEX_SHADER ? " vertex" : " fragment") + " shader: " + log);
+  }
+  return shader;
+}
+
+}  // namespace
+
+Program::Program(const std::string& name, const std::string& vertex, const std::string& fragment) {
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name);
+  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, name);
+  id_ = glCreateProgram();
+  glAttachShader(id_, vs);
+  glAttachShader(id_, fs);
+  glLinkProgram(id_);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[4096];
+    glGetProgramInfoLog(id_, sizeof log, nullptr, log);
+    glDeleteProgram(id_);
+    throw std::runtime_error(name + " program: " + log);
+  }
+}
+
+Program::~Program() { glDeleteProgram(id_); }
+
+Buffer::Buffer(const void* data, size_t bytes) {
+  glCreateBuffers(1, &id_);
+  glNamedBufferStorage(id_, static_cast<GLsizeiptr>(bytes == 0 ? 4 : bytes), bytes == 0 ? nullptr : data, 0);
+}
+
+Buffer::~Buffer() {
+  if (id_ != 0) glDeleteBuffers(1, &id_);
+}
+
+Buffer& Buffer::operator=(Buffer&& other) noexcept {
+  if (this != &other) {
+    if (id_ != 0) glDeleteBuffers(1, &id_);
+    id_ = other.id_;
+    other.id_ = 0;
+  }
+  return *this;
+}
+
+}  // namespace wedge::viewer

@@ -1,0 +1,84 @@
+#include "viewer/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "formats/errors.h"
+
+namespace wedge::viewer {
+
+namespace {
+
+// A light with a range does not reach pixels beyond it; their visibility does not count.
+bool within_range(const FrameResult& frame, size_t pixel, const AssetLight& light) {
+  if (light.range <= 0) return true;
+  double squared = 0;
+  for (size_t a = 0; a < 3; ++a) {
+    const double d = frame.positions[4 * pixel + a] - light.position[a];
+    squared += d * d;
+  }
+  return squared <= light.range * light.range;
+}
+
+}  // namespace
+
+std::string visibility_channel(size_t light) {
+  std::string name = "V";  // appended, not "V" + ...: GCC 12 warns falsely (-Wrestrict) on that
+  name += std::to_string(light);
+  return name;
+}
+
+ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& reference, const std::vector<AssetLight>& lights,
+                                const std::string& reference_name) {
+  if (reference.width != frame.width || reference.height != frame.height)
+    throw InputError(reference_name + ": " + std::to_string(reference.width) + " x " + std::to_string(reference.height) +
+                     ", but the frame is " + std::to_string(frame.width) + " x " + std::to_string(frame.height));
+  ErrorMetrics metrics;
+  double squared = 0;
+  size_t over = 0;
+  for (size_t l = 0; l < frame.visibility.size(); ++l) {
+    const std::string channel = visibility_channel(l);
+    const auto it = std::find(reference.channel_names.begin(), reference.channel_names.end(), channel);
+    if (it == reference.channel_names.end()) throw InputError(reference_name + ": no channel " + channel);
+    const std::vector<float>& truth = reference.channels[size_t(it - reference.channel_names.begin())];
+    for (size_t p = 0; p < truth.size(); ++p) {
+      if (std::isnan(frame.positions[4 * p]) || !within_range(frame, p, lights[l])) continue;
+      const double error = std::abs(double(frame.visibility[l][p]) - truth[p]);
+      squared += error * error;
+      metrics.max = std::max(metrics.max, error);
+      over += error > 0.05;
+      ++metrics.pixels;
+    }
+  }
+  if (metrics.pixels > 0) {
+    metrics.rms = std::sqrt(squared / double(metrics.pixels));
+    metrics.share_over_0_05 = double(over) / double(metrics.pixels);
+  }
+  return metrics;
+}
+
+std::vector<std::uint8_t> difference_image(const FrameResult& frame, const FloatImage& reference) {
+  const size_t pixels = size_t(frame.width) * size_t(frame.height);
+  std::vector<std::uint8_t> rgb(3 * pixels, 96);
+  const auto it = std::find(reference.channel_names.begin(), reference.channel_names.end(), "V0");
+  if (it == reference.channel_names.end() || frame.visibility.empty()) return rgb;
+  const std::vector<float>& truth = reference.channels[size_t(it - reference.channel_names.begin())];
+  for (size_t p = 0; p < pixels && p < truth.size(); ++p) {
+    if (std::isnan(frame.positions[4 * p])) continue;
+    const double d = std::clamp((double(frame.visibility[0][p]) - truth[p]) / 0.25, -1.0, 1.0);
+    const auto strong = std::uint8_t(std::lround(255 * std::abs(d)));
+    const auto weak = std::uint8_t(std::lround(255 * (1 - std::abs(d)) * 0.2));
+    rgb[3 * p] = d > 0 ? strong : weak;
+    rgb[3 * p + 1] = weak;
+    rgb[3 * p + 2] = d < 0 ? strong : weak;
+  }
+  return rgb;
+}
+
+Spread spread_of(std::vector<double> values) {
+  if (values.empty()) return {};
+  std::sort(values.begin(), values.end());
+  return {values[values.size() / 2], values.front(), values.back()};
+}
+
+}  // namespace wedge::viewer

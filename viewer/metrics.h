@@ -1,0 +1,41 @@
+// Error metrics of a frame against a reference visibility dump (pbrt's imgtool in spirit):
+// RMS and max absolute error over the surface pixels, the share of pixels off by more
+// than 0.05, and a false-colour difference image.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "formats/image_files.h"
+#include "viewer/render.h"
+
+namespace wedge::viewer {
+
+/// "V0", "V1", ...: the dump channel of light `light` (LUT-CONVENTIONS section 8).
+std::string visibility_channel(size_t light);
+
+/// Errors over all lights and all pixels that show a surface.
+struct ErrorMetrics {
+  double rms = 0, max = 0, share_over_0_05 = 0;
+  size_t pixels = 0;
+};
+
+/// Compares `frame` with the V channels of `reference` (same size and light count), over
+/// the pixels that show a surface within each light's range. Throws InputError naming
+/// `reference_name` when they do not match.
+ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& reference, const std::vector<AssetLight>& lights,
+                                const std::string& reference_name);
+
+/// Signed difference frame - reference of light 0 as RGB: blue where the frame is too
+/// dark, red where too bright, white-ish at 0.25 and beyond; grey for the background.
+std::vector<std::uint8_t> difference_image(const FrameResult& frame, const FloatImage& reference);
+
+/// The median, minimum and maximum of `values` (all 0 for none).
+struct Spread {
+  double median = 0, min = 0, max = 0;
+};
+Spread spread_of(std::vector<double> values);
+
+}  // namespace wedge::viewer

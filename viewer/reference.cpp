@@ -1,0 +1,127 @@
+#include "viewer/reference.h"
+
+#include <embree3/rtcore.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <glm/glm.hpp>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace wedge::viewer {
+
+namespace {
+
+void add_triangles(RTCDevice device, RTCScene scene, const std::vector<std::array<float, 3>>& positions,
+                   const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  if (triangles.empty()) return;
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size()));
+  for (size_t i = 0; i < positions.size(); ++i)
+    for (int a = 0; a < 3; ++a) vertices[3 * i + size_t(a)] = positions[i][size_t(a)];
+  auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), triangles.size()));
+  for (size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) indices[3 * t + size_t(k)] = triangles[t][size_t(k)];
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene, geometry);
+  rtcReleaseGeometry(geometry);
+}
+
+// A 32-bit hash (PCG output permutation) for deterministic jitter.
+std::uint32_t hash(std::uint32_t x) {
+  x = x * 747796405u + 2891336453u;
+  x = ((x >> ((x >> 28u) + 4u)) ^ x) * 277803737u;
+  return (x >> 22u) ^ x;
+}
+
+double unit_double(std::uint32_t bits) { return double(bits >> 8) * (1.0 / 16777216.0); }
+
+}  // namespace
+
+Reference::Reference(const ShadowAsset& asset) {
+  RTCDevice device = rtcNewDevice(nullptr);
+  if (device == nullptr) throw std::runtime_error("Embree: could not create a device");
+  RTCScene scene = rtcNewScene(device);
+  Aabb bounds;
+  for (const AssetMesh& mesh : asset.meshes) {
+    add_triangles(device, scene, mesh.positions, mesh.triangles);
+    bounds.add(mesh.bounds);
+  }
+  for (const AssetReceiver& receiver : asset.receivers) {
+    add_triangles(device, scene, receiver.positions, receiver.triangles);
+    for (const auto& p : receiver.positions) bounds.add(std::array<double, 3>{p[0], p[1], p[2]});
+  }
+  rtcCommitScene(scene);
+  device_ = device;
+  scene_ = scene;
+  // Rays leave surfaces a little above them: float positions are good to about 1e-7
+  // relative, so 1e-5 of the scene's size clears them without skipping real occluders.
+  if (!bounds.empty()) {
+    const glm::dvec3 extent(bounds.max[0] - bounds.min[0], bounds.max[1] - bounds.min[1], bounds.max[2] - bounds.min[2]);
+    epsilon_ = std::max(1e-6, 1e-5 * glm::length(extent));
+  }
+}
+
+Reference::~Reference() {
+  rtcReleaseScene(static_cast<RTCScene>(scene_));
+  rtcReleaseDevice(static_cast<RTCDevice>(device_));
+}
+
+ReferenceResult Reference::visibility(const std::vector<float>& positions, const AssetLight& light, int samples) const {
+  const size_t pixels = positions.size() / 4;
+  ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
+  const int rows = std::max(1, int(std::floor(std::sqrt(double(samples)))));
+  const int columns = (samples + rows - 1) / rows;
+  const glm::dvec3 center(light.position[0], light.position[1], light.position[2]);
+  auto* scene = static_cast<RTCScene>(scene_);
+  tbb::parallel_for(size_t{0}, pixels, [&](size_t pixel) {
+    const glm::dvec3 p(positions[4 * pixel], positions[4 * pixel + 1], positions[4 * pixel + 2]);
+    if (std::isnan(p.x)) return;
+    const glm::dvec3 to_light = center - p;
+    const double distance = glm::length(to_light);
+    if (distance <= light.radius) return;  // inside the light: fully lit
+    const glm::dvec3 axis = to_light / distance;
+    const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 tangent = glm::normalize(glm::cross(axis, helper)), bitangent = glm::cross(axis, tangent);
+    const double sin_max = light.radius / distance;
+    const double cos_max = std::sqrt(std::max(0.0, 1 - sin_max * sin_max));
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    int visible = 0;
+    for (int s = 0; s < samples; ++s) {
+      const std::uint32_t seed = hash(std::uint32_t(pixel) * 9781u + std::uint32_t(s) * 6271u + 1u);
+      const double u = (double(s % columns) + unit_double(seed)) / columns;
+      const double v = (double(s / columns) + unit_double(hash(seed))) / rows;
+      // Uniform in solid angle: cos theta uniform in [cos_max, 1].
+      const double cos_theta = samples == 1 ? 1.0 : 1.0 - u * (1.0 - cos_max);
+      const double sin_theta = std::sqrt(std::max(0.0, 1 - cos_theta * cos_theta));
+      const double phi = 2 * std::numbers::pi * v;
+      const glm::dvec3 direction = cos_theta * axis + sin_theta * (std::cos(phi) * tangent + std::sin(phi) * bitangent);
+      // Up to where the direction meets the light's sphere (nearest root).
+      const double b = glm::dot(direction, to_light);
+      const double disc = std::max(0.0, b * b - (distance * distance - light.radius * light.radius));
+      const double reach = b - std::sqrt(disc);
+      RTCRay ray{};
+      ray.org_x = float(p.x);
+      ray.org_y = float(p.y);
+      ray.org_z = float(p.z);
+      ray.dir_x = float(direction.x);
+      ray.dir_y = float(direction.y);
+      ray.dir_z = float(direction.z);
+      ray.tnear = float(epsilon_);
+      ray.tfar = float(std::max(epsilon_, reach));
+      ray.mask = 0xffffffffu;
+      rtcOccluded1(scene, &context, &ray);
+      visible += ray.tfar >= 0;  // Embree sets tfar to -inf on a hit
+    }
+    const double fraction = double(visible) / samples;
+    result.visibility[pixel] = float(fraction);
+    result.standard_error[pixel] = float(std::sqrt(fraction * (1 - fraction) / samples));
+  });
+  return result;
+}
+
+}  // namespace wedge::viewer

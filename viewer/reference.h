@@ -1,0 +1,39 @@
+// The ray-traced reference (Embree 3): each pixel's visible fraction of a sphere light,
+// from the world position the geometry pass stored there, by uniform cone sampling of the
+// light's solid angle with stratified jittered samples; with its standard error.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "formats/shadow_asset.h"
+
+namespace wedge::viewer {
+
+/// Visible fraction and its binomial standard error sqrt(v (1 - v) / N), per pixel.
+struct ReferenceResult {
+  std::vector<float> visibility;
+  std::vector<float> standard_error;
+};
+
+/// Ray-traces every caster and receiver of `asset`.
+class Reference {
+ public:
+  explicit Reference(const ShadowAsset& asset);
+  ~Reference();
+  Reference(const Reference&) = delete;
+  Reference& operator=(const Reference&) = delete;
+
+  /// `positions` holds xyzw per pixel (NaN for background, which gets visibility 1).
+  /// Samples per pixel: `samples`, stratified over a near-square grid of the cone's
+  /// (cos theta, phi) domain and jittered by a hash of pixel and sample, so results are
+  /// the same on every run and thread count.
+  ReferenceResult visibility(const std::vector<float>& positions, const AssetLight& light, int samples) const;
+
+ private:
+  void* device_ = nullptr;
+  void* scene_ = nullptr;
+  double epsilon_ = 1e-4;
+};
+
+}  // namespace wedge::viewer

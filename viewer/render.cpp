@@ -1,0 +1,74 @@
+#include "viewer/render.h"
+
+#include <chrono>
+
+#include "viewer/reference.h"
+
+namespace wedge::viewer {
+
+namespace {
+
+// Renders every light once; reads each light's buffer back when `out` is given.
+void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScene& scene, const glm::mat4& view_projection,
+                   FrameTargets& frame, FrameResult* out, MethodCounters& counters) {
+  frame.geometry_pass(scene, view_projection);
+  for (const AssetLight& light : asset.lights) {
+    method.render_light(asset, scene, light, view_projection, frame, counters);
+    if (out) out->visibility.push_back(frame.read_intensity());
+  }
+}
+
+}  // namespace
+
+FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene, const RenderOptions& options) {
+  FrameResult result;
+  result.width = options.width;
+  result.height = options.height;
+  FrameTargets frame(options.width, options.height);
+  const glm::mat4 view_projection = options.camera.view_projection(double(options.width) / options.height);
+  if (options.method == "reference") {
+    frame.geometry_pass(scene, view_projection);
+    result.positions = frame.read_positions();
+    result.normals = frame.read_normals();
+    const Reference tracer(asset);
+    for (int f = 0; f < std::max(1, options.frames); ++f) {
+      const auto start = std::chrono::steady_clock::now();
+      result.visibility.clear();
+      result.standard_error.clear();
+      for (const AssetLight& light : asset.lights) {
+        ReferenceResult traced = tracer.visibility(result.positions, light, options.samples);
+        result.visibility.push_back(std::move(traced.visibility));
+        result.standard_error.push_back(std::move(traced.standard_error));
+      }
+      result.frame_milliseconds.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    return result;
+  }
+  const std::unique_ptr<ShadowMethod> method = make_shadow_method(options.method);
+  GLuint timer = 0;
+  glCreateQueries(GL_TIME_ELAPSED, 1, &timer);
+  for (int f = 0; f < std::max(1, options.frames); ++f) {
+    MethodCounters counters;
+    const auto start = std::chrono::steady_clock::now();
+    glBeginQuery(GL_TIME_ELAPSED, timer);
+    render_lights(*method, asset, scene, view_projection, frame, nullptr, counters);
+    glEndQuery(GL_TIME_ELAPSED);
+    glFinish();
+    const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    GLuint64 nanoseconds = 0;
+    glGetQueryObjectui64v(timer, GL_QUERY_RESULT, &nanoseconds);
+    // GPU time from the timer query where the driver gives a plausible one (it cannot
+    // exceed the wall time to glFinish); llvmpipe sometimes does not, and it renders on
+    // the CPU anyway, so the wall time is its GPU time.
+    const double gpu = double(nanoseconds) * 1e-6;
+    result.frame_milliseconds.push_back(gpu > 0 && gpu <= wall ? gpu : wall);
+  }
+  glDeleteQueries(1, &timer);
+  render_lights(*method, asset, scene, view_projection, frame, &result, result.counters);
+  result.positions = frame.read_positions();
+  result.normals = frame.read_normals();
+  return result;
+}
+
+}  // namespace wedge::viewer

@@ -1,0 +1,96 @@
+#include "viewer/scene_gpu.h"
+
+#include <array>
+#include <cmath>
+
+#include "meshprep/shadow_bounds.h"
+
+namespace wedge::viewer {
+
+namespace {
+
+using Float3 = std::array<float, 3>;
+
+GLuint make_vertex_array(const Buffer& positions, const Buffer& normals) {
+  GLuint vao = 0;
+  glCreateVertexArrays(1, &vao);
+  glVertexArrayVertexBuffer(vao, 0, positions.id(), 0, sizeof(Float3));
+  glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(vao, 0, 0);
+  glEnableVertexArrayAttrib(vao, 0);
+  glVertexArrayVertexBuffer(vao, 1, normals.id(), 0, sizeof(Float3));
+  glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexArrayAttribBinding(vao, 1, 1);
+  glEnableVertexArrayAttrib(vao, 1);
+  return vao;
+}
+
+void append_flat(const std::vector<Float3>& positions, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                 std::vector<Float3>& out_positions, std::vector<Float3>& out_normals) {
+  for (const auto& t : triangles) {
+    const Float3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]];
+    const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    Float3 n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (length > 0) n = {n[0] / length, n[1] / length, n[2] / length};
+    for (const Float3* p : {&a, &b, &c}) {
+      out_positions.push_back(*p);
+      out_normals.push_back(n);
+    }
+  }
+}
+
+}  // namespace
+
+GpuMesh::GpuMesh(GpuMesh&& other) noexcept
+    : vertex_array(other.vertex_array),
+      positions(std::move(other.positions)),
+      normals(std::move(other.normals)),
+      indices(std::move(other.indices)),
+      count(other.count),
+      indexed(other.indexed) {
+  other.vertex_array = 0;
+}
+
+GpuMesh::~GpuMesh() {
+  if (vertex_array != 0) glDeleteVertexArrays(1, &vertex_array);
+}
+
+void GpuMesh::draw() const {
+  glBindVertexArray(vertex_array);
+  if (indexed) glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+  else glDrawArrays(GL_TRIANGLES, 0, count);
+}
+
+double GpuScene::extrusion_length(const AssetLight& light) const {
+  return meshprep::effective_range(bounds, light.position, 0);
+}
+
+GpuScene upload_scene(const ShadowAsset& asset) {
+  GpuScene scene;
+  for (const AssetMesh& mesh : asset.meshes) scene.bounds.add(mesh.bounds);
+  for (const AssetReceiver& receiver : asset.receivers)
+    for (const auto& p : receiver.positions) scene.bounds.add(std::array<double, 3>{p[0], p[1], p[2]});
+  std::vector<Float3> positions, normals;
+  for (const AssetMesh& mesh : asset.meshes) append_flat(mesh.positions, mesh.triangles, positions, normals);
+  for (const AssetReceiver& receiver : asset.receivers) append_flat(receiver.positions, receiver.triangles, positions, normals);
+  scene.geometry.positions = Buffer(positions);
+  scene.geometry.normals = Buffer(normals);
+  scene.geometry.vertex_array = make_vertex_array(scene.geometry.positions, scene.geometry.normals);
+  scene.geometry.count = static_cast<GLsizei>(positions.size());
+  for (const AssetMesh& mesh : asset.meshes) {
+    GpuMesh shadow;
+    shadow.positions = Buffer(mesh.shadow.positions);
+    shadow.normals = Buffer(mesh.shadow.face_normals);
+    shadow.indices = Buffer(mesh.shadow.indices);
+    shadow.vertex_array = make_vertex_array(shadow.positions, shadow.normals);
+    glVertexArrayElementBuffer(shadow.vertex_array, shadow.indices.id());
+    shadow.count = static_cast<GLsizei>(mesh.shadow.indices.size());
+    shadow.indexed = true;
+    scene.shadow_triangles += mesh.shadow.indices.size() / 3;
+    scene.shadow_meshes.push_back(std::move(shadow));
+  }
+  return scene;
+}
+
+}  // namespace wedge::viewer

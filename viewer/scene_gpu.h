@@ -1,0 +1,44 @@
+// The asset on the GPU: flat-shaded render geometry of every caster and receiver, and
+// each caster's degenerate-quad shadow mesh (thesis 3.3.3) with its face normals.
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <vector>
+
+#include "formats/shadow_asset.h"
+#include "viewer/gl/program.h"
+
+namespace wedge::viewer {
+
+/// A vertex array with its buffers, drawn with glDrawArrays or glDrawElements.
+struct GpuMesh {
+  GLuint vertex_array = 0;
+  Buffer positions, normals, indices;
+  GLsizei count = 0;     ///< vertices (arrays) or indices (elements)
+  bool indexed = false;
+  GpuMesh() = default;
+  GpuMesh(GpuMesh&& other) noexcept;
+  GpuMesh& operator=(GpuMesh&&) = delete;
+  ~GpuMesh();
+  /// Issues one draw call.
+  void draw() const;
+};
+
+/// Everything the methods draw.
+struct GpuScene {
+  GpuMesh geometry;                 ///< all triangles, unindexed, with face normals
+  std::vector<GpuMesh> shadow_meshes;  ///< one per asset mesh, indexed
+  size_t shadow_triangles = 0;
+  Aabb bounds;  ///< of every caster and receiver
+
+  /// How far shadow volumes are extruded from `light`: past everything in the scene, so
+  /// the light-intensity buffer holds the geometric visible fraction everywhere. (A
+  /// light's range only decides where it shines; the metrics skip pixels out of range.)
+  double extrusion_length(const AssetLight& light) const;
+};
+
+/// Uploads `asset`. Needs a current GL context.
+GpuScene upload_scene(const ShadowAsset& asset);
+
+}  // namespace wedge::viewer

@@ -1,0 +1,38 @@
+// The one interface every GPU shadow method implements (ARCHITECTURE.md, after RenderPark's
+// plug-ins): given the frame's depth buffer, fill the light-intensity buffer with each
+// pixel's visible fraction of one light.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+
+#include "formats/shadow_asset.h"
+#include "viewer/frame_targets.h"
+#include "viewer/scene_gpu.h"
+
+namespace wedge::viewer {
+
+/// What a method did for one frame, for the report.
+struct MethodCounters {
+  size_t draw_calls = 0;
+  size_t shadow_volume_triangles = 0;
+};
+
+/// A GPU shadow method.
+class ShadowMethod {
+ public:
+  virtual ~ShadowMethod() = default;
+  /// The `--method` name.
+  virtual std::string name() const = 0;
+  /// Writes light `light`'s visible fraction (0..1) into the intensity buffer of `frame`,
+  /// whose depth holds the scene as seen through `view_projection`.
+  virtual void render_light(const ShadowAsset& asset, const GpuScene& scene, const AssetLight& light,
+                            const glm::mat4& view_projection, FrameTargets& frame, MethodCounters& counters) = 0;
+};
+
+/// The method called `name` ("hard"). Throws UsageError for an unknown name.
+std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name);
+
+}  // namespace wedge::viewer
