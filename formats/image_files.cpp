@@ -25,13 +25,16 @@ void write_float_exr(const std::filesystem::path& file, const FloatImage& image)
     try {
       Imf::Header header(image.width, image.height);
       header.compression() = Imf::ZIP_COMPRESSION;
-      for (const auto& [key, value] : image.attributes) header.insert(key, Imf::StringAttribute(value));
+      for (const auto& [key, value] : image.attributes)
+        header.insert(key, Imf::StringAttribute(value));
       Imf::FrameBuffer frame;
       for (size_t c = 0; c < image.channel_names.size(); ++c) {
         header.channels().insert(image.channel_names[c], Imf::Channel(Imf::FLOAT));
-        frame.insert(image.channel_names[c],
-                     Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(image.channels[c].data())),
-                                sizeof(float), sizeof(float) * static_cast<size_t>(image.width)));
+        frame.insert(
+            image.channel_names[c],
+            Imf::Slice(Imf::FLOAT,
+                       reinterpret_cast<char*>(const_cast<float*>(image.channels[c].data())),
+                       sizeof(float), sizeof(float) * static_cast<size_t>(image.width)));
       }
       Imf::OutputFile out(temporary.c_str(), header);
       out.setFrameBuffer(frame);
@@ -54,10 +57,12 @@ FloatImage read_float_exr(const std::filesystem::path& file) {
     image.height = window.max.y - window.min.y + 1;
     const size_t pixels = size_t(image.width) * size_t(image.height);
     if (image.width <= 0 || image.height <= 0 || pixels > kMaxImagePixels)
-      throw InputError(name + ": image size " + std::to_string(image.width) + " x " + std::to_string(image.height) + " out of range");
+      throw InputError(name + ": image size " + std::to_string(image.width) + " x " +
+                       std::to_string(image.height) + " out of range");
     if (!in.isComplete()) throw InputError(name + ": truncated EXR");
     for (auto it = header.begin(); it != header.end(); ++it) {
-      if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) image.attributes[it.name()] = text->value();
+      if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+        image.attributes[it.name()] = text->value();
     }
     Imf::FrameBuffer frame;
     for (auto c = header.channels().begin(); c != header.channels().end(); ++c) {
@@ -66,8 +71,10 @@ FloatImage read_float_exr(const std::filesystem::path& file) {
     }
     for (size_t c = 0; c < image.channels.size(); ++c) {
       char* base = reinterpret_cast<char*>(image.channels[c].data()) -
-                   (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * image.width) * ptrdiff_t(sizeof(float));
-      frame.insert(image.channel_names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * size_t(image.width)));
+                   (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * image.width) *
+                       ptrdiff_t(sizeof(float));
+      frame.insert(image.channel_names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float),
+                                                      sizeof(float) * size_t(image.width)));
     }
     in.setFrameBuffer(frame);
     in.readPixels(window.min.y, window.max.y);
@@ -79,7 +86,8 @@ FloatImage read_float_exr(const std::filesystem::path& file) {
   }
 }
 
-void write_rgb_png(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb) {
+void write_rgb_png(const std::filesystem::path& file, int width, int height,
+                   const std::vector<std::uint8_t>& rgb) {
   write_atomically(file, [&](const std::filesystem::path& temporary) {
     png_image image{};
     image.version = PNG_IMAGE_VERSION;

@@ -26,6 +26,7 @@ void write_float_exr(const std::filesystem::path& file, const FloatImage& image)
 FloatImage read_float_exr(const std::filesystem::path& file);
 
 /// Writes 8-bit RGB pixels (3 bytes per pixel, top row first) as PNG.
-void write_rgb_png(const std::filesystem::path& file, int width, int height, const std::vector<std::uint8_t>& rgb);
+void write_rgb_png(const std::filesystem::path& file, int width, int height,
+                   const std::vector<std::uint8_t>& rgb);
 
 }  // namespace wedge

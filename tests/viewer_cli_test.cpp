@@ -15,22 +15,30 @@ const testing::CliRunner kWedgeview(WEDGE_WEDGEVIEW_PATH, "wedge_viewer_cli");
 
 TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
   std::string output;
-  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o assets", &output), 0) << output;
-  ASSERT_EQ(kWedgeview.run("--headless assets/courtyard.glb --method reference --samples 1 --size 160x120 "
-                           "--dump-visibility ref.exr --dump-position pos.exr",
-                           &output),
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o assets", &output), 0)
+      << output;
+  ASSERT_EQ(kWedgeview.run(
+                "--headless assets/courtyard.glb --method reference --samples 1 --size 160x120 "
+                "--dump-visibility ref.exr --dump-position pos.exr",
+                &output),
             0)
       << output;
-  ASSERT_EQ(kWedgeview.run("--headless assets/courtyard.glb --method hard --size 160x120 --frames 3 --screenshot hard.png "
-                           "--dump-visibility hard.exr --compare-to ref.exr --difference diff.png --json hard.json",
-                           &output),
-            0)
+  ASSERT_EQ(
+      kWedgeview.run(
+          "--headless assets/courtyard.glb --method hard --size 160x120 --frames 3 --screenshot "
+          "hard.png "
+          "--dump-visibility hard.exr --compare-to ref.exr --difference diff.png --json hard.json",
+          &output),
+      0)
       << output;
   const auto report = testing::read_json(kWedgeview.folder() / "hard.json");
   EXPECT_EQ(report["method"], "hard");
   EXPECT_EQ(report["frames"], 3);
   EXPECT_EQ(report["lights"], 2);
-  EXPECT_EQ(report["drawCalls"], 2 * (4 + 1));  // per light: one volume per caster, one lit pass
+  // Per light one volume per caster kept, plus one lit pass; the lamp (range 6 m) does not
+  // reach crate_far, so culling drops that volume (thesis 5.4).
+  EXPECT_EQ(report["drawCalls"], (4 + 1) + (3 + 1));
+  EXPECT_EQ(report["culling"]["castersOutOfRange"], 1);
   EXPECT_GT(report["frameMilliseconds"]["median"].get<double>(), 0);
   // Against the one-ray reference (the light's centre), hard shadows differ only on edges.
   EXPECT_LT(report["compare"]["shareOver0.05"].get<double>(), 0.02);
@@ -47,7 +55,9 @@ TEST(WedgeviewCli, RefusesBadInputAndUsage) {
   std::ofstream(kWedgeview.folder() / "bad.glb") << "not a glb at all, just text";
   EXPECT_EQ(kWedgeview.run("--headless bad.glb", &output), 2);
   EXPECT_NE(output.find("bad.glb"), std::string::npos) << output;
-  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o assets2", &output), 0) << output;
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o assets2", &output),
+            0)
+      << output;
   EXPECT_EQ(kWedgeview.run("--headless assets2/courtyard.glb --size 0x5", &output), 1);
   EXPECT_EQ(kWedgeview.run("--headless assets2/courtyard.glb --method wedge-nothing", &output), 1);
   EXPECT_NE(output.find("wedge-nothing"), std::string::npos) << output;

@@ -7,8 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "formats/image_files.h"
-#include "meshprep/caster.h"
 #include "mesh_fixtures.h"
+#include "meshprep/caster.h"
+#include "viewer/culling.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/context.h"
 #include "viewer/metrics.h"
@@ -21,15 +22,18 @@ namespace {
 ShadowAsset box_over_ground(const std::array<double, 3>& light, double radius) {
   ShadowAsset asset;
   meshprep::CasterReport report;
-  asset.meshes.push_back(meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
-  asset.receivers.push_back({"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
+  asset.meshes.push_back(
+      meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
+  asset.receivers.push_back(
+      {"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
   asset.lights.push_back({"light", light, radius, 0, 40});
   asset.tree.bounds = asset.meshes[0].bounds;
   return asset;
 }
 
 // Whether the segment from `p` to the light crosses the box [lo, hi] (slab test).
-bool box_blocks(const glm::dvec3& p, const glm::dvec3& light, const glm::dvec3& lo, const glm::dvec3& hi) {
+bool box_blocks(const glm::dvec3& p, const glm::dvec3& light, const glm::dvec3& lo,
+                const glm::dvec3& hi) {
   double enter = 1e-9, leave = 1 - 1e-9;
   const glm::dvec3 d = light - p;
   for (int a = 0; a < 3; ++a) {
@@ -58,7 +62,8 @@ HeadlessContext* HeadlessGl::context_ = nullptr;
 double mismatch_against_box(const FrameResult& frame, const glm::dvec3& light) {
   size_t surface = 0, wrong = 0;
   for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
-    const glm::dvec3 x(frame.positions[4 * p], frame.positions[4 * p + 1], frame.positions[4 * p + 2]);
+    const glm::dvec3 x(frame.positions[4 * p], frame.positions[4 * p + 1],
+                       frame.positions[4 * p + 2]);
     if (std::isnan(x.x)) continue;
     ++surface;
     const bool blocked = box_blocks(x, light, {-1, 1, -1}, {1, 2, 1});
@@ -132,15 +137,60 @@ TEST_F(HeadlessGl, HardShadowsAgreeWithTheEmbreeReferenceOnAPointLikeLight) {
   for (int y = 1; y + 1 < hard.height; ++y) {
     for (int x = 1; x + 1 < hard.width; ++x) {
       const size_t p = size_t(y * hard.width + x);
-      if (std::isnan(hard.positions[4 * p]) || std::abs(hard.visibility[0][p] - truth[p]) <= 0.05f) continue;
+      if (std::isnan(hard.positions[4 * p]) || std::abs(hard.visibility[0][p] - truth[p]) <= 0.05f)
+        continue;
       bool edge = false;
       for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) edge |= truth[size_t((y + dy) * hard.width + x + dx)] != truth[p];
+        for (int dx = -1; dx <= 1; ++dx)
+          edge |= truth[size_t((y + dy) * hard.width + x + dx)] != truth[p];
       inner += !edge;
     }
   }
   EXPECT_EQ(inner, 0u) << "pixels away from any shadow edge disagree";
   for (float e : reference.standard_error[0]) EXPECT_LE(e, 0.5f);
+}
+
+TEST(Culling, FrustumPlanesHoldWhatTheCameraSees) {
+  Camera camera;
+  camera.eye = {0, 0, 5};
+  camera.target = {0, 0, 0};
+  const meshprep::Frustum frustum = frustum_planes(camera.view_projection(1.0));
+  EXPECT_EQ(frustum.size(), 5u);  // the infinite projection has no far plane
+  auto inside = [&](glm::dvec3 p) {
+    for (const auto& plane : frustum)
+      if (plane.normal[0] * p.x + plane.normal[1] * p.y + plane.normal[2] * p.z + plane.d < 0)
+        return false;
+    return true;
+  };
+  EXPECT_TRUE(inside({0, 0, 0}));
+  EXPECT_TRUE(inside({0, 0, -1e6}));  // however far
+  EXPECT_FALSE(inside({0, 0, 6}));    // behind the eye
+  EXPECT_FALSE(inside({10, 0, 0}));   // beside the 50 degree cone at distance 5
+}
+
+// Culling (thesis 5.4) drops what cannot matter and changes no visible pixel.
+TEST_F(HeadlessGl, CullingDropsVolumesOutOfViewAndKeepsThePicture) {
+  ShadowAsset asset = box_over_ground({0, 6, 0}, 0.01);
+  meshprep::CasterReport report;
+  // A second box far behind the camera, its shadow thrown further away still.
+  asset.meshes.push_back(
+      meshprep::prepare_caster("behind", testing::box_mesh({-1, 1, 30}, {1, 2, 32}), {}, report));
+  asset.tree.bounds.add(asset.meshes[1].bounds);
+  // A small lamp far to the side, out of view with its whole sphere of influence.
+  asset.lights.push_back({"lamp", {-60, 2, 0}, 0.1, 3, 3});
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 96;
+  options.height = 72;
+  options.camera.eye = {0, 7, 12};
+  options.camera.target = {0, 0, 0};
+  const FrameResult culled = render_frame(asset, scene, options);
+  options.culling = false;
+  const FrameResult full = render_frame(asset, scene, options);
+  EXPECT_EQ(culled.counters.lights_culled, 1u);
+  EXPECT_EQ(culled.counters.volumes_outside_view, 1u);  // the box behind the camera
+  EXPECT_LT(culled.counters.shadow_volume_triangles, full.counters.shadow_volume_triangles);
+  EXPECT_EQ(culled.visibility[0], full.visibility[0]);  // the sun's picture is unchanged
 }
 
 TEST_F(HeadlessGl, DumpsFollowTheContract) {
@@ -151,7 +201,8 @@ TEST_F(HeadlessGl, DumpsFollowTheContract) {
   options.height = 48;
   options.camera.eye = {5, 6, 8};
   const FrameResult frame = render_frame(asset, scene, options);
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("wedge_view_" + std::to_string(::getpid()));
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("wedge_view_" + std::to_string(::getpid()));
   write_visibility_dump(folder / "vis.exr", frame, asset, "hard", "box.glb");
   write_position_dump(folder / "pos.exr", frame, asset, "hard", "box.glb");
   write_screenshot(folder / "shot.png", frame, asset);
@@ -167,7 +218,8 @@ TEST_F(HeadlessGl, DumpsFollowTheContract) {
   EXPECT_EQ(lights[0]["center"], nlohmann::json::array({1, 6, 1}));
   EXPECT_EQ(lights[0]["radius"], 0.25);
   // Background pixels (the sky in the top row) hold NaN; the ground at the bottom does not.
-  EXPECT_TRUE(std::isnan(pos.channels[0][0]) && std::isnan(pos.channels[1][0]) && std::isnan(pos.channels[2][0]));
+  EXPECT_TRUE(std::isnan(pos.channels[0][0]) && std::isnan(pos.channels[1][0]) &&
+              std::isnan(pos.channels[2][0]));
   const size_t bottom = size_t(63 / 2 + 47 * 64);
   EXPECT_FALSE(std::isnan(pos.channels[1][bottom]));
   EXPECT_NEAR(pos.channels[1][bottom], 0, 1e-4);  // on the ground plane y = 0

@@ -2,6 +2,7 @@
 # behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
 add_library(wedge_viewer STATIC
   camera.cpp
+  culling.cpp
   frame_files.cpp
   frame_targets.cpp
   gl/context.cpp

@@ -10,21 +10,24 @@ namespace wedge::viewer {
 
 namespace {
 
-FloatImage dump_header(const FrameResult& frame, const ShadowAsset& asset, const std::string& method,
-                       const std::string& scene_name) {
+FloatImage dump_header(const FrameResult& frame, const ShadowAsset& asset,
+                       const std::string& method, const std::string& scene_name) {
   FloatImage image;
   image.width = frame.width;
   image.height = frame.height;
   nlohmann::json lights = nlohmann::json::array();
-  for (const AssetLight& light : asset.lights) lights.push_back({{"center", light.position}, {"radius", light.radius}});
-  image.attributes = {{"wedge.method", method}, {"wedge.scene", scene_name}, {"wedge.lights", lights.dump()}};
+  for (const AssetLight& light : asset.lights)
+    lights.push_back({{"center", light.position}, {"radius", light.radius}});
+  image.attributes = {
+      {"wedge.method", method}, {"wedge.scene", scene_name}, {"wedge.lights", lights.dump()}};
   return image;
 }
 
 }  // namespace
 
-void write_visibility_dump(const std::filesystem::path& file, const FrameResult& frame, const ShadowAsset& asset,
-                           const std::string& method, const std::string& scene_name) {
+void write_visibility_dump(const std::filesystem::path& file, const FrameResult& frame,
+                           const ShadowAsset& asset, const std::string& method,
+                           const std::string& scene_name) {
   FloatImage image = dump_header(frame, asset, method, scene_name);
   for (size_t l = 0; l < frame.visibility.size(); ++l) {
     image.channel_names.push_back(visibility_channel(l));
@@ -33,8 +36,9 @@ void write_visibility_dump(const std::filesystem::path& file, const FrameResult&
   write_float_exr(file, image);
 }
 
-void write_position_dump(const std::filesystem::path& file, const FrameResult& frame, const ShadowAsset& asset,
-                         const std::string& method, const std::string& scene_name) {
+void write_position_dump(const std::filesystem::path& file, const FrameResult& frame,
+                         const ShadowAsset& asset, const std::string& method,
+                         const std::string& scene_name) {
   FloatImage image = dump_header(frame, asset, method, scene_name);
   const size_t pixels = size_t(frame.width) * size_t(frame.height);
   for (size_t a = 0; a < 3; ++a) {
@@ -46,7 +50,8 @@ void write_position_dump(const std::filesystem::path& file, const FrameResult& f
   write_float_exr(file, image);
 }
 
-void write_screenshot(const std::filesystem::path& file, const FrameResult& frame, const ShadowAsset& asset) {
+void write_screenshot(const std::filesystem::path& file, const FrameResult& frame,
+                      const ShadowAsset& asset) {
   const size_t pixels = size_t(frame.width) * size_t(frame.height);
   std::vector<std::uint8_t> rgb(3 * pixels);
   for (size_t p = 0; p < pixels; ++p) {
@@ -64,8 +69,10 @@ void write_screenshot(const std::filesystem::path& file, const FrameResult& fram
         length += to[a] * to[a];
       }
       length = std::sqrt(length);
-      if (asset.lights[l].range > 0 && length > asset.lights[l].range) continue;  // out of its reach
-      const double lambert = std::abs(normal[0] * to[0] + normal[1] * to[1] + normal[2] * to[2]) / std::max(length, 1e-9);
+      if (asset.lights[l].range > 0 && length > asset.lights[l].range)
+        continue;  // out of its reach
+      const double lambert = std::abs(normal[0] * to[0] + normal[1] * to[1] + normal[2] * to[2]) /
+                             std::max(length, 1e-9);
       light_sum += 0.85 * lambert * frame.visibility[l][p] / double(asset.lights.size());
     }
     const auto value = std::uint8_t(std::lround(255 * std::pow(std::min(1.0, light_sum), 1 / 2.2)));

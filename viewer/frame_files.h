@@ -11,15 +11,18 @@
 namespace wedge::viewer {
 
 /// VIS.exr: FLOAT channels V0, V1, ... with wedge.method, wedge.scene and wedge.lights.
-void write_visibility_dump(const std::filesystem::path& file, const FrameResult& frame, const ShadowAsset& asset,
-                           const std::string& method, const std::string& scene_name);
+void write_visibility_dump(const std::filesystem::path& file, const FrameResult& frame,
+                           const ShadowAsset& asset, const std::string& method,
+                           const std::string& scene_name);
 
 /// POS.exr: FLOAT channels X, Y, Z (NaN for background), with the same attributes.
-void write_position_dump(const std::filesystem::path& file, const FrameResult& frame, const ShadowAsset& asset,
-                         const std::string& method, const std::string& scene_name);
+void write_position_dump(const std::filesystem::path& file, const FrameResult& frame,
+                         const ShadowAsset& asset, const std::string& method,
+                         const std::string& scene_name);
 
 /// A shaded image: grey Lambert surfaces lit by each light within its range in proportion
 /// to its visible fraction, plus ambient; background dark blue.
-void write_screenshot(const std::filesystem::path& file, const FrameResult& frame, const ShadowAsset& asset);
+void write_screenshot(const std::filesystem::path& file, const FrameResult& frame,
+                      const ShadowAsset& asset);
 
 }  // namespace wedge::viewer

@@ -1,15 +1,13 @@
 #include "viewer/frame_targets.h"
 
-#include <glm/gtc/type_ptr.hpp>
-
 #include <array>
+#include <glm/gtc/type_ptr.hpp>
 #include <limits>
 #include <stdexcept>
 
 #include "viewer/gl/program.h"
 
 namespace wedge::viewer {
-
 
 namespace {
 
@@ -58,7 +56,8 @@ FrameTargets::FrameTargets(int width, int height)
   glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, position_, 0);
   glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT1, normal_, 0);
   glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT2, intensity_, 0);
-  glNamedFramebufferRenderbuffer(framebuffer_, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_stencil_);
+  glNamedFramebufferRenderbuffer(framebuffer_, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                                 depth_stencil_);
   if (glCheckNamedFramebufferStatus(framebuffer_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("GL: the frame's framebuffer is incomplete");
 }
@@ -88,7 +87,8 @@ void FrameTargets::geometry_pass(const GpuScene& scene, const glm::mat4& view_pr
   glDisable(GL_CULL_FACE);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   geometry_.use();
-  glUniformMatrix4fv(geometry_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniformMatrix4fv(geometry_.uniform("view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
   scene.geometry.draw();
 }
 
@@ -104,11 +104,12 @@ void FrameTargets::begin_intensity(float clear_value) {
 std::vector<float> FrameTargets::read(GLuint texture, int components) const {
   const size_t row = size_t(width_) * size_t(components);
   std::vector<float> bottom_up(row * size_t(height_));
-  glGetTextureImage(texture, 0, components == 4 ? GL_RGBA : GL_RED, GL_FLOAT, GLsizei(bottom_up.size() * sizeof(float)),
-                    bottom_up.data());
+  glGetTextureImage(texture, 0, components == 4 ? GL_RGBA : GL_RED, GL_FLOAT,
+                    GLsizei(bottom_up.size() * sizeof(float)), bottom_up.data());
   std::vector<float> top_down(bottom_up.size());
   for (int y = 0; y < height_; ++y)
-    std::copy_n(bottom_up.begin() + std::ptrdiff_t(size_t(height_ - 1 - y) * row), row, top_down.begin() + std::ptrdiff_t(size_t(y) * row));
+    std::copy_n(bottom_up.begin() + std::ptrdiff_t(size_t(height_ - 1 - y) * row), row,
+                top_down.begin() + std::ptrdiff_t(size_t(y) * row));
   return top_down;
 }
 

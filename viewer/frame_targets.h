@@ -4,8 +4,8 @@
 #pragma once
 
 #include <epoxy/gl.h>
-#include <glm/glm.hpp>
 
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "viewer/gl/program.h"

@@ -28,19 +28,24 @@ std::string visibility_channel(size_t light) {
   return name;
 }
 
-ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& reference, const std::vector<AssetLight>& lights,
+ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& reference,
+                                const std::vector<AssetLight>& lights,
                                 const std::string& reference_name) {
   if (reference.width != frame.width || reference.height != frame.height)
-    throw InputError(reference_name + ": " + std::to_string(reference.width) + " x " + std::to_string(reference.height) +
-                     ", but the frame is " + std::to_string(frame.width) + " x " + std::to_string(frame.height));
+    throw InputError(reference_name + ": " + std::to_string(reference.width) + " x " +
+                     std::to_string(reference.height) + ", but the frame is " +
+                     std::to_string(frame.width) + " x " + std::to_string(frame.height));
   ErrorMetrics metrics;
   double squared = 0;
   size_t over = 0;
   for (size_t l = 0; l < frame.visibility.size(); ++l) {
     const std::string channel = visibility_channel(l);
-    const auto it = std::find(reference.channel_names.begin(), reference.channel_names.end(), channel);
-    if (it == reference.channel_names.end()) throw InputError(reference_name + ": no channel " + channel);
-    const std::vector<float>& truth = reference.channels[size_t(it - reference.channel_names.begin())];
+    const auto it =
+        std::find(reference.channel_names.begin(), reference.channel_names.end(), channel);
+    if (it == reference.channel_names.end())
+      throw InputError(reference_name + ": no channel " + channel);
+    const std::vector<float>& truth =
+        reference.channels[size_t(it - reference.channel_names.begin())];
     for (size_t p = 0; p < truth.size(); ++p) {
       if (std::isnan(frame.positions[4 * p]) || !within_range(frame, p, lights[l])) continue;
       const double error = std::abs(double(frame.visibility[l][p]) - truth[p]);
@@ -62,7 +67,8 @@ std::vector<std::uint8_t> difference_image(const FrameResult& frame, const Float
   std::vector<std::uint8_t> rgb(3 * pixels, 96);
   const auto it = std::find(reference.channel_names.begin(), reference.channel_names.end(), "V0");
   if (it == reference.channel_names.end() || frame.visibility.empty()) return rgb;
-  const std::vector<float>& truth = reference.channels[size_t(it - reference.channel_names.begin())];
+  const std::vector<float>& truth =
+      reference.channels[size_t(it - reference.channel_names.begin())];
   for (size_t p = 0; p < pixels && p < truth.size(); ++p) {
     if (std::isnan(frame.positions[4 * p])) continue;
     const double d = std::clamp((double(frame.visibility[0][p]) - truth[p]) / 0.25, -1.0, 1.0);

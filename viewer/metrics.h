@@ -25,7 +25,8 @@ struct ErrorMetrics {
 /// Compares `frame` with the V channels of `reference` (same size and light count), over
 /// the pixels that show a surface within each light's range. Throws InputError naming
 /// `reference_name` when they do not match.
-ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& reference, const std::vector<AssetLight>& lights,
+ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& reference,
+                                const std::vector<AssetLight>& lights,
                                 const std::string& reference_name);
 
 /// Signed difference frame - reference of light 0 as RGB: blue where the frame is too

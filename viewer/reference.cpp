@@ -13,16 +13,18 @@ namespace wedge::viewer {
 
 namespace {
 
-void add_triangles(RTCDevice device, RTCScene scene, const std::vector<std::array<float, 3>>& positions,
+void add_triangles(RTCDevice device, RTCScene scene,
+                   const std::vector<std::array<float, 3>>& positions,
                    const std::vector<std::array<std::uint32_t, 3>>& triangles) {
   if (triangles.empty()) return;
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size()));
   for (size_t i = 0; i < positions.size(); ++i)
     for (int a = 0; a < 3; ++a) vertices[3 * i + size_t(a)] = positions[i][size_t(a)];
-  auto* indices = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), triangles.size()));
+  auto* indices = static_cast<std::uint32_t*>(
+      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                              3 * sizeof(std::uint32_t), triangles.size()));
   for (size_t t = 0; t < triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) indices[3 * t + size_t(k)] = triangles[t][size_t(k)];
   rtcCommitGeometry(geometry);
@@ -60,7 +62,8 @@ Reference::Reference(const ShadowAsset& asset) {
   // Rays leave surfaces a little above them: float positions are good to about 1e-7
   // relative, so 1e-5 of the scene's size clears them without skipping real occluders.
   if (!bounds.empty()) {
-    const glm::dvec3 extent(bounds.max[0] - bounds.min[0], bounds.max[1] - bounds.min[1], bounds.max[2] - bounds.min[2]);
+    const glm::dvec3 extent(bounds.max[0] - bounds.min[0], bounds.max[1] - bounds.min[1],
+                            bounds.max[2] - bounds.min[2]);
     epsilon_ = std::max(1e-6, 1e-5 * glm::length(extent));
   }
 }
@@ -70,7 +73,8 @@ Reference::~Reference() {
   rtcReleaseDevice(static_cast<RTCDevice>(device_));
 }
 
-ReferenceResult Reference::visibility(const std::vector<float>& positions, const AssetLight& light, int samples) const {
+ReferenceResult Reference::visibility(const std::vector<float>& positions, const AssetLight& light,
+                                      int samples) const {
   const size_t pixels = positions.size() / 4;
   ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
   const int rows = std::max(1, int(std::floor(std::sqrt(double(samples)))));
@@ -85,7 +89,8 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions, const
     if (distance <= light.radius) return;  // inside the light: fully lit
     const glm::dvec3 axis = to_light / distance;
     const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-    const glm::dvec3 tangent = glm::normalize(glm::cross(axis, helper)), bitangent = glm::cross(axis, tangent);
+    const glm::dvec3 tangent = glm::normalize(glm::cross(axis, helper)),
+                     bitangent = glm::cross(axis, tangent);
     const double sin_max = light.radius / distance;
     const double cos_max = std::sqrt(std::max(0.0, 1 - sin_max * sin_max));
     RTCIntersectContext context;
@@ -99,10 +104,12 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions, const
       const double cos_theta = samples == 1 ? 1.0 : 1.0 - u * (1.0 - cos_max);
       const double sin_theta = std::sqrt(std::max(0.0, 1 - cos_theta * cos_theta));
       const double phi = 2 * std::numbers::pi * v;
-      const glm::dvec3 direction = cos_theta * axis + sin_theta * (std::cos(phi) * tangent + std::sin(phi) * bitangent);
+      const glm::dvec3 direction =
+          cos_theta * axis + sin_theta * (std::cos(phi) * tangent + std::sin(phi) * bitangent);
       // Up to where the direction meets the light's sphere (nearest root).
       const double b = glm::dot(direction, to_light);
-      const double disc = std::max(0.0, b * b - (distance * distance - light.radius * light.radius));
+      const double disc =
+          std::max(0.0, b * b - (distance * distance - light.radius * light.radius));
       const double reach = b - std::sqrt(disc);
       RTCRay ray{};
       ray.org_x = float(p.x);

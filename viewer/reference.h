@@ -28,7 +28,8 @@ class Reference {
   /// Samples per pixel: `samples`, stratified over a near-square grid of the cone's
   /// (cos theta, phi) domain and jittered by a hash of pixel and sample, so results are
   /// the same on every run and thread count.
-  ReferenceResult visibility(const std::vector<float>& positions, const AssetLight& light, int samples) const;
+  ReferenceResult visibility(const std::vector<float>& positions, const AssetLight& light,
+                             int samples) const;
 
  private:
   void* device_ = nullptr;

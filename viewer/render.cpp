@@ -2,30 +2,53 @@
 
 #include <chrono>
 
+#include "viewer/culling.h"
 #include "viewer/reference.h"
 
 namespace wedge::viewer {
 
 namespace {
 
-// Renders every light once; reads each light's buffer back when `out` is given.
-void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScene& scene, const glm::mat4& view_projection,
-                   FrameTargets& frame, FrameResult* out, MethodCounters& counters) {
+// Renders every light once; reads each light's buffer back when `out` is given. A light
+// whose sphere of influence misses the view is skipped: it reaches no visible pixel, so
+// its buffer is left fully lit.
+void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScene& scene,
+                   const glm::mat4& view_projection, bool culling, FrameTargets& frame,
+                   FrameResult* out, MethodCounters& counters) {
   frame.geometry_pass(scene, view_projection);
+  const meshprep::SceneTree tree = scene_tree_of(asset);
+  const meshprep::Frustum frustum = frustum_planes(view_projection);
+  std::vector<std::uint32_t> everything(asset.meshes.size());
+  for (std::uint32_t m = 0; m < everything.size(); ++m) everything[m] = m;
   for (const AssetLight& light : asset.lights) {
-    method.render_light(asset, scene, light, view_projection, frame, counters);
+    LightCulling kept;
+    if (culling) {
+      kept = cull_for_light(asset, tree, light, scene.extrusion_length(light), frustum);
+      counters.casters_out_of_range += kept.out_of_range;
+      counters.volumes_outside_view += kept.volumes_outside_view;
+      counters.lights_culled += !kept.light_visible;
+    } else {
+      kept.casters = everything;
+    }
+    if (kept.light_visible) {
+      method.render_light(scene, light, kept.casters, view_projection, frame, counters);
+    } else {
+      frame.begin_intensity(1.0f);
+    }
     if (out) out->visibility.push_back(frame.read_intensity());
   }
 }
 
 }  // namespace
 
-FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene, const RenderOptions& options) {
+FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
+                         const RenderOptions& options) {
   FrameResult result;
   result.width = options.width;
   result.height = options.height;
   FrameTargets frame(options.width, options.height);
-  const glm::mat4 view_projection = options.camera.view_projection(double(options.width) / options.height);
+  const glm::mat4 view_projection =
+      options.camera.view_projection(double(options.width) / options.height);
   if (options.method == "reference") {
     frame.geometry_pass(scene, view_projection);
     result.positions = frame.read_positions();
@@ -41,7 +64,8 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene, const 
         result.standard_error.push_back(std::move(traced.standard_error));
       }
       result.frame_milliseconds.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count());
     }
     return result;
   }
@@ -52,10 +76,12 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene, const 
     MethodCounters counters;
     const auto start = std::chrono::steady_clock::now();
     glBeginQuery(GL_TIME_ELAPSED, timer);
-    render_lights(*method, asset, scene, view_projection, frame, nullptr, counters);
+    render_lights(*method, asset, scene, view_projection, options.culling, frame, nullptr,
+                  counters);
     glEndQuery(GL_TIME_ELAPSED);
     glFinish();
-    const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double wall =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     GLuint64 nanoseconds = 0;
     glGetQueryObjectui64v(timer, GL_QUERY_RESULT, &nanoseconds);
     // GPU time from the timer query where the driver gives a plausible one (it cannot
@@ -65,7 +91,8 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene, const 
     result.frame_milliseconds.push_back(gpu > 0 && gpu <= wall ? gpu : wall);
   }
   glDeleteQueries(1, &timer);
-  render_lights(*method, asset, scene, view_projection, frame, &result, result.counters);
+  render_lights(*method, asset, scene, view_projection, options.culling, frame, &result,
+                result.counters);
   result.positions = frame.read_positions();
   result.normals = frame.read_normals();
   return result;

@@ -15,23 +15,25 @@ namespace wedge::viewer {
 struct RenderOptions {
   std::string method = "hard";  ///< a ShadowMethod name, or "reference"
   int width = 320, height = 240;
-  int samples = 64;  ///< reference rays per pixel and light
-  int frames = 1;    ///< frames timed (the last one is read back)
+  int samples = 64;     ///< reference rays per pixel and light
+  int frames = 1;       ///< frames timed (the last one is read back)
+  bool culling = true;  ///< thesis 5.4; off draws every shadow volume of every light
   Camera camera;
 };
 
 /// A rendered frame, rows top first.
 struct FrameResult {
   int width = 0, height = 0;
-  std::vector<float> positions;                ///< xyzw per pixel; NaN where nothing is hit
-  std::vector<float> normals;                  ///< xyz0 per pixel
-  std::vector<std::vector<float>> visibility;  ///< per light, per pixel, in [0, 1]
+  std::vector<float> positions;                    ///< xyzw per pixel; NaN where nothing is hit
+  std::vector<float> normals;                      ///< xyz0 per pixel
+  std::vector<std::vector<float>> visibility;      ///< per light, per pixel, in [0, 1]
   std::vector<std::vector<float>> standard_error;  ///< per light (reference only)
-  MethodCounters counters;                     ///< of the last frame
-  std::vector<double> frame_milliseconds;      ///< GPU time (timer queries) or CPU time per frame
+  MethodCounters counters;                         ///< of the last frame
+  std::vector<double> frame_milliseconds;  ///< GPU time (timer queries) or CPU time per frame
 };
 
 /// Renders `asset` (uploaded as `scene`) with a current GL 4.5 context.
-FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene, const RenderOptions& options);
+FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
+                         const RenderOptions& options);
 
 }  // namespace wedge::viewer

@@ -25,11 +25,13 @@ GLuint make_vertex_array(const Buffer& positions, const Buffer& normals) {
   return vao;
 }
 
-void append_flat(const std::vector<Float3>& positions, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+void append_flat(const std::vector<Float3>& positions,
+                 const std::vector<std::array<std::uint32_t, 3>>& triangles,
                  std::vector<Float3>& out_positions, std::vector<Float3>& out_normals) {
   for (const auto& t : triangles) {
     const Float3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]];
-    const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+                v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     Float3 n = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     const float length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     if (length > 0) n = {n[0] / length, n[1] / length, n[2] / length};
@@ -58,8 +60,10 @@ GpuMesh::~GpuMesh() {
 
 void GpuMesh::draw() const {
   glBindVertexArray(vertex_array);
-  if (indexed) glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
-  else glDrawArrays(GL_TRIANGLES, 0, count);
+  if (indexed)
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
+  else
+    glDrawArrays(GL_TRIANGLES, 0, count);
 }
 
 double GpuScene::extrusion_length(const AssetLight& light) const {
@@ -70,10 +74,13 @@ GpuScene upload_scene(const ShadowAsset& asset) {
   GpuScene scene;
   for (const AssetMesh& mesh : asset.meshes) scene.bounds.add(mesh.bounds);
   for (const AssetReceiver& receiver : asset.receivers)
-    for (const auto& p : receiver.positions) scene.bounds.add(std::array<double, 3>{p[0], p[1], p[2]});
+    for (const auto& p : receiver.positions)
+      scene.bounds.add(std::array<double, 3>{p[0], p[1], p[2]});
   std::vector<Float3> positions, normals;
-  for (const AssetMesh& mesh : asset.meshes) append_flat(mesh.positions, mesh.triangles, positions, normals);
-  for (const AssetReceiver& receiver : asset.receivers) append_flat(receiver.positions, receiver.triangles, positions, normals);
+  for (const AssetMesh& mesh : asset.meshes)
+    append_flat(mesh.positions, mesh.triangles, positions, normals);
+  for (const AssetReceiver& receiver : asset.receivers)
+    append_flat(receiver.positions, receiver.triangles, positions, normals);
   scene.geometry.positions = Buffer(positions);
   scene.geometry.normals = Buffer(normals);
   scene.geometry.vertex_array = make_vertex_array(scene.geometry.positions, scene.geometry.normals);

@@ -15,7 +15,7 @@ namespace wedge::viewer {
 struct GpuMesh {
   GLuint vertex_array = 0;
   Buffer positions, normals, indices;
-  GLsizei count = 0;     ///< vertices (arrays) or indices (elements)
+  GLsizei count = 0;  ///< vertices (arrays) or indices (elements)
   bool indexed = false;
   GpuMesh() = default;
   GpuMesh(GpuMesh&& other) noexcept;
@@ -27,7 +27,7 @@ struct GpuMesh {
 
 /// Everything the methods draw.
 struct GpuScene {
-  GpuMesh geometry;                 ///< all triangles, unindexed, with face normals
+  GpuMesh geometry;                    ///< all triangles, unindexed, with face normals
   std::vector<GpuMesh> shadow_meshes;  ///< one per asset mesh, indexed
   size_t shadow_triangles = 0;
   Aabb bounds;  ///< of every caster and receiver

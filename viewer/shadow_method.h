@@ -4,9 +4,9 @@
 #pragma once
 
 #include <glm/glm.hpp>
-
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "formats/shadow_asset.h"
 #include "viewer/frame_targets.h"
@@ -18,6 +18,9 @@ namespace wedge::viewer {
 struct MethodCounters {
   size_t draw_calls = 0;
   size_t shadow_volume_triangles = 0;
+  size_t lights_culled = 0;         ///< sphere of influence outside the view (5.4 a)
+  size_t casters_out_of_range = 0;  ///< per light, outside its sphere of influence (5.4 b)
+  size_t volumes_outside_view = 0;  ///< per light, shadow-volume box outside the view (5.4 c)
 };
 
 /// A GPU shadow method.
@@ -27,9 +30,12 @@ class ShadowMethod {
   /// The `--method` name.
   virtual std::string name() const = 0;
   /// Writes light `light`'s visible fraction (0..1) into the intensity buffer of `frame`,
-  /// whose depth holds the scene as seen through `view_projection`.
-  virtual void render_light(const ShadowAsset& asset, const GpuScene& scene, const AssetLight& light,
-                            const glm::mat4& view_projection, FrameTargets& frame, MethodCounters& counters) = 0;
+  /// whose depth holds the scene as seen through `view_projection`, drawing shadow
+  /// volumes only for the meshes in `casters` (the culling's survivors).
+  virtual void render_light(const GpuScene& scene, const AssetLight& light,
+                            const std::vector<std::uint32_t>& casters,
+                            const glm::mat4& view_projection, FrameTargets& frame,
+                            MethodCounters& counters) = 0;
 };
 
 /// The method called `name` ("hard"). Throws UsageError for an unknown name.

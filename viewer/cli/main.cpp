@@ -27,7 +27,8 @@ void parse_size(const std::string& text, RenderOptions& render) {
   int width = 0, height = 0;
   char x = 0;
   std::istringstream in(text);
-  if (!(in >> width >> x >> height) || x != 'x' || width <= 0 || height <= 0 || width > 8192 || height > 8192)
+  if (!(in >> width >> x >> height) || x != 'x' || width <= 0 || height <= 0 || width > 8192 ||
+      height > 8192)
     throw UsageError("--size " + text + ": expected WIDTHxHEIGHT, each 1 to 8192");
   render.width = width;
   render.height = height;
@@ -35,7 +36,8 @@ void parse_size(const std::string& text, RenderOptions& render) {
 
 void run(ViewCommand& command) {
   if (!command.headless)
-    throw UsageError("the interactive window is not built yet; pass --headless (EGL, no display needed)");
+    throw UsageError(
+        "the interactive window is not built yet; pass --headless (EGL, no display needed)");
   parse_size(command.size, command.render);
   const ShadowAsset asset = read_shadow_asset(command.scene);
   Aabb bounds = asset.tree.bounds;
@@ -44,33 +46,48 @@ void run(ViewCommand& command) {
   const GpuScene scene = upload_scene(asset);
   const FrameResult frame = render_frame(asset, scene, command.render);
   const std::string scene_name = command.scene.filename().string();
-  if (!command.visibility.empty()) write_visibility_dump(command.visibility, frame, asset, command.render.method, scene_name);
-  if (!command.position.empty()) write_position_dump(command.position, frame, asset, command.render.method, scene_name);
+  if (!command.visibility.empty())
+    write_visibility_dump(command.visibility, frame, asset, command.render.method, scene_name);
+  if (!command.position.empty())
+    write_position_dump(command.position, frame, asset, command.render.method, scene_name);
   if (!command.screenshot.empty()) write_screenshot(command.screenshot, frame, asset);
   const Spread times = spread_of(frame.frame_milliseconds);
-  nlohmann::json report = {{"scene", scene_name},
-                           {"method", command.render.method},
-                           {"renderer", context.renderer()},
-                           {"width", frame.width},
-                           {"height", frame.height},
-                           {"lights", asset.lights.size()},
-                           {"frames", frame.frame_milliseconds.size()},
-                           {"frameMilliseconds", {{"median", times.median}, {"min", times.min}, {"max", times.max}}},
-                           {"drawCalls", frame.counters.draw_calls},
-                           {"shadowVolumeTriangles", frame.counters.shadow_volume_triangles}};
+  nlohmann::json report = {
+      {"scene", scene_name},
+      {"method", command.render.method},
+      {"renderer", context.renderer()},
+      {"width", frame.width},
+      {"height", frame.height},
+      {"lights", asset.lights.size()},
+      {"frames", frame.frame_milliseconds.size()},
+      {"frameMilliseconds", {{"median", times.median}, {"min", times.min}, {"max", times.max}}},
+      {"drawCalls", frame.counters.draw_calls},
+      {"shadowVolumeTriangles", frame.counters.shadow_volume_triangles},
+      {"culling",
+       {{"enabled", command.render.culling},
+        {"lightsCulled", frame.counters.lights_culled},
+        {"castersOutOfRange", frame.counters.casters_out_of_range},
+        {"volumesOutsideView", frame.counters.volumes_outside_view}}}};
   if (command.render.method == "reference") report["samples"] = command.render.samples;
-  std::printf("%s: %s, %d x %d, %zu lights, frame %.2f ms (median of %zu), %zu draw calls\n", scene_name.c_str(),
-              command.render.method.c_str(), frame.width, frame.height, asset.lights.size(), times.median,
-              frame.frame_milliseconds.size(), frame.counters.draw_calls);
+  std::printf("%s: %s, %d x %d, %zu lights, frame %.2f ms (median of %zu), %zu draw calls\n",
+              scene_name.c_str(), command.render.method.c_str(), frame.width, frame.height,
+              asset.lights.size(), times.median, frame.frame_milliseconds.size(),
+              frame.counters.draw_calls);
   if (!command.compare_to.empty()) {
     const FloatImage reference = read_float_exr(command.compare_to);
-    const ErrorMetrics metrics = compare_visibility(frame, reference, asset.lights, command.compare_to.string());
-    report["compare"] = {{"reference", command.compare_to.string()}, {"rms", metrics.rms}, {"max", metrics.max},
-                         {"shareOver0.05", metrics.share_over_0_05}, {"pixels", metrics.pixels}};
+    const ErrorMetrics metrics =
+        compare_visibility(frame, reference, asset.lights, command.compare_to.string());
+    report["compare"] = {{"reference", command.compare_to.string()},
+                         {"rms", metrics.rms},
+                         {"max", metrics.max},
+                         {"shareOver0.05", metrics.share_over_0_05},
+                         {"pixels", metrics.pixels}};
     std::printf("  against %s: RMS %.4f, max %.4f, %.2f%% of pixels off by more than 0.05\n",
-                command.compare_to.string().c_str(), metrics.rms, metrics.max, 100 * metrics.share_over_0_05);
+                command.compare_to.string().c_str(), metrics.rms, metrics.max,
+                100 * metrics.share_over_0_05);
     if (!command.difference.empty())
-      write_rgb_png(command.difference, frame.width, frame.height, difference_image(frame, reference));
+      write_rgb_png(command.difference, frame.width, frame.height,
+                    difference_image(frame, reference));
   }
   write_json_report(command.json, report);
 }
@@ -81,19 +98,27 @@ int main(int argc, char** argv) {
   CLI::App app{"wedgeview: real-time penumbra-wedge shadows from baked assets"};
   app.set_version_flag("--version", WEDGE_VERSION);
   ViewCommand command;
-  app.add_option("scene", command.scene, "a meshprep shadow asset (.glb)")->required()->check(CLI::ExistingFile);
+  app.add_option("scene", command.scene, "a meshprep shadow asset (.glb)")
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_flag("--headless", command.headless, "render off-screen through EGL (no display)");
   app.add_option("--method", command.render.method, "hard or reference")->capture_default_str();
   app.add_option("--samples", command.render.samples, "reference rays per pixel and light")
       ->capture_default_str()
       ->check(CLI::Range(1, 65536));
   app.add_option("--size", command.size, "frame size WIDTHxHEIGHT")->capture_default_str();
-  app.add_option("--frames", command.render.frames, "frames timed")->capture_default_str()->check(CLI::Range(1, 10000));
+  app.add_option("--frames", command.render.frames, "frames timed")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  app.add_flag("!--no-culling", command.render.culling,
+               "draw every shadow volume (no thesis 5.4 culling)");
   app.add_option("--screenshot", command.screenshot, "write a shaded PNG");
   app.add_option("--dump-visibility", command.visibility, "write VIS.exr (LUT-CONVENTIONS 8)");
   app.add_option("--dump-position", command.position, "write POS.exr (LUT-CONVENTIONS 8)");
-  app.add_option("--compare-to", command.compare_to, "a VIS.exr to measure the error against")->check(CLI::ExistingFile);
-  app.add_option("--difference", command.difference, "with --compare-to: write a false-colour difference PNG");
+  app.add_option("--compare-to", command.compare_to, "a VIS.exr to measure the error against")
+      ->check(CLI::ExistingFile);
+  app.add_option("--difference", command.difference,
+                 "with --compare-to: write a false-colour difference PNG");
   app.add_option("--json", command.json, "write the report as JSON");
   app.callback([&command] { run(command); });
   static const int no_pending_failure = 0;

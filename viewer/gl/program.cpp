@@ -17,7 +17,8 @@ GLuint compile(GLenum stage, const std::string& source, const std::string& name)
     char log[4096];
     glGetShaderInfoLog(shader, sizeof log, nullptr, log);
     glDeleteShader(shader);
-    throw std::runtime_error(name + (stage == GL_VERTEX_SHADER ? " vertex" : " fragment") + " shader: " + log);
+    throw std::runtime_error(name + (stage == GL_VERTEX_SHADER ? " vertex" : " fragment") +
+                             " shader: " + log);
   }
   return shader;
 }
@@ -47,7 +48,8 @@ Program::~Program() { glDeleteProgram(id_); }
 
 Buffer::Buffer(const void* data, size_t bytes) {
   glCreateBuffers(1, &id_);
-  glNamedBufferStorage(id_, static_cast<GLsizeiptr>(bytes == 0 ? 4 : bytes), bytes == 0 ? nullptr : data, 0);
+  glNamedBufferStorage(id_, static_cast<GLsizeiptr>(bytes == 0 ? 4 : bytes),
+                       bytes == 0 ? nullptr : data, 0);
 }
 
 Buffer::~Buffer() {

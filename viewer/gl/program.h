@@ -32,7 +32,8 @@ class Buffer {
   Buffer() = default;
   Buffer(const void* data, size_t bytes);
   template <typename T>
-  explicit Buffer(const std::vector<T>& values) : Buffer(values.data(), values.size() * sizeof(T)) {}
+  explicit Buffer(const std::vector<T>& values)
+      : Buffer(values.data(), values.size() * sizeof(T)) {}
   ~Buffer();
   Buffer(Buffer&& other) noexcept : id_(other.id_) { other.id_ = 0; }
   Buffer& operator=(Buffer&& other) noexcept;

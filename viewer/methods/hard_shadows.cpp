@@ -3,7 +3,6 @@
 // degenerate-quad shadow mesh, extruded in the vertex shader as in thesis 6.5; depth
 // clamping keeps the far caps, with the camera's infinite far plane. One pass per light.
 #include <glm/gtc/type_ptr.hpp>
-
 #include <memory>
 
 #include "formats/errors.h"
@@ -55,14 +54,16 @@ void main() { intensity = 1.0; }
 class HardShadows : public ShadowMethod {
  public:
   HardShadows()
-      : volume_("hard shadow volume", kVolumeVertex, kVolumeFragment), lit_("hard lit pixels", kLitVertex, kLitFragment) {
+      : volume_("hard shadow volume", kVolumeVertex, kVolumeFragment),
+        lit_("hard lit pixels", kLitVertex, kLitFragment) {
     glCreateVertexArrays(1, &empty_vertex_array_);
   }
   ~HardShadows() override { glDeleteVertexArrays(1, &empty_vertex_array_); }
 
   std::string name() const override { return "hard"; }
 
-  void render_light(const ShadowAsset&, const GpuScene& scene, const AssetLight& light, const glm::mat4& view_projection,
+  void render_light(const GpuScene& scene, const AssetLight& light,
+                    const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                     FrameTargets& frame, MethodCounters& counters) override {
     frame.begin_intensity(0.0f);
     // Volumes: no colour or depth writes; a fragment behind the visible surface (depth
@@ -78,14 +79,16 @@ class HardShadows : public ShadowMethod {
     glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
     glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
     volume_.use();
-    glUniformMatrix4fv(volume_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-    glUniform3f(volume_.uniform("light"), float(light.position[0]), float(light.position[1]), float(light.position[2]));
+    glUniformMatrix4fv(volume_.uniform("view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection));
+    glUniform3f(volume_.uniform("light"), float(light.position[0]), float(light.position[1]),
+                float(light.position[2]));
     glUniform1f(volume_.uniform("range"), float(scene.extrusion_length(light)));
-    for (const GpuMesh& mesh : scene.shadow_meshes) {
-      mesh.draw();
+    for (std::uint32_t mesh : casters) {
+      scene.shadow_meshes[mesh].draw();
       ++counters.draw_calls;
+      counters.shadow_volume_triangles += size_t(scene.shadow_meshes[mesh].count) / 3;
     }
-    counters.shadow_volume_triangles += scene.shadow_triangles;
     glDisable(GL_DEPTH_CLAMP);
     // Lit pixels: stencil count 0.
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -109,7 +112,8 @@ class HardShadows : public ShadowMethod {
 
 std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name) {
   if (name == "hard") return std::make_unique<HardShadows>();
-  throw UsageError("--method " + name + ": expected hard or reference (the wedge methods are not built yet)");
+  throw UsageError("--method " + name +
+                   ": expected hard or reference (the wedge methods are not built yet)");
 }
 
 }  // namespace wedge::viewer

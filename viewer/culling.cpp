@@ -1,0 +1,54 @@
+#include "viewer/culling.h"
+
+#include <cmath>
+#include <limits>
+
+#include "meshprep/shadow_bounds.h"
+
+namespace wedge::viewer {
+
+meshprep::Frustum frustum_planes(const glm::mat4& m) {
+  // Clip-space inequalities -w <= x, y, z <= w become planes row3 +- row_i of the matrix.
+  const glm::dvec4 rows[4] = {{m[0][0], m[1][0], m[2][0], m[3][0]},
+                              {m[0][1], m[1][1], m[2][1], m[3][1]},
+                              {m[0][2], m[1][2], m[2][2], m[3][2]},
+                              {m[0][3], m[1][3], m[2][3], m[3][3]}};
+  meshprep::Frustum planes;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double sign : {1.0, -1.0}) {
+      const glm::dvec4 plane = rows[3] + sign * rows[axis];
+      const double length = glm::length(glm::dvec3(plane));
+      if (length < 1e-12) continue;  // the far plane of an infinite projection
+      planes.push_back({{plane.x / length, plane.y / length, plane.z / length}, plane.w / length});
+    }
+  }
+  return planes;
+}
+
+meshprep::SceneTree scene_tree_of(const ShadowAsset& asset) {
+  meshprep::SceneTree tree(asset.tree.bounds, asset.tree.leaf_size);
+  for (const AssetMesh& mesh : asset.meshes) tree.insert(mesh.bounds);
+  return tree;
+}
+
+LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree& tree, const AssetLight& light,
+                            double extrusion, const meshprep::Frustum& frustum) {
+  LightCulling culling;
+  const double reach = light.range > 0 ? light.range : std::numeric_limits<double>::infinity();
+  const meshprep::CullingLight sphere{light.position, reach};
+  if (!meshprep::light_affects_frustum(sphere, frustum)) {
+    culling.light_visible = false;
+    culling.out_of_range = asset.meshes.size();
+    return culling;
+  }
+  const std::vector<meshprep::SceneTree::Handle> in_range = meshprep::casters_in_range(tree, sphere);
+  culling.out_of_range = asset.meshes.size() - in_range.size();
+  for (meshprep::SceneTree::Handle mesh : in_range) {
+    const Aabb volume = meshprep::extruded_shadow_bounds(asset.meshes[mesh].bounds, light.position, extrusion);
+    if (meshprep::intersects(volume, frustum)) culling.casters.push_back(mesh);
+    else ++culling.volumes_outside_view;
+  }
+  return culling;
+}
+
+}  // namespace wedge::viewer
