@@ -67,12 +67,16 @@ demo: build
 	$(LUTGEN) chart -o $(OUT_DIR)/charts
 	$(MESHPREP) build data/scenes/courtyard.gltf -o $(OUT_DIR)/assets --json $(OUT_DIR)/assets/courtyard.json
 	$(MESHPREP) check $(OUT_DIR)/assets/courtyard.glb
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method reference --samples 64 --size 480x360 \
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method reference --samples 256 --size 480x360 \
 	  --dump-visibility $(OUT_DIR)/view/reference_vis.exr --screenshot $(OUT_DIR)/view/reference.png --json $(OUT_DIR)/view/reference.json
 	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method hard --size 480x360 --frames 20 \
 	  --screenshot $(OUT_DIR)/view/hard.png --dump-visibility $(OUT_DIR)/view/hard_vis.exr \
 	  --dump-position $(OUT_DIR)/view/position.exr --compare-to $(OUT_DIR)/view/reference_vis.exr \
 	  --difference $(OUT_DIR)/view/hard_vs_reference.png --json $(OUT_DIR)/view/hard.json
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method wedge-batched --size 480x360 --frames 20 \
+	  --screenshot $(OUT_DIR)/view/wedge-batched.png --dump-visibility $(OUT_DIR)/view/wedge-batched_vis.exr \
+	  --compare-to $(OUT_DIR)/view/reference_vis.exr --difference $(OUT_DIR)/view/wedge-batched_vs_reference.png \
+	  --json $(OUT_DIR)/view/wedge-batched.json
 	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
 
 test: build tools testdata

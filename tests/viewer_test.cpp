@@ -9,6 +9,7 @@
 #include "formats/image_files.h"
 #include "mesh_fixtures.h"
 #include "meshprep/caster.h"
+#include "meshprep/scene_build.h"
 #include "viewer/culling.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/context.h"
@@ -148,6 +149,63 @@ TEST_F(HeadlessGl, HardShadowsAgreeWithTheEmbreeReferenceOnAPointLikeLight) {
   }
   EXPECT_EQ(inner, 0u) << "pixels away from any shadow edge disagree";
   for (float e : reference.standard_error[0]) EXPECT_LE(e, 0.5f);
+}
+
+// The accuracy target: wedge-batched with analytic coverage within 0.02 RMS of the
+// 1024-sample reference, for a single convex caster over a plane.
+TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
+  ShadowAsset asset = box_over_ground({0.8, 5, 0.4}, 0.6);
+  // Loops for the light, as meshprep bakes them.
+  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 96;
+  options.height = 72;
+  options.camera.eye = {4, 7, 7};
+  options.camera.target = {-0.5, 0, -0.5};
+  options.method = "wedge-batched";
+  const FrameResult wedges = render_frame(asset, scene, options);
+  options.method = "reference";
+  options.samples = 1024;
+  const FrameResult reference = render_frame(asset, scene, options);
+  FloatImage dump;
+  dump.width = reference.width;
+  dump.height = reference.height;
+  dump.channel_names = {"V0"};
+  dump.channels = {reference.visibility[0]};
+  const ErrorMetrics metrics = compare_visibility(wedges, dump, asset.lights, "reference");
+  EXPECT_LT(metrics.rms, 0.02);
+  size_t penumbra = 0;
+  for (size_t p = 0; p < wedges.visibility[0].size(); ++p) {
+    const float v = wedges.visibility[0][p];
+    ASSERT_TRUE(v >= 0.0f && v <= 1.0f) << "pixel " << p << " = " << v;  // no NaN, no overshoot
+    penumbra += v > 0.05f && v < 0.95f;
+  }
+  EXPECT_GT(penumbra, 100u);  // a soft shadow really is in view
+  EXPECT_GT(wedges.counters.wedges, 0u);
+}
+
+// All wedges of a light go in one instanced draw: the draw calls do not grow with the
+// number of silhouette edges.
+TEST_F(HeadlessGl, WedgeBatchedDrawCallsDoNotGrowWithTheWedgeCount) {
+  auto draw_calls = [&](const TriangleMesh& caster) {
+    ShadowAsset asset = box_over_ground({0.5, 6, 0.3}, 0.4);
+    meshprep::CasterReport report;
+    asset.meshes[0] = meshprep::prepare_caster("caster", caster, {}, report);
+    asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
+    const GpuScene scene = upload_scene(asset);
+    RenderOptions options;
+    options.width = 32;
+    options.height = 24;
+    options.camera.eye = {4, 7, 7};
+    options.method = "wedge-batched";
+    const FrameResult frame = render_frame(asset, scene, options);
+    return std::make_pair(frame.counters.draw_calls, frame.counters.wedges);
+  };
+  const auto box = draw_calls(testing::box_mesh({-1, 1, -1}, {1, 2, 1}));
+  const auto ball = draw_calls(testing::sphere_mesh({0, 2, 0}, 1, 24, 48));
+  EXPECT_GT(ball.second, 5 * box.second);  // many more wedges
+  EXPECT_EQ(ball.first, box.first);        // the same draw calls
 }
 
 TEST(Culling, FrustumPlanesHoldWhatTheCameraSees) {

@@ -8,10 +8,14 @@ add_library(wedge_viewer STATIC
   gl/context.cpp
   gl/program.cpp
   methods/hard_shadows.cpp
+  methods/method_factory.cpp
+  methods/stencil_volumes.cpp
+  methods/wedge_batched.cpp
   metrics.cpp
   reference.cpp
   render.cpp
-  scene_gpu.cpp)
+  scene_gpu.cpp
+  wedges.cpp)
 target_include_directories(wedge_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_viewer PUBLIC wedge_meshprep glm::glm PkgConfig::EPOXY PkgConfig::EGL
   PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)

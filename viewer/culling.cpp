@@ -31,8 +31,9 @@ meshprep::SceneTree scene_tree_of(const ShadowAsset& asset) {
   return tree;
 }
 
-LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree& tree, const AssetLight& light,
-                            double extrusion, const meshprep::Frustum& frustum) {
+LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree& tree,
+                            const AssetLight& light, double extrusion,
+                            const meshprep::Frustum& frustum) {
   LightCulling culling;
   const double reach = light.range > 0 ? light.range : std::numeric_limits<double>::infinity();
   const meshprep::CullingLight sphere{light.position, reach};
@@ -41,12 +42,16 @@ LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree&
     culling.out_of_range = asset.meshes.size();
     return culling;
   }
-  const std::vector<meshprep::SceneTree::Handle> in_range = meshprep::casters_in_range(tree, sphere);
+  const std::vector<meshprep::SceneTree::Handle> in_range =
+      meshprep::casters_in_range(tree, sphere);
   culling.out_of_range = asset.meshes.size() - in_range.size();
   for (meshprep::SceneTree::Handle mesh : in_range) {
-    const Aabb volume = meshprep::extruded_shadow_bounds(asset.meshes[mesh].bounds, light.position, extrusion);
-    if (meshprep::intersects(volume, frustum)) culling.casters.push_back(mesh);
-    else ++culling.volumes_outside_view;
+    const Aabb volume =
+        meshprep::extruded_shadow_bounds(asset.meshes[mesh].bounds, light.position, extrusion);
+    if (meshprep::intersects(volume, frustum))
+      culling.casters.push_back(mesh);
+    else
+      ++culling.volumes_outside_view;
   }
   return culling;
 }

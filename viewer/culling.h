@@ -3,9 +3,8 @@
 // from the scene tree, and each shadow volume's box against the frustum.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "formats/shadow_asset.h"
@@ -19,17 +18,18 @@ meshprep::Frustum frustum_planes(const glm::mat4& view_projection);
 
 /// What culling kept and dropped for one light.
 struct LightCulling {
-  bool light_visible = true;             ///< 5.4 (a): sphere of influence meets the frustum
-  std::vector<std::uint32_t> casters;    ///< meshes whose shadow volume must be drawn
-  size_t out_of_range = 0;               ///< 5.4 (b): casters outside the sphere of influence
-  size_t volumes_outside_view = 0;       ///< 5.4 (c): shadow-volume boxes outside the frustum
+  bool light_visible = true;           ///< 5.4 (a): sphere of influence meets the frustum
+  std::vector<std::uint32_t> casters;  ///< meshes whose shadow volume must be drawn
+  size_t out_of_range = 0;             ///< 5.4 (b): casters outside the sphere of influence
+  size_t volumes_outside_view = 0;     ///< 5.4 (c): shadow-volume boxes outside the frustum
 };
 
 /// The scene tree of an asset, rebuilt from its stored bounds and leaf size.
 meshprep::SceneTree scene_tree_of(const ShadowAsset& asset);
 
 /// Culls the casters of `asset` for `light`. `extrusion` is how far volumes are extruded.
-LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree& tree, const AssetLight& light,
-                            double extrusion, const meshprep::Frustum& frustum);
+LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree& tree,
+                            const AssetLight& light, double extrusion,
+                            const meshprep::Frustum& frustum);
 
 }  // namespace wedge::viewer

@@ -31,6 +31,9 @@ class FrameTargets {
   std::vector<float> read_normals() const { return read(normal_, 4); }
   std::vector<float> read_intensity() const { return read(intensity_, 1); }
   int width() const { return width_; }
+  /// The position texture (RGBA32F) and the light-intensity texture (R32F), for shaders.
+  GLuint position_texture() const { return position_; }
+  GLuint intensity_texture() const { return intensity_; }
   int height() const { return height_; }
 
  private:

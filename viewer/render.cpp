@@ -20,7 +20,8 @@ void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScen
   const meshprep::Frustum frustum = frustum_planes(view_projection);
   std::vector<std::uint32_t> everything(asset.meshes.size());
   for (std::uint32_t m = 0; m < everything.size(); ++m) everything[m] = m;
-  for (const AssetLight& light : asset.lights) {
+  for (std::uint32_t index = 0; index < asset.lights.size(); ++index) {
+    const AssetLight& light = asset.lights[index];
     LightCulling kept;
     if (culling) {
       kept = cull_for_light(asset, tree, light, scene.extrusion_length(light), frustum);
@@ -31,7 +32,7 @@ void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScen
       kept.casters = everything;
     }
     if (kept.light_visible) {
-      method.render_light(scene, light, kept.casters, view_projection, frame, counters);
+      method.render_light(scene, index, kept.casters, view_projection, frame, counters);
     } else {
       frame.begin_intensity(1.0f);
     }

@@ -72,6 +72,7 @@ double GpuScene::extrusion_length(const AssetLight& light) const {
 
 GpuScene upload_scene(const ShadowAsset& asset) {
   GpuScene scene;
+  scene.asset = &asset;
   for (const AssetMesh& mesh : asset.meshes) scene.bounds.add(mesh.bounds);
   for (const AssetReceiver& receiver : asset.receivers)
     for (const auto& p : receiver.positions)

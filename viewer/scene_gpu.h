@@ -27,6 +27,7 @@ struct GpuMesh {
 
 /// Everything the methods draw.
 struct GpuScene {
+  const ShadowAsset* asset = nullptr;  ///< what was uploaded; must outlive the scene
   GpuMesh geometry;                    ///< all triangles, unindexed, with face normals
   std::vector<GpuMesh> shadow_meshes;  ///< one per asset mesh, indexed
   size_t shadow_triangles = 0;

@@ -17,6 +17,7 @@ namespace wedge::viewer {
 /// What a method did for one frame, for the report.
 struct MethodCounters {
   size_t draw_calls = 0;
+  size_t wedges = 0;
   size_t shadow_volume_triangles = 0;
   size_t lights_culled = 0;         ///< sphere of influence outside the view (5.4 a)
   size_t casters_out_of_range = 0;  ///< per light, outside its sphere of influence (5.4 b)
@@ -29,16 +30,17 @@ class ShadowMethod {
   virtual ~ShadowMethod() = default;
   /// The `--method` name.
   virtual std::string name() const = 0;
-  /// Writes light `light`'s visible fraction (0..1) into the intensity buffer of `frame`,
-  /// whose depth holds the scene as seen through `view_projection`, drawing shadow
-  /// volumes only for the meshes in `casters` (the culling's survivors).
-  virtual void render_light(const GpuScene& scene, const AssetLight& light,
+  /// Writes the visible fraction (0..1) of light `light` (an index into the scene's asset)
+  /// into the intensity buffer of `frame`, whose depth and positions hold the scene as seen
+  /// through `view_projection`, drawing shadow volumes only for the meshes in `casters`
+  /// (the culling's survivors).
+  virtual void render_light(const GpuScene& scene, std::uint32_t light,
                             const std::vector<std::uint32_t>& casters,
                             const glm::mat4& view_projection, FrameTargets& frame,
                             MethodCounters& counters) = 0;
 };
 
-/// The method called `name` ("hard"). Throws UsageError for an unknown name.
+/// The method called `name` ("hard", "wedge-batched"). Throws UsageError for another.
 std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name);
 
 }  // namespace wedge::viewer

@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   app.add_flag("--headless", command.headless, "render off-screen through EGL (no display)");
-  app.add_option("--method", command.render.method, "hard or reference")->capture_default_str();
+  app.add_option("--method", command.render.method, "hard, wedge-batched or reference")
+      ->capture_default_str();
   app.add_option("--samples", command.render.samples, "reference rays per pixel and light")
       ->capture_default_str()
       ->check(CLI::Range(1, 65536));

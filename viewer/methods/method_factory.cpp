@@ -1,0 +1,13 @@
+#include "viewer/methods/method_factory.h"
+
+#include "formats/errors.h"
+
+namespace wedge::viewer {
+
+std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name) {
+  if (name == "hard") return make_hard_shadows();
+  if (name == "wedge-batched") return make_wedge_batched();
+  throw UsageError("--method " + name + ": expected hard, wedge-batched or reference");
+}
+
+}  // namespace wedge::viewer

@@ -1,0 +1,15 @@
+// The constructors of the GPU shadow methods, one per source file in methods/.
+#pragma once
+
+#include <memory>
+
+#include "viewer/shadow_method.h"
+
+namespace wedge::viewer {
+
+/// `hard`: stencil shadow volumes.
+std::unique_ptr<ShadowMethod> make_hard_shadows();
+/// `wedge-batched`: all wedges of a light in one draw, float coverage, analytic E.
+std::unique_ptr<ShadowMethod> make_wedge_batched();
+
+}  // namespace wedge::viewer

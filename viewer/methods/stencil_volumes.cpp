@@ -1,0 +1,111 @@
+#include "viewer/methods/stencil_volumes.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace wedge::viewer {
+
+namespace {
+
+// Thesis 6.5, written for GLSL 4.5: a vertex of a face turned away from the light moves
+// along p - light by max(0, range - |p - light|); the others stay, and their clip
+// position is computed exactly as in the geometry pass (invariant), so caps on a lit
+// surface fail the depth test the same way everywhere.
+const char* const kVolumeVertex = R"(#version 450 core
+invariant gl_Position;
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 face_normal;
+uniform mat4 view_projection;
+uniform vec3 light;
+uniform float range;
+void main() {
+  vec3 away = position - light;
+  float distance_to_light = length(away);
+  vec3 moved = position;
+  if (dot(face_normal, away) >= 0.0 && distance_to_light > 0.0)
+    moved = position + away / distance_to_light * max(0.0, range - distance_to_light);
+  gl_Position = view_projection * vec4(moved, 1.0);
+}
+)";
+
+const char* const kNoColourFragment = R"(#version 450 core
+void main() {}
+)";
+
+const char* const kFullScreenVertex = R"(#version 450 core
+void main() {
+  vec2 corner = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+const char* const kOneFragment = R"(#version 450 core
+layout(location = 0) out float value;
+void main() { value = 1.0; }
+)";
+
+}  // namespace
+
+const char* full_screen_vertex_shader() { return kFullScreenVertex; }
+
+StencilVolumes::StencilVolumes()
+    : volume_("shadow volume", kVolumeVertex, kNoColourFragment), constant_("stencil layer", kFullScreenVertex, kOneFragment) {
+  glCreateVertexArrays(1, &empty_vertex_array_);
+}
+
+StencilVolumes::~StencilVolumes() { glDeleteVertexArrays(1, &empty_vertex_array_); }
+
+void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight& light,
+                                        const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
+                                        MethodCounters& counters) {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_DEPTH_CLAMP);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_ALWAYS, 0, 0xff);
+  glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
+  glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
+  volume_.use();
+  glUniformMatrix4fv(volume_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+  glUniform3f(volume_.uniform("light"), float(light.position[0]), float(light.position[1]), float(light.position[2]));
+  glUniform1f(volume_.uniform("range"), float(scene.extrusion_length(light)));
+  for (std::uint32_t mesh : casters) {
+    scene.shadow_meshes[mesh].draw();
+    ++counters.draw_calls;
+    counters.shadow_volume_triangles += size_t(scene.shadow_meshes[mesh].count) / 3;
+  }
+  glDisable(GL_DEPTH_CLAMP);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+void StencilVolumes::full_screen(const Program& program, MethodCounters& counters) {
+  glDisable(GL_DEPTH_TEST);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  program.use();
+  glBindVertexArray(empty_vertex_array_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ++counters.draw_calls;
+}
+
+void StencilVolumes::write_where_unshadowed(MethodCounters& counters) {
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_EQUAL, 0, 0xff);
+  full_screen(constant_, counters);
+  glDisable(GL_STENCIL_TEST);
+}
+
+void StencilVolumes::add_stencil_layers(MethodCounters& counters) {
+  glEnable(GL_STENCIL_TEST);
+  for (int layer = 1; layer <= kMaxLayers; ++layer) {
+    // Passes where layer <= count (as an unsigned byte, so a stray negative count, which a
+    // closed volume cannot give, would read as many layers).
+    glStencilFunc(GL_LEQUAL, layer, 0xff);
+    full_screen(constant_, counters);
+  }
+  glDisable(GL_STENCIL_TEST);
+}
+
+}  // namespace wedge::viewer

@@ -1,0 +1,50 @@
+// The z-fail stencil shadow volumes that `hard` and the wedge methods share (thesis 3.2
+// and 3.3; Everitt and Kilgard 2002): two-sided stencil, the 6.5 vertex-shader extrusion
+// of the degenerate-quad mesh, depth clamping against the infinite far plane.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include "viewer/gl/program.h"
+#include "viewer/scene_gpu.h"
+#include "viewer/shadow_method.h"
+
+namespace wedge::viewer {
+
+/// A vertex shader that draws one triangle over the whole screen (3 vertices, no inputs).
+const char* full_screen_vertex_shader();
+
+/// The stencil passes of shadow-volume rendering.
+class StencilVolumes {
+ public:
+  StencilVolumes();
+  ~StencilVolumes();
+  StencilVolumes(const StencilVolumes&) = delete;
+  StencilVolumes& operator=(const StencilVolumes&) = delete;
+
+  /// Leaves in the stencil buffer, per pixel, the number of `casters`' volumes of `light`
+  /// that hold the pixel's surface point (z-fail: back faces behind it +1, front faces -1).
+  /// Colour writes are off afterwards; the caller's next pass turns them back on.
+  void count_into_stencil(const GpuScene& scene, const AssetLight& light, const std::vector<std::uint32_t>& casters,
+                          const glm::mat4& view_projection, MethodCounters& counters);
+  /// Writes 1 into colour where the stencil count is 0 (a lit pixel).
+  void write_where_unshadowed(MethodCounters& counters);
+  /// With additive blending on: adds min(count, kMaxLayers) into colour, one full-screen
+  /// pass per layer (the hard-shadow term of the additive per-loop rule).
+  void add_stencil_layers(MethodCounters& counters);
+  /// More overlapping hard shadows than this add nothing once coverage is clamped.
+  static constexpr int kMaxLayers = 3;
+  /// A vertex array with no attributes, for full-screen and SSBO-driven draws.
+  GLuint empty_vertex_array() const { return empty_vertex_array_; }
+
+ private:
+  void full_screen(const Program& program, MethodCounters& counters);
+
+  Program volume_, constant_;
+  GLuint empty_vertex_array_ = 0;
+};
+
+}  // namespace wedge::viewer

@@ -1,0 +1,160 @@
+// `wedge-batched`, beyond the thesis: soft shadows from penumbra wedges with every wedge of
+// a light in one instanced draw call, coverage summed in a 32-bit float buffer with
+// additive blending (modern GL lifts the 8-bit limits of thesis 4.3.2), the common-plane
+// projection and the analytic disk term E of LUT-CONVENTIONS section 1 in the shader:
+//   C = [O inside P] - sum_e sigma_e E_e,   visible fraction = 1 - clamp(C, 0, 1).
+// [O inside P] is the z-fail stencil count of the `hard` volumes (per loop, added), and
+// sigma_e is decided per pixel from the plane through the pixel's point and the edge:
+// the same plane whose crossing flips the stencil count, so the hard-shadow and the
+// penumbra classifications agree (thesis 4.3.3) without splitting the wedges.
+#include <glm/gtc/type_ptr.hpp>
+
+#include <memory>
+
+#include "viewer/gl/program.h"
+#include "viewer/methods/method_factory.h"
+#include "viewer/methods/stencil_volumes.h"
+#include "viewer/wedges.h"
+
+namespace wedge::viewer {
+
+namespace {
+
+// Each instance is one wedge; its 36 vertices draw the 12 triangles of its hull box.
+const char* const kWedgeVertex = R"(#version 450 core
+struct Wedge { vec4 a, b, witness; vec4 hull[8]; };
+layout(std430, binding = 0) readonly buffer Wedges { Wedge wedges[]; };
+uniform mat4 view_projection;
+flat out int wedge_index;
+const int kBox[36] = int[36](0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
+                             2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5);
+void main() {
+  wedge_index = gl_InstanceID;
+  gl_Position = view_projection * vec4(wedges[gl_InstanceID].hull[kBox[gl_VertexID]].xyz, 1.0);
+}
+)";
+
+// Every pixel of the hull's far side (back faces, so each view ray counts once, also with
+// the eye inside a hull) adds -sigma_e E_e for the surface point it shows.
+const char* const kWedgeFragment = R"(#version 450 core
+struct Wedge { vec4 a, b, witness; vec4 hull[8]; };
+layout(std430, binding = 0) readonly buffer Wedges { Wedge wedges[]; };
+layout(binding = 0) uniform sampler2D positions;
+uniform vec3 light_center;
+uniform float light_radius;
+flat in int wedge_index;
+layout(location = 0) out float coverage;
+const float kPi = 3.14159265358979;
+void main() {
+  vec4 surface = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
+  if (isnan(surface.x)) discard;
+  vec3 p = surface.xyz;
+  vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
+  vec3 to_light = light_center - p;
+  float D = length(to_light);
+  if (D <= light_radius) discard;
+  vec3 w = to_light / D;
+  // Only the part of the edge in front of p (towards the light) can occlude it.
+  float da = dot(a - p, w), db = dot(b - p, w), near = 1e-6 * D;
+  if (da <= near && db <= near) discard;
+  if (da < near) { a = mix(a, b, (near - da) / (db - da)); da = near; }
+  if (db < near) { b = mix(b, a, (near - db) / (da - db)); db = near; }
+  // Common plane (LUT-CONVENTIONS 6): central projection onto the plane through the light
+  // centre normal to w, scaled by the tangent cone's radius rho to the unit disk.
+  vec3 helper = abs(w.x) < 0.9 ? vec3(1, 0, 0) : vec3(0, 1, 0);
+  vec3 u = normalize(cross(w, helper)), v = cross(w, u);
+  float rho = light_radius * D / sqrt(D * D - light_radius * light_radius);
+  vec3 qa = p + (a - p) * (D / da) - light_center, qb = p + (b - p) * (D / db) - light_center;
+  vec2 A = vec2(dot(qa, u), dot(qa, v)) / rho, B = vec2(dot(qb, u), dot(qb, v)) / rho;
+  // E for the unit disk (LUT-CONVENTIONS 1): positions along the line from the foot of
+  // the perpendicular from O, clamped to the chord.
+  vec2 direction = B - A;
+  float len = length(direction);
+  if (len == 0.0) discard;
+  direction /= len;
+  float d0 = abs(A.x * direction.y - A.y * direction.x);
+  if (d0 >= 1.0) discard;
+  float h = sqrt(1.0 - d0 * d0);
+  float lo = clamp(min(dot(A, direction), dot(B, direction)), -h, h);
+  float hi = clamp(max(dot(A, direction), dot(B, direction)), -h, h);
+  float E = (atan(hi, d0) - atan(lo, d0) - d0 * (hi - lo)) / (2.0 * kPi);
+  if (E <= 0.0) discard;
+  // sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane
+  // through p and the edge, which the edge's lit face marks.
+  vec3 normal = cross(a - p, b - p);
+  float light_side = dot(normal, light_center - p), caster_side = dot(normal, wedges[wedge_index].witness.xyz - p);
+  float sigma = light_side * caster_side > 0.0 ? 1.0 : -1.0;
+  coverage = -sigma * E;
+}
+)";
+
+// Turns the summed coverage C into the visible fraction 1 - clamp(C, 0, 1), in place.
+const char* const kResolveFragment = R"(#version 450 core
+layout(binding = 0) uniform sampler2D summed;
+layout(location = 0) out float visible;
+void main() { visible = 1.0 - clamp(texelFetch(summed, ivec2(gl_FragCoord.xy), 0).r, 0.0, 1.0); }
+)";
+
+class WedgeBatched : public ShadowMethod {
+ public:
+  WedgeBatched()
+      : wedges_("wedge-batched wedges", kWedgeVertex, kWedgeFragment),
+        resolve_("wedge-batched resolve", full_screen_vertex_shader(), kResolveFragment) {}
+
+  std::string name() const override { return "wedge-batched"; }
+
+  void render_light(const GpuScene& scene, std::uint32_t light_index, const std::vector<std::uint32_t>& casters,
+                    const glm::mat4& view_projection, FrameTargets& frame, MethodCounters& counters) override {
+    const AssetLight& light = scene.asset->lights[light_index];
+    frame.begin_intensity(0.0f);
+    volumes_.count_into_stencil(scene, light, casters, view_projection, counters);
+    // [O inside P], summed over loops: +1 for each stencil count up to kMaxLayers.
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE);
+    volumes_.add_stencil_layers(counters);
+    // Every wedge of the light in one instanced draw.
+    const std::vector<Wedge> wedges = wedges_for_light(*scene.asset, light_index, scene.extrusion_length(light));
+    counters.wedges += wedges.size();
+    if (!wedges.empty()) {
+      const Buffer buffer(wedges);
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffer.id());
+      glBindTextureUnit(0, frame.position_texture());
+      glDisable(GL_STENCIL_TEST);
+      glDisable(GL_DEPTH_TEST);
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_FRONT);
+      wedges_.use();
+      glUniformMatrix4fv(wedges_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+      glUniform3f(wedges_.uniform("light_center"), float(light.position[0]), float(light.position[1]), float(light.position[2]));
+      glUniform1f(wedges_.uniform("light_radius"), float(light.radius));
+      glBindVertexArray(volumes_.empty_vertex_array());
+      glEnable(GL_DEPTH_CLAMP);
+      glDrawArraysInstanced(GL_TRIANGLES, 0, 36, GLsizei(wedges.size()));
+      glDisable(GL_DEPTH_CLAMP);
+      ++counters.draw_calls;
+      glDisable(GL_CULL_FACE);
+    }
+    glDisable(GL_BLEND);
+    // Resolve in place: each fragment reads only its own texel, after a texture barrier.
+    glTextureBarrier();
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glBindTextureUnit(0, frame.intensity_texture());
+    resolve_.use();
+    glBindVertexArray(volumes_.empty_vertex_array());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ++counters.draw_calls;
+    glDepthMask(GL_TRUE);
+  }
+
+ private:
+  StencilVolumes volumes_;
+  Program wedges_, resolve_;
+};
+
+}  // namespace
+
+std::unique_ptr<ShadowMethod> make_wedge_batched() { return std::make_unique<WedgeBatched>(); }
+
+}  // namespace wedge::viewer

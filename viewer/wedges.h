@@ -1,0 +1,27 @@
+// The penumbra wedges of one light (thesis 4.1; [AAM03]): for each silhouette edge, its
+// endpoints, a point on the caster's side of it, and a convex hull that holds every
+// receiver point whose view of the light the edge crosses, so a shader run on the hull's
+// pixels sees every point where the edge's coverage term E is not zero.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "formats/shadow_asset.h"
+
+namespace wedge::viewer {
+
+/// One wedge, laid out for a std430 shader storage buffer (vec4 each).
+struct Wedge {
+  std::array<float, 4> a{}, b{};  ///< the edge's endpoints (w unused)
+  std::array<float, 4> witness{};  ///< third vertex of the edge's lit face: the caster's side
+  std::array<std::array<float, 4>, 8> hull{};  ///< box corners, index = x + 2y + 4z
+};
+
+/// The wedges of every silhouette edge in the asset's loop tables for light `light_index`.
+/// Each hull is an oriented box around the edge and around the set of points
+/// s + t (s - q), s on the edge, q in the light's sphere, 0 <= t <= T, with T chosen so
+/// the set reaches `extrusion` metres beyond the edge (that set holds the wedge).
+std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index, double extrusion);
+
+}  // namespace wedge::viewer
