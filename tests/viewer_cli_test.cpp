@@ -2,6 +2,8 @@
 // report, comparison against its own reference dump, and the exit codes for bad input.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "cli_runner.h"
 #include "formats/image_files.h"
 
@@ -46,6 +48,30 @@ TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
   EXPECT_EQ(hard.channel_names, (std::vector<std::string>{"V0", "V1"}));
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "hard.png") > 1000);
   EXPECT_TRUE(fs::exists(kWedgeview.folder() / "diff.png"));
+}
+
+TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTime) {
+  std::string output;
+  ASSERT_EQ(
+      kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o bench_assets", &output), 0)
+      << output;
+  ASSERT_EQ(kWedgeview.run("bench bench_assets/courtyard.glb -o chart --size 64x48 --frames 2 "
+                           "--truth-samples 256 --json chart/bench.json",
+                           &output),
+            0)
+      << output;
+  const auto report = testing::read_json(kWedgeview.folder() / "chart/bench.json");
+  ASSERT_EQ(report["runs"].size(), 7u);  // hard, wedge-batched, reference at 1 to 256 samples
+  std::map<std::string, double> rms;
+  for (const auto& run : report["runs"]) rms[run["method"]] = run["rms"];
+  // The reference converges to its own truth, and soft shadows beat hard ones.
+  EXPECT_LT(rms["reference-256"], rms["reference-16"]);
+  EXPECT_LT(rms["reference-16"], rms["reference-1"]);
+  EXPECT_LT(rms["wedge-batched"], rms["hard"]);
+  EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "chart/speed_vs_accuracy.png") > 2000);
+  EXPECT_NE(testing::read_bytes(kWedgeview.folder() / "chart/speed_vs_accuracy.csv")
+                .find("wedge-batched,gpu,"),
+            std::string::npos);
 }
 
 TEST(WedgeviewCli, RefusesBadInputAndUsage) {

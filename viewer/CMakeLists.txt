@@ -1,6 +1,7 @@
 # viewer: the GL 4.5 renderer (EGL surfaceless for headless runs), the shadow methods
 # behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
 add_library(wedge_viewer STATIC
+  bench.cpp
   camera.cpp
   culling.cpp
   frame_files.cpp
@@ -17,7 +18,7 @@ add_library(wedge_viewer STATIC
   scene_gpu.cpp
   wedges.cpp)
 target_include_directories(wedge_viewer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wedge_viewer PUBLIC wedge_meshprep glm::glm PkgConfig::EPOXY PkgConfig::EGL
+target_link_libraries(wedge_viewer PUBLIC wedge_meshprep wedge_lutgen glm::glm PkgConfig::EPOXY PkgConfig::EGL
   PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)
 
 add_executable(wedgeview cli/main.cpp)

@@ -6,7 +6,9 @@ namespace wedge::viewer {
 
 namespace {
 
-std::array<float, 4> point4(const glm::dvec3& p) { return {float(p.x), float(p.y), float(p.z), 1.0f}; }
+std::array<float, 4> point4(const glm::dvec3& p) {
+  return {float(p.x), float(p.y), float(p.z), 1.0f};
+}
 
 glm::dvec3 vec(const std::array<float, 3>& p) { return {p[0], p[1], p[2]}; }
 
@@ -18,8 +20,8 @@ double distance_to_segment(const glm::dvec3& c, const glm::dvec3& a, const glm::
   return glm::length(a + t * ab - c);
 }
 
-Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness, const AssetLight& light,
-                 double extrusion) {
+Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
+                 const AssetLight& light, double extrusion) {
   const glm::dvec3 c(light.position[0], light.position[1], light.position[2]);
   const double r = light.radius;
   // s + t (s - q) lies within t * (|s - c| + r) of s; T makes the nearest part of the
@@ -35,7 +37,8 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
   x = glm::normalize(x);
   glm::dvec3 y = 0.5 * (far_a + far_b) - 0.5 * (a + b);
   y = y - glm::dot(y, x) * x;
-  if (glm::length(y) < 1e-12) y = std::abs(x.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0), y -= glm::dot(y, x) * x;
+  if (glm::length(y) < 1e-12)
+    y = std::abs(x.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0), y -= glm::dot(y, x) * x;
   y = glm::normalize(y);
   const glm::dvec3 z = glm::cross(x, y);
   glm::dvec3 lo(1e300), hi(-1e300);
@@ -53,7 +56,8 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
   wedge.b = point4(b);
   wedge.witness = point4(witness);
   for (int corner = 0; corner < 8; ++corner) {
-    const glm::dvec3 local(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z);
+    const glm::dvec3 local(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y,
+                           corner & 4 ? hi.z : lo.z);
     wedge.hull[size_t(corner)] = point4(local.x * x + local.y * y + local.z * z);
   }
   return wedge;
@@ -61,7 +65,8 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
 
 }  // namespace
 
-std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index, double extrusion) {
+std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
+                                    double extrusion) {
   std::vector<Wedge> wedges;
   const AssetLight& light = asset.lights[light_index];
   for (const AssetLoops& table : asset.loops) {
@@ -77,7 +82,8 @@ std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t ligh
       std::uint32_t third = face[0];
       for (std::uint32_t v : face)
         if (v != edge.v0 && v != edge.v1) third = v;
-      wedges.push_back(make_wedge(vec(mesh.positions[from]), vec(mesh.positions[to]), vec(mesh.positions[third]), light, extrusion));
+      wedges.push_back(make_wedge(vec(mesh.positions[from]), vec(mesh.positions[to]),
+                                  vec(mesh.positions[third]), light, extrusion));
     }
   }
   return wedges;

@@ -13,7 +13,7 @@ namespace wedge::viewer {
 
 /// One wedge, laid out for a std430 shader storage buffer (vec4 each).
 struct Wedge {
-  std::array<float, 4> a{}, b{};  ///< the edge's endpoints (w unused)
+  std::array<float, 4> a{}, b{};   ///< the edge's endpoints (w unused)
   std::array<float, 4> witness{};  ///< third vertex of the edge's lit face: the caster's side
   std::array<std::array<float, 4>, 8> hull{};  ///< box corners, index = x + 2y + 4z
 };
@@ -22,6 +22,7 @@ struct Wedge {
 /// Each hull is an oriented box around the edge and around the set of points
 /// s + t (s - q), s on the edge, q in the light's sphere, 0 <= t <= T, with T chosen so
 /// the set reaches `extrusion` metres beyond the edge (that set holds the wedge).
-std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index, double extrusion);
+std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
+                                    double extrusion);
 
 }  // namespace wedge::viewer

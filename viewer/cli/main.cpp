@@ -7,6 +7,7 @@
 #include "formats/cli_main.h"
 #include "formats/image_files.h"
 #include "formats/json_report.h"
+#include "viewer/bench.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/context.h"
 #include "viewer/metrics.h"
@@ -92,9 +93,59 @@ void run(ViewCommand& command) {
   write_json_report(command.json, report);
 }
 
+struct BenchCommand {
+  std::filesystem::path scene, output = "out/bench", json;
+  std::string size = "320x240";
+  BenchOptions bench;
+};
+
+void run_bench_command(BenchCommand& command) {
+  RenderOptions size;
+  parse_size(command.size, size);
+  command.bench.width = size.width;
+  command.bench.height = size.height;
+  command.bench.output = command.output;
+  const ShadowAsset asset = read_shadow_asset(command.scene);
+  command.bench.camera = default_camera(asset.tree.bounds);
+  HeadlessContext context;
+  const nlohmann::json report = run_bench(asset, command.bench);
+  for (const auto& run : report["runs"]) {
+    std::printf("%-16s %9.2f ms  RMS %.4f  max %.3f  %6.2f%% over 0.05  %3zu draw calls\n",
+                run["method"].get<std::string>().c_str(), run["frameMilliseconds"].get<double>(),
+                run["rms"].get<double>(), run["max"].get<double>(),
+                100 * run["shareOver0.05"].get<double>(), run["drawCalls"].get<size_t>());
+  }
+  std::printf("chart: %s\n", (command.output / "speed_vs_accuracy.png").string().c_str());
+  write_json_report(command.json, report);
+}
+
 }  // namespace
 
+// `wedgeview bench SCENE -o DIR`: a command of its own, dispatched on the first word, since
+// the render command's positional scene would otherwise take the word "bench".
+int bench_main(int argc, char** argv) {
+  CLI::App app{"wedgeview bench: every method against the reference, error against frame time"};
+  BenchCommand bench;
+  app.add_option("scene", bench.scene, "a meshprep shadow asset (.glb)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("-o,--output", bench.output, "output folder")->capture_default_str();
+  app.add_option("--size", bench.size, "frame size WIDTHxHEIGHT")->capture_default_str();
+  app.add_option("--frames", bench.bench.frames, "timed frames per GPU method")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--truth-samples", bench.bench.truth_samples,
+                 "reference rays per pixel for the truth")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 65536));
+  app.add_option("--json", bench.json, "write the report as JSON");
+  app.callback([&bench] { run_bench_command(bench); });
+  static const int no_pending_failure = 0;
+  return run_cli(app, argc - 1, argv + 1, "wedgeview bench", no_pending_failure);
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "bench") return bench_main(argc, argv);
   CLI::App app{"wedgeview: real-time penumbra-wedge shadows from baked assets"};
   app.set_version_flag("--version", WEDGE_VERSION);
   ViewCommand command;

@@ -48,14 +48,16 @@ void main() { value = 1.0; }
 const char* full_screen_vertex_shader() { return kFullScreenVertex; }
 
 StencilVolumes::StencilVolumes()
-    : volume_("shadow volume", kVolumeVertex, kNoColourFragment), constant_("stencil layer", kFullScreenVertex, kOneFragment) {
+    : volume_("shadow volume", kVolumeVertex, kNoColourFragment),
+      constant_("stencil layer", kFullScreenVertex, kOneFragment) {
   glCreateVertexArrays(1, &empty_vertex_array_);
 }
 
 StencilVolumes::~StencilVolumes() { glDeleteVertexArrays(1, &empty_vertex_array_); }
 
 void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight& light,
-                                        const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
+                                        const std::vector<std::uint32_t>& casters,
+                                        const glm::mat4& view_projection,
                                         MethodCounters& counters) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -69,8 +71,10 @@ void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight&
   glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
   glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
   volume_.use();
-  glUniformMatrix4fv(volume_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-  glUniform3f(volume_.uniform("light"), float(light.position[0]), float(light.position[1]), float(light.position[2]));
+  glUniformMatrix4fv(volume_.uniform("view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
+  glUniform3f(volume_.uniform("light"), float(light.position[0]), float(light.position[1]),
+              float(light.position[2]));
   glUniform1f(volume_.uniform("range"), float(scene.extrusion_length(light)));
   for (std::uint32_t mesh : casters) {
     scene.shadow_meshes[mesh].draw();

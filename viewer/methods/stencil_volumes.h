@@ -3,9 +3,8 @@
 // of the degenerate-quad mesh, depth clamping against the infinite far plane.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "viewer/gl/program.h"
@@ -28,7 +27,8 @@ class StencilVolumes {
   /// Leaves in the stencil buffer, per pixel, the number of `casters`' volumes of `light`
   /// that hold the pixel's surface point (z-fail: back faces behind it +1, front faces -1).
   /// Colour writes are off afterwards; the caller's next pass turns them back on.
-  void count_into_stencil(const GpuScene& scene, const AssetLight& light, const std::vector<std::uint32_t>& casters,
+  void count_into_stencil(const GpuScene& scene, const AssetLight& light,
+                          const std::vector<std::uint32_t>& casters,
                           const glm::mat4& view_projection, MethodCounters& counters);
   /// Writes 1 into colour where the stencil count is 0 (a lit pixel).
   void write_where_unshadowed(MethodCounters& counters);

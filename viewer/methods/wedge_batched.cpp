@@ -8,7 +8,6 @@
 // the same plane whose crossing flips the stencil count, so the hard-shadow and the
 // penumbra classifications agree (thesis 4.3.3) without splitting the wedges.
 #include <glm/gtc/type_ptr.hpp>
-
 #include <memory>
 
 #include "viewer/gl/program.h"
@@ -103,8 +102,9 @@ class WedgeBatched : public ShadowMethod {
 
   std::string name() const override { return "wedge-batched"; }
 
-  void render_light(const GpuScene& scene, std::uint32_t light_index, const std::vector<std::uint32_t>& casters,
-                    const glm::mat4& view_projection, FrameTargets& frame, MethodCounters& counters) override {
+  void render_light(const GpuScene& scene, std::uint32_t light_index,
+                    const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
+                    FrameTargets& frame, MethodCounters& counters) override {
     const AssetLight& light = scene.asset->lights[light_index];
     frame.begin_intensity(0.0f);
     volumes_.count_into_stencil(scene, light, casters, view_projection, counters);
@@ -114,7 +114,8 @@ class WedgeBatched : public ShadowMethod {
     glBlendFunc(GL_ONE, GL_ONE);
     volumes_.add_stencil_layers(counters);
     // Every wedge of the light in one instanced draw.
-    const std::vector<Wedge> wedges = wedges_for_light(*scene.asset, light_index, scene.extrusion_length(light));
+    const std::vector<Wedge> wedges =
+        wedges_for_light(*scene.asset, light_index, scene.extrusion_length(light));
     counters.wedges += wedges.size();
     if (!wedges.empty()) {
       const Buffer buffer(wedges);
@@ -125,8 +126,10 @@ class WedgeBatched : public ShadowMethod {
       glEnable(GL_CULL_FACE);
       glCullFace(GL_FRONT);
       wedges_.use();
-      glUniformMatrix4fv(wedges_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-      glUniform3f(wedges_.uniform("light_center"), float(light.position[0]), float(light.position[1]), float(light.position[2]));
+      glUniformMatrix4fv(wedges_.uniform("view_projection"), 1, GL_FALSE,
+                         glm::value_ptr(view_projection));
+      glUniform3f(wedges_.uniform("light_center"), float(light.position[0]),
+                  float(light.position[1]), float(light.position[2]));
       glUniform1f(wedges_.uniform("light_radius"), float(light.radius));
       glBindVertexArray(volumes_.empty_vertex_array());
       glEnable(GL_DEPTH_CLAMP);
