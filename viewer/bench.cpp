@@ -73,8 +73,9 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
     const FrameResult frame = render_frame(asset, scene, run.render);
     const ErrorMetrics metrics = compare_visibility(frame, truth_image, asset.lights, "truth");
     const double milliseconds = spread_of(frame.frame_milliseconds).median;
-    csv << run.label << ',' << run.kind << ',' << milliseconds << ',' << metrics.rms << ',' << metrics.max << ','
-        << metrics.share_over_0_05 << ',' << frame.counters.draw_calls << ',' << frame.counters.wedges << '\n';
+    csv << run.label << ',' << run.kind << ',' << milliseconds << ',' << metrics.rms << ','
+        << metrics.max << ',' << metrics.share_over_0_05 << ',' << frame.counters.draw_calls << ','
+        << frame.counters.wedges << '\n';
     report.push_back({{"method", run.label},
                       {"frameMilliseconds", milliseconds},
                       {"rms", metrics.rms},
@@ -86,8 +87,12 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   const std::filesystem::path csv_file = options.output / "speed_vs_accuracy.csv";
   write_text_atomically(csv_file, csv.str());
   render_gnuplot(options.output / "speed_vs_accuracy.png",
-                 replaced(replaced(kChart, "%CSV%", csv_file.string()), "%TRUTH%", std::to_string(options.truth_samples)));
-  return {{"truthSamples", options.truth_samples}, {"width", options.width}, {"height", options.height}, {"runs", report}};
+                 replaced(replaced(kChart, "%CSV%", csv_file.string()), "%TRUTH%",
+                          std::to_string(options.truth_samples)));
+  return {{"truthSamples", options.truth_samples},
+          {"width", options.width},
+          {"height", options.height},
+          {"runs", report}};
 }
 
 }  // namespace wedge::viewer

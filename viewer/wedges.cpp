@@ -47,10 +47,37 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
     lo = glm::min(lo, local - grow);
     hi = glm::max(hi, local + grow);
   };
-  include(a, 0);
-  include(b, 0);
   include(far_a, widen);
   include(far_b, widen);
+  const glm::dvec3 far_lo = lo, far_hi = hi;  // the box of the far capsule
+  include(a, 0);
+  include(b, 0);
+  // The edge sits at one (y, z) of the frame (y and z are normal to it). A truncated
+  // pyramid from a sliver around the edge out to the capsule is much thinner near the
+  // edge than the box of both, which saves fill; it holds the capsule when its cross-
+  // section at the capsule's near side already spans the capsule's box.
+  const double y0 = glm::dot(a, y), z0 = glm::dot(a, z);
+  const double x_lo = std::min(glm::dot(a, x), glm::dot(b, x)),
+               x_hi = std::max(glm::dot(a, x), glm::dot(b, x));
+  const double sliver = 1e-4 * std::max(1.0, glm::length(b - a));
+  const double lambda = (far_lo.y - y0) / (far_hi.y - y0);  // where the capsule's box starts
+  std::array<glm::dvec3, 8> corners;
+  for (int corner = 0; corner < 8; ++corner) {
+    const bool high_x = corner & 1, far = corner & 2, high_z = corner & 4;
+    if (lambda > 0.05) {
+      if (!far) {
+        corners[size_t(corner)] = {high_x ? x_hi : x_lo, y0, high_z ? z0 + sliver : z0 - sliver};
+      } else {
+        // Solve near + lambda (far - near) = capsule box bound, per side.
+        const double near_x = high_x ? x_hi : x_lo, near_z = high_z ? z0 + sliver : z0 - sliver;
+        const double box_x = high_x ? far_hi.x : far_lo.x, box_z = high_z ? far_hi.z : far_lo.z;
+        corners[size_t(corner)] = {near_x + (box_x - near_x) / lambda, far_hi.y,
+                                   near_z + (box_z - near_z) / lambda};
+      }
+    } else {  // the light is too close to the edge for a pyramid: the box of everything
+      corners[size_t(corner)] = {high_x ? hi.x : lo.x, far ? hi.y : lo.y, high_z ? hi.z : lo.z};
+    }
+  }
   Wedge wedge;
   wedge.a = point4(a);
   wedge.b = point4(b);

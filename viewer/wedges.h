@@ -15,13 +15,15 @@ namespace wedge::viewer {
 struct Wedge {
   std::array<float, 4> a{}, b{};   ///< the edge's endpoints (w unused)
   std::array<float, 4> witness{};  ///< third vertex of the edge's lit face: the caster's side
-  std::array<std::array<float, 4>, 8> hull{};  ///< box corners, index = x + 2y + 4z
+  /// A convex hexahedron, corner index = x + 2y + 4z in the edge's frame (x along the
+  /// edge, y away from the light): a truncated pyramid, or a box when the light is close.
+  std::array<std::array<float, 4>, 8> hull{};
 };
 
 /// The wedges of every silhouette edge in the asset's loop tables for light `light_index`.
-/// Each hull is an oriented box around the edge and around the set of points
-/// s + t (s - q), s on the edge, q in the light's sphere, 0 <= t <= T, with T chosen so
-/// the set reaches `extrusion` metres beyond the edge (that set holds the wedge).
+/// Each hull holds the edge and the set of points s + t (s - q), s on the edge, q in the
+/// light's sphere, 0 <= t <= T, with T chosen so the set reaches `extrusion` metres
+/// beyond the edge; that set holds every point where the edge's E is not zero.
 std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
                                     double extrusion);
 
