@@ -42,6 +42,7 @@ wedge_require(draco libdraco-dev)
 wedge_require(CGAL libcgal-dev)
 wedge_require(meshoptimizer libmeshoptimizer-dev)
 wedge_require(embree libembree-dev 3)
+wedge_require(glfw3 libglfw3-dev)
 # Libraries without a CMake config come through pkg-config.
 find_package(PkgConfig QUIET)
 if(NOT PkgConfig_FOUND)

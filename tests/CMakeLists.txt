@@ -68,3 +68,9 @@ target_compile_definitions(viewer_cli_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET
   WEDGE_WEDGEVIEW_PATH="$<TARGET_FILE:wedgeview>" WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(viewer_cli_test meshprep wedgeview)
 gtest_discover_tests(viewer_cli_test DISCOVERY_TIMEOUT 60)
+
+# The window test: a real GLFW window under Xvfb, read back after three frames, must show
+# exactly the frame that the headless EGL path renders.
+add_test(NAME WedgeviewWindowUnderXvfbShowsTheHeadlessFrame
+  COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o window_test > /dev/null && xvfb-run -a -s '-screen 0 640x480x24' $<TARGET_FILE:wedgeview> window_test/courtyard.glb --size 160x120 --window-frames 3 --screenshot window_test/window.png && $<TARGET_FILE:wedgeview> --headless window_test/courtyard.glb --size 160x120 --screenshot window_test/headless.png > /dev/null && cmp window_test/window.png window_test/headless.png"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

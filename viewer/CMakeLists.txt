@@ -8,6 +8,8 @@ add_library(wedge_viewer STATIC
   frame_targets.cpp
   gl/context.cpp
   gl/program.cpp
+  gl/window.cpp
+  interactive.cpp
   methods/hard_shadows.cpp
   methods/method_factory.cpp
   methods/stencil_volumes.cpp
@@ -18,7 +20,7 @@ add_library(wedge_viewer STATIC
   scene_gpu.cpp
   wedges.cpp)
 target_include_directories(wedge_viewer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wedge_viewer PUBLIC wedge_meshprep wedge_lutgen glm::glm PkgConfig::EPOXY PkgConfig::EGL
+target_link_libraries(wedge_viewer PUBLIC wedge_meshprep wedge_lutgen glm::glm PkgConfig::EPOXY PkgConfig::EGL glfw
   PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)
 
 add_executable(wedgeview cli/main.cpp)

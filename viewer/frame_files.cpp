@@ -50,8 +50,7 @@ void write_position_dump(const std::filesystem::path& file, const FrameResult& f
   write_float_exr(file, image);
 }
 
-void write_screenshot(const std::filesystem::path& file, const FrameResult& frame,
-                      const ShadowAsset& asset) {
+std::vector<std::uint8_t> shaded_rgb(const FrameResult& frame, const ShadowAsset& asset) {
   const size_t pixels = size_t(frame.width) * size_t(frame.height);
   std::vector<std::uint8_t> rgb(3 * pixels);
   for (size_t p = 0; p < pixels; ++p) {
@@ -78,7 +77,12 @@ void write_screenshot(const std::filesystem::path& file, const FrameResult& fram
     const auto value = std::uint8_t(std::lround(255 * std::pow(std::min(1.0, light_sum), 1 / 2.2)));
     rgb[3 * p] = rgb[3 * p + 1] = rgb[3 * p + 2] = value;
   }
-  write_rgb_png(file, frame.width, frame.height, rgb);
+  return rgb;
+}
+
+void write_screenshot(const std::filesystem::path& file, const FrameResult& frame,
+                      const ShadowAsset& asset) {
+  write_rgb_png(file, frame.width, frame.height, shaded_rgb(frame, asset));
 }
 
 }  // namespace wedge::viewer

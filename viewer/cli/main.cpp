@@ -10,6 +10,7 @@
 #include "viewer/bench.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/context.h"
+#include "viewer/interactive.h"
 #include "viewer/metrics.h"
 
 namespace {
@@ -21,6 +22,7 @@ struct ViewCommand {
   std::filesystem::path scene, screenshot, visibility, position, json, compare_to, difference;
   std::string size = "320x240";
   bool headless = false;
+  int window_frames = 0;
   RenderOptions render;
 };
 
@@ -36,13 +38,14 @@ void parse_size(const std::string& text, RenderOptions& render) {
 }
 
 void run(ViewCommand& command) {
-  if (!command.headless)
-    throw UsageError(
-        "the interactive window is not built yet; pass --headless (EGL, no display needed)");
   parse_size(command.size, command.render);
   const ShadowAsset asset = read_shadow_asset(command.scene);
-  Aabb bounds = asset.tree.bounds;
-  command.render.camera = default_camera(bounds);
+  command.render.camera = default_camera(asset.tree.bounds);
+  if (!command.headless) {
+    InteractiveOptions interactive{command.render, command.window_frames, command.screenshot};
+    run_interactive(asset, interactive);
+    return;
+  }
   HeadlessContext context;
   const GpuScene scene = upload_scene(asset);
   const FrameResult frame = render_frame(asset, scene, command.render);
@@ -152,7 +155,11 @@ int main(int argc, char** argv) {
   app.add_option("scene", command.scene, "a meshprep shadow asset (.glb)")
       ->required()
       ->check(CLI::ExistingFile);
-  app.add_flag("--headless", command.headless, "render off-screen through EGL (no display)");
+  app.add_flag("--headless", command.headless,
+               "render off-screen through EGL (no display); else open a window");
+  app.add_option("--window-frames", command.window_frames,
+                 "window: quit after this many frames (0: on Escape)")
+      ->capture_default_str();
   app.add_option("--method", command.render.method, "hard, wedge-batched or reference")
       ->capture_default_str();
   app.add_option("--samples", command.render.samples, "reference rays per pixel and light")
