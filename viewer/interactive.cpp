@@ -28,7 +28,8 @@ void recompute_loops(ShadowAsset& asset, std::uint32_t light) {
   for (const AssetLoops& table : asset.loops)
     if (table.light != light) kept.push_back(table);
   for (std::uint32_t m = 0; m < asset.meshes.size(); ++m)
-    if (asset.meshes[m].closed) kept.push_back(meshprep::loop_table(asset.meshes[m], asset.lights[light], light, m));
+    if (asset.meshes[m].closed)
+      kept.push_back(meshprep::loop_table(asset.meshes[m], asset.lights[light], light, m));
   asset.loops = std::move(kept);
 }
 
@@ -54,8 +55,10 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
     if (last_frame || input.quit) break;
     orbit(render.camera, input.orbit_yaw, input.orbit_pitch);
     if (input.next_method) method = (method + 1) % methods.size();
-    if (!asset.lights.empty() && (input.light_move[0] != 0 || input.light_move[1] != 0 || input.light_move[2] != 0)) {
-      for (int a = 0; a < 3; ++a) asset.lights[0].position[size_t(a)] += input.light_move[size_t(a)];
+    if (!asset.lights.empty() &&
+        (input.light_move[0] != 0 || input.light_move[1] != 0 || input.light_move[2] != 0)) {
+      for (int a = 0; a < 3; ++a)
+        asset.lights[0].position[size_t(a)] += input.light_move[size_t(a)];
       recompute_loops(asset, 0);
     }
   }

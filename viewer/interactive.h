@@ -13,8 +13,8 @@ namespace wedge::viewer {
 /// How the window runs.
 struct InteractiveOptions {
   RenderOptions render;
-  int max_frames = 0;                  ///< quit after this many frames (0: until Escape)
-  std::filesystem::path screenshot;    ///< read the window back after the last frame
+  int max_frames = 0;                ///< quit after this many frames (0: until Escape)
+  std::filesystem::path screenshot;  ///< read the window back after the last frame
 };
 
 /// Opens the window and runs until quit. Throws std::runtime_error without a display.

@@ -7,10 +7,14 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "formats/errors.h"
+
 namespace wedge::viewer {
 
-WindowContext::WindowContext(int width, int height, const std::string& title) : width_(width), height_(height) {
-  if (!glfwInit()) throw std::runtime_error("GLFW: no display to open a window on (use --headless)");
+WindowContext::WindowContext(int width, int height, const std::string& title)
+    : width_(width), height_(height) {
+  if (!glfwInit())
+    throw UsageError("no display to open a window on; pass --headless to render off-screen");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -40,10 +44,12 @@ void WindowContext::present(const std::vector<std::uint8_t>& rgb) {
   std::vector<std::uint8_t> flipped(rgb.size());
   const size_t row = size_t(width_) * 3;
   for (int y = 0; y < height_; ++y)
-    std::copy_n(rgb.begin() + std::ptrdiff_t(size_t(height_ - 1 - y) * row), row, flipped.begin() + std::ptrdiff_t(size_t(y) * row));
+    std::copy_n(rgb.begin() + std::ptrdiff_t(size_t(height_ - 1 - y) * row), row,
+                flipped.begin() + std::ptrdiff_t(size_t(y) * row));
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage2D(texture_, 0, 0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, flipped.data());
-  glBlitNamedFramebuffer(framebuffer_, 0, 0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitNamedFramebuffer(framebuffer_, 0, 0, 0, width_, height_, 0, 0, width_, height_,
+                         GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glFinish();
 }
 
@@ -56,7 +62,8 @@ std::vector<std::uint8_t> WindowContext::read_back() const {
   std::vector<std::uint8_t> top_down(bottom_up.size());
   const size_t row = size_t(width_) * 3;
   for (int y = 0; y < height_; ++y)
-    std::copy_n(bottom_up.begin() + std::ptrdiff_t(size_t(height_ - 1 - y) * row), row, top_down.begin() + std::ptrdiff_t(size_t(y) * row));
+    std::copy_n(bottom_up.begin() + std::ptrdiff_t(size_t(height_ - 1 - y) * row), row,
+                top_down.begin() + std::ptrdiff_t(size_t(y) * row));
   return top_down;
 }
 
@@ -68,7 +75,8 @@ WindowInput WindowContext::poll(double seconds) {
   input.orbit_yaw = (held(GLFW_KEY_RIGHT) - held(GLFW_KEY_LEFT)) * seconds;
   input.orbit_pitch = (held(GLFW_KEY_UP) - held(GLFW_KEY_DOWN)) * seconds;
   const double speed = 2.0 * seconds;  // metres per second
-  input.light_move = {(held(GLFW_KEY_D) - held(GLFW_KEY_A)) * speed, (held(GLFW_KEY_E) - held(GLFW_KEY_Q)) * speed,
+  input.light_move = {(held(GLFW_KEY_D) - held(GLFW_KEY_A)) * speed,
+                      (held(GLFW_KEY_E) - held(GLFW_KEY_Q)) * speed,
                       (held(GLFW_KEY_S) - held(GLFW_KEY_W)) * speed};
   const bool method_key = held(GLFW_KEY_M) > 0;
   input.next_method = method_key && !method_key_down_;

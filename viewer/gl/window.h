@@ -13,13 +13,13 @@ namespace wedge::viewer {
 
 /// Keys the viewer reacts to, as they are held or pressed.
 struct WindowInput {
-  double orbit_yaw = 0, orbit_pitch = 0;       ///< arrows: radians to turn the camera this frame
-  std::array<double, 3> light_move{0, 0, 0};   ///< W/S, A/D, Q/E: metres to move light 0
-  bool next_method = false;                    ///< M pressed
-  bool quit = false;                           ///< Escape, or the window closed
+  double orbit_yaw = 0, orbit_pitch = 0;      ///< arrows: radians to turn the camera this frame
+  std::array<double, 3> light_move{0, 0, 0};  ///< W/S, A/D, Q/E: metres to move light 0
+  bool next_method = false;                   ///< M pressed
+  bool quit = false;                          ///< Escape, or the window closed
 };
 
-/// A visible window whose context is current. Throws std::runtime_error without a display.
+/// A visible window whose context is current. Throws UsageError (exit 1) without a display.
 class WindowContext {
  public:
   WindowContext(int width, int height, const std::string& title);
