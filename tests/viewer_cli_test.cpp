@@ -91,6 +91,17 @@ TEST(WedgeviewCli, RefusesBadInputAndUsage) {
             0)
       << output;
   EXPECT_EQ(kWedgeview.run("--headless assets2/courtyard.glb --size 0x5", &output), 1);
+  // A file that is not a sphere3d table (here a visibility dump) is refused as coverage.
+  ASSERT_EQ(
+      kWedgeview.run("--headless assets2/courtyard.glb --size 16x12 --dump-visibility dump.exr",
+                     &output),
+      0)
+      << output;
+  EXPECT_EQ(
+      kWedgeview.run("--headless assets2/courtyard.glb --method wedge-batched --coverage dump.exr",
+                     &output),
+      2);
+  EXPECT_NE(output.find("dump.exr"), std::string::npos) << output;
   EXPECT_EQ(kWedgeview.run("--headless assets2/courtyard.glb --method wedge-nothing", &output), 1);
   EXPECT_NE(output.find("wedge-nothing"), std::string::npos) << output;
 }

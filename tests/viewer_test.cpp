@@ -6,10 +6,13 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "formats/exr_table.h"
 #include "formats/image_files.h"
+#include "lutgen/sphere3d.h"
 #include "mesh_fixtures.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
+#include "viewer/coverage_table.h"
 #include "viewer/culling.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/context.h"
@@ -206,6 +209,45 @@ TEST_F(HeadlessGl, WedgeBatchedDrawCallsDoNotGrowWithTheWedgeCount) {
   const auto ball = draw_calls(testing::sphere_mesh({0, 2, 0}, 1, 24, 48));
   EXPECT_GT(ball.second, 5 * box.second);  // many more wedges
   EXPECT_EQ(ball.first, box.first);        // the same draw calls
+}
+
+// --coverage with a sphere3d table gives what the analytic E gives, within the table's
+// own error (angle-sorted 32^3: 0.002 per edge); the thesis's table, with its 0.25 worst
+// case, strays further.
+TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
+  ShadowAsset asset = box_over_ground({0.8, 5, 0.4}, 0.6);
+  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 96;
+  options.height = 72;
+  options.camera.eye = {4, 7, 7};
+  options.camera.target = {-0.5, 0, -0.5};
+  options.method = "wedge-batched";
+  const FrameResult analytic = render_frame(asset, scene, options);
+  const std::filesystem::path folder =
+      std::filesystem::temp_directory_path() / ("wedge_tables_" + std::to_string(::getpid()));
+  auto deviation = [&](const std::string& param) {
+    const std::filesystem::path file = folder / (param + ".exr");
+    write_exr_table(file, sphere3d_to_exr(bake_sphere3d(sphere3d_parameterization(param),
+                                                        {32, 32, 32}, PixelStorage::half)));
+    CoverageTable table(file);
+    options.table = &table;
+    const FrameResult looked_up = render_frame(asset, scene, options);
+    options.table = nullptr;
+    double worst = 0, squared = 0;
+    for (size_t p = 0; p < analytic.visibility[0].size(); ++p) {
+      const double d = std::abs(double(looked_up.visibility[0][p]) - analytic.visibility[0][p]);
+      worst = std::max(worst, d);
+      squared += d * d;
+    }
+    return std::make_pair(worst, std::sqrt(squared / double(analytic.visibility[0].size())));
+  };
+  const auto sorted = deviation("angle-sorted");
+  const auto thesis = deviation("thesis");
+  EXPECT_LT(sorted.first, 0.01);
+  EXPECT_GT(thesis.second, sorted.second);
+  std::filesystem::remove_all(folder);
 }
 
 TEST(Culling, FrustumPlanesHoldWhatTheCameraSees) {

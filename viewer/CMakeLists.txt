@@ -3,6 +3,7 @@
 add_library(wedge_viewer STATIC
   bench.cpp
   camera.cpp
+  coverage_table.cpp
   culling.cpp
   frame_files.cpp
   frame_targets.cpp

@@ -7,6 +7,7 @@
 
 #include "formats/shadow_asset.h"
 #include "viewer/camera.h"
+#include "viewer/coverage_table.h"
 #include "viewer/shadow_method.h"
 
 namespace wedge::viewer {
@@ -15,9 +16,10 @@ namespace wedge::viewer {
 struct RenderOptions {
   std::string method = "hard";  ///< a ShadowMethod name, or "reference"
   int width = 320, height = 240;
-  int samples = 64;     ///< reference rays per pixel and light
-  int frames = 1;       ///< frames timed (the last one is read back)
-  bool culling = true;  ///< thesis 5.4; off draws every shadow volume of every light
+  int samples = 64;                ///< reference rays per pixel and light
+  int frames = 1;                  ///< frames timed (the last one is read back)
+  bool culling = true;             ///< thesis 5.4; off draws every shadow volume of every light
+  CoverageTable* table = nullptr;  ///< `--coverage table`: E from this sphere3d table
   Camera camera;
 };
 

@@ -40,7 +40,11 @@ class ShadowMethod {
                             MethodCounters& counters) = 0;
 };
 
-/// The method called `name` ("hard", "wedge-batched"). Throws UsageError for another.
-std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name);
+class CoverageTable;
+
+/// The method called `name` ("hard", "wedge-batched"), with coverage from `table` where
+/// the method evaluates coverage (null: the analytic form). Throws UsageError otherwise.
+std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name,
+                                                 CoverageTable* table = nullptr);
 
 }  // namespace wedge::viewer

@@ -23,6 +23,7 @@ struct ViewCommand {
   std::string size = "320x240";
   bool headless = false;
   int window_frames = 0;
+  std::string coverage = "analytic";
   RenderOptions render;
 };
 
@@ -47,6 +48,11 @@ void run(ViewCommand& command) {
     return;
   }
   HeadlessContext context;
+  std::unique_ptr<CoverageTable> table;
+  if (command.coverage != "analytic") {
+    table = std::make_unique<CoverageTable>(command.coverage);
+    command.render.table = table.get();
+  }
   const GpuScene scene = upload_scene(asset);
   const FrameResult frame = render_frame(asset, scene, command.render);
   const std::string scene_name = command.scene.filename().string();
@@ -73,6 +79,8 @@ void run(ViewCommand& command) {
         {"castersOutOfRange", frame.counters.casters_out_of_range},
         {"volumesOutsideView", frame.counters.volumes_outside_view}}}};
   if (command.render.method == "reference") report["samples"] = command.render.samples;
+  if (command.render.method == "wedge-batched")
+    report["coverage"] = table ? table->name() : "analytic";
   std::printf("%s: %s, %d x %d, %zu lights, frame %.2f ms (median of %zu), %zu draw calls\n",
               scene_name.c_str(), command.render.method.c_str(), frame.width, frame.height,
               asset.lights.size(), times.median, frame.frame_milliseconds.size(),
@@ -169,6 +177,9 @@ int main(int argc, char** argv) {
   app.add_option("--frames", command.render.frames, "frames timed")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
+  app.add_option("--coverage", command.coverage,
+                 "wedge E: analytic, or a sphere3d table (.exr from lutgen bake)")
+      ->capture_default_str();
   app.add_flag("!--no-culling", command.render.culling,
                "draw every shadow volume (no thesis 5.4 culling)");
   app.add_option("--screenshot", command.screenshot, "write a shaded PNG");

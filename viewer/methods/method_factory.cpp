@@ -4,9 +4,9 @@
 
 namespace wedge::viewer {
 
-std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name) {
+std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name, CoverageTable* table) {
   if (name == "hard") return make_hard_shadows();
-  if (name == "wedge-batched") return make_wedge_batched();
+  if (name == "wedge-batched") return make_wedge_batched(table);
   throw UsageError("--method " + name + ": expected hard, wedge-batched or reference");
 }
 

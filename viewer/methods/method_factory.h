@@ -3,13 +3,15 @@
 
 #include <memory>
 
+#include "viewer/coverage_table.h"
 #include "viewer/shadow_method.h"
 
 namespace wedge::viewer {
 
 /// `hard`: stencil shadow volumes.
 std::unique_ptr<ShadowMethod> make_hard_shadows();
-/// `wedge-batched`: all wedges of a light in one draw, float coverage, analytic E.
-std::unique_ptr<ShadowMethod> make_wedge_batched();
+/// `wedge-batched`: all wedges of a light in one draw, float coverage; E from `table`
+/// (a sphere3d table), or analytic when it is null.
+std::unique_ptr<ShadowMethod> make_wedge_batched(CoverageTable* table);
 
 }  // namespace wedge::viewer

@@ -10,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <memory>
 
+#include "viewer/coverage_table.h"
 #include "viewer/gl/program.h"
 #include "viewer/methods/method_factory.h"
 #include "viewer/methods/stencil_volumes.h"
@@ -35,8 +36,10 @@ void main() {
 
 // Every pixel of the hull's far side (back faces, so each view ray counts once, also with
 // the eye inside a hull) adds -sigma_e E_e for the surface point it shows.
-const char* const kWedgeFragment = R"(#version 450 core
+const char* const kWedgeFragmentHead = "#version 450 core\n";
+const char* const kWedgeFragmentBody = R"(
 struct Wedge { vec4 a, b, witness; vec4 hull[8]; };
+uniform bool use_table;
 layout(std430, binding = 0) readonly buffer Wedges { Wedge wedges[]; };
 layout(binding = 0) uniform sampler2D positions;
 uniform vec3 light_center;
@@ -73,10 +76,15 @@ void main() {
   direction /= len;
   float d0 = abs(A.x * direction.y - A.y * direction.x);
   if (d0 >= 1.0) discard;
-  float h = sqrt(1.0 - d0 * d0);
-  float lo = clamp(min(dot(A, direction), dot(B, direction)), -h, h);
-  float hi = clamp(max(dot(A, direction), dot(B, direction)), -h, h);
-  float E = (atan(hi, d0) - atan(lo, d0) - d0 * (hi - lo)) / (2.0 * kPi);
+  float E;
+  if (use_table) {
+    E = table_edge_term(d0, dot(A, direction), dot(B, direction));
+  } else {
+    float h = sqrt(1.0 - d0 * d0);
+    float lo = clamp(min(dot(A, direction), dot(B, direction)), -h, h);
+    float hi = clamp(max(dot(A, direction), dot(B, direction)), -h, h);
+    E = (atan(hi, d0) - atan(lo, d0) - d0 * (hi - lo)) / (2.0 * kPi);
+  }
   if (E <= 0.0) discard;
   // sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane
   // through p and the edge, which the edge's lit face marks.
@@ -94,10 +102,15 @@ layout(location = 0) out float visible;
 void main() { visible = 1.0 - clamp(texelFetch(summed, ivec2(gl_FragCoord.xy), 0).r, 0.0, 1.0); }
 )";
 
+std::string wedge_fragment_source() {
+  return std::string(kWedgeFragmentHead) + kCoverageLookupGlsl + kWedgeFragmentBody;
+}
+
 class WedgeBatched : public ShadowMethod {
  public:
-  WedgeBatched()
-      : wedges_("wedge-batched wedges", kWedgeVertex, kWedgeFragment),
+  explicit WedgeBatched(CoverageTable* table)
+      : table_(table),
+        wedges_("wedge-batched wedges", kWedgeVertex, wedge_fragment_source()),
         resolve_("wedge-batched resolve", full_screen_vertex_shader(), kResolveFragment) {}
 
   std::string name() const override { return "wedge-batched"; }
@@ -131,6 +144,14 @@ class WedgeBatched : public ShadowMethod {
       glUniform3f(wedges_.uniform("light_center"), float(light.position[0]),
                   float(light.position[1]), float(light.position[2]));
       glUniform1f(wedges_.uniform("light_radius"), float(light.radius));
+      glUniform1i(wedges_.uniform("use_table"), table_ != nullptr);
+      if (table_ != nullptr) {
+        table_->upload();
+        glBindTextureUnit(1, table_->texture());
+        glUniform1i(wedges_.uniform("param"), table_->param_id());
+        glUniform3f(wedges_.uniform("dims"), float(table_->dims().n0), float(table_->dims().n1),
+                    float(table_->dims().n2));
+      }
       glBindVertexArray(volumes_.empty_vertex_array());
       glEnable(GL_DEPTH_CLAMP);
       glDrawArraysInstanced(GL_TRIANGLES, 0, 36, GLsizei(wedges.size()));
@@ -152,12 +173,15 @@ class WedgeBatched : public ShadowMethod {
   }
 
  private:
+  CoverageTable* table_;
   StencilVolumes volumes_;
   Program wedges_, resolve_;
 };
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> make_wedge_batched() { return std::make_unique<WedgeBatched>(); }
+std::unique_ptr<ShadowMethod> make_wedge_batched(CoverageTable* table) {
+  return std::make_unique<WedgeBatched>(table);
+}
 
 }  // namespace wedge::viewer
