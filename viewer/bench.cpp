@@ -1,5 +1,6 @@
 #include "viewer/bench.h"
 
+#include <memory>
 #include <sstream>
 
 #include "formats/atomic_file.h"
@@ -59,6 +60,15 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
     Run run{method, "gpu", render};
     run.render.method = method;
     run.render.frames = options.frames;
+    runs.push_back(run);
+  }
+  std::vector<std::unique_ptr<CoverageTable>> tables;
+  for (const auto& file : options.tables) {
+    tables.push_back(std::make_unique<CoverageTable>(file));
+    Run run{"wedge-batched " + tables.back()->name(), "gpu", render};
+    run.render.method = "wedge-batched";
+    run.render.frames = options.frames;
+    run.render.table = tables.back().get();
     runs.push_back(run);
   }
   for (int samples : {1, 4, 16, 64, 256}) {

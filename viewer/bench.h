@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "formats/shadow_asset.h"
 #include "viewer/camera.h"
@@ -18,6 +19,8 @@ struct BenchOptions {
   int truth_samples = 1024;  ///< reference rays per pixel for the ground truth
   std::filesystem::path output;
   Camera camera;
+  /// sphere3d tables: each adds a wedge-batched run with that table's coverage.
+  std::vector<std::filesystem::path> tables;
 };
 
 /// Runs the bench and writes `speed_vs_accuracy.csv` and `.png` into `options.output`.

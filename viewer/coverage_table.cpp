@@ -35,7 +35,8 @@ float table_edge_term(float d0, float a, float b) {
 CoverageTable::CoverageTable(const std::filesystem::path& file) : name_(file.filename().string()) {
   LoadedTable loaded = load_table(file);
   if (!std::holds_alternative<Sphere3dTable>(loaded.table))
-    throw InputError(file.string() + ": expected a sphere3d table, found wedge.kind '" + loaded.image.attributes.kind + "'");
+    throw InputError(file.string() + ": expected a sphere3d table, found wedge.kind '" +
+                     loaded.image.attributes.kind + "'");
   table_ = std::get<Sphere3dTable>(std::move(loaded.table));
   const std::string param = table_.param->name();
   param_id_ = param == "thesis" ? 0 : param == "angle" ? 1 : 2;

@@ -149,6 +149,9 @@ int bench_main(int argc, char** argv) {
                  "reference rays per pixel for the truth")
       ->capture_default_str()
       ->check(CLI::Range(1, 65536));
+  app.add_option("--table", bench.bench.tables,
+                 "a sphere3d table: adds wedge-batched with its coverage (repeatable)")
+      ->check(CLI::ExistingFile);
   app.add_option("--json", bench.json, "write the report as JSON");
   app.callback([&bench] { run_bench_command(bench); });
   static const int no_pending_failure = 0;
