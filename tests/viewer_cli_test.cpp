@@ -37,9 +37,9 @@ TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
   EXPECT_EQ(report["method"], "hard");
   EXPECT_EQ(report["frames"], 3);
   EXPECT_EQ(report["lights"], 2);
-  // Per light one volume per caster kept, plus one lit pass; the lamp (range 6 m) does not
-  // reach crate_far, so culling drops that volume (thesis 5.4).
-  EXPECT_EQ(report["drawCalls"], (4 + 1) + (3 + 1));
+  // Per light one multi-draw of the volumes kept, plus one lit pass; the lamp (range 6 m)
+  // does not reach crate_far, so culling drops that volume (thesis 5.4).
+  EXPECT_EQ(report["drawCalls"], 2 * (1 + 1));
   EXPECT_EQ(report["culling"]["castersOutOfRange"], 1);
   EXPECT_GT(report["frameMilliseconds"]["median"].get<double>(), 0);
   // Against the one-ray reference (the light's centre), hard shadows differ only on edges.

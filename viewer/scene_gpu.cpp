@@ -70,6 +70,24 @@ double GpuScene::extrusion_length(const AssetLight& light) const {
   return meshprep::effective_range(bounds, light.position, 0);
 }
 
+size_t GpuScene::draw_shadow_meshes(const std::vector<std::uint32_t>& meshes) const {
+  std::vector<GLsizei> counts;
+  std::vector<const void*> offsets;
+  std::vector<GLint> bases;
+  size_t triangles = 0;
+  for (std::uint32_t mesh : meshes) {
+    const ShadowRange& range = shadow_ranges[mesh];
+    counts.push_back(range.index_count);
+    offsets.push_back(reinterpret_cast<const void*>(range.first_index * sizeof(std::uint32_t)));
+    bases.push_back(range.base_vertex);
+    triangles += size_t(range.index_count) / 3;
+  }
+  glBindVertexArray(shadow_volumes.vertex_array);
+  glMultiDrawElementsBaseVertex(GL_TRIANGLES, counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                                GLsizei(counts.size()), bases.data());
+  return triangles;
+}
+
 GpuScene upload_scene(const ShadowAsset& asset) {
   GpuScene scene;
   scene.asset = &asset;
@@ -86,18 +104,28 @@ GpuScene upload_scene(const ShadowAsset& asset) {
   scene.geometry.normals = Buffer(normals);
   scene.geometry.vertex_array = make_vertex_array(scene.geometry.positions, scene.geometry.normals);
   scene.geometry.count = static_cast<GLsizei>(positions.size());
+  std::vector<Float3> shadow_positions, shadow_normals;
+  std::vector<std::uint32_t> shadow_indices;
   for (const AssetMesh& mesh : asset.meshes) {
-    GpuMesh shadow;
-    shadow.positions = Buffer(mesh.shadow.positions);
-    shadow.normals = Buffer(mesh.shadow.face_normals);
-    shadow.indices = Buffer(mesh.shadow.indices);
-    shadow.vertex_array = make_vertex_array(shadow.positions, shadow.normals);
-    glVertexArrayElementBuffer(shadow.vertex_array, shadow.indices.id());
-    shadow.count = static_cast<GLsizei>(mesh.shadow.indices.size());
-    shadow.indexed = true;
+    scene.shadow_ranges.push_back({shadow_indices.size(),
+                                   static_cast<GLsizei>(mesh.shadow.indices.size()),
+                                   static_cast<GLint>(shadow_positions.size())});
+    shadow_positions.insert(shadow_positions.end(), mesh.shadow.positions.begin(),
+                            mesh.shadow.positions.end());
+    shadow_normals.insert(shadow_normals.end(), mesh.shadow.face_normals.begin(),
+                          mesh.shadow.face_normals.end());
+    shadow_indices.insert(shadow_indices.end(), mesh.shadow.indices.begin(),
+                          mesh.shadow.indices.end());
     scene.shadow_triangles += mesh.shadow.indices.size() / 3;
-    scene.shadow_meshes.push_back(std::move(shadow));
   }
+  GpuMesh& volumes = scene.shadow_volumes;
+  volumes.positions = Buffer(shadow_positions);
+  volumes.normals = Buffer(shadow_normals);
+  volumes.indices = Buffer(shadow_indices);
+  volumes.vertex_array = make_vertex_array(volumes.positions, volumes.normals);
+  glVertexArrayElementBuffer(volumes.vertex_array, volumes.indices.id());
+  volumes.count = static_cast<GLsizei>(shadow_indices.size());
+  volumes.indexed = true;
   return scene;
 }
 

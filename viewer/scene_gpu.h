@@ -4,6 +4,7 @@
 
 #include <epoxy/gl.h>
 
+#include <cstdint>
 #include <vector>
 
 #include "formats/shadow_asset.h"
@@ -29,8 +30,22 @@ struct GpuMesh {
 struct GpuScene {
   const ShadowAsset* asset = nullptr;  ///< what was uploaded; must outlive the scene
   GpuMesh geometry;                    ///< all triangles, unindexed, with face normals
-  std::vector<GpuMesh> shadow_meshes;  ///< one per asset mesh, indexed
+  /// Every caster's shadow mesh in one vertex array, so any subset of them is one
+  /// multi-draw (a constant number of draw calls per light, whatever the caster count).
+  GpuMesh shadow_volumes;
+  /// Per asset mesh: its indices in `shadow_volumes`, from `first_index` on, `index_count`
+  /// of them, over vertices from `base_vertex` on.
+  struct ShadowRange {
+    size_t first_index = 0;
+    GLsizei index_count = 0;
+    GLint base_vertex = 0;
+  };
+  std::vector<ShadowRange> shadow_ranges;
   size_t shadow_triangles = 0;
+
+  /// Draws the shadow meshes of `meshes` in one glMultiDrawElementsBaseVertex call;
+  /// returns their triangle count.
+  size_t draw_shadow_meshes(const std::vector<std::uint32_t>& meshes) const;
   Aabb bounds;  ///< of every caster and receiver
 
   /// How far shadow volumes are extruded from `light`: past everything in the scene, so

@@ -76,10 +76,9 @@ void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight&
   glUniform3f(volume_.uniform("light"), float(light.position[0]), float(light.position[1]),
               float(light.position[2]));
   glUniform1f(volume_.uniform("range"), float(scene.extrusion_length(light)));
-  for (std::uint32_t mesh : casters) {
-    scene.shadow_meshes[mesh].draw();
+  if (!casters.empty()) {
+    counters.shadow_volume_triangles += scene.draw_shadow_meshes(casters);
     ++counters.draw_calls;
-    counters.shadow_volume_triangles += size_t(scene.shadow_meshes[mesh].count) / 3;
   }
   glDisable(GL_DEPTH_CLAMP);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
