@@ -154,14 +154,19 @@ class AssetDecoder {
     return mesh;
   }
 
-  ShadowMeshData read_shadow_mesh(const ValueReader& entry, std::uint64_t triangles,
-                                  size_t quads) const {
+  // The one primitive of the glTF mesh that `entry.mesh` names.
+  const tinygltf::Primitive& single_primitive(const ValueReader& entry) const {
     const auto mesh_index = static_cast<size_t>(
         entry.count("mesh", model_.meshes.empty() ? 0 : model_.meshes.size() - 1));
-    const std::string where = entry.at("mesh");
     if (mesh_index >= model_.meshes.size() || model_.meshes[mesh_index].primitives.size() != 1)
-      throw InputError(where + ": expected a glTF mesh with one primitive");
-    const tinygltf::Primitive& primitive = model_.meshes[mesh_index].primitives[0];
+      throw InputError(entry.at("mesh") + ": expected a glTF mesh with one primitive");
+    return model_.meshes[mesh_index].primitives[0];
+  }
+
+  ShadowMeshData read_shadow_mesh(const ValueReader& entry, std::uint64_t triangles,
+                                  size_t quads) const {
+    const std::string where = entry.at("mesh");
+    const tinygltf::Primitive& primitive = single_primitive(entry);
     ShadowMeshData shadow;
     const auto draco = primitive.extensions.find("KHR_draco_mesh_compression");
     if (draco != primitive.extensions.end()) {
@@ -201,12 +206,8 @@ class AssetDecoder {
   AssetReceiver read_receiver(const ValueReader& entry) const {
     AssetReceiver receiver;
     receiver.name = entry.string("name");
-    const auto mesh_index = static_cast<size_t>(
-        entry.count("mesh", model_.meshes.empty() ? 0 : model_.meshes.size() - 1));
     const std::string where = entry.at("mesh");
-    if (mesh_index >= model_.meshes.size() || model_.meshes[mesh_index].primitives.size() != 1)
-      throw InputError(where + ": expected a glTF mesh with one primitive");
-    const tinygltf::Primitive& primitive = model_.meshes[mesh_index].primitives[0];
+    const tinygltf::Primitive& primitive = single_primitive(entry);
     const auto position = primitive.attributes.find("POSITION");
     if (position == primitive.attributes.end() || primitive.indices < 0)
       throw InputError(where + ": the receiver primitive needs POSITION and indices");

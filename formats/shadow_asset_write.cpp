@@ -176,6 +176,19 @@ tinygltf::Value light_entry(const AssetLight& light, int node) {
                                     {"effectiveRange", tinygltf::Value(light.effective_range)}});
 }
 
+// Adds `mesh` and a node that shows it (no transform: assets are in world space) to the
+// scene; returns the mesh's and the node's indices.
+std::pair<int, int> add_mesh_node(tinygltf::Model& model, tinygltf::Scene& scene,
+                                  tinygltf::Mesh mesh) {
+  tinygltf::Node node;
+  node.name = mesh.name;
+  model.meshes.push_back(std::move(mesh));
+  node.mesh = static_cast<int>(model.meshes.size() - 1);
+  model.nodes.push_back(node);
+  scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+  return {node.mesh, scene.nodes.back()};
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
@@ -191,13 +204,8 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
     gltf_mesh.name = mesh.name;
     double step = 0;
     gltf_mesh.primitives.push_back(shadow_primitive(glb, mesh.shadow, options.draco, step));
-    model.meshes.push_back(gltf_mesh);
-    tinygltf::Node node;
-    node.name = mesh.name;
-    node.mesh = static_cast<int>(model.meshes.size() - 1);
-    model.nodes.push_back(node);
-    scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
-    meshes.push_back(mesh_entry(glb, mesh, node.mesh, scene.nodes.back(), step));
+    const auto [gltf_index, node] = add_mesh_node(model, scene, std::move(gltf_mesh));
+    meshes.push_back(mesh_entry(glb, mesh, gltf_index, node, step));
   }
   tinygltf::Value::Array receivers;
   for (const AssetReceiver& receiver : asset.receivers) {
@@ -213,15 +221,10 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
                                          TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
                                          receiver.triangles.size() * 3);
     gltf_mesh.primitives.push_back(primitive);
-    model.meshes.push_back(gltf_mesh);
-    tinygltf::Node node;
-    node.name = receiver.name;
-    node.mesh = static_cast<int>(model.meshes.size() - 1);
-    model.nodes.push_back(node);
-    scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+    const auto [gltf_index, node] = add_mesh_node(model, scene, std::move(gltf_mesh));
     receivers.push_back(tinygltf::Value(JsonObject{{"name", tinygltf::Value(receiver.name)},
-                                                   {"mesh", tinygltf::Value(node.mesh)},
-                                                   {"node", tinygltf::Value(scene.nodes.back())}}));
+                                                   {"mesh", tinygltf::Value(gltf_index)},
+                                                   {"node", tinygltf::Value(node)}}));
   }
   for (const AssetLight& light : asset.lights) {
     tinygltf::Light gltf_light;

@@ -53,6 +53,24 @@ bool box_blocks(const glm::dvec3& p, const glm::dvec3& light, const glm::dvec3& 
   return enter < leave;
 }
 
+// The box under a large light, with its loops baked as meshprep bakes them.
+ShadowAsset soft_box_scene() {
+  ShadowAsset asset = box_over_ground({0.8, 5, 0.4}, 0.6);
+  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
+  return asset;
+}
+
+// A small wedge-batched view of soft_box_scene()'s shadow.
+RenderOptions soft_box_view() {
+  RenderOptions options;
+  options.width = 96;
+  options.height = 72;
+  options.camera.eye = {4, 7, 7};
+  options.camera.target = {-0.5, 0, -0.5};
+  options.method = "wedge-batched";
+  return options;
+}
+
 class HeadlessGl : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { context_ = new HeadlessContext(); }
@@ -127,11 +145,7 @@ TEST_F(HeadlessGl, HardShadowsAgreeWithTheEmbreeReferenceOnAPointLikeLight) {
   options.method = "reference";
   options.samples = 4;
   const FrameResult reference = render_frame(asset, scene, options);
-  FloatImage dump;
-  dump.width = reference.width;
-  dump.height = reference.height;
-  dump.channel_names = {"V0"};
-  dump.channels = {reference.visibility[0]};
+  const FloatImage dump = visibility_image(reference);
   const ErrorMetrics metrics = compare_visibility(hard, dump, asset.lights, "reference");
   EXPECT_LT(metrics.share_over_0_05, 0.03);
   // Every disagreement sits on the shadow's edge: a pixel whose 8 neighbours are not all
@@ -157,25 +171,14 @@ TEST_F(HeadlessGl, HardShadowsAgreeWithTheEmbreeReferenceOnAPointLikeLight) {
 // The accuracy target: wedge-batched with analytic coverage within 0.02 RMS of the
 // 1024-sample reference, for a single convex caster over a plane.
 TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
-  ShadowAsset asset = box_over_ground({0.8, 5, 0.4}, 0.6);
-  // Loops for the light, as meshprep bakes them.
-  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
+  const ShadowAsset asset = soft_box_scene();
   const GpuScene scene = upload_scene(asset);
-  RenderOptions options;
-  options.width = 96;
-  options.height = 72;
-  options.camera.eye = {4, 7, 7};
-  options.camera.target = {-0.5, 0, -0.5};
-  options.method = "wedge-batched";
+  RenderOptions options = soft_box_view();
   const FrameResult wedges = render_frame(asset, scene, options);
   options.method = "reference";
   options.samples = 1024;
   const FrameResult reference = render_frame(asset, scene, options);
-  FloatImage dump;
-  dump.width = reference.width;
-  dump.height = reference.height;
-  dump.channel_names = {"V0"};
-  dump.channels = {reference.visibility[0]};
+  const FloatImage dump = visibility_image(reference);
   const ErrorMetrics metrics = compare_visibility(wedges, dump, asset.lights, "reference");
   EXPECT_LT(metrics.rms, 0.02);
   size_t penumbra = 0;
@@ -215,15 +218,9 @@ TEST_F(HeadlessGl, WedgeBatchedDrawCallsDoNotGrowWithTheWedgeCount) {
 // own error (angle-sorted 32^3: 0.002 per edge); the thesis's table, with its 0.25 worst
 // case, strays further.
 TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
-  ShadowAsset asset = box_over_ground({0.8, 5, 0.4}, 0.6);
-  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
+  const ShadowAsset asset = soft_box_scene();
   const GpuScene scene = upload_scene(asset);
-  RenderOptions options;
-  options.width = 96;
-  options.height = 72;
-  options.camera.eye = {4, 7, 7};
-  options.camera.target = {-0.5, 0, -0.5};
-  options.method = "wedge-batched";
+  RenderOptions options = soft_box_view();
   const FrameResult analytic = render_frame(asset, scene, options);
   const std::filesystem::path folder =
       std::filesystem::temp_directory_path() / ("wedge_tables_" + std::to_string(::getpid()));

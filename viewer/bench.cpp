@@ -44,13 +44,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   render.method = "reference";
   render.samples = options.truth_samples;
   const FrameResult truth = render_frame(asset, scene, render);
-  FloatImage truth_image;
-  truth_image.width = truth.width;
-  truth_image.height = truth.height;
-  for (size_t l = 0; l < truth.visibility.size(); ++l) {
-    truth_image.channel_names.push_back(visibility_channel(l));
-    truth_image.channels.push_back(truth.visibility[l]);
-  }
+  const FloatImage truth_image = visibility_image(truth);
   struct Run {
     std::string label, kind;
     RenderOptions render;

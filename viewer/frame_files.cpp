@@ -28,11 +28,8 @@ FloatImage dump_header(const FrameResult& frame, const ShadowAsset& asset,
 void write_visibility_dump(const std::filesystem::path& file, const FrameResult& frame,
                            const ShadowAsset& asset, const std::string& method,
                            const std::string& scene_name) {
-  FloatImage image = dump_header(frame, asset, method, scene_name);
-  for (size_t l = 0; l < frame.visibility.size(); ++l) {
-    image.channel_names.push_back(visibility_channel(l));
-    image.channels.push_back(frame.visibility[l]);
-  }
+  FloatImage image = visibility_image(frame);
+  image.attributes = dump_header(frame, asset, method, scene_name).attributes;
   write_float_exr(file, image);
 }
 

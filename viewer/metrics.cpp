@@ -28,6 +28,17 @@ std::string visibility_channel(size_t light) {
   return name;
 }
 
+FloatImage visibility_image(const FrameResult& frame) {
+  FloatImage image;
+  image.width = frame.width;
+  image.height = frame.height;
+  for (size_t l = 0; l < frame.visibility.size(); ++l) {
+    image.channel_names.push_back(visibility_channel(l));
+    image.channels.push_back(frame.visibility[l]);
+  }
+  return image;
+}
+
 ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& reference,
                                 const std::vector<AssetLight>& lights,
                                 const std::string& reference_name) {

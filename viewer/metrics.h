@@ -16,6 +16,9 @@ namespace wedge::viewer {
 /// "V0", "V1", ...: the dump channel of light `light` (LUT-CONVENTIONS section 8).
 std::string visibility_channel(size_t light);
 
+/// The frame's visible fractions as an in-memory VIS image (channels V0, V1, ...).
+FloatImage visibility_image(const FrameResult& frame);
+
 /// Errors over all lights and all pixels that show a surface.
 struct ErrorMetrics {
   double rms = 0, max = 0, share_over_0_05 = 0;
