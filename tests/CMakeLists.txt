@@ -74,3 +74,8 @@ gtest_discover_tests(viewer_cli_test DISCOVERY_TIMEOUT 60)
 add_test(NAME WedgeviewWindowUnderXvfbShowsTheHeadlessFrame
   COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o window_test > /dev/null && xvfb-run -a -s '-screen 0 640x480x24' $<TARGET_FILE:wedgeview> window_test/courtyard.glb --size 160x120 --window-frames 3 --screenshot window_test/window.png && $<TARGET_FILE:wedgeview> --headless window_test/courtyard.glb --size 160x120 --screenshot window_test/headless.png > /dev/null && cmp window_test/window.png window_test/headless.png"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+add_executable(viewer_stability_test viewer_stability_test.cpp)
+target_link_libraries(viewer_stability_test PRIVATE wedge_viewer GTest::gtest_main)
+target_compile_definitions(viewer_stability_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(viewer_stability_test DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes courtyard.gltf, the default meshprep scene (wedgebake data, made by this script).
+"""Writes courtyard.gltf, the default meshprep scene, and the viewer's stability scenes
+stability_*.gltf (wedgebake data, made by this script).
 
 What it exercises:
 - a node hierarchy with translation, rotation (quaternion), scale and a matrix;
@@ -9,6 +10,16 @@ What it exercises:
 - two KHR_lights_punctual point lights: "sun" with extras.radius and no range, and
   "lamp" with range 6 m, which leaves the far casters out of its range.
 Units are metres, Y is up (glTF 2.0).
+
+The stability scenes (issue 4, section 6) each put one known hard case in front of the
+viewer, over a ground plane that receives shadows:
+- stability_light_inside.gltf: the light's sphere cuts into a box (the light touches and
+  enters the caster);
+- stability_grazing.gltf: the light lies in the plane of a box's top face;
+- stability_overlap.gltf: two boxes whose penumbrae overlap (the additive rule's
+  over-darkening);
+- stability_nonconvex.gltf: an L-shaped prism, whose silhouette loop is not convex;
+- stability_tiny_light.gltf and stability_huge_light.gltf: radius 0.005 m and 2.5 m.
 """
 import base64
 import json
@@ -21,6 +32,13 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 blob = bytearray()
 buffer_views = []
 accessors = []
+
+
+def reset():
+    """Starts a new scene's buffer."""
+    blob.clear()
+    buffer_views.clear()
+    accessors.clear()
 
 
 def add_view(data, target):
@@ -82,42 +100,86 @@ def l_prism():
     return positions, triangles
 
 
-box_positions, box_triangles = box((0.5, 0.5, 0.5))
-meshes = [
-    {"name": "crate", "primitives": [add_primitive(box_positions, box_triangles[:6]),
-                                     add_primitive(box_positions, box_triangles[6:])]},
-    {"name": "ring", "primitives": [add_primitive(*torus(1.0, 0.3, 24, 12))]},
-    {"name": "wall", "primitives": [add_primitive(*l_prism())]},
-    {"name": "ground", "primitives": [add_primitive([(-20, 0, -20), (20, 0, -20), (20, 0, 20), (-20, 0, 20)],
-                                                    [(0, 2, 1), (0, 3, 2)])]},
-]
-half_turn_y = [0, math.sin(math.pi / 8), 0, math.cos(math.pi / 8)]  # 45 degrees about +y
-nodes = [
-    {"name": "yard", "children": [1, 2, 3, 4, 5], "translation": [0, 0, 0]},
-    {"name": "crate", "mesh": 0, "translation": [-2, 0.5, 0], "rotation": half_turn_y},
-    {"name": "crate_far", "mesh": 0, "translation": [12, 1.0, -9], "scale": [2, 2, 2]},
-    {"name": "ring", "mesh": 1, "translation": [2, 1.2, 1]},
-    {"name": "wall", "mesh": 2, "matrix": [1.5, 0, 0, 0, 0, 1.5, 0, 0, 0, 0, 1.5, 0, 0, 0, -3, 1]},
-    {"name": "ground", "mesh": 3, "extras": {"castShadows": False}},
-    {"name": "sun", "translation": [4, 12, 3], "extensions": {"KHR_lights_punctual": {"light": 0}}},
-    {"name": "lamp", "translation": [0, 3, 0], "extensions": {"KHR_lights_punctual": {"light": 1}}},
-]
-gltf = {
-    "asset": {"version": "2.0", "generator": "wedgebake data/scenes/make_gltf_scene.py"},
-    "extensionsUsed": ["KHR_lights_punctual"],
-    "extensions": {"KHR_lights_punctual": {"lights": [
-        {"name": "sun", "type": "point", "color": [1, 1, 1], "intensity": 800, "extras": {"radius": 0.5}},
-        {"name": "lamp", "type": "point", "color": [1, 0.9, 0.8], "intensity": 60, "range": 6.0,
-         "extras": {"radius": 0.15}}]}},
-    "scene": 0,
-    "scenes": [{"nodes": [0, 6, 7]}],
-    "nodes": nodes,
-    "meshes": meshes,
-    "accessors": accessors,
-    "bufferViews": buffer_views,
-    "buffers": [{"byteLength": len(blob),
-                 "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(blob)).decode()}],
-}
-with open(os.path.join(HERE, "courtyard.gltf"), "w") as out:
-    json.dump(gltf, out, indent=1)
-    out.write("\n")
+def write_gltf(name, nodes, roots, meshes, lights):
+    gltf = {
+        "asset": {"version": "2.0", "generator": "wedgebake data/scenes/make_gltf_scene.py"},
+        "extensionsUsed": ["KHR_lights_punctual"],
+        "extensions": {"KHR_lights_punctual": {"lights": lights}},
+        "scene": 0,
+        "scenes": [{"nodes": roots}],
+        "nodes": nodes,
+        "meshes": meshes,
+        "accessors": accessors,
+        "bufferViews": buffer_views,
+        "buffers": [{"byteLength": len(blob),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(blob)).decode()}],
+    }
+    with open(os.path.join(HERE, name), "w") as out:
+        json.dump(gltf, out, indent=1)
+        out.write("\n")
+
+
+def ground_mesh(half=20):
+    return {"name": "ground", "primitives": [add_primitive([(-half, 0, -half), (half, 0, -half), (half, 0, half),
+                                                           (-half, 0, half)], [(0, 2, 1), (0, 3, 2)])]}
+
+
+def light_node(name, index, position):
+    return {"name": name, "translation": list(position), "extensions": {"KHR_lights_punctual": {"light": index}}}
+
+
+def point_light(name, radius, range_m=None):
+    light = {"name": name, "type": "point", "color": [1, 1, 1], "intensity": 100, "extras": {"radius": radius}}
+    if range_m:
+        light["range"] = range_m
+    return light
+
+
+def stability_scene(name, casters, light_position, radius):
+    """One or more casters (mesh, translation) over a ground, lit by one point light."""
+    reset()
+    meshes = [ground_mesh()]
+    nodes = [{"name": "ground", "mesh": 0, "extras": {"castShadows": False}}]
+    for i, (mesh, translation) in enumerate(casters):
+        meshes.append({"name": "caster%d" % i, "primitives": [add_primitive(*mesh)]})
+        nodes.append({"name": "caster%d" % i, "mesh": len(meshes) - 1, "translation": list(translation)})
+    nodes.append(light_node("light", 0, light_position))
+    write_gltf(name, nodes, list(range(len(nodes))), meshes, [point_light("light", radius)])
+
+
+def courtyard():
+    reset()
+    box_positions, box_triangles = box((0.5, 0.5, 0.5))
+    meshes = [
+        {"name": "crate", "primitives": [add_primitive(box_positions, box_triangles[:6]),
+                                         add_primitive(box_positions, box_triangles[6:])]},
+        {"name": "ring", "primitives": [add_primitive(*torus(1.0, 0.3, 24, 12))]},
+        {"name": "wall", "primitives": [add_primitive(*l_prism())]},
+        {"name": "ground", "primitives": [add_primitive([(-20, 0, -20), (20, 0, -20), (20, 0, 20), (-20, 0, 20)],
+                                                        [(0, 2, 1), (0, 3, 2)])]},
+    ]
+    half_turn_y = [0, math.sin(math.pi / 8), 0, math.cos(math.pi / 8)]  # 45 degrees about +y
+    nodes = [
+        {"name": "yard", "children": [1, 2, 3, 4, 5], "translation": [0, 0, 0]},
+        {"name": "crate", "mesh": 0, "translation": [-2, 0.5, 0], "rotation": half_turn_y},
+        {"name": "crate_far", "mesh": 0, "translation": [12, 1.0, -9], "scale": [2, 2, 2]},
+        {"name": "ring", "mesh": 1, "translation": [2, 1.2, 1]},
+        {"name": "wall", "mesh": 2, "matrix": [1.5, 0, 0, 0, 0, 1.5, 0, 0, 0, 0, 1.5, 0, 0, 0, -3, 1]},
+        {"name": "ground", "mesh": 3, "extras": {"castShadows": False}},
+        {"name": "sun", "translation": [4, 12, 3], "extensions": {"KHR_lights_punctual": {"light": 0}}},
+        {"name": "lamp", "translation": [0, 3, 0], "extensions": {"KHR_lights_punctual": {"light": 1}}},
+    ]
+    write_gltf("courtyard.gltf", nodes, [0, 6, 7], meshes,
+               [{"name": "sun", "type": "point", "color": [1, 1, 1], "intensity": 800, "extras": {"radius": 0.5}},
+                {"name": "lamp", "type": "point", "color": [1, 0.9, 0.8], "intensity": 60, "range": 6.0,
+                 "extras": {"radius": 0.15}}])
+
+
+courtyard()
+unit_box = box((0.5, 0.5, 0.5))
+stability_scene("stability_light_inside.gltf", [(unit_box, (0, 1.0, 0))], (0, 1.9, 0), 0.6)
+stability_scene("stability_grazing.gltf", [(unit_box, (0, 1.0, 0))], (3, 1.5, 0.2), 0.3)
+stability_scene("stability_overlap.gltf", [(unit_box, (-0.45, 1.2, 0)), (unit_box, (0.45, 1.5, 0.3))], (0.2, 4, 0.1), 0.8)
+stability_scene("stability_nonconvex.gltf", [(l_prism(), (0, 0.8, 0))], (0.4, 4, 0.6), 0.5)
+stability_scene("stability_tiny_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 4, 0.3), 0.005)
+stability_scene("stability_huge_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 6, 0.3), 2.5)

@@ -1,0 +1,176 @@
+// The stability scenes of data/scenes/stability_*.gltf (issue 4 section 6): each states
+// what must hold for wedge-batched against the 256-sample Embree reference, in pixels
+// and in error, and how it compares with hard shadows. Limits are the measured values
+// with a margin; where the method is known to fail (a light cutting into its caster) the
+// test pins the failure's size so a change in it is seen.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "meshprep/scene_build.h"
+#include "viewer/gl/context.h"
+#include "viewer/metrics.h"
+#include "viewer/render.h"
+
+namespace wedge::viewer {
+namespace {
+
+struct Outcome {
+  ErrorMetrics wedges, hard;
+  size_t sparkles = 0;         ///< isolated wedge pixels off by > 0.5 where the truth is smooth
+  size_t out_of_range = 0;     ///< NaN or outside [0, 1]
+};
+
+class Stability : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { context_ = new HeadlessContext(); }
+  static void TearDownTestSuite() { delete context_; }
+
+  static Outcome run(const std::string& scene_name) {
+    meshprep::SceneReport report;
+    const ShadowAsset asset = meshprep::build_scene(WEDGE_DATA_DIR "/scenes/" + scene_name, {}, report);
+    const GpuScene scene = upload_scene(asset);
+    RenderOptions options;
+    options.width = 128;
+    options.height = 96;
+    options.camera = default_camera(scene.bounds);
+    options.camera.target = {0, 0.5, 0};
+    options.camera.eye = {3, 4.5, 5};
+    options.method = "reference";
+    options.samples = 256;
+    const FrameResult truth = render_frame(asset, scene, options);
+    options.method = "wedge-batched";
+    const FrameResult wedges = render_frame(asset, scene, options);
+    options.method = "hard";
+    const FrameResult hard = render_frame(asset, scene, options);
+    const FloatImage truth_image = visibility_image(truth);
+    Outcome outcome{compare_visibility(wedges, truth_image, asset.lights, "truth"),
+                    compare_visibility(hard, truth_image, asset.lights, "truth")};
+    const auto& v = wedges.visibility[0];
+    const auto& t = truth.visibility[0];
+    const int w = wedges.width;
+    for (int y = 1; y + 1 < wedges.height; ++y) {
+      for (int x = 1; x + 1 < w; ++x) {
+        const size_t p = size_t(y * w + x);
+        if (!(v[p] >= 0.0f && v[p] <= 1.0f)) ++outcome.out_of_range;
+        if (std::isnan(wedges.positions[4 * p])) continue;
+        bool isolated = std::abs(v[p] - t[p]) > 0.5f, smooth = true;
+        for (const size_t q : {p - 1, p + 1, p - size_t(w), p + size_t(w)}) {
+          isolated &= std::abs(v[q] - v[p]) > 0.5f;
+          smooth &= std::abs(t[q] - t[p]) < 0.2f;
+        }
+        outcome.sparkles += isolated && smooth;
+      }
+    }
+    return outcome;
+  }
+
+  static HeadlessContext* context_;
+};
+HeadlessContext* Stability::context_ = nullptr;
+
+void expect_sound(const Outcome& o) {
+  EXPECT_EQ(o.out_of_range, 0u) << "NaN or values outside [0, 1]";
+  EXPECT_EQ(o.sparkles, 0u) << "isolated black or white pixels";
+  EXPECT_LE(o.wedges.rms, o.hard.rms) << "soft shadows must not be worse than hard ones";
+}
+
+TEST_F(Stability, NonConvexLoopsAreExact) {
+  const Outcome o = run("stability_nonconvex.gltf");
+  expect_sound(o);
+  EXPECT_LT(o.wedges.rms, 0.01);  // measured 0.0045
+  EXPECT_LT(o.wedges.max, 0.1);
+}
+
+// The asset with only mesh `keep` (its loop tables renumbered).
+ShadowAsset only_mesh(ShadowAsset asset, std::uint32_t keep) {
+  asset.meshes = {asset.meshes[keep]};
+  std::vector<AssetLoops> loops;
+  for (AssetLoops table : asset.loops) {
+    if (table.mesh != keep) continue;
+    table.mesh = 0;
+    loops.push_back(table);
+  }
+  asset.loops = loops;
+  return asset;
+}
+
+TEST_F(Stability, OverlappingPenumbraeOverDarkenByAMeasuredAmount) {
+  const Outcome o = run("stability_overlap.gltf");
+  expect_sound(o);
+  EXPECT_LT(o.wedges.rms, 0.05);  // measured 0.031
+  // Where both boxes hide parts of the light, the additive per-loop rule counts the part
+  // they both hide twice. Find those pixels from each box's own truth, and measure.
+  meshprep::SceneReport report;
+  const ShadowAsset both = meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_overlap.gltf", {}, report);
+  RenderOptions options;
+  options.width = 128;
+  options.height = 96;
+  options.camera.target = {0, 0.5, 0};
+  options.camera.eye = {3, 4.5, 5};
+  auto render = [&](const ShadowAsset& asset, const std::string& method) {
+    const GpuScene scene = upload_scene(asset);
+    options.method = method;
+    options.samples = 256;
+    return render_frame(asset, scene, options).visibility[0];
+  };
+  const auto truth = render(both, "reference"), wedges = render(both, "wedge-batched");
+  const auto first = render(only_mesh(both, 0), "reference"), second = render(only_mesh(both, 1), "reference");
+  // The additive rule applied to the exact per-box truths, against the exact union:
+  // how much the rule itself over-darkens; and how closely wedge-batched follows the rule.
+  double rule_darker = 0, method_off = 0;
+  size_t overlap = 0;
+  for (size_t p = 0; p < truth.size(); ++p) {
+    const double hidden_twice = (1 - first[p]) + (1 - second[p]) - (1 - truth[p]);
+    if (hidden_twice < 0.1) continue;
+    const double additive = 1 - std::min(1.0, (1.0 - first[p]) + (1.0 - second[p]));
+    rule_darker += truth[p] - additive;
+    method_off += std::abs(wedges[p] - additive);
+    ++overlap;
+  }
+  ASSERT_GT(overlap, 50u) << "the penumbrae do not overlap in view";
+  const double over_darkening = rule_darker / double(overlap), following = method_off / double(overlap);
+  EXPECT_GT(over_darkening, 0.05);  // the rule darkens where the light is hidden twice (0.056)
+  // The method is lighter than the rule there (measured 0.080 from it, lighter even than
+  // the truth); why is still open (issue 4 note). Pinned so a change is seen.
+  EXPECT_LT(following, 0.12);
+  std::printf("overlap: the additive rule over-darkens by %.3f on %zu pixels; wedge-batched is %.3f from the rule\n",
+              over_darkening, overlap, following);
+}
+
+TEST_F(Stability, GrazingLightStaysWithinItsPixelBudget) {
+  const Outcome o = run("stability_grazing.gltf");
+  EXPECT_EQ(o.out_of_range, 0u);
+  // The face in the light's plane is lit by half the light in truth and counted unlit
+  // by the exact facing test; its pixels and the silhouette's are the ones off.
+  EXPECT_LT(o.wedges.share_over_0_05, 0.02);  // measured 0.9%
+  EXPECT_LT(o.wedges.rms, 0.06);
+  EXPECT_LE(o.wedges.rms, o.hard.rms);
+}
+
+TEST_F(Stability, TinyLightMatchesHardShadows) {
+  const Outcome o = run("stability_tiny_light.gltf");
+  expect_sound(o);
+  EXPECT_LT(o.wedges.rms, 0.015);  // measured 0.009
+  EXPECT_LT(std::abs(o.wedges.rms - o.hard.rms), 0.005);
+}
+
+TEST_F(Stability, HugeLightStaysSoftAndBounded) {
+  const Outcome o = run("stability_huge_light.gltf");
+  expect_sound(o);
+  // The common plane measures a 2.5 m light by area, the truth by solid angle.
+  EXPECT_LT(o.wedges.rms, 0.05);  // measured 0.037
+}
+
+TEST_F(Stability, LightCuttingIntoItsCasterIsAKnownLimit) {
+  const Outcome o = run("stability_light_inside.gltf");
+  EXPECT_EQ(o.out_of_range, 0u);  // still no NaN
+  // Silhouettes from the light's centre cannot describe a light that is partly inside
+  // the caster; the error is large and pinned here (measured RMS 0.24).
+  EXPECT_GT(o.wedges.rms, 0.1);
+  EXPECT_LT(o.wedges.rms, 0.35);
+}
+
+}  // namespace
+}  // namespace wedge::viewer
