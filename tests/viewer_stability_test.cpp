@@ -18,8 +18,8 @@ namespace {
 
 struct Outcome {
   ErrorMetrics wedges, hard;
-  size_t sparkles = 0;         ///< isolated wedge pixels off by > 0.5 where the truth is smooth
-  size_t out_of_range = 0;     ///< NaN or outside [0, 1]
+  size_t sparkles = 0;      ///< isolated wedge pixels off by > 0.5 where the truth is smooth
+  size_t out_of_range = 0;  ///< NaN or outside [0, 1]
 };
 
 class Stability : public ::testing::Test {
@@ -29,7 +29,8 @@ class Stability : public ::testing::Test {
 
   static Outcome run(const std::string& scene_name) {
     meshprep::SceneReport report;
-    const ShadowAsset asset = meshprep::build_scene(WEDGE_DATA_DIR "/scenes/" + scene_name, {}, report);
+    const ShadowAsset asset =
+        meshprep::build_scene(WEDGE_DATA_DIR "/scenes/" + scene_name, {}, report);
     const GpuScene scene = upload_scene(asset);
     RenderOptions options;
     options.width = 128;
@@ -103,7 +104,8 @@ TEST_F(Stability, OverlappingPenumbraeOverDarkenByAMeasuredAmount) {
   // Where both boxes hide parts of the light, the additive per-loop rule counts the part
   // they both hide twice. Find those pixels from each box's own truth, and measure.
   meshprep::SceneReport report;
-  const ShadowAsset both = meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_overlap.gltf", {}, report);
+  const ShadowAsset both =
+      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_overlap.gltf", {}, report);
   RenderOptions options;
   options.width = 128;
   options.height = 96;
@@ -116,7 +118,8 @@ TEST_F(Stability, OverlappingPenumbraeOverDarkenByAMeasuredAmount) {
     return render_frame(asset, scene, options).visibility[0];
   };
   const auto truth = render(both, "reference"), wedges = render(both, "wedge-batched");
-  const auto first = render(only_mesh(both, 0), "reference"), second = render(only_mesh(both, 1), "reference");
+  const auto first = render(only_mesh(both, 0), "reference"),
+             second = render(only_mesh(both, 1), "reference");
   // The additive rule applied to the exact per-box truths, against the exact union:
   // how much the rule itself over-darkens; and how closely wedge-batched follows the rule.
   double rule_darker = 0, method_off = 0;
@@ -130,13 +133,16 @@ TEST_F(Stability, OverlappingPenumbraeOverDarkenByAMeasuredAmount) {
     ++overlap;
   }
   ASSERT_GT(overlap, 50u) << "the penumbrae do not overlap in view";
-  const double over_darkening = rule_darker / double(overlap), following = method_off / double(overlap);
+  const double over_darkening = rule_darker / double(overlap),
+               following = method_off / double(overlap);
   EXPECT_GT(over_darkening, 0.05);  // the rule darkens where the light is hidden twice (0.056)
   // The method is lighter than the rule there (measured 0.080 from it, lighter even than
   // the truth); why is still open (issue 4 note). Pinned so a change is seen.
   EXPECT_LT(following, 0.12);
-  std::printf("overlap: the additive rule over-darkens by %.3f on %zu pixels; wedge-batched is %.3f from the rule\n",
-              over_darkening, overlap, following);
+  std::printf(
+      "overlap: the additive rule over-darkens by %.3f on %zu pixels; wedge-batched is %.3f from "
+      "the rule\n",
+      over_darkening, overlap, following);
 }
 
 TEST_F(Stability, GrazingLightStaysWithinItsPixelBudget) {

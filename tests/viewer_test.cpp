@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "formats/exr_table.h"
@@ -229,9 +230,9 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
     write_exr_table(file, sphere3d_to_exr(bake_sphere3d(sphere3d_parameterization(param),
                                                         {32, 32, 32}, PixelStorage::half)));
     CoverageTable table(file);
-    options.table = &table;
+    options.coverage = {CoverageMode::Kind::table, &table};
     const FrameResult looked_up = render_frame(asset, scene, options);
-    options.table = nullptr;
+    options.coverage = {};
     double worst = 0, squared = 0;
     for (size_t p = 0; p < analytic.visibility[0].size(); ++p) {
       const double d = std::abs(double(looked_up.visibility[0][p]) - analytic.visibility[0][p]);
@@ -245,6 +246,39 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
   EXPECT_LT(sorted.first, 0.01);
   EXPECT_GT(thesis.second, sorted.second);
   std::filesystem::remove_all(folder);
+}
+
+// Beyond the thesis: E measured in solid angle (the cap the light subtends), as the truth
+// measures it. Under a large light whose sphere stays clear of the caster's face planes
+// (so the one silhouette from the centre holds), it beats the common plane's flat disk.
+TEST_F(HeadlessGl, SolidAngleCoverageBeatsTheFlatDiskUnderALargeLight) {
+  ShadowAsset asset;
+  meshprep::CasterReport report;
+  asset.meshes.push_back(meshprep::prepare_caster(
+      "slab", testing::box_mesh({-1.5, 1, -1.5}, {1.5, 1.6, 1.5}), {}, report));
+  asset.receivers.push_back(
+      {"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
+  asset.lights.push_back({"light", {0, 5, 0}, 1.2, 0, 40});
+  asset.tree.bounds = asset.meshes[0].bounds;
+  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 96;
+  options.height = 72;
+  options.camera.eye = {4.5, 3, 1.5};  // close over the penumbra beside the slab
+  options.camera.target = {2.2, 0, 0.5};
+  options.method = "reference";
+  options.samples = 1024;
+  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  options.method = "wedge-batched";
+  const ErrorMetrics disk =
+      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
+  options.coverage.kind = CoverageMode::Kind::solid_angle;
+  const ErrorMetrics solid =
+      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
+  EXPECT_LT(solid.rms, disk.rms);
+  EXPECT_LT(solid.rms, 0.01);
+  std::printf("large light: disk RMS %.4f, solid-angle RMS %.4f\n", disk.rms, solid.rms);
 }
 
 TEST(Culling, FrustumPlanesHoldWhatTheCameraSees) {

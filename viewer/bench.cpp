@@ -56,13 +56,20 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
     run.render.frames = options.frames;
     runs.push_back(run);
   }
+  {
+    Run run{"wedge-batched solid", "gpu", render};
+    run.render.method = "wedge-batched";
+    run.render.frames = options.frames;
+    run.render.coverage.kind = CoverageMode::Kind::solid_angle;
+    runs.push_back(run);
+  }
   std::vector<std::unique_ptr<CoverageTable>> tables;
   for (const auto& file : options.tables) {
     tables.push_back(std::make_unique<CoverageTable>(file));
     Run run{"wedge-batched " + tables.back()->name(), "gpu", render};
     run.render.method = "wedge-batched";
     run.render.frames = options.frames;
-    run.render.table = tables.back().get();
+    run.render.coverage = {CoverageMode::Kind::table, tables.back().get()};
     runs.push_back(run);
   }
   for (int samples : {1, 4, 16, 64, 256}) {

@@ -32,6 +32,11 @@ float table_edge_term(float d0, float a, float b) {
 }
 )";
 
+std::string CoverageMode::name() const {
+  if (kind == Kind::table && table != nullptr) return table->name();
+  return kind == Kind::solid_angle ? "solid" : "analytic";
+}
+
 CoverageTable::CoverageTable(const std::filesystem::path& file) : name_(file.filename().string()) {
   LoadedTable loaded = load_table(file);
   if (!std::holds_alternative<Sphere3dTable>(loaded.table))

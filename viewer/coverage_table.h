@@ -36,6 +36,19 @@ class CoverageTable {
   GLuint texture_ = 0;
 };
 
+/// How a wedge method evaluates the per-edge term E.
+struct CoverageMode {
+  enum class Kind {
+    disk,         ///< the analytic disk term of LUT-CONVENTIONS 1 (area in the common plane)
+    solid_angle,  ///< beyond the thesis: the cap the light subtends, in solid angle
+    table,        ///< a sphere3d table
+  };
+  Kind kind = Kind::disk;
+  CoverageTable* table = nullptr;  ///< for Kind::table
+  /// "analytic", "solid" or the table's file name.
+  std::string name() const;
+};
+
 /// GLSL: `float table_edge_term(float d0, float a, float b)` for signed endpoint positions
 /// a, b along the edge line (from its foot F), with uniforms `table` (sampler3D, RG =
 /// same, diff), `param` and `dims`; the same mapping as lutgen's parameterizations.

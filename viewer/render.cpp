@@ -70,7 +70,7 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
     }
     return result;
   }
-  const std::unique_ptr<ShadowMethod> method = make_shadow_method(options.method, options.table);
+  const std::unique_ptr<ShadowMethod> method = make_shadow_method(options.method, options.coverage);
   GLuint timer = 0;
   glCreateQueries(GL_TIME_ELAPSED, 1, &timer);
   for (int f = 0; f < std::max(1, options.frames); ++f) {

@@ -16,10 +16,10 @@ namespace wedge::viewer {
 struct RenderOptions {
   std::string method = "hard";  ///< a ShadowMethod name, or "reference"
   int width = 320, height = 240;
-  int samples = 64;                ///< reference rays per pixel and light
-  int frames = 1;                  ///< frames timed (the last one is read back)
-  bool culling = true;             ///< thesis 5.4; off draws every shadow volume of every light
-  CoverageTable* table = nullptr;  ///< `--coverage table`: E from this sphere3d table
+  int samples = 64;       ///< reference rays per pixel and light
+  int frames = 1;         ///< frames timed (the last one is read back)
+  bool culling = true;    ///< thesis 5.4; off draws every shadow volume of every light
+  CoverageMode coverage;  ///< how wedge methods evaluate E
   Camera camera;
 };
 

@@ -40,11 +40,11 @@ class ShadowMethod {
                             MethodCounters& counters) = 0;
 };
 
-class CoverageTable;
+struct CoverageMode;
 
-/// The method called `name` ("hard", "wedge-batched"), with coverage from `table` where
-/// the method evaluates coverage (null: the analytic form). Throws UsageError otherwise.
+/// The method called `name` ("hard", "wedge-batched"); methods that evaluate coverage use
+/// `coverage`. Throws UsageError for another name.
 std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name,
-                                                 CoverageTable* table = nullptr);
+                                                 const CoverageMode& coverage);
 
 }  // namespace wedge::viewer

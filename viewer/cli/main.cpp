@@ -49,9 +49,11 @@ void run(ViewCommand& command) {
   }
   HeadlessContext context;
   std::unique_ptr<CoverageTable> table;
-  if (command.coverage != "analytic") {
+  if (command.coverage == "solid") {
+    command.render.coverage.kind = CoverageMode::Kind::solid_angle;
+  } else if (command.coverage != "analytic") {
     table = std::make_unique<CoverageTable>(command.coverage);
-    command.render.table = table.get();
+    command.render.coverage = {CoverageMode::Kind::table, table.get()};
   }
   const GpuScene scene = upload_scene(asset);
   const FrameResult frame = render_frame(asset, scene, command.render);
@@ -79,8 +81,7 @@ void run(ViewCommand& command) {
         {"castersOutOfRange", frame.counters.casters_out_of_range},
         {"volumesOutsideView", frame.counters.volumes_outside_view}}}};
   if (command.render.method == "reference") report["samples"] = command.render.samples;
-  if (command.render.method == "wedge-batched")
-    report["coverage"] = table ? table->name() : "analytic";
+  if (command.render.method == "wedge-batched") report["coverage"] = command.render.coverage.name();
   std::printf("%s: %s, %d x %d, %zu lights, frame %.2f ms (median of %zu), %zu draw calls\n",
               scene_name.c_str(), command.render.method.c_str(), frame.width, frame.height,
               asset.lights.size(), times.median, frame.frame_milliseconds.size(),
@@ -181,7 +182,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
   app.add_option("--coverage", command.coverage,
-                 "wedge E: analytic, or a sphere3d table (.exr from lutgen bake)")
+                 "wedge E: analytic (disk, LUT-CONVENTIONS 1), solid (solid angle), or a sphere3d "
+                 "table .exr")
       ->capture_default_str();
   app.add_flag("!--no-culling", command.render.culling,
                "draw every shadow volume (no thesis 5.4 culling)");

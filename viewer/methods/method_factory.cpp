@@ -4,9 +4,10 @@
 
 namespace wedge::viewer {
 
-std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name, CoverageTable* table) {
+std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name,
+                                                 const CoverageMode& coverage) {
   if (name == "hard") return make_hard_shadows();
-  if (name == "wedge-batched") return make_wedge_batched(table);
+  if (name == "wedge-batched") return make_wedge_batched(coverage);
   throw UsageError("--method " + name + ": expected hard, wedge-batched or reference");
 }
 

@@ -10,8 +10,7 @@ namespace wedge::viewer {
 
 /// `hard`: stencil shadow volumes.
 std::unique_ptr<ShadowMethod> make_hard_shadows();
-/// `wedge-batched`: all wedges of a light in one draw, float coverage; E from `table`
-/// (a sphere3d table), or analytic when it is null.
-std::unique_ptr<ShadowMethod> make_wedge_batched(CoverageTable* table);
+/// `wedge-batched`: all wedges of a light in one draw, float coverage, E as `coverage` says.
+std::unique_ptr<ShadowMethod> make_wedge_batched(const CoverageMode& coverage);
 
 }  // namespace wedge::viewer

@@ -39,7 +39,7 @@ void main() {
 const char* const kWedgeFragmentHead = "#version 450 core\n";
 const char* const kWedgeFragmentBody = R"(
 struct Wedge { vec4 a, b, witness; vec4 hull[8]; };
-uniform bool use_table;
+uniform int coverage_mode;  // 0 disk, 1 solid angle, 2 table
 layout(std430, binding = 0) readonly buffer Wedges { Wedge wedges[]; };
 layout(binding = 0) uniform sampler2D positions;
 uniform vec3 light_center;
@@ -77,13 +77,31 @@ void main() {
   float d0 = abs(A.x * direction.y - A.y * direction.x);
   if (d0 >= 1.0) discard;
   float E;
-  if (use_table) {
+  if (coverage_mode == 2) {
     E = table_edge_term(d0, dot(A, direction), dot(B, direction));
   } else {
     float h = sqrt(1.0 - d0 * d0);
     float lo = clamp(min(dot(A, direction), dot(B, direction)), -h, h);
     float hi = clamp(max(dot(A, direction), dot(B, direction)), -h, h);
-    E = (atan(hi, d0) - atan(lo, d0) - d0 * (hi - lo)) / (2.0 * kPi);
+    if (coverage_mode == 1) {
+      // The cap in solid angle (lutgen/cap_edge_term.h, derived there), written without
+      // cancellation: psi - asin(k sin psi) through one atan.
+      float tan_cone = light_radius / sqrt(D * D - light_radius * light_radius);
+      float s2 = d0 * d0 * tan_cone * tan_cone, k = inversesqrt(1.0 + s2), one_minus_k2 = s2 * k * k;
+      float t2 = tan_cone * tan_cone, cos_max = inversesqrt(1.0 + t2);
+      float one_minus_cos = t2 * cos_max * cos_max / (1.0 + cos_max);
+      float psi_a = atan(lo, d0), psi_b = atan(hi, d0);
+      float deficit = 0.0;
+      for (int end = 0; end < 2; ++end) {
+        float psi = end == 0 ? psi_b : psi_a, sp = sin(psi), cp = cos(psi);
+        float ca = sqrt(max(0.0, 1.0 - k * k * sp * sp));
+        float part = atan(sp * one_minus_k2 / (ca + k * cp), cp * ca + k * sp * sp);
+        deficit += end == 0 ? part : -part;
+      }
+      E = clamp(((psi_b - psi_a) - deficit / one_minus_cos) / (2.0 * kPi), 0.0, 0.5);
+    } else {
+      E = (atan(hi, d0) - atan(lo, d0) - d0 * (hi - lo)) / (2.0 * kPi);
+    }
   }
   if (E <= 0.0) discard;
   // sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane
@@ -108,8 +126,8 @@ std::string wedge_fragment_source() {
 
 class WedgeBatched : public ShadowMethod {
  public:
-  explicit WedgeBatched(CoverageTable* table)
-      : table_(table),
+  explicit WedgeBatched(const CoverageMode& coverage)
+      : coverage_(coverage),
         wedges_("wedge-batched wedges", kWedgeVertex, wedge_fragment_source()),
         resolve_("wedge-batched resolve", full_screen_vertex_shader(), kResolveFragment) {}
 
@@ -144,13 +162,18 @@ class WedgeBatched : public ShadowMethod {
       glUniform3f(wedges_.uniform("light_center"), float(light.position[0]),
                   float(light.position[1]), float(light.position[2]));
       glUniform1f(wedges_.uniform("light_radius"), float(light.radius));
-      glUniform1i(wedges_.uniform("use_table"), table_ != nullptr);
-      if (table_ != nullptr) {
-        table_->upload();
-        glBindTextureUnit(1, table_->texture());
-        glUniform1i(wedges_.uniform("param"), table_->param_id());
-        glUniform3f(wedges_.uniform("dims"), float(table_->dims().n0), float(table_->dims().n1),
-                    float(table_->dims().n2));
+      const bool table = coverage_.kind == CoverageMode::Kind::table && coverage_.table != nullptr;
+      glUniform1i(wedges_.uniform("coverage_mode"),
+                  table                                               ? 2
+                  : coverage_.kind == CoverageMode::Kind::solid_angle ? 1
+                                                                      : 0);
+      if (table) {
+        CoverageTable& lookup = *coverage_.table;
+        lookup.upload();
+        glBindTextureUnit(1, lookup.texture());
+        glUniform1i(wedges_.uniform("param"), lookup.param_id());
+        glUniform3f(wedges_.uniform("dims"), float(lookup.dims().n0), float(lookup.dims().n1),
+                    float(lookup.dims().n2));
       }
       glBindVertexArray(volumes_.empty_vertex_array());
       glEnable(GL_DEPTH_CLAMP);
@@ -173,15 +196,15 @@ class WedgeBatched : public ShadowMethod {
   }
 
  private:
-  CoverageTable* table_;
+  CoverageMode coverage_;
   StencilVolumes volumes_;
   Program wedges_, resolve_;
 };
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> make_wedge_batched(CoverageTable* table) {
-  return std::make_unique<WedgeBatched>(table);
+std::unique_ptr<ShadowMethod> make_wedge_batched(const CoverageMode& coverage) {
+  return std::make_unique<WedgeBatched>(coverage);
 }
 
 }  // namespace wedge::viewer
