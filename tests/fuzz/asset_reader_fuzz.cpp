@@ -10,13 +10,25 @@
 #include "formats/errors.h"
 #include "formats/shadow_asset.h"
 
+// Aborts, which libFuzzer and the replay both report as a failure, when `condition` fails.
+#define FUZZ_CHECK(condition)                                    \
+  do {                                                           \
+    if (!(condition)) {                                          \
+      std::fputs("fuzz check failed: " #condition "\n", stderr); \
+      std::abort();                                              \
+    }                                                            \
+  } while (false)
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   try {
     const wedge::ShadowAsset asset = wedge::decode_shadow_asset(data, size, "fuzz.glb");
     // A decoded asset is internally consistent: every index the reader accepted is in range.
     for (const wedge::AssetLoops& loops : asset.loops) {
-      if (loops.mesh >= asset.meshes.size() || loops.light >= asset.lights.size()) std::abort();
+      FUZZ_CHECK(loops.mesh < asset.meshes.size() && loops.light < asset.lights.size());
+      FUZZ_CHECK(loops.offsets.size() == loops.flags.size() + 1);
     }
+    for (const wedge::AssetMesh& mesh : asset.meshes)
+      FUZZ_CHECK(mesh.shadow.positions.size() == 3 * mesh.triangles.size());
   } catch (const wedge::InputError&) {
   }
   return 0;
