@@ -61,7 +61,8 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTime) {
             0)
       << output;
   const auto report = testing::read_json(kWedgeview.folder() / "chart/bench.json");
-  ASSERT_EQ(report["runs"].size(), 8u);  // hard, wedge-batched disk and solid, reference 1 to 256
+  ASSERT_EQ(report["runs"].size(),
+            9u);  // hard, wedge-thesis, wedge-batched disk and solid, reference 1 to 256
   std::map<std::string, double> rms;
   for (const auto& run : report["runs"]) rms[run["method"]] = run["rms"];
   // The reference converges to its own truth, and soft shadows beat hard ones.
@@ -69,6 +70,7 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTime) {
   EXPECT_LT(rms["reference-16"], rms["reference-1"]);
   EXPECT_LT(rms["wedge-batched"], rms["hard"]);
   EXPECT_LT(rms["wedge-batched solid"], rms["hard"]);
+  EXPECT_LT(rms["wedge-thesis"], rms["hard"]);
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "chart/speed_vs_accuracy.png") > 2000);
   EXPECT_NE(testing::read_bytes(kWedgeview.folder() / "chart/speed_vs_accuracy.csv")
                 .find("wedge-batched,gpu,"),

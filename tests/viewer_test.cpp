@@ -192,6 +192,30 @@ TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
   EXPECT_GT(wedges.counters.wedges, 0u);
 }
 
+// The thesis's own algorithm as the baseline: four draws per wedge (two per split half),
+// its per-edge lightPlane projection, and a larger error than wedge-batched's common plane.
+TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {
+  const ShadowAsset asset = soft_box_scene();
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options = soft_box_view();
+  options.method = "reference";
+  options.samples = 1024;
+  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  options.method = "wedge-thesis";
+  const FrameResult thesis = render_frame(asset, scene, options);
+  options.method = "wedge-batched";
+  const FrameResult batched = render_frame(asset, scene, options);
+  ASSERT_GT(thesis.counters.wedges, 0u);
+  // Per light: volumes, 3 hard-shadow layers and the resolve, then 4 draws per wedge.
+  EXPECT_EQ(thesis.counters.draw_calls, 5 + 4 * thesis.counters.wedges);
+  EXPECT_EQ(batched.counters.draw_calls, 6u);
+  const ErrorMetrics thesis_error = compare_visibility(thesis, truth, asset.lights, "truth");
+  const ErrorMetrics batched_error = compare_visibility(batched, truth, asset.lights, "truth");
+  EXPECT_LT(thesis_error.rms, 0.05);
+  EXPECT_LT(batched_error.rms, thesis_error.rms);
+  for (float v : thesis.visibility[0]) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
+}
+
 // All wedges of a light go in one instanced draw: the draw calls do not grow with the
 // number of silhouette edges.
 TEST_F(HeadlessGl, WedgeBatchedDrawCallsDoNotGrowWithTheWedgeCount) {

@@ -15,6 +15,7 @@ add_library(wedge_viewer STATIC
   methods/method_factory.cpp
   methods/stencil_volumes.cpp
   methods/wedge_batched.cpp
+  methods/wedge_thesis.cpp
   metrics.cpp
   reference.cpp
   render.cpp

@@ -50,7 +50,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
     RenderOptions render;
   };
   std::vector<Run> runs;
-  for (const char* method : {"hard", "wedge-batched"}) {
+  for (const char* method : {"hard", "wedge-thesis", "wedge-batched"}) {
     Run run{method, "gpu", render};
     run.render.method = method;
     run.render.frames = options.frames;

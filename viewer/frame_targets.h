@@ -33,6 +33,8 @@ class FrameTargets {
   int width() const { return width_; }
   /// The position texture (RGBA32F) and the light-intensity texture (R32F), for shaders.
   GLuint position_texture() const { return position_; }
+  /// The framebuffer object itself.
+  GLuint framebuffer() const { return framebuffer_; }
   GLuint intensity_texture() const { return intensity_; }
   int height() const { return height_; }
 

@@ -28,3 +28,17 @@ std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t ligh
                                     double extrusion);
 
 }  // namespace wedge::viewer
+
+namespace wedge::viewer {
+
+/// A wedge hull cut in two by the plane through the light's centre and the edge (the hard
+/// shadow's side, thesis 4.3.3): closed triangle lists, outward-wound, each a convex volume.
+struct SplitWedge {
+  std::vector<std::array<float, 3>> inner;  ///< on the caster's side: the inner penumbra
+  std::vector<std::array<float, 3>> outer;  ///< away from the caster: the outer penumbra
+};
+
+/// Splits `wedge`'s hull for a light centred at `center`.
+SplitWedge split_wedge(const Wedge& wedge, const std::array<double, 3>& center);
+
+}  // namespace wedge::viewer

@@ -172,7 +172,8 @@ int main(int argc, char** argv) {
   app.add_option("--window-frames", command.window_frames,
                  "window: quit after this many frames (0: on Escape)")
       ->capture_default_str();
-  app.add_option("--method", command.render.method, "hard, wedge-batched or reference")
+  app.add_option("--method", command.render.method,
+                 "hard, wedge-thesis, wedge-batched or reference")
       ->capture_default_str();
   app.add_option("--samples", command.render.samples, "reference rays per pixel and light")
       ->capture_default_str()

@@ -8,7 +8,9 @@ std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name,
                                                  const CoverageMode& coverage) {
   if (name == "hard") return make_hard_shadows();
   if (name == "wedge-batched") return make_wedge_batched(coverage);
-  throw UsageError("--method " + name + ": expected hard, wedge-batched or reference");
+  if (name == "wedge-thesis") return make_wedge_thesis();
+  throw UsageError("--method " + name +
+                   ": expected hard, wedge-thesis, wedge-batched or reference");
 }
 
 }  // namespace wedge::viewer

@@ -10,6 +10,8 @@ namespace wedge::viewer {
 
 /// `hard`: stencil shadow volumes.
 std::unique_ptr<ShadowMethod> make_hard_shadows();
+/// `wedge-thesis`: the original algorithm, split wedge halves, four draws per wedge.
+std::unique_ptr<ShadowMethod> make_wedge_thesis();
 /// `wedge-batched`: all wedges of a light in one draw, float coverage, E as `coverage` says.
 std::unique_ptr<ShadowMethod> make_wedge_batched(const CoverageMode& coverage);
 
