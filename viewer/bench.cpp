@@ -24,7 +24,7 @@ set offsets graph 0.05, graph 0.3, graph 0.2, graph 0.2
 f = '%CSV%'
 plot f u (strcol(2) eq 'gpu' ? $3 : 1/0):4 w p pt 7 ps 2 lc rgb '#1f77b4' t 'GPU methods', \
   f u (strcol(2) eq 'reference' ? $3 : 1/0):4 w lp pt 6 ps 1.5 lc rgb '#d62728' t 'reference, 1 to 256 samples', \
-  f u 3:4:1 w labels left offset 0.8,0.6 font ',8' notitle
+  f u 3:4:1 w labels left rotate by 30 offset 0.8,0.6 font ',8' noenhanced notitle
 )";
 
 std::string replaced(std::string text, const std::string& key, const std::string& value) {
@@ -66,7 +66,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   std::vector<std::unique_ptr<CoverageTable>> tables;
   for (const auto& file : options.tables) {
     tables.push_back(std::make_unique<CoverageTable>(file));
-    Run run{"wedge-batched " + tables.back()->name(), "gpu", render};
+    Run run{"wedge-batched table " + tables.back()->name(), "gpu", render};
     run.render.method = "wedge-batched";
     run.render.frames = options.frames;
     run.render.coverage = {CoverageMode::Kind::table, tables.back().get()};

@@ -5,7 +5,6 @@
 // evaluated with the thesis's per-edge lightPlane projection: four draws per wedge, on
 // top of the hard-shadow count of the stencil volumes.
 #include <glm/gtc/type_ptr.hpp>
-
 #include <memory>
 
 #include "viewer/gl/program.h"
@@ -85,8 +84,9 @@ class WedgeThesis : public ShadowMethod {
 
   std::string name() const override { return "wedge-thesis"; }
 
-  void render_light(const GpuScene& scene, std::uint32_t light_index, const std::vector<std::uint32_t>& casters,
-                    const glm::mat4& view_projection, FrameTargets& frame, MethodCounters& counters) override {
+  void render_light(const GpuScene& scene, std::uint32_t light_index,
+                    const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
+                    FrameTargets& frame, MethodCounters& counters) override {
     const AssetLight& light = scene.asset->lights[light_index];
     frame.begin_intensity(0.0f);
     volumes_.count_into_stencil(scene, light, casters, view_projection, counters);
@@ -96,7 +96,8 @@ class WedgeThesis : public ShadowMethod {
     volumes_.add_stencil_layers(counters);
     // The hard-shadow count is in colour now; the stencil is free for the half-wedges.
     glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
-    const std::vector<Wedge> wedges = wedges_for_light(*scene.asset, light_index, scene.extrusion_length(light));
+    const std::vector<Wedge> wedges =
+        wedges_for_light(*scene.asset, light_index, scene.extrusion_length(light));
     counters.wedges += wedges.size();
     glBindTextureUnit(0, frame.position_texture());
     for (const Wedge& wedge : wedges) {
@@ -121,7 +122,8 @@ class WedgeThesis : public ShadowMethod {
   // Two draws: mark the pixels whose surface point is inside the half (z-fail count 1),
   // then add sign * E on them while zeroing the stencil for the next half.
   void draw_half(const std::vector<std::array<float, 3>>& triangles, float sign, const Wedge& wedge,
-                 const AssetLight& light, const glm::mat4& view_projection, MethodCounters& counters) {
+                 const AssetLight& light, const glm::mat4& view_projection,
+                 MethodCounters& counters) {
     if (triangles.empty()) return;
     const Buffer positions(triangles);
     glVertexArrayVertexBuffer(vertex_array_, 0, positions.id(), 0, sizeof(float) * 3);
@@ -142,7 +144,8 @@ class WedgeThesis : public ShadowMethod {
     glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
     glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
     marker_.use();
-    glUniformMatrix4fv(marker_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+    glUniformMatrix4fv(marker_.uniform("view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection));
     glDrawArrays(GL_TRIANGLES, 0, count);
     ++counters.draw_calls;
 
@@ -154,8 +157,10 @@ class WedgeThesis : public ShadowMethod {
     glStencilFunc(GL_EQUAL, 1, 0xff);
     glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
     shader_.use();
-    glUniformMatrix4fv(shader_.uniform("view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
-    glUniform3f(shader_.uniform("light_center"), float(light.position[0]), float(light.position[1]), float(light.position[2]));
+    glUniformMatrix4fv(shader_.uniform("view_projection"), 1, GL_FALSE,
+                       glm::value_ptr(view_projection));
+    glUniform3f(shader_.uniform("light_center"), float(light.position[0]), float(light.position[1]),
+                float(light.position[2]));
     glUniform1f(shader_.uniform("light_radius"), float(light.radius));
     glUniform3f(shader_.uniform("edge_a"), wedge.a[0], wedge.a[1], wedge.a[2]);
     glUniform3f(shader_.uniform("edge_b"), wedge.b[0], wedge.b[1], wedge.b[2]);
