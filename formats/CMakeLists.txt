@@ -3,6 +3,7 @@ add_library(wedge_formats STATIC
   atomic_file.cpp
   draco_codec.cpp
   exr_table.cpp
+  file_io.cpp
   gltf_accessors.cpp
   gltf_import.cpp
   gltf_load.cpp

@@ -10,6 +10,7 @@
 
 #include "formats/draco_codec.h"
 #include "formats/errors.h"
+#include "formats/file_io.h"
 #include "formats/gltf_accessors.h"
 #include "formats/gltf_load.h"
 
@@ -65,11 +66,8 @@ bool sandbox_write(std::string* err, const std::string&, const std::vector<unsig
 
 tinygltf::Model load_model(const fs::path& file, const std::string& name) {
   FolderSandbox sandbox{fs::weakly_canonical(fs::absolute(file).parent_path())};
-  std::ifstream in(file, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                        std::istreambuf_iterator<char>());
-  std::string extension = file.extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::vector<std::uint8_t> bytes = read_file_bytes(file);
+  const std::string extension = lowercase_extension(file);
   const tinygltf::Model model =
       load_gltf(bytes, extension == ".glb", sandbox.folder.string(),
                 {&sandbox_exists, &sandbox_expand, &sandbox_read, &sandbox_write, &sandbox}, name);

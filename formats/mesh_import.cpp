@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "formats/errors.h"
+#include "formats/file_io.h"
 #include "formats/openmesh_soup.h"
 
 namespace wedge {
@@ -83,8 +84,7 @@ TriangleMesh make_welded_mesh(const std::vector<std::array<double, 3>>& position
 TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such file");
-  std::string extension = file.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  const std::string extension = lowercase_extension(file);
   if (extension != ".obj" && extension != ".ply" && extension != ".off" && extension != ".stl") {
     throw InputError(name + ": expected a mesh in .obj, .ply, .off or .stl, found extension '" +
                      extension + "'");

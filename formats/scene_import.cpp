@@ -5,6 +5,7 @@
 
 #include "formats/draco_codec.h"
 #include "formats/errors.h"
+#include "formats/file_io.h"
 #include "formats/gltf_import.h"
 
 namespace wedge {
@@ -28,13 +29,6 @@ void check_file_size(const fs::path& file, const ImportOptions& options) {
   }
 }
 
-std::string lower_extension(const fs::path& file) {
-  std::string extension = file.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 void check_triangle_limit(size_t triangles, const std::string& name, const ImportOptions& options) {
   if (triangles > options.max_triangles) {
     throw InputError(name + ": " + std::to_string(triangles) +
@@ -47,9 +41,7 @@ void check_triangle_limit(size_t triangles, const std::string& name, const Impor
 ImportedScene import_draco(const fs::path& file, const ImportOptions& options) {
   const std::string name = file.string();
   check_file_size(file, options);
-  std::ifstream in(file, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                        std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> bytes = read_file_bytes(file);
   const DracoMesh decoded = decode_draco_mesh(bytes.data(), bytes.size(), -1, -1, name);
   check_triangle_limit(decoded.triangles.size(), name, options);
   std::vector<std::array<double, 3>> positions(decoded.positions.size());
@@ -74,7 +66,7 @@ ImportedScene import_scene(const fs::path& file, const ImportOptions& options) {
   const std::string name = file.string();
   std::error_code error;
   if (!fs::is_regular_file(file, error)) throw InputError(name + ": no such file");
-  const std::string extension = lower_extension(file);
+  const std::string extension = lowercase_extension(file);
   if (extension == ".gltf" || extension == ".glb") {
     check_file_size(file, options);
     return import_gltf(file, options);

@@ -7,6 +7,7 @@
 
 #include "formats/draco_codec.h"
 #include "formats/errors.h"
+#include "formats/file_io.h"
 #include "formats/gltf_accessors.h"
 #include "formats/gltf_load.h"
 #include "formats/gltf_values.h"
@@ -278,9 +279,7 @@ ShadowAsset read_shadow_asset(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file, error)) throw InputError(name + ": no such file");
   if (std::filesystem::file_size(file) > (std::uintmax_t{1} << 32) - 1)
     throw InputError(name + ": larger than a .glb can be");
-  std::ifstream in(file, std::ios::binary);
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                        std::istreambuf_iterator<char>());
+  const std::vector<std::uint8_t> bytes = read_file_bytes(file);
   return decode_shadow_asset(bytes.data(), bytes.size(), name);
 }
 

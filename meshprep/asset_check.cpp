@@ -14,13 +14,6 @@ namespace wedge::meshprep {
 
 namespace {
 
-TriangleMesh as_triangle_mesh(const AssetMesh& mesh) {
-  TriangleMesh result;
-  for (const auto& p : mesh.positions) result.positions.push_back({p[0], p[1], p[2]});
-  result.triangles = mesh.triangles;
-  return result;
-}
-
 // Equal topology and normals, and positions within the stored quantization step.
 bool same_shadow_mesh(const ShadowMeshData& derived, const ShadowMeshData& stored, double step) {
   if (derived.indices != stored.indices || derived.face_normals != stored.face_normals ||
@@ -36,7 +29,7 @@ bool same_shadow_mesh(const ShadowMeshData& derived, const ShadowMeshData& store
 void check_mesh(const AssetMesh& mesh, const SceneTree& tree, AssetCheck& out) {
   const std::string name = "mesh '" + mesh.name + "'";
   auto fail = [&](const std::string& what) { out.failures.push_back(name + ": " + what); };
-  const TriangleMesh triangles = as_triangle_mesh(mesh);
+  const TriangleMesh triangles = stored_mesh(mesh);
   Adjacency adjacency;
   try {
     adjacency = build_adjacency(triangles, name, !mesh.closed);
@@ -83,8 +76,7 @@ AssetCheck check_asset(const ShadowAsset& asset) {
     check_mesh(mesh, tree, out);
   }
   if (!out.failures.empty()) return out;  // loops are only meaningful on sound meshes
-  SceneTree placed(asset.tree.bounds, asset.tree.leaf_size);
-  for (const AssetMesh& mesh : asset.meshes) placed.insert(mesh.bounds);
+  const SceneTree placed = scene_tree_of(asset);
   size_t next_table = 0;
   for (std::uint32_t l = 0; l < asset.lights.size(); ++l) {
     const AssetLight& light = asset.lights[l];

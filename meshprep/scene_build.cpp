@@ -10,14 +10,6 @@ namespace wedge::meshprep {
 
 namespace {
 
-TriangleMesh stored_mesh(const AssetMesh& mesh) {
-  TriangleMesh result;
-  result.positions.reserve(mesh.positions.size());
-  for (const auto& p : mesh.positions) result.positions.push_back({p[0], p[1], p[2]});
-  result.triangles = mesh.triangles;
-  return result;
-}
-
 Aabb scene_bounds(const ShadowAsset& asset) {
   Aabb bounds;
   for (const AssetMesh& mesh : asset.meshes) bounds.add(mesh.bounds);
@@ -40,6 +32,20 @@ RuntimeSilhouette::RuntimeSilhouette(const AssetMesh& mesh)
 
 Silhouette RuntimeSilhouette::operator()(const std::array<double, 3>& light) const {
   return find_silhouette(mesh_, adjacency_, light);
+}
+
+TriangleMesh stored_mesh(const AssetMesh& mesh) {
+  TriangleMesh result;
+  result.positions.reserve(mesh.positions.size());
+  for (const auto& p : mesh.positions) result.positions.push_back({p[0], p[1], p[2]});
+  result.triangles = mesh.triangles;
+  return result;
+}
+
+SceneTree scene_tree_of(const ShadowAsset& asset) {
+  SceneTree tree(asset.tree.bounds, asset.tree.leaf_size);
+  for (const AssetMesh& mesh : asset.meshes) tree.insert(mesh.bounds);
+  return tree;
 }
 
 AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint32_t light_index,

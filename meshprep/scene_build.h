@@ -11,6 +11,7 @@
 #include "formats/shadow_asset.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/caster.h"
+#include "meshprep/scene_tree.h"
 #include "meshprep/silhouette.h"
 
 namespace wedge::meshprep {
@@ -42,6 +43,14 @@ struct SceneReport {
 /// Builds the asset of the scene in `input`. Throws InputError for bad input (exit 2).
 ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
                         SceneReport& report);
+
+/// An asset mesh's stored floats (widened exactly) and triangles, as meshprep's
+/// algorithms take them.
+TriangleMesh stored_mesh(const AssetMesh& mesh);
+
+/// The scene tree of an asset, rebuilt from its stored bounds and leaf size with every
+/// mesh inserted in order (handle = mesh index).
+SceneTree scene_tree_of(const ShadowAsset& asset);
 
 /// The loop table of `mesh` as seen from `light` (thesis 3.2.1, 4.4), with its bounds.
 AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint32_t light_index,

@@ -25,12 +25,6 @@ meshprep::Frustum frustum_planes(const glm::mat4& m) {
   return planes;
 }
 
-meshprep::SceneTree scene_tree_of(const ShadowAsset& asset) {
-  meshprep::SceneTree tree(asset.tree.bounds, asset.tree.leaf_size);
-  for (const AssetMesh& mesh : asset.meshes) tree.insert(mesh.bounds);
-  return tree;
-}
-
 LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree& tree,
                             const AssetLight& light, double extrusion,
                             const meshprep::Frustum& frustum) {

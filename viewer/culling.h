@@ -24,9 +24,6 @@ struct LightCulling {
   size_t volumes_outside_view = 0;     ///< 5.4 (c): shadow-volume boxes outside the frustum
 };
 
-/// The scene tree of an asset, rebuilt from its stored bounds and leaf size.
-meshprep::SceneTree scene_tree_of(const ShadowAsset& asset);
-
 /// Culls the casters of `asset` for `light`. `extrusion` is how far volumes are extruded.
 LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree& tree,
                             const AssetLight& light, double extrusion,

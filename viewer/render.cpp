@@ -16,7 +16,6 @@ void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScen
                    const glm::mat4& view_projection, bool culling, FrameTargets& frame,
                    FrameResult* out, MethodCounters& counters) {
   frame.geometry_pass(scene, view_projection);
-  const meshprep::SceneTree tree = scene_tree_of(asset);
   const meshprep::Frustum frustum = frustum_planes(view_projection);
   std::vector<std::uint32_t> everything(asset.meshes.size());
   for (std::uint32_t m = 0; m < everything.size(); ++m) everything[m] = m;
@@ -24,7 +23,7 @@ void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScen
     const AssetLight& light = asset.lights[index];
     LightCulling kept;
     if (culling) {
-      kept = cull_for_light(asset, tree, light, scene.extrusion_length(light), frustum);
+      kept = cull_for_light(asset, *scene.tree, light, scene.extrusion_length(light), frustum);
       counters.casters_out_of_range += kept.out_of_range;
       counters.volumes_outside_view += kept.volumes_outside_view;
       counters.lights_culled += !kept.light_visible;

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 
+#include "meshprep/scene_build.h"
 #include "meshprep/shadow_bounds.h"
 
 namespace wedge::viewer {
@@ -91,6 +92,7 @@ size_t GpuScene::draw_shadow_meshes(const std::vector<std::uint32_t>& meshes) co
 GpuScene upload_scene(const ShadowAsset& asset) {
   GpuScene scene;
   scene.asset = &asset;
+  scene.tree = std::make_unique<meshprep::SceneTree>(meshprep::scene_tree_of(asset));
   for (const AssetMesh& mesh : asset.meshes) scene.bounds.add(mesh.bounds);
   for (const AssetReceiver& receiver : asset.receivers)
     for (const auto& p : receiver.positions)

@@ -5,9 +5,11 @@
 #include <epoxy/gl.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "formats/shadow_asset.h"
+#include "meshprep/scene_tree.h"
 #include "viewer/gl/program.h"
 
 namespace wedge::viewer {
@@ -47,6 +49,8 @@ struct GpuScene {
   /// returns their triangle count.
   size_t draw_shadow_meshes(const std::vector<std::uint32_t>& meshes) const;
   Aabb bounds;  ///< of every caster and receiver
+  /// The asset's scene tree (thesis 5.3), built once at upload for the culling queries.
+  std::unique_ptr<meshprep::SceneTree> tree;
 
   /// How far shadow volumes are extruded from `light`: past everything in the scene, so
   /// the light-intensity buffer holds the geometric visible fraction everywhere. (A

@@ -38,6 +38,12 @@ void main() {
 }
 )";
 
+const char* const kResolveFragment = R"(#version 450 core
+layout(binding = 0) uniform sampler2D summed;
+layout(location = 0) out float visible;
+void main() { visible = 1.0 - clamp(texelFetch(summed, ivec2(gl_FragCoord.xy), 0).r, 0.0, 1.0); }
+)";
+
 const char* const kOneFragment = R"(#version 450 core
 layout(location = 0) out float value;
 void main() { value = 1.0; }
@@ -45,31 +51,34 @@ void main() { value = 1.0; }
 
 }  // namespace
 
-const char* full_screen_vertex_shader() { return kFullScreenVertex; }
-
 StencilVolumes::StencilVolumes()
     : volume_("shadow volume", kVolumeVertex, kNoColourFragment),
-      constant_("stencil layer", kFullScreenVertex, kOneFragment) {
+      constant_("stencil layer", kFullScreenVertex, kOneFragment),
+      resolve_("coverage resolve", kFullScreenVertex, kResolveFragment) {
   glCreateVertexArrays(1, &empty_vertex_array_);
 }
 
 StencilVolumes::~StencilVolumes() { glDeleteVertexArrays(1, &empty_vertex_array_); }
 
-void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight& light,
-                                        const std::vector<std::uint32_t>& casters,
-                                        const glm::mat4& view_projection,
-                                        MethodCounters& counters) {
+void StencilVolumes::begin_zfail_counting() {
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_FALSE);
   glEnable(GL_DEPTH_CLAMP);
   glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
-  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_ALWAYS, 0, 0xff);
   glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
   glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
+}
+
+void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight& light,
+                                        const std::vector<std::uint32_t>& casters,
+                                        const glm::mat4& view_projection,
+                                        MethodCounters& counters) {
+  glDisable(GL_BLEND);
+  begin_zfail_counting();
   volume_.use();
   glUniformMatrix4fv(volume_.uniform("view_projection"), 1, GL_FALSE,
                      glm::value_ptr(view_projection));
@@ -109,6 +118,28 @@ void StencilVolumes::add_stencil_layers(MethodCounters& counters) {
     full_screen(constant_, counters);
   }
   glDisable(GL_STENCIL_TEST);
+}
+
+void StencilVolumes::sum_hard_shadows(const GpuScene& scene, const AssetLight& light,
+                                      const std::vector<std::uint32_t>& casters,
+                                      const glm::mat4& view_projection, FrameTargets& frame,
+                                      MethodCounters& counters) {
+  frame.begin_intensity(0.0f);
+  count_into_stencil(scene, light, casters, view_projection, counters);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_ONE, GL_ONE);
+  add_stencil_layers(counters);
+}
+
+void StencilVolumes::resolve_coverage(FrameTargets& frame, MethodCounters& counters) {
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_STENCIL_TEST);
+  glTextureBarrier();
+  glBindTextureUnit(0, frame.intensity_texture());
+  full_screen(resolve_, counters);
+  glDepthMask(GL_TRUE);
 }
 
 }  // namespace wedge::viewer

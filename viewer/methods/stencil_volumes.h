@@ -7,14 +7,12 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "viewer/frame_targets.h"
 #include "viewer/gl/program.h"
 #include "viewer/scene_gpu.h"
 #include "viewer/shadow_method.h"
 
 namespace wedge::viewer {
-
-/// A vertex shader that draws one triangle over the whole screen (3 vertices, no inputs).
-const char* full_screen_vertex_shader();
 
 /// The stencil passes of shadow-volume rendering.
 class StencilVolumes {
@@ -35,6 +33,19 @@ class StencilVolumes {
   /// With additive blending on: adds min(count, kMaxLayers) into colour, one full-screen
   /// pass per layer (the hard-shadow term of the additive per-loop rule).
   void add_stencil_layers(MethodCounters& counters);
+  /// The start of a wedge method's light: the intensity buffer cleared, the volumes
+  /// counted, and [O inside P] summed over loops into it; additive blending stays on for
+  /// the wedges that follow.
+  void sum_hard_shadows(const GpuScene& scene, const AssetLight& light,
+                        const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
+                        FrameTargets& frame, MethodCounters& counters);
+  /// The end of a wedge method's light: turns the summed coverage C in the intensity
+  /// buffer into the visible fraction 1 - clamp(C, 0, 1), in place (each fragment reads
+  /// only its own texel, after a texture barrier).
+  void resolve_coverage(FrameTargets& frame, MethodCounters& counters);
+  /// GL state for counting a closed volume's faces behind the depth buffer (z-fail:
+  /// back faces +1, front faces -1), colour and depth writes off, depth clamped.
+  static void begin_zfail_counting();
   /// More overlapping hard shadows than this add nothing once coverage is clamped.
   static constexpr int kMaxLayers = 3;
   /// A vertex array with no attributes, for full-screen and SSBO-driven draws.
@@ -43,7 +54,7 @@ class StencilVolumes {
  private:
   void full_screen(const Program& program, MethodCounters& counters);
 
-  Program volume_, constant_;
+  Program volume_, constant_, resolve_;
   GLuint empty_vertex_array_ = 0;
 };
 

@@ -113,13 +113,6 @@ void main() {
 }
 )";
 
-// Turns the summed coverage C into the visible fraction 1 - clamp(C, 0, 1), in place.
-const char* const kResolveFragment = R"(#version 450 core
-layout(binding = 0) uniform sampler2D summed;
-layout(location = 0) out float visible;
-void main() { visible = 1.0 - clamp(texelFetch(summed, ivec2(gl_FragCoord.xy), 0).r, 0.0, 1.0); }
-)";
-
 std::string wedge_fragment_source() {
   return std::string(kWedgeFragmentHead) + kCoverageLookupGlsl + kWedgeFragmentBody;
 }
@@ -128,8 +121,7 @@ class WedgeBatched : public ShadowMethod {
  public:
   explicit WedgeBatched(const CoverageMode& coverage)
       : coverage_(coverage),
-        wedges_("wedge-batched wedges", kWedgeVertex, wedge_fragment_source()),
-        resolve_("wedge-batched resolve", full_screen_vertex_shader(), kResolveFragment) {}
+        wedges_("wedge-batched wedges", kWedgeVertex, wedge_fragment_source()) {}
 
   std::string name() const override { return "wedge-batched"; }
 
@@ -137,13 +129,8 @@ class WedgeBatched : public ShadowMethod {
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                     FrameTargets& frame, MethodCounters& counters) override {
     const AssetLight& light = scene.asset->lights[light_index];
-    frame.begin_intensity(0.0f);
-    volumes_.count_into_stencil(scene, light, casters, view_projection, counters);
-    // [O inside P], summed over loops: +1 for each stencil count up to kMaxLayers.
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE);
-    volumes_.add_stencil_layers(counters);
+    // [O inside P], summed over loops, then every wedge of the light in one draw.
+    volumes_.sum_hard_shadows(scene, light, casters, view_projection, frame, counters);
     // Every wedge of the light in one instanced draw.
     const std::vector<Wedge> wedges =
         wedges_for_light(*scene.asset, light_index, scene.extrusion_length(light));
@@ -182,23 +169,13 @@ class WedgeBatched : public ShadowMethod {
       ++counters.draw_calls;
       glDisable(GL_CULL_FACE);
     }
-    glDisable(GL_BLEND);
-    // Resolve in place: each fragment reads only its own texel, after a texture barrier.
-    glTextureBarrier();
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_DEPTH_TEST);
-    glBindTextureUnit(0, frame.intensity_texture());
-    resolve_.use();
-    glBindVertexArray(volumes_.empty_vertex_array());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    ++counters.draw_calls;
-    glDepthMask(GL_TRUE);
+    volumes_.resolve_coverage(frame, counters);
   }
 
  private:
   CoverageMode coverage_;
   StencilVolumes volumes_;
-  Program wedges_, resolve_;
+  Program wedges_;
 };
 
 }  // namespace

@@ -66,18 +66,11 @@ void main() {
 }
 )";
 
-const char* const kResolveFragment = R"(#version 450 core
-layout(binding = 0) uniform sampler2D summed;
-layout(location = 0) out float visible;
-void main() { visible = 1.0 - clamp(texelFetch(summed, ivec2(gl_FragCoord.xy), 0).r, 0.0, 1.0); }
-)";
-
 class WedgeThesis : public ShadowMethod {
  public:
   WedgeThesis()
       : marker_("wedge-thesis half", kHalfVertex, kNoColour),
-        shader_("wedge-thesis shading", kHalfVertex, kHalfFragment),
-        resolve_("wedge-thesis resolve", full_screen_vertex_shader(), kResolveFragment) {
+        shader_("wedge-thesis shading", kHalfVertex, kHalfFragment) {
     glCreateVertexArrays(1, &vertex_array_);
   }
   ~WedgeThesis() override { glDeleteVertexArrays(1, &vertex_array_); }
@@ -88,12 +81,7 @@ class WedgeThesis : public ShadowMethod {
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                     FrameTargets& frame, MethodCounters& counters) override {
     const AssetLight& light = scene.asset->lights[light_index];
-    frame.begin_intensity(0.0f);
-    volumes_.count_into_stencil(scene, light, casters, view_projection, counters);
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ONE);
-    volumes_.add_stencil_layers(counters);
+    volumes_.sum_hard_shadows(scene, light, casters, view_projection, frame, counters);
     // The hard-shadow count is in colour now; the stencil is free for the half-wedges.
     glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
     const std::vector<Wedge> wedges =
@@ -105,17 +93,7 @@ class WedgeThesis : public ShadowMethod {
       draw_half(halves.outer, +1.0f, wedge, light, view_projection, counters);
       draw_half(halves.inner, -1.0f, wedge, light, view_projection, counters);
     }
-    glDisable(GL_BLEND);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_CULL_FACE);
-    glTextureBarrier();
-    glDisable(GL_DEPTH_TEST);
-    glBindTextureUnit(0, frame.intensity_texture());
-    resolve_.use();
-    glBindVertexArray(volumes_.empty_vertex_array());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    ++counters.draw_calls;
-    glDepthMask(GL_TRUE);
+    volumes_.resolve_coverage(frame, counters);
   }
 
  private:
@@ -133,16 +111,7 @@ class WedgeThesis : public ShadowMethod {
     glBindVertexArray(vertex_array_);
     const auto count = GLsizei(triangles.size());
 
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_FALSE);
-    glEnable(GL_DEPTH_CLAMP);
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, 0, 0xff);
-    glStencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
-    glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
+    StencilVolumes::begin_zfail_counting();
     marker_.use();
     glUniformMatrix4fv(marker_.uniform("view_projection"), 1, GL_FALSE,
                        glm::value_ptr(view_projection));
@@ -172,7 +141,7 @@ class WedgeThesis : public ShadowMethod {
   }
 
   StencilVolumes volumes_;
-  Program marker_, shader_, resolve_;
+  Program marker_, shader_;
   GLuint vertex_array_ = 0;
 };
 
