@@ -173,8 +173,9 @@ TEST_F(Stability, LightCuttingIntoItsCasterIsAKnownLimit) {
   const Outcome o = run("stability_light_inside.gltf");
   EXPECT_EQ(o.out_of_range, 0u);  // still no NaN
   // Silhouettes from the light's centre cannot describe a light that is partly inside
-  // the caster; the error is large and pinned here (measured RMS 0.24).
-  EXPECT_GT(o.wedges.rms, 0.1);
+  // the caster; the error is large and pinned here (measured RMS 0.10 with hulls
+  // bounded by the receivers, 0.24 with the unbounded boxes before).
+  EXPECT_GT(o.wedges.rms, 0.05);
   EXPECT_LT(o.wedges.rms, 0.35);
 }
 

@@ -71,6 +71,20 @@ double GpuScene::extrusion_length(const AssetLight& light) const {
   return meshprep::effective_range(bounds, light.position, 0);
 }
 
+WedgeReach GpuScene::wedge_reach(const AssetLight& light) const {
+  WedgeReach reach{extrusion_length(light), bounds};
+  if (bounds.empty()) return reach;
+  double diagonal = 0;
+  for (size_t axis = 0; axis < 3; ++axis)
+    diagonal = std::max(diagonal, bounds.max[axis] - bounds.min[axis]);
+  const double margin = 1e-3 * diagonal + 1e-4;
+  for (size_t axis = 0; axis < 3; ++axis) {
+    reach.receivers.min[axis] -= margin;
+    reach.receivers.max[axis] += margin;
+  }
+  return reach;
+}
+
 size_t GpuScene::draw_shadow_meshes(const std::vector<std::uint32_t>& meshes) const {
   std::vector<GLsizei> counts;
   std::vector<const void*> offsets;

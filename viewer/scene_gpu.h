@@ -11,6 +11,7 @@
 #include "formats/shadow_asset.h"
 #include "meshprep/scene_tree.h"
 #include "viewer/gl/program.h"
+#include "viewer/wedges.h"
 
 namespace wedge::viewer {
 
@@ -56,6 +57,9 @@ struct GpuScene {
   /// the light-intensity buffer holds the geometric visible fraction everywhere. (A
   /// light's range only decides where it shines; the metrics skip pixels out of range.)
   double extrusion_length(const AssetLight& light) const;
+  /// What the wedges of `light` must reach: the extrusion length and the scene's bounds,
+  /// grown by a millimetre-scale margin so surfaces on the box stay inside.
+  WedgeReach wedge_reach(const AssetLight& light) const;
 };
 
 /// Uploads `asset`. Needs a current GL context.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/glm.hpp>
+#include <limits>
 
 namespace wedge::viewer {
 
@@ -22,14 +23,32 @@ double distance_to_segment(const glm::dvec3& c, const glm::dvec3& a, const glm::
   return glm::length(a + t * ab - c);
 }
 
+// The t past which every ray s + t (s - q) has left `box` through some axis along which
+// all of them move the same way (infinity when there is none): each coordinate is linear
+// in t, so the slowest ray from the farthest start bounds it.
+double exit_parameter(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double r,
+                      const Aabb& box) {
+  double t_exit = std::numeric_limits<double>::infinity();
+  if (box.empty()) return t_exit;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double s_lo = std::min(a[axis], b[axis]), s_hi = std::max(a[axis], b[axis]);
+    const double d_lo = s_lo - c[axis] - r, d_hi = s_hi - c[axis] + r;
+    if (d_lo > 0) t_exit = std::min(t_exit, std::max(0.0, box.max[size_t(axis)] - s_lo) / d_lo);
+    if (d_hi < 0) t_exit = std::min(t_exit, std::max(0.0, s_hi - box.min[size_t(axis)]) / -d_hi);
+  }
+  return t_exit;
+}
+
 Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
-                 const AssetLight& light, double extrusion) {
+                 const AssetLight& light, const WedgeReach& reach) {
   const glm::dvec3 c(light.position[0], light.position[1], light.position[2]);
   const double r = light.radius;
   // s + t (s - q) lies within t * (|s - c| + r) of s; T makes the nearest part of the
-  // edge reach `extrusion` metres, which bounds every point the shading can see.
+  // edge reach `extrusion` metres, which bounds every point the shading can see, unless
+  // every ray has left the receivers' box before that.
   const double clearance = std::max(1e-6, distance_to_segment(c, a, b) - r);
-  const double t_max = extrusion / clearance;
+  const double t_max =
+      std::min(reach.extrusion / clearance, exit_parameter(a, b, c, r, reach.receivers));
   // The far set (1 + T) s - T q is the segment (1 + T)[a, b] - T c widened by T r.
   const glm::dvec3 far_a = (1 + t_max) * a - t_max * c, far_b = (1 + t_max) * b - t_max * c;
   const double widen = t_max * r;
@@ -70,11 +89,17 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
       if (!far) {
         corners[size_t(corner)] = {high_x ? x_hi : x_lo, y0, high_z ? z0 + sliver : z0 - sliver};
       } else {
-        // Solve near + lambda (far - near) = capsule box bound, per side.
+        // A side is linear in y, so it holds the capsule's box over [far_lo.y, far_hi.y]
+        // when it does at both ends: near + lambda (far - near) and far itself past the
+        // box bound, per side.
         const double near_x = high_x ? x_hi : x_lo, near_z = high_z ? z0 + sliver : z0 - sliver;
         const double box_x = high_x ? far_hi.x : far_lo.x, box_z = high_z ? far_hi.z : far_lo.z;
-        corners[size_t(corner)] = {near_x + (box_x - near_x) / lambda, far_hi.y,
-                                   near_z + (box_z - near_z) / lambda};
+        const double side_x = high_x ? 1.0 : -1.0, side_z = high_z ? 1.0 : -1.0;
+        const double far_x =
+            side_x * std::max(side_x * box_x, side_x * (near_x + (box_x - near_x) / lambda));
+        const double far_z =
+            side_z * std::max(side_z * box_z, side_z * (near_z + (box_z - near_z) / lambda));
+        corners[size_t(corner)] = {far_x, far_hi.y, far_z};
       }
     } else {  // the light is too close to the edge for a pyramid: the box of everything
       corners[size_t(corner)] = {high_x ? hi.x : lo.x, far ? hi.y : lo.y, high_z ? hi.z : lo.z};
@@ -84,10 +109,31 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
   wedge.a = point4(a);
   wedge.b = point4(b);
   wedge.witness = point4(witness);
-  for (int corner = 0; corner < 8; ++corner) {
-    const glm::dvec3 local(corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y,
-                           corner & 4 ? hi.z : lo.z);
-    wedge.hull[size_t(corner)] = point4(local.x * x + local.y * y + local.z * z);
+  std::array<glm::dvec3, 8> world;
+  glm::dvec3 centre(0);
+  for (size_t corner = 0; corner < 8; ++corner) {
+    const glm::dvec3& local = corners[corner];
+    world[corner] = local.x * x + local.y * y + local.z * z;
+    wedge.hull[corner] = point4(world[corner]);
+    centre += world[corner] / 8.0;
+  }
+  for (size_t face = 0; face < 6; ++face) {
+    const glm::dvec3& p0 = world[size_t(kHullFaces[face][0])];
+    // Newell's normal: robust for the sliver faces at the edge.
+    glm::dvec3 n(0);
+    for (int k = 0; k < 4; ++k) {
+      const glm::dvec3& u = world[size_t(kHullFaces[face][k])];
+      const glm::dvec3& v = world[size_t(kHullFaces[face][(k + 1) % 4])];
+      n += glm::dvec3((u.y - v.y) * (u.z + v.z), (u.z - v.z) * (u.x + v.x),
+                      (u.x - v.x) * (u.y + v.y));
+    }
+    if (glm::length(n) == 0) {  // a flat face holds nothing back: always inside it
+      wedge.planes[face] = {0, 0, 0, -1};
+      continue;
+    }
+    n = glm::normalize(n);
+    if (glm::dot(n, centre - p0) > 0) n = -n;
+    wedge.planes[face] = {float(n.x), float(n.y), float(n.z), float(-glm::dot(n, p0))};
   }
   return wedge;
 }
@@ -95,11 +141,14 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
 }  // namespace
 
 std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
-                                    double extrusion) {
+                                    const std::vector<std::uint32_t>& casters,
+                                    const WedgeReach& reach) {
   std::vector<Wedge> wedges;
   const AssetLight& light = asset.lights[light_index];
+  std::vector<bool> drawn(asset.meshes.size(), false);
+  for (std::uint32_t mesh : casters) drawn[mesh] = true;
   for (const AssetLoops& table : asset.loops) {
-    if (table.light != light_index) continue;
+    if (table.light != light_index || !drawn[table.mesh]) continue;
     const AssetMesh& mesh = asset.meshes[table.mesh];
     for (std::uint32_t code : table.edges) {
       const EdgeRecord& edge = mesh.edges[code >> 1];
@@ -112,7 +161,7 @@ std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t ligh
       for (std::uint32_t v : face)
         if (v != edge.v0 && v != edge.v1) third = v;
       wedges.push_back(make_wedge(vec(mesh.positions[from]), vec(mesh.positions[to]),
-                                  vec(mesh.positions[third]), light, extrusion));
+                                  vec(mesh.positions[third]), light, reach));
     }
   }
   return wedges;
@@ -125,10 +174,6 @@ namespace wedge::viewer {
 namespace {
 
 using Polygon = std::vector<glm::dvec3>;
-
-// The six faces of a hull box, corner index x + 2y + 4z, each counter-clockwise from outside.
-const int kFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                          {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
 
 // Sutherland-Hodgman against the half-space side * (n . x + d) >= 0; collects the points
 // where edges cross the plane into `cut`.
@@ -162,7 +207,7 @@ std::vector<std::array<float, 3>> half(const std::array<glm::dvec3, 8>& corners,
                                        const glm::dvec3& n, double d, double side) {
   std::vector<std::array<float, 3>> triangles;
   std::vector<glm::dvec3> cut;
-  for (const auto& face : kFaces) {
+  for (const auto& face : kHullFaces) {
     Polygon polygon;
     for (int corner : face) polygon.push_back(corners[size_t(corner)]);
     const Polygon clipped = clip(polygon, n, d, side, cut);

@@ -18,14 +18,30 @@ struct Wedge {
   /// A convex hexahedron, corner index = x + 2y + 4z in the edge's frame (x along the
   /// edge, y away from the light): a truncated pyramid, or a box when the light is close.
   std::array<std::array<float, 4>, 8> hull{};
+  /// The hull's six face planes (n, d) with n outward and of unit length: a point x is
+  /// inside when n . x + d <= 0 for all six. Faces in kHullFaces order.
+  std::array<std::array<float, 4>, 6> planes{};
 };
 
-/// The wedges of every silhouette edge in the asset's loop tables for light `light_index`.
-/// Each hull holds the edge and the set of points s + t (s - q), s on the edge, q in the
-/// light's sphere, 0 <= t <= T, with T chosen so the set reaches `extrusion` metres
-/// beyond the edge; that set holds every point where the edge's E is not zero.
+/// The hull's faces as corner indices, each counter-clockwise seen from outside.
+inline constexpr int kHullFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                         {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+
+/// Where receivers can be: what a wedge hull must reach.
+struct WedgeReach {
+  double extrusion = 0;  ///< metres beyond each edge
+  Aabb receivers;        ///< every surface that is shaded; empty means unbounded
+};
+
+/// The wedges of the silhouette edges in the asset's loop tables for light `light_index`,
+/// of the meshes in `casters` only, in table order. Each hull holds the edge and the set
+/// of points s + t (s - q), s on the edge, q in the light's sphere, 0 <= t <= T, with T
+/// the smaller of the t that reaches `reach.extrusion` metres beyond the edge and the t
+/// past which every such ray has left `reach.receivers`; that set holds every receiver
+/// point where the edge's E is not zero.
 std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
-                                    double extrusion);
+                                    const std::vector<std::uint32_t>& casters,
+                                    const WedgeReach& reach);
 
 }  // namespace wedge::viewer
 

@@ -22,7 +22,7 @@ namespace {
 
 // Each instance is one wedge; its 36 vertices draw the 12 triangles of its hull box.
 const char* const kWedgeVertex = R"(#version 450 core
-struct Wedge { vec4 a, b, witness; vec4 hull[8]; };
+struct Wedge { vec4 a, b, witness; vec4 hull[8]; vec4 planes[6]; };
 layout(std430, binding = 0) readonly buffer Wedges { Wedge wedges[]; };
 uniform mat4 view_projection;
 flat out int wedge_index;
@@ -35,10 +35,12 @@ void main() {
 )";
 
 // Every pixel of the hull's far side (back faces, so each view ray counts once, also with
-// the eye inside a hull) adds -sigma_e E_e for the surface point it shows.
-const char* const kWedgeFragmentHead = "#version 450 core\n";
+// the eye inside a hull) adds -sigma_e E_e for the surface point it shows. Where the far
+// side lies in front of the surface, the point is outside the hull: the early depth test
+// (thesis 4.1.3) drops those fragments before the shader runs.
+const char* const kWedgeFragmentHead = "#version 450 core\nlayout(early_fragment_tests) in;\n";
 const char* const kWedgeFragmentBody = R"(
-struct Wedge { vec4 a, b, witness; vec4 hull[8]; };
+struct Wedge { vec4 a, b, witness; vec4 hull[8]; vec4 planes[6]; };
 uniform int coverage_mode;  // 0 disk, 1 solid angle, 2 table
 layout(std430, binding = 0) readonly buffer Wedges { Wedge wedges[]; };
 layout(binding = 0) uniform sampler2D positions;
@@ -51,6 +53,12 @@ void main() {
   vec4 surface = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
   if (isnan(surface.x)) discard;
   vec3 p = surface.xyz;
+  // Points in front of the hull's near side are outside it too: six plane tests are much
+  // cheaper than the term they save.
+  for (int face = 0; face < 6; ++face) {
+    vec4 plane = wedges[wedge_index].planes[face];
+    if (dot(plane.xyz, p) + plane.w > 1e-4) discard;
+  }
   vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
   vec3 to_light = light_center - p;
   float D = length(to_light);
@@ -133,14 +141,16 @@ class WedgeBatched : public ShadowMethod {
     volumes_.sum_hard_shadows(scene, light, casters, view_projection, frame, counters);
     // Every wedge of the light in one instanced draw.
     const std::vector<Wedge> wedges =
-        wedges_for_light(*scene.asset, light_index, scene.extrusion_length(light));
+        wedges_for_light(*scene.asset, light_index, casters, scene.wedge_reach(light));
     counters.wedges += wedges.size();
     if (!wedges.empty()) {
       const Buffer buffer(wedges);
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffer.id());
       glBindTextureUnit(0, frame.position_texture());
       glDisable(GL_STENCIL_TEST);
-      glDisable(GL_DEPTH_TEST);
+      glEnable(GL_DEPTH_TEST);
+      glDepthFunc(GL_GEQUAL);
+      glDepthMask(GL_FALSE);
       glEnable(GL_CULL_FACE);
       glCullFace(GL_FRONT);
       wedges_.use();

@@ -85,7 +85,7 @@ class WedgeThesis : public ShadowMethod {
     // The hard-shadow count is in colour now; the stencil is free for the half-wedges.
     glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
     const std::vector<Wedge> wedges =
-        wedges_for_light(*scene.asset, light_index, scene.extrusion_length(light));
+        wedges_for_light(*scene.asset, light_index, casters, scene.wedge_reach(light));
     counters.wedges += wedges.size();
     glBindTextureUnit(0, frame.position_texture());
     for (const Wedge& wedge : wedges) {
