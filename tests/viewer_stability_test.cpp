@@ -27,7 +27,7 @@ class Stability : public ::testing::Test {
   static void SetUpTestSuite() { context_ = new HeadlessContext(); }
   static void TearDownTestSuite() { delete context_; }
 
-  static Outcome run(const std::string& scene_name) {
+  static Outcome run(const std::string& scene_name, const std::string& method = "wedge-batched") {
     meshprep::SceneReport report;
     const ShadowAsset asset =
         meshprep::build_scene(WEDGE_DATA_DIR "/scenes/" + scene_name, {}, report);
@@ -41,7 +41,7 @@ class Stability : public ::testing::Test {
     options.method = "reference";
     options.samples = 256;
     const FrameResult truth = render_frame(asset, scene, options);
-    options.method = "wedge-batched";
+    options.method = method;
     const FrameResult wedges = render_frame(asset, scene, options);
     options.method = "hard";
     const FrameResult hard = render_frame(asset, scene, options);
@@ -82,6 +82,22 @@ TEST_F(Stability, NonConvexLoopsAreExact) {
   expect_sound(o);
   EXPECT_LT(o.wedges.rms, 0.01);  // measured 0.0045
   EXPECT_LT(o.wedges.max, 0.1);
+}
+
+// wedge-loop on every scene: its per-loop rule (convex loops) and its per-wedge fallback
+// (the L prism, the ring's two loops) are as sound as wedge-batched and as accurate,
+// within 0.005 RMS.
+TEST_F(Stability, WedgeLoopIsAsSoundAsWedgeBatched) {
+  for (const char* scene :
+       {"stability_nonconvex.gltf", "stability_grazing.gltf", "stability_overlap.gltf",
+        "stability_tiny_light.gltf", "stability_huge_light.gltf"}) {
+    SCOPED_TRACE(scene);
+    const Outcome loop = run(scene, "wedge-loop");
+    const Outcome batched = run(scene);
+    EXPECT_EQ(loop.out_of_range, 0u);
+    EXPECT_LE(loop.sparkles, batched.sparkles);
+    EXPECT_LT(loop.wedges.rms, batched.wedges.rms + 0.005);
+  }
 }
 
 // The asset with only mesh `keep` (its loop tables renumbered).

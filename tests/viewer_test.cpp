@@ -216,6 +216,36 @@ TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {
   for (float v : thesis.visibility[0]) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
 }
 
+// The per-loop algorithm of thesis 4.4 on a convex caster: four draws for its one loop
+// (volume, umbra flag, wedges, coverage transfer) and the resolve, whatever its wedge
+// count, and as accurate as wedge-batched against the 1024-sample reference.
+TEST_F(HeadlessGl, WedgeLoopDrawsFourTimesPerConvexLoopAndMatchesTheReference) {
+  const ShadowAsset asset = soft_box_scene();
+  ASSERT_EQ(asset.loops[0].flags.size(), 1u);
+  ASSERT_TRUE(asset.loops[0].flags[0] & 1);  // one convex loop
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options = soft_box_view();
+  options.method = "reference";
+  options.samples = 1024;
+  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  options.method = "wedge-loop";
+  const FrameResult loop = render_frame(asset, scene, options);
+  options.method = "wedge-batched";
+  const FrameResult batched = render_frame(asset, scene, options);
+  EXPECT_EQ(loop.counters.draw_calls, 5u);
+  EXPECT_EQ(loop.counters.wedges, batched.counters.wedges);
+  const ErrorMetrics loop_error = compare_visibility(loop, truth, asset.lights, "truth");
+  const ErrorMetrics batched_error = compare_visibility(batched, truth, asset.lights, "truth");
+  EXPECT_LT(loop_error.rms, 0.02);
+  EXPECT_LT(loop_error.rms, batched_error.rms + 0.002);
+  size_t differing = 0;
+  for (size_t p = 0; p < loop.visibility[0].size(); ++p) {
+    ASSERT_TRUE(loop.visibility[0][p] >= 0.0f && loop.visibility[0][p] <= 1.0f);
+    differing += std::abs(loop.visibility[0][p] - batched.visibility[0][p]) > 0.02f;
+  }
+  EXPECT_LT(differing, loop.visibility[0].size() / 200);  // under 0.5% of pixels
+}
+
 // All wedges of a light go in one instanced draw: the draw calls do not grow with the
 // number of silhouette edges.
 TEST_F(HeadlessGl, WedgeBatchedDrawCallsDoNotGrowWithTheWedgeCount) {

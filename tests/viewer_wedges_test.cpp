@@ -61,7 +61,7 @@ void expect_hulls_hold_the_swept_set(const std::array<double, 3>& position, doub
   asset.lights.push_back({"light", position, radius, 0, 40});
   asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
   const double extrusion = 30;
-  const std::vector<Wedge> wedges = wedges_for_light(asset, 0, {0}, {extrusion, receivers});
+  const std::vector<Wedge> wedges = wedges_for_light(asset, 0, {0}, {extrusion, receivers}).wedges;
   ASSERT_GE(wedges.size(), 4u);
   std::mt19937 random(7);
   const glm::dvec3 c(position[0], position[1], position[2]);
@@ -76,13 +76,15 @@ void expect_hulls_hold_the_swept_set(const std::array<double, 3>& position, doub
       if (!receivers.empty() && !in_box(receivers, p)) continue;
       for (const auto& plane : wedge.planes)  // the shader's test agrees
         ASSERT_LE(plane[0] * p.x + plane[1] * p.y + plane[2] * p.z + plane[3], 1e-4);
-      ASSERT_TRUE(inside_hull(wedge, p, 1e-4)) << "sample " << sample << " at " << p.x << ", "
-                                               << p.y << ", " << p.z;
+      ASSERT_TRUE(inside_hull(wedge, p, 1e-4))
+          << "sample " << sample << " at " << p.x << ", " << p.y << ", " << p.z;
     }
   }
 }
 
-TEST(WedgeHulls, HoldTheSweptSetUnderAFarLight) { expect_hulls_hold_the_swept_set({0.8, 6, 0.4}, 0.5); }
+TEST(WedgeHulls, HoldTheSweptSetUnderAFarLight) {
+  expect_hulls_hold_the_swept_set({0.8, 6, 0.4}, 0.5);
+}
 
 // Far out along an edge's line, the swept set leans back past the edge's own end.
 TEST(WedgeHulls, HoldTheSweptSetUnderALowSideLight) {
@@ -111,12 +113,13 @@ TEST(WedgeHulls, AreThinAtTheEdge) {
       meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
   asset.lights.push_back({"light", {0.8, 6, 0.4}, 0.5, 0, 40});
   asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
-  EXPECT_TRUE(wedges_for_light(asset, 0, {}, {30, {}}).empty());  // no caster drawn, no wedge
+  EXPECT_TRUE(
+      wedges_for_light(asset, 0, {}, {30, {}}).wedges.empty());  // no caster drawn, no wedge
   Aabb ground;
   ground.add(std::array<double, 3>{-8, 0, -8});
   ground.add(std::array<double, 3>{8, 2, 8});
-  const std::vector<Wedge> bounded = wedges_for_light(asset, 0, {0}, {30, ground});
-  const std::vector<Wedge> unbounded = wedges_for_light(asset, 0, {0}, {30, {}});
+  const std::vector<Wedge> bounded = wedges_for_light(asset, 0, {0}, {30, ground}).wedges;
+  const std::vector<Wedge> unbounded = wedges_for_light(asset, 0, {0}, {30, {}}).wedges;
   ASSERT_EQ(bounded.size(), unbounded.size());
   for (size_t w = 0; w < bounded.size(); ++w)  // the far side stops near the ground
     EXPECT_LT(glm::length(vec(bounded[w].hull[2]) - vec(bounded[w].a)),

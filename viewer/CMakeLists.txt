@@ -13,8 +13,11 @@ add_library(wedge_viewer STATIC
   interactive.cpp
   methods/hard_shadows.cpp
   methods/method_factory.cpp
+  methods/split_wedge_passes.cpp
   methods/stencil_volumes.cpp
   methods/wedge_batched.cpp
+  methods/wedge_loop.cpp
+  methods/wedge_shading.cpp
   methods/wedge_thesis.cpp
   metrics.cpp
   reference.cpp

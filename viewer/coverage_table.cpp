@@ -30,6 +30,16 @@ float table_edge_term(float d0, float a, float b) {
   vec2 stored = texture(table, t).rg;
   return same ? stored.r : stored.g;
 }
+layout(binding = 2) uniform sampler2D ama4d;
+uniform int ama4d_n;
+float ama4d_edge_term(vec2 A, vec2 B) {
+  float n = float(ama4d_n);
+  // The nearest tile for A: texel centres at -1 + 2 (i + 0.5) / n.
+  vec2 tile = clamp(floor((A + 1.0) * 0.5 * n), 0.0, n - 1.0);
+  // Bilinear for B, clamped to the tile's own texel centres so no neighbour bleeds in.
+  vec2 inside = clamp((B + 1.0) * 0.5 * n - 0.5, 0.0, n - 1.0);
+  return texture(ama4d, (tile * n + inside + 0.5) / (n * n)).r;
+}
 )";
 
 std::string CoverageMode::name() const {
@@ -37,14 +47,24 @@ std::string CoverageMode::name() const {
   return kind == Kind::solid_angle ? "solid" : "analytic";
 }
 
+int CoverageMode::shader_mode() const {
+  if (kind == Kind::table && table != nullptr) return table->shader_mode();
+  return kind == Kind::solid_angle ? 1 : 0;
+}
+
 CoverageTable::CoverageTable(const std::filesystem::path& file) : name_(file.filename().string()) {
   LoadedTable loaded = load_table(file);
-  if (!std::holds_alternative<Sphere3dTable>(loaded.table))
-    throw InputError(file.string() + ": expected a sphere3d table, found wedge.kind '" +
+  if (auto* sphere = std::get_if<Sphere3dTable>(&loaded.table)) {
+    table_ = std::move(*sphere);
+  } else if (auto* ama = std::get_if<Ama4dTable>(&loaded.table)) {
+    if (ama->light != "disk")
+      throw InputError(file.string() + ": an ama4d table for a '" + ama->light +
+                       "' light, but the viewer's lights are spheres (wedge.light 'disk')");
+    table_ = std::move(*ama);
+  } else {
+    throw InputError(file.string() + ": expected a sphere3d or ama4d table, found wedge.kind '" +
                      loaded.image.attributes.kind + "'");
-  table_ = std::get<Sphere3dTable>(std::move(loaded.table));
-  const std::string param = table_.param->name();
-  param_id_ = param == "thesis" ? 0 : param == "angle" ? 1 : 2;
+  }
 }
 
 CoverageTable::~CoverageTable() {
@@ -53,20 +73,44 @@ CoverageTable::~CoverageTable() {
 
 void CoverageTable::upload() {
   if (texture_ != 0) return;
-  const Sphere3dDims& d = table_.dims;
-  std::vector<float> interleaved(2 * table_.same.size());
-  for (size_t t = 0; t < table_.same.size(); ++t) {
-    interleaved[2 * t] = table_.same[t];
-    interleaved[2 * t + 1] = table_.diff[t];
+  if (const auto* sphere = std::get_if<Sphere3dTable>(&table_)) {
+    const Sphere3dDims& d = sphere->dims;
+    std::vector<float> interleaved(2 * sphere->same.size());
+    for (size_t t = 0; t < sphere->same.size(); ++t) {
+      interleaved[2 * t] = sphere->same[t];
+      interleaved[2 * t + 1] = sphere->diff[t];
+    }
+    glCreateTextures(GL_TEXTURE_3D, 1, &texture_);
+    glTextureStorage3D(texture_, 1, GL_RG32F, d.n0, d.n1, d.n2);
+    // The atlas (i, k*N1 + j) is texel (i, j, k) of the 3D texture, in memory order.
+    glTextureSubImage3D(texture_, 0, 0, 0, 0, d.n0, d.n1, d.n2, GL_RG, GL_FLOAT,
+                        interleaved.data());
+  } else {
+    const Ama4dTable& ama = std::get<Ama4dTable>(table_);
+    const int side = ama.n * ama.n;
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
+    glTextureStorage2D(texture_, 1, GL_R32F, side, side);
+    // Row y of the atlas is texture row y, so t = (y + 0.5) / side as the lookup assumes.
+    glTextureSubImage2D(texture_, 0, 0, 0, side, side, GL_RED, GL_FLOAT, ama.coverage.data());
   }
-  glCreateTextures(GL_TEXTURE_3D, 1, &texture_);
-  glTextureStorage3D(texture_, 1, GL_RG32F, d.n0, d.n1, d.n2);
-  // The atlas (i, k*N1 + j) is texel (i, j, k) of the 3D texture, in memory order.
-  glTextureSubImage3D(texture_, 0, 0, 0, 0, d.n0, d.n1, d.n2, GL_RG, GL_FLOAT, interleaved.data());
   glTextureParameteri(texture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
     glTextureParameteri(texture_, wrap, GL_CLAMP_TO_EDGE);
+}
+
+void CoverageTable::bind(const Program& program) {
+  upload();
+  if (const auto* sphere = std::get_if<Sphere3dTable>(&table_)) {
+    const std::string param = sphere->param->name();
+    glBindTextureUnit(1, texture_);
+    glUniform1i(program.uniform("param"), param == "thesis" ? 0 : param == "angle" ? 1 : 2);
+    glUniform3f(program.uniform("dims"), float(sphere->dims.n0), float(sphere->dims.n1),
+                float(sphere->dims.n2));
+  } else {
+    glBindTextureUnit(2, texture_);
+    glUniform1i(program.uniform("ama4d_n"), std::get<Ama4dTable>(table_).n);
+  }
 }
 
 }  // namespace wedge::viewer

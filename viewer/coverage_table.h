@@ -1,38 +1,44 @@
-// A sphere3d coverage table (LUT-CONVENTIONS section 2) on the GPU: the EXR atlas
-// uploaded as it is into a 3D texture (same, diff) with trilinear filtering and
-// clamp-to-edge, and the parameterization's lookup as GLSL.
+// A coverage table on the GPU, as a wedge shader samples it:
+//  - sphere3d (LUT-CONVENTIONS 2): the EXR atlas uploaded as it is into a 3D texture
+//    (same, diff) with trilinear filtering and clamp-to-edge, in any parameterization;
+//  - ama4d (LUT-CONVENTIONS 3), for a disk light: the (N*N) x (N*N) atlas as a 2D
+//    texture, nearest tile for A and bilinear inside the tile for B.
 #pragma once
 
 #include <epoxy/gl.h>
 
 #include <filesystem>
 #include <string>
+#include <variant>
 
+#include "lutgen/ama4d.h"
 #include "lutgen/sphere3d.h"
+#include "viewer/gl/program.h"
 
 namespace wedge::viewer {
 
-/// A sphere3d table read from an EXR, with its GPU texture.
+/// A sphere3d or disk ama4d table read from an EXR, with its GPU texture.
 class CoverageTable {
  public:
-  /// Reads `file`. Throws InputError naming it when it is not a sphere3d table.
+  /// Reads `file`. Throws InputError naming it when it is neither a sphere3d table nor an
+  /// ama4d table for a disk light (the viewer's lights are spheres).
   explicit CoverageTable(const std::filesystem::path& file);
   ~CoverageTable();
   CoverageTable(const CoverageTable&) = delete;
   CoverageTable& operator=(const CoverageTable&) = delete;
 
-  /// Uploads the texture (needs a current context; once).
-  void upload();
-  GLuint texture() const { return texture_; }
-  /// 0 thesis, 1 angle, 2 angle-sorted: the `param` uniform of kCoverageLookupGlsl.
-  int param_id() const { return param_id_; }
-  const Sphere3dDims& dims() const { return table_.dims; }
+  /// Uploads the texture on first use (needs a current context), binds it and sets the
+  /// lookup's uniforms in `program`, which must be in use and include kCoverageLookupGlsl.
+  void bind(const Program& program);
+  /// The `coverage_mode` of the wedge shaders: 2 sphere3d, 3 ama4d.
+  int shader_mode() const { return std::holds_alternative<Sphere3dTable>(table_) ? 2 : 3; }
   const std::string& name() const { return name_; }
 
  private:
-  Sphere3dTable table_;
+  void upload();
+
+  std::variant<Sphere3dTable, Ama4dTable> table_;
   std::string name_;
-  int param_id_ = 0;
   GLuint texture_ = 0;
 };
 
@@ -41,17 +47,21 @@ struct CoverageMode {
   enum class Kind {
     disk,         ///< the analytic disk term of LUT-CONVENTIONS 1 (area in the common plane)
     solid_angle,  ///< beyond the thesis: the cap the light subtends, in solid angle
-    table,        ///< a sphere3d table
+    table,        ///< a sphere3d or ama4d table
   };
   Kind kind = Kind::disk;
   CoverageTable* table = nullptr;  ///< for Kind::table
   /// "analytic", "solid" or the table's file name.
   std::string name() const;
+  /// The wedge shaders' `coverage_mode`: 0 disk, 1 solid angle, else the table's.
+  int shader_mode() const;
 };
 
 /// GLSL: `float table_edge_term(float d0, float a, float b)` for signed endpoint positions
 /// a, b along the edge line (from its foot F), with uniforms `table` (sampler3D, RG =
-/// same, diff), `param` and `dims`; the same mapping as lutgen's parameterizations.
+/// same, diff), `param` and `dims`, the same mapping as lutgen's parameterizations; and
+/// `float ama4d_edge_term(vec2 A, vec2 B)` for endpoints clipped to the unit disk, with
+/// uniforms `ama4d` (sampler2D) and `ama4d_n`.
 extern const char* const kCoverageLookupGlsl;
 
 }  // namespace wedge::viewer

@@ -1,5 +1,6 @@
 #include "viewer/culling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -48,6 +49,27 @@ LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree&
       ++culling.volumes_outside_view;
   }
   return culling;
+}
+
+ScreenRect screen_rect(const Aabb& box, const glm::mat4& view_projection, int width, int height) {
+  if (box.empty()) return {};
+  glm::dvec2 lo(1e300), hi(-1e300);
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::dvec4 p =
+        glm::dmat4(view_projection) *
+        glm::dvec4(box.min[0] + (corner & 1) * (box.max[0] - box.min[0]),
+                   box.min[1] + ((corner >> 1) & 1) * (box.max[1] - box.min[1]),
+                   box.min[2] + ((corner >> 2) & 1) * (box.max[2] - box.min[2]), 1);
+    if (p.w <= 1e-9) return {0, 0, width, height};
+    const glm::dvec2 pixel((p.x / p.w * 0.5 + 0.5) * width, (p.y / p.w * 0.5 + 0.5) * height);
+    lo = glm::min(lo, pixel);
+    hi = glm::max(hi, pixel);
+  }
+  const int x0 = std::clamp(int(std::floor(lo.x)) - 1, 0, width);
+  const int y0 = std::clamp(int(std::floor(lo.y)) - 1, 0, height);
+  const int x1 = std::clamp(int(std::ceil(hi.x)) + 1, 0, width);
+  const int y1 = std::clamp(int(std::ceil(hi.y)) + 1, 0, height);
+  return {x0, y0, x1 - x0, y1 - y0};
 }
 
 }  // namespace wedge::viewer

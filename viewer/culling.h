@@ -29,4 +29,15 @@ LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree&
                             const AssetLight& light, double extrusion,
                             const meshprep::Frustum& frustum);
 
+/// A pixel rectangle of a frame: x, y from the bottom left, then width and height.
+struct ScreenRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+/// The pixels that `box` can cover seen through `view_projection` in a `width` x `height`
+/// frame: its corners' bounding rectangle, grown by a pixel and clipped to the frame; the
+/// whole frame when the box reaches behind the eye (a projected bound would be wrong
+/// there); nothing when the box is empty.
+ScreenRect screen_rect(const Aabb& box, const glm::mat4& view_projection, int width, int height);
+
 }  // namespace wedge::viewer

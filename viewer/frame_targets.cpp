@@ -65,8 +65,8 @@ FrameTargets::FrameTargets(int width, int height)
 FrameTargets::~FrameTargets() {
   glDeleteFramebuffers(1, &framebuffer_);
   glDeleteRenderbuffers(1, &depth_stencil_);
-  const GLuint textures[] = {position_, normal_, intensity_};
-  glDeleteTextures(3, textures);
+  const GLuint textures[] = {position_, normal_, intensity_, loop_buffer_};
+  glDeleteTextures(4, textures);
 }
 
 void FrameTargets::geometry_pass(const GpuScene& scene, const glm::mat4& view_projection) {
@@ -92,10 +92,24 @@ void FrameTargets::geometry_pass(const GpuScene& scene, const glm::mat4& view_pr
   scene.geometry.draw();
 }
 
-void FrameTargets::begin_intensity(float clear_value) {
+void FrameTargets::target_intensity() {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
   const GLenum target = GL_COLOR_ATTACHMENT2;
   glNamedFramebufferDrawBuffers(framebuffer_, 1, &target);
+}
+
+void FrameTargets::target_loop_buffer() {
+  if (loop_buffer_ == 0) {
+    loop_buffer_ = make_texture(GL_RGBA32F, width_, height_);
+    glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT3, loop_buffer_, 0);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  const GLenum target = GL_COLOR_ATTACHMENT3;
+  glNamedFramebufferDrawBuffers(framebuffer_, 1, &target);
+}
+
+void FrameTargets::begin_intensity(float clear_value) {
+  target_intensity();
   const float value[] = {clear_value, 0, 0, 0};
   glClearNamedFramebufferfv(framebuffer_, GL_COLOR, 0, value);
   glClearNamedFramebufferiv(framebuffer_, GL_STENCIL, 0, std::array<GLint, 1>{0}.data());

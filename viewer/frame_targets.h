@@ -26,6 +26,12 @@ class FrameTargets {
   /// Binds the framebuffer with only the light-intensity buffer as colour target, cleared
   /// to `clear_value`, and the stencil cleared to 0; depth is kept.
   void begin_intensity(float clear_value);
+  /// Thesis 4.4's LoopBuffer (RGBA32F, made on first use) as the only colour target.
+  void target_loop_buffer();
+  /// The light-intensity buffer as the only colour target, its contents kept.
+  void target_intensity();
+  /// The LoopBuffer texture (0 before target_loop_buffer()).
+  GLuint loop_buffer_texture() const { return loop_buffer_; }
   /// Reads an attachment back as floats, `components` per pixel, top row first.
   std::vector<float> read_positions() const { return read(position_, 4); }
   std::vector<float> read_normals() const { return read(normal_, 4); }
@@ -44,6 +50,7 @@ class FrameTargets {
   int width_, height_;
   Program geometry_;
   GLuint framebuffer_ = 0, position_ = 0, normal_ = 0, intensity_ = 0, depth_stencil_ = 0;
+  GLuint loop_buffer_ = 0;
 };
 
 }  // namespace wedge::viewer

@@ -140,31 +140,36 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
 
 }  // namespace
 
-std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
-                                    const std::vector<std::uint32_t>& casters,
-                                    const WedgeReach& reach) {
-  std::vector<Wedge> wedges;
+LightWedges wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
+                             const std::vector<std::uint32_t>& casters, const WedgeReach& reach) {
+  LightWedges result;
   const AssetLight& light = asset.lights[light_index];
   std::vector<bool> drawn(asset.meshes.size(), false);
   for (std::uint32_t mesh : casters) drawn[mesh] = true;
   for (const AssetLoops& table : asset.loops) {
     if (table.light != light_index || !drawn[table.mesh]) continue;
     const AssetMesh& mesh = asset.meshes[table.mesh];
-    for (std::uint32_t code : table.edges) {
-      const EdgeRecord& edge = mesh.edges[code >> 1];
-      const bool reversed = code & 1;
-      const std::uint32_t from = reversed ? edge.v1 : edge.v0, to = reversed ? edge.v0 : edge.v1;
-      // The lit face runs the edge in the loop's direction.
-      const bool f0_runs_loop_way = edge.f0_forward != reversed;
-      const auto& face = mesh.triangles[f0_runs_loop_way ? edge.f0 : edge.f1];
-      std::uint32_t third = face[0];
-      for (std::uint32_t v : face)
-        if (v != edge.v0 && v != edge.v1) third = v;
-      wedges.push_back(make_wedge(vec(mesh.positions[from]), vec(mesh.positions[to]),
-                                  vec(mesh.positions[third]), light, reach));
+    for (size_t loop = 0; loop + 1 < table.offsets.size(); ++loop) {
+      result.loops.push_back({table.mesh, result.wedges.size(),
+                              table.offsets[loop + 1] - table.offsets[loop],
+                              (table.flags[loop] & 1) != 0, table.offsets.size() - 1});
+      for (std::uint32_t e = table.offsets[loop]; e < table.offsets[loop + 1]; ++e) {
+        const std::uint32_t code = table.edges[e];
+        const EdgeRecord& edge = mesh.edges[code >> 1];
+        const bool reversed = code & 1;
+        const std::uint32_t from = reversed ? edge.v1 : edge.v0, to = reversed ? edge.v0 : edge.v1;
+        // The lit face runs the edge in the loop's direction.
+        const bool f0_runs_loop_way = edge.f0_forward != reversed;
+        const auto& face = mesh.triangles[f0_runs_loop_way ? edge.f0 : edge.f1];
+        std::uint32_t third = face[0];
+        for (std::uint32_t v : face)
+          if (v != edge.v0 && v != edge.v1) third = v;
+        result.wedges.push_back(make_wedge(vec(mesh.positions[from]), vec(mesh.positions[to]),
+                                           vec(mesh.positions[third]), light, reach));
+      }
     }
   }
-  return wedges;
+  return result;
 }
 
 }  // namespace wedge::viewer

@@ -33,15 +33,28 @@ struct WedgeReach {
   Aabb receivers;        ///< every surface that is shaded; empty means unbounded
 };
 
+/// One silhouette loop's run of wedges.
+struct WedgeLoop {
+  std::uint32_t mesh = 0;       ///< the caster
+  size_t first = 0, count = 0;  ///< its wedges, in LightWedges::wedges
+  bool convex = false;          ///< convex as seen from the light (the table's flag)
+  size_t loops_of_mesh = 0;     ///< how many loops the caster has for this light
+};
+
+/// A light's wedges, loop after loop.
+struct LightWedges {
+  std::vector<Wedge> wedges;
+  std::vector<WedgeLoop> loops;
+};
+
 /// The wedges of the silhouette edges in the asset's loop tables for light `light_index`,
-/// of the meshes in `casters` only, in table order. Each hull holds the edge and the set
-/// of points s + t (s - q), s on the edge, q in the light's sphere, 0 <= t <= T, with T
-/// the smaller of the t that reaches `reach.extrusion` metres beyond the edge and the t
-/// past which every such ray has left `reach.receivers`; that set holds every receiver
-/// point where the edge's E is not zero.
-std::vector<Wedge> wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
-                                    const std::vector<std::uint32_t>& casters,
-                                    const WedgeReach& reach);
+/// of the meshes in `casters` only, in table order, with the loops they form. Each hull holds the
+/// edge and the set of points s + t (s - q), s on the edge, q in the light's sphere, 0 <= t <= T,
+/// with T the smaller of the t that reaches `reach.extrusion` metres beyond the edge and the t past
+/// which every such ray has left `reach.receivers`; that set holds every receiver point where the
+/// edge's E is not zero.
+LightWedges wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
+                             const std::vector<std::uint32_t>& casters, const WedgeReach& reach);
 
 }  // namespace wedge::viewer
 

@@ -9,8 +9,9 @@ std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name,
   if (name == "hard") return make_hard_shadows();
   if (name == "wedge-batched") return make_wedge_batched(coverage);
   if (name == "wedge-thesis") return make_wedge_thesis();
+  if (name == "wedge-loop") return make_wedge_loop(coverage);
   throw UsageError("--method " + name +
-                   ": expected hard, wedge-thesis, wedge-batched or reference");
+                   ": expected hard, wedge-thesis, wedge-loop, wedge-batched or reference");
 }
 
 }  // namespace wedge::viewer

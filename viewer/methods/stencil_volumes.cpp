@@ -31,13 +31,6 @@ const char* const kNoColourFragment = R"(#version 450 core
 void main() {}
 )";
 
-const char* const kFullScreenVertex = R"(#version 450 core
-void main() {
-  vec2 corner = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
 const char* const kResolveFragment = R"(#version 450 core
 layout(binding = 0) uniform sampler2D summed;
 layout(location = 0) out float visible;
@@ -51,10 +44,17 @@ void main() { value = 1.0; }
 
 }  // namespace
 
+const char* const kFullScreenVertexGlsl = R"(#version 450 core
+void main() {
+  vec2 corner = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
 StencilVolumes::StencilVolumes()
     : volume_("shadow volume", kVolumeVertex, kNoColourFragment),
-      constant_("stencil layer", kFullScreenVertex, kOneFragment),
-      resolve_("coverage resolve", kFullScreenVertex, kResolveFragment) {
+      constant_("stencil layer", kFullScreenVertexGlsl, kOneFragment),
+      resolve_("coverage resolve", kFullScreenVertexGlsl, kResolveFragment) {
   glCreateVertexArrays(1, &empty_vertex_array_);
 }
 
@@ -93,7 +93,7 @@ void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight&
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-void StencilVolumes::full_screen(const Program& program, MethodCounters& counters) {
+void StencilVolumes::full_screen(const Program& program, MethodCounters& counters) const {
   glDisable(GL_DEPTH_TEST);
   glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
   program.use();

@@ -14,6 +14,9 @@
 
 namespace wedge::viewer {
 
+/// The vertex stage of full-screen passes: one triangle over the viewport.
+extern const char* const kFullScreenVertexGlsl;
+
 /// The stencil passes of shadow-volume rendering.
 class StencilVolumes {
  public:
@@ -50,10 +53,11 @@ class StencilVolumes {
   static constexpr int kMaxLayers = 3;
   /// A vertex array with no attributes, for full-screen and SSBO-driven draws.
   GLuint empty_vertex_array() const { return empty_vertex_array_; }
+  /// One full-screen triangle drawn with `program` (whose vertex stage is
+  /// kFullScreenVertexGlsl), depth test off, stencil kept; blending as the caller set it.
+  void full_screen(const Program& program, MethodCounters& counters) const;
 
  private:
-  void full_screen(const Program& program, MethodCounters& counters);
-
   Program volume_, constant_, resolve_;
   GLuint empty_vertex_array_ = 0;
 };

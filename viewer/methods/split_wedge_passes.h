@@ -1,0 +1,48 @@
+// The per-wedge passes of the original penumbra-wedge algorithm (thesis 4.1, 4.2.2,
+// 4.3.3; [AAM03]): each wedge is split by its hard-shadow plane into an inner and an
+// outer half; per half, a z-fail stencil pass finds the pixels whose surface point lies
+// inside it and a second pass adds (outer) or subtracts (inner) that edge's E. Four draws
+// per wedge. `wedge-thesis` uses them for every wedge with the thesis's per-edge
+// lightPlane projection; `wedge-loop` for the loops its per-loop rule cannot take, with
+// the common plane and E as its CoverageMode says, like its per-loop wedges.
+#pragma once
+
+#include <glm/glm.hpp>
+#include <optional>
+
+#include "viewer/coverage_table.h"
+#include "viewer/gl/program.h"
+#include "viewer/shadow_method.h"
+#include "viewer/wedges.h"
+
+namespace wedge::viewer {
+
+/// The split-half passes.
+class SplitWedgePasses {
+ public:
+  /// With `common_plane`, E comes from the shared wedge term (viewer/methods/
+  /// wedge_shading.h) under that coverage; without, from the thesis projection and the
+  /// analytic disk term.
+  explicit SplitWedgePasses(const std::optional<CoverageMode>& common_plane = std::nullopt);
+  ~SplitWedgePasses();
+  SplitWedgePasses(const SplitWedgePasses&) = delete;
+  SplitWedgePasses& operator=(const SplitWedgePasses&) = delete;
+
+  /// Adds the signed E of `wedge` into the current colour target (additive blending must
+  /// be on), where the stencil is 0 on entry; leaves the stencil 0. `positions` is the
+  /// frame's position texture. With the common plane, the light's wedges must be in the
+  /// storage buffer at binding 0 and `wedge_index` is the wedge's place there.
+  void draw(const Wedge& wedge, size_t wedge_index, const AssetLight& light,
+            const glm::mat4& view_projection, GLuint positions, MethodCounters& counters);
+
+ private:
+  void draw_half(const std::vector<std::array<float, 3>>& triangles, float sign, const Wedge& wedge,
+                 size_t wedge_index, const AssetLight& light, const glm::mat4& view_projection,
+                 MethodCounters& counters);
+
+  std::optional<CoverageMode> common_plane_;
+  Program marker_, shader_;
+  GLuint vertex_array_ = 0;
+};
+
+}  // namespace wedge::viewer

@@ -1,0 +1,211 @@
+// `wedge-loop`: the per-loop algorithm of thesis 4.4. Each convex silhouette loop is
+// drawn on its own: its caster's hard shadow flagged in a LoopBuffer, all its wedges (not
+// split) in one draw that adds the signed E and flags "the light's centre is outside this
+// edge", then the coverageTransfer pass (thesis 6.4) turns the LoopBuffer into the loop's
+// coverage and adds it to the light-intensity buffer:
+//   penumbra (some wedge wrote):  C = [no edge saw the centre outside] - sum sigma_e E_e
+//   elsewhere:                    C = the stencil's umbra flag
+// (and where the loop is not convex as seen from the pixel, the flag plus the sum).
+// For a convex loop the first line is exact: O is inside P iff it is inside every edge
+// with E > 0 (an edge with O outside it and E > 0 always exists when O is outside and
+// some E > 0, or the sum could not vanish), and every such edge's wedge is drawn since the
+// hull holds every point where E > 0. So the hard-shadow and penumbra classifications
+// come from the same shader (4.4), with no split wedges.
+//
+// The loop's hard shadow must be its own: the stencil counts a caster's whole volume,
+// so a caster with several loops, and any non-convex loop, falls back to the per-wedge
+// split halves of `wedge-thesis` over the stencil count, with the same E as the per-loop
+// wedges. Clears and full-screen passes
+// are scissored to the loop's screen box, the optimisation the thesis suggests.
+#include <memory>
+
+#include "meshprep/shadow_bounds.h"
+#include "viewer/culling.h"
+#include "viewer/methods/method_factory.h"
+#include "viewer/methods/split_wedge_passes.h"
+#include "viewer/methods/stencil_volumes.h"
+#include "viewer/methods/wedge_shading.h"
+
+namespace wedge::viewer {
+
+namespace {
+
+// LoopBuffer channels: r umbra flag (stencil), g edges that saw the centre outside,
+// b summed -sigma E, a wedge fragments that wrote.
+const char* const kLoopMain = R"(
+layout(location = 0) out vec4 loop_buffer;
+void main() {
+  float sigma;
+  float E = wedge_term(sigma);
+  loop_buffer = vec4(0.0, sigma < 0.0 ? 1.0 : 0.0, -sigma * E, 1.0);
+}
+)";
+
+const char* const kUmbraFlag = R"(#version 450 core
+layout(location = 0) out vec4 loop_buffer;
+void main() { loop_buffer = vec4(1.0, 0.0, 0.0, 0.0); }
+)";
+
+// Thesis 6.4's coverageTransfer, written for a float LoopBuffer. The per-loop rule needs
+// the loop's projection from p to be a convex polygon (thesis 4.4 assumes it); the flag
+// says so only for the view from the light's centre. Where it fails at p (a large, close
+// light; surfaces beside or on the caster), an edge that would mark "outside" may draw
+// nothing, so the transfer checks it per pixel and falls back there to the stencil's
+// umbra flag with the same signed sum (the wedge-batched rule).
+const char* const kCoverageTransferMain = R"(
+layout(binding = 0) uniform sampler2D positions;
+layout(binding = 3) uniform sampler2D loop_buffer;
+uniform int first_wedge, wedge_count;
+uniform vec3 light_center;
+layout(location = 0) out float coverage;
+vec3 loop_vertex(int i, vec3 p) { return wedges[first_wedge + i % wedge_count].a.xyz - p; }
+// Whether the loop, projected from p, is a convex polygon: every vertex in front of p, and
+// every turn the same way (the sign of det(v_i, v_i+1, v_i+2), which central projection
+// keeps for points in front, as meshprep's loop_is_convex does from the light).
+bool convex_from(vec3 p) {
+  vec3 to_light = light_center - p;
+  float near = 1e-6 * length(to_light);
+  vec3 w = normalize(to_light);
+  float turn = 0.0;
+  for (int i = 0; i < wedge_count; ++i) {
+    vec3 v0 = loop_vertex(i, p), v1 = loop_vertex(i + 1, p), v2 = loop_vertex(i + 2, p);
+    if (dot(v0, w) <= near) return false;
+    float t = dot(cross(v0, v1), v2);
+    if (t * turn < 0.0) return false;
+    if (t != 0.0) turn = t;
+  }
+  return true;
+}
+void main() {
+  vec4 loop = texelFetch(loop_buffer, ivec2(gl_FragCoord.xy), 0);
+  float hard = loop.r;
+  if (loop.a > 0.0 && convex_from(texelFetch(positions, ivec2(gl_FragCoord.xy), 0).xyz))
+    hard = loop.g == 0.0 ? 1.0 : 0.0;
+  float c = hard + loop.b;
+  if (c == 0.0) discard;
+  coverage = c;
+}
+)";
+
+std::string coverage_transfer_source() {
+  return std::string("#version 450 core\n") + kWedgeBufferGlsl + kCoverageTransferMain;
+}
+
+class WedgeLoopMethod : public ShadowMethod {
+ public:
+  explicit WedgeLoopMethod(const CoverageMode& coverage)
+      : halves_(coverage),
+        wedges_("wedge-loop wedges", kLoopMain, coverage),
+        umbra_flag_("wedge-loop umbra flag", kFullScreenVertexGlsl, kUmbraFlag),
+        transfer_("wedge-loop coverage transfer", kFullScreenVertexGlsl, coverage_transfer_source()) {}
+
+  std::string name() const override { return "wedge-loop"; }
+
+  void render_light(const GpuScene& scene, std::uint32_t light_index,
+                    const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
+                    FrameTargets& frame, MethodCounters& counters) override {
+    const AssetLight& light = scene.asset->lights[light_index];
+    const LightWedges wedges =
+        wedges_for_light(*scene.asset, light_index, casters, scene.wedge_reach(light));
+    counters.wedges += wedges.wedges.size();
+    std::vector<bool> per_loop_mesh(scene.asset->meshes.size(), false);
+    for (const WedgeLoop& loop : wedges.loops)
+      if (takes_per_loop(loop)) per_loop_mesh[loop.mesh] = true;
+    std::vector<std::uint32_t> stencil_casters;
+    for (std::uint32_t mesh : casters)
+      if (!per_loop_mesh[mesh]) stencil_casters.push_back(mesh);
+
+    // The fallback: the stencil count of the other casters, then their split wedges.
+    if (stencil_casters.empty()) {
+      frame.begin_intensity(0.0f);
+      glEnable(GL_BLEND);
+      glBlendEquation(GL_FUNC_ADD);
+      glBlendFunc(GL_ONE, GL_ONE);
+    } else {
+      volumes_.sum_hard_shadows(scene, light, stencil_casters, view_projection, frame, counters);
+      glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
+    }
+    wedges_.upload(wedges.wedges);
+    for (const WedgeLoop& loop : wedges.loops) {
+      if (takes_per_loop(loop)) continue;
+      for (size_t w = loop.first; w < loop.first + loop.count; ++w)
+        halves_.draw(wedges.wedges[w], w, light, view_projection, frame.position_texture(),
+                     counters);
+    }
+
+    for (const WedgeLoop& loop : wedges.loops)
+      if (takes_per_loop(loop)) render_loop(scene, light, wedges, loop, view_projection, frame, counters);
+    volumes_.resolve_coverage(frame, counters);
+  }
+
+ private:
+  static bool takes_per_loop(const WedgeLoop& loop) { return loop.convex && loop.loops_of_mesh == 1; }
+
+  // Thesis 4.4 steps 2a to 2e for one loop; four draw calls.
+  void render_loop(const GpuScene& scene, const AssetLight& light, const LightWedges& wedges,
+                   const WedgeLoop& loop, const glm::mat4& view_projection, FrameTargets& frame,
+                   MethodCounters& counters) {
+    const ScreenRect rect = screen_rect(loop_box(scene, light, wedges, loop), view_projection,
+                                        frame.width(), frame.height());
+    if (rect.width <= 0 || rect.height <= 0) return;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect.x, rect.y, rect.width, rect.height);
+    frame.target_loop_buffer();
+    const float zero[] = {0, 0, 0, 0};
+    glClearNamedFramebufferfv(frame.framebuffer(), GL_COLOR, 0, zero);
+    glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
+    // (b) The caster's hard shadow, flagged where its volume count is not 0.
+    volumes_.count_into_stencil(scene, light, {loop.mesh}, view_projection, counters);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_NOTEQUAL, 0, 0xff);
+    volumes_.full_screen(umbra_flag_, counters);
+    glDisable(GL_STENCIL_TEST);
+    // (c) The loop's wedges, whole, in one draw.
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    wedges_.begin(light, view_projection, frame);
+    wedges_.draw(loop.first, loop.count, counters);
+    wedges_.end();
+    // (d, e) The coverage transfer into the light-intensity buffer.
+    frame.target_intensity();
+    glTextureBarrier();
+    glBindTextureUnit(0, frame.position_texture());
+    glBindTextureUnit(3, frame.loop_buffer_texture());
+    transfer_.use();
+    glUniform1i(transfer_.uniform("first_wedge"), GLint(loop.first));
+    glUniform1i(transfer_.uniform("wedge_count"), GLint(loop.count));
+    glUniform3f(transfer_.uniform("light_center"), float(light.position[0]),
+                float(light.position[1]), float(light.position[2]));
+    volumes_.full_screen(transfer_, counters);
+    glDisable(GL_SCISSOR_TEST);
+  }
+
+  // Where the loop can change a pixel: its caster's shadow volume (thesis 5.2's bound,
+  // made conservative) and its wedges, within the receivers' box.
+  static Aabb loop_box(const GpuScene& scene, const AssetLight& light, const LightWedges& wedges,
+                       const WedgeLoop& loop) {
+    Aabb box = meshprep::extruded_shadow_bounds(scene.asset->meshes[loop.mesh].bounds,
+                                                light.position, scene.extrusion_length(light));
+    for (size_t w = loop.first; w < loop.first + loop.count; ++w)
+      for (const auto& corner : wedges.wedges[w].hull) box.add(std::array<double, 3>{corner[0], corner[1], corner[2]});
+    const Aabb receivers = scene.wedge_reach(light).receivers;
+    for (size_t axis = 0; axis < 3; ++axis) {
+      box.min[axis] = std::max(box.min[axis], receivers.min[axis]);
+      box.max[axis] = std::min(box.max[axis], receivers.max[axis]);
+    }
+    return box;
+  }
+
+  StencilVolumes volumes_;
+  SplitWedgePasses halves_;
+  WedgeShader wedges_;
+  Program umbra_flag_, transfer_;
+};
+
+}  // namespace
+
+std::unique_ptr<ShadowMethod> make_wedge_loop(const CoverageMode& coverage) {
+  return std::make_unique<WedgeLoopMethod>(coverage);
+}
+
+}  // namespace wedge::viewer
