@@ -9,7 +9,10 @@
 
 #include "formats/exr_table.h"
 #include "formats/image_files.h"
+#include "lutgen/ama4d.h"
+#include "lutgen/light_shape.h"
 #include "lutgen/sphere3d.h"
+#include "formats/errors.h"
 #include "mesh_fixtures.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
@@ -279,10 +282,10 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
   const FrameResult analytic = render_frame(asset, scene, options);
   const std::filesystem::path folder =
       std::filesystem::temp_directory_path() / ("wedge_tables_" + std::to_string(::getpid()));
-  auto deviation = [&](const std::string& param) {
-    const std::filesystem::path file = folder / (param + ".exr");
-    write_exr_table(file, sphere3d_to_exr(bake_sphere3d(sphere3d_parameterization(param),
-                                                        {32, 32, 32}, PixelStorage::half)));
+  std::filesystem::create_directories(folder);
+  auto deviation = [&](const std::string& name, const ExrTable& image) {
+    const std::filesystem::path file = folder / (name + ".exr");
+    write_exr_table(file, image);
     CoverageTable table(file);
     options.coverage = {CoverageMode::Kind::table, &table};
     const FrameResult looked_up = render_frame(asset, scene, options);
@@ -295,10 +298,28 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
     }
     return std::make_pair(worst, std::sqrt(squared / double(analytic.visibility[0].size())));
   };
-  const auto sorted = deviation("angle-sorted");
-  const auto thesis = deviation("thesis");
+  auto sphere3d = [](const std::string& param) {
+    return sphere3d_to_exr(
+        bake_sphere3d(sphere3d_parameterization(param), {32, 32, 32}, PixelStorage::half));
+  };
+  const auto sorted = deviation("angle-sorted", sphere3d("angle-sorted"));
+  const auto thesis = deviation("thesis", sphere3d("thesis"));
   EXPECT_LT(sorted.first, 0.01);
   EXPECT_GT(thesis.second, sorted.second);
+  // The 4D table of AAM03 at 32^4, nearest in A: per edge it errs by up to 0.23 (RMS
+  // 0.009, ACCURACY-BASELINE); on this frame it stays well inside that.
+  const auto disk = make_light_shape("disk", nullptr);
+  const auto ama4d = deviation("ama4d", ama4d_to_exr(bake_ama4d(*disk, 32, PixelStorage::half)));
+  std::printf("max/RMS from analytic: angle-sorted %.4f/%.5f, thesis %.4f/%.5f, ama4d %.4f/%.5f\n",
+              sorted.first, sorted.second, thesis.first, thesis.second, ama4d.first, ama4d.second);
+  EXPECT_GT(ama4d.second, sorted.second);  // really looked up, not the analytic term
+  EXPECT_LT(ama4d.second, 0.004);
+  EXPECT_LT(ama4d.first, 0.1);
+  // A table for another light shape is refused: the viewer's lights are spheres.
+  const auto rect = make_light_shape("rect", nullptr);
+  const std::filesystem::path rect_file = folder / "rect.exr";
+  write_exr_table(rect_file, ama4d_to_exr(bake_ama4d(*rect, 4, PixelStorage::half)));
+  EXPECT_THROW(CoverageTable{rect_file}, InputError);
   std::filesystem::remove_all(folder);
 }
 
