@@ -77,8 +77,12 @@ demo: build
 	  --screenshot $(OUT_DIR)/view/wedge-batched.png --dump-visibility $(OUT_DIR)/view/wedge-batched_vis.exr \
 	  --compare-to $(OUT_DIR)/view/reference_vis.exr --difference $(OUT_DIR)/view/wedge-batched_vs_reference.png \
 	  --json $(OUT_DIR)/view/wedge-batched.json
-	$(WEDGEVIEW) bench $(OUT_DIR)/assets/courtyard.glb -o $(OUT_DIR)/view/bench --size 240x180 \
-	  --table $(OUT_DIR)/sphere3d_angle-sorted_32.exr --table $(OUT_DIR)/sphere3d_thesis_32.exr --json $(OUT_DIR)/view/bench/bench.json
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method wedge-loop --size 480x360 --frames 20 \
+	  --screenshot $(OUT_DIR)/view/wedge-loop.png --compare-to $(OUT_DIR)/view/reference_vis.exr \
+	  --json $(OUT_DIR)/view/wedge-loop.json
+	$(MESHPREP) build data/scenes/growth.gltf -o $(OUT_DIR)/assets
+	$(WEDGEVIEW) bench $(OUT_DIR)/assets/courtyard.glb -o $(OUT_DIR)/view/bench --tables $(OUT_DIR) \
+	  --growth $(OUT_DIR)/assets/growth.glb --json $(OUT_DIR)/view/bench/bench.json
 	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
 
 test: build tools testdata

@@ -70,8 +70,9 @@ add_executable(viewer_cli_test viewer_cli_test.cpp)
 target_link_libraries(viewer_cli_test PRIVATE wedge_formats GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(viewer_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(viewer_cli_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"
-  WEDGE_WEDGEVIEW_PATH="$<TARGET_FILE:wedgeview>" WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-add_dependencies(viewer_cli_test meshprep wedgeview)
+  WEDGE_WEDGEVIEW_PATH="$<TARGET_FILE:wedgeview>" WEDGE_LUTGEN_PATH="$<TARGET_FILE:lutgen>"
+  WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+add_dependencies(viewer_cli_test meshprep wedgeview lutgen)
 gtest_discover_tests(viewer_cli_test DISCOVERY_TIMEOUT 60)
 
 # The window test: a real GLFW window under Xvfb, read back after three frames, must show

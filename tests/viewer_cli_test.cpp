@@ -14,6 +14,7 @@ namespace fs = std::filesystem;
 
 const testing::CliRunner kMeshprep(WEDGE_MESHPREP_PATH, "wedge_viewer_cli");
 const testing::CliRunner kWedgeview(WEDGE_WEDGEVIEW_PATH, "wedge_viewer_cli");
+const testing::CliRunner kLutgen(WEDGE_LUTGEN_PATH, "wedge_viewer_cli");
 
 TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
   std::string output;
@@ -50,31 +51,56 @@ TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
   EXPECT_TRUE(fs::exists(kWedgeview.folder() / "diff.png"));
 }
 
-TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTime) {
+TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   std::string output;
   ASSERT_EQ(
       kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o bench_assets", &output), 0)
       << output;
+  // A tables folder with one usable table and one the viewer cannot use.
+  ASSERT_EQ(kLutgen.run("bake ama4d --light disk -n 8 -o tables/disk.exr", &output), 0) << output;
+  ASSERT_EQ(kLutgen.run("bake ama4d --light rect -n 4 -o tables/rect.exr", &output), 0) << output;
   ASSERT_EQ(kWedgeview.run("bench bench_assets/courtyard.glb -o chart --size 64x48 --frames 2 "
-                           "--truth-samples 256 --json chart/bench.json",
+                           "--truth-samples 256 --tables tables --json chart/bench.json",
                            &output),
             0)
       << output;
   const auto report = testing::read_json(kWedgeview.folder() / "chart/bench.json");
-  ASSERT_EQ(report["runs"].size(),
-            9u);  // hard, wedge-thesis, wedge-batched disk and solid, reference 1 to 256
+  // hard, wedge-thesis; wedge-loop and wedge-batched each analytic, solid and the table;
+  // the reference at 1 to 1024 samples.
+  ASSERT_EQ(report["runs"].size(), 2u + 2 * 3 + 6);
+  ASSERT_EQ(report["skippedTables"].size(), 1u);
+  EXPECT_NE(report["skippedTables"][0]["reason"].get<std::string>().find("disk"),
+            std::string::npos);
   std::map<std::string, double> rms;
   for (const auto& run : report["runs"]) rms[run["method"]] = run["rms"];
   // The reference converges to its own truth, and soft shadows beat hard ones.
   EXPECT_LT(rms["reference-256"], rms["reference-16"]);
   EXPECT_LT(rms["reference-16"], rms["reference-1"]);
-  EXPECT_LT(rms["wedge-batched"], rms["hard"]);
-  EXPECT_LT(rms["wedge-batched solid"], rms["hard"]);
-  EXPECT_LT(rms["wedge-thesis"], rms["hard"]);
+  for (const char* method : {"wedge-batched", "wedge-batched solid", "wedge-batched disk.exr",
+                             "wedge-loop", "wedge-loop disk.exr", "wedge-thesis"})
+    EXPECT_LT(rms[method], rms["hard"]) << method;
+  const auto& cost = report["targets"]["wedgePassOverHardPass"];
+  EXPECT_GT(cost["ratio"].get<double>(), 0.0);
+  EXPECT_TRUE(report["targets"]["wedgeBatchedAgainstReference"].contains("reference"));
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "chart/speed_vs_accuracy.png") > 2000);
   EXPECT_NE(testing::read_bytes(kWedgeview.folder() / "chart/speed_vs_accuracy.csv")
                 .find("wedge-batched,gpu,"),
             std::string::npos);
+  // The growth chart over the courtyard's 1, 2 and 4 casters: wedge-batched's draws stay
+  // constant, the original's grow four per wedge, the per-loop ones stay below them.
+  std::map<std::string, std::vector<nlohmann::json>> growth;
+  for (const auto& row : report["growth"]) growth[row["method"]].push_back(row);
+  ASSERT_EQ(growth.size(), 4u);
+  const auto& batched = growth["wedge-batched"];
+  ASSERT_EQ(batched.size(), 3u);
+  EXPECT_LT(batched.front()["wedges"].get<size_t>(), batched.back()["wedges"].get<size_t>());
+  EXPECT_EQ(batched.front()["drawCalls"], batched.back()["drawCalls"]);
+  for (size_t i = 0; i < batched.size(); ++i) {
+    EXPECT_EQ(growth["wedge-thesis"][i]["wedges"], batched[i]["wedges"]);
+    EXPECT_LT(growth["wedge-loop"][i]["drawCalls"].get<size_t>(),
+              growth["wedge-thesis"][i]["drawCalls"].get<size_t>());
+  }
+  EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "chart/frame_time_vs_wedges.png") > 2000);
 }
 
 TEST(WedgeviewCli, RefusesBadInputAndUsage) {
@@ -105,6 +131,17 @@ TEST(WedgeviewCli, RefusesBadInputAndUsage) {
                      &output),
       2);
   EXPECT_NE(output.find("dump.exr"), std::string::npos) << output;
+  // --tables: a bare --coverage name is looked up there; wedge-loop takes coverage too.
+  ASSERT_EQ(kLutgen.run("bake ama4d --light disk -n 8 -o lut/disk8.exr", &output), 0) << output;
+  ASSERT_EQ(kWedgeview.run("--headless assets2/courtyard.glb --size 16x12 --method wedge-loop "
+                           "--tables lut --coverage disk8.exr --json loop.json",
+                           &output),
+            0)
+      << output;
+  const auto loop = testing::read_json(kWedgeview.folder() / "loop.json");
+  EXPECT_EQ(loop["coverage"], "disk8.exr");
+  EXPECT_GT(loop["wedges"].get<size_t>(), 0u);
+  EXPECT_GT(loop["shadowPassMilliseconds"]["median"].get<double>(), 0.0);
   EXPECT_EQ(kWedgeview.run("--headless assets2/courtyard.glb --method wedge-nothing", &output), 1);
   EXPECT_NE(output.find("wedge-nothing"), std::string::npos) << output;
 }

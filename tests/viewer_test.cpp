@@ -7,12 +7,12 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "formats/errors.h"
 #include "formats/exr_table.h"
 #include "formats/image_files.h"
 #include "lutgen/ama4d.h"
 #include "lutgen/light_shape.h"
 #include "lutgen/sphere3d.h"
-#include "formats/errors.h"
 #include "mesh_fixtures.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"

@@ -2,6 +2,7 @@
 # behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
 add_library(wedge_viewer STATIC
   bench.cpp
+  bench_growth.cpp
   camera.cpp
   coverage_table.cpp
   culling.cpp

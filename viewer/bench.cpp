@@ -23,7 +23,7 @@ set title 'Speed against accuracy (truth: the Embree reference at %TRUTH% sample
 set offsets graph 0.05, graph 0.3, graph 0.2, graph 0.2
 f = '%CSV%'
 plot f u (strcol(2) eq 'gpu' ? $3 : 1/0):4 w p pt 7 ps 2 lc rgb '#1f77b4' t 'GPU methods', \
-  f u (strcol(2) eq 'reference' ? $3 : 1/0):4 w lp pt 6 ps 1.5 lc rgb '#d62728' t 'reference, 1 to 256 samples', \
+  f u (strcol(2) eq 'reference' ? $3 : 1/0):4 w lp pt 6 ps 1.5 lc rgb '#d62728' t 'reference, 1 to 1024 samples', \
   f u 3:4:1 w labels left rotate by 30 offset 0.8,0.6 font ',8' noenhanced notitle
 )";
 
@@ -31,6 +31,79 @@ std::string replaced(std::string text, const std::string& key, const std::string
   for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
     text.replace(at, key.size(), value);
   return text;
+}
+
+struct Run {
+  std::string label, kind;
+  RenderOptions render;
+};
+
+// Every GPU method, the wedge methods on every coverage (wedge-thesis is the baseline
+// with its own projection and the disk term), then the reference from 1 to 1024 samples.
+std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& options,
+                            const std::vector<std::unique_ptr<CoverageTable>>& tables) {
+  std::vector<Run> runs;
+  auto gpu = [&](const std::string& method, const CoverageMode& coverage) {
+    Run run{method, "gpu", base};
+    if (coverage.kind != CoverageMode::Kind::disk) run.label += " " + coverage.name();
+    run.render.method = method;
+    run.render.frames = options.frames;
+    run.render.coverage = coverage;
+    runs.push_back(run);
+  };
+  gpu("hard", {});
+  gpu("wedge-thesis", {});
+  for (const char* method : {"wedge-loop", "wedge-batched"}) {
+    gpu(method, {});
+    gpu(method, {CoverageMode::Kind::solid_angle, nullptr});
+    for (const auto& table : tables) gpu(method, {CoverageMode::Kind::table, table.get()});
+  }
+  for (int samples : {1, 4, 16, 64, 256, 1024}) {
+    Run run{"reference-" + std::to_string(samples), "reference", base};
+    run.render.samples = samples;
+    runs.push_back(run);
+  }
+  return runs;
+}
+
+const nlohmann::json& run_named(const nlohmann::json& runs, const std::string& label) {
+  for (const auto& run : runs)
+    if (run["method"] == label) return run;
+  throw std::logic_error("bench: no run " + label);
+}
+
+// The issue's cost targets from one run's rows: the wedge pass against the hard pass, and
+// wedge-batched against the cheapest reference with no larger error.
+nlohmann::json cost_targets(const nlohmann::json& runs) {
+  const auto& hard = run_named(runs, "hard");
+  const auto& batched = run_named(runs, "wedge-batched");
+  const double hard_pass = hard["shadowPassMilliseconds"];
+  const double wedge_pass = batched["shadowPassMilliseconds"];
+  nlohmann::json targets = {{"wedgePassOverHardPass",
+                             {{"hardPassMilliseconds", hard_pass},
+                              {"wedgeBatchedPassMilliseconds", wedge_pass},
+                              {"ratio", wedge_pass / hard_pass},
+                              {"limit", 3.0}}}};
+  const double batched_rms = batched["rms"], batched_ms = batched["frameMilliseconds"];
+  nlohmann::json reference = {
+      {"wedgeBatchedRms", batched_rms}, {"wedgeBatchedMilliseconds", batched_ms}, {"limit", 100.0}};
+  const nlohmann::json* best = nullptr;
+  for (const auto& run : runs) {
+    if (run["kind"] != "reference") continue;
+    best = &run;  // runs go up in samples: the last is the most accurate
+    if (run["rms"].get<double>() <= batched_rms) break;
+  }
+  if (best != nullptr) {
+    const bool reached = (*best)["rms"].get<double>() <= batched_rms;
+    reference["reference"] = (*best)["method"];
+    reference["referenceRms"] = (*best)["rms"];
+    reference["referenceMilliseconds"] = (*best)["frameMilliseconds"];
+    // When even the most samples do not reach wedge-batched's error, the ratio is a bound.
+    reference[reached ? "speedup" : "speedupAtLeast"] =
+        (*best)["frameMilliseconds"].get<double>() / batched_ms;
+  }
+  targets["wedgeBatchedAgainstReference"] = reference;
+  return targets;
 }
 
 }  // namespace
@@ -45,55 +118,29 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   render.samples = options.truth_samples;
   const FrameResult truth = render_frame(asset, scene, render);
   const FloatImage truth_image = visibility_image(truth);
-  struct Run {
-    std::string label, kind;
-    RenderOptions render;
-  };
-  std::vector<Run> runs;
-  for (const char* method : {"hard", "wedge-thesis", "wedge-batched"}) {
-    Run run{method, "gpu", render};
-    run.render.method = method;
-    run.render.frames = options.frames;
-    runs.push_back(run);
-  }
-  {
-    Run run{"wedge-batched solid", "gpu", render};
-    run.render.method = "wedge-batched";
-    run.render.frames = options.frames;
-    run.render.coverage.kind = CoverageMode::Kind::solid_angle;
-    runs.push_back(run);
-  }
   std::vector<std::unique_ptr<CoverageTable>> tables;
-  for (const auto& file : options.tables) {
-    tables.push_back(std::make_unique<CoverageTable>(file));
-    Run run{"wedge-batched table " + tables.back()->name(), "gpu", render};
-    run.render.method = "wedge-batched";
-    run.render.frames = options.frames;
-    run.render.coverage = {CoverageMode::Kind::table, tables.back().get()};
-    runs.push_back(run);
-  }
-  for (int samples : {1, 4, 16, 64, 256}) {
-    Run run{"reference-" + std::to_string(samples), "reference", render};
-    run.render.samples = samples;
-    runs.push_back(run);
-  }
+  for (const auto& file : options.tables) tables.push_back(std::make_unique<CoverageTable>(file));
   std::ostringstream csv;
-  csv << "method,kind,frame_ms,rms,max,share_over_0.05,draw_calls,wedges\n";
+  csv << "method,kind,frame_ms,rms,max,share_over_0.05,draw_calls,wedges,shadow_ms\n";
   nlohmann::json report = nlohmann::json::array();
-  for (const Run& run : runs) {
+  for (const Run& run : bench_runs(render, options, tables)) {
     const FrameResult frame = render_frame(asset, scene, run.render);
     const ErrorMetrics metrics = compare_visibility(frame, truth_image, asset.lights, "truth");
     const double milliseconds = spread_of(frame.frame_milliseconds).median;
+    const double shadow = spread_of(frame.shadow_milliseconds).median;
     csv << run.label << ',' << run.kind << ',' << milliseconds << ',' << metrics.rms << ','
         << metrics.max << ',' << metrics.share_over_0_05 << ',' << frame.counters.draw_calls << ','
-        << frame.counters.wedges << '\n';
-    report.push_back({{"method", run.label},
-                      {"frameMilliseconds", milliseconds},
-                      {"rms", metrics.rms},
-                      {"max", metrics.max},
-                      {"shareOver0.05", metrics.share_over_0_05},
-                      {"drawCalls", frame.counters.draw_calls},
-                      {"wedges", frame.counters.wedges}});
+        << frame.counters.wedges << ',' << shadow << '\n';
+    nlohmann::json row = {{"method", run.label},
+                          {"kind", run.kind},
+                          {"frameMilliseconds", milliseconds},
+                          {"rms", metrics.rms},
+                          {"max", metrics.max},
+                          {"shareOver0.05", metrics.share_over_0_05},
+                          {"drawCalls", frame.counters.draw_calls},
+                          {"wedges", frame.counters.wedges}};
+    if (run.kind == "gpu") row["shadowPassMilliseconds"] = shadow;
+    report.push_back(row);
   }
   const std::filesystem::path csv_file = options.output / "speed_vs_accuracy.csv";
   write_text_atomically(csv_file, csv.str());
@@ -103,7 +150,8 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   return {{"truthSamples", options.truth_samples},
           {"width", options.width},
           {"height", options.height},
-          {"runs", report}};
+          {"runs", report},
+          {"targets", cost_targets(report)}};
 }
 
 }  // namespace wedge::viewer

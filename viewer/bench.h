@@ -1,6 +1,8 @@
-// `wedgeview bench`: every method on one scene against a high-sample reference, charted as
-// error against frame time (the speed-against-accuracy chart of the mission), with the
-// data as CSV beside the PNG.
+// `wedgeview bench`: every method on every coverage evaluation on one scene against a
+// high-sample reference, charted as error against frame time (the speed-against-accuracy
+// chart of the mission), with the data as CSV beside the PNG and the cost
+// targets measured in the same run; and frame time against wedge count as the scene
+// grows (thesis 4.5), original against per-loop.
 #pragma once
 
 #include <filesystem>
@@ -16,15 +18,23 @@ namespace wedge::viewer {
 struct BenchOptions {
   int width = 320, height = 240;
   int frames = 5;            ///< timed frames per GPU method (median reported)
-  int truth_samples = 1024;  ///< reference rays per pixel for the ground truth
+  int truth_samples = 4096;  ///< reference rays per pixel for the ground truth
   std::filesystem::path output;
   Camera camera;
-  /// sphere3d tables: each adds a wedge-batched run with that table's coverage.
+  /// sphere3d or disk ama4d tables: each adds wedge-loop and wedge-batched runs with it.
   std::vector<std::filesystem::path> tables;
 };
 
-/// Runs the bench and writes `speed_vs_accuracy.csv` and `.png` into `options.output`.
-/// Returns the JSON report (one entry per method). Needs a current GL context.
+/// Runs the speed-against-accuracy bench and writes `speed_vs_accuracy.csv` and `.png`
+/// into `options.output`. Returns the JSON report: one entry per run, and the targets
+/// (wedge pass against hard pass, wedge-batched against the reference at equal error).
+/// Needs a current GL context.
 nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options);
+
+/// Renders the first 1, 2, 4 ... casters of `asset` (all its receivers each time) with
+/// hard, wedge-thesis, wedge-loop and wedge-batched, and writes `frame_time_vs_wedges.csv`
+/// and `.png` into `options.output`: thesis 4.5's table of the original algorithm against
+/// the per-loop one as the wedge count grows. Returns the JSON rows.
+nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& options);
 
 }  // namespace wedge::viewer

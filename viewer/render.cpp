@@ -9,13 +9,12 @@ namespace wedge::viewer {
 
 namespace {
 
-// Renders every light once; reads each light's buffer back when `out` is given. A light
-// whose sphere of influence misses the view is skipped: it reaches no visible pixel, so
-// its buffer is left fully lit.
+// Renders every light once over the frame's geometry pass; reads each light's buffer
+// back when `out` is given. A light whose sphere of influence misses the view is skipped:
+// it reaches no visible pixel, so its buffer is left fully lit.
 void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScene& scene,
                    const glm::mat4& view_projection, bool culling, FrameTargets& frame,
                    FrameResult* out, MethodCounters& counters) {
-  frame.geometry_pass(scene, view_projection);
   const meshprep::Frustum frustum = frustum_planes(view_projection);
   std::vector<std::uint32_t> everything(asset.meshes.size());
   for (std::uint32_t m = 0; m < everything.size(); ++m) everything[m] = m;
@@ -38,6 +37,36 @@ void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScen
     if (out) out->visibility.push_back(frame.read_intensity());
   }
 }
+
+// Times GL work: GPU time from a timer query where the driver gives a plausible one (it
+// cannot exceed the wall time to glFinish); llvmpipe sometimes does not, and it renders on
+// the CPU anyway, so there the wall time is its GPU time.
+class PassTimer {
+ public:
+  PassTimer() { glCreateQueries(GL_TIME_ELAPSED, 1, &query_); }
+  ~PassTimer() { glDeleteQueries(1, &query_); }
+  PassTimer(const PassTimer&) = delete;
+  PassTimer& operator=(const PassTimer&) = delete;
+
+  /// Runs `work` and returns its time in milliseconds, after a glFinish.
+  template <typename Work>
+  double time(const Work& work) {
+    const auto start = std::chrono::steady_clock::now();
+    glBeginQuery(GL_TIME_ELAPSED, query_);
+    work();
+    glEndQuery(GL_TIME_ELAPSED);
+    glFinish();
+    const double wall =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    GLuint64 nanoseconds = 0;
+    glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &nanoseconds);
+    const double gpu = double(nanoseconds) * 1e-6;
+    return gpu > 0 && gpu <= wall ? gpu : wall;
+  }
+
+ private:
+  GLuint query_ = 0;
+};
 
 }  // namespace
 
@@ -70,27 +99,18 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
     return result;
   }
   const std::unique_ptr<ShadowMethod> method = make_shadow_method(options.method, options.coverage);
-  GLuint timer = 0;
-  glCreateQueries(GL_TIME_ELAPSED, 1, &timer);
+  PassTimer timer;
   for (int f = 0; f < std::max(1, options.frames); ++f) {
     MethodCounters counters;
-    const auto start = std::chrono::steady_clock::now();
-    glBeginQuery(GL_TIME_ELAPSED, timer);
-    render_lights(*method, asset, scene, view_projection, options.culling, frame, nullptr,
-                  counters);
-    glEndQuery(GL_TIME_ELAPSED);
-    glFinish();
-    const double wall =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    GLuint64 nanoseconds = 0;
-    glGetQueryObjectui64v(timer, GL_QUERY_RESULT, &nanoseconds);
-    // GPU time from the timer query where the driver gives a plausible one (it cannot
-    // exceed the wall time to glFinish); llvmpipe sometimes does not, and it renders on
-    // the CPU anyway, so the wall time is its GPU time.
-    const double gpu = double(nanoseconds) * 1e-6;
-    result.frame_milliseconds.push_back(gpu > 0 && gpu <= wall ? gpu : wall);
+    const double geometry = timer.time([&] { frame.geometry_pass(scene, view_projection); });
+    const double shadows = timer.time([&] {
+      render_lights(*method, asset, scene, view_projection, options.culling, frame, nullptr,
+                    counters);
+    });
+    result.frame_milliseconds.push_back(geometry + shadows);
+    result.shadow_milliseconds.push_back(shadows);
   }
-  glDeleteQueries(1, &timer);
+  frame.geometry_pass(scene, view_projection);
   render_lights(*method, asset, scene, view_projection, options.culling, frame, &result,
                 result.counters);
   result.positions = frame.read_positions();

@@ -32,6 +32,9 @@ struct FrameResult {
   std::vector<std::vector<float>> standard_error;  ///< per light (reference only)
   MethodCounters counters;                         ///< of the last frame
   std::vector<double> frame_milliseconds;  ///< GPU time (timer queries) or CPU time per frame
+  /// Per timed frame, the shadow passes alone (the frame less its geometry pass); empty
+  /// for the reference.
+  std::vector<double> shadow_milliseconds;
 };
 
 /// Renders `asset` (uploaded as `scene`) with a current GL 4.5 context.

@@ -19,7 +19,13 @@ viewer, over a ground plane that receives shadows:
 - stability_overlap.gltf: two boxes whose penumbrae overlap (the additive rule's
   over-darkening);
 - stability_nonconvex.gltf: an L-shaped prism, whose silhouette loop is not convex;
-- stability_tiny_light.gltf and stability_huge_light.gltf: radius 0.005 m and 2.5 m.
+- stability_tiny_light.gltf and stability_huge_light.gltf: radius 0.005 m and 2.5 m;
+- stability_far.gltf: a caster and its shadow 300 m out on a 4 km ground, where depth
+  values crowd towards the (infinite) far plane.
+
+growth.gltf is the scene of `wedgeview bench --growth`: a grid of 8 x 8 convex casters,
+boxes and UV spheres in turn, under two lights; the bench renders its first 1, 2, 4 ...
+casters to chart frame time against wedge count (thesis 4.5).
 """
 import base64
 import json
@@ -87,6 +93,43 @@ def torus(R, r, nu, nv):
     return positions, triangles
 
 
+def uv_sphere(radius, rings, segments):
+    positions = [(0.0, radius, 0.0)]
+    for i in range(1, rings):
+        theta = math.pi * i / rings
+        for j in range(segments):
+            phi = 2 * math.pi * j / segments
+            positions.append((radius * math.sin(theta) * math.cos(phi), radius * math.cos(theta),
+                              -radius * math.sin(theta) * math.sin(phi)))
+    positions.append((0.0, -radius, 0.0))
+    bottom = len(positions) - 1
+    ring = lambda i, j: 1 + (i - 1) * segments + (j % segments)
+    triangles = [(0, ring(1, j), ring(1, j + 1)) for j in range(segments)]
+    for i in range(1, rings - 1):
+        for j in range(segments):
+            triangles += [(ring(i, j), ring(i + 1, j), ring(i + 1, j + 1)),
+                          (ring(i, j), ring(i + 1, j + 1), ring(i, j + 1))]
+    triangles += [(ring(rings - 1, j), bottom, ring(rings - 1, j + 1)) for j in range(segments)]
+    return positions, triangles
+
+
+def growth():
+    reset()
+    meshes = [ground_mesh(), {"name": "box", "primitives": [add_primitive(*box((0.5, 0.5, 0.5)))]},
+              {"name": "ball", "primitives": [add_primitive(*uv_sphere(0.6, 8, 16))]}]
+    nodes = [{"name": "ground", "mesh": 0, "extras": {"castShadows": False}}]
+    # Spiral order from the centre outwards, so every prefix of the casters stays in view.
+    cells = sorted(((i, j) for i in range(8) for j in range(8)),
+                   key=lambda c: ((c[0] - 3.5) ** 2 + (c[1] - 3.5) ** 2, c))
+    for k, (i, j) in enumerate(cells):
+        nodes.append({"name": "caster%d" % k, "mesh": 1 + k % 2,
+                      "translation": [(i - 3.5) * 2.5, 0.9, (j - 3.5) * 2.5]})
+    nodes.append(light_node("sun", 0, (3, 14, 4)))
+    nodes.append(light_node("lamp", 1, (-2, 5, -1)))
+    write_gltf("growth.gltf", nodes, list(range(len(nodes))), meshes,
+               [point_light("sun", 0.6), point_light("lamp", 0.3)])
+
+
 def l_prism():
     outline = [(-1, -1), (1, -1), (1, 0), (0, 0), (0, 1), (-1, 1)]
     n = len(outline)
@@ -135,10 +178,10 @@ def point_light(name, radius, range_m=None):
     return light
 
 
-def stability_scene(name, casters, light_position, radius):
+def stability_scene(name, casters, light_position, radius, ground_half=20):
     """One or more casters (mesh, translation) over a ground, lit by one point light."""
     reset()
-    meshes = [ground_mesh()]
+    meshes = [ground_mesh(ground_half)]
     nodes = [{"name": "ground", "mesh": 0, "extras": {"castShadows": False}}]
     for i, (mesh, translation) in enumerate(casters):
         meshes.append({"name": "caster%d" % i, "primitives": [add_primitive(*mesh)]})
@@ -183,3 +226,5 @@ stability_scene("stability_overlap.gltf", [(unit_box, (-0.45, 1.2, 0)), (unit_bo
 stability_scene("stability_nonconvex.gltf", [(l_prism(), (0, 0.8, 0))], (0.4, 4, 0.6), 0.5)
 stability_scene("stability_tiny_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 4, 0.3), 0.005)
 stability_scene("stability_huge_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 6, 0.3), 2.5)
+stability_scene("stability_far.gltf", [(box((2, 2, 2)), (0, 2.0, -300))], (3, 12, -296), 1.0, ground_half=2000)
+growth()

@@ -1,6 +1,7 @@
 // wedgeview: renders a shadow asset headless (EGL, Mesa llvmpipe) with a shadow method or
 // the ray-traced reference, and writes a screenshot, the dumps of LUT-CONVENTIONS section
 // 8, error metrics against a reference dump, and a JSON report.
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -24,6 +25,7 @@ struct ViewCommand {
   bool headless = false;
   int window_frames = 0;
   std::string coverage = "analytic";
+  std::filesystem::path tables;
   RenderOptions render;
 };
 
@@ -36,6 +38,13 @@ void parse_size(const std::string& text, RenderOptions& render) {
     throw UsageError("--size " + text + ": expected WIDTHxHEIGHT, each 1 to 8192");
   render.width = width;
   render.height = height;
+}
+
+// A --coverage table: the path as given, or else its name in the --tables folder.
+std::filesystem::path table_file(const std::filesystem::path& name,
+                                 const std::filesystem::path& tables) {
+  if (tables.empty() || std::filesystem::exists(name) || name.has_parent_path()) return name;
+  return tables / name;
 }
 
 void run(ViewCommand& command) {
@@ -52,7 +61,7 @@ void run(ViewCommand& command) {
   if (command.coverage == "solid") {
     command.render.coverage.kind = CoverageMode::Kind::solid_angle;
   } else if (command.coverage != "analytic") {
-    table = std::make_unique<CoverageTable>(command.coverage);
+    table = std::make_unique<CoverageTable>(table_file(command.coverage, command.tables));
     command.render.coverage = {CoverageMode::Kind::table, table.get()};
   }
   const GpuScene scene = upload_scene(asset);
@@ -64,6 +73,7 @@ void run(ViewCommand& command) {
     write_position_dump(command.position, frame, asset, command.render.method, scene_name);
   if (!command.screenshot.empty()) write_screenshot(command.screenshot, frame, asset);
   const Spread times = spread_of(frame.frame_milliseconds);
+  const bool gpu_method = command.render.method != "reference";
   nlohmann::json report = {
       {"scene", scene_name},
       {"method", command.render.method},
@@ -74,6 +84,7 @@ void run(ViewCommand& command) {
       {"frames", frame.frame_milliseconds.size()},
       {"frameMilliseconds", {{"median", times.median}, {"min", times.min}, {"max", times.max}}},
       {"drawCalls", frame.counters.draw_calls},
+      {"wedges", frame.counters.wedges},
       {"shadowVolumeTriangles", frame.counters.shadow_volume_triangles},
       {"culling",
        {{"enabled", command.render.culling},
@@ -81,7 +92,13 @@ void run(ViewCommand& command) {
         {"castersOutOfRange", frame.counters.casters_out_of_range},
         {"volumesOutsideView", frame.counters.volumes_outside_view}}}};
   if (command.render.method == "reference") report["samples"] = command.render.samples;
-  if (command.render.method == "wedge-batched") report["coverage"] = command.render.coverage.name();
+  if (gpu_method) {
+    const Spread shadows = spread_of(frame.shadow_milliseconds);
+    report["shadowPassMilliseconds"] = {
+        {"median", shadows.median}, {"min", shadows.min}, {"max", shadows.max}};
+  }
+  if (command.render.method == "wedge-batched" || command.render.method == "wedge-loop")
+    report["coverage"] = command.render.coverage.name();
   std::printf("%s: %s, %d x %d, %zu lights, frame %.2f ms (median of %zu), %zu draw calls\n",
               scene_name.c_str(), command.render.method.c_str(), frame.width, frame.height,
               asset.lights.size(), times.median, frame.frame_milliseconds.size(),
@@ -106,10 +123,31 @@ void run(ViewCommand& command) {
 }
 
 struct BenchCommand {
-  std::filesystem::path scene, output = "out/bench", json;
+  std::filesystem::path scene, output = "out/bench", json, tables, growth;
   std::string size = "320x240";
   BenchOptions bench;
 };
+
+// The tables in `folder` that the wedge shaders can use (sphere3d, disk ama4d), in name
+// order; the other .exr files are listed in `skipped` with the reason.
+std::vector<std::filesystem::path> usable_tables(const std::filesystem::path& folder,
+                                                 nlohmann::json& skipped) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(folder))
+    if (entry.is_regular_file() && entry.path().extension() == ".exr")
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  std::vector<std::filesystem::path> usable;
+  for (const auto& file : files) {
+    try {
+      CoverageTable table(file);
+      usable.push_back(file);
+    } catch (const InputError& error) {
+      skipped.push_back({{"file", file.string()}, {"reason", error.what()}});
+    }
+  }
+  return usable;
+}
 
 void run_bench_command(BenchCommand& command) {
   RenderOptions size;
@@ -118,16 +156,44 @@ void run_bench_command(BenchCommand& command) {
   command.bench.height = size.height;
   command.bench.output = command.output;
   const ShadowAsset asset = read_shadow_asset(command.scene);
+  const ShadowAsset growth = command.growth.empty() ? asset : read_shadow_asset(command.growth);
+  nlohmann::json skipped = nlohmann::json::array();
+  if (!command.tables.empty())
+    for (auto& file : usable_tables(command.tables, skipped)) command.bench.tables.push_back(file);
   command.bench.camera = default_camera(asset.tree.bounds);
   HeadlessContext context;
-  const nlohmann::json report = run_bench(asset, command.bench);
+  std::filesystem::create_directories(command.output);
+  nlohmann::json report = run_bench(asset, command.bench);
+  report["renderer"] = context.renderer();
+  report["skippedTables"] = skipped;
   for (const auto& run : report["runs"]) {
-    std::printf("%-16s %9.2f ms  RMS %.4f  max %.3f  %6.2f%% over 0.05  %3zu draw calls\n",
+    std::printf("%-38s %9.2f ms  RMS %.4f  max %.3f  %6.2f%% over 0.05  %4zu draw calls\n",
                 run["method"].get<std::string>().c_str(), run["frameMilliseconds"].get<double>(),
                 run["rms"].get<double>(), run["max"].get<double>(),
                 100 * run["shareOver0.05"].get<double>(), run["drawCalls"].get<size_t>());
   }
-  std::printf("chart: %s\n", (command.output / "speed_vs_accuracy.png").string().c_str());
+  const auto& cost = report["targets"]["wedgePassOverHardPass"];
+  std::printf("wedge pass %.2f ms against hard pass %.2f ms: %.2fx (target <= 3x)\n",
+              cost["wedgeBatchedPassMilliseconds"].get<double>(),
+              cost["hardPassMilliseconds"].get<double>(), cost["ratio"].get<double>());
+  const auto& against = report["targets"]["wedgeBatchedAgainstReference"];
+  if (against.contains("speedup"))
+    std::printf("wedge-batched against %s at no smaller error: %.1fx faster (target >= 100x)\n",
+                against["reference"].get<std::string>().c_str(), against["speedup"].get<double>());
+  else if (against.contains("speedupAtLeast"))
+    std::printf(
+        "wedge-batched is more accurate than %s and at least %.1fx faster (target >= 100x)\n",
+        against["reference"].get<std::string>().c_str(), against["speedupAtLeast"].get<double>());
+  BenchOptions growth_options = command.bench;
+  growth_options.camera = default_camera(growth.tree.bounds);
+  report["growth"] = run_growth_bench(growth, growth_options);
+  for (const auto& row : report["growth"])
+    std::printf("growth: %-14s %3zu casters %5zu wedges %9.2f ms %5zu draw calls\n",
+                row["method"].get<std::string>().c_str(), row["casters"].get<size_t>(),
+                row["wedges"].get<size_t>(), row["frameMilliseconds"].get<double>(),
+                row["drawCalls"].get<size_t>());
+  std::printf("charts: %s, %s\n", (command.output / "speed_vs_accuracy.png").string().c_str(),
+              (command.output / "frame_time_vs_wedges.png").string().c_str());
   write_json_report(command.json, report);
 }
 
@@ -151,7 +217,17 @@ int bench_main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 65536));
   app.add_option("--table", bench.bench.tables,
-                 "a sphere3d table: adds wedge-batched with its coverage (repeatable)")
+                 "a sphere3d or disk ama4d table: adds wedge-loop and wedge-batched runs with "
+                 "its coverage (repeatable)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--tables", bench.tables,
+                 "a folder of lutgen tables: every usable one as with --table, the others "
+                 "listed as skipped in the report")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--growth", bench.growth,
+                 "the asset whose first 1, 2, 4 ... casters chart frame time against wedge "
+                 "count (default: the bench scene)")
+      ->check(CLI::ExistingFile)
       ->check(CLI::ExistingFile);
   app.add_option("--json", bench.json, "write the report as JSON");
   app.callback([&bench] { run_bench_command(bench); });
@@ -173,7 +249,7 @@ int main(int argc, char** argv) {
                  "window: quit after this many frames (0: on Escape)")
       ->capture_default_str();
   app.add_option("--method", command.render.method,
-                 "hard, wedge-thesis, wedge-batched or reference")
+                 "hard, wedge-thesis, wedge-loop, wedge-batched or reference")
       ->capture_default_str();
   app.add_option("--samples", command.render.samples, "reference rays per pixel and light")
       ->capture_default_str()
@@ -184,8 +260,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10000));
   app.add_option("--coverage", command.coverage,
                  "wedge E: analytic (disk, LUT-CONVENTIONS 1), solid (solid angle), or a sphere3d "
-                 "table .exr")
+                 "or disk ama4d table .exr (a bare name is looked up in --tables)")
       ->capture_default_str();
+  app.add_option("--tables", command.tables, "the folder of lutgen tables for --coverage")
+      ->check(CLI::ExistingDirectory);
   app.add_flag("!--no-culling", command.render.culling,
                "draw every shadow volume (no thesis 5.4 culling)");
   app.add_option("--screenshot", command.screenshot, "write a shaded PNG");

@@ -78,9 +78,9 @@ SplitWedgePasses::SplitWedgePasses(const std::optional<CoverageMode>& common_pla
     : common_plane_(common_plane),
       marker_("wedge half", kHalfVertex, kNoColour),
       shader_("wedge half shading", kHalfVertex,
-              common_plane ? wedge_term_fragment_source("uniform int wedge_index;\n",
-                                                        kCommonPlaneHalfMain)
-                           : std::string(kHalfFragment)) {
+              common_plane
+                  ? wedge_term_fragment_source("uniform int wedge_index;\n", kCommonPlaneHalfMain)
+                  : std::string(kHalfFragment)) {
   glCreateVertexArrays(1, &vertex_array_);
 }
 
@@ -130,8 +130,8 @@ void SplitWedgePasses::draw_half(const std::vector<std::array<float, 3>>& triang
     set_wedge_term_uniforms(shader_, light, *common_plane_);
     glUniform1i(shader_.uniform("wedge_index"), GLint(wedge_index));
   } else {
-    glUniform3f(shader_.uniform("light_center"), float(light.position[0]),
-                float(light.position[1]), float(light.position[2]));
+    glUniform3f(shader_.uniform("light_center"), float(light.position[0]), float(light.position[1]),
+                float(light.position[2]));
     glUniform1f(shader_.uniform("light_radius"), float(light.radius));
     glUniform3f(shader_.uniform("edge_a"), wedge.a[0], wedge.a[1], wedge.a[2]);
     glUniform3f(shader_.uniform("edge_b"), wedge.b[0], wedge.b[1], wedge.b[2]);

@@ -97,7 +97,8 @@ class WedgeLoopMethod : public ShadowMethod {
       : halves_(coverage),
         wedges_("wedge-loop wedges", kLoopMain, coverage),
         umbra_flag_("wedge-loop umbra flag", kFullScreenVertexGlsl, kUmbraFlag),
-        transfer_("wedge-loop coverage transfer", kFullScreenVertexGlsl, coverage_transfer_source()) {}
+        transfer_("wedge-loop coverage transfer", kFullScreenVertexGlsl,
+                  coverage_transfer_source()) {}
 
   std::string name() const override { return "wedge-loop"; }
 
@@ -134,12 +135,15 @@ class WedgeLoopMethod : public ShadowMethod {
     }
 
     for (const WedgeLoop& loop : wedges.loops)
-      if (takes_per_loop(loop)) render_loop(scene, light, wedges, loop, view_projection, frame, counters);
+      if (takes_per_loop(loop))
+        render_loop(scene, light, wedges, loop, view_projection, frame, counters);
     volumes_.resolve_coverage(frame, counters);
   }
 
  private:
-  static bool takes_per_loop(const WedgeLoop& loop) { return loop.convex && loop.loops_of_mesh == 1; }
+  static bool takes_per_loop(const WedgeLoop& loop) {
+    return loop.convex && loop.loops_of_mesh == 1;
+  }
 
   // Thesis 4.4 steps 2a to 2e for one loop; four draw calls.
   void render_loop(const GpuScene& scene, const AssetLight& light, const LightWedges& wedges,
@@ -187,7 +191,8 @@ class WedgeLoopMethod : public ShadowMethod {
     Aabb box = meshprep::extruded_shadow_bounds(scene.asset->meshes[loop.mesh].bounds,
                                                 light.position, scene.extrusion_length(light));
     for (size_t w = loop.first; w < loop.first + loop.count; ++w)
-      for (const auto& corner : wedges.wedges[w].hull) box.add(std::array<double, 3>{corner[0], corner[1], corner[2]});
+      for (const auto& corner : wedges.wedges[w].hull)
+        box.add(std::array<double, 3>{corner[0], corner[1], corner[2]});
     const Aabb receivers = scene.wedge_reach(light).receivers;
     for (size_t axis = 0; axis < 3; ++axis) {
       box.min[axis] = std::max(box.min[axis], receivers.min[axis]);

@@ -1,0 +1,93 @@
+// `wedgeview bench`'s second chart: frame time against wedge count as the scene grows,
+// after thesis 4.5, which measured the original algorithm against the per-loop one on
+// scenes of 4 to 756 wedges. Here the scene grows by prefixes of its casters.
+#include <sstream>
+
+#include "formats/atomic_file.h"
+#include "lutgen/gnuplot.h"
+#include "viewer/bench.h"
+#include "viewer/metrics.h"
+#include "viewer/render.h"
+
+namespace wedge::viewer {
+
+namespace {
+
+const char* const kGrowthChart = R"(set datafile separator ','
+set key top left
+set logscale xy
+set grid
+set xlabel 'wedges in the scene (all lights)'
+set ylabel 'frame time (ms, median)'
+set title 'Frame time against wedge count as the scene grows (thesis 4.5)'
+f = '%CSV%'
+plot f u (strcol(3) eq 'hard' ? $2 : 1/0):4 w lp pt 4 lc rgb '#7f7f7f' t 'hard (no penumbra)', \
+  f u (strcol(3) eq 'wedge-thesis' ? $2 : 1/0):4 w lp pt 7 lc rgb '#d62728' t 'wedge-thesis (original, 4 draws per wedge)', \
+  f u (strcol(3) eq 'wedge-loop' ? $2 : 1/0):4 w lp pt 5 lc rgb '#2ca02c' t 'wedge-loop (per loop, 4.4)', \
+  f u (strcol(3) eq 'wedge-batched' ? $2 : 1/0):4 w lp pt 9 lc rgb '#1f77b4' t 'wedge-batched (one draw per light)'
+)";
+
+// The asset with only its first `count` casters (and their loop tables); receivers and
+// lights as they are.
+ShadowAsset with_first_casters(const ShadowAsset& asset, size_t count) {
+  ShadowAsset part = asset;
+  part.meshes.resize(count);
+  part.loops.clear();
+  for (const AssetLoops& table : asset.loops)
+    if (table.mesh < count) part.loops.push_back(table);
+  return part;
+}
+
+}  // namespace
+
+nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& options) {
+  std::vector<size_t> sizes;
+  for (size_t count = 1; count < asset.meshes.size(); count *= 2) sizes.push_back(count);
+  if (!asset.meshes.empty()) sizes.push_back(asset.meshes.size());
+  struct Row {
+    size_t casters, wedges, draw_calls;
+    double milliseconds;
+  };
+  const std::vector<std::string> methods = {"hard", "wedge-thesis", "wedge-loop", "wedge-batched"};
+  std::vector<std::vector<Row>> rows(methods.size());
+  for (size_t count : sizes) {
+    const ShadowAsset part = with_first_casters(asset, count);
+    const GpuScene scene = upload_scene(part);
+    for (size_t m = 0; m < methods.size(); ++m) {
+      RenderOptions render;
+      render.width = options.width;
+      render.height = options.height;
+      render.camera = options.camera;
+      render.method = methods[m];
+      render.frames = options.frames;
+      const FrameResult frame = render_frame(part, scene, render);
+      rows[m].push_back({count, frame.counters.wedges, frame.counters.draw_calls,
+                         spread_of(frame.frame_milliseconds).median});
+    }
+  }
+  // Every method's x is the scene's wedge count (hard draws none).
+  for (size_t i = 0; i < rows[0].size(); ++i) rows[0][i].wedges = rows.back()[i].wedges;
+  // One block per method, so the chart's lines join only that method's points.
+  std::ostringstream csv;
+  csv << "casters,wedges,method,frame_ms,draw_calls\n";
+  nlohmann::json report = nlohmann::json::array();
+  for (size_t m = 0; m < methods.size(); ++m) {
+    for (const Row& row : rows[m]) {
+      csv << row.casters << ',' << row.wedges << ',' << methods[m] << ',' << row.milliseconds << ','
+          << row.draw_calls << '\n';
+      report.push_back({{"method", methods[m]},
+                        {"casters", row.casters},
+                        {"wedges", row.wedges},
+                        {"frameMilliseconds", row.milliseconds},
+                        {"drawCalls", row.draw_calls}});
+    }
+  }
+  const std::filesystem::path csv_file = options.output / "frame_time_vs_wedges.csv";
+  write_text_atomically(csv_file, csv.str());
+  std::string script = kGrowthChart;
+  script.replace(script.find("%CSV%"), 5, csv_file.string());
+  render_gnuplot(options.output / "frame_time_vs_wedges.png", script);
+  return report;
+}
+
+}  // namespace wedge::viewer
