@@ -27,7 +27,8 @@ class Stability : public ::testing::Test {
   static void SetUpTestSuite() { context_ = new HeadlessContext(); }
   static void TearDownTestSuite() { delete context_; }
 
-  static Outcome run(const std::string& scene_name, const std::string& method = "wedge-batched") {
+  static Outcome run(const std::string& scene_name, const std::string& method = "wedge-batched",
+                     const Camera* camera = nullptr) {
     meshprep::SceneReport report;
     const ShadowAsset asset =
         meshprep::build_scene(WEDGE_DATA_DIR "/scenes/" + scene_name, {}, report);
@@ -38,6 +39,7 @@ class Stability : public ::testing::Test {
     options.camera = default_camera(scene.bounds);
     options.camera.target = {0, 0.5, 0};
     options.camera.eye = {3, 4.5, 5};
+    if (camera != nullptr) options.camera = *camera;
     options.method = "reference";
     options.samples = 256;
     const FrameResult truth = render_frame(asset, scene, options);
@@ -183,6 +185,24 @@ TEST_F(Stability, HugeLightStaysSoftAndBounded) {
   expect_sound(o);
   // The common plane measures a 2.5 m light by area, the truth by solid angle.
   EXPECT_LT(o.wedges.rms, 0.05);  // measured 0.037
+}
+
+// A caster and its shadow 300 m away through a 3 degree lens, over a 4 km ground: depth
+// values crowd within 2e-4 of the far end, and the volumes reach past the far plane
+// (infinite far plane and depth clamping). z-fail must still hold: hard shadows stay as
+// close to the truth as on near geometry, and the wedges stay sound.
+TEST_F(Stability, GeometryNearTheFarPlaneKeepsItsShadows) {
+  Camera far;
+  far.eye = {-10, 12, -40};
+  far.target = {1, 0.5, -298};
+  far.fov_y_degrees = 3;
+  for (const char* method : {"wedge-batched", "wedge-loop"}) {
+    SCOPED_TRACE(method);
+    const Outcome o = run("stability_far.gltf", method, &far);
+    expect_sound(o);
+    EXPECT_LT(o.hard.share_over_0_05, 0.05);
+    EXPECT_LT(o.wedges.rms, 0.03);
+  }
 }
 
 TEST_F(Stability, LightCuttingIntoItsCasterIsAKnownLimit) {

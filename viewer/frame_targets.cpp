@@ -1,5 +1,6 @@
 #include "viewer/frame_targets.h"
 
+#include <algorithm>
 #include <array>
 #include <glm/gtc/type_ptr.hpp>
 #include <limits>
@@ -113,6 +114,12 @@ void FrameTargets::begin_intensity(float clear_value) {
   const float value[] = {clear_value, 0, 0, 0};
   glClearNamedFramebufferfv(framebuffer_, GL_COLOR, 0, value);
   glClearNamedFramebufferiv(framebuffer_, GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
+}
+
+std::vector<float> FrameTargets::read_intensity() const {
+  std::vector<float> visible = read(intensity_, 1);
+  for (float& v : visible) v = std::clamp(v, 0.0f, 1.0f);
+  return visible;
 }
 
 std::vector<float> FrameTargets::read(GLuint texture, int components) const {

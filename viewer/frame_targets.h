@@ -35,7 +35,8 @@ class FrameTargets {
   /// Reads an attachment back as floats, `components` per pixel, top row first.
   std::vector<float> read_positions() const { return read(position_, 4); }
   std::vector<float> read_normals() const { return read(normal_, 4); }
-  std::vector<float> read_intensity() const { return read(intensity_, 1); }
+  /// The light-intensity buffer, saturated to [0, 1] (wedge methods leave 1 - C in it).
+  std::vector<float> read_intensity() const;
   int width() const { return width_; }
   /// The position texture (RGBA32F) and the light-intensity texture (R32F), for shaders.
   GLuint position_texture() const { return position_; }

@@ -1,5 +1,6 @@
 #include "viewer/interactive.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -39,8 +40,9 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
   WindowContext window(options.render.width, options.render.height, "wedgeview");
   const GpuScene scene = upload_scene(asset);
   RenderOptions render = options.render;
-  const std::vector<std::string> methods = {"hard", "wedge-batched"};
-  size_t method = render.method == "wedge-batched" ? 1 : 0;
+  const std::vector<std::string> methods = {"hard", "wedge-thesis", "wedge-loop", "wedge-batched"};
+  const auto start = std::find(methods.begin(), methods.end(), render.method);
+  size_t method = start == methods.end() ? 0 : size_t(start - methods.begin());
   auto last = std::chrono::steady_clock::now();
   for (int frame = 1;; ++frame) {
     render.method = methods[method];

@@ -2,6 +2,9 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "meshprep/shadow_bounds.h"
+#include "viewer/culling.h"
+
 namespace wedge::viewer {
 
 namespace {
@@ -31,12 +34,6 @@ const char* const kNoColourFragment = R"(#version 450 core
 void main() {}
 )";
 
-const char* const kResolveFragment = R"(#version 450 core
-layout(binding = 0) uniform sampler2D summed;
-layout(location = 0) out float visible;
-void main() { visible = 1.0 - clamp(texelFetch(summed, ivec2(gl_FragCoord.xy), 0).r, 0.0, 1.0); }
-)";
-
 const char* const kOneFragment = R"(#version 450 core
 layout(location = 0) out float value;
 void main() { value = 1.0; }
@@ -53,8 +50,7 @@ void main() {
 
 StencilVolumes::StencilVolumes()
     : volume_("shadow volume", kVolumeVertex, kNoColourFragment),
-      constant_("stencil layer", kFullScreenVertexGlsl, kOneFragment),
-      resolve_("coverage resolve", kFullScreenVertexGlsl, kResolveFragment) {
+      constant_("stencil layer", kFullScreenVertexGlsl, kOneFragment) {
   glCreateVertexArrays(1, &empty_vertex_array_);
 }
 
@@ -124,21 +120,39 @@ void StencilVolumes::sum_hard_shadows(const GpuScene& scene, const AssetLight& l
                                       const std::vector<std::uint32_t>& casters,
                                       const glm::mat4& view_projection, FrameTargets& frame,
                                       MethodCounters& counters) {
-  frame.begin_intensity(0.0f);
+  begin_coverage(frame);
   count_into_stencil(scene, light, casters, view_projection, counters);
   glEnable(GL_BLEND);
-  glBlendEquation(GL_FUNC_ADD);
-  glBlendFunc(GL_ONE, GL_ONE);
+  // The counts are zero outside the volumes: the layer passes need only their screen box.
+  Aabb volumes;
+  for (std::uint32_t mesh : casters)
+    volumes.add(meshprep::extruded_shadow_bounds(scene.asset->meshes[mesh].bounds, light.position,
+                                                 scene.extrusion_length(light)));
+  const Aabb receivers = scene.wedge_reach(light).receivers;
+  for (size_t axis = 0; axis < 3; ++axis) {
+    volumes.min[axis] = std::max(volumes.min[axis], receivers.min[axis]);
+    volumes.max[axis] = std::min(volumes.max[axis], receivers.max[axis]);
+  }
+  const ScreenRect rect = screen_rect(volumes, view_projection, frame.width(), frame.height());
+  if (rect.width <= 0 || rect.height <= 0) return;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(rect.x, rect.y, rect.width, rect.height);
   add_stencil_layers(counters);
+  glDisable(GL_SCISSOR_TEST);
 }
 
-void StencilVolumes::resolve_coverage(FrameTargets& frame, MethodCounters& counters) {
+void StencilVolumes::begin_coverage(FrameTargets& frame) {
+  frame.begin_intensity(1.0f);
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_FUNC_REVERSE_SUBTRACT);  // destination - source
+  glBlendFunc(GL_ONE, GL_ONE);
+}
+
+void StencilVolumes::end_coverage() {
   glDisable(GL_BLEND);
+  glBlendEquation(GL_FUNC_ADD);
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
-  glTextureBarrier();
-  glBindTextureUnit(0, frame.intensity_texture());
-  full_screen(resolve_, counters);
   glDepthMask(GL_TRUE);
 }
 

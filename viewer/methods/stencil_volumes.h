@@ -36,16 +36,19 @@ class StencilVolumes {
   /// With additive blending on: adds min(count, kMaxLayers) into colour, one full-screen
   /// pass per layer (the hard-shadow term of the additive per-loop rule).
   void add_stencil_layers(MethodCounters& counters);
-  /// The start of a wedge method's light: the intensity buffer cleared, the volumes
-  /// counted, and [O inside P] summed over loops into it; additive blending stays on for
-  /// the wedges that follow.
+  /// The start of a wedge method's light: the intensity buffer set to 1 and blending set
+  /// to subtract, so every coverage term drawn after is taken off it (it ends as 1 - C);
+  /// the stencil cleared.
+  static void begin_coverage(FrameTargets& frame);
+  /// begin_coverage(), then the volumes counted and [O inside P] summed over loops taken
+  /// off the intensity buffer; blending stays on for the wedges that follow.
   void sum_hard_shadows(const GpuScene& scene, const AssetLight& light,
                         const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                         FrameTargets& frame, MethodCounters& counters);
-  /// The end of a wedge method's light: turns the summed coverage C in the intensity
-  /// buffer into the visible fraction 1 - clamp(C, 0, 1), in place (each fragment reads
-  /// only its own texel, after a texture barrier).
-  void resolve_coverage(FrameTargets& frame, MethodCounters& counters);
+  /// The end of a wedge method's light: blending off. The intensity buffer holds 1 - C
+  /// unclamped; its readers saturate it to the visible fraction 1 - clamp(C, 0, 1), as a
+  /// lighting shader would, which saves a full-screen resolve pass per light.
+  static void end_coverage();
   /// GL state for counting a closed volume's faces behind the depth buffer (z-fail:
   /// back faces +1, front faces -1), colour and depth writes off, depth clamped.
   static void begin_zfail_counting();
@@ -58,7 +61,7 @@ class StencilVolumes {
   void full_screen(const Program& program, MethodCounters& counters) const;
 
  private:
-  Program volume_, constant_, resolve_;
+  Program volume_, constant_;
   GLuint empty_vertex_array_ = 0;
 };
 

@@ -49,7 +49,7 @@ class WedgeBatched : public ShadowMethod {
       wedges_.draw(0, wedges.wedges.size(), counters);
       wedges_.end();
     }
-    volumes_.resolve_coverage(frame, counters);
+    StencilVolumes::end_coverage();
   }
 
  private:

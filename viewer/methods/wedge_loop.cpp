@@ -118,10 +118,7 @@ class WedgeLoopMethod : public ShadowMethod {
 
     // The fallback: the stencil count of the other casters, then their split wedges.
     if (stencil_casters.empty()) {
-      frame.begin_intensity(0.0f);
-      glEnable(GL_BLEND);
-      glBlendEquation(GL_FUNC_ADD);
-      glBlendFunc(GL_ONE, GL_ONE);
+      StencilVolumes::begin_coverage(frame);
     } else {
       volumes_.sum_hard_shadows(scene, light, stencil_casters, view_projection, frame, counters);
       glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
@@ -137,7 +134,7 @@ class WedgeLoopMethod : public ShadowMethod {
     for (const WedgeLoop& loop : wedges.loops)
       if (takes_per_loop(loop))
         render_loop(scene, light, wedges, loop, view_projection, frame, counters);
-    volumes_.resolve_coverage(frame, counters);
+    StencilVolumes::end_coverage();
   }
 
  private:
@@ -164,14 +161,16 @@ class WedgeLoopMethod : public ShadowMethod {
     glStencilFunc(GL_NOTEQUAL, 0, 0xff);
     volumes_.full_screen(umbra_flag_, counters);
     glDisable(GL_STENCIL_TEST);
-    // (c) The loop's wedges, whole, in one draw.
+    // (c) The loop's wedges, whole, in one draw, summed into the LoopBuffer.
     glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
     glBlendFunc(GL_ONE, GL_ONE);
     wedges_.begin(light, view_projection, frame);
     wedges_.draw(loop.first, loop.count, counters);
     wedges_.end();
-    // (d, e) The coverage transfer into the light-intensity buffer.
+    // (d, e) The coverage transfer: the loop's C taken off the light-intensity buffer.
     frame.target_intensity();
+    glBlendEquation(GL_FUNC_REVERSE_SUBTRACT);
     glTextureBarrier();
     glBindTextureUnit(0, frame.position_texture());
     glBindTextureUnit(3, frame.loop_buffer_texture());

@@ -27,7 +27,7 @@ class WedgeThesis : public ShadowMethod {
     counters.wedges += wedges.wedges.size();
     for (size_t w = 0; w < wedges.wedges.size(); ++w)
       halves_.draw(wedges.wedges[w], w, light, view_projection, frame.position_texture(), counters);
-    volumes_.resolve_coverage(frame, counters);
+    StencilVolumes::end_coverage();
   }
 
  private:
