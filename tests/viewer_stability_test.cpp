@@ -187,21 +187,28 @@ TEST_F(Stability, HugeLightStaysSoftAndBounded) {
   EXPECT_LT(o.wedges.rms, 0.05);  // measured 0.037
 }
 
-// A caster and its shadow 300 m away through a 3 degree lens, over a 4 km ground: depth
-// values crowd within 2e-4 of the far end, and the volumes reach past the far plane
-// (infinite far plane and depth clamping). z-fail must still hold: hard shadows stay as
-// close to the truth as on near geometry, and the wedges stay sound.
+// A caster and its shadow 300 m away over a 4 km ground, seen two ways: through a 3
+// degree lens from 260 m, where depth values crowd within 2e-4 of the far end; and from
+// beside the light, looking along the light's rays, so view rays run inside the shadow
+// volume out to its far cap, kilometres away. z-fail must still hold (the infinite far
+// plane and depth clamping keep the far caps): hard shadows as close to the truth as on
+// near geometry, and the wedges sound.
 TEST_F(Stability, GeometryNearTheFarPlaneKeepsItsShadows) {
-  Camera far;
-  far.eye = {-10, 12, -40};
-  far.target = {1, 0.5, -298};
-  far.fov_y_degrees = 3;
-  for (const char* method : {"wedge-batched", "wedge-loop"}) {
-    SCOPED_TRACE(method);
-    const Outcome o = run("stability_far.gltf", method, &far);
-    expect_sound(o);
-    EXPECT_LT(o.hard.share_over_0_05, 0.05);
-    EXPECT_LT(o.wedges.rms, 0.03);
+  Camera distant;
+  distant.eye = {-10, 12, -40};
+  distant.target = {1, 0.5, -298};
+  distant.fov_y_degrees = 3;
+  Camera along_the_light;
+  along_the_light.eye = {4.5, 13, -294};
+  along_the_light.target = {-3, 0, -306};
+  for (const Camera* camera : {&distant, &along_the_light}) {
+    for (const char* method : {"wedge-batched", "wedge-loop"}) {
+      SCOPED_TRACE(method);
+      const Outcome o = run("stability_far.gltf", method, camera);
+      expect_sound(o);
+      EXPECT_LT(o.hard.share_over_0_05, 0.05);
+      EXPECT_LT(o.wedges.rms, 0.03);
+    }
   }
 }
 
