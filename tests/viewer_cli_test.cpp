@@ -2,6 +2,7 @@
 // report, comparison against its own reference dump, and the exit codes for bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "cli_runner.h"
@@ -45,6 +46,12 @@ TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
   EXPECT_GT(report["frameMilliseconds"]["median"].get<double>(), 0);
   // Against the one-ray reference (the light's centre), hard shadows differ only on edges.
   EXPECT_LT(report["compare"]["shareOver0.05"].get<double>(), 0.02);
+  // The worst pixel is named, and its two values are the max error apart.
+  const auto& worst = report["compare"]["worst"];
+  EXPECT_LT(worst["pixel"][0].get<int>(), 160);
+  EXPECT_LT(worst["pixel"][1].get<int>(), 120);
+  EXPECT_NEAR(std::abs(worst["value"].get<double>() - worst["reference"].get<double>()),
+              report["compare"]["max"].get<double>(), 1e-6);
   const FloatImage hard = read_float_exr(kWedgeview.folder() / "hard.exr");
   EXPECT_EQ(hard.channel_names, (std::vector<std::string>{"V0", "V1"}));
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "hard.png") > 1000);
@@ -101,6 +108,36 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
               growth["wedge-thesis"][i]["drawCalls"].get<size_t>());
   }
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "chart/frame_time_vs_wedges.png") > 2000);
+}
+
+// The EGL device platform, the headless path of drivers without Mesa's surfaceless one
+// (NVIDIA's): Mesa offers its software device there too, and the frame is the same.
+TEST(WedgeviewCli, RendersThroughAnEglDeviceAsThroughTheSurfacelessPlatform) {
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o assets3", &output),
+            0)
+      << output;
+  const std::string render =
+      "--headless assets3/courtyard.glb --method wedge-batched --size 48x36 ";
+  ASSERT_EQ(kWedgeview.run(render + "--dump-visibility surfaceless.exr --json surfaceless.json",
+                           &output, "WEDGE_EGL_PLATFORM=surfaceless "),
+            0)
+      << output;
+  ASSERT_EQ(kWedgeview.run(render + "--dump-visibility device.exr --json device.json", &output,
+                           "WEDGE_EGL_PLATFORM=device "),
+            0)
+      << output;
+  EXPECT_EQ(testing::read_json(kWedgeview.folder() / "surfaceless.json")["eglPlatform"],
+            "surfaceless");
+  EXPECT_EQ(testing::read_json(kWedgeview.folder() / "device.json")["eglPlatform"]
+                .get<std::string>()
+                .rfind("device", 0),
+            0u);
+  const FloatImage a = read_float_exr(kWedgeview.folder() / "surfaceless.exr");
+  const FloatImage b = read_float_exr(kWedgeview.folder() / "device.exr");
+  EXPECT_EQ(a.channels, b.channels);
+  EXPECT_EQ(kWedgeview.run(render, &output, "WEDGE_EGL_PLATFORM=wayland "), 1);
+  EXPECT_NE(output.find("WEDGE_EGL_PLATFORM"), std::string::npos) << output;
 }
 
 TEST(WedgeviewCli, RefusesBadInputAndUsage) {

@@ -61,7 +61,16 @@ ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& refe
       if (std::isnan(frame.positions[4 * p]) || !within_range(frame, p, lights[l])) continue;
       const double error = std::abs(double(frame.visibility[l][p]) - truth[p]);
       squared += error * error;
-      metrics.max = std::max(metrics.max, error);
+      if (error > metrics.max) {
+        metrics.max = error;
+        metrics.worst = {
+            int(p % size_t(frame.width)),
+            int(p / size_t(frame.width)),
+            l,
+            {frame.positions[4 * p], frame.positions[4 * p + 1], frame.positions[4 * p + 2]},
+            frame.visibility[l][p],
+            truth[p]};
+      }
       over += error > 0.05;
       ++metrics.pixels;
     }

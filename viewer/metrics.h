@@ -3,6 +3,7 @@
 // than 0.05, and a false-colour difference image.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -23,6 +24,14 @@ FloatImage visibility_image(const FrameResult& frame);
 struct ErrorMetrics {
   double rms = 0, max = 0, share_over_0_05 = 0;
   size_t pixels = 0;
+  /// Where the largest error is, so a user can look at it: pixel (x from the left, y
+  /// from the top), light, world position and both values.
+  struct Worst {
+    int x = 0, y = 0;
+    size_t light = 0;
+    std::array<float, 3> position{};
+    float value = 0, reference = 0;
+  } worst;
 };
 
 /// Compares `frame` with the V channels of `reference` (same size and light count), over

@@ -78,6 +78,7 @@ void run(ViewCommand& command) {
       {"scene", scene_name},
       {"method", command.render.method},
       {"renderer", context.renderer()},
+      {"eglPlatform", context.platform()},
       {"width", frame.width},
       {"height", frame.height},
       {"lights", asset.lights.size()},
@@ -111,7 +112,13 @@ void run(ViewCommand& command) {
                          {"rms", metrics.rms},
                          {"max", metrics.max},
                          {"shareOver0.05", metrics.share_over_0_05},
-                         {"pixels", metrics.pixels}};
+                         {"pixels", metrics.pixels},
+                         {"worst",
+                          {{"pixel", {metrics.worst.x, metrics.worst.y}},
+                           {"light", metrics.worst.light},
+                           {"position", metrics.worst.position},
+                           {"value", metrics.worst.value},
+                           {"reference", metrics.worst.reference}}}};
     std::printf("  against %s: RMS %.4f, max %.4f, %.2f%% of pixels off by more than 0.05\n",
                 command.compare_to.string().c_str(), metrics.rms, metrics.max,
                 100 * metrics.share_over_0_05);

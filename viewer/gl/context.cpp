@@ -3,16 +3,54 @@
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
+#include <cstdlib>
 #include <stdexcept>
+
+#include "formats/errors.h"
 
 namespace wedge::viewer {
 
-HeadlessContext::HeadlessContext() {
-  EGLDisplay display =
-      eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+namespace {
+
+// Mesa's surfaceless platform first (llvmpipe and Mesa GPU drivers); else each EGL device
+// (EGL_EXT_platform_device), which is how NVIDIA's driver renders without a display.
+// WEDGE_EGL_PLATFORM=surfaceless or =device picks one.
+EGLDisplay open_display(std::string& platform) {
+  const char* forced = std::getenv("WEDGE_EGL_PLATFORM");
+  const std::string choice = forced != nullptr ? forced : "";
+  if (!choice.empty() && choice != "surfaceless" && choice != "device")
+    throw UsageError("WEDGE_EGL_PLATFORM=" + choice + ": expected surfaceless or device");
   EGLint major = 0, minor = 0;
-  if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
-    throw std::runtime_error("EGL: no surfaceless display (is Mesa's libegl-mesa0 installed?)");
+  if (choice != "device") {
+    EGLDisplay display =
+        eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display != EGL_NO_DISPLAY && eglInitialize(display, &major, &minor)) {
+      platform = "surfaceless";
+      return display;
+    }
+  }
+  if (choice != "surfaceless" &&
+      epoxy_has_egl_extension(EGL_NO_DISPLAY, "EGL_EXT_device_enumeration")) {
+    EGLDeviceEXT devices[16];
+    EGLint count = 0;
+    eglQueryDevicesEXT(16, devices, &count);
+    for (EGLint d = 0; d < count; ++d) {
+      EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[d], nullptr);
+      if (display != EGL_NO_DISPLAY && eglInitialize(display, &major, &minor)) {
+        platform = "device " + std::to_string(d);
+        return display;
+      }
+    }
+  }
+  throw std::runtime_error(
+      "EGL: no surfaceless display and no usable EGL device (is Mesa's libegl-mesa0, or a GPU "
+      "driver's EGL, installed?)");
+}
+
+}  // namespace
+
+HeadlessContext::HeadlessContext() {
+  EGLDisplay display = open_display(platform_);
   if (!eglBindAPI(EGL_OPENGL_API)) throw std::runtime_error("EGL: desktop OpenGL is not available");
   const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
                                       EGL_OPENGL_BIT, EGL_NONE};
