@@ -1,8 +1,8 @@
 // The stability scenes of data/scenes/stability_*.gltf (issue 4 section 6): each states
 // what must hold for wedge-batched against the 256-sample Embree reference, in pixels
 // and in error, and how it compares with hard shadows. Limits are the measured values
-// with a margin; where the method is known to fail (a light cutting into its caster) the
-// test pins the failure's size so a change in it is seen.
+// with a margin; where the method is known to err (the additive rule under overlapping
+// penumbrae) the test pins the error's size so a change in it is seen.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,7 +28,7 @@ class Stability : public ::testing::Test {
   static void TearDownTestSuite() { delete context_; }
 
   static Outcome run(const std::string& scene_name, const std::string& method = "wedge-batched",
-                     const Camera* camera = nullptr) {
+                     const Camera* camera = nullptr, bool horizon = true) {
     meshprep::SceneReport report;
     const ShadowAsset asset =
         meshprep::build_scene(WEDGE_DATA_DIR "/scenes/" + scene_name, {}, report);
@@ -44,6 +44,7 @@ class Stability : public ::testing::Test {
     options.samples = 256;
     const FrameResult truth = render_frame(asset, scene, options);
     options.method = method;
+    options.horizon = horizon;
     const FrameResult wedges = render_frame(asset, scene, options);
     options.method = "hard";
     const FrameResult hard = render_frame(asset, scene, options);
@@ -82,7 +83,7 @@ void expect_sound(const Outcome& o) {
 TEST_F(Stability, NonConvexLoopsAreExact) {
   const Outcome o = run("stability_nonconvex.gltf");
   expect_sound(o);
-  EXPECT_LT(o.wedges.rms, 0.01);  // measured 0.0045
+  EXPECT_LT(o.wedges.rms, 0.01);  // measured 0.0028
   EXPECT_LT(o.wedges.max, 0.1);
 }
 
@@ -118,7 +119,7 @@ ShadowAsset only_mesh(ShadowAsset asset, std::uint32_t keep) {
 TEST_F(Stability, OverlappingPenumbraeOverDarkenByAMeasuredAmount) {
   const Outcome o = run("stability_overlap.gltf");
   expect_sound(o);
-  EXPECT_LT(o.wedges.rms, 0.05);  // measured 0.031
+  EXPECT_LT(o.wedges.rms, 0.04);  // measured 0.026
   // Where both boxes hide parts of the light, the additive per-loop rule counts the part
   // they both hide twice. Find those pixels from each box's own truth, and measure.
   meshprep::SceneReport report;
@@ -154,8 +155,10 @@ TEST_F(Stability, OverlappingPenumbraeOverDarkenByAMeasuredAmount) {
   const double over_darkening = rule_darker / double(overlap),
                following = method_off / double(overlap);
   EXPECT_GT(over_darkening, 0.05);  // the rule darkens where the light is hidden twice (0.056)
-  // The method is lighter than the rule there (measured 0.080 from it, lighter even than
-  // the truth); why is still open (issue 4 note). Pinned so a change is seen.
+  // The method is lighter than the rule there (measured 0.070 from it, 0.080 before the
+  // horizon clip; lighter even than the truth): a single silhouette from the light's
+  // centre misdescribes a box whose faces a 0.8 m light half-straddles. Pinned so a
+  // change is seen.
   EXPECT_LT(following, 0.12);
   std::printf(
       "overlap: the additive rule over-darkens by %.3f on %zu pixels; wedge-batched is %.3f from "
@@ -168,15 +171,15 @@ TEST_F(Stability, GrazingLightStaysWithinItsPixelBudget) {
   EXPECT_EQ(o.out_of_range, 0u);
   // The face in the light's plane is lit by half the light in truth and counted unlit
   // by the exact facing test; its pixels and the silhouette's are the ones off.
-  EXPECT_LT(o.wedges.share_over_0_05, 0.02);  // measured 0.9%
-  EXPECT_LT(o.wedges.rms, 0.06);
+  EXPECT_LT(o.wedges.share_over_0_05, 0.01);  // measured 0.2%
+  EXPECT_LT(o.wedges.rms, 0.03);              // measured 0.019
   EXPECT_LE(o.wedges.rms, o.hard.rms);
 }
 
 TEST_F(Stability, TinyLightMatchesHardShadows) {
   const Outcome o = run("stability_tiny_light.gltf");
   expect_sound(o);
-  EXPECT_LT(o.wedges.rms, 0.015);  // measured 0.009
+  EXPECT_LT(o.wedges.rms, 0.002);  // measured 0.0001 (hard: 0.004)
   EXPECT_LT(std::abs(o.wedges.rms - o.hard.rms), 0.005);
 }
 
@@ -184,7 +187,7 @@ TEST_F(Stability, HugeLightStaysSoftAndBounded) {
   const Outcome o = run("stability_huge_light.gltf");
   expect_sound(o);
   // The common plane measures a 2.5 m light by area, the truth by solid angle.
-  EXPECT_LT(o.wedges.rms, 0.05);  // measured 0.037
+  EXPECT_LT(o.wedges.rms, 0.035);  // measured 0.025
 }
 
 // A caster and its shadow 300 m away over a 4 km ground, seen two ways: through a 3
@@ -212,14 +215,18 @@ TEST_F(Stability, GeometryNearTheFarPlaneKeepsItsShadows) {
   }
 }
 
-TEST_F(Stability, LightCuttingIntoItsCasterIsAKnownLimit) {
-  const Outcome o = run("stability_light_inside.gltf");
-  EXPECT_EQ(o.out_of_range, 0u);  // still no NaN
-  // Silhouettes from the light's centre cannot describe a light that is partly inside
-  // the caster; the error is large and pinned here (measured RMS 0.10 with hulls
-  // bounded by the receivers, 0.24 with the unbounded boxes before).
-  EXPECT_GT(o.wedges.rms, 0.05);
-  EXPECT_LT(o.wedges.rms, 0.35);
+// The light's sphere cuts into the box: from its faces, much of the light lies behind
+// their own planes. Silhouettes from the light's centre cannot say so, and the top face
+// reads fully lit where a fifth of the light is below it; the horizon clip fixes that
+// (measured: RMS 0.010 and max 0.07, against 0.016 and 0.26 without it).
+TEST_F(Stability, LightCuttingIntoItsCasterIsClippedToEachFacesHorizon) {
+  const Outcome clipped = run("stability_light_inside.gltf");
+  const Outcome unclipped = run("stability_light_inside.gltf", "wedge-batched", nullptr, false);
+  expect_sound(clipped);
+  EXPECT_LT(clipped.wedges.rms, 0.015);
+  EXPECT_LT(clipped.wedges.rms, 0.8 * unclipped.wedges.rms);
+  EXPECT_LT(clipped.wedges.max, 0.15);
+  EXPECT_GT(unclipped.wedges.max, 0.2);
 }
 
 }  // namespace

@@ -209,9 +209,10 @@ TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {
   options.method = "wedge-batched";
   const FrameResult batched = render_frame(asset, scene, options);
   ASSERT_GT(thesis.counters.wedges, 0u);
-  // Per light: volumes and 3 hard-shadow layers, then 4 draws per wedge (or one for all).
+  // Per light: volumes and 3 hard-shadow layers, then 4 draws per wedge (or one for all,
+  // and the horizon clip).
   EXPECT_EQ(thesis.counters.draw_calls, 4 + 4 * thesis.counters.wedges);
-  EXPECT_EQ(batched.counters.draw_calls, 5u);
+  EXPECT_EQ(batched.counters.draw_calls, 6u);
   const ErrorMetrics thesis_error = compare_visibility(thesis, truth, asset.lights, "truth");
   const ErrorMetrics batched_error = compare_visibility(batched, truth, asset.lights, "truth");
   EXPECT_LT(thesis_error.rms, 0.05);
@@ -220,7 +221,7 @@ TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {
 }
 
 // The per-loop algorithm of thesis 4.4 on a convex caster: four draws for its one loop
-// (volume, umbra flag, wedges, coverage transfer), whatever its wedge
+// (volume, umbra flag, wedges, coverage transfer) and the horizon clip, whatever its wedge
 // count, and as accurate as wedge-batched against the 1024-sample reference.
 TEST_F(HeadlessGl, WedgeLoopDrawsFourTimesPerConvexLoopAndMatchesTheReference) {
   const ShadowAsset asset = soft_box_scene();
@@ -235,7 +236,7 @@ TEST_F(HeadlessGl, WedgeLoopDrawsFourTimesPerConvexLoopAndMatchesTheReference) {
   const FrameResult loop = render_frame(asset, scene, options);
   options.method = "wedge-batched";
   const FrameResult batched = render_frame(asset, scene, options);
-  EXPECT_EQ(loop.counters.draw_calls, 4u);
+  EXPECT_EQ(loop.counters.draw_calls, 5u);
   EXPECT_EQ(loop.counters.wedges, batched.counters.wedges);
   const ErrorMetrics loop_error = compare_visibility(loop, truth, asset.lights, "truth");
   const ErrorMetrics batched_error = compare_visibility(batched, truth, asset.lights, "truth");

@@ -1,14 +1,17 @@
-// The wedge hulls (viewer/wedges.h) against their contract: every point s + t (s - q),
+// The wedge hulls (viewer/wedges.h) against their contract, and the horizon fraction
+// (viewer/methods/horizon_clip.h) against sampling. Hulls: every point s + t (s - q),
 // s on the edge, q in the light's sphere, 0 <= t <= T, lies inside the hull, for lights
 // far from and close to the edge; and the split halves tile the hull.
 #include <gtest/gtest.h>
 
 #include <glm/glm.hpp>
+#include <numbers>
 #include <random>
 
 #include "mesh_fixtures.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
+#include "viewer/methods/horizon_clip.h"
 #include "viewer/wedges.h"
 
 namespace wedge::viewer {
@@ -130,6 +133,33 @@ TEST(WedgeHulls, AreThinAtTheEdge) {
     const double far_width = glm::length(vec(wedge.hull[2]) - vec(wedge.hull[6]));
     EXPECT_LT(near_width, 0.01);
     EXPECT_GT(far_width, 1.0);
+  }
+}
+
+// The horizon fraction against counting: directions uniform in the cone's solid angle,
+// the share above the plane, for lights from small to large and planes through, above
+// and below the cone.
+TEST(HorizonFraction, MatchesUniformConeSampling) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (const double sin_max : {0.1, 0.4, 0.8, 0.97}) {
+    for (const double sin_elevation : {-0.9, -0.5, -0.2, 0.0, 0.05, 0.3, 0.6}) {
+      const double cos_max = std::sqrt(1 - sin_max * sin_max);
+      // The cone around +z; the plane's normal tilted in x-z so n . z = sin(elevation).
+      const glm::dvec3 normal(std::sqrt(1 - sin_elevation * sin_elevation), 0, sin_elevation);
+      const int samples = 200000;
+      int above = 0;
+      for (int s = 0; s < samples; ++s) {
+        const double cos_theta = 1 - unit(random) * (1 - cos_max);
+        const double sin_theta = std::sqrt(1 - cos_theta * cos_theta);
+        const double phi = 2 * std::numbers::pi * unit(random);
+        const glm::dvec3 d(sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta);
+        above += glm::dot(d, normal) > 0;
+      }
+      const double counted = double(above) / samples;
+      EXPECT_NEAR(horizon_fraction(sin_elevation, sin_max), counted, 0.004)
+          << "sin_max " << sin_max << ", sin_elevation " << sin_elevation;
+    }
   }
 }
 

@@ -13,6 +13,7 @@ add_library(wedge_viewer STATIC
   gl/window.cpp
   interactive.cpp
   methods/hard_shadows.cpp
+  methods/horizon_clip.cpp
   methods/method_factory.cpp
   methods/split_wedge_passes.cpp
   methods/stencil_volumes.cpp

@@ -43,6 +43,8 @@ class FrameTargets {
   /// The framebuffer object itself.
   GLuint framebuffer() const { return framebuffer_; }
   GLuint intensity_texture() const { return intensity_; }
+  /// The normal texture (RGBA32F, the surface's flat normal), for shaders.
+  GLuint normal_texture() const { return normal_; }
   int height() const { return height_; }
 
  private:

@@ -73,8 +73,9 @@ Reference::~Reference() {
   rtcReleaseDevice(static_cast<RTCDevice>(device_));
 }
 
-ReferenceResult Reference::visibility(const std::vector<float>& positions, const AssetLight& light,
-                                      int samples) const {
+ReferenceResult Reference::visibility(const std::vector<float>& positions,
+                                      const std::vector<float>& normals, const glm::dvec3& eye,
+                                      const AssetLight& light, int samples) const {
   const size_t pixels = positions.size() / 4;
   ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
   const int rows = std::max(1, int(std::floor(std::sqrt(double(samples)))));
@@ -87,6 +88,8 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions, const
     const glm::dvec3 to_light = center - p;
     const double distance = glm::length(to_light);
     if (distance <= light.radius) return;  // inside the light: fully lit
+    glm::dvec3 normal(normals[4 * pixel], normals[4 * pixel + 1], normals[4 * pixel + 2]);
+    if (glm::dot(normal, eye - p) < 0) normal = -normal;  // the side the eye sees
     const glm::dvec3 axis = to_light / distance;
     const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
     const glm::dvec3 tangent = glm::normalize(glm::cross(axis, helper)),
@@ -106,6 +109,7 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions, const
       const double phi = 2 * std::numbers::pi * v;
       const glm::dvec3 direction =
           cos_theta * axis + sin_theta * (std::cos(phi) * tangent + std::sin(phi) * bitangent);
+      if (glm::dot(direction, normal) < 0) continue;  // into the surface itself
       // Up to where the direction meets the light's sphere (nearest root).
       const double b = glm::dot(direction, to_light);
       const double disc =

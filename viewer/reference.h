@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "formats/shadow_asset.h"
@@ -24,12 +25,15 @@ class Reference {
   Reference(const Reference&) = delete;
   Reference& operator=(const Reference&) = delete;
 
-  /// `positions` holds xyzw per pixel (NaN for background, which gets visibility 1).
-  /// Samples per pixel: `samples`, stratified over a near-square grid of the cone's
-  /// (cos theta, phi) domain and jittered by a hash of pixel and sample, so results are
-  /// the same on every run and thread count.
-  ReferenceResult visibility(const std::vector<float>& positions, const AssetLight& light,
-                             int samples) const;
+  /// `positions` holds xyzw per pixel (NaN for background, which gets visibility 1), and
+  /// `normals` the surface's normal there (xyz0; zero for none). Samples per pixel:
+  /// `samples`, stratified over a near-square grid of the cone's (cos theta, phi) domain
+  /// and jittered by a hash of pixel and sample, so results are the same on every run and
+  /// thread count. The surface itself is opaque: a direction below the tangent plane of
+  /// the side that `eye` sees is blocked. (A ray that starts into the surface would skip
+  /// it within the ray offset, and see the part of a light that lies inside a caster.)
+  ReferenceResult visibility(const std::vector<float>& positions, const std::vector<float>& normals,
+                             const glm::dvec3& eye, const AssetLight& light, int samples) const;
 
  private:
   void* device_ = nullptr;

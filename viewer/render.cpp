@@ -88,7 +88,8 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
       result.visibility.clear();
       result.standard_error.clear();
       for (const AssetLight& light : asset.lights) {
-        ReferenceResult traced = tracer.visibility(result.positions, light, options.samples);
+        ReferenceResult traced = tracer.visibility(result.positions, result.normals,
+                                                   options.camera.eye, light, options.samples);
         result.visibility.push_back(std::move(traced.visibility));
         result.standard_error.push_back(std::move(traced.standard_error));
       }
@@ -98,7 +99,8 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
     }
     return result;
   }
-  const std::unique_ptr<ShadowMethod> method = make_shadow_method(options.method, options.coverage);
+  const std::unique_ptr<ShadowMethod> method =
+      make_shadow_method(options.method, options.coverage, options.horizon);
   PassTimer timer;
   for (int f = 0; f < std::max(1, options.frames); ++f) {
     MethodCounters counters;

@@ -20,6 +20,7 @@ struct RenderOptions {
   int frames = 1;         ///< frames timed (the last one is read back)
   bool culling = true;    ///< thesis 5.4; off draws every shadow volume of every light
   CoverageMode coverage;  ///< how wedge methods evaluate E
+  bool horizon = true;    ///< wedge-loop and wedge-batched clip to the receiver's horizon
   Camera camera;
 };
 

@@ -43,8 +43,9 @@ class ShadowMethod {
 struct CoverageMode;
 
 /// The method called `name` ("hard", "wedge-batched"); methods that evaluate coverage use
-/// `coverage`. Throws UsageError for another name.
+/// `coverage`, and wedge-loop and wedge-batched clip to the receiver's horizon when
+/// `horizon` is set (viewer/methods/horizon_clip.h). Throws UsageError for another name.
 std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name,
-                                                 const CoverageMode& coverage);
+                                                 const CoverageMode& coverage, bool horizon);
 
 }  // namespace wedge::viewer

@@ -98,8 +98,10 @@ void run(ViewCommand& command) {
     report["shadowPassMilliseconds"] = {
         {"median", shadows.median}, {"min", shadows.min}, {"max", shadows.max}};
   }
-  if (command.render.method == "wedge-batched" || command.render.method == "wedge-loop")
+  if (command.render.method == "wedge-batched" || command.render.method == "wedge-loop") {
     report["coverage"] = command.render.coverage.name();
+    report["horizon"] = command.render.horizon;
+  }
   std::printf("%s: %s, %d x %d, %zu lights, frame %.2f ms (median of %zu), %zu draw calls\n",
               scene_name.c_str(), command.render.method.c_str(), frame.width, frame.height,
               asset.lights.size(), times.median, frame.frame_milliseconds.size(),
@@ -273,6 +275,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   app.add_flag("!--no-culling", command.render.culling,
                "draw every shadow volume (no thesis 5.4 culling)");
+  app.add_flag("!--no-horizon", command.render.horizon,
+               "wedge-loop, wedge-batched: do not clip the light to the receiver's horizon");
   app.add_option("--screenshot", command.screenshot, "write a shaded PNG");
   app.add_option("--dump-visibility", command.visibility, "write VIS.exr (LUT-CONVENTIONS 8)");
   app.add_option("--dump-position", command.position, "write POS.exr (LUT-CONVENTIONS 8)");

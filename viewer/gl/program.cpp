@@ -1,6 +1,7 @@
 #include "viewer/gl/program.h"
 
 #include <stdexcept>
+#include <vector>
 
 namespace wedge::viewer {
 
@@ -17,23 +18,25 @@ GLuint compile(GLenum stage, const std::string& source, const std::string& name)
     char log[4096];
     glGetShaderInfoLog(shader, sizeof log, nullptr, log);
     glDeleteShader(shader);
-    throw std::runtime_error(name + (stage == GL_VERTEX_SHADER ? " vertex" : " fragment") +
-                             " shader: " + log);
+    const char* kind = stage == GL_VERTEX_SHADER     ? " vertex"
+                       : stage == GL_GEOMETRY_SHADER ? " geometry"
+                                                     : " fragment";
+    throw std::runtime_error(name + kind + " shader: " + log);
   }
   return shader;
 }
 
 }  // namespace
 
-Program::Program(const std::string& name, const std::string& vertex, const std::string& fragment) {
-  const GLuint vs = compile(GL_VERTEX_SHADER, vertex, name);
-  const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, name);
+Program::Program(const std::string& name, const std::string& vertex, const std::string& fragment,
+                 const std::string& geometry) {
+  std::vector<GLuint> shaders = {compile(GL_VERTEX_SHADER, vertex, name),
+                                 compile(GL_FRAGMENT_SHADER, fragment, name)};
+  if (!geometry.empty()) shaders.push_back(compile(GL_GEOMETRY_SHADER, geometry, name));
   id_ = glCreateProgram();
-  glAttachShader(id_, vs);
-  glAttachShader(id_, fs);
+  for (GLuint shader : shaders) glAttachShader(id_, shader);
   glLinkProgram(id_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
+  for (GLuint shader : shaders) glDeleteShader(shader);
   GLint ok = 0;
   glGetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (!ok) {

@@ -11,8 +11,10 @@ namespace wedge::viewer {
 /// A linked GLSL program. Throws std::runtime_error with the info log on failure.
 class Program {
  public:
-  /// Compiles `vertex` and `fragment` GLSL sources; `name` appears in errors.
-  Program(const std::string& name, const std::string& vertex, const std::string& fragment);
+  /// Compiles `vertex`, `fragment` and, when not empty, `geometry` GLSL sources; `name`
+  /// appears in errors.
+  Program(const std::string& name, const std::string& vertex, const std::string& fragment,
+          const std::string& geometry = "");
   ~Program();
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;

@@ -9,6 +9,7 @@
 // penumbra classifications agree (thesis 4.3.3) without splitting the wedges.
 #include <memory>
 
+#include "viewer/methods/horizon_clip.h"
 #include "viewer/methods/method_factory.h"
 #include "viewer/methods/stencil_volumes.h"
 #include "viewer/methods/wedge_shading.h"
@@ -29,8 +30,9 @@ void main() {
 
 class WedgeBatched : public ShadowMethod {
  public:
-  explicit WedgeBatched(const CoverageMode& coverage)
-      : wedges_("wedge-batched wedges", kBatchedMain, coverage) {}
+  WedgeBatched(const CoverageMode& coverage, bool horizon)
+      : horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
+        wedges_("wedge-batched wedges", kBatchedMain, coverage) {}
 
   std::string name() const override { return "wedge-batched"; }
 
@@ -49,18 +51,20 @@ class WedgeBatched : public ShadowMethod {
       wedges_.draw(0, wedges.wedges.size(), counters);
       wedges_.end();
     }
+    if (horizon_) horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }
 
  private:
   StencilVolumes volumes_;
+  std::unique_ptr<HorizonClip> horizon_;
   WedgeShader wedges_;
 };
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> make_wedge_batched(const CoverageMode& coverage) {
-  return std::make_unique<WedgeBatched>(coverage);
+std::unique_ptr<ShadowMethod> make_wedge_batched(const CoverageMode& coverage, bool horizon) {
+  return std::make_unique<WedgeBatched>(coverage, horizon);
 }
 
 }  // namespace wedge::viewer

@@ -21,6 +21,7 @@
 
 #include "meshprep/shadow_bounds.h"
 #include "viewer/culling.h"
+#include "viewer/methods/horizon_clip.h"
 #include "viewer/methods/method_factory.h"
 #include "viewer/methods/split_wedge_passes.h"
 #include "viewer/methods/stencil_volumes.h"
@@ -93,8 +94,9 @@ std::string coverage_transfer_source() {
 
 class WedgeLoopMethod : public ShadowMethod {
  public:
-  explicit WedgeLoopMethod(const CoverageMode& coverage)
-      : halves_(coverage),
+  WedgeLoopMethod(const CoverageMode& coverage, bool horizon)
+      : horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
+        halves_(coverage),
         wedges_("wedge-loop wedges", kLoopMain, coverage),
         umbra_flag_("wedge-loop umbra flag", kFullScreenVertexGlsl, kUmbraFlag),
         transfer_("wedge-loop coverage transfer", kFullScreenVertexGlsl,
@@ -134,6 +136,7 @@ class WedgeLoopMethod : public ShadowMethod {
     for (const WedgeLoop& loop : wedges.loops)
       if (takes_per_loop(loop))
         render_loop(scene, light, wedges, loop, view_projection, frame, counters);
+    if (horizon_) horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }
 
@@ -201,6 +204,7 @@ class WedgeLoopMethod : public ShadowMethod {
   }
 
   StencilVolumes volumes_;
+  std::unique_ptr<HorizonClip> horizon_;
   SplitWedgePasses halves_;
   WedgeShader wedges_;
   Program umbra_flag_, transfer_;
@@ -208,8 +212,8 @@ class WedgeLoopMethod : public ShadowMethod {
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> make_wedge_loop(const CoverageMode& coverage) {
-  return std::make_unique<WedgeLoopMethod>(coverage);
+std::unique_ptr<ShadowMethod> make_wedge_loop(const CoverageMode& coverage, bool horizon) {
+  return std::make_unique<WedgeLoopMethod>(coverage, horizon);
 }
 
 }  // namespace wedge::viewer
