@@ -1,14 +1,24 @@
 #include "viewer/camera.h"
 
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace wedge::viewer {
 
+glm::dmat4 Camera::projection(double aspect) const {
+  // Reversed-Z infinite perspective for glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE):
+  // depth = z_clip / w_clip = near / distance along the view axis.
+  const double focal = 1 / std::tan(glm::radians(fov_y_degrees) / 2);
+  glm::dmat4 p(0.0);
+  p[0][0] = focal / aspect;
+  p[1][1] = focal;
+  p[2][3] = -1;
+  p[3][2] = near_plane;
+  return p;
+}
+
 glm::mat4 Camera::view_projection(double aspect) const {
-  const glm::dmat4 view = glm::lookAt(eye, target, up);
-  const glm::dmat4 projection =
-      glm::infinitePerspective(glm::radians(fov_y_degrees), aspect, near_plane);
-  return glm::mat4(projection * view);
+  return glm::mat4(projection(aspect) * glm::lookAt(eye, target, up));
 }
 
 Camera default_camera(const Aabb& bounds) {

@@ -1,6 +1,10 @@
 // The viewer's camera: a look-at view and a perspective projection with an infinite far
 // plane, which z-fail stencil shadows need so that extruded caps are never clipped
-// (thesis 3.3; Everitt and Kilgard 2002).
+// (thesis 3.3; Everitt and Kilgard 2002). Depth is reversed (1 at the near plane, 0 at
+// infinity) for a zero-to-one clip range (glClipControl) and a float depth buffer, so
+// depth keeps float's relative precision at every distance: with 24-bit depth from 20 m
+// away, a caster standing on the ground z-fought it along the contact line, and those
+// pixels were most of the wedge methods' error.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -17,6 +21,8 @@ struct Camera {
 
   /// Projection times view for an image of `aspect` = width / height.
   glm::mat4 view_projection(double aspect) const;
+  /// The reversed infinite projection alone: clip z = near_plane, clip w = -z_view.
+  glm::dmat4 projection(double aspect) const;
 };
 
 /// A camera looking at the centre of `bounds` from above and to the side, far enough to

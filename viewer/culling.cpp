@@ -9,19 +9,19 @@
 namespace wedge::viewer {
 
 meshprep::Frustum frustum_planes(const glm::mat4& m) {
-  // Clip-space inequalities -w <= x, y, z <= w become planes row3 +- row_i of the matrix.
+  // Clip-space inequalities -w <= x, y <= w and 0 <= z <= w (the zero-to-one clip range)
+  // become planes row3 +- row_i, row2 and row3 - row2 of the matrix (Gribb and Hartmann).
   const glm::dvec4 rows[4] = {{m[0][0], m[1][0], m[2][0], m[3][0]},
                               {m[0][1], m[1][1], m[2][1], m[3][1]},
                               {m[0][2], m[1][2], m[2][2], m[3][2]},
                               {m[0][3], m[1][3], m[2][3], m[3][3]}};
+  const glm::dvec4 inequalities[6] = {rows[3] + rows[0], rows[3] - rows[0], rows[3] + rows[1],
+                                      rows[3] - rows[1], rows[2],           rows[3] - rows[2]};
   meshprep::Frustum planes;
-  for (int axis = 0; axis < 3; ++axis) {
-    for (double sign : {1.0, -1.0}) {
-      const glm::dvec4 plane = rows[3] + sign * rows[axis];
-      const double length = glm::length(glm::dvec3(plane));
-      if (length < 1e-12) continue;  // the far plane of an infinite projection
-      planes.push_back({{plane.x / length, plane.y / length, plane.z / length}, plane.w / length});
-    }
+  for (const glm::dvec4& plane : inequalities) {
+    const double length = glm::length(glm::dvec3(plane));
+    if (length < 1e-12) continue;  // the far plane of an infinite projection
+    planes.push_back({{plane.x / length, plane.y / length, plane.z / length}, plane.w / length});
   }
   return planes;
 }

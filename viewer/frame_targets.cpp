@@ -52,7 +52,7 @@ FrameTargets::FrameTargets(int width, int height)
   normal_ = make_texture(GL_RGBA32F, width, height);
   intensity_ = make_texture(GL_R32F, width, height);
   glCreateRenderbuffers(1, &depth_stencil_);
-  glNamedRenderbufferStorage(depth_stencil_, GL_DEPTH24_STENCIL8, width, height);
+  glNamedRenderbufferStorage(depth_stencil_, GL_DEPTH32F_STENCIL8, width, height);
   glCreateFramebuffers(1, &framebuffer_);
   glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, position_, 0);
   glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT1, normal_, 0);
@@ -80,9 +80,11 @@ void FrameTargets::geometry_pass(const GpuScene& scene, const glm::mat4& view_pr
   const float zero[] = {0, 0, 0, 0};
   glClearNamedFramebufferfv(framebuffer_, GL_COLOR, 0, background);
   glClearNamedFramebufferfv(framebuffer_, GL_COLOR, 1, zero);
-  glClearNamedFramebufferfi(framebuffer_, GL_DEPTH_STENCIL, 0, 1.0f, 0);
+  // Reversed depth (viewer/camera.h): 0 is infinitely far, nearer is greater.
+  glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
+  glClearNamedFramebufferfi(framebuffer_, GL_DEPTH_STENCIL, 0, 0.0f, 0);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(GL_GREATER);
   glDepthMask(GL_TRUE);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_CULL_FACE);

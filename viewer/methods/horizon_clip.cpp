@@ -108,12 +108,12 @@ void HorizonClip::apply(const GpuScene& scene, const AssetLight& light,
   glEnable(GL_BLEND);
   glBlendEquation(GL_MIN);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
+  glDepthFunc(GL_GEQUAL);  // the visible surface (reversed depth), nudged nearer below
   glDepthMask(GL_FALSE);
   glDisable(GL_STENCIL_TEST);
   glDisable(GL_CULL_FACE);
   glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(-1, -1);
+  glPolygonOffset(1, 1);
   glBindTextureUnit(0, frame.position_texture());
   glBindTextureUnit(4, frame.normal_texture());
   program_.use();

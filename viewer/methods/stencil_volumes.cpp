@@ -59,7 +59,7 @@ StencilVolumes::~StencilVolumes() { glDeleteVertexArrays(1, &empty_vertex_array_
 void StencilVolumes::begin_zfail_counting() {
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(GL_GREATER);  // in front of the surface (reversed depth)
   glDepthMask(GL_FALSE);
   glEnable(GL_DEPTH_CLAMP);
   glDisable(GL_CULL_FACE);

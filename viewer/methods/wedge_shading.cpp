@@ -144,7 +144,7 @@ void WedgeShader::begin(const AssetLight& light, const glm::mat4& view_projectio
   glBindTextureUnit(0, frame.position_texture());
   glDisable(GL_STENCIL_TEST);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_GEQUAL);
+  glDepthFunc(GL_LEQUAL);  // at or behind the surface (reversed depth)
   glDepthMask(GL_FALSE);
   glEnable(GL_DEPTH_CLAMP);
   glEnable(GL_CULL_FACE);

@@ -42,7 +42,8 @@ class WedgeShader {
   /// Uploads a light's wedges for the draws that follow, bound at binding 0.
   void upload(const std::vector<Wedge>& wedges);
   /// Sets the state for drawing the hulls' far sides over the frame's surface: back faces
-  /// only (each view ray meets one, also from inside a hull), depth test GEQUAL without
+  /// only (each view ray meets one, also from inside a hull), depth test LEQUAL (reversed
+  /// depth: at or behind) without
   /// writes (far side behind the surface: the point may be inside; in front: outside,
   /// dropped by the early depth test, thesis 4.1.3), depth clamp, the uniforms of
   /// `light`. Blending is left as the caller set it.
