@@ -172,7 +172,7 @@ TEST_F(Stability, GrazingLightStaysWithinItsPixelBudget) {
   // The face in the light's plane is lit by half the light in truth and counted unlit
   // by the exact facing test; its pixels and the silhouette's are the ones off.
   EXPECT_LT(o.wedges.share_over_0_05, 0.01);  // measured 0.2%
-  EXPECT_LT(o.wedges.rms, 0.03);              // measured 0.019
+  EXPECT_LT(o.wedges.rms, 0.02);              // measured 0.008
   EXPECT_LE(o.wedges.rms, o.hard.rms);
 }
 
