@@ -88,7 +88,13 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
     EXPECT_LT(rms[method], rms["hard"]) << method;
   const auto& cost = report["targets"]["wedgePassOverHardPass"];
   EXPECT_GT(cost["ratio"].get<double>(), 0.0);
-  EXPECT_TRUE(report["targets"]["wedgeBatchedAgainstReference"].contains("reference"));
+  const auto& against = report["targets"]["wedgeBatchedAgainstReference"];
+  ASSERT_TRUE(against.contains("reference"));
+  if (against.contains("speedupAtEqualError")) {  // interpolated inside its bracket
+    const double chosen = against["referenceMilliseconds"];
+    EXPECT_LE(against["equalErrorReferenceMilliseconds"].get<double>(), chosen * 1.000001);
+    EXPECT_GT(against["speedupAtEqualError"].get<double>(), 0.0);
+  }
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "chart/speed_vs_accuracy.png") > 2000);
   EXPECT_NE(testing::read_bytes(kWedgeview.folder() / "chart/speed_vs_accuracy.csv")
                 .find("wedge-batched,gpu,"),

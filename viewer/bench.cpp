@@ -1,5 +1,6 @@
 #include "viewer/bench.h"
 
+#include <cmath>
 #include <memory>
 #include <sstream>
 
@@ -92,6 +93,23 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
     if (run["kind"] != "reference") continue;
     best = &run;  // runs go up in samples: the last is the most accurate
     if (run["rms"].get<double>() <= batched_rms) break;
+  }
+  // The equal-error point between the two reference runs that bracket wedge-batched's
+  // error, interpolated in log(samples) against log(RMS) (RMS goes as about N^-1/2) with
+  // the time linear in samples.
+  const nlohmann::json* previous = nullptr;
+  for (const auto& run : runs) {
+    if (run["kind"] != "reference") continue;
+    if (previous != nullptr && run["rms"].get<double>() <= batched_rms &&
+        (*previous)["rms"].get<double>() > batched_rms) {
+      const double r0 = (*previous)["rms"], r1 = run["rms"];
+      const double t0 = (*previous)["frameMilliseconds"], t1 = run["frameMilliseconds"];
+      const double at = std::log(r0 / batched_rms) / std::log(r0 / r1);  // 0..1 in log N
+      const double milliseconds = t0 * std::pow(t1 / t0, at);
+      reference["equalErrorReferenceMilliseconds"] = milliseconds;
+      reference["speedupAtEqualError"] = milliseconds / batched_ms;
+    }
+    previous = &run;
   }
   if (best != nullptr) {
     const bool reached = (*best)["rms"].get<double>() <= batched_rms;

@@ -189,7 +189,11 @@ void run_bench_command(BenchCommand& command) {
   if (against.contains("speedup"))
     std::printf("wedge-batched against %s at no smaller error: %.1fx faster (target >= 100x)\n",
                 against["reference"].get<std::string>().c_str(), against["speedup"].get<double>());
-  else if (against.contains("speedupAtLeast"))
+  if (against.contains("speedupAtEqualError"))
+    std::printf("  at equal error (interpolated between reference runs, %.1f ms): %.1fx faster\n",
+                against["equalErrorReferenceMilliseconds"].get<double>(),
+                against["speedupAtEqualError"].get<double>());
+  if (against.contains("speedupAtLeast"))
     std::printf(
         "wedge-batched is more accurate than %s and at least %.1fx faster (target >= 100x)\n",
         against["reference"].get<std::string>().c_str(), against["speedupAtLeast"].get<double>());
