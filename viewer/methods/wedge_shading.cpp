@@ -103,10 +103,14 @@ float wedge_term(out float sigma) {
   }
   if (E <= 0.0) discard;
   // sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane
-  // through p and the edge, which the edge's lit face marks.
+  // through p and the edge, which the edge's lit face marks. A tie (O in that plane, as
+  // on a face whose plane holds the light's centre) counts as inner: the same symbolic
+  // perturbation as the facing test's "coplanar is back-facing" (thesis 6.5), which moves
+  // the light into every face plane's caster side, so the stencil's count agrees
+  // (LUT-CONVENTIONS 1, exact ties).
   vec3 normal = cross(a - p, b - p);
   float light_side = dot(normal, light_center - p), caster_side = dot(normal, wedges[wedge_index].witness.xyz - p);
-  sigma = light_side * caster_side > 0.0 ? 1.0 : -1.0;
+  sigma = light_side * caster_side >= 0.0 ? 1.0 : -1.0;
   return E;
 }
 )";
