@@ -89,11 +89,14 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   const auto& cost = report["targets"]["wedgePassOverHardPass"];
   EXPECT_GT(cost["ratio"].get<double>(), 0.0);
   const auto& against = report["targets"]["wedgeBatchedAgainstReference"];
-  ASSERT_TRUE(against.contains("reference"));
-  if (against.contains("speedupAtEqualError")) {  // interpolated inside its bracket
-    const double chosen = against["referenceMilliseconds"];
-    EXPECT_LE(against["equalErrorReferenceMilliseconds"].get<double>(), chosen * 1.000001);
-    EXPECT_GT(against["speedupAtEqualError"].get<double>(), 0.0);
+  ASSERT_TRUE(against.contains("series"));
+  const auto& series = against["series"];
+  EXPECT_LE(series["rms"].get<double>(), against["wedgeBatchedRms"].get<double>());
+  if (against.contains("equalError")) {  // bisected inside its bracket, and measured there
+    const auto& equal = against["equalError"];
+    EXPECT_LE(equal["rms"].get<double>(), against["wedgeBatchedRms"].get<double>());
+    EXPECT_LE(equal["samples"].get<int>(), series["samples"].get<int>());
+    EXPECT_GT(equal["speedupShadowWork"].get<double>(), equal["speedupWholeFrame"].get<double>());
   }
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "chart/speed_vs_accuracy.png") > 2000);
   EXPECT_NE(testing::read_bytes(kWedgeview.folder() / "chart/speed_vs_accuracy.csv")

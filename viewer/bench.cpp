@@ -73,8 +73,28 @@ const nlohmann::json& run_named(const nlohmann::json& runs, const std::string& l
   throw std::logic_error("bench: no run " + label);
 }
 
+// wedge-batched against a reference run that traced in `tracing_ms`. The reference starts
+// from the positions of the GL geometry pass, so the consistent ratios either leave that
+// pass out on both sides (shadow work) or count it on both (whole frames).
+nlohmann::json against_reference(const nlohmann::json& batched, const std::string& label,
+                                 int samples, double rms, double tracing_ms) {
+  const double frame = batched["frameMilliseconds"], shadow = batched["shadowPassMilliseconds"];
+  const double geometry = std::max(0.0, frame - shadow);
+  return {{"reference", label},
+          {"samples", samples},
+          {"rms", rms},
+          {"tracingMilliseconds", tracing_ms},
+          {"speedupShadowWork", tracing_ms / shadow},
+          {"speedupWholeFrame", (tracing_ms + geometry) / frame}};
+}
+
+int samples_of(const nlohmann::json& reference_run) {
+  return std::stoi(
+      reference_run["method"].get<std::string>().substr(std::string("reference-").size()));
+}
+
 // The cost targets from one run's rows: the wedge pass against the hard pass, and
-// wedge-batched against the cheapest reference with no larger error.
+// wedge-batched against the cheapest series run of the reference with no larger error.
 nlohmann::json cost_targets(const nlohmann::json& runs) {
   const auto& hard = run_named(runs, "hard");
   const auto& batched = run_named(runs, "wedge-batched");
@@ -85,43 +105,56 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
                               {"wedgeBatchedPassMilliseconds", wedge_pass},
                               {"ratio", wedge_pass / hard_pass},
                               {"limit", 3.0}}}};
-  const double batched_rms = batched["rms"], batched_ms = batched["frameMilliseconds"];
-  nlohmann::json reference = {
-      {"wedgeBatchedRms", batched_rms}, {"wedgeBatchedMilliseconds", batched_ms}, {"limit", 100.0}};
-  const nlohmann::json* best = nullptr;
+  const double batched_rms = batched["rms"];
+  nlohmann::json reference = {{"wedgeBatchedRms", batched_rms},
+                              {"wedgeBatchedMilliseconds", batched["frameMilliseconds"]},
+                              {"wedgeBatchedShadowMilliseconds", wedge_pass},
+                              {"limit", 100.0}};
   for (const auto& run : runs) {
-    if (run["kind"] != "reference") continue;
-    best = &run;  // runs go up in samples: the last is the most accurate
-    if (run["rms"].get<double>() <= batched_rms) break;
-  }
-  // The equal-error point between the two reference runs that bracket wedge-batched's
-  // error, interpolated in log(samples) against log(RMS) (RMS goes as about N^-1/2) with
-  // the time linear in samples.
-  const nlohmann::json* previous = nullptr;
-  for (const auto& run : runs) {
-    if (run["kind"] != "reference") continue;
-    if (previous != nullptr && run["rms"].get<double>() <= batched_rms &&
-        (*previous)["rms"].get<double>() > batched_rms) {
-      const double r0 = (*previous)["rms"], r1 = run["rms"];
-      const double t0 = (*previous)["frameMilliseconds"], t1 = run["frameMilliseconds"];
-      const double at = std::log(r0 / batched_rms) / std::log(r0 / r1);  // 0..1 in log N
-      const double milliseconds = t0 * std::pow(t1 / t0, at);
-      reference["equalErrorReferenceMilliseconds"] = milliseconds;
-      reference["speedupAtEqualError"] = milliseconds / batched_ms;
-    }
-    previous = &run;
-  }
-  if (best != nullptr) {
-    const bool reached = (*best)["rms"].get<double>() <= batched_rms;
-    reference["reference"] = (*best)["method"];
-    reference["referenceRms"] = (*best)["rms"];
-    reference["referenceMilliseconds"] = (*best)["frameMilliseconds"];
-    // When even the most samples do not reach wedge-batched's error, the ratio is a bound.
-    reference[reached ? "speedup" : "speedupAtLeast"] =
-        (*best)["frameMilliseconds"].get<double>() / batched_ms;
+    if (run["kind"] != "reference" || run["rms"].get<double>() > batched_rms) continue;
+    reference["series"] = against_reference(batched, run["method"], samples_of(run), run["rms"],
+                                            run["frameMilliseconds"]);
+    break;  // runs go up in samples: the first that is good enough is the cheapest
   }
   targets["wedgeBatchedAgainstReference"] = reference;
   return targets;
+}
+
+// The fewest reference samples whose error is no larger than wedge-batched's, found by
+// bisection between the two series runs that bracket it and measured there (the series
+// steps by 4x in samples, so its own bracket overstates the cost of equal error). Null
+// when no series run brackets it. `trace(samples)` renders and returns (RMS, ms).
+template <typename Trace>
+nlohmann::json equal_error_reference(const nlohmann::json& runs, const Trace& trace) {
+  const auto& batched = run_named(runs, "wedge-batched");
+  const double target = batched["rms"];
+  int worse = 0, better = 0;  // sample counts: RMS above, and at or below, the target
+  double better_rms = 0, better_ms = 0;
+  for (const auto& run : runs) {
+    if (run["kind"] != "reference") continue;
+    if (run["rms"].get<double>() > target) {
+      worse = samples_of(run);
+      continue;
+    }
+    better = samples_of(run);
+    better_rms = run["rms"];
+    better_ms = run["frameMilliseconds"];
+    break;
+  }
+  if (worse == 0 || better == 0) return nullptr;
+  while (better - worse > 1) {
+    const int middle = (worse + better) / 2;
+    const auto [rms, milliseconds] = trace(middle);
+    if (rms <= target) {
+      better = middle;
+      better_rms = rms;
+      better_ms = milliseconds;
+    } else {
+      worse = middle;
+    }
+  }
+  return against_reference(batched, "reference-" + std::to_string(better), better, better_rms,
+                           better_ms);
 }
 
 }  // namespace
@@ -165,11 +198,20 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   render_gnuplot(options.output / "speed_vs_accuracy.png",
                  replaced(replaced(kChart, "%CSV%", csv_file.string()), "%TRUTH%",
                           std::to_string(options.truth_samples)));
+  nlohmann::json targets = cost_targets(report);
+  const nlohmann::json equal = equal_error_reference(report, [&](int samples) {
+    RenderOptions traced = render;
+    traced.samples = samples;
+    const FrameResult frame = render_frame(asset, scene, traced);
+    return std::make_pair(compare_visibility(frame, truth_image, asset.lights, "truth").rms,
+                          spread_of(frame.frame_milliseconds).median);
+  });
+  if (!equal.is_null()) targets["wedgeBatchedAgainstReference"]["equalError"] = equal;
   return {{"truthSamples", options.truth_samples},
           {"width", options.width},
           {"height", options.height},
           {"runs", report},
-          {"targets", cost_targets(report)}};
+          {"targets", targets}};
 }
 
 }  // namespace wedge::viewer

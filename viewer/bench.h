@@ -17,7 +17,7 @@ namespace wedge::viewer {
 /// What the bench renders.
 struct BenchOptions {
   int width = 320, height = 240;
-  int frames = 5;            ///< timed frames per GPU method (median reported)
+  int frames = 10;           ///< timed frames per GPU method (median reported)
   int truth_samples = 4096;  ///< reference rays per pixel for the ground truth
   std::filesystem::path output;
   Camera camera;

@@ -186,17 +186,20 @@ void run_bench_command(BenchCommand& command) {
               cost["wedgeBatchedPassMilliseconds"].get<double>(),
               cost["hardPassMilliseconds"].get<double>(), cost["ratio"].get<double>());
   const auto& against = report["targets"]["wedgeBatchedAgainstReference"];
-  if (against.contains("speedup"))
-    std::printf("wedge-batched against %s at no smaller error: %.1fx faster (target >= 100x)\n",
-                against["reference"].get<std::string>().c_str(), against["speedup"].get<double>());
-  if (against.contains("speedupAtEqualError"))
-    std::printf("  at equal error (interpolated between reference runs, %.1f ms): %.1fx faster\n",
-                against["equalErrorReferenceMilliseconds"].get<double>(),
-                against["speedupAtEqualError"].get<double>());
-  if (against.contains("speedupAtLeast"))
+  for (const char* pick : {"series", "equalError"}) {
+    if (!against.contains(pick)) continue;
+    const auto& r = against[pick];
     std::printf(
-        "wedge-batched is more accurate than %s and at least %.1fx faster (target >= 100x)\n",
-        against["reference"].get<std::string>().c_str(), against["speedupAtLeast"].get<double>());
+        "wedge-batched (RMS %.4f) against %s (RMS %.4f, %.1f ms, %s): %.1fx faster in "
+        "shadow work, %.1fx in whole frames (target >= 100x)\n",
+        against["wedgeBatchedRms"].get<double>(), r["reference"].get<std::string>().c_str(),
+        r["rms"].get<double>(), r["tracingMilliseconds"].get<double>(),
+        std::string(pick) == "series" ? "cheapest series run at no larger error"
+                                      : "fewest samples at no larger error",
+        r["speedupShadowWork"].get<double>(), r["speedupWholeFrame"].get<double>());
+  }
+  if (!against.contains("series"))
+    std::printf("wedge-batched is more accurate than every reference run\n");
   BenchOptions growth_options = command.bench;
   growth_options.camera = default_camera(growth.tree.bounds);
   report["growth"] = run_growth_bench(growth, growth_options);
