@@ -185,6 +185,25 @@ TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
   const FloatImage dump = visibility_image(reference);
   const ErrorMetrics metrics = compare_visibility(wedges, dump, asset.lights, "reference");
   EXPECT_LT(metrics.rms, 0.02);
+  // The same with table coverage (the thesis's own 32^3 table, the coarsest there is) and
+  // with the solid-angle term.
+  const std::filesystem::path table_file =
+      std::filesystem::temp_directory_path() /
+      ("wedge_accuracy_" + std::to_string(::getpid()) + ".exr");
+  write_exr_table(table_file, sphere3d_to_exr(bake_sphere3d(sphere3d_parameterization("thesis"),
+                                                            {32, 32, 32}, PixelStorage::half)));
+  CoverageTable table(table_file);
+  options.method = "wedge-batched";
+  options.coverage = {CoverageMode::Kind::table, &table};
+  EXPECT_LT(
+      compare_visibility(render_frame(asset, scene, options), dump, asset.lights, "reference").rms,
+      0.02);
+  options.coverage = {CoverageMode::Kind::solid_angle, nullptr};
+  EXPECT_LT(
+      compare_visibility(render_frame(asset, scene, options), dump, asset.lights, "reference").rms,
+      0.02);
+  std::filesystem::remove(table_file);
+  std::printf("single convex caster: wedge-batched RMS %.4f against 1024 samples\n", metrics.rms);
   size_t penumbra = 0;
   for (size_t p = 0; p < wedges.visibility[0].size(); ++p) {
     const float v = wedges.visibility[0][p];
