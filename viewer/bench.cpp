@@ -98,6 +98,7 @@ int samples_of(const nlohmann::json& reference_run) {
 nlohmann::json cost_targets(const nlohmann::json& runs) {
   const auto& hard = run_named(runs, "hard");
   const auto& batched = run_named(runs, "wedge-batched");
+  // Medians on both sides of every ratio (minima are in the rows too).
   const double hard_pass = hard["shadowPassMilliseconds"];
   const double wedge_pass = batched["shadowPassMilliseconds"];
   nlohmann::json targets = {{"wedgePassOverHardPass",
@@ -123,7 +124,8 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
 // The fewest reference samples whose error is no larger than wedge-batched's, found by
 // bisection between the two series runs that bracket it and measured there (the series
 // steps by 4x in samples, so its own bracket overstates the cost of equal error). Null
-// when no series run brackets it. `trace(samples)` renders and returns (RMS, ms).
+// when no series run brackets it. `trace(samples, frames)` renders and returns (RMS, the
+// median time over `frames` traces).
 template <typename Trace>
 nlohmann::json equal_error_reference(const nlohmann::json& runs, const Trace& trace) {
   const auto& batched = run_named(runs, "wedge-batched");
@@ -144,15 +146,15 @@ nlohmann::json equal_error_reference(const nlohmann::json& runs, const Trace& tr
   if (worse == 0 || better == 0) return nullptr;
   while (better - worse > 1) {
     const int middle = (worse + better) / 2;
-    const auto [rms, milliseconds] = trace(middle);
+    const double rms = trace(middle, 1).first;
     if (rms <= target) {
       better = middle;
       better_rms = rms;
-      better_ms = milliseconds;
     } else {
       worse = middle;
     }
   }
+  better_ms = trace(better, 3).second;  // the median of three traces
   return against_reference(batched, "reference-" + std::to_string(better), better, better_rms,
                            better_ms);
 }
@@ -177,20 +179,25 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   for (const Run& run : bench_runs(render, options, tables)) {
     const FrameResult frame = render_frame(asset, scene, run.render);
     const ErrorMetrics metrics = compare_visibility(frame, truth_image, asset.lights, "truth");
-    const double milliseconds = spread_of(frame.frame_milliseconds).median;
-    const double shadow = spread_of(frame.shadow_milliseconds).median;
+    const Spread frame_times = spread_of(frame.frame_milliseconds);
+    const Spread shadow_times = spread_of(frame.shadow_milliseconds);
+    const double milliseconds = frame_times.median, shadow = shadow_times.median;
     csv << run.label << ',' << run.kind << ',' << milliseconds << ',' << metrics.rms << ','
         << metrics.max << ',' << metrics.share_over_0_05 << ',' << frame.counters.draw_calls << ','
         << frame.counters.wedges << ',' << shadow << '\n';
     nlohmann::json row = {{"method", run.label},
                           {"kind", run.kind},
                           {"frameMilliseconds", milliseconds},
+                          {"frameMillisecondsMin", frame_times.min},
                           {"rms", metrics.rms},
                           {"max", metrics.max},
                           {"shareOver0.05", metrics.share_over_0_05},
                           {"drawCalls", frame.counters.draw_calls},
                           {"wedges", frame.counters.wedges}};
-    if (run.kind == "gpu") row["shadowPassMilliseconds"] = shadow;
+    if (run.kind == "gpu") {
+      row["shadowPassMilliseconds"] = shadow;
+      row["shadowPassMillisecondsMin"] = shadow_times.min;
+    }
     report.push_back(row);
   }
   const std::filesystem::path csv_file = options.output / "speed_vs_accuracy.csv";
@@ -199,9 +206,10 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
                  replaced(replaced(kChart, "%CSV%", csv_file.string()), "%TRUTH%",
                           std::to_string(options.truth_samples)));
   nlohmann::json targets = cost_targets(report);
-  const nlohmann::json equal = equal_error_reference(report, [&](int samples) {
+  const nlohmann::json equal = equal_error_reference(report, [&](int samples, int frames) {
     RenderOptions traced = render;
     traced.samples = samples;
+    traced.frames = frames;
     const FrameResult frame = render_frame(asset, scene, traced);
     return std::make_pair(compare_visibility(frame, truth_image, asset.lights, "truth").rms,
                           spread_of(frame.frame_milliseconds).median);
