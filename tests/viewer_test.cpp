@@ -228,10 +228,10 @@ TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {
   options.method = "wedge-batched";
   const FrameResult batched = render_frame(asset, scene, options);
   ASSERT_GT(thesis.counters.wedges, 0u);
-  // Per light: volumes and 3 hard-shadow layers, then 4 draws per wedge (or one for all,
-  // and the horizon clip).
-  EXPECT_EQ(thesis.counters.draw_calls, 4 + 4 * thesis.counters.wedges);
-  EXPECT_EQ(batched.counters.draw_calls, 6u);
+  // Per light: the volumes' float count, then 4 draws per wedge (or one for all, and the
+  // horizon clip).
+  EXPECT_EQ(thesis.counters.draw_calls, 1 + 4 * thesis.counters.wedges);
+  EXPECT_EQ(batched.counters.draw_calls, 3u);
   const ErrorMetrics thesis_error = compare_visibility(thesis, truth, asset.lights, "truth");
   const ErrorMetrics batched_error = compare_visibility(batched, truth, asset.lights, "truth");
   EXPECT_LT(thesis_error.rms, 0.05);

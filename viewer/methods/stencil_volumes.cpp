@@ -2,9 +2,6 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "meshprep/shadow_bounds.h"
-#include "viewer/culling.h"
-
 namespace wedge::viewer {
 
 namespace {
@@ -34,6 +31,13 @@ const char* const kNoColourFragment = R"(#version 450 core
 void main() {}
 )";
 
+// z-fail counting into a float buffer: back faces behind the surface add 1, front faces
+// behind it take 1 away (to be subtracted from the intensity buffer).
+const char* const kSignedCountFragment = R"(#version 450 core
+layout(location = 0) out float count;
+void main() { count = gl_FrontFacing ? -1.0 : 1.0; }
+)";
+
 const char* const kOneFragment = R"(#version 450 core
 layout(location = 0) out float value;
 void main() { value = 1.0; }
@@ -50,7 +54,8 @@ void main() {
 
 StencilVolumes::StencilVolumes()
     : volume_("shadow volume", kVolumeVertex, kNoColourFragment),
-      constant_("stencil layer", kFullScreenVertexGlsl, kOneFragment) {
+      counted_("shadow volume count", kVolumeVertex, kSignedCountFragment),
+      constant_("lit pixels", kFullScreenVertexGlsl, kOneFragment) {
   glCreateVertexArrays(1, &empty_vertex_array_);
 }
 
@@ -69,18 +74,23 @@ void StencilVolumes::begin_zfail_counting() {
   glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
 }
 
+void StencilVolumes::use_volumes(const Program& program, const GpuScene& scene,
+                                 const AssetLight& light, const glm::mat4& view_projection) {
+  program.use();
+  glUniformMatrix4fv(program.uniform("view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
+  glUniform3f(program.uniform("light"), float(light.position[0]), float(light.position[1]),
+              float(light.position[2]));
+  glUniform1f(program.uniform("range"), float(scene.extrusion_length(light)));
+}
+
 void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight& light,
                                         const std::vector<std::uint32_t>& casters,
                                         const glm::mat4& view_projection,
                                         MethodCounters& counters) {
   glDisable(GL_BLEND);
   begin_zfail_counting();
-  volume_.use();
-  glUniformMatrix4fv(volume_.uniform("view_projection"), 1, GL_FALSE,
-                     glm::value_ptr(view_projection));
-  glUniform3f(volume_.uniform("light"), float(light.position[0]), float(light.position[1]),
-              float(light.position[2]));
-  glUniform1f(volume_.uniform("range"), float(scene.extrusion_length(light)));
+  use_volumes(volume_, scene, light, view_projection);
   if (!casters.empty()) {
     counters.shadow_volume_triangles += scene.draw_shadow_meshes(casters);
     ++counters.draw_calls;
@@ -105,40 +115,24 @@ void StencilVolumes::write_where_unshadowed(MethodCounters& counters) {
   glDisable(GL_STENCIL_TEST);
 }
 
-void StencilVolumes::add_stencil_layers(MethodCounters& counters) {
-  glEnable(GL_STENCIL_TEST);
-  for (int layer = 1; layer <= kMaxLayers; ++layer) {
-    // Passes where layer <= count (as an unsigned byte, so a stray negative count, which a
-    // closed volume cannot give, would read as many layers).
-    glStencilFunc(GL_LEQUAL, layer, 0xff);
-    full_screen(constant_, counters);
-  }
-  glDisable(GL_STENCIL_TEST);
-}
-
 void StencilVolumes::sum_hard_shadows(const GpuScene& scene, const AssetLight& light,
                                       const std::vector<std::uint32_t>& casters,
                                       const glm::mat4& view_projection, FrameTargets& frame,
                                       MethodCounters& counters) {
   begin_coverage(frame);
-  count_into_stencil(scene, light, casters, view_projection, counters);
-  glEnable(GL_BLEND);
-  // The counts are zero outside the volumes: the layer passes need only their screen box.
-  Aabb volumes;
-  for (std::uint32_t mesh : casters)
-    volumes.add(meshprep::extruded_shadow_bounds(scene.asset->meshes[mesh].bounds, light.position,
-                                                 scene.extrusion_length(light)));
-  const Aabb receivers = scene.wedge_reach(light).receivers;
-  for (size_t axis = 0; axis < 3; ++axis) {
-    volumes.min[axis] = std::max(volumes.min[axis], receivers.min[axis]);
-    volumes.max[axis] = std::min(volumes.max[axis], receivers.max[axis]);
-  }
-  const ScreenRect rect = screen_rect(volumes, view_projection, frame.width(), frame.height());
-  if (rect.width <= 0 || rect.height <= 0) return;
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(rect.x, rect.y, rect.width, rect.height);
-  add_stencil_layers(counters);
-  glDisable(GL_SCISSOR_TEST);
+  if (casters.empty()) return;
+  // z-fail in the float buffer: the faces at or behind the surface are the ones a
+  // GREATER depth test fails, so LEQUAL passes exactly the stencil's dpfail set.
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_DEPTH_CLAMP);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_STENCIL_TEST);
+  use_volumes(counted_, scene, light, view_projection);
+  counters.shadow_volume_triangles += scene.draw_shadow_meshes(casters);
+  ++counters.draw_calls;
+  glDisable(GL_DEPTH_CLAMP);
 }
 
 void StencilVolumes::begin_coverage(FrameTargets& frame) {

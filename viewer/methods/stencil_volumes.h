@@ -33,15 +33,14 @@ class StencilVolumes {
                           const glm::mat4& view_projection, MethodCounters& counters);
   /// Writes 1 into colour where the stencil count is 0 (a lit pixel).
   void write_where_unshadowed(MethodCounters& counters);
-  /// With additive blending on: adds min(count, kMaxLayers) into colour, one full-screen
-  /// pass per layer (the hard-shadow term of the additive per-loop rule).
-  void add_stencil_layers(MethodCounters& counters);
   /// The start of a wedge method's light: the intensity buffer set to 1 and blending set
   /// to subtract, so every coverage term drawn after is taken off it (it ends as 1 - C);
   /// the stencil cleared.
   static void begin_coverage(FrameTargets& frame);
-  /// begin_coverage(), then the volumes counted and [O inside P] summed over loops taken
-  /// off the intensity buffer; blending stays on for the wedges that follow.
+  /// begin_coverage(), then [O inside P] summed over loops taken off the intensity
+  /// buffer: the z-fail count of `casters`' volumes, in float with additive blending (no
+  /// stencil, so no 8-bit wrap and no per-layer passes: modern GL lifts thesis 4.3.2's
+  /// limits). One draw call; blending stays on for the wedges that follow.
   void sum_hard_shadows(const GpuScene& scene, const AssetLight& light,
                         const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                         FrameTargets& frame, MethodCounters& counters);
@@ -52,8 +51,6 @@ class StencilVolumes {
   /// GL state for counting a closed volume's faces behind the depth buffer (z-fail:
   /// back faces +1, front faces -1), colour and depth writes off, depth clamped.
   static void begin_zfail_counting();
-  /// More overlapping hard shadows than this add nothing once coverage is clamped.
-  static constexpr int kMaxLayers = 3;
   /// A vertex array with no attributes, for full-screen and SSBO-driven draws.
   GLuint empty_vertex_array() const { return empty_vertex_array_; }
   /// One full-screen triangle drawn with `program` (whose vertex stage is
@@ -61,7 +58,11 @@ class StencilVolumes {
   void full_screen(const Program& program, MethodCounters& counters) const;
 
  private:
-  Program volume_, constant_;
+  // Sets `program` (the volume vertex stage) in use with `light`'s uniforms.
+  static void use_volumes(const Program& program, const GpuScene& scene, const AssetLight& light,
+                          const glm::mat4& view_projection);
+
+  Program volume_, counted_, constant_;
   GLuint empty_vertex_array_ = 0;
 };
 

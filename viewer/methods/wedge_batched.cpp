@@ -3,9 +3,10 @@
 // additive blending (modern GL lifts the 8-bit limits of thesis 4.3.2), the common-plane
 // projection and the analytic disk term E of LUT-CONVENTIONS section 1 in the shader:
 //   C = [O inside P] - sum_e sigma_e E_e,   visible fraction = 1 - clamp(C, 0, 1).
-// [O inside P] is the z-fail stencil count of the `hard` volumes (per loop, added), and
+// [O inside P] is the z-fail count of the `hard` volumes (per loop, added; counted in the
+// float buffer itself), and
 // sigma_e is decided per pixel from the plane through the pixel's point and the edge:
-// the same plane whose crossing flips the stencil count, so the hard-shadow and the
+// the same plane whose crossing flips the volume count, so the hard-shadow and the
 // penumbra classifications agree (thesis 4.3.3) without splitting the wedges.
 #include <memory>
 

@@ -14,7 +14,7 @@
 //
 // The loop's hard shadow must be its own: the stencil counts a caster's whole volume,
 // so a caster with several loops, and any non-convex loop, falls back to the per-wedge
-// split halves of `wedge-thesis` over the stencil count, with the same E as the per-loop
+// split halves of `wedge-thesis` over the volumes' count, with the same E as the per-loop
 // wedges. Clears and full-screen passes
 // are scissored to the loop's screen box, the optimisation the thesis suggests.
 #include <memory>
@@ -114,15 +114,15 @@ class WedgeLoopMethod : public ShadowMethod {
     std::vector<bool> per_loop_mesh(scene.asset->meshes.size(), false);
     for (const WedgeLoop& loop : wedges.loops)
       if (takes_per_loop(loop)) per_loop_mesh[loop.mesh] = true;
-    std::vector<std::uint32_t> stencil_casters;
+    std::vector<std::uint32_t> counted_casters;
     for (std::uint32_t mesh : casters)
-      if (!per_loop_mesh[mesh]) stencil_casters.push_back(mesh);
+      if (!per_loop_mesh[mesh]) counted_casters.push_back(mesh);
 
-    // The fallback: the stencil count of the other casters, then their split wedges.
-    if (stencil_casters.empty()) {
+    // The fallback: the volume count of the other casters, then their split wedges.
+    if (counted_casters.empty()) {
       StencilVolumes::begin_coverage(frame);
     } else {
-      volumes_.sum_hard_shadows(scene, light, stencil_casters, view_projection, frame, counters);
+      volumes_.sum_hard_shadows(scene, light, counted_casters, view_projection, frame, counters);
       glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
     }
     wedges_.upload(wedges.wedges);
