@@ -40,7 +40,8 @@ class StencilVolumes {
   /// begin_coverage(), then [O inside P] summed over loops taken off the intensity
   /// buffer: the z-fail count of `casters`' volumes, in float with additive blending (no
   /// stencil, so no 8-bit wrap and no per-layer passes: modern GL lifts thesis 4.3.2's
-  /// limits). One draw call; blending stays on for the wedges that follow.
+  /// limits; the stencil is left clear). One draw call, none for no casters; blending
+  /// stays on for the wedges that follow.
   void sum_hard_shadows(const GpuScene& scene, const AssetLight& light,
                         const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                         FrameTargets& frame, MethodCounters& counters);

@@ -118,13 +118,9 @@ class WedgeLoopMethod : public ShadowMethod {
     for (std::uint32_t mesh : casters)
       if (!per_loop_mesh[mesh]) counted_casters.push_back(mesh);
 
-    // The fallback: the volume count of the other casters, then their split wedges.
-    if (counted_casters.empty()) {
-      StencilVolumes::begin_coverage(frame);
-    } else {
-      volumes_.sum_hard_shadows(scene, light, counted_casters, view_projection, frame, counters);
-      glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
-    }
+    // The fallback: the volume count of the other casters, then their split wedges (the
+    // stencil is still clear for them).
+    volumes_.sum_hard_shadows(scene, light, counted_casters, view_projection, frame, counters);
     wedges_.upload(wedges.wedges);
     for (const WedgeLoop& loop : wedges.loops) {
       if (takes_per_loop(loop)) continue;

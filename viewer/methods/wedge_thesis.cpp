@@ -19,9 +19,8 @@ class WedgeThesis : public ShadowMethod {
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                     FrameTargets& frame, MethodCounters& counters) override {
     const AssetLight& light = scene.asset->lights[light_index];
+    // The hard-shadow count goes into colour; the stencil stays clear for the half-wedges.
     volumes_.sum_hard_shadows(scene, light, casters, view_projection, frame, counters);
-    // The hard-shadow count is in colour now; the stencil is free for the half-wedges.
-    glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
     const LightWedges wedges =
         wedges_for_light(*scene.asset, light_index, casters, scene.wedge_reach(light));
     counters.wedges += wedges.wedges.size();
