@@ -23,9 +23,12 @@ set ylabel 'RMS error of the visible fraction against the truth'
 set title 'Speed against accuracy (truth: the Embree reference at %TRUTH% samples)'
 set offsets graph 0.05, graph 0.3, graph 0.2, graph 0.2
 f = '%CSV%'
-plot f u (strcol(2) eq 'gpu' ? $3 : 1/0):4 w p pt 7 ps 2 lc rgb '#1f77b4' t 'GPU methods', \
+plot f u (strcol(10) eq 'hard' ? $3 : 1/0):4 w p pt 4 ps 2 lc rgb '#7f7f7f' t 'hard', \
+  f u (strcol(10) eq 'wedge-thesis' ? $3 : 1/0):4 w p pt 7 ps 2 lc rgb '#ff7f0e' t 'wedge-thesis', \
+  f u (strcol(10) eq 'wedge-loop' ? $3 : 1/0):4 w p pt 5 ps 1.6 lc rgb '#2ca02c' t 'wedge-loop, every coverage', \
+  f u (strcol(10) eq 'wedge-batched' ? $3 : 1/0):4 w p pt 9 ps 1.8 lc rgb '#1f77b4' t 'wedge-batched, every coverage', \
   f u (strcol(2) eq 'reference' ? $3 : 1/0):4 w lp pt 6 ps 1.5 lc rgb '#d62728' t 'reference, 1 to 1024 samples', \
-  f u 3:4:1 w labels left rotate by 30 offset 0.8,0.6 font ',8' noenhanced notitle
+  f u (strcol(2) eq 'reference' ? $3 : 1/0):4:1 w labels left rotate by 30 offset 0.8,0.6 font ',8' noenhanced notitle
 )";
 
 std::string replaced(std::string text, const std::string& key, const std::string& value) {
@@ -174,7 +177,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   std::vector<std::unique_ptr<CoverageTable>> tables;
   for (const auto& file : options.tables) tables.push_back(std::make_unique<CoverageTable>(file));
   std::ostringstream csv;
-  csv << "method,kind,frame_ms,rms,max,share_over_0.05,draw_calls,wedges,shadow_ms\n";
+  csv << "method,kind,frame_ms,rms,max,share_over_0.05,draw_calls,wedges,shadow_ms,family\n";
   nlohmann::json report = nlohmann::json::array();
   for (const Run& run : bench_runs(render, options, tables)) {
     const FrameResult frame = render_frame(asset, scene, run.render);
@@ -184,7 +187,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
     const double milliseconds = frame_times.median, shadow = shadow_times.median;
     csv << run.label << ',' << run.kind << ',' << milliseconds << ',' << metrics.rms << ','
         << metrics.max << ',' << metrics.share_over_0_05 << ',' << frame.counters.draw_calls << ','
-        << frame.counters.wedges << ',' << shadow << '\n';
+        << frame.counters.wedges << ',' << shadow << ',' << run.render.method << '\n';
     nlohmann::json row = {{"method", run.label},
                           {"kind", run.kind},
                           {"frameMilliseconds", milliseconds},
