@@ -239,10 +239,10 @@ TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {
   for (float v : thesis.visibility[0]) ASSERT_TRUE(v >= 0.0f && v <= 1.0f);
 }
 
-// The per-loop algorithm of thesis 4.4 on a convex caster: four draws for its one loop
-// (volume, umbra flag, wedges, coverage transfer) and the horizon clip, whatever its wedge
+// The per-loop algorithm of thesis 4.4 on a convex caster: three draws for its one loop
+// (volume count, wedges, coverage transfer) and the horizon clip, whatever its wedge
 // count, and as accurate as wedge-batched against the 1024-sample reference.
-TEST_F(HeadlessGl, WedgeLoopDrawsFourTimesPerConvexLoopAndMatchesTheReference) {
+TEST_F(HeadlessGl, WedgeLoopDrawsThreeTimesPerConvexLoopAndMatchesTheReference) {
   const ShadowAsset asset = soft_box_scene();
   ASSERT_EQ(asset.loops[0].flags.size(), 1u);
   ASSERT_TRUE(asset.loops[0].flags[0] & 1);  // one convex loop
@@ -255,7 +255,7 @@ TEST_F(HeadlessGl, WedgeLoopDrawsFourTimesPerConvexLoopAndMatchesTheReference) {
   const FrameResult loop = render_frame(asset, scene, options);
   options.method = "wedge-batched";
   const FrameResult batched = render_frame(asset, scene, options);
-  EXPECT_EQ(loop.counters.draw_calls, 5u);
+  EXPECT_EQ(loop.counters.draw_calls, 4u);
   EXPECT_EQ(loop.counters.wedges, batched.counters.wedges);
   const ErrorMetrics loop_error = compare_visibility(loop, truth, asset.lights, "truth");
   const ErrorMetrics batched_error = compare_visibility(batched, truth, asset.lights, "truth");

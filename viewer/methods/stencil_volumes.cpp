@@ -120,6 +120,12 @@ void StencilVolumes::sum_hard_shadows(const GpuScene& scene, const AssetLight& l
                                       const glm::mat4& view_projection, FrameTargets& frame,
                                       MethodCounters& counters) {
   begin_coverage(frame);
+  add_volume_counts(scene, light, casters, view_projection, counters);
+}
+
+void StencilVolumes::add_volume_counts(const GpuScene& scene, const AssetLight& light,
+                                       const std::vector<std::uint32_t>& casters,
+                                       const glm::mat4& view_projection, MethodCounters& counters) {
   if (casters.empty()) return;
   // z-fail in the float buffer: the faces at or behind the surface are the ones a
   // GREATER depth test fails, so LEQUAL passes exactly the stencil's dpfail set.

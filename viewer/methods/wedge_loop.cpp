@@ -1,22 +1,22 @@
 // `wedge-loop`: the per-loop algorithm of thesis 4.4. Each convex silhouette loop is
-// drawn on its own: its caster's hard shadow flagged in a LoopBuffer, all its wedges (not
+// drawn on its own: its caster's hard shadow counted into a LoopBuffer, all its wedges (not
 // split) in one draw that adds the signed E and flags "the light's centre is outside this
 // edge", then the coverageTransfer pass (thesis 6.4) turns the LoopBuffer into the loop's
 // coverage and adds it to the light-intensity buffer:
 //   penumbra (some wedge wrote):  C = [no edge saw the centre outside] - sum sigma_e E_e
-//   elsewhere:                    C = the stencil's umbra flag
-// (and where the loop is not convex as seen from the pixel, the flag plus the sum).
+//   elsewhere:                    C = the caster's volume count (its umbra)
+// (and where the loop is not convex as seen from the pixel, the count plus the sum).
 // For a convex loop the first line is exact: O is inside P iff it is inside every edge
 // with E > 0 (an edge with O outside it and E > 0 always exists when O is outside and
 // some E > 0, or the sum could not vanish), and every such edge's wedge is drawn since the
 // hull holds every point where E > 0. So the hard-shadow and penumbra classifications
 // come from the same shader (4.4), with no split wedges.
 //
-// The loop's hard shadow must be its own: the stencil counts a caster's whole volume,
-// so a caster with several loops, and any non-convex loop, falls back to the per-wedge
-// split halves of `wedge-thesis` over the volumes' count, with the same E as the per-loop
-// wedges. Clears and full-screen passes
-// are scissored to the loop's screen box, the optimisation the thesis suggests.
+// The loop's hard shadow must be its own, but the volume is a caster's whole volume, so
+// a caster with several loops, and any non-convex loop, falls back to the per-wedge split
+// halves of `wedge-thesis` over the volumes' count, with the same E as the per-loop
+// wedges. Each loop's clear and passes are scissored to its screen box, the optimisation
+// the thesis suggests.
 #include <memory>
 
 #include "meshprep/shadow_bounds.h"
@@ -31,8 +31,8 @@ namespace wedge::viewer {
 
 namespace {
 
-// LoopBuffer channels: r umbra flag (stencil), g edges that saw the centre outside,
-// b summed -sigma E, a wedge fragments that wrote.
+// LoopBuffer channels: r the caster's volume count (its umbra), g edges that saw the
+// centre outside, b summed -sigma E, a wedge fragments that wrote.
 const char* const kLoopMain = R"(
 layout(location = 0) out vec4 loop_buffer;
 void main() {
@@ -42,17 +42,12 @@ void main() {
 }
 )";
 
-const char* const kUmbraFlag = R"(#version 450 core
-layout(location = 0) out vec4 loop_buffer;
-void main() { loop_buffer = vec4(1.0, 0.0, 0.0, 0.0); }
-)";
-
 // Thesis 6.4's coverageTransfer, written for a float LoopBuffer. The per-loop rule needs
-// the loop's projection from p to be a convex polygon (thesis 4.4 assumes it); the flag
-// says so only for the view from the light's centre. Where it fails at p (a large, close
-// light; surfaces beside or on the caster), an edge that would mark "outside" may draw
-// nothing, so the transfer checks it per pixel and falls back there to the stencil's
-// umbra flag with the same signed sum (the wedge-batched rule).
+// the loop's projection from p to be a convex polygon (thesis 4.4 assumes it); the
+// asset's convex flag says so only for the view from the light's centre. Where it fails at p (a
+// large, close light; surfaces beside or on the caster), an edge that would mark "outside" may draw
+// nothing, so the transfer checks it per pixel and falls back there to the volume count
+// with the same signed sum (the wedge-batched rule).
 const char* const kCoverageTransferMain = R"(
 layout(binding = 0) uniform sampler2D positions;
 layout(binding = 3) uniform sampler2D loop_buffer;
@@ -98,7 +93,6 @@ class WedgeLoopMethod : public ShadowMethod {
       : horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
         halves_(coverage),
         wedges_("wedge-loop wedges", kLoopMain, coverage),
-        umbra_flag_("wedge-loop umbra flag", kFullScreenVertexGlsl, kUmbraFlag),
         transfer_("wedge-loop coverage transfer", kFullScreenVertexGlsl,
                   coverage_transfer_source()) {}
 
@@ -141,7 +135,7 @@ class WedgeLoopMethod : public ShadowMethod {
     return loop.convex && loop.loops_of_mesh == 1;
   }
 
-  // Thesis 4.4 steps 2a to 2e for one loop; four draw calls.
+  // Thesis 4.4 steps 2a to 2e for one loop; three draw calls.
   void render_loop(const GpuScene& scene, const AssetLight& light, const LightWedges& wedges,
                    const WedgeLoop& loop, const glm::mat4& view_projection, FrameTargets& frame,
                    MethodCounters& counters) {
@@ -153,17 +147,15 @@ class WedgeLoopMethod : public ShadowMethod {
     frame.target_loop_buffer();
     const float zero[] = {0, 0, 0, 0};
     glClearNamedFramebufferfv(frame.framebuffer(), GL_COLOR, 0, zero);
-    glClearNamedFramebufferiv(frame.framebuffer(), GL_STENCIL, 0, std::array<GLint, 1>{0}.data());
-    // (b) The caster's hard shadow, flagged where its volume count is not 0.
-    volumes_.count_into_stencil(scene, light, {loop.mesh}, view_projection, counters);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_NOTEQUAL, 0, 0xff);
-    volumes_.full_screen(umbra_flag_, counters);
-    glDisable(GL_STENCIL_TEST);
-    // (c) The loop's wedges, whole, in one draw, summed into the LoopBuffer.
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
     glBlendFunc(GL_ONE, GL_ONE);
+    // (b) The caster's hard shadow: its volume count (0 or 1 for a caster of one loop)
+    // into the first channel.
+    glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_FALSE);
+    volumes_.add_volume_counts(scene, light, {loop.mesh}, view_projection, counters);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    // (c) The loop's wedges, whole, in one draw, summed into the LoopBuffer.
     wedges_.begin(light, view_projection, frame);
     wedges_.draw(loop.first, loop.count, counters);
     wedges_.end();
@@ -203,7 +195,7 @@ class WedgeLoopMethod : public ShadowMethod {
   std::unique_ptr<HorizonClip> horizon_;
   SplitWedgePasses halves_;
   WedgeShader wedges_;
-  Program umbra_flag_, transfer_;
+  Program transfer_;
 };
 
 }  // namespace
