@@ -28,17 +28,18 @@ class SplitWedgePasses {
   SplitWedgePasses(const SplitWedgePasses&) = delete;
   SplitWedgePasses& operator=(const SplitWedgePasses&) = delete;
 
-  /// Adds the signed E of `wedge` into the current colour target (additive blending must
-  /// be on), where the stencil is 0 on entry; leaves the stencil 0. `positions` is the
-  /// frame's position texture. With the common plane, the light's wedges must be in the
-  /// storage buffer at binding 0 and `wedge_index` is the wedge's place there.
-  void draw(const Wedge& wedge, size_t wedge_index, const AssetLight& light,
-            const glm::mat4& view_projection, GLuint positions, MethodCounters& counters);
+  /// Adds the signed E of `wedges[i]`, for every i in `which`, into the current colour
+  /// target (under StencilVolumes::begin_coverage blending), where the stencil is 0 on
+  /// entry; leaves the
+  /// stencil 0. All the halves go up in one buffer, then four draws per wedge.
+  /// `positions` is the frame's position texture. With the common plane, `wedges` must
+  /// also be in the storage buffer at binding 0, in the same order.
+  void draw(const std::vector<Wedge>& wedges, const std::vector<size_t>& which,
+            const AssetLight& light, const glm::mat4& view_projection, GLuint positions,
+            MethodCounters& counters);
 
  private:
-  void draw_half(const std::vector<std::array<float, 3>>& triangles, float sign, const Wedge& wedge,
-                 size_t wedge_index, const AssetLight& light, const glm::mat4& view_projection,
-                 MethodCounters& counters);
+  void draw_half(GLint first, GLsizei count, float sign, MethodCounters& counters);
 
   std::optional<CoverageMode> common_plane_;
   Program marker_, shader_;

@@ -116,12 +116,12 @@ class WedgeLoopMethod : public ShadowMethod {
     // stencil is still clear for them).
     volumes_.sum_hard_shadows(scene, light, counted_casters, view_projection, frame, counters);
     wedges_.upload(wedges.wedges);
-    for (const WedgeLoop& loop : wedges.loops) {
-      if (takes_per_loop(loop)) continue;
-      for (size_t w = loop.first; w < loop.first + loop.count; ++w)
-        halves_.draw(wedges.wedges[w], w, light, view_projection, frame.position_texture(),
-                     counters);
-    }
+    std::vector<size_t> per_wedge;
+    for (const WedgeLoop& loop : wedges.loops)
+      if (!takes_per_loop(loop))
+        for (size_t w = loop.first; w < loop.first + loop.count; ++w) per_wedge.push_back(w);
+    halves_.draw(wedges.wedges, per_wedge, light, view_projection, frame.position_texture(),
+                 counters);
 
     for (const WedgeLoop& loop : wedges.loops)
       if (takes_per_loop(loop))

@@ -24,8 +24,9 @@ class WedgeThesis : public ShadowMethod {
     const LightWedges wedges =
         wedges_for_light(*scene.asset, light_index, casters, scene.wedge_reach(light));
     counters.wedges += wedges.wedges.size();
-    for (size_t w = 0; w < wedges.wedges.size(); ++w)
-      halves_.draw(wedges.wedges[w], w, light, view_projection, frame.position_texture(), counters);
+    std::vector<size_t> every(wedges.wedges.size());
+    for (size_t w = 0; w < every.size(); ++w) every[w] = w;
+    halves_.draw(wedges.wedges, every, light, view_projection, frame.position_texture(), counters);
     StencilVolumes::end_coverage();
   }
 
