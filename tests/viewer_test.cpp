@@ -75,6 +75,13 @@ RenderOptions soft_box_view() {
   return options;
 }
 
+// The 1024-sample Embree reference of `asset` through `options`' camera and size.
+FloatImage reference_truth(const ShadowAsset& asset, const GpuScene& scene, RenderOptions options) {
+  options.method = "reference";
+  options.samples = 1024;
+  return visibility_image(render_frame(asset, scene, options));
+}
+
 class HeadlessGl : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { context_ = new HeadlessContext(); }
@@ -220,9 +227,7 @@ TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {
   const ShadowAsset asset = soft_box_scene();
   const GpuScene scene = upload_scene(asset);
   RenderOptions options = soft_box_view();
-  options.method = "reference";
-  options.samples = 1024;
-  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  const FloatImage truth = reference_truth(asset, scene, options);
   options.method = "wedge-thesis";
   const FrameResult thesis = render_frame(asset, scene, options);
   options.method = "wedge-batched";
@@ -248,9 +253,7 @@ TEST_F(HeadlessGl, WedgeLoopDrawsThreeTimesPerConvexLoopAndMatchesTheReference) 
   ASSERT_TRUE(asset.loops[0].flags[0] & 1);  // one convex loop
   const GpuScene scene = upload_scene(asset);
   RenderOptions options = soft_box_view();
-  options.method = "reference";
-  options.samples = 1024;
-  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  const FloatImage truth = reference_truth(asset, scene, options);
   options.method = "wedge-loop";
   const FrameResult loop = render_frame(asset, scene, options);
   options.method = "wedge-batched";
@@ -362,9 +365,7 @@ TEST_F(HeadlessGl, SolidAngleCoverageBeatsTheFlatDiskUnderALargeLight) {
   options.height = 72;
   options.camera.eye = {4.5, 3, 1.5};  // close over the penumbra beside the slab
   options.camera.target = {2.2, 0, 0.5};
-  options.method = "reference";
-  options.samples = 1024;
-  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  const FloatImage truth = reference_truth(asset, scene, options);
   options.method = "wedge-batched";
   const ErrorMetrics disk =
       compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
