@@ -37,15 +37,15 @@ class FrameTargets {
   std::vector<float> read_normals() const { return read(normal_, 4); }
   /// The light-intensity buffer, saturated to [0, 1] (wedge methods leave 1 - C in it).
   std::vector<float> read_intensity() const;
+  /// The frame's size in pixels.
   int width() const { return width_; }
-  /// The position texture (RGBA32F) and the light-intensity texture (R32F), for shaders.
+  int height() const { return height_; }
+  /// The position texture (RGBA32F, NaN for the background), for shaders.
   GLuint position_texture() const { return position_; }
   /// The framebuffer object itself.
   GLuint framebuffer() const { return framebuffer_; }
-  GLuint intensity_texture() const { return intensity_; }
   /// The normal texture (RGBA32F, the surface's flat normal), for shaders.
   GLuint normal_texture() const { return normal_; }
-  int height() const { return height_; }
 
  private:
   std::vector<float> read(GLuint texture, int components) const;

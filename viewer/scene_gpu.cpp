@@ -85,6 +85,11 @@ WedgeReach GpuScene::wedge_reach(const AssetLight& light) const {
   return reach;
 }
 
+LightWedges GpuScene::wedges_of(std::uint32_t light_index,
+                                const std::vector<std::uint32_t>& casters) const {
+  return wedges_for_light(*asset, light_index, casters, wedge_reach(asset->lights[light_index]));
+}
+
 size_t GpuScene::draw_shadow_meshes(const std::vector<std::uint32_t>& meshes) const {
   std::vector<GLsizei> counts;
   std::vector<const void*> offsets;

@@ -60,6 +60,9 @@ struct GpuScene {
   /// What the wedges of `light` must reach: the extrusion length and the scene's bounds,
   /// grown by a millimetre-scale margin so surfaces on the box stay inside.
   WedgeReach wedge_reach(const AssetLight& light) const;
+  /// The wedges of light `light_index` for the meshes in `casters`, with their loops, built
+  /// to this scene's wedge_reach().
+  LightWedges wedges_of(std::uint32_t light_index, const std::vector<std::uint32_t>& casters) const;
 };
 
 /// Uploads `asset`. Needs a current GL context.

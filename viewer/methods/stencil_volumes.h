@@ -58,8 +58,6 @@ class StencilVolumes {
   /// GL state for counting a closed volume's faces behind the depth buffer (z-fail:
   /// back faces +1, front faces -1), colour and depth writes off, depth clamped.
   static void begin_zfail_counting();
-  /// A vertex array with no attributes, for full-screen and SSBO-driven draws.
-  GLuint empty_vertex_array() const { return empty_vertex_array_; }
   /// One full-screen triangle drawn with `program` (whose vertex stage is
   /// kFullScreenVertexGlsl), depth test off, stencil kept; blending as the caller set it.
   void full_screen(const Program& program, MethodCounters& counters) const;

@@ -43,8 +43,7 @@ class WedgeBatched : public ShadowMethod {
     const AssetLight& light = scene.asset->lights[light_index];
     // [O inside P], summed over loops, then every wedge of the light in one draw.
     volumes_.sum_hard_shadows(scene, light, casters, view_projection, frame, counters);
-    const LightWedges wedges =
-        wedges_for_light(*scene.asset, light_index, casters, scene.wedge_reach(light));
+    const LightWedges wedges = scene.wedges_of(light_index, casters);
     counters.wedges += wedges.wedges.size();
     if (!wedges.wedges.empty()) {
       wedges_.upload(wedges.wedges);

@@ -102,8 +102,7 @@ class WedgeLoopMethod : public ShadowMethod {
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                     FrameTargets& frame, MethodCounters& counters) override {
     const AssetLight& light = scene.asset->lights[light_index];
-    const LightWedges wedges =
-        wedges_for_light(*scene.asset, light_index, casters, scene.wedge_reach(light));
+    const LightWedges wedges = scene.wedges_of(light_index, casters);
     counters.wedges += wedges.wedges.size();
     std::vector<bool> per_loop_mesh(scene.asset->meshes.size(), false);
     for (const WedgeLoop& loop : wedges.loops)

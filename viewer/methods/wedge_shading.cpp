@@ -135,7 +135,11 @@ WedgeShader::WedgeShader(const std::string& name, const char* main_body,
                          const CoverageMode& coverage)
     : coverage_(coverage),
       program_(name, std::string("#version 450 core\n") + kWedgeBufferGlsl + kWedgeVertex,
-               wedge_term_fragment_source("flat in int wedge_index;\n", main_body)) {}
+               wedge_term_fragment_source("flat in int wedge_index;\n", main_body)) {
+  glCreateVertexArrays(1, &vertex_array_);
+}
+
+WedgeShader::~WedgeShader() { glDeleteVertexArrays(1, &vertex_array_); }
 
 void WedgeShader::upload(const std::vector<Wedge>& wedges) {
   wedges_ = Buffer(wedges);
@@ -153,6 +157,7 @@ void WedgeShader::begin(const AssetLight& light, const glm::mat4& view_projectio
   glEnable(GL_DEPTH_CLAMP);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_FRONT);
+  glBindVertexArray(vertex_array_);
   program_.use();
   glUniformMatrix4fv(program_.uniform("view_projection"), 1, GL_FALSE,
                      glm::value_ptr(view_projection));

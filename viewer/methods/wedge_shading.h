@@ -38,15 +38,18 @@ class WedgeShader {
   /// nothing (no surface, outside the hull, E = 0) and otherwise returns E with sigma = +1
   /// when the light's centre is on the loop's inner side of the edge, -1 when outer.
   WedgeShader(const std::string& name, const char* main_body, const CoverageMode& coverage);
+  ~WedgeShader();
+  WedgeShader(const WedgeShader&) = delete;
+  WedgeShader& operator=(const WedgeShader&) = delete;
 
   /// Uploads a light's wedges for the draws that follow, bound at binding 0.
   void upload(const std::vector<Wedge>& wedges);
   /// Sets the state for drawing the hulls' far sides over the frame's surface: back faces
   /// only (each view ray meets one, also from inside a hull), depth test LEQUAL (reversed
-  /// depth: at or behind) without
-  /// writes (far side behind the surface: the point may be inside; in front: outside,
-  /// dropped by the early depth test, thesis 4.1.3), depth clamp, the uniforms of
-  /// `light`. Blending is left as the caller set it.
+  /// depth: at or behind) without writes (far side behind the surface: the point may be
+  /// inside; in front: outside, dropped by the early depth test, thesis 4.1.3), depth
+  /// clamp, the uniforms of `light`, and a vertex array without attributes (the hulls come
+  /// from the storage buffer). Blending is left as the caller set it.
   void begin(const AssetLight& light, const glm::mat4& view_projection,
              const FrameTargets& frame) const;
   /// Draws wedges [first, first + count) of the uploaded ones in one instanced call.
@@ -58,6 +61,7 @@ class WedgeShader {
   CoverageMode coverage_;
   Program program_;
   Buffer wedges_;
+  GLuint vertex_array_ = 0;
 };
 
 }  // namespace wedge::viewer

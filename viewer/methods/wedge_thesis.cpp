@@ -21,8 +21,7 @@ class WedgeThesis : public ShadowMethod {
     const AssetLight& light = scene.asset->lights[light_index];
     // The hard-shadow count goes into colour; the stencil stays clear for the half-wedges.
     volumes_.sum_hard_shadows(scene, light, casters, view_projection, frame, counters);
-    const LightWedges wedges =
-        wedges_for_light(*scene.asset, light_index, casters, scene.wedge_reach(light));
+    const LightWedges wedges = scene.wedges_of(light_index, casters);
     counters.wedges += wedges.wedges.size();
     std::vector<size_t> every(wedges.wedges.size());
     for (size_t w = 0; w < every.size(); ++w) every[w] = w;
