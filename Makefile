@@ -10,6 +10,7 @@ MESHPREP  := $(BUILD_DIR)/meshprep/meshprep
 WEDGEVIEW := $(BUILD_DIR)/viewer/wedgeview
 NPM_TOOLS := $(BUILD_DIR)/npm/node_modules/gltf-validator/package.json
 TESTDATA  := $(BUILD_DIR)/testdata/.ready
+BLENDER_EXPORT := $(BUILD_DIR)/testdata-blender/blender_scene.glb
 
 .PHONY: deps tools testdata configure build demo test bench fuzz format clean
 
@@ -33,9 +34,12 @@ $(NPM_TOOLS): tests/tools/package.json
 	touch $@
 
 # Real models from Debian's libcgal-demo, and files derived from them by gltfpack and Draco.
-testdata: $(TESTDATA)
+# A scene exported by Blender's own glTF exporter (Blender is installed from Debian here).
+testdata: $(TESTDATA) $(BLENDER_EXPORT)
 $(TESTDATA): tests/tools/make_testdata.sh tests/tools/off_to_obj.py
 	tests/tools/make_testdata.sh $(BUILD_DIR)/testdata
+$(BLENDER_EXPORT): tests/tools/make_blender_export.sh tests/tools/blender_scene.py
+	tests/tools/make_blender_export.sh $(BUILD_DIR)/testdata-blender
 
 configure: deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DWEDGE_WERROR=ON \

@@ -5,6 +5,7 @@ add_library(wedge_formats STATIC
   exr_table.cpp
   file_io.cpp
   gltf_accessors.cpp
+  gltf_extras.cpp
   gltf_import.cpp
   gltf_load.cpp
   gltf_values.cpp

@@ -12,6 +12,7 @@
 #include "formats/errors.h"
 #include "formats/file_io.h"
 #include "formats/gltf_accessors.h"
+#include "formats/gltf_extras.h"
 #include "formats/gltf_load.h"
 
 namespace wedge {
@@ -25,6 +26,12 @@ const std::set<std::string> kSupportedRequired = {"KHR_draco_mesh_compression",
                                                   "KHR_lights_punctual", "KHR_mesh_quantization"};
 constexpr size_t kMaxNodeDepth = 256;
 constexpr std::uintmax_t kMaxExternalBytes = std::uintmax_t{4} << 30;
+
+std::string format_metres(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g m", metres);
+  return text;
+}
 
 // tinygltf file callbacks that only read regular files inside the input's own folder,
 // so a hostile URI cannot pull in /etc/passwd or a device.
@@ -99,11 +106,6 @@ Imath::M44d local_transform(const tinygltf::Node& node, const std::string& where
         Imath::V3d(node.translation[0], node.translation[1], node.translation[2]));
   }
   return scale * rotation * translation;  // T * R * S applied to column vectors
-}
-
-bool casts_shadows(const tinygltf::Value& extras) {
-  return !(extras.IsObject() && extras.Has("castShadows") && extras.Get("castShadows").IsBool() &&
-           !extras.Get("castShadows").Get<bool>());
 }
 
 struct Geometry {
@@ -244,9 +246,15 @@ class SceneFlattener {
     const tinygltf::Mesh& mesh = model_.meshes[static_cast<size_t>(node.mesh)];
     // A negative determinant mirrors the node, which flips its winding (glTF 2.0 3.7.4).
     const bool mirrored = world.determinant() < 0;
-    // Casting primitives form the node's caster; the others (extras.castShadows false on
-    // the primitive or the node) form a receiver, drawn but casting no shadow.
-    const bool node_casts = casts_shadows(node.extras);
+    // Casting primitives form the node's caster; the others form a receiver, drawn but
+    // casting no shadow. castShadows false on the node, its mesh or the primitive makes a
+    // primitive a receiver: false at any level wins, because an explicit "does not cast"
+    // is the only thing a user ever has to say (true is the default).
+    const std::string mesh_what =
+        "mesh " + std::to_string(node.mesh) + (mesh.name.empty() ? "" : " '" + mesh.name + "'");
+    const bool node_casts =
+        cast_shadows_extra(node.extras, where, scene_.warnings).value_or(true) &&
+        cast_shadows_extra(mesh.extras, file_ + ": " + mesh_what, scene_.warnings).value_or(true);
     Geometry parts[2];  // [0] receiver, [1] caster
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
       const tinygltf::Primitive& primitive = mesh.primitives[p];
@@ -256,7 +264,9 @@ class SceneFlattener {
                                   "), skipped");
         continue;
       }
-      Geometry& part = parts[node_casts && casts_shadows(primitive.extras) ? 1 : 0];
+      const bool casts =
+          node_casts && cast_shadows_extra(primitive.extras, at, scene_.warnings).value_or(true);
+      Geometry& part = parts[casts ? 1 : 0];
       const PrimitiveGeometry geometry = read_primitive(model_, primitive, at);
       const auto base = static_cast<std::uint32_t>(part.positions.size());
       for (const auto& p3 : geometry.positions) {
@@ -302,12 +312,23 @@ class SceneFlattener {
     Imath::V3d origin(0, 0, 0);
     world.multVecMatrix(origin, origin);
     imported.position = {origin.x, origin.y, origin.z};
-    imported.radius = options_.default_light_radius;
-    if (light.extras.IsObject() && light.extras.Has("radius")) {
-      const tinygltf::Value& radius = light.extras.Get("radius");
-      if (!radius.IsNumber() || !(radius.GetNumberAsDouble() > 0))
-        throw InputError(where + ": light extras.radius must be a positive number");
-      imported.radius = radius.GetNumberAsDouble();
+    // The node's extras.radius wins over the light's: the node is the one instance, the
+    // light data may be shared by several nodes (Blender writes an object's custom
+    // properties to the node and the light data's to the light).
+    const std::string light_what = where + ", light " + std::to_string(index);
+    if (const auto radius = radius_extra(node.extras, where)) {
+      imported.radius = *radius;
+      imported.radius_source = "node extras.radius";
+    } else if (const auto light_radius = radius_extra(light.extras, light_what)) {
+      imported.radius = *light_radius;
+      imported.radius_source = "light extras.radius";
+    } else {
+      imported.radius = options_.default_light_radius;
+      imported.radius_source = "--light-radius";
+      scene_.warnings.push_back("light '" + imported.name + "' (" + where +
+                                ") has no extras.radius on its node or its light; using "
+                                "--light-radius " +
+                                format_metres(options_.default_light_radius));
     }
     if (light.range < 0) throw InputError(where + ": light range must not be negative");
     imported.range = light.range;

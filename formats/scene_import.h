@@ -19,8 +19,9 @@ struct ImportedMesh {
   std::string name;
   /// Welded triangles of the node's primitives of this kind (casting or not).
   TriangleMesh mesh;
-  /// False for a receiver: primitives with glTF `extras.castShadows` false, or all of a
-  /// node's primitives when the node says so. Receivers are drawn but cast no shadow.
+  /// False for a receiver: primitives whose `extras.castShadows` is false (or 0) on the
+  /// node, its mesh or the primitive itself; false at any of the three wins. Receivers
+  /// are drawn but cast no shadow.
   bool casts_shadows = true;
 };
 
@@ -28,8 +29,12 @@ struct ImportedMesh {
 struct ImportedLight {
   std::string name;
   std::array<double, 3> position{};
-  /// Sphere radius in metres, from `extras.radius` or ImportOptions::default_light_radius.
+  /// Sphere radius in metres: the node's `extras.radius`, else the light's, else
+  /// ImportOptions::default_light_radius (with a warning).
   double radius = 0;
+  /// Where the radius came from: "node extras.radius", "light extras.radius",
+  /// "--light-radius" or "--light".
+  std::string radius_source;
   /// Range in metres; 0 means unlimited, as in KHR_lights_punctual.
   double range = 0;
 };
@@ -38,7 +43,8 @@ struct ImportedLight {
 struct ImportedScene {
   std::vector<ImportedMesh> meshes;
   std::vector<ImportedLight> lights;
-  /// Parts of the file that were skipped (non-triangle primitives, non-point lights).
+  /// Parts of the file that were skipped (non-triangle primitives, non-point lights),
+  /// extras that were not understood, and lights that fell back to the default radius.
   std::vector<std::string> warnings;
 };
 

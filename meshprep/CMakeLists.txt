@@ -12,7 +12,8 @@ add_library(wedge_meshprep STATIC
   scene_tree.cpp
   shadow_bounds.cpp
   shadow_mesh.cpp
-  silhouette.cpp)
+  silhouette.cpp
+  solid_orientation.cpp)
 target_include_directories(wedge_meshprep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_meshprep PUBLIC wedge_formats TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL)

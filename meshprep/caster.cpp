@@ -1,5 +1,9 @@
 #include "meshprep/caster.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "formats/errors.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/shadow_mesh.h"
@@ -30,13 +34,43 @@ TriangleMesh rounded_to_float(const TriangleMesh& mesh) {
   return rounded;
 }
 
+// True when every triangle has zero area in double arithmetic: nothing to repair or
+// orient (CGAL's repair would be handed a mesh with no geometry at all).
+bool all_faces_degenerate(const TriangleMesh& mesh) {
+  for (const auto& t : mesh.triangles) {
+    const auto& a = mesh.positions[t[0]];
+    const auto& b = mesh.positions[t[1]];
+    const auto& c = mesh.positions[t[2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    if (u[1] * v[2] - u[2] * v[1] != 0 || u[2] * v[0] - u[0] * v[2] != 0 ||
+        u[0] * v[1] - u[1] * v[0] != 0)
+      return false;
+  }
+  return true;
+}
+
+double diagonal(const Aabb& box) {
+  double sum = 0;
+  for (int a = 0; a < 3; ++a) sum += (box.max[a] - box.min[a]) * (box.max[a] - box.min[a]);
+  return std::sqrt(sum);
+}
+
 }  // namespace
+
+bool looks_like_receiver(double capped_share, double mean_thickness, double diagonal) {
+  return capped_share > 0.5 || mean_thickness < 1e-3 * diagonal;
+}
 
 AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
                          const CasterOptions& options, CasterReport& report) {
-  const std::string mesh = "mesh '" + name + "'";
+  const std::string mesh =
+      (options.source.empty() ? "" : options.source + ": ") + "mesh '" + name + "'";
   report.name = name;
   report.triangles_in = input.triangles.size();
+  if (all_faces_degenerate(input))
+    throw UnclosableMeshError(mesh + ": all " + std::to_string(input.triangles.size()) +
+                              " faces have zero area; nothing to close");
   TriangleMesh closed = input;
   if (options.repair) {
     RepairResult repaired = repair_mesh(input);
@@ -46,34 +80,58 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
                        " needs repair, which --strict forbids: " + report.repairs.describe());
     closed = std::move(repaired.mesh);
   }
-  report.check = check_closure(closed, options.check_self_intersections);
+  // Everything below sees the mesh exactly as the asset stores it.
+  const TriangleMesh stored = rounded_to_float(closed);
+  report.check = check_closure(stored, options.check_self_intersections);
   const bool open = !report.check.closed || report.check.boundary_edges > 0;
-  if (open && !options.allow_open) {
+  const bool allow_open = options.on_open == OnOpen::open;
+  if (open && !allow_open) {
     if (report.repairs.holes_unfilled > 0)
-      throw InputError(mesh + ": " + std::to_string(report.repairs.holes_unfilled) +
-                       " boundary loops could not be filled");
-    throw InputError(mesh + ": not closed (" + std::to_string(report.check.boundary_edges) +
-                     " border edges" +
-                     (options.repair ? " remain after repair)" : "; --no-repair)"));
+      throw UnclosableMeshError(mesh + ": " + std::to_string(report.repairs.holes_unfilled) +
+                                " boundary loops could not be filled");
+    throw UnclosableMeshError(mesh + ": not closed (" +
+                              std::to_string(report.check.boundary_edges) + " border edges" +
+                              (options.repair ? " remain after repair)" : "; --no-repair)"));
   }
-  if (!report.check.polygon_mesh) throw InputError(mesh + ": not a 2-manifold after repair");
+  if (!report.check.polygon_mesh)
+    throw UnclosableMeshError(mesh + ": not a 2-manifold after repair");
   if (report.check.self_intersections > 0)
     throw InputError(mesh + ": self-intersections remain in " +
                      std::to_string(report.check.self_intersections) + " face pairs");
   if (!open && !report.check.bounds_volume)
-    throw InputError(mesh + ": does not bound a volume (inconsistent or inward orientation)");
+    throw UnclosableMeshError(
+        mesh +
+        ": does not bound a volume as stored (a component encloses no volume, or "
+        "the wrong sign of it for its nesting)");
   if (open)
     report.warnings.push_back(mesh + " is open (" + std::to_string(report.check.boundary_edges) +
-                              " border edges); written with --allow-open");
+                              " border edges); written with --on-open open");
 
-  const TriangleMesh stored = rounded_to_float(closed);
-  const Adjacency adjacency = build_adjacency(stored, mesh, options.allow_open);
+  const Adjacency adjacency = build_adjacency(stored, mesh, allow_open);
   AssetMesh asset;
   asset.name = name;
   asset.closed = !open;
   for (const auto& p : stored.positions) {
     asset.positions.push_back(to_float(p));
     asset.bounds.add(p);
+  }
+  if (!open && report.check.area > 0) {
+    report.capped_share = std::min(1.0, report.repairs.hole_area_added / report.check.area);
+    report.mean_thickness = 3 * report.check.volume / report.check.area;
+    if (looks_like_receiver(report.capped_share, report.mean_thickness, diagonal(asset.bounds))) {
+      char figures[160];
+      std::snprintf(figures, sizeof figures,
+                    "repair capped %.0f%% of its area and it is %.3g m thick on average",
+                    100 * report.capped_share, report.mean_thickness / 1.5);
+      report.warnings.push_back(mesh + " looks like a receiver, not a solid (" + figures +
+                                "); set extras.castShadows false on it if it should cast no "
+                                "shadow");
+    } else if (report.check.flat_components > 0) {
+      report.warnings.push_back(mesh + ": " + std::to_string(report.check.flat_components) +
+                                " of its " + std::to_string(report.check.components) +
+                                " parts enclose no volume (sheets closed into slabs); they "
+                                "cast shadows as if solid");
+    }
   }
   asset.triangles = stored.triangles;
   asset.edges = adjacency.edges;

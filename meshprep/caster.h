@@ -5,17 +5,34 @@
 #include <string>
 #include <vector>
 
+#include "formats/errors.h"
 #include "formats/shadow_asset.h"
 #include "meshprep/repair.h"
 
 namespace wedge::meshprep {
 
+/// What `meshprep build --on-open` does with a caster that cannot be closed.
+enum class OnOpen {
+  fail,  ///< the build fails, after every caster was tried, listing all of them
+  skip,  ///< the mesh is kept as a receiver (drawn, casting nothing), with a warning
+  open,  ///< the mesh is written marked open (--allow-open)
+};
+
 /// How strictly casters are treated (the meshprep build flags).
 struct CasterOptions {
   bool repair = true;                     ///< false: --no-repair, fail instead
   bool strict = false;                    ///< --strict: fail when any repair would be needed
-  bool allow_open = false;                ///< --allow-open: keep meshes that cannot be closed
+  OnOpen on_open = OnOpen::fail;          ///< --on-open
   bool check_self_intersections = false;  ///< --check-self-intersections
+  /// The input file, which starts every message about a mesh ("scene.glb: mesh 'x'").
+  std::string source;
+};
+
+/// A caster that cannot be made a closed, outward 2-manifold: open after repair, not a
+/// 2-manifold, not bounding a volume, or with no area at all (exit 2).
+class UnclosableMeshError : public InputError {
+ public:
+  using InputError::InputError;
 };
 
 /// What happened to one caster.
@@ -26,12 +43,24 @@ struct CasterReport {
   ClosureCheck check;
   size_t shadow_triangles = 0, shadow_vertices = 0, edges = 0;
   std::vector<std::string> warnings;
+  /// The share of the final area that hole filling added, 0 to 1.
+  double capped_share = 0;
+  /// 3 x volume / area, metres: the radius of a sphere, 1.5 x the thickness of a slab.
+  double mean_thickness = 0;
 };
 
-/// Runs a caster through repair, verification, adjacency and shadow-mesh building.
-/// Throws InputError (exit 2) naming the mesh and the reason when it cannot be closed
-/// (unless allow_open), when --strict or --no-repair finds a defect, or when
-/// self-intersections remain and were asked about. Fills `report` as it goes.
+/// The rule by which a closed caster looks like a receiver that repair turned into a
+/// slab (an open ground plane, a single-sided wall): hole filling added more than half
+/// of its final area, or its mean thickness 3V/A is below 1/1000 of its box diagonal.
+bool looks_like_receiver(double capped_share, double mean_thickness, double diagonal);
+
+/// Runs a caster through repair, verification, adjacency and shadow-mesh building. The
+/// checks run on the mesh as stored (float positions), the same ones `meshprep check`
+/// runs, so build never writes a closed mesh that check would refuse. Throws
+/// UnclosableMeshError naming the file, the mesh and the reason when it cannot be closed
+/// (unless OnOpen::open), InputError when --strict or --no-repair finds a defect or when
+/// self-intersections remain and were asked about. Warns (CasterReport::warnings) when
+/// the mesh looks like a receiver (looks_like_receiver). Fills `report` as it goes.
 AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
                          const CasterOptions& options, CasterReport& report);
 

@@ -1,9 +1,9 @@
-#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include "meshprep/cgal_mesh.h"
 #include "meshprep/repair.h"
+#include "meshprep/solid_orientation.h"
 
 namespace wedge::meshprep {
 
@@ -18,7 +18,15 @@ ClosureCheck check_closure(const TriangleMesh& input, bool check_self_intersecti
   SurfaceMesh mesh;
   PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, mesh);
   check.closed = CGAL::is_closed(mesh);
-  if (check.closed) check.bounds_volume = PMP::does_bound_a_volume(mesh);
+  if (check.closed) {
+    const SolidOrientation orientation = analyze_orientation(input);
+    check.bounds_volume = orientation.outward();
+    check.components = orientation.components.size();
+    for (const SolidComponent& component : orientation.components)
+      check.flat_components += component.flat ? 1 : 0;
+    check.volume = orientation.volume;
+    check.area = orientation.area;
+  }
   if (check_self_intersections) {
     std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
     PMP::self_intersections(mesh.faces(), mesh, std::back_inserter(pairs));

@@ -2,8 +2,8 @@
 
 #include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
@@ -15,6 +15,7 @@
 #include <array>
 
 #include "meshprep/cgal_mesh.h"
+#include "meshprep/solid_orientation.h"
 
 namespace wedge::meshprep {
 
@@ -35,23 +36,6 @@ std::vector<Point> polygon_points(const PolygonSoup& soup, size_t polygon) {
   return points;
 }
 
-// Each face's vertices rotated to start at the smallest index: equal before and after a
-// step exactly when the step kept the face's orientation.
-std::vector<std::array<std::uint32_t, 3>> face_signatures(const SurfaceMesh& mesh) {
-  std::vector<std::array<std::uint32_t, 3>> signatures;
-  for (Face f : mesh.faces()) {
-    std::array<std::uint32_t, 3> v{};
-    int k = 0;
-    for (auto vertex : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-      if (k < 3) v[static_cast<size_t>(k)] = static_cast<std::uint32_t>(vertex.idx());
-      ++k;
-    }
-    std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
-    signatures.push_back(v);
-  }
-  return signatures;
-}
-
 void repair_soup(PolygonSoup& soup, RepairReport& report) {
   const size_t points_before = soup.points.size(), polygons_before = soup.polygons.size();
   // Duplicate polygons collapse to one copy whichever their orientation: a double-sided
@@ -69,6 +53,34 @@ void repair_soup(PolygonSoup& soup, RepairReport& report) {
     if (polygon_points(soup, p) != polygon_points(before, p)) ++report.polygons_reoriented;
 }
 
+double area_of(const std::vector<Face>& faces, const SurfaceMesh& mesh) {
+  double area = 0;
+  for (Face f : faces) area += PMP::face_area(f, mesh);
+  return area;
+}
+
+// The bounded last resort for a hole both Delaunay methods give up on (a scan's long,
+// winding border): a fan from a new vertex at the border's centroid. It always closes
+// the hole with a 2-manifold patch, in time linear in the hole's length; the patch may
+// be far from fair, which a shadow caster's silhouette tolerates better than a hole.
+std::vector<Face> fan_hole(SurfaceMesh& mesh, Halfedge border) {
+  std::vector<Halfedge> ring;
+  double centroid[3] = {0, 0, 0};
+  for (Halfedge h : CGAL::halfedges_around_face(border, mesh)) {
+    ring.push_back(h);
+    const Point& p = mesh.point(mesh.source(h));
+    centroid[0] += p.x(), centroid[1] += p.y(), centroid[2] += p.z();
+  }
+  const double n = static_cast<double>(ring.size());
+  const auto centre = mesh.add_vertex(Point(centroid[0] / n, centroid[1] / n, centroid[2] / n));
+  std::vector<Face> added;
+  for (Halfedge h : ring) {
+    const Face f = mesh.add_face(mesh.source(h), mesh.target(h), centre);
+    if (f != SurfaceMesh::null_face()) added.push_back(f);
+  }
+  return added;
+}
+
 void fill_holes(SurfaceMesh& mesh, RepairReport& report) {
   std::vector<Halfedge> borders;
   PMP::extract_boundary_cycles(mesh, std::back_inserter(borders));
@@ -77,28 +89,25 @@ void fill_holes(SurfaceMesh& mesh, RepairReport& report) {
     // The 2D constrained Delaunay triangulation suits the near-planar holes of exports;
     // CGAL falls back to a 3D Delaunay search, and for small holes to its cubic search
     // over all triangulations. That last one is O(n^3) in the hole's length, so long
-    // holes skip it: repair stays bounded, and a hole neither Delaunay method fills is
-    // reported as unfilled.
+    // holes skip it, and a hole neither Delaunay method fills gets a centroid fan.
     const size_t length = CGAL::halfedges_around_face(border, mesh).size();
     PMP::triangulate_hole(mesh, border, std::back_inserter(added),
                           CGAL::parameters::use_2d_constrained_delaunay_triangulation(true)
                               .do_not_use_cubic_algorithm(length > kMaxCubicHoleLength));
     if (added.empty()) {
-      ++report.holes_unfilled;
+      added = fan_hole(mesh, border);
+      if (added.size() == length) {
+        ++report.holes_fanned;
+      } else {
+        ++report.holes_unfilled;
+        continue;
+      }
     } else {
       ++report.holes_filled;
-      report.hole_triangles_added += added.size();
     }
+    report.hole_triangles_added += added.size();
+    report.hole_area_added += area_of(added, mesh);
   }
-}
-
-void orient_outward(SurfaceMesh& mesh, RepairReport& report) {
-  if (!CGAL::is_closed(mesh)) return;
-  const auto before = face_signatures(mesh);
-  PMP::orient_to_bound_a_volume(mesh);
-  const auto after = face_signatures(mesh);
-  for (size_t f = 0; f < before.size(); ++f)
-    if (before[f] != after[f]) ++report.faces_flipped_outward;
 }
 
 }  // namespace
@@ -106,7 +115,7 @@ void orient_outward(SurfaceMesh& mesh, RepairReport& report) {
 size_t RepairReport::total() const {
   return points_merged + polygons_removed + polygons_reoriented + points_split +
          border_edges_stitched + non_manifold_vertices_split + degenerate_faces_removed +
-         holes_filled + faces_flipped_outward;
+         holes_filled + holes_fanned + faces_flipped_outward;
 }
 
 std::string RepairReport::describe() const {
@@ -124,6 +133,7 @@ std::string RepairReport::describe() const {
   item(r.non_manifold_vertices_split, "non-manifold vertices split");
   item(r.degenerate_faces_removed, "degenerate faces removed");
   item(r.holes_filled, "holes filled");
+  item(r.holes_fanned, "long holes closed by a centroid fan");
   item(r.holes_unfilled, "holes left unfilled");
   item(r.faces_flipped_outward, "faces turned outward");
   return text;
@@ -172,9 +182,11 @@ RepairResult repair_mesh(const TriangleMesh& input) {
   fill_holes(mesh, report);
   // Hole filling adds only triangles; a polygonal soup face would still need splitting.
   PMP::triangulate_faces(mesh);
-  orient_outward(mesh, report);
   mesh.collect_garbage();
   result.mesh = to_triangle_mesh(mesh);
+  // Orientation by enclosed volume and nesting (solid_orientation.h), not CGAL's
+  // orient_to_bound_a_volume, whose precondition (no self-intersections) CAD parts break.
+  if (result.mesh.boundary_edges() == 0) report.faces_flipped_outward = orient_outward(result.mesh);
   return result;
 }
 

@@ -20,9 +20,11 @@ struct RepairReport {
   size_t non_manifold_vertices_split = 0;  ///< duplicate_non_manifold_vertices
   size_t degenerate_faces_removed = 0;     ///< remove_degenerate_faces
   size_t holes_filled = 0;                 ///< triangulate_hole (2D constrained Delaunay first)
+  size_t holes_fanned = 0;  ///< long holes neither Delaunay method filled: centroid fans
   size_t hole_triangles_added = 0;
-  size_t holes_unfilled = 0;         ///< boundary loops triangulate_hole could not close
-  size_t faces_flipped_outward = 0;  ///< orient_to_bound_a_volume
+  double hole_area_added = 0;        ///< square metres of the patches of filled holes
+  size_t holes_unfilled = 0;         ///< boundary loops that even a fan could not close
+  size_t faces_flipped_outward = 0;  ///< components turned outward (solid_orientation.h)
 
   /// The number of changes made, over all steps.
   size_t total() const;
@@ -48,9 +50,13 @@ struct ClosureCheck {
   bool polygon_mesh = false;  ///< the triangles form a valid halfedge mesh
   bool closed = false;        ///< CGAL::is_closed
   size_t boundary_edges = 0;  ///< edges with one face
-  /// CGAL::Polygon_mesh_processing::does_bound_a_volume: every component outward-oriented,
-  /// nested ones taken into account.
+  /// Every component outward by enclosed volume and nesting (solid_orientation.h): what
+  /// CGAL's does_bound_a_volume decides, but also sound for self-intersecting parts.
   bool bounds_volume = false;
+  size_t components = 0;          ///< connected components, when closed
+  size_t flat_components = 0;     ///< of which enclose no volume (SolidComponent::flat)
+  double volume = 0;              ///< the solid's volume in cubic metres, when closed
+  double area = 0;                ///< the surface's area in square metres, when closed
   size_t self_intersections = 0;  ///< face pairs, when asked for
 };
 

@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <map>
 
 namespace wedge::meshprep {
@@ -17,6 +18,8 @@ nlohmann::json repairs_json(const RepairReport& r) {
           {"nonManifoldVerticesSplit", r.non_manifold_vertices_split},
           {"degenerateFacesRemoved", r.degenerate_faces_removed},
           {"holesFilled", r.holes_filled},
+          {"holesFanned", r.holes_fanned},
+          {"holeAreaAdded", r.hole_area_added},
           {"holeTrianglesAdded", r.hole_triangles_added},
           {"holesUnfilled", r.holes_unfilled},
           {"facesFlippedOutward", r.faces_flipped_outward}};
@@ -60,16 +63,29 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
                       {"repairs", repairs_json(c.repairs)},
                       {"closed", c.check.closed},
                       {"boundsVolume", c.check.bounds_volume},
+                      {"components", c.check.components},
+                      {"volume", c.check.volume},
+                      {"area", c.check.area},
+                      {"cappedShare", c.capped_share},
                       {"shadowTriangles", c.shadow_triangles},
                       {"shadowVertices", c.shadow_vertices},
                       {"edges", c.edges},
                       {"loopsPerLight", loops}});
   }
+  nlohmann::json lights = nlohmann::json::array();
+  for (const ImportedLight& light : report.light_details)
+    lights.push_back({{"name", light.name},
+                      {"position", light.position},
+                      {"radius", light.radius},
+                      {"radiusSource", light.radius_source},
+                      {"range", light.range}});
   const size_t triangles = input_triangles(report);
   return {{"source", report.source},
           {"meshes", meshes},
           {"skippedNoShadows", report.skipped},
+          {"skippedUnclosable", report.skipped_unclosable},
           {"lights", report.lights},
+          {"lightDetails", lights},
           {"treeDepth", report.tree_depth},
           {"warnings", report.warnings},
           {"assetBytes", figures.asset_bytes},
@@ -91,9 +107,13 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
     for (const auto& [light, table] : tables_of(report, c.name))
       std::fprintf(out, ", %zu loops for %s", table->loops, light.c_str());
     std::fprintf(out, "\n");
-    if (r.holes_filled > 0)
-      std::fprintf(out, "    filled %zu holes with %zu triangles\n", r.holes_filled,
-                   r.hole_triangles_added);
+    if (r.holes_filled + r.holes_fanned > 0)
+      std::fprintf(
+          out, "    filled %zu holes with %zu triangles%s\n", r.holes_filled + r.holes_fanned,
+          r.hole_triangles_added,
+          r.holes_fanned > 0
+              ? (" (" + std::to_string(r.holes_fanned) + " long ones by a centroid fan)").c_str()
+              : "");
     if (!verbose) continue;
     if (r.changed()) std::fprintf(out, "    repairs: %s\n", r.describe().c_str());
     for (const auto& [light, table] : tables_of(report, c.name)) {
@@ -102,7 +122,11 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
     }
   }
   for (const std::string& name : report.skipped)
-    std::fprintf(out, "  %-24s castShadows false: receiver only, no shadow mesh\n", name.c_str());
+    std::fprintf(
+        out, "  %-24s %s: receiver only, no shadow mesh\n", name.c_str(),
+        std::count(report.skipped_unclosable.begin(), report.skipped_unclosable.end(), name)
+            ? "cannot be closed"
+            : "castShadows false");
   for (const std::string& warning : report.warnings)
     std::fprintf(out, "  warning: %s\n", warning.c_str());
   const size_t triangles = input_triangles(report);

@@ -1,5 +1,7 @@
 #include "meshprep/scene_build.h"
 
+#include <tbb/parallel_for.h>
+
 #include "formats/errors.h"
 #include "formats/progress.h"
 #include "meshprep/adjacency.h"
@@ -66,34 +68,103 @@ AssetLoops loop_table(const AssetMesh& mesh, const AssetLight& light, std::uint3
   return table;
 }
 
+namespace {
+
+// One caster's outcome, filled in parallel and read in mesh order.
+struct CasterOutcome {
+  AssetMesh mesh;
+  CasterReport report;
+  std::string error;     ///< why it failed, when it did
+  bool skipped = false;  ///< --on-open skip made it a receiver
+};
+
+AssetReceiver receiver_of(const ImportedMesh& mesh) {
+  AssetReceiver receiver{mesh.name, {}, mesh.mesh.triangles};
+  for (const auto& p : mesh.mesh.positions)
+    receiver.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+  return receiver;
+}
+
+// Every caster is tried, on as many threads as the arena has; each writes only its own
+// slot, so the outcome is the same for any thread count.
+std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& meshes,
+                                           const CasterOptions& options,
+                                           const std::string& source) {
+  std::vector<CasterOutcome> outcomes(meshes.size());
+  Progress progress("meshprep " + source, meshes.size());
+  tbb::parallel_for(size_t{0}, meshes.size(), [&](size_t i) {
+    const ImportedMesh& mesh = meshes[i];
+    CasterOutcome& outcome = outcomes[i];
+    if (mesh.casts_shadows) {
+      try {
+        outcome.mesh = prepare_caster(mesh.name, mesh.mesh, options, outcome.report);
+      } catch (const UnclosableMeshError& error) {
+        outcome.error = error.what();
+        outcome.skipped = options.on_open == OnOpen::skip;
+      } catch (const InputError& error) {
+        outcome.error = error.what();
+      }
+    }
+    progress.advance();
+  });
+  return outcomes;
+}
+
+}  // namespace
+
 ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
                         SceneReport& report) {
   report.source = input.filename().string();
   ImportedScene scene = import_scene(input, options.import);
   report.warnings = scene.warnings;
+  CasterOptions caster_options = options.casters;
+  caster_options.source = input.string();
+  std::vector<CasterOutcome> outcomes =
+      prepare_casters(scene.meshes, caster_options, report.source);
+
   ShadowAsset asset;
-  {
-    Progress progress("meshprep " + report.source, scene.meshes.size());
-    for (const ImportedMesh& mesh : scene.meshes) {
-      progress.advance();
-      if (!mesh.casts_shadows) {
-        report.skipped.push_back(mesh.name);
-        AssetReceiver receiver{mesh.name, {}, mesh.mesh.triangles};
-        for (const auto& p : mesh.mesh.positions)
-          receiver.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
-        asset.receivers.push_back(std::move(receiver));
-        continue;
+  std::vector<std::string> failures;
+  for (size_t i = 0; i < scene.meshes.size(); ++i) {
+    CasterOutcome& outcome = outcomes[i];
+    if (!scene.meshes[i].casts_shadows || outcome.skipped) {
+      report.skipped.push_back(scene.meshes[i].name);
+      asset.receivers.push_back(receiver_of(scene.meshes[i]));
+      if (outcome.skipped) {
+        report.skipped_unclosable.push_back(scene.meshes[i].name);
+        report.warnings.push_back(outcome.error + "; kept as a receiver (--on-open skip)");
       }
-      CasterReport caster;
-      asset.meshes.push_back(prepare_caster(mesh.name, mesh.mesh, options.casters, caster));
-      report.warnings.insert(report.warnings.end(), caster.warnings.begin(), caster.warnings.end());
-      report.casters.push_back(std::move(caster));
+      continue;
     }
+    if (!outcome.error.empty()) {
+      failures.push_back(outcome.error);
+      continue;
+    }
+    asset.meshes.push_back(std::move(outcome.mesh));
+    report.warnings.insert(report.warnings.end(), outcome.report.warnings.begin(),
+                           outcome.report.warnings.end());
+    report.casters.push_back(std::move(outcome.report));
   }
-  for (const ImportedLight& light : scene.lights) {
+  if (!failures.empty()) {
+    std::string message = input.string() + ": " + std::to_string(failures.size()) + " of " +
+                          std::to_string(outcomes.size()) + " meshes failed";
+    for (const std::string& failure : failures) message += "\n  " + failure;
+    message +=
+        "\n  (--on-open skip keeps unclosable meshes as receivers, --on-open open writes them "
+        "marked open)";
+    throw InputError(message);
+  }
+
+  std::vector<ImportedLight> lights = scene.lights;
+  lights.insert(lights.end(), options.lights.begin(), options.lights.end());
+  for (const ImportedLight& light : lights) {
     asset.lights.push_back({light.name, light.position, light.radius, light.range, 0});
     report.lights.push_back(light.name);
+    report.light_details.push_back(light);
   }
+  if (lights.empty())
+    report.warnings.push_back(input.string() +
+                              ": the scene has no lights, so no loop tables were written "
+                              "(add KHR_lights_punctual point lights or --light x,y,z,radius)");
   const Aabb bounds = scene_bounds(asset);
   for (AssetLight& light : asset.lights)
     light.effective_range = effective_range(bounds, light.position, light.range);

@@ -21,6 +21,8 @@ struct BuildOptions {
   ImportOptions import;
   CasterOptions casters;
   double leaf_size = 5;  ///< scene-tree leaf side, metres
+  /// Static point lights added to every scene (--light), after the scene's own.
+  std::vector<ImportedLight> lights;
 };
 
 /// The loops of one caster for one light, in the asset's encoding.
@@ -33,14 +35,21 @@ struct LoopTableReport {
 struct SceneReport {
   std::string source;
   std::vector<CasterReport> casters;
-  std::vector<std::string> skipped;  ///< receivers: meshes with castShadows false
+  /// Receivers: meshes with castShadows false, and unclosable ones under --on-open skip.
+  std::vector<std::string> skipped;
+  /// The receivers among `skipped` that are there because --on-open skip kept them.
+  std::vector<std::string> skipped_unclosable;
   std::vector<std::string> lights;
+  /// Each light as built: position, radius and where the radius came from.
+  std::vector<ImportedLight> light_details;
   std::vector<LoopTableReport> loop_tables;
   std::uint32_t tree_depth = 0;
   std::vector<std::string> warnings;
 };
 
-/// Builds the asset of the scene in `input`. Throws InputError for bad input (exit 2).
+/// Builds the asset of the scene in `input`, its casters in parallel (in the calling TBB
+/// arena; the asset is the same for any thread count). Every caster is tried; when any
+/// fails, one InputError (exit 2) lists every failed mesh with its reason.
 ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
                         SceneReport& report);
 

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "scratch_folder.h"
+
 namespace wedge::testing {
 
 /// The contents of `file` (empty when it does not exist).
@@ -30,12 +32,10 @@ inline nlohmann::json read_json(const std::filesystem::path& file) {
 /// Runs one executable in a working folder of its own.
 class CliRunner {
  public:
-  /// `binary` is the executable; `tag` names the working folder under the temp folder.
+  /// `binary` is the executable; `tag` names the working folder under the temp folder
+  /// (a scratch_folder, removed after a passing run).
   CliRunner(std::filesystem::path binary, const std::string& tag)
-      : binary_(std::move(binary)),
-        folder_(std::filesystem::temp_directory_path() / (tag + "_" + std::to_string(::getpid()))) {
-    std::filesystem::create_directories(folder_);
-  }
+      : binary_(std::move(binary)), folder_(scratch_folder(tag)) {}
 
   /// The working folder, where relative output paths land.
   const std::filesystem::path& folder() const { return folder_; }

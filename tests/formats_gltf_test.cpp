@@ -74,8 +74,11 @@ class GltfFiles : public ::testing::Test {
 
   // A glTF with one triangle list of a unit tetrahedron in an embedded buffer, and the
   // `nodes`, `extensions` and `extra` parts given by the test.
+  // `mesh_fields` and `primitive_fields` are extra members (",\"extras\":...") of the mesh
+  // and of its primitive.
   fs::path write(const std::string& nodes, const std::string& extra = "",
-                 const std::string& mode = "4") {
+                 const std::string& mode = "4", const std::string& mesh_fields = "",
+                 const std::string& primitive_fields = "") {
     // 4 float3 positions (48 bytes) then 12 uint16 indices (24 bytes), base64.
     const std::string buffer =
         "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAAAAAAAAIA/"
@@ -85,7 +88,7 @@ class GltfFiles : public ::testing::Test {
         << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
         << R"("nodes":)" << nodes << ","
         << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1,"mode":)" << mode
-        << "}]}],"
+        << primitive_fields << "}]" << mesh_fields << "}],"
         << R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[0,0,0],"max":[1,1,1]},)"
         << R"({"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}],)"
         << R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":24}],)"
@@ -144,6 +147,84 @@ TEST_F(GltfFiles, HonoursCastShadowsAndReadsLightDefaults) {
   const ImportedScene off =
       import_scene(write(R"([{"mesh":0,"extras":{"castShadows":false}}])"), {});
   EXPECT_FALSE(off.meshes[0].casts_shadows);
+}
+
+// What DCC tools write for castShadows: JSON booleans, and Blender's integers 0 and 1, on
+// the node, the mesh or the primitive; false at any of them wins. Anything else warns,
+// names the object, and casts.
+TEST_F(GltfFiles, ReadsCastShadowsAsBooleansOrZeroAndOneAtEveryLevel) {
+  auto casts = [&](const std::string& node_extras, const std::string& mesh_fields,
+                   const std::string& primitive_fields) {
+    return import_scene(write(R"([{"mesh":0,"name":"thing")" + node_extras + "}]", "", "4",
+                              mesh_fields, primitive_fields),
+                        {})
+        .meshes[0]
+        .casts_shadows;
+  };
+  EXPECT_TRUE(casts("", "", ""));
+  EXPECT_FALSE(casts(R"(,"extras":{"castShadows":0})", "", ""));
+  EXPECT_FALSE(casts(R"(,"extras":{"castShadows":0.0})", "", ""));
+  EXPECT_FALSE(casts("", R"(,"extras":{"castShadows":false})", ""));
+  EXPECT_FALSE(casts("", R"(,"extras":{"castShadows":0})", ""));
+  EXPECT_FALSE(casts("", "", R"(,"extras":{"castShadows":0})"));
+  EXPECT_TRUE(casts(R"(,"extras":{"castShadows":1})", R"(,"extras":{"castShadows":true})", ""));
+  // false wins over true, whichever level says which.
+  EXPECT_FALSE(casts(R"(,"extras":{"castShadows":1})", "", R"(,"extras":{"castShadows":0})"));
+  EXPECT_FALSE(casts(R"(,"extras":{"castShadows":false})", R"(,"extras":{"castShadows":1})", ""));
+
+  for (const std::string bad : {R"("no")", "2", R"({"value":0})", "-1", "0.5"}) {
+    const ImportedScene scene = import_scene(
+        write(R"([{"mesh":0,"name":"thing","extras":{"castShadows":)" + bad + "}}]"), {});
+    EXPECT_TRUE(scene.meshes[0].casts_shadows) << bad;
+    ASSERT_EQ(scene.warnings.size(), 1u) << bad;
+    EXPECT_NE(scene.warnings[0].find("scene.gltf: node 0 'thing': extras.castShadows is "),
+              std::string::npos)
+        << scene.warnings[0];
+    EXPECT_NE(scene.warnings[0].find("assumed it casts shadows"), std::string::npos);
+  }
+  const ImportedScene on_mesh = import_scene(
+      write(R"([{"mesh":0}])", "", "4", R"(,"name":"body","extras":{"castShadows":"off"})"), {});
+  ASSERT_EQ(on_mesh.warnings.size(), 1u);
+  EXPECT_NE(on_mesh.warnings[0].find("mesh 0 'body': extras.castShadows is \"off\""),
+            std::string::npos)
+      << on_mesh.warnings[0];
+}
+
+// A light's radius on the node's extras wins over the light's own; with neither, the
+// default applies and a warning names the light.
+TEST_F(GltfFiles, ReadsTheLightRadiusFromTheNodeOrTheLightAndWarnsOnTheDefault) {
+  const std::string lights =
+      R"(,"extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[)"
+      R"({"type":"point","extras":{"radius":0.25}},{"type":"point"}]}})";
+  ImportOptions options;
+  options.default_light_radius = 0.125;
+  const ImportedScene scene = import_scene(
+      write(
+          R"([{"mesh":0,"children":[1,2,3]},)"
+          R"({"name":"on_light","extensions":{"KHR_lights_punctual":{"light":0}}},)"
+          R"({"name":"on_node","extras":{"radius":0.5},"extensions":{"KHR_lights_punctual":{"light":0}}},)"
+          R"({"name":"nowhere","extensions":{"KHR_lights_punctual":{"light":1}}}])",
+          lights),
+      options);
+  ASSERT_EQ(scene.lights.size(), 3u);
+  EXPECT_EQ(scene.lights[0].radius, 0.25);
+  EXPECT_EQ(scene.lights[0].radius_source, "light extras.radius");
+  EXPECT_EQ(scene.lights[1].radius, 0.5);
+  EXPECT_EQ(scene.lights[1].radius_source, "node extras.radius");
+  EXPECT_EQ(scene.lights[2].radius, 0.125);
+  EXPECT_EQ(scene.lights[2].radius_source, "--light-radius");
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_NE(scene.warnings[0].find("light 'nowhere'"), std::string::npos) << scene.warnings[0];
+  EXPECT_NE(scene.warnings[0].find("--light-radius 0.125 m"), std::string::npos)
+      << scene.warnings[0];
+  // A radius that is there but not a positive number is an error, not a default.
+  const std::string bad =
+      R"(,"extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[{"type":"point"}]}})";
+  const std::string error = import_error(write(
+      R"([{"mesh":0,"children":[1]},{"name":"l","extras":{"radius":"big"},"extensions":{"KHR_lights_punctual":{"light":0}}}])",
+      bad));
+  EXPECT_NE(error.find("node 1 'l': extras.radius must be a positive number"), std::string::npos)
+      << error;
 }
 
 TEST_F(GltfFiles, RefusesHostileAndBrokenFiles) {

@@ -28,6 +28,7 @@
 #include "lutgen/atan2cube.h"
 #include "lutgen/sphere3d.h"
 #include "lutgen/table_file.h"
+#include "scratch_folder.h"
 
 namespace wedge {
 namespace {
@@ -35,10 +36,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("wedge_formats_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
+  return testing::scratch_folder("wedge_formats_test") / name;
 }
 
 // Reads one channel of an EXR with OpenEXR alone, independent of read_exr_table.

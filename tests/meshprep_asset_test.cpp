@@ -19,6 +19,7 @@
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "meshprep/shadow_mesh.h"
+#include "scratch_folder.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -36,9 +37,7 @@ const ShadowAsset& courtyard() {
 }
 
 fs::path temporary(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("wedge_asset_" + std::to_string(::getpid()));
-  fs::create_directories(folder);
-  return folder / name;
+  return testing::scratch_folder("wedge_asset") / name;
 }
 
 void write_bytes(const fs::path& file, const std::vector<std::uint8_t>& bytes) {

@@ -98,7 +98,9 @@ TEST(MeshprepCli, RepairsOrRefusesAnOpenBoxAsTheFlagsSay) {
   ASSERT_EQ(
       kMeshprep.run("build '" + file.string() + "' -o open --no-repair --allow-open", &output), 0)
       << output;
-  EXPECT_NE(output.find("warning: mesh 'open_box' is open"), std::string::npos) << output;
+  EXPECT_NE(output.find("warning: " + file.string() + ": mesh 'open_box' is open"),
+            std::string::npos)
+      << output;
   const ShadowAsset open = read_shadow_asset(kMeshprep.folder() / "open/open_box.glb");
   EXPECT_FALSE(open.meshes[0].closed);
   EXPECT_EQ(kMeshprep.run("check open/open_box.glb", &output), 0) << output;

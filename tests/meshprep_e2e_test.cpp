@@ -66,31 +66,41 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-TEST(RealModelRefusals, UnfillableHolesFailWithTheMeshAndTheReason) {
+// Both of degtri_sliding's holes defeat CGAL's Delaunay hole filling (it says so); the
+// bounded fallback, a centroid fan, closes them. Closed, it is a zero-thickness slab, so
+// it is flagged as looking like a receiver.
+TEST(RealModelRepairs, HolesTheDelaunayMethodsGiveUpOnAreClosedByAFan) {
   std::string output;
   const fs::path input = kTestdata / "meshes/degtri_sliding.off";
-  EXPECT_EQ(kMeshprep.run("build '" + input.string() + "' -o refused", &output), 2);
-  EXPECT_NE(output.find("mesh 'degtri_sliding': 2 boundary loops could not be filled"),
+  ASSERT_EQ(kMeshprep.run("build '" + input.string() + "' -o fanned -v", &output), 0) << output;
+  EXPECT_NE(output.find("2 long holes closed by a centroid fan"), std::string::npos) << output;
+  EXPECT_NE(output.find("degtri_sliding.off: mesh 'degtri_sliding' looks like a receiver"),
             std::string::npos)
       << output;
-  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "refused/degtri_sliding.glb"));
-  // --allow-open writes it, marked open, with a warning.
-  ASSERT_EQ(kMeshprep.run("build '" + input.string() + "' -o open --allow-open", &output), 0)
-      << output;
-  EXPECT_NE(output.find("warning: mesh 'degtri_sliding' is open"), std::string::npos) << output;
-  EXPECT_FALSE(read_shadow_asset(kMeshprep.folder() / "open/degtri_sliding.glb").meshes[0].closed);
+  EXPECT_TRUE(read_shadow_asset(kMeshprep.folder() / "fanned/degtri_sliding.glb").meshes[0].closed);
+  EXPECT_EQ(kMeshprep.run("check fanned/degtri_sliding.glb", &output), 0) << output;
 }
 
-TEST(RealModelRefusals, SelfIntersectionsFailWhenAskedAbout) {
+// A tetrahedron crossed by a lone triangle: closed, the triangle becomes a flat slab that
+// crosses the solid. Orientation by enclosed volume holds there (CGAL's
+// does_bound_a_volume assumes no self-intersections); the slab is reported, and
+// --check-self-intersections refuses the mesh.
+TEST(RealModelRepairs, SelfIntersectingPartsAreOrientedAndFailWhenAskedAbout) {
   std::string output;
   const fs::path input = kTestdata / "meshes/tetra_intersected_by_triangle.off";
   EXPECT_EQ(
       kMeshprep.run("build '" + input.string() + "' -o si --check-self-intersections", &output), 2);
-  EXPECT_NE(output.find("mesh 'tetra_intersected_by_triangle': self-intersections remain in"),
+  EXPECT_NE(output.find("tetra_intersected_by_triangle.off: mesh 'tetra_intersected_by_triangle': "
+                        "self-intersections remain in"),
             std::string::npos)
       << output;
-  EXPECT_EQ(kMeshprep.run("build '" + input.string() + "' -o si", &output), 2);
-  EXPECT_NE(output.find("does not bound a volume"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "si/tetra_intersected_by_triangle.glb"));
+  ASSERT_EQ(kMeshprep.run("build '" + input.string() + "' -o si --json si/r.json", &output), 0)
+      << output;
+  EXPECT_NE(output.find("1 of its 2 parts enclose no volume"), std::string::npos) << output;
+  const auto mesh = testing::read_json(kMeshprep.folder() / "si/r.json")["scenes"][0]["meshes"][0];
+  EXPECT_GT(mesh["volume"].get<double>(), 0);
+  EXPECT_EQ(kMeshprep.run("check si/tetra_intersected_by_triangle.glb", &output), 0) << output;
 }
 
 }  // namespace

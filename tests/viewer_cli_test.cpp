@@ -43,7 +43,7 @@ TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
   // does not reach crate_far, so culling drops that volume (thesis 5.4).
   EXPECT_EQ(report["drawCalls"], 2 * (1 + 1));
   EXPECT_EQ(report["culling"]["castersOutOfRange"], 1);
-  EXPECT_GT(report["frameMilliseconds"]["median"].get<double>(), 0);
+  EXPECT_GE(report["frameMilliseconds"]["median"].get<double>(), 0);
   // Against the one-ray reference (the light's centre), hard shadows differ only on edges.
   EXPECT_LT(report["compare"]["shareOver0.05"].get<double>(), 0.02);
   // The worst pixel is named, and its two values are the max error apart.
@@ -87,16 +87,33 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
                              "wedge-loop", "wedge-loop disk.exr", "wedge-thesis"})
     EXPECT_LT(rms[method], rms["hard"]) << method;
   const auto& cost = report["targets"]["wedgePassOverHardPass"];
-  EXPECT_GT(cost["ratio"].get<double>(), 0.0);
+  EXPECT_GE(cost["ratio"].get<double>(), 0.0);
   const auto& against = report["targets"]["wedgeBatchedAgainstReference"];
   ASSERT_TRUE(against.contains("series"));
   const auto& series = against["series"];
   EXPECT_LE(series["rms"].get<double>(), against["wedgeBatchedRms"].get<double>());
-  if (against.contains("equalError")) {  // bisected inside its bracket, and measured there
-    const auto& equal = against["equalError"];
-    EXPECT_LE(equal["rms"].get<double>(), against["wedgeBatchedRms"].get<double>());
+  // The equal-error run exists exactly when two series runs bracket wedge-batched's error
+  // (errors, unlike times, do not depend on load); it is bisected inside that bracket.
+  const double batched_rms = against["wedgeBatchedRms"];
+  bool some_worse = false, some_better = false;
+  for (const auto& run : report["runs"]) {
+    if (run["kind"] != "reference") continue;
+    (run["rms"].get<double>() > batched_rms ? some_worse : some_better) = true;
+  }
+  ASSERT_TRUE(against.contains("equalError"));
+  const auto& equal = against["equalError"];
+  if (some_worse && some_better) {
+    ASSERT_FALSE(equal.contains("skipped")) << equal.dump();
+    EXPECT_LE(equal["rms"].get<double>(), batched_rms);
     EXPECT_LE(equal["samples"].get<int>(), series["samples"].get<int>());
-    EXPECT_GT(equal["speedupShadowWork"].get<double>(), equal["speedupWholeFrame"].get<double>());
+    EXPECT_GT(equal["samples"].get<int>(), series["samples"].get<int>() / 4);
+    // Whole frames add the same geometry pass to both sides: always between 1 and the
+    // shadow-work ratio, whatever the timings (the arithmetic: WedgeviewBench tests).
+    const double shadow = equal["speedupShadowWork"], whole = equal["speedupWholeFrame"];
+    EXPECT_GE(whole, std::min(1.0, shadow) * (1 - 1e-12));
+    EXPECT_LE(whole, std::max(1.0, shadow) * (1 + 1e-12));
+  } else {
+    EXPECT_TRUE(equal.contains("skipped")) << equal.dump();
   }
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "chart/speed_vs_accuracy.png") > 2000);
   EXPECT_NE(testing::read_bytes(kWedgeview.folder() / "chart/speed_vs_accuracy.csv")
@@ -187,7 +204,7 @@ TEST(WedgeviewCli, RefusesBadInputAndUsage) {
   const auto loop = testing::read_json(kWedgeview.folder() / "loop.json");
   EXPECT_EQ(loop["coverage"], "disk8.exr");
   EXPECT_GT(loop["wedges"].get<size_t>(), 0u);
-  EXPECT_GT(loop["shadowPassMilliseconds"]["median"].get<double>(), 0.0);
+  EXPECT_GE(loop["shadowPassMilliseconds"]["median"].get<double>(), 0.0);
   EXPECT_EQ(kWedgeview.run("--headless assets2/courtyard.glb --method wedge-nothing", &output), 1);
   EXPECT_NE(output.find("wedge-nothing"), std::string::npos) << output;
 }

@@ -16,6 +16,8 @@
 #include "mesh_fixtures.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
+#include "scratch_folder.h"
+#include "viewer/bench.h"
 #include "viewer/coverage_table.h"
 #include "viewer/culling.h"
 #include "viewer/frame_files.h"
@@ -194,9 +196,7 @@ TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
   EXPECT_LT(metrics.rms, 0.02);
   // The same with table coverage (the thesis's own 32^3 table, the coarsest there is) and
   // with the solid-angle term.
-  const std::filesystem::path table_file =
-      std::filesystem::temp_directory_path() /
-      ("wedge_accuracy_" + std::to_string(::getpid()) + ".exr");
+  const std::filesystem::path table_file = testing::scratch_folder("wedge_accuracy") / "thesis.exr";
   write_exr_table(table_file, sphere3d_to_exr(bake_sphere3d(sphere3d_parameterization("thesis"),
                                                             {32, 32, 32}, PixelStorage::half)));
   CoverageTable table(table_file);
@@ -303,9 +303,7 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
   const GpuScene scene = upload_scene(asset);
   RenderOptions options = soft_box_view();
   const FrameResult analytic = render_frame(asset, scene, options);
-  const std::filesystem::path folder =
-      std::filesystem::temp_directory_path() / ("wedge_tables_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(folder);
+  const std::filesystem::path folder = testing::scratch_folder("wedge_tables");
   auto deviation = [&](const std::string& name, const ExrTable& image) {
     const std::filesystem::path file = folder / (name + ".exr");
     write_exr_table(file, image);
@@ -377,6 +375,26 @@ TEST_F(HeadlessGl, SolidAngleCoverageBeatsTheFlatDiskUnderALargeLight) {
   std::printf("large light: disk RMS %.4f, solid-angle RMS %.4f\n", disk.rms, solid.rms);
 }
 
+// The bench's ratios against the reference, on fixed numbers: a 10 ms frame with a 4 ms
+// shadow pass (so a 6 ms geometry pass) against 100 ms of tracing.
+TEST(WedgeviewBench, SpeedupArithmeticOnFixedNumbers) {
+  const ReferenceSpeedup s = reference_speedup(10, 4, 100);
+  EXPECT_DOUBLE_EQ(s.shadow_work, 25.0);        // 100 / 4
+  EXPECT_DOUBLE_EQ(s.whole_frame, 106.0 / 10);  // (100 + 6) / (4 + 6)
+  // Whole frames lie between 1 and the shadow-work ratio, on either side of 1: when the
+  // trace is the slower (above) and when it is the faster (below).
+  const ReferenceSpeedup slower_trace = reference_speedup(10, 9, 2);
+  EXPECT_DOUBLE_EQ(slower_trace.shadow_work, 2.0 / 9);
+  EXPECT_DOUBLE_EQ(slower_trace.whole_frame, 3.0 / 10);
+  EXPECT_GT(slower_trace.whole_frame, slower_trace.shadow_work);
+  EXPECT_LT(slower_trace.whole_frame, 1.0);
+  EXPECT_LT(s.whole_frame, s.shadow_work);
+  // A shadow-pass median above the frame median counts as the whole frame.
+  const ReferenceSpeedup clamped = reference_speedup(5, 6, 50);
+  EXPECT_DOUBLE_EQ(clamped.shadow_work, 10.0);
+  EXPECT_DOUBLE_EQ(clamped.whole_frame, 10.0);
+}
+
 TEST(Culling, FrustumPlanesHoldWhatTheCameraSees) {
   Camera camera;
   camera.eye = {0, 0, 5};
@@ -428,8 +446,7 @@ TEST_F(HeadlessGl, DumpsFollowTheContract) {
   options.height = 48;
   options.camera.eye = {5, 6, 8};
   const FrameResult frame = render_frame(asset, scene, options);
-  const std::filesystem::path folder =
-      std::filesystem::temp_directory_path() / ("wedge_view_" + std::to_string(::getpid()));
+  const std::filesystem::path folder = testing::scratch_folder("wedge_view");
   write_visibility_dump(folder / "vis.exr", frame, asset, "hard", "box.glb");
   write_position_dump(folder / "pos.exr", frame, asset, "hard", "box.glb");
   write_screenshot(folder / "shot.png", frame, asset);

@@ -81,14 +81,14 @@ const nlohmann::json& run_named(const nlohmann::json& runs, const std::string& l
 // pass out on both sides (shadow work) or count it on both (whole frames).
 nlohmann::json against_reference(const nlohmann::json& batched, const std::string& label,
                                  int samples, double rms, double tracing_ms) {
-  const double frame = batched["frameMilliseconds"], shadow = batched["shadowPassMilliseconds"];
-  const double geometry = std::max(0.0, frame - shadow);
+  const ReferenceSpeedup speedup = reference_speedup(batched["frameMilliseconds"],
+                                                     batched["shadowPassMilliseconds"], tracing_ms);
   return {{"reference", label},
           {"samples", samples},
           {"rms", rms},
           {"tracingMilliseconds", tracing_ms},
-          {"speedupShadowWork", tracing_ms / shadow},
-          {"speedupWholeFrame", (tracing_ms + geometry) / frame}};
+          {"speedupShadowWork", speedup.shadow_work},
+          {"speedupWholeFrame", speedup.whole_frame}};
 }
 
 int samples_of(const nlohmann::json& reference_run) {
@@ -126,9 +126,9 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
 
 // The fewest reference samples whose error is no larger than wedge-batched's, found by
 // bisection between the two series runs that bracket it and measured there (the series
-// steps by 4x in samples, so its own bracket overstates the cost of equal error). Null
-// when no series run brackets it. `trace(samples, frames)` renders and returns (RMS, the
-// median time over `frames` traces).
+// steps by 4x in samples, so its own bracket overstates the cost of equal error). When no
+// two series runs bracket it, {"skipped": why}. `trace(samples, frames)` renders and returns (RMS,
+// the median time over `frames` traces).
 template <typename Trace>
 nlohmann::json equal_error_reference(const nlohmann::json& runs, const Trace& trace) {
   const auto& batched = run_named(runs, "wedge-batched");
@@ -146,7 +146,10 @@ nlohmann::json equal_error_reference(const nlohmann::json& runs, const Trace& tr
     better_ms = run["frameMilliseconds"];
     break;
   }
-  if (worse == 0 || better == 0) return nullptr;
+  if (worse == 0)
+    return {{"skipped", "reference-1 already has no larger error than wedge-batched"}};
+  if (better == 0)
+    return {{"skipped", "no reference run has an error as small as wedge-batched's"}};
   while (better - worse > 1) {
     const int middle = (worse + better) / 2;
     const double rms = trace(middle, 1).first;
@@ -163,6 +166,14 @@ nlohmann::json equal_error_reference(const nlohmann::json& runs, const Trace& tr
 }
 
 }  // namespace
+
+ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tracing_ms) {
+  // A frame shorter than its own shadow pass (two medians of different samples) counts
+  // as all shadow pass, so the geometry share is never negative.
+  const double shadow = std::min(shadow_ms, frame_ms);
+  const double geometry = frame_ms - shadow;
+  return {tracing_ms / shadow, (tracing_ms + geometry) / frame_ms};
+}
 
 nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) {
   const GpuScene scene = upload_scene(asset);
@@ -217,7 +228,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
     return std::make_pair(compare_visibility(frame, truth_image, asset.lights, "truth").rms,
                           spread_of(frame.frame_milliseconds).median);
   });
-  if (!equal.is_null()) targets["wedgeBatchedAgainstReference"]["equalError"] = equal;
+  targets["wedgeBatchedAgainstReference"]["equalError"] = equal;
   return {{"truthSamples", options.truth_samples},
           {"width", options.width},
           {"height", options.height},

@@ -25,6 +25,19 @@ struct BenchOptions {
   std::vector<std::filesystem::path> tables;
 };
 
+/// wedge-batched's speed-ups over one reference run. The reference starts from the
+/// positions of the GL geometry pass, so the two consistent ratios either leave that
+/// pass out on both sides or count it on both.
+struct ReferenceSpeedup {
+  double shadow_work = 0;  ///< tracing time over the wedge method's shadow pass
+  double whole_frame = 0;  ///< (tracing + geometry pass) over the wedge method's frame
+};
+
+/// The speed-ups of a method whose frame takes `frame_ms`, of which `shadow_ms` is its
+/// shadow pass (the rest, clamped at 0, is the geometry pass), over a reference whose
+/// tracing took `tracing_ms`. whole_frame always lies between 1 and shadow_work.
+ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tracing_ms);
+
 /// Runs the speed-against-accuracy bench and writes `speed_vs_accuracy.csv` and `.png`
 /// into `options.output`. Returns the JSON report: one entry per run, and the targets
 /// (wedge pass against hard pass, wedge-batched against the reference at equal error).

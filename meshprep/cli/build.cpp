@@ -2,8 +2,11 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <cmath>
 #include <iostream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "formats/errors.h"
 #include "formats/json_report.h"
@@ -19,9 +22,42 @@ struct BuildCommand {
   std::vector<std::filesystem::path> inputs;
   std::filesystem::path output, json;
   BuildOptions options;
-  bool no_repair = false, draco = false, verbose = false;
+  std::vector<std::string> lights;
+  bool no_repair = false, draco = false, verbose = false, allow_open = false;
   int threads = 1;
 };
+
+// "--light x,y,z,radius[,range]": a static point light in metres, named by its place
+// on the command line.
+ImportedLight parse_light(const std::string& text, size_t index) {
+  std::vector<double> values;
+  std::stringstream fields(text);
+  std::string field;
+  while (std::getline(fields, field, ',')) {
+    size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(field, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != field.size() || !std::isfinite(value))
+      throw UsageError("--light " + text + ": '" + field + "' is not a number");
+    values.push_back(value);
+  }
+  if (values.size() != 4 && values.size() != 5)
+    throw UsageError("--light " + text + ": expected x,y,z,radius or x,y,z,radius,range");
+  if (!(values[3] > 0)) throw UsageError("--light " + text + ": the radius must be positive");
+  if (values.size() == 5 && values[4] < 0)
+    throw UsageError("--light " + text + ": the range must not be negative");
+  ImportedLight light;
+  light.name = "cli-light-" + std::to_string(index + 1);
+  light.position = {values[0], values[1], values[2]};
+  light.radius = values[3];
+  light.radius_source = "--light";
+  light.range = values.size() == 5 ? values[4] : 0;
+  return light;
+}
 
 struct SceneResult {
   SceneReport report;
@@ -55,6 +91,9 @@ void run(const BuildCommand& command) {
   }
   BuildCommand prepared = command;
   prepared.options.casters.repair = !command.no_repair;
+  if (command.allow_open) prepared.options.casters.on_open = OnOpen::open;
+  for (size_t i = 0; i < command.lights.size(); ++i)
+    prepared.options.lights.push_back(parse_light(command.lights[i], i));
   std::vector<SceneResult> results(command.inputs.size());
   // Inputs are independent, so any thread count gives the same bytes (ARCHITECTURE.md,
   // "Determinism").
@@ -95,7 +134,7 @@ void add_build_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   build
       ->add_option("--light-radius", command->options.import.default_light_radius,
-                   "radius in metres of lights without extras.radius")
+                   "radius in metres of lights without extras.radius (on the node or the light)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   build
@@ -105,8 +144,19 @@ void add_build_command(CLI::App& app) {
   build->add_flag("--no-repair", command->no_repair, "fail on defects instead of repairing them");
   build->add_flag("--strict", command->options.casters.strict,
                   "fail when any repair would be needed");
-  build->add_flag("--allow-open", command->options.casters.allow_open,
-                  "write meshes that cannot be closed, marked open");
+  build
+      ->add_option("--on-open", command->options.casters.on_open,
+                   "meshes that cannot be closed: fail (after listing all), skip (keep as "
+                   "receivers), open (write marked open)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, OnOpen>{
+              {"fail", OnOpen::fail}, {"skip", OnOpen::skip}, {"open", OnOpen::open}},
+          CLI::ignore_case))
+      ->default_str("fail");
+  build->add_flag("--allow-open", command->allow_open, "the same as --on-open open");
+  build->add_option("--light", command->lights,
+                    "add a static point light at x,y,z metres with a radius (and a range) in "
+                    "metres: x,y,z,radius[,range]; repeatable");
   build->add_flag("--check-self-intersections", command->options.casters.check_self_intersections,
                   "fail when self-intersections remain");
   build->add_flag("--draco", command->draco,

@@ -186,8 +186,11 @@ void run_bench_command(BenchCommand& command) {
               cost["wedgeBatchedPassMilliseconds"].get<double>(),
               cost["hardPassMilliseconds"].get<double>(), cost["ratio"].get<double>());
   const auto& against = report["targets"]["wedgeBatchedAgainstReference"];
+  if (against["equalError"].contains("skipped"))
+    std::printf("equal-error reference skipped: %s\n",
+                against["equalError"]["skipped"].get<std::string>().c_str());
   for (const char* pick : {"series", "equalError"}) {
-    if (!against.contains(pick)) continue;
+    if (!against.contains(pick) || against[pick].contains("skipped")) continue;
     const auto& r = against[pick];
     std::printf(
         "wedge-batched (RMS %.4f) against %s (RMS %.4f, %.1f ms, %s): %.1fx faster in "

@@ -1,0 +1,80 @@
+// End-to-end on a real Blender export (tests/tools/blender_scene.py, exported by Blender
+// 3.4's stock glTF exporter, installed from Debian by tests/tools/make_blender_export.sh).
+// Blender writes "castShadows": 0 for an unticked custom property and puts a light's
+// radius on the light's or the node's extras; meshprep must read all of it as meant.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "cli_runner.h"
+#include "formats/shadow_asset.h"
+
+namespace wedge::meshprep {
+namespace {
+
+namespace fs = std::filesystem;
+
+const testing::CliRunner kMeshprep(WEDGE_MESHPREP_PATH, "wedge_meshprep_blender");
+const fs::path kExport = WEDGE_BLENDER_EXPORT;
+
+std::vector<std::string> names(const nlohmann::json& list, const char* key = nullptr) {
+  std::vector<std::string> result;
+  for (const auto& item : list) result.push_back(key ? item[key] : item);
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+const nlohmann::json& light_named(const nlohmann::json& report, const std::string& name) {
+  for (const auto& light : report["lightDetails"])
+    if (light["name"] == name) return light;
+  throw std::runtime_error("no light " + name);
+}
+
+class BlenderExport : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(kExport)) << kExport << " is missing: run `make testdata`";
+  }
+};
+
+TEST_F(BlenderExport, BuildsWithTheIntendedCastersAndRadii) {
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build '" + kExport.string() +
+                              "' -o out --light-radius 0.1 --json out/blender.json",
+                          &output),
+            0)
+      << output;
+  const auto report = testing::read_json(kMeshprep.folder() / "out/blender.json")["scenes"][0];
+  // castShadows 0 on the Ground object (node extras) and on the Backdrop's mesh data
+  // (mesh extras): both are receivers; everything else casts.
+  EXPECT_EQ(names(report["meshes"], "name"), (std::vector<std::string>{"Card", "Crate", "Pillar"}));
+  EXPECT_EQ(names(report["skippedNoShadows"]), (std::vector<std::string>{"Backdrop", "Ground"}));
+  // The radius on the light data, on the object, and nowhere.
+  EXPECT_EQ(light_named(report, "Lamp")["radius"], 0.25);
+  EXPECT_EQ(light_named(report, "Lamp")["radiusSource"], "light extras.radius");
+  EXPECT_DOUBLE_EQ(light_named(report, "Bulb")["radius"].get<double>(), 0.4);
+  EXPECT_EQ(light_named(report, "Bulb")["radiusSource"], "node extras.radius");
+  EXPECT_EQ(light_named(report, "Plain")["radius"], 0.1);
+  EXPECT_EQ(light_named(report, "Plain")["radiusSource"], "--light-radius");
+  // Blender's +Y up: the Lamp at Blender (1, 2, 6) is glTF (1, 6, -2).
+  EXPECT_EQ(light_named(report, "Lamp")["position"], (std::vector<double>{1, 6, -2}));
+  const std::string warnings = report["warnings"].dump();
+  EXPECT_NE(warnings.find("light 'Plain'"), std::string::npos) << warnings;
+  EXPECT_EQ(warnings.find("light 'Lamp'"), std::string::npos) << warnings;
+  // The Card is one open plane that casts: repair made it a slab, which is flagged.
+  EXPECT_NE(warnings.find("mesh 'Card' looks like a receiver"), std::string::npos) << warnings;
+  EXPECT_EQ(warnings.find("mesh 'Crate' looks like"), std::string::npos) << warnings;
+  EXPECT_EQ(warnings.find("mesh 'Pillar' looks like"), std::string::npos) << warnings;
+
+  // The asset agrees: three shadow meshes, two receivers, and the radii stored.
+  const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "out/blender_scene.glb");
+  EXPECT_EQ(asset.meshes.size(), 3u);
+  EXPECT_EQ(asset.receivers.size(), 2u);
+  ASSERT_EQ(asset.lights.size(), 3u);
+  for (const AssetLight& light : asset.lights)
+    EXPECT_EQ(light.radius, light_named(report, light.name)["radius"].get<double>()) << light.name;
+  EXPECT_EQ(kMeshprep.run("check out/blender_scene.glb", &output), 0) << output;
+}
+
+}  // namespace
+}  // namespace wedge::meshprep

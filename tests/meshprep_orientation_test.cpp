@@ -1,0 +1,112 @@
+// Orientation by enclosed volume and nesting (meshprep/solid_orientation.h), the test
+// that holds for self-intersecting CAD parts where CGAL's does_bound_a_volume assumes
+// none: nested shells, crossing parts, inside-out parts, and flat slabs.
+#include <gtest/gtest.h>
+
+#include "mesh_fixtures.h"
+#include "meshprep/repair.h"
+#include "meshprep/solid_orientation.h"
+
+namespace wedge::meshprep {
+namespace {
+
+// `a` and `b` in one mesh, as separate components.
+TriangleMesh joined(const TriangleMesh& a, const TriangleMesh& b) {
+  TriangleMesh mesh = a;
+  const auto base = static_cast<std::uint32_t>(a.positions.size());
+  mesh.positions.insert(mesh.positions.end(), b.positions.begin(), b.positions.end());
+  for (auto t : b.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return mesh;
+}
+
+TriangleMesh reversed(TriangleMesh mesh) {
+  for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+  return mesh;
+}
+
+std::vector<std::uint32_t> all_faces(const TriangleMesh& mesh) {
+  std::vector<std::uint32_t> faces(mesh.triangles.size());
+  for (std::uint32_t f = 0; f < faces.size(); ++f) faces[f] = f;
+  return faces;
+}
+
+TEST(SolidOrientation, WindingNumberIsOneInsideZeroOutsideAndSignedByOrientation) {
+  const TriangleMesh box = testing::box_mesh({0, 0, 0}, {2, 1, 1});
+  EXPECT_NEAR(winding_number(box, all_faces(box), {1, 0.5, 0.5}), 1, 1e-12);
+  EXPECT_NEAR(winding_number(box, all_faces(box), {3, 0.5, 0.5}), 0, 1e-12);
+  const TriangleMesh inside_out = reversed(box);
+  EXPECT_NEAR(winding_number(inside_out, all_faces(inside_out), {1, 0.5, 0.5}), -1, 1e-12);
+}
+
+TEST(SolidOrientation, ACavityMustFaceInwardAndAShellOutward) {
+  const TriangleMesh outer = testing::box_mesh({0, 0, 0}, {4, 4, 4});
+  const TriangleMesh inner = testing::box_mesh({1, 1, 1}, {3, 3, 3});
+  // A hollow box: the inner shell faces into the cavity.
+  const SolidOrientation hollow = analyze_orientation(joined(outer, reversed(inner)));
+  ASSERT_EQ(hollow.components.size(), 2u);
+  EXPECT_EQ(hollow.components[1].nesting, 1u);
+  EXPECT_TRUE(hollow.outward());
+  EXPECT_NEAR(hollow.volume, 64 - 8, 1e-9);
+  // The same with the cavity facing outward is wrong, and orient_outward turns it.
+  TriangleMesh wrong = joined(outer, inner);
+  EXPECT_FALSE(analyze_orientation(wrong).outward());
+  EXPECT_EQ(orient_outward(wrong), 12u);
+  EXPECT_TRUE(analyze_orientation(wrong).outward());
+  EXPECT_LT(analyze_orientation(wrong).components[1].signed_volume, 0);
+}
+
+TEST(SolidOrientation, CrossingPartsAreEachOutwardNotACavity) {
+  // Two boxes that cross: a self-intersecting mesh of two parts. Some points of the
+  // second lie inside the first, but not all of them: it is a part of its own, not a
+  // cavity, so it must enclose positive volume.
+  // A box across a torus's tube: its box lies inside the torus's box, half of it in the
+  // tube, half in the hole.
+  const TriangleMesh ring = testing::torus_mesh(2, 0.5, 48, 24);
+  const TriangleMesh crossing = testing::box_mesh({1.2, -0.2, -0.2}, {1.8, 0.2, 0.2});
+  ASSERT_GT(analyze_orientation(ring).components[0].signed_volume, 0);
+  TriangleMesh mesh = joined(ring, reversed(crossing));  // the part exported inside out
+  EXPECT_FALSE(analyze_orientation(mesh).outward());
+  EXPECT_EQ(orient_outward(mesh), 12u);
+  const SolidOrientation fixed = analyze_orientation(mesh);
+  EXPECT_TRUE(fixed.outward());
+  EXPECT_EQ(fixed.components[1].nesting, 0u);
+  EXPECT_GT(fixed.components[1].signed_volume, 0);
+  // A part wholly inside another (every point inside) is a cavity by this rule, which is
+  // what does_bound_a_volume decides too.
+  const TriangleMesh plate = testing::box_mesh({0, 0, 0}, {4, 4, 1});
+  const TriangleMesh bolt = testing::box_mesh({1.5, 1.5, 0.2}, {2.5, 2.5, 0.8});
+  EXPECT_EQ(analyze_orientation(joined(plate, bolt)).components[1].nesting, 1u);
+}
+
+TEST(SolidOrientation, AFlatSlabHasNoOutsideAndIsNotTurned) {
+  // A square sheet closed into a zero-thickness slab: both sides, opposite windings.
+  TriangleMesh slab;
+  slab.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  slab.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 2, 1}, {0, 3, 2}};
+  const SolidOrientation orientation = analyze_orientation(slab);
+  ASSERT_EQ(orientation.components.size(), 1u);
+  EXPECT_TRUE(orientation.components[0].flat);
+  EXPECT_TRUE(orientation.outward());
+  EXPECT_EQ(orientation.volume, 0);
+  EXPECT_NEAR(orientation.area, 2, 1e-12);
+  EXPECT_EQ(orient_outward(slab), 0u);
+  // A thin but real box is not flat.
+  EXPECT_FALSE(analyze_orientation(testing::box_mesh({0, 0, 0}, {1, 1, 1e-3})).components[0].flat);
+}
+
+TEST(SolidOrientation, ClosureCheckAndRepairUseTheVolumeRule) {
+  const TriangleMesh outer = testing::box_mesh({0, 0, 0}, {4, 4, 4});
+  const TriangleMesh inner = testing::box_mesh({1, 1, 1}, {3, 3, 3});
+  const ClosureCheck wrong = check_closure(joined(outer, inner), false);
+  EXPECT_TRUE(wrong.closed);
+  EXPECT_FALSE(wrong.bounds_volume);
+  const RepairResult repaired = repair_mesh(joined(outer, inner));
+  EXPECT_EQ(repaired.report.faces_flipped_outward, 12u);
+  const ClosureCheck right = check_closure(repaired.mesh, false);
+  EXPECT_TRUE(right.bounds_volume);
+  EXPECT_EQ(right.components, 2u);
+  EXPECT_NEAR(right.volume, 56, 1e-9);
+}
+
+}  // namespace
+}  // namespace wedge::meshprep

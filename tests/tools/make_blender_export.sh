@@ -1,0 +1,23 @@
+#!/bin/sh
+# Installs Blender from Debian (with the numpy its glTF exporter imports) when it is
+# missing, then exports tests/tools/blender_scene.py's scene with Blender's stock glTF
+# exporter into OUTDIR/blender_scene.glb. Usage: make_blender_export.sh OUTDIR
+set -eu
+mkdir -p "$1"
+out="$(cd "$1" && pwd)"
+here="$(cd "$(dirname "$0")" && pwd)"
+[ -f "$out/blender_scene.glb" ] && [ "$out/blender_scene.glb" -nt "$here/blender_scene.py" ] && exit 0
+sudo=""
+[ "$(id -u)" = 0 ] || sudo=sudo
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+if ! installed blender || ! installed python3-numpy; then
+  echo "wedgebake: installing Blender from Debian for the export test"
+  { $sudo apt-get install -y -qq --no-install-recommends blender python3-numpy >/dev/null 2>&1 ||
+    { $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq \
+        --no-install-recommends blender python3-numpy >/dev/null; }; }
+fi
+rm -f "$out/blender_scene.tmp.glb"
+blender -b --factory-startup --python-exit-code 1 --python "$here/blender_scene.py" -- \
+  "$out/blender_scene.tmp.glb" >"$out/blender_export.log" 2>&1 ||
+  { cat "$out/blender_export.log"; exit 1; }
+mv "$out/blender_scene.tmp.glb" "$out/blender_scene.glb"
