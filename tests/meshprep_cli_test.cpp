@@ -4,6 +4,7 @@
 
 #include "cli_runner.h"
 #include "formats/shadow_asset.h"
+#include "gltf_fixture.h"
 #include "mesh_fixtures.h"
 
 namespace wedge::meshprep {
@@ -123,6 +124,90 @@ TEST(MeshprepCli, RefusesBadInputWithExitCodesAndNoPartialOutput) {
   std::ofstream(kMeshprep.folder() / "garbage.obj") << "v 1 2\nf 1 2 9\nthis is not an obj\n";
   EXPECT_EQ(kMeshprep.run("build garbage.obj -o garbage", &output), 2);
   EXPECT_NE(output.find("garbage.obj"), std::string::npos) << output;
+}
+
+// A multi-part export with two parts that cannot be closed (every face of zero area, and
+// a node scaled to 0): the build tries every part, then fails once, naming both with
+// their file; --on-open skip keeps them as receivers and builds the rest.
+TEST(MeshprepCli, AllUnclosablePartsAreListedOnceAndSkipBuildsTheRest) {
+  std::vector<testing::GltfPart> parts;
+  for (int i = 0; i < 5; ++i) {
+    const double x = 3.0 * i;
+    parts.push_back({"part" + std::to_string(i), testing::box_mesh({x, 0, 0}, {x + 1, 1, 1}), ""});
+  }
+  TriangleMesh sliver;  // collinear corners: no face has area
+  sliver.positions = {{0, 0, 5}, {1, 0, 5}, {2, 0, 5}, {3, 0, 5}};
+  sliver.triangles = {{0, 1, 2}, {1, 3, 2}, {0, 3, 1}};
+  parts.insert(parts.begin() + 2, {"sliver", sliver, ""});
+  parts.push_back({"squashed", testing::box_mesh({0, 0, 0}, {1, 1, 1}), R"(,"scale":[0,0,0])"});
+  const fs::path scene = kMeshprep.folder() / "parts.gltf";
+  testing::write_gltf_parts(scene, parts);
+
+  std::string output;
+  EXPECT_EQ(kMeshprep.run("build parts.gltf -o failed -j 2", &output), 2);
+  EXPECT_NE(output.find("parts.gltf: 2 of 7 meshes failed"), std::string::npos) << output;
+  EXPECT_NE(output.find("parts.gltf: mesh 'sliver': all 3 faces have zero area"), std::string::npos)
+      << output;
+  EXPECT_NE(output.find("parts.gltf: mesh 'squashed': all 12 faces have zero area"),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(std::count(output.begin(), output.end(), '\n'), 4) << output;  // one error
+  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "failed/parts.glb"));
+
+  ASSERT_EQ(
+      kMeshprep.run("build parts.gltf -o skipped --on-open skip --json skipped/r.json", &output), 0)
+      << output;
+  EXPECT_NE(output.find(
+                "mesh 'sliver': all 3 faces have zero area; nothing to close; kept as a receiver"),
+            std::string::npos)
+      << output;
+  EXPECT_NE(output.find("squashed                 cannot be closed: receiver only"),
+            std::string::npos)
+      << output;
+  const auto report = read_json(kMeshprep.folder() / "skipped/r.json")["scenes"][0];
+  EXPECT_EQ(report["meshes"].size(), 5u);
+  EXPECT_EQ(report["skippedUnclosable"], nlohmann::json::array({"sliver", "squashed"}));
+  const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "skipped/parts.glb");
+  EXPECT_EQ(asset.meshes.size(), 5u);
+  EXPECT_EQ(asset.receivers.size(), 2u);
+  EXPECT_EQ(kMeshprep.run("check skipped/parts.glb", &output), 0) << output;
+  // open is --allow-open; an unknown policy is a usage error.
+  EXPECT_EQ(kMeshprep.run("build parts.gltf -o bad --on-open maybe", &output), 1);
+  EXPECT_NE(output.find("--on-open"), std::string::npos) << output;
+}
+
+// Lights from the command line join the scene's own; a scene left without lights warns
+// that it has no loop tables.
+TEST(MeshprepCli, LightsFromTheCommandLineAndAWarningWithoutAny) {
+  const fs::path box = write_obj("lonely_box.obj", testing::box_mesh({0, 0, 0}, {1, 1, 1}));
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build '" + box.string() + "' -o nolight", &output), 0) << output;
+  EXPECT_NE(output.find("lonely_box.obj: the scene has no lights, so no loop tables were written"),
+            std::string::npos)
+      << output;
+  ASSERT_EQ(kMeshprep.run("build '" + box.string() +
+                              "' -o lit --light 0.5,4,0.5,0.3 --light=-2,3,1e0,0.25,12 "
+                              "--json lit/r.json",
+                          &output),
+            0)
+      << output;
+  EXPECT_EQ(output.find("no lights"), std::string::npos) << output;
+  const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "lit/lonely_box.glb");
+  ASSERT_EQ(asset.lights.size(), 2u);
+  EXPECT_EQ(asset.lights[0].position, (std::array<double, 3>{0.5, 4, 0.5}));
+  EXPECT_EQ(asset.lights[0].radius, 0.3);
+  EXPECT_EQ(asset.lights[0].range, 0);
+  EXPECT_EQ(asset.lights[1].position, (std::array<double, 3>{-2, 3, 1}));
+  EXPECT_EQ(asset.lights[1].radius, 0.25);
+  EXPECT_EQ(asset.lights[1].range, 12);
+  EXPECT_EQ(asset.loops.size(), 2u);  // one table per light for the box
+  const auto lights = read_json(kMeshprep.folder() / "lit/r.json")["scenes"][0]["lightDetails"];
+  EXPECT_EQ(lights[1]["radiusSource"], "--light");
+  for (const char* bad : {"1,2,3", "1,2,3,0", "1,2,x,0.5", "1,2,3,0.5,-1", "1,2,3,0.5,6,7"}) {
+    EXPECT_EQ(kMeshprep.run("build '" + box.string() + "' -o bad --light=" + bad, &output), 1)
+        << bad;
+    EXPECT_NE(output.find("--light " + std::string(bad)), std::string::npos) << output;
+  }
 }
 
 TEST(MeshprepCli, CheckFailsWithExitThreeOnATamperedAsset) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "mesh_fixtures.h"
+#include "meshprep/caster.h"
 #include "meshprep/repair.h"
 #include "meshprep/solid_orientation.h"
 
@@ -106,6 +107,34 @@ TEST(SolidOrientation, ClosureCheckAndRepairUseTheVolumeRule) {
   EXPECT_TRUE(right.bounds_volume);
   EXPECT_EQ(right.components, 2u);
   EXPECT_NEAR(right.volume, 56, 1e-9);
+}
+
+// The receiver rule: an open ground plane closes into a slab of no thickness; an open
+// crate (one face missing) is capped by a sixth of its area and is a solid.
+TEST(ReceiverRule, FlagsSheetsClosedIntoSlabsAndNotOpenSolids) {
+  EXPECT_TRUE(looks_like_receiver(0.6, 1.0, 10));    // mostly cap
+  EXPECT_TRUE(looks_like_receiver(0.0, 0.009, 10));  // thinner than 1/1000 of the diagonal
+  EXPECT_FALSE(looks_like_receiver(0.5, 0.5, 10));   // half cap: a tube's two ends
+  EXPECT_FALSE(looks_like_receiver(0.0, 0.011, 10));
+
+  TriangleMesh ground;
+  ground.positions = {{-5, 0, -5}, {5, 0, -5}, {5, 0, 5}, {-5, 0, 5}};
+  ground.triangles = {{0, 2, 1}, {0, 3, 2}};
+  CasterReport plane;
+  prepare_caster("ground", ground, {}, plane);
+  ASSERT_EQ(plane.warnings.size(), 1u);
+  EXPECT_NE(plane.warnings[0].find("mesh 'ground' looks like a receiver"), std::string::npos)
+      << plane.warnings[0];
+  EXPECT_NEAR(plane.capped_share, 0.5, 1e-12);
+  EXPECT_EQ(plane.mean_thickness, 0);
+
+  TriangleMesh crate = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+  crate.triangles.resize(10);
+  CasterReport open_crate;
+  prepare_caster("crate", crate, {}, open_crate);
+  EXPECT_TRUE(open_crate.warnings.empty());
+  EXPECT_NEAR(open_crate.capped_share, 1.0 / 6, 1e-12);
+  EXPECT_NEAR(open_crate.mean_thickness, 0.5, 1e-12);  // 3 V / A = 3 / 6
 }
 
 }  // namespace
