@@ -11,6 +11,7 @@ add_library(wedge_formats STATIC
   gltf_values.cpp
   image_files.cpp
   json_report.cpp
+  output_paths.cpp
   light_texture.cpp
   mesh_import.cpp
   openmesh_soup.cpp
@@ -18,6 +19,7 @@ add_library(wedge_formats STATIC
   scene_import.cpp
   shadow_asset_read.cpp
   shadow_asset_write.cpp
+  suggest.cpp
   sha256.cpp)
 target_include_directories(wedge_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_formats PUBLIC OpenEXR::OpenEXR Imath::Imath nlohmann_json::nlohmann_json

@@ -2,13 +2,55 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <fstream>
+#include <mutex>
+#include <utility>
+#include <vector>
 
 #include "formats/errors.h"
 
 namespace wedge {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The open transaction's staged files: (target, temporary), in write order.
+struct Staging {
+  std::mutex mutex;
+  bool open = false;
+  std::vector<std::pair<fs::path, fs::path>> files;
+};
+
+Staging& staging() {
+  static Staging instance;
+  return instance;
+}
+
+fs::path temporary_for(const fs::path& target) {
+  static std::atomic<unsigned> counter{0};
+  fs::path temporary = target;
+  temporary += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  return temporary;
+}
+
+void move_into_place(const fs::path& temporary, const fs::path& target) {
+  std::error_code ec;
+  fs::rename(temporary, target, ec);
+  if (ec) {
+    fs::remove(temporary, ec);
+    throw OutputError(target.string() +
+                      ": cannot move the finished file into place: " + ec.message());
+  }
+}
+
+void remove_quietly(const fs::path& file) {
+  std::error_code ignored;
+  fs::remove(file, ignored);
+}
+
+}  // namespace
 
 void write_atomically(const fs::path& target, const std::function<void(const fs::path&)>& write) {
   std::error_code ec;
@@ -19,20 +61,29 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
                         target.parent_path().string() + ": " + ec.message());
     }
   }
-  fs::path temporary = target;
-  temporary += ".tmp-" + std::to_string(::getpid());
+  const fs::path temporary = temporary_for(target);
   try {
     write(temporary);
   } catch (...) {
-    fs::remove(temporary, ec);
+    remove_quietly(temporary);
     throw;
   }
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    throw OutputError(target.string() +
-                      ": cannot move the finished file into place: " + ec.message());
+  Staging& staged = staging();
+  {
+    std::lock_guard<std::mutex> lock(staged.mutex);
+    if (staged.open) {
+      // A target written twice in one run keeps only its last contents.
+      for (auto& [file, previous] : staged.files) {
+        if (file != target) continue;
+        remove_quietly(previous);
+        previous = temporary;
+        return;
+      }
+      staged.files.emplace_back(target, temporary);
+      return;
+    }
   }
+  move_into_place(temporary, target);
 }
 
 void write_text_atomically(const fs::path& target, const std::string& contents) {
@@ -42,6 +93,47 @@ void write_text_atomically(const fs::path& target, const std::string& contents) 
     out.close();
     if (!out) throw OutputError(target.string() + ": write failed");
   });
+}
+
+fs::path readable_path(const fs::path& target) {
+  Staging& staged = staging();
+  std::lock_guard<std::mutex> lock(staged.mutex);
+  for (const auto& [file, temporary] : staged.files)
+    if (file == target) return temporary;
+  return target;
+}
+
+OutputTransaction::OutputTransaction() {
+  Staging& staged = staging();
+  std::lock_guard<std::mutex> lock(staged.mutex);
+  staged.open = true;
+  staged.files.clear();
+}
+
+OutputTransaction::~OutputTransaction() {
+  Staging& staged = staging();
+  std::lock_guard<std::mutex> lock(staged.mutex);
+  for (const auto& [target, temporary] : staged.files) remove_quietly(temporary);
+  staged.files.clear();
+  staged.open = false;
+}
+
+void OutputTransaction::commit() {
+  Staging& staged = staging();
+  std::vector<std::pair<fs::path, fs::path>> files;
+  {
+    std::lock_guard<std::mutex> lock(staged.mutex);
+    files.swap(staged.files);
+    staged.open = false;
+  }
+  for (size_t i = 0; i < files.size(); ++i) {
+    try {
+      move_into_place(files[i].second, files[i].first);
+    } catch (...) {
+      for (size_t j = i + 1; j < files.size(); ++j) remove_quietly(files[j].second);
+      throw;
+    }
+  }
 }
 
 }  // namespace wedge

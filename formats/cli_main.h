@@ -1,24 +1,209 @@
-// The shared end of every wedgebake CLI's main(): parse with CLI11, run the subcommand,
-// and map failures to the exit codes of ARCHITECTURE.md (errors.h). Header-only, so only
-// the executables that include it depend on CLI11.
+// The shared CLI of every wedgebake tool (gltfpack's conventions, ARCHITECTURE.md):
+// parsing with CLI11, the common flags (--version, -q, --mkdir), validators that give
+// each kind of bad argument its exit code, "did you mean" for typos, all-or-nothing
+// outputs, and the mapping of errors to exit codes (errors.h):
+//   0 ok, 1 usage, 2 bad input, 3 verification failed, 4 output error,
+//   5 graphics unavailable (EGL, GLFW, shaders).
+// Header-only, so only the executables that include it depend on CLI11.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
 
+#include "formats/atomic_file.h"
 #include "formats/errors.h"
+#include "formats/file_io.h"
+#include "formats/output_paths.h"
+#include "formats/progress.h"
+#include "formats/suggest.h"
 
 namespace wedge {
 
+/// The process-wide settings of the common flags, read off the command line before
+/// parsing (so validators of output paths can honour --mkdir wherever it stands).
+struct CliSettings {
+  bool quiet = false;  ///< -q, --quiet: nothing but errors
+  bool mkdir = false;  ///< --mkdir: create missing output folders, parents included
+};
+
+/// The settings of this process's command line.
+inline CliSettings& cli_settings() {
+  static CliSettings settings;
+  return settings;
+}
+
+/// Adds the flags every tool has: --version ("wedgebake TOOL VERSION"), -q and --mkdir,
+/// accepted before or after the subcommand.
+inline void add_common_flags(CLI::App& app, const std::string& tool, const std::string& version) {
+  app.set_version_flag("--version", "wedgebake " + tool + " " + version);
+  // run_cli reads both off the command line before parsing, so they hold wherever they
+  // stand; binding them here gives them help text.
+  app.add_flag("-q,--quiet", cli_settings().quiet, "print nothing but errors");
+  app.add_flag("--mkdir", cli_settings().mkdir,
+               "create missing output folders, parents included (without it, only a folder "
+               "whose parent exists is created)");
+  app.fallthrough();
+}
+
+/// An input file argument: missing or a folder is bad input (exit 2), not a usage error.
+inline CLI::Validator input_file() {
+  return CLI::Validator(
+      [](std::string& path) {
+        std::error_code ec;
+        if (!std::filesystem::exists(path, ec)) throw InputError(path + ": no such file");
+        if (std::filesystem::is_directory(path, ec))
+          throw InputError(path + ": is a folder, not a file");
+        return std::string();
+      },
+      "FILE");
+}
+
+/// An input folder argument: missing or not a folder is bad input (exit 2).
+inline CLI::Validator input_folder() {
+  return CLI::Validator(
+      [](std::string& path) {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(path, ec)) throw InputError(path + ": no such folder");
+        return std::string();
+      },
+      "DIR");
+}
+
+/// A file output of one of `extensions` (".exr"): another extension is a usage error;
+/// a folder that may not be created is an output error (output_paths.h).
+inline CLI::Validator output_file(std::vector<std::string> extensions, std::string option) {
+  return CLI::Validator(
+      [extensions, option](std::string& path) {
+        check_output_file(path, extensions, option, cli_settings().mkdir);
+        return std::string();
+      },
+      "FILE");
+}
+
+/// A folder output (output_paths.h).
+inline CLI::Validator output_folder(std::string option) {
+  return CLI::Validator(
+      [option](std::string& path) {
+        check_output_folder(path, option, cli_settings().mkdir);
+        return std::string();
+      },
+      "DIR");
+}
+
+namespace detail {
+
+inline const CLI::Option* find_option(const CLI::App* app, const std::string& name) {
+  for (; app != nullptr; app = app->get_parent())
+    for (const CLI::Option* option : app->get_options())
+      if (!option->get_positional() && option->check_name(name)) return option;
+  return nullptr;
+}
+
+inline std::vector<std::string> option_names(const CLI::App* app) {
+  std::vector<std::string> names;
+  for (; app != nullptr; app = app->get_parent()) {
+    for (const CLI::Option* option : app->get_options()) {
+      for (const std::string& l : option->get_lnames()) names.push_back("--" + l);
+      for (const std::string& s : option->get_snames()) names.push_back("-" + s);
+    }
+  }
+  return names;
+}
+
+inline bool has_positionals(const CLI::App* app) {
+  for (const CLI::Option* option : app->get_options())
+    if (option->get_positional()) return true;
+  return false;
+}
+
+}  // namespace detail
+
+/// A hint for a command line CLI11 refused: "did you mean ..." for the first unknown
+/// subcommand or flag, walking the words as the parser does. Empty when none is found.
+/// With `flags_only`, unknown subcommands are not looked for, and any unknown flag gets a
+/// message (with a suggestion when one is near).
+inline std::string typo_hint(const CLI::App& app, int argc, char** argv, bool flags_only = false) {
+  const CLI::App* current = &app;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--") break;
+    if (word.size() > 1 && word[0] == '-') {
+      const std::string name = word.substr(0, word.find('='));
+      const CLI::Option* option = detail::find_option(current, name);
+      if (option == nullptr) {
+        const std::string near = nearest_word(name, detail::option_names(current));
+        if (!near.empty()) return "unknown flag '" + name + "'; did you mean '" + near + "'?";
+        return flags_only ? "unknown flag '" + name + "'" : "";
+      }
+      if (option->get_items_expected_max() > 0 && word.find('=') == std::string::npos) ++i;
+      continue;
+    }
+    const auto subcommands = current->get_subcommands([](const CLI::App*) { return true; });
+    if (subcommands.empty()) continue;
+    const CLI::App* next = nullptr;
+    std::vector<std::string> names;
+    for (const CLI::App* sub : subcommands) {
+      names.push_back(sub->get_name());
+      if (sub->check_name(word)) next = sub;
+    }
+    if (next != nullptr) {
+      current = next;
+      continue;
+    }
+    if (detail::has_positionals(current)) continue;
+    if (flags_only) return "";  // a mistyped subcommand: the flags after it are unknowable
+    const std::string near = nearest_word(word, names);
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    return "unknown command '" + word + "'; " +
+           (near.empty() ? "expected one of " + list : "did you mean '" + near + "'?");
+  }
+  return "";
+}
+
 /// Parses `argv` into `app` (whose subcommands do the work in their callbacks) and returns
-/// the process exit code: help and version as CLI11 prints them, 1 for a parse error,
-/// the error's own code for a WedgeError (its message printed as "TOOL: error: ..."),
-/// 4 for any other exception, else `pending_exit_code` (a check that failed).
-inline int run_cli(CLI::App& app, int argc, char** argv, const char* tool,
-                   const int& pending_exit_code) {
+/// the process exit code. Every output of the run is staged and written only when the
+/// run succeeds, or when it ends in a VerificationError (whose reports are the result);
+/// any other error leaves no new file. Help and version print as CLI11 prints them; a
+/// parse error is a usage error (1) with a "did you mean" where one is near; a WedgeError
+/// returns its own code with its message as "TOOL: error: ..."; anything else is 4.
+inline int run_cli(CLI::App& app, int argc, char** argv, const char* tool) {
+  CliSettings& settings = cli_settings();
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--") break;
+    settings.quiet = settings.quiet || word == "-q" || word == "--quiet";
+    settings.mkdir = settings.mkdir || word == "--mkdir";
+  }
+  if (settings.quiet) {
+    Progress::silence();
+    if (std::freopen("/dev/null", "w", stdout) == nullptr) return int(ExitCode::output_error);
+  }
+  auto fail = [&](const WedgeError& error) {
+    std::fprintf(stderr, "%s: error: %s\n", tool, error.what());
+    return static_cast<int>(error.code());
+  };
+  OutputTransaction outputs;
   try {
-    app.parse(argc, argv);
+    // Unknown flags first: otherwise a validator may refuse the flag's value, taken for
+    // an input file, before the parser gets to the flag itself.
+    const std::string unknown_flag = typo_hint(app, argc, argv, true);
+    if (!unknown_flag.empty()) {
+      std::fprintf(stderr, "%s: error: %s\nRun with --help for more information.\n", tool,
+                   unknown_flag.c_str());
+      return static_cast<int>(ExitCode::usage);
+    }
+    try {
+      app.parse(argc, argv);
+    } catch (const VerificationError& error) {
+      outputs.commit();
+      return fail(error);
+    }
+    outputs.commit();
   } catch (const CLI::CallForHelp& help) {
     return app.exit(help);
   } catch (const CLI::CallForAllHelp& help) {
@@ -26,16 +211,21 @@ inline int run_cli(CLI::App& app, int argc, char** argv, const char* tool,
   } catch (const CLI::CallForVersion& version) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
-    app.exit(error);
+    const std::string hint = typo_hint(app, argc, argv);
+    if (!hint.empty()) {
+      std::fprintf(stderr, "%s: error: %s\nRun with --help for more information.\n", tool,
+                   hint.c_str());
+    } else {
+      app.exit(error);
+    }
     return static_cast<int>(ExitCode::usage);
   } catch (const WedgeError& error) {
-    std::fprintf(stderr, "%s: error: %s\n", tool, error.what());
-    return static_cast<int>(error.code());
+    return fail(error);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "%s: error: %s\n", tool, error.what());
     return static_cast<int>(ExitCode::output_error);
   }
-  return pending_exit_code;
+  return static_cast<int>(ExitCode::ok);
 }
 
 }  // namespace wedge

@@ -14,6 +14,7 @@ enum class ExitCode : int {
   bad_input = 2,
   verification_failed = 3,
   output_error = 4,
+  graphics_unavailable = 5,
 };
 
 /// Base of all wedgebake errors: a message that names the file and the problem.
@@ -48,6 +49,25 @@ class OutputError : public WedgeError {
  public:
   /// `message` names the output file and the reason.
   explicit OutputError(const std::string& message) : WedgeError(ExitCode::output_error, message) {}
+};
+
+/// A check that ran and found its subject short of the mark: a table over its error
+/// limit, a tampered asset, a missed bench target (exit 3). The run's reports are
+/// still written.
+class VerificationError : public WedgeError {
+ public:
+  /// `message` says what was checked, what was required and what was measured.
+  explicit VerificationError(const std::string& message)
+      : WedgeError(ExitCode::verification_failed, message) {}
+};
+
+/// The GPU side could not be set up: no EGL display or GL 4.5 context, no GLFW window,
+/// a shader that does not compile or link (exit 5).
+class GraphicsError : public WedgeError {
+ public:
+  /// `message` says which step failed (EGL, GLFW, which shader) and the driver's words.
+  explicit GraphicsError(const std::string& message)
+      : WedgeError(ExitCode::graphics_unavailable, message) {}
 };
 
 }  // namespace wedge

@@ -6,8 +6,18 @@
 
 namespace wedge {
 
+namespace {
+
+std::atomic<bool> silenced{false};
+
+}  // namespace
+
+void Progress::silence() { silenced = true; }
+
 Progress::Progress(std::string label, size_t total)
-    : label_(std::move(label)), total_(total == 0 ? 1 : total), enabled_(::isatty(2) != 0) {}
+    : label_(std::move(label)),
+      total_(total == 0 ? 1 : total),
+      enabled_(!silenced && ::isatty(2) != 0) {}
 
 Progress::~Progress() {
   if (enabled_ && shown_percent_ >= 0) std::fprintf(stderr, "\r%s: done        \n", label_.c_str());

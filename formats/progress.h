@@ -19,6 +19,8 @@ class Progress {
   Progress& operator=(const Progress&) = delete;
   /// Records `units` more units done.
   void advance(size_t units = 1);
+  /// Turns progress off for the rest of the process (`-q`).
+  static void silence();
 
  private:
   std::string label_;

@@ -27,9 +27,9 @@ target_link_libraries(wedge_lutgen PUBLIC wedge_formats glm::glm TBB::tbb nlohma
 add_executable(lutgen
   cli/bake.cpp
   cli/chart.cpp
-  cli/common.cpp
   cli/compare.cpp
   cli/fit.cpp
   cli/main.cpp
   cli/verify.cpp)
 target_link_libraries(lutgen PRIVATE wedge_lutgen CLI11::CLI11)
+target_compile_definitions(lutgen PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")

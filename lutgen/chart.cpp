@@ -237,7 +237,7 @@ nlohmann::json write_charts(const ChartOptions& options) {
     const fs::path csv = options.output / (std::string(chart.stem) + ".csv");
     const fs::path png = options.output / (std::string(chart.stem) + ".png");
     write_text_atomically(csv, chart.make(options, progress));
-    render_gnuplot(png, fill(chart.script, csv));
+    render_gnuplot(png, fill(chart.script, readable_path(csv)));
     index.push_back({{"chart", chart.stem}, {"csv", csv.string()}, {"png", png.string()}});
   }
   return index;

@@ -91,3 +91,12 @@ wedge_meshprep_test(meshprep_blender_test meshprep_blender_test.cpp)
 target_compile_definitions(meshprep_blender_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"
   WEDGE_BLENDER_EXPORT="${PROJECT_BINARY_DIR}/testdata-blender/blender_scene.glb")
 add_dependencies(meshprep_blender_test meshprep)
+
+add_executable(cli_conventions_test cli_conventions_test.cpp)
+target_link_libraries(cli_conventions_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(cli_conventions_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(cli_conventions_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"
+  WEDGE_WEDGEVIEW_PATH="$<TARGET_FILE:wedgeview>" WEDGE_LUTGEN_PATH="$<TARGET_FILE:lutgen>"
+  WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data" WEDGE_VERSION="${WEDGE_VERSION}")
+add_dependencies(cli_conventions_test meshprep wedgeview lutgen)
+gtest_discover_tests(cli_conventions_test DISCOVERY_TIMEOUT 60)

@@ -171,10 +171,10 @@ TEST(WedgeviewCli, RefusesBadInputAndUsage) {
   ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o assets2", &output),
             0)
       << output;
-  // Without a display, a window cannot open: a usage error that points to --headless.
+  // Without a display, a window cannot open: a graphics error (5) that points to --headless.
   EXPECT_EQ(kWedgeview.run("assets2/courtyard.glb --size 8x8", &output,
                            "env -u DISPLAY -u WAYLAND_DISPLAY "),
-            1);
+            5);
   EXPECT_NE(output.find("--headless"), std::string::npos) << output;
   std::ofstream(kWedgeview.folder() / "bad.glb") << "not a glb at all, just text";
   EXPECT_EQ(kWedgeview.run("--headless bad.glb", &output), 2);

@@ -395,6 +395,34 @@ TEST(WedgeviewBench, SpeedupArithmeticOnFixedNumbers) {
   EXPECT_DOUBLE_EQ(clamped.whole_frame, 10.0);
 }
 
+// bench --check-targets exits 3 exactly when this list is not empty.
+TEST(WedgeviewBench, MissedTargetsOnFixedNumbers) {
+  nlohmann::json targets = {{"wedgePassOverHardPass", {{"ratio", 2.5}, {"limit", 3.0}}},
+                            {"wedgeBatchedAgainstReference",
+                             {{"limit", 100.0},
+                              {"series",
+                               {{"reference", "reference-256"},
+                                {"speedupShadowWork", 90.0},
+                                {"speedupWholeFrame", 80.0}}},
+                              {"equalError",
+                               {{"reference", "reference-189"},
+                                {"speedupShadowWork", 150.0},
+                                {"speedupWholeFrame", 120.0}}}}}};
+  EXPECT_TRUE(missed_bench_targets(targets).empty());  // the bisected run decides
+  targets["wedgeBatchedAgainstReference"]["equalError"]["speedupWholeFrame"] = 99.0;
+  ASSERT_EQ(missed_bench_targets(targets).size(), 1u);
+  EXPECT_NE(missed_bench_targets(targets)[0].find("reference-189, speedupWholeFrame"),
+            std::string::npos);
+  // Without a bisected run, the series run decides.
+  targets["wedgeBatchedAgainstReference"]["equalError"] = {{"skipped", "no bracket"}};
+  EXPECT_EQ(missed_bench_targets(targets).size(), 2u);
+  targets["wedgePassOverHardPass"]["ratio"] = 3.5;
+  EXPECT_EQ(missed_bench_targets(targets).size(), 3u);
+  // More accurate than every reference run: nothing to compare against.
+  targets["wedgeBatchedAgainstReference"].erase("series");
+  EXPECT_EQ(missed_bench_targets(targets).size(), 1u);
+}
+
 TEST(Culling, FrustumPlanesHoldWhatTheCameraSees) {
   Camera camera;
   camera.eye = {0, 0, 5};

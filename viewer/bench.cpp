@@ -175,6 +175,30 @@ ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tra
   return {tracing_ms / shadow, (tracing_ms + geometry) / frame_ms};
 }
 
+std::vector<std::string> missed_bench_targets(const nlohmann::json& targets) {
+  std::vector<std::string> missed;
+  const auto& cost = targets["wedgePassOverHardPass"];
+  if (cost["ratio"].get<double>() > cost["limit"].get<double>())
+    missed.push_back("wedge pass over hard pass: " + std::to_string(cost["ratio"].get<double>()) +
+                     "x > " + std::to_string(cost["limit"].get<double>()) + "x");
+  const auto& against = targets["wedgeBatchedAgainstReference"];
+  const nlohmann::json* measured = nullptr;
+  if (against.contains("equalError") && !against["equalError"].contains("skipped"))
+    measured = &against["equalError"];
+  else if (against.contains("series"))
+    measured = &against["series"];
+  if (measured != nullptr) {
+    for (const char* ratio : {"speedupShadowWork", "speedupWholeFrame"}) {
+      if ((*measured)[ratio].get<double>() < against["limit"].get<double>())
+        missed.push_back(std::string("wedge-batched against ") +
+                         (*measured)["reference"].get<std::string>() + ", " + ratio + ": " +
+                         std::to_string((*measured)[ratio].get<double>()) + "x < " +
+                         std::to_string(against["limit"].get<double>()) + "x");
+    }
+  }
+  return missed;
+}
+
 nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) {
   const GpuScene scene = upload_scene(asset);
   RenderOptions render;
@@ -217,7 +241,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   const std::filesystem::path csv_file = options.output / "speed_vs_accuracy.csv";
   write_text_atomically(csv_file, csv.str());
   render_gnuplot(options.output / "speed_vs_accuracy.png",
-                 replaced(replaced(kChart, "%CSV%", csv_file.string()), "%TRUTH%",
+                 replaced(replaced(kChart, "%CSV%", readable_path(csv_file).string()), "%TRUTH%",
                           std::to_string(options.truth_samples)));
   nlohmann::json targets = cost_targets(report);
   const nlohmann::json equal = equal_error_reference(report, [&](int samples, int frames) {

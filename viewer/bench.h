@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "formats/shadow_asset.h"
@@ -37,6 +38,13 @@ struct ReferenceSpeedup {
 /// shadow pass (the rest, clamped at 0, is the geometry pass), over a reference whose
 /// tracing took `tracing_ms`. whole_frame always lies between 1 and shadow_work.
 ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tracing_ms);
+
+/// The cost targets that `targets` (run_bench's "targets") misses, each as "what:
+/// measured against limit": the wedge pass at most `limit` (3x) the hard pass, and
+/// wedge-batched at least `limit` (100x) faster than the reference at equal error, in
+/// shadow work and in whole frames (the bisected run, else the series run; nothing to
+/// compare when wedge-batched is more accurate than every reference run).
+std::vector<std::string> missed_bench_targets(const nlohmann::json& targets);
 
 /// Runs the speed-against-accuracy bench and writes `speed_vs_accuracy.csv` and `.png`
 /// into `options.output`. Returns the JSON report: one entry per run, and the targets

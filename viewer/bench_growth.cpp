@@ -85,7 +85,7 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
   const std::filesystem::path csv_file = options.output / "frame_time_vs_wedges.csv";
   write_text_atomically(csv_file, csv.str());
   std::string script = kGrowthChart;
-  script.replace(script.find("%CSV%"), 5, csv_file.string());
+  script.replace(script.find("%CSV%"), 5, readable_path(csv_file).string());
   render_gnuplot(options.output / "frame_time_vs_wedges.png", script);
   return report;
 }

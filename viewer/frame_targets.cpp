@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "formats/errors.h"
 #include "viewer/gl/program.h"
 
 namespace wedge::viewer {
@@ -60,7 +61,7 @@ FrameTargets::FrameTargets(int width, int height)
   glNamedFramebufferRenderbuffer(framebuffer_, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                  depth_stencil_);
   if (glCheckNamedFramebufferStatus(framebuffer_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("GL: the frame's framebuffer is incomplete");
+    throw GraphicsError("GL: the frame's framebuffer is incomplete");
 }
 
 FrameTargets::~FrameTargets() {

@@ -9,6 +9,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "formats/errors.h"
+
 namespace wedge::viewer {
 
 namespace {
@@ -45,7 +47,7 @@ double unit_double(std::uint32_t bits) { return double(bits >> 8) * (1.0 / 16777
 
 Reference::Reference(const ShadowAsset& asset) {
   RTCDevice device = rtcNewDevice(nullptr);
-  if (device == nullptr) throw std::runtime_error("Embree: could not create a device");
+  if (device == nullptr) throw GraphicsError("Embree: could not create a device");
   RTCScene scene = rtcNewScene(device);
   Aabb bounds;
   for (const AssetMesh& mesh : asset.meshes) {

@@ -20,9 +20,12 @@ struct BakeOptions {
 };
 
 void add_common(CLI::App* command, BakeOptions& options) {
-  command->add_option("-o,--output", options.output, "output EXR file")->required();
+  command->add_option("-o,--output", options.output, "output EXR file")
+      ->required()
+      ->check(output_file({".exr"}, "--output"));
   command->add_flag("--float", options.full_float, "store FLOAT texels instead of HALF");
-  command->add_option("--json", options.json, "write the measured accuracy as a JSON report");
+  command->add_option("--json", options.json, "write the measured accuracy as a JSON report")
+      ->check(output_file({".json"}, "--json"));
   command
       ->add_option("--verify-points", options.verify_points,
                    "random points for the accuracy recorded in the header")
@@ -82,7 +85,8 @@ void add_bake_command(CLI::App& app) {
   CLI::App* ama = bake->add_subcommand("ama4d", "the Akenine-Moeller/Assarsson 4D table");
   add_common(ama, *ama_options);
   ama->add_option("--light", *light, "light shape: disk, rect or textured")->capture_default_str();
-  ama->add_option("--texture", *texture_file, "light texture (EXR or PNG) for --light textured");
+  ama->add_option("--texture", *texture_file, "light texture (EXR or PNG) for --light textured")
+      ->check(input_file());
   ama->add_option("-n,--size", *ama_size, "texels per axis N; the atlas is N*N square")
       ->capture_default_str()
       ->check(CLI::Range(2, 128));

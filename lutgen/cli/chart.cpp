@@ -14,8 +14,11 @@ void add_chart_command(CLI::App& app) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* chart = app.add_subcommand("chart", "plot error against table bytes and against cost");
-  chart->add_option("-o,--output", options->chart.output, "output folder")->capture_default_str();
-  chart->add_option("--json", options->json, "write an index of the charts as JSON");
+  chart->add_option("-o,--output", options->chart.output, "output folder")
+      ->capture_default_str()
+      ->check(output_folder("--output"));
+  chart->add_option("--json", options->json, "write an index of the charts as JSON")
+      ->check(output_file({".json"}, "--json"));
   chart->add_option("--verify-points", options->chart.verify_points, "random points per table")
       ->capture_default_str();
   chart->add_option("--strata", options->chart.strata, "ground-truth samples per axis")

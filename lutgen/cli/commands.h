@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "formats/cli_main.h"
 #include "formats/json_report.h"
 
 namespace wedge::cli {
@@ -20,9 +21,5 @@ void add_fit_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 /// `lutgen chart -o DIR`.
 void add_chart_command(CLI::App& app);
-
-/// The exit code a command asks main() to return when it finished without error but
-/// with a failed check (3 when a table or method falls short).
-int& pending_exit_code();
 
 }  // namespace wedge::cli

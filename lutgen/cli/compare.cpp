@@ -20,11 +20,16 @@ void add_compare_command(CLI::App& app) {
   CLI::App* compare = app.add_subcommand(
       "compare", "evaluate every method on a scene and compare with ray-traced ground truth");
   compare->add_option("scene", options->scene, "scene JSON (LUT-CONVENTIONS section 7)")
-      ->required();
-  compare->add_option("--table", options->tables,
-                      "a baked sphere-light table to evaluate (repeatable)");
-  compare->add_option("--csv", options->csv, "write per-point values as CSV");
-  compare->add_option("--json", options->json, "write the per-method summary as JSON");
+      ->required()
+      ->check(input_file());
+  compare
+      ->add_option("--table", options->tables,
+                   "a baked sphere-light table to evaluate (repeatable)")
+      ->check(input_file());
+  compare->add_option("--csv", options->csv, "write per-point values as CSV")
+      ->check(output_file({".csv"}, "--csv"));
+  compare->add_option("--json", options->json, "write the per-method summary as JSON")
+      ->check(output_file({".json"}, "--json"));
   compare
       ->add_option("--strata", options->strata,
                    "ground truth uses strata x strata stratified cone samples per point")
@@ -42,9 +47,9 @@ void add_compare_command(CLI::App& app) {
     json["scene"] = options->scene.string();
     write_json_report(options->json, json);
     if (options->max_error >= 0 && result.errors.front().penumbra.rms > options->max_error) {
-      std::cout << "FAIL: common-exact penumbra RMS " << result.errors.front().penumbra.rms << " > "
-                << options->max_error << "\n";
-      pending_exit_code() = 3;
+      throw VerificationError(options->scene.string() + ": common-exact penumbra RMS " +
+                              std::to_string(result.errors.front().penumbra.rms) + " > " +
+                              std::to_string(options->max_error));
     }
   });
 }

@@ -24,8 +24,11 @@ void add_fit_command(CLI::App& app) {
                   "target max abs error (random and adversarial points)")
       ->required()
       ->check(CLI::PositiveNumber);
-  fit->add_option("-o,--output", options->output, "output folder")->capture_default_str();
-  fit->add_option("--json", options->json, "write the fit report as JSON");
+  fit->add_option("-o,--output", options->output, "output folder")
+      ->capture_default_str()
+      ->check(output_folder("--output"));
+  fit->add_option("--json", options->json, "write the fit report as JSON")
+      ->check(output_file({".json"}, "--json"));
   fit->add_flag("--float", options->full_float, "FLOAT texels instead of HALF");
   fit->add_option("--max-size", options->fit.max_sphere_size, "largest sphere3d N per axis")
       ->capture_default_str()
@@ -76,9 +79,11 @@ void add_fit_command(CLI::App& app) {
                   smallest->param.c_str(), smallest->dims.c_str(), smallest->bytes);
     } else {
       std::printf("no table meets max error %g\n", options->fit.max_error);
-      pending_exit_code() = 3;
     }
     write_json_report(options->json, report);
+    if (!smallest)
+      throw VerificationError("fit: no table meets max error " +
+                              std::to_string(options->fit.max_error));
   });
 }
 

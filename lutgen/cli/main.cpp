@@ -6,12 +6,12 @@
 int main(int argc, char** argv) {
   CLI::App app{"lutgen: coverage lookup tables for penumbra-wedge soft shadows\n" +
                wedge::generator_string()};
-  app.set_version_flag("--version", wedge::generator_string());
+  wedge::add_common_flags(app, "lutgen", WEDGE_VERSION);
   app.require_subcommand(1);
   wedge::cli::add_bake_command(app);
   wedge::cli::add_verify_command(app);
   wedge::cli::add_fit_command(app);
   wedge::cli::add_compare_command(app);
   wedge::cli::add_chart_command(app);
-  return wedge::run_cli(app, argc, argv, "lutgen", wedge::cli::pending_exit_code());
+  return wedge::run_cli(app, argc, argv, "lutgen");
 }

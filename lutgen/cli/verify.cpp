@@ -18,13 +18,15 @@ void add_verify_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* verify =
       app.add_subcommand("verify", "check a table against the closed form, sampling as a GPU does");
-  verify->add_option("file", options->file, "table EXR")->required();
-  verify->add_option("--json", options->json, "write the report as JSON");
+  verify->add_option("file", options->file, "table EXR")->required()->check(input_file());
+  verify->add_option("--json", options->json, "write the report as JSON")
+      ->check(output_file({".json"}, "--json"));
   verify->add_option("--max-error", options->max_error,
                      "exit 3 when the max error (random and adversarial points) exceeds this");
   verify->add_option("--points", options->points, "random points")->capture_default_str();
   verify->add_option("--seed", options->seed, "random seed")->capture_default_str();
-  verify->add_option("--texture", options->texture, "texture of a textured ama4d table");
+  verify->add_option("--texture", options->texture, "texture of a textured ama4d table")
+      ->check(input_file());
   verify
       ->add_option("--subtexel-bits", options->subtexel_bits,
                    "fractional bits of texel position in filtering, as the GPU (0: exact)")
@@ -51,7 +53,10 @@ void add_verify_command(CLI::App& app) {
                 << (pass ? " <= " : " > ") << options->max_error << "\n";
     }
     write_json_report(options->json, json);
-    if (!pass) pending_exit_code() = 3;
+    if (!pass)
+      throw VerificationError(options->file.string() + ": max error " +
+                              std::to_string(report.max_error()) + " > " +
+                              std::to_string(options->max_error));
   });
 }
 

@@ -66,24 +66,57 @@ struct SceneResult {
   ExitCode code = ExitCode::ok;
 };
 
+// -o FILE.glb (one input) or -o DIR (any number), checked before any work.
+CLI::Validator asset_output() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const std::filesystem::path path = text;
+        std::error_code ec;
+        if (lowercase_extension(path) == ".glb" && !std::filesystem::is_directory(path, ec)) {
+          check_output_file(path, {".glb"}, "--output", cli_settings().mkdir);
+        } else if (path.has_extension() && !std::filesystem::is_directory(path, ec)) {
+          throw UsageError("--output " + text + ": expected a .glb file or a folder, found '" +
+                           lowercase_extension(path) + "'");
+        } else {
+          check_output_folder(path, "--output", cli_settings().mkdir);
+        }
+        return std::string();
+      },
+      "FILE.glb|DIR");
+}
+
+bool names_one_file(const std::filesystem::path& output) {
+  std::error_code ec;
+  return lowercase_extension(output) == ".glb" && !std::filesystem::is_directory(output, ec);
+}
+
 SceneResult build_one(const BuildCommand& command, const std::filesystem::path& input) {
   SceneResult result;
   try {
     ShadowAsset named = build_scene(input, command.options, result.report);
     named.generator = std::string("wedgebake meshprep ") + WEDGE_VERSION;
-    const std::filesystem::path file = command.output / (input.stem().string() + ".glb");
+    const std::filesystem::path file = names_one_file(command.output)
+                                           ? command.output
+                                           : command.output / (input.stem().string() + ".glb");
     AssetWriteOptions write;
     write.draco = command.draco;
     result.figures.asset_bytes = write_shadow_asset(named, file, write);
   } catch (const WedgeError& error) {
     result.error = error.what();
     result.code = error.code();
+  } catch (const std::exception& error) {  // a library's own failure on this input
+    result.error = input.string() + ": " + error.what();
+    result.code = ExitCode::bad_input;
   }
   result.figures.peak_memory_bytes = peak_memory_bytes();
   return result;
 }
 
 void run(const BuildCommand& command) {
+  if (names_one_file(command.output) && command.inputs.size() != 1)
+    throw UsageError("-o " + command.output.string() + " names one file, but " +
+                     std::to_string(command.inputs.size()) +
+                     " inputs were given; pass a folder to -o");
   std::set<std::string> stems;
   for (const auto& input : command.inputs) {
     if (!stems.insert(input.stem().string()).second)
@@ -102,14 +135,22 @@ void run(const BuildCommand& command) {
     tbb::parallel_for(size_t{0}, command.inputs.size(),
                       [&](size_t i) { results[i] = build_one(prepared, command.inputs[i]); });
   });
+  // A run with a failed input writes nothing (cli_main.h stages every output): each
+  // failure is reported, then the first one's exit code ends the run.
+  std::vector<const SceneResult*> failed;
+  for (const SceneResult& result : results)
+    if (!result.error.empty()) failed.push_back(&result);
+  if (failed.size() == 1 && results.size() == 1)
+    throw WedgeError(failed[0]->code, failed[0]->error);
+  if (!failed.empty()) {
+    for (const SceneResult* result : failed)
+      std::fprintf(stderr, "meshprep: error: %s\n", result->error.c_str());
+    throw WedgeError(failed[0]->code, std::to_string(failed.size()) + " of " +
+                                          std::to_string(results.size()) +
+                                          " inputs failed; nothing was written");
+  }
   nlohmann::json report = nlohmann::json::array();
   for (const SceneResult& result : results) {
-    if (!result.error.empty()) {
-      std::fprintf(stderr, "meshprep: error: %s\n", result.error.c_str());
-      if (exit_code() == 0) exit_code() = static_cast<int>(result.code);
-      report.push_back({{"source", result.report.source}, {"error", result.error}});
-      continue;
-    }
     print_scene_summary(stdout, result.report, result.figures, command.verbose);
     report.push_back(scene_report_json(result.report, result.figures));
   }
@@ -123,9 +164,14 @@ void add_build_command(CLI::App& app) {
   CLI::App* build = app.add_subcommand("build", "build one shadow asset (.glb) per input scene");
   build->add_option("inputs", command->inputs, ".obj .ply .off .stl .gltf .glb .drc files")
       ->required()
-      ->check(CLI::ExistingFile);
-  build->add_option("-o,--output", command->output, "output folder")->required();
-  build->add_option("--json", command->json, "write the summary as JSON");
+      ->check(input_file());
+  build
+      ->add_option("-o,--output", command->output,
+                   "output: FILE.glb for one input, or a folder (one INPUT_STEM.glb each)")
+      ->required()
+      ->check(asset_output());
+  build->add_option("--json", command->json, "write the summary as JSON")
+      ->check(output_file({".json"}, "--json"));
   build->add_option("-j,--jobs", command->threads, "inputs processed in parallel")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
@@ -164,11 +210,6 @@ void add_build_command(CLI::App& app) {
   build->add_flag("-v,--verbose", command->verbose,
                   "also print each repair step's counts and each loop table");
   build->callback([command] { run(*command); });
-}
-
-int& exit_code() {
-  static int code = 0;
-  return code;
 }
 
 }  // namespace wedge::meshprep::cli

@@ -2,7 +2,7 @@
 // callback. Errors are WedgeError exceptions that main() maps to exit codes.
 #pragma once
 
-#include <CLI/CLI.hpp>
+#include "formats/cli_main.h"
 
 namespace wedge::meshprep::cli {
 
@@ -12,9 +12,5 @@ void add_build_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 /// `meshprep check ASSET`.
 void add_check_command(CLI::App& app);
-
-/// The exit code a command sets when it finished without an exception but with a
-/// failure to report (3 when `check` finds a defect, 2 when a build input failed).
-int& exit_code();
 
 }  // namespace wedge::meshprep::cli

@@ -27,6 +27,9 @@ void info(const InspectCommand& command) {
         m.name.c_str(), m.triangles.size(), m.edges.size(), m.shadow.indices.size() / 3,
         m.closed ? "closed" : "open", m.tree_node);
   }
+  for (const AssetReceiver& r : asset.receivers)
+    std::printf("  receiver %-20s %8zu triangles, casts no shadow\n", r.name.c_str(),
+                r.triangles.size());
   for (const AssetLight& l : asset.lights) {
     std::printf("  light %-23s at (%g, %g, %g), radius %g m, range %g m\n", l.name.c_str(),
                 l.position[0], l.position[1], l.position[2], l.radius, l.range);
@@ -53,15 +56,20 @@ void check(const InspectCommand& command) {
                                    {"loopTables", result.loop_tables},
                                    {"failures", result.failures},
                                    {"ok", result.failures.empty()}});
-  if (!result.failures.empty()) exit_code() = static_cast<int>(ExitCode::verification_failed);
+  if (!result.failures.empty())
+    throw VerificationError(command.asset.string() + ": " + std::to_string(result.failures.size()) +
+                            " checks failed");
 }
 
 void add_inspect(CLI::App& app, const char* name, const char* description,
                  void (*action)(const InspectCommand&)) {
   auto command = std::make_shared<InspectCommand>();
   CLI::App* sub = app.add_subcommand(name, description);
-  sub->add_option("asset", command->asset, "a shadow asset (.glb)")->required();
-  sub->add_option("--json", command->json, "write the report as JSON");
+  sub->add_option("asset", command->asset, "a shadow asset (.glb)")
+      ->required()
+      ->check(input_file());
+  sub->add_option("--json", command->json, "write the report as JSON")
+      ->check(output_file({".json"}, "--json"));
   sub->callback([command, action] { action(*command); });
 }
 

@@ -5,10 +5,10 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"meshprep: shadow assets for penumbra-wedge soft shadows"};
-  app.set_version_flag("--version", WEDGE_VERSION);
+  wedge::add_common_flags(app, "meshprep", WEDGE_VERSION);
   app.require_subcommand(1);
   wedge::meshprep::cli::add_build_command(app);
   wedge::meshprep::cli::add_info_command(app);
   wedge::meshprep::cli::add_check_command(app);
-  return wedge::run_cli(app, argc, argv, "meshprep", wedge::meshprep::cli::exit_code());
+  return wedge::run_cli(app, argc, argv, "meshprep");
 }

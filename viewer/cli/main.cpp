@@ -49,6 +49,8 @@ std::filesystem::path table_file(const std::filesystem::path& name,
 
 void run(ViewCommand& command) {
   parse_size(command.size, command.render);
+  if (!command.difference.empty() && command.compare_to.empty())
+    throw UsageError("--difference needs --compare-to (the image it differs from)");
   const ShadowAsset asset = read_shadow_asset(command.scene);
   command.render.camera = default_camera(asset.tree.bounds);
   if (!command.headless) {
@@ -135,6 +137,7 @@ struct BenchCommand {
   std::filesystem::path scene, output = "out/bench", json, tables, growth;
   std::string size = "320x240";
   BenchOptions bench;
+  bool check_targets = false;
 };
 
 // The tables in `folder` that the wedge shaders can use (sphere3d, disk ama4d), in name
@@ -171,7 +174,6 @@ void run_bench_command(BenchCommand& command) {
     for (auto& file : usable_tables(command.tables, skipped)) command.bench.tables.push_back(file);
   command.bench.camera = default_camera(asset.tree.bounds);
   HeadlessContext context;
-  std::filesystem::create_directories(command.output);
   nlohmann::json report = run_bench(asset, command.bench);
   report["renderer"] = context.renderer();
   report["skippedTables"] = skipped;
@@ -214,6 +216,10 @@ void run_bench_command(BenchCommand& command) {
   std::printf("charts: %s, %s\n", (command.output / "speed_vs_accuracy.png").string().c_str(),
               (command.output / "frame_time_vs_wedges.png").string().c_str());
   write_json_report(command.json, report);
+  const std::vector<std::string> missed = missed_bench_targets(report["targets"]);
+  for (const std::string& target : missed) std::printf("target missed: %s\n", target.c_str());
+  if (command.check_targets && !missed.empty())
+    throw VerificationError(std::to_string(missed.size()) + " bench targets missed");
 }
 
 }  // namespace
@@ -223,10 +229,13 @@ void run_bench_command(BenchCommand& command) {
 int bench_main(int argc, char** argv) {
   CLI::App app{"wedgeview bench: every method against the reference, error against frame time"};
   BenchCommand bench;
+  add_common_flags(app, "wedgeview", WEDGE_VERSION);
   app.add_option("scene", bench.scene, "a meshprep shadow asset (.glb)")
       ->required()
-      ->check(CLI::ExistingFile);
-  app.add_option("-o,--output", bench.output, "output folder")->capture_default_str();
+      ->check(input_file());
+  app.add_option("-o,--output", bench.output, "output folder")
+      ->capture_default_str()
+      ->check(output_folder("--output"));
   app.add_option("--size", bench.size, "frame size WIDTHxHEIGHT")->capture_default_str();
   app.add_option("--frames", bench.bench.frames, "timed frames per GPU method")
       ->capture_default_str()
@@ -238,30 +247,47 @@ int bench_main(int argc, char** argv) {
   app.add_option("--table", bench.bench.tables,
                  "a sphere3d or disk ama4d table: adds wedge-loop and wedge-batched runs with "
                  "its coverage (repeatable)")
-      ->check(CLI::ExistingFile);
+      ->check(input_file());
   app.add_option("--tables", bench.tables,
                  "a folder of lutgen tables: every usable one as with --table, the others "
                  "listed as skipped in the report")
-      ->check(CLI::ExistingDirectory);
+      ->check(input_folder());
   app.add_option("--growth", bench.growth,
                  "the asset whose first 1, 2, 4 ... casters chart frame time against wedge "
                  "count (default: the bench scene)")
-      ->check(CLI::ExistingFile)
-      ->check(CLI::ExistingFile);
-  app.add_option("--json", bench.json, "write the report as JSON");
+      ->check(input_file());
+  app.add_option("--json", bench.json, "write the report as JSON")
+      ->check(output_file({".json"}, "--json"));
+  app.add_flag("--check-targets", bench.check_targets,
+               "exit 3 when a cost target is missed (without it the targets are reported)");
   app.callback([&bench] { run_bench_command(bench); });
-  static const int no_pending_failure = 0;
-  return run_cli(app, argc - 1, argv + 1, "wedgeview bench", no_pending_failure);
+  return run_cli(app, argc - 1, argv + 1, "wedgeview bench");
 }
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "bench") return bench_main(argc, argv);
+  // wedgeview's one subcommand is dispatched by hand, so a typo of it is caught here,
+  // before it is taken for a scene file that does not exist.
+  if (argc > 1 && argv[1][0] != '-' && !std::filesystem::exists(argv[1]) &&
+      !nearest_word(argv[1], {"bench"}).empty()) {
+    std::fprintf(stderr,
+                 "wedgeview: error: unknown command '%s'; did you mean 'bench'?\n"
+                 "Run with --help for more information.\n",
+                 argv[1]);
+    return static_cast<int>(ExitCode::usage);
+  }
   CLI::App app{"wedgeview: real-time penumbra-wedge shadows from baked assets"};
-  app.set_version_flag("--version", WEDGE_VERSION);
+  app.footer(
+      "Commands:\n"
+      "  wedgeview SCENE.glb [options]            render a window, or --headless off-screen\n"
+      "  wedgeview bench SCENE.glb -o DIR [...]   every method against the Embree reference:\n"
+      "                                           speed-against-accuracy and growth charts\n"
+      "                                           (wedgeview bench --help for its options)");
+  add_common_flags(app, "wedgeview", WEDGE_VERSION);
   ViewCommand command;
   app.add_option("scene", command.scene, "a meshprep shadow asset (.glb)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(input_file());
   app.add_flag("--headless", command.headless,
                "render off-screen through EGL (no display); else open a window");
   app.add_option("--window-frames", command.window_frames,
@@ -282,20 +308,24 @@ int main(int argc, char** argv) {
                  "or disk ama4d table .exr (a bare name is looked up in --tables)")
       ->capture_default_str();
   app.add_option("--tables", command.tables, "the folder of lutgen tables for --coverage")
-      ->check(CLI::ExistingDirectory);
+      ->check(input_folder());
   app.add_flag("!--no-culling", command.render.culling,
                "draw every shadow volume (no thesis 5.4 culling)");
   app.add_flag("!--no-horizon", command.render.horizon,
                "wedge-loop, wedge-batched: do not clip the light to the receiver's horizon");
-  app.add_option("--screenshot", command.screenshot, "write a shaded PNG");
-  app.add_option("--dump-visibility", command.visibility, "write VIS.exr (LUT-CONVENTIONS 8)");
-  app.add_option("--dump-position", command.position, "write POS.exr (LUT-CONVENTIONS 8)");
+  app.add_option("--screenshot", command.screenshot, "write a shaded PNG")
+      ->check(output_file({".png"}, "--screenshot"));
+  app.add_option("--dump-visibility", command.visibility, "write VIS.exr (LUT-CONVENTIONS 8)")
+      ->check(output_file({".exr"}, "--dump-visibility"));
+  app.add_option("--dump-position", command.position, "write POS.exr (LUT-CONVENTIONS 8)")
+      ->check(output_file({".exr"}, "--dump-position"));
   app.add_option("--compare-to", command.compare_to, "a VIS.exr to measure the error against")
-      ->check(CLI::ExistingFile);
+      ->check(input_file());
   app.add_option("--difference", command.difference,
-                 "with --compare-to: write a false-colour difference PNG");
-  app.add_option("--json", command.json, "write the report as JSON");
+                 "with --compare-to: write a false-colour difference PNG")
+      ->check(output_file({".png"}, "--difference"));
+  app.add_option("--json", command.json, "write the report as JSON")
+      ->check(output_file({".json"}, "--json"));
   app.callback([&command] { run(command); });
-  static const int no_pending_failure = 0;
-  return run_cli(app, argc, argv, "wedgeview", no_pending_failure);
+  return run_cli(app, argc, argv, "wedgeview");
 }

@@ -42,7 +42,7 @@ EGLDisplay open_display(std::string& platform) {
       }
     }
   }
-  throw std::runtime_error(
+  throw GraphicsError(
       "EGL: no surfaceless display and no usable EGL device (is Mesa's libegl-mesa0, or a GPU "
       "driver's EGL, installed?)");
 }
@@ -51,7 +51,7 @@ EGLDisplay open_display(std::string& platform) {
 
 HeadlessContext::HeadlessContext() {
   EGLDisplay display = open_display(platform_);
-  if (!eglBindAPI(EGL_OPENGL_API)) throw std::runtime_error("EGL: desktop OpenGL is not available");
+  if (!eglBindAPI(EGL_OPENGL_API)) throw GraphicsError("EGL: desktop OpenGL is not available");
   const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
                                       EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
@@ -68,12 +68,12 @@ HeadlessContext::HeadlessContext() {
                                         EGL_NO_CONTEXT, context_attributes);
   if (context == EGL_NO_CONTEXT) {
     eglTerminate(display);
-    throw std::runtime_error("EGL: could not create an OpenGL 4.5 core context");
+    throw GraphicsError("EGL: could not create an OpenGL 4.5 core context");
   }
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
     eglDestroyContext(display, context);
     eglTerminate(display);
-    throw std::runtime_error("EGL: could not make the context current without a surface");
+    throw GraphicsError("EGL: could not make the context current without a surface");
   }
   display_ = display;
   context_ = context;

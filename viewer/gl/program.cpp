@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "formats/errors.h"
+
 namespace wedge::viewer {
 
 namespace {
@@ -21,7 +23,7 @@ GLuint compile(GLenum stage, const std::string& source, const std::string& name)
     const char* kind = stage == GL_VERTEX_SHADER     ? " vertex"
                        : stage == GL_GEOMETRY_SHADER ? " geometry"
                                                      : " fragment";
-    throw std::runtime_error(name + kind + " shader: " + log);
+    throw GraphicsError(name + kind + " shader: " + log);
   }
   return shader;
 }
@@ -43,7 +45,7 @@ Program::Program(const std::string& name, const std::string& vertex, const std::
     char log[4096];
     glGetProgramInfoLog(id_, sizeof log, nullptr, log);
     glDeleteProgram(id_);
-    throw std::runtime_error(name + " program: " + log);
+    throw GraphicsError(name + " program: " + log);
   }
 }
 

@@ -14,7 +14,8 @@ namespace wedge::viewer {
 WindowContext::WindowContext(int width, int height, const std::string& title)
     : width_(width), height_(height) {
   if (!glfwInit())
-    throw UsageError("no display to open a window on; pass --headless to render off-screen");
+    throw GraphicsError(
+        "GLFW: no display to open a window on; pass --headless to render off-screen");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -22,7 +23,7 @@ WindowContext::WindowContext(int width, int height, const std::string& title)
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (window_ == nullptr) {
     glfwTerminate();
-    throw std::runtime_error("GLFW: could not open an OpenGL 4.5 core window");
+    throw GraphicsError("GLFW: could not open an OpenGL 4.5 core window");
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(0);

@@ -1,0 +1,173 @@
+// One set of CLI conventions for lutgen, meshprep and wedgeview (gltfpack's, ARCHITECTURE.md
+// "CLI behaviour"), each checked on all three tools: exit codes, output paths and the
+// --mkdir rule, no partial outputs, -q, --version, help and "did you mean".
+#include <gtest/gtest.h>
+
+#include "cli_runner.h"
+
+namespace wedge {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CliRunner;
+
+const CliRunner kLutgen(WEDGE_LUTGEN_PATH, "wedge_conventions_lutgen");
+const CliRunner kMeshprep(WEDGE_MESHPREP_PATH, "wedge_conventions_meshprep");
+const CliRunner kWedgeview(WEDGE_WEDGEVIEW_PATH, "wedge_conventions_wedgeview");
+const std::string kCourtyard = WEDGE_DATA_DIR "/scenes/courtyard.gltf";
+
+// The files under `folder`, recursively, as relative paths.
+std::set<std::string> files_under(const fs::path& folder) {
+  std::set<std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (entry.is_regular_file()) files.insert(fs::relative(entry.path(), folder).string());
+  return files;
+}
+
+// An asset of the courtyard in the wedgeview runner's folder.
+void build_courtyard_for_wedgeview() {
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o '" +
+                              (kWedgeview.folder() / "courtyard.glb").string() + "'",
+                          &output),
+            0)
+      << output;
+}
+
+TEST(CliConventions, AMissingInputIsBadInputInEveryTool) {
+  std::string output;
+  EXPECT_EQ(kLutgen.run("verify missing.exr", &output), 2);
+  EXPECT_NE(output.find("missing.exr: no such file"), std::string::npos) << output;
+  EXPECT_EQ(kLutgen.run("compare missing.json", &output), 2);
+  EXPECT_EQ(kMeshprep.run("build missing.obj -o out", &output), 2);
+  EXPECT_NE(output.find("missing.obj: no such file"), std::string::npos) << output;
+  EXPECT_EQ(kMeshprep.run("info missing.glb", &output), 2);
+  EXPECT_EQ(kMeshprep.run("check missing.glb", &output), 2);
+  EXPECT_EQ(kWedgeview.run("--headless missing.glb", &output), 2);
+  EXPECT_NE(output.find("missing.glb: no such file"), std::string::npos) << output;
+  EXPECT_EQ(kWedgeview.run("bench missing.glb", &output), 2);
+  // A folder where a file is expected is bad input too; usage errors stay 1.
+  EXPECT_EQ(kMeshprep.run("build . -o out", &output), 2);
+  EXPECT_EQ(kLutgen.run("bake sphere3d -n 1 -o t.exr", &output), 1);
+  EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o out -j 0", &output), 1);
+}
+
+TEST(CliConventions, OutputExtensionsMustMatchTheirFormat) {
+  std::string output;
+  EXPECT_EQ(kLutgen.run("bake atan2cube -n 8 -o table.png", &output), 1);
+  EXPECT_NE(output.find("expected a .exr file, found '.png'"), std::string::npos) << output;
+  EXPECT_EQ(kLutgen.run("bake atan2cube -n 8 -o t.exr --json t.csv", &output), 1);
+  EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o asset.png", &output), 1);
+  build_courtyard_for_wedgeview();
+  EXPECT_EQ(kWedgeview.run("--headless courtyard.glb --dump-visibility vis.png", &output), 1);
+  EXPECT_EQ(kWedgeview.run("--headless courtyard.glb --screenshot shot.exr", &output), 1);
+  EXPECT_TRUE(files_under(kLutgen.folder()).count("table.png") == 0);
+}
+
+TEST(CliConventions, OutputFileOrFolderAndTheMkdirRule) {
+  std::string output;
+  // -o FILE.glb with one input writes that file; with two it is a usage error.
+  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o named.glb", &output), 0) << output;
+  EXPECT_TRUE(fs::exists(kMeshprep.folder() / "named.glb"));
+  EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' '" + kCourtyard + "' -o two.glb", &output),
+            1);
+  // A missing folder is created when its parent exists; deeper needs --mkdir (exit 4).
+  EXPECT_EQ(kLutgen.run("bake atan2cube -n 8 -o new/t.exr", &output), 0) << output;
+  EXPECT_EQ(kLutgen.run("bake atan2cube -n 8 -o no/such/t.exr", &output), 4);
+  EXPECT_NE(output.find("pass --mkdir"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(kLutgen.folder() / "no"));
+  EXPECT_EQ(kLutgen.run("bake atan2cube -n 8 -o no/such/t.exr --mkdir", &output), 0) << output;
+  EXPECT_TRUE(fs::exists(kLutgen.folder() / "no/such/t.exr"));
+  EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o deep/er/assets", &output), 4);
+  EXPECT_EQ(kMeshprep.run("--mkdir build '" + kCourtyard + "' -o deep/er/assets", &output), 0)
+      << output;
+  EXPECT_TRUE(fs::exists(kMeshprep.folder() / "deep/er/assets/courtyard.glb"));
+  build_courtyard_for_wedgeview();
+  EXPECT_EQ(kWedgeview.run("--headless courtyard.glb --size 8x6 --json a/b/r.json", &output), 4);
+  EXPECT_EQ(kWedgeview.run("bench courtyard.glb -o x/y/bench", &output), 4);
+}
+
+TEST(CliConventions, AFailedRunLeavesNoNewFile) {
+  std::string output;
+  build_courtyard_for_wedgeview();
+  // A reference of another size fails the comparison after the frame is rendered: the
+  // screenshot and dumps asked for must not appear.
+  ASSERT_EQ(
+      kWedgeview.run("--headless courtyard.glb --size 8x6 --dump-visibility small.exr", &output), 0)
+      << output;
+  const auto before = files_under(kWedgeview.folder());
+  EXPECT_EQ(kWedgeview.run("--headless courtyard.glb --size 16x12 --screenshot s.png "
+                           "--dump-visibility v.exr --dump-position p.exr --compare-to small.exr "
+                           "--difference d.png --json r.json",
+                           &output),
+            2);
+  EXPECT_NE(output.find("small.exr"), std::string::npos) << output;
+  std::set<std::string> after = files_under(kWedgeview.folder());
+  after.erase("last.log");
+  std::set<std::string> expected = before;
+  expected.erase("last.log");
+  EXPECT_EQ(after, expected);
+  // meshprep: one bad input of two, nothing written for either.
+  std::ofstream(kMeshprep.folder() / "broken.obj") << "v 0 0 0\nf 1 2 3\n";
+  EXPECT_EQ(
+      kMeshprep.run("build '" + kCourtyard + "' broken.obj -o batch --json batch/r.json", &output),
+      2);
+  EXPECT_NE(output.find("2 inputs failed; nothing was written"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "batch/courtyard.glb"));
+  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "batch/r.json"));
+  for (const auto& file : files_under(kMeshprep.folder()))
+    EXPECT_EQ(file.find(".tmp-"), std::string::npos) << file;
+  // A verification failure is a result: its report is written, and the exit is 3.
+  ASSERT_EQ(kLutgen.run("bake atan2cube -n 8 -o cube.exr", &output), 0) << output;
+  EXPECT_EQ(kLutgen.run("verify cube.exr --max-error 1e-12 --json verify.json", &output), 3);
+  EXPECT_NE(output.find("lutgen: error: cube.exr: max error"), std::string::npos) << output;
+  EXPECT_TRUE(fs::exists(kLutgen.folder() / "verify.json"));
+}
+
+TEST(CliConventions, QuietPrintsNothingButErrors) {
+  std::string output;
+  EXPECT_EQ(kLutgen.run("-q bake atan2cube -n 8 -o quiet.exr", &output), 0);
+  EXPECT_EQ(output, "");
+  EXPECT_TRUE(fs::exists(kLutgen.folder() / "quiet.exr"));
+  // Warnings are silenced too (this scene has no lights), errors are not.
+  std::ofstream(kMeshprep.folder() / "box.obj")
+      << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  EXPECT_EQ(kMeshprep.run("build box.obj -o quiet -q", &output), 0);
+  EXPECT_EQ(output, "");
+  EXPECT_EQ(kMeshprep.run("build missing.obj -o quiet -q", &output), 2);
+  EXPECT_NE(output.find("missing.obj"), std::string::npos);
+  build_courtyard_for_wedgeview();
+  EXPECT_EQ(kWedgeview.run("--headless courtyard.glb --size 8x6 -q", &output), 0);
+  EXPECT_EQ(output, "");
+}
+
+TEST(CliConventions, VersionHelpAndDidYouMean) {
+  std::string output;
+  EXPECT_EQ(kLutgen.run("--version", &output), 0);
+  EXPECT_EQ(output, "wedgebake lutgen " WEDGE_VERSION "\n");
+  EXPECT_EQ(kMeshprep.run("--version", &output), 0);
+  EXPECT_EQ(output, "wedgebake meshprep " WEDGE_VERSION "\n");
+  EXPECT_EQ(kWedgeview.run("--version", &output), 0);
+  EXPECT_EQ(output, "wedgebake wedgeview " WEDGE_VERSION "\n");
+  EXPECT_EQ(kWedgeview.run("--help", &output), 0);
+  EXPECT_NE(output.find("wedgeview bench SCENE.glb"), std::string::npos) << output;
+
+  EXPECT_EQ(kLutgen.run("bak sphere3d", &output), 1);
+  EXPECT_NE(output.find("unknown command 'bak'; did you mean 'bake'?"), std::string::npos)
+      << output;
+  EXPECT_EQ(kLutgen.run("bake sphere3 -o t.exr", &output), 1);
+  EXPECT_NE(output.find("did you mean 'sphere3d'?"), std::string::npos) << output;
+  EXPECT_EQ(kMeshprep.run("biuld x.obj", &output), 1);
+  EXPECT_NE(output.find("did you mean 'build'?"), std::string::npos) << output;
+  EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o out --jsn r.json", &output), 1);
+  EXPECT_NE(output.find("unknown flag '--jsn'; did you mean '--json'?"), std::string::npos)
+      << output;
+  EXPECT_EQ(kWedgeview.run("bnech x.glb", &output), 1);
+  EXPECT_NE(output.find("unknown command 'bnech'; did you mean 'bench'?"), std::string::npos)
+      << output;
+  EXPECT_EQ(kWedgeview.run("x.glb --headles", &output), 1);
+  EXPECT_NE(output.find("did you mean '--headless'?"), std::string::npos) << output;
+}
+
+}  // namespace
+}  // namespace wedge
