@@ -96,6 +96,7 @@ bench: build
 	$(BUILD_DIR)/bench/wedge_bench
 	$(BUILD_DIR)/bench/meshprep_bench
 	bench/asset_figures.sh $(MESHPREP) $(BUILD_DIR)/bench-assets
+	bench/end_to_end.py $(MESHPREP) $(BUILD_DIR)/bench-assets
 
 # Fuzzes the asset reader with libFuzzer for FUZZ_SECONDS (clang, address and UB sanitizers),
 # starting from the replay corpus that `make test` generates.

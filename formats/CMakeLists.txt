@@ -6,6 +6,7 @@ add_library(wedge_formats STATIC
   file_io.cpp
   gltf_accessors.cpp
   gltf_extras.cpp
+  glb_builder.cpp
   gltf_import.cpp
   gltf_load.cpp
   gltf_values.cpp
@@ -14,6 +15,7 @@ add_library(wedge_formats STATIC
   output_paths.cpp
   light_texture.cpp
   mesh_import.cpp
+  obj_reader.cpp
   openmesh_soup.cpp
   progress.cpp
   scene_import.cpp

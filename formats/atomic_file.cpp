@@ -86,13 +86,25 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
   move_into_place(temporary, target);
 }
 
-void write_text_atomically(const fs::path& target, const std::string& contents) {
+namespace {
+
+void write_all(const fs::path& target, const char* data, size_t size) {
   write_atomically(target, [&](const fs::path& temporary) {
     std::ofstream out(temporary, std::ios::binary);
-    out << contents;
+    out.write(data, static_cast<std::streamsize>(size));
     out.close();
     if (!out) throw OutputError(target.string() + ": write failed");
   });
+}
+
+}  // namespace
+
+void write_text_atomically(const fs::path& target, const std::string& contents) {
+  write_all(target, contents.data(), contents.size());
+}
+
+void write_bytes_atomically(const fs::path& target, const std::vector<std::uint8_t>& bytes) {
+  write_all(target, reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 fs::path readable_path(const fs::path& target) {

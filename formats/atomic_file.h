@@ -4,9 +4,11 @@
 // run leaves no new file at all.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace wedge {
 
@@ -21,6 +23,10 @@ void write_atomically(const std::filesystem::path& target,
 
 /// Writes `contents` to `target` atomically (see write_atomically).
 void write_text_atomically(const std::filesystem::path& target, const std::string& contents);
+
+/// Writes `bytes` to `target` atomically (see write_atomically).
+void write_bytes_atomically(const std::filesystem::path& target,
+                            const std::vector<std::uint8_t>& bytes);
 
 /// Where the contents last written to `target` can be read back during the run: the
 /// staged temporary while a transaction holds it, else `target` itself.

@@ -9,6 +9,7 @@
 
 #include "formats/errors.h"
 #include "formats/file_io.h"
+#include "formats/obj_reader.h"
 #include "formats/openmesh_soup.h"
 
 namespace wedge {
@@ -18,16 +19,43 @@ namespace {
 constexpr std::uint32_t kUnused = ~std::uint32_t{0};
 
 // Hash of a position's bit pattern (FNV-1a over the three doubles).
-struct PositionHash {
-  size_t operator()(const std::array<double, 3>& p) const {
-    std::uint64_t hash = 1469598103934665603ull;
-    for (double c : p) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &c, sizeof bits);
-      hash = (hash ^ bits) * 1099511628211ull;
-    }
-    return static_cast<size_t>(hash ^ (hash >> 29));
+std::uint64_t position_hash(const std::array<double, 3>& p) {
+  std::uint64_t hash = 1469598103934665603ull;
+  for (double c : p) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &c, sizeof bits);
+    hash = (hash ^ bits) * 1099511628211ull;
   }
+  return hash ^ (hash >> 29);
+}
+
+// The welded positions with an open-addressing table of their indices (linear probing,
+// at most half full): one allocation for the whole mesh instead of one node per vertex.
+class WeldTable {
+ public:
+  WeldTable(std::vector<std::array<double, 3>>& welded, size_t capacity) : welded_(welded) {
+    size_t size = 16;
+    while (size < 2 * capacity) size *= 2;
+    slots_.assign(size, kUnused);
+  }
+
+  // The index of `p` among the welded positions, added when new.
+  std::uint32_t index_of(const std::array<double, 3>& p) {
+    const size_t mask = slots_.size() - 1;
+    for (size_t slot = position_hash(p) & mask;; slot = (slot + 1) & mask) {
+      std::uint32_t& entry = slots_[slot];
+      if (entry == kUnused) {
+        entry = static_cast<std::uint32_t>(welded_.size());
+        welded_.push_back(p);
+        return entry;
+      }
+      if (std::memcmp(welded_[entry].data(), p.data(), sizeof p) == 0) return entry;
+    }
+  }
+
+ private:
+  std::vector<std::array<double, 3>>& welded_;
+  std::vector<std::uint32_t> slots_;
 };
 
 }  // namespace
@@ -48,8 +76,8 @@ TriangleMesh make_welded_mesh(const std::vector<std::array<double, 3>>& position
                               const std::vector<std::array<std::uint32_t, 3>>& triangles,
                               const std::string& where) {
   TriangleMesh result;
-  std::unordered_map<std::array<double, 3>, std::uint32_t, PositionHash> welded;
-  welded.reserve(positions.size());
+  result.positions.reserve(positions.size());
+  WeldTable welded(result.positions, positions.size());
   std::vector<std::uint32_t> remap(positions.size(), kUnused);
   result.triangles.reserve(triangles.size());
   for (size_t t = 0; t < triangles.size(); ++t) {
@@ -69,10 +97,7 @@ TriangleMesh make_welded_mesh(const std::vector<std::array<double, 3>>& position
           }
           c += 0.0;  // -0 welds with +0
         }
-        const auto [it, inserted] =
-            welded.emplace(position, static_cast<std::uint32_t>(result.positions.size()));
-        if (inserted) result.positions.push_back(position);
-        remap[index] = it->second;
+        remap[index] = welded.index_of(position);
       }
       triangle[k] = remap[index];
     }
@@ -81,7 +106,9 @@ TriangleMesh make_welded_mesh(const std::vector<std::array<double, 3>>& position
   return result;
 }
 
-TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
+namespace {
+
+void check_mesh_file(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such file");
   const std::string extension = lowercase_extension(file);
@@ -89,6 +116,28 @@ TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
     throw InputError(name + ": expected a mesh in .obj, .ply, .off or .stl, found extension '" +
                      extension + "'");
   }
+}
+
+TriangleMesh welded_or_refused(const std::vector<std::array<double, 3>>& positions,
+                               const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                               const std::string& name) {
+  TriangleMesh result = make_welded_mesh(positions, triangles, name);
+  if (result.triangles.empty()) throw InputError(name + ": the mesh holds no faces");
+  return result;
+}
+
+}  // namespace
+
+TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
+  check_mesh_file(file);
+  if (lowercase_extension(file) != ".obj") return load_triangle_mesh_with_openmesh(file);
+  const ObjGeometry obj = read_obj(file);
+  return welded_or_refused(obj.positions, obj.triangles, file.string());
+}
+
+TriangleMesh load_triangle_mesh_with_openmesh(const std::filesystem::path& file) {
+  check_mesh_file(file);
+  const std::string name = file.string();
   SoupImporter soup;
   OpenMesh::IO::Options options;
   if (!OpenMesh::IO::IOManager().read(name, soup, options))
@@ -100,10 +149,7 @@ TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
     for (size_t k = 1; k + 1 < corners.size(); ++k)
       triangles.push_back({corners[0], corners[k], corners[k + 1]});
   }
-  const std::vector<std::array<double, 3>>& positions = soup.points;
-  TriangleMesh result = make_welded_mesh(positions, triangles, name);
-  if (result.triangles.empty()) throw InputError(name + ": the mesh holds no faces");
-  return result;
+  return welded_or_refused(soup.points, triangles, name);
 }
 
 }  // namespace wedge

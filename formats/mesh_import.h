@@ -27,9 +27,14 @@ TriangleMesh make_welded_mesh(const std::vector<std::array<double, 3>>& position
                               const std::vector<std::array<std::uint32_t, 3>>& triangles,
                               const std::string& where);
 
-/// Reads a mesh with OpenMesh (format from the extension: .obj, .ply, .off, .stl).
-/// Throws InputError naming the file when it cannot be read, has an unknown extension,
-/// holds no triangles, or holds a non-finite coordinate.
+/// Reads a mesh by its extension: .obj with the project's streaming reader
+/// (obj_reader.h), .ply, .off and .stl with OpenMesh. Throws InputError naming the file
+/// when it cannot be read, has an unknown extension, holds no triangles, or holds a
+/// non-finite coordinate.
 TriangleMesh load_triangle_mesh(const std::filesystem::path& file);
+
+/// The same with OpenMesh's reader for every format, OBJ included: the independent
+/// reader the tests compare obj_reader.h against.
+TriangleMesh load_triangle_mesh_with_openmesh(const std::filesystem::path& file);
 
 }  // namespace wedge

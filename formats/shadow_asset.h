@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -116,6 +117,25 @@ struct AssetWriteOptions {
 /// when it cannot be written.
 size_t write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file,
                           const AssetWriteOptions& options);
+
+class GlbBuilder;
+
+/// An asset encoded as a GLB ready to stream to disk (glb_builder.h): the JSON is made,
+/// Draco has run, and the binary views point into the asset's own arrays, so the asset
+/// must outlive it. write_shadow_asset is an EncodedAsset written at once.
+class EncodedAsset {
+ public:
+  EncodedAsset(const ShadowAsset& asset, const AssetWriteOptions& options);
+  ~EncodedAsset();
+  EncodedAsset(const EncodedAsset&) = delete;
+  EncodedAsset& operator=(const EncodedAsset&) = delete;
+  /// Streams the GLB to `file` atomically and returns its size in bytes. Throws
+  /// OutputError when it cannot be written.
+  size_t write(const std::filesystem::path& file) const;
+
+ private:
+  std::unique_ptr<GlbBuilder> glb_;
+};
 
 /// The bytes of the .glb that write_shadow_asset writes.
 std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,

@@ -8,6 +8,7 @@
 #include "formats/atomic_file.h"
 #include "formats/draco_codec.h"
 #include "formats/errors.h"
+#include "formats/glb_builder.h"
 #include "formats/gltf_values.h"
 #include "formats/shadow_asset.h"
 
@@ -16,58 +17,6 @@ namespace wedge {
 namespace {
 
 constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
-
-class GlbBuilder {
- public:
-  GlbBuilder() { model_.buffers.emplace_back(); }
-
-  // Appends `bytes` (4-byte aligned, as glTF 2.0 requires for every accessor type) as a
-  // new buffer view and returns its index.
-  int add_view(const void* bytes, size_t size, int target = 0) {
-    auto& data = model_.buffers[0].data;
-    while (data.size() % 4 != 0) data.push_back(0);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = data.size();
-    view.byteLength = size;
-    view.target = target;
-    const auto* begin = static_cast<const unsigned char*>(bytes);
-    data.insert(data.end(), begin, begin + size);
-    model_.bufferViews.push_back(view);
-    return static_cast<int>(model_.bufferViews.size() - 1);
-  }
-
-  template <typename T>
-  int add_view(const std::vector<T>& values, int target = 0) {
-    return add_view(values.data(), values.size() * sizeof(T), target);
-  }
-
-  int add_accessor(int view, int component, int type, size_t count,
-                   const std::vector<double>& min = {}, const std::vector<double>& max = {}) {
-    tinygltf::Accessor accessor;
-    accessor.bufferView = view;
-    accessor.componentType = component;
-    accessor.type = type;
-    accessor.count = count;
-    accessor.minValues = min;
-    accessor.maxValues = max;
-    model_.accessors.push_back(accessor);
-    return static_cast<int>(model_.accessors.size() - 1);
-  }
-
-  void use_extension(const std::string& name, bool required) {
-    auto add = [&](std::vector<std::string>& list) {
-      if (std::find(list.begin(), list.end(), name) == list.end()) list.push_back(name);
-    };
-    add(model_.extensionsUsed);
-    if (required) add(model_.extensionsRequired);
-  }
-
-  tinygltf::Model& model() { return model_; }
-
- private:
-  tinygltf::Model model_;
-};
 
 std::pair<std::vector<double>, std::vector<double>> float3_range(
     const std::vector<std::array<float, 3>>& values) {
@@ -104,7 +53,7 @@ tinygltf::Primitive shadow_primitive(GlbBuilder& glb, const ShadowMeshData& shad
   const DracoEncoded encoded =
       encode_draco_mesh(shadow.positions, shadow.face_normals, shadow.indices);
   step = encoded.position_step;
-  const int view = glb.add_view(encoded.bytes.data(), encoded.bytes.size());
+  const int view = glb.add_owned_view(encoded.bytes);
   primitive.attributes["POSITION"] =
       glb.add_accessor(-1, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, vertices, lo, hi);
   primitive.attributes["_FACE_NORMAL"] =
@@ -120,12 +69,16 @@ tinygltf::Primitive shadow_primitive(GlbBuilder& glb, const ShadowMeshData& shad
   return primitive;
 }
 
-std::vector<std::uint32_t> flatten_edges(const std::vector<EdgeRecord>& edges) {
-  std::vector<std::uint32_t> words;
-  words.reserve(edges.size() * 5);
-  for (const EdgeRecord& e : edges)
-    words.insert(words.end(), {e.v0, e.v1, e.f0, e.f1, e.f0_forward ? 1u : 0u});
-  return words;
+// The edge table as five little-endian uint32 words per edge.
+std::vector<std::uint8_t> flatten_edges(const std::vector<EdgeRecord>& edges) {
+  std::vector<std::uint8_t> bytes(edges.size() * 5 * sizeof(std::uint32_t));
+  std::uint8_t* at = bytes.data();
+  for (const EdgeRecord& e : edges) {
+    const std::uint32_t words[5] = {e.v0, e.v1, e.f0, e.f1, e.f0_forward ? 1u : 0u};
+    std::memcpy(at, words, sizeof words);
+    at += sizeof words;
+  }
+  return bytes;
 }
 
 // Adds `values` as a buffer view under `key`; an empty array gets no view (glTF forbids
@@ -150,7 +103,8 @@ tinygltf::Value mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh
                    {"shadowPositionStep", tinygltf::Value(step)}};
   put_view(entry, glb, "positions", mesh.positions);
   put_view(entry, glb, "triangles", mesh.triangles);
-  put_view(entry, glb, "edges", flatten_edges(mesh.edges));
+  if (!mesh.edges.empty())
+    entry["edges"] = tinygltf::Value(glb.add_owned_view(flatten_edges(mesh.edges)));
   put_view(entry, glb, "faceEdges", mesh.face_edges);
   return tinygltf::Value(entry);
 }
@@ -189,11 +143,8 @@ std::pair<int, int> add_mesh_node(tinygltf::Model& model, tinygltf::Scene& scene
   return {node.mesh, scene.nodes.back()};
 }
 
-}  // namespace
-
-std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
-                                              const AssetWriteOptions& options) {
-  GlbBuilder glb;
+// The GLB of `asset` into `glb`, its views pointing into the asset's arrays.
+void build_asset_glb(GlbBuilder& glb, const ShadowAsset& asset, const AssetWriteOptions& options) {
   tinygltf::Model& model = glb.model();
   model.asset.version = "2.0";
   model.asset.generator = asset.generator;
@@ -259,25 +210,41 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
                                   {"depth", tinygltf::Value(static_cast<int>(tree.depth))}})}});
   glb.use_extension("WEDGE_shadow_asset", false);
   if (!asset.lights.empty()) glb.use_extension("KHR_lights_punctual", false);
-  if (model.buffers[0].data.empty()) model.buffers.clear();  // glTF forbids empty buffers
+}
+
+}  // namespace
+
+EncodedAsset::EncodedAsset(const ShadowAsset& asset, const AssetWriteOptions& options)
+    : glb_(std::make_unique<GlbBuilder>()) {
+  build_asset_glb(*glb_, asset, options);
+}
+
+EncodedAsset::~EncodedAsset() = default;
+
+std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
+                                              const AssetWriteOptions& options) {
+  GlbBuilder glb;
+  build_asset_glb(glb, asset, options);
   std::ostringstream stream;
-  tinygltf::TinyGLTF writer;
-  if (!writer.WriteGltfSceneToStream(&model, stream, false, true))
-    throw OutputError("tinygltf could not serialise the asset");
+  glb.write(stream, "the asset");
   const std::string bytes = stream.str();
   return {bytes.begin(), bytes.end()};
 }
 
 size_t write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file,
                           const AssetWriteOptions& options) {
-  const std::vector<std::uint8_t> bytes = encode_shadow_asset(asset, options);
+  return EncodedAsset(asset, options).write(file);
+}
+
+size_t EncodedAsset::write(const std::filesystem::path& file) const {
+  size_t size = 0;
   write_atomically(file, [&](const std::filesystem::path& temporary) {
     std::ofstream out(temporary, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-    if (!out.flush()) throw OutputError(file.string() + ": could not write the asset");
+    size = glb_->write(out, file.string());
+    out.close();
+    if (!out) throw OutputError(file.string() + ": could not write the asset");
   });
-  return bytes.size();
+  return size;
 }
 
 }  // namespace wedge

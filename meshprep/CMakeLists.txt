@@ -13,11 +13,13 @@ add_library(wedge_meshprep STATIC
   shadow_bounds.cpp
   shadow_mesh.cpp
   silhouette.cpp
-  solid_orientation.cpp)
+  solid_orientation.cpp
+  surface_check.cpp)
 target_include_directories(wedge_meshprep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_meshprep PUBLIC wedge_formats TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL)
 
-add_executable(meshprep cli/build.cpp cli/inspect.cpp cli/main.cpp)
+add_executable(meshprep cli/build.cpp cli/inspect.cpp cli/main.cpp
+  ${PROJECT_SOURCE_DIR}/formats/huge_page_new.cpp)
 target_compile_definitions(meshprep PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
 target_link_libraries(meshprep PRIVATE wedge_meshprep CLI11::CLI11)

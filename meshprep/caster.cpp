@@ -27,11 +27,10 @@ double float_rounded(double x) {
 
 // The mesh as the asset stores it: float positions, and the doubles those floats are,
 // so everything derived later (facing, loops, bounds) sees exactly the stored geometry.
-TriangleMesh rounded_to_float(const TriangleMesh& mesh) {
-  TriangleMesh rounded = mesh;
-  for (auto& p : rounded.positions)
+TriangleMesh rounded_to_float(TriangleMesh mesh) {
+  for (auto& p : mesh.positions)
     for (double& c : p) c = float_rounded(c);
-  return rounded;
+  return mesh;
 }
 
 // True when every triangle has zero area in double arithmetic: nothing to repair or
@@ -71,18 +70,24 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
   if (all_faces_degenerate(input))
     throw UnclosableMeshError(mesh + ": all " + std::to_string(input.triangles.size()) +
                               " faces have zero area; nothing to close");
-  TriangleMesh closed = input;
+  TriangleMesh closed;
   if (options.repair) {
+    StageTimer timer(report.times.repair);
     RepairResult repaired = repair_mesh(input);
     report.repairs = repaired.report;
     if (options.strict && report.repairs.changed())
       throw InputError(mesh +
                        " needs repair, which --strict forbids: " + report.repairs.describe());
     closed = std::move(repaired.mesh);
+  } else {
+    closed = input;
   }
   // Everything below sees the mesh exactly as the asset stores it.
-  const TriangleMesh stored = rounded_to_float(closed);
-  report.check = check_closure(stored, options.check_self_intersections);
+  const TriangleMesh stored = rounded_to_float(std::move(closed));
+  {
+    StageTimer timer(report.times.closure);
+    report.check = check_closure(stored, options.check_self_intersections);
+  }
   const bool open = !report.check.closed || report.check.boundary_edges > 0;
   const bool allow_open = options.on_open == OnOpen::open;
   if (open && !allow_open) {
@@ -107,7 +112,11 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
     report.warnings.push_back(mesh + " is open (" + std::to_string(report.check.boundary_edges) +
                               " border edges); written with --on-open open");
 
-  const Adjacency adjacency = build_adjacency(stored, mesh, allow_open);
+  Adjacency adjacency;
+  {
+    StageTimer timer(report.times.adjacency);
+    adjacency = build_adjacency(stored, mesh, allow_open);
+  }
   AssetMesh asset;
   asset.name = name;
   asset.closed = !open;
@@ -136,7 +145,10 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
   asset.triangles = stored.triangles;
   asset.edges = adjacency.edges;
   asset.face_edges = adjacency.face_edges;
-  asset.shadow = build_shadow_mesh(stored, adjacency);
+  {
+    StageTimer timer(report.times.shadow_mesh);
+    asset.shadow = build_shadow_mesh(stored, adjacency);
+  }
   report.shadow_triangles = asset.shadow.indices.size() / 3;
   report.shadow_vertices = asset.shadow.positions.size();
   report.edges = asset.edges.size();

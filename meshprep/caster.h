@@ -8,6 +8,7 @@
 #include "formats/errors.h"
 #include "formats/shadow_asset.h"
 #include "meshprep/repair.h"
+#include "meshprep/stage_times.h"
 
 namespace wedge::meshprep {
 
@@ -43,6 +44,8 @@ struct CasterReport {
   ClosureCheck check;
   size_t shadow_triangles = 0, shadow_vertices = 0, edges = 0;
   std::vector<std::string> warnings;
+  /// Seconds in repair, closure, adjacency and shadow mesh.
+  StageTimes times;
   /// The share of the final area that hole filling added, 0 to 1.
   double capped_share = 0;
   /// 3 x volume / area, metres: the radius of a sphere, 1.5 x the thickness of a slab.

@@ -16,6 +16,7 @@
 
 #include "meshprep/cgal_mesh.h"
 #include "meshprep/solid_orientation.h"
+#include "meshprep/surface_check.h"
 
 namespace wedge::meshprep {
 
@@ -169,6 +170,13 @@ TriangleMesh to_triangle_mesh(const SurfaceMesh& mesh) {
 RepairResult repair_mesh(const TriangleMesh& input) {
   RepairResult result;
   RepairReport& report = result.report;
+  // A mesh that is already a closed 2-manifold without degenerate faces gives CGAL's
+  // steps nothing to do; only its orientation may need turning.
+  if (check_surface(input).sound()) {
+    result.mesh = input;
+    report.faces_flipped_outward = orient_outward(result.mesh);
+    return result;
+  }
   PolygonSoup soup = to_soup(input);
   repair_soup(soup, report);
   SurfaceMesh mesh;
@@ -186,7 +194,8 @@ RepairResult repair_mesh(const TriangleMesh& input) {
   result.mesh = to_triangle_mesh(mesh);
   // Orientation by enclosed volume and nesting (solid_orientation.h), not CGAL's
   // orient_to_bound_a_volume, whose precondition (no self-intersections) CAD parts break.
-  if (result.mesh.boundary_edges() == 0) report.faces_flipped_outward = orient_outward(result.mesh);
+  if (check_surface(result.mesh).boundary_edges == 0)
+    report.faces_flipped_outward = orient_outward(result.mesh);
   return result;
 }
 

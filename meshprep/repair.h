@@ -60,8 +60,22 @@ struct ClosureCheck {
   size_t self_intersections = 0;  ///< face pairs, when asked for
 };
 
-/// Checks `mesh` with CGAL. Self-intersections are counted only when
-/// `check_self_intersections` is set (they cost a box-intersection pass).
+/// Checks `mesh` in linear time (surface_check.h, solid_orientation.h): the checks that
+/// build runs on what it stores and `meshprep check` runs on what it reads. Self-
+/// intersections are counted, with CGAL, only when `check_self_intersections` is set
+/// (they cost a box-intersection pass).
 ClosureCheck check_closure(const TriangleMesh& mesh, bool check_self_intersections);
+
+/// CGAL's own verdicts on a mesh, the independent check the tests hold check_closure to.
+struct CgalClosure {
+  bool polygon_mesh = false;     ///< is_polygon_soup_a_polygon_mesh
+  bool closed = false;           ///< is_closed
+  bool self_intersects = false;  ///< does_self_intersect, when closed
+  /// does_bound_a_volume, when closed and free of self-intersections (its precondition).
+  bool bounds_volume = false;
+};
+
+/// Runs CGAL's checks on `mesh`.
+CgalClosure check_closure_with_cgal(const TriangleMesh& mesh);
 
 }  // namespace wedge::meshprep

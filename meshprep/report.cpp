@@ -79,6 +79,11 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
                       {"radius", light.radius},
                       {"radiusSource", light.radius_source},
                       {"range", light.range}});
+  const StageTimes& t = report.times;
+  const nlohmann::json stages = {
+      {"import", t.import},       {"repair", t.repair},          {"closure", t.closure},
+      {"adjacency", t.adjacency}, {"shadowMesh", t.shadow_mesh}, {"loops", t.loops},
+      {"tree", t.tree},           {"encode", t.encode},          {"write", t.write}};
   const size_t triangles = input_triangles(report);
   return {{"source", report.source},
           {"meshes", meshes},
@@ -88,6 +93,7 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
           {"lightDetails", lights},
           {"treeDepth", report.tree_depth},
           {"warnings", report.warnings},
+          {"stageSeconds", stages},
           {"assetBytes", figures.asset_bytes},
           {"assetBytesPerTriangle", per_triangle(figures.asset_bytes, triangles)},
           {"peakMemoryBytes", figures.peak_memory_bytes},
@@ -129,6 +135,15 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
             : "castShadows false");
   for (const std::string& warning : report.warnings)
     std::fprintf(out, "  warning: %s\n", warning.c_str());
+  if (verbose) {
+    const StageTimes& t = report.times;
+    std::fprintf(
+        out,
+        "  stages (s): import %.3f, repair %.3f, closure %.3f, adjacency %.3f, shadow mesh "
+        "%.3f, loops %.3f, tree %.3f, encode %.3f, write %.3f\n",
+        t.import, t.repair, t.closure, t.adjacency, t.shadow_mesh, t.loops, t.tree, t.encode,
+        t.write);
+  }
   const size_t triangles = input_triangles(report);
   std::fprintf(out, "  %.1f asset bytes and %.0f bytes of peak memory per input triangle\n",
                per_triangle(figures.asset_bytes, triangles),

@@ -2,6 +2,8 @@
 
 #include <tbb/parallel_for.h>
 
+#include <optional>
+
 #include "formats/errors.h"
 #include "formats/progress.h"
 #include "meshprep/adjacency.h"
@@ -115,7 +117,11 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
 ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
                         SceneReport& report) {
   report.source = input.filename().string();
-  ImportedScene scene = import_scene(input, options.import);
+  ImportedScene scene;
+  {
+    StageTimer timer(report.times.import);
+    scene = import_scene(input, options.import);
+  }
   report.warnings = scene.warnings;
   CasterOptions caster_options = options.casters;
   caster_options.source = input.string();
@@ -140,6 +146,7 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
       continue;
     }
     asset.meshes.push_back(std::move(outcome.mesh));
+    report.times.add(outcome.report.times);
     report.warnings.insert(report.warnings.end(), outcome.report.warnings.begin(),
                            outcome.report.warnings.end());
     report.casters.push_back(std::move(outcome.report));
@@ -165,6 +172,7 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
     report.warnings.push_back(input.string() +
                               ": the scene has no lights, so no loop tables were written "
                               "(add KHR_lights_punctual point lights or --light x,y,z,radius)");
+  std::optional<StageTimer> tree_timer(std::in_place, report.times.tree);
   const Aabb bounds = scene_bounds(asset);
   for (AssetLight& light : asset.lights)
     light.effective_range = effective_range(bounds, light.position, light.range);
@@ -173,6 +181,8 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
   for (AssetMesh& mesh : asset.meshes) mesh.tree_node = tree.node_of(tree.insert(mesh.bounds));
   asset.tree = {bounds, options.leaf_size, tree.depth()};
   report.tree_depth = tree.depth();
+  tree_timer.reset();
+  StageTimer loops_timer(report.times.loops);
 
   for (std::uint32_t l = 0; l < asset.lights.size(); ++l) {
     const AssetLight& light = asset.lights[l];

@@ -45,6 +45,8 @@ struct SceneReport {
   std::vector<LoopTableReport> loop_tables;
   std::uint32_t tree_depth = 0;
   std::vector<std::string> warnings;
+  /// Seconds per stage (encode and write are filled by the caller that writes the file).
+  StageTimes times;
 };
 
 /// Builds the asset of the scene in `input`, its casters in parallel (in the calling TBB

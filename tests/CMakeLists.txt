@@ -100,3 +100,6 @@ target_compile_definitions(cli_conventions_test PRIVATE WEDGE_MESHPREP_PATH="$<T
   WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data" WEDGE_VERSION="${WEDGE_VERSION}")
 add_dependencies(cli_conventions_test meshprep wedgeview lutgen)
 gtest_discover_tests(cli_conventions_test DISCOVERY_TIMEOUT 60)
+
+wedge_meshprep_test(formats_obj_test formats_obj_test.cpp)
+target_compile_definitions(formats_obj_test PRIVATE WEDGE_TESTDATA_DIR="${PROJECT_BINARY_DIR}/testdata")

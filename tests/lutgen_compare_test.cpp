@@ -193,8 +193,12 @@ TEST(Compare, ClosedMeshesMatchTheirLoopsAndTheTruth) {
                                  "loop.json");
   const MethodSet set = build_method_set({});
   for (const ShadowMethod& method : set.methods) {
-    // The float ALU form rounds the 1e-7 side faces' slivers differently per face.
-    const double tolerance = method.name().find("alu") != std::string::npos ? 2e-4 : 1e-5;
+    // The float ALU form rounds the 1e-7 side faces' slivers differently per face, and
+    // the thesis projection puts each edge in its own plane, so the side faces' edges
+    // cancel only to about 1.2e-4 there.
+    const bool loose = method.name().find("alu") != std::string::npos ||
+                       method.name().find("thesis") != std::string::npos;
+    const double tolerance = loose ? 2e-4 : 1e-5;
     for (const glm::dvec3& p : mesh.receivers) {
       EXPECT_NEAR(method.visible_fraction(mesh, p), method.visible_fraction(loop, p), tolerance)
           << method.name();

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -100,7 +101,13 @@ SceneResult build_one(const BuildCommand& command, const std::filesystem::path& 
                                            : command.output / (input.stem().string() + ".glb");
     AssetWriteOptions write;
     write.draco = command.draco;
-    result.figures.asset_bytes = write_shadow_asset(named, file, write);
+    std::optional<EncodedAsset> encoded;
+    {
+      StageTimer timer(result.report.times.encode);
+      encoded.emplace(named, write);
+    }
+    StageTimer timer(result.report.times.write);
+    result.figures.asset_bytes = encoded->write(file);
   } catch (const WedgeError& error) {
     result.error = error.what();
     result.code = error.code();

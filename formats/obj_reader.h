@@ -1,0 +1,36 @@
+// A streaming reader for the geometry of Wavefront OBJ files: `v` positions and `f`
+// faces (with `v`, `v/vt`, `v//vn` and `v/vt/vn` corners, negative relative indices,
+// polygons fan-triangulated, `\` line continuations); every other statement is skipped.
+// It replaces OpenMesh's OBJ reader on the build path because that reader parses through
+// iostreams and per-line string streams at about 17 MB/s, which alone took twice
+// gltfpack's whole run on a 1M-triangle export (issue 9's end-to-end target); this one
+// parses the bytes with std::from_chars in one pass. OpenMesh stays the reader of PLY,
+// OFF and STL, and the independent reference the tests hold this reader to.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace wedge {
+
+/// An OBJ file's positions, in file order, and its faces as triangles over them.
+struct ObjGeometry {
+  std::vector<std::array<double, 3>> positions;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  /// Faces with fewer than three corners, skipped (as OpenMesh's reader skips them).
+  size_t short_faces = 0;
+};
+
+/// Parses OBJ text; `name` starts every error. Throws InputError naming the line for a
+/// `v` without three numbers, a corner that is not an index, an index of 0, or one that
+/// refers past the file's vertices.
+ObjGeometry parse_obj(const char* text, size_t size, const std::string& name);
+
+/// Reads and parses an OBJ file (parse_obj). Throws InputError naming the file when it
+/// cannot be read.
+ObjGeometry read_obj(const std::filesystem::path& file);
+
+}  // namespace wedge

@@ -1,0 +1,46 @@
+// Where a build's time goes, stage by stage, for `meshprep build -v` and `--json`
+// (gltfpack-style reporting: a user must be able to see which step a slow build spends
+// its time in).
+#pragma once
+
+#include <chrono>
+
+namespace wedge::meshprep {
+
+/// Seconds spent in each stage of one build. Per-caster stages (repair to shadow mesh)
+/// are summed over the casters, which run in parallel, so they may add up to more than
+/// the wall time.
+struct StageTimes {
+  double import = 0;       ///< reading and flattening the input file
+  double repair = 0;       ///< CGAL repair, or the linear check that none is needed
+  double closure = 0;      ///< the closure, manifold and orientation checks of the stored mesh
+  double adjacency = 0;    ///< the edge table
+  double shadow_mesh = 0;  ///< the degenerate-quad mesh
+  double loops = 0;        ///< silhouette loops for every light and caster in range
+  double tree = 0;         ///< scene tree, bounds and effective ranges
+  double encode = 0;       ///< the glTF/GLB bytes (and Draco)
+  double write = 0;        ///< the file on disk
+
+  /// Adds `other`'s seconds to these.
+  void add(const StageTimes& other) {
+    import += other.import, repair += other.repair, closure += other.closure;
+    adjacency += other.adjacency, shadow_mesh += other.shadow_mesh, loops += other.loops;
+    tree += other.tree, encode += other.encode, write += other.write;
+  }
+};
+
+/// Adds the wall time from its construction to its destruction to `seconds`.
+class StageTimer {
+ public:
+  explicit StageTimer(double& seconds) : seconds_(seconds), start_(Clock::now()) {}
+  ~StageTimer() { seconds_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  StageTimer(const StageTimer&) = delete;
+  StageTimer& operator=(const StageTimer&) = delete;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double& seconds_;
+  Clock::time_point start_;
+};
+
+}  // namespace wedge::meshprep
