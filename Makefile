@@ -12,7 +12,7 @@ NPM_TOOLS := $(BUILD_DIR)/npm/node_modules/gltf-validator/package.json
 TESTDATA  := $(BUILD_DIR)/testdata/.ready
 BLENDER_EXPORT := $(BUILD_DIR)/testdata-blender/blender_scene.glb
 
-.PHONY: deps tools testdata configure build demo test bench fuzz format clean
+.PHONY: deps tools testdata configure build demo test bench fuzz format readme clean
 
 # Installs only the packages that are missing; does nothing when all are present.
 deps:
@@ -111,6 +111,10 @@ fuzz: test
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')
+
+# Reruns every README example and rewrites the sample outputs shown under them.
+readme: build
+	tests/tools/readme_examples.py --update $(CURDIR) $(CURDIR)/$(BUILD_DIR) $(CURDIR)/$(BUILD_DIR)/readme
 
 clean:
 	rm -rf $(BUILD_DIR) $(OUT_DIR)

@@ -103,3 +103,12 @@ gtest_discover_tests(cli_conventions_test DISCOVERY_TIMEOUT 60)
 
 wedge_meshprep_test(formats_obj_test formats_obj_test.cpp)
 target_compile_definitions(formats_obj_test PRIVATE WEDGE_TESTDATA_DIR="${PROJECT_BINARY_DIR}/testdata")
+
+# Every example of the READMEs runs as written and prints what the README shows; and the
+# check fails on a README whose shown output is stale.
+add_test(NAME ReadmeExamplesRunAsWritten
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/readme_examples.py --check
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_examples)
+add_test(NAME ReadmeCheckFailsOnAStaleOutput
+  COMMAND sh -c "rm -rf stale_readme && mkdir -p stale_readme && ln -s '${PROJECT_SOURCE_DIR}/data' stale_readme/data && printf '%s\\n' '```sh' 'meshprep build missing.obj -o x   # exit 2' '$ lutgen --version' 'wedgebake lutgen 0.0.0' '```' > stale_readme/README.md && ! python3 '${CMAKE_CURRENT_SOURCE_DIR}/tools/readme_examples.py' --check stale_readme '${PROJECT_BINARY_DIR}' stale_readme_work > stale_readme/log && grep -q 'lutgen --version' stale_readme/log && grep -q '1 of 2 README examples' stale_readme/log && rm -rf stale_readme stale_readme_work"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -136,6 +136,41 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "chart/frame_time_vs_wedges.png") > 2000);
 }
 
+// --camera and --fov frame a part of the scene; frustum and light culling (thesis 5.4)
+// then drop what the view does not need, and the report's counters say so.
+TEST(WedgeviewCli, CameraFlagsFrameAPartOfTheSceneAndCullingFollows) {
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o assets4", &output),
+            0)
+      << output;
+  auto culling = [&](const std::string& camera) {
+    EXPECT_EQ(kWedgeview.run("--headless assets4/courtyard.glb --method hard --size 32x24 " +
+                                 camera + " --json view.json",
+                             &output),
+              0)
+        << output;
+    return testing::read_json(kWedgeview.folder() / "view.json");
+  };
+  const auto whole = culling("");
+  EXPECT_EQ(whole["culling"]["volumesOutsideView"], 0);
+  EXPECT_EQ(whole["culling"]["lightsCulled"], 0);
+  EXPECT_GT(whole["shadowVolumeTriangles"].get<size_t>(), 0u);
+  // Close on crate_far, away from the lamp's reach: the lamp is culled as a light.
+  const auto corner = culling("--camera 16,4,-5,12,1,-9 --fov 25");
+  EXPECT_EQ(corner["camera"]["eye"], (std::vector<double>{16, 4, -5}));
+  EXPECT_EQ(corner["camera"]["fovDegrees"], 25.0);
+  EXPECT_EQ(corner["culling"]["lightsCulled"], 1);
+  EXPECT_LT(corner["shadowVolumeTriangles"].get<size_t>(),
+            whole["shadowVolumeTriangles"].get<size_t>());
+  // Looking away from every caster: every remaining volume is outside the view.
+  const auto away = culling("--camera 0,2,10,0,2,30");
+  EXPECT_EQ(away["culling"]["volumesOutsideView"], 4);
+  EXPECT_EQ(away["shadowVolumeTriangles"], 0);
+  EXPECT_EQ(kWedgeview.run("--headless assets4/courtyard.glb --camera 1,2,3", &output), 1);
+  EXPECT_NE(output.find("expected ex,ey,ez,tx,ty,tz"), std::string::npos) << output;
+  EXPECT_EQ(kWedgeview.run("--headless assets4/courtyard.glb --camera 1,2,3,1,2,3", &output), 1);
+}
+
 // The EGL device platform, the headless path of drivers without Mesa's surfaceless one
 // (NVIDIA's): Mesa offers its software device there too, and the frame is the same.
 TEST(WedgeviewCli, RendersThroughAnEglDeviceAsThroughTheSurfacelessPlatform) {

@@ -2,6 +2,7 @@
 // the ray-traced reference, and writes a screenshot, the dumps of LUT-CONVENTIONS section
 // 8, error metrics against a reference dump, and a JSON report.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -22,6 +23,8 @@ using namespace wedge::viewer;
 struct ViewCommand {
   std::filesystem::path scene, screenshot, visibility, position, json, compare_to, difference;
   std::string size = "320x240";
+  std::string camera;  ///< --camera ex,ey,ez,tx,ty,tz; empty: the default view
+  double fov = 0;      ///< --fov degrees; 0: the default
   bool headless = false;
   int window_frames = 0;
   std::string coverage = "analytic";
@@ -40,6 +43,37 @@ void parse_size(const std::string& text, RenderOptions& render) {
   render.height = height;
 }
 
+// The camera of a run: the default view of the scene's bounds, then --camera
+// "ex,ey,ez,tx,ty,tz" (eye and target, metres) and --fov (vertical degrees) over it.
+Camera camera_for(const Aabb& bounds, const std::string& eye_target, double fov) {
+  Camera camera = default_camera(bounds);
+  if (!eye_target.empty()) {
+    std::vector<double> values;
+    std::stringstream fields(eye_target);
+    std::string field;
+    while (std::getline(fields, field, ',')) {
+      size_t used = 0;
+      double value = 0;
+      try {
+        value = std::stod(field, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != field.size() || !std::isfinite(value))
+        throw UsageError("--camera " + eye_target + ": '" + field + "' is not a number");
+      values.push_back(value);
+    }
+    if (values.size() != 6)
+      throw UsageError("--camera " + eye_target + ": expected ex,ey,ez,tx,ty,tz (eye, target)");
+    camera.eye = {values[0], values[1], values[2]};
+    camera.target = {values[3], values[4], values[5]};
+    if (camera.eye == camera.target)
+      throw UsageError("--camera " + eye_target + ": the eye and the target coincide");
+  }
+  if (fov != 0) camera.fov_y_degrees = fov;
+  return camera;
+}
+
 // A --coverage table: the path as given, or else its name in the --tables folder.
 std::filesystem::path table_file(const std::filesystem::path& name,
                                  const std::filesystem::path& tables) {
@@ -52,7 +86,7 @@ void run(ViewCommand& command) {
   if (!command.difference.empty() && command.compare_to.empty())
     throw UsageError("--difference needs --compare-to (the image it differs from)");
   const ShadowAsset asset = read_shadow_asset(command.scene);
-  command.render.camera = default_camera(asset.tree.bounds);
+  command.render.camera = camera_for(asset.tree.bounds, command.camera, command.fov);
   if (!command.headless) {
     InteractiveOptions interactive{command.render, command.window_frames, command.screenshot};
     run_interactive(asset, interactive);
@@ -89,6 +123,13 @@ void run(ViewCommand& command) {
       {"drawCalls", frame.counters.draw_calls},
       {"wedges", frame.counters.wedges},
       {"shadowVolumeTriangles", frame.counters.shadow_volume_triangles},
+      {"camera",
+       {{"eye",
+         {command.render.camera.eye.x, command.render.camera.eye.y, command.render.camera.eye.z}},
+        {"target",
+         {command.render.camera.target.x, command.render.camera.target.y,
+          command.render.camera.target.z}},
+        {"fovDegrees", command.render.camera.fov_y_degrees}}},
       {"culling",
        {{"enabled", command.render.culling},
         {"lightsCulled", frame.counters.lights_culled},
@@ -136,6 +177,8 @@ void run(ViewCommand& command) {
 struct BenchCommand {
   std::filesystem::path scene, output = "out/bench", json, tables, growth;
   std::string size = "320x240";
+  std::string camera;
+  double fov = 0;
   BenchOptions bench;
   bool check_targets = false;
 };
@@ -172,7 +215,7 @@ void run_bench_command(BenchCommand& command) {
   nlohmann::json skipped = nlohmann::json::array();
   if (!command.tables.empty())
     for (auto& file : usable_tables(command.tables, skipped)) command.bench.tables.push_back(file);
-  command.bench.camera = default_camera(asset.tree.bounds);
+  command.bench.camera = camera_for(asset.tree.bounds, command.camera, command.fov);
   HeadlessContext context;
   nlohmann::json report = run_bench(asset, command.bench);
   report["renderer"] = context.renderer();
@@ -237,6 +280,9 @@ int bench_main(int argc, char** argv) {
       ->capture_default_str()
       ->check(output_folder("--output"));
   app.add_option("--size", bench.size, "frame size WIDTHxHEIGHT")->capture_default_str();
+  app.add_option("--camera", bench.camera, "eye and target in metres, ex,ey,ez,tx,ty,tz");
+  app.add_option("--fov", bench.fov, "vertical field of view in degrees (default 50)")
+      ->check(CLI::Range(1.0, 170.0));
   app.add_option("--frames", bench.bench.frames, "timed frames per GPU method")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
@@ -300,6 +346,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 65536));
   app.add_option("--size", command.size, "frame size WIDTHxHEIGHT")->capture_default_str();
+  app.add_option("--camera", command.camera,
+                 "eye and target in metres, ex,ey,ez,tx,ty,tz (default: the whole scene from "
+                 "above and to the side)");
+  app.add_option("--fov", command.fov, "vertical field of view in degrees (default 50)")
+      ->check(CLI::Range(1.0, 170.0));
   app.add_option("--frames", command.render.frames, "frames timed")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
