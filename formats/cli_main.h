@@ -8,6 +8,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -92,6 +94,30 @@ inline CLI::Validator output_folder(std::string option) {
         return std::string();
       },
       "DIR");
+}
+
+/// The finite numbers of a comma-separated flag value ("0.5,4,0.5,0.3"), given for
+/// `option` ("--light"). Throws UsageError naming the flag and the field that is not one.
+inline std::vector<double> comma_separated_numbers(const std::string& text,
+                                                   const std::string& option) {
+  std::vector<double> values;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = std::min(text.find(',', start), text.size());
+    const std::string field = text.substr(start, end - start);
+    size_t used = 0;
+    double value = 0;
+    try {
+      value = std::stod(field, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != field.size() || !std::isfinite(value))
+      throw UsageError(option + " " + text + ": '" + field + "' is not a number");
+    values.push_back(value);
+    start = end + 1;
+  }
+  return values;
 }
 
 namespace detail {

@@ -162,6 +162,10 @@ nlohmann::json asset_info_json(const ShadowAsset& asset) {
                       {"bounds", {{"min", m.bounds.min}, {"max", m.bounds.max}}},
                       {"treeNode", m.tree_node}});
   }
+  nlohmann::json receivers = nlohmann::json::array();
+  for (const AssetReceiver& r : asset.receivers)
+    receivers.push_back(
+        {{"name", r.name}, {"vertices", r.positions.size()}, {"triangles", r.triangles.size()}});
   nlohmann::json lights = nlohmann::json::array();
   for (const AssetLight& l : asset.lights) {
     lights.push_back({{"name", l.name},
@@ -181,6 +185,7 @@ nlohmann::json asset_info_json(const ShadowAsset& asset) {
   return {{"generator", asset.generator},
           {"formatVersion", kShadowAssetVersion},
           {"meshes", meshes},
+          {"receivers", receivers},
           {"lights", lights},
           {"loopTables", loops},
           {"sceneTree",

@@ -53,6 +53,19 @@ TEST(MeshprepCli, BuildsTheCourtyardWithASummaryAndAJsonReport) {
   const auto info = read_json(kMeshprep.folder() / "out/info.json");
   EXPECT_EQ(info["formatVersion"], kShadowAssetVersion);
   EXPECT_EQ(info["loopTables"].size(), 7u);
+  ASSERT_EQ(info["receivers"].size(), 1u);
+  EXPECT_EQ(info["receivers"][0]["name"], "ground");
+  EXPECT_EQ(info["receivers"][0]["triangles"], 2);
+  EXPECT_NE(output.find("receiver ground"), std::string::npos) << output;
+  // Every stage's time is in the report.
+  const auto& stages = report["stageSeconds"];
+  for (const char* stage : {"import", "repair", "closure", "adjacency", "shadowMesh", "loops",
+                            "tree", "encode", "write"}) {
+    ASSERT_TRUE(stages.contains(stage)) << stage;
+    EXPECT_GE(stages[stage].get<double>(), 0.0) << stage;
+  }
+  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o verbose -v", &output), 0) << output;
+  EXPECT_NE(output.find("stages (s): import "), std::string::npos) << output;
 }
 
 TEST(MeshprepCli, OutputsAreByteIdenticalForAnyThreadCount) {

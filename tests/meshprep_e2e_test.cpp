@@ -8,6 +8,9 @@
 
 #include "cli_runner.h"
 #include "formats/shadow_asset.h"
+#include "meshprep/repair.h"
+#include "meshprep/scene_build.h"
+#include "meshprep/solid_orientation.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -40,6 +43,19 @@ TEST_P(RealModel, ComesOutClosedCheckedAndValid) {
   for (const AssetMesh& mesh : read.meshes) {
     EXPECT_TRUE(mesh.closed);
     EXPECT_EQ(mesh.shadow.indices.size(), 12 * mesh.triangles.size());  // 4t triangles
+    // What was stored, held to CGAL's own verdicts (independent of meshprep's linear
+    // checks) and to its signed volume: closed, a valid halfedge mesh, and bounding a
+    // volume wherever CGAL's precondition (no self-intersections) holds.
+    const TriangleMesh stored = stored_mesh(mesh);
+    const CgalClosure cgal = check_closure_with_cgal(stored);
+    EXPECT_TRUE(cgal.polygon_mesh) << mesh.name;
+    EXPECT_TRUE(cgal.closed) << mesh.name;
+    EXPECT_TRUE(cgal.self_intersects || cgal.bounds_volume) << mesh.name;
+    // Positive volume, or (a sheet closed into a slab) flagged as looking like a receiver.
+    EXPECT_TRUE(analyze_orientation(stored).volume > 0 ||
+                report["warnings"].dump().find("mesh '" + mesh.name + "' looks like a receiver") !=
+                    std::string::npos)
+        << mesh.name;
   }
   EXPECT_EQ(kMeshprep.run("check '" + asset.string() + "'", &output), 0) << output;
   EXPECT_EQ(kValidator.run("'" WEDGE_TOOLS_DIR "/validate_gltf.js' '" + asset.string() + "'",

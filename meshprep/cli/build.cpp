@@ -31,21 +31,7 @@ struct BuildCommand {
 // "--light x,y,z,radius[,range]": a static point light in metres, named by its place
 // on the command line.
 ImportedLight parse_light(const std::string& text, size_t index) {
-  std::vector<double> values;
-  std::stringstream fields(text);
-  std::string field;
-  while (std::getline(fields, field, ',')) {
-    size_t used = 0;
-    double value = 0;
-    try {
-      value = std::stod(field, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != field.size() || !std::isfinite(value))
-      throw UsageError("--light " + text + ": '" + field + "' is not a number");
-    values.push_back(value);
-  }
+  const std::vector<double> values = comma_separated_numbers(text, "--light");
   if (values.size() != 4 && values.size() != 5)
     throw UsageError("--light " + text + ": expected x,y,z,radius or x,y,z,radius,range");
   if (!(values[3] > 0)) throw UsageError("--light " + text + ": the radius must be positive");

@@ -48,21 +48,7 @@ void parse_size(const std::string& text, RenderOptions& render) {
 Camera camera_for(const Aabb& bounds, const std::string& eye_target, double fov) {
   Camera camera = default_camera(bounds);
   if (!eye_target.empty()) {
-    std::vector<double> values;
-    std::stringstream fields(eye_target);
-    std::string field;
-    while (std::getline(fields, field, ',')) {
-      size_t used = 0;
-      double value = 0;
-      try {
-        value = std::stod(field, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != field.size() || !std::isfinite(value))
-        throw UsageError("--camera " + eye_target + ": '" + field + "' is not a number");
-      values.push_back(value);
-    }
+    const std::vector<double> values = comma_separated_numbers(eye_target, "--camera");
     if (values.size() != 6)
       throw UsageError("--camera " + eye_target + ": expected ex,ey,ez,tx,ty,tz (eye, target)");
     camera.eye = {values[0], values[1], values[2]};
