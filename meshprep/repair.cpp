@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
 #include <array>
@@ -77,7 +78,13 @@ std::vector<Face> fan_hole(SurfaceMesh& mesh, Halfedge border) {
   std::vector<Face> added;
   for (Halfedge h : ring) {
     const Face f = mesh.add_face(mesh.source(h), mesh.target(h), centre);
-    if (f != SurfaceMesh::null_face()) added.push_back(f);
+    if (f == SurfaceMesh::null_face()) {
+      // A border that passes a vertex twice cannot take a fan: undo the partial one.
+      for (Face partial : added) CGAL::Euler::remove_face(mesh.halfedge(partial), mesh);
+      if (mesh.is_isolated(centre)) mesh.remove_vertex(centre);
+      return {};
+    }
+    added.push_back(f);
   }
   return added;
 }
@@ -97,12 +104,11 @@ void fill_holes(SurfaceMesh& mesh, RepairReport& report) {
                               .do_not_use_cubic_algorithm(length > kMaxCubicHoleLength));
     if (added.empty()) {
       added = fan_hole(mesh, border);
-      if (added.size() == length) {
-        ++report.holes_fanned;
-      } else {
+      if (added.empty()) {
         ++report.holes_unfilled;
         continue;
       }
+      ++report.holes_fanned;
     } else {
       ++report.holes_filled;
     }

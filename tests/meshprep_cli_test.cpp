@@ -71,12 +71,14 @@ TEST(MeshprepCli, BuildsTheCourtyardWithASummaryAndAJsonReport) {
 TEST(MeshprepCli, OutputsAreByteIdenticalForAnyThreadCount) {
   const fs::path box = write_obj("box.obj", testing::box_mesh({0, 0, 0}, {1, 2, 3}));
   const fs::path torus = write_obj("torus.obj", testing::torus_mesh(2, 0.5, 20, 10));
-  const std::string inputs = "'" + kCourtyard + "' '" + box.string() + "' '" + torus.string() + "'";
+  // The growth scene's 64 casters run in parallel inside one input.
+  const std::string inputs = "'" + kCourtyard + "' '" + box.string() + "' '" + torus.string() +
+                             "' '" WEDGE_DATA_DIR "/scenes/growth.gltf'";
   std::string output;
   ASSERT_EQ(kMeshprep.run("build " + inputs + " -o j1 -j 1", &output), 0) << output;
   ASSERT_EQ(kMeshprep.run("build " + inputs + " -o j3 -j 3 --draco", &output), 0) << output;
   ASSERT_EQ(kMeshprep.run("build " + inputs + " -o j3plain -j 3", &output), 0) << output;
-  for (const char* name : {"courtyard.glb", "box.glb", "torus.glb"}) {
+  for (const char* name : {"courtyard.glb", "box.glb", "torus.glb", "growth.glb"}) {
     const std::string one = read_bytes(kMeshprep.folder() / "j1" / name);
     EXPECT_FALSE(one.empty());
     EXPECT_EQ(one, read_bytes(kMeshprep.folder() / "j3plain" / name)) << name;
