@@ -12,8 +12,8 @@ sudo=""
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 if ! installed blender || ! installed python3-numpy; then
   echo "wedgebake: installing Blender from Debian for the export test"
-  { DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends blender python3-numpy >/dev/null 2>&1 ||
-    { $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq \
+  { $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends blender python3-numpy >/dev/null 2>&1 ||
+    { $sudo apt-get update -qq && $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
         --no-install-recommends blender python3-numpy >/dev/null; }; }
 fi
 rm -f "$out/blender_scene.tmp.glb"
