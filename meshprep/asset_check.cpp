@@ -55,7 +55,7 @@ void check_mesh(const AssetMesh& mesh, const SceneTree& tree, AssetCheck& out) {
   if (mesh.closed) {
     const ClosureCheck closure = check_closure(triangles, false);
     if (!closure.closed || !closure.bounds_volume)
-      fail("marked closed, but CGAL finds it open or not bounding a volume");
+      fail("marked closed, but it is open, not a 2-manifold, or does not bound a volume");
   }
   Aabb bounds;
   for (const auto& v : triangles.positions) bounds.add(v);

@@ -5,6 +5,7 @@
 
 #include "formats/errors.h"
 #include "lutgen/compare.h"
+#include "scratch_folder.h"
 
 namespace wedge {
 namespace {
@@ -177,7 +178,8 @@ TEST(Compare, ClosedMeshesMatchTheirLoopsAndTheTruth) {
   // A box of thickness 1e-7 under the light: its faces turned to the receiver cancel to
   // the silhouette, so it must shade exactly like the square loop it bounds.
   const std::string dir = WEDGE_DATA_DIR;
-  std::ofstream(testing::TempDir() + "/thin.obj")
+  const std::filesystem::path scratch = testing::scratch_folder("wedge_compare");
+  std::ofstream(scratch / "thin.obj")
       << "v -1 -1 2\nv 1 -1 2\nv 1 1 2\nv -1 1 2\nv -1 -1 2.0000001\nv 1 -1 2.0000001\n"
          "v 1 1 2.0000001\nv -1 1 2.0000001\nf 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 "
          "7\nf 4 1 5 8\n";
@@ -186,7 +188,7 @@ TEST(Compare, ClosedMeshesMatchTheirLoopsAndTheTruth) {
   const Scene mesh = parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5}, "loops": [],
       "meshes": [{"file": "thin.obj"}], )" +
                                      receivers + "}",
-                                 "mesh.json", testing::TempDir());
+                                 "mesh.json", scratch);
   const Scene loop = parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5},
       "loops": [[[-1, -1, 2], [1, -1, 2], [1, 1, 2], [-1, 1, 2]]], )" +
                                      receivers + "}",
@@ -218,12 +220,12 @@ TEST(Compare, ClosedMeshesMatchTheirLoopsAndTheTruth) {
     EXPECT_LT(errors_of(result, "common-exact").all.max, 0.03) << name;
   }
   // An open mesh is refused with the reason.
-  std::ofstream(testing::TempDir() + "/open.obj") << "v 0 0 2\nv 1 0 2\nv 0 1 2\nf 1 2 3\n";
+  std::ofstream(scratch / "open.obj") << "v 0 0 2\nv 1 0 2\nv 0 1 2\nf 1 2 3\n";
   try {
     parse_scene(R"({"light": {"center": [0, 0, 4], "radius": 0.5}, "loops": [],
         "meshes": [{"file": "open.obj"}], )" +
                     receivers + "}",
-                "open.json", testing::TempDir());
+                "open.json", scratch);
     ADD_FAILURE() << "open mesh accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("not closed"), std::string::npos) << error.what();
