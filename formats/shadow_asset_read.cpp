@@ -251,9 +251,11 @@ class AssetDecoder {
     loops.shadow_bounds = entry.aabb("shadowBounds");
     if (loops.offsets.front() != 0 || loops.offsets.back() != edge_count)
       throw InputError(entry.at("offsets") + ": must run from 0 to edgeCount");
+    // In 64 bits: offsets near 2^32 must not wrap round the "at least 3 edges" test.
     for (size_t i = 0; i + 1 < loops.offsets.size(); ++i)
-      if (loops.offsets[i + 1] < loops.offsets[i] + 3)
-        throw InputError(entry.at("offsets") + ": a loop has fewer than 3 edges");
+      if (std::uint64_t{loops.offsets[i + 1]} < std::uint64_t{loops.offsets[i]} + 3)
+        throw InputError(entry.at("offsets") + ": loop " + std::to_string(i) +
+                         " has fewer than 3 edges, or the offsets go backwards");
     for (std::uint32_t e : loops.edges)
       check_below(e >> 1, asset.meshes[loops.mesh].edges.size(), entry.at("edges"));
     return loops;

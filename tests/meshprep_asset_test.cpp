@@ -221,6 +221,14 @@ TEST(ShadowAssetReader, RefusesTruncatedCorruptForeignAndWrongVersions) {
   EXPECT_NE(read_error(patched(bytes, "\"vertexCount\":8}", "\"vertexCount\":9}"))
                 .find("expected 9 records"),
             std::string::npos);
+  // Loop offsets that would pass "at least 3 edges" only by wrapping round 2^32.
+  ShadowAsset wrapping = courtyard();
+  AssetLoops& table = wrapping.loops[0];
+  table.offsets = {0, 0xFFFFFFFEu, static_cast<std::uint32_t>(table.edges.size())};
+  table.flags = {0, 0};
+  EXPECT_NE(read_error(encode_shadow_asset(wrapping, {})).find("offsets: loop 1 has fewer than 3"),
+            std::string::npos)
+      << read_error(encode_shadow_asset(wrapping, {}));
   const std::string corrupt = read_error(patched(bytes, "\"asset\":{", "\"asset\":["));
   EXPECT_NE(corrupt.find("asset.glb"), std::string::npos) << corrupt;
   // Random byte damage must give an InputError or a valid asset, never a crash.
