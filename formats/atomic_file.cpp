@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "formats/durable_file.h"
 #include "formats/errors.h"
 
 namespace wedge {
@@ -90,10 +91,7 @@ namespace {
 
 void write_all(const fs::path& target, const char* data, size_t size) {
   write_atomically(target, [&](const fs::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out.write(data, static_cast<std::streamsize>(size));
-    out.close();
-    if (!out) throw OutputError(target.string() + ": write failed");
+    write_file_durably(temporary, data, size, target.string());
   });
 }
 

@@ -16,7 +16,9 @@
 #include <cctype>
 
 #include "formats/atomic_file.h"
+#include "formats/durable_file.h"
 #include "formats/errors.h"
+#include "formats/exr_memory.h"
 
 namespace wedge {
 
@@ -155,9 +157,13 @@ void write_exr_table(const std::filesystem::path& file, const ExrTable& table) {
                          sizeof(float), sizeof(float) * static_cast<size_t>(table.width)));
         }
       }
-      Imf::OutputFile out(temporary.c_str(), header);
-      out.setFrameBuffer(frame);
-      out.writePixels(table.height);
+      ExrMemoryStream stream;
+      {
+        Imf::OutputFile out(stream, header);
+        out.setFrameBuffer(frame);
+        out.writePixels(table.height);
+      }  // the offset table is written as the file closes
+      write_file_durably(temporary, stream.bytes().data(), stream.bytes().size(), file.string());
     } catch (const WedgeError&) {
       throw;
     } catch (const std::exception& error) {

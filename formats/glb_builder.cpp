@@ -16,11 +16,11 @@ constexpr std::uint32_t kBinChunk = 0x004E4942;   // "BIN\0"
 
 size_t padded(size_t size) { return (size + 3) & ~size_t{3}; }
 
-void put_word(std::ostream& out, std::uint32_t word) {
+void put_word(const GlbBuilder::Sink& out, std::uint32_t word) {
   const unsigned char bytes[4] = {
       static_cast<unsigned char>(word), static_cast<unsigned char>(word >> 8),
       static_cast<unsigned char>(word >> 16), static_cast<unsigned char>(word >> 24)};
-  out.write(reinterpret_cast<const char*>(bytes), 4);
+  out(bytes, 4);
 }
 
 }  // namespace
@@ -64,7 +64,7 @@ void GlbBuilder::use_extension(const std::string& name, bool required) {
   if (required) add(model_.extensionsRequired);
 }
 
-size_t GlbBuilder::write(std::ostream& out, const std::string& name) const {
+size_t GlbBuilder::write(const Sink& out, const std::string& name) const {
   // tinygltf writes the JSON of a model without buffers; the one buffer, the BIN chunk
   // (glTF 2.0 4.4.3.3: a GLB's first buffer has no uri), is added here.
   tinygltf::Model model = model_;
@@ -85,20 +85,19 @@ size_t GlbBuilder::write(std::ostream& out, const std::string& name) const {
   put_word(out, static_cast<std::uint32_t>(total));
   put_word(out, static_cast<std::uint32_t>(chunk.size()));
   put_word(out, kJsonChunk);
-  out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+  out(chunk.data(), chunk.size());
   if (bin_size_ > 0) {
     put_word(out, static_cast<std::uint32_t>(padded(bin_size_)));
     put_word(out, kBinChunk);
     const char zeros[4] = {0, 0, 0, 0};
     size_t at = 0;
     for (const View& view : views_) {
-      out.write(zeros, static_cast<std::streamsize>(view.offset - at));
-      out.write(reinterpret_cast<const char*>(view.bytes), static_cast<std::streamsize>(view.size));
+      out(zeros, view.offset - at);
+      out(view.bytes, view.size);
       at = view.offset + view.size;
     }
-    out.write(zeros, static_cast<std::streamsize>(padded(bin_size_) - at));
+    out(zeros, padded(bin_size_) - at);
   }
-  if (!out) throw OutputError(name + ": could not write the asset");
   return total;
 }
 

@@ -8,7 +8,7 @@
 
 #include <cstdint>
 #include <deque>
-#include <ostream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,9 +42,12 @@ class GlbBuilder {
   /// The model whose JSON the GLB carries (its buffers are added by write()).
   tinygltf::Model& model() { return model_; }
 
-  /// Streams the GLB to `out`; returns the bytes written. Throws OutputError naming
-  /// `name` when tinygltf cannot serialise the JSON or the stream fails.
-  size_t write(std::ostream& out, const std::string& name) const;
+  /// Where write() puts the GLB's bytes, in order.
+  using Sink = std::function<void(const void* bytes, size_t size)>;
+
+  /// Streams the GLB to `sink`; returns the bytes written. Throws OutputError naming
+  /// `name` when tinygltf cannot serialise the JSON (the sink throws its own errors).
+  size_t write(const Sink& sink, const std::string& name) const;
 
  private:
   struct View {

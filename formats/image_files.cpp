@@ -9,7 +9,9 @@
 #include <png.h>
 
 #include "formats/atomic_file.h"
+#include "formats/durable_file.h"
 #include "formats/errors.h"
+#include "formats/exr_memory.h"
 
 namespace wedge {
 
@@ -36,9 +38,15 @@ void write_float_exr(const std::filesystem::path& file, const FloatImage& image)
                        reinterpret_cast<char*>(const_cast<float*>(image.channels[c].data())),
                        sizeof(float), sizeof(float) * static_cast<size_t>(image.width)));
       }
-      Imf::OutputFile out(temporary.c_str(), header);
-      out.setFrameBuffer(frame);
-      out.writePixels(image.height);
+      ExrMemoryStream stream;
+      {
+        Imf::OutputFile out(stream, header);
+        out.setFrameBuffer(frame);
+        out.writePixels(image.height);
+      }  // the offset table is written as the file closes
+      write_file_durably(temporary, stream.bytes().data(), stream.bytes().size(), file.string());
+    } catch (const WedgeError&) {
+      throw;
     } catch (const std::exception& error) {
       throw OutputError(file.string() + ": cannot write EXR: " + error.what());
     }
@@ -94,8 +102,13 @@ void write_rgb_png(const std::filesystem::path& file, int width, int height,
     image.width = static_cast<png_uint_32>(width);
     image.height = static_cast<png_uint_32>(height);
     image.format = PNG_FORMAT_RGB;
-    if (!png_image_write_to_file(&image, temporary.c_str(), 0, rgb.data(), 0, nullptr))
-      throw OutputError(file.string() + ": cannot write PNG: " + image.message);
+    png_alloc_size_t size = 0;
+    if (!png_image_write_get_memory_size(image, size, 0, rgb.data(), 0, nullptr))
+      throw OutputError(file.string() + ": cannot encode PNG: " + image.message);
+    std::vector<std::uint8_t> bytes(size);
+    if (!png_image_write_to_memory(&image, bytes.data(), &size, 0, rgb.data(), 0, nullptr))
+      throw OutputError(file.string() + ": cannot encode PNG: " + image.message);
+    write_file_durably(temporary, bytes.data(), size, file.string());
   });
 }
 

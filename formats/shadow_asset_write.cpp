@@ -7,6 +7,7 @@
 
 #include "formats/atomic_file.h"
 #include "formats/draco_codec.h"
+#include "formats/durable_file.h"
 #include "formats/errors.h"
 #include "formats/glb_builder.h"
 #include "formats/gltf_values.h"
@@ -225,10 +226,14 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
                                               const AssetWriteOptions& options) {
   GlbBuilder glb;
   build_asset_glb(glb, asset, options);
-  std::ostringstream stream;
-  glb.write(stream, "the asset");
-  const std::string bytes = stream.str();
-  return {bytes.begin(), bytes.end()};
+  std::vector<std::uint8_t> bytes;
+  glb.write(
+      [&](const void* data, size_t size) {
+        const auto* begin = static_cast<const std::uint8_t*>(data);
+        bytes.insert(bytes.end(), begin, begin + size);
+      },
+      "the asset");
+  return bytes;
 }
 
 size_t write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path& file,
@@ -239,10 +244,10 @@ size_t write_shadow_asset(const ShadowAsset& asset, const std::filesystem::path&
 size_t EncodedAsset::write(const std::filesystem::path& file) const {
   size_t size = 0;
   write_atomically(file, [&](const std::filesystem::path& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    size = glb_->write(out, file.string());
-    out.close();
-    if (!out) throw OutputError(file.string() + ": could not write the asset");
+    DurableFile out(temporary, file.string());
+    size =
+        glb_->write([&](const void* data, size_t bytes) { out.write(data, bytes); }, file.string());
+    out.commit();
   });
   return size;
 }

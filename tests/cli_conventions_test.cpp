@@ -124,6 +124,42 @@ TEST(CliConventions, AFailedRunLeavesNoNewFile) {
   EXPECT_TRUE(fs::exists(kLutgen.folder() / "verify.json"));
 }
 
+// A full disk, simulated without root by a file-size limit (RLIMIT_FSIZE, with SIGXFSZ
+// ignored, so writes fail with EFBIG as they would with ENOSPC): every output format must
+// fail with exit 4 and leave the previous file untouched, with no temporary behind.
+TEST(CliConventions, AWriteThatFailsIsAnOutputErrorAndKeepsThePreviousFile) {
+  build_courtyard_for_wedgeview();
+  const std::string limit = "ulimit -f 2; trap '' XFSZ; ";  // 2 blocks of 512 bytes
+  struct Case {
+    const CliRunner& tool;
+    std::string arguments, output;
+  };
+  const std::vector<Case> cases = {
+      {kLutgen, "bake sphere3d -n 8 -o full/s.exr", "full/s.exr"},
+      {kLutgen, "bake ama4d -n 4 -o full/a.exr", "full/a.exr"},
+      {kLutgen, "bake atan2cube -n 8 -o full/c.exr", "full/c.exr"},
+      {kLutgen, "bake atan2cube -n 8 -o full/c2.exr --json full/report.json", "full/report.json"},
+      {kMeshprep, "build '" + kCourtyard + "' -o full/courtyard.glb", "full/courtyard.glb"},
+      {kWedgeview, "--headless courtyard.glb --size 400x300 --dump-visibility full/vis.exr",
+       "full/vis.exr"},
+      {kWedgeview, "--headless courtyard.glb --size 160x120 --screenshot full/shot.png",
+       "full/shot.png"},
+  };
+  for (const Case& c : cases) {
+    std::string output;
+    ASSERT_EQ(c.tool.run(c.arguments, &output), 0) << c.arguments << "\n" << output;
+    const fs::path file = c.tool.folder() / c.output;
+    const std::string before = testing::read_bytes(file);
+    ASSERT_GT(before.size(), 1024u)
+        << c.output << " must exceed the limit for the test to mean anything";
+    EXPECT_EQ(c.tool.run(c.arguments, &output, limit), 4) << c.arguments << "\n" << output;
+    EXPECT_NE(output.find("failed: File too large"), std::string::npos) << output;
+    EXPECT_EQ(testing::read_bytes(file), before) << c.output;
+    for (const auto& name : files_under(c.tool.folder() / "full"))
+      EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
+  }
+}
+
 TEST(CliConventions, QuietPrintsNothingButErrors) {
   std::string output;
   EXPECT_EQ(kLutgen.run("-q bake atan2cube -n 8 -o quiet.exr", &output), 0);
