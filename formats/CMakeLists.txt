@@ -23,7 +23,8 @@ add_library(wedge_formats STATIC
   shadow_asset_read.cpp
   shadow_asset_write.cpp
   suggest.cpp
-  sha256.cpp)
+  sha256.cpp
+  temporary_files.cpp)
 target_include_directories(wedge_formats PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_formats PUBLIC OpenEXR::OpenEXR Imath::Imath nlohmann_json::nlohmann_json
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF draco::draco

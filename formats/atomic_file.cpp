@@ -10,6 +10,7 @@
 
 #include "formats/durable_file.h"
 #include "formats/errors.h"
+#include "formats/temporary_files.h"
 
 namespace wedge {
 
@@ -29,16 +30,10 @@ Staging& staging() {
   return instance;
 }
 
-fs::path temporary_for(const fs::path& target) {
-  static std::atomic<unsigned> counter{0};
-  fs::path temporary = target;
-  temporary += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  return temporary;
-}
-
 void move_into_place(const fs::path& temporary, const fs::path& target) {
   std::error_code ec;
   fs::rename(temporary, target, ec);
+  untrack_temporary(temporary);
   if (ec) {
     fs::remove(temporary, ec);
     throw OutputError(target.string() +
@@ -49,6 +44,7 @@ void move_into_place(const fs::path& temporary, const fs::path& target) {
 void remove_quietly(const fs::path& file) {
   std::error_code ignored;
   fs::remove(file, ignored);
+  untrack_temporary(file);
 }
 
 }  // namespace
@@ -62,7 +58,9 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
                         target.parent_path().string() + ": " + ec.message());
     }
   }
+  remove_stale_temporaries(target.parent_path());
   const fs::path temporary = temporary_for(target);
+  track_temporary(temporary);
   try {
     write(temporary);
   } catch (...) {

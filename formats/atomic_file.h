@@ -17,7 +17,9 @@ namespace wedge {
 /// lives in the target's folder, so the rename is atomic on POSIX. If `write` throws, the
 /// temporary is removed and the exception is rethrown; if the rename fails, an
 /// OutputError naming `target` is thrown. Missing parent folders are created (the CLIs
-/// decide beforehand which folders may be: output_paths.h). Safe from several threads.
+/// decide beforehand which folders may be: output_paths.h). The temporary is removed on
+/// SIGTERM, SIGINT and SIGHUP, and after a SIGKILL by the next write into its folder
+/// (temporary_files.h). Safe from several threads.
 void write_atomically(const std::filesystem::path& target,
                       const std::function<void(const std::filesystem::path&)>& write);
 

@@ -22,6 +22,7 @@
 #include "formats/output_paths.h"
 #include "formats/progress.h"
 #include "formats/suggest.h"
+#include "formats/temporary_files.h"
 
 namespace wedge {
 
@@ -198,6 +199,7 @@ inline std::string typo_hint(const CLI::App& app, int argc, char** argv, bool fl
 /// parse error is a usage error (1) with a "did you mean" where one is near; a WedgeError
 /// returns its own code with its message as "TOOL: error: ..."; anything else is 4.
 inline int run_cli(CLI::App& app, int argc, char** argv, const char* tool) {
+  remove_temporaries_on_signals();
   CliSettings& settings = cli_settings();
   for (int i = 1; i < argc; ++i) {
     const std::string word = argv[i];

@@ -13,6 +13,9 @@
 #include <ImfStringAttribute.h>
 #include <gtest/gtest.h>
 #include <png.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <filesystem>
@@ -24,6 +27,7 @@
 #include "formats/light_texture.h"
 #include "formats/mesh_import.h"
 #include "formats/sha256.h"
+#include "formats/temporary_files.h"
 #include "lutgen/ama4d.h"
 #include "lutgen/atan2cube.h"
 #include "lutgen/sphere3d.h"
@@ -229,6 +233,46 @@ TEST(AtomicFile, FailedWriteLeavesNothing) {
   std::ifstream(target) >> contents;
   EXPECT_EQ(contents, "whole");
   EXPECT_THROW(write_text_atomically("/proc/wedge_cannot_write_here/x.txt", "x"), OutputError);
+}
+
+// A run ended by SIGTERM mid-run (here with an output staged, its temporary on disk)
+// leaves nothing behind, and still dies by the signal.
+TEST(AtomicFile, TerminatingSignalsRemoveTheRunsTemporaries) {
+  const fs::path folder = testing::scratch_folder("wedge_sigterm");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    remove_temporaries_on_signals();
+    OutputTransaction outputs;
+    write_text_atomically(folder / "staged.txt", "never committed");
+    ::raise(SIGTERM);
+    ::_exit(0);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_TRUE(fs::is_empty(folder)) << fs::directory_iterator(folder)->path();
+}
+
+// What a SIGKILL leaves: the next write into the folder removes temporaries whose writer
+// no longer runs, and nothing else.
+TEST(AtomicFile, TemporariesOfWritersThatNoLongerRunAreRemoved) {
+  const fs::path folder = testing::scratch_folder("wedge_stale");
+  const pid_t dead = ::fork();
+  ASSERT_GE(dead, 0);
+  if (dead == 0) ::_exit(0);
+  ASSERT_EQ(::waitpid(dead, nullptr, 0), dead);
+  const std::string ours = std::to_string(::getpid()), gone = std::to_string(dead);
+  const std::vector<std::string> names = {"asset.glb.tmp-" + gone + "-3", "old.exr.tmp-" + gone,
+                                          "live.json.tmp-" + ours + "-1", "notes.tmp-draft"};
+  for (const std::string& name : names) std::ofstream(folder / name) << "x";
+  write_text_atomically(folder / "report.json", "{}");
+  EXPECT_FALSE(fs::exists(folder / ("asset.glb.tmp-" + gone + "-3")));
+  EXPECT_FALSE(fs::exists(folder / ("old.exr.tmp-" + gone)));
+  EXPECT_TRUE(fs::exists(folder / ("live.json.tmp-" + ours + "-1")));
+  EXPECT_TRUE(fs::exists(folder / "notes.tmp-draft"));
+  EXPECT_TRUE(fs::exists(folder / "report.json"));
 }
 
 void write_png(const fs::path& file, int width, int height,
