@@ -12,6 +12,7 @@ add_library(wedge_formats STATIC
   gltf_load.cpp
   gltf_values.cpp
   image_files.cpp
+  json_nesting.cpp
   json_report.cpp
   output_paths.cpp
   light_texture.cpp

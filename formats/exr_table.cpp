@@ -194,6 +194,10 @@ ExrTable read_exr_table(const std::filesystem::path& file) {
     Imf::FrameBuffer frame;
     bool all_half = true;
     for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
+      // A UINT channel read as float gives integers up to 4e9, not coverages.
+      if (it.channel().type != Imf::HALF && it.channel().type != Imf::FLOAT)
+        throw InputError(name + ": channel '" + it.name() +
+                         "' holds UINT texels; a table's channels are HALF or FLOAT");
       table.channel_names.push_back(it.name());
       all_half = all_half && it.channel().type == Imf::HALF;
     }

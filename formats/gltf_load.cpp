@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "formats/errors.h"
+#include "formats/json_nesting.h"
 
 namespace wedge {
 
@@ -84,12 +85,20 @@ tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,
   tinygltf::Model model;
   std::string error, warning;
   bool ok = false;
+  const char* raw = reinterpret_cast<const char*>(bytes.data());
   if (binary) {
+    // The JSON chunk only (GLB header, then chunk length and type); a broken header is
+    // left for the loader to refuse.
+    if (bytes.size() >= 20) {
+      const size_t length = std::min<size_t>(read_u32(bytes.data() + 12), bytes.size() - 20);
+      check_json_nesting(raw + 20, raw + 20 + length, name);
+    }
     const std::vector<std::uint8_t> glb = rewrite_glb(bytes, name);
     if (glb.size() > 0xffffffffu) throw InputError(name + ": larger than a .glb can be");
     ok = loader.LoadBinaryFromMemory(&model, &error, &warning, glb.data(),
                                      static_cast<unsigned int>(glb.size()), base_dir);
   } else {
+    check_json_nesting(raw, raw + bytes.size(), name);
     nlohmann::json document = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
     if (document.is_discarded()) throw InputError(name + ": not valid JSON");
     drop_draco_indices(document);

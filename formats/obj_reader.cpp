@@ -1,6 +1,7 @@
 #include "formats/obj_reader.h"
 
 #include <charconv>
+#include <cmath>
 #include <limits>
 
 #include "formats/errors.h"
@@ -67,6 +68,7 @@ class ObjCursor {
     double value = 0;
     const auto [next, error] = std::from_chars(at_, end_, value);
     if (error != std::errc() || next == at_) fail(std::string("expected ") + what);
+    if (!std::isfinite(value)) fail(std::string("expected a finite number as ") + what);
     at_ = next;
     return value;
   }

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "formats/errors.h"
+#include "formats/json_nesting.h"
 #include "formats/mesh_import.h"
 
 namespace wedge {
@@ -107,12 +108,15 @@ void add_meshes(const json& meshes, const std::string& source,
 
 Scene parse_scene(const std::string& json_text, const std::string& source,
                   const std::filesystem::path& base_folder) {
+  check_json_nesting(json_text.data(), json_text.data() + json_text.size(), source);
   json document;
   try {
     document = json::parse(json_text);
   } catch (const json::parse_error& error) {
     throw InputError(source + ": byte " + std::to_string(error.byte) +
                      ": not valid JSON: " + error.what());
+  } catch (const json::exception& error) {  // e.g. a number out of range, 1e999
+    throw InputError(source + ": not valid JSON: " + error.what());
   }
   Scene scene;
   const json& light = member(document, "light", source, "");

@@ -3,6 +3,8 @@
 // --mkdir rule, no partial outputs, -q, --version, help and "did you mean".
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "cli_runner.h"
 
 namespace wedge {
@@ -157,6 +159,40 @@ TEST(CliConventions, AWriteThatFailsIsAnOutputErrorAndKeepsThePreviousFile) {
     EXPECT_EQ(testing::read_bytes(file), before) << c.output;
     for (const auto& name : files_under(c.tool.folder() / "full"))
       EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
+  }
+}
+
+// Hostile and corrupt inputs, as data: each is bad input (exit 2), named in the message,
+// with no output left behind.
+TEST(CliFaults, HostileAndCorruptInputsAreBadInputNamingTheFile) {
+  struct Fault {
+    const CliRunner& tool;
+    std::string file, contents, arguments, fragment, output;
+  };
+  const std::string deep(200000, '[');
+  const std::vector<Fault> faults = {
+      {kMeshprep, "deep.gltf", deep, "build deep.gltf -o deep.glb",
+       "deep.gltf: byte 256: JSON nested deeper than 256 levels", "deep.glb"},
+      {kMeshprep, "deep.glb",
+       std::string("glTF\x02\0\0\0", 8) + std::string(8, '\xff') + "JSON" + deep,
+       "build deep.glb -o deep_out.glb", "JSON nested deeper than 256", "deep_out.glb"},
+      {kLutgen, "deep.json", deep, "compare deep.json --json deep_report.json",
+       "deep.json: byte 256: JSON nested deeper", "deep_report.json"},
+      {kLutgen, "huge.json",
+       R"({"light": {"center": [0, 0, 1e999], "radius": 1}, "loops": [[[0,0,1],[1,0,1],[0,1,1]]]})",
+       "compare huge.json --json huge_report.json", "huge.json: not valid JSON",
+       "huge_report.json"},
+      {kMeshprep, "nan.obj", "v nan 0 0\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 2 3 4\nf 2 4 5\n",
+       "build nan.obj -o nan.glb", "nan.obj: line 1: expected a finite number", "nan.glb"},
+      {kMeshprep, "inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n", "build inf.obj -o inf.glb",
+       "inf.obj: line 3: expected a finite number", "inf.glb"},
+  };
+  for (const Fault& fault : faults) {
+    std::ofstream(fault.tool.folder() / fault.file, std::ios::binary) << fault.contents;
+    std::string output;
+    EXPECT_EQ(fault.tool.run(fault.arguments, &output), 2) << fault.arguments << "\n" << output;
+    EXPECT_NE(output.find(fault.fragment), std::string::npos) << output;
+    EXPECT_FALSE(fs::exists(fault.tool.folder() / fault.output)) << fault.output;
   }
 }
 

@@ -204,6 +204,21 @@ TEST(ExrTable, ReaderRefusesBadFiles) {
     Imf::OutputFile out(scratch("huge.exr").c_str(), header);
   }
   expect_input_error(scratch("huge.exr"), "truncated");
+  // A UINT channel would read as integers up to 4e9: only HALF and FLOAT are tables.
+  {
+    Imf::Header header(4, 4);
+    header.insert("wedge.kind", Imf::StringAttribute("ama4d"));
+    header.insert("wedge.formatVersion", Imf::IntAttribute(kTableFormatVersion));
+    header.channels().insert("coverage", Imf::Channel(Imf::UINT));
+    std::vector<unsigned int> texels(16, 0xffffffffu);
+    Imf::FrameBuffer frame;
+    frame.insert("coverage", Imf::Slice(Imf::UINT, reinterpret_cast<char*>(texels.data()),
+                                        sizeof(unsigned int), 4 * sizeof(unsigned int)));
+    Imf::OutputFile out(scratch("uint.exr").c_str(), header);
+    out.setFrameBuffer(frame);
+    out.writePixels(4);
+  }
+  expect_input_error(scratch("uint.exr"), "channel 'coverage' holds UINT texels");
 }
 
 TEST(ExrTable, ParsesDims) {

@@ -233,7 +233,8 @@ TEST(MeshprepCli, CheckFailsWithExitThreeOnATamperedAsset) {
   asset.meshes[1].shadow.positions[7][0] += 0.25f;  // and a shadow vertex moved off its copy
   write_shadow_asset(asset, kMeshprep.folder() / "tampered.glb", {});
   EXPECT_EQ(kMeshprep.run("check tampered.glb", &output), 3);
-  EXPECT_NE(output.find("mesh 'crate_far': stored shadow mesh differs"), std::string::npos)
+  EXPECT_NE(output.find("check failed: tampered.glb: mesh 'crate_far': stored shadow mesh differs"),
+            std::string::npos)
       << output;
   EXPECT_NE(output.find("non-zero area"), std::string::npos) << output;
 }

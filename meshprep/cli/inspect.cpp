@@ -46,7 +46,8 @@ void check(const InspectCommand& command) {
   const ShadowAsset asset = read_shadow_asset(command.asset);
   const AssetCheck result = check_asset(asset);
   for (const std::string& failure : result.failures)
-    std::fprintf(stderr, "meshprep: check failed: %s\n", failure.c_str());
+    std::fprintf(stderr, "meshprep: check failed: %s: %s\n", command.asset.string().c_str(),
+                 failure.c_str());
   std::printf("%s: %zu meshes, %zu edge quads, %zu loop tables checked: %s\n",
               command.asset.string().c_str(), result.meshes, result.quads, result.loop_tables,
               result.failures.empty() ? "ok" : "FAILED");
