@@ -9,6 +9,7 @@
 
 #include "formats/errors.h"
 #include "formats/file_io.h"
+#include "formats/mesh_header_check.h"
 #include "formats/obj_reader.h"
 #include "formats/openmesh_soup.h"
 
@@ -137,6 +138,7 @@ TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
 
 TriangleMesh load_triangle_mesh_with_openmesh(const std::filesystem::path& file) {
   check_mesh_file(file);
+  check_mesh_header(file);
   const std::string name = file.string();
   SoupImporter soup;
   OpenMesh::IO::Options options;

@@ -1,0 +1,130 @@
+#include "formats/mesh_header_check.h"
+
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "formats/errors.h"
+#include "formats/file_io.h"
+
+namespace wedge {
+
+namespace {
+
+// Headers are short; a PLY header longer than this is not one.
+constexpr size_t kMaxHeaderBytes = 64 * 1024;
+
+std::string head_of(const std::filesystem::path& file, size_t bytes) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(bytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(bytes));
+  head.resize(static_cast<size_t>(in.gcount()));
+  return head;
+}
+
+// The count of `what` in `text`, required to be a whole number no larger than `limit`,
+// what a file of `size` bytes can hold.
+std::uint64_t checked_count(const std::string& text, const std::string& what, std::uint64_t limit,
+                            std::uint64_t size, const std::string& where) {
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 19)
+    throw InputError(where + ": " + what + " count '" + text + "' is not a non-negative integer");
+  const std::uint64_t count = std::stoull(text);
+  if (count > limit)
+    throw InputError(where + ": " + std::to_string(count) + " " + what + " cannot fit in a " +
+                     std::to_string(size) + "-byte file");
+  return count;
+}
+
+void check_ply(const std::string& head, std::uint64_t size, const std::string& name) {
+  std::istringstream lines(head);
+  std::string line;
+  size_t number = 0;
+  while (std::getline(lines, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string where = name + ": header line " + std::to_string(number);
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (number == 1 && keyword != "ply") throw InputError(name + ": not a PLY file (no 'ply')");
+    if (keyword == "end_header") return;
+    if (keyword == "element") {
+      std::string element, count;
+      words >> element >> count;
+      checked_count(count, "'" + element + "' elements", size, size, where);  // 1 byte each
+    }
+  }
+  throw InputError(name + ": no 'end_header' in the first " + std::to_string(kMaxHeaderBytes) +
+                   " bytes; not a PLY file, or a damaged one");
+}
+
+void check_off(const std::string& head, std::uint64_t size, const std::string& name) {
+  std::istringstream lines(head);
+  std::string line, first;
+  // The keyword line (OFF, COFF, NOFF, STOFF, 4OFF ...), maybe with the counts on it.
+  while (std::getline(lines, line) && (line.empty() || line[0] == '#')) {
+  }
+  std::istringstream words(line);
+  words >> first;
+  if (first.size() < 3 || first.compare(first.size() - 3, 3, "OFF") != 0)
+    throw InputError(name + ": not an OFF file (no 'OFF' keyword)");
+  std::string next;
+  words >> next;
+  if (next == "BINARY") {
+    // Three big-endian int32 counts follow the keyword line; vertices take 12 bytes,
+    // faces at least 16.
+    const size_t at = head.find('\n');
+    if (at == std::string::npos || head.size() < at + 13)
+      throw InputError(name + ": OFF BINARY header is truncated");
+    auto word = [&](size_t k) {
+      const auto* p = reinterpret_cast<const unsigned char*>(head.data() + at + 1 + 4 * k);
+      return std::int64_t(std::int32_t(std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 |
+                                       std::uint32_t(p[2]) << 8 | p[3]));
+    };
+    if (word(0) < 0 || word(1) < 0 || 12 * word(0) + 16 * word(1) > std::int64_t(size))
+      throw InputError(name + ": OFF BINARY counts " + std::to_string(word(0)) + " vertices, " +
+                       std::to_string(word(1)) + " faces do not fit in the file");
+    return;
+  }
+  std::string vertices = next, faces;
+  if (vertices.empty()) {
+    while (std::getline(lines, line) && (line.empty() || line[0] == '#')) {
+    }
+    std::istringstream counts(line);
+    counts >> vertices >> faces;
+  } else {
+    words >> faces;
+  }
+  // An ASCII vertex takes at least 6 bytes ("0 0 0\n"), a face at least 8 ("3 0 1 2\n").
+  checked_count(vertices, "vertices", size / 6, size, name + ": OFF counts");
+  checked_count(faces, "faces", size / 8, size, name + ": OFF counts");
+}
+
+void check_stl(const std::string& head, std::uint64_t size, const std::string& name) {
+  if (head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos) return;  // ASCII
+  if (size < 84)
+    throw InputError(name + ": a binary STL has an 84-byte header; the file is shorter");
+  const auto* p = reinterpret_cast<const unsigned char*>(head.data() + 80);
+  const std::uint64_t count = std::uint64_t(p[0]) | std::uint64_t(p[1]) << 8 |
+                              std::uint64_t(p[2]) << 16 | std::uint64_t(p[3]) << 24;
+  if (84 + 50 * count > size)
+    throw InputError(name + ": binary STL claims " + std::to_string(count) +
+                     " triangles, but the file holds " + std::to_string((size - 84) / 50));
+}
+
+}  // namespace
+
+void check_mesh_header(const std::filesystem::path& file) {
+  const std::string extension = lowercase_extension(file);
+  if (extension != ".ply" && extension != ".off" && extension != ".stl") return;
+  const std::uint64_t size = std::filesystem::file_size(file);
+  const std::string head = head_of(file, kMaxHeaderBytes);
+  const std::string name = file.string();
+  if (extension == ".ply") check_ply(head, size, name);
+  if (extension == ".off") check_off(head, size, name);
+  if (extension == ".stl") check_stl(head, size, name);
+}
+
+}  // namespace wedge

@@ -1,0 +1,16 @@
+// Checks of PLY, OFF and STL headers before OpenMesh reads the file. OpenMesh's readers
+// trust their headers: a PLY without `end_header` loops forever printing "Unsupported
+// keyword", and an OFF or PLY that claims two billion elements allocates for them before
+// it finds the file short. Each count is held to what the file's size can hold.
+#pragma once
+
+#include <filesystem>
+
+namespace wedge {
+
+/// Throws InputError naming `file` and the header line at fault when a .ply, .off or
+/// .stl header is malformed or claims more elements than the file's bytes can hold.
+/// Other extensions pass unchecked.
+void check_mesh_header(const std::filesystem::path& file);
+
+}  // namespace wedge
