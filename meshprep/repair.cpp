@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Random.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
@@ -26,6 +27,9 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 namespace {
 
 using Face = SurfaceMesh::Face_index;
+
+// The seed of CGAL's default random generator for every repair (see repair_mesh).
+constexpr unsigned kRepairSeed = 20031;
 
 // Longest hole (in border edges) for which CGAL's cubic hole search may run.
 constexpr size_t kMaxCubicHoleLength = 200;
@@ -183,6 +187,10 @@ RepairResult repair_mesh(const TriangleMesh& input) {
     report.faces_flipped_outward = orient_outward(result.mesh);
     return result;
   }
+  // CGAL's hole filling draws from its default random generator (the 3D Delaunay
+  // search's spatial sort), a thread-local one seeded from the clock: a fixed seed per
+  // mesh takes the clock and the thread's history out of it.
+  CGAL::get_default_random() = CGAL::Random(kRepairSeed);
   PolygonSoup soup = to_soup(input);
   repair_soup(soup, report);
   SurfaceMesh mesh;

@@ -1,4 +1,5 @@
 // `meshprep build INPUT... -o OUTDIR`: one asset per input scene, inputs in parallel.
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -123,6 +124,9 @@ void run(const BuildCommand& command) {
   std::vector<SceneResult> results(command.inputs.size());
   // Inputs are independent, so any thread count gives the same bytes (ARCHITECTURE.md,
   // "Determinism").
+  // The global limit first: an arena wider than TBB's worker pool only prints a warning.
+  tbb::global_control width(tbb::global_control::max_allowed_parallelism,
+                            static_cast<size_t>(command.threads));
   tbb::task_arena arena(command.threads);
   arena.execute([&] {
     tbb::parallel_for(size_t{0}, command.inputs.size(),
