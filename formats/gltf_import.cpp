@@ -78,6 +78,8 @@ tinygltf::Model load_model(const fs::path& file, const std::string& name) {
   const tinygltf::Model model =
       load_gltf(bytes, extension == ".glb", sandbox.folder.string(),
                 {&sandbox_exists, &sandbox_expand, &sandbox_read, &sandbox_write, &sandbox}, name);
+  if (model.asset.version.rfind("2.", 0) != 0)
+    throw InputError(name + ": asset.version is '" + model.asset.version + "'; expected 2.x");
   for (const auto& required : model.extensionsRequired) {
     if (!kSupportedRequired.count(required))
       throw InputError(name + ": requires the unsupported extension " + required);
@@ -86,6 +88,14 @@ tinygltf::Model load_model(const fs::path& file, const std::string& name) {
 }
 
 Imath::M44d local_transform(const tinygltf::Node& node, const std::string& where) {
+  // glTF 2.0 5.25: a matrix has 16 numbers, translation 3, rotation 4, scale 3.
+  if (!node.matrix.empty() && node.matrix.size() != 16)
+    throw InputError(where + ": matrix has " + std::to_string(node.matrix.size()) +
+                     " numbers; expected 16");
+  if ((!node.translation.empty() && node.translation.size() != 3) ||
+      (!node.rotation.empty() && node.rotation.size() != 4) ||
+      (!node.scale.empty() && node.scale.size() != 3))
+    throw InputError(where + ": translation, rotation or scale has the wrong number of values");
   // glTF stores column-major matrices for column vectors; read row by row they are
   // Imath's row-vector matrices, so v' = v * M holds without a transpose.
   if (node.matrix.size() == 16) {
@@ -259,6 +269,10 @@ class SceneFlattener {
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {
       const tinygltf::Primitive& primitive = mesh.primitives[p];
       const std::string at = where + ", primitive " + std::to_string(p);
+      // glTF 2.0 5.24.1: modes 0 to 6; points and lines are skipped, others are invalid.
+      if (primitive.mode < -1 || primitive.mode > TINYGLTF_MODE_TRIANGLE_FAN)
+        throw InputError(at + ": mode " + std::to_string(primitive.mode) +
+                         " is not a glTF 2.0 primitive mode (0 to 6)");
       if (!is_triangle_mode(primitive.mode)) {
         scene_.warnings.push_back(at + ": not triangles (mode " + std::to_string(primitive.mode) +
                                   "), skipped");
@@ -268,6 +282,10 @@ class SceneFlattener {
           node_casts && cast_shadows_extra(primitive.extras, at, scene_.warnings).value_or(true);
       Geometry& part = parts[casts ? 1 : 0];
       const PrimitiveGeometry geometry = read_primitive(model_, primitive, at);
+      if ((primitive.mode == TINYGLTF_MODE_TRIANGLES || primitive.mode == -1) &&
+          geometry.indices.size() % 3 != 0)
+        throw InputError(at + ": " + std::to_string(geometry.indices.size()) +
+                         " triangle corners, not a multiple of 3");
       const auto base = static_cast<std::uint32_t>(part.positions.size());
       for (const auto& p3 : geometry.positions) {
         Imath::V3d v(p3[0], p3[1], p3[2]);

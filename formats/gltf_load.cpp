@@ -89,6 +89,9 @@ tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,
   if (binary) {
     // The JSON chunk only (GLB header, then chunk length and type); a broken header is
     // left for the loader to refuse.
+    if (bytes.size() >= 8 && read_u32(bytes.data() + 4) != 2)
+      throw InputError(name + ": GLB container version " +
+                       std::to_string(read_u32(bytes.data() + 4)) + "; expected 2");
     if (bytes.size() >= 20) {
       const size_t length = std::min<size_t>(read_u32(bytes.data() + 12), bytes.size() - 20);
       check_json_nesting(raw + 20, raw + 20 + length, name);

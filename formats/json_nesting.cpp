@@ -4,8 +4,7 @@
 
 namespace wedge {
 
-void check_json_nesting(const char* begin, const char* end, const std::string& name,
-                        size_t limit) {
+void check_json_nesting(const char* begin, const char* end, const std::string& name, size_t limit) {
   size_t depth = 0;
   bool in_string = false;
   for (const char* at = begin; at < end; ++at) {
@@ -18,8 +17,8 @@ void check_json_nesting(const char* begin, const char* end, const std::string& n
       in_string = true;
     } else if (*at == '[' || *at == '{') {
       if (++depth > limit)
-        throw InputError(name + ": byte " + std::to_string(at - begin) + ": JSON nested deeper than " +
-                         std::to_string(limit) + " levels");
+        throw InputError(name + ": byte " + std::to_string(at - begin) +
+                         ": JSON nested deeper than " + std::to_string(limit) + " levels");
     } else if ((*at == ']' || *at == '}') && depth > 0) {
       --depth;
     }

@@ -37,7 +37,8 @@ std::uint64_t checked_count(const std::string& text, const std::string& what, st
   return count;
 }
 
-void check_ply(const std::string& head, std::uint64_t size, const std::string& name) {
+DeclaredCounts check_ply(const std::string& head, std::uint64_t size, const std::string& name) {
+  DeclaredCounts declared;
   std::istringstream lines(head);
   std::string line;
   size_t number = 0;
@@ -49,18 +50,21 @@ void check_ply(const std::string& head, std::uint64_t size, const std::string& n
     std::string keyword;
     words >> keyword;
     if (number == 1 && keyword != "ply") throw InputError(name + ": not a PLY file (no 'ply')");
-    if (keyword == "end_header") return;
+    if (keyword == "end_header") return declared;
     if (keyword == "element") {
       std::string element, count;
       words >> element >> count;
-      checked_count(count, "'" + element + "' elements", size, size, where);  // 1 byte each
+      const std::uint64_t n =
+          checked_count(count, "'" + element + "' elements", size, size, where);  // 1 byte each
+      if (element == "vertex") declared.vertices = n;
+      if (element == "face") declared.faces = n;
     }
   }
   throw InputError(name + ": no 'end_header' in the first " + std::to_string(kMaxHeaderBytes) +
                    " bytes; not a PLY file, or a damaged one");
 }
 
-void check_off(const std::string& head, std::uint64_t size, const std::string& name) {
+DeclaredCounts check_off(const std::string& head, std::uint64_t size, const std::string& name) {
   std::istringstream lines(head);
   std::string line, first;
   // The keyword line (OFF, COFF, NOFF, STOFF, 4OFF ...), maybe with the counts on it.
@@ -86,7 +90,7 @@ void check_off(const std::string& head, std::uint64_t size, const std::string& n
     if (word(0) < 0 || word(1) < 0 || 12 * word(0) + 16 * word(1) > std::int64_t(size))
       throw InputError(name + ": OFF BINARY counts " + std::to_string(word(0)) + " vertices, " +
                        std::to_string(word(1)) + " faces do not fit in the file");
-    return;
+    return {std::uint64_t(word(0)), std::uint64_t(word(1))};
   }
   std::string vertices = next, faces;
   if (vertices.empty()) {
@@ -98,12 +102,25 @@ void check_off(const std::string& head, std::uint64_t size, const std::string& n
     words >> faces;
   }
   // An ASCII vertex takes at least 6 bytes ("0 0 0\n"), a face at least 8 ("3 0 1 2\n").
-  checked_count(vertices, "vertices", size / 6, size, name + ": OFF counts");
-  checked_count(faces, "faces", size / 8, size, name + ": OFF counts");
+  const DeclaredCounts declared = {
+      checked_count(vertices, "vertices", size / 6, size, name + ": OFF counts"),
+      checked_count(faces, "faces", size / 8, size, name + ": OFF counts")};
+  // OpenMesh's reader repeats its last values past the end of a file cut short, so the
+  // data lines of a file that fits in the header window are counted: one per vertex and
+  // one per face at least (longer files are held to the size bound above only).
+  std::uint64_t data_lines = 0;
+  while (std::getline(lines, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos && line[0] != '#') ++data_lines;
+  if (head.size() == size && data_lines < *declared.vertices + *declared.faces)
+    throw InputError(name + ": the header declares " + std::to_string(*declared.vertices) +
+                     " vertices and " + std::to_string(*declared.faces) +
+                     " faces, but the file has " + std::to_string(data_lines) + " data lines");
+  return declared;
 }
 
-void check_stl(const std::string& head, std::uint64_t size, const std::string& name) {
-  if (head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos) return;  // ASCII
+DeclaredCounts check_stl(const std::string& head, std::uint64_t size, const std::string& name) {
+  if (head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos)
+    return {};  // ASCII
   if (size < 84)
     throw InputError(name + ": a binary STL has an 84-byte header; the file is shorter");
   const auto* p = reinterpret_cast<const unsigned char*>(head.data() + 80);
@@ -112,19 +129,20 @@ void check_stl(const std::string& head, std::uint64_t size, const std::string& n
   if (84 + 50 * count > size)
     throw InputError(name + ": binary STL claims " + std::to_string(count) +
                      " triangles, but the file holds " + std::to_string((size - 84) / 50));
+  return {std::nullopt, count};
 }
 
 }  // namespace
 
-void check_mesh_header(const std::filesystem::path& file) {
+DeclaredCounts check_mesh_header(const std::filesystem::path& file) {
   const std::string extension = lowercase_extension(file);
-  if (extension != ".ply" && extension != ".off" && extension != ".stl") return;
+  if (extension != ".ply" && extension != ".off" && extension != ".stl") return {};
   const std::uint64_t size = std::filesystem::file_size(file);
   const std::string head = head_of(file, kMaxHeaderBytes);
   const std::string name = file.string();
-  if (extension == ".ply") check_ply(head, size, name);
-  if (extension == ".off") check_off(head, size, name);
-  if (extension == ".stl") check_stl(head, size, name);
+  if (extension == ".ply") return check_ply(head, size, name);
+  if (extension == ".off") return check_off(head, size, name);
+  return check_stl(head, size, name);
 }
 
 }  // namespace wedge

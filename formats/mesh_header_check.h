@@ -4,13 +4,20 @@
 // it finds the file short. Each count is held to what the file's size can hold.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 
 namespace wedge {
 
+/// What a header declares, for comparing with what the reader then found.
+struct DeclaredCounts {
+  std::optional<std::uint64_t> vertices, faces;
+};
+
 /// Throws InputError naming `file` and the header line at fault when a .ply, .off or
-/// .stl header is malformed or claims more elements than the file's bytes can hold.
-/// Other extensions pass unchecked.
-void check_mesh_header(const std::filesystem::path& file);
+/// .stl header is malformed or claims more elements than the file's bytes can hold;
+/// returns the counts it declares. Other extensions pass unchecked.
+DeclaredCounts check_mesh_header(const std::filesystem::path& file);
 
 }  // namespace wedge

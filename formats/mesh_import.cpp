@@ -138,13 +138,26 @@ TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
 
 TriangleMesh load_triangle_mesh_with_openmesh(const std::filesystem::path& file) {
   check_mesh_file(file);
-  check_mesh_header(file);
+  const DeclaredCounts declared = check_mesh_header(file);
   const std::string name = file.string();
   SoupImporter soup;
   OpenMesh::IO::Options options;
   if (!OpenMesh::IO::IOManager().read(name, soup, options))
     throw InputError(
         name + ": OpenMesh could not read the mesh (corrupt, truncated or an unsupported variant)");
+  // OpenMesh's OFF and PLY readers drop what they cannot read (a face index past the
+  // vertices, a file cut short) without a word; the header says what should be there.
+  const std::string extension = lowercase_extension(file);
+  if (extension == ".off" || extension == ".ply") {
+    if (declared.vertices && *declared.vertices != soup.points.size())
+      throw InputError(name + ": the header declares " + std::to_string(*declared.vertices) +
+                       " vertices, but " + std::to_string(soup.points.size()) + " could be read");
+    if (declared.faces && *declared.faces != soup.polygons.size())
+      throw InputError(
+          name + ": the header declares " + std::to_string(*declared.faces) + " faces, but " +
+          std::to_string(soup.polygons.size()) +
+          " could be read (cut short, or a face refers to a vertex that is not there)");
+  }
   std::vector<std::array<std::uint32_t, 3>> triangles;
   for (const auto& corners : soup.polygons) {
     // Fan triangulation, as OpenMesh's own triangulate() does for polygonal faces.

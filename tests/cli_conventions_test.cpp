@@ -199,6 +199,18 @@ TEST(CliFaults, HostileAndCorruptInputsAreBadInputNamingTheFile) {
        "negative.off: OFF counts: vertices count '-5'", "negative.glb"},
       {kMeshprep, "short.stl", std::string(80, ' ') + std::string("\xff\xff\0\0", 4),
        "build short.stl -o short.glb", "short.stl: binary STL claims 65535 triangles", "short.glb"},
+      {kMeshprep, "short.off", "OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n",
+       "build short.off -o shortoff.glb",
+       "short.off: the header declares 4 vertices and 5 faces, but the file has 6 data lines",
+       "shortoff.glb"},
+      {kMeshprep, "index.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+       "0 0 0\n1 0 0\n0 1 0\n3 0 1 300000\n",
+       "build index.ply -o index.glb", "index.ply: the header declares 1 faces, but 0",
+       "index.glb"},
+      {kMeshprep, "v3.gltf", R"({"asset":{"version":"3.0"}})", "build v3.gltf -o v3.glb",
+       "v3.gltf: asset.version is '3.0'; expected 2.x", "v3.glb"},
       {kMeshprep, "inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n", "build inf.obj -o inf.glb",
        "inf.obj: line 3: expected a finite number", "inf.glb"},
   };
