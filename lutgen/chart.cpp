@@ -128,10 +128,13 @@ std::string error_vs_cost(const ChartOptions&, Progress& progress) {
   for (size_t i = 0; i < count; ++i) exact[i] = disk.edge_term(a[i], b[i]);
   std::ostringstream csv;
   csv << "method,ns_per_lookup,max_error,rms_error\n";
-  for (const auto& [label, term] : terms) {
+  for (const auto& entry : terms) {
+    // Named, not a structured binding: clang 14 (make fuzz) cannot capture those.
+    const auto& label = entry.first;
+    const auto& term = *entry.second;
     std::vector<double> values(count);
     const double ns = ns_per_item(count, [&] {
-      for (size_t i = 0; i < count; ++i) values[i] = term->evaluate(a[i], b[i], frame);
+      for (size_t i = 0; i < count; ++i) values[i] = term.evaluate(a[i], b[i], frame);
     });
     double max = 0, sum = 0;
     for (size_t i = 0; i < count; ++i) {
