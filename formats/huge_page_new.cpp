@@ -4,7 +4,18 @@
 // (the shadow mesh alone is 120 MB): measured on this project's 2-core VM, with the
 // kernel's default THP mode ("madvise") that took about half of `meshprep build`'s
 // time. Huge pages cut those faults 512-fold. Compiled into each CLI, never into the
-// libraries, so programs that link wedgebake keep their own allocator.
+// libraries, so programs that link wedgebake keep their own allocator. Sanitizer builds
+// keep the sanitizer's allocator: it replaces every form of new and delete, and mixing
+// ours with its aligned and nothrow forms is an alloc-dealloc mismatch.
+#if defined(__SANITIZE_ADDRESS__)
+#define WEDGE_SANITIZED_ALLOCATOR 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define WEDGE_SANITIZED_ALLOCATOR 1
+#endif
+#endif
+
+#ifndef WEDGE_SANITIZED_ALLOCATOR
 #include <sys/mman.h>
 
 #include <cstdint>
@@ -37,3 +48,5 @@ void operator delete(void* block) noexcept { std::free(block); }
 void operator delete[](void* block) noexcept { std::free(block); }
 void operator delete(void* block, std::size_t) noexcept { std::free(block); }
 void operator delete[](void* block, std::size_t) noexcept { std::free(block); }
+
+#endif  // WEDGE_SANITIZED_ALLOCATOR
