@@ -1,34 +1,20 @@
-// OpenEXR output into memory (an Imf::OStream over a byte vector), so that the file
-// itself is written by write_file_durably with every error checked: OpenEXR's own file
-// stream flushes in its destructor, where a full disk went unnoticed.
+// OpenEXR output encoded in memory and then written by write_file_durably, with every
+// error checked: OpenEXR's own file stream flushes in its destructor, where a full disk
+// went unnoticed. Shared by the table writer and the dump writer.
 #pragma once
 
-#include <ImfIO.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
 
-#include <algorithm>
-#include <cstdint>
-#include <vector>
+#include <filesystem>
+#include <string>
 
 namespace wedge {
 
-/// The bytes OpenEXR writes, seeks included (the line-offset table is patched in last).
-class ExrMemoryStream : public Imf::OStream {
- public:
-  ExrMemoryStream() : Imf::OStream("memory") {}
-  void write(const char c[], int n) override {
-    if (position_ + static_cast<size_t>(n) > bytes_.size())
-      bytes_.resize(position_ + static_cast<size_t>(n));
-    std::copy(c, c + n, bytes_.begin() + static_cast<std::ptrdiff_t>(position_));
-    position_ += static_cast<size_t>(n);
-  }
-  std::uint64_t tellp() override { return position_; }
-  void seekp(std::uint64_t position) override { position_ = position; }
-  /// Everything written so far.
-  const std::vector<char>& bytes() const { return bytes_; }
-
- private:
-  std::vector<char> bytes_;
-  size_t position_ = 0;
-};
+/// Encodes `height` scan lines of `frame` under `header` and writes the EXR to `path`
+/// durably; `target` names the output in errors. Throws OutputError when the file
+/// cannot be written, and OpenEXR's own exceptions when it cannot encode.
+void write_exr_durably(const std::filesystem::path& path, const Imf::Header& header,
+                       const Imf::FrameBuffer& frame, int height, const std::string& target);
 
 }  // namespace wedge

@@ -16,7 +16,6 @@
 #include <cctype>
 
 #include "formats/atomic_file.h"
-#include "formats/durable_file.h"
 #include "formats/errors.h"
 #include "formats/exr_memory.h"
 
@@ -157,13 +156,7 @@ void write_exr_table(const std::filesystem::path& file, const ExrTable& table) {
                          sizeof(float), sizeof(float) * static_cast<size_t>(table.width)));
         }
       }
-      ExrMemoryStream stream;
-      {
-        Imf::OutputFile out(stream, header);
-        out.setFrameBuffer(frame);
-        out.writePixels(table.height);
-      }  // the offset table is written as the file closes
-      write_file_durably(temporary, stream.bytes().data(), stream.bytes().size(), file.string());
+      write_exr_durably(temporary, header, frame, table.height, file.string());
     } catch (const WedgeError&) {
       throw;
     } catch (const std::exception& error) {

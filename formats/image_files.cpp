@@ -38,13 +38,7 @@ void write_float_exr(const std::filesystem::path& file, const FloatImage& image)
                        reinterpret_cast<char*>(const_cast<float*>(image.channels[c].data())),
                        sizeof(float), sizeof(float) * static_cast<size_t>(image.width)));
       }
-      ExrMemoryStream stream;
-      {
-        Imf::OutputFile out(stream, header);
-        out.setFrameBuffer(frame);
-        out.writePixels(image.height);
-      }  // the offset table is written as the file closes
-      write_file_durably(temporary, stream.bytes().data(), stream.bytes().size(), file.string());
+      write_exr_durably(temporary, header, frame, image.height, file.string());
     } catch (const WedgeError&) {
       throw;
     } catch (const std::exception& error) {

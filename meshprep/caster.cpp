@@ -7,6 +7,7 @@
 #include "formats/errors.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/shadow_mesh.h"
+#include "meshprep/surface_check.h"
 
 namespace wedge::meshprep {
 
@@ -33,22 +34,6 @@ TriangleMesh rounded_to_float(TriangleMesh mesh) {
   return mesh;
 }
 
-// True when every triangle has zero area in double arithmetic: nothing to repair or
-// orient (CGAL's repair would be handed a mesh with no geometry at all).
-bool all_faces_degenerate(const TriangleMesh& mesh) {
-  for (const auto& t : mesh.triangles) {
-    const auto& a = mesh.positions[t[0]];
-    const auto& b = mesh.positions[t[1]];
-    const auto& c = mesh.positions[t[2]];
-    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    if (u[1] * v[2] - u[2] * v[1] != 0 || u[2] * v[0] - u[0] * v[2] != 0 ||
-        u[0] * v[1] - u[1] * v[0] != 0)
-      return false;
-  }
-  return true;
-}
-
 double diagonal(const Aabb& box) {
   double sum = 0;
   for (int a = 0; a < 3; ++a) sum += (box.max[a] - box.min[a]) * (box.max[a] - box.min[a]);
@@ -67,7 +52,9 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
       (options.source.empty() ? "" : options.source + ": ") + "mesh '" + name + "'";
   report.name = name;
   report.triangles_in = input.triangles.size();
-  if (all_faces_degenerate(input))
+  // Nothing to repair or orient: CGAL's repair would be handed no geometry at all.
+  if (std::all_of(input.triangles.begin(), input.triangles.end(),
+                  [&](const auto& t) { return zero_area(input, t); }))
     throw UnclosableMeshError(mesh + ": all " + std::to_string(input.triangles.size()) +
                               " faces have zero area; nothing to close");
   TriangleMesh closed;

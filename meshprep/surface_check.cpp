@@ -10,6 +10,8 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
+}  // namespace
+
 bool zero_area(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& t) {
   const auto& a = mesh.positions[t[0]];
   const auto& b = mesh.positions[t[1]];
@@ -19,8 +21,6 @@ bool zero_area(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& t) 
   return u[1] * v[2] - u[2] * v[1] == 0 && u[2] * v[0] - u[0] * v[2] == 0 &&
          u[0] * v[1] - u[1] * v[0] == 0;
 }
-
-}  // namespace
 
 SurfaceDefects check_surface(const TriangleMesh& mesh) {
   SurfaceDefects defects;

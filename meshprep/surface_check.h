@@ -5,7 +5,9 @@
 // seconds per million triangles) has nothing to do and is skipped.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "formats/mesh_import.h"
 
@@ -30,6 +32,9 @@ struct SurfaceDefects {
   /// A closed polygon mesh with no degenerate face: nothing for repair to do.
   bool sound() const { return polygon_mesh() && boundary_edges == 0 && zero_area_faces == 0; }
 };
+
+/// True when face `t` of `mesh` has exactly zero area in double arithmetic.
+bool zero_area(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& t);
 
 /// Checks `mesh` in time and memory linear in its size. Vertex fans are only counted
 /// when every edge has at most two faces.

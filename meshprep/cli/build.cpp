@@ -54,13 +54,19 @@ struct SceneResult {
   ExitCode code = ExitCode::ok;
 };
 
+// True when -o names the asset file of a single input, not a folder.
+bool names_one_file(const std::filesystem::path& output) {
+  std::error_code ec;
+  return lowercase_extension(output) == ".glb" && !std::filesystem::is_directory(output, ec);
+}
+
 // -o FILE.glb (one input) or -o DIR (any number), checked before any work.
 CLI::Validator asset_output() {
   return CLI::Validator(
       [](std::string& text) {
         const std::filesystem::path path = text;
         std::error_code ec;
-        if (lowercase_extension(path) == ".glb" && !std::filesystem::is_directory(path, ec)) {
+        if (names_one_file(path)) {
           check_output_file(path, {".glb"}, "--output", cli_settings().mkdir);
         } else if (path.has_extension() && !std::filesystem::is_directory(path, ec)) {
           throw UsageError("--output " + text + ": expected a .glb file or a folder, found '" +
@@ -71,11 +77,6 @@ CLI::Validator asset_output() {
         return std::string();
       },
       "FILE.glb|DIR");
-}
-
-bool names_one_file(const std::filesystem::path& output) {
-  std::error_code ec;
-  return lowercase_extension(output) == ".glb" && !std::filesystem::is_directory(output, ec);
 }
 
 SceneResult build_one(const BuildCommand& command, const std::filesystem::path& input) {
