@@ -9,9 +9,12 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(WEDGE_WERROR "Treat compiler warnings as errors (on in CI and make targets)" OFF)
-option(WEDGE_FUZZ "Build the libFuzzer targets (clang; see `make fuzz`)" OFF)
+option(WEDGE_FUZZ "Build everything with ASan and UBSan, plus the libFuzzer targets (clang; \
+`make fuzz`, `make sanitize`)" OFF)
 if(WEDGE_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  # UB stops the program, so a test or fuzz run cannot pass over it.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -65,13 +68,11 @@ add_subdirectory(lutgen)
 add_subdirectory(meshprep)
 add_subdirectory(viewer)
 
-if(WEDGE_FUZZ)
-  add_subdirectory(tests/fuzz)
-endif()
-
 if(BUILD_TESTING)
   wedge_require(GTest libgtest-dev)
   add_subdirectory(tests)
+elseif(WEDGE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 wedge_require(benchmark libbenchmark-dev)
 add_subdirectory(bench)

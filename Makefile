@@ -12,7 +12,7 @@ NPM_TOOLS := $(BUILD_DIR)/npm/node_modules/gltf-validator/package.json
 TESTDATA  := $(BUILD_DIR)/testdata/.ready
 BLENDER_EXPORT := $(BUILD_DIR)/testdata-blender/blender_scene.glb
 
-.PHONY: deps tools testdata configure build demo test bench fuzz format readme clean
+.PHONY: deps tools testdata configure build demo test bench sanitize-build sanitize fuzz format readme clean
 
 # Installs only the packages that are missing; does nothing when all are present.
 deps:
@@ -98,16 +98,32 @@ bench: build
 	bench/asset_figures.sh $(MESHPREP) $(BUILD_DIR)/bench-assets
 	bench/end_to_end.py $(MESHPREP) $(BUILD_DIR)/bench-assets
 
-# Fuzzes the asset reader with libFuzzer for FUZZ_SECONDS (clang, address and UB sanitizers),
-# starting from the replay corpus that `make test` generates.
-FUZZ_SECONDS ?= 60
-fuzz: test
+# One clang build of everything with ASan and UBSan (WEDGE_FUZZ), the fuzz targets included.
+SANITIZE_DIR := $(BUILD_DIR)-sanitize
+FUZZ_TARGETS := asset_reader table_reader scene_reader
+sanitize-build: deps
 	@command -v clang++ >/dev/null || DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq clang libclang-rt-14-dev
-	CC=clang CXX=clang++ cmake -S . -B $(BUILD_DIR)-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWEDGE_FUZZ=ON \
-	  -DBUILD_TESTING=OFF -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
-	cmake --build $(BUILD_DIR)-fuzz -j $(JOBS) --target asset_reader_fuzz
-	mkdir -p $(BUILD_DIR)-fuzz/corpus && cp $(BUILD_DIR)/tests/fuzz_corpus/*.glb $(BUILD_DIR)-fuzz/corpus/
-	$(BUILD_DIR)-fuzz/tests/fuzz/asset_reader_fuzz -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 $(BUILD_DIR)-fuzz/corpus
+	CC=clang CXX=clang++ cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWEDGE_FUZZ=ON \
+	  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+
+# The whole test suite under ASan and UBSan. Leak reports are off: Mesa's llvmpipe and
+# EGL keep allocations for the life of the process.
+sanitize: sanitize-build
+	$(MAKE) tools testdata BUILD_DIR=$(SANITIZE_DIR)
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure --no-tests=error -j $(JOBS)
+
+# Runs every libFuzzer target for FUZZ_SECONDS each, from the corpus its replay test
+# generates; new inputs that libFuzzer keeps stay in $(SANITIZE_DIR)/fuzz/TARGET.
+FUZZ_SECONDS ?= 60
+fuzz: sanitize-build
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -R FuzzCorpus
+	for target in $(FUZZ_TARGETS); do \
+	  mkdir -p $(SANITIZE_DIR)/fuzz/$$target && \
+	  cp $(SANITIZE_DIR)/tests/fuzz/$${target}_corpus/* $(SANITIZE_DIR)/fuzz/$$target/ && \
+	  $(SANITIZE_DIR)/tests/fuzz/$${target}_fuzz -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 \
+	    -timeout=10 -print_final_stats=1 $(SANITIZE_DIR)/fuzz/$$target || exit 1; \
+	done
 
 format:
 	clang-format -i $$(git ls-files '*.h' '*.cpp')
@@ -117,4 +133,4 @@ readme: build
 	tests/tools/readme_examples.py --update $(CURDIR) $(CURDIR)/$(BUILD_DIR) $(CURDIR)/$(BUILD_DIR)/readme
 
 clean:
-	rm -rf $(BUILD_DIR) $(OUT_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(OUT_DIR)

@@ -1,10 +1,10 @@
 #include "formats/exr_memory.h"
 
-#include <ImfIO.h>
+#include <Iex.h>
 #include <ImfOutputFile.h>
 
 #include <algorithm>
-#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "formats/durable_file.h"
@@ -44,5 +44,20 @@ void write_exr_durably(const std::filesystem::path& path, const Imf::Header& hea
   }  // the offset table is written as the file closes
   write_file_durably(path, stream.bytes().data(), stream.bytes().size(), target);
 }
+
+ExrBytesInput::ExrBytesInput(const std::uint8_t* data, size_t size, const std::string& name)
+    : Imf::IStream(name.c_str()), data_(data), size_(size) {}
+
+bool ExrBytesInput::read(char c[], int n) {
+  if (n < 0 || position_ > size_ || static_cast<std::uint64_t>(n) > size_ - position_)
+    throw Iex::InputExc("unexpected end of file");
+  if (n > 0) std::memcpy(c, data_ + position_, static_cast<size_t>(n));
+  position_ += static_cast<std::uint64_t>(n);
+  return position_ < size_;
+}
+
+std::uint64_t ExrBytesInput::tellg() { return position_; }
+
+void ExrBytesInput::seekg(std::uint64_t position) { position_ = position; }
 
 }  // namespace wedge

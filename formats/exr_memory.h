@@ -1,11 +1,14 @@
-// OpenEXR output encoded in memory and then written by write_file_durably, with every
-// error checked: OpenEXR's own file stream flushes in its destructor, where a full disk
-// went unnoticed. Shared by the table writer and the dump writer.
+// OpenEXR in memory. Output is encoded in memory and then written by write_file_durably,
+// with every error checked: OpenEXR's own file stream flushes in its destructor, where a
+// full disk went unnoticed. Input is decoded from bytes already read, so the table reader
+// and its fuzz target run the same code.
 #pragma once
 
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfIO.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -16,5 +19,24 @@ namespace wedge {
 /// cannot be written, and OpenEXR's own exceptions when it cannot encode.
 void write_exr_durably(const std::filesystem::path& path, const Imf::Header& header,
                        const Imf::FrameBuffer& frame, int height, const std::string& target);
+
+/// An OpenEXR input stream over bytes the caller keeps alive. Reads past the end throw
+/// Iex::InputExc, as OpenEXR's own file stream does on a truncated file.
+class ExrBytesInput : public Imf::IStream {
+ public:
+  /// Streams `size` bytes from `data`; `name` is what OpenEXR's messages call the stream.
+  ExrBytesInput(const std::uint8_t* data, size_t size, const std::string& name);
+  /// Copies `n` bytes to `c`; returns false once the last byte has been read.
+  bool read(char c[], int n) override;
+  /// The read position.
+  std::uint64_t tellg() override;
+  /// Moves the read position; a position past the end makes the next read throw.
+  void seekg(std::uint64_t position) override;
+
+ private:
+  const std::uint8_t* data_;
+  size_t size_;
+  std::uint64_t position_ = 0;
+};
 
 }  // namespace wedge

@@ -14,10 +14,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 #include "formats/atomic_file.h"
 #include "formats/errors.h"
 #include "formats/exr_memory.h"
+#include "formats/file_io.h"
 
 namespace wedge {
 
@@ -63,6 +65,22 @@ std::string string_attribute(const Imf::Header& header, const char* name) {
 float float_attribute(const Imf::Header& header, const char* name) {
   const auto* attribute = header.findTypedAttribute<Imf::FloatAttribute>(name);
   return attribute ? attribute->value() : 0.0f;
+}
+
+// Every table holds coverages or angles, which are finite; a NaN or an infinity is
+// corruption that interpolation would spread into every lookup near it.
+void refuse_non_finite_texels(const ExrTable& table, const std::string& file) {
+  for (size_t c = 0; c < table.channels.size(); ++c) {
+    const std::vector<float>& values = table.channels[c];
+    const auto bad = std::find_if(values.begin(), values.end(),
+                                  [](float value) { return !std::isfinite(value); });
+    if (bad == values.end()) continue;
+    const size_t index = static_cast<size_t>(bad - values.begin());
+    const size_t width = static_cast<size_t>(table.width);
+    throw InputError(file + ": channel '" + table.channel_names[c] + "' texel (" +
+                     std::to_string(index % width) + ", " + std::to_string(index / width) +
+                     ") is " + std::to_string(*bad) + "; table texels are finite");
+  }
 }
 
 TableAttributes read_attributes(const Imf::Header& header, const std::string& file) {
@@ -166,10 +184,15 @@ void write_exr_table(const std::filesystem::path& file, const ExrTable& table) {
 }
 
 ExrTable read_exr_table(const std::filesystem::path& file) {
-  const std::string name = file.string();
-  if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such file");
+  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  const std::vector<std::uint8_t> bytes = read_file_bytes(file);
+  return decode_exr_table(bytes.data(), bytes.size(), file.string());
+}
+
+ExrTable decode_exr_table(const std::uint8_t* data, size_t size, const std::string& name) {
   try {
-    Imf::InputFile in(file.c_str());
+    ExrBytesInput stream(data, size, name);
+    Imf::InputFile in(stream);
     const Imf::Header& header = in.header();
     ExrTable table;
     table.attributes = read_attributes(header, name);
@@ -207,6 +230,7 @@ ExrTable read_exr_table(const std::filesystem::path& file) {
     }
     in.setFrameBuffer(frame);
     in.readPixels(window.min.y, window.max.y);
+    refuse_non_finite_texels(table, name);
     return table;
   } catch (const WedgeError&) {
     throw;

@@ -2,6 +2,7 @@
 // table and whose header carries the `wedge.*` attributes of LUT-CONVENTIONS section 5.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -59,5 +60,9 @@ void write_exr_table(const std::filesystem::path& file, const ExrTable& table);
 /// when the file is not an EXR, is truncated, or its `wedge.kind` or
 /// `wedge.formatVersion` is missing or not understood.
 ExrTable read_exr_table(const std::filesystem::path& file);
+
+/// Decodes a table from the `size` bytes at `data`, as read_exr_table does from a file's
+/// bytes; `name` names the source in errors. Throws InputError.
+ExrTable decode_exr_table(const std::uint8_t* data, size_t size, const std::string& name);
 
 }  // namespace wedge

@@ -18,11 +18,16 @@ struct EdgeLine {
   glm::dvec2 direction{1, 0};  ///< unit direction from A towards B
 };
 
-/// Describes the line through a and b; a != b is required.
+/// Describes the line through a and b; a != b is required. edge_line(b, a) is the same
+/// line with the positions negated, bit for bit, so the two faces of a mesh that share an
+/// edge get equal E and their terms cancel. d0 = |a x b| / |b - a| keeps its accuracy
+/// when one endpoint lies near O and the other far away (a clipped vertex projects to
+/// ~1e9): its rounding error is about epsilon * min(|a|, |b|).
 inline EdgeLine edge_line(glm::dvec2 a, glm::dvec2 b) {
   EdgeLine line;
-  line.direction = glm::normalize(b - a);
-  line.d0 = std::abs(cross(a, line.direction));
+  const double length = glm::length(b - a);
+  line.direction = (b - a) / length;
+  line.d0 = std::abs(cross(a, b)) / length;
   line.a = glm::dot(a, line.direction);
   line.b = glm::dot(b, line.direction);
   line.foot = a - line.a * line.direction;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
+#include <tuple>
 
 namespace wedge {
 
@@ -37,20 +39,36 @@ Loop3 clip_in_front(const CommonPlaneFrame& frame, const Loop3& loop) {
     const double sp = glm::dot(p - frame.fragment, frame.w) - near;
     const double sq = glm::dot(q - frame.fragment, frame.w) - near;
     if (sp >= 0) result.push_back(p);
-    if ((sp >= 0) != (sq >= 0)) result.push_back(p + (q - p) * (sp / (sp - sq)));
+    if ((sp >= 0) != (sq >= 0)) {
+      // From the lexicographically smaller endpoint, so that two faces sharing this
+      // edge (traversed in opposite directions) get the bit-identical crossing point and
+      // their edge terms still cancel.
+      const bool from_p = std::tie(p.x, p.y, p.z) < std::tie(q.x, q.y, q.z);
+      result.push_back(from_p ? p + (q - p) * (sp / (sp - sq)) : q + (p - q) * (sq / (sq - sp)));
+    }
   }
   return result;
 }
 
 Polygon2 project_to_common_plane(const CommonPlaneFrame& frame, const Loop3& clipped_loop) {
+  // A vertex on the line from the fragment through the light's centre projects to O in
+  // exact arithmetic, but rounding leaves it a few ulps of D (or of the coordinates) away,
+  // in a direction that is noise. E is singular at an endpoint on O, so that noise would
+  // give the faces of a mesh sharing the vertex inconsistent values and break the tie
+  // rule (LUT-CONVENTIONS section 7). Snap such vertices to exactly O, where the symbolic
+  // perturbation decides; moving a vertex by this much changes coverage by as little.
+  const double magnitude = frame.distance + glm::length(frame.fragment) + glm::length(frame.center);
+  const double snap_radius =
+      kCentreSnapUlps * std::numeric_limits<double>::epsilon() * magnitude / frame.rho;
   Polygon2 result;
   result.reserve(clipped_loop.size());
   for (const glm::dvec3& q : clipped_loop) {
     const glm::dvec3 ray = q - frame.fragment;
     const glm::dvec3 on_plane = ray * (frame.distance / glm::dot(ray, frame.w));
     const glm::dvec3 offset = on_plane - (frame.center - frame.fragment);
-    result.emplace_back(glm::dot(offset, frame.u) / frame.rho,
-                        glm::dot(offset, frame.v) / frame.rho);
+    const glm::dvec2 projected(glm::dot(offset, frame.u) / frame.rho,
+                               glm::dot(offset, frame.v) / frame.rho);
+    result.push_back(glm::length(projected) <= snap_radius ? glm::dvec2(0.0) : projected);
   }
   return result;
 }

@@ -39,8 +39,13 @@ std::optional<CommonPlaneFrame> common_plane_frame(glm::dvec3 p, const SphereLig
 /// geometry behind the fragment cannot occlude it and cannot be projected centrally.
 Loop3 clip_in_front(const CommonPlaneFrame& frame, const Loop3& loop);
 
+/// How far from O, in ulps of the frame's largest magnitude (D, |p|, |c|), a projected
+/// vertex is taken to lie exactly on O: rounding in the projection stays within a few.
+inline constexpr double kCentreSnapUlps = 256;
+
 /// Projects (already clipped) vertices centrally from p onto the common plane and
-/// divides by rho: the unit-disk light frame with O at the origin.
+/// divides by rho: the unit-disk light frame with O at the origin. A vertex within
+/// kCentreSnapUlps of O comes out as exactly O.
 Polygon2 project_to_common_plane(const CommonPlaneFrame& frame, const Loop3& clipped_loop);
 
 /// One edge as the thesis's shader sees it, in unit-sphere space (thesis section 4.2.1).

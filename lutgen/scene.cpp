@@ -66,6 +66,9 @@ std::vector<glm::dvec3> grid(const json& spec, const std::string& source) {
     fail(source, at + "/n", "an integer from 1 to 4096", n_value);
   }
   const int n = n_value.get<int>();
+  // Each bound is finite, but their difference can overflow (-1e308 to 1e308).
+  if (!std::isfinite(hi[0] - lo[0]) || !std::isfinite(hi[1] - lo[1]))
+    fail(source, at + "/max", "a grid extent within double range", spec["max"]);
   std::vector<glm::dvec3> points;
   points.reserve(static_cast<size_t>(n) * n);
   const auto along = [&](int i, int axis) {
@@ -97,7 +100,13 @@ void add_meshes(const json& meshes, const std::string& source,
     }
     const auto place = [&](std::uint32_t index) {
       const auto& p = mesh.positions[index];
-      return glm::dvec3(p[0], p[1], p[2]) * scale + translate;
+      const glm::dvec3 placed = glm::dvec3(p[0], p[1], p[2]) * scale + translate;
+      // Finite factors can still overflow (scale 1e300 on a vertex at 1e10).
+      if (!std::isfinite(placed.x) || !std::isfinite(placed.y) || !std::isfinite(placed.z))
+        fail(source, at + "/scale",
+             "a scale that keeps vertex " + std::to_string(index) + " within double range",
+             meshes[m]["scale"]);
+      return placed;
     };
     for (const auto& t : mesh.triangles)
       scene.mesh_triangles.push_back({place(t[0]), place(t[1]), place(t[2])});

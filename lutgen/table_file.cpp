@@ -17,18 +17,17 @@ VerifyReport verify_any(const AnyTable& table, const LightShape* shape,
 
 }  // namespace
 
+AnyTable decode_any_table(const ExrTable& image, const std::string& source) {
+  const std::string& kind = image.attributes.kind;
+  if (kind == "sphere3d") return sphere3d_from_exr(image, source);
+  if (kind == "ama4d") return ama4d_from_exr(image, source);
+  return atan2cube_from_exr(image, source);
+}
+
 LoadedTable load_table(const std::filesystem::path& file) {
-  LoadedTable loaded{file, read_exr_table(file), Atan2Cube{}};
-  const std::string& kind = loaded.image.attributes.kind;
-  const std::string name = file.string();
-  if (kind == "sphere3d") {
-    loaded.table = sphere3d_from_exr(loaded.image, name);
-  } else if (kind == "ama4d") {
-    loaded.table = ama4d_from_exr(loaded.image, name);
-  } else {
-    loaded.table = atan2cube_from_exr(loaded.image, name);
-  }
-  return loaded;
+  ExrTable image = read_exr_table(file);
+  AnyTable table = decode_any_table(image, file.string());
+  return LoadedTable{file, std::move(image), std::move(table)};
 }
 
 std::unique_ptr<LightShape> light_shape_for(

@@ -21,6 +21,10 @@ struct LoadedTable {
   AnyTable table;
 };
 
+/// Decodes a table image of any kind (read_exr_table already refused unknown kinds);
+/// throws InputError naming `source` and the attribute.
+AnyTable decode_any_table(const ExrTable& image, const std::string& source);
+
 /// Reads and decodes a table; throws InputError naming the file and the attribute.
 LoadedTable load_table(const std::filesystem::path& file);
 

@@ -49,13 +49,7 @@ target_compile_definitions(meshprep_e2e_test PRIVATE WEDGE_MESHPREP_PATH="$<TARG
   WEDGE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
 add_dependencies(meshprep_e2e_test meshprep)
 
-# The asset reader's fuzz target: under libFuzzer with `make fuzz` (clang), and replayed
-# over a generated corpus here, so every test run exercises it.
-add_executable(asset_reader_replay fuzz/asset_reader_fuzz.cpp fuzz/replay_main.cpp)
-target_link_libraries(asset_reader_replay PRIVATE wedge_formats)
-add_test(NAME AssetReaderFuzzCorpus
-  COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o fuzz_seed > /dev/null && python3 '${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_corpus.py' fuzz_seed/courtyard.glb fuzz_corpus && $<TARGET_FILE:asset_reader_replay> fuzz_corpus/*.glb"
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_subdirectory(fuzz)
 
 add_executable(viewer_test viewer_test.cpp)
 target_link_libraries(viewer_test PRIVATE wedge_viewer GTest::gtest_main)

@@ -20,6 +20,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "formats/atomic_file.h"
 #include "formats/errors.h"
@@ -219,6 +220,16 @@ TEST(ExrTable, ReaderRefusesBadFiles) {
     out.writePixels(4);
   }
   expect_input_error(scratch("uint.exr"), "channel 'coverage' holds UINT texels");
+  // A NaN or infinite texel would spread through every interpolated lookup beside it.
+  for (const float bad :
+       {std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::infinity()}) {
+    ExrTable corrupt = image;
+    corrupt.storage = PixelStorage::full_float;
+    corrupt.channels[1][corrupt.width + 3] = bad;
+    write_exr_table(scratch("nonfinite.exr"), corrupt);
+    expect_input_error(scratch("nonfinite.exr"),
+                       "channel '" + corrupt.channel_names[1] + "' texel (3, 1) is");
+  }
 }
 
 TEST(ExrTable, ParsesDims) {

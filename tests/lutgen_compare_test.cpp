@@ -1,7 +1,10 @@
 // Scenes, ground truth and the methods of `lutgen compare` against ACCURACY-BASELINE.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "formats/errors.h"
 #include "lutgen/compare.h"
@@ -155,6 +158,80 @@ TEST(Compare, ExactTiesOnAConvexAndANonConvexOccluder) {
     EXPECT_LT(errors_of(result, "thesis-exact").all.max, 0.2);
     EXPECT_LT(errors_of(result, "thesis-alu").all.max, 0.2);
   }
+}
+
+// Receivers where a corner of the mesh, the light's centre and the receiver are exactly
+// collinear: R = C + t (C - L) with small binary t, so R is exact in floating point.
+std::vector<glm::dvec3> corner_tie_receivers(const Scene& scene, glm::dvec3 box_min,
+                                             glm::dvec3 box_max) {
+  std::vector<glm::dvec3> receivers;
+  for (const Triangle& t : scene.mesh_triangles) {
+    for (const glm::dvec3& corner : {t.a, t.b, t.c}) {
+      for (double along : {0.5, 1.0, 2.0}) {
+        const glm::dvec3 r = corner + along * (corner - scene.light.center);
+        // Outside the box by a margin, and each tie once.
+        const bool outside = glm::any(glm::lessThan(r, box_min - 0.1)) ||
+                             glm::any(glm::greaterThan(r, box_max + 0.1));
+        if (outside && std::find(receivers.begin(), receivers.end(), r) == receivers.end())
+          receivers.push_back(r);
+      }
+    }
+  }
+  return receivers;
+}
+
+TEST(Compare, ExactTiesOnClosedMeshesAreContinuous) {
+  // The visible fraction is continuous, so at each corner tie the exact methods must
+  // agree with points 1e-7 away. Before the fix, rounding left the tied corner ~1e-16
+  // off O, E was not symmetric in its endpoints, and faces sharing an edge stopped
+  // cancelling: 0.1 to 0.5 off at ties, and up to 0.03 off beside them where a clipped
+  // vertex projected to 1e9 (issue 10, exact ties on loops taken from meshes).
+  const MethodSet set = build_method_set({});
+  struct Case {
+    glm::dvec3 light;
+    double radius, scale;
+    glm::dvec3 translate;
+    const char* mesh;
+  };
+  const Case cases[] = {{{-2, 1, 7}, 1.0, 1, {0, -1, 3}, "cube.obj"},
+                        {{1, 1, 7}, 0.5, 0.5, {-1, 0, 2}, "cube.obj"},
+                        {{1, 0, 6}, 1.0, 2, {0.5, 0, 3}, "cube.obj"},
+                        {{-1, 2, 6}, 1.5, 0.5, {0.5, 0, 2.5}, "cube.obj"},
+                        {{2, -1, 8}, 1.0, 1, {0, 0, 3}, "l_prism.off"}};
+  const glm::dvec3 offsets[] = {{1e-7, 2e-7, 0}, {-1e-7, 1e-7, 0}, {0, 0, 1e-7}};
+  size_t ties = 0;
+  for (const Case& c : cases) {
+    const std::string json =
+        R"({"light": {"center": [)" + std::to_string(c.light.x) + "," + std::to_string(c.light.y) +
+        "," + std::to_string(c.light.z) + R"(], "radius": )" + std::to_string(c.radius) +
+        R"(}, "loops": [], "meshes": [{"file": ")" + c.mesh + R"(", "scale": )" +
+        std::to_string(c.scale) + R"(, "translate": [)" + std::to_string(c.translate.x) + "," +
+        std::to_string(c.translate.y) + "," + std::to_string(c.translate.z) +
+        R"(]}], "receivers": {"points": [[0, 0, 0]]}})";
+    const Scene scene = parse_scene(json, "ties.json", std::string(WEDGE_DATA_DIR) + "/meshes");
+    glm::dvec3 lo(1e30), hi(-1e30);
+    for (const Triangle& t : scene.mesh_triangles) {
+      for (const glm::dvec3& p : {t.a, t.b, t.c}) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+    for (const glm::dvec3& tie : corner_tie_receivers(scene, lo, hi)) {
+      ++ties;
+      for (const char* name : {"common-exact", "common-solid"}) {
+        const ShadowMethod& method =
+            *std::find_if(set.methods.begin(), set.methods.end(),
+                          [&](const ShadowMethod& m) { return m.name() == name; });
+        const double at_tie = method.visible_fraction(scene, tie);
+        for (const glm::dvec3& offset : offsets) {
+          EXPECT_NEAR(at_tie, method.visible_fraction(scene, tie + offset), 1e-4)
+              << name << " at (" << tie.x << ", " << tie.y << ", " << tie.z << "), light ("
+              << c.light.x << ", " << c.light.y << ", " << c.light.z << "), " << c.mesh;
+        }
+      }
+    }
+  }
+  EXPECT_GT(ties, 60u);
 }
 
 TEST(Compare, AdditiveRuleOverDarkensWhereLoopsOverlapAndSaysSo) {

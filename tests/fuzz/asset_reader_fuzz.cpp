@@ -1,23 +1,13 @@
 // libFuzzer target for the shadow-asset reader: any byte string must either decode to an
 // asset or raise InputError; a crash, hang, leak or any other exception is a bug.
 // Build with `make fuzz` (clang, -fsanitize=fuzzer,address); the same entry point also
-// runs over tests/fuzz/corpus in every `make test` through asset_reader_replay.
+// runs over a generated corpus in every `make test` through asset_reader_replay.
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 
 #include "formats/errors.h"
 #include "formats/shadow_asset.h"
-
-// Aborts, which libFuzzer and the replay both report as a failure, when `condition` fails.
-#define FUZZ_CHECK(condition)                                    \
-  do {                                                           \
-    if (!(condition)) {                                          \
-      std::fputs("fuzz check failed: " #condition "\n", stderr); \
-      std::abort();                                              \
-    }                                                            \
-  } while (false)
+#include "fuzz/fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   try {

@@ -1,38 +1,128 @@
 #!/usr/bin/env python3
-"""Writes the seed corpus of the asset-reader fuzzer from one valid asset: the asset,
-truncations, bit flips in the JSON and BIN chunks, and edits of counts and indices.
-Usage: make_corpus.py ASSET.glb OUTDIR (deterministic: seeded)."""
+"""Writes the seed corpus of one fuzz target from valid inputs: the inputs themselves,
+truncations, bit flips, and edits aimed at the checks each reader makes.
+
+Usage: make_corpus.py asset ASSET.glb OUTDIR
+       make_corpus.py scene SCENE.json... OUTDIR
+       make_corpus.py table TABLE.exr... OUTDIR
+Deterministic (seeded), so a replay failure in `make test` reproduces."""
 import json
 import os
 import random
 import struct
 import sys
 
-data = open(sys.argv[1], "rb").read()
-out = sys.argv[2]
-os.makedirs(out, exist_ok=True)
 rng = random.Random(2026)
-seeds = {"valid": data, "empty": b"", "header_only": data[:12], "half": data[: len(data) // 2]}
-for i in range(24):
-    damaged = bytearray(data)
-    for _ in range(1 + i % 4):
-        damaged[rng.randrange(len(damaged))] ^= 1 << rng.randrange(8)
-    seeds["flip%02d" % i] = bytes(damaged)
-for key in (b'"vertexCount":', b'"triangleCount":', b'"edgeCount":', b'"treeNode":', b'"loopCount":', b'"depth":'):
-    at = data.find(key)
-    if at >= 0:
-        at += len(key)
-        seeds["huge_" + key.decode().strip('":')] = data[:at] + b"9" + data[at:]
-# Loop offsets that pass "at least 3 edges" only by wrapping round 2^32 ([0, 0xFFFFFFFE,
-# ...]): the second offset of the first table with two loops, rewritten in place.
-json_length = struct.unpack_from("<I", data, 12)[0]
-document = json.loads(data[20:20 + json_length])
-bin_start = 20 + json_length + 8
-tables = [t for t in document["extensions"]["WEDGE_shadow_asset"].get("loops") or [] if t["loopCount"] >= 2]
-if tables:
-    view = document["bufferViews"][tables[0]["offsets"]]
-    at = bin_start + view.get("byteOffset", 0) + 4
-    seeds["loop_offsets_wrap"] = data[:at] + struct.pack("<I", 0xFFFFFFFE) + data[at + 4:]
-for name, blob in seeds.items():
-    with open(os.path.join(out, name + ".glb"), "wb") as f:
-        f.write(blob)
+
+
+def damaged_copies(name, data, flips=24):
+    """The input, empty, its first 12 bytes, its first half, and `flips` copies with 1 to 4
+    bits flipped."""
+    seeds = {name: data, name + "_empty": b"", name + "_head": data[:12], name + "_half": data[: len(data) // 2]}
+    for i in range(flips):
+        damaged = bytearray(data)
+        for _ in range(1 + i % 4):
+            damaged[rng.randrange(len(damaged))] ^= 1 << rng.randrange(8)
+        seeds["%s_flip%02d" % (name, i)] = bytes(damaged)
+    return seeds
+
+
+def asset_seeds(path):
+    data = open(path, "rb").read()
+    seeds = damaged_copies("asset", data)
+    for key in (b'"vertexCount":', b'"triangleCount":', b'"edgeCount":', b'"treeNode":', b'"loopCount":', b'"depth":'):
+        at = data.find(key)
+        if at >= 0:
+            at += len(key)
+            seeds["huge_" + key.decode().strip('":')] = data[:at] + b"9" + data[at:]
+    # Loop offsets that pass "at least 3 edges" only by wrapping round 2^32 ([0, 0xFFFFFFFE,
+    # ...]): the second offset of the first table with two loops, rewritten in place.
+    json_length = struct.unpack_from("<I", data, 12)[0]
+    document = json.loads(data[20 : 20 + json_length])
+    bin_start = 20 + json_length + 8
+    tables = [t for t in document["extensions"]["WEDGE_shadow_asset"].get("loops") or [] if t["loopCount"] >= 2]
+    if tables:
+        view = document["bufferViews"][tables[0]["offsets"]]
+        at = bin_start + view.get("byteOffset", 0) + 4
+        seeds["loop_offsets_wrap"] = data[:at] + struct.pack("<I", 0xFFFFFFFE) + data[at + 4 :]
+    return seeds
+
+
+def scene_seeds(path):
+    """Each scene, damaged, plus values each reader check must refuse: overflow (1e999),
+    products and differences that leave double range, out-of-range counts, wrong types,
+    missing members and nesting past the limit."""
+    name = os.path.splitext(os.path.basename(path))[0]
+    text = open(path, "rb").read()
+    seeds = damaged_copies(name, text, flips=8)
+    scene = json.loads(text)
+    edits = {
+        "radius_overflow": lambda s: s["light"].__setitem__("radius", "1e999"),
+        "radius_negative": lambda s: s["light"].__setitem__("radius", -1),
+        "centre_short": lambda s: s["light"].__setitem__("center", [0, 0]),
+        "no_receivers": lambda s: s.pop("receivers"),
+        "receivers_empty": lambda s: s.__setitem__("receivers", {"points": []}),
+        "grid_huge": lambda s: s.__setitem__("receivers", {"grid": {"z": 0, "min": [0, 0], "max": [1, 1], "n": 1 << 40}}),
+        "grid_extent_overflow": lambda s: s.__setitem__(
+            "receivers", {"grid": {"z": 0, "min": [-1e308, 0], "max": [1e308, 1], "n": 3}}
+        ),
+        "loop_short": lambda s: s.__setitem__("loops", [[[0, 0, 1], [1, 0, 1]]]),
+        "loop_string": lambda s: s.__setitem__("loops", [[[0, 0, 1], [1, 0, 1], [0, "1", 1]]]),
+    }
+    if "meshes" in scene:
+        edits["mesh_scale_overflow"] = lambda s: s["meshes"][0].update(scale=1e308, translate=[1.5e308, 0, 0])
+        edits["mesh_missing"] = lambda s: s["meshes"][0].__setitem__("file", "no_such.obj")
+        edits["mesh_not_a_mesh"] = lambda s: s["meshes"][0].__setitem__("file", "../meshes/make_meshes.py")
+    for edit, apply in edits.items():
+        edited = json.loads(text)
+        apply(edited)
+        # "1e999" is written bare, as a number token that overflows double.
+        seeds[name + "_" + edit] = json.dumps(edited).replace('"1e999"', "1e999").encode()
+    seeds[name + "_deep"] = b'{"light": ' + b"[" * 100000 + b"]" * 100000 + b"}"
+    return seeds
+
+
+def table_seeds(path):
+    """Each table, damaged, plus header edits: an unknown kind and format version, dims
+    that disagree with the data window, and a channel retyped to UINT (OpenEXR's channel
+    list stores each name, then its pixel type as int32: 0 UINT, 1 HALF, 2 FLOAT)."""
+    name = os.path.splitext(os.path.basename(path))[0]
+    data = open(path, "rb").read()
+    seeds = damaged_copies(name, data)
+
+    def string_value(attribute):
+        """Offset of the attribute's string value and its length, or None."""
+        at = data.find(attribute + b"\0string\0")
+        if at < 0:
+            return None
+        at += len(attribute) + len(b"\0string\0")
+        return at + 4, struct.unpack_from("<i", data, at)[0]
+
+    kind = string_value(b"wedge.kind")
+    if kind:
+        seeds[name + "_kind"] = data[: kind[0]] + b"x" + data[kind[0] + 1 :]
+    version_at = data.find(b"wedge.formatVersion\0int\0")
+    if version_at >= 0:
+        at = version_at + len(b"wedge.formatVersion\0int\0") + 4
+        seeds[name + "_version"] = data[:at] + struct.pack("<i", 2) + data[at + 4 :]
+    dims = string_value(b"wedge.dims")
+    if dims:
+        seeds[name + "_dims"] = data[: dims[0]] + b"9" * dims[1] + data[dims[0] + dims[1] :]
+    channels_at = data.find(b"channels\0chlist\0")
+    if channels_at >= 0:
+        type_at = data.find(b"\0", channels_at + len(b"channels\0chlist\0") + 4) + 1
+        seeds[name + "_uint"] = data[:type_at] + struct.pack("<i", 0) + data[type_at + 4 :]
+    return seeds
+
+
+def main():
+    kind, inputs, out = sys.argv[1], sys.argv[2:-1], sys.argv[-1]
+    make = {"asset": asset_seeds, "scene": scene_seeds, "table": table_seeds}[kind]
+    os.makedirs(out, exist_ok=True)
+    for path in inputs:
+        for name, blob in make(path).items():
+            with open(os.path.join(out, name + ".seed"), "wb") as f:
+                f.write(blob)
+
+
+main()
