@@ -1,11 +1,12 @@
 # meshprep: model exports -> closed shadow meshes, adjacency, loops, scene tree (ARCHITECTURE.md).
-# CGAL is confined to the repair, closure_check and facing translation units.
+# CGAL is confined to the repair, planar_hole, closure_check and facing translation units.
 add_library(wedge_meshprep STATIC
   adjacency.cpp
   asset_check.cpp
   caster.cpp
   closure_check.cpp
   facing.cpp
+  planar_hole.cpp
   repair.cpp
   report.cpp
   scene_build.cpp

@@ -10,13 +10,13 @@
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
-#include <CGAL/Random.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
 #include <array>
 
 #include "meshprep/cgal_mesh.h"
+#include "meshprep/planar_hole.h"
 #include "meshprep/solid_orientation.h"
 #include "meshprep/surface_check.h"
 
@@ -27,9 +27,6 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 namespace {
 
 using Face = SurfaceMesh::Face_index;
-
-// The seed of CGAL's default random generator for every repair (see repair_mesh).
-constexpr unsigned kRepairSeed = 20031;
 
 // Longest hole (in border edges) for which CGAL's cubic hole search may run.
 constexpr size_t kMaxCubicHoleLength = 200;
@@ -65,7 +62,7 @@ double area_of(const std::vector<Face>& faces, const SurfaceMesh& mesh) {
   return area;
 }
 
-// The bounded last resort for a hole both Delaunay methods give up on (a scan's long,
+// The bounded last resort for a hole that is neither near planar nor short (a scan's long,
 // winding border): a fan from a new vertex at the border's centroid. It always closes
 // the hole with a 2-manifold patch, in time linear in the hole's length; the patch may
 // be far from fair, which a shadow caster's silhouette tolerates better than a hole.
@@ -93,19 +90,43 @@ std::vector<Face> fan_hole(SurfaceMesh& mesh, Halfedge border) {
   return added;
 }
 
+// The border's planar triangulation added as faces (planar_hole.h); on a face that the
+// mesh cannot take (an edge already there), the partial patch is undone.
+std::vector<Face> fill_planar_hole(SurfaceMesh& mesh, Halfedge border) {
+  std::vector<SurfaceMesh::Vertex_index> ring;
+  std::vector<std::array<double, 3>> points;
+  for (Halfedge h : CGAL::halfedges_around_face(border, mesh)) {
+    ring.push_back(mesh.source(h));
+    const Point& p = mesh.point(ring.back());
+    points.push_back({p.x(), p.y(), p.z()});
+  }
+  std::vector<Face> added;
+  for (const auto& t : triangulate_planar_hole(points)) {
+    const Face f = mesh.add_face(ring[t[0]], ring[t[1]], ring[t[2]]);
+    if (f == SurfaceMesh::null_face()) {
+      for (Face partial : added) CGAL::Euler::remove_face(mesh.halfedge(partial), mesh);
+      return {};
+    }
+    added.push_back(f);
+  }
+  return added;
+}
+
 void fill_holes(SurfaceMesh& mesh, RepairReport& report) {
   std::vector<Halfedge> borders;
   PMP::extract_boundary_cycles(mesh, std::back_inserter(borders));
   for (Halfedge border : borders) {
-    std::vector<Face> added;
-    // The 2D constrained Delaunay triangulation suits the near-planar holes of exports;
-    // CGAL falls back to a 3D Delaunay search, and for small holes to its cubic search
-    // over all triangulations. That last one is O(n^3) in the hole's length, so long
-    // holes skip it, and a hole neither Delaunay method fills gets a centroid fan.
+    // Near-planar holes, the usual ones in exports, get a constrained Delaunay
+    // triangulation on their own plane. Others go to CGAL's search over all
+    // triangulations, which is O(n^3) in the hole's length, so only short holes; the rest
+    // get a centroid fan. Every step is a function of the mesh alone: CGAL's 3D Delaunay
+    // step is off, since its result depends on heap addresses (planar_hole.h).
+    std::vector<Face> added = fill_planar_hole(mesh, border);
     const size_t length = CGAL::halfedges_around_face(border, mesh).size();
-    PMP::triangulate_hole(mesh, border, std::back_inserter(added),
-                          CGAL::parameters::use_2d_constrained_delaunay_triangulation(true)
-                              .do_not_use_cubic_algorithm(length > kMaxCubicHoleLength));
+    if (added.empty() && length <= kMaxCubicHoleLength) {
+      PMP::triangulate_hole(mesh, border, std::back_inserter(added),
+                            CGAL::parameters::use_delaunay_triangulation(false));
+    }
     if (added.empty()) {
       added = fan_hole(mesh, border);
       if (added.empty()) {
@@ -187,10 +208,6 @@ RepairResult repair_mesh(const TriangleMesh& input) {
     report.faces_flipped_outward = orient_outward(result.mesh);
     return result;
   }
-  // CGAL's hole filling draws from its default random generator (the 3D Delaunay
-  // search's spatial sort), a thread-local one seeded from the clock: a fixed seed per
-  // mesh takes the clock and the thread's history out of it.
-  CGAL::get_default_random() = CGAL::Random(kRepairSeed);
   PolygonSoup soup = to_soup(input);
   repair_soup(soup, report);
   SurfaceMesh mesh;

@@ -19,8 +19,8 @@ struct RepairReport {
   size_t border_edges_stitched = 0;        ///< stitch_borders: pairs of border halfedges merged
   size_t non_manifold_vertices_split = 0;  ///< duplicate_non_manifold_vertices
   size_t degenerate_faces_removed = 0;     ///< remove_degenerate_faces
-  size_t holes_filled = 0;                 ///< triangulate_hole (2D constrained Delaunay first)
-  size_t holes_fanned = 0;  ///< long holes neither Delaunay method filled: centroid fans
+  size_t holes_filled = 0;                 ///< planar CDT (planar_hole.h), else CGAL's cubic search
+  size_t holes_fanned = 0;                 ///< holes neither of those filled: centroid fans
   size_t hole_triangles_added = 0;
   double hole_area_added = 0;        ///< square metres of the patches of filled holes
   size_t holes_unfilled = 0;         ///< boundary loops that even a fan could not close

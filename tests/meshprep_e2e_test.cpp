@@ -6,6 +6,8 @@
 // must fail with a clear message.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "cli_runner.h"
 #include "formats/shadow_asset.h"
 #include "meshprep/repair.h"
@@ -82,8 +84,8 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-// Both of degtri_sliding's holes defeat CGAL's Delaunay hole filling (it says so); the
-// bounded fallback, a centroid fan, closes them. Closed, it is a zero-thickness slab, so
+// Both of degtri_sliding's holes are long and far from planar; the bounded fallback, a
+// centroid fan, closes them. Closed, it is a zero-thickness slab, so
 // it is flagged as looking like a receiver.
 TEST(RealModelRepairs, HolesTheDelaunayMethodsGiveUpOnAreClosedByAFan) {
   std::string output;
@@ -117,6 +119,56 @@ TEST(RealModelRepairs, SelfIntersectingPartsAreOrientedAndFailWhenAskedAbout) {
   const auto mesh = testing::read_json(kMeshprep.folder() / "si/r.json")["scenes"][0]["meshes"][0];
   EXPECT_GT(mesh["volume"].get<double>(), 0);
   EXPECT_EQ(kMeshprep.run("check si/tetra_intersected_by_triangle.glb", &output), 0) << output;
+}
+
+// Outputs are byte-identical whatever -j, the order of the inputs and what the process
+// built before. Every model here goes through CGAL's repair, hole filling included;
+// pig.stl used to differ between a lone build and a -j 4 batch, because CGAL's 3D
+// Delaunay hole filler visits cells in heap-address order (issue 10).
+TEST(RealModelRepairs, OutputsAreByteIdenticalForAnyJobsAndOrder) {
+  const std::vector<std::string> models = {
+      "pig.stl",       "elephant-with-holes.off", "mech-holes-shark.off", "cube-ouvert.off",
+      "fold.off",      "blobby_3cc.off",          "couplingdown.off",     "quads_to_stitch.off",
+      "open_cube.off", "mesh_with_border.off"};
+  std::string inputs, reversed;
+  for (const std::string& model : models) {
+    const fs::path file = kTestdata / "meshes" / model;
+    ASSERT_TRUE(fs::exists(file)) << file << " is missing: run `make testdata`";
+    inputs += " '" + file.string() + "'";
+    reversed = " '" + file.string() + "'" + reversed;
+  }
+  const auto build = [&](const std::string& folder, const std::string& arguments) {
+    std::string output;
+    EXPECT_EQ(kMeshprep.run("build" + arguments + " --on-open open -q -o " + folder, &output), 0)
+        << output;
+    std::map<std::string, std::string> bytes;
+    for (const std::string& model : models) {
+      const std::string asset = fs::path(model).stem().string() + ".glb";
+      bytes[asset] = testing::read_bytes(kMeshprep.folder() / folder / asset);
+      EXPECT_FALSE(bytes[asset].empty()) << folder << "/" << asset;
+    }
+    return bytes;
+  };
+  const auto reference = build("det_j1", inputs + " -j 1");
+  for (int repeat = 0; repeat < 2; ++repeat) {
+    for (const char* jobs : {"2", "4", "8"}) {
+      const std::string folder = std::string("det_j") + jobs + "_" + std::to_string(repeat);
+      EXPECT_EQ(build(folder, inputs + " -j " + jobs), reference) << folder;
+      EXPECT_EQ(build(folder + "_reversed", reversed + " -j " + jobs), reference) << folder;
+    }
+  }
+  // Each model alone, in a fresh process.
+  for (const std::string& model : models) {
+    const std::string asset = fs::path(model).stem().string() + ".glb";
+    std::string output;
+    ASSERT_EQ(kMeshprep.run("build '" + (kTestdata / "meshes" / model).string() +
+                                "' --on-open open -q -o det_alone",
+                            &output),
+              0)
+        << output;
+    EXPECT_EQ(testing::read_bytes(kMeshprep.folder() / "det_alone" / asset), reference.at(asset))
+        << asset << " built alone";
+  }
 }
 
 }  // namespace

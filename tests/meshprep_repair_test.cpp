@@ -9,6 +9,7 @@
 #include "formats/errors.h"
 #include "mesh_fixtures.h"
 #include "meshprep/adjacency.h"
+#include "meshprep/planar_hole.h"
 #include "meshprep/repair.h"
 
 namespace wedge::meshprep {
@@ -71,6 +72,45 @@ TEST(Repair, FillsLongHolesWithoutTheCubicSearch) {
   EXPECT_EQ(result.report.hole_triangles_added, 2u * (n - 2));
   const double volume = 0.5 * n * std::sin(2 * std::numbers::pi / n);  // the prism's volume
   expect_sound(result.mesh, volume);
+}
+
+// Twice the signed area of triangle (a, b, c) about `axis`.
+double twice_area_about(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                        const std::array<double, 3>& c, const std::array<double, 3>& axis) {
+  const std::array<double, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const std::array<double, 3> v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  return testing::dot3(testing::cross3(u, v), axis);
+}
+
+TEST(PlanarHole, TriangulatesNonConvexBordersFacingAnyWayInTheirOwnOrder) {
+  // An L-shaped border (area 3) in the plane y = 1, its normal +y as wound, -y reversed:
+  // CGAL's average normal, which flips each fan normal into +x, cancels on such holes.
+  std::vector<std::array<double, 3>> ring = {{0, 1, 0}, {0, 1, 2}, {1, 1, 2},
+                                             {1, 1, 1}, {2, 1, 1}, {2, 1, 0}};
+  for (const double normal_y : {1.0, -1.0}) {
+    const auto triangles = triangulate_planar_hole(ring);
+    ASSERT_EQ(triangles.size(), ring.size() - 2);
+    double area = 0;
+    for (const auto& t : triangles) {
+      const double twice = twice_area_about(ring[t[0]], ring[t[1]], ring[t[2]], {0, normal_y, 0});
+      EXPECT_GT(twice, 0) << "a face turned against the border";
+      area += twice / 2;
+    }
+    // Positive faces summing to the polygon's area cover it once: none lies outside it.
+    EXPECT_NEAR(area, 3.0, 1e-12);
+    EXPECT_EQ(triangulate_planar_hole(ring), triangles) << "not a function of the input";
+    std::reverse(ring.begin(), ring.end());
+  }
+}
+
+TEST(PlanarHole, RefusesBordersFarFromPlanarOrCrossingThemselves) {
+  // A bow tie crosses itself on its plane.
+  EXPECT_TRUE(triangulate_planar_hole({{0, 0, 0}, {1, 1, 0}, {1, 0, 0}, {0, 1, 0}}).empty());
+  // A saddle whose corners lie 1 above and below the plane of a 1-wide square.
+  EXPECT_TRUE(triangulate_planar_hole({{0, 0, 0}, {1, 0, 1}, {1, 1, 0}, {0, 1, 1}}).empty());
+  // Too few points, and all points on one line.
+  EXPECT_TRUE(triangulate_planar_hole({{0, 0, 0}, {1, 0, 0}}).empty());
+  EXPECT_TRUE(triangulate_planar_hole({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}).empty());
 }
 
 TEST(Repair, TurnsAnInsideOutMeshAndAFlippedFaceOutward) {
