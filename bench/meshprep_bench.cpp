@@ -1,11 +1,13 @@
 // Speed of meshprep's per-mesh work on an already closed 1M-triangle mesh (a 1000 x 500
 // torus), measured with Google Benchmark (`make bench`). Read the results as ratios:
 // adjacency against meshoptimizer's meshopt_generateAdjacencyIndexBuffer in the same
-// run; the shadow-mesh + adjacency + loops pipeline as input triangles per second.
+// run; the shadow-mesh + adjacency + loops pipeline as input triangles per second; soup
+// repair as triangles per second at three sizes.
 #include <benchmark/benchmark.h>
 #include <meshoptimizer.h>
 
 #include "meshprep/adjacency.h"
+#include "meshprep/repair.h"
 #include "meshprep/shadow_mesh.h"
 #include "meshprep/silhouette.h"
 #include "tests/mesh_fixtures.h"
@@ -73,6 +75,15 @@ void BM_Silhouette_1M(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
 }
 BENCHMARK(BM_Silhouette_1M)->Unit(benchmark::kMillisecond);
+
+// Repair of unstructured soups (issue 10): items per second should hold steady from 3k
+// to 100k triangles; before nesting used a box tree it fell by 30x over that range.
+void BM_RepairRandomSoup(benchmark::State& state) {
+  const TriangleMesh soup = testing::random_soup(static_cast<size_t>(state.range(0)), 1);
+  for (auto _ : state) benchmark::DoNotOptimize(repair_mesh(soup).mesh.triangles.data());
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_RepairRandomSoup)->Arg(3000)->Arg(30000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace wedge::meshprep

@@ -3,6 +3,7 @@
 add_library(wedge_meshprep STATIC
   adjacency.cpp
   asset_check.cpp
+  box_tree.cpp
   caster.cpp
   closure_check.cpp
   facing.cpp

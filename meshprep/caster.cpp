@@ -7,6 +7,7 @@
 #include "formats/errors.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/shadow_mesh.h"
+#include "meshprep/solid_orientation.h"
 #include "meshprep/surface_check.h"
 
 namespace wedge::meshprep {
@@ -110,6 +111,14 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
   for (const auto& p : stored.positions) {
     asset.positions.push_back(to_float(p));
     asset.bounds.add(p);
+  }
+  if (!open && !report.check.nesting_tested) {
+    report.warnings.push_back(mesh + ": its " + std::to_string(report.check.components) +
+                              " parts overlap too much for the nesting test's budget (" +
+                              std::to_string(static_cast<int>(kNestingBudgetPerTriangle)) +
+                              " triangle visits per triangle), so each part is oriented by its own "
+                              "volume and cavities are not told "
+                              "from solids");
   }
   if (!open && report.check.area > 0) {
     report.capped_share = std::min(1.0, report.repairs.hole_area_added / report.check.area);

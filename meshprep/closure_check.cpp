@@ -33,6 +33,7 @@ ClosureCheck check_closure(const TriangleMesh& input, bool check_self_intersecti
     const SolidOrientation orientation = analyze_orientation(input);
     check.bounds_volume = orientation.outward();
     check.components = orientation.components.size();
+    check.nesting_tested = orientation.nesting_tested;
     for (const SolidComponent& component : orientation.components)
       check.flat_components += component.flat ? 1 : 0;
     check.volume = orientation.volume;

@@ -28,8 +28,14 @@ namespace {
 
 using Face = SurfaceMesh::Face_index;
 
-// Longest hole (in border edges) for which CGAL's cubic hole search may run.
+// Longest hole (in border edges) for which CGAL's cubic hole search may run, and the
+// search's budget over all holes of a mesh: the sum of their lengths cubed may reach this
+// many per input triangle, and always one longest hole's worth. At about 26 ns per unit
+// that is 27 us per triangle at most; a sphere with 30% of its faces dropped at random
+// asks about 1200. Past it, holes get a fan: a soup of thousands of 100-edge holes would
+// otherwise search for minutes.
 constexpr size_t kMaxCubicHoleLength = 200;
+constexpr double kCubicBudgetPerTriangle = 1024;
 using Halfedge = SurfaceMesh::Halfedge_index;
 
 // A polygon's points, for telling which polygons orient_polygon_soup reversed.
@@ -112,9 +118,12 @@ std::vector<Face> fill_planar_hole(SurfaceMesh& mesh, Halfedge border) {
   return added;
 }
 
-void fill_holes(SurfaceMesh& mesh, RepairReport& report) {
+void fill_holes(SurfaceMesh& mesh, size_t input_triangles, RepairReport& report) {
   std::vector<Halfedge> borders;
   PMP::extract_boundary_cycles(mesh, std::back_inserter(borders));
+  const double cubic_length = static_cast<double>(kMaxCubicHoleLength);
+  double cubic_budget = std::max(cubic_length * cubic_length * cubic_length,
+                                 kCubicBudgetPerTriangle * static_cast<double>(input_triangles));
   for (Halfedge border : borders) {
     // Near-planar holes, the usual ones in exports, get a constrained Delaunay
     // triangulation on their own plane. Others go to CGAL's search over all
@@ -122,8 +131,9 @@ void fill_holes(SurfaceMesh& mesh, RepairReport& report) {
     // get a centroid fan. Every step is a function of the mesh alone: CGAL's 3D Delaunay
     // step is off, since its result depends on heap addresses (planar_hole.h).
     std::vector<Face> added = fill_planar_hole(mesh, border);
-    const size_t length = CGAL::halfedges_around_face(border, mesh).size();
-    if (added.empty() && length <= kMaxCubicHoleLength) {
+    const double length = static_cast<double>(CGAL::halfedges_around_face(border, mesh).size());
+    if (added.empty() && length <= cubic_length && length * length * length <= cubic_budget) {
+      cubic_budget -= length * length * length;
       PMP::triangulate_hole(mesh, border, std::back_inserter(added),
                             CGAL::parameters::use_delaunay_triangulation(false));
     }
@@ -218,7 +228,7 @@ RepairResult repair_mesh(const TriangleMesh& input) {
   PMP::remove_degenerate_faces(mesh);
   mesh.collect_garbage();
   report.degenerate_faces_removed = faces_before - mesh.number_of_faces();
-  fill_holes(mesh, report);
+  fill_holes(mesh, input.triangles.size(), report);
   // Hole filling adds only triangles; a polygonal soup face would still need splitting.
   PMP::triangulate_faces(mesh);
   mesh.collect_garbage();

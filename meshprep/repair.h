@@ -53,8 +53,10 @@ struct ClosureCheck {
   /// Every component outward by enclosed volume and nesting (solid_orientation.h): what
   /// CGAL's does_bound_a_volume decides, but also sound for self-intersecting parts.
   bool bounds_volume = false;
-  size_t components = 0;          ///< connected components, when closed
-  size_t flat_components = 0;     ///< of which enclose no volume (SolidComponent::flat)
+  size_t components = 0;       ///< connected components, when closed
+  size_t flat_components = 0;  ///< of which enclose no volume (SolidComponent::flat)
+  /// False when nesting went past its budget (SolidOrientation::nesting_tested).
+  bool nesting_tested = true;
   double volume = 0;              ///< the solid's volume in cubic metres, when closed
   double area = 0;                ///< the surface's area in square metres, when closed
   size_t self_intersections = 0;  ///< face pairs, when asked for

@@ -64,6 +64,7 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
                       {"closed", c.check.closed},
                       {"boundsVolume", c.check.bounds_volume},
                       {"components", c.check.components},
+                      {"nestingTested", c.check.nesting_tested},
                       {"volume", c.check.volume},
                       {"area", c.check.area},
                       {"cappedShare", c.capped_share},

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "formats/aabb.h"
+#include "meshprep/box_tree.h"
 
 namespace wedge::meshprep {
 
@@ -128,23 +130,51 @@ SolidOrientation analyze_orientation(const TriangleMesh& mesh) {
     result.area += component.area;
     boxes.push_back(component_bounds(mesh, component));
     const Vec extent = sub(boxes.back().max, boxes.back().min);
-    component.flat =
-        3 * std::abs(component.signed_volume) <= kFlatThickness * length(extent) * component.area;
+    double magnitude = 0;
+    for (int a = 0; a < 3; ++a)
+      magnitude =
+          std::max({magnitude, std::abs(boxes.back().min[a]), std::abs(boxes.back().max[a])});
+    // Thinner than its own size allows, or than the float coordinates the asset stores
+    // can resolve: storing a small part far from the origin moves each vertex by up to
+    // half an ulp, which can turn the sign of a sliver's volume.
+    const double noise =
+        std::max(kFlatThickness * length(extent),
+                 kFlatFloatUlps * std::numeric_limits<float>::epsilon() * magnitude);
+    component.flat = 3 * std::abs(component.signed_volume) <= noise * component.area;
   }
-  // Nesting only needs testing where one component's box holds another's, which keeps
-  // a mesh of many side-by-side parts linear. A component is nested in another only when
-  // every one of its sample points is inside: a part that merely crosses another (the
-  // self-intersecting case) has points outside it.
-  if (result.components.size() > 1) {
-    for (size_t i = 0; i < result.components.size(); ++i) {
-      const std::vector<Vec> points = sample_points(mesh, result.components[i]);
-      for (size_t j = 0; j < result.components.size(); ++j) {
-        if (i == j || !boxes[j].contains(boxes[i])) continue;
-        const bool inside = std::all_of(points.begin(), points.end(), [&](const Vec& p) {
-          return std::abs(winding_number(mesh, result.components[j].faces, p)) >= 0.5;
-        });
-        if (inside) ++result.components[i].nesting;
-      }
+  // Nesting only needs testing where one component's box holds another's, and only in
+  // components that enclose volume (a flat one has winding number 0 off its surface). A
+  // component is nested in another only when every one of its sample points is inside:
+  // a part that merely crosses another (the self-intersecting case) has points outside.
+  std::vector<std::uint32_t> containers;
+  std::vector<Aabb> container_boxes;
+  for (std::uint32_t j = 0; j < result.components.size(); ++j) {
+    if (result.components[j].flat) continue;
+    containers.push_back(j);
+    container_boxes.push_back(boxes[j]);
+  }
+  const BoxTree tree(std::move(container_boxes));
+  const double budget = std::max(
+      kNestingBudgetFloor, kNestingBudgetPerTriangle * static_cast<double>(mesh.triangles.size()));
+  double spent = 0;
+  for (size_t i = 0; i < result.components.size() && !containers.empty(); ++i) {
+    const std::vector<std::uint32_t> candidates = tree.containing(boxes[i]);
+    if (candidates.empty()) continue;
+    const std::vector<Vec> points = sample_points(mesh, result.components[i]);
+    for (std::uint32_t candidate : candidates) {
+      const std::uint32_t j = containers[candidate];
+      if (j == i) continue;
+      const bool inside = std::all_of(points.begin(), points.end(), [&](const Vec& p) {
+        spent += static_cast<double>(result.components[j].faces.size());
+        return std::abs(winding_number(mesh, result.components[j].faces, p)) >= 0.5;
+      });
+      if (inside) ++result.components[i].nesting;
+    }
+    if (spent > budget) {
+      // Partial nesting would orient some cavities and not others: take none.
+      result.nesting_tested = false;
+      for (SolidComponent& component : result.components) component.nesting = 0;
+      break;
     }
   }
   for (const SolidComponent& c : result.components)

@@ -41,12 +41,24 @@ struct SolidComponent {
 };
 
 /// A component is flat when its mean thickness 3|V|/A is below this share of its box
-/// diagonal: rounding noise, not a volume (a float-stored slab measures about 1e-8).
+/// diagonal, or below kFlatFloatUlps float ulps of its largest coordinate: rounding
+/// noise, not a volume (a float-stored slab measures about 1e-8).
 inline constexpr double kFlatThickness = 1e-6;
+inline constexpr double kFlatFloatUlps = 4;
+
+/// The nesting tests' work budget, in triangle visits of winding-number sums: this many
+/// per triangle of the mesh, and never less than kNestingBudgetFloor. Real models use a
+/// small share of it (a shell inside another costs 9 visits of the outer's triangles);
+/// a soup of thousands of overlapping pieces would need minutes (issue 10).
+inline constexpr double kNestingBudgetPerTriangle = 64;
+inline constexpr double kNestingBudgetFloor = 1 << 24;
 
 /// The orientation analysis of a closed mesh.
 struct SolidOrientation {
   std::vector<SolidComponent> components;
+  /// False when the nesting tests would exceed their budget: then no component counts as
+  /// nested, and each is outward by the sign of its own volume (linear time).
+  bool nesting_tested = true;
   /// The total area of the triangles, square metres.
   double area = 0;
   /// The sum of the components' absolute signed volumes less twice the cavities', i.e.
@@ -56,7 +68,8 @@ struct SolidOrientation {
   bool outward() const;
 };
 
-/// Analyses `mesh`, whose faces must be consistently oriented within each component.
+/// Analyses `mesh`, whose faces must be consistently oriented within each component. The
+/// result is a function of the mesh alone, the budget decision included.
 SolidOrientation analyze_orientation(const TriangleMesh& mesh);
 
 /// Reverses every component of `mesh` that is not outward; returns the faces reversed.

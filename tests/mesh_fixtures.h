@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include "formats/mesh_import.h"
@@ -83,6 +84,24 @@ inline TriangleMesh sphere_mesh(const Vec3& center, double radius, int rings, in
   for (int j = 0; j < segments; ++j)
     mesh.triangles.push_back({top, ring(rings - 1, j), ring(rings - 1, j + 1)});
   return mesh;
+}
+
+/// `count` unconnected triangles, each within 0.05 of a point of the unit cube: the
+/// unstructured soup on which repair used to take minutes. Deterministic in `seed`.
+inline TriangleMesh random_soup(size_t count, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  TriangleMesh soup;
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const Vec3 centre{unit(random), unit(random), unit(random)};
+    for (int corner = 0; corner < 3; ++corner) {
+      soup.positions.push_back({centre[0] + 0.05 * (unit(random) - 0.5),
+                                centre[1] + 0.05 * (unit(random) - 0.5),
+                                centre[2] + 0.05 * (unit(random) - 0.5)});
+    }
+    soup.triangles.push_back({3 * t, 3 * t + 1, 3 * t + 2});
+  }
+  return soup;
 }
 
 /// The winding number of the closed triangle soup (`positions`, `indices`) about `p`:

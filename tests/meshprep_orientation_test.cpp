@@ -3,7 +3,10 @@
 // none: nested shells, crossing parts, inside-out parts, and flat slabs.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "mesh_fixtures.h"
+#include "meshprep/box_tree.h"
 #include "meshprep/caster.h"
 #include "meshprep/repair.h"
 #include "meshprep/solid_orientation.h"
@@ -93,6 +96,71 @@ TEST(SolidOrientation, AFlatSlabHasNoOutsideAndIsNotTurned) {
   EXPECT_EQ(orient_outward(slab), 0u);
   // A thin but real box is not flat.
   EXPECT_FALSE(analyze_orientation(testing::box_mesh({0, 0, 0}, {1, 1, 1e-3})).components[0].flat);
+}
+
+TEST(SolidOrientation, ASliverThinnerThanFloatsResolveIsFlat) {
+  // A 1 cm tetrahedron 1 m from the origin, 6e-8 m high (mean thickness 3e-8, twice the
+  // 1e-6 share of its size): storing it as float moves each vertex by up to 6e-8, which
+  // can turn its volume's sign, so it must count as flat.
+  TriangleMesh sliver;
+  sliver.positions = {{1, 1, 1}, {1.01, 1, 1}, {1, 1.01, 1}, {1.003, 1.003, 1 + 6e-8}};
+  sliver.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
+  EXPECT_TRUE(analyze_orientation(sliver).components[0].flat);
+  // Fifty times higher it is a solid, well above what floats at 1 m resolve.
+  sliver.positions[3][2] = 1 + 3e-6;
+  EXPECT_FALSE(analyze_orientation(sliver).components[0].flat);
+}
+
+// Many small cubes inside one finely tessellated sphere: each is nested, and every cube's
+// nine samples cost one pass over the sphere's triangles.
+TriangleMesh cubes_in_a_sphere(int cubes, int sphere_rings) {
+  TriangleMesh mesh = testing::sphere_mesh({0, 0, 0}, 10, sphere_rings, 2 * sphere_rings);
+  for (int i = 0; i < cubes; ++i) {
+    const double x = -4 + 8.0 * (i % 20) / 19, y = -4 + 8.0 * (i / 20 % 20) / 19;
+    mesh = joined(mesh, reversed(testing::box_mesh({x, y, 0}, {x + 0.1, y + 0.1, 0.1})));
+  }
+  return mesh;
+}
+
+TEST(SolidOrientation, NestingStopsAtItsBudgetAndThenOrientsEachPartAlone) {
+  // Within budget: 20 cubes as cavities of the sphere (inward, as built), all outward.
+  const SolidOrientation within = analyze_orientation(cubes_in_a_sphere(20, 60));
+  EXPECT_TRUE(within.nesting_tested);
+  EXPECT_TRUE(within.outward());
+  for (size_t c = 1; c < within.components.size(); ++c) EXPECT_EQ(within.components[c].nesting, 1u);
+  // 400 cubes x 9 samples x 7200 sphere triangles = 26M visits, past the 2^24 floor
+  // (and 64 per triangle of the 12000): no nesting, so the inward cubes are not outward.
+  const SolidOrientation past = analyze_orientation(cubes_in_a_sphere(400, 60));
+  EXPECT_FALSE(past.nesting_tested);
+  for (const SolidComponent& component : past.components) EXPECT_EQ(component.nesting, 0u);
+  EXPECT_FALSE(past.outward());
+  const ClosureCheck check = check_closure(cubes_in_a_sphere(400, 60), false);
+  EXPECT_FALSE(check.nesting_tested);
+}
+
+TEST(BoxTree, FindsExactlyTheBoxesThatContainAQuery) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto random_box = [&](double size) {
+    Aabb box;
+    const std::array<double, 3> corner{unit(random), unit(random), unit(random)};
+    box.add(corner);
+    box.add(std::array<double, 3>{corner[0] + size * unit(random), corner[1] + size * unit(random),
+                                  corner[2] + size * unit(random)});
+    return box;
+  };
+  std::vector<Aabb> boxes;
+  for (int i = 0; i < 500; ++i) boxes.push_back(random_box(i % 5 == 0 ? 1.0 : 0.1));
+  boxes.push_back(boxes[3]);  // an equal box contains its twin
+  const BoxTree tree(boxes);
+  for (int q = 0; q < 300; ++q) {
+    const Aabb query = q < 50 ? boxes[static_cast<size_t>(q)] : random_box(0.05);
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t i = 0; i < boxes.size(); ++i)
+      if (boxes[i].contains(query)) expected.push_back(i);
+    EXPECT_EQ(tree.containing(query), expected) << "query " << q;
+  }
+  EXPECT_TRUE(BoxTree({}).containing(boxes[0]).empty());
 }
 
 TEST(SolidOrientation, ClosureCheckAndRepairUseTheVolumeRule) {

@@ -113,6 +113,23 @@ TEST(PlanarHole, RefusesBordersFarFromPlanarOrCrossingThemselves) {
   EXPECT_TRUE(triangulate_planar_hole({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}).empty());
 }
 
+TEST(Repair, ClosesARandomSoupIntoFlatSlabsThatNeedNoNesting) {
+  // 20000 unconnected triangles: each is a hole of three edges, capped by its own
+  // reverse, so every component is a flat slab and none can hold another. Repairing this
+  // took minutes at 100k before nesting skipped flat parts and used a box tree (the
+  // speed itself is in bench/meshprep_bench.cpp).
+  const TriangleMesh soup = testing::random_soup(20000, 3);
+  const RepairResult result = repair_mesh(soup);
+  EXPECT_EQ(result.report.holes_filled, 20000u);
+  EXPECT_EQ(result.report.holes_fanned, 0u);
+  const ClosureCheck check = check_closure(result.mesh, false);
+  EXPECT_TRUE(check.closed);
+  EXPECT_TRUE(check.bounds_volume);
+  EXPECT_TRUE(check.nesting_tested);
+  EXPECT_EQ(check.components, 20000u);
+  EXPECT_EQ(check.flat_components, 20000u);
+}
+
 TEST(Repair, TurnsAnInsideOutMeshAndAFlippedFaceOutward) {
   TriangleMesh box = testing::box_mesh({0, 0, 0}, {1, 1, 1});
   for (auto& t : box.triangles) std::swap(t[1], t[2]);
