@@ -114,7 +114,8 @@ sanitize: sanitize-build
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure --no-tests=error -j $(JOBS)
 
 # Runs every libFuzzer target for FUZZ_SECONDS each, from the corpus its replay test
-# generates; new inputs that libFuzzer keeps stay in $(SANITIZE_DIR)/fuzz/TARGET.
+# generates; new inputs that libFuzzer keeps stay in $(SANITIZE_DIR)/fuzz/TARGET, and a
+# crashing input is written beside it as TARGET-crash-HASH (or -oom-, -leak-, -timeout-).
 FUZZ_SECONDS ?= 60
 fuzz: sanitize-build
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -R FuzzCorpus
@@ -122,7 +123,8 @@ fuzz: sanitize-build
 	  mkdir -p $(SANITIZE_DIR)/fuzz/$$target && \
 	  cp $(SANITIZE_DIR)/tests/fuzz/$${target}_corpus/* $(SANITIZE_DIR)/fuzz/$$target/ && \
 	  $(SANITIZE_DIR)/tests/fuzz/$${target}_fuzz -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=2048 \
-	    -timeout=10 -print_final_stats=1 $(SANITIZE_DIR)/fuzz/$$target || exit 1; \
+	    -timeout=10 -print_final_stats=1 -artifact_prefix=$(SANITIZE_DIR)/fuzz/$$target- \
+	    $(SANITIZE_DIR)/fuzz/$$target || exit 1; \
 	done
 
 format:

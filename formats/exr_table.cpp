@@ -19,7 +19,6 @@
 #include "formats/atomic_file.h"
 #include "formats/errors.h"
 #include "formats/exr_memory.h"
-#include "formats/file_io.h"
 
 namespace wedge {
 
@@ -183,15 +182,10 @@ void write_exr_table(const std::filesystem::path& file, const ExrTable& table) {
   });
 }
 
-ExrTable read_exr_table(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
-  const std::vector<std::uint8_t> bytes = read_file_bytes(file);
-  return decode_exr_table(bytes.data(), bytes.size(), file.string());
-}
+namespace {
 
-ExrTable decode_exr_table(const std::uint8_t* data, size_t size, const std::string& name) {
+ExrTable decode_exr_stream(Imf::IStream& stream, const std::string& name) {
   try {
-    ExrBytesInput stream(data, size, name);
     Imf::InputFile in(stream);
     const Imf::Header& header = in.header();
     ExrTable table;
@@ -237,6 +231,19 @@ ExrTable decode_exr_table(const std::uint8_t* data, size_t size, const std::stri
   } catch (const std::exception& error) {
     throw InputError(name + ": not a readable EXR table: " + error.what());
   }
+}
+
+}  // namespace
+
+ExrTable read_exr_table(const std::filesystem::path& file) {
+  ExrFileInput input(file);
+  return decode_exr_stream(input.stream(), file.string());
+}
+
+ExrTable decode_exr_table(const std::uint8_t* data, size_t size, const std::string& name) {
+  check_exr_header_sizes(data, size, name);
+  ExrBytesInput stream(data, size, name);
+  return decode_exr_stream(stream, name);
 }
 
 }  // namespace wedge

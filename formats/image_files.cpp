@@ -49,9 +49,9 @@ void write_float_exr(const std::filesystem::path& file, const FloatImage& image)
 
 FloatImage read_float_exr(const std::filesystem::path& file) {
   const std::string name = file.string();
-  if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such file");
+  ExrFileInput input(file);
   try {
-    Imf::InputFile in(file.c_str());
+    Imf::InputFile in(input.stream());
     const Imf::Header& header = in.header();
     const Imath::Box2i window = header.dataWindow();
     FloatImage image;

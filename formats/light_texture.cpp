@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "formats/errors.h"
+#include "formats/exr_memory.h"
 
 namespace wedge {
 
@@ -60,8 +61,9 @@ LightTexture load_png(const std::filesystem::path& file) {
 }
 
 LightTexture load_exr(const std::filesystem::path& file) {
+  ExrFileInput input(file);
   try {
-    Imf::RgbaInputFile in(file.c_str());
+    Imf::RgbaInputFile in(input.stream());
     const Imath::Box2i window = in.dataWindow();
     LightTexture texture;
     texture.width = window.max.x - window.min.x + 1;

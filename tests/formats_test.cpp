@@ -20,11 +20,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 
+#include "cli_runner.h"
 #include "formats/atomic_file.h"
 #include "formats/errors.h"
 #include "formats/exr_table.h"
+#include "formats/image_files.h"
 #include "formats/light_texture.h"
 #include "formats/mesh_import.h"
 #include "formats/sha256.h"
@@ -229,6 +232,42 @@ TEST(ExrTable, ReaderRefusesBadFiles) {
     write_exr_table(scratch("nonfinite.exr"), corrupt);
     expect_input_error(scratch("nonfinite.exr"),
                        "channel '" + corrupt.channel_names[1] + "' texel (3, 1) is");
+  }
+}
+
+// An attribute whose size field claims more bytes than the file holds: OpenEXR sized its
+// buffer from that field before reading, so a 613-byte table asked for 1.7 GB. Every EXR
+// reader refuses it, naming the file and the attribute.
+TEST(ExrFiles, AnAttributeLongerThanTheFileIsRefusedByEveryReader) {
+  const fs::path table = scratch("claims.exr");
+  write_exr_table(table, atan2cube_to_exr(bake_atan2cube(4, PixelStorage::half)));
+  std::string bytes = wedge::testing::read_bytes(table);
+  const std::string key = std::string("wedge.kind") + '\0' + "string" + '\0';
+  const size_t at = bytes.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::uint32_t claimed = 0x6C000004;
+  bytes.replace(at + key.size(), 4, reinterpret_cast<const char*>(&claimed), 4);
+  std::ofstream(table, std::ios::binary) << bytes;
+  const auto expect_refused = [&](const std::function<void()>& read) {
+    try {
+      read();
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(table.string() + ": EXR attribute 'wedge.kind' "
+                                               "declares 1811939332 bytes"),
+                std::string::npos)
+          << error.what();
+    }
+  };
+  expect_refused([&] { read_exr_table(table); });
+  expect_refused([&] { read_float_exr(table); });
+  expect_refused([&] { load_light_texture(table); });
+  // The in-memory decoder the fuzz target uses says the same of the same bytes.
+  try {
+    decode_exr_table(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), "m.exr");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("m.exr: EXR attribute 'wedge.kind'"), std::string::npos);
   }
 }
 

@@ -105,6 +105,11 @@ def table_seeds(path):
     if version_at >= 0:
         at = version_at + len(b"wedge.formatVersion\0int\0") + 4
         seeds[name + "_version"] = data[:at] + struct.pack("<i", 2) + data[at + 4 :]
+    # A string attribute that claims 1.7 GB: OpenEXR sized its buffer from the field
+    # before reading (table_reader_fuzz's first find).
+    light = string_value(b"wedge.light")
+    if light:
+        seeds[name + "_attribute_size"] = data[: light[0] - 4] + struct.pack("<I", 0x6C000004) + data[light[0] :]
     dims = string_value(b"wedge.dims")
     if dims:
         seeds[name + "_dims"] = data[: dims[0]] + b"9" * dims[1] + data[dims[0] + dims[1] :]
