@@ -305,7 +305,11 @@ class SceneFlattener {
       ImportedMesh imported;
       imported.name = unique_name(base_name);
       imported.casts_shadows = casts == 1;
-      imported.mesh = make_welded_mesh(parts[casts].positions, parts[casts].triangles, where);
+      LenientDrops drops;
+      imported.mesh = make_welded_mesh(parts[casts].positions, parts[casts].triangles, where,
+                                       options_.lenient ? &drops : nullptr);
+      if (std::string warning = drops.warning(where); !warning.empty())
+        scene_.warnings.push_back(std::move(warning));
       scene_.meshes.push_back(std::move(imported));
     }
   }

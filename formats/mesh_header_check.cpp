@@ -1,9 +1,12 @@
 #include "formats/mesh_header_check.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "formats/errors.h"
@@ -15,6 +18,14 @@ namespace {
 
 // Headers are short; a PLY header longer than this is not one.
 constexpr size_t kMaxHeaderBytes = 64 * 1024;
+
+DeclaredCounts counts_of(std::optional<std::uint64_t> vertices,
+                         std::optional<std::uint64_t> faces) {
+  DeclaredCounts counts;
+  counts.vertices = vertices;
+  counts.faces = faces;
+  return counts;
+}
 
 std::string head_of(const std::filesystem::path& file, size_t bytes) {
   std::ifstream in(file, std::ios::binary);
@@ -90,7 +101,7 @@ DeclaredCounts check_off(const std::string& head, std::uint64_t size, const std:
     if (word(0) < 0 || word(1) < 0 || 12 * word(0) + 16 * word(1) > std::int64_t(size))
       throw InputError(name + ": OFF BINARY counts " + std::to_string(word(0)) + " vertices, " +
                        std::to_string(word(1)) + " faces do not fit in the file");
-    return {std::uint64_t(word(0)), std::uint64_t(word(1))};
+    return counts_of(std::uint64_t(word(0)), std::uint64_t(word(1)));
   }
   std::string vertices = next, faces;
   if (vertices.empty()) {
@@ -102,9 +113,9 @@ DeclaredCounts check_off(const std::string& head, std::uint64_t size, const std:
     words >> faces;
   }
   // An ASCII vertex takes at least 6 bytes ("0 0 0\n"), a face at least 8 ("3 0 1 2\n").
-  const DeclaredCounts declared = {
-      checked_count(vertices, "vertices", size / 6, size, name + ": OFF counts"),
-      checked_count(faces, "faces", size / 8, size, name + ": OFF counts")};
+  const DeclaredCounts declared =
+      counts_of(checked_count(vertices, "vertices", size / 6, size, name + ": OFF counts"),
+                checked_count(faces, "faces", size / 8, size, name + ": OFF counts"));
   // OpenMesh's reader repeats its last values past the end of a file cut short, so the
   // data lines of a file that fits in the header window are counted: one per vertex and
   // one per face at least (longer files are held to the size bound above only).
@@ -118,9 +129,40 @@ DeclaredCounts check_off(const std::string& head, std::uint64_t size, const std:
   return declared;
 }
 
-DeclaredCounts check_stl(const std::string& head, std::uint64_t size, const std::string& name) {
+// An ASCII STL's facets whose `vertex` lines do not hold three finite numbers.
+DeclaredCounts check_ascii_stl(const std::filesystem::path& file) {
+  DeclaredCounts found;
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  bool facet_corrupt = false;
+  for (size_t number = 1; std::getline(in, line); ++number) {
+    const size_t start = line.find_first_not_of(" \t");
+    if (start == std::string::npos) continue;
+    const std::string_view statement = std::string_view(line).substr(start);
+    if (statement.rfind("facet", 0) == 0) facet_corrupt = false;
+    if (statement.rfind("vertex", 0) != 0 || facet_corrupt) continue;
+    const char* at = statement.data() + 6;
+    const char* end = statement.data() + statement.size();
+    for (int axis = 0; axis < 3 && !facet_corrupt; ++axis) {
+      while (at < end && (*at == ' ' || *at == '\t')) ++at;
+      if (at < end && *at == '+') ++at;
+      double value = 0;
+      const auto [next, error] = std::from_chars(at, end, value);
+      facet_corrupt = error != std::errc() || next == at || !std::isfinite(value);
+      at = next;
+    }
+    if (facet_corrupt && found.corrupt_faces++ == 0)
+      found.first_corrupt = "line " + std::to_string(number) +
+                            ": expected three finite coordinates, found '" +
+                            std::string(statement.substr(0, 40)) + "'";
+  }
+  return found;
+}
+
+DeclaredCounts check_stl(const std::filesystem::path& file, const std::string& head,
+                         std::uint64_t size, const std::string& name) {
   if (head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos)
-    return {};  // ASCII
+    return check_ascii_stl(file);
   if (size < 84)
     throw InputError(name + ": a binary STL has an 84-byte header; the file is shorter");
   const auto* p = reinterpret_cast<const unsigned char*>(head.data() + 80);
@@ -129,7 +171,7 @@ DeclaredCounts check_stl(const std::string& head, std::uint64_t size, const std:
   if (84 + 50 * count > size)
     throw InputError(name + ": binary STL claims " + std::to_string(count) +
                      " triangles, but the file holds " + std::to_string((size - 84) / 50));
-  return {std::nullopt, count};
+  return counts_of(std::nullopt, count);
 }
 
 }  // namespace
@@ -142,7 +184,7 @@ DeclaredCounts check_mesh_header(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (extension == ".ply") return check_ply(head, size, name);
   if (extension == ".off") return check_off(head, size, name);
-  return check_stl(head, size, name);
+  return check_stl(file, head, size, name);
 }
 
 }  // namespace wedge

@@ -7,17 +7,23 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace wedge {
 
 /// What a header declares, for comparing with what the reader then found.
 struct DeclaredCounts {
   std::optional<std::uint64_t> vertices, faces;
+  /// ASCII STL only: facets with a coordinate that is not a finite number, which
+  /// OpenMesh's reader drops without a word, and the first of them ("line 7: ...").
+  std::uint64_t corrupt_faces = 0;
+  std::string first_corrupt;
 };
 
 /// Throws InputError naming `file` and the header line at fault when a .ply, .off or
 /// .stl header is malformed or claims more elements than the file's bytes can hold;
-/// returns the counts it declares. Other extensions pass unchecked.
+/// returns the counts it declares, and for an ASCII STL the facets whose coordinates are
+/// not finite numbers. Other extensions pass unchecked.
 DeclaredCounts check_mesh_header(const std::filesystem::path& file);
 
 }  // namespace wedge

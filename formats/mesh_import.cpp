@@ -73,31 +73,52 @@ size_t TriangleMesh::boundary_edges() const {
       std::count_if(uses.begin(), uses.end(), [](const auto& e) { return e.second == 1; }));
 }
 
+void LenientDrops::add(size_t dropped_faces, size_t dropped_vertices, const std::string& why) {
+  if (first.empty()) first = why;
+  faces += dropped_faces;
+  vertices += dropped_vertices;
+}
+
+std::string LenientDrops::warning(const std::string& where) const {
+  if (faces == 0 && vertices == 0) return {};
+  return where + ": --lenient dropped " + std::to_string(faces) + " faces and " +
+         std::to_string(vertices) + " vertices (first: " + first + ")";
+}
+
 TriangleMesh make_welded_mesh(const std::vector<std::array<double, 3>>& positions,
                               const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                              const std::string& where) {
+                              const std::string& where, LenientDrops* lenient) {
   TriangleMesh result;
   result.positions.reserve(positions.size());
   WeldTable welded(result.positions, positions.size());
   std::vector<std::uint32_t> remap(positions.size(), kUnused);
   result.triangles.reserve(triangles.size());
+  const auto refuse = [&](const std::string& why) {
+    if (!lenient) throw InputError(where + ": " + why);
+    lenient->add(1, 0, why);
+  };
   for (size_t t = 0; t < triangles.size(); ++t) {
+    // A face is kept whole or dropped whole: check all three corners first.
+    bool sound = true;
+    for (int k = 0; k < 3 && sound; ++k) {
+      const std::uint32_t index = triangles[t][k];
+      if (index >= positions.size()) {
+        refuse("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(index) +
+               " of " + std::to_string(positions.size()));
+        sound = false;
+      } else if (!std::all_of(positions[index].begin(), positions[index].end(),
+                              [](double c) { return std::isfinite(c); })) {
+        refuse("vertex " + std::to_string(index) + ": expected finite coordinates");
+        sound = false;
+      }
+    }
+    if (!sound) continue;
     std::array<std::uint32_t, 3> triangle{};
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t index = triangles[t][k];
-      if (index >= positions.size()) {
-        throw InputError(where + ": triangle " + std::to_string(t) + " refers to vertex " +
-                         std::to_string(index) + " of " + std::to_string(positions.size()));
-      }
       if (remap[index] == kUnused) {
         std::array<double, 3> position = positions[index];
-        for (double& c : position) {
-          if (!std::isfinite(c)) {
-            throw InputError(where + ": vertex " + std::to_string(index) +
-                             ": expected finite coordinates");
-          }
-          c += 0.0;  // -0 welds with +0
-        }
+        for (double& c : position) c += 0.0;  // -0 welds with +0
         remap[index] = welded.index_of(position);
       }
       triangle[k] = remap[index];
@@ -121,22 +142,23 @@ void check_mesh_file(const std::filesystem::path& file) {
 
 TriangleMesh welded_or_refused(const std::vector<std::array<double, 3>>& positions,
                                const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                               const std::string& name) {
-  TriangleMesh result = make_welded_mesh(positions, triangles, name);
+                               const std::string& name, LenientDrops* lenient) {
+  TriangleMesh result = make_welded_mesh(positions, triangles, name, lenient);
   if (result.triangles.empty()) throw InputError(name + ": the mesh holds no faces");
   return result;
 }
 
 }  // namespace
 
-TriangleMesh load_triangle_mesh(const std::filesystem::path& file) {
+TriangleMesh load_triangle_mesh(const std::filesystem::path& file, LenientDrops* lenient) {
   check_mesh_file(file);
-  if (lowercase_extension(file) != ".obj") return load_triangle_mesh_with_openmesh(file);
-  const ObjGeometry obj = read_obj(file);
-  return welded_or_refused(obj.positions, obj.triangles, file.string());
+  if (lowercase_extension(file) != ".obj") return load_triangle_mesh_with_openmesh(file, lenient);
+  const ObjGeometry obj = read_obj(file, lenient);
+  return welded_or_refused(obj.positions, obj.triangles, file.string(), lenient);
 }
 
-TriangleMesh load_triangle_mesh_with_openmesh(const std::filesystem::path& file) {
+TriangleMesh load_triangle_mesh_with_openmesh(const std::filesystem::path& file,
+                                              LenientDrops* lenient) {
   check_mesh_file(file);
   const DeclaredCounts declared = check_mesh_header(file);
   const std::string name = file.string();
@@ -149,14 +171,25 @@ TriangleMesh load_triangle_mesh_with_openmesh(const std::filesystem::path& file)
   // vertices, a file cut short) without a word; the header says what should be there.
   const std::string extension = lowercase_extension(file);
   if (extension == ".off" || extension == ".ply") {
-    if (declared.vertices && *declared.vertices != soup.points.size())
-      throw InputError(name + ": the header declares " + std::to_string(*declared.vertices) +
-                       " vertices, but " + std::to_string(soup.points.size()) + " could be read");
-    if (declared.faces && *declared.faces != soup.polygons.size())
-      throw InputError(
-          name + ": the header declares " + std::to_string(*declared.faces) + " faces, but " +
-          std::to_string(soup.polygons.size()) +
-          " could be read (cut short, or a face refers to a vertex that is not there)");
+    if (declared.vertices && *declared.vertices != soup.points.size()) {
+      const std::string why = "the header declares " + std::to_string(*declared.vertices) +
+                              " vertices, but " + std::to_string(soup.points.size()) +
+                              " could be read";
+      if (!lenient || *declared.vertices < soup.points.size()) throw InputError(name + ": " + why);
+      lenient->add(0, *declared.vertices - soup.points.size(), why);
+    }
+    if (declared.faces && *declared.faces != soup.polygons.size()) {
+      const std::string why = "the header declares " + std::to_string(*declared.faces) +
+                              " faces, but " + std::to_string(soup.polygons.size()) +
+                              " could be read (cut short, or a face refers to a vertex that is "
+                              "not there)";
+      if (!lenient || *declared.faces < soup.polygons.size()) throw InputError(name + ": " + why);
+      lenient->add(*declared.faces - soup.polygons.size(), 0, why);
+    }
+  }
+  if (declared.corrupt_faces > 0) {
+    if (!lenient) throw InputError(name + ": " + declared.first_corrupt);
+    lenient->add(declared.corrupt_faces, 0, declared.first_corrupt);
   }
   std::vector<std::array<std::uint32_t, 3>> triangles;
   for (const auto& corners : soup.polygons) {
@@ -164,7 +197,7 @@ TriangleMesh load_triangle_mesh_with_openmesh(const std::filesystem::path& file)
     for (size_t k = 1; k + 1 < corners.size(); ++k)
       triangles.push_back({corners[0], corners[k], corners[k + 1]});
   }
-  return welded_or_refused(soup.points, triangles, name);
+  return welded_or_refused(soup.points, triangles, name, lenient);
 }
 
 }  // namespace wedge

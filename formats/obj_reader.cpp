@@ -62,13 +62,15 @@ class ObjCursor {
     return {start, static_cast<size_t>(at_ - start)};
   }
 
-  double number(const char* what) {
+  // A number token; a non-finite one is refused unless `keep_non_finite`.
+  double number(const char* what, bool keep_non_finite) {
     skip_blanks();
     if (at_ < end_ && *at_ == '+') ++at_;
     double value = 0;
     const auto [next, error] = std::from_chars(at_, end_, value);
     if (error != std::errc() || next == at_) fail(std::string("expected ") + what);
-    if (!std::isfinite(value)) fail(std::string("expected a finite number as ") + what);
+    if (!std::isfinite(value) && !keep_non_finite)
+      fail(std::string("expected a finite number as ") + what);
     at_ = next;
     return value;
   }
@@ -90,11 +92,15 @@ class ObjCursor {
       ++at_;
   }
 
-  [[noreturn]] void fail(const std::string& what) const {
+  // The wording of a refusal at the cursor, without the file name.
+  std::string problem(const std::string& what) const {
     std::string found;
     for (const char* c = at_; c < end_ && *c != '\n' && found.size() < 20; ++c) found += *c;
-    throw InputError(name_ + ": line " + std::to_string(line_) + ": " + what + ", found '" + found +
-                     "'");
+    return "line " + std::to_string(line_) + ": " + what + ", found '" + found + "'";
+  }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(name_ + ": " + problem(what));
   }
 
   size_t line() const { return line_; }
@@ -113,50 +119,61 @@ class ObjCursor {
 
 }  // namespace
 
-ObjGeometry parse_obj(const char* text, size_t size, const std::string& name) {
+ObjGeometry parse_obj(const char* text, size_t size, const std::string& name,
+                      LenientDrops* lenient) {
   ObjGeometry geometry;
   ObjCursor cursor(text, size, name);
   std::vector<std::uint32_t> corners;
   while (!cursor.done()) {
     const std::string_view keyword = cursor.keyword();
     if (keyword == "v") {
-      const double x = cursor.number("an x coordinate after 'v'");
-      const double y = cursor.number("a y coordinate");
-      const double z = cursor.number("a z coordinate");
+      const bool keep = lenient != nullptr;
+      const double x = cursor.number("an x coordinate after 'v'", keep);
+      const double y = cursor.number("a y coordinate", keep);
+      const double z = cursor.number("a z coordinate", keep);
       geometry.positions.push_back({x, y, z});
     } else if (keyword == "f") {
       corners.clear();
+      bool dropped = false;
       while (!cursor.at_statement_end()) {
         const long long index = cursor.integer("a vertex index");
         const auto count = static_cast<long long>(geometry.positions.size());
         // OBJ indices count from 1; negative ones count back from the latest vertex.
         const long long resolved = index > 0 ? index - 1 : count + index;
         if (index == 0 || resolved < 0 ||
-            resolved >= static_cast<long long>(std::numeric_limits<std::uint32_t>::max()))
-          cursor.fail("vertex index " + std::to_string(index) + " out of range");
+            resolved >= static_cast<long long>(std::numeric_limits<std::uint32_t>::max())) {
+          const std::string why = "vertex index " + std::to_string(index) + " out of range";
+          if (!lenient) cursor.fail(why);
+          if (!dropped) lenient->add(1, 0, cursor.problem(why));
+          dropped = true;
+        }
         corners.push_back(static_cast<std::uint32_t>(resolved));
         cursor.skip_corner_rest();
       }
       if (corners.size() < 3) {
-        ++geometry.short_faces;
-      } else {
+        if (!dropped) ++geometry.short_faces;
+      } else if (!dropped) {
         for (size_t k = 1; k + 1 < corners.size(); ++k)
           geometry.triangles.push_back({corners[0], corners[k], corners[k + 1]});
       }
     }
     cursor.next_line();
   }
-  for (size_t t = 0; t < geometry.triangles.size(); ++t)
-    for (std::uint32_t index : geometry.triangles[t])
-      if (index >= geometry.positions.size())
-        throw InputError(name + ": a face refers to vertex " + std::to_string(index + 1) + " of " +
-                         std::to_string(geometry.positions.size()));
+  // A lenient read leaves faces past the vertices to make_welded_mesh, which drops them.
+  if (!lenient) {
+    for (size_t t = 0; t < geometry.triangles.size(); ++t)
+      for (std::uint32_t index : geometry.triangles[t])
+        if (index >= geometry.positions.size())
+          throw InputError(name + ": a face refers to vertex " + std::to_string(index + 1) +
+                           " of " + std::to_string(geometry.positions.size()));
+  }
   return geometry;
 }
 
-ObjGeometry read_obj(const std::filesystem::path& file) {
+ObjGeometry read_obj(const std::filesystem::path& file, LenientDrops* lenient) {
   const std::vector<std::uint8_t> bytes = read_file_bytes(file);
-  return parse_obj(reinterpret_cast<const char*>(bytes.data()), bytes.size(), file.string());
+  return parse_obj(reinterpret_cast<const char*>(bytes.data()), bytes.size(), file.string(),
+                   lenient);
 }
 
 }  // namespace wedge

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "formats/mesh_import.h"
+
 namespace wedge {
 
 /// An OBJ file's positions, in file order, and its faces as triangles over them.
@@ -26,11 +28,14 @@ struct ObjGeometry {
 
 /// Parses OBJ text; `name` starts every error. Throws InputError naming the line for a
 /// `v` without three numbers, a corner that is not an index, an index of 0, or one that
-/// refers past the file's vertices.
-ObjGeometry parse_obj(const char* text, size_t size, const std::string& name);
+/// refers past the file's vertices, and for a non-finite coordinate. With `lenient`, a
+/// face with a bad index is dropped and counted there, and a non-finite coordinate is
+/// kept for make_welded_mesh to drop the faces that use it.
+ObjGeometry parse_obj(const char* text, size_t size, const std::string& name,
+                      LenientDrops* lenient = nullptr);
 
 /// Reads and parses an OBJ file (parse_obj). Throws InputError naming the file when it
 /// cannot be read.
-ObjGeometry read_obj(const std::filesystem::path& file);
+ObjGeometry read_obj(const std::filesystem::path& file, LenientDrops* lenient = nullptr);
 
 }  // namespace wedge

@@ -38,6 +38,12 @@ void check_triangle_limit(size_t triangles, const std::string& name, const Impor
   }
 }
 
+// A lenient read's drops, as one warning naming the file and the first drop.
+void warn_of_drops(const LenientDrops& drops, const std::string& where, ImportedScene& scene) {
+  if (std::string warning = drops.warning(where); !warning.empty())
+    scene.warnings.push_back(std::move(warning));
+}
+
 ImportedScene import_draco(const fs::path& file, const ImportOptions& options) {
   const std::string name = file.string();
   check_file_size(file, options);
@@ -48,8 +54,12 @@ ImportedScene import_draco(const fs::path& file, const ImportOptions& options) {
   for (size_t i = 0; i < positions.size(); ++i)
     positions[i] = {decoded.positions[i][0], decoded.positions[i][1], decoded.positions[i][2]};
   ImportedScene scene;
+  LenientDrops drops;
   scene.meshes.push_back(
-      {file.stem().string(), make_welded_mesh(positions, decoded.triangles, name), true});
+      {file.stem().string(),
+       make_welded_mesh(positions, decoded.triangles, name, options.lenient ? &drops : nullptr),
+       true});
+  warn_of_drops(drops, name, scene);
   return scene;
 }
 
@@ -75,8 +85,11 @@ ImportedScene import_scene(const fs::path& file, const ImportOptions& options) {
   if (extension == ".obj" || extension == ".ply" || extension == ".off" || extension == ".stl") {
     check_file_size(file, options);
     ImportedScene scene;
-    scene.meshes.push_back({file.stem().string(), load_triangle_mesh(file), true});
+    LenientDrops drops;
+    scene.meshes.push_back(
+        {file.stem().string(), load_triangle_mesh(file, options.lenient ? &drops : nullptr), true});
     check_triangle_limit(scene.meshes.back().mesh.triangles.size(), name, options);
+    warn_of_drops(drops, name, scene);
     return scene;
   }
   throw InputError(name + ": expected .obj, .ply, .off, .stl, .gltf, .glb or .drc, found '" +

@@ -54,6 +54,10 @@ struct ImportOptions {
   double default_light_radius = 0.1;
   /// Inputs with more triangles than this are refused before their data is read.
   size_t max_triangles = 20'000'000;
+  /// Drop corrupt elements (non-finite coordinates, indices past the vertices, faces or
+  /// vertices a header declares but the file lacks) with a warning that counts them,
+  /// instead of refusing the file (`--lenient`).
+  bool lenient = false;
 };
 
 /// Reads `file` by its extension: .obj .ply .off .stl .gltf .glb .drc. Throws InputError

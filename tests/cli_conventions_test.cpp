@@ -3,6 +3,7 @@
 // --mkdir rule, no partial outputs, -q, --version, help and "did you mean".
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 
 #include "cli_runner.h"
@@ -162,6 +163,25 @@ TEST(CliConventions, AWriteThatFailsIsAnOutputErrorAndKeepsThePreviousFile) {
   }
 }
 
+// A closed tetrahedron as ASCII STL plus a fifth facet with a NaN coordinate, which
+// OpenMesh's reader drops without a word.
+std::string tetra_stl_with_a_nan_facet() {
+  const char* facets[] = {"0 0 0|0 1 0|1 0 0", "0 0 0|1 0 0|0 0 1", "1 0 0|0 1 0|0 0 1",
+                          "0 1 0|0 0 0|0 0 1", "0 0 0|1 0 0|nan 0 0"};
+  std::string stl = "solid t\n";
+  for (const char* facet : facets) {
+    stl += " facet normal 0 0 0\n  outer loop\n";
+    std::string corners = facet;
+    for (size_t at = 0; at != std::string::npos;) {
+      const size_t bar = corners.find('|', at);
+      stl += "   vertex " + corners.substr(at, bar == std::string::npos ? bar : bar - at) + "\n";
+      at = bar == std::string::npos ? bar : bar + 1;
+    }
+    stl += "  endloop\n endfacet\n";
+  }
+  return stl + "endsolid t\n";
+}
+
 // Hostile and corrupt inputs, as data: each is bad input (exit 2), named in the message,
 // with no output left behind.
 TEST(CliFaults, HostileAndCorruptInputsAreBadInputNamingTheFile) {
@@ -213,6 +233,8 @@ TEST(CliFaults, HostileAndCorruptInputsAreBadInputNamingTheFile) {
        "v3.gltf: asset.version is '3.0'; expected 2.x", "v3.glb"},
       {kMeshprep, "inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n", "build inf.obj -o inf.glb",
        "inf.obj: line 3: expected a finite number", "inf.glb"},
+      {kMeshprep, "nan.stl", tetra_stl_with_a_nan_facet(), "build nan.stl -o nanstl.glb",
+       "nan.stl: line 34: expected three finite coordinates, found 'vertex nan 0 0'", "nanstl.glb"},
   };
   for (const Fault& fault : faults) {
     std::ofstream(fault.tool.folder() / fault.file, std::ios::binary) << fault.contents;
@@ -220,6 +242,37 @@ TEST(CliFaults, HostileAndCorruptInputsAreBadInputNamingTheFile) {
     EXPECT_EQ(fault.tool.run(fault.arguments, &output), 2) << fault.arguments << "\n" << output;
     EXPECT_NE(output.find(fault.fragment), std::string::npos) << output;
     EXPECT_FALSE(fs::exists(fault.tool.folder() / fault.output)) << fault.output;
+  }
+}
+
+// --lenient opts in to dropping corrupt elements: each file is a closed tetrahedron plus
+// one corrupt face, refused without the flag (above) and built from the four sound faces
+// with it, with a warning that counts the drop and names the first.
+TEST(CliFaults, LenientDropsCorruptElementsWithACountedWarning) {
+  const std::string tetra =
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+  const std::string ply_head =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 5\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n";
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"lnan.obj", tetra + "v nan 0 0\nf 1 2 5\n", "vertex 4: expected finite coordinates"},
+      {"lindex.obj", tetra + "f 1 2 99\n", "triangle 4 refers to vertex 98 of 4"},
+      {"lindex.ply", ply_head + "3 0 1 300000\n", "the header declares 5 faces, but 4"},
+      {"lnan.stl", tetra_stl_with_a_nan_facet(), "line 34: expected three finite"}};
+  for (const auto& [file, contents, first] : cases) {
+    std::ofstream(kMeshprep.folder() / file, std::ios::binary) << contents;
+    const std::string asset = file + ".glb";
+    std::string output;
+    EXPECT_EQ(kMeshprep.run("build " + file + " -o " + asset, &output), 2) << output;
+    EXPECT_FALSE(fs::exists(kMeshprep.folder() / asset));
+    ASSERT_EQ(kMeshprep.run("build " + file + " --lenient -o " + asset, &output), 0) << output;
+    EXPECT_NE(output.find(file + ": --lenient dropped 1 faces and 0 vertices (first: " + first),
+              std::string::npos)
+        << output;
+    EXPECT_EQ(kMeshprep.run("info " + asset, &output), 0) << output;
+    EXPECT_NE(output.find("4 triangles"), std::string::npos) << output;
+    EXPECT_NE(output.find("closed"), std::string::npos) << output;
   }
 }
 

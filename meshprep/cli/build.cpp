@@ -185,6 +185,10 @@ void add_build_command(CLI::App& app) {
       ->add_option("--max-triangles", command->options.import.max_triangles,
                    "refuse inputs with more triangles")
       ->capture_default_str();
+  build->add_flag("--lenient", command->options.import.lenient,
+                  "drop corrupt elements (non-finite coordinates, indices past the vertices, "
+                  "faces a header declares but the file lacks) with a warning, instead of "
+                  "refusing the file");
   build->add_flag("--no-repair", command->no_repair, "fail on defects instead of repairing them");
   build->add_flag("--strict", command->options.casters.strict,
                   "fail when any repair would be needed");
