@@ -3,6 +3,7 @@ add_library(wedge_formats STATIC
   atomic_file.cpp
   draco_codec.cpp
   durable_file.cpp
+  exr_header_check.cpp
   exr_memory.cpp
   exr_table.cpp
   file_io.cpp

@@ -9,6 +9,7 @@
 
 #include "formats/durable_file.h"
 #include "formats/errors.h"
+#include "formats/exr_header_check.h"
 #include "formats/file_io.h"
 
 namespace wedge {
@@ -47,47 +48,6 @@ void write_exr_durably(const std::filesystem::path& path, const Imf::Header& hea
   write_file_durably(path, stream.bytes().data(), stream.bytes().size(), target);
 }
 
-void check_exr_header_sizes(const std::uint8_t* data, size_t size, const std::string& name) {
-  // The layout of the OpenEXR file format: magic 20000630, a version word whose bit 12
-  // marks multi-part files and bit 10 long (255-character) names, then attributes as
-  // name NUL, type NUL, int32 size, value, ended by an empty name.
-  const auto int32_at = [&](size_t at) {
-    std::uint32_t value = 0;
-    std::memcpy(&value, data + at, 4);
-    return value;  // little-endian on every platform wedgebake builds for
-  };
-  if (size < 8 || int32_at(0) != 20000630u)
-    throw InputError(name + ": not an EXR file (no magic number)");
-  const std::uint32_t version = int32_at(4);
-  if (version & (1u << 12))
-    throw InputError(name + ": a multi-part EXR; a table is one scan-line part");
-  const size_t max_name = (version & (1u << 10)) ? 255 : 31;
-  size_t at = 8;
-  const auto read_name = [&](const char* what) {
-    const size_t start = at;
-    while (at < size && data[at] != 0) ++at;
-    if (at == size || at - start > max_name)
-      throw InputError(name + ": EXR header: " + what + " at byte " + std::to_string(start) +
-                       " is unterminated or longer than " + std::to_string(max_name) +
-                       " characters");
-    return std::string(reinterpret_cast<const char*>(data + start), at++ - start);
-  };
-  while (true) {
-    const std::string attribute = read_name("attribute name");
-    if (attribute.empty()) return;
-    read_name("attribute type");
-    if (size - at < 4)
-      throw InputError(name + ": EXR header ends inside attribute '" + attribute + "'");
-    const std::uint32_t value_size = int32_at(at);
-    at += 4;
-    if (value_size > size - at)
-      throw InputError(name + ": EXR attribute '" + attribute + "' declares " +
-                       std::to_string(value_size) + " bytes, but only " +
-                       std::to_string(size - at) + " follow");
-    at += value_size;
-  }
-}
-
 ExrBytesInput::ExrBytesInput(const std::uint8_t* data, size_t size, const std::string& name)
     : Imf::IStream(name.c_str()), data_(data), size_(size) {}
 
@@ -117,7 +77,7 @@ namespace {
 std::vector<std::uint8_t> checked_exr_bytes(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
   std::vector<std::uint8_t> bytes = read_file_bytes(file);
-  check_exr_header_sizes(bytes.data(), bytes.size(), file.string());
+  check_exr_header(bytes.data(), bytes.size(), file.string());
   return bytes;
 }
 

@@ -21,13 +21,6 @@ namespace wedge {
 void write_exr_durably(const std::filesystem::path& path, const Imf::Header& header,
                        const Imf::FrameBuffer& frame, int height, const std::string& target);
 
-/// Walks the header of the single-part EXR in `data` and checks that every attribute's
-/// declared size fits in the bytes that follow it, before OpenEXR reads them: it sizes a
-/// string attribute's buffer from that field, so a 613-byte file could make it allocate
-/// 1.7 GB (found by table_reader_fuzz). Throws InputError naming `name` and the attribute
-/// for a bad magic number, a multi-part file, an overlong name or a size past the end.
-void check_exr_header_sizes(const std::uint8_t* data, size_t size, const std::string& name);
-
 /// An OpenEXR input stream over bytes the caller keeps alive. Reads past the end throw
 /// Iex::InputExc, as OpenEXR's own file stream does on a truncated file. It says it is
 /// memory mapped, so OpenEXR takes each chunk in place: through the copying interface it

@@ -18,6 +18,7 @@
 
 #include "formats/atomic_file.h"
 #include "formats/errors.h"
+#include "formats/exr_header_check.h"
 #include "formats/exr_memory.h"
 
 namespace wedge {
@@ -241,7 +242,7 @@ ExrTable read_exr_table(const std::filesystem::path& file) {
 }
 
 ExrTable decode_exr_table(const std::uint8_t* data, size_t size, const std::string& name) {
-  check_exr_header_sizes(data, size, name);
+  check_exr_header(data, size, name);
   ExrBytesInput stream(data, size, name);
   return decode_exr_stream(stream, name);
 }

@@ -207,7 +207,7 @@ TEST(ExrTable, ReaderRefusesBadFiles) {
     header.channels().insert("same", Imf::Channel(Imf::HALF));
     Imf::OutputFile out(scratch("huge.exr").c_str(), header);
   }
-  expect_input_error(scratch("huge.exr"), "truncated");
+  expect_input_error(scratch("huge.exr"), "EXR data window 60000 x 60000: expected 1 to");
   // A UINT channel would read as integers up to 4e9: only HALF and FLOAT are tables.
   {
     Imf::Header header(4, 4);
@@ -253,8 +253,9 @@ TEST(ExrFiles, AnAttributeLongerThanTheFileIsRefusedByEveryReader) {
       read();
       ADD_FAILURE() << "accepted";
     } catch (const InputError& error) {
-      EXPECT_NE(std::string(error.what()).find(table.string() + ": EXR attribute 'wedge.kind' "
-                                               "declares 1811939332 bytes"),
+      EXPECT_NE(std::string(error.what())
+                    .find(table.string() + ": EXR attribute 'wedge.kind' "
+                                           "declares 1811939332 bytes"),
                 std::string::npos)
           << error.what();
     }
@@ -262,12 +263,32 @@ TEST(ExrFiles, AnAttributeLongerThanTheFileIsRefusedByEveryReader) {
   expect_refused([&] { read_exr_table(table); });
   expect_refused([&] { read_float_exr(table); });
   expect_refused([&] { load_light_texture(table); });
+  // A channel list whose size field is short of its entries: OpenEXR reads the list to
+  // its terminator and then parses the rest of the header out of step.
+  {
+    write_exr_table(scratch("chlist.exr"), atan2cube_to_exr(bake_atan2cube(4, PixelStorage::half)));
+    std::string shifted = wedge::testing::read_bytes(scratch("chlist.exr"));
+    const std::string chlist = std::string("channels") + '\0' + "chlist" + '\0';
+    const size_t list = shifted.find(chlist) + chlist.size();
+    shifted[list] = static_cast<char>(shifted[list] - 4);
+    std::ofstream(scratch("chlist.exr"), std::ios::binary) << shifted;
+    try {
+      read_exr_table(scratch("chlist.exr"));
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& error) {
+      EXPECT_NE(
+          std::string(error.what()).find("attribute 'channels' does not end where its size says"),
+          std::string::npos)
+          << error.what();
+    }
+  }
   // The in-memory decoder the fuzz target uses says the same of the same bytes.
   try {
     decode_exr_table(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), "m.exr");
     ADD_FAILURE() << "accepted";
   } catch (const InputError& error) {
-    EXPECT_NE(std::string(error.what()).find("m.exr: EXR attribute 'wedge.kind'"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("m.exr: EXR attribute 'wedge.kind'"),
+              std::string::npos);
   }
 }
 

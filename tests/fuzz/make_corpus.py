@@ -113,6 +113,13 @@ def table_seeds(path):
     dims = string_value(b"wedge.dims")
     if dims:
         seeds[name + "_dims"] = data[: dims[0]] + b"9" * dims[1] + data[dims[0] + dims[1] :]
+    # A channel list whose size field is short by 4: OpenEXR reads the list to its end and
+    # then the rest of the header out of step (table_reader_fuzz's second find).
+    chlist_at = data.find(b"channels\0chlist\0")
+    if chlist_at >= 0:
+        at = chlist_at + len(b"channels\0chlist\0")
+        size = struct.unpack_from("<i", data, at)[0]
+        seeds[name + "_chlist_size"] = data[:at] + struct.pack("<i", size - 4) + data[at + 4 :]
     channels_at = data.find(b"channels\0chlist\0")
     if channels_at >= 0:
         type_at = data.find(b"\0", channels_at + len(b"channels\0chlist\0") + 4) + 1
