@@ -76,7 +76,20 @@ class HeaderWalk {
       throw InputError(name_ + ": EXR data window of " + std::to_string(height) +
                        " lines needs more line offsets than the file's " +
                        std::to_string(size_ - at_) + " remaining bytes hold");
+    // No compression EXR offers packs more than deflate's 1032:1, so a small file that
+    // decodes to gigabytes is a bomb, not an image.
+    const double pixel_bytes = double(width) * double(height) * double(bytes_per_pixel_);
+    const double ratio = compression_ == 0 ? 1.0 : kMaxCompressionRatio;
+    if (pixel_bytes > ratio * double(size_))
+      throw InputError(name_ + ": EXR data window " + std::to_string(width) + " x " +
+                       std::to_string(height) + " decodes to " +
+                       std::to_string(static_cast<std::uint64_t>(pixel_bytes)) +
+                       " bytes, more than a " + std::to_string(size_) + "-byte file can hold at " +
+                       std::to_string(int(ratio)) + ":1");
   }
+
+  // Deflate's limit, about 1032:1, with a margin.
+  static constexpr double kMaxCompressionRatio = 1100;
 
   // The most pixels any EXR wedgebake reads may have: the table limit.
   static constexpr std::int64_t kMaxPixels = std::int64_t(1) << 28;
@@ -104,7 +117,7 @@ class HeaderWalk {
   }
 
   void check_value(const std::string& attribute, const std::string& type, size_t start,
-                   std::uint32_t length) const {
+                   std::uint32_t length) {
     const size_t end = start + length;
     if (const auto fixed = fixed_sizes().find(type); fixed != fixed_sizes().end()) {
       if (length != fixed->second)
@@ -116,7 +129,10 @@ class HeaderWalk {
       while (at < end && data_[at] != 0) {
         const void* nul = std::memchr(data_ + at, 0, end - at);
         if (!nul) fail(attribute, "holds an unterminated channel name");
-        at = static_cast<size_t>(static_cast<const std::uint8_t*>(nul) - data_) + 1 + 16;
+        at = static_cast<size_t>(static_cast<const std::uint8_t*>(nul) - data_) + 1;
+        // Pixel type 1 is HALF (2 bytes); UINT and FLOAT take 4.
+        if (end - at >= 4) bytes_per_pixel_ += word(at) == 1 ? 2 : 4;
+        at += 16;
       }
       if (at + 1 != end) fail(attribute, "does not end where its size says");
     } else if (type == "stringvector") {
@@ -141,6 +157,7 @@ class HeaderWalk {
   std::int32_t window_[4] = {0, 0, 0, 0};  ///< dataWindow: xmin, ymin, xmax, ymax
   bool has_window_ = false;
   std::uint8_t compression_ = 0;
+  std::uint64_t bytes_per_pixel_ = 0;  ///< over all channels, from the channel list
 };
 
 }  // namespace

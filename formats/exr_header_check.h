@@ -14,8 +14,10 @@ namespace wedge {
 
 /// Checks the header of the single-part EXR in `data` as OpenEXR will parse it: every
 /// attribute's value fits in the bytes that follow, standard types of fixed size have
-/// exactly that size, a channel list ends where its size says, and string-vector entries
-/// and preview images fit inside their values. Throws InputError naming `name` and the
+/// exactly that size, a channel list ends where its size says, string-vector entries and
+/// preview images fit inside their values, and the data window's pixels fit both the
+/// 2^28-pixel limit and what the file's bytes can decode to (1:1 uncompressed, 1100:1
+/// compressed, deflate's limit). Throws InputError naming `name` and the
 /// attribute for a bad magic number, a multi-part file, an overlong or unterminated
 /// name, or any value that does not fit.
 void check_exr_header(const std::uint8_t* data, size_t size, const std::string& name);

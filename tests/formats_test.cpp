@@ -282,6 +282,19 @@ TEST(ExrFiles, AnAttributeLongerThanTheFileIsRefusedByEveryReader) {
           << error.what();
     }
   }
+  // A 1218-byte ZIP table whose data window decodes to 128 MB: past deflate's ratio.
+  try {
+    read_exr_table(WEDGE_DATA_DIR
+                   "/../tests/fuzz/regressions/table_reader/"
+                   "timeout_decompression_bomb.exr");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("decodes to 127926784 bytes, more than a 1218-byte "
+                        "file can hold at 1100:1"),
+              std::string::npos)
+        << error.what();
+  }
   // The in-memory decoder the fuzz target uses says the same of the same bytes.
   try {
     decode_exr_table(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), "m.exr");

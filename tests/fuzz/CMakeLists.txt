@@ -24,7 +24,8 @@ wedge_fuzz_target(scene_reader wedge_lutgen WEDGE_FUZZ_SCENE_DIR="${PROJECT_SOUR
 if(BUILD_TESTING)
   set(corpus_script ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.py)
   # Seeds come from the asset meshprep builds of the courtyard, the bundled compare
-  # scenes, and one small table of each kind and storage, baked here.
+  # scenes, and one small table of each kind and storage, baked here; regressions/ keeps
+  # the inputs the fuzzers found, each replayed for good.
   add_test(NAME AssetReaderFuzzCorpus
     COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o asset_seed > /dev/null && python3 '${corpus_script}' asset asset_seed/courtyard.glb asset_reader_corpus && $<TARGET_FILE:asset_reader_replay> asset_reader_corpus/*"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -33,6 +34,6 @@ if(BUILD_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set(bake "$<TARGET_FILE:lutgen> bake")
   add_test(NAME TableReaderFuzzCorpus
-    COMMAND sh -c "mkdir -p table_seed && ${bake} sphere3d -n 6 --verify-points 1000 -o table_seed/sphere3d.exr && ${bake} sphere3d --param thesis --float -n 4 --verify-points 1000 -o table_seed/sphere3d_thesis.exr && ${bake} ama4d --light disk -n 4 --verify-points 1000 -o table_seed/ama4d_disk.exr && ${bake} ama4d --light rect --float -n 3 --verify-points 1000 -o table_seed/ama4d_rect.exr && ${bake} atan2cube -n 8 --verify-points 1000 -o table_seed/atan2cube.exr && python3 '${corpus_script}' table table_seed/*.exr table_reader_corpus && $<TARGET_FILE:table_reader_replay> table_reader_corpus/*"
+    COMMAND sh -c "mkdir -p table_seed && ${bake} sphere3d -n 6 --verify-points 1000 -o table_seed/sphere3d.exr && ${bake} sphere3d --param thesis --float -n 4 --verify-points 1000 -o table_seed/sphere3d_thesis.exr && ${bake} ama4d --light disk -n 4 --verify-points 1000 -o table_seed/ama4d_disk.exr && ${bake} ama4d --light rect --float -n 3 --verify-points 1000 -o table_seed/ama4d_rect.exr && ${bake} atan2cube -n 8 --verify-points 1000 -o table_seed/atan2cube.exr && python3 '${corpus_script}' table table_seed/*.exr table_reader_corpus && $<TARGET_FILE:table_reader_replay> table_reader_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/table_reader/*"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
