@@ -65,7 +65,7 @@ class HeaderWalk {
     if (!has_window_) return;  // OpenEXR refuses a header without one
     const std::int64_t width = std::int64_t(window_[2]) - window_[0] + 1;
     const std::int64_t height = std::int64_t(window_[3]) - window_[1] + 1;
-    if (width < 1 || height < 1 || width * height > kMaxPixels)
+    if (width < 1 || height < 1 || width > kMaxPixels / height)  // no overflow at 2^32 x 2^32
       throw InputError(name_ + ": EXR data window " + std::to_string(width) + " x " +
                        std::to_string(height) + ": expected 1 to " + std::to_string(kMaxPixels) +
                        " pixels");
