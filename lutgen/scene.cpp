@@ -71,8 +71,10 @@ std::vector<glm::dvec3> grid(const json& spec, const std::string& source) {
     fail(source, at + "/max", "a grid extent within double range", spec["max"]);
   std::vector<glm::dvec3> points;
   points.reserve(static_cast<size_t>(n) * n);
+  // The share i / (n - 1) first, so the product stays within the extent: (hi - lo) * i
+  // overflows when the extent is near the double range (scene_reader_fuzz).
   const auto along = [&](int i, int axis) {
-    return n == 1 ? lo[axis] : lo[axis] + (hi[axis] - lo[axis]) * i / (n - 1);
+    return n == 1 ? lo[axis] : lo[axis] + (hi[axis] - lo[axis]) * (double(i) / (n - 1));
   };
   for (int i = 0; i < n; ++i) {
     for (int j = 0; j < n; ++j) points.emplace_back(along(i, 0), along(j, 1), z);

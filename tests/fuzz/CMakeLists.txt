@@ -30,7 +30,7 @@ if(BUILD_TESTING)
     COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o asset_seed > /dev/null && python3 '${corpus_script}' asset asset_seed/courtyard.glb asset_reader_corpus && $<TARGET_FILE:asset_reader_replay> asset_reader_corpus/*"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_test(NAME SceneReaderFuzzCorpus
-    COMMAND sh -c "python3 '${corpus_script}' scene '${PROJECT_SOURCE_DIR}'/data/scenes/*.json scene_reader_corpus && $<TARGET_FILE:scene_reader_replay> scene_reader_corpus/*"
+    COMMAND sh -c "python3 '${corpus_script}' scene '${PROJECT_SOURCE_DIR}'/data/scenes/*.json scene_reader_corpus && $<TARGET_FILE:scene_reader_replay> scene_reader_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/scene_reader/*"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set(bake "$<TARGET_FILE:lutgen> bake")
   add_test(NAME TableReaderFuzzCorpus
