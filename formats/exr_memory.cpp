@@ -75,7 +75,7 @@ void ExrBytesInput::seekg(std::uint64_t position) { position_ = position; }
 namespace {
 
 std::vector<std::uint8_t> checked_exr_bytes(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  require_regular_file(file);
   std::vector<std::uint8_t> bytes = read_file_bytes(file);
   check_exr_header(bytes.data(), bytes.size(), file.string());
   return bytes;

@@ -8,6 +8,19 @@
 
 namespace wedge {
 
+void require_regular_file(const std::filesystem::path& file) {
+  std::error_code error;
+  if (std::filesystem::is_regular_file(file, error)) return;
+  throw InputError(
+      file.string() + ": " +
+      (error && error != std::errc::no_such_file_or_directory ? error.message() : "no such file"));
+}
+
+bool file_exists(const std::filesystem::path& file) {
+  std::error_code error;
+  return std::filesystem::exists(file, error);
+}
+
 std::vector<std::uint8_t> read_file_bytes(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": cannot be opened for reading");

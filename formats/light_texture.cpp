@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "formats/errors.h"
+#include "formats/file_io.h"
 #include "formats/exr_memory.h"
 
 namespace wedge {
@@ -92,7 +93,7 @@ LightTexture load_exr(const std::filesystem::path& file) {
 }  // namespace
 
 LightTexture load_light_texture(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such file");
+  require_regular_file(file);
   LightTexture texture = has_png_signature(file) ? load_png(file) : load_exr(file);
   if (texture.width <= 0 || texture.height <= 0 || texture.texels.empty()) {
     throw InputError(file.string() + ": texture has no texels");

@@ -132,7 +132,7 @@ namespace {
 
 void check_mesh_file(const std::filesystem::path& file) {
   const std::string name = file.string();
-  if (!std::filesystem::is_regular_file(file)) throw InputError(name + ": no such file");
+  require_regular_file(file);
   const std::string extension = lowercase_extension(file);
   if (extension != ".obj" && extension != ".ply" && extension != ".off" && extension != ".stl") {
     throw InputError(name + ": expected a mesh in .obj, .ply, .off or .stl, found extension '" +

@@ -1,6 +1,7 @@
 #include "lutgen/table_file.h"
 
 #include "formats/errors.h"
+#include "formats/file_io.h"
 #include "formats/sha256.h"
 
 namespace wedge {
@@ -40,9 +41,9 @@ std::unique_ptr<LightShape> light_shape_for(
   } else {
     // The recorded file name, next to the table first, then in the working folder.
     texture_file = loaded.file.parent_path() / ama.texture_file;
-    if (!std::filesystem::exists(texture_file)) texture_file = ama.texture_file;
+    if (!file_exists(texture_file)) texture_file = ama.texture_file;
   }
-  if (!std::filesystem::exists(texture_file)) {
+  if (!file_exists(texture_file)) {
     throw InputError(loaded.file.string() + ": textured table needs its texture '" +
                      ama.texture_file +
                      "' (looked next to the table and in the working folder; "
