@@ -377,6 +377,17 @@ TEST_F(HeadlessGl, SolidAngleCoverageBeatsTheFlatDiskUnderALargeLight) {
 
 // The bench's ratios against the reference, on fixed numbers: a 10 ms frame with a 4 ms
 // shadow pass (so a 6 ms geometry pass) against 100 ms of tracing.
+TEST(WedgeviewBench, SpreadIsATrueMedian) {
+  // Two frames: the median is their mean, not the larger (issue 11).
+  const Spread two = spread_of({4.0, 2.0});
+  EXPECT_EQ(two.median, 3.0);
+  EXPECT_EQ(two.min, 2.0);
+  EXPECT_EQ(two.max, 4.0);
+  EXPECT_EQ(spread_of({5.0, 1.0, 3.0}).median, 3.0);
+  EXPECT_EQ(spread_of({7.0, 1.0, 3.0, 5.0}).median, 4.0);
+  EXPECT_EQ(spread_of({}).median, 0.0);
+}
+
 TEST(WedgeviewBench, SpeedupArithmeticOnFixedNumbers) {
   const ReferenceSpeedup s = reference_speedup(10, 4, 100);
   EXPECT_DOUBLE_EQ(s.shadow_work, 25.0);        // 100 / 4

@@ -104,7 +104,11 @@ std::vector<std::uint8_t> difference_image(const FrameResult& frame, const Float
 Spread spread_of(std::vector<double> values) {
   if (values.empty()) return {};
   std::sort(values.begin(), values.end());
-  return {values[values.size() / 2], values.front(), values.back()};
+  const size_t half = values.size() / 2;
+  // An even count has two middle values; the median is their mean, not the larger one.
+  const double median =
+      values.size() % 2 == 1 ? values[half] : 0.5 * (values[half - 1] + values[half]);
+  return {median, values.front(), values.back()};
 }
 
 }  // namespace wedge::viewer

@@ -45,10 +45,13 @@ ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& refe
 /// dark, red where too bright, white-ish at 0.25 and beyond; grey for the background.
 std::vector<std::uint8_t> difference_image(const FrameResult& frame, const FloatImage& reference);
 
-/// The median, minimum and maximum of `values` (all 0 for none).
+/// The median, minimum and maximum of a set of values.
 struct Spread {
   double median = 0, min = 0, max = 0;
 };
+
+/// The spread of `values` (all 0 for none); for an even count the median is the mean of
+/// the two middle values.
 Spread spread_of(std::vector<double> values);
 
 }  // namespace wedge::viewer
