@@ -25,6 +25,9 @@ std::optional<CommonPlaneFrame> common_plane_frame(glm::dvec3 p, const SphereLig
   frame.v = glm::cross(frame.w, frame.u);
   const double r = light.radius;
   frame.rho = r * distance / std::sqrt((distance - r) * (distance + r));
+  const double magnitude = distance + glm::length(p) + glm::length(light.center);
+  frame.snap_radius =
+      kCentreSnapUlps * std::numeric_limits<double>::epsilon() * magnitude / frame.rho;
   return frame;
 }
 
@@ -57,9 +60,6 @@ Polygon2 project_to_common_plane(const CommonPlaneFrame& frame, const Loop3& cli
   // give the faces of a mesh sharing the vertex inconsistent values and break the tie
   // rule (LUT-CONVENTIONS section 7). Snap such vertices to exactly O, where the symbolic
   // perturbation decides; moving a vertex by this much changes coverage by as little.
-  const double magnitude = frame.distance + glm::length(frame.fragment) + glm::length(frame.center);
-  const double snap_radius =
-      kCentreSnapUlps * std::numeric_limits<double>::epsilon() * magnitude / frame.rho;
   Polygon2 result;
   result.reserve(clipped_loop.size());
   for (const glm::dvec3& q : clipped_loop) {
@@ -68,7 +68,7 @@ Polygon2 project_to_common_plane(const CommonPlaneFrame& frame, const Loop3& cli
     const glm::dvec3 offset = on_plane - (frame.center - frame.fragment);
     const glm::dvec2 projected(glm::dot(offset, frame.u) / frame.rho,
                                glm::dot(offset, frame.v) / frame.rho);
-    result.push_back(glm::length(projected) <= snap_radius ? glm::dvec2(0.0) : projected);
+    result.push_back(glm::length(projected) <= frame.snap_radius ? glm::dvec2(0.0) : projected);
   }
   return result;
 }

@@ -30,6 +30,8 @@ struct CommonPlaneFrame {
   glm::dvec3 w, u, v;
   double distance = 0;  ///< D = |c - p|
   double rho = 0;
+  /// Projected vertices this close to O are taken to lie on it (kCentreSnapUlps).
+  double snap_radius = 0;
 };
 
 /// The frame for fragment p, or nullopt when p lies inside the light (D <= R).
