@@ -54,7 +54,7 @@ add_subdirectory(fuzz)
 add_executable(viewer_test viewer_test.cpp)
 target_link_libraries(viewer_test PRIVATE wedge_viewer GTest::gtest_main)
 target_include_directories(viewer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
 add_executable(viewer_wedges_test viewer_wedges_test.cpp)
 target_link_libraries(viewer_wedges_test PRIVATE wedge_viewer GTest::gtest_main)
@@ -68,18 +68,19 @@ target_compile_definitions(viewer_cli_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET
   WEDGE_WEDGEVIEW_PATH="$<TARGET_FILE:wedgeview>" WEDGE_LUTGEN_PATH="$<TARGET_FILE:lutgen>"
   WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(viewer_cli_test meshprep wedgeview lutgen)
-gtest_discover_tests(viewer_cli_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(viewer_cli_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
 # The window test: a real GLFW window under Xvfb, read back after three frames, must show
 # exactly the frame that the headless EGL path renders.
 add_test(NAME WedgeviewWindowUnderXvfbShowsTheHeadlessFrame
   COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o window_test > /dev/null && xvfb-run -a -s '-screen 0 640x480x24' $<TARGET_FILE:wedgeview> window_test/courtyard.glb --size 160x120 --window-frames 3 --screenshot window_test/window.png && $<TARGET_FILE:wedgeview> --headless window_test/courtyard.glb --size 160x120 --screenshot window_test/headless.png > /dev/null && cmp window_test/window.png window_test/headless.png"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(WedgeviewWindowUnderXvfbShowsTheHeadlessFrame PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
 add_executable(viewer_stability_test viewer_stability_test.cpp)
 target_link_libraries(viewer_stability_test PRIVATE wedge_viewer GTest::gtest_main)
 target_compile_definitions(viewer_stability_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-gtest_discover_tests(viewer_stability_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(viewer_stability_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
 wedge_meshprep_test(meshprep_blender_test meshprep_blender_test.cpp)
 target_compile_definitions(meshprep_blender_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"

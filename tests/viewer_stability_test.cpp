@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "gl_fixture.h"
 #include "meshprep/scene_build.h"
-#include "viewer/gl/context.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
 
@@ -22,11 +22,8 @@ struct Outcome {
   size_t out_of_range = 0;  ///< NaN or outside [0, 1]
 };
 
-class Stability : public ::testing::Test {
+class Stability : public GlTest {
  protected:
-  static void SetUpTestSuite() { context_ = new HeadlessContext(); }
-  static void TearDownTestSuite() { delete context_; }
-
   static Outcome run(const std::string& scene_name, const std::string& method = "wedge-batched",
                      const Camera* camera = nullptr, bool horizon = true) {
     meshprep::SceneReport report;
@@ -69,10 +66,7 @@ class Stability : public ::testing::Test {
     }
     return outcome;
   }
-
-  static HeadlessContext* context_;
 };
-HeadlessContext* Stability::context_ = nullptr;
 
 void expect_sound(const Outcome& o) {
   EXPECT_EQ(o.out_of_range, 0u) << "NaN or values outside [0, 1]";

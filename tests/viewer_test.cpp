@@ -10,6 +10,7 @@
 #include "formats/errors.h"
 #include "formats/exr_table.h"
 #include "formats/image_files.h"
+#include "gl_fixture.h"
 #include "lutgen/ama4d.h"
 #include "lutgen/light_shape.h"
 #include "lutgen/sphere3d.h"
@@ -21,7 +22,7 @@
 #include "viewer/coverage_table.h"
 #include "viewer/culling.h"
 #include "viewer/frame_files.h"
-#include "viewer/gl/context.h"
+#include "viewer/gl/program.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
 
@@ -84,13 +85,7 @@ FloatImage reference_truth(const ShadowAsset& asset, const GpuScene& scene, Rend
   return visibility_image(render_frame(asset, scene, options));
 }
 
-class HeadlessGl : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { context_ = new HeadlessContext(); }
-  static void TearDownTestSuite() { delete context_; }
-  static HeadlessContext* context_;
-};
-HeadlessContext* HeadlessGl::context_ = nullptr;
+using HeadlessGl = GlTest;
 
 // The share of surface pixels where `frame` says lit and the independent box test says
 // shadowed, or the other way round (pixels within range of nothing are skipped).
@@ -113,6 +108,39 @@ TEST_F(HeadlessGl, RunsOnAnOpenGl45CoreContext) {
   ASSERT_NE(version, nullptr);
   EXPECT_EQ(std::string(reinterpret_cast<const char*>(version)).substr(0, 3), "4.5");
   EXPECT_FALSE(context_->renderer().empty());
+}
+
+// The KHR_debug callback records GL errors where they happen, and the render path turns
+// them into a GraphicsError; the fixture fails any test that leaves one behind.
+TEST_F(HeadlessGl, GlErrorsAreCaughtByTheDebugCallback) {
+  ASSERT_TRUE(gl_debug_requested());
+  glBindTextureUnit(0, 0xdead);  // not a texture name: GL_INVALID_OPERATION
+  const std::vector<std::string> errors = take_gl_errors();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("GL error"), std::string::npos) << errors[0];
+  EXPECT_TRUE(take_gl_errors().empty()) << "taking the errors clears them";
+  glBindTextureUnit(0, 0xdead);
+  EXPECT_THROW(throw_on_gl_errors("a test"), GraphicsError);
+  EXPECT_NO_THROW(throw_on_gl_errors("a test"));
+}
+
+// A compile error names the .glsl file and its own line, through embed_shaders.py's
+// #line numbering, not the line of the expanded source.
+TEST_F(HeadlessGl, ShaderErrorsNameTheGlslFileAndLine) {
+  static const std::string_view files[] = {"broken.frag.glsl", "included.glsl"};
+  const shaders::StageSource broken{
+      "broken.frag.glsl",
+      "#version 450 core\n#line 2 0\n// one\n#line 1 1\nfloat f() { return 1.0; }\n"
+      "#line 4 0\nvoid main() { float x = ; }\n",
+      files};
+  try {
+    Program program("broken", {shaders::full_screen_vert, broken});
+    ADD_FAILURE() << "a syntax error compiled";
+  } catch (const GraphicsError& error) {
+    EXPECT_NE(std::string(error.what()).find("broken.frag.glsl:4"), std::string::npos)
+        << error.what();
+  }
+  take_gl_errors();
 }
 
 TEST_F(HeadlessGl, HardShadowsMatchAnIndependentSegmentTest) {

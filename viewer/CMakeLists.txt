@@ -1,3 +1,8 @@
+include(shaders/EmbedShaders.cmake)
+file(GLOB WEDGE_VIEWER_STAGES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.*.glsl)
+wedge_embed_shaders(wedge_viewer_shaders NAME viewer_shaders STAGES ${WEDGE_VIEWER_STAGES}
+  INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/shaders INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/shaders/interface.def)
+
 # viewer: the GL 4.5 renderer (EGL surfaceless for headless runs), the shadow methods
 # behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
 add_library(wedge_viewer STATIC
@@ -9,6 +14,7 @@ add_library(wedge_viewer STATIC
   frame_files.cpp
   frame_targets.cpp
   gl/context.cpp
+  gl/debug_output.cpp
   gl/program.cpp
   gl/window.cpp
   interactive.cpp
@@ -27,7 +33,7 @@ add_library(wedge_viewer STATIC
   scene_gpu.cpp
   wedges.cpp)
 target_include_directories(wedge_viewer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wedge_viewer PUBLIC wedge_meshprep wedge_lutgen glm::glm PkgConfig::EPOXY PkgConfig::EGL glfw
+target_link_libraries(wedge_viewer PUBLIC wedge_viewer_shaders wedge_meshprep wedge_lutgen glm::glm PkgConfig::EPOXY PkgConfig::EGL glfw
   PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)
 
 add_executable(wedgeview cli/main.cpp ${PROJECT_SOURCE_DIR}/formats/huge_page_new.cpp)

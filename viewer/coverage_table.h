@@ -1,4 +1,4 @@
-// A coverage table on the GPU, as a wedge shader samples it:
+// A coverage table on the GPU, as viewer/shaders/coverage_lookup.glsl samples it:
 //  - sphere3d (LUT-CONVENTIONS 2): the EXR atlas uploaded as it is into a 3D texture
 //    (same, diff) with trilinear filtering and clamp-to-edge, in any parameterization;
 //  - ama4d (LUT-CONVENTIONS 3), for a disk light: the (N*N) x (N*N) atlas as a 2D
@@ -13,6 +13,7 @@
 
 #include "lutgen/ama4d.h"
 #include "lutgen/sphere3d.h"
+#include "shader_interface.h"
 #include "viewer/gl/program.h"
 
 namespace wedge::viewer {
@@ -28,10 +29,14 @@ class CoverageTable {
   CoverageTable& operator=(const CoverageTable&) = delete;
 
   /// Uploads the texture on first use (needs a current context), binds it and sets the
-  /// lookup's uniforms in `program`, which must be in use and include kCoverageLookupGlsl.
+  /// lookup's uniforms in `program`, which must be in use and include
+  /// coverage_lookup.glsl.
   void bind(const Program& program);
-  /// The `coverage_mode` of the wedge shaders: 2 sphere3d, 3 ama4d.
-  int shader_mode() const { return std::holds_alternative<Sphere3dTable>(table_) ? 2 : 3; }
+  /// The `coverage_mode` of the wedge shaders: gpu::coverage::sphere3d or ama4d.
+  int shader_mode() const {
+    return std::holds_alternative<Sphere3dTable>(table_) ? gpu::coverage::sphere3d
+                                                         : gpu::coverage::ama4d;
+  }
   const std::string& name() const { return name_; }
 
  private:
@@ -53,15 +58,8 @@ struct CoverageMode {
   CoverageTable* table = nullptr;  ///< for Kind::table
   /// "analytic", "solid" or the table's file name.
   std::string name() const;
-  /// The wedge shaders' `coverage_mode`: 0 disk, 1 solid angle, else the table's.
+  /// The wedge shaders' `coverage_mode` (gpu::coverage).
   int shader_mode() const;
 };
-
-/// GLSL: `float table_edge_term(float d0, float a, float b)` for signed endpoint positions
-/// a, b along the edge line (from its foot F), with uniforms `table` (sampler3D, RG =
-/// same, diff), `param` and `dims`, the same mapping as lutgen's parameterizations; and
-/// `float ama4d_edge_term(vec2 A, vec2 B)` for endpoints clipped to the unit disk, with
-/// uniforms `ama4d` (sampler2D) and `ama4d_n`.
-extern const char* const kCoverageLookupGlsl;
 
 }  // namespace wedge::viewer

@@ -13,31 +13,6 @@ namespace wedge::viewer {
 
 namespace {
 
-const char* const kGeometryVertex = R"(#version 450 core
-invariant gl_Position;
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-uniform mat4 view_projection;
-out vec3 world_position;
-out vec3 world_normal;
-void main() {
-  world_position = position;
-  world_normal = normal;
-  gl_Position = view_projection * vec4(position, 1.0);
-}
-)";
-
-const char* const kGeometryFragment = R"(#version 450 core
-in vec3 world_position;
-in vec3 world_normal;
-layout(location = 0) out vec4 out_position;
-layout(location = 1) out vec4 out_normal;
-void main() {
-  out_position = vec4(world_position, 1.0);
-  out_normal = vec4(world_normal, 0.0);
-}
-)";
-
 GLuint make_texture(GLenum format, int width, int height) {
   GLuint texture = 0;
   glCreateTextures(GL_TEXTURE_2D, 1, &texture);
@@ -48,7 +23,9 @@ GLuint make_texture(GLenum format, int width, int height) {
 }  // namespace
 
 FrameTargets::FrameTargets(int width, int height)
-    : width_(width), height_(height), geometry_("geometry", kGeometryVertex, kGeometryFragment) {
+    : width_(width),
+      height_(height),
+      geometry_("geometry", {shaders::geometry_vert, shaders::geometry_frag}) {
   position_ = make_texture(GL_RGBA32F, width, height);
   normal_ = make_texture(GL_RGBA32F, width, height);
   intensity_ = make_texture(GL_R32F, width, height);

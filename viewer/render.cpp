@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "viewer/culling.h"
+#include "viewer/gl/debug_output.h"
 #include "viewer/reference.h"
 
 namespace wedge::viewer {
@@ -117,6 +118,7 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
                 result.counters);
   result.positions = frame.read_positions();
   result.normals = frame.read_normals();
+  throw_on_gl_errors(options.method);
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "formats/shadow_asset.h"
+#include "shader_interface.h"
 
 namespace wedge::viewer {
 
@@ -22,6 +23,9 @@ struct Wedge {
   /// inside when n . x + d <= 0 for all six. Faces in kHullFaces order.
   std::array<std::array<float, 4>, 6> planes{};
 };
+
+static_assert(sizeof(Wedge) == 16 * gpu::layout::wedge_vec4s,
+              "Wedge must match wedge_buffer.glsl's std430 record");
 
 /// The hull's faces as corner indices, each counter-clockwise seen from outside.
 inline constexpr int kHullFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "formats/errors.h"
+#include "viewer/gl/debug_output.h"
 
 namespace wedge::viewer {
 
@@ -63,6 +64,8 @@ HeadlessContext::HeadlessContext() {
                                        5,
                                        EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                       EGL_CONTEXT_OPENGL_DEBUG,
+                                       gl_debug_requested() ? EGL_TRUE : EGL_FALSE,
                                        EGL_NONE};
   EGLContext context = eglCreateContext(display, configs > 0 ? config : EGL_NO_CONFIG_KHR,
                                         EGL_NO_CONTEXT, context_attributes);
@@ -77,6 +80,7 @@ HeadlessContext::HeadlessContext() {
   }
   display_ = display;
   context_ = context;
+  if (gl_debug_requested()) capture_gl_errors();
 }
 
 HeadlessContext::~HeadlessContext() {

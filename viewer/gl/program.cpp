@@ -1,6 +1,7 @@
 #include "viewer/gl/program.h"
 
-#include <stdexcept>
+#include <regex>
+#include <string_view>
 #include <vector>
 
 #include "formats/errors.h"
@@ -9,10 +10,45 @@ namespace wedge::viewer {
 
 namespace {
 
-GLuint compile(GLenum stage, const std::string& source, const std::string& name) {
-  const GLuint shader = glCreateShader(stage);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
+struct Stage {
+  GLenum type;
+  const char* name;
+};
+
+// The stage a file holds, from its name (NAME.STAGE.glsl, as embed_shaders.py requires).
+Stage stage_of(std::string_view file) {
+  if (file.ends_with(".vert.glsl")) return {GL_VERTEX_SHADER, "vertex"};
+  if (file.ends_with(".frag.glsl")) return {GL_FRAGMENT_SHADER, "fragment"};
+  if (file.ends_with(".geom.glsl")) return {GL_GEOMETRY_SHADER, "geometry"};
+  if (file.ends_with(".comp.glsl")) return {GL_COMPUTE_SHADER, "compute"};
+  throw GraphicsError(std::string(file) + ": not a stage file (NAME.STAGE.glsl)");
+}
+
+// Compilers report "N:LINE(COLUMN): ..." (Mesa) or "ERROR: N:LINE: ..." (glslang, NVIDIA
+// writes "N(LINE)"), N the #line source-string number; embed_shaders.py numbers files, so
+// N names one.
+std::string name_files(const std::string& log, const shaders::StageSource& source) {
+  static const std::regex number(R"((^|\n|ERROR: |WARNING: )(\d+)([:(])(\d+))");
+  std::string named;
+  auto last = log.cbegin();
+  for (std::sregex_iterator match(log.begin(), log.end(), number), end; match != end; ++match) {
+    named.append(last, (*match)[2].first);
+    const size_t file = std::stoul((*match)[2].str());
+    named.append(file < source.files.size() ? std::string(source.files[file]) : (*match)[2].str());
+    named.push_back(':');
+    named.append((*match)[4].first, (*match)[4].second);
+    last = (*match)[0].second;
+  }
+  named.append(last, log.cend());
+  return named;
+}
+
+GLuint compile(const shaders::StageSource& source, const std::string& name) {
+  const Stage stage = stage_of(source.file);
+  const GLuint shader = glCreateShader(stage.type);
+  const char* text = source.source.data();
+  const auto length = GLint(source.source.size());
+  glShaderSource(shader, 1, &text, &length);
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -20,21 +56,23 @@ GLuint compile(GLenum stage, const std::string& source, const std::string& name)
     char log[4096];
     glGetShaderInfoLog(shader, sizeof log, nullptr, log);
     glDeleteShader(shader);
-    const char* kind = stage == GL_VERTEX_SHADER     ? " vertex"
-                       : stage == GL_GEOMETRY_SHADER ? " geometry"
-                                                     : " fragment";
-    throw GraphicsError(name + kind + " shader: " + log);
+    throw GraphicsError(name + " " + stage.name + " shader (" + std::string(source.file) +
+                        "): " + name_files(log, source));
   }
   return shader;
 }
 
 }  // namespace
 
-Program::Program(const std::string& name, const std::string& vertex, const std::string& fragment,
-                 const std::string& geometry) {
-  std::vector<GLuint> shaders = {compile(GL_VERTEX_SHADER, vertex, name),
-                                 compile(GL_FRAGMENT_SHADER, fragment, name)};
-  if (!geometry.empty()) shaders.push_back(compile(GL_GEOMETRY_SHADER, geometry, name));
+Program::Program(const std::string& name,
+                 std::initializer_list<std::reference_wrapper<const shaders::StageSource>> stages) {
+  std::vector<GLuint> shaders;
+  try {
+    for (const shaders::StageSource& stage : stages) shaders.push_back(compile(stage, name));
+  } catch (...) {
+    for (GLuint shader : shaders) glDeleteShader(shader);
+    throw;
+  }
   id_ = glCreateProgram();
   for (GLuint shader : shaders) glAttachShader(id_, shader);
   glLinkProgram(id_);

@@ -3,18 +3,24 @@
 
 #include <epoxy/gl.h>
 
+#include <functional>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
+#include "viewer_shaders.h"
+
 namespace wedge::viewer {
 
-/// A linked GLSL program. Throws std::runtime_error with the info log on failure.
+/// A linked GLSL program from embedded stage files (viewer/shaders/, embedded at build
+/// time). Throws GraphicsError with the info log on failure, its line numbers turned into
+/// the names and lines of the .glsl files.
 class Program {
  public:
-  /// Compiles `vertex`, `fragment` and, when not empty, `geometry` GLSL sources; `name`
-  /// appears in errors.
-  Program(const std::string& name, const std::string& vertex, const std::string& fragment,
-          const std::string& geometry = "");
+  /// Compiles and links `stages`, each a stage file whose name says its stage
+  /// (NAME.vert.glsl, .frag.glsl, .geom.glsl or .comp.glsl); `name` appears in errors.
+  Program(const std::string& name,
+          std::initializer_list<std::reference_wrapper<const shaders::StageSource>> stages);
   ~Program();
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;

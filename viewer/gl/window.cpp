@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "formats/errors.h"
+#include "viewer/gl/debug_output.h"
 
 namespace wedge::viewer {
 
@@ -20,6 +21,7 @@ WindowContext::WindowContext(int width, int height, const std::string& title)
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, gl_debug_requested() ? GLFW_TRUE : GLFW_FALSE);
   window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
   if (window_ == nullptr) {
     glfwTerminate();
@@ -27,6 +29,7 @@ WindowContext::WindowContext(int width, int height, const std::string& title)
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(0);
+  if (gl_debug_requested()) capture_gl_errors();
   glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
   glTextureStorage2D(texture_, 1, GL_RGBA8, width, height);
   glCreateFramebuffers(1, &framebuffer_);

@@ -2,85 +2,18 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "shader_interface.h"
 #include "viewer/methods/stencil_volumes.h"
 #include "viewer/methods/wedge_shading.h"
 
 namespace wedge::viewer {
 
-namespace {
-
-const char* const kHalfVertex = R"(#version 450 core
-layout(location = 0) in vec3 position;
-uniform mat4 view_projection;
-void main() { gl_Position = view_projection * vec4(position, 1.0); }
-)";
-
-const char* const kNoColour = R"(#version 450 core
-void main() {}
-)";
-
-// Thesis 4.2.2 and 6.3 in unit-sphere space: the geoPlane through the edge and p, the
-// basePoint (the light's centre projected onto it), the lightPlane through the basePoint
-// facing p, the endpoints projected orthogonally onto it; then the disk's E for the
-// segment at height |d0| with endpoints -d1 or d1 (same side) and d2.
-// Early fragment tests: the stencil is zeroed for every fragment of the half, also those
-// the shader discards (a late test would leave their count for the next wedge).
-const char* const kHalfFragment = R"(#version 450 core
-layout(early_fragment_tests) in;
-layout(binding = 0) uniform sampler2D positions;
-uniform vec3 light_center;
-uniform float light_radius;
-uniform vec3 edge_a, edge_b;
-uniform float sign_of_half;  // +1 outer (adds), -1 inner (subtracts)
-layout(location = 0) out float coverage;
-const float kPi = 3.14159265358979;
-void main() {
-  vec4 surface = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
-  if (isnan(surface.x)) discard;
-  float scale = 1.0 / light_radius;
-  vec3 p = surface.xyz * scale, c = light_center * scale, a = edge_a * scale, b = edge_b * scale;
-  vec3 normal = cross(a - p, b - p);
-  if (length(normal) == 0.0) discard;
-  normal = normalize(normal);
-  float d0 = dot(c - a, normal);
-  vec3 base = c - d0 * normal;
-  vec3 towards = p - base;
-  if (length(towards) == 0.0) discard;
-  vec3 light_normal = normalize(towards);
-  vec3 to_a = a - dot(a - base, light_normal) * light_normal - base;
-  vec3 to_b = b - dot(b - base, light_normal) * light_normal - base;
-  float d1 = length(to_a), d2 = length(to_b);
-  bool same = dot(to_a, to_b) > 0.0;
-  float height = abs(d0);
-  if (height >= 1.0) discard;
-  float h = sqrt(1.0 - height * height);
-  float x1 = same ? d1 : -d1, x2 = d2;
-  float lo = clamp(min(x1, x2), -h, h), hi = clamp(max(x1, x2), -h, h);
-  float E = (atan(hi, height) - atan(lo, height) - height * (hi - lo)) / (2.0 * kPi);
-  if (E <= 0.0) discard;
-  coverage = sign_of_half * E;
-}
-)";
-
-// The common-plane variant: the shared wedge term, signed by the half.
-const char* const kCommonPlaneHalfMain = R"(
-uniform float sign_of_half;
-layout(location = 0) out float coverage;
-void main() {
-  float sigma;
-  coverage = sign_of_half * wedge_term(sigma);
-}
-)";
-
-}  // namespace
-
 SplitWedgePasses::SplitWedgePasses(const std::optional<CoverageMode>& common_plane)
     : common_plane_(common_plane),
-      marker_("wedge half", kHalfVertex, kNoColour),
-      shader_("wedge half shading", kHalfVertex,
-              common_plane
-                  ? wedge_term_fragment_source("uniform int wedge_index;\n", kCommonPlaneHalfMain)
-                  : std::string(kHalfFragment)) {
+      marker_("wedge half", {shaders::wedge_half_vert, shaders::no_colour_frag}),
+      shader_("wedge half shading",
+              {shaders::wedge_half_vert,
+               common_plane ? shaders::wedge_half_common_frag : shaders::wedge_half_thesis_frag}) {
   glCreateVertexArrays(1, &vertex_array_);
 }
 
@@ -107,7 +40,7 @@ void SplitWedgePasses::draw(const std::vector<Wedge>& wedges, const std::vector<
   glVertexArrayAttribBinding(vertex_array_, 0, 0);
   glEnableVertexArrayAttrib(vertex_array_, 0);
   glBindVertexArray(vertex_array_);
-  glBindTextureUnit(0, positions);
+  glBindTextureUnit(gpu::texture_unit::positions, positions);
   marker_.use();
   glUniformMatrix4fv(marker_.uniform("view_projection"), 1, GL_FALSE,
                      glm::value_ptr(view_projection));

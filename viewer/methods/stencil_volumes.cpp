@@ -4,58 +4,10 @@
 
 namespace wedge::viewer {
 
-namespace {
-
-// Thesis 6.5, written for GLSL 4.5: a vertex of a face turned away from the light moves
-// along p - light by max(0, range - |p - light|); the others stay, and their clip
-// position is computed exactly as in the geometry pass (invariant), so caps on a lit
-// surface fail the depth test the same way everywhere.
-const char* const kVolumeVertex = R"(#version 450 core
-invariant gl_Position;
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 face_normal;
-uniform mat4 view_projection;
-uniform vec3 light;
-uniform float range;
-void main() {
-  vec3 away = position - light;
-  float distance_to_light = length(away);
-  vec3 moved = position;
-  if (dot(face_normal, away) >= 0.0 && distance_to_light > 0.0)
-    moved = position + away / distance_to_light * max(0.0, range - distance_to_light);
-  gl_Position = view_projection * vec4(moved, 1.0);
-}
-)";
-
-const char* const kNoColourFragment = R"(#version 450 core
-void main() {}
-)";
-
-// z-fail counting into a float buffer: back faces behind the surface add 1, front faces
-// behind it take 1 away (to be subtracted from the intensity buffer).
-const char* const kSignedCountFragment = R"(#version 450 core
-layout(location = 0) out float count;
-void main() { count = gl_FrontFacing ? -1.0 : 1.0; }
-)";
-
-const char* const kOneFragment = R"(#version 450 core
-layout(location = 0) out float value;
-void main() { value = 1.0; }
-)";
-
-}  // namespace
-
-const char* const kFullScreenVertexGlsl = R"(#version 450 core
-void main() {
-  vec2 corner = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
 StencilVolumes::StencilVolumes()
-    : volume_("shadow volume", kVolumeVertex, kNoColourFragment),
-      counted_("shadow volume count", kVolumeVertex, kSignedCountFragment),
-      constant_("lit pixels", kFullScreenVertexGlsl, kOneFragment) {
+    : volume_("shadow volume", {shaders::shadow_volume_vert, shaders::no_colour_frag}),
+      counted_("shadow volume count", {shaders::shadow_volume_vert, shaders::volume_count_frag}),
+      constant_("lit pixels", {shaders::full_screen_vert, shaders::one_frag}) {
   glCreateVertexArrays(1, &empty_vertex_array_);
 }
 

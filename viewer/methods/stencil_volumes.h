@@ -14,9 +14,6 @@
 
 namespace wedge::viewer {
 
-/// The vertex stage of full-screen passes: one triangle over the viewport.
-extern const char* const kFullScreenVertexGlsl;
-
 /// The stencil passes of shadow-volume rendering.
 class StencilVolumes {
  public:
@@ -59,7 +56,7 @@ class StencilVolumes {
   /// back faces +1, front faces -1), colour and depth writes off, depth clamped.
   static void begin_zfail_counting();
   /// One full-screen triangle drawn with `program` (whose vertex stage is
-  /// kFullScreenVertexGlsl), depth test off, stencil kept; blending as the caller set it.
+  /// full_screen.vert.glsl), depth test off, stencil kept; blending as the caller set it.
   void full_screen(const Program& program, MethodCounters& counters) const;
 
  private:

@@ -19,21 +19,11 @@ namespace wedge::viewer {
 
 namespace {
 
-// Every wedge fragment adds -sigma_e E_e to the light's summed coverage.
-const char* const kBatchedMain = R"(
-layout(location = 0) out float coverage;
-void main() {
-  float sigma;
-  float E = wedge_term(sigma);
-  coverage = -sigma * E;
-}
-)";
-
 class WedgeBatched : public ShadowMethod {
  public:
   WedgeBatched(const CoverageMode& coverage, bool horizon)
       : horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
-        wedges_("wedge-batched wedges", kBatchedMain, coverage) {}
+        wedges_("wedge-batched wedges", shaders::wedge_batched_frag, coverage) {}
 
   std::string name() const override { return "wedge-batched"; }
 

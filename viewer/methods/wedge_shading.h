@@ -1,7 +1,8 @@
 // The wedge shading that `wedge-batched` and `wedge-loop` share: the hull draw (each
 // instance one wedge, its 36 vertices the 12 triangles of its hull) and, per fragment, the
 // edge's term E and the side sigma_e for the surface point the pixel shows, with the
-// common-plane projection (LUT-CONVENTIONS 6) and E as the CoverageMode says.
+// common-plane projection (docs/coverage.md section 6) and E as the CoverageMode says
+// (viewer/shaders/wedge_term.glsl).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -16,28 +17,18 @@
 
 namespace wedge::viewer {
 
-/// GLSL: the Wedge struct (viewer/wedges.h's layout) and the std430 storage buffer
-/// `wedges[]` at binding 0.
-extern const char* const kWedgeBufferGlsl;
-
-/// A fragment shader of the wedge term: `index_declaration` declares `int wedge_index`
-/// (a flat input or a uniform), and `main_body` defines `void main()`, which may call
-/// `float wedge_term(out float sigma)` (see WedgeShader). The wedges are the std430
-/// storage buffer at binding 0, the frame's positions the texture at unit 0.
-std::string wedge_term_fragment_source(const char* index_declaration, const char* main_body);
-
-/// Sets the term's uniforms for `light` and `coverage` in `program`, which is in use.
+/// Sets the uniforms of wedge_term.glsl for `light` and `coverage` in `program`, which is
+/// in use.
 void set_wedge_term_uniforms(const Program& program, const AssetLight& light,
                              const CoverageMode& coverage);
 
-/// A wedge program: the shared vertex stage and term, and a method's own `main`.
+/// A wedge program: the hull draw (wedge_hull.vert.glsl) and a method's fragment stage,
+/// which includes wedge_term.glsl with `flat in int wedge_index`.
 class WedgeShader {
  public:
-  /// `main_body` is GLSL that defines `void main()`. It may call
-  /// `float wedge_term(out float sigma)`, which discards the fragment where the wedge adds
-  /// nothing (no surface, outside the hull, E = 0) and otherwise returns E with sigma = +1
-  /// when the light's centre is on the loop's inner side of the edge, -1 when outer.
-  WedgeShader(const std::string& name, const char* main_body, const CoverageMode& coverage);
+  /// `fragment` is the method's fragment stage; E comes as `coverage` says.
+  WedgeShader(const std::string& name, const shaders::StageSource& fragment,
+              const CoverageMode& coverage);
   ~WedgeShader();
   WedgeShader(const WedgeShader&) = delete;
   WedgeShader& operator=(const WedgeShader&) = delete;

@@ -1,0 +1,67 @@
+// The wedge term that wedge-batched, wedge-loop and the common-plane split halves share:
+// for the surface point the pixel shows, the edge's E and its side sigma_e, with the
+// common-plane projection and E as `coverage_mode` says (COVERAGE_*).
+// The including stage declares `int wedge_index` (a flat input or a uniform) first.
+#include "interface.glsl"
+#include "wedge_buffer.glsl"
+#include "common_plane.glsl"
+#include "disk_edge_term.glsl"
+#include "cap_edge_term.glsl"
+#include "coverage_lookup.glsl"
+
+uniform int coverage_mode;
+layout(binding = TEXTURE_UNIT_POSITIONS) uniform sampler2D positions;
+uniform vec3 light_center;
+uniform float light_radius;
+
+// E of the edge for the light's unit disk, from the edge's line (docs/coverage.md 1).
+float edge_term(EdgeLine line, CommonPlane frame) {
+  if (coverage_mode == COVERAGE_SPHERE3D) return table_edge_term(line.d0, line.a, line.b);
+  if (coverage_mode == COVERAGE_AMA4D) {
+    // The 4D table takes the endpoints clipped to the light along the line (which leaves
+    // E as it is, docs/coverage.md 1).
+    float h = sqrt(1.0 - line.d0 * line.d0);
+    return ama4d_edge_term(line.foot + clamp(line.a, -h, h) * line.direction,
+                           line.foot + clamp(line.b, -h, h) * line.direction);
+  }
+  if (coverage_mode == COVERAGE_SOLID_ANGLE)
+    return cap_edge_term(line.d0, line.a, line.b, frame.rho / frame.distance);
+  return disk_edge_term(line.d0, line.a, line.b);
+}
+
+// Discards the fragment where the wedge adds nothing (no surface, outside the hull,
+// E = 0); otherwise returns E, with sigma = +1 when the light's centre is on the loop's
+// inner side of the edge and -1 when outer.
+float wedge_term(out float sigma) {
+  vec4 surface = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
+  if (isnan(surface.x)) discard;
+  vec3 p = surface.xyz;
+  // Points in front of the hull's near side are outside it too: six plane tests are much
+  // cheaper than the term they save.
+  for (int face = 0; face < 6; ++face) {
+    vec4 plane = wedges[wedge_index].planes[face];
+    if (dot(plane.xyz, p) + plane.w > 1e-4) discard;
+  }
+  CommonPlane frame;
+  if (!common_plane_frame(p, light_center, light_radius, frame)) discard;
+  // Only the part of the edge in front of p (towards the light) can occlude it.
+  vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
+  if (!clip_edge_in_front(frame, a, b)) discard;
+  EdgeLine line;
+  if (!edge_line(project_to_common_plane(frame, a), project_to_common_plane(frame, b), line))
+    discard;
+  if (line.d0 >= 1.0) discard;
+  float E = edge_term(line, frame);
+  if (E <= 0.0) discard;
+  // sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane
+  // through p and the edge, which the edge's lit face marks. A tie (O in that plane, as
+  // on a face whose plane holds the light's centre) counts as inner: the same symbolic
+  // perturbation as the facing test's "coplanar is back-facing" (thesis 6.5), which moves
+  // the light into every face plane's caster side, so the stencil's count agrees
+  // (docs/coverage.md 1, exact ties).
+  vec3 normal = cross(a - p, b - p);
+  float light_side = dot(normal, light_center - p);
+  float caster_side = dot(normal, wedges[wedge_index].witness.xyz - p);
+  sigma = light_side * caster_side >= 0.0 ? 1.0 : -1.0;
+  return E;
+}
