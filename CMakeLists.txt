@@ -63,6 +63,7 @@ wedge_require_pkg(EPOXY epoxy libepoxy-dev)
 wedge_require_pkg(EGL egl libegl-dev)
 
 set(WEDGE_VERSION "${PROJECT_VERSION}")
+add_subdirectory(core)
 add_subdirectory(formats)
 add_subdirectory(lutgen)
 add_subdirectory(meshprep)

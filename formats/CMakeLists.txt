@@ -1,12 +1,9 @@
 # formats: every on-disk format (ARCHITECTURE.md). Nothing here includes lutgen/meshprep/viewer.
 add_library(wedge_formats STATIC
-  atomic_file.cpp
   draco_codec.cpp
-  durable_file.cpp
   exr_header_check.cpp
   exr_memory.cpp
   exr_table.cpp
-  file_io.cpp
   gltf_accessors.cpp
   gltf_extras.cpp
   glb_builder.cpp
@@ -15,21 +12,15 @@ add_library(wedge_formats STATIC
   gltf_values.cpp
   image_files.cpp
   json_nesting.cpp
-  json_report.cpp
-  output_paths.cpp
   light_texture.cpp
   mesh_header_check.cpp
   mesh_import.cpp
   obj_reader.cpp
   openmesh_soup.cpp
-  progress.cpp
   scene_import.cpp
   shadow_asset_read.cpp
-  shadow_asset_write.cpp
-  suggest.cpp
-  sha256.cpp
-  temporary_files.cpp)
+  shadow_asset_write.cpp)
 target_include_directories(wedge_formats PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wedge_formats PUBLIC OpenEXR::OpenEXR Imath::Imath nlohmann_json::nlohmann_json
+target_link_libraries(wedge_formats PUBLIC wedge_core OpenEXR::OpenEXR Imath::Imath nlohmann_json::nlohmann_json
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF draco::draco
-  PRIVATE PkgConfig::PNG PkgConfig::CRYPTO)
+  PRIVATE PkgConfig::PNG)

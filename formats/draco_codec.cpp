@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge {
 

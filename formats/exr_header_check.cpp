@@ -3,7 +3,7 @@
 #include <cstring>
 #include <map>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge {
 

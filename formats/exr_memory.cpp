@@ -7,10 +7,10 @@
 #include <cstring>
 #include <vector>
 
-#include "formats/durable_file.h"
-#include "formats/errors.h"
+#include "core/durable_file.h"
+#include "core/errors.h"
+#include "core/file_io.h"
 #include "formats/exr_header_check.h"
-#include "formats/file_io.h"
 
 namespace wedge {
 

@@ -16,8 +16,8 @@
 #include <cctype>
 #include <cmath>
 
-#include "formats/atomic_file.h"
-#include "formats/errors.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
 #include "formats/exr_header_check.h"
 #include "formats/exr_memory.h"
 

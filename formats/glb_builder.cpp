@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge {
 

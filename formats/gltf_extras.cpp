@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge {
 

@@ -8,9 +8,9 @@
 #include <map>
 #include <set>
 
+#include "core/errors.h"
+#include "core/file_io.h"
 #include "formats/draco_codec.h"
-#include "formats/errors.h"
-#include "formats/file_io.h"
 #include "formats/gltf_accessors.h"
 #include "formats/gltf_extras.h"
 #include "formats/gltf_load.h"

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "formats/json_nesting.h"
 
 namespace wedge {

@@ -8,9 +8,9 @@
 #include <OpenEXR/ImfStringAttribute.h>
 #include <png.h>
 
-#include "formats/atomic_file.h"
-#include "formats/durable_file.h"
-#include "formats/errors.h"
+#include "core/atomic_file.h"
+#include "core/durable_file.h"
+#include "core/errors.h"
 #include "formats/exr_memory.h"
 
 namespace wedge {

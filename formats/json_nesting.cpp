@@ -1,6 +1,6 @@
 #include "formats/json_nesting.h"
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge {
 

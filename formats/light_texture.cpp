@@ -7,8 +7,8 @@
 #include <cmath>
 #include <fstream>
 
-#include "formats/errors.h"
-#include "formats/file_io.h"
+#include "core/errors.h"
+#include "core/file_io.h"
 #include "formats/exr_memory.h"
 
 namespace wedge {

@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "formats/errors.h"
-#include "formats/file_io.h"
+#include "core/errors.h"
+#include "core/file_io.h"
 
 namespace wedge {
 

@@ -7,8 +7,8 @@
 #include <map>
 #include <unordered_map>
 
-#include "formats/errors.h"
-#include "formats/file_io.h"
+#include "core/errors.h"
+#include "core/file_io.h"
 #include "formats/mesh_header_check.h"
 #include "formats/obj_reader.h"
 #include "formats/openmesh_soup.h"

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "formats/errors.h"
-#include "formats/file_io.h"
+#include "core/errors.h"
+#include "core/file_io.h"
 
 namespace wedge {
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <fstream>
 
+#include "core/errors.h"
+#include "core/file_io.h"
 #include "formats/draco_codec.h"
-#include "formats/errors.h"
-#include "formats/file_io.h"
 #include "formats/gltf_import.h"
 
 namespace wedge {

@@ -5,9 +5,9 @@
 #include <cstring>
 #include <fstream>
 
+#include "core/errors.h"
+#include "core/file_io.h"
 #include "formats/draco_codec.h"
-#include "formats/errors.h"
-#include "formats/file_io.h"
 #include "formats/gltf_accessors.h"
 #include "formats/gltf_load.h"
 #include "formats/gltf_values.h"

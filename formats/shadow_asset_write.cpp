@@ -5,10 +5,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "formats/atomic_file.h"
+#include "core/atomic_file.h"
+#include "core/durable_file.h"
+#include "core/errors.h"
 #include "formats/draco_codec.h"
-#include "formats/durable_file.h"
-#include "formats/errors.h"
 #include "formats/glb_builder.h"
 #include "formats/gltf_values.h"
 #include "formats/shadow_asset.h"

@@ -31,6 +31,6 @@ add_executable(lutgen
   cli/fit.cpp
   cli/main.cpp
   cli/verify.cpp
-  ${PROJECT_SOURCE_DIR}/formats/huge_page_new.cpp)
+  ${PROJECT_SOURCE_DIR}/core/huge_page_new.cpp)
 target_link_libraries(lutgen PRIVATE wedge_lutgen CLI11::CLI11)
 target_compile_definitions(lutgen PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "formats/errors.h"
-#include "formats/progress.h"
+#include "core/errors.h"
+#include "core/progress.h"
 #include "lutgen/texture_sampling.h"
 #include "lutgen/version.h"
 

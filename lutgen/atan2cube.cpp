@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "lutgen/texture_sampling.h"
 #include "lutgen/version.h"
 

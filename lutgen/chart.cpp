@@ -5,8 +5,8 @@
 #include <random>
 #include <sstream>
 
-#include "formats/atomic_file.h"
-#include "formats/progress.h"
+#include "core/atomic_file.h"
+#include "core/progress.h"
 #include "lutgen/compare.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/gnuplot.h"

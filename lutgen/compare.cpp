@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "formats/progress.h"
+#include "core/progress.h"
 
 namespace wedge {
 

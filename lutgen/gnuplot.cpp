@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "formats/atomic_file.h"
-#include "formats/errors.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
 
 namespace wedge {
 

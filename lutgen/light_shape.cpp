@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "lutgen/cap_edge_term.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/edge_line.h"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <glm/geometric.hpp>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "lutgen/cap_edge_term.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/edge_line.h"

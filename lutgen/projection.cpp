@@ -5,6 +5,8 @@
 #include <limits>
 #include <tuple>
 
+#include "core/geometry.h"
+
 namespace wedge {
 
 std::optional<CommonPlaneFrame> common_plane_frame(glm::dvec3 p, const SphereLight& light) {
@@ -16,13 +18,11 @@ std::optional<CommonPlaneFrame> common_plane_frame(glm::dvec3 p, const SphereLig
   frame.center = light.center;
   frame.distance = distance;
   frame.w = to_light / distance;
-  // Any orthonormal (u, v) works: the disk's coverage is rotation invariant. Pick the
-  // axis least aligned with w for a well-conditioned cross product.
-  const glm::dvec3 a = std::abs(frame.w.x) < 0.6   ? glm::dvec3(1, 0, 0)
-                       : std::abs(frame.w.y) < 0.6 ? glm::dvec3(0, 1, 0)
-                                                   : glm::dvec3(0, 0, 1);
-  frame.u = glm::normalize(glm::cross(a, frame.w));
-  frame.v = glm::cross(frame.w, frame.u);
+  // Any orthonormal (u, v) works: the disk's coverage is rotation invariant. The one
+  // basis (core/geometry.h) is the GPU's too, so the two projections agree point for point.
+  const OrthonormalBasis basis = orthonormal_basis(frame.w);
+  frame.u = basis.u;
+  frame.v = basis.v;
   const double r = light.radius;
   frame.rho = r * distance / std::sqrt((distance - r) * (distance + r));
   const double magnitude = distance + glm::length(p) + glm::length(light.center);

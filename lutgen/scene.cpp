@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "formats/json_nesting.h"
 #include "formats/mesh_import.h"
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "lutgen/light_shape.h"
 #include "lutgen/texture_sampling.h"
 #include "lutgen/version.h"

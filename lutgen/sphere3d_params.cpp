@@ -3,7 +3,7 @@
 #include <glm/common.hpp>
 #include <numbers>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/sphere3d.h"
 

@@ -1,8 +1,8 @@
 #include "lutgen/table_file.h"
 
-#include "formats/errors.h"
-#include "formats/file_io.h"
-#include "formats/sha256.h"
+#include "core/errors.h"
+#include "core/file_io.h"
+#include "core/sha256.h"
 
 namespace wedge {
 

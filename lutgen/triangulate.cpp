@@ -3,23 +3,12 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "core/geometry.h"
 #include "lutgen/convex_polygon.h"
 
 namespace wedge {
 
 namespace {
-
-// Newell's method: a robust normal for a planar polygon of any shape.
-glm::dvec3 newell_normal(const Loop3& polygon) {
-  glm::dvec3 n(0.0);
-  for (size_t i = 0, count = polygon.size(); i < count; ++i) {
-    const glm::dvec3 p = polygon[i];
-    const glm::dvec3 q = polygon[(i + 1) % count];
-    n +=
-        glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x), (p.x - q.x) * (p.y + q.y));
-  }
-  return n;
-}
 
 bool inside_triangle(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
   return cross(b - a, p - a) >= 0 && cross(c - b, p - b) >= 0 && cross(a - c, p - c) >= 0;
@@ -30,13 +19,11 @@ bool inside_triangle(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
 std::vector<Triangle> triangulate_polygon(const Loop3& polygon) {
   std::vector<Triangle> triangles;
   if (polygon.size() < 3) return triangles;
-  const glm::dvec3 normal = newell_normal(polygon);
+  const glm::dvec3 normal = newell_normal(polygon.size(), [&](size_t i) { return polygon[i]; });
   const double length = glm::length(normal);
   if (!(length > 0)) return triangles;
   const glm::dvec3 n = normal / length;
-  const glm::dvec3 helper = std::abs(n.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-  const glm::dvec3 u = glm::normalize(glm::cross(helper, n));
-  const glm::dvec3 v = glm::cross(n, u);
+  const auto [u, v] = orthonormal_basis(n);
   // In the (u, v) basis the polygon is counter-clockwise, because n is its Newell normal.
   std::vector<glm::dvec2> flat;
   for (const glm::dvec3& p : polygon) flat.emplace_back(glm::dot(p, u), glm::dot(p, v));

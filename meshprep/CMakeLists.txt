@@ -22,6 +22,6 @@ target_link_libraries(wedge_meshprep PUBLIC wedge_formats TBB::tbb nlohmann_json
   PRIVATE CGAL::CGAL)
 
 add_executable(meshprep cli/build.cpp cli/inspect.cpp cli/main.cpp
-  ${PROJECT_SOURCE_DIR}/formats/huge_page_new.cpp)
+  ${PROJECT_SOURCE_DIR}/core/huge_page_new.cpp)
 target_compile_definitions(meshprep PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
 target_link_libraries(meshprep PRIVATE wedge_meshprep CLI11::CLI11)

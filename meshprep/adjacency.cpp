@@ -1,6 +1,6 @@
 #include "meshprep/adjacency.h"
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge::meshprep {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/repair.h"
 #include "meshprep/scene_build.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/shadow_mesh.h"
 #include "meshprep/solid_orientation.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "formats/shadow_asset.h"
 #include "meshprep/repair.h"
 #include "meshprep/stage_times.h"

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <queue>
 
+#include "core/geometry.h"
+
 namespace wedge::meshprep {
 
 namespace {
@@ -26,18 +28,11 @@ using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Projected, Tds,
                                                        CGAL::No_constraint_intersection_tag>;
 
-// Newell's normal: the polygon's vector area, exact in sign for any planar polygon and
-// oriented by the border's rotational order (Newell 1972, as given by Sutherland et al.).
-Vector3 newell_normal(const std::vector<Point3>& ring) {
-  double x = 0, y = 0, z = 0;
-  for (size_t i = 0, n = ring.size(); i < n; ++i) {
-    const Point3& p = ring[i];
-    const Point3& q = ring[(i + 1) % n];
-    x += (p.y() - q.y()) * (p.z() + q.z());
-    y += (p.z() - q.z()) * (p.x() + q.x());
-    z += (p.x() - q.x()) * (p.y() + q.y());
-  }
-  return {x, y, z};
+// The hole's Newell normal (core/geometry.h), as a CGAL vector.
+Vector3 hole_normal(const std::vector<Point3>& ring) {
+  const glm::dvec3 n = newell_normal(
+      ring.size(), [&](size_t i) { return glm::dvec3(ring[i].x(), ring[i].y(), ring[i].z()); });
+  return {n.x, n.y, n.z};
 }
 
 bool near_planar(const std::vector<Point3>& ring, const Vector3& normal) {
@@ -64,7 +59,7 @@ std::vector<std::array<std::uint32_t, 3>> triangulate_planar_hole(
   std::vector<Point3> ring;
   ring.reserve(n);
   for (const auto& p : points) ring.emplace_back(p[0], p[1], p[2]);
-  const Vector3 normal = newell_normal(ring);
+  const Vector3 normal = hole_normal(ring);
   if (!(normal.squared_length() > 0) || !near_planar(ring, normal)) return {};
   const Projected traits(normal);
   if (!CGAL::is_simple_2(ring.begin(), ring.end(), traits)) return {};

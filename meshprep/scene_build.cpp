@@ -4,8 +4,8 @@
 
 #include <optional>
 
-#include "formats/errors.h"
-#include "formats/progress.h"
+#include "core/errors.h"
+#include "core/progress.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "cli_runner.h"
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "formats/scene_import.h"
 
 namespace wedge {

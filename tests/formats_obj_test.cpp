@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "formats/mesh_import.h"
 #include "formats/obj_reader.h"
 #include "scratch_folder.h"

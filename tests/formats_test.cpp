@@ -24,14 +24,14 @@
 #include <limits>
 
 #include "cli_runner.h"
-#include "formats/atomic_file.h"
-#include "formats/errors.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/sha256.h"
+#include "core/temporary_files.h"
 #include "formats/exr_table.h"
 #include "formats/image_files.h"
 #include "formats/light_texture.h"
 #include "formats/mesh_import.h"
-#include "formats/sha256.h"
-#include "formats/temporary_files.h"
 #include "lutgen/ama4d.h"
 #include "lutgen/atan2cube.h"
 #include "lutgen/sphere3d.h"

@@ -6,7 +6,7 @@
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "lutgen/compare.h"
 #include "scratch_folder.h"
 

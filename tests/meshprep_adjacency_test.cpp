@@ -6,7 +6,7 @@
 #include <map>
 #include <random>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/shadow_mesh.h"

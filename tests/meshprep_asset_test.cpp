@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "formats/openmesh_soup.h"
 #include "formats/shadow_asset.h"
 #include "mesh_fixtures.h"

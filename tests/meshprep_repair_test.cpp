@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/planar_hole.h"

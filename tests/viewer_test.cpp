@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "formats/exr_table.h"
 #include "formats/image_files.h"
 #include "gl_fixture.h"

@@ -4,7 +4,7 @@
 #include <memory>
 #include <sstream>
 
-#include "formats/atomic_file.h"
+#include "core/atomic_file.h"
 #include "lutgen/gnuplot.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"

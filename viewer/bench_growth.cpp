@@ -3,7 +3,7 @@
 // scenes of 4 to 756 wedges. Here the scene grows by prefixes of its casters.
 #include <sstream>
 
-#include "formats/atomic_file.h"
+#include "core/atomic_file.h"
 #include "lutgen/gnuplot.h"
 #include "viewer/bench.h"
 #include "viewer/metrics.h"

@@ -1,6 +1,6 @@
 #include "viewer/coverage_table.h"
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "lutgen/table_file.h"
 #include "shader_interface.h"
 

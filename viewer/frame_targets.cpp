@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "viewer/gl/program.h"
 
 namespace wedge::viewer {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge::viewer {
 

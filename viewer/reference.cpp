@@ -9,7 +9,8 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "formats/errors.h"
+#include "core/errors.h"
+#include "core/geometry.h"
 
 namespace wedge::viewer {
 
@@ -93,9 +94,7 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions,
     glm::dvec3 normal(normals[4 * pixel], normals[4 * pixel + 1], normals[4 * pixel + 2]);
     if (glm::dot(normal, eye - p) < 0) normal = -normal;  // the side the eye sees
     const glm::dvec3 axis = to_light / distance;
-    const glm::dvec3 helper = std::abs(axis.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-    const glm::dvec3 tangent = glm::normalize(glm::cross(axis, helper)),
-                     bitangent = glm::cross(axis, tangent);
+    const auto [tangent, bitangent] = orthonormal_basis(axis);
     const double sin_max = light.radius / distance;
     const double cos_max = std::sqrt(std::max(0.0, 1 - sin_max * sin_max));
     RTCIntersectContext context;

@@ -5,6 +5,8 @@
 #include <glm/glm.hpp>
 #include <limits>
 
+#include "core/geometry.h"
+
 namespace wedge::viewer {
 
 namespace {
@@ -58,9 +60,7 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
   x = glm::normalize(x);
   glm::dvec3 y = 0.5 * (far_a + far_b) - 0.5 * (a + b);
   y = y - glm::dot(y, x) * x;
-  if (glm::length(y) < 1e-12)
-    y = std::abs(x.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0), y -= glm::dot(y, x) * x;
-  y = glm::normalize(y);
+  y = glm::length(y) < 1e-12 ? orthonormal_basis(x).u : glm::normalize(y);
   const glm::dvec3 z = glm::cross(x, y);
   glm::dvec3 lo(1e300), hi(-1e300);
   auto include = [&](const glm::dvec3& p, double grow) {
@@ -120,13 +120,7 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
   for (size_t face = 0; face < 6; ++face) {
     const glm::dvec3& p0 = world[size_t(kHullFaces[face][0])];
     // Newell's normal: robust for the sliver faces at the edge.
-    glm::dvec3 n(0);
-    for (int k = 0; k < 4; ++k) {
-      const glm::dvec3& u = world[size_t(kHullFaces[face][k])];
-      const glm::dvec3& v = world[size_t(kHullFaces[face][(k + 1) % 4])];
-      n += glm::dvec3((u.y - v.y) * (u.z + v.z), (u.z - v.z) * (u.x + v.x),
-                      (u.x - v.x) * (u.y + v.y));
-    }
+    glm::dvec3 n = newell_normal(4, [&](size_t k) { return world[size_t(kHullFaces[face][k])]; });
     if (glm::length(n) == 0) {  // a flat face holds nothing back: always inside it
       wedge.planes[face] = {0, 0, 0, -1};
       continue;

@@ -2,8 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "formats/errors.h"
-#include "formats/sha256.h"
+#include "core/errors.h"
+#include "core/sha256.h"
 #include "lutgen/cli/commands.h"
 #include "lutgen/table_file.h"
 

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "formats/cli_main.h"
-#include "formats/json_report.h"
+#include "core/cli_main.h"
+#include "core/json_report.h"
 
 namespace wedge::cli {
 

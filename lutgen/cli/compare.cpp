@@ -3,8 +3,8 @@
 
 #include <iostream>
 
-#include "formats/atomic_file.h"
-#include "formats/errors.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
 #include "lutgen/cli/commands.h"
 
 namespace wedge::cli {

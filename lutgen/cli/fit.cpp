@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "formats/progress.h"
+#include "core/progress.h"
 #include "lutgen/cli/commands.h"
 #include "lutgen/table_file.h"
 

@@ -1,5 +1,5 @@
 // lutgen: bakes, verifies, fits, compares and charts penumbra-wedge coverage tables.
-#include "formats/cli_main.h"
+#include "core/cli_main.h"
 #include "lutgen/cli/commands.h"
 #include "lutgen/version.h"
 

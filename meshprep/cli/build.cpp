@@ -10,8 +10,8 @@
 #include <set>
 #include <sstream>
 
-#include "formats/errors.h"
-#include "formats/json_report.h"
+#include "core/errors.h"
+#include "core/json_report.h"
 #include "meshprep/cli/commands.h"
 #include "meshprep/report.h"
 #include "meshprep/scene_build.h"

@@ -2,7 +2,7 @@
 // callback. Errors are WedgeError exceptions that main() maps to exit codes.
 #pragma once
 
-#include "formats/cli_main.h"
+#include "core/cli_main.h"
 
 namespace wedge::meshprep::cli {
 

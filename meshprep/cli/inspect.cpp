@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "formats/errors.h"
-#include "formats/json_report.h"
+#include "core/errors.h"
+#include "core/json_report.h"
 #include "meshprep/asset_check.h"
 #include "meshprep/cli/commands.h"
 #include "meshprep/report.h"

@@ -1,6 +1,6 @@
 // meshprep: model exports -> shadow assets (.glb) with closed shadow meshes, adjacency,
 // silhouette loops and the scene tree; `info` and `check` read them back.
-#include "formats/cli_main.h"
+#include "core/cli_main.h"
 #include "meshprep/cli/commands.h"
 
 int main(int argc, char** argv) {

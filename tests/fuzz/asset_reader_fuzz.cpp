@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "formats/shadow_asset.h"
 #include "fuzz/fuzz_check.h"
 

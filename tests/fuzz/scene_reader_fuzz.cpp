@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "fuzz/fuzz_check.h"
 #include "lutgen/scene.h"
 

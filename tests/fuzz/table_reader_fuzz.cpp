@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <variant>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "fuzz/fuzz_check.h"
 #include "lutgen/table_file.h"
 

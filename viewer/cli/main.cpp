@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <sstream>
 
-#include "formats/cli_main.h"
+#include "core/cli_main.h"
+#include "core/json_report.h"
 #include "formats/image_files.h"
-#include "formats/json_report.h"
 #include "viewer/bench.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/context.h"

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "viewer/gl/debug_output.h"
 
 namespace wedge::viewer {

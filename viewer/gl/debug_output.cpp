@@ -6,7 +6,7 @@
 #include <mutex>
 #include <string_view>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge::viewer {
 

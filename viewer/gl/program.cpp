@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge::viewer {
 

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 #include "viewer/gl/debug_output.h"
 
 namespace wedge::viewer {

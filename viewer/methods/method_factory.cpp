@@ -1,6 +1,6 @@
 #include "viewer/methods/method_factory.h"
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge::viewer {
 

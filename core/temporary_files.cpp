@@ -1,4 +1,4 @@
-#include "formats/temporary_files.h"
+#include "core/temporary_files.h"
 
 #include <signal.h>
 #include <unistd.h>

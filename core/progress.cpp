@@ -1,4 +1,4 @@
-#include "formats/progress.h"
+#include "core/progress.h"
 
 #include <unistd.h>
 

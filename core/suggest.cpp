@@ -1,4 +1,4 @@
-#include "formats/suggest.h"
+#include "core/suggest.h"
 
 #include <algorithm>
 

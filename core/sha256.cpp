@@ -1,4 +1,4 @@
-#include "formats/sha256.h"
+#include "core/sha256.h"
 
 #include <openssl/evp.h>
 
@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge {
 

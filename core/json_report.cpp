@@ -1,6 +1,6 @@
-#include "formats/json_report.h"
+#include "core/json_report.h"
 
-#include "formats/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace wedge {
 

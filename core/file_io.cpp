@@ -1,10 +1,10 @@
-#include "formats/file_io.h"
+#include "core/file_io.h"
 
 #include <algorithm>
 #include <fstream>
 #include <iterator>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge {
 

@@ -1,7 +1,7 @@
-#include "formats/output_paths.h"
+#include "core/output_paths.h"
 
-#include "formats/errors.h"
-#include "formats/file_io.h"
+#include "core/errors.h"
+#include "core/file_io.h"
 
 namespace wedge {
 

@@ -16,13 +16,13 @@
 #include <string>
 #include <vector>
 
-#include "formats/atomic_file.h"
-#include "formats/errors.h"
-#include "formats/file_io.h"
-#include "formats/output_paths.h"
-#include "formats/progress.h"
-#include "formats/suggest.h"
-#include "formats/temporary_files.h"
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/file_io.h"
+#include "core/output_paths.h"
+#include "core/progress.h"
+#include "core/suggest.h"
+#include "core/temporary_files.h"
 
 namespace wedge {
 

@@ -1,4 +1,4 @@
-#include "formats/durable_file.h"
+#include "core/durable_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "formats/errors.h"
+#include "core/errors.h"
 
 namespace wedge {
 

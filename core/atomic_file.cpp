@@ -1,4 +1,4 @@
-#include "formats/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <unistd.h>
 
@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
-#include "formats/durable_file.h"
-#include "formats/errors.h"
-#include "formats/temporary_files.h"
+#include "core/durable_file.h"
+#include "core/errors.h"
+#include "core/temporary_files.h"
 
 namespace wedge {
 
