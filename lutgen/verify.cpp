@@ -24,11 +24,6 @@ std::string format(const char* pattern, double a, double b, double c, double d =
 
 // ---- sphere3d -----------------------------------------------------------------------
 
-struct SphereProbe {
-  double d0, d1, d2;
-  bool same;
-};
-
 ErrorStats measure_sphere(const Sphere3dTable& table, const std::vector<SphereProbe>& probes) {
   return measure_errors(
       probes.size(),
@@ -56,37 +51,6 @@ std::vector<SphereProbe> sphere_random_probes(const VerifyOptions& options) {
   return probes;
 }
 
-std::vector<SphereProbe> sphere_adversarial_probes() {
-  std::vector<SphereProbe> probes;
-  const double d0s[] = {0.0,  1e-12, 1e-9, 1e-6, 1e-3,     0.01,
-                        0.25, 0.5,   0.9,  0.99, 1 - 1e-6, 1 - 1e-12};
-  for (double d0 : d0s) {
-    const double h = std::sqrt(1 - d0 * d0);
-    // Endpoint at F (0), on the light's boundary (h, just inside, just outside), at the
-    // clamp (1), and at d1/d0 ratios of 0.1, 1, 10: in line with O as d0 -> 0.
-    const double ds[] = {0.0,
-                         1e-9,
-                         h * (1 - 1e-9),
-                         h,
-                         std::min(1.0, h * (1 + 1e-9)),
-                         1.0,
-                         0.1 * d0,
-                         d0,
-                         std::min(1.0, 10 * d0),
-                         0.37,
-                         0.77};
-    for (double d1 : ds) {
-      for (double d2 : ds) {
-        for (bool same : {true, false}) {
-          if (d0 == 0 && (d1 == 0 || d2 == 0)) continue;  // endpoint at O: singular
-          probes.push_back({d0, d1, d2, same});
-        }
-      }
-    }
-  }
-  return probes;
-}
-
 std::vector<SphereProbe> sphere_singular_probes() {
   std::vector<SphereProbe> probes;
   for (double d : {0.0, 0.1, 0.5, 1.0}) {
@@ -99,10 +63,6 @@ std::vector<SphereProbe> sphere_singular_probes() {
 }
 
 // ---- ama4d ----------------------------------------------------------------------------
-
-struct EdgeProbe {
-  glm::dvec2 a, b;
-};
 
 ErrorStats measure_edges(const Ama4dTable& table, const LightShape& shape,
                          const std::vector<EdgeProbe>& probes) {
@@ -127,36 +87,6 @@ glm::dvec2 random_in_shape(std::mt19937_64& random, const LightShape& shape) {
     return {r * std::cos(t), r * std::sin(t)};
   }
   return {2 * unit(random) - 1, 2 * unit(random) - 1};
-}
-
-std::vector<EdgeProbe> edge_adversarial_probes(const LightShape& shape, std::uint64_t seed) {
-  std::mt19937_64 random(seed);
-  std::vector<EdgeProbe> probes;
-  const bool disk = shape.name() == "disk";
-  for (int k = 0; k < 64; ++k) {
-    const glm::dvec2 a = random_in_shape(random, shape);
-    const double t = 2 * std::numbers::pi * k / 64;
-    const glm::dvec2 direction(std::cos(t), std::sin(t));
-    // On the boundary: the unit circle, or the square's edge along that direction.
-    const glm::dvec2 boundary =
-        disk ? direction : direction / std::max(std::abs(direction.x), std::abs(direction.y));
-    probes.push_back({a, a});                 // A = B
-    probes.push_back({boundary, a});          // an endpoint on the boundary
-    probes.push_back({boundary, -boundary});  // through O, both on the boundary
-    probes.push_back({a, -0.5 * a});          // through O
-    probes.push_back({a * 1e-9, boundary});   // an endpoint next to O
-    const glm::dvec2 normal(-direction.y, direction.x);
-    for (double d0 : {1e-12, 1e-6, 0.5, 1 - 1e-6, 1 - 1e-12}) {
-      // A chord at distance d0 (d0 near 0 and near 1), endpoints where it meets the
-      // boundary or inside it.
-      const double h = std::sqrt(1 - d0 * d0);
-      const glm::dvec2 foot = d0 * normal;
-      probes.push_back(
-          {shape.clamp_into(foot - h * direction), shape.clamp_into(foot + h * direction)});
-      probes.push_back({foot, shape.clamp_into(foot + 0.5 * h * direction)});  // endpoint at F
-    }
-  }
-  return probes;
 }
 
 std::vector<EdgeProbe> edge_singular_probes(const LightShape& shape) {
@@ -193,6 +123,67 @@ bool near_cube_singularity(glm::dvec3 d, int n) {
 }
 
 }  // namespace
+
+std::vector<SphereProbe> sphere3d_adversarial_probes() {
+  std::vector<SphereProbe> probes;
+  const double d0s[] = {0.0,  1e-12, 1e-9, 1e-6, 1e-3,     0.01,
+                        0.25, 0.5,   0.9,  0.99, 1 - 1e-6, 1 - 1e-12};
+  for (double d0 : d0s) {
+    const double h = std::sqrt(1 - d0 * d0);
+    // Endpoint at F (0), on the light's boundary (h, just inside, just outside), at the
+    // clamp (1), and at d1/d0 ratios of 0.1, 1, 10: in line with O as d0 -> 0.
+    const double ds[] = {0.0,
+                         1e-9,
+                         h * (1 - 1e-9),
+                         h,
+                         std::min(1.0, h * (1 + 1e-9)),
+                         1.0,
+                         0.1 * d0,
+                         d0,
+                         std::min(1.0, 10 * d0),
+                         0.37,
+                         0.77};
+    for (double d1 : ds) {
+      for (double d2 : ds) {
+        for (bool same : {true, false}) {
+          if (d0 == 0 && (d1 == 0 || d2 == 0)) continue;  // endpoint at O: singular
+          probes.push_back({d0, d1, d2, same});
+        }
+      }
+    }
+  }
+  return probes;
+}
+
+std::vector<EdgeProbe> ama4d_adversarial_probes(const LightShape& shape, std::uint64_t seed) {
+  std::mt19937_64 random(seed);
+  std::vector<EdgeProbe> probes;
+  const bool disk = shape.name() == "disk";
+  for (int k = 0; k < 64; ++k) {
+    const glm::dvec2 a = random_in_shape(random, shape);
+    const double t = 2 * std::numbers::pi * k / 64;
+    const glm::dvec2 direction(std::cos(t), std::sin(t));
+    // On the boundary: the unit circle, or the square's edge along that direction.
+    const glm::dvec2 boundary =
+        disk ? direction : direction / std::max(std::abs(direction.x), std::abs(direction.y));
+    probes.push_back({a, a});                 // A = B
+    probes.push_back({boundary, a});          // an endpoint on the boundary
+    probes.push_back({boundary, -boundary});  // through O, both on the boundary
+    probes.push_back({a, -0.5 * a});          // through O
+    probes.push_back({a * 1e-9, boundary});   // an endpoint next to O
+    const glm::dvec2 normal(-direction.y, direction.x);
+    for (double d0 : {1e-12, 1e-6, 0.5, 1 - 1e-6, 1 - 1e-12}) {
+      // A chord at distance d0 (d0 near 0 and near 1), endpoints where it meets the
+      // boundary or inside it.
+      const double h = std::sqrt(1 - d0 * d0);
+      const glm::dvec2 foot = d0 * normal;
+      probes.push_back(
+          {shape.clamp_into(foot - h * direction), shape.clamp_into(foot + h * direction)});
+      probes.push_back({foot, shape.clamp_into(foot + 0.5 * h * direction)});  // endpoint at F
+    }
+  }
+  return probes;
+}
 
 double VerifyReport::max_error() const { return std::max(random.max, adversarial.max); }
 
@@ -238,7 +229,7 @@ VerifyReport verify_sphere3d(const Sphere3dTable& table, const VerifyOptions& op
   report.storage = storage_name(table.storage);
   report.bytes = 2 * table.dims.texels() * bytes_per_texel(table.storage);
   report.random = measure_sphere(table, sphere_random_probes(options));
-  report.adversarial = measure_sphere(table, sphere_adversarial_probes());
+  report.adversarial = measure_sphere(table, sphere3d_adversarial_probes());
   report.singular = measure_sphere(table, sphere_singular_probes());
   return report;
 }
@@ -261,7 +252,7 @@ VerifyReport verify_ama4d(const Ama4dTable& table, const LightShape& shape,
   }
   report.random = measure_edges(table, shape, probes);
   report.adversarial =
-      measure_edges(table, shape, edge_adversarial_probes(shape, options.seed + 1));
+      measure_edges(table, shape, ama4d_adversarial_probes(shape, options.seed + 1));
   report.singular = measure_edges(table, shape, edge_singular_probes(shape));
   return report;
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "lutgen/ama4d.h"
 #include "lutgen/atan2cube.h"
@@ -37,6 +38,27 @@ struct VerifyReport {
   /// A few lines for a terminal.
   std::string to_text() const;
 };
+
+/// One sphere3d lookup's input: |d0|, the endpoint distances from F, and their side.
+struct SphereProbe {
+  double d0, d1, d2;
+  bool same;
+};
+
+/// The sphere3d points every verification probes: d0 near 0 and 1, endpoints at F, on
+/// the light's boundary (just inside and outside), at the clamp, and at fixed d1/d0 as
+/// d0 -> 0 (in line with O), both sides; an endpoint exactly at O is left out (singular).
+std::vector<SphereProbe> sphere3d_adversarial_probes();
+
+/// One edge's endpoints in the light frame, inside the light.
+struct EdgeProbe {
+  glm::dvec2 a, b;
+};
+
+/// The ama4d points every verification probes for `shape`, drawn from `seed`: A = B,
+/// endpoints on the boundary, chords through O, an endpoint next to O, and chords at d0
+/// near 0 and 1 with endpoints on the boundary or at F.
+std::vector<EdgeProbe> ama4d_adversarial_probes(const LightShape& shape, std::uint64_t seed);
 
 /// Verifies a sphere3d table (trilinear, clamp-to-edge, HALF as stored).
 VerifyReport verify_sphere3d(const Sphere3dTable& table, const VerifyOptions& options);

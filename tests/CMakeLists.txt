@@ -56,6 +56,16 @@ target_link_libraries(viewer_test PRIVATE wedge_viewer GTest::gtest_main)
 target_include_directories(viewer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
+# The GPU-against-C++ math test: a compute shader runs the viewer's GLSL math on llvmpipe.
+wedge_embed_shaders(wedge_test_shaders NAME test_shaders STAGES shaders/math_probe.comp.glsl
+  INCLUDE ${PROJECT_SOURCE_DIR}/viewer/shaders ${PROJECT_BINARY_DIR}/viewer/viewer_shaders/include
+  DEPENDS ${PROJECT_SOURCE_DIR}/viewer/shaders/interface.def)
+add_dependencies(wedge_test_shaders wedge_viewer_shaders)
+add_executable(viewer_shader_math_test viewer_shader_math_test.cpp)
+target_link_libraries(viewer_shader_math_test PRIVATE wedge_viewer wedge_test_shaders GTest::gtest_main)
+target_include_directories(viewer_shader_math_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(viewer_shader_math_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
+
 add_executable(viewer_wedges_test viewer_wedges_test.cpp)
 target_link_libraries(viewer_wedges_test PRIVATE wedge_viewer GTest::gtest_main)
 target_include_directories(viewer_wedges_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,4 +1,3 @@
-include(shaders/EmbedShaders.cmake)
 file(GLOB WEDGE_VIEWER_STAGES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.*.glsl)
 wedge_embed_shaders(wedge_viewer_shaders NAME viewer_shaders STAGES ${WEDGE_VIEWER_STAGES}
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/shaders INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/shaders/interface.def)

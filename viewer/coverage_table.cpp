@@ -31,6 +31,9 @@ CoverageTable::CoverageTable(const std::filesystem::path& file) : name_(file.fil
   }
 }
 
+CoverageTable::CoverageTable(std::variant<Sphere3dTable, Ama4dTable> table, std::string name)
+    : table_(std::move(table)), name_(std::move(name)) {}
+
 CoverageTable::~CoverageTable() {
   if (texture_ != 0) glDeleteTextures(1, &texture_);
 }

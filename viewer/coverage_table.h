@@ -24,6 +24,8 @@ class CoverageTable {
   /// Reads `file`. Throws InputError naming it when it is neither a sphere3d table nor an
   /// ama4d table for a disk light (the viewer's lights are spheres).
   explicit CoverageTable(const std::filesystem::path& file);
+  /// A table already in memory (a disk ama4d table or any sphere3d table), called `name`.
+  CoverageTable(std::variant<Sphere3dTable, Ama4dTable> table, std::string name);
   ~CoverageTable();
   CoverageTable(const CoverageTable&) = delete;
   CoverageTable& operator=(const CoverageTable&) = delete;

@@ -1,4 +1,5 @@
-# wedge_embed_shaders(TARGET NAME name STAGES files... [INCLUDE dirs...] [INTERFACE def])
+# wedge_embed_shaders(TARGET NAME name STAGES files... [INCLUDE dirs...] [INTERFACE def]
+#                     [DEPENDS files...])
 #
 # Expands and embeds GLSL stage files (NAME.STAGE.glsl) into a static library TARGET that
 # exposes `${name}.h` (viewer/shaders/embed_shaders.py says what it holds). With INTERFACE,
@@ -15,11 +16,11 @@ endif()
 set(WEDGE_EMBED_SHADERS_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/embed_shaders.py)
 
 function(wedge_embed_shaders target)
-  cmake_parse_arguments(PARSE_ARGV 1 EMBED "" "NAME;INTERFACE" "STAGES;INCLUDE")
+  cmake_parse_arguments(PARSE_ARGV 1 EMBED "" "NAME;INTERFACE" "STAGES;INCLUDE;DEPENDS")
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${EMBED_NAME})
   set(arguments --out ${out} --name ${EMBED_NAME})
   set(outputs ${out}/${EMBED_NAME}.h ${out}/${EMBED_NAME}.cpp)
-  set(depends ${WEDGE_EMBED_SHADERS_SCRIPT})
+  set(depends ${WEDGE_EMBED_SHADERS_SCRIPT} ${EMBED_DEPENDS})
   foreach(dir ${EMBED_INCLUDE})
     list(APPEND arguments --include ${dir})
     file(GLOB includes CONFIGURE_DEPENDS ${dir}/*.glsl)
@@ -43,7 +44,7 @@ function(wedge_embed_shaders target)
     endif()
   endforeach()
   add_custom_command(OUTPUT ${outputs}
-    COMMAND Python3::Interpreter ${WEDGE_EMBED_SHADERS_SCRIPT} ${arguments} ${stage_paths}
+    COMMAND ${Python3_EXECUTABLE} ${WEDGE_EMBED_SHADERS_SCRIPT} ${arguments} ${stage_paths}
     DEPENDS ${depends} ${stage_paths}
     COMMENT "Embedding GLSL shaders (${EMBED_NAME})")
   add_library(${target} STATIC ${out}/${EMBED_NAME}.cpp)

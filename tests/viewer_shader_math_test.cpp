@@ -1,0 +1,340 @@
+// One math, checked on the GPU: a compute shader (tests/shaders/math_probe.comp.glsl)
+// runs the viewer's GLSL disk term, cap term, table lookups, common-plane projection and
+// edge line on llvmpipe, over grids, random points and the adversarial points `lutgen
+// verify` uses, and each result is compared with the C++ the GLSL mirrors:
+// disk_edge_term<float>, cap_edge_term<float>, Sphere3dTable::lookup, Ama4dTable::lookup,
+// common_plane_frame + project_to_common_plane and edge_line. Each tolerance is stated
+// beside its test with the reason it holds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <glm/glm.hpp>
+#include <random>
+
+#include "gl_fixture.h"
+#include "lutgen/cap_edge_term.h"
+#include "lutgen/disk_edge_term.h"
+#include "lutgen/edge_line.h"
+#include "lutgen/light_shape.h"
+#include "lutgen/projection.h"
+#include "lutgen/texture_sampling.h"
+#include "lutgen/verify.h"
+#include "test_shaders.h"
+#include "viewer/coverage_table.h"
+#include "viewer/gl/program.h"
+
+namespace wedge::viewer {
+namespace {
+
+// The probe kinds of math_probe.comp.glsl.
+enum Probe : int { disk = 0, cap = 1, sphere3d = 2, ama4d = 3, projection = 4, line = 5 };
+
+constexpr double kFloatEpsilon = 1.0 / (1 << 23);
+
+class ShaderMath : public GlTest {
+ protected:
+  void SetUp() override {
+    GlTest::SetUp();
+    program_ = std::make_unique<Program>(
+        "math probe", std::initializer_list<std::reference_wrapper<const shaders::StageSource>>{
+                          shaders::math_probe_comp});
+  }
+
+  /// Runs probe `kind` over `count` results from `inputs`; `uniforms` may set more.
+  std::vector<glm::vec4> run(
+      Probe kind, const std::vector<glm::vec4>& inputs, size_t count,
+      const std::function<void(const Program&)>& uniforms = [](const Program&) {}) const {
+    const Buffer in(inputs);
+    const Buffer out{std::vector<glm::vec4>(count)};
+    program_->use();
+    glUniform1i(program_->uniform("probe"), kind);
+    glUniform1i(program_->uniform("count"), GLint(count));
+    uniforms(*program_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, in.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, out.id());
+    glDispatchCompute(GLuint((count + 63) / 64), 1, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<glm::vec4> results(count);
+    glGetNamedBufferSubData(out.id(), 0, GLsizeiptr(count * sizeof(glm::vec4)), results.data());
+    return results;
+  }
+
+  std::unique_ptr<Program> program_;
+};
+
+// Edge inputs (d0, a, b) in float: lutgen verify's adversarial sphere3d points (a signed
+// by side), then uniform points with d0 in [0, 1.2) and a, b in [-1.5, 1.5), past both
+// the chord's clamp and d0 = 1.
+std::vector<glm::vec4> edge_inputs() {
+  std::vector<glm::vec4> inputs;
+  for (const SphereProbe& p : sphere3d_adversarial_probes())
+    inputs.emplace_back(p.d0, p.same ? p.d1 : -p.d1, p.d2, 0);
+  std::mt19937_64 random(113);
+  std::uniform_real_distribution<double> d0(0, 1.2), position(-1.5, 1.5);
+  for (int i = 0; i < 20000; ++i)
+    inputs.emplace_back(d0(random), position(random), position(random), 0);
+  return inputs;
+}
+
+// Disk term. Both sides evaluate the same float expression; they differ only in how
+// their atan rounds (llvmpipe's and libm's are each within a few ulps of atan's value,
+// at most pi), so each of the bracket's two atan terms is off by <= 4 ulp(pi) ~ 1e-6,
+// and E, the bracket over 2 pi, by < 4e-7. The tolerance is 2e-6, five times that.
+TEST_F(ShaderMath, DiskTermMatchesTheCpp) {
+  const std::vector<glm::vec4> inputs = edge_inputs();
+  const std::vector<glm::vec4> gpu = run(disk, inputs, inputs.size());
+  double worst = 0;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const glm::vec4& x = inputs[i];
+    const float expected = disk_edge_term<float>(x.x, x.y, x.z);
+    worst = std::max(worst, double(std::abs(gpu[i].x - expected)));
+    ASSERT_NEAR(gpu[i].x, expected, 2e-6) << "d0=" << x.x << " a=" << x.y << " b=" << x.z;
+  }
+  RecordProperty("worst", std::to_string(worst));
+}
+
+// Cap term, for cones from 1e-3 to 4 (a light filling 76 degrees of view). The same
+// float expression on both sides: every part is free of cancellation (cap_edge_term.h),
+// so the atan and sqrt roundings (a few ulps each, of values <= pi) carry into E at the
+// same scale as for the disk, and the deficit's division by 1 - cos(theta_max) divides
+// a quantity computed to relative, not absolute, accuracy. Tolerance 4e-6.
+TEST_F(ShaderMath, CapTermMatchesTheCpp) {
+  std::vector<glm::vec4> inputs;
+  for (const float tan_cone : {1e-3f, 0.02f, 0.3f, 1.0f, 4.0f})
+    for (glm::vec4 x : edge_inputs()) inputs.emplace_back(x.x, x.y, x.z, tan_cone);
+  const std::vector<glm::vec4> gpu = run(cap, inputs, inputs.size());
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const glm::vec4& x = inputs[i];
+    const float expected = cap_edge_term<float>(x.x, x.y, x.z, x.w);
+    ASSERT_NEAR(gpu[i].x, expected, 4e-6)
+        << "d0=" << x.x << " a=" << x.y << " b=" << x.z << " tan_cone=" << x.w;
+  }
+}
+
+// The spread (max - min) of the texels a lookup at texture coordinate t blends, per axis
+// of n texels: what the filtering weights can move the result within.
+template <typename TexelAt>
+double footprint_spread(const std::vector<LinearTap>& taps, const TexelAt& at) {
+  double lo = 1e300, hi = -1e300;
+  for (int corner = 0; corner < (1 << taps.size()); ++corner) {
+    std::vector<int> index;
+    for (size_t axis = 0; axis < taps.size(); ++axis)
+      index.push_back(corner >> axis & 1 ? taps[axis].second : taps[axis].first);
+    const double value = at(index);
+    lo = std::min(lo, value);
+    hi = std::max(hi, value);
+  }
+  return hi - lo;
+}
+
+// Sphere3d lookups, in all three parameterizations. The GPU computes the texture
+// coordinate in float (an error of about 1e-6, a 1e-5 share of a texel at N = 16) and
+// filters with a fixed number of fractional bits of texel position (8 on current
+// hardware; lutgen's sampler models 8), so each weight may be off by 2^-9 per axis; both
+// move a trilinear result by less than 2^-7 of the spread of the 8 texels it blends.
+// Tolerance: 2^-7 of that spread, plus 1e-5 for the float arithmetic. A wrong mapping,
+// channel or texel order is off by a whole texel step, far outside it. An endpoint exactly
+// at F has no side; the shader counts it as "same" (a * b >= 0), and so does the check.
+TEST_F(ShaderMath, Sphere3dLookupsMatchTheCppSampler) {
+  for (const std::string& name : sphere3d_parameterization_names()) {
+    const Sphere3dParameterization& param = sphere3d_parameterization(name);
+    CoverageTable table(bake_sphere3d(param, {16, 16, 16}, PixelStorage::half), name);
+    const Sphere3dTable cpu = bake_sphere3d(param, {16, 16, 16}, PixelStorage::half);
+    std::vector<SphereProbe> probes = sphere3d_adversarial_probes();
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (int i = 0; i < 20000; ++i)
+      probes.push_back({unit(random), unit(random), unit(random), unit(random) < 0.5});
+    // The GPU sees float inputs, and counts an endpoint at F as "same" (a * b >= 0); the
+    // sampler gets the same floats back from the buffer.
+    std::vector<glm::vec4> inputs;
+    for (const SphereProbe& p : probes) inputs.emplace_back(p.d0, p.same ? p.d1 : -p.d1, p.d2, 0);
+    for (size_t i = 0; i < probes.size(); ++i) {
+      const glm::vec4& x = inputs[i];
+      probes[i] = {x.x, std::abs(x.y), x.z, x.y * x.z >= 0};
+    }
+    const std::vector<glm::vec4> gpu =
+        run(sphere3d, inputs, inputs.size(), [&](const Program& program) { table.bind(program); });
+    size_t checked = 0;
+    for (size_t i = 0; i < probes.size(); ++i) {
+      const SphereProbe& p = probes[i];
+      if (!(p.d0 < 1)) continue;  // the shaders branch to E = 0 before a lookup
+      const glm::dvec3 t = param.texcoord(p.d0, p.d1, p.d2, cpu.dims);
+      const std::vector<LinearTap> taps = {linear_tap(t.x, 16, 0), linear_tap(t.y, 16, 0),
+                                           linear_tap(t.z, 16, 0)};
+      const std::vector<float>& channel = p.same ? cpu.same : cpu.diff;
+      const double spread = footprint_spread(taps, [&](const std::vector<int>& ijk) {
+        return double(channel[size_t((ijk[2] * 16 + ijk[1]) * 16 + ijk[0])]);
+      });
+      const double expected = cpu.lookup(p.d0, p.d1, p.d2, p.same);
+      ASSERT_NEAR(gpu[i].x, expected, spread / 128 + 1e-5)
+          << name << " i=" << i << " in=" << inputs[i].x << " d0=" << p.d0 << " d1=" << p.d1
+          << " d2=" << p.d2 << (p.same ? " same" : " diff");
+      ++checked;
+    }
+    EXPECT_GT(checked, 20000u) << name;
+  }
+}
+
+// Disk ama4d lookups: the nearest tile for A, bilinear inside it for B. The bilinear part
+// holds to 2^-7 of its four texels' spread plus 1e-5, as for sphere3d. The tile is a
+// nearest choice: where A's tile coordinate lies within float rounding (1e-4 texel) of a
+// tile edge, the GPU's float and the sampler's double may round to neighbouring tiles, so
+// there the GPU must match the sampler with A on either side of the edge.
+TEST_F(ShaderMath, Ama4dLookupsMatchTheCppSampler) {
+  const int n = 16;
+  const std::unique_ptr<LightShape> shape = make_light_shape("disk", nullptr);
+  const Ama4dTable cpu = bake_ama4d(*shape, n, PixelStorage::half);
+  CoverageTable table(bake_ama4d(*shape, n, PixelStorage::half), "disk");
+  std::vector<EdgeProbe> probes = ama4d_adversarial_probes(*shape, 21);
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  while (probes.size() < 20000) {
+    const glm::dvec2 a(unit(random), unit(random)), b(unit(random), unit(random));
+    if (glm::length(a) <= 1 && glm::length(b) <= 1) probes.push_back({a, b});
+  }
+  std::vector<glm::vec4> inputs;
+  for (EdgeProbe& p : probes) {
+    p = {glm::dvec2(glm::vec2(p.a)), glm::dvec2(glm::vec2(p.b))};
+    inputs.emplace_back(p.a.x, p.a.y, p.b.x, p.b.y);
+  }
+  const std::vector<glm::vec4> gpu =
+      run(ama4d, inputs, inputs.size(), [&](const Program& program) { table.bind(program); });
+  size_t at_tile_edges = 0;
+  for (size_t i = 0; i < probes.size(); ++i) {
+    const EdgeProbe& p = probes[i];
+    const std::vector<LinearTap> taps = {linear_tap((p.b.x + 1) * 0.5, n, 0),
+                                         linear_tap((p.b.y + 1) * 0.5, n, 0)};
+    // A on either side of each tile edge it lies at, in every combination.
+    std::vector<glm::dvec2> tile_choices = {p.a};
+    for (int axis = 0; axis < 2; ++axis) {
+      const double t = (p.a[axis] + 1) * 0.5 * n;
+      if (std::abs(t - std::round(t)) >= 1e-4) continue;
+      std::vector<glm::dvec2> both;
+      for (glm::dvec2 choice : tile_choices) {
+        for (const double side : {-1.0, 1.0}) {
+          choice[axis] = (std::round(t) + side * 1e-3) / (0.5 * n) - 1;
+          both.push_back(choice);
+        }
+      }
+      tile_choices = both;
+    }
+    at_tile_edges += tile_choices.size() > 1;
+    double best = 1e300, tolerance = 0;
+    for (const glm::dvec2& a : tile_choices) {
+      const int i1 = std::clamp(int(std::floor((a.x + 1) * 0.5 * n)), 0, n - 1);
+      const int j1 = std::clamp(int(std::floor((a.y + 1) * 0.5 * n)), 0, n - 1);
+      const double spread = footprint_spread(taps, [&](const std::vector<int>& ij) {
+        return double(cpu.coverage[size_t((j1 * n + ij[1]) * n * n + i1 * n + ij[0])]);
+      });
+      const double error = std::abs(gpu[i].x - cpu.lookup(a, p.b));
+      if (error < best) {
+        best = error;
+        tolerance = spread / 128 + 1e-5;
+      }
+    }
+    ASSERT_LE(best, tolerance) << "A=(" << p.a.x << ", " << p.a.y << ") B=(" << p.b.x << ", "
+                               << p.b.y << ")";
+  }
+  EXPECT_GT(at_tile_edges, 0u) << "the adversarial points include tile edges";
+}
+
+// The common-plane projection. The GPU projects in float what lutgen projects in double,
+// from the same float inputs, with the same basis (core/geometry.h, basis.glsl). Each
+// step rounds relative to its operands: the ray scaled by D / depth has size D s, with
+// s = |q - p| / depth, and the depth (a dot product with a float w) is off by about
+// epsilon |q - p|, a relative s epsilon; the offset subtracts c - p of size D. So the
+// plane point is off by a few epsilon times (D s (1 + s) + D + |p| + |c|), and A by that
+// over rho. On top,
+// rho itself is as ill-conditioned as D^2 / (D^2 - R^2) near the light (D - R comes from
+// a float D), which scales A by a relative error of a few epsilon times that.
+// Tolerance: 32 float epsilons of the sum over rho, plus 8 epsilons of |A| D^2 / (D^2 -
+// R^2). The cases: points near the axis
+// (projecting next to O), far to the side, fragments just outside the light (rho much
+// larger than R) and far from it, and fragments inside it (no frame on either side).
+TEST_F(ShaderMath, CommonPlaneProjectionMatchesTheCpp) {
+  const glm::vec3 center(0.3f, 4.0f, -0.2f);
+  std::mt19937_64 random(99);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<glm::vec4> inputs;
+  for (int i = 0; i < 6000; ++i) {
+    const float radius = std::array{0.05f, 0.5f, 2.0f}[size_t(i % 3)];
+    glm::dvec3 p(5 * unit(random), 4 * unit(random), 5 * unit(random));
+    if (i % 7 == 0) {  // just outside the light, or inside it
+      const glm::dvec3 out = glm::normalize(glm::dvec3(unit(random), unit(random), unit(random)));
+      p = glm::dvec3(center) + out * double(radius) * (i % 14 == 0 ? 1.001 : 0.7);
+    }
+    const glm::dvec3 w = glm::normalize(glm::dvec3(center) - p);
+    const double depth = glm::length(glm::dvec3(center) - p) * (0.02 + std::abs(unit(random)));
+    const double side = i % 5 == 0 ? 1e-6 : i % 5 == 1 ? 50.0 : 2.0;
+    const glm::dvec3 q =
+        p + depth * w + side * glm::dvec3(unit(random), unit(random), unit(random));
+    inputs.emplace_back(glm::vec3(p), radius);
+    inputs.emplace_back(glm::vec3(q), 0);
+  }
+  const size_t count = inputs.size() / 2;
+  const std::vector<glm::vec4> gpu = run(projection, inputs, count, [&](const Program& program) {
+    glUniform3f(program.uniform("light_center"), center.x, center.y, center.z);
+  });
+  size_t inside = 0;
+  for (size_t i = 0; i < count; ++i) {
+    const glm::dvec3 p(inputs[2 * i]), q(inputs[2 * i + 1]);
+    const SphereLight light{glm::dvec3(center), double(inputs[2 * i].w)};
+    const std::optional<CommonPlaneFrame> frame = common_plane_frame(p, light);
+    ASSERT_EQ(gpu[i].z == 1.0f, !frame.has_value()) << "inside the light, i=" << i;
+    if (!frame) {
+      ++inside;
+      continue;
+    }
+    const double depth = glm::dot(q - p, frame->w);
+    if (!(depth > 1e-3 * frame->distance)) continue;  // the wedge term clips before projecting
+    const glm::dvec2 expected = project_to_common_plane(*frame, {q})[0];
+    const double slant = glm::length(q - p) / depth;
+    const double scale = frame->distance * slant * (1 + slant) + frame->distance + glm::length(p) +
+                         glm::length(light.center);
+    const double conditioning =
+        frame->distance * frame->distance /
+        ((frame->distance - light.radius) * (frame->distance + light.radius));
+    const double tolerance = 32 * kFloatEpsilon * scale / frame->rho +
+                             8 * kFloatEpsilon * glm::length(expected) * conditioning;
+    ASSERT_LE(glm::length(glm::dvec2(gpu[i].x, gpu[i].y) - expected), tolerance)
+        << "i=" << i << " expected (" << expected.x << ", " << expected.y << ")";
+  }
+  EXPECT_GT(inside, 100u);
+}
+
+// The edge line (d0 and the endpoints' positions from F), from float endpoints. d0 =
+// |A x B| / |B - A|: the cross product rounds to about 2 epsilon |A| |B|, so d0 to about
+// 2 epsilon |A| |B| / |B - A| plus its own rounding; each position, a dot product with
+// the direction, to about 2 epsilon |A| (1 + |A| / |B - A|), the direction's own error
+// scaled by the length. Tolerance: 16 epsilons of (|A| + |B|) (1 + (|A| + |B|) / |B - A|).
+// The cases include an endpoint next to O with the other far away (a clipped vertex),
+// near-equal endpoints, and A = B (no line on either side).
+TEST_F(ShaderMath, EdgeLineMatchesTheCpp) {
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<glm::vec4> inputs;
+  for (int i = 0; i < 20000; ++i) {
+    glm::dvec2 a(3 * unit(random), 3 * unit(random)), b(3 * unit(random), 3 * unit(random));
+    if (i % 6 == 0) a *= 1e-7, b *= 1e6;   // one endpoint near O, one far
+    if (i % 6 == 1) b = a + 1e-4 * b;      // a short edge
+    if (i % 6 == 2 && i % 12 == 2) b = a;  // no line
+    inputs.emplace_back(a.x, a.y, b.x, b.y);
+  }
+  const std::vector<glm::vec4> gpu = run(line, inputs, inputs.size());
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const glm::dvec2 a(inputs[i].x, inputs[i].y), b(inputs[i].z, inputs[i].w);
+    ASSERT_EQ(gpu[i].w == 1.0f, a != b) << i;
+    if (a == b) continue;
+    const EdgeLine expected = edge_line(a, b);
+    const double size = glm::length(a) + glm::length(b);
+    const double tolerance = 16 * kFloatEpsilon * size * (1 + size / glm::length(b - a));
+    ASSERT_NEAR(gpu[i].x, expected.d0, tolerance) << i;
+    ASSERT_NEAR(gpu[i].y, expected.a, tolerance) << i;
+    ASSERT_NEAR(gpu[i].z, expected.b, tolerance) << i;
+  }
+}
+
+}  // namespace
+}  // namespace wedge::viewer
