@@ -47,7 +47,7 @@ MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files
   return set;
 }
 
-CompareResult run_compare(const Scene& scene, const std::vector<ShadowMethod>& methods,
+CompareResult run_compare(const Scene& scene, const std::vector<CoverageEstimator>& methods,
                           int strata) {
   CompareResult result;
   result.points = scene.receivers;
@@ -60,7 +60,7 @@ CompareResult run_compare(const Scene& scene, const std::vector<ShadowMethod>& m
   }
   result.truth.resize(n);
   result.values.assign(methods.size(), std::vector<double>(n));
-  for (const ShadowMethod& method : methods) result.method_names.push_back(method.name());
+  for (const CoverageEstimator& method : methods) result.method_names.push_back(method.name());
   Progress progress("compare", n);
   tbb::parallel_for(size_t(0), n, [&](size_t i) {
     // Seed per point, so the jitter is the same whatever the thread count.

@@ -16,7 +16,7 @@ namespace wedge {
 /// The methods compared: common/thesis x exact/alu/each table, owning their edge terms.
 struct MethodSet {
   std::vector<std::unique_ptr<EdgeTerm>> terms;
-  std::vector<ShadowMethod> methods;
+  std::vector<CoverageEstimator> methods;
 };
 
 /// Builds common-exact, thesis-exact, common-alu, thesis-alu, common-solid,
@@ -52,6 +52,6 @@ struct CompareResult {
 
 /// Evaluates every method and the truth (strata x strata cone samples) at every receiver.
 /// Parallel over points; results do not depend on the thread count.
-CompareResult run_compare(const Scene& scene, const std::vector<ShadowMethod>& methods, int strata);
+CompareResult run_compare(const Scene& scene, const std::vector<CoverageEstimator>& methods, int strata);
 
 }  // namespace wedge

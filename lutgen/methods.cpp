@@ -118,14 +118,14 @@ std::unique_ptr<EdgeTerm> make_table_edge_term(AnyTable table, std::string name)
   return make_table_edge_term(std::move(loaded), std::move(name));
 }
 
-ShadowMethod::ShadowMethod(Projection projection, const EdgeTerm& edge_term)
+CoverageEstimator::CoverageEstimator(Projection projection, const EdgeTerm& edge_term)
     : projection_(projection), edge_term_(edge_term) {}
 
-std::string ShadowMethod::name() const {
+std::string CoverageEstimator::name() const {
   return (projection_ == Projection::common_plane ? "common-" : "thesis-") + edge_term_.name();
 }
 
-double ShadowMethod::visible_fraction(const Scene& scene, glm::dvec3 receiver) const {
+double CoverageEstimator::visible_fraction(const Scene& scene, glm::dvec3 receiver) const {
   const auto frame = common_plane_frame(receiver, scene.light);
   if (!frame) return 1.0;  // inside the light
   double coverage = 0;

@@ -44,11 +44,12 @@ std::unique_ptr<EdgeTerm> make_table_edge_term(AnyTable table, std::string name)
 /// Which projection a method uses (LUT-CONVENTIONS section 6).
 enum class Projection { common_plane, thesis };
 
-/// A projection plus an edge term: the visible fraction at a receiver point.
-class ShadowMethod {
+/// A projection plus an edge term: the visible fraction at a receiver point, on the CPU.
+/// (The viewer's GPU methods are viewer::ShadowMethod; `lutgen compare` evaluates these.)
+class CoverageEstimator {
  public:
   /// Combines `projection` with `edge_term` (not owned; must outlive the method).
-  ShadowMethod(Projection projection, const EdgeTerm& edge_term);
+  CoverageEstimator(Projection projection, const EdgeTerm& edge_term);
   /// `common-<term>` or `thesis-<term>`.
   std::string name() const;
   /// 1 - clamp(sum over loops of C(P), 0, 1). Signs and [O inside P] always come from the

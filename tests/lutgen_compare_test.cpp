@@ -219,9 +219,9 @@ TEST(Compare, ExactTiesOnClosedMeshesAreContinuous) {
     for (const glm::dvec3& tie : corner_tie_receivers(scene, lo, hi)) {
       ++ties;
       for (const char* name : {"common-exact", "common-solid"}) {
-        const ShadowMethod& method =
+        const CoverageEstimator& method =
             *std::find_if(set.methods.begin(), set.methods.end(),
-                          [&](const ShadowMethod& m) { return m.name() == name; });
+                          [&](const CoverageEstimator& m) { return m.name() == name; });
         const double at_tie = method.visible_fraction(scene, tie);
         for (const glm::dvec3& offset : offsets) {
           EXPECT_NEAR(at_tie, method.visible_fraction(scene, tie + offset), 1e-4)
@@ -271,7 +271,7 @@ TEST(Compare, ClosedMeshesMatchTheirLoopsAndTheTruth) {
                                      receivers + "}",
                                  "loop.json");
   const MethodSet set = build_method_set({});
-  for (const ShadowMethod& method : set.methods) {
+  for (const CoverageEstimator& method : set.methods) {
     // The float ALU form rounds the 1e-7 side faces' slivers differently per face, and
     // the thesis projection puts each edge in its own plane, so the side faces' edges
     // cancel only to about 1.2e-4 there.

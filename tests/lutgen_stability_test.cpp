@@ -78,7 +78,7 @@ TEST(Stability, ZeroLengthEdgesAndRepeatedVertices) {
 // Every method's visible fraction must be finite and in [0, 1].
 void expect_all_methods_finite(const Scene& scene, const std::string& what) {
   const MethodSet set = build_method_set({});
-  for (const ShadowMethod& method : set.methods) {
+  for (const CoverageEstimator& method : set.methods) {
     for (const glm::dvec3& p : scene.receivers) {
       expect_in(method.visible_fraction(scene, p), 0, 1, what + " " + method.name());
     }

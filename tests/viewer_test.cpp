@@ -23,6 +23,7 @@
 #include "viewer/culling.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/program.h"
+#include "viewer/method_registry.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
 
@@ -247,6 +248,43 @@ TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
   }
   EXPECT_GT(penumbra, 100u);  // a soft shadow really is in view
   EXPECT_GT(wedges.counters.wedges, 0u);
+}
+
+// Every method in the registry, through the one interface: each renders the soft box
+// soundly (values in [0, 1], its own name, draw calls only on the GPU), within its
+// family's accuracy of the 1024-sample truth, and the same picture over three frames as
+// over one (what prepare() builds is reused, not rebuilt or consumed).
+TEST_F(HeadlessGl, EveryRegisteredMethodRendersThroughTheOneInterface) {
+  const ShadowAsset asset = soft_box_scene();
+  const GpuScene scene = upload_scene(asset);
+  const FloatImage truth = reference_truth(asset, scene, soft_box_view());
+  ASSERT_GE(shadow_methods().size(), 5u);
+  for (const MethodEntry& entry : shadow_methods()) {
+    SCOPED_TRACE(std::string(entry.name));
+    EXPECT_EQ(entry.make({})->name(), entry.name);
+    EXPECT_EQ(&find_method(entry.name), &entry);
+    RenderOptions options = soft_box_view();
+    options.method = entry.name;
+    const FrameResult one = render_frame(asset, scene, options);
+    options.frames = 3;
+    const FrameResult three = render_frame(asset, scene, options);
+    EXPECT_EQ(one.visibility, three.visibility);
+    EXPECT_EQ(three.frame_milliseconds.size(), 3u);
+    for (const float v : one.visibility[0]) ASSERT_TRUE(v >= 0.0f && v <= 1.0f) << v;
+    const bool traced = entry.family == MethodFamily::ray_traced;
+    EXPECT_EQ(one.counters.draw_calls == 0, traced);
+    EXPECT_EQ(one.standard_error.size(), traced ? asset.lights.size() : 0u);
+    EXPECT_EQ(one.shadow_milliseconds.empty(), traced);
+    const double rms = compare_visibility(one, truth, asset.lights, "truth").rms;
+    EXPECT_LT(rms, entry.family == MethodFamily::shadow_volumes ? 0.2 : 0.03);
+  }
+  try {
+    find_method("wedge-bogus");
+    ADD_FAILURE() << "an unknown method was found";
+  } catch (const UsageError& error) {
+    for (const MethodEntry& entry : shadow_methods())
+      EXPECT_NE(std::string(error.what()).find(entry.name), std::string::npos) << error.what();
+  }
 }
 
 // The thesis's own algorithm as the baseline: four draws per wedge (two per split half),

@@ -17,9 +17,11 @@ add_library(wedge_viewer STATIC
   gl/program.cpp
   gl/window.cpp
   interactive.cpp
+  method_registry.cpp
   methods/hard_shadows.cpp
   methods/horizon_clip.cpp
-  methods/method_factory.cpp
+  methods/prepared_wedges.cpp
+  methods/ray_traced_reference.cpp
   methods/split_wedge_passes.cpp
   methods/stencil_volumes.cpp
   methods/wedge_batched.cpp

@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "lutgen/gnuplot.h"
+#include "viewer/method_registry.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
 
@@ -42,30 +43,35 @@ struct Run {
   RenderOptions render;
 };
 
-// Every GPU method, the wedge methods on every coverage (wedge-thesis is the baseline
-// with its own projection and the disk term), then the reference from 1 to 1024 samples.
+// Every registered method in its order: each method that takes a coverage on every one
+// (wedge-thesis is the baseline with its own projection and the disk term), and the
+// ray-traced reference from 1 to 1024 samples.
 std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& options,
                             const std::vector<std::unique_ptr<CoverageTable>>& tables) {
   std::vector<Run> runs;
   auto gpu = [&](const std::string& method, const CoverageMode& coverage) {
-    Run run{method, "gpu", base};
+    Run run{method, std::string(method_kind(find_method(method))), base};
     if (coverage.kind != CoverageMode::Kind::disk) run.label += " " + coverage.name();
     run.render.method = method;
     run.render.frames = options.frames;
     run.render.coverage = coverage;
     runs.push_back(run);
   };
-  gpu("hard", {});
-  gpu("wedge-thesis", {});
-  for (const char* method : {"wedge-loop", "wedge-batched"}) {
-    gpu(method, {});
-    gpu(method, {CoverageMode::Kind::solid_angle, nullptr});
-    for (const auto& table : tables) gpu(method, {CoverageMode::Kind::table, table.get()});
-  }
-  for (int samples : {1, 4, 16, 64, 256, 1024}) {
-    Run run{"reference-" + std::to_string(samples), "reference", base};
-    run.render.samples = samples;
-    runs.push_back(run);
+  for (const MethodEntry& entry : shadow_methods()) {
+    const std::string name(entry.name);
+    if (entry.family == MethodFamily::ray_traced) {
+      for (int samples : {1, 4, 16, 64, 256, 1024}) {
+        Run run{name + "-" + std::to_string(samples), std::string(method_kind(entry)), base};
+        run.render.method = name;
+        run.render.samples = samples;
+        runs.push_back(run);
+      }
+      continue;
+    }
+    gpu(name, {});
+    if (!entry.takes_coverage) continue;
+    gpu(name, {CoverageMode::Kind::solid_angle, nullptr});
+    for (const auto& table : tables) gpu(name, {CoverageMode::Kind::table, table.get()});
   }
   return runs;
 }

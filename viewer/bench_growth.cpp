@@ -6,6 +6,7 @@
 #include "core/atomic_file.h"
 #include "lutgen/gnuplot.h"
 #include "viewer/bench.h"
+#include "viewer/method_registry.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
 
@@ -48,7 +49,9 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
     size_t casters, wedges, draw_calls;
     double milliseconds;
   };
-  const std::vector<std::string> methods = {"hard", "wedge-thesis", "wedge-loop", "wedge-batched"};
+  std::vector<std::string> methods;  // every GPU method
+  for (const MethodEntry& entry : shadow_methods())
+    if (entry.family != MethodFamily::ray_traced) methods.emplace_back(entry.name);
   std::vector<std::vector<Row>> rows(methods.size());
   for (size_t count : sizes) {
     const ShadowAsset part = with_first_casters(asset, count);

@@ -102,6 +102,15 @@ std::vector<float> FrameTargets::read_intensity() const {
   return visible;
 }
 
+void FrameTargets::write_intensity(const std::vector<float>& visible) {
+  const auto row = size_t(width_);
+  std::vector<float> bottom_up(visible.size());
+  for (int y = 0; y < height_; ++y)
+    std::copy_n(visible.begin() + std::ptrdiff_t(size_t(height_ - 1 - y) * row), row,
+                bottom_up.begin() + std::ptrdiff_t(size_t(y) * row));
+  glTextureSubImage2D(intensity_, 0, 0, 0, width_, height_, GL_RED, GL_FLOAT, bottom_up.data());
+}
+
 std::vector<float> FrameTargets::read(GLuint texture, int components) const {
   const size_t row = size_t(width_) * size_t(components);
   std::vector<float> bottom_up(row * size_t(height_));

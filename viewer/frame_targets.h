@@ -37,6 +37,9 @@ class FrameTargets {
   std::vector<float> read_normals() const { return read(normal_, 4); }
   /// The light-intensity buffer, saturated to [0, 1] (wedge methods leave 1 - C in it).
   std::vector<float> read_intensity() const;
+  /// Replaces the light-intensity buffer with `visible`, one value per pixel, top row
+  /// first (as the read functions return them): how a CPU method hands in its result.
+  void write_intensity(const std::vector<float>& visible);
   /// The frame's size in pixels.
   int width() const { return width_; }
   int height() const { return height_; }

@@ -9,6 +9,7 @@
 #include "meshprep/scene_build.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/window.h"
+#include "viewer/method_registry.h"
 
 namespace wedge::viewer {
 
@@ -40,7 +41,9 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
   WindowContext window(options.render.width, options.render.height, "wedgeview");
   const GpuScene scene = upload_scene(asset);
   RenderOptions render = options.render;
-  const std::vector<std::string> methods = {"hard", "wedge-thesis", "wedge-loop", "wedge-batched"};
+  std::vector<std::string> methods;  // the M key's cycle
+  for (const MethodEntry& entry : shadow_methods())
+    if (entry.in_window) methods.emplace_back(entry.name);
   const auto start = std::find(methods.begin(), methods.end(), render.method);
   size_t method = start == methods.end() ? 0 : size_t(start - methods.begin());
   auto last = std::chrono::steady_clock::now();

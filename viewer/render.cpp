@@ -4,18 +4,20 @@
 
 #include "viewer/culling.h"
 #include "viewer/gl/debug_output.h"
-#include "viewer/reference.h"
+#include "viewer/method_registry.h"
 
 namespace wedge::viewer {
 
 namespace {
 
 // Renders every light once over the frame's geometry pass; reads each light's buffer
-// back when `out` is given. A light whose sphere of influence misses the view is skipped:
-// it reaches no visible pixel, so its buffer is left fully lit.
+// back (and its standard error, where the method samples) when `out` is given. A light
+// whose sphere of influence misses the view is skipped: it reaches no visible pixel, so
+// its buffer is left fully lit. With `cpu_milliseconds`, adds the wall time of the
+// method's light passes to it (for the ray-traced family, whose work is on the CPU).
 void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScene& scene,
                    const glm::mat4& view_projection, bool culling, FrameTargets& frame,
-                   FrameResult* out, MethodCounters& counters) {
+                   FrameResult* out, MethodCounters& counters, double* cpu_milliseconds) {
   const meshprep::Frustum frustum = frustum_planes(view_projection);
   std::vector<std::uint32_t> everything(asset.meshes.size());
   for (std::uint32_t m = 0; m < everything.size(); ++m) everything[m] = m;
@@ -31,11 +33,19 @@ void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScen
       kept.casters = everything;
     }
     if (kept.light_visible) {
+      const auto start = std::chrono::steady_clock::now();
       method.render_light(scene, index, kept.casters, view_projection, frame, counters);
+      if (cpu_milliseconds != nullptr)
+        *cpu_milliseconds +=
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
     } else {
       frame.begin_intensity(1.0f);
     }
-    if (out) out->visibility.push_back(frame.read_intensity());
+    if (out == nullptr) continue;
+    out->visibility.push_back(frame.read_intensity());
+    std::vector<float> error = method.standard_error();
+    if (!error.empty()) out->standard_error.push_back(std::move(error));
   }
 }
 
@@ -79,43 +89,44 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
   FrameTargets frame(options.width, options.height);
   const glm::mat4 view_projection =
       options.camera.view_projection(double(options.width) / options.height);
-  if (options.method == "reference") {
-    frame.geometry_pass(scene, view_projection);
-    result.positions = frame.read_positions();
-    result.normals = frame.read_normals();
-    const Reference tracer(asset);
-    for (int f = 0; f < std::max(1, options.frames); ++f) {
-      const auto start = std::chrono::steady_clock::now();
+  const MethodEntry& entry = find_method(options.method);
+  const std::unique_ptr<ShadowMethod> method =
+      entry.make({options.coverage, options.horizon, options.samples});
+  method->prepare(scene);
+  const int frames = std::max(1, options.frames);
+  if (entry.family == MethodFamily::ray_traced) {
+    // The truth traces every light and caster, whatever the view (no culling); its frame
+    // time is the CPU time of the tracing, and the last timed frame is the one read back.
+    for (int f = 0; f < frames; ++f) {
+      frame.geometry_pass(scene, view_projection);
+      method->begin_frame(frame, options.camera.eye);
       result.visibility.clear();
       result.standard_error.clear();
-      for (const AssetLight& light : asset.lights) {
-        ReferenceResult traced = tracer.visibility(result.positions, result.normals,
-                                                   options.camera.eye, light, options.samples);
-        result.visibility.push_back(std::move(traced.visibility));
-        result.standard_error.push_back(std::move(traced.standard_error));
-      }
-      result.frame_milliseconds.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count());
+      MethodCounters counters;
+      double traced = 0;
+      render_lights(*method, asset, scene, view_projection, false, frame,
+                    f + 1 == frames ? &result : nullptr, counters, &traced);
+      result.frame_milliseconds.push_back(traced);
+      result.counters = counters;
     }
-    return result;
+  } else {
+    PassTimer timer;
+    for (int f = 0; f < frames; ++f) {
+      MethodCounters counters;
+      const double geometry = timer.time([&] { frame.geometry_pass(scene, view_projection); });
+      method->begin_frame(frame, options.camera.eye);
+      const double shadows = timer.time([&] {
+        render_lights(*method, asset, scene, view_projection, options.culling, frame, nullptr,
+                      counters, nullptr);
+      });
+      result.frame_milliseconds.push_back(geometry + shadows);
+      result.shadow_milliseconds.push_back(shadows);
+    }
+    frame.geometry_pass(scene, view_projection);
+    method->begin_frame(frame, options.camera.eye);
+    render_lights(*method, asset, scene, view_projection, options.culling, frame, &result,
+                  result.counters, nullptr);
   }
-  const std::unique_ptr<ShadowMethod> method =
-      make_shadow_method(options.method, options.coverage, options.horizon);
-  PassTimer timer;
-  for (int f = 0; f < std::max(1, options.frames); ++f) {
-    MethodCounters counters;
-    const double geometry = timer.time([&] { frame.geometry_pass(scene, view_projection); });
-    const double shadows = timer.time([&] {
-      render_lights(*method, asset, scene, view_projection, options.culling, frame, nullptr,
-                    counters);
-    });
-    result.frame_milliseconds.push_back(geometry + shadows);
-    result.shadow_milliseconds.push_back(shadows);
-  }
-  frame.geometry_pass(scene, view_projection);
-  render_lights(*method, asset, scene, view_projection, options.culling, frame, &result,
-                result.counters);
   result.positions = frame.read_positions();
   result.normals = frame.read_normals();
   throw_on_gl_errors(options.method);

@@ -1,5 +1,6 @@
-// One headless frame: the geometry pass, then per light either a GPU shadow method or the
-// ray-traced reference, read back as world positions and per-light visible fractions.
+// One headless frame: the geometry pass, then per light a registered shadow method (GPU,
+// or the ray-traced reference), read back as world positions and per-light visible
+// fractions.
 #pragma once
 
 #include <string>
@@ -14,13 +15,14 @@ namespace wedge::viewer {
 
 /// What to render.
 struct RenderOptions {
-  std::string method = "hard";  ///< a ShadowMethod name, or "reference"
+  std::string method = "hard";  ///< a registered method's name (viewer/method_registry.h)
   int width = 320, height = 240;
-  int samples = 64;       ///< reference rays per pixel and light
+  int samples = 64;       ///< ray-traced rays per pixel and light
   int frames = 1;         ///< frames timed (the last one is read back)
   bool culling = true;    ///< thesis 5.4; off draws every shadow volume of every light
-  CoverageMode coverage;  ///< how wedge methods evaluate E
-  bool horizon = true;    ///< wedge-loop and wedge-batched clip to the receiver's horizon
+                          ///< (the ray-traced family never culls)
+  CoverageMode coverage;  ///< how methods that take a coverage evaluate E
+  bool horizon = true;    ///< methods that take a coverage clip to the receiver's horizon
   Camera camera;
 };
 
@@ -30,9 +32,11 @@ struct FrameResult {
   std::vector<float> positions;                    ///< xyzw per pixel; NaN where nothing is hit
   std::vector<float> normals;                      ///< xyz0 per pixel
   std::vector<std::vector<float>> visibility;      ///< per light, per pixel, in [0, 1]
-  std::vector<std::vector<float>> standard_error;  ///< per light (reference only)
+  std::vector<std::vector<float>> standard_error;  ///< per light (sampling methods only)
   MethodCounters counters;                         ///< of the last frame
-  std::vector<double> frame_milliseconds;  ///< GPU time (timer queries) or CPU time per frame
+  /// Per timed frame: GPU time (timer queries) of the geometry pass and the lights, or
+  /// for the ray-traced family the CPU time of its tracing alone.
+  std::vector<double> frame_milliseconds;
   /// Per timed frame, the shadow passes alone (the frame less its geometry pass); empty
   /// for the reference.
   std::vector<double> shadow_milliseconds;

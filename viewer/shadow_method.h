@@ -1,6 +1,7 @@
-// The one interface every GPU shadow method implements (ARCHITECTURE.md, after RenderPark's
-// plug-ins): given the frame's depth buffer, fill the light-intensity buffer with each
-// pixel's visible fraction of one light.
+// The one interface every shadow method implements (ARCHITECTURE.md, after RenderPark's
+// plug-ins): given the frame's geometry pass, fill the light-intensity buffer with each
+// pixel's visible fraction of one light. The GPU methods and the Embree reference sit
+// behind it alike; viewer/method_registry.h lists them.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -24,12 +25,23 @@ struct MethodCounters {
   size_t volumes_outside_view = 0;  ///< per light, shadow-volume box outside the view (5.4 c)
 };
 
-/// A GPU shadow method.
+/// A shadow method.
 class ShadowMethod {
  public:
   virtual ~ShadowMethod() = default;
   /// The `--method` name.
   virtual std::string name() const = 0;
+  /// Builds what does not change from frame to frame for `scene` (wedges, their hulls and
+  /// split halves, GPU buffers, a ray-tracing scene). Called once before the frames of a
+  /// render; `scene` must outlive the method's use of it.
+  virtual void prepare(const GpuScene& scene) = 0;
+  /// Called after each frame's geometry pass, before its lights, with the camera's eye: a
+  /// method that needs the frame's surface on the CPU (the reference) reads it here. Not
+  /// timed as shadow work.
+  virtual void begin_frame(const FrameTargets& frame, const glm::dvec3& eye) {
+    (void)frame;
+    (void)eye;
+  }
   /// Writes the visible fraction (0..1) of light `light` (an index into the scene's asset)
   /// into the intensity buffer of `frame`, whose depth and positions hold the scene as seen
   /// through `view_projection`, drawing shadow volumes only for the meshes in `casters`
@@ -38,14 +50,9 @@ class ShadowMethod {
                             const std::vector<std::uint32_t>& casters,
                             const glm::mat4& view_projection, FrameTargets& frame,
                             MethodCounters& counters) = 0;
+  /// The per-pixel standard error of the last render_light, top row first, for methods
+  /// that estimate by sampling (the reference); empty for exact ones.
+  virtual std::vector<float> standard_error() const { return {}; }
 };
-
-struct CoverageMode;
-
-/// The method called `name` ("hard", "wedge-batched"); methods that evaluate coverage use
-/// `coverage`, and wedge-loop and wedge-batched clip to the receiver's horizon when
-/// `horizon` is set (viewer/methods/horizon_clip.h). Throws UsageError for another name.
-std::unique_ptr<ShadowMethod> make_shadow_method(const std::string& name,
-                                                 const CoverageMode& coverage, bool horizon);
 
 }  // namespace wedge::viewer

@@ -13,6 +13,7 @@
 #include "viewer/frame_files.h"
 #include "viewer/gl/context.h"
 #include "viewer/interactive.h"
+#include "viewer/method_registry.h"
 #include "viewer/metrics.h"
 
 namespace {
@@ -95,7 +96,8 @@ void run(ViewCommand& command) {
     write_position_dump(command.position, frame, asset, command.render.method, scene_name);
   if (!command.screenshot.empty()) write_screenshot(command.screenshot, frame, asset);
   const Spread times = spread_of(frame.frame_milliseconds);
-  const bool gpu_method = command.render.method != "reference";
+  const MethodEntry& method = find_method(command.render.method);
+  const bool gpu_method = method_kind(method) == "gpu";
   nlohmann::json report = {
       {"scene", scene_name},
       {"method", command.render.method},
@@ -121,13 +123,13 @@ void run(ViewCommand& command) {
         {"lightsCulled", frame.counters.lights_culled},
         {"castersOutOfRange", frame.counters.casters_out_of_range},
         {"volumesOutsideView", frame.counters.volumes_outside_view}}}};
-  if (command.render.method == "reference") report["samples"] = command.render.samples;
+  if (!gpu_method) report["samples"] = command.render.samples;
   if (gpu_method) {
     const Spread shadows = spread_of(frame.shadow_milliseconds);
     report["shadowPassMilliseconds"] = {
         {"median", shadows.median}, {"min", shadows.min}, {"max", shadows.max}};
   }
-  if (command.render.method == "wedge-batched" || command.render.method == "wedge-loop") {
+  if (method.takes_coverage) {
     report["coverage"] = command.render.coverage.name();
     report["horizon"] = command.render.horizon;
   }
@@ -325,10 +327,22 @@ int main(int argc, char** argv) {
   app.add_option("--window-frames", command.window_frames,
                  "window: quit after this many frames (0: on Escape)")
       ->capture_default_str();
-  app.add_option("--method", command.render.method,
-                 "hard, wedge-thesis, wedge-loop, wedge-batched or reference")
-      ->capture_default_str();
-  app.add_option("--samples", command.render.samples, "reference rays per pixel and light")
+  std::string methods_help;
+  for (const MethodEntry& entry : shadow_methods())
+    methods_help += "\n  " + std::string(entry.name) + ": " + std::string(entry.summary);
+  app.add_option("--method", command.render.method, method_name_list() + ":" + methods_help)
+      ->capture_default_str()
+      ->check(
+          [](const std::string& name) {
+            try {
+              find_method(name);
+              return std::string();
+            } catch (const UsageError& error) {
+              return std::string(error.what());
+            }
+          },
+          "METHOD");
+  app.add_option("--samples", command.render.samples, "ray-traced rays per pixel and light")
       ->capture_default_str()
       ->check(CLI::Range(1, 65536));
   app.add_option("--size", command.size, "frame size WIDTHxHEIGHT")->capture_default_str();
@@ -349,7 +363,7 @@ int main(int argc, char** argv) {
   app.add_flag("!--no-culling", command.render.culling,
                "draw every shadow volume (no thesis 5.4 culling)");
   app.add_flag("!--no-horizon", command.render.horizon,
-               "wedge-loop, wedge-batched: do not clip the light to the receiver's horizon");
+               "methods with --coverage: do not clip the light to the receiver's horizon");
   app.add_option("--screenshot", command.screenshot, "write a shaded PNG")
       ->check(output_file({".png"}, "--screenshot"));
   app.add_option("--dump-visibility", command.visibility, "write VIS.exr (LUT-CONVENTIONS 8)")

@@ -2,7 +2,7 @@
 // two-sided stencil (StencilVolumes), then 1 where no volume holds the pixel's point.
 #include <memory>
 
-#include "viewer/methods/method_factory.h"
+#include "viewer/methods/factories.h"
 #include "viewer/methods/stencil_volumes.h"
 
 namespace wedge::viewer {
@@ -12,6 +12,7 @@ namespace {
 class HardShadows : public ShadowMethod {
  public:
   std::string name() const override { return "hard"; }
+  void prepare(const GpuScene&) override {}  // the shadow meshes are the scene's
 
   void render_light(const GpuScene& scene, std::uint32_t light,
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
@@ -29,6 +30,8 @@ class HardShadows : public ShadowMethod {
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> make_hard_shadows() { return std::make_unique<HardShadows>(); }
+std::unique_ptr<ShadowMethod> make_hard_shadows(const MethodSettings&) {
+  return std::make_unique<HardShadows>();
+}
 
 }  // namespace wedge::viewer

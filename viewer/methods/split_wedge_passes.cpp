@@ -19,23 +19,31 @@ SplitWedgePasses::SplitWedgePasses(const std::optional<CoverageMode>& common_pla
 
 SplitWedgePasses::~SplitWedgePasses() { glDeleteVertexArrays(1, &vertex_array_); }
 
-void SplitWedgePasses::draw(const std::vector<Wedge>& wedges, const std::vector<size_t>& which,
-                            const AssetLight& light, const glm::mat4& view_projection,
-                            GLuint positions, MethodCounters& counters) {
-  if (which.empty()) return;
-  // Every half's triangles in one buffer, as the thesis sent a frame's wedges at once.
-  std::vector<std::array<float, 3>> triangles;
-  std::vector<std::array<GLint, 4>> ranges;  // outer first, count, inner first, count
-  for (size_t w : which) {
-    const SplitWedge halves = split_wedge(wedges[w], light.position);
-    const auto outer = GLint(triangles.size());
-    triangles.insert(triangles.end(), halves.outer.begin(), halves.outer.end());
-    const auto inner = GLint(triangles.size());
-    triangles.insert(triangles.end(), halves.inner.begin(), halves.inner.end());
-    ranges.push_back({outer, inner - outer, inner, GLint(triangles.size()) - inner});
+void SplitWedgePasses::prepare(const GpuScene& scene, const PreparedWedges& wedges) {
+  halves_.clear();
+  for (std::uint32_t light = 0; light < scene.asset->lights.size(); ++light) {
+    std::vector<std::array<float, 3>> triangles;
+    LightHalves halves;
+    for (const Wedge& wedge : wedges.of(light).wedges) {
+      const SplitWedge split = split_wedge(wedge, scene.asset->lights[light].position);
+      const auto outer = GLint(triangles.size());
+      triangles.insert(triangles.end(), split.outer.begin(), split.outer.end());
+      const auto inner = GLint(triangles.size());
+      triangles.insert(triangles.end(), split.inner.begin(), split.inner.end());
+      halves.ranges.push_back({outer, inner - outer, inner, GLint(triangles.size()) - inner});
+    }
+    halves.triangles = Buffer(triangles);
+    halves_.push_back(std::move(halves));
   }
-  const Buffer buffer(triangles);
-  glVertexArrayVertexBuffer(vertex_array_, 0, buffer.id(), 0, sizeof(float) * 3);
+}
+
+void SplitWedgePasses::draw(std::uint32_t light_index, const std::vector<size_t>& which,
+                            const PreparedWedges& wedges, const AssetLight& light,
+                            const glm::mat4& view_projection, GLuint positions,
+                            MethodCounters& counters) {
+  if (which.empty()) return;
+  const LightHalves& halves = halves_[light_index];
+  glVertexArrayVertexBuffer(vertex_array_, 0, halves.triangles.id(), 0, sizeof(float) * 3);
   glVertexArrayAttribFormat(vertex_array_, 0, 3, GL_FLOAT, GL_FALSE, 0);
   glVertexArrayAttribBinding(vertex_array_, 0, 0);
   glEnableVertexArrayAttrib(vertex_array_, 0);
@@ -54,16 +62,17 @@ void SplitWedgePasses::draw(const std::vector<Wedge>& wedges, const std::vector<
                 float(light.position[2]));
     glUniform1f(shader_.uniform("light_radius"), float(light.radius));
   }
-  for (size_t k = 0; k < which.size(); ++k) {
-    const Wedge& wedge = wedges[which[k]];
+  for (size_t w : which) {
+    const Wedge& wedge = wedges.of(light_index).wedges[w];
     if (common_plane_) {
-      glUniform1i(shader_.uniform("wedge_index"), GLint(which[k]));
+      glUniform1i(shader_.uniform("wedge_index"), GLint(w));
     } else {
       glUniform3f(shader_.uniform("edge_a"), wedge.a[0], wedge.a[1], wedge.a[2]);
       glUniform3f(shader_.uniform("edge_b"), wedge.b[0], wedge.b[1], wedge.b[2]);
     }
-    draw_half(ranges[k][0], ranges[k][1], +1.0f, counters);
-    draw_half(ranges[k][2], ranges[k][3], -1.0f, counters);
+    const std::array<GLint, 4>& range = halves.ranges[w];
+    draw_half(range[0], range[1], +1.0f, counters);
+    draw_half(range[2], range[3], -1.0f, counters);
   }
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_CLAMP);

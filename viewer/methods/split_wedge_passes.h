@@ -12,6 +12,7 @@
 
 #include "viewer/coverage_table.h"
 #include "viewer/gl/program.h"
+#include "viewer/methods/prepared_wedges.h"
 #include "viewer/shadow_method.h"
 #include "viewer/wedges.h"
 
@@ -28,22 +29,32 @@ class SplitWedgePasses {
   SplitWedgePasses(const SplitWedgePasses&) = delete;
   SplitWedgePasses& operator=(const SplitWedgePasses&) = delete;
 
-  /// Adds the signed E of `wedges[i]`, for every i in `which`, into the current colour
-  /// target (under StencilVolumes::begin_coverage blending), where the stencil is 0 on
-  /// entry; leaves the
-  /// stencil 0. All the halves go up in one buffer, then four draws per wedge.
-  /// `positions` is the frame's position texture. With the common plane, `wedges` must
-  /// also be in the storage buffer at binding 0, in the same order.
-  void draw(const std::vector<Wedge>& wedges, const std::vector<size_t>& which,
-            const AssetLight& light, const glm::mat4& view_projection, GLuint positions,
-            MethodCounters& counters);
+  /// Splits every wedge of every light in `wedges` once and uploads each light's halves in
+  /// one buffer, as the thesis sent a frame's wedges at once.
+  void prepare(const GpuScene& scene, const PreparedWedges& wedges);
+  /// Adds the signed E of wedge i of light `light_index`, for every i in `which`, into the
+  /// current colour target (under StencilVolumes::begin_coverage blending), where the
+  /// stencil is 0 on entry; leaves the stencil 0. Four draws per wedge. `positions` is the
+  /// frame's position texture. With the common plane, the light's wedges must be bound as
+  /// the wedge storage buffer (PreparedWedges::bind).
+  void draw(std::uint32_t light_index, const std::vector<size_t>& which,
+            const PreparedWedges& wedges, const AssetLight& light, const glm::mat4& view_projection,
+            GLuint positions, MethodCounters& counters);
 
  private:
   void draw_half(GLint first, GLsizei count, float sign, MethodCounters& counters);
 
+  /// One light's halves: the triangles, and per wedge (outer first, count, inner first,
+  /// count) in vertices.
+  struct LightHalves {
+    Buffer triangles;
+    std::vector<std::array<GLint, 4>> ranges;
+  };
+
   std::optional<CoverageMode> common_plane_;
   Program marker_, shader_;
   GLuint vertex_array_ = 0;
+  std::vector<LightHalves> halves_;
 };
 
 }  // namespace wedge::viewer

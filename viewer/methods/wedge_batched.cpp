@@ -10,8 +10,9 @@
 // penumbra classifications agree (thesis 4.3.3) without splitting the wedges.
 #include <memory>
 
+#include "viewer/methods/factories.h"
 #include "viewer/methods/horizon_clip.h"
-#include "viewer/methods/method_factory.h"
+#include "viewer/methods/prepared_wedges.h"
 #include "viewer/methods/stencil_volumes.h"
 #include "viewer/methods/wedge_shading.h"
 
@@ -23,9 +24,11 @@ class WedgeBatched : public ShadowMethod {
  public:
   WedgeBatched(const CoverageMode& coverage, bool horizon)
       : horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
-        wedges_("wedge-batched wedges", shaders::wedge_batched_frag, coverage) {}
+        shader_("wedge-batched wedges", shaders::wedge_batched_frag, coverage) {}
 
   std::string name() const override { return "wedge-batched"; }
+
+  void prepare(const GpuScene& scene) override { wedges_.prepare(scene); }
 
   void render_light(const GpuScene& scene, std::uint32_t light_index,
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
@@ -33,13 +36,17 @@ class WedgeBatched : public ShadowMethod {
     const AssetLight& light = scene.asset->lights[light_index];
     // [O inside P], summed over loops, then every wedge of the light in one draw.
     volumes_.sum_hard_shadows(scene, light, casters, view_projection, frame, counters);
-    const LightWedges wedges = scene.wedges_of(light_index, casters);
-    counters.wedges += wedges.wedges.size();
-    if (!wedges.wedges.empty()) {
-      wedges_.upload(wedges.wedges);
-      wedges_.begin(light, view_projection, frame);
-      wedges_.draw(0, wedges.wedges.size(), counters);
-      wedges_.end();
+    // One draw when every caster survives the culling (one per run of kept loops else).
+    const std::vector<WedgeRange> ranges =
+        wedges_.kept_ranges(light_index, wedges_.kept_loops(light_index, casters));
+    if (!ranges.empty()) {
+      wedges_.bind(light_index);
+      shader_.begin(light, view_projection, frame);
+      for (const WedgeRange& range : ranges) {
+        counters.wedges += range.count;
+        shader_.draw(range.first, range.count, counters);
+      }
+      shader_.end();
     }
     if (horizon_) horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
@@ -48,13 +55,14 @@ class WedgeBatched : public ShadowMethod {
  private:
   StencilVolumes volumes_;
   std::unique_ptr<HorizonClip> horizon_;
-  WedgeShader wedges_;
+  PreparedWedges wedges_;
+  WedgeShader shader_;
 };
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> make_wedge_batched(const CoverageMode& coverage, bool horizon) {
-  return std::make_unique<WedgeBatched>(coverage, horizon);
+std::unique_ptr<ShadowMethod> make_wedge_batched(const MethodSettings& settings) {
+  return std::make_unique<WedgeBatched>(settings.coverage, settings.horizon);
 }
 
 }  // namespace wedge::viewer

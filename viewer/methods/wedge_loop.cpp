@@ -22,8 +22,9 @@
 #include "meshprep/shadow_bounds.h"
 #include "shader_interface.h"
 #include "viewer/culling.h"
+#include "viewer/methods/factories.h"
 #include "viewer/methods/horizon_clip.h"
-#include "viewer/methods/method_factory.h"
+#include "viewer/methods/prepared_wedges.h"
 #include "viewer/methods/split_wedge_passes.h"
 #include "viewer/methods/stencil_volumes.h"
 #include "viewer/methods/wedge_shading.h"
@@ -37,21 +38,28 @@ class WedgeLoopMethod : public ShadowMethod {
   WedgeLoopMethod(const CoverageMode& coverage, bool horizon)
       : horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
         halves_(coverage),
-        wedges_("wedge-loop wedges", shaders::wedge_loop_frag, coverage),
+        shader_("wedge-loop wedges", shaders::wedge_loop_frag, coverage),
         transfer_("wedge-loop coverage transfer",
                   {shaders::full_screen_vert, shaders::coverage_transfer_frag}) {}
 
   std::string name() const override { return "wedge-loop"; }
 
+  void prepare(const GpuScene& scene) override {
+    wedges_.prepare(scene);
+    halves_.prepare(scene, wedges_);
+  }
+
   void render_light(const GpuScene& scene, std::uint32_t light_index,
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                     FrameTargets& frame, MethodCounters& counters) override {
     const AssetLight& light = scene.asset->lights[light_index];
-    const LightWedges wedges = scene.wedges_of(light_index, casters);
-    counters.wedges += wedges.wedges.size();
+    const LightWedges& wedges = wedges_.of(light_index);
+    const std::vector<size_t> kept = wedges_.kept_loops(light_index, casters);
     std::vector<bool> per_loop_mesh(scene.asset->meshes.size(), false);
-    for (const WedgeLoop& loop : wedges.loops)
-      if (takes_per_loop(loop)) per_loop_mesh[loop.mesh] = true;
+    for (size_t loop : kept) {
+      counters.wedges += wedges.loops[loop].count;
+      if (takes_per_loop(wedges.loops[loop])) per_loop_mesh[wedges.loops[loop].mesh] = true;
+    }
     std::vector<std::uint32_t> counted_casters;
     for (std::uint32_t mesh : casters)
       if (!per_loop_mesh[mesh]) counted_casters.push_back(mesh);
@@ -59,17 +67,19 @@ class WedgeLoopMethod : public ShadowMethod {
     // The fallback: the volume count of the other casters, then their split wedges (the
     // stencil is still clear for them).
     volumes_.sum_hard_shadows(scene, light, counted_casters, view_projection, frame, counters);
-    wedges_.upload(wedges.wedges);
+    wedges_.bind(light_index);
     std::vector<size_t> per_wedge;
-    for (const WedgeLoop& loop : wedges.loops)
-      if (!takes_per_loop(loop))
-        for (size_t w = loop.first; w < loop.first + loop.count; ++w) per_wedge.push_back(w);
-    halves_.draw(wedges.wedges, per_wedge, light, view_projection, frame.position_texture(),
+    for (size_t loop : kept)
+      if (!takes_per_loop(wedges.loops[loop]))
+        for (size_t w = wedges.loops[loop].first;
+             w < wedges.loops[loop].first + wedges.loops[loop].count; ++w)
+          per_wedge.push_back(w);
+    halves_.draw(light_index, per_wedge, wedges_, light, view_projection, frame.position_texture(),
                  counters);
 
-    for (const WedgeLoop& loop : wedges.loops)
-      if (takes_per_loop(loop))
-        render_loop(scene, light, wedges, loop, view_projection, frame, counters);
+    for (size_t loop : kept)
+      if (takes_per_loop(wedges.loops[loop]))
+        render_loop(scene, light, wedges, wedges.loops[loop], view_projection, frame, counters);
     if (horizon_) horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }
@@ -100,9 +110,9 @@ class WedgeLoopMethod : public ShadowMethod {
     volumes_.add_volume_counts(scene, light, {loop.mesh}, view_projection, counters);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     // (c) The loop's wedges, whole, in one draw, summed into the LoopBuffer.
-    wedges_.begin(light, view_projection, frame);
-    wedges_.draw(loop.first, loop.count, counters);
-    wedges_.end();
+    shader_.begin(light, view_projection, frame);
+    shader_.draw(loop.first, loop.count, counters);
+    shader_.end();
     // (d, e) The coverage transfer: the loop's C taken off the light-intensity buffer.
     frame.target_intensity();
     glBlendEquation(GL_FUNC_REVERSE_SUBTRACT);
@@ -137,15 +147,16 @@ class WedgeLoopMethod : public ShadowMethod {
 
   StencilVolumes volumes_;
   std::unique_ptr<HorizonClip> horizon_;
+  PreparedWedges wedges_;
   SplitWedgePasses halves_;
-  WedgeShader wedges_;
+  WedgeShader shader_;
   Program transfer_;
 };
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> make_wedge_loop(const CoverageMode& coverage, bool horizon) {
-  return std::make_unique<WedgeLoopMethod>(coverage, horizon);
+std::unique_ptr<ShadowMethod> make_wedge_loop(const MethodSettings& settings) {
+  return std::make_unique<WedgeLoopMethod>(settings.coverage, settings.horizon);
 }
 
 }  // namespace wedge::viewer

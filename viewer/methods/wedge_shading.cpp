@@ -23,14 +23,8 @@ WedgeShader::WedgeShader(const std::string& name, const shaders::StageSource& fr
 
 WedgeShader::~WedgeShader() { glDeleteVertexArrays(1, &vertex_array_); }
 
-void WedgeShader::upload(const std::vector<Wedge>& wedges) {
-  wedges_ = Buffer(wedges);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::wedges, wedges_.id());
-}
-
 void WedgeShader::begin(const AssetLight& light, const glm::mat4& view_projection,
                         const FrameTargets& frame) const {
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::wedges, wedges_.id());
   glBindTextureUnit(gpu::texture_unit::positions, frame.position_texture());
   glDisable(GL_STENCIL_TEST);
   glEnable(GL_DEPTH_TEST);

@@ -33,17 +33,16 @@ class WedgeShader {
   WedgeShader(const WedgeShader&) = delete;
   WedgeShader& operator=(const WedgeShader&) = delete;
 
-  /// Uploads a light's wedges for the draws that follow, bound at binding 0.
-  void upload(const std::vector<Wedge>& wedges);
   /// Sets the state for drawing the hulls' far sides over the frame's surface: back faces
   /// only (each view ray meets one, also from inside a hull), depth test LEQUAL (reversed
   /// depth: at or behind) without writes (far side behind the surface: the point may be
   /// inside; in front: outside, dropped by the early depth test, thesis 4.1.3), depth
   /// clamp, the uniforms of `light`, and a vertex array without attributes (the hulls come
-  /// from the storage buffer). Blending is left as the caller set it.
+  /// from the storage buffer, which the caller binds: PreparedWedges::bind). Blending is
+  /// left as the caller set it.
   void begin(const AssetLight& light, const glm::mat4& view_projection,
              const FrameTargets& frame) const;
-  /// Draws wedges [first, first + count) of the uploaded ones in one instanced call.
+  /// Draws wedges [first, first + count) of the bound ones in one instanced call.
   void draw(size_t first, size_t count, MethodCounters& counters) const;
   /// Restores face culling and depth clamping to off.
   void end() const;
@@ -51,7 +50,6 @@ class WedgeShader {
  private:
   CoverageMode coverage_;
   Program program_;
-  Buffer wedges_;
   GLuint vertex_array_ = 0;
 };
 

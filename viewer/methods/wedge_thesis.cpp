@@ -3,7 +3,7 @@
 // through the split-half passes, four draws per wedge.
 #include <memory>
 
-#include "viewer/methods/method_factory.h"
+#include "viewer/methods/factories.h"
 #include "viewer/methods/split_wedge_passes.h"
 #include "viewer/methods/stencil_volumes.h"
 
@@ -15,27 +15,37 @@ class WedgeThesis : public ShadowMethod {
  public:
   std::string name() const override { return "wedge-thesis"; }
 
+  void prepare(const GpuScene& scene) override {
+    wedges_.prepare(scene);
+    halves_.prepare(scene, wedges_);
+  }
+
   void render_light(const GpuScene& scene, std::uint32_t light_index,
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                     FrameTargets& frame, MethodCounters& counters) override {
     const AssetLight& light = scene.asset->lights[light_index];
     // The hard-shadow count goes into colour; the stencil stays clear for the half-wedges.
     volumes_.sum_hard_shadows(scene, light, casters, view_projection, frame, counters);
-    const LightWedges wedges = scene.wedges_of(light_index, casters);
-    counters.wedges += wedges.wedges.size();
-    std::vector<size_t> every(wedges.wedges.size());
-    for (size_t w = 0; w < every.size(); ++w) every[w] = w;
-    halves_.draw(wedges.wedges, every, light, view_projection, frame.position_texture(), counters);
+    std::vector<size_t> kept;
+    for (const WedgeRange& range :
+         wedges_.kept_ranges(light_index, wedges_.kept_loops(light_index, casters)))
+      for (size_t w = range.first; w < range.first + range.count; ++w) kept.push_back(w);
+    counters.wedges += kept.size();
+    halves_.draw(light_index, kept, wedges_, light, view_projection, frame.position_texture(),
+                 counters);
     StencilVolumes::end_coverage();
   }
 
  private:
   StencilVolumes volumes_;
+  PreparedWedges wedges_;
   SplitWedgePasses halves_;
 };
 
 }  // namespace
 
-std::unique_ptr<ShadowMethod> make_wedge_thesis() { return std::make_unique<WedgeThesis>(); }
+std::unique_ptr<ShadowMethod> make_wedge_thesis(const MethodSettings&) {
+  return std::make_unique<WedgeThesis>();
+}
 
 }  // namespace wedge::viewer

@@ -1,0 +1,49 @@
+#include "viewer/method_registry.h"
+
+#include "core/errors.h"
+#include "viewer/methods/factories.h"
+
+namespace wedge::viewer {
+
+namespace {
+
+constexpr MethodEntry kMethods[] = {
+    {"hard", MethodFamily::shadow_volumes, false, true,
+     "stencil shadow volumes, z-fail (thesis 3.2, 3.3)", make_hard_shadows},
+    {"wedge-thesis", MethodFamily::penumbra_wedges, false, true,
+     "the original penumbra wedges: split halves, four draws per wedge, the thesis's "
+     "projection (thesis 4.1 to 4.3)",
+     make_wedge_thesis},
+    {"wedge-loop", MethodFamily::penumbra_wedges, true, true,
+     "one draw per silhouette loop and its coverage transfer (thesis 4.4)", make_wedge_loop},
+    {"wedge-batched", MethodFamily::penumbra_wedges, true, true,
+     "every wedge of a light in one draw, float coverage (beyond the thesis)", make_wedge_batched},
+    {"reference", MethodFamily::ray_traced, false, false,
+     "the Embree ray-traced ground truth, --samples rays per pixel and light",
+     make_ray_traced_reference},
+};
+
+}  // namespace
+
+std::span<const MethodEntry> shadow_methods() { return kMethods; }
+
+std::string method_name_list() {
+  std::string list;
+  for (size_t i = 0; i < std::size(kMethods); ++i) {
+    if (i > 0) list += i + 1 == std::size(kMethods) ? " or " : ", ";
+    list += kMethods[i].name;
+  }
+  return list;
+}
+
+const MethodEntry& find_method(std::string_view name) {
+  for (const MethodEntry& entry : kMethods)
+    if (entry.name == name) return entry;
+  throw UsageError("--method " + std::string(name) + ": expected " + method_name_list());
+}
+
+std::string_view method_kind(const MethodEntry& entry) {
+  return entry.family == MethodFamily::ray_traced ? "reference" : "gpu";
+}
+
+}  // namespace wedge::viewer

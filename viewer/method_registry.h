@@ -1,0 +1,53 @@
+// The one list of shadow methods (pbrt-v4's single dispatch point, RenderPark's plug-in
+// table): each method's name, family, options and factory. The CLI's --method choices and
+// help, the bench's runs, the window's M key, the reports and the tests all read it.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "viewer/coverage_table.h"
+#include "viewer/shadow_method.h"
+
+namespace wedge::viewer {
+
+/// How a method computes shadows.
+enum class MethodFamily {
+  shadow_volumes,   ///< hard stencil shadow volumes (thesis 3)
+  penumbra_wedges,  ///< soft shadow volumes from penumbra wedges (thesis 4)
+  ray_traced,       ///< the Embree reference on the CPU: every light, no culling, CPU time
+};
+
+/// What a factory may use.
+struct MethodSettings {
+  CoverageMode coverage;  ///< for methods with takes_coverage
+  bool horizon = true;    ///< for methods with takes_coverage: clip to the receiver's horizon
+  int samples = 64;       ///< for the ray-traced family: rays per pixel and light
+};
+
+/// One registered method.
+struct MethodEntry {
+  std::string_view name;     ///< the --method value
+  MethodFamily family;       ///< what kind of method it is
+  bool takes_coverage;       ///< evaluates E as --coverage says (and takes --no-horizon)
+  bool in_window;            ///< one of the window's M-key cycle (fast enough to orbit)
+  std::string_view summary;  ///< one line for --help and the README
+  /// Builds the method; needs a current GL context.
+  std::unique_ptr<ShadowMethod> (*make)(const MethodSettings& settings);
+};
+
+/// Every method, baseline first: hard, wedge-thesis, wedge-loop, wedge-batched, reference.
+std::span<const MethodEntry> shadow_methods();
+
+/// The method called `name`. Throws UsageError listing every name for another.
+const MethodEntry& find_method(std::string_view name);
+
+/// "hard, wedge-thesis, wedge-loop, wedge-batched or reference", for help and errors.
+std::string method_name_list();
+
+/// "gpu" or "reference": the bench's and the reports' `kind` of a method.
+std::string_view method_kind(const MethodEntry& entry);
+
+}  // namespace wedge::viewer
