@@ -71,6 +71,7 @@ add_subdirectory(lutgen)
 add_subdirectory(meshprep)
 add_subdirectory(viewer)
 
+add_subdirectory(tests/fixtures)
 if(BUILD_TESTING)
   wedge_require(GTest libgtest-dev)
   add_subdirectory(tests)

@@ -3,4 +3,4 @@ add_executable(wedge_bench coverage_bench.cpp)
 target_link_libraries(wedge_bench PRIVATE wedge_lutgen benchmark::benchmark)
 
 add_executable(meshprep_bench meshprep_bench.cpp)
-target_link_libraries(meshprep_bench PRIVATE wedge_meshprep meshoptimizer::meshoptimizer benchmark::benchmark)
+target_link_libraries(meshprep_bench PRIVATE wedge_meshprep wedge_test_fixtures meshoptimizer::meshoptimizer benchmark::benchmark)

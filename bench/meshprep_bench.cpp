@@ -10,7 +10,7 @@
 #include "meshprep/repair.h"
 #include "meshprep/shadow_mesh.h"
 #include "meshprep/silhouette.h"
-#include "tests/mesh_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {

@@ -1,6 +1,7 @@
 # formats: every on-disk format (ARCHITECTURE.md). Nothing here includes lutgen/meshprep/viewer.
 add_library(wedge_formats STATIC
   draco_codec.cpp
+  exr_channels.cpp
   exr_header_check.cpp
   exr_memory.cpp
   exr_table.cpp

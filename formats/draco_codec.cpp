@@ -1,4 +1,4 @@
-#include "formats/draco_codec.h"
+#include "formats/detail/draco_codec.h"
 
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>

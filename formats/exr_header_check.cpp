@@ -1,4 +1,4 @@
-#include "formats/exr_header_check.h"
+#include "formats/detail/exr_header_check.h"
 
 #include <cstring>
 #include <map>

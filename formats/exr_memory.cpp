@@ -1,4 +1,4 @@
-#include "formats/exr_memory.h"
+#include "formats/detail/exr_memory.h"
 
 #include <Iex.h>
 #include <ImfOutputFile.h>
@@ -10,7 +10,7 @@
 #include "core/durable_file.h"
 #include "core/errors.h"
 #include "core/file_io.h"
-#include "formats/exr_header_check.h"
+#include "formats/detail/exr_header_check.h"
 
 namespace wedge {
 

@@ -18,8 +18,9 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
-#include "formats/exr_header_check.h"
-#include "formats/exr_memory.h"
+#include "formats/detail/exr_channels.h"
+#include "formats/detail/exr_header_check.h"
+#include "formats/detail/exr_memory.h"
 
 namespace wedge {
 
@@ -191,40 +192,21 @@ ExrTable decode_exr_stream(Imf::IStream& stream, const std::string& name) {
     const Imf::Header& header = in.header();
     ExrTable table;
     table.attributes = read_attributes(header, name);
-    const Imath::Box2i window = header.dataWindow();
-    table.width = window.max.x - window.min.x + 1;
-    table.height = window.max.y - window.min.y + 1;
     table.cube_envmap = Imf::hasEnvmap(header) && Imf::envmap(header) == Imf::ENVMAP_CUBE;
-    if (!in.isComplete()) throw InputError(name + ": truncated EXR (not all scan lines present)");
-    const size_t pixels = static_cast<size_t>(table.width) * static_cast<size_t>(table.height);
-    if (table.width <= 0 || table.height <= 0 || pixels > kMaxTablePixels) {
-      throw InputError(name + ": data window " + std::to_string(table.width) + "x" +
-                       std::to_string(table.height) + ": expected at most " +
-                       std::to_string(kMaxTablePixels) + " texels");
-    }
-    Imf::FrameBuffer frame;
     bool all_half = true;
     for (auto it = header.channels().begin(); it != header.channels().end(); ++it) {
       // A UINT channel read as float gives integers up to 4e9, not coverages.
       if (it.channel().type != Imf::HALF && it.channel().type != Imf::FLOAT)
         throw InputError(name + ": channel '" + it.name() +
                          "' holds UINT texels; a table's channels are HALF or FLOAT");
-      table.channel_names.push_back(it.name());
       all_half = all_half && it.channel().type == Imf::HALF;
     }
     table.storage = all_half ? PixelStorage::half : PixelStorage::full_float;
-    table.channels.assign(table.channel_names.size(), std::vector<float>(pixels));
-    for (size_t c = 0; c < table.channel_names.size(); ++c) {
-      char* base = reinterpret_cast<char*>(table.channels[c].data()) -
-                   (static_cast<ptrdiff_t>(window.min.x) +
-                    static_cast<ptrdiff_t>(window.min.y) * table.width) *
-                       static_cast<ptrdiff_t>(sizeof(float));
-      frame.insert(table.channel_names[c],
-                   Imf::Slice(Imf::FLOAT, base, sizeof(float),
-                              sizeof(float) * static_cast<size_t>(table.width)));
-    }
-    in.setFrameBuffer(frame);
-    in.readPixels(window.min.y, window.max.y);
+    ExrChannels read = read_exr_channels(in, name, kMaxTablePixels);
+    table.width = read.width;
+    table.height = read.height;
+    table.channel_names = std::move(read.names);
+    table.channels = std::move(read.planes);
     refuse_non_finite_texels(table, name);
     return table;
   } catch (const WedgeError&) {

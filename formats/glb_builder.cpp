@@ -1,4 +1,4 @@
-#include "formats/glb_builder.h"
+#include "formats/detail/glb_builder.h"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>

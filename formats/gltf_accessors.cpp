@@ -1,4 +1,4 @@
-#include "formats/gltf_accessors.h"
+#include "formats/detail/gltf_accessors.h"
 
 #include <algorithm>
 #include <cstring>

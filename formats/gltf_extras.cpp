@@ -1,4 +1,4 @@
-#include "formats/gltf_extras.h"
+#include "formats/detail/gltf_extras.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "formats/gltf_import.h"
+#include "formats/detail/gltf_import.h"
 
 #include <Imath/ImathMatrix.h>
 #include <Imath/ImathQuat.h>
@@ -10,10 +10,10 @@
 
 #include "core/errors.h"
 #include "core/file_io.h"
-#include "formats/draco_codec.h"
-#include "formats/gltf_accessors.h"
-#include "formats/gltf_extras.h"
-#include "formats/gltf_load.h"
+#include "formats/detail/draco_codec.h"
+#include "formats/detail/gltf_accessors.h"
+#include "formats/detail/gltf_extras.h"
+#include "formats/detail/gltf_load.h"
 
 namespace wedge {
 

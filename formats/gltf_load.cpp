@@ -1,4 +1,4 @@
-#include "formats/gltf_load.h"
+#include "formats/detail/gltf_load.h"
 
 #include <cstring>
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-#include "formats/gltf_values.h"
+#include "formats/detail/gltf_values.h"
 
 #include <cmath>
 

@@ -11,7 +11,8 @@
 #include "core/atomic_file.h"
 #include "core/durable_file.h"
 #include "core/errors.h"
-#include "formats/exr_memory.h"
+#include "formats/detail/exr_channels.h"
+#include "formats/detail/exr_memory.h"
 
 namespace wedge {
 
@@ -53,33 +54,16 @@ FloatImage read_float_exr(const std::filesystem::path& file) {
   try {
     Imf::InputFile in(input.stream());
     const Imf::Header& header = in.header();
-    const Imath::Box2i window = header.dataWindow();
     FloatImage image;
-    image.width = window.max.x - window.min.x + 1;
-    image.height = window.max.y - window.min.y + 1;
-    const size_t pixels = size_t(image.width) * size_t(image.height);
-    if (image.width <= 0 || image.height <= 0 || pixels > kMaxImagePixels)
-      throw InputError(name + ": image size " + std::to_string(image.width) + " x " +
-                       std::to_string(image.height) + " out of range");
-    if (!in.isComplete()) throw InputError(name + ": truncated EXR");
     for (auto it = header.begin(); it != header.end(); ++it) {
       if (const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
         image.attributes[it.name()] = text->value();
     }
-    Imf::FrameBuffer frame;
-    for (auto c = header.channels().begin(); c != header.channels().end(); ++c) {
-      image.channel_names.push_back(c.name());
-      image.channels.emplace_back(pixels);
-    }
-    for (size_t c = 0; c < image.channels.size(); ++c) {
-      char* base = reinterpret_cast<char*>(image.channels[c].data()) -
-                   (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * image.width) *
-                       ptrdiff_t(sizeof(float));
-      frame.insert(image.channel_names[c], Imf::Slice(Imf::FLOAT, base, sizeof(float),
-                                                      sizeof(float) * size_t(image.width)));
-    }
-    in.setFrameBuffer(frame);
-    in.readPixels(window.min.y, window.max.y);
+    ExrChannels read = read_exr_channels(in, name, kMaxImagePixels);
+    image.width = read.width;
+    image.height = read.height;
+    image.channel_names = std::move(read.names);
+    image.channels = std::move(read.planes);
     return image;
   } catch (const WedgeError&) {
     throw;

@@ -9,7 +9,7 @@
 
 #include "core/errors.h"
 #include "core/file_io.h"
-#include "formats/exr_memory.h"
+#include "formats/detail/exr_memory.h"
 
 namespace wedge {
 

@@ -1,4 +1,4 @@
-#include "formats/mesh_header_check.h"
+#include "formats/detail/mesh_header_check.h"
 
 #include <charconv>
 #include <cmath>

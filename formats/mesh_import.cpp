@@ -9,9 +9,9 @@
 
 #include "core/errors.h"
 #include "core/file_io.h"
-#include "formats/mesh_header_check.h"
-#include "formats/obj_reader.h"
-#include "formats/openmesh_soup.h"
+#include "formats/detail/mesh_header_check.h"
+#include "formats/detail/obj_reader.h"
+#include "formats/detail/openmesh_soup.h"
 
 namespace wedge {
 

@@ -1,4 +1,4 @@
-#include "formats/obj_reader.h"
+#include "formats/detail/obj_reader.h"
 
 #include <charconv>
 #include <cmath>

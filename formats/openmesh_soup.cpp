@@ -1,4 +1,4 @@
-#include "formats/openmesh_soup.h"
+#include "formats/detail/openmesh_soup.h"
 
 namespace wedge {
 

@@ -5,8 +5,8 @@
 
 #include "core/errors.h"
 #include "core/file_io.h"
-#include "formats/draco_codec.h"
-#include "formats/gltf_import.h"
+#include "formats/detail/draco_codec.h"
+#include "formats/detail/gltf_import.h"
 
 namespace wedge {
 

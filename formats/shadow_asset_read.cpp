@@ -7,10 +7,10 @@
 
 #include "core/errors.h"
 #include "core/file_io.h"
-#include "formats/draco_codec.h"
-#include "formats/gltf_accessors.h"
-#include "formats/gltf_load.h"
-#include "formats/gltf_values.h"
+#include "formats/detail/draco_codec.h"
+#include "formats/detail/gltf_accessors.h"
+#include "formats/detail/gltf_load.h"
+#include "formats/detail/gltf_values.h"
 #include "formats/shadow_asset.h"
 
 namespace wedge {

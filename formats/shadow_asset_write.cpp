@@ -8,9 +8,9 @@
 #include "core/atomic_file.h"
 #include "core/durable_file.h"
 #include "core/errors.h"
-#include "formats/draco_codec.h"
-#include "formats/glb_builder.h"
-#include "formats/gltf_values.h"
+#include "formats/detail/draco_codec.h"
+#include "formats/detail/glb_builder.h"
+#include "formats/detail/gltf_values.h"
 #include "formats/shadow_asset.h"
 
 namespace wedge {

@@ -6,7 +6,7 @@
 
 #include "core/errors.h"
 #include "core/progress.h"
-#include "lutgen/texture_sampling.h"
+#include "lutgen/detail/texture_sampling.h"
 #include "lutgen/version.h"
 
 namespace wedge {

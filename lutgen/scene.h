@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "lutgen/projection.h"
-#include "lutgen/triangulate.h"
+#include "lutgen/detail/triangulate.h"
 
 namespace wedge {
 

@@ -7,7 +7,7 @@
 
 #include "core/errors.h"
 #include "lutgen/light_shape.h"
-#include "lutgen/texture_sampling.h"
+#include "lutgen/detail/texture_sampling.h"
 #include "lutgen/version.h"
 
 namespace wedge {

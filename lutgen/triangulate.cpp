@@ -1,4 +1,4 @@
-#include "lutgen/triangulate.h"
+#include "lutgen/detail/triangulate.h"
 
 #include <cmath>
 #include <glm/geometric.hpp>

@@ -1,4 +1,4 @@
-#include "meshprep/box_tree.h"
+#include "meshprep/detail/box_tree.h"
 
 #include <algorithm>
 #include <numeric>

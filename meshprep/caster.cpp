@@ -7,8 +7,8 @@
 #include "core/errors.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/shadow_mesh.h"
-#include "meshprep/solid_orientation.h"
-#include "meshprep/surface_check.h"
+#include "meshprep/detail/solid_orientation.h"
+#include "meshprep/detail/surface_check.h"
 
 namespace wedge::meshprep {
 

@@ -8,7 +8,7 @@
 #include "core/errors.h"
 #include "formats/shadow_asset.h"
 #include "meshprep/repair.h"
-#include "meshprep/stage_times.h"
+#include "meshprep/detail/stage_times.h"
 
 namespace wedge::meshprep {
 

@@ -2,10 +2,10 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
-#include "meshprep/cgal_mesh.h"
+#include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/repair.h"
-#include "meshprep/solid_orientation.h"
-#include "meshprep/surface_check.h"
+#include "meshprep/detail/solid_orientation.h"
+#include "meshprep/detail/surface_check.h"
 
 namespace wedge::meshprep {
 

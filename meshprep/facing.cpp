@@ -1,4 +1,4 @@
-#include "meshprep/facing.h"
+#include "meshprep/detail/facing.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

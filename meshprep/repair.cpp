@@ -15,10 +15,10 @@
 #include <algorithm>
 #include <array>
 
-#include "meshprep/cgal_mesh.h"
-#include "meshprep/planar_hole.h"
-#include "meshprep/solid_orientation.h"
-#include "meshprep/surface_check.h"
+#include "meshprep/detail/cgal_mesh.h"
+#include "meshprep/detail/planar_hole.h"
+#include "meshprep/detail/solid_orientation.h"
+#include "meshprep/detail/surface_check.h"
 
 namespace wedge::meshprep {
 

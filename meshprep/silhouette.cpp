@@ -4,7 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "meshprep/facing.h"
+#include "meshprep/detail/facing.h"
 
 namespace wedge::meshprep {
 

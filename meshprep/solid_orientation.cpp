@@ -1,4 +1,4 @@
-#include "meshprep/solid_orientation.h"
+#include "meshprep/detail/solid_orientation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "formats/aabb.h"
-#include "meshprep/box_tree.h"
+#include "meshprep/detail/box_tree.h"
 
 namespace wedge::meshprep {
 

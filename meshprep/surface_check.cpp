@@ -1,4 +1,4 @@
-#include "meshprep/surface_check.h"
+#include "meshprep/detail/surface_check.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,3 +1,6 @@
+# Every test links the shared fixtures library (tests/fixtures).
+link_libraries(wedge_test_fixtures)
+
 include(GoogleTest)
 function(wedge_test name)
   add_executable(${name} ${ARGN})

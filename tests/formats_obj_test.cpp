@@ -7,7 +7,7 @@
 
 #include "core/errors.h"
 #include "formats/mesh_import.h"
-#include "formats/obj_reader.h"
+#include "formats/detail/obj_reader.h"
 #include "scratch_folder.h"
 
 namespace wedge {

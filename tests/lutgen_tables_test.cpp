@@ -10,7 +10,7 @@
 #include "lutgen/atan2cube.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/sphere3d.h"
-#include "lutgen/texture_sampling.h"
+#include "lutgen/detail/texture_sampling.h"
 #include "lutgen/verify.h"
 
 namespace wedge {

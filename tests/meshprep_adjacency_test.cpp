@@ -7,7 +7,7 @@
 #include <random>
 
 #include "core/errors.h"
-#include "mesh_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/shadow_mesh.h"
 

@@ -11,9 +11,9 @@
 #include <random>
 
 #include "core/errors.h"
-#include "formats/openmesh_soup.h"
+#include "formats/detail/openmesh_soup.h"
 #include "formats/shadow_asset.h"
-#include "mesh_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/asset_check.h"
 #include "meshprep/caster.h"

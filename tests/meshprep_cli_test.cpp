@@ -5,7 +5,7 @@
 #include "cli_runner.h"
 #include "formats/shadow_asset.h"
 #include "gltf_fixture.h"
-#include "mesh_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {

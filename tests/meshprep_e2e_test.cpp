@@ -12,7 +12,7 @@
 #include "formats/shadow_asset.h"
 #include "meshprep/repair.h"
 #include "meshprep/scene_build.h"
-#include "meshprep/solid_orientation.h"
+#include "meshprep/detail/solid_orientation.h"
 
 namespace wedge::meshprep {
 namespace {

@@ -5,11 +5,11 @@
 
 #include <random>
 
-#include "mesh_fixtures.h"
-#include "meshprep/box_tree.h"
+#include "tests/fixtures/mesh_fixtures.h"
+#include "meshprep/detail/box_tree.h"
 #include "meshprep/caster.h"
 #include "meshprep/repair.h"
-#include "meshprep/solid_orientation.h"
+#include "meshprep/detail/solid_orientation.h"
 
 namespace wedge::meshprep {
 namespace {

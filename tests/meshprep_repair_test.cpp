@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "core/errors.h"
-#include "mesh_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/adjacency.h"
-#include "meshprep/planar_hole.h"
+#include "meshprep/detail/planar_hole.h"
 #include "meshprep/repair.h"
 
 namespace wedge::meshprep {

@@ -7,9 +7,9 @@
 #include <set>
 
 #include "formats/mesh_import.h"
-#include "mesh_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/adjacency.h"
-#include "meshprep/facing.h"
+#include "meshprep/detail/facing.h"
 #include "meshprep/silhouette.h"
 
 namespace wedge::meshprep {

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "mesh_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"

@@ -18,7 +18,7 @@
 #include "lutgen/edge_line.h"
 #include "lutgen/light_shape.h"
 #include "lutgen/projection.h"
-#include "lutgen/texture_sampling.h"
+#include "lutgen/detail/texture_sampling.h"
 #include "lutgen/verify.h"
 #include "test_shaders.h"
 #include "viewer/coverage_table.h"

@@ -14,7 +14,7 @@
 #include "lutgen/ama4d.h"
 #include "lutgen/light_shape.h"
 #include "lutgen/sphere3d.h"
-#include "mesh_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "scratch_folder.h"

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <random>
 
-#include "mesh_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "viewer/methods/horizon_clip.h"

@@ -41,35 +41,48 @@ double exit_parameter(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3
   return t_exit;
 }
 
-Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
-                 const AssetLight& light, const WedgeReach& reach) {
-  const glm::dvec3 c(light.position[0], light.position[1], light.position[2]);
-  const double r = light.radius;
+// Where a wedge's hull must reach, in the edge's own frame: x along the edge, y along
+// the mean extrusion direction, z = x cross y; and the far capsule, the segment
+// (1 + T)[a, b] - T c widened by T r, that every receiver point with E != 0 lies within.
+struct WedgeFrame {
+  glm::dvec3 x, y, z;
+  glm::dvec3 far_a, far_b;
+  double widen = 0;
+};
+
+WedgeFrame wedge_frame(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double r,
+                       const WedgeReach& reach) {
   // s + t (s - q) lies within t * (|s - c| + r) of s; T makes the nearest part of the
   // edge reach `extrusion` metres, which bounds every point the shading can see, unless
   // every ray has left the receivers' box before that.
   const double clearance = std::max(1e-6, distance_to_segment(c, a, b) - r);
   const double t_max =
       std::min(reach.extrusion / clearance, exit_parameter(a, b, c, r, reach.receivers));
-  // The far set (1 + T) s - T q is the segment (1 + T)[a, b] - T c widened by T r.
-  const glm::dvec3 far_a = (1 + t_max) * a - t_max * c, far_b = (1 + t_max) * b - t_max * c;
-  const double widen = t_max * r;
-  // Box axes: along the edge, along the mean extrusion direction, and their normal.
-  glm::dvec3 x = b - a;
-  if (glm::length(x) == 0) x = {1, 0, 0};
-  x = glm::normalize(x);
-  glm::dvec3 y = 0.5 * (far_a + far_b) - 0.5 * (a + b);
-  y = y - glm::dot(y, x) * x;
-  y = glm::length(y) < 1e-12 ? orthonormal_basis(x).u : glm::normalize(y);
-  const glm::dvec3 z = glm::cross(x, y);
+  WedgeFrame frame;
+  frame.far_a = (1 + t_max) * a - t_max * c;
+  frame.far_b = (1 + t_max) * b - t_max * c;
+  frame.widen = t_max * r;
+  frame.x = glm::length(b - a) == 0 ? glm::dvec3(1, 0, 0) : glm::normalize(b - a);
+  glm::dvec3 y = 0.5 * (frame.far_a + frame.far_b) - 0.5 * (a + b);
+  y = y - glm::dot(y, frame.x) * frame.x;
+  frame.y = glm::length(y) < 1e-12 ? orthonormal_basis(frame.x).u : glm::normalize(y);
+  frame.z = glm::cross(frame.x, frame.y);
+  return frame;
+}
+
+// The hull's eight corners in the frame's coordinates (corner = x + 2y + 4z): a
+// truncated pyramid from a sliver around the edge out to the far capsule's box, or the
+// box of both when the light is too close to the edge for a pyramid.
+std::array<glm::dvec3, 8> hull_corners(const WedgeFrame& frame, const glm::dvec3& a,
+                                       const glm::dvec3& b) {
   glm::dvec3 lo(1e300), hi(-1e300);
   auto include = [&](const glm::dvec3& p, double grow) {
-    const glm::dvec3 local(glm::dot(p, x), glm::dot(p, y), glm::dot(p, z));
+    const glm::dvec3 local(glm::dot(p, frame.x), glm::dot(p, frame.y), glm::dot(p, frame.z));
     lo = glm::min(lo, local - grow);
     hi = glm::max(hi, local + grow);
   };
-  include(far_a, widen);
-  include(far_b, widen);
+  include(frame.far_a, frame.widen);
+  include(frame.far_b, frame.widen);
   const glm::dvec3 far_lo = lo, far_hi = hi;  // the box of the far capsule
   include(a, 0);
   include(b, 0);
@@ -77,9 +90,9 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
   // pyramid from a sliver around the edge out to the capsule is much thinner near the
   // edge than the box of both, which saves fill; it holds the capsule when its cross-
   // section at the capsule's near side already spans the capsule's box.
-  const double y0 = glm::dot(a, y), z0 = glm::dot(a, z);
-  const double x_lo = std::min(glm::dot(a, x), glm::dot(b, x)),
-               x_hi = std::max(glm::dot(a, x), glm::dot(b, x));
+  const double y0 = glm::dot(a, frame.y), z0 = glm::dot(a, frame.z);
+  const double x_lo = std::min(glm::dot(a, frame.x), glm::dot(b, frame.x)),
+               x_hi = std::max(glm::dot(a, frame.x), glm::dot(b, frame.x));
   const double sliver = 1e-4 * std::max(1.0, glm::length(b - a));
   const double lambda = (far_lo.y - y0) / (far_hi.y - y0);  // where the capsule's box starts
   std::array<glm::dvec3, 8> corners;
@@ -105,30 +118,46 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
       corners[size_t(corner)] = {high_x ? hi.x : lo.x, far ? hi.y : lo.y, high_z ? hi.z : lo.z};
     }
   }
+  return corners;
+}
+
+// The hull's six face planes (n, d), n outward and of unit length, from its world
+// corners; a flat face holds nothing back and gets a plane every point is inside of.
+std::array<std::array<float, 4>, 6> hull_planes(const std::array<glm::dvec3, 8>& world) {
+  glm::dvec3 centre(0);
+  for (const glm::dvec3& corner : world) centre += corner / 8.0;
+  std::array<std::array<float, 4>, 6> planes;
+  for (size_t face = 0; face < 6; ++face) {
+    const glm::dvec3& p0 = world[size_t(kHullFaces[face][0])];
+    // Newell's normal: robust for the sliver faces at the edge.
+    glm::dvec3 n = newell_normal(4, [&](size_t k) { return world[size_t(kHullFaces[face][k])]; });
+    if (glm::length(n) == 0) {
+      planes[face] = {0, 0, 0, -1};
+      continue;
+    }
+    n = glm::normalize(n);
+    if (glm::dot(n, centre - p0) > 0) n = -n;
+    planes[face] = {float(n.x), float(n.y), float(n.z), float(-glm::dot(n, p0))};
+  }
+  return planes;
+}
+
+Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
+                 const AssetLight& light, const WedgeReach& reach) {
+  const glm::dvec3 c(light.position[0], light.position[1], light.position[2]);
+  const WedgeFrame frame = wedge_frame(a, b, c, light.radius, reach);
+  const std::array<glm::dvec3, 8> corners = hull_corners(frame, a, b);
   Wedge wedge;
   wedge.a = point4(a);
   wedge.b = point4(b);
   wedge.witness = point4(witness);
   std::array<glm::dvec3, 8> world;
-  glm::dvec3 centre(0);
   for (size_t corner = 0; corner < 8; ++corner) {
     const glm::dvec3& local = corners[corner];
-    world[corner] = local.x * x + local.y * y + local.z * z;
+    world[corner] = local.x * frame.x + local.y * frame.y + local.z * frame.z;
     wedge.hull[corner] = point4(world[corner]);
-    centre += world[corner] / 8.0;
   }
-  for (size_t face = 0; face < 6; ++face) {
-    const glm::dvec3& p0 = world[size_t(kHullFaces[face][0])];
-    // Newell's normal: robust for the sliver faces at the edge.
-    glm::dvec3 n = newell_normal(4, [&](size_t k) { return world[size_t(kHullFaces[face][k])]; });
-    if (glm::length(n) == 0) {  // a flat face holds nothing back: always inside it
-      wedge.planes[face] = {0, 0, 0, -1};
-      continue;
-    }
-    n = glm::normalize(n);
-    if (glm::dot(n, centre - p0) > 0) n = -n;
-    wedge.planes[face] = {float(n.x), float(n.y), float(n.z), float(-glm::dot(n, p0))};
-  }
+  wedge.planes = hull_planes(world);
   return wedge;
 }
 

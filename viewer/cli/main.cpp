@@ -68,6 +68,92 @@ std::filesystem::path table_file(const std::filesystem::path& name,
   return tables / name;
 }
 
+// The frame's dumps and screenshot, each where asked for.
+void write_frame_files(const ViewCommand& command, const FrameResult& frame,
+                       const ShadowAsset& asset) {
+  const std::string scene_name = command.scene.filename().string();
+  if (!command.visibility.empty())
+    write_visibility_dump(command.visibility, frame, asset, command.render.method, scene_name);
+  if (!command.position.empty())
+    write_position_dump(command.position, frame, asset, command.render.method, scene_name);
+  if (!command.screenshot.empty()) write_screenshot(command.screenshot, frame, asset);
+}
+
+nlohmann::json spread_json(const Spread& spread) {
+  return {{"median", spread.median}, {"min", spread.min}, {"max", spread.max}};
+}
+
+// The run's JSON report: what was rendered, how, at what cost, and what culling did.
+nlohmann::json frame_report(const ViewCommand& command, const FrameResult& frame,
+                            const ShadowAsset& asset, const HeadlessContext& context) {
+  const MethodEntry& method = find_method(command.render.method);
+  const Camera& camera = command.render.camera;
+  nlohmann::json report = {{"scene", command.scene.filename().string()},
+                           {"method", command.render.method},
+                           {"renderer", context.renderer()},
+                           {"eglPlatform", context.platform()},
+                           {"width", frame.width},
+                           {"height", frame.height},
+                           {"lights", asset.lights.size()},
+                           {"frames", frame.frame_milliseconds.size()},
+                           {"frameMilliseconds", spread_json(spread_of(frame.frame_milliseconds))},
+                           {"drawCalls", frame.counters.draw_calls},
+                           {"wedges", frame.counters.wedges},
+                           {"shadowVolumeTriangles", frame.counters.shadow_volume_triangles},
+                           {"camera",
+                            {{"eye", {camera.eye.x, camera.eye.y, camera.eye.z}},
+                             {"target", {camera.target.x, camera.target.y, camera.target.z}},
+                             {"fovDegrees", camera.fov_y_degrees}}},
+                           {"culling",
+                            {{"enabled", command.render.culling},
+                             {"lightsCulled", frame.counters.lights_culled},
+                             {"castersOutOfRange", frame.counters.casters_out_of_range},
+                             {"volumesOutsideView", frame.counters.volumes_outside_view}}}};
+  if (method_kind(method) == "gpu")
+    report["shadowPassMilliseconds"] = spread_json(spread_of(frame.shadow_milliseconds));
+  else
+    report["samples"] = command.render.samples;
+  if (method.takes_coverage) {
+    report["coverage"] = command.render.coverage.name();
+    report["horizon"] = command.render.horizon;
+  }
+  return report;
+}
+
+// --compare-to: the error metrics against a reference dump, printed and returned for the
+// report, and the --difference image.
+nlohmann::json compare_report(const ViewCommand& command, const FrameResult& frame,
+                              const ShadowAsset& asset) {
+  const FloatImage reference = read_float_exr(command.compare_to);
+  const ErrorMetrics metrics =
+      compare_visibility(frame, reference, asset.lights, command.compare_to.string());
+  std::printf("  against %s: RMS %.4f, max %.4f, %.2f%% of pixels off by more than 0.05\n",
+              command.compare_to.string().c_str(), metrics.rms, metrics.max,
+              100 * metrics.share_over_0_05);
+  if (!command.difference.empty())
+    write_rgb_png(command.difference, frame.width, frame.height,
+                  difference_image(frame, reference));
+  return {{"reference", command.compare_to.string()},
+          {"rms", metrics.rms},
+          {"max", metrics.max},
+          {"shareOver0.05", metrics.share_over_0_05},
+          {"pixels", metrics.pixels},
+          {"worst",
+           {{"pixel", {metrics.worst.x, metrics.worst.y}},
+            {"light", metrics.worst.light},
+            {"position", metrics.worst.position},
+            {"value", metrics.worst.value},
+            {"reference", metrics.worst.reference}}}};
+}
+
+// --coverage: analytic, solid, or a table file (kept alive in `table`).
+CoverageMode coverage_for(const ViewCommand& command, std::unique_ptr<CoverageTable>& table) {
+  if (command.coverage == "analytic") return {};
+  if (command.coverage == "solid") return {CoverageMode::Kind::solid_angle, nullptr};
+  table = std::make_unique<CoverageTable>(table_file(command.coverage, command.tables));
+  return {CoverageMode::Kind::table, table.get()};
+}
+
 void run(ViewCommand& command) {
   parse_size(command.size, command.render);
   if (!command.difference.empty() && command.compare_to.empty())
@@ -81,84 +167,16 @@ void run(ViewCommand& command) {
   }
   HeadlessContext context;
   std::unique_ptr<CoverageTable> table;
-  if (command.coverage == "solid") {
-    command.render.coverage.kind = CoverageMode::Kind::solid_angle;
-  } else if (command.coverage != "analytic") {
-    table = std::make_unique<CoverageTable>(table_file(command.coverage, command.tables));
-    command.render.coverage = {CoverageMode::Kind::table, table.get()};
-  }
+  command.render.coverage = coverage_for(command, table);
   const GpuScene scene = upload_scene(asset);
   const FrameResult frame = render_frame(asset, scene, command.render);
-  const std::string scene_name = command.scene.filename().string();
-  if (!command.visibility.empty())
-    write_visibility_dump(command.visibility, frame, asset, command.render.method, scene_name);
-  if (!command.position.empty())
-    write_position_dump(command.position, frame, asset, command.render.method, scene_name);
-  if (!command.screenshot.empty()) write_screenshot(command.screenshot, frame, asset);
-  const Spread times = spread_of(frame.frame_milliseconds);
-  const MethodEntry& method = find_method(command.render.method);
-  const bool gpu_method = method_kind(method) == "gpu";
-  nlohmann::json report = {
-      {"scene", scene_name},
-      {"method", command.render.method},
-      {"renderer", context.renderer()},
-      {"eglPlatform", context.platform()},
-      {"width", frame.width},
-      {"height", frame.height},
-      {"lights", asset.lights.size()},
-      {"frames", frame.frame_milliseconds.size()},
-      {"frameMilliseconds", {{"median", times.median}, {"min", times.min}, {"max", times.max}}},
-      {"drawCalls", frame.counters.draw_calls},
-      {"wedges", frame.counters.wedges},
-      {"shadowVolumeTriangles", frame.counters.shadow_volume_triangles},
-      {"camera",
-       {{"eye",
-         {command.render.camera.eye.x, command.render.camera.eye.y, command.render.camera.eye.z}},
-        {"target",
-         {command.render.camera.target.x, command.render.camera.target.y,
-          command.render.camera.target.z}},
-        {"fovDegrees", command.render.camera.fov_y_degrees}}},
-      {"culling",
-       {{"enabled", command.render.culling},
-        {"lightsCulled", frame.counters.lights_culled},
-        {"castersOutOfRange", frame.counters.casters_out_of_range},
-        {"volumesOutsideView", frame.counters.volumes_outside_view}}}};
-  if (!gpu_method) report["samples"] = command.render.samples;
-  if (gpu_method) {
-    const Spread shadows = spread_of(frame.shadow_milliseconds);
-    report["shadowPassMilliseconds"] = {
-        {"median", shadows.median}, {"min", shadows.min}, {"max", shadows.max}};
-  }
-  if (method.takes_coverage) {
-    report["coverage"] = command.render.coverage.name();
-    report["horizon"] = command.render.horizon;
-  }
+  write_frame_files(command, frame, asset);
+  nlohmann::json report = frame_report(command, frame, asset, context);
   std::printf("%s: %s, %d x %d, %zu lights, frame %.2f ms (median of %zu), %zu draw calls\n",
-              scene_name.c_str(), command.render.method.c_str(), frame.width, frame.height,
-              asset.lights.size(), times.median, frame.frame_milliseconds.size(),
-              frame.counters.draw_calls);
-  if (!command.compare_to.empty()) {
-    const FloatImage reference = read_float_exr(command.compare_to);
-    const ErrorMetrics metrics =
-        compare_visibility(frame, reference, asset.lights, command.compare_to.string());
-    report["compare"] = {{"reference", command.compare_to.string()},
-                         {"rms", metrics.rms},
-                         {"max", metrics.max},
-                         {"shareOver0.05", metrics.share_over_0_05},
-                         {"pixels", metrics.pixels},
-                         {"worst",
-                          {{"pixel", {metrics.worst.x, metrics.worst.y}},
-                           {"light", metrics.worst.light},
-                           {"position", metrics.worst.position},
-                           {"value", metrics.worst.value},
-                           {"reference", metrics.worst.reference}}}};
-    std::printf("  against %s: RMS %.4f, max %.4f, %.2f%% of pixels off by more than 0.05\n",
-                command.compare_to.string().c_str(), metrics.rms, metrics.max,
-                100 * metrics.share_over_0_05);
-    if (!command.difference.empty())
-      write_rgb_png(command.difference, frame.width, frame.height,
-                    difference_image(frame, reference));
-  }
+              command.scene.filename().string().c_str(), command.render.method.c_str(), frame.width,
+              frame.height, asset.lights.size(), spread_of(frame.frame_milliseconds).median,
+              frame.frame_milliseconds.size(), frame.counters.draw_calls);
+  if (!command.compare_to.empty()) report["compare"] = compare_report(command, frame, asset);
   write_json_report(command.json, report);
 }
 
