@@ -62,6 +62,7 @@ wedge_require_pkg(CRYPTO libcrypto libssl-dev)
 wedge_require_pkg(EPOXY epoxy libepoxy-dev)
 wedge_require_pkg(EGL egl libegl-dev)
 
+include(core/EmbedText.cmake)
 include(viewer/shaders/EmbedShaders.cmake)
 
 set(WEDGE_VERSION "${PROJECT_VERSION}")

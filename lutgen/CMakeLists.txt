@@ -1,4 +1,6 @@
 # lutgen: coverage math, baking, verification, comparison and charts (ARCHITECTURE.md).
+wedge_embed_text(wedge_lutgen_charts NAME lutgen_charts NAMESPACE wedge::charts
+  FILES charts/error_vs_bytes.gp charts/error_vs_cost.gp charts/method_error_vs_cost.gp)
 add_library(wedge_lutgen STATIC
   ama4d.cpp
   chart.cpp
@@ -22,7 +24,7 @@ add_library(wedge_lutgen STATIC
   version.cpp)
 target_include_directories(wedge_lutgen PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wedge_lutgen PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
-target_link_libraries(wedge_lutgen PUBLIC wedge_formats glm::glm TBB::tbb nlohmann_json::nlohmann_json)
+target_link_libraries(wedge_lutgen PRIVATE wedge_lutgen_charts PUBLIC wedge_formats glm::glm TBB::tbb nlohmann_json::nlohmann_json)
 
 add_executable(lutgen
   cli/bake.cpp

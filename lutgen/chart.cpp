@@ -1,5 +1,6 @@
 #include "lutgen/chart.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -11,6 +12,7 @@
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/gnuplot.h"
 #include "lutgen/verify.h"
+#include "lutgen_charts.h"
 
 namespace wedge {
 
@@ -39,9 +41,15 @@ double ns_per_item(size_t count, const Body& body) {
   return best;
 }
 
+// A chart's data and the variables its .gp script takes besides `csv`.
+struct ChartData {
+  std::string csv;
+  std::vector<GnuplotVariable> variables;
+};
+
 // ---- error against bytes ----------------------------------------------------------------
 
-std::string error_vs_bytes(const ChartOptions& options, Progress& progress) {
+ChartData error_vs_bytes(const ChartOptions& options, Progress& progress) {
   VerifyOptions verify;
   verify.random_points = options.verify_points;
   std::ostringstream csv;
@@ -67,39 +75,12 @@ std::string error_vs_bytes(const ChartOptions& options, Progress& progress) {
       progress.advance();
     }
   }
-  return csv.str();
+  return {csv.str(), {}};
 }
-
-const char* const kBytesScript = R"(
-set datafile separator ','
-set key outside right top box
-set logscale xy
-set format x '10^{%L}'
-set grid
-set format y '10^{%L}'
-set offsets 0, graph 0.12, 0, 0
-set xlabel 'table size (bytes, HALF)'
-set ylabel 'abs error against the closed form'
-set title 'Coverage table error against size (solid: max, dashed: RMS); goal 1/256 at 128 KiB'
-set arrow from 131072, graph 0 to 131072, graph 1 nohead dt 3 lc rgb '#888888'
-set label '128 KiB (thesis budget)' at 131072, graph 0.05 offset 0.5,0 tc rgb '#666666'
-f = '%s'
-plot 1.0/256 w l dt 3 lc rgb '#aa0000' t '1/256', \
-  f u (strcol(2) eq 'thesis' ? $4 : 1/0):5 w lp lw 2 pt 7 lc 1 t 'sphere3d thesis max', \
-  f u (strcol(2) eq 'thesis' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 6 lc 1 t 'sphere3d thesis rms', \
-  f u (strcol(2) eq 'angle' ? $4 : 1/0):5 w lp lw 2 pt 7 lc 2 t 'sphere3d angle max', \
-  f u (strcol(2) eq 'angle' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 6 lc 2 t 'sphere3d angle rms', \
-  f u (strcol(2) eq 'angle-sorted' ? $4 : 1/0):5 w lp lw 2 pt 7 lc 3 t 'sphere3d angle-sorted max', \
-  f u (strcol(2) eq 'angle-sorted' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 6 lc 3 t 'sphere3d angle-sorted rms', \
-  f u (strcol(2) eq 'disk' ? $4 : 1/0):5 w lp lw 2 pt 5 lc 4 t 'ama4d disk max', \
-  f u (strcol(2) eq 'disk' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 4 lc 4 t 'ama4d disk rms', \
-  f u (strcol(2) eq 'rect' ? $4 : 1/0):5 w lp lw 2 pt 5 lc 7 t 'ama4d rect max', \
-  f u (strcol(2) eq 'rect' ? $4 : 1/0):6 w lp lw 2 dt 2 pt 4 lc 7 t 'ama4d rect rms'
-)";
 
 // ---- error against lookup cost ------------------------------------------------------------
 
-std::string error_vs_cost(const ChartOptions&, Progress& progress) {
+ChartData error_vs_cost(const ChartOptions&, Progress& progress) {
   // Random edges in the light frame, as the common-plane method produces them.
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> unit(-1.2, 1.2);
@@ -146,32 +127,15 @@ std::string error_vs_cost(const ChartOptions&, Progress& progress) {
         << number(std::sqrt(sum / static_cast<double>(count))) << "\n";
     progress.advance();
   }
-  return csv.str();
-}
-
-// A scatter plot of cost (column 2) against two error columns (3 and 4), labelled by
-// column 1.
-std::string cost_scatter_script(const char* xlabel, const char* ylabel, const char* title,
-                                const char* first, const char* second) {
-  return std::string(R"(
-set datafile separator ','
-set key top right box opaque
-set logscale y
-set grid
-set format y '10^{%L}'
-set offsets 0, graph 0.12, 0, 0
-set xrange [0:*]
-)") + "set xlabel '" +
-         xlabel + "'\nset ylabel '" + ylabel + "'\nset title '" + title +
-         "'\nf = '%s'\nplot f u 2:3 w p pt 7 ps 2 lc rgb '#1f77b4' t '" + first +
-         "', \\\n  f u 2:4 w p pt 6 ps 2 lc rgb '#d62728' t '" + second +
-         "', \\\n  f u 2:3:(stringcolumn(1)) w labels left rotate by 25 offset 0.8,0.6 font ',8' "
-         "notitle\n";
+  ChartData data{csv.str(), {{"terms", std::to_string(terms.size())}}};
+  for (size_t t = 0; t < terms.size(); ++t)
+    data.variables.emplace_back("term" + std::to_string(t + 1), gnuplot_string(terms[t].first));
+  return data;
 }
 
 // ---- method error against cost -----------------------------------------------------------
 
-std::string method_error_vs_cost(const ChartOptions& options, Progress& progress) {
+ChartData method_error_vs_cost(const ChartOptions& options, Progress& progress) {
   Scene scene;
   // ACCURACY-BASELINE's square under the large light (R = 1.5), where the flat disk's
   // area measure and the cap's solid angle differ visibly.
@@ -192,26 +156,23 @@ std::string method_error_vs_cost(const ChartOptions& options, Progress& progress
   add_table("ama4d-disk-32", bake_ama4d(DiskLight(), 32, PixelStorage::half));
   const CompareResult result = run_compare(scene, set.methods, options.strata);
   std::ostringstream csv;
-  csv << "method,ns_per_point,penumbra_rms_error,penumbra_max_error\n";
+  csv << "method,ns_per_point,penumbra_rms_error,penumbra_max_error,projection,term\n";
+  std::vector<std::string> terms;  // the edge terms, in order
   for (size_t m = 0; m < set.methods.size(); ++m) {
+    const std::string& name = result.errors[m].name;
+    const std::string projection = name.substr(0, name.find('-'));
+    const std::string term = name.substr(name.find('-') + 1);
+    if (std::find(terms.begin(), terms.end(), term) == terms.end()) terms.push_back(term);
     std::vector<double> values(scene.receivers.size());
     const double ns = ns_per_item(scene.receivers.size(), [&] {
       for (size_t i = 0; i < values.size(); ++i)
         values[i] = set.methods[m].visible_fraction(scene, scene.receivers[i]);
     });
-    csv << result.errors[m].name << "," << number(ns) << ","
-        << number(result.errors[m].penumbra.rms) << "," << number(result.errors[m].penumbra.max)
-        << "\n";
+    csv << name << "," << number(ns) << "," << number(result.errors[m].penumbra.rms) << ","
+        << number(result.errors[m].penumbra.max) << "," << projection << "," << term << "\n";
     progress.advance();
   }
-  return csv.str();
-}
-
-std::string fill(const std::string& pattern, const fs::path& csv) {
-  std::string script = pattern;
-  const size_t at = script.find("%s");
-  script.replace(at, 2, csv.string());
-  return script;
+  return {csv.str(), {{"terms", gnuplot_words(terms)}}};
 }
 
 }  // namespace
@@ -221,26 +182,18 @@ nlohmann::json write_charts(const ChartOptions& options) {
   nlohmann::json index = nlohmann::json::array();
   const struct {
     const char* stem;
-    std::string (*make)(const ChartOptions&, Progress&);
-    std::string script;
-  } charts[] = {{"error_vs_bytes", error_vs_bytes, kBytesScript},
-                {"error_vs_cost", error_vs_cost,
-                 cost_scatter_script(
-                     "CPU cost per edge term (ns, single thread, includes the line set-up)",
-                     "abs error against the closed form",
-                     "Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)",
-                     "max error", "rms error")},
-                {"method_error_vs_cost", method_error_vs_cost,
-                 cost_scatter_script("CPU cost per receiver point (ns, single thread)",
-                                     "visible-fraction error against ray-traced truth (penumbra)",
-                                     "Shadow methods, square occluder under a light of radius 1.5: "
-                                     "error against cost (filled: RMS, open: max)",
-                                     "penumbra rms", "penumbra max")}};
+    ChartData (*make)(const ChartOptions&, Progress&);
+    std::string_view script;
+  } charts[] = {{"error_vs_bytes", error_vs_bytes, charts::error_vs_bytes},
+                {"error_vs_cost", error_vs_cost, charts::error_vs_cost},
+                {"method_error_vs_cost", method_error_vs_cost, charts::method_error_vs_cost}};
   for (const auto& chart : charts) {
     const fs::path csv = options.output / (std::string(chart.stem) + ".csv");
     const fs::path png = options.output / (std::string(chart.stem) + ".png");
-    write_text_atomically(csv, chart.make(options, progress));
-    render_gnuplot(png, fill(chart.script, readable_path(csv)));
+    ChartData data = chart.make(options, progress);
+    write_text_atomically(csv, data.csv);
+    data.variables.emplace_back("csv", gnuplot_string(readable_path(csv).string()));
+    render_gnuplot(png, chart.script, data.variables);
     index.push_back({{"chart", chart.stem}, {"csv", csv.string()}, {"png", png.string()}});
   }
   return index;

@@ -52,6 +52,7 @@ struct CompareResult {
 
 /// Evaluates every method and the truth (strata x strata cone samples) at every receiver.
 /// Parallel over points; results do not depend on the thread count.
-CompareResult run_compare(const Scene& scene, const std::vector<CoverageEstimator>& methods, int strata);
+CompareResult run_compare(const Scene& scene, const std::vector<CoverageEstimator>& methods,
+                          int strata);
 
 }  // namespace wedge

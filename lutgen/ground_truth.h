@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "lutgen/projection.h"
 #include "lutgen/detail/triangulate.h"
+#include "lutgen/projection.h"
 
 namespace wedge {
 

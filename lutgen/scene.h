@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "lutgen/projection.h"
 #include "lutgen/detail/triangulate.h"
+#include "lutgen/projection.h"
 
 namespace wedge {
 

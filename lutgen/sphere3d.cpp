@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "lutgen/light_shape.h"
 #include "lutgen/detail/texture_sampling.h"
+#include "lutgen/light_shape.h"
 #include "lutgen/version.h"
 
 namespace wedge {

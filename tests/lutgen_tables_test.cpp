@@ -6,12 +6,16 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
+#include "core/atomic_file.h"
+#include "core/errors.h"
 #include "lutgen/ama4d.h"
 #include "lutgen/atan2cube.h"
-#include "lutgen/disk_edge_term.h"
-#include "lutgen/sphere3d.h"
 #include "lutgen/detail/texture_sampling.h"
+#include "lutgen/disk_edge_term.h"
+#include "lutgen/gnuplot.h"
+#include "lutgen/sphere3d.h"
 #include "lutgen/verify.h"
+#include "scratch_folder.h"
 
 namespace wedge {
 namespace {
@@ -175,6 +179,34 @@ TEST(VerifyReport, CountsAndStatisticsAreConsistent) {
   const nlohmann::json json = report.to_json();
   EXPECT_EQ(json["kind"], "sphere3d");
   EXPECT_DOUBLE_EQ(json["maxAbsError"].get<double>(), report.max_error());
+}
+
+}  // namespace
+}  // namespace wedge
+
+namespace wedge {
+namespace {
+
+// Charts get their inputs through gnuplot -e: a variable reaches the script, a quote in a
+// path survives gnuplot_string, and a script that fails (an undefined variable) is an
+// OutputError with no PNG left behind.
+TEST(Gnuplot, ScriptsReadTheirVariablesFromTheCommandLine) {
+  EXPECT_EQ(gnuplot_string("it's"), "'it''s'");
+  EXPECT_EQ(gnuplot_words({"a", "b-c"}), "'a b-c'");
+  const std::filesystem::path folder = testing::scratch_folder("gnuplot");
+  const std::filesystem::path data = folder / "data 'quoted'.csv";
+  write_text_atomically(data, "x,y\n1,2\n2,4\n");
+  const std::filesystem::path png = folder / "chart.png";
+  render_gnuplot(
+      png,
+      "set datafile separator ','\nif (scale != 2) exit status 7\nplot csv u 1:($2*scale) w lp",
+      {{"csv", gnuplot_string(data.string())}, {"scale", "2"}});
+  EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  const std::filesystem::path failed = folder / "failed.png";
+  EXPECT_THROW(render_gnuplot(failed, "plot undefined_variable", {}), OutputError);
+  EXPECT_THROW(render_gnuplot(failed, "if (scale != 2) exit status 7\nplot x", {{"scale", "3"}}),
+               OutputError);
+  EXPECT_FALSE(std::filesystem::exists(failed));
 }
 
 }  // namespace

@@ -2,6 +2,9 @@ file(GLOB WEDGE_VIEWER_STAGES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shad
 wedge_embed_shaders(wedge_viewer_shaders NAME viewer_shaders STAGES ${WEDGE_VIEWER_STAGES}
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/shaders INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/shaders/interface.def)
 
+wedge_embed_text(wedge_viewer_charts NAME viewer_charts NAMESPACE wedge::viewer::charts
+  FILES charts/frame_time_vs_wedges.gp charts/speed_vs_accuracy.gp)
+
 # viewer: the GL 4.5 renderer (EGL surfaceless for headless runs), the shadow methods
 # behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
 add_library(wedge_viewer STATIC
@@ -35,7 +38,7 @@ add_library(wedge_viewer STATIC
   wedges.cpp)
 target_include_directories(wedge_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_viewer PUBLIC wedge_viewer_shaders wedge_meshprep wedge_lutgen glm::glm PkgConfig::EPOXY PkgConfig::EGL glfw
-  PRIVATE embree TBB::tbb nlohmann_json::nlohmann_json)
+  PRIVATE wedge_viewer_charts embree TBB::tbb nlohmann_json::nlohmann_json)
 
 add_executable(wedgeview cli/main.cpp ${PROJECT_SOURCE_DIR}/core/huge_page_new.cpp)
 target_compile_definitions(wedgeview PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")

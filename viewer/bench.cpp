@@ -1,5 +1,6 @@
 #include "viewer/bench.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -9,37 +10,15 @@
 #include "viewer/method_registry.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
+#include "viewer_charts.h"
 
 namespace wedge::viewer {
 
 namespace {
 
-const char* const kChart = R"(set datafile separator ','
-set key autotitle columnhead
-set logscale xy
-set grid
-set format x '10^{%L}'
-set xlabel 'frame time (ms, median; reference: CPU ray casting)'
-set ylabel 'RMS error of the visible fraction against the truth'
-set title 'Speed against accuracy (truth: the Embree reference at %TRUTH% samples)'
-set offsets graph 0.05, graph 0.3, graph 0.2, graph 0.2
-f = '%CSV%'
-plot f u (strcol(10) eq 'hard' ? $3 : 1/0):4 w p pt 4 ps 2 lc rgb '#7f7f7f' t 'hard', \
-  f u (strcol(10) eq 'wedge-thesis' ? $3 : 1/0):4 w p pt 7 ps 2 lc rgb '#ff7f0e' t 'wedge-thesis', \
-  f u (strcol(10) eq 'wedge-loop' ? $3 : 1/0):4 w p pt 5 ps 1.6 lc rgb '#2ca02c' t 'wedge-loop, every coverage', \
-  f u (strcol(10) eq 'wedge-batched' ? $3 : 1/0):4 w p pt 9 ps 1.8 lc rgb '#1f77b4' t 'wedge-batched, every coverage', \
-  f u (strcol(2) eq 'reference' ? $3 : 1/0):4 w lp pt 6 ps 1.5 lc rgb '#d62728' t 'reference, 1 to 1024 samples', \
-  f u (strcol(2) eq 'reference' ? $3 : 1/0):4:1 w labels left rotate by 30 offset 0.8,0.6 font ',8' noenhanced notitle
-)";
-
-std::string replaced(std::string text, const std::string& key, const std::string& value) {
-  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
-    text.replace(at, key.size(), value);
-  return text;
-}
-
 struct Run {
   std::string label, kind;
+  std::string coverage;  ///< the chart's marker: "analytic", "solid", a table, or "own"
   RenderOptions render;
 };
 
@@ -50,7 +29,9 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
                             const std::vector<std::unique_ptr<CoverageTable>>& tables) {
   std::vector<Run> runs;
   auto gpu = [&](const std::string& method, const CoverageMode& coverage) {
-    Run run{method, std::string(method_kind(find_method(method))), base};
+    const MethodEntry& entry = find_method(method);
+    Run run{method, std::string(method_kind(entry)), entry.takes_coverage ? coverage.name() : "own",
+            base};
     if (coverage.kind != CoverageMode::Kind::disk) run.label += " " + coverage.name();
     run.render.method = method;
     run.render.frames = options.frames;
@@ -61,7 +42,7 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
     const std::string name(entry.name);
     if (entry.family == MethodFamily::ray_traced) {
       for (int samples : {1, 4, 16, 64, 256, 1024}) {
-        Run run{name + "-" + std::to_string(samples), std::string(method_kind(entry)), base};
+        Run run{name + "-" + std::to_string(samples), std::string(method_kind(entry)), "own", base};
         run.render.method = name;
         run.render.samples = samples;
         runs.push_back(run);
@@ -74,6 +55,33 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
     for (const auto& table : tables) gpu(name, {CoverageMode::Kind::table, table.get()});
   }
   return runs;
+}
+
+// The chart's variables: the CSV, the truth's samples, the GPU methods (colours) and the
+// coverage evaluations (markers) in run order, with a legend line per coverage.
+std::vector<GnuplotVariable> chart_variables(const std::vector<Run>& runs,
+                                             const std::filesystem::path& csv, int truth_samples) {
+  std::vector<std::string> methods, coverages;
+  for (const Run& run : runs) {
+    if (run.kind != "gpu") continue;
+    if (std::find(methods.begin(), methods.end(), run.render.method) == methods.end())
+      methods.push_back(run.render.method);
+    if (std::find(coverages.begin(), coverages.end(), run.coverage) == coverages.end())
+      coverages.push_back(run.coverage);
+  }
+  std::vector<GnuplotVariable> variables = {{"csv", gnuplot_string(readable_path(csv).string())},
+                                            {"truth", std::to_string(truth_samples)},
+                                            {"methods", gnuplot_words(methods)},
+                                            {"coverages", gnuplot_words(coverages)}};
+  for (size_t c = 0; c < coverages.size(); ++c) {
+    const std::string& coverage = coverages[c];
+    const std::string legend = coverage == "own"        ? "the method's own (hard, wedge-thesis)"
+                               : coverage == "analytic" ? "analytic disk term"
+                               : coverage == "solid"    ? "solid-angle cap term"
+                                                        : "table " + coverage;
+    variables.emplace_back("coverage" + std::to_string(c + 1), gnuplot_string(legend));
+  }
+  return variables;
 }
 
 const nlohmann::json& run_named(const nlohmann::json& runs, const std::string& label) {
@@ -218,9 +226,11 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   std::vector<std::unique_ptr<CoverageTable>> tables;
   for (const auto& file : options.tables) tables.push_back(std::make_unique<CoverageTable>(file));
   std::ostringstream csv;
-  csv << "method,kind,frame_ms,rms,max,share_over_0.05,draw_calls,wedges,shadow_ms,family\n";
+  csv << "method,kind,frame_ms,rms,max,share_over_0.05,draw_calls,wedges,shadow_ms,family,"
+         "coverage\n";
   nlohmann::json report = nlohmann::json::array();
-  for (const Run& run : bench_runs(render, options, tables)) {
+  const std::vector<Run> runs = bench_runs(render, options, tables);
+  for (const Run& run : runs) {
     const FrameResult frame = render_frame(asset, scene, run.render);
     const ErrorMetrics metrics = compare_visibility(frame, truth_image, asset.lights, "truth");
     const Spread frame_times = spread_of(frame.frame_milliseconds);
@@ -228,7 +238,8 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
     const double milliseconds = frame_times.median, shadow = shadow_times.median;
     csv << run.label << ',' << run.kind << ',' << milliseconds << ',' << metrics.rms << ','
         << metrics.max << ',' << metrics.share_over_0_05 << ',' << frame.counters.draw_calls << ','
-        << frame.counters.wedges << ',' << shadow << ',' << run.render.method << '\n';
+        << frame.counters.wedges << ',' << shadow << ',' << run.render.method << ',' << run.coverage
+        << '\n';
     nlohmann::json row = {{"method", run.label},
                           {"kind", run.kind},
                           {"frameMilliseconds", milliseconds},
@@ -246,9 +257,8 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   }
   const std::filesystem::path csv_file = options.output / "speed_vs_accuracy.csv";
   write_text_atomically(csv_file, csv.str());
-  render_gnuplot(options.output / "speed_vs_accuracy.png",
-                 replaced(replaced(kChart, "%CSV%", readable_path(csv_file).string()), "%TRUTH%",
-                          std::to_string(options.truth_samples)));
+  render_gnuplot(options.output / "speed_vs_accuracy.png", charts::speed_vs_accuracy,
+                 chart_variables(runs, csv_file, options.truth_samples));
   nlohmann::json targets = cost_targets(report);
   const nlohmann::json equal = equal_error_reference(report, [&](int samples, int frames) {
     RenderOptions traced = render;

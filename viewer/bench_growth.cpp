@@ -9,24 +9,11 @@
 #include "viewer/method_registry.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
+#include "viewer_charts.h"
 
 namespace wedge::viewer {
 
 namespace {
-
-const char* const kGrowthChart = R"(set datafile separator ','
-set key top left
-set logscale xy
-set grid
-set xlabel 'wedges in the scene (all lights)'
-set ylabel 'frame time (ms, median)'
-set title 'Frame time against wedge count as the scene grows (thesis 4.5)'
-f = '%CSV%'
-plot f u (strcol(3) eq 'hard' ? $2 : 1/0):4 w lp pt 4 lc rgb '#7f7f7f' t 'hard (no penumbra)', \
-  f u (strcol(3) eq 'wedge-thesis' ? $2 : 1/0):4 w lp pt 7 lc rgb '#d62728' t 'wedge-thesis (original, 4 draws per wedge)', \
-  f u (strcol(3) eq 'wedge-loop' ? $2 : 1/0):4 w lp pt 5 lc rgb '#2ca02c' t 'wedge-loop (per loop, 4.4)', \
-  f u (strcol(3) eq 'wedge-batched' ? $2 : 1/0):4 w lp pt 9 lc rgb '#1f77b4' t 'wedge-batched (one draw per light)'
-)";
 
 // The asset with only its first `count` casters (and their loop tables); receivers and
 // lights as they are.
@@ -87,9 +74,9 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
   }
   const std::filesystem::path csv_file = options.output / "frame_time_vs_wedges.csv";
   write_text_atomically(csv_file, csv.str());
-  std::string script = kGrowthChart;
-  script.replace(script.find("%CSV%"), 5, readable_path(csv_file).string());
-  render_gnuplot(options.output / "frame_time_vs_wedges.png", script);
+  render_gnuplot(options.output / "frame_time_vs_wedges.png", charts::frame_time_vs_wedges,
+                 {{"csv", gnuplot_string(readable_path(csv_file).string())},
+                  {"methods", gnuplot_words(methods)}});
   return report;
 }
 

@@ -1,0 +1,22 @@
+# lutgen chart: shadow methods' visible-fraction error against CPU cost per point.
+# One colour per edge term, one marker per projection (filled: penumbra RMS, open: max).
+# Variables (gnuplot -e): csv, the method_error_vs_cost.csv file
+#   (method,ns_per_point,penumbra_rms_error,penumbra_max_error,projection,term);
+#   terms, the edge terms as words.
+set datafile separator ','
+set key outside right top box
+set logscale y
+set format y '10^{%L}'
+set grid
+set xrange [0:*]
+set offsets 0, graph 0.1, graph 0.1, graph 0.1
+set xlabel 'CPU cost per receiver point (ns, single thread)'
+set ylabel 'visible-fraction error against ray-traced truth (penumbra)'
+set title "Shadow methods, square occluder under a light of radius 1.5: error against cost\n(colour: edge term; circle: common plane, triangle: thesis projection; filled: RMS, open: max)"
+is(i, projection) = strcol(6) eq word(terms, i) && strcol(5) eq projection
+plot for [i=1:words(terms)] csv u (is(i, 'common') ? $2 : 1/0):3 w p pt 7 ps 2 lc i t word(terms, i), \
+  for [i=1:words(terms)] csv u (is(i, 'common') ? $2 : 1/0):4 w p pt 6 ps 2 lc i notitle, \
+  for [i=1:words(terms)] csv u (is(i, 'thesis') ? $2 : 1/0):3 w p pt 9 ps 2 lc i notitle, \
+  for [i=1:words(terms)] csv u (is(i, 'thesis') ? $2 : 1/0):4 w p pt 8 ps 2 lc i notitle, \
+  NaN w p pt 7 ps 2 lc rgb 'black' t 'common plane', \
+  NaN w p pt 9 ps 2 lc rgb 'black' t 'thesis projection'
