@@ -1,5 +1,5 @@
 // SHA-256 of a file, used to pin the light texture a textured ama4d table was baked from
-// (LUT-CONVENTIONS section 3).
+// (docs/tables.md section 3).
 #pragma once
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 // The on-disk form of every coverage table: a scan-line EXR image whose channels hold the
-// table and whose header carries the `wedge.*` attributes of LUT-CONVENTIONS section 5.
+// table and whose header carries the `wedge.*` attributes of docs/tables.md section 5.
 #pragma once
 
 #include <cstdint>
@@ -16,7 +16,7 @@ inline constexpr int kTableFormatVersion = 1;
 /// How texel values are stored in the file.
 enum class PixelStorage { half, full_float };
 
-/// The `wedge.*` header attributes (LUT-CONVENTIONS section 5).
+/// The `wedge.*` header attributes (docs/tables.md section 5).
 struct TableAttributes {
   std::string kind;  ///< `sphere3d`, `ama4d` or `atan2cube`
   int format_version = kTableFormatVersion;

@@ -1,5 +1,5 @@
 // Image outputs of the viewer: float EXR images with string attributes (the dumps of
-// LUT-CONVENTIONS section 8) and 8-bit RGB PNG screenshots. Both are written atomically.
+// docs/dumps.md section 8) and 8-bit RGB PNG screenshots. Both are written atomically.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// A light's emission texture for textured ama4d tables (AAM03, LUT-CONVENTIONS section 3):
+// A light's emission texture for textured ama4d tables (AAM03, docs/tables.md section 3):
 // one non-negative weight per texel, piecewise constant over the texel.
 #pragma once
 

@@ -1,6 +1,9 @@
-// The Akenine-Moeller/Assarsson 4D coverage tables (AAM03, ADMAM03; LUT-CONVENTIONS
-// section 3): E(A, B) over the two clipped endpoints, stored as an (N*N) x (N*N) atlas of
-// N x N tiles. A picks the tile (nearest), B the texel in it (bilinear, clamped).
+// The Akenine-Moeller/Assarsson 4D coverage tables (Assarsson and Akenine-Moeller, "A
+// Geometry-based Soft Shadow Volume Algorithm using Graphics Hardware", 2003, AAM03; and
+// Assarsson, Dougherty, Mounier and Akenine-Moeller, "An Optimized Soft Shadow Volume
+// Algorithm with Real-Time Performance", 2003, ADMAM03; docs/tables.md section 3): E(A, B) over the
+// two clipped endpoints, stored as an (N*N) x (N*N) atlas of N x N tiles. A picks the tile
+// (nearest), B the texel in it (bilinear, clamped).
 #pragma once
 
 #include <glm/vec2.hpp>

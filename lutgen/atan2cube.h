@@ -1,4 +1,4 @@
-// The atan2 cube map of the AMA sphere shader (ADMAM03; LUT-CONVENTIONS section 4): an EXR
+// The atan2 cube map of the AMA sphere shader (ADMAM03; docs/tables.md section 4): an EXR
 // environment map (envmap = ENVMAP_CUBE), faces N x N stacked +X, -X, +Y, -Y, +Z, -Z,
 // storing atan2(y, x)/(2 pi) + 1/2 for the direction through each texel centre.
 #pragma once

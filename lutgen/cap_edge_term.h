@@ -1,6 +1,6 @@
 // The per-edge term measured in solid angle: the light as the spherical cap it subtends
 // from the fragment, instead of the flat disk of the common plane. This removes the
-// common-plane method's only approximation (LUT-CONVENTIONS section 6 measures truth in
+// common-plane method's only approximation (docs/coverage.md section 6 measures truth in
 // solid angle).
 //
 // Derivation (this project's). Central (gnomonic) projection from the fragment maps great

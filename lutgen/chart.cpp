@@ -137,7 +137,7 @@ ChartData error_vs_cost(const ChartOptions&, Progress& progress) {
 
 ChartData method_error_vs_cost(const ChartOptions& options, Progress& progress) {
   Scene scene;
-  // ACCURACY-BASELINE's square under the large light (R = 1.5), where the flat disk's
+  // docs/accuracy.md's square under the large light (R = 1.5), where the flat disk's
   // area measure and the cap's solid angle differ visibly.
   scene.light = {{0, 0, 4}, 1.5};
   scene.loops = {{{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}, {-1, 1, 2}}};

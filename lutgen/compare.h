@@ -1,5 +1,5 @@
 // `lutgen compare`: every method against ray-traced ground truth on one scene
-// (LUT-CONVENTIONS section 7), with per-method error statistics and per-point CSV.
+// (docs/scenes.md section 7), with per-method error statistics and per-point CSV.
 #pragma once
 
 #include <filesystem>
@@ -28,7 +28,7 @@ MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files
 struct MethodErrors {
   std::string name;
   ErrorStats all;       ///< over every receiver point
-  ErrorStats penumbra;  ///< over points with 0.001 < truth < 0.999 (ACCURACY-BASELINE)
+  ErrorStats penumbra;  ///< over points with 0.001 < truth < 0.999 (docs/accuracy.md)
 };
 
 /// All results of one comparison.

@@ -1,6 +1,6 @@
 // Convex polygons in the light's 2D frame and their exact clipping by half-planes. The
 // exact per-edge term of non-disk lights is the measure of (light ∩ sector ∩ half-plane),
-// an intersection of convex sets (LUT-CONVENTIONS section 1).
+// an intersection of convex sets (docs/coverage.md section 1).
 #pragma once
 
 #include <glm/vec2.hpp>
@@ -27,7 +27,7 @@ Polygon2 clip(const Polygon2& polygon, const HalfPlane& plane);
 /// Signed area by the shoelace formula: > 0 for counter-clockwise polygons.
 double signed_area(const Polygon2& polygon);
 
-/// The square [-1,1]^2, counter-clockwise: the rectangular light of LUT-CONVENTIONS.
+/// The square [-1,1]^2, counter-clockwise: the rectangular light of docs/coverage.md section 1.
 Polygon2 unit_square();
 
 /// The normal pointing to the right of the direction a -> b (not normalized).

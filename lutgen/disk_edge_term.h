@@ -1,4 +1,4 @@
-// The closed form of the per-edge term for a uniform disk light (LUT-CONVENTIONS section 1).
+// The closed form of the per-edge term for a uniform disk light (docs/coverage.md section 1).
 #pragma once
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// A projected edge described by its line (LUT-CONVENTIONS section 1): the distance d0 of
+// A projected edge described by its line (docs/coverage.md section 1): the distance d0 of
 // the line from O and the signed positions of the endpoints from the foot F.
 #pragma once
 

@@ -1,6 +1,6 @@
 // Ray-traced ground truth: the unoccluded fraction of directions sampled uniformly in
 // solid angle over the cone that a sphere light subtends from the fragment
-// (LUT-CONVENTIONS section 6), with its standard error.
+// (docs/coverage.md section 6), with its standard error.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Light shapes Q in the light's 2D frame (LUT-CONVENTIONS section 1) and their exact
+// Light shapes Q in the light's 2D frame (docs/coverage.md section 1) and their exact
 // per-edge term E(A, B) = mu(Q ∩ S ∩ H) / mu(Q). The disk and the cap use closed forms; the
 // square and the textured square clip convex polygons exactly.
 #pragma once
@@ -21,7 +21,7 @@ class LightShape {
   /// `disk`, `rect` or `textured` (the `wedge.light` attribute value), or `cap`.
   virtual std::string name() const = 0;
 
-  /// E(A, B) with the limiting values of LUT-CONVENTIONS section 1: 0 when A = B, A = O
+  /// E(A, B) with the limiting values of docs/coverage.md section 1: 0 when A = B, A = O
   /// or B = O; mu(Q ∩ half-plane right of A->B)/mu(Q) when O lies on the line between A
   /// and B; 0 when O lies on the line outside [A, B]. This is what a table stores.
   double edge_term(glm::dvec2 a, glm::dvec2 b) const;

@@ -1,9 +1,9 @@
-// Coverage of the light by one projected silhouette loop (LUT-CONVENTIONS section 1):
+// Coverage of the light by one projected silhouette loop (docs/coverage.md section 1):
 //   C(P) = [O inside P] - sum_e sigma_e E(a_e, a_{e+1}).
 // Every sign, and the inside test, is decided for one symbolically perturbed centre
 // O' = (eps, eps^2), eps -> 0+ (Simulation of Simplicity, Edelsbrunner & Muecke 1990), so
 // the classification is consistent and C stays continuous across exact ties such as a
-// silhouette vertex projecting exactly onto the light's centre (ACCURACY-BASELINE).
+// silhouette vertex projecting exactly onto the light's centre (docs/accuracy.md).
 #pragma once
 
 #include <functional>

@@ -164,7 +164,7 @@ double CoverageEstimator::visible_fraction(const Scene& scene, glm::dvec3 receiv
   for (const Triangle& t : scene.mesh_triangles) {
     if (glm::dot(glm::cross(t.b - t.a, t.c - t.a), receiver - t.a) > 0) add_loop({t.a, t.b, t.c});
   }
-  // The wedge methods' additive rule over loops (LUT-CONVENTIONS section 7).
+  // The wedge methods' additive rule over loops (docs/scenes.md section 7).
   return 1.0 - std::clamp(coverage, 0.0, 1.0);
 }
 

@@ -41,7 +41,7 @@ std::unique_ptr<EdgeTerm> make_table_edge_term(LoadedTable table, std::string na
 /// The same for a table baked in memory.
 std::unique_ptr<EdgeTerm> make_table_edge_term(AnyTable table, std::string name);
 
-/// Which projection a method uses (LUT-CONVENTIONS section 6).
+/// Which projection a method uses (docs/coverage.md section 6).
 enum class Projection { common_plane, thesis };
 
 /// A projection plus an edge term: the visible fraction at a receiver point, on the CPU.

@@ -58,7 +58,7 @@ Polygon2 project_to_common_plane(const CommonPlaneFrame& frame, const Loop3& cli
   // exact arithmetic, but rounding leaves it a few ulps of D (or of the coordinates) away,
   // in a direction that is noise. E is singular at an endpoint on O, so that noise would
   // give the faces of a mesh sharing the vertex inconsistent values and break the tie
-  // rule (LUT-CONVENTIONS section 7). Snap such vertices to exactly O, where the symbolic
+  // rule (docs/scenes.md section 7). Snap such vertices to exactly O, where the symbolic
   // perturbation decides; moving a vertex by this much changes coverage by as little.
   Polygon2 result;
   result.reserve(clipped_loop.size());

@@ -1,5 +1,5 @@
 // Projecting a 3D silhouette loop into the light's 2D frame, seen from a fragment
-// (LUT-CONVENTIONS section 6): the common plane (the default) and the thesis's per-edge
+// (docs/coverage.md section 6): the common plane (the default) and the thesis's per-edge
 // lightPlane (thesis section 4.2.2, shader in section 6.3; kept as a baseline).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The scene files of `lutgen compare` (LUT-CONVENTIONS section 7): a sphere light,
+// The scene files of `lutgen compare` (docs/scenes.md section 7): a sphere light,
 // planar occluder loops, and receiver points (a grid on z = const, or a list). As an
 // extension, "meshes" adds closed occluder meshes:
 //   "meshes": [{"file": "cube.obj", "scale": 1, "translate": [x, y, z]}]

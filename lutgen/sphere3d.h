@@ -1,4 +1,4 @@
-// The thesis's 3D sphere-light tables (thesis section 4.2.2, LUT-CONVENTIONS section 2):
+// The thesis's 3D sphere-light tables (thesis section 4.2.2, docs/tables.md section 2):
 // two channels `same` and `diff` over (d0, d1, d2), stored as a 2D atlas of 3D slices,
 // with a choice of parameterization, a GPU-exact trilinear sampler, and the baker.
 #pragma once
@@ -38,7 +38,7 @@ class Sphere3dParameterization {
 };
 
 /// The parameterization called `name`: `thesis` (texture coordinate = (d0, d1, d2),
-/// the baseline), `angle` (LUT-CONVENTIONS section 2's example) or `angle-sorted`
+/// the baseline), `angle` (docs/tables.md section 2's example) or `angle-sorted`
 /// (this project's design, see its mapping()). Throws UsageError for another name.
 const Sphere3dParameterization& sphere3d_parameterization(const std::string& name);
 
@@ -64,10 +64,10 @@ Sphere3dTable bake_sphere3d(const Sphere3dParameterization& param, Sphere3dDims 
                             PixelStorage storage);
 
 /// The exact value a sphere3d lookup approximates: the disk's E for the canonical segment
-/// with the limiting values of LUT-CONVENTIONS section 1 (E = 0 at an endpoint on O).
+/// with the limiting values of docs/coverage.md section 1 (E = 0 at an endpoint on O).
 double sphere3d_exact(double d0, double d1, double d2, bool same_side);
 
-/// Converts to the EXR atlas of LUT-CONVENTIONS section 2 (attributes other than the
+/// Converts to the EXR atlas of docs/tables.md section 2 (attributes other than the
 /// measured errors filled in).
 ExrTable sphere3d_to_exr(const Sphere3dTable& table);
 

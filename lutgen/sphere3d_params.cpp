@@ -25,7 +25,7 @@ double half_term_at_angle(double alpha, double phi) {
 }
 
 // u = min(1, atan2(d, d0) / acos(d0)): the endpoint's angle as a fraction of the half
-// chord's angle (LUT-CONVENTIONS section 2).
+// chord's angle (docs/tables.md section 2).
 double angle_fraction(double d0, double d) {
   const double alpha = std::acos(std::min(d0, 1.0));
   return alpha > 0 ? std::min(1.0, std::atan2(d, d0) / alpha) : 0.0;

@@ -1,5 +1,5 @@
 // Verification of baked tables against their closed forms, sampling exactly as a GPU
-// would (LUT-CONVENTIONS sections 2-4): the analyzer beside every baker.
+// would (docs/tables.md sections 2-4): the analyzer beside every baker.
 #pragma once
 
 #include <cstdint>

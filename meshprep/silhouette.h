@@ -1,6 +1,6 @@
 // Silhouette loops of a closed mesh as seen from a point light (thesis 3.2.1 and 4.4;
-// [AAM03] section 4.1): the contour edges between lit and unlit faces, chained into
-// closed loops that keep the lit faces on their left.
+// AAM03, docs/references.md section 4.1): the contour edges between lit and unlit faces, chained
+// into closed loops that keep the lit faces on their left.
 #pragma once
 
 #include <array>

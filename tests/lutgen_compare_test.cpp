@@ -1,4 +1,4 @@
-// Scenes, ground truth and the methods of `lutgen compare` against ACCURACY-BASELINE.
+// Scenes, ground truth and the methods of `lutgen compare` against docs/accuracy.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -99,7 +99,7 @@ TEST(GroundTruth, ClosedFormCases) {
 }
 
 TEST(Compare, ReproducesTheSquareOccluderBaselines) {
-  // ACCURACY-BASELINE: common plane RMS 0.0013 - 0.0069, thesis lightPlane 0.028 - 0.128
+  // docs/accuracy.md: common plane RMS 0.0013 - 0.0069, thesis lightPlane 0.028 - 0.128
   // (on its own grids; on these, 0.015 - 0.055): the projection, not E, is the error.
   const MethodSet set = build_method_set({});
   for (const auto& [height, radius] :
@@ -133,7 +133,7 @@ TEST(Compare, SolidAngleTermRemovesTheCommonPlaneError) {
 
 TEST(Compare, ExactTiesOnAConvexAndANonConvexOccluder) {
   // Receivers on x = 0 and y = 0 see occluder edges through the light's centre; (0,0,0)
-  // sees the corner (or the reflex vertex) exactly on it (ACCURACY-BASELINE, stability).
+  // sees the corner (or the reflex vertex) exactly on it (docs/accuracy.md, stability).
   const MethodSet set = build_method_set({});
   for (const Loop3& loop :
        {Loop3{{0, 0, 2}, {2, 0, 2}, {2, 2, 2}, {0, 2, 2}}, Loop3{{-1.5, -1.5, 2},

@@ -1,5 +1,5 @@
 // E(A, B) and C(P) against independent references: exact clipping of fine polygons,
-// closed-form areas, and the tiling identity of LUT-CONVENTIONS section 1.
+// closed-form areas, and the tiling identity of docs/coverage.md section 1.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>

@@ -1,5 +1,5 @@
 // The baked tables: texel values against the closed forms, the GPU sampler against exact
-// interpolation, and the measured accuracy against ACCURACY-BASELINE.
+// interpolation, and the measured accuracy against docs/accuracy.md.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,7 +107,7 @@ TEST(TextureSampling, GpuWeightsComeInStepsOf256th) {
 }
 
 TEST(Sphere3d, AccuracyMatchesTheBaselinesAndTheGoal) {
-  // ACCURACY-BASELINE, 2 x 32^3 HALF: thesis RMS 0.0034, angle max 0.0147 / RMS 0.0008;
+  // docs/accuracy.md, 2 x 32^3 HALF: thesis RMS 0.0034, angle max 0.0147 / RMS 0.0008;
   // the goal at this budget is a max error of 1/256.
   const Sphere3dDims dims{32, 32, 32};
   const VerifyReport thesis = verify_sphere3d(
@@ -146,7 +146,7 @@ TEST(Ama4d, TexelsHoldEOfTheClampedCentres) {
 }
 
 TEST(Ama4d, AccuracyMatchesTheBaseline) {
-  // ACCURACY-BASELINE: disk 32^4 nearest A / bilinear B: max 0.228, RMS 0.0088.
+  // docs/accuracy.md: disk 32^4 nearest A / bilinear B: max 0.228, RMS 0.0088.
   const VerifyReport report =
       verify_ama4d(bake_ama4d(DiskLight(), 32, PixelStorage::half), DiskLight(), quick());
   EXPECT_NEAR(report.random.rms, 0.0088, 0.0015);

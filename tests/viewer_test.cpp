@@ -1,6 +1,6 @@
 // Headless GL (EGL surfaceless, Mesa llvmpipe): the hard stencil shadows against the
 // Embree reference and against shadows computed here independently, per pixel, from the
-// dumped world positions; the dumps' layout (LUT-CONVENTIONS section 8).
+// dumped world positions; the dumps' layout (docs/dumps.md section 8).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,10 +14,10 @@
 #include "lutgen/ama4d.h"
 #include "lutgen/light_shape.h"
 #include "lutgen/sphere3d.h"
-#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "scratch_folder.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "viewer/bench.h"
 #include "viewer/coverage_table.h"
 #include "viewer/culling.h"
@@ -394,7 +394,7 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
   EXPECT_LT(sorted.first, 0.01);
   EXPECT_GT(thesis.second, sorted.second);
   // The 4D table of AAM03 at 32^4, nearest in A: per edge it errs by up to 0.23 (RMS
-  // 0.009, ACCURACY-BASELINE); on this frame it stays well inside that.
+  // 0.009, docs/accuracy.md); on this frame it stays well inside that.
   const auto disk = make_light_shape("disk", nullptr);
   const auto ama4d = deviation("ama4d", ama4d_to_exr(bake_ama4d(*disk, 32, PixelStorage::half)));
   std::printf("max/RMS from analytic: angle-sorted %.4f/%.5f, thesis %.4f/%.5f, ama4d %.4f/%.5f\n",

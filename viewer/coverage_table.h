@@ -1,7 +1,7 @@
 // A coverage table on the GPU, as viewer/shaders/coverage_lookup.glsl samples it:
-//  - sphere3d (LUT-CONVENTIONS 2): the EXR atlas uploaded as it is into a 3D texture
+//  - sphere3d (docs/tables.md section 2): the EXR atlas uploaded as it is into a 3D texture
 //    (same, diff) with trilinear filtering and clamp-to-edge, in any parameterization;
-//  - ama4d (LUT-CONVENTIONS 3), for a disk light: the (N*N) x (N*N) atlas as a 2D
+//  - ama4d (docs/tables.md section 3), for a disk light: the (N*N) x (N*N) atlas as a 2D
 //    texture, nearest tile for A and bilinear inside the tile for B.
 #pragma once
 
@@ -52,7 +52,7 @@ class CoverageTable {
 /// How a wedge method evaluates the per-edge term E.
 struct CoverageMode {
   enum class Kind {
-    disk,         ///< the analytic disk term of LUT-CONVENTIONS 1 (area in the common plane)
+    disk,  ///< the analytic disk term of docs/coverage.md section 1 (area in the common plane)
     solid_angle,  ///< beyond the thesis: the cap the light subtends, in solid angle
     table,        ///< a sphere3d or ama4d table
   };

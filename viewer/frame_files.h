@@ -1,4 +1,4 @@
-// The viewer's files: the visibility and position dumps of LUT-CONVENTIONS section 8, a
+// The viewer's files: the visibility and position dumps of docs/dumps.md section 8, a
 // shaded PNG screenshot, and the false-colour difference against a reference dump.
 #pragma once
 

@@ -14,7 +14,7 @@
 
 namespace wedge::viewer {
 
-/// "V0", "V1", ...: the dump channel of light `light` (LUT-CONVENTIONS section 8).
+/// "V0", "V1", ...: the dump channel of light `light` (docs/dumps.md section 8).
 std::string visibility_channel(size_t light);
 
 /// The frame's visible fractions as an in-memory VIS image (channels V0, V1, ...).

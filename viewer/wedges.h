@@ -1,5 +1,5 @@
-// The penumbra wedges of one light (thesis 4.1; [AAM03]): for each silhouette edge, its
-// endpoints, a point on the caster's side of it, and a convex hull that holds every
+// The penumbra wedges of one light (thesis 4.1; AAM03, docs/references.md): for each silhouette
+// edge, its endpoints, a point on the caster's side of it, and a convex hull that holds every
 // receiver point whose view of the light the edge crosses, so a shader run on the hull's
 // pixels sees every point where the edge's coverage term E is not zero.
 #pragma once

@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
-"""Writes the bundled comparison scenes (LUT-CONVENTIONS section 7).
+"""Writes the bundled comparison scenes (docs/scenes.md section 7).
 
-The square scenes are the ACCURACY-BASELINE setup: a square occluder of side 2 parallel
+The square scenes are the docs/accuracy.md setup: a square occluder of side 2 parallel
 to the receiver plane z = 0, under a sphere light of radius R at height 4, occluder at
 height h. The grid spans the whole shadow: the outer penumbra reaches
 1 + (1 + R) h / (4 - h) from the centre.
 
 The tie scenes put occluder vertices and edges exactly in line with the light's centre
 for receivers on the grid (the grid holds x = 0 and y = 0), the failure points of
-ACCURACY-BASELINE's stability section.
+docs/accuracy.md's stability section.
 """
 import json
 import os

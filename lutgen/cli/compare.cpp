@@ -19,7 +19,7 @@ void add_compare_command(CLI::App& app) {
   auto options = std::make_shared<Options>();
   CLI::App* compare = app.add_subcommand(
       "compare", "evaluate every method on a scene and compare with ray-traced ground truth");
-  compare->add_option("scene", options->scene, "scene JSON (LUT-CONVENTIONS section 7)")
+  compare->add_option("scene", options->scene, "scene JSON (docs/scenes.md section 7)")
       ->required()
       ->check(input_file());
   compare

@@ -1,5 +1,5 @@
 // Triangulation of planar occluder polygons for the ray-traced ground truth, which treats
-// each scene loop as an opaque surface (LUT-CONVENTIONS section 7).
+// each scene loop as an opaque surface (docs/scenes.md section 7).
 #pragma once
 
 #include <glm/vec3.hpp>

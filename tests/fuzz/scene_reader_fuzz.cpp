@@ -1,4 +1,4 @@
-// libFuzzer target for `lutgen compare`'s scene reader (LUT-CONVENTIONS section 7): any
+// libFuzzer target for `lutgen compare`'s scene reader (docs/scenes.md section 7): any
 // byte string must either parse to a scene or raise InputError. A parsed scene is one
 // the comparison can run on: a positive finite light, loops of at least three finite
 // points, finite mesh triangles and at least one finite receiver. Mesh files resolve

@@ -1,5 +1,5 @@
 // wedgeview: renders a shadow asset headless (EGL, Mesa llvmpipe) with a shadow method or
-// the ray-traced reference, and writes a screenshot, the dumps of LUT-CONVENTIONS section
+// the ray-traced reference, and writes a screenshot, the dumps of docs/dumps.md section
 // 8, error metrics against a reference dump, and a JSON report.
 #include <algorithm>
 #include <cmath>
@@ -372,9 +372,10 @@ int main(int argc, char** argv) {
   app.add_option("--frames", command.render.frames, "frames timed")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
-  app.add_option("--coverage", command.coverage,
-                 "wedge E: analytic (disk, LUT-CONVENTIONS 1), solid (solid angle), or a sphere3d "
-                 "or disk ama4d table .exr (a bare name is looked up in --tables)")
+  app.add_option(
+         "--coverage", command.coverage,
+         "wedge E: analytic (disk, docs/coverage.md section 1), solid (solid angle), or a sphere3d "
+         "or disk ama4d table .exr (a bare name is looked up in --tables)")
       ->capture_default_str();
   app.add_option("--tables", command.tables, "the folder of lutgen tables for --coverage")
       ->check(input_folder());
@@ -384,9 +385,9 @@ int main(int argc, char** argv) {
                "methods with --coverage: do not clip the light to the receiver's horizon");
   app.add_option("--screenshot", command.screenshot, "write a shaded PNG")
       ->check(output_file({".png"}, "--screenshot"));
-  app.add_option("--dump-visibility", command.visibility, "write VIS.exr (LUT-CONVENTIONS 8)")
+  app.add_option("--dump-visibility", command.visibility, "write VIS.exr (docs/dumps.md section 8)")
       ->check(output_file({".exr"}, "--dump-visibility"));
-  app.add_option("--dump-position", command.position, "write POS.exr (LUT-CONVENTIONS 8)")
+  app.add_option("--dump-position", command.position, "write POS.exr (docs/dumps.md section 8)")
       ->check(output_file({".exr"}, "--dump-position"));
   app.add_option("--compare-to", command.compare_to, "a VIS.exr to measure the error against")
       ->check(input_file());

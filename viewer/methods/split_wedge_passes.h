@@ -1,10 +1,10 @@
 // The per-wedge passes of the original penumbra-wedge algorithm (thesis 4.1, 4.2.2,
-// 4.3.3; [AAM03]): each wedge is split by its hard-shadow plane into an inner and an
-// outer half; per half, a z-fail stencil pass finds the pixels whose surface point lies
-// inside it and a second pass adds (outer) or subtracts (inner) that edge's E. Four draws
-// per wedge. `wedge-thesis` uses them for every wedge with the thesis's per-edge
-// lightPlane projection; `wedge-loop` for the loops its per-loop rule cannot take, with
-// the common plane and E as its CoverageMode says, like its per-loop wedges.
+// 4.3.3; AAM03, docs/references.md): each wedge is split by its hard-shadow plane into an inner and
+// an outer half; per half, a z-fail stencil pass finds the pixels whose surface point lies inside
+// it and a second pass adds (outer) or subtracts (inner) that edge's E. Four draws per wedge.
+// `wedge-thesis` uses them for every wedge with the thesis's per-edge lightPlane projection;
+// `wedge-loop` for the loops its per-loop rule cannot take, with the common plane and E as its
+// CoverageMode says, like its per-loop wedges.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -1,7 +1,7 @@
 // `wedge-batched`, beyond the thesis: soft shadows from penumbra wedges with every wedge of
 // a light in one instanced draw call, coverage summed in a 32-bit float buffer with
 // additive blending (modern GL lifts the 8-bit limits of thesis 4.3.2), the common-plane
-// projection and the analytic disk term E of LUT-CONVENTIONS section 1 in the shader:
+// projection and the analytic disk term E of docs/coverage.md section 1 in the shader:
 //   C = [O inside P] - sum_e sigma_e E_e,   visible fraction = 1 - clamp(C, 0, 1).
 // [O inside P] is the z-fail count of the `hard` volumes (per loop, added; counted in the
 // float buffer itself), and

@@ -1,6 +1,6 @@
 // `wedge-thesis`: the original penumbra-wedge algorithm, kept as the baseline (thesis 4.1,
-// 4.2.2, 4.3.3; [AAM03]): the hard-shadow count of the stencil volumes, then every wedge
-// through the split-half passes, four draws per wedge.
+// 4.2.2, 4.3.3; AAM03, docs/references.md): the hard-shadow count of the stencil volumes, then
+// every wedge through the split-half passes, four draws per wedge.
 #include <memory>
 
 #include "viewer/methods/factories.h"
