@@ -106,15 +106,15 @@ nlohmann::json against_reference(const nlohmann::json& batched, const std::strin
 }
 
 int samples_of(const nlohmann::json& reference_run) {
-  return std::stoi(
-      reference_run["method"].get<std::string>().substr(std::string("reference-").size()));
+  return std::stoi(reference_run["method"].get<std::string>().substr(
+      first_of(MethodFamily::ray_traced).name.size() + 1));
 }
 
 // The cost targets from one run's rows: the wedge pass against the hard pass, and
 // wedge-batched against the cheapest series run of the reference with no larger error.
 nlohmann::json cost_targets(const nlohmann::json& runs) {
-  const auto& hard = run_named(runs, "hard");
-  const auto& batched = run_named(runs, "wedge-batched");
+  const auto& hard = run_named(runs, std::string(first_of(MethodFamily::shadow_volumes).name));
+  const auto& batched = run_named(runs, std::string(bench_target_method().name));
   // Medians on both sides of every ratio (minima are in the rows too).
   const double hard_pass = hard["shadowPassMilliseconds"];
   const double wedge_pass = batched["shadowPassMilliseconds"];
@@ -145,7 +145,7 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
 // the median time over `frames` traces).
 template <typename Trace>
 nlohmann::json equal_error_reference(const nlohmann::json& runs, const Trace& trace) {
-  const auto& batched = run_named(runs, "wedge-batched");
+  const auto& batched = run_named(runs, std::string(bench_target_method().name));
   const double target = batched["rms"];
   int worse = 0, better = 0;  // sample counts: RMS above, and at or below, the target
   double better_rms = 0, better_ms = 0;
@@ -175,8 +175,9 @@ nlohmann::json equal_error_reference(const nlohmann::json& runs, const Trace& tr
     }
   }
   better_ms = trace(better, 3).second;  // the median of three traces
-  return against_reference(batched, "reference-" + std::to_string(better), better, better_rms,
-                           better_ms);
+  return against_reference(
+      batched, std::string(first_of(MethodFamily::ray_traced).name) + "-" + std::to_string(better),
+      better, better_rms, better_ms);
 }
 
 }  // namespace
@@ -219,7 +220,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   render.width = options.width;
   render.height = options.height;
   render.camera = options.camera;
-  render.method = "reference";
+  render.method = first_of(MethodFamily::ray_traced).name;
   render.samples = options.truth_samples;
   const FrameResult truth = render_frame(asset, scene, render);
   const FloatImage truth_image = visibility_image(truth);

@@ -1,5 +1,7 @@
 #include "viewer/method_registry.h"
 
+#include <stdexcept>
+
 #include "core/errors.h"
 #include "viewer/methods/factories.h"
 
@@ -8,17 +10,17 @@ namespace wedge::viewer {
 namespace {
 
 constexpr MethodEntry kMethods[] = {
-    {"hard", MethodFamily::shadow_volumes, false, true,
+    {"hard", MethodFamily::shadow_volumes, false, true, false,
      "stencil shadow volumes, z-fail (thesis 3.2, 3.3)", make_hard_shadows},
-    {"wedge-thesis", MethodFamily::penumbra_wedges, false, true,
+    {"wedge-thesis", MethodFamily::penumbra_wedges, false, true, false,
      "the original penumbra wedges: split halves, four draws per wedge, the thesis's "
      "projection (thesis 4.1 to 4.3)",
      make_wedge_thesis},
-    {"wedge-loop", MethodFamily::penumbra_wedges, true, true,
+    {"wedge-loop", MethodFamily::penumbra_wedges, true, true, false,
      "one draw per silhouette loop and its coverage transfer (thesis 4.4)", make_wedge_loop},
-    {"wedge-batched", MethodFamily::penumbra_wedges, true, true,
+    {"wedge-batched", MethodFamily::penumbra_wedges, true, true, true,
      "every wedge of a light in one draw, float coverage (beyond the thesis)", make_wedge_batched},
-    {"reference", MethodFamily::ray_traced, false, false,
+    {"reference", MethodFamily::ray_traced, false, false, false,
      "the Embree ray-traced ground truth, --samples rays per pixel and light",
      make_ray_traced_reference},
 };
@@ -40,6 +42,18 @@ const MethodEntry& find_method(std::string_view name) {
   for (const MethodEntry& entry : kMethods)
     if (entry.name == name) return entry;
   throw UsageError("--method " + std::string(name) + ": expected " + method_name_list());
+}
+
+const MethodEntry& first_of(MethodFamily family) {
+  for (const MethodEntry& entry : kMethods)
+    if (entry.family == family) return entry;
+  throw std::logic_error("the method registry has no method of a family");
+}
+
+const MethodEntry& bench_target_method() {
+  for (const MethodEntry& entry : kMethods)
+    if (entry.bench_target) return entry;
+  throw std::logic_error("the method registry names no bench target");
 }
 
 std::string_view method_kind(const MethodEntry& entry) {

@@ -33,6 +33,7 @@ struct MethodEntry {
   MethodFamily family;       ///< what kind of method it is
   bool takes_coverage;       ///< evaluates E as --coverage says (and takes --no-horizon)
   bool in_window;            ///< one of the window's M-key cycle (fast enough to orbit)
+  bool bench_target;         ///< the method `wedgeview bench`'s cost targets measure
   std::string_view summary;  ///< one line for --help and the README
   /// Builds the method; needs a current GL context.
   std::unique_ptr<ShadowMethod> (*make)(const MethodSettings& settings);
@@ -46,6 +47,13 @@ const MethodEntry& find_method(std::string_view name);
 
 /// "hard, wedge-thesis, wedge-loop, wedge-batched or reference", for help and errors.
 std::string method_name_list();
+
+/// The first method of `family` (hard shadows, the wedges, the truth).
+const MethodEntry& first_of(MethodFamily family);
+
+/// The method the bench's cost targets measure (wedge-batched): its pass against the hard
+/// pass, and its speed against the reference at equal error.
+const MethodEntry& bench_target_method();
 
 /// "gpu" or "reference": the bench's and the reports' `kind` of a method.
 std::string_view method_kind(const MethodEntry& entry);

@@ -9,13 +9,15 @@
 #include "formats/shadow_asset.h"
 #include "viewer/camera.h"
 #include "viewer/coverage_table.h"
+#include "viewer/method_registry.h"
 #include "viewer/shadow_method.h"
 
 namespace wedge::viewer {
 
 /// What to render.
 struct RenderOptions {
-  std::string method = "hard";  ///< a registered method's name (viewer/method_registry.h)
+  /// A registered method's name (viewer/method_registry.h); the first is the default.
+  std::string method{shadow_methods().front().name};
   int width = 320, height = 240;
   int samples = 64;       ///< ray-traced rays per pixel and light
   int frames = 1;         ///< frames timed (the last one is read back)

@@ -29,8 +29,6 @@ struct MethodCounters {
 class ShadowMethod {
  public:
   virtual ~ShadowMethod() = default;
-  /// The `--method` name.
-  virtual std::string name() const = 0;
   /// Builds what does not change from frame to frame for `scene` (wedges, their hulls and
   /// split halves, GPU buffers, a ray-tracing scene). Called once before the frames of a
   /// render; `scene` must outlive the method's use of it.

@@ -11,7 +11,6 @@ namespace {
 
 class HardShadows : public ShadowMethod {
  public:
-  std::string name() const override { return "hard"; }
   void prepare(const GpuScene&) override {}  // the shadow meshes are the scene's
 
   void render_light(const GpuScene& scene, std::uint32_t light,

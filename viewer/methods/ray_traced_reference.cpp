@@ -17,8 +17,6 @@ class RayTracedReference : public ShadowMethod {
  public:
   explicit RayTracedReference(int samples) : samples_(samples) {}
 
-  std::string name() const override { return "reference"; }
-
   void prepare(const GpuScene& scene) override {
     tracer_ = std::make_unique<Reference>(*scene.asset);
   }

@@ -26,8 +26,6 @@ class WedgeBatched : public ShadowMethod {
       : horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
         shader_("wedge-batched wedges", shaders::wedge_batched_frag, coverage) {}
 
-  std::string name() const override { return "wedge-batched"; }
-
   void prepare(const GpuScene& scene) override { wedges_.prepare(scene); }
 
   void render_light(const GpuScene& scene, std::uint32_t light_index,

@@ -42,8 +42,6 @@ class WedgeLoopMethod : public ShadowMethod {
         transfer_("wedge-loop coverage transfer",
                   {shaders::full_screen_vert, shaders::coverage_transfer_frag}) {}
 
-  std::string name() const override { return "wedge-loop"; }
-
   void prepare(const GpuScene& scene) override {
     wedges_.prepare(scene);
     halves_.prepare(scene, wedges_);

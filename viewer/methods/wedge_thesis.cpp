@@ -13,8 +13,6 @@ namespace {
 
 class WedgeThesis : public ShadowMethod {
  public:
-  std::string name() const override { return "wedge-thesis"; }
-
   void prepare(const GpuScene& scene) override {
     wedges_.prepare(scene);
     halves_.prepare(scene, wedges_);
