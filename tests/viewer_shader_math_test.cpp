@@ -14,21 +14,19 @@
 
 #include "gl_fixture.h"
 #include "lutgen/cap_edge_term.h"
+#include "lutgen/detail/texture_sampling.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/edge_line.h"
 #include "lutgen/light_shape.h"
 #include "lutgen/projection.h"
-#include "lutgen/detail/texture_sampling.h"
 #include "lutgen/verify.h"
+#include "shader_interface.h"
 #include "test_shaders.h"
 #include "viewer/coverage_table.h"
 #include "viewer/gl/program.h"
 
 namespace wedge::viewer {
 namespace {
-
-// The probe kinds of math_probe.comp.glsl.
-enum Probe : int { disk = 0, cap = 1, sphere3d = 2, ama4d = 3, projection = 4, line = 5 };
 
 constexpr double kFloatEpsilon = 1.0 / (1 << 23);
 
@@ -43,7 +41,7 @@ class ShaderMath : public GlTest {
 
   /// Runs probe `kind` over `count` results from `inputs`; `uniforms` may set more.
   std::vector<glm::vec4> run(
-      Probe kind, const std::vector<glm::vec4>& inputs, size_t count,
+      int kind, const std::vector<glm::vec4>& inputs, size_t count,
       const std::function<void(const Program&)>& uniforms = [](const Program&) {}) const {
     const Buffer in(inputs);
     const Buffer out{std::vector<glm::vec4>(count)};
@@ -83,13 +81,13 @@ std::vector<glm::vec4> edge_inputs() {
 // and E, the bracket over 2 pi, by < 4e-7. The tolerance is 2e-6, five times that.
 TEST_F(ShaderMath, DiskTermMatchesTheCpp) {
   const std::vector<glm::vec4> inputs = edge_inputs();
-  const std::vector<glm::vec4> gpu = run(disk, inputs, inputs.size());
+  const std::vector<glm::vec4> shader = run(gpu::math_probe::disk, inputs, inputs.size());
   double worst = 0;
   for (size_t i = 0; i < inputs.size(); ++i) {
     const glm::vec4& x = inputs[i];
     const float expected = disk_edge_term<float>(x.x, x.y, x.z);
-    worst = std::max(worst, double(std::abs(gpu[i].x - expected)));
-    ASSERT_NEAR(gpu[i].x, expected, 2e-6) << "d0=" << x.x << " a=" << x.y << " b=" << x.z;
+    worst = std::max(worst, double(std::abs(shader[i].x - expected)));
+    ASSERT_NEAR(shader[i].x, expected, 2e-6) << "d0=" << x.x << " a=" << x.y << " b=" << x.z;
   }
   RecordProperty("worst", std::to_string(worst));
 }
@@ -103,11 +101,11 @@ TEST_F(ShaderMath, CapTermMatchesTheCpp) {
   std::vector<glm::vec4> inputs;
   for (const float tan_cone : {1e-3f, 0.02f, 0.3f, 1.0f, 4.0f})
     for (glm::vec4 x : edge_inputs()) inputs.emplace_back(x.x, x.y, x.z, tan_cone);
-  const std::vector<glm::vec4> gpu = run(cap, inputs, inputs.size());
+  const std::vector<glm::vec4> shader = run(gpu::math_probe::cap, inputs, inputs.size());
   for (size_t i = 0; i < inputs.size(); ++i) {
     const glm::vec4& x = inputs[i];
     const float expected = cap_edge_term<float>(x.x, x.y, x.z, x.w);
-    ASSERT_NEAR(gpu[i].x, expected, 4e-6)
+    ASSERT_NEAR(shader[i].x, expected, 4e-6)
         << "d0=" << x.x << " a=" << x.y << " b=" << x.z << " tan_cone=" << x.w;
   }
 }
@@ -154,8 +152,8 @@ TEST_F(ShaderMath, Sphere3dLookupsMatchTheCppSampler) {
       const glm::vec4& x = inputs[i];
       probes[i] = {x.x, std::abs(x.y), x.z, x.y * x.z >= 0};
     }
-    const std::vector<glm::vec4> gpu =
-        run(sphere3d, inputs, inputs.size(), [&](const Program& program) { table.bind(program); });
+    const std::vector<glm::vec4> shader = run(gpu::math_probe::sphere3d, inputs, inputs.size(),
+                                              [&](const Program& program) { table.bind(program); });
     size_t checked = 0;
     for (size_t i = 0; i < probes.size(); ++i) {
       const SphereProbe& p = probes[i];
@@ -168,7 +166,7 @@ TEST_F(ShaderMath, Sphere3dLookupsMatchTheCppSampler) {
         return double(channel[size_t((ijk[2] * 16 + ijk[1]) * 16 + ijk[0])]);
       });
       const double expected = cpu.lookup(p.d0, p.d1, p.d2, p.same);
-      ASSERT_NEAR(gpu[i].x, expected, spread / 128 + 1e-5)
+      ASSERT_NEAR(shader[i].x, expected, spread / 128 + 1e-5)
           << name << " i=" << i << " in=" << inputs[i].x << " d0=" << p.d0 << " d1=" << p.d1
           << " d2=" << p.d2 << (p.same ? " same" : " diff");
       ++checked;
@@ -199,8 +197,8 @@ TEST_F(ShaderMath, Ama4dLookupsMatchTheCppSampler) {
     p = {glm::dvec2(glm::vec2(p.a)), glm::dvec2(glm::vec2(p.b))};
     inputs.emplace_back(p.a.x, p.a.y, p.b.x, p.b.y);
   }
-  const std::vector<glm::vec4> gpu =
-      run(ama4d, inputs, inputs.size(), [&](const Program& program) { table.bind(program); });
+  const std::vector<glm::vec4> shader = run(gpu::math_probe::ama4d, inputs, inputs.size(),
+                                            [&](const Program& program) { table.bind(program); });
   size_t at_tile_edges = 0;
   for (size_t i = 0; i < probes.size(); ++i) {
     const EdgeProbe& p = probes[i];
@@ -228,7 +226,7 @@ TEST_F(ShaderMath, Ama4dLookupsMatchTheCppSampler) {
       const double spread = footprint_spread(taps, [&](const std::vector<int>& ij) {
         return double(cpu.coverage[size_t((j1 * n + ij[1]) * n * n + i1 * n + ij[0])]);
       });
-      const double error = std::abs(gpu[i].x - cpu.lookup(a, p.b));
+      const double error = std::abs(shader[i].x - cpu.lookup(a, p.b));
       if (error < best) {
         best = error;
         tolerance = spread / 128 + 1e-5;
@@ -274,15 +272,16 @@ TEST_F(ShaderMath, CommonPlaneProjectionMatchesTheCpp) {
     inputs.emplace_back(glm::vec3(q), 0);
   }
   const size_t count = inputs.size() / 2;
-  const std::vector<glm::vec4> gpu = run(projection, inputs, count, [&](const Program& program) {
-    glUniform3f(program.uniform("light_center"), center.x, center.y, center.z);
-  });
+  const std::vector<glm::vec4> shader =
+      run(gpu::math_probe::projection, inputs, count, [&](const Program& program) {
+        glUniform3f(program.uniform("light_center"), center.x, center.y, center.z);
+      });
   size_t inside = 0;
   for (size_t i = 0; i < count; ++i) {
     const glm::dvec3 p(inputs[2 * i]), q(inputs[2 * i + 1]);
     const SphereLight light{glm::dvec3(center), double(inputs[2 * i].w)};
     const std::optional<CommonPlaneFrame> frame = common_plane_frame(p, light);
-    ASSERT_EQ(gpu[i].z == 1.0f, !frame.has_value()) << "inside the light, i=" << i;
+    ASSERT_EQ(shader[i].z == 1.0f, !frame.has_value()) << "inside the light, i=" << i;
     if (!frame) {
       ++inside;
       continue;
@@ -298,7 +297,7 @@ TEST_F(ShaderMath, CommonPlaneProjectionMatchesTheCpp) {
         ((frame->distance - light.radius) * (frame->distance + light.radius));
     const double tolerance = 32 * kFloatEpsilon * scale / frame->rho +
                              8 * kFloatEpsilon * glm::length(expected) * conditioning;
-    ASSERT_LE(glm::length(glm::dvec2(gpu[i].x, gpu[i].y) - expected), tolerance)
+    ASSERT_LE(glm::length(glm::dvec2(shader[i].x, shader[i].y) - expected), tolerance)
         << "i=" << i << " expected (" << expected.x << ", " << expected.y << ")";
   }
   EXPECT_GT(inside, 100u);
@@ -322,17 +321,17 @@ TEST_F(ShaderMath, EdgeLineMatchesTheCpp) {
     if (i % 6 == 2 && i % 12 == 2) b = a;  // no line
     inputs.emplace_back(a.x, a.y, b.x, b.y);
   }
-  const std::vector<glm::vec4> gpu = run(line, inputs, inputs.size());
+  const std::vector<glm::vec4> shader = run(gpu::math_probe::edge_line, inputs, inputs.size());
   for (size_t i = 0; i < inputs.size(); ++i) {
     const glm::dvec2 a(inputs[i].x, inputs[i].y), b(inputs[i].z, inputs[i].w);
-    ASSERT_EQ(gpu[i].w == 1.0f, a != b) << i;
+    ASSERT_EQ(shader[i].w == 1.0f, a != b) << i;
     if (a == b) continue;
     const EdgeLine expected = edge_line(a, b);
     const double size = glm::length(a) + glm::length(b);
     const double tolerance = 16 * kFloatEpsilon * size * (1 + size / glm::length(b - a));
-    ASSERT_NEAR(gpu[i].x, expected.d0, tolerance) << i;
-    ASSERT_NEAR(gpu[i].y, expected.a, tolerance) << i;
-    ASSERT_NEAR(gpu[i].z, expected.b, tolerance) << i;
+    ASSERT_NEAR(shader[i].x, expected.d0, tolerance) << i;
+    ASSERT_NEAR(shader[i].y, expected.a, tolerance) << i;
+    ASSERT_NEAR(shader[i].z, expected.b, tolerance) << i;
   }
 }
 
