@@ -19,18 +19,25 @@ SplitWedgePasses::SplitWedgePasses(const std::optional<CoverageMode>& common_pla
 
 SplitWedgePasses::~SplitWedgePasses() { glDeleteVertexArrays(1, &vertex_array_); }
 
-void SplitWedgePasses::prepare(const GpuScene& scene, const PreparedWedges& wedges) {
+void SplitWedgePasses::prepare(const GpuScene& scene, const PreparedWedges& wedges,
+                               const std::function<bool(const WedgeLoop&)>& needs_halves) {
   halves_.clear();
   for (std::uint32_t light = 0; light < scene.asset->lights.size(); ++light) {
+    const LightWedges& light_wedges = wedges.of(light);
     std::vector<std::array<float, 3>> triangles;
     LightHalves halves;
-    for (const Wedge& wedge : wedges.of(light).wedges) {
-      const SplitWedge split = split_wedge(wedge, scene.asset->lights[light].position);
-      const auto outer = GLint(triangles.size());
-      triangles.insert(triangles.end(), split.outer.begin(), split.outer.end());
-      const auto inner = GLint(triangles.size());
-      triangles.insert(triangles.end(), split.inner.begin(), split.inner.end());
-      halves.ranges.push_back({outer, inner - outer, inner, GLint(triangles.size()) - inner});
+    halves.ranges.resize(light_wedges.wedges.size(), {0, 0, 0, 0});
+    for (const WedgeLoop& loop : light_wedges.loops) {
+      if (needs_halves && !needs_halves(loop)) continue;
+      for (size_t w = loop.first; w < loop.first + loop.count; ++w) {
+        const SplitWedge split =
+            split_wedge(light_wedges.wedges[w], scene.asset->lights[light].position);
+        const auto outer = GLint(triangles.size());
+        triangles.insert(triangles.end(), split.outer.begin(), split.outer.end());
+        const auto inner = GLint(triangles.size());
+        triangles.insert(triangles.end(), split.inner.begin(), split.inner.end());
+        halves.ranges[w] = {outer, inner - outer, inner, GLint(triangles.size()) - inner};
+      }
     }
     halves.triangles = Buffer(triangles);
     halves_.push_back(std::move(halves));

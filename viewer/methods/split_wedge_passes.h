@@ -7,6 +7,7 @@
 // CoverageMode says, like its per-loop wedges.
 #pragma once
 
+#include <functional>
 #include <glm/glm.hpp>
 #include <optional>
 
@@ -29,9 +30,11 @@ class SplitWedgePasses {
   SplitWedgePasses(const SplitWedgePasses&) = delete;
   SplitWedgePasses& operator=(const SplitWedgePasses&) = delete;
 
-  /// Splits every wedge of every light in `wedges` once and uploads each light's halves in
-  /// one buffer, as the thesis sent a frame's wedges at once.
-  void prepare(const GpuScene& scene, const PreparedWedges& wedges);
+  /// Splits the wedges of every light in `wedges` once, those of the loops `needs_halves`
+  /// accepts (all when it is empty), and uploads each light's halves in one buffer, as the
+  /// thesis sent a frame's wedges at once. draw() takes only wedges that were split.
+  void prepare(const GpuScene& scene, const PreparedWedges& wedges,
+               const std::function<bool(const WedgeLoop&)>& needs_halves = {});
   /// Adds the signed E of wedge i of light `light_index`, for every i in `which`, into the
   /// current colour target (under StencilVolumes::begin_coverage blending), where the
   /// stencil is 0 on entry; leaves the stencil 0. Four draws per wedge. `positions` is the

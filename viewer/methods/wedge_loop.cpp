@@ -44,7 +44,8 @@ class WedgeLoopMethod : public ShadowMethod {
 
   void prepare(const GpuScene& scene) override {
     wedges_.prepare(scene);
-    halves_.prepare(scene, wedges_);
+    // Only the loops the per-loop rule cannot take go through the split halves.
+    halves_.prepare(scene, wedges_, [](const WedgeLoop& loop) { return !takes_per_loop(loop); });
   }
 
   void render_light(const GpuScene& scene, std::uint32_t light_index,
