@@ -41,15 +41,24 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
   WindowContext window(options.render.width, options.render.height, "wedgeview");
   const GpuScene scene = upload_scene(asset);
   RenderOptions render = options.render;
-  std::vector<std::string> methods;  // the M key's cycle
+  std::vector<const MethodEntry*> methods;  // the M key's cycle
   for (const MethodEntry& entry : shadow_methods())
-    if (entry.in_window) methods.emplace_back(entry.name);
-  const auto start = std::find(methods.begin(), methods.end(), render.method);
+    if (entry.in_window) methods.push_back(&entry);
+  const auto start = std::find_if(methods.begin(), methods.end(), [&](const MethodEntry* entry) {
+    return entry->name == render.method;
+  });
   size_t method = start == methods.end() ? 0 : size_t(start - methods.begin());
+  // The method in use, prepared once for the scene, and again only when M switches
+  // method or light 0 moves (its loops, so its wedges, change).
+  std::unique_ptr<ShadowMethod> prepared;
   auto last = std::chrono::steady_clock::now();
   for (int frame = 1;; ++frame) {
-    render.method = methods[method];
-    const FrameResult result = render_frame(asset, scene, render);
+    if (!prepared) {
+      render.method = methods[method]->name;
+      prepared = methods[method]->make({render.coverage, render.horizon, render.samples});
+      prepared->prepare(scene);
+    }
+    const FrameResult result = render_prepared(asset, scene, render, *methods[method], *prepared);
     window.present(shaded_rgb(result, asset));
     const bool last_frame = options.max_frames > 0 && frame >= options.max_frames;
     if (last_frame && !options.screenshot.empty())
@@ -59,12 +68,16 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
     last = now;
     if (last_frame || input.quit) break;
     orbit(render.camera, input.orbit_yaw, input.orbit_pitch);
-    if (input.next_method) method = (method + 1) % methods.size();
+    if (input.next_method) {
+      method = (method + 1) % methods.size();
+      prepared.reset();
+    }
     if (!asset.lights.empty() &&
         (input.light_move[0] != 0 || input.light_move[1] != 0 || input.light_move[2] != 0)) {
       for (int a = 0; a < 3; ++a)
         asset.lights[0].position[size_t(a)] += input.light_move[size_t(a)];
       recompute_loops(asset, 0);
+      prepared.reset();
     }
   }
 }

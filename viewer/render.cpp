@@ -83,28 +83,34 @@ class PassTimer {
 
 FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
                          const RenderOptions& options) {
+  const MethodEntry& entry = find_method(options.method);
+  const std::unique_ptr<ShadowMethod> method =
+      entry.make({options.coverage, options.horizon, options.samples});
+  method->prepare(scene);
+  return render_prepared(asset, scene, options, entry, *method);
+}
+
+FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
+                            const RenderOptions& options, const MethodEntry& entry,
+                            ShadowMethod& method) {
   FrameResult result;
   result.width = options.width;
   result.height = options.height;
   FrameTargets frame(options.width, options.height);
   const glm::mat4 view_projection =
       options.camera.view_projection(double(options.width) / options.height);
-  const MethodEntry& entry = find_method(options.method);
-  const std::unique_ptr<ShadowMethod> method =
-      entry.make({options.coverage, options.horizon, options.samples});
-  method->prepare(scene);
   const int frames = std::max(1, options.frames);
   if (entry.family == MethodFamily::ray_traced) {
     // The truth traces every light and caster, whatever the view (no culling); its frame
     // time is the CPU time of the tracing, and the last timed frame is the one read back.
     for (int f = 0; f < frames; ++f) {
       frame.geometry_pass(scene, view_projection);
-      method->begin_frame(frame, options.camera.eye);
+      method.begin_frame(frame, options.camera.eye);
       result.visibility.clear();
       result.standard_error.clear();
       MethodCounters counters;
       double traced = 0;
-      render_lights(*method, asset, scene, view_projection, false, frame,
+      render_lights(method, asset, scene, view_projection, false, frame,
                     f + 1 == frames ? &result : nullptr, counters, &traced);
       result.frame_milliseconds.push_back(traced);
       result.counters = counters;
@@ -114,17 +120,17 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
     for (int f = 0; f < frames; ++f) {
       MethodCounters counters;
       const double geometry = timer.time([&] { frame.geometry_pass(scene, view_projection); });
-      method->begin_frame(frame, options.camera.eye);
+      method.begin_frame(frame, options.camera.eye);
       const double shadows = timer.time([&] {
-        render_lights(*method, asset, scene, view_projection, options.culling, frame, nullptr,
+        render_lights(method, asset, scene, view_projection, options.culling, frame, nullptr,
                       counters, nullptr);
       });
       result.frame_milliseconds.push_back(geometry + shadows);
       result.shadow_milliseconds.push_back(shadows);
     }
     frame.geometry_pass(scene, view_projection);
-    method->begin_frame(frame, options.camera.eye);
-    render_lights(*method, asset, scene, view_projection, options.culling, frame, &result,
+    method.begin_frame(frame, options.camera.eye);
+    render_lights(method, asset, scene, view_projection, options.culling, frame, &result,
                   result.counters, nullptr);
   }
   result.positions = frame.read_positions();

@@ -44,8 +44,17 @@ struct FrameResult {
   std::vector<double> shadow_milliseconds;
 };
 
-/// Renders `asset` (uploaded as `scene`) with a current GL 4.5 context.
+/// Renders `asset` (uploaded as `scene`) with a current GL 4.5 context: builds
+/// options.method from the registry, prepares it, and renders with render_prepared().
 FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
                          const RenderOptions& options);
+
+/// Renders with `method`, the registry's `entry` already built and prepared for `scene`
+/// (ShadowMethod::prepare), so a caller that renders many frames of one scene (the
+/// window) builds the method's per-scene work once. options.method, coverage, horizon
+/// and samples are the method's business and are not read here.
+FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
+                            const RenderOptions& options, const MethodEntry& entry,
+                            ShadowMethod& method);
 
 }  // namespace wedge::viewer
