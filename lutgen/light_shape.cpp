@@ -89,108 +89,70 @@ double RectLight::fraction_of(const Polygon2& convex_inside_square) const {
 TexturedLight::TexturedLight(LightTexture texture) : texture_(std::move(texture)) {
   const int w = texture_.width;
   const int h = texture_.height;
-  summed_area_.assign(static_cast<size_t>(h + 1) * (w + 1), 0.0);
+  texel_width_ = 2.0 / w;
+  row_prefix_.assign(static_cast<size_t>(h) * (w + 1), 0.0);
+  double sum = 0;
   for (int r = 0; r < h; ++r) {
-    double row_total = 0;
-    for (int c = 0; c < w; ++c) {
-      row_total += texture_.at(c, r);
-      summed_area_[static_cast<size_t>(r + 1) * (w + 1) + c + 1] =
-          summed_area_[static_cast<size_t>(r) * (w + 1) + c + 1] + row_total;
-    }
+    double* prefix = &row_prefix_[static_cast<size_t>(r) * (w + 1)];
+    for (int c = 0; c < w; ++c) prefix[c + 1] = prefix[c] + texture_.at(c, r) * texel_width_;
+    sum += prefix[w];
   }
-  texel_area_ = 4.0 / (static_cast<double>(w) * h);
-  total_ = summed_area_.back() * texel_area_;
+  total_ = sum * (2.0 / h);
 }
 
-double TexturedLight::row_sum(int row, int first, int last) const {
-  const size_t stride = static_cast<size_t>(texture_.width) + 1;
-  const auto at = [&](int r, int c) { return summed_area_[static_cast<size_t>(r) * stride + c]; };
-  return (at(row + 1, last) - at(row, last)) - (at(row + 1, first) - at(row, first));
-}
-
-double TexturedLight::texel_measure(const Polygon2& row_polygon, int column, int row) const {
-  const double x0 = -1.0 + 2.0 * column / texture_.width;
-  const double x1 = -1.0 + 2.0 * (column + 1) / texture_.width;
-  Polygon2 piece = clip(row_polygon, {{1.0, 0.0}, x0});
-  piece = clip(piece, {{-1.0, 0.0}, -x1});
-  if (piece.size() < 3) return 0.0;
-  return std::abs(signed_area(piece)) * texture_.at(column, row);
-}
-
-namespace {
-
-// The x-interval where a convex polygon meets the horizontal line at height y, as
-// {min, max}; {+inf, -inf} when it does not meet it.
-std::pair<double, double> cross_section(const Polygon2& polygon, double y) {
-  double lo = INFINITY, hi = -INFINITY;
-  for (size_t i = 0, n = polygon.size(); i < n; ++i) {
-    const glm::dvec2 p = polygon[i];
-    const glm::dvec2 q = polygon[(i + 1) % n];
-    if (p.y == y) {
-      lo = std::min(lo, p.x);
-      hi = std::max(hi, p.x);
-    }
-    if ((p.y - y) * (q.y - y) < 0) {
-      const double x = p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y);
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
-  }
-  return {lo, hi};
-}
-
-}  // namespace
-
-double TexturedLight::fraction_of(const Polygon2& convex_inside_square) const {
+double TexturedLight::boundary_integral(glm::dvec2 p, glm::dvec2 q) const {
+  if (p.y == q.y) return 0.0;  // dy = 0 along the whole edge
   const int w = texture_.width;
   const int h = texture_.height;
-  double y_min = INFINITY, y_max = -INFINITY;
-  for (const glm::dvec2& p : convex_inside_square) {
-    y_min = std::min(y_min, p.y);
-    y_max = std::max(y_max, p.y);
-  }
-  const auto row_of = [&](double y) {
-    return std::clamp(static_cast<int>(std::floor((1.0 - y) * 0.5 * h)), 0, h - 1);
+  // Texel coordinates: u across the columns, v down the rows (row 0 is the top, y = 1).
+  const double u0 = (p.x + 1) * 0.5 * w, du = (q.x - p.x) * 0.5 * w;
+  const double v0 = (1 - p.y) * 0.5 * h, dv = (p.y - q.y) * 0.5 * h;
+  const int step_u = du > 0 ? 1 : -1, step_v = dv > 0 ? 1 : -1;
+  // The texel the edge starts into, and the next column and row lines it crosses; t of a
+  // line that is never reached is 2.
+  int column = static_cast<int>(step_u > 0 ? std::floor(u0) : std::ceil(u0) - 1);
+  int row = static_cast<int>(step_v > 0 ? std::floor(v0) : std::ceil(v0) - 1);
+  const auto first_crossing = [](double start, double delta, int step) {
+    if (delta == 0) return 2.0;
+    const double line = step > 0 ? std::floor(start) + 1 : std::ceil(start) - 1;
+    return (line - start) / delta;
   };
-  const auto column_of = [&](double x) {
-    return std::clamp(static_cast<int>(std::floor((x + 1.0) * 0.5 * w)), 0, w - 1);
-  };
-  double measure = 0;
-  for (int row = row_of(y_max); row <= row_of(y_min); ++row) {
-    const double top = 1.0 - 2.0 * row / h;
-    const double bottom = 1.0 - 2.0 * (row + 1) / h;
-    Polygon2 strip = clip(convex_inside_square, {{0.0, -1.0}, -top});
-    strip = clip(strip, {{0.0, 1.0}, bottom});
-    if (strip.size() < 3) continue;
-    double x_min = INFINITY, x_max = -INFINITY;
-    for (const glm::dvec2& p : strip) {
-      x_min = std::min(x_min, p.x);
-      x_max = std::max(x_max, p.x);
+  double t_u = first_crossing(u0, du, step_u), t_v = first_crossing(v0, dv, step_v);
+  const double dt_u = du != 0 ? std::abs(1 / du) : 0, dt_v = dv != 0 ? std::abs(1 / dv) : 0;
+  double t = 0, integral = 0;
+  glm::dvec2 start = p;
+  while (t < 1) {
+    const double next = std::min({t_u, t_v, 1.0});
+    const glm::dvec2 end = next >= 1 ? q : p + next * (q - p);
+    // The piece lies in one texel: G is linear in x there, so the trapezoid is exact.
+    const int c = std::clamp(column, 0, w - 1), r = std::clamp(row, 0, h - 1);
+    const double left = -1.0 + c * texel_width_;
+    const double prefix = row_prefix_[static_cast<size_t>(r) * (w + 1) + c];
+    const double weight = texture_.at(c, r);
+    integral += (end.y - start.y) * (prefix + weight * (0.5 * (start.x + end.x) - left));
+    if (t_u == next) {
+      t_u += dt_u;
+      column += step_u;
     }
-    // Columns whose whole texel lies in the strip polygon: it spans the strip's height
-    // there, so the column must lie inside both boundary cross-sections (convexity).
-    const auto [top_lo, top_hi] = cross_section(strip, top);
-    const auto [bottom_lo, bottom_hi] = cross_section(strip, bottom);
-    const double full_lo = std::max(top_lo, bottom_lo);
-    const double full_hi = std::min(top_hi, bottom_hi);
-    int first_full = w, last_full = w;  // [first_full, last_full) is fully covered
-    if (full_lo < full_hi) {
-      first_full = static_cast<int>(std::ceil((full_lo + 1.0) * 0.5 * w));
-      last_full = static_cast<int>(std::floor((full_hi + 1.0) * 0.5 * w));
-      first_full = std::clamp(first_full, 0, w);
-      last_full = std::clamp(last_full, first_full, w);
+    if (t_v == next) {
+      t_v += dt_v;
+      row += step_v;
     }
-    if (first_full < last_full) {
-      measure += row_sum(row, first_full, last_full) * texel_area_;
-    } else {
-      first_full = last_full = column_of(x_max) + 1;
-    }
-    for (int c = column_of(x_min); c < first_full; ++c) measure += texel_measure(strip, c, row);
-    for (int c = std::max(last_full, first_full); c <= column_of(x_max); ++c) {
-      measure += texel_measure(strip, c, row);
-    }
+    t = next;
+    start = end;
   }
-  return measure / total_;
+  return integral;
+}
+
+double TexturedLight::fraction_of(const Polygon2& polygon_inside_square) const {
+  // Green's theorem: the integral of T over P is the boundary integral of G dy, with
+  // G(x, y) = integral of T(s, y) ds from -1 to x. T is constant per texel, so G is
+  // piecewise linear in x and every boundary piece inside one texel integrates exactly;
+  // the cost is the number of texel lines the boundary crosses, not the texels inside.
+  double integral = 0;
+  for (size_t i = 0, n = polygon_inside_square.size(); i < n; ++i)
+    integral += boundary_integral(polygon_inside_square[i], polygon_inside_square[(i + 1) % n]);
+  return std::abs(integral) / total_;  // T >= 0: the sign is the polygon's orientation
 }
 
 std::unique_ptr<LightShape> make_light_shape(const std::string& name, const LightTexture* texture) {

@@ -106,17 +106,18 @@ class TexturedLight final : public SquareLightBase {
   /// Takes the texel weights; `texture` must be non-empty with a positive sum.
   explicit TexturedLight(LightTexture texture);
   std::string name() const override { return "textured"; }
-  double fraction_of(const Polygon2& convex_inside_square) const override;
+  /// The exact texture integral over the polygon (any simple one inside the square) over
+  /// the whole light's, by Green's theorem (see light_shape.cpp).
+  double fraction_of(const Polygon2& polygon_inside_square) const override;
 
  private:
-  /// Sum of texel weights in row `row`, columns [first, last).
-  double row_sum(int row, int first, int last) const;
-  /// Exact measure of polygon ∩ texel rectangle.
-  double texel_measure(const Polygon2& row_polygon, int column, int row) const;
+  /// The integral of G dy along the edge from p to q, G(x, y) = integral of T(s, y) ds
+  /// from -1 to x.
+  double boundary_integral(glm::dvec2 p, glm::dvec2 q) const;
 
   LightTexture texture_;
-  std::vector<double> summed_area_;  // (H+1) x (W+1), summed_area_[r][c] = sum above-left
-  double texel_area_ = 0;
+  std::vector<double> row_prefix_;  // H x (W+1): per row, G at each column's left edge
+  double texel_width_ = 0;
   double total_ = 0;
 };
 

@@ -162,7 +162,8 @@ double textured_fraction_brute(const LightTexture& texture, const Polygon2& regi
       const double x0 = -1 + 2.0 * c / texture.width, x1 = -1 + 2.0 * (c + 1) / texture.width;
       const double y1 = 1 - 2.0 * r / texture.height, y0 = 1 - 2.0 * (r + 1) / texture.height;
       const Polygon2 texel = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-      measure += area_of(clip_by_convex(texel, region)) * texture.at(c, r);
+      // The region is the subject (any simple polygon), the convex texel the window.
+      measure += area_of(clip_by_convex(region, texel)) * texture.at(c, r);
       total += area_of(texel) * texture.at(c, r);
     }
   }
@@ -184,10 +185,19 @@ TEST(TexturedEdgeTerm, UniformTextureEqualsRect) {
   }
 }
 
-TEST(TexturedEdgeTerm, SummedAreaTableMatchesPerTexelClipping) {
+// The Green's-theorem measure (light_shape.cpp) against clipping the region to every
+// texel: random convex regions, regions cut exactly along texel lines and through texel
+// corners, both orientations, and a non-convex (L-shaped) region.
+TEST(TexturedEdgeTerm, GreensTheoremMatchesPerTexelClipping) {
   const LightTexture texture = checker_texture(9, 6);
   const TexturedLight light(texture);
   std::mt19937_64 random(5);
+  const auto check = [&](Polygon2 region) {
+    if (region.size() < 3) return;
+    EXPECT_NEAR(light.fraction_of(region), textured_fraction_brute(texture, region), 1e-12);
+    std::reverse(region.begin(), region.end());
+    EXPECT_NEAR(light.fraction_of(region), textured_fraction_brute(texture, region), 1e-12);
+  };
   for (int trial = 0; trial < 200; ++trial) {
     Polygon2 region = unit_square();
     // A random convex region: the square cut by three random half-planes.
@@ -195,9 +205,18 @@ TEST(TexturedEdgeTerm, SummedAreaTableMatchesPerTexelClipping) {
       const glm::dvec2 n = glm::normalize(random_point(random, 1.0) + glm::dvec2(1e-9));
       region = clip(region, {n, std::uniform_real_distribution<double>(-0.8, 0.3)(random)});
     }
-    if (region.size() < 3) continue;
-    EXPECT_NEAR(light.fraction_of(region), textured_fraction_brute(texture, region), 1e-12);
+    check(region);
   }
+  // Cuts along column and row lines (x = -1 + 2i/9, y = 1 - 2j/6), and diagonals through
+  // texel corners: every boundary piece starts or ends exactly on a texel line.
+  for (int i = 1; i < 9; ++i) check(clip(unit_square(), {{1.0, 0.0}, -1.0 + 2.0 * i / 9}));
+  for (int j = 1; j < 6; ++j) check(clip(unit_square(), {{0.0, -1.0}, -(1.0 - 2.0 * j / 6)}));
+  for (int i = 0; i <= 9; ++i) {
+    const glm::dvec2 corner(-1.0 + 2.0 * i / 9, 1.0 - 2.0 * (i % 7) / 6);
+    const glm::dvec2 n = glm::normalize(glm::dvec2(1.0, 1.5));
+    check(clip(unit_square(), {n, -glm::dot(n, corner)}));
+  }
+  check({{-0.9, -0.8}, {0.8, -0.8}, {0.8, 0.1}, {0.2, 0.1}, {0.2, 0.9}, {-0.9, 0.9}});
 }
 
 // Loops: C(P) against the covered fraction of the light measured by clipping.
