@@ -8,6 +8,7 @@
 #include "lutgen/ama4d.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/ground_truth.h"
+#include "lutgen/light_shape.h"
 #include "lutgen/loop_coverage.h"
 #include "lutgen/methods.h"
 #include "lutgen/sphere3d.h"
@@ -95,6 +96,30 @@ void BM_EdgeTerm_RectExactClipping(benchmark::State& state) {
 }
 BENCHMARK(BM_EdgeTerm_RectExactClipping);
 
+// The softbox-like texture of the bundled scenes: 32 x 32, a bright centre falling off.
+LightTexture softbox_texture() {
+  LightTexture texture;
+  texture.width = texture.height = 32;
+  for (int r = 0; r < 32; ++r)
+    for (int c = 0; c < 32; ++c)
+      texture.texels.push_back(1.0 /
+                               (1.0 + 0.01 * ((c - 15.5) * (c - 15.5) + (r - 15.5) * (r - 15.5))));
+  return texture;
+}
+
+// The textured exact term (Green's theorem over the texel grid), to read as a ratio
+// against BM_EdgeTerm_RectExactClipping: the same clipping plus the texture's integral.
+void BM_EdgeTerm_TexturedExact(benchmark::State& state) {
+  const TexturedLight textured(softbox_texture());
+  const Edges& e = edges();
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(textured.edge_term(e.a[i], e.b[i]));
+    i = (i + 1) & 4095;
+  }
+}
+BENCHMARK(BM_EdgeTerm_TexturedExact);
+
 void BM_GroundTruth_SquarePoint(benchmark::State& state) {
   const SphereLight light{{0, 0, 4}, 0.5};
   const std::vector<Triangle> square = {{{-1, -1, 2}, {1, -1, 2}, {1, 1, 2}},
@@ -114,6 +139,19 @@ void BM_Bake_Sphere3dAngleSorted32(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Bake_Sphere3dAngleSorted32)->Unit(benchmark::kMillisecond);
+
+// The 32^4 ama4d bakes: textured against disk, the ratio (about 23x before the
+// Green's-theorem measure).
+void BM_Bake_Ama4d32(benchmark::State& state) {
+  const LightTexture texture = softbox_texture();
+  const std::unique_ptr<LightShape> shape = make_light_shape(state.range(0) == 0   ? "disk"
+                                                             : state.range(0) == 1 ? "rect"
+                                                                                   : "textured",
+                                                             &texture);
+  for (auto _ : state) benchmark::DoNotOptimize(bake_ama4d(*shape, 32, PixelStorage::half));
+  state.SetLabel(shape->name());
+}
+BENCHMARK(BM_Bake_Ama4d32)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace wedge
