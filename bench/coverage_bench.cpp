@@ -85,15 +85,17 @@ void BM_EdgeTerm_ExactPerturbed(benchmark::State& state) {
 }
 BENCHMARK(BM_EdgeTerm_ExactPerturbed);
 
-void BM_EdgeTerm_RectExactClipping(benchmark::State& state) {
-  const RectLight rect;
+// A light shape's exact E over the shared edges.
+void run_shape(benchmark::State& state, const LightShape& shape) {
   const Edges& e = edges();
   size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(rect.edge_term(e.a[i], e.b[i]));
+    benchmark::DoNotOptimize(shape.edge_term(e.a[i], e.b[i]));
     i = (i + 1) & 4095;
   }
 }
+
+void BM_EdgeTerm_RectExactClipping(benchmark::State& state) { run_shape(state, RectLight()); }
 BENCHMARK(BM_EdgeTerm_RectExactClipping);
 
 // The softbox-like texture of the bundled scenes: 32 x 32, a bright centre falling off.
@@ -110,13 +112,7 @@ LightTexture softbox_texture() {
 // The textured exact term (Green's theorem over the texel grid), to read as a ratio
 // against BM_EdgeTerm_RectExactClipping: the same clipping plus the texture's integral.
 void BM_EdgeTerm_TexturedExact(benchmark::State& state) {
-  const TexturedLight textured(softbox_texture());
-  const Edges& e = edges();
-  size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(textured.edge_term(e.a[i], e.b[i]));
-    i = (i + 1) & 4095;
-  }
+  run_shape(state, TexturedLight(softbox_texture()));
 }
 BENCHMARK(BM_EdgeTerm_TexturedExact);
 
