@@ -160,8 +160,9 @@ ChartData method_error_vs_cost(const ChartOptions& options, Progress& progress) 
   std::vector<std::string> terms;  // the edge terms, in order
   for (size_t m = 0; m < set.methods.size(); ++m) {
     const std::string& name = result.errors[m].name;
-    const std::string projection = name.substr(0, name.find('-'));
-    const std::string term = name.substr(name.find('-') + 1);
+    const std::string projection =
+        set.methods[m].projection() == Projection::common_plane ? "common" : "thesis";
+    const std::string term = set.methods[m].edge_term().name();
     if (std::find(terms.begin(), terms.end(), term) == terms.end()) terms.push_back(term);
     std::vector<double> values(scene.receivers.size());
     const double ns = ns_per_item(scene.receivers.size(), [&] {

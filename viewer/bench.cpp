@@ -73,9 +73,12 @@ std::vector<GnuplotVariable> chart_variables(const std::vector<Run>& runs,
                                             {"truth", std::to_string(truth_samples)},
                                             {"methods", gnuplot_words(methods)},
                                             {"coverages", gnuplot_words(coverages)}};
+  std::string own;  // the GPU methods without a --coverage, for the "own" legend line
+  for (const std::string& method : methods)
+    if (!find_method(method).takes_coverage) own += (own.empty() ? "" : ", ") + method;
   for (size_t c = 0; c < coverages.size(); ++c) {
     const std::string& coverage = coverages[c];
-    const std::string legend = coverage == "own"        ? "the method's own (hard, wedge-thesis)"
+    const std::string legend = coverage == "own"        ? "the method's own (" + own + ")"
                                : coverage == "analytic" ? "analytic disk term"
                                : coverage == "solid"    ? "solid-angle cap term"
                                                         : "table " + coverage;

@@ -31,6 +31,16 @@ std::vector<size_t> PreparedWedges::kept_loops(std::uint32_t light,
   return loops;
 }
 
+std::vector<size_t> PreparedWedges::wedges_of_loops(std::uint32_t light,
+                                                    const std::vector<size_t>& loops) const {
+  std::vector<size_t> wedges;
+  for (size_t index : loops) {
+    const WedgeLoop& loop = lights_[light].loops[index];
+    for (size_t w = loop.first; w < loop.first + loop.count; ++w) wedges.push_back(w);
+  }
+  return wedges;
+}
+
 std::vector<WedgeRange> PreparedWedges::kept_ranges(std::uint32_t light,
                                                     const std::vector<size_t>& loops) const {
   std::vector<WedgeRange> ranges;

@@ -28,6 +28,8 @@ class PreparedWedges {
   /// `casters`, in order.
   std::vector<size_t> kept_loops(std::uint32_t light,
                                  const std::vector<std::uint32_t>& casters) const;
+  /// The wedges of those loops, each index into of(light).wedges, in order.
+  std::vector<size_t> wedges_of_loops(std::uint32_t light, const std::vector<size_t>& loops) const;
   /// The wedges of those loops as the fewest runs: one when consecutive loops are kept.
   std::vector<WedgeRange> kept_ranges(std::uint32_t light, const std::vector<size_t>& loops) const;
   /// Binds light `light`'s buffer as the wedge storage buffer (wedge_buffer.glsl).

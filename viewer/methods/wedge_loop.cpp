@@ -67,14 +67,11 @@ class WedgeLoopMethod : public ShadowMethod {
     // stencil is still clear for them).
     volumes_.sum_hard_shadows(scene, light, counted_casters, view_projection, frame, counters);
     wedges_.bind(light_index);
-    std::vector<size_t> per_wedge;
+    std::vector<size_t> split_loops;
     for (size_t loop : kept)
-      if (!takes_per_loop(wedges.loops[loop]))
-        for (size_t w = wedges.loops[loop].first;
-             w < wedges.loops[loop].first + wedges.loops[loop].count; ++w)
-          per_wedge.push_back(w);
-    halves_.draw(light_index, per_wedge, wedges_, light, view_projection, frame.position_texture(),
-                 counters);
+      if (!takes_per_loop(wedges.loops[loop])) split_loops.push_back(loop);
+    halves_.draw(light_index, wedges_.wedges_of_loops(light_index, split_loops), wedges_, light,
+                 view_projection, frame.position_texture(), counters);
 
     for (size_t loop : kept)
       if (takes_per_loop(wedges.loops[loop]))

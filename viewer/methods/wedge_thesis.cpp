@@ -24,10 +24,8 @@ class WedgeThesis : public ShadowMethod {
     const AssetLight& light = scene.asset->lights[light_index];
     // The hard-shadow count goes into colour; the stencil stays clear for the half-wedges.
     volumes_.sum_hard_shadows(scene, light, casters, view_projection, frame, counters);
-    std::vector<size_t> kept;
-    for (const WedgeRange& range :
-         wedges_.kept_ranges(light_index, wedges_.kept_loops(light_index, casters)))
-      for (size_t w = range.first; w < range.first + range.count; ++w) kept.push_back(w);
+    const std::vector<size_t> kept =
+        wedges_.wedges_of_loops(light_index, wedges_.kept_loops(light_index, casters));
     counters.wedges += kept.size();
     halves_.draw(light_index, kept, wedges_, light, view_projection, frame.position_texture(),
                  counters);

@@ -48,5 +48,5 @@ function(wedge_embed_shaders target)
     DEPENDS ${depends} ${stage_paths}
     COMMENT "Embedding GLSL shaders (${EMBED_NAME})")
   add_library(${target} STATIC ${out}/${EMBED_NAME}.cpp)
-  target_include_directories(${target} PUBLIC ${out})
+  target_include_directories(${target} PUBLIC ${out} ${PROJECT_SOURCE_DIR})
 endfunction()
