@@ -54,21 +54,30 @@ demo: build
 	mkdir -p $(OUT_DIR)
 	$(LUTGEN) bake sphere3d --param thesis -n 32 -o $(OUT_DIR)/sphere3d_thesis_32.exr
 	$(LUTGEN) bake sphere3d --param angle-sorted -n 32 -o $(OUT_DIR)/sphere3d_angle-sorted_32.exr
-	$(LUTGEN) bake ama4d --light disk -n 32 -o $(OUT_DIR)/ama4d_disk_32.exr
+	$(LUTGEN) bake ama4d --light disk --param endpoints -n 32 -o $(OUT_DIR)/ama4d_disk_32.exr
+	$(LUTGEN) bake ama4d --light disk -n 8 -o $(OUT_DIR)/ama4d_sector-triangle_disk_8.exr
+	$(LUTGEN) bake ama4d --light rect -n 8 -o $(OUT_DIR)/ama4d_sector-triangle_rect_8.exr
 	cp data/textures/softbox.png $(OUT_DIR)/softbox.png
-	$(LUTGEN) bake ama4d --light textured --texture $(OUT_DIR)/softbox.png -n 32 -o $(OUT_DIR)/ama4d_textured_32.exr
+	$(LUTGEN) bake ama4d --light textured --texture $(OUT_DIR)/softbox.png --param endpoints -n 32 -o $(OUT_DIR)/ama4d_textured_32.exr
+	$(LUTGEN) bake ama4d --light textured --texture $(OUT_DIR)/softbox.png -n 30 -o $(OUT_DIR)/ama4d_sector-triangle_textured_30.exr
 	$(LUTGEN) bake atan2cube -n 64 -o $(OUT_DIR)/atan2cube_64.exr
 	$(LUTGEN) verify $(OUT_DIR)/sphere3d_angle-sorted_32.exr --json $(OUT_DIR)/verify_angle-sorted_32.json
 	$(LUTGEN) verify $(OUT_DIR)/sphere3d_thesis_32.exr --json $(OUT_DIR)/verify_thesis_32.json
 	$(LUTGEN) verify $(OUT_DIR)/ama4d_textured_32.exr --json $(OUT_DIR)/verify_ama4d_textured_32.json
+	$(LUTGEN) verify $(OUT_DIR)/ama4d_sector-triangle_textured_30.exr --max-error 0.00390625 \
+	  --json $(OUT_DIR)/verify_ama4d_sector-triangle_textured_30.json
 	$(LUTGEN) verify $(OUT_DIR)/atan2cube_64.exr --json $(OUT_DIR)/verify_atan2cube_64.json
-	$(LUTGEN) fit --max-error 0.002 -o $(OUT_DIR)/fit --json $(OUT_DIR)/fit.json
+	$(LUTGEN) fit --max-error 0.002 --texture $(OUT_DIR)/softbox.png -o $(OUT_DIR)/fit --json $(OUT_DIR)/fit.json
 	$(LUTGEN) compare data/scenes/square_h2_r0.5.json --table $(OUT_DIR)/sphere3d_thesis_32.exr \
 	  --table $(OUT_DIR)/sphere3d_angle-sorted_32.exr --table $(OUT_DIR)/ama4d_disk_32.exr \
+	  --table $(OUT_DIR)/ama4d_sector-triangle_disk_8.exr \
 	  --csv $(OUT_DIR)/compare_square.csv --json $(OUT_DIR)/compare_square.json
 	$(LUTGEN) compare data/scenes/two_squares.json --csv $(OUT_DIR)/compare_two_squares.csv --json $(OUT_DIR)/compare_two_squares.json
 	$(LUTGEN) compare data/scenes/l_prism_mesh.json --csv $(OUT_DIR)/compare_l_prism.csv --json $(OUT_DIR)/compare_l_prism.json
-	$(LUTGEN) chart -o $(OUT_DIR)/charts
+	$(LUTGEN) compare data/scenes/softbox_square.json --table $(OUT_DIR)/ama4d_sector-triangle_textured_30.exr \
+	  --table $(OUT_DIR)/ama4d_textured_32.exr --max-error 0.01 \
+	  --csv $(OUT_DIR)/compare_softbox_square.csv --json $(OUT_DIR)/compare_softbox_square.json
+	$(LUTGEN) chart --texture $(OUT_DIR)/softbox.png -o $(OUT_DIR)/charts
 	$(MESHPREP) build data/scenes/courtyard.gltf -o $(OUT_DIR)/assets --json $(OUT_DIR)/assets/courtyard.json
 	$(MESHPREP) check $(OUT_DIR)/assets/courtyard.glb
 	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method reference --samples 256 --size 480x360 \

@@ -67,6 +67,13 @@ void BM_EdgeTerm_Ama4dDisk32(benchmark::State& state) {
 }
 BENCHMARK(BM_EdgeTerm_Ama4dDisk32);
 
+void BM_EdgeTerm_Ama4dSectorTriangleDisk8(benchmark::State& state) {
+  static const auto term =
+      table_term(bake_ama4d(DiskLight(), 8, PixelStorage::half, Ama4dLayout::sector_triangle));
+  run_term(state, *term);
+}
+BENCHMARK(BM_EdgeTerm_Ama4dSectorTriangleDisk8);
+
 void BM_EdgeTerm_AnalyticFloat(benchmark::State& state) {
   static const auto term = make_alu_edge_term();
   run_term(state, *term);
@@ -137,17 +144,22 @@ void BM_Bake_Sphere3dAngleSorted32(benchmark::State& state) {
 BENCHMARK(BM_Bake_Sphere3dAngleSorted32)->Unit(benchmark::kMillisecond);
 
 // The 32^4 ama4d bakes: textured against disk, the ratio (about 23x before the
-// Green's-theorem measure).
+// Green's-theorem measure), in both layouts (argument 0: light, 1: layout).
 void BM_Bake_Ama4d32(benchmark::State& state) {
   const LightTexture texture = softbox_texture();
   const std::unique_ptr<LightShape> shape = make_light_shape(state.range(0) == 0   ? "disk"
                                                              : state.range(0) == 1 ? "rect"
                                                                                    : "textured",
                                                              &texture);
-  for (auto _ : state) benchmark::DoNotOptimize(bake_ama4d(*shape, 32, PixelStorage::half));
-  state.SetLabel(shape->name());
+  const Ama4dLayout layout =
+      state.range(1) == 0 ? Ama4dLayout::endpoints : Ama4dLayout::sector_triangle;
+  for (auto _ : state) benchmark::DoNotOptimize(bake_ama4d(*shape, 32, PixelStorage::half, layout));
+  state.SetLabel(shape->name() + " " + ama4d_layout_name(layout));
 }
-BENCHMARK(BM_Bake_Ama4d32)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Bake_Ama4d32)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace wedge

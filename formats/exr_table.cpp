@@ -3,6 +3,7 @@
 #include <ImfChannelList.h>
 #include <ImfEnvmapAttribute.h>
 #include <ImfFloatAttribute.h>
+#include <ImfFloatVectorAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
@@ -51,6 +52,8 @@ Imf::Header make_header(const ExrTable& table) {
   header.insert("wedge.maxAbsError", Imf::FloatAttribute(static_cast<float>(a.max_abs_error)));
   header.insert("wedge.rmsError", Imf::FloatAttribute(static_cast<float>(a.rms_error)));
   for (const auto& [name, value] : a.extra) put_string(header, name, value);
+  for (const auto& [name, values] : a.float_vectors)
+    header.insert(name, Imf::FloatVectorAttribute(values));
   if (table.cube_envmap) Imf::addEnvmap(header, Imf::ENVMAP_CUBE);
   const Imf::PixelType type = table.storage == PixelStorage::half ? Imf::HALF : Imf::FLOAT;
   for (const std::string& name : table.channel_names)
@@ -118,6 +121,17 @@ TableAttributes read_attributes(const Imf::Header& header, const std::string& fi
     if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) {
       a.extra[name] = s->value();
     }
+  }
+  for (auto it = header.begin(); it != header.end(); ++it) {
+    const std::string name = it.name();
+    const auto* vector = dynamic_cast<const Imf::FloatVectorAttribute*>(&it.attribute());
+    if (name.rfind("wedge.", 0) != 0 || !vector) continue;
+    for (const float value : vector->value()) {
+      if (!std::isfinite(value))
+        throw InputError(file + ": attribute " + name + " holds " + std::to_string(value) +
+                         "; table values are finite");
+    }
+    a.float_vectors[name] = vector->value();
   }
   return a;
 }

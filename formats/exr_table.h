@@ -29,6 +29,8 @@ struct TableAttributes {
   double max_abs_error = 0;                  ///< measured under `sampling` against the closed form
   double rms_error = 0;                      ///< measured under the same sampling
   std::map<std::string, std::string> extra;  ///< further string attributes, e.g. texture SHA
+  /// Further `wedge.*` attributes of EXR type floatvector, e.g. a 1D side table.
+  std::map<std::string, std::vector<float>> float_vectors;
 };
 
 /// A table image in memory: named float channels, row-major (index y*width + x). Values

@@ -3,6 +3,7 @@ wedge_embed_text(wedge_lutgen_charts NAME lutgen_charts NAMESPACE wedge::charts
   FILES charts/error_vs_bytes.gp charts/error_vs_cost.gp charts/method_error_vs_cost.gp)
 add_library(wedge_lutgen STATIC
   ama4d.cpp
+  ama4d_sector_triangle.cpp
   chart.cpp
   compare.cpp
   atan2cube.cpp
@@ -14,6 +15,9 @@ add_library(wedge_lutgen STATIC
   light_shape.cpp
   loop_coverage.cpp
   methods.cpp
+  planar_light.cpp
+  planar_light_sampler.cpp
+  planar_methods.cpp
   projection.cpp
   scene.cpp
   sphere3d.cpp

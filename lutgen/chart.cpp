@@ -53,29 +53,38 @@ ChartData error_vs_bytes(const ChartOptions& options, Progress& progress) {
   VerifyOptions verify;
   verify.random_points = options.verify_points;
   std::ostringstream csv;
-  csv << "kind,param,n,bytes,max_error,rms_error\n";
+  csv << "kind,param,light,n,bytes,max_error,rms_error,series\n";
+  std::vector<std::string> series;
+  const auto row = [&](const std::string& kind, const std::string& param, const std::string& light,
+                       int n, const VerifyReport& report) {
+    const std::string name = kind + "/" + param + (kind == "ama4d" ? "/" + light : "");
+    if (std::find(series.begin(), series.end(), name) == series.end()) series.push_back(name);
+    csv << kind << "," << param << "," << light << "," << n << "," << report.bytes << ","
+        << number(report.max_error()) << "," << number(report.random.rms) << "," << name << "\n";
+    progress.advance();
+  };
   for (const std::string& name : sphere3d_parameterization_names()) {
     for (int n : {8, 12, 16, 24, 32, 48, 64}) {
-      const VerifyReport report = verify_sphere3d(
-          bake_sphere3d(sphere3d_parameterization(name), {n, n, n}, PixelStorage::half), verify);
-      csv << "sphere3d," << name << "," << n << "," << report.bytes << ","
-          << number(report.max_error()) << "," << number(report.random.rms) << "\n";
-      progress.advance();
+      row("sphere3d", name, "disk", n,
+          verify_sphere3d(
+              bake_sphere3d(sphere3d_parameterization(name), {n, n, n}, PixelStorage::half),
+              verify));
     }
   }
-  const DiskLight disk;
-  const RectLight rect;
-  for (const LightShape* shape :
-       {static_cast<const LightShape*>(&disk), static_cast<const LightShape*>(&rect)}) {
-    for (int n : {8, 12, 16, 24, 32}) {
-      const VerifyReport report =
-          verify_ama4d(bake_ama4d(*shape, n, PixelStorage::half), *shape, verify);
-      csv << "ama4d," << shape->name() << "," << n << "," << report.bytes << ","
-          << number(report.max_error()) << "," << number(report.random.rms) << "\n";
-      progress.advance();
+  std::vector<std::unique_ptr<LightShape>> shapes;
+  shapes.push_back(make_light_shape("disk", nullptr));
+  shapes.push_back(make_light_shape("rect", nullptr));
+  if (options.texture) shapes.push_back(make_light_shape("textured", &*options.texture));
+  for (const std::string& layout : ama4d_layout_names()) {
+    for (const auto& shape : shapes) {
+      for (int n : {4, 8, 12, 16, 24, 30, 32}) {
+        row("ama4d", layout, shape->name(), n,
+            verify_ama4d(bake_ama4d(*shape, n, PixelStorage::half, ama4d_layout(layout)), *shape,
+                         verify));
+      }
     }
   }
-  return {csv.str(), {}};
+  return {csv.str(), {{"series", gnuplot_words(series)}}};
 }
 
 // ---- error against lookup cost ------------------------------------------------------------
@@ -101,7 +110,9 @@ ChartData error_vs_cost(const ChartOptions&, Progress& progress) {
                                                         {32, 32, 32}, PixelStorage::half));
   bake_into("3D table angle-sorted 16^3", bake_sphere3d(sphere3d_parameterization("angle-sorted"),
                                                         {16, 16, 16}, PixelStorage::half));
-  bake_into("4D table disk 32^4", bake_ama4d(DiskLight(), 32, PixelStorage::half));
+  bake_into("4D table endpoints 32^4", bake_ama4d(DiskLight(), 32, PixelStorage::half));
+  bake_into("4D table sector-triangle 8^4",
+            bake_ama4d(DiskLight(), 8, PixelStorage::half, Ama4dLayout::sector_triangle));
   // Disk terms ignore the frame; any fragment's will do.
   const CommonPlaneFrame frame = *common_plane_frame({0, 0, 0}, {{0, 0, 4}, 0.5});
   const DiskLight disk;
@@ -153,7 +164,9 @@ ChartData method_error_vs_cost(const ChartOptions& options, Progress& progress) 
             bake_sphere3d(sphere3d_parameterization("thesis"), {32, 32, 32}, PixelStorage::half));
   add_table("sphere3d-angle-sorted-32", bake_sphere3d(sphere3d_parameterization("angle-sorted"),
                                                       {32, 32, 32}, PixelStorage::half));
-  add_table("ama4d-disk-32", bake_ama4d(DiskLight(), 32, PixelStorage::half));
+  add_table("ama4d-endpoints-32", bake_ama4d(DiskLight(), 32, PixelStorage::half));
+  add_table("ama4d-sector-triangle-8",
+            bake_ama4d(DiskLight(), 8, PixelStorage::half, Ama4dLayout::sector_triangle));
   const CompareResult result = run_compare(scene, set.methods, options.strata);
   std::ostringstream csv;
   csv << "method,ns_per_point,penumbra_rms_error,penumbra_max_error,projection,term\n";
@@ -179,7 +192,7 @@ ChartData method_error_vs_cost(const ChartOptions& options, Progress& progress) 
 }  // namespace
 
 nlohmann::json write_charts(const ChartOptions& options) {
-  Progress progress("chart", 3 * 7 + 2 * 5 + 5 + 10);
+  Progress progress("chart", 3 * 7 + 2 * 3 * 7 + 6 + 12);
   nlohmann::json index = nlohmann::json::array();
   const struct {
     const char* stem;

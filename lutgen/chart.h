@@ -6,14 +6,18 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
+
+#include "formats/light_texture.h"
 
 namespace wedge {
 
 /// Chart settings.
 struct ChartOptions {
   std::filesystem::path output = "out/charts";
-  size_t verify_points = 100000;  ///< random points per table
-  int strata = 48;                ///< ground-truth samples per axis for the method chart
+  size_t verify_points = 100000;        ///< random points per table
+  int strata = 48;                      ///< ground-truth samples per axis for the method chart
+  std::optional<LightTexture> texture;  ///< adds the textured ama4d series when set
 };
 
 /// Writes error_vs_bytes.{csv,png}, error_vs_cost.{csv,png}, method_error_vs_cost.{csv,png}

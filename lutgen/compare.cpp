@@ -49,6 +49,17 @@ MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files
 
 CompareResult run_compare(const Scene& scene, const std::vector<CoverageEstimator>& methods,
                           int strata) {
+  std::vector<ComparedMethod> compared;
+  for (const CoverageEstimator& method : methods) {
+    compared.push_back({method.name(), [&method](const Scene& s, glm::dvec3 receiver) {
+                          return method.visible_fraction(s, receiver);
+                        }});
+  }
+  return run_compare(scene, compared, strata);
+}
+
+CompareResult run_compare(const Scene& scene, const std::vector<ComparedMethod>& methods,
+                          int strata) {
   CompareResult result;
   result.points = scene.receivers;
   result.samples_per_point = strata * strata;
@@ -60,12 +71,18 @@ CompareResult run_compare(const Scene& scene, const std::vector<CoverageEstimato
   }
   result.truth.resize(n);
   result.values.assign(methods.size(), std::vector<double>(n));
-  for (const CoverageEstimator& method : methods) result.method_names.push_back(method.name());
+  for (const ComparedMethod& method : methods) result.method_names.push_back(method.name);
+  const std::optional<PlanarLightSampler> sampler =
+      scene.planar_light ? std::optional<PlanarLightSampler>(*scene.planar_light) : std::nullopt;
   Progress progress("compare", n);
   tbb::parallel_for(size_t(0), n, [&](size_t i) {
     // Seed per point, so the jitter is the same whatever the thread count.
-    result.truth[i] = ground_truth_visibility(result.points[i], scene.light, occluders, strata,
-                                              0x9E3779B97F4A7C15ull * (i + 1));
+    const std::uint64_t seed = 0x9E3779B97F4A7C15ull * (i + 1);
+    result.truth[i] =
+        scene.planar_light
+            ? planar_ground_truth(result.points[i], *scene.planar_light, *sampler, occluders,
+                                  strata, seed)
+            : ground_truth_visibility(result.points[i], scene.light, occluders, strata, seed);
     for (size_t m = 0; m < methods.size(); ++m) {
       result.values[m][i] = methods[m].visible_fraction(scene, result.points[i]);
     }
@@ -126,9 +143,10 @@ nlohmann::json CompareResult::to_json() const {
 std::string CompareResult::to_text() const {
   std::ostringstream out;
   char line[300];
-  std::snprintf(line, sizeof line,
-                "%zu points, %zu in penumbra; truth: %d cone samples per point, mean stderr %.2e\n",
-                points.size(), penumbra_points, samples_per_point, mean_truth_stderr);
+  std::snprintf(
+      line, sizeof line,
+      "%zu points, %zu in penumbra; truth: %d light samples per point, mean stderr %.2e\n",
+      points.size(), penumbra_points, samples_per_point, mean_truth_stderr);
   out << line;
   std::snprintf(line, sizeof line, "%-34s %12s %12s %12s %12s  %s\n", "method", "rms(penum.)",
                 "max(penum.)", "rms(all)", "max(all)", "worst at");

@@ -10,6 +10,7 @@
 #include "lutgen/error_stats.h"
 #include "lutgen/ground_truth.h"
 #include "lutgen/methods.h"
+#include "lutgen/planar_methods.h"
 
 namespace wedge {
 
@@ -50,8 +51,13 @@ struct CompareResult {
   std::string to_text() const;
 };
 
-/// Evaluates every method and the truth (strata x strata cone samples) at every receiver.
-/// Parallel over points; results do not depend on the thread count.
+/// Evaluates every method and the truth at every receiver: strata x strata cone samples
+/// for a sphere light, strata x strata stratified, texture-weighted samples of the area
+/// for a planar one. Parallel over points; results do not depend on the thread count.
+CompareResult run_compare(const Scene& scene, const std::vector<ComparedMethod>& methods,
+                          int strata);
+
+/// The same for sphere-light estimators.
 CompareResult run_compare(const Scene& scene, const std::vector<CoverageEstimator>& methods,
                           int strata);
 

@@ -31,6 +31,7 @@ SphereTrial try_sphere(const Sphere3dParameterization& param, Sphere3dDims dims,
 nlohmann::json FitCandidate::to_json() const {
   return {{"kind", kind},
           {"param", param},
+          {"light", light},
           {"met", met},
           {"dims", dims},
           {"bytes", bytes},
@@ -42,6 +43,7 @@ FitCandidate fit_sphere3d(const Sphere3dParameterization& param, const FitOption
   FitCandidate candidate;
   candidate.kind = "sphere3d";
   candidate.param = param.name();
+  candidate.light = "disk";
   std::optional<SphereTrial> best;
   for (int n : size_ladder(options.max_sphere_size)) {
     SphereTrial trial = try_sphere(param, {n, n, n}, options);
@@ -78,20 +80,37 @@ FitCandidate fit_sphere3d(const Sphere3dParameterization& param, const FitOption
   return candidate;
 }
 
-FitCandidate fit_ama4d_disk(const FitOptions& options) {
+FitCandidate fit_ama4d(const LightShape& shape, Ama4dLayout layout, const FitOptions& options) {
   FitCandidate candidate;
   candidate.kind = "ama4d";
-  candidate.param = "disk";
-  const DiskLight disk;
+  candidate.param = ama4d_layout_name(layout);
+  candidate.light = shape.name();
+  const auto trial = [&](int n) {
+    Ama4dTable table = bake_ama4d(shape, n, options.storage, layout);
+    VerifyReport report = verify_ama4d(table, shape, options.verify);
+    const bool met = report.max_error() <= options.max_error;
+    if (met || !candidate.met) {
+      candidate.met = met;
+      candidate.report = std::move(report);
+      candidate.dims = candidate.report.dims;
+      candidate.bytes = candidate.report.bytes;
+      if (met) candidate.ama = std::move(table);
+    }
+    return met;
+  };
+  int missed = 1;  // the largest size known to miss
   for (int n : size_ladder(options.max_ama_size)) {
-    Ama4dTable table = bake_ama4d(disk, n, options.storage);
-    candidate.report = verify_ama4d(table, disk, options.verify);
-    candidate.dims = candidate.report.dims;
-    candidate.bytes = candidate.report.bytes;
-    if (candidate.report.max_error() <= options.max_error) {
-      candidate.met = true;
-      candidate.ama = std::move(table);
-      break;
+    if (trial(n)) break;
+    missed = n;
+  }
+  if (!candidate.met) return candidate;
+  int lo = missed + 1, hi = candidate.ama->n;  // hi meets the target
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (trial(mid)) {
+      hi = mid;
+    } else {
+      lo = mid + 1;
     }
   }
   return candidate;

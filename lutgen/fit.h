@@ -25,7 +25,8 @@ struct FitOptions {
 /// The outcome for one parameterization or table kind.
 struct FitCandidate {
   std::string kind;   ///< sphere3d or ama4d
-  std::string param;  ///< sphere3d parameterization, or the ama4d light
+  std::string param;  ///< the parameterization (`wedge.param`)
+  std::string light;  ///< the light shape (`wedge.light`)
   bool met = false;   ///< false when even the largest size misses the target
   std::string dims;
   size_t bytes = 0;
@@ -33,7 +34,7 @@ struct FitCandidate {
   std::optional<Sphere3dTable> sphere;  ///< the chosen table, when met
   std::optional<Ama4dTable> ama;
 
-  /// {"kind", "param", "met", "dims", "bytes", "maxAbsError", "rmsError"}.
+  /// {"kind", "param", "light", "met", "dims", "bytes", "maxAbsError", "rmsError"}.
   nlohmann::json to_json() const;
 };
 
@@ -41,7 +42,8 @@ struct FitCandidate {
 /// that meets the target, then each axis shrunk on its own as far as the target allows.
 FitCandidate fit_sphere3d(const Sphere3dParameterization& param, const FitOptions& options);
 
-/// For the ama4d disk table: the smallest N that meets the target.
-FitCandidate fit_ama4d_disk(const FitOptions& options);
+/// For an ama4d layout and light shape: the smallest N that meets the target (up the size
+/// ladder, then a binary search below the first size that meets it).
+FitCandidate fit_ama4d(const LightShape& shape, Ama4dLayout layout, const FitOptions& options);
 
 }  // namespace wedge

@@ -23,12 +23,51 @@ double intersect_triangle(glm::dvec3 origin, glm::dvec3 direction, const Triangl
   return glm::dot(edge2, qvec) * inv;
 }
 
+namespace {
+
+VisibilityEstimate binomial(int visible, int samples) {
+  VisibilityEstimate estimate;
+  estimate.samples = samples;
+  estimate.visible = static_cast<double>(visible) / samples;
+  estimate.standard_error = std::sqrt(estimate.visible * (1.0 - estimate.visible) / samples);
+  return estimate;
+}
+
+bool blocked_before(glm::dvec3 origin, glm::dvec3 direction, double distance,
+                    const std::vector<Triangle>& occluders) {
+  for (const Triangle& triangle : occluders) {
+    const double t = intersect_triangle(origin, direction, triangle);
+    if (t > 0 && t < distance) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+VisibilityEstimate planar_ground_truth(glm::dvec3 p, const PlanarLight& light,
+                                       const PlanarLightSampler& sampler,
+                                       const std::vector<Triangle>& occluders, int strata,
+                                       std::uint64_t seed) {
+  if (!light.lights(p)) return binomial(0, strata * strata);
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> jitter(0.0, 1.0);
+  int visible = 0;
+  for (int i = 0; i < strata; ++i) {
+    for (int j = 0; j < strata; ++j) {
+      const glm::dvec2 unit((i + jitter(random)) / strata, (j + jitter(random)) / strata);
+      const glm::dvec3 offset = light.point_at(sampler.sample(unit)) - p;
+      const double distance = glm::length(offset);
+      visible += blocked_before(p, offset / distance, distance, occluders) ? 0 : 1;
+    }
+  }
+  return binomial(visible, strata * strata);
+}
+
 VisibilityEstimate ground_truth_visibility(glm::dvec3 p, const SphereLight& light,
                                            const std::vector<Triangle>& occluders, int strata,
                                            std::uint64_t seed) {
-  VisibilityEstimate estimate;
   const auto frame = common_plane_frame(p, light);
-  if (!frame) return estimate;
+  if (!frame) return {};
   const double d = frame->distance;
   const double r = light.radius;
   const double cos_max = std::sqrt((d - r) * (d + r)) / d;
@@ -47,22 +86,10 @@ VisibilityEstimate ground_truth_visibility(glm::dvec3 p, const SphereLight& ligh
       // Distance to where the ray enters the light sphere.
       const double along = d * cos_theta;
       const double entry = along - std::sqrt(std::max(0.0, r * r - d * d + along * along));
-      bool blocked = false;
-      for (const Triangle& triangle : occluders) {
-        const double t = intersect_triangle(p, direction, triangle);
-        if (t > 0 && t < entry) {
-          blocked = true;
-          break;
-        }
-      }
-      visible += blocked ? 0 : 1;
+      visible += blocked_before(p, direction, entry, occluders) ? 0 : 1;
     }
   }
-  estimate.samples = strata * strata;
-  estimate.visible = static_cast<double>(visible) / estimate.samples;
-  estimate.standard_error =
-      std::sqrt(estimate.visible * (1.0 - estimate.visible) / estimate.samples);
-  return estimate;
+  return binomial(visible, strata * strata);
 }
 
 }  // namespace wedge

@@ -29,7 +29,18 @@ double LightShape::edge_term(glm::dvec2 a, glm::dvec2 b) const {
   return general_edge_term(a, b);
 }
 
+double LightShape::triangle_fraction(glm::dvec2 a, glm::dvec2 b) const {
+  const double c = cross(a, b);
+  if (c == 0.0) return 0.0;
+  const double signed_sector = c > 0 ? sector_fraction(a, b) : -sector_fraction(b, a);
+  return signed_sector - (c > 0 ? 1 : -1) * edge_term(a, b);
+}
+
 // ---- disk -------------------------------------------------------------------------
+
+double DiskLight::triangle_fraction(glm::dvec2 a, glm::dvec2 b) const {
+  return cross(a, b) / (2 * std::numbers::pi);
+}
 
 double DiskLight::general_edge_term(glm::dvec2 a, glm::dvec2 b) const {
   const EdgeLine line = edge_line(a, b);
@@ -78,6 +89,13 @@ double SquareLightBase::sector_fraction(glm::dvec2 from, glm::dvec2 to) const {
 
 glm::dvec2 SquareLightBase::clamp_into(glm::dvec2 point) const {
   return glm::clamp(point, glm::dvec2(-1.0), glm::dvec2(1.0));
+}
+
+double SquareLightBase::triangle_fraction(glm::dvec2 a, glm::dvec2 b) const {
+  const double c = cross(a, b);
+  if (c == 0.0) return 0.0;
+  const double measure = fraction_of(c > 0 ? Polygon2{kOrigin, a, b} : Polygon2{kOrigin, b, a});
+  return c > 0 ? measure : -measure;
 }
 
 double RectLight::fraction_of(const Polygon2& convex_inside_square) const {

@@ -37,6 +37,14 @@ class LightShape {
   /// radially for the disk, coordinate-wise for the square.
   virtual glm::dvec2 clamp_into(glm::dvec2 point) const = 0;
 
+  /// T(A, B): the signed measure of the triangle (O, A, B) over mu(Q), positive when B is
+  /// counter-clockwise of A, so T(B, A) = -T(A, B) and T is continuous everywhere,
+  /// vanishing as A or B nears O or as O nears the line. For A, B in Q it satisfies
+  /// E = sigma (S - T), S the sector's measure swept from A to B in the direction sigma
+  /// (the sector-triangle layout, docs/tables.md section 3). This base version uses that
+  /// identity; shapes override it with a direct form.
+  virtual double triangle_fraction(glm::dvec2 a, glm::dvec2 b) const;
+
  protected:
   /// E for A != B, both != O, and O not on the line through them (cross(A, B) != 0).
   virtual double general_edge_term(glm::dvec2 a, glm::dvec2 b) const = 0;
@@ -55,6 +63,9 @@ class RoundLight : public LightShape {
 class DiskLight final : public RoundLight {
  public:
   std::string name() const override { return "disk"; }
+  /// cross(A, B) / (2 pi), also beyond the disk: this extension is multilinear in the
+  /// four coordinates, so the quadrilinear lookup reproduces it exactly.
+  double triangle_fraction(glm::dvec2 a, glm::dvec2 b) const override;
 
  protected:
   double general_edge_term(glm::dvec2 a, glm::dvec2 b) const override;
@@ -81,6 +92,8 @@ class SquareLightBase : public LightShape {
   double half_plane_fraction(glm::dvec2 normal) const override;
   double sector_fraction(glm::dvec2 from, glm::dvec2 to) const override;
   glm::dvec2 clamp_into(glm::dvec2 point) const override;
+  /// The measure of the triangle itself, which lies in the square with A and B.
+  double triangle_fraction(glm::dvec2 a, glm::dvec2 b) const override;
 
   /// mu(polygon) / mu(Q) for a convex polygon already inside the square.
   virtual double fraction_of(const Polygon2& convex_inside_square) const = 0;

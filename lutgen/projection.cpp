@@ -31,16 +31,13 @@ std::optional<CommonPlaneFrame> common_plane_frame(glm::dvec3 p, const SphereLig
   return frame;
 }
 
-Loop3 clip_in_front(const CommonPlaneFrame& frame, const Loop3& loop) {
-  // Keep depth along w of at least a tiny fraction of D so the central projection is
-  // finite; a vertex there projects far outside the light, where E no longer changes.
-  const double near = 1e-9 * frame.distance;
+Loop3 clip_loop(const Loop3& loop, const std::function<double(glm::dvec3)>& height) {
   Loop3 result;
   for (size_t i = 0, n = loop.size(); i < n; ++i) {
     const glm::dvec3 p = loop[i];
     const glm::dvec3 q = loop[(i + 1) % n];
-    const double sp = glm::dot(p - frame.fragment, frame.w) - near;
-    const double sq = glm::dot(q - frame.fragment, frame.w) - near;
+    const double sp = height(p);
+    const double sq = height(q);
     if (sp >= 0) result.push_back(p);
     if ((sp >= 0) != (sq >= 0)) {
       // From the lexicographically smaller endpoint, so that two faces sharing this
@@ -51,6 +48,14 @@ Loop3 clip_in_front(const CommonPlaneFrame& frame, const Loop3& loop) {
     }
   }
   return result;
+}
+
+Loop3 clip_in_front(const CommonPlaneFrame& frame, const Loop3& loop) {
+  // Keep depth along w of at least a tiny fraction of D so the central projection is
+  // finite; a vertex there projects far outside the light, where E no longer changes.
+  const double near = 1e-9 * frame.distance;
+  return clip_loop(loop,
+                   [&](glm::dvec3 q) { return glm::dot(q - frame.fragment, frame.w) - near; });
 }
 
 Polygon2 project_to_common_plane(const CommonPlaneFrame& frame, const Loop3& clipped_loop) {

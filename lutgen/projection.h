@@ -3,6 +3,7 @@
 // lightPlane (thesis section 4.2.2, shader in section 6.3; kept as a baseline).
 #pragma once
 
+#include <functional>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
@@ -36,6 +37,11 @@ struct CommonPlaneFrame {
 
 /// The frame for fragment p, or nullopt when p lies inside the light (D <= R).
 std::optional<CommonPlaneFrame> common_plane_frame(glm::dvec3 p, const SphereLight& light);
+
+/// Clips a closed loop to where `height` >= 0 (an affine function of the point), keeping
+/// the loop's order; a crossing is computed from the lexicographically smaller endpoint,
+/// so two faces sharing an edge get bit-identical crossing points.
+Loop3 clip_loop(const Loop3& loop, const std::function<double(glm::dvec3)>& height);
 
 /// Clips a loop to the half-space in front of the fragment (towards the light):
 /// geometry behind the fragment cannot occlude it and cannot be projected centrally.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -115,6 +116,36 @@ void add_meshes(const json& meshes, const std::string& source,
   }
 }
 
+// A planar light (docs/scenes.md section 9): centre, unit orthogonal axes u and v, half
+// sizes, and an optional texture relative to the scene file.
+PlanarLight planar_light(const json& light, const std::string& source,
+                         const std::filesystem::path& base_folder) {
+  PlanarLight planar;
+  planar.center = point(member(light, "center", source, "/light"), source, "/light/center");
+  planar.u = point(member(light, "u", source, "/light"), source, "/light/u");
+  planar.v = point(member(light, "v", source, "/light"), source, "/light/v");
+  const std::vector<double> half =
+      numbers(member(light, "halfSize", source, "/light"), 2, source, "/light/halfSize");
+  planar.half_size = {half[0], half[1]};
+  // Unit and orthogonal to within what a float export keeps (1e-6).
+  for (const auto& [axis, name] : {std::pair{planar.u, "u"}, std::pair{planar.v, "v"}}) {
+    if (std::abs(glm::length(axis) - 1) > 1e-6)
+      fail(source, std::string("/light/") + name, "a unit vector", light[name]);
+  }
+  if (std::abs(glm::dot(planar.u, planar.v)) > 1e-6)
+    fail(source, "/light/v", "a vector orthogonal to u", light["v"]);
+  if (!(half[0] > 0) || !(half[1] > 0))
+    fail(source, "/light/halfSize", "two positive half sizes (metres)", light["halfSize"]);
+  if (light.contains("texture")) {
+    if (!light["texture"].is_string())
+      fail(source, "/light/texture", "a texture file name", light["texture"]);
+    const std::filesystem::path file = base_folder / light["texture"].get<std::string>();
+    planar.texture_file = file.string();
+    planar.texture = std::make_shared<const LightTexture>(load_light_texture(file));
+  }
+  return planar;
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& json_text, const std::string& source,
@@ -131,10 +162,17 @@ Scene parse_scene(const std::string& json_text, const std::string& source,
   }
   Scene scene;
   const json& light = member(document, "light", source, "");
-  scene.light.center = point(member(light, "center", source, "/light"), source, "/light/center");
-  scene.light.radius = number(member(light, "radius", source, "/light"), source, "/light/radius");
-  if (!(scene.light.radius > 0))
-    fail(source, "/light/radius", "a positive radius (metres)", light["radius"]);
+  const json shape = light.is_object() && light.contains("shape") ? light["shape"] : json("sphere");
+  if (shape == "rect") {
+    scene.planar_light = planar_light(light, source, base_folder);
+  } else if (shape == "sphere") {
+    scene.light.center = point(member(light, "center", source, "/light"), source, "/light/center");
+    scene.light.radius = number(member(light, "radius", source, "/light"), source, "/light/radius");
+    if (!(scene.light.radius > 0))
+      fail(source, "/light/radius", "a positive radius (metres)", light["radius"]);
+  } else {
+    fail(source, "/light/shape", "\"sphere\" or \"rect\"", shape);
+  }
 
   if (document.contains("meshes")) add_meshes(document["meshes"], source, base_folder, scene);
   const json& loops = member(document, "loops", source, "");

@@ -1,4 +1,5 @@
-// The scene files of `lutgen compare` (docs/scenes.md section 7): a sphere light,
+// The scene files of `lutgen compare` (docs/scenes.md sections 7 and 9): a sphere light
+// or a planar one (`"shape": "rect"`),
 // planar occluder loops, and receiver points (a grid on z = const, or a list). As an
 // extension, "meshes" adds closed occluder meshes:
 //   "meshes": [{"file": "cube.obj", "scale": 1, "translate": [x, y, z]}]
@@ -7,17 +8,21 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "lutgen/detail/triangulate.h"
+#include "lutgen/planar_light.h"
 #include "lutgen/projection.h"
 
 namespace wedge {
 
 /// A parsed comparison scene. Units are metres.
 struct Scene {
-  SphereLight light;
+  SphereLight light;  ///< the sphere light, unless planar_light is set
+  /// A rectangle light (docs/scenes.md section 9); when set, it is the scene's light.
+  std::optional<PlanarLight> planar_light;
   std::vector<Loop3> loops;
   std::vector<Triangle> mesh_triangles;  ///< closed meshes, outward-facing winding
   std::vector<glm::dvec3> receivers;     ///< grid order: x varies slowest

@@ -240,10 +240,10 @@ VerifyReport verify_ama4d(const Ama4dTable& table, const LightShape& shape,
   report.kind = "ama4d";
   const std::string n = std::to_string(table.n);
   report.dims = n + "x" + n + "x" + n + "x" + n;
-  report.param = "endpoints";
+  report.param = ama4d_layout_name(table.layout);
   report.light = table.light;
   report.storage = storage_name(table.storage);
-  report.bytes = table.coverage.size() * bytes_per_texel(table.storage);
+  report.bytes = table.bytes();
   std::mt19937_64 random(options.seed);
   std::vector<EdgeProbe> probes(options.random_points);
   for (EdgeProbe& p : probes) {

@@ -11,6 +11,11 @@ endfunction()
 
 wedge_test(lutgen_coverage_test lutgen_coverage_test.cpp)
 wedge_test(lutgen_tables_test lutgen_tables_test.cpp)
+wedge_test(lutgen_sector_triangle_test lutgen_sector_triangle_test.cpp)
+wedge_test(lutgen_planar_test lutgen_planar_test.cpp)
+target_compile_definitions(lutgen_planar_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(lutgen_sector_triangle_test PRIVATE
+  WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 wedge_test(formats_test formats_test.cpp)
 target_compile_definitions(formats_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(formats_test PRIVATE PkgConfig::PNG)

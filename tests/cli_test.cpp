@@ -156,7 +156,20 @@ TEST(LutgenCli, FitBakesTheSmallestTables) {
     }
   }
   EXPECT_TRUE(sorted_met);
-  EXPECT_NE(report["smallest"].get<std::string>().find("angle-sorted"), std::string::npos);
+  // Per light shape, the 4D layouts: sector-triangle meets the target with a few texels
+  // (a uniform light's triangle term is multilinear), endpoints misses at every size.
+  for (const char* light : {"disk", "rect"}) {
+    bool sector_met = false, endpoints_met = true;
+    for (const auto& c : report["candidates"]) {
+      if (c["kind"] != "ama4d" || c["light"] != light) continue;
+      if (c["param"] == "sector-triangle") sector_met = c["met"].get<bool>();
+      if (c["param"] == "endpoints") endpoints_met = c["met"].get<bool>();
+    }
+    EXPECT_TRUE(sector_met) << light;
+    EXPECT_FALSE(endpoints_met) << light;
+    EXPECT_TRUE(report["smallestPerLight"].contains(light)) << light;
+  }
+  EXPECT_EQ(report["smallest"], report["smallestPerLight"]["disk"]);
   EXPECT_EQ(
       lutgen("fit --max-error 1e-9 --max-size 8 --max-ama-size 4 --verify-points 1000 -o fit2"), 3);
 }

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <glm/glm.hpp>
+#include <numbers>
 #include <random>
 
 #include "gl_fixture.h"
@@ -236,6 +237,67 @@ TEST_F(ShaderMath, Ama4dLookupsMatchTheCppSampler) {
                                << p.b.y << ")";
   }
   EXPECT_GT(at_tile_edges, 0u) << "the adversarial points include tile edges";
+}
+
+// Sector-triangle ama4d lookups, for the disk and a lopsided textured light. T blends
+// four bilinear fetches with float weights in A; each fetch holds to 2^-7 of its four
+// texels' spread, as above, and so does the blend. S reads F twice, each a linear fetch
+// that holds to 2^-7 of the two nodes' step (the float atan moves the position by about
+// 1e-4 of a node, far less). Tolerance: the sum of those, plus 2e-5 for the float
+// arithmetic. Where cross(A, B) is within float rounding of 0 the two sides may take
+// opposite sweeps (a tie), so those points are left to the tie tests of the sampler.
+TEST_F(ShaderMath, SectorTriangleLookupsMatchTheCppSampler) {
+  const LightTexture lopsided{4, 3, {1, 2, 3, 4, 0.5, 6, 1, 2, 9, 1, 0.2, 3}};
+  for (const std::string light : {"disk", "textured"}) {
+    const std::unique_ptr<LightShape> shape = make_light_shape(light, &lopsided);
+    const int n = 9;
+    const Ama4dTable cpu = bake_ama4d(*shape, n, PixelStorage::half, Ama4dLayout::sector_triangle);
+    CoverageTable table(bake_ama4d(*shape, n, PixelStorage::half, Ama4dLayout::sector_triangle),
+                        light);
+    std::vector<EdgeProbe> probes = ama4d_adversarial_probes(*shape, 23);
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    while (probes.size() < 20000) {
+      const glm::dvec2 a(unit(random), unit(random)), b(unit(random), unit(random));
+      if (light != "disk" || (glm::length(a) <= 1 && glm::length(b) <= 1)) probes.push_back({a, b});
+    }
+    std::vector<glm::vec4> inputs;
+    for (EdgeProbe& p : probes) {
+      p = {glm::dvec2(glm::vec2(p.a)), glm::dvec2(glm::vec2(p.b))};
+      inputs.emplace_back(p.a.x, p.a.y, p.b.x, p.b.y);
+    }
+    const std::vector<glm::vec4> shader = run(gpu::math_probe::ama4d_sector, inputs, inputs.size(),
+                                              [&](const Program& program) { table.bind(program); });
+    const auto node_tap = [&](double x, int count) {
+      return linear_tap((0.5 + (count - 1) * std::clamp((x + 1) * 0.5, 0.0, 1.0)) / count, count,
+                        0);
+    };
+    const auto sector_step = [&](glm::dvec2 d) {
+      const LinearTap tap = node_tap(std::atan2(d.y, d.x) / std::numbers::pi, kAma4dSectorNodes);
+      return double(cpu.sector[size_t(tap.second)] - cpu.sector[size_t(tap.first)]);
+    };
+    size_t checked = 0;
+    for (size_t i = 0; i < probes.size(); ++i) {
+      const EdgeProbe& p = probes[i];
+      if (std::abs(cross(p.a, p.b)) < 1e-4) continue;
+      const std::vector<LinearTap> b_taps = {node_tap(p.b.x, n), node_tap(p.b.y, n)};
+      const LinearTap ax = node_tap(p.a.x, n), ay = node_tap(p.a.y, n);
+      double spread = 0;
+      for (const int i1 : {ax.first, ax.second}) {
+        for (const int j1 : {ay.first, ay.second}) {
+          spread = std::max(
+              spread, footprint_spread(b_taps, [&](const std::vector<int>& ij) {
+                return double(cpu.coverage[size_t((j1 * n + ij[1]) * n * n + i1 * n + ij[0])]);
+              }));
+        }
+      }
+      const double tolerance = (spread + sector_step(p.a) + sector_step(p.b)) / 128 + 2e-5;
+      ASSERT_NEAR(shader[i].x, cpu.lookup(p.a, p.b), tolerance)
+          << light << " A=(" << p.a.x << ", " << p.a.y << ") B=(" << p.b.x << ", " << p.b.y << ")";
+      ++checked;
+    }
+    EXPECT_GT(checked, 19000u) << light;
+  }
 }
 
 // The common-plane projection. The GPU projects in float what lutgen projects in double,

@@ -36,6 +36,14 @@ CoverageTable::CoverageTable(std::variant<Sphere3dTable, Ama4dTable> table, std:
 
 CoverageTable::~CoverageTable() {
   if (texture_ != 0) glDeleteTextures(1, &texture_);
+  if (sector_texture_ != 0) glDeleteTextures(1, &sector_texture_);
+}
+
+int CoverageTable::shader_mode() const {
+  if (std::holds_alternative<Sphere3dTable>(table_)) return gpu::coverage::sphere3d;
+  return std::get<Ama4dTable>(table_).layout == Ama4dLayout::endpoints
+             ? gpu::coverage::ama4d
+             : gpu::coverage::ama4d_sector;
 }
 
 void CoverageTable::upload() {
@@ -59,6 +67,15 @@ void CoverageTable::upload() {
     glTextureStorage2D(texture_, 1, GL_R32F, side, side);
     // Row y of the atlas is texture row y, so t = (y + 0.5) / side as the lookup assumes.
     glTextureSubImage2D(texture_, 0, 0, 0, side, side, GL_RED, GL_FLOAT, ama.coverage.data());
+    if (!ama.sector.empty()) {
+      const auto nodes = static_cast<GLsizei>(ama.sector.size());
+      glCreateTextures(GL_TEXTURE_1D, 1, &sector_texture_);
+      glTextureStorage1D(sector_texture_, 1, GL_R32F, nodes);
+      glTextureSubImage1D(sector_texture_, 0, 0, nodes, GL_RED, GL_FLOAT, ama.sector.data());
+      glTextureParameteri(sector_texture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTextureParameteri(sector_texture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      glTextureParameteri(sector_texture_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    }
   }
   glTextureParameteri(texture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -78,6 +95,7 @@ void CoverageTable::bind(const Program& program) {
                 float(sphere->dims.n2));
   } else {
     glBindTextureUnit(gpu::texture_unit::ama4d_table, texture_);
+    if (sector_texture_ != 0) glBindTextureUnit(gpu::texture_unit::ama4d_sector, sector_texture_);
     glUniform1i(program.uniform("ama4d_n"), std::get<Ama4dTable>(table_).n);
   }
 }

@@ -2,7 +2,9 @@
 //  - sphere3d (docs/tables.md section 2): the EXR atlas uploaded as it is into a 3D texture
 //    (same, diff) with trilinear filtering and clamp-to-edge, in any parameterization;
 //  - ama4d (docs/tables.md section 3), for a disk light: the (N*N) x (N*N) atlas as a 2D
-//    texture, nearest tile for A and bilinear inside the tile for B.
+//    texture, sampled as its layout says (`endpoints`: nearest tile for A and bilinear
+//    inside the tile for B; `sector-triangle`: four bilinear fetches blended in A, and
+//    the sector table as a 1D texture).
 #pragma once
 
 #include <epoxy/gl.h>
@@ -34,11 +36,9 @@ class CoverageTable {
   /// lookup's uniforms in `program`, which must be in use and include
   /// coverage_lookup.glsl.
   void bind(const Program& program);
-  /// The `coverage_mode` of the wedge shaders: gpu::coverage::sphere3d or ama4d.
-  int shader_mode() const {
-    return std::holds_alternative<Sphere3dTable>(table_) ? gpu::coverage::sphere3d
-                                                         : gpu::coverage::ama4d;
-  }
+  /// The `coverage_mode` of the wedge shaders: gpu::coverage::sphere3d, ama4d or
+  /// ama4d_sector.
+  int shader_mode() const;
   const std::string& name() const { return name_; }
 
  private:
@@ -47,6 +47,7 @@ class CoverageTable {
   std::variant<Sphere3dTable, Ama4dTable> table_;
   std::string name_;
   GLuint texture_ = 0;
+  GLuint sector_texture_ = 0;  ///< sector-triangle tables' 1D sector table
 };
 
 /// How a wedge method evaluates the per-edge term E.

@@ -11,6 +11,7 @@ for receivers on the grid (the grid holds x = 0 and y = 0), the failure points o
 docs/accuracy.md's stability section.
 """
 import json
+import math
 import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -68,5 +69,27 @@ write("l_prism_mesh.json", {
     "light": {"center": [0.3, 0.2, 5], "radius": 0.6},
     "loops": [],
     "meshes": [{"file": "../meshes/l_prism.off", "scale": 1.2, "translate": [0, 0, 2]}],
+    "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
+})
+
+# Planar lights (docs/scenes.md section 9): the square occluder under a 1.2 x 0.8 m
+# rectangle at height 4 emitting down (-(u x v) = -z), uniform and textured by the
+# bundled softbox; and the rectangle tilted 30 degrees about x, so the projection's
+# axes are not the receiver's.
+RECT = {"shape": "rect", "center": [0, 0, 4], "u": [1, 0, 0], "v": [0, 1, 0],
+        "halfSize": [0.6, 0.4]}
+SQUARE = [[[-1, -1, 2], [1, -1, 2], [1, 1, 2], [-1, 1, 2]]]
+GRID = {"grid": {"z": 0, "min": [-2.6, -2.6], "max": [2.6, 2.6], "n": 81}}
+write("rect_square.json", {"light": RECT, "loops": SQUARE, "receivers": GRID})
+write("softbox_square.json", {"light": dict(RECT, texture="../textures/softbox.png"),
+                              "loops": SQUARE, "receivers": GRID})
+TILT = 30 * 3.141592653589793 / 180
+write("softbox_tilted_cube.json", {
+    "light": {"shape": "rect", "center": [0.4, -0.3, 4.5], "u": [1, 0, 0],
+              "v": [0, round(math.cos(TILT), 12),
+                    round(math.sin(TILT), 12)],
+              "halfSize": [0.7, 0.5], "texture": "../textures/softbox.png"},
+    "loops": [],
+    "meshes": [{"file": "../meshes/cube.obj", "scale": 0.8, "translate": [0, 0, 2]}],
     "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
 })

@@ -82,8 +82,12 @@ void add_bake_command(CLI::App& app) {
   auto light = std::make_shared<std::string>("disk");
   auto texture_file = std::make_shared<std::filesystem::path>();
   auto ama_size = std::make_shared<int>(32);
+  auto layout = std::make_shared<std::string>("sector-triangle");
   CLI::App* ama = bake->add_subcommand("ama4d", "the Akenine-Moeller/Assarsson 4D table");
   add_common(ama, *ama_options);
+  ama->add_option("--param", *layout,
+                  "parameterization: endpoints (AAM03's layout) or sector-triangle")
+      ->capture_default_str();
   ama->add_option("--light", *light, "light shape: disk, rect or textured")->capture_default_str();
   ama->add_option("--texture", *texture_file, "light texture (EXR or PNG) for --light textured")
       ->check(input_file());
@@ -97,11 +101,12 @@ void add_bake_command(CLI::App& app) {
     if (*light != "textured" && !texture_file->empty()) {
       throw UsageError("--texture goes with --light textured only");
     }
+    const Ama4dLayout chosen_layout = ama4d_layout(*layout);
     std::optional<LightTexture> texture;
     if (!texture_file->empty()) texture = load_light_texture(*texture_file);
     const std::unique_ptr<LightShape> shape =
         make_light_shape(*light, texture ? &*texture : nullptr);
-    Ama4dTable table = bake_ama4d(*shape, *ama_size, storage_of(*ama_options));
+    Ama4dTable table = bake_ama4d(*shape, *ama_size, storage_of(*ama_options), chosen_layout);
     if (texture) {
       table.texture_file = texture_file->filename().string();
       table.texture_sha256 = sha256_of_file(*texture_file);

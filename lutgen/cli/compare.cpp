@@ -24,7 +24,8 @@ void add_compare_command(CLI::App& app) {
       ->check(input_file());
   compare
       ->add_option("--table", options->tables,
-                   "a baked sphere-light table to evaluate (repeatable)")
+                   "a baked table to evaluate (repeatable): sphere3d or disk ama4d for a sphere "
+                   "light, ama4d of the light's shape for a planar one")
       ->check(input_file());
   compare->add_option("--csv", options->csv, "write per-point values as CSV")
       ->check(output_file({".csv"}, "--csv"));
@@ -32,15 +33,19 @@ void add_compare_command(CLI::App& app) {
       ->check(output_file({".json"}, "--json"));
   compare
       ->add_option("--strata", options->strata,
-                   "ground truth uses strata x strata stratified cone samples per point")
+                   "ground truth uses strata x strata stratified samples per point (of the "
+                   "sphere light's cone, or of the planar light's area)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
   compare->add_option("--max-error", options->max_error,
                       "exit 3 when common-exact's penumbra RMS error exceeds this");
   compare->callback([options] {
     const Scene scene = load_scene(options->scene);
-    const MethodSet set = build_method_set(options->tables);
-    const CompareResult result = run_compare(scene, set.methods, options->strata);
+    const CompareResult result =
+        scene.planar_light
+            ? run_compare(scene, build_planar_methods(*scene.planar_light, options->tables),
+                          options->strata)
+            : run_compare(scene, build_method_set(options->tables).methods, options->strata);
     std::cout << options->scene.string() << ": " << result.to_text();
     if (!options->csv.empty()) write_text_atomically(options->csv, result.csv());
     nlohmann::json json = result.to_json();

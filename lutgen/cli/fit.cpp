@@ -1,9 +1,13 @@
 // `lutgen fit --max-error E -o DIR`: the smallest table per parameterization that meets E.
 #include "lutgen/fit.h"
 
+#include <algorithm>
 #include <iostream>
+#include <map>
+#include <set>
 
 #include "core/progress.h"
+#include "core/sha256.h"
 #include "lutgen/cli/commands.h"
 #include "lutgen/table_file.h"
 
@@ -14,7 +18,8 @@ void add_fit_command(CLI::App& app) {
     std::filesystem::path output = "out/fit", json;
     FitOptions fit;
     bool full_float = false;
-    bool with_ama = true;
+    std::vector<std::string> ama_lights{"disk", "rect"};
+    std::filesystem::path texture;
   };
   auto options = std::make_shared<Options>();
   options->fit.verify.random_points = 200000;
@@ -36,54 +41,88 @@ void add_fit_command(CLI::App& app) {
   fit->add_option("--max-ama-size", options->fit.max_ama_size, "largest ama4d N")
       ->capture_default_str()
       ->check(CLI::Range(2, 128));
+  fit->add_option("--ama-lights", options->ama_lights,
+                  "light shapes of the ama4d candidates: disk, rect, textured")
+      ->delimiter(',')
+      ->capture_default_str();
+  fit->add_option("--texture", options->texture,
+                  "light texture (EXR or PNG) of the textured candidates; adds textured to "
+                  "--ama-lights")
+      ->check(input_file());
   fit->add_option("--verify-points", options->fit.verify.random_points, "random points per trial")
       ->capture_default_str();
   fit->callback([options] {
     if (options->full_float) options->fit.storage = PixelStorage::full_float;
+    std::vector<std::string> lights = options->ama_lights;
+    if (!options->texture.empty() &&
+        std::find(lights.begin(), lights.end(), "textured") == lights.end())
+      lights.push_back("textured");
+    std::optional<LightTexture> texture;
+    if (!options->texture.empty()) texture = load_light_texture(options->texture);
+    std::vector<std::unique_ptr<LightShape>> shapes;
+    for (const std::string& light : lights)
+      shapes.push_back(make_light_shape(light, texture ? &*texture : nullptr));
     std::vector<FitCandidate> candidates;
     const std::vector<std::string> names = sphere3d_parameterization_names();
+    const std::vector<std::string> layouts = ama4d_layout_names();
     {
-      Progress progress("fit", names.size() + 1);
+      Progress progress("fit", names.size() + layouts.size() * shapes.size());
       for (const std::string& name : names) {
         candidates.push_back(fit_sphere3d(sphere3d_parameterization(name), options->fit));
         progress.advance();
       }
-      candidates.push_back(fit_ama4d_disk(options->fit));
+      for (const auto& shape : shapes) {
+        for (const std::string& layout : layouts) {
+          candidates.push_back(fit_ama4d(*shape, ama4d_layout(layout), options->fit));
+          progress.advance();
+        }
+      }
     }
     nlohmann::json report = {{"maxErrorTarget", options->fit.max_error},
                              {"candidates", nlohmann::json::array()}};
-    const FitCandidate* smallest = nullptr;
+    // The smallest table that meets the target, per light shape.
+    std::map<std::string, const FitCandidate*> smallest;
     for (const FitCandidate& c : candidates) {
       nlohmann::json entry = c.to_json();
       if (c.met) {
-        const std::string stem = c.kind + "_" + c.param + "_" + c.dims;
+        const std::string stem = c.kind + "_" + c.param + "_" + c.light + "_" + c.dims;
         const std::filesystem::path file = options->output / (stem + ".exr");
         if (c.sphere) {
           measure_and_write(file, sphere3d_to_exr(*c.sphere), *c.sphere, nullptr,
                             options->fit.verify);
         } else {
-          const DiskLight disk;
-          measure_and_write(file, ama4d_to_exr(*c.ama), *c.ama, &disk, options->fit.verify);
+          Ama4dTable table = *c.ama;
+          if (texture && c.light == "textured") {
+            table.texture_file = options->texture.filename().string();
+            table.texture_sha256 = sha256_of_file(options->texture);
+          }
+          const auto shape = std::find_if(shapes.begin(), shapes.end(),
+                                          [&](const auto& s) { return s->name() == c.light; });
+          measure_and_write(file, ama4d_to_exr(table), table, shape->get(), options->fit.verify);
         }
         entry["file"] = file.string();
-        if (!smallest || c.bytes < smallest->bytes) smallest = &c;
+        const FitCandidate*& best = smallest[c.light];
+        if (!best || c.bytes < best->bytes) best = &c;
       }
-      std::printf("%-8s %-13s %s %-14s %10zu bytes  max error %.3e\n", c.kind.c_str(),
-                  c.param.c_str(), c.met ? "meets " : "misses", c.dims.c_str(), c.bytes,
-                  c.report.max_error());
+      std::printf("%-8s %-15s %-8s %s %-14s %10zu bytes  max error %.3e\n", c.kind.c_str(),
+                  c.param.c_str(), c.light.c_str(), c.met ? "meets " : "misses", c.dims.c_str(),
+                  c.bytes, c.report.max_error());
       report["candidates"].push_back(entry);
     }
-    if (smallest) {
-      report["smallest"] = smallest->kind + " " + smallest->param + " " + smallest->dims;
-      std::printf("smallest: %s %s %s (%zu bytes)\n", smallest->kind.c_str(),
-                  smallest->param.c_str(), smallest->dims.c_str(), smallest->bytes);
-    } else {
-      std::printf("no table meets max error %g\n", options->fit.max_error);
+    report["smallestPerLight"] = nlohmann::json::object();
+    for (const auto& [light, c] : smallest) {
+      const std::string name = c->kind + " " + c->param + " " + c->dims;
+      report["smallestPerLight"][light] = name;
+      std::printf("smallest for %s: %s (%zu bytes)\n", light.c_str(), name.c_str(), c->bytes);
     }
+    // The sphere light's, the one every other tool uses.
+    if (smallest.count("disk")) report["smallest"] = report["smallestPerLight"]["disk"];
     write_json_report(options->json, report);
-    if (!smallest)
+    std::set<std::string> wanted(lights.begin(), lights.end());
+    wanted.insert("disk");  // the sphere3d candidates' light
+    if (smallest.size() < wanted.size())
       throw VerificationError("fit: no table meets max error " +
-                              std::to_string(options->fit.max_error));
+                              std::to_string(options->fit.max_error) + " for every light shape");
   });
 }
 

@@ -31,6 +31,8 @@ void main() {
     result.x = table_edge_term(x.x, x.y, x.z);
   } else if (probe == MATH_PROBE_AMA4D) {
     result.x = ama4d_edge_term(x.xy, x.zw);
+  } else if (probe == MATH_PROBE_AMA4D_SECTOR) {
+    result.x = ama4d_sector_edge_term(x.xy, x.zw);
   } else if (probe == MATH_PROBE_PROJECTION) {
     vec4 fragment = inputs[2 * i], point = inputs[2 * i + 1];
     CommonPlane frame;

@@ -1,9 +1,12 @@
 // Coverage-table lookups, as lutgen's samplers take them (docs/tables.md):
 //  - sphere3d: the EXR atlas as a 3D RG texture (same, diff), trilinear, clamp-to-edge,
 //    with the parameterization's mapping (lutgen/sphere3d_params.cpp);
-//  - ama4d for a disk light: the (N*N) x (N*N) atlas as a 2D texture, the nearest tile
-//    for A and bilinear inside the tile for B (AAM03's sampling).
+//  - ama4d `endpoints`: the (N*N) x (N*N) atlas as a 2D texture, the nearest tile for A
+//    and bilinear inside the tile for B (AAM03's sampling);
+//  - ama4d `sector-triangle`: E = sigma (S - T), S from the 1D sector table, T bilinear
+//    over the four tiles around A, each bilinear in B (lutgen/ama4d_sector_triangle.cpp).
 #include "interface.glsl"
+#include "pi.glsl"
 
 layout(binding = TEXTURE_UNIT_SPHERE3D_TABLE) uniform sampler3D table;
 uniform int param;  // PARAM_*
@@ -47,4 +50,48 @@ float ama4d_edge_term(vec2 A, vec2 B) {
   // Bilinear for B, clamped to the tile's own texel centres so no neighbour bleeds in.
   vec2 inside = clamp((B + 1.0) * 0.5 * n - 0.5, 0.0, n - 1.0);
   return texture(ama4d, (tile * n + inside + 0.5) / (n * n)).r;
+}
+
+layout(binding = TEXTURE_UNIT_AMA4D_SECTOR) uniform sampler1D ama4d_sector;
+
+// F(theta): the light's measure from angle -pi to theta over the whole, linear between
+// the table's nodes.
+float sector_cumulative(float theta) {
+  float m = float(textureSize(ama4d_sector, 0));
+  return texture(ama4d_sector, node(clamp((theta + kPi) / (2.0 * kPi), 0.0, 1.0), m)).r;
+}
+
+// The light's measure swept counter-clockwise from ray `from` to ray `to`, which are less
+// than pi apart or exactly pi. Out-of-order angles closer than pi are rounding: empty.
+float sector_counter_clockwise(vec2 from, vec2 to) {
+  float theta_from = atan(from.y, from.x), theta_to = atan(to.y, to.x);
+  float swept = sector_cumulative(theta_to) - sector_cumulative(theta_from);
+  if (theta_to >= theta_from) return swept;
+  return theta_from - theta_to >= kPi ? swept + 1.0 : 0.0;
+}
+
+// T(A, B) from the grid-node atlas: bilinear in A over four tiles (weights in float),
+// each tile fetched bilinearly in B by the texture unit.
+float ama4d_triangle_term(vec2 A, vec2 B) {
+  float n = float(ama4d_n);
+  vec2 position = clamp((A + 1.0) * 0.5, 0.0, 1.0) * (n - 1.0);
+  vec2 tile = min(floor(position), vec2(n - 2.0));
+  vec2 weight = position - tile;
+  vec2 inside = 0.5 + clamp((B + 1.0) * 0.5, 0.0, 1.0) * (n - 1.0);
+  float t00 = texture(ama4d, (tile * n + inside) / (n * n)).r;
+  float t10 = texture(ama4d, ((tile + vec2(1.0, 0.0)) * n + inside) / (n * n)).r;
+  float t01 = texture(ama4d, ((tile + vec2(0.0, 1.0)) * n + inside) / (n * n)).r;
+  float t11 = texture(ama4d, ((tile + vec2(1.0, 1.0)) * n + inside) / (n * n)).r;
+  return mix(mix(t00, t10, weight.x), mix(t01, t11, weight.x), weight.y);
+}
+
+// E from a sector-triangle ama4d table for endpoints A, B already clipped to the light.
+float ama4d_sector_edge_term(vec2 A, vec2 B) {
+  if (A == vec2(0.0) || B == vec2(0.0)) return 0.0;
+  // cross = 0 with O between A and B takes the counter-clockwise side, as the table does.
+  bool counter_clockwise = A.x * B.y - A.y * B.x >= 0.0;
+  float swept = counter_clockwise ? sector_counter_clockwise(A, B)
+                                  : -sector_counter_clockwise(B, A);
+  float difference = swept - ama4d_triangle_term(A, B);
+  return max(0.0, counter_clockwise ? difference : -difference);
 }

@@ -17,12 +17,13 @@ uniform float light_radius;
 // E of the edge for the light's unit disk, from the edge's line (docs/coverage.md 1).
 float edge_term(EdgeLine line, CommonPlane frame) {
   if (coverage_mode == COVERAGE_SPHERE3D) return table_edge_term(line.d0, line.a, line.b);
-  if (coverage_mode == COVERAGE_AMA4D) {
+  if (coverage_mode == COVERAGE_AMA4D || coverage_mode == COVERAGE_AMA4D_SECTOR) {
     // The 4D table takes the endpoints clipped to the light along the line (which leaves
     // E as it is, docs/coverage.md 1).
     float h = sqrt(1.0 - line.d0 * line.d0);
-    return ama4d_edge_term(line.foot + clamp(line.a, -h, h) * line.direction,
-                           line.foot + clamp(line.b, -h, h) * line.direction);
+    vec2 A = line.foot + clamp(line.a, -h, h) * line.direction;
+    vec2 B = line.foot + clamp(line.b, -h, h) * line.direction;
+    return coverage_mode == COVERAGE_AMA4D ? ama4d_edge_term(A, B) : ama4d_sector_edge_term(A, B);
   }
   if (coverage_mode == COVERAGE_SOLID_ANGLE)
     return cap_edge_term(line.d0, line.a, line.b, frame.rho / frame.distance);
