@@ -9,6 +9,7 @@ add_library(wedge_formats STATIC
   gltf_extras.cpp
   glb_builder.cpp
   gltf_import.cpp
+  gltf_wedge_light.cpp
   gltf_load.cpp
   gltf_values.cpp
   image_files.cpp

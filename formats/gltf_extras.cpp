@@ -47,4 +47,56 @@ std::optional<double> radius_extra(const tinygltf::Value& extras, const std::str
   return value.GetNumberAsDouble();
 }
 
+namespace {
+
+double positive_number(const tinygltf::Value& value, const std::string& what,
+                       const std::string& key) {
+  if (!value.IsNumber() || !std::isfinite(value.GetNumberAsDouble()) ||
+      !(value.GetNumberAsDouble() > 0))
+    throw InputError(what + ": extras.wedgeLight." + key + " must be a positive number, found " +
+                     describe(value));
+  return value.GetNumberAsDouble();
+}
+
+}  // namespace
+
+std::optional<WedgeLightExtra> wedge_light_extra(const tinygltf::Value& extras,
+                                                 const std::string& what) {
+  if (!extras.IsObject() || !extras.Has("wedgeLight")) return std::nullopt;
+  const tinygltf::Value& light = extras.Get("wedgeLight");
+  if (!light.IsObject())
+    throw InputError(what + ": extras.wedgeLight must be an object, found " + describe(light));
+  WedgeLightExtra extra;
+  const tinygltf::Value& shape = light.Get("shape");
+  extra.shape = shape.IsString() ? shape.Get<std::string>() : "";
+  if (extra.shape == "rect") {
+    const tinygltf::Value& size = light.Get("size");
+    if (!size.IsArray() || size.ArrayLen() != 2)
+      throw InputError(what + ": extras.wedgeLight.size must be [width, height], found " +
+                       describe(size));
+    extra.width = positive_number(size.Get(0), what, "size[0]");
+    extra.height = positive_number(size.Get(1), what, "size[1]");
+    if (light.Has("texture")) {
+      if (!light.Get("texture").IsString() || light.Get("texture").Get<std::string>().empty())
+        throw InputError(what + ": extras.wedgeLight.texture must be a file name, found " +
+                         describe(light.Get("texture")));
+      extra.texture = light.Get("texture").Get<std::string>();
+    }
+  } else if (extra.shape == "sphere") {
+    extra.radius = positive_number(light.Get("radius"), what, "radius");
+  } else {
+    throw InputError(what + ": extras.wedgeLight.shape must be \"rect\" or \"sphere\", found " +
+                     describe(shape));
+  }
+  if (light.Has("range")) {
+    const tinygltf::Value& range = light.Get("range");
+    if (!range.IsNumber() || !std::isfinite(range.GetNumberAsDouble()) ||
+        range.GetNumberAsDouble() < 0)
+      throw InputError(what + ": extras.wedgeLight.range must be a number >= 0, found " +
+                       describe(range));
+    extra.range = range.GetNumberAsDouble();
+  }
+  return extra;
+}
+
 }  // namespace wedge

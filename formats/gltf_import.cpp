@@ -14,6 +14,7 @@
 #include "formats/detail/gltf_accessors.h"
 #include "formats/detail/gltf_extras.h"
 #include "formats/detail/gltf_load.h"
+#include "formats/detail/gltf_wedge_light.h"
 
 namespace wedge {
 
@@ -40,12 +41,7 @@ struct FolderSandbox {
 };
 
 bool sandbox_exists(const std::string& path, void* user) {
-  const auto& sandbox = *static_cast<FolderSandbox*>(user);
-  std::error_code error;
-  const fs::path resolved = fs::weakly_canonical(path, error);
-  if (error) return false;
-  const auto relative = resolved.lexically_relative(sandbox.folder);
-  return !relative.empty() && *relative.begin() != ".." && fs::is_regular_file(resolved, error);
+  return regular_file_inside(path, static_cast<FolderSandbox*>(user)->folder);
 }
 
 std::string sandbox_expand(const std::string& path, void*) { return path; }
@@ -188,9 +184,9 @@ bool is_triangle_mode(int mode) {
 
 class SceneFlattener {
  public:
-  SceneFlattener(const tinygltf::Model& model, const std::string& file,
+  SceneFlattener(const tinygltf::Model& model, const std::string& file, fs::path folder,
                  const ImportOptions& options)
-      : model_(model), file_(file), options_(options) {}
+      : model_(model), file_(file), folder_(std::move(folder)), options_(options) {}
 
   ImportedScene flatten() {
     check_triangle_budget();
@@ -246,6 +242,14 @@ class SceneFlattener {
     if (node.mesh >= 0) add_mesh(node, world, where);
     const auto light = node.extensions.find("KHR_lights_punctual");
     if (light != node.extensions.end()) add_light(node, light->second, world, where);
+    if (const auto extra = wedge_light_extra(node.extras, where)) {
+      if (light != node.extensions.end())
+        throw InputError(where +
+                         ": both KHR_lights_punctual and extras.wedgeLight; a node is one light");
+      scene_.lights.push_back(place_wedge_light(
+          *extra, world, folder_, where,
+          unique_name(!node.name.empty() ? node.name : "light" + std::to_string(index))));
+    }
     for (int child : node.children) visit(child, world, depth + 1);
     on_path_.erase(index);
   }
@@ -364,6 +368,7 @@ class SceneFlattener {
 
   const tinygltf::Model& model_;
   std::string file_;
+  fs::path folder_;  // the glTF's canonical folder, the sandbox of its external files
   const ImportOptions& options_;
   ImportedScene scene_;
   std::set<int> on_path_;
@@ -375,7 +380,9 @@ class SceneFlattener {
 ImportedScene import_gltf(const fs::path& file, const ImportOptions& options) {
   const std::string name = file.string();
   const tinygltf::Model model = load_model(file, name);
-  return SceneFlattener(model, name, options).flatten();
+  return SceneFlattener(model, name, fs::weakly_canonical(fs::absolute(file).parent_path()),
+                        options)
+      .flatten();
 }
 
 }  // namespace wedge

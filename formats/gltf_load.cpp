@@ -76,6 +76,15 @@ std::vector<std::uint8_t> rewrite_glb(const std::vector<std::uint8_t>& glb,
 
 }  // namespace
 
+bool regular_file_inside(const std::filesystem::path& path, const std::filesystem::path& folder) {
+  std::error_code error;
+  const std::filesystem::path resolved = std::filesystem::weakly_canonical(path, error);
+  if (error) return false;
+  const auto relative = resolved.lexically_relative(folder);
+  return !relative.empty() && *relative.begin() != ".." &&
+         std::filesystem::is_regular_file(resolved, error);
+}
+
 tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,
                           const std::string& base_dir, const tinygltf::FsCallbacks& files,
                           const std::string& name) {

@@ -6,11 +6,6 @@
 
 namespace wedge {
 
-tinygltf::Value number_array(const std::array<double, 3>& value) {
-  return tinygltf::Value(tinygltf::Value::Array{
-      tinygltf::Value(value[0]), tinygltf::Value(value[1]), tinygltf::Value(value[2])});
-}
-
 tinygltf::Value aabb_value(const Aabb& box) {
   return tinygltf::Value(
       JsonObject{{"min", number_array(box.min)}, {"max", number_array(box.max)}});
@@ -60,18 +55,32 @@ std::string ValueReader::string(const std::string& key) const {
   return value.Get<std::string>();
 }
 
-std::array<double, 3> ValueReader::vec3(const std::string& key) const {
+std::vector<double> ValueReader::finite_numbers(const std::string& key, int count) const {
   const tinygltf::Value& value = member(key);
-  if (!value.IsArray() || value.ArrayLen() != 3) throw InputError(at(key) + ": expected 3 numbers");
-  std::array<double, 3> result{};
-  for (int i = 0; i < 3; ++i) {
+  const std::string expected = ": expected " + std::to_string(count) + " finite numbers";
+  if (!value.IsArray() || value.ArrayLen() != static_cast<size_t>(count))
+    throw InputError(at(key) + expected);
+  std::vector<double> result;
+  for (int i = 0; i < count; ++i) {
     const tinygltf::Value& element = value.Get(i);
     if (!element.IsNumber() || !std::isfinite(element.GetNumberAsDouble()))
-      throw InputError(at(key) + ": expected 3 finite numbers");
-    result[static_cast<size_t>(i)] = element.GetNumberAsDouble();
+      throw InputError(at(key) + expected);
+    result.push_back(element.GetNumberAsDouble());
   }
   return result;
 }
+
+std::array<double, 3> ValueReader::vec3(const std::string& key) const {
+  const std::vector<double> v = finite_numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+std::array<double, 2> ValueReader::vec2(const std::string& key) const {
+  const std::vector<double> v = finite_numbers(key, 2);
+  return {v[0], v[1]};
+}
+
+bool ValueReader::has(const std::string& key) const { return object_.Has(key); }
 
 Aabb ValueReader::aabb(const std::string& key) const {
   const ValueReader box = object(key);

@@ -25,16 +25,28 @@ struct ImportedMesh {
   bool casts_shadows = true;
 };
 
-/// A KHR_lights_punctual point light, placed by its node's world transform.
+/// A KHR_lights_punctual point light, or a node's `extras.wedgeLight` (docs/scenes.md
+/// section 9), placed by its node's world transform.
 struct ImportedLight {
   std::string name;
+  /// `sphere`, or `rect` for a planar light.
+  std::string shape = "sphere";
+  /// The sphere's centre, or the rectangle's.
   std::array<double, 3> position{};
   /// Sphere radius in metres: the node's `extras.radius`, else the light's, else
-  /// ImportOptions::default_light_radius (with a warning).
+  /// ImportOptions::default_light_radius (with a warning). For a rectangle, the radius of
+  /// its bounding sphere, |half_size|.
   double radius = 0;
   /// Where the radius came from: "node extras.radius", "light extras.radius",
-  /// "--light-radius" or "--light".
+  /// "--light-radius", "--light", "extras.wedgeLight" or "extras.wedgeLight.size".
   std::string radius_source;
+  /// rect: the images of the node's local X and Y, normalized; it emits towards
+  /// -(axis_u x axis_v), the image of local -Z.
+  std::array<double, 3> axis_u{1, 0, 0}, axis_v{0, 1, 0};
+  /// rect: half the world-space width and height, metres.
+  std::array<double, 2> half_size{};
+  /// rect: the emission texture (a PNG inside the glTF's folder); empty for a uniform one.
+  std::filesystem::path texture;
   /// Range in metres; 0 means unlimited, as in KHR_lights_punctual.
   double range = 0;
 };

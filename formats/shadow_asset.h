@@ -15,8 +15,11 @@
 
 namespace wedge {
 
-/// Version of the WEDGE_shadow_asset extension this code writes and reads.
-inline constexpr int kShadowAssetVersion = 1;
+/// Version of the WEDGE_shadow_asset extension this code writes. Readers also read
+/// kOldestShadowAssetVersion and every version between.
+inline constexpr int kShadowAssetVersion = 2;
+/// The oldest version readers still read (version 1: sphere lights only).
+inline constexpr int kOldestShadowAssetVersion = 1;
 
 /// Marks a missing face on an edge of an open mesh (written only with --allow-open).
 inline constexpr std::uint32_t kNoFace = 0xffffffffu;
@@ -66,13 +69,28 @@ struct AssetReceiver {
   bool operator==(const AssetReceiver&) const = default;
 };
 
-/// A static spherical light (KHR_lights_punctual point light with a radius).
+/// A planar light's emission texture, embedded in the asset as a glTF image.
+struct AssetLightTexture {
+  std::string file_name;          ///< the source texture's file name (docs/dumps.md)
+  std::string sha256;             ///< SHA-256 of `png`, hex
+  std::vector<std::uint8_t> png;  ///< the PNG file's bytes; empty for a uniform light
+  bool operator==(const AssetLightTexture&) const = default;
+};
+
+/// A static light: a sphere (KHR_lights_punctual point light with a radius) or, from
+/// version 2, a rectangle (docs/scenes.md section 9), uniform or textured.
 struct AssetLight {
   std::string name;
-  std::array<double, 3> position{};
+  std::string shape = "sphere";      ///< `sphere` or `rect`
+  std::array<double, 3> position{};  ///< the centre
+  /// The sphere's radius; for a rectangle, its bounding sphere's, |half_size|.
   double radius = 0;
   double range = 0;            ///< 0: unlimited, as in KHR_lights_punctual
   double effective_range = 0;  ///< the extrusion length the bounds assume (range or scene-wide)
+  /// rect: unit orthogonal world axes; it emits towards -(axis_u x axis_v).
+  std::array<double, 3> axis_u{1, 0, 0}, axis_v{0, 1, 0};
+  std::array<double, 2> half_size{};  ///< rect: half width and height, metres
+  AssetLightTexture texture;          ///< rect: its texture, when textured
   bool operator==(const AssetLight&) const = default;
 };
 

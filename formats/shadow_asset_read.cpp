@@ -2,6 +2,7 @@
 // and index is checked before it is used; errors name the file and the JSON path.
 #include <tiny_gltf.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -67,10 +68,12 @@ class AssetDecoder {
       throw InputError(name_ + ": not a wedgebake shadow asset (no WEDGE_shadow_asset extension)");
     const ValueReader root(ext->second, name_, "WEDGE_shadow_asset");
     const std::uint64_t version = root.count("version", 1u << 20);
-    if (version != kShadowAssetVersion) {
+    if (version < kOldestShadowAssetVersion || version > kShadowAssetVersion) {
       throw InputError(name_ + ": WEDGE_shadow_asset version " + std::to_string(version) +
-                       "; this reader knows version " + std::to_string(kShadowAssetVersion));
+                       "; this reader knows versions " + std::to_string(kOldestShadowAssetVersion) +
+                       " to " + std::to_string(kShadowAssetVersion));
     }
+    version_ = version;
     ShadowAsset asset;
     asset.generator = model_.asset.generator;
     asset.tree = read_tree(root.object("sceneTree"));
@@ -225,7 +228,13 @@ class AssetDecoder {
   AssetLight read_light(const ValueReader& entry) const {
     AssetLight light;
     light.name = entry.string("name");
+    // Version 1 has sphere lights only, and no `shape`.
+    if (version_ >= 2) light.shape = entry.string("shape");
+    if (light.shape != "sphere" && light.shape != "rect")
+      throw InputError(entry.at("shape") + ": expected \"sphere\" or \"rect\", found \"" +
+                       light.shape + "\"");
     light.position = entry.vec3("position");
+    if (light.shape == "rect") read_rectangle(entry, light);
     light.radius = entry.number("radius");
     light.range = entry.number("range");
     light.effective_range = entry.number("effectiveRange");
@@ -233,6 +242,36 @@ class AssetDecoder {
       throw InputError(entry.at("radius") +
                        ": radius and effective range must be positive, range not negative");
     return light;
+  }
+
+  // A rectangle's frame (unit orthogonal axes, positive half sizes, the radius its
+  // bounding sphere's) and its embedded texture.
+  void read_rectangle(const ValueReader& entry, AssetLight& light) const {
+    light.axis_u = entry.vec3("u");
+    light.axis_v = entry.vec3("v");
+    light.half_size = entry.vec2("halfSize");
+    const auto& half = light.half_size;
+    const auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+      return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    };
+    if (std::abs(dot(light.axis_u, light.axis_u) - 1) > 1e-6 ||
+        std::abs(dot(light.axis_v, light.axis_v) - 1) > 1e-6 ||
+        std::abs(dot(light.axis_u, light.axis_v)) > 1e-6)
+      throw InputError(entry.at("u") + ": a rectangle light's u and v must be unit and orthogonal");
+    if (!(half[0] > 0) || !(half[1] > 0))
+      throw InputError(entry.at("halfSize") + ": expected two positive half sizes");
+    if (!entry.has("texture")) return;
+    const ValueReader texture = entry.object("texture");
+    light.texture.file_name = texture.string("fileName");
+    light.texture.sha256 = texture.string("sha256");
+    const auto image = static_cast<size_t>(
+        texture.count("image", model_.images.empty() ? 0 : model_.images.size() - 1));
+    if (image >= model_.images.size())
+      throw InputError(texture.at("image") + ": names an image that does not exist");
+    const tinygltf::Image& gltf_image = model_.images[image];
+    if (gltf_image.bufferView < 0 || gltf_image.mimeType != "image/png")
+      throw InputError(texture.at("image") + ": expected a PNG image in a buffer view");
+    light.texture.png = read_buffer_view(model_, gltf_image.bufferView, texture.at("image"));
   }
 
   AssetLoops read_loops(const ValueReader& entry, const ShadowAsset& asset) const {
@@ -263,6 +302,7 @@ class AssetDecoder {
 
   const tinygltf::Model& model_;
   const std::string& name_;
+  std::uint64_t version_ = kShadowAssetVersion;
 };
 
 }  // namespace

@@ -122,13 +122,84 @@ tinygltf::Value loops_entry(GlbBuilder& glb, const AssetLoops& loops) {
   return tinygltf::Value(entry);
 }
 
-tinygltf::Value light_entry(const AssetLight& light, int node) {
-  return tinygltf::Value(JsonObject{{"name", tinygltf::Value(light.name)},
-                                    {"node", tinygltf::Value(node)},
-                                    {"position", number_array(light.position)},
-                                    {"radius", tinygltf::Value(light.radius)},
-                                    {"range", tinygltf::Value(light.range)},
-                                    {"effectiveRange", tinygltf::Value(light.effective_range)}});
+tinygltf::Value light_entry(const AssetLight& light, int node, int image) {
+  JsonObject entry{{"name", tinygltf::Value(light.name)},
+                   {"shape", tinygltf::Value(light.shape)},
+                   {"node", tinygltf::Value(node)},
+                   {"position", number_array(light.position)},
+                   {"radius", tinygltf::Value(light.radius)},
+                   {"range", tinygltf::Value(light.range)},
+                   {"effectiveRange", tinygltf::Value(light.effective_range)}};
+  if (light.shape == "rect") {
+    entry["u"] = number_array(light.axis_u);
+    entry["v"] = number_array(light.axis_v);
+    entry["halfSize"] = number_array(light.half_size);
+    if (image >= 0) {
+      entry["texture"] =
+          tinygltf::Value(JsonObject{{"image", tinygltf::Value(image)},
+                                     {"fileName", tinygltf::Value(light.texture.file_name)},
+                                     {"sha256", tinygltf::Value(light.texture.sha256)}});
+    }
+  }
+  return tinygltf::Value(entry);
+}
+
+// The node that places a light: a sphere's carries KHR_lights_punctual; a rectangle's
+// carries its frame as the matrix (columns u, v, u x v and the centre: local -Z is the
+// emission, local XY the light's plane) and extras.wedgeLight, as an input would.
+tinygltf::Node light_node(tinygltf::Model& model, const AssetLight& light) {
+  tinygltf::Node node;
+  node.name = light.name;
+  if (light.shape == "rect") {
+    const auto& u = light.axis_u;
+    const auto& v = light.axis_v;
+    const std::array<double, 3> w = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                                     u[0] * v[1] - u[1] * v[0]};
+    node.matrix = {u[0],
+                   u[1],
+                   u[2],
+                   0,
+                   v[0],
+                   v[1],
+                   v[2],
+                   0,
+                   w[0],
+                   w[1],
+                   w[2],
+                   0,
+                   light.position[0],
+                   light.position[1],
+                   light.position[2],
+                   1};
+    JsonObject extra{{"shape", tinygltf::Value(std::string("rect"))},
+                     {"size", number_array(std::array<double, 2>{2 * light.half_size[0],
+                                                                 2 * light.half_size[1]})},
+                     {"range", tinygltf::Value(light.range)}};
+    node.extras = tinygltf::Value(JsonObject{{"wedgeLight", tinygltf::Value(extra)}});
+    return node;
+  }
+  tinygltf::Light gltf_light;
+  gltf_light.name = light.name;
+  gltf_light.type = "point";
+  gltf_light.range = light.range;
+  gltf_light.color = {1, 1, 1};
+  gltf_light.extras = tinygltf::Value(JsonObject{{"radius", tinygltf::Value(light.radius)}});
+  model.lights.push_back(gltf_light);
+  node.translation = {light.position[0], light.position[1], light.position[2]};
+  node.extensions["KHR_lights_punctual"] = tinygltf::Value(
+      JsonObject{{"light", tinygltf::Value(static_cast<int>(model.lights.size() - 1))}});
+  return node;
+}
+
+// Embeds a textured light's PNG as a glTF image; returns its index, or -1 for none.
+int add_light_image(GlbBuilder& glb, const AssetLight& light) {
+  if (light.texture.png.empty()) return -1;
+  tinygltf::Image image;
+  image.name = light.texture.file_name;
+  image.mimeType = "image/png";
+  image.bufferView = glb.add_view(light.texture.png);
+  glb.model().images.push_back(image);
+  return static_cast<int>(glb.model().images.size() - 1);
 }
 
 // Adds `mesh` and a node that shows it (no transform: assets are in world space) to the
@@ -179,21 +250,9 @@ void build_asset_glb(GlbBuilder& glb, const ShadowAsset& asset, const AssetWrite
                                                    {"node", tinygltf::Value(node)}}));
   }
   for (const AssetLight& light : asset.lights) {
-    tinygltf::Light gltf_light;
-    gltf_light.name = light.name;
-    gltf_light.type = "point";
-    gltf_light.range = light.range;
-    gltf_light.color = {1, 1, 1};
-    gltf_light.extras = tinygltf::Value(JsonObject{{"radius", tinygltf::Value(light.radius)}});
-    model.lights.push_back(gltf_light);
-    tinygltf::Node node;
-    node.name = light.name;
-    node.translation = {light.position[0], light.position[1], light.position[2]};
-    node.extensions["KHR_lights_punctual"] = tinygltf::Value(
-        JsonObject{{"light", tinygltf::Value(static_cast<int>(model.lights.size() - 1))}});
-    model.nodes.push_back(node);
+    model.nodes.push_back(light_node(model, light));
     scene.nodes.push_back(static_cast<int>(model.nodes.size() - 1));
-    lights.push_back(light_entry(light, scene.nodes.back()));
+    lights.push_back(light_entry(light, scene.nodes.back(), add_light_image(glb, light)));
   }
   for (const AssetLoops& entry : asset.loops) loops.push_back(loops_entry(glb, entry));
   model.scenes.push_back(scene);
@@ -210,7 +269,7 @@ void build_asset_glb(GlbBuilder& glb, const ShadowAsset& asset, const AssetWrite
                                   {"leafSize", tinygltf::Value(tree.leaf_size)},
                                   {"depth", tinygltf::Value(static_cast<int>(tree.depth))}})}});
   glb.use_extension("WEDGE_shadow_asset", false);
-  if (!asset.lights.empty()) glb.use_extension("KHR_lights_punctual", false);
+  if (!model.lights.empty()) glb.use_extension("KHR_lights_punctual", false);
 }
 
 }  // namespace

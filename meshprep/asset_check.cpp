@@ -80,7 +80,8 @@ AssetCheck check_asset(const ShadowAsset& asset) {
   size_t next_table = 0;
   for (std::uint32_t l = 0; l < asset.lights.size(); ++l) {
     const AssetLight& light = asset.lights[l];
-    for (SceneTree::Handle m : casters_in_range(placed, {light.position, light.effective_range})) {
+    for (SceneTree::Handle m :
+         casters_in_range(placed, culling_light(light, light.effective_range))) {
       if (!asset.meshes[m].closed) continue;
       const std::string what =
           "loops of mesh '" + asset.meshes[m].name + "' for light '" + light.name + "'";

@@ -74,12 +74,21 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
                       {"loopsPerLight", loops}});
   }
   nlohmann::json lights = nlohmann::json::array();
-  for (const ImportedLight& light : report.light_details)
-    lights.push_back({{"name", light.name},
-                      {"position", light.position},
-                      {"radius", light.radius},
-                      {"radiusSource", light.radius_source},
-                      {"range", light.range}});
+  for (const ImportedLight& light : report.light_details) {
+    nlohmann::json entry = {{"name", light.name},
+                            {"shape", light.shape},
+                            {"position", light.position},
+                            {"radius", light.radius},
+                            {"radiusSource", light.radius_source},
+                            {"range", light.range}};
+    if (light.shape == "rect") {
+      entry["u"] = light.axis_u;
+      entry["v"] = light.axis_v;
+      entry["halfSize"] = light.half_size;
+      if (!light.texture.empty()) entry["texture"] = light.texture.filename().string();
+    }
+    lights.push_back(std::move(entry));
+  }
   const StageTimes& t = report.times;
   const nlohmann::json stages = {
       {"import", t.import},       {"repair", t.repair},          {"closure", t.closure},

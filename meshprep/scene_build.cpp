@@ -5,7 +5,10 @@
 #include <optional>
 
 #include "core/errors.h"
+#include "core/file_io.h"
 #include "core/progress.h"
+#include "core/sha256.h"
+#include "formats/light_texture.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"
@@ -30,6 +33,27 @@ Aabb scene_bounds(const ShadowAsset& asset) {
 }
 
 }  // namespace
+
+AssetLight asset_light(const ImportedLight& light) {
+  AssetLight asset;
+  asset.name = light.name;
+  asset.shape = light.shape;
+  asset.position = light.position;
+  asset.radius = light.radius;
+  asset.range = light.range;
+  if (light.shape != "rect") return asset;
+  asset.axis_u = light.axis_u;
+  asset.axis_v = light.axis_v;
+  asset.half_size = light.half_size;
+  if (!light.texture.empty()) {
+    // Checked here as the viewer will use it: a PNG that decodes to usable weights.
+    load_light_texture(light.texture);
+    asset.texture.file_name = light.texture.filename().string();
+    asset.texture.png = read_file_bytes(light.texture);
+    asset.texture.sha256 = sha256_of_file(light.texture);
+  }
+  return asset;
+}
 
 RuntimeSilhouette::RuntimeSilhouette(const AssetMesh& mesh)
     : mesh_(stored_mesh(mesh)), adjacency_{mesh.edges, mesh.face_edges} {}
@@ -164,7 +188,7 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
   std::vector<ImportedLight> lights = scene.lights;
   lights.insert(lights.end(), options.lights.begin(), options.lights.end());
   for (const ImportedLight& light : lights) {
-    asset.lights.push_back({light.name, light.position, light.radius, light.range, 0});
+    asset.lights.push_back(asset_light(light));
     report.lights.push_back(light.name);
     report.light_details.push_back(light);
   }
@@ -186,7 +210,8 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
 
   for (std::uint32_t l = 0; l < asset.lights.size(); ++l) {
     const AssetLight& light = asset.lights[l];
-    for (SceneTree::Handle m : casters_in_range(tree, {light.position, light.effective_range})) {
+    for (SceneTree::Handle m :
+         casters_in_range(tree, culling_light(light, light.effective_range))) {
       if (!asset.meshes[m].closed) continue;  // open meshes have no well-defined silhouette
       asset.loops.push_back(loop_table(asset.meshes[m], light, l, m));
       const AssetLoops& table = asset.loops.back();

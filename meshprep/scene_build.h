@@ -55,6 +55,11 @@ struct SceneReport {
 ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
                         SceneReport& report);
 
+/// The asset's record of an imported light: a sphere as it is; a rectangle with its
+/// frame and its PNG texture embedded (read, checked to decode, and hashed). Throws
+/// InputError naming the texture when it cannot be read or decoded.
+AssetLight asset_light(const ImportedLight& light);
+
 /// An asset mesh's stored floats (widened exactly) and triangles, as meshprep's
 /// algorithms take them.
 TriangleMesh stored_mesh(const AssetMesh& mesh);

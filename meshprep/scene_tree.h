@@ -54,6 +54,8 @@ class SceneTree {
 
   /// The node that holds `handle`.
   std::uint32_t node_of(Handle handle) const { return objects_[handle].node; }
+  /// The box an object was inserted or last updated with.
+  const Aabb& box_of(Handle handle) const { return objects_[handle].box; }
   /// The box of node `node`: its X-Z cell, with the scene's full Y range.
   Aabb node_box(std::uint32_t node) const;
   /// The level of node `node` (0 for the root).

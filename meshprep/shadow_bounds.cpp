@@ -68,8 +68,34 @@ bool light_affects_frustum(const CullingLight& light, const Frustum& frustum) {
   return true;
 }
 
+CullingLight culling_light(const AssetLight& light, double range) {
+  CullingLight culling{light.position, range, 0, std::nullopt};
+  if (light.shape != "rect") return culling;
+  culling.radius = light.radius;
+  const auto& u = light.axis_u;
+  const auto& v = light.axis_v;
+  // The emission direction -(u x v) (docs/scenes.md section 9).
+  const std::array<double, 3> e = {u[2] * v[1] - u[1] * v[2], u[0] * v[2] - u[2] * v[0],
+                                   u[1] * v[0] - u[0] * v[1]};
+  culling.lit_side =
+      Plane{e, -(e[0] * light.position[0] + e[1] * light.position[1] + e[2] * light.position[2])};
+  return culling;
+}
+
 std::vector<SceneTree::Handle> casters_in_range(const SceneTree& tree, const CullingLight& light) {
-  return tree.query(Sphere{light.position, light.range});
+  std::vector<SceneTree::Handle> found =
+      tree.query(Sphere{light.position, light.range + light.radius});
+  if (!light.lit_side) return found;
+  const Plane& plane = *light.lit_side;
+  std::erase_if(found, [&](SceneTree::Handle handle) {
+    const Aabb& box = tree.box_of(handle);
+    // The box corner farthest along the normal decides (the "p-vertex" test).
+    double height = plane.d;
+    for (int a = 0; a < 3; ++a)
+      height += plane.normal[a] * (plane.normal[a] > 0 ? box.max[a] : box.min[a]);
+    return height <= 0;
+  });
+  return found;
 }
 
 std::vector<SceneTree::Handle> visible_shadow_casters(const SceneTree& tree,

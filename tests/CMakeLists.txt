@@ -48,6 +48,9 @@ wedge_meshprep_test(meshprep_asset_test meshprep_asset_test.cpp)
 target_link_libraries(meshprep_asset_test PRIVATE OpenMeshCore)
 target_compile_definitions(meshprep_asset_test PRIVATE WEDGE_NODE_MODULES="${PROJECT_BINARY_DIR}/npm/node_modules"
   WEDGE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
+wedge_meshprep_test(meshprep_planar_light_test meshprep_planar_light_test.cpp)
+target_compile_definitions(meshprep_planar_light_test PRIVATE
+  WEDGE_NODE_MODULES="${PROJECT_BINARY_DIR}/npm/node_modules" WEDGE_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
 wedge_meshprep_test(meshprep_cli_test meshprep_cli_test.cpp)
 target_compile_definitions(meshprep_cli_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>")
 add_dependencies(meshprep_cli_test meshprep)

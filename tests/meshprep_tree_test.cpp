@@ -4,11 +4,11 @@
 
 #include <random>
 
-#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"
 #include "meshprep/shadow_mesh.h"
+#include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -166,18 +166,46 @@ TEST(LightCulling, SkipsLightsAndShadowsOutsideTheFrustum) {
   for (const auto& box : boxes) tree.insert(box);
   // The view looks at the slab x in [0, 20] only.
   const Frustum view = {{{1, 0, 0}, 0}, {{-1, 0, 0}, 20}};
-  const CullingLight near{{12, 5, 10}, 25};
+  const CullingLight near{{12, 5, 10}, 25, 0, std::nullopt};
   EXPECT_TRUE(light_affects_frustum(near, view));
   EXPECT_EQ(casters_in_range(tree, near), (std::vector<SceneTree::Handle>{0, 1}));
   // Caster 1 at x = 30 throws its shadow away from the light, out of the view.
   EXPECT_EQ(visible_shadow_casters(tree, boxes, near, view), (std::vector<SceneTree::Handle>{0}));
-  const CullingLight far_light{{70, 5, 70}, 10};
+  const CullingLight far_light{{70, 5, 70}, 10, 0, std::nullopt};
   EXPECT_FALSE(light_affects_frustum(far_light, view));
   EXPECT_TRUE(visible_shadow_casters(tree, boxes, far_light, view).empty());
   // A light beyond x = 20 whose shadow of caster 1 is cast back into the view.
-  const CullingLight behind{{40, 1, 10.5}, 40};
+  const CullingLight behind{{40, 1, 10.5}, 40, 0, std::nullopt};
   EXPECT_EQ(visible_shadow_casters(tree, boxes, behind, view),
             (std::vector<SceneTree::Handle>{0, 1}));
+}
+
+// A planar light (docs/scenes.md section 9) culls with its bounding sphere and its lit
+// half-space: a caster wholly behind its plane gets no loops; one that crosses it does.
+TEST(LightCulling, PlanarLightsCullBehindTheirPlaneAndReachWithTheirOutline) {
+  SceneTree tree(scene_bounds(), 5);
+  // Below the light (lit), above it (behind), straddling its plane, and one just past the
+  // range from the centre but within range plus the outline's radius.
+  const std::vector<Aabb> boxes = {box_at(10, 0, 10, 1), box_at(10, 8, 10, 1),
+                                   box_at(14, 4.5, 10, 1), box_at(10, 0, 25, 1)};
+  for (const auto& box : boxes) tree.insert(box);
+  AssetLight light;
+  light.shape = "rect";
+  light.position = {10, 5, 10};
+  light.axis_u = {1, 0, 0};
+  light.axis_v = {0, 0, -1};  // -(u x v) = (0, -1, 0): it emits down
+  light.half_size = {1.5, 2};
+  light.radius = 2.5;
+  const CullingLight culling = culling_light(light, 14);
+  EXPECT_EQ(culling.radius, 2.5);
+  ASSERT_TRUE(culling.lit_side.has_value());
+  EXPECT_EQ(culling.lit_side->normal, (std::array<double, 3>{0, -1, 0}));
+  EXPECT_EQ(casters_in_range(tree, culling), (std::vector<SceneTree::Handle>{0, 2, 3}));
+  // A sphere light at the same place culls by distance alone.
+  AssetLight sphere = light;
+  sphere.shape = "sphere";
+  EXPECT_EQ(casters_in_range(tree, culling_light(sphere, 14)),
+            (std::vector<SceneTree::Handle>{0, 1, 2}));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "scratch_folder.h"
+#include "tests/fixtures/asset_fixtures.h"
 #include "tests/fixtures/mesh_fixtures.h"
 #include "viewer/bench.h"
 #include "viewer/coverage_table.h"
@@ -38,7 +39,7 @@ ShadowAsset box_over_ground(const std::array<double, 3>& light, double radius) {
       meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
   asset.receivers.push_back(
       {"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
-  asset.lights.push_back({"light", light, radius, 0, 40});
+  asset.lights.push_back(testing::sphere_light("light", light, radius, 0, 40));
   asset.tree.bounds = asset.meshes[0].bounds;
   return asset;
 }
@@ -420,7 +421,7 @@ TEST_F(HeadlessGl, SolidAngleCoverageBeatsTheFlatDiskUnderALargeLight) {
       "slab", testing::box_mesh({-1.5, 1, -1.5}, {1.5, 1.6, 1.5}), {}, report));
   asset.receivers.push_back(
       {"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
-  asset.lights.push_back({"light", {0, 5, 0}, 1.2, 0, 40});
+  asset.lights.push_back(testing::sphere_light("light", {0, 5, 0}, 1.2, 0, 40));
   asset.tree.bounds = asset.meshes[0].bounds;
   asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
   const GpuScene scene = upload_scene(asset);
@@ -527,7 +528,7 @@ TEST_F(HeadlessGl, CullingDropsVolumesOutOfViewAndKeepsThePicture) {
       meshprep::prepare_caster("behind", testing::box_mesh({-1, 1, 30}, {1, 2, 32}), {}, report));
   asset.tree.bounds.add(asset.meshes[1].bounds);
   // A small lamp far to the side, out of view with its whole sphere of influence.
-  asset.lights.push_back({"lamp", {-60, 2, 0}, 0.1, 3, 3});
+  asset.lights.push_back(testing::sphere_light("lamp", {-60, 2, 0}, 0.1, 3, 3));
   const GpuScene scene = upload_scene(asset);
   RenderOptions options;
   options.width = 96;

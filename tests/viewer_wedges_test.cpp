@@ -8,9 +8,10 @@
 #include <numbers>
 #include <random>
 
-#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
+#include "tests/fixtures/asset_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "viewer/methods/horizon_clip.h"
 #include "viewer/wedges.h"
 
@@ -61,7 +62,7 @@ void expect_hulls_hold_the_swept_set(const std::array<double, 3>& position, doub
   meshprep::CasterReport report;
   asset.meshes.push_back(
       meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
-  asset.lights.push_back({"light", position, radius, 0, 40});
+  asset.lights.push_back(testing::sphere_light("light", position, radius, 0, 40));
   asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
   const double extrusion = 30;
   const std::vector<Wedge> wedges = wedges_for_light(asset, 0, {0}, {extrusion, receivers}).wedges;
@@ -114,7 +115,7 @@ TEST(WedgeHulls, AreThinAtTheEdge) {
   meshprep::CasterReport report;
   asset.meshes.push_back(
       meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
-  asset.lights.push_back({"light", {0.8, 6, 0.4}, 0.5, 0, 40});
+  asset.lights.push_back(testing::sphere_light("light", {0.8, 6, 0.4}, 0.5, 0, 40));
   asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
   EXPECT_TRUE(
       wedges_for_light(asset, 0, {}, {30, {}}).wedges.empty());  // no caster drawn, no wedge

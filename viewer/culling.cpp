@@ -31,7 +31,7 @@ LightCulling cull_for_light(const ShadowAsset& asset, const meshprep::SceneTree&
                             const meshprep::Frustum& frustum) {
   LightCulling culling;
   const double reach = light.range > 0 ? light.range : std::numeric_limits<double>::infinity();
-  const meshprep::CullingLight sphere{light.position, reach};
+  const meshprep::CullingLight sphere = meshprep::culling_light(light, reach);
   if (!meshprep::light_affects_frustum(sphere, frustum)) {
     culling.light_visible = false;
     culling.out_of_range = asset.meshes.size();

@@ -23,4 +23,20 @@ std::optional<bool> cast_shadows_extra(const tinygltf::Value& extras, const std:
 /// Throws InputError naming `what` when it is present but not a positive finite number.
 std::optional<double> radius_extra(const tinygltf::Value& extras, const std::string& what);
 
+/// A node's `extras.wedgeLight` (docs/scenes.md section 9), as authored.
+struct WedgeLightExtra {
+  std::string shape;             ///< `rect` or `sphere`
+  double width = 0, height = 0;  ///< rect: `size`, in the node's local units
+  std::string texture;           ///< rect: the texture's path relative to the glTF; may be empty
+  double radius = 0;             ///< sphere: its radius, metres
+  double range = 0;              ///< optional; 0 means unlimited
+};
+
+/// `extras.wedgeLight` of the node that `what` names; nothing when absent. Throws
+/// InputError naming `what` and the key when it is present but malformed: a shape other
+/// than rect or sphere, a size that is not two positive numbers, a radius that is not
+/// positive, a texture that is not a string, a negative range.
+std::optional<WedgeLightExtra> wedge_light_extra(const tinygltf::Value& extras,
+                                                 const std::string& what);
+
 }  // namespace wedge

@@ -7,6 +7,7 @@
 #include <tiny_gltf.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -18,5 +19,10 @@ namespace wedge {
 tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,
                           const std::string& base_dir, const tinygltf::FsCallbacks& files,
                           const std::string& name);
+
+/// True when `path` names a regular file inside `folder` (an absolute, canonical folder)
+/// once symbolic links and ".." are resolved: the sandbox of external glTF files, so a
+/// hostile URI cannot pull in /etc/passwd or a device.
+bool regular_file_inside(const std::filesystem::path& path, const std::filesystem::path& folder);
 
 }  // namespace wedge

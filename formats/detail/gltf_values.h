@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "formats/aabb.h"
 
@@ -17,7 +18,12 @@ namespace wedge {
 using JsonObject = tinygltf::Value::Object;
 
 /// `value` as a tinygltf number array.
-tinygltf::Value number_array(const std::array<double, 3>& value);
+template <size_t N>
+tinygltf::Value number_array(const std::array<double, N>& value) {
+  tinygltf::Value::Array array;
+  for (double element : value) array.emplace_back(element);
+  return tinygltf::Value(array);
+}
 /// {"min": [...], "max": [...]}.
 tinygltf::Value aabb_value(const Aabb& box);
 
@@ -36,6 +42,9 @@ class ValueReader {
   bool boolean(const std::string& key) const;
   std::string string(const std::string& key) const;
   std::array<double, 3> vec3(const std::string& key) const;
+  std::array<double, 2> vec2(const std::string& key) const;
+  /// True when the member `key` exists.
+  bool has(const std::string& key) const;
   Aabb aabb(const std::string& key) const;
   /// The length of array member `key`; 0 when it is absent (writers drop empty arrays).
   size_t array_size(const std::string& key) const;
@@ -47,6 +56,9 @@ class ValueReader {
   std::string at(const std::string& key) const;
 
  private:
+  /// An array member of exactly `count` finite numbers.
+  std::vector<double> finite_numbers(const std::string& key, int count) const;
+
   const tinygltf::Value& object_;
   std::string where_, path_;
 };
