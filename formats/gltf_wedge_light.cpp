@@ -1,25 +1,12 @@
 #include "formats/detail/gltf_wedge_light.h"
 
 #include <cmath>
-#include <cstring>
-#include <fstream>
 
 #include "core/errors.h"
 #include "formats/detail/gltf_load.h"
+#include "formats/light_texture.h"
 
 namespace wedge {
-
-namespace {
-
-// glTF images are PNG or JPEG; a light's weights must be exact, so PNG (PNG 1.2, 12.12).
-bool has_png_signature(const std::filesystem::path& file) {
-  const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  unsigned char head[8] = {};
-  std::ifstream in(file, std::ios::binary);
-  return in.read(reinterpret_cast<char*>(head), 8) && std::memcmp(head, signature, 8) == 0;
-}
-
-}  // namespace
 
 ImportedLight place_wedge_light(const WedgeLightExtra& extra, const Imath::M44d& world,
                                 const std::filesystem::path& folder, const std::string& where,

@@ -27,19 +27,9 @@ void check_size(const std::filesystem::path& file, double width, double height) 
   }
 }
 
-bool has_png_signature(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  unsigned char signature[8] = {};
-  in.read(reinterpret_cast<char*>(signature), 8);
-  return in.gcount() == 8 && png_sig_cmp(signature, 0, 8) == 0;
-}
-
-LightTexture load_png(const std::filesystem::path& file) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&image, file.c_str())) {
-    throw InputError(file.string() + ": not a readable PNG: " + image.message);
-  }
+// Finishes reading a PNG whose header `image` holds (libpng's simplified API), as 16-bit
+// linear luminance; `file` names it in errors.
+LightTexture finish_png(png_image& image, const std::filesystem::path& file) {
   try {
     check_size(file, image.width, image.height);
   } catch (...) {
@@ -59,6 +49,15 @@ LightTexture load_png(const std::filesystem::path& file) {
   texture.texels.reserve(pixels.size());
   for (png_uint_16 value : pixels) texture.texels.push_back(value / 65535.0);
   return texture;
+}
+
+LightTexture load_png(const std::filesystem::path& file) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&image, file.c_str())) {
+    throw InputError(file.string() + ": not a readable PNG: " + image.message);
+  }
+  return finish_png(image, file);
 }
 
 LightTexture load_exr(const std::filesystem::path& file) {
@@ -92,9 +91,8 @@ LightTexture load_exr(const std::filesystem::path& file) {
 
 }  // namespace
 
-LightTexture load_light_texture(const std::filesystem::path& file) {
-  require_regular_file(file);
-  LightTexture texture = has_png_signature(file) ? load_png(file) : load_exr(file);
+// Refuses a texture without texels, with a negative or non-finite weight, or black.
+LightTexture validated(LightTexture texture, const std::filesystem::path& file) {
   if (texture.width <= 0 || texture.height <= 0 || texture.texels.empty()) {
     throw InputError(file.string() + ": texture has no texels");
   }
@@ -111,6 +109,27 @@ LightTexture load_light_texture(const std::filesystem::path& file) {
   if (total <= 0)
     throw InputError(file.string() + ": texture is black everywhere (emits no light)");
   return texture;
+}
+
+bool has_png_signature(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  unsigned char signature[8] = {};
+  in.read(reinterpret_cast<char*>(signature), 8);
+  return in.gcount() == 8 && png_sig_cmp(signature, 0, 8) == 0;
+}
+
+LightTexture load_light_texture(const std::filesystem::path& file) {
+  require_regular_file(file);
+  return validated(has_png_signature(file) ? load_png(file) : load_exr(file), file);
+}
+
+LightTexture decode_png_light_texture(const std::vector<std::uint8_t>& bytes,
+                                      const std::string& name) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()))
+    throw InputError(name + ": not a readable PNG: " + image.message);
+  return validated(finish_png(image, name), name);
 }
 
 }  // namespace wedge

@@ -2,7 +2,9 @@
 // one non-negative weight per texel, piecewise constant over the texel.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace wedge {
@@ -22,5 +24,13 @@ struct LightTexture {
 /// InputError naming the file when it is unreadable, has no texels, holds a negative or non-finite
 /// value, or sums to zero (a light that emits nothing).
 LightTexture load_light_texture(const std::filesystem::path& file);
+
+/// True when `file` starts with the PNG signature (PNG 1.2, 12.12).
+bool has_png_signature(const std::filesystem::path& file);
+
+/// Decodes a PNG held in memory (an asset's embedded light texture) as load_light_texture
+/// does a PNG file; `name` names it in errors. Throws InputError.
+LightTexture decode_png_light_texture(const std::vector<std::uint8_t>& bytes,
+                                      const std::string& name);
 
 }  // namespace wedge

@@ -67,6 +67,12 @@ target_link_libraries(viewer_test PRIVATE wedge_viewer GTest::gtest_main)
 target_include_directories(viewer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
+add_executable(viewer_planar_test viewer_planar_test.cpp)
+target_link_libraries(viewer_planar_test PRIVATE wedge_viewer GTest::gtest_main)
+target_include_directories(viewer_planar_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(viewer_planar_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(viewer_planar_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
+
 # The GPU-against-C++ math test: a compute shader runs the viewer's GLSL math on llvmpipe.
 wedge_embed_shaders(wedge_test_shaders NAME test_shaders STAGES shaders/math_probe.comp.glsl
   INCLUDE ${PROJECT_SOURCE_DIR}/viewer/shaders ${PROJECT_BINARY_DIR}/viewer/viewer_shaders/include

@@ -300,6 +300,39 @@ TEST_F(ShaderMath, SectorTriangleLookupsMatchTheCppSampler) {
   }
 }
 
+// The uniform rectangle's exact term in GLSL (light_plane.glsl: the square clip along the
+// line, the swept square sector minus the triangle) against RectLight's polygon clipping
+// in double, for endpoints inside, across and outside the square, with lines through O
+// (ties) left out as above. Both are exact; the GPU's float rounding of areas of order 1
+// is a few 1e-7, and the atan that picks the next corner only chooses between two
+// corners that the cross product then checks. Tolerance 2e-5.
+TEST_F(ShaderMath, RectTermMatchesTheExactPolygonMeasure) {
+  const RectLight rect;
+  std::mt19937_64 random(17);
+  std::uniform_real_distribution<double> inside(-1, 1), wide(-2.5, 2.5);
+  std::vector<EdgeProbe> probes = ama4d_adversarial_probes(rect, 29);
+  while (probes.size() < 20000) {
+    const bool far = probes.size() % 3 == 0;
+    probes.push_back({{far ? wide(random) : inside(random), far ? wide(random) : inside(random)},
+                      {wide(random), inside(random)}});
+  }
+  std::vector<glm::vec4> inputs;
+  for (EdgeProbe& p : probes) {
+    p = {glm::dvec2(glm::vec2(p.a)), glm::dvec2(glm::vec2(p.b))};
+    inputs.emplace_back(p.a.x, p.a.y, p.b.x, p.b.y);
+  }
+  const std::vector<glm::vec4> shader = run(gpu::math_probe::rect, inputs, inputs.size());
+  size_t checked = 0;
+  for (size_t i = 0; i < probes.size(); ++i) {
+    const EdgeProbe& p = probes[i];
+    if (std::abs(cross(p.a, p.b)) < 1e-4) continue;
+    ASSERT_NEAR(shader[i].x, rect.edge_term(p.a, p.b), 2e-5)
+        << "A=(" << p.a.x << ", " << p.a.y << ") B=(" << p.b.x << ", " << p.b.y << ")";
+    ++checked;
+  }
+  EXPECT_GT(checked, 19000u);
+}
+
 // The common-plane projection. The GPU projects in float what lutgen projects in double,
 // from the same float inputs, with the same basis (core/geometry.h, basis.glsl). Each
 // step rounds relative to its operands: the ray scaled by D / depth has size D s, with

@@ -403,11 +403,16 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
   EXPECT_GT(ama4d.second, sorted.second);  // really looked up, not the analytic term
   EXPECT_LT(ama4d.second, 0.004);
   EXPECT_LT(ama4d.first, 0.1);
-  // A table for another light shape is refused: the viewer's lights are spheres.
+  // The new 4D layout holds the disk term to its stored precision.
+  const auto sector = deviation(
+      "sector", ama4d_to_exr(bake_ama4d(*disk, 8, PixelStorage::half, Ama4dLayout::sector_triangle)));
+  EXPECT_LT(sector.first, 0.01);
+  EXPECT_LT(sector.second, ama4d.second);
+  // A table for another light shape serves none of this scene's lights: refused.
   const auto rect = make_light_shape("rect", nullptr);
   const std::filesystem::path rect_file = folder / "rect.exr";
   write_exr_table(rect_file, ama4d_to_exr(bake_ama4d(*rect, 4, PixelStorage::half)));
-  EXPECT_THROW(CoverageTable{rect_file}, InputError);
+  EXPECT_THROW(require_table_serves_a_light(CoverageTable{rect_file}, asset), InputError);
   std::filesystem::remove_all(folder);
 }
 

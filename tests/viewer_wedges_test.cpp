@@ -1,7 +1,8 @@
 // The wedge hulls (viewer/wedges.h) against their contract, and the horizon fraction
 // (viewer/methods/horizon_clip.h) against sampling. Hulls: every point s + t (s - q),
-// s on the edge, q in the light's sphere, 0 <= t <= T, lies inside the hull, for lights
-// far from and close to the edge; and the split halves tile the hull.
+// s on the edge, q in the light (a sphere, or a rectangle's area), 0 <= t <= T, lies
+// inside the hull, for lights far from and close to the edge; and the split halves tile
+// the hull.
 #include <gtest/gtest.h>
 
 #include <glm/glm.hpp>
@@ -40,10 +41,19 @@ bool inside_hull(const Wedge& wedge, const glm::dvec3& p, double slack) {
 glm::dvec3 sample_swept_point(const glm::dvec3& a, const glm::dvec3& b, const AssetLight& light,
                               double t_max, std::mt19937& random) {
   std::uniform_real_distribution<double> unit(0, 1), signed_unit(-1, 1);
+  const glm::dvec3 c(light.position[0], light.position[1], light.position[2]);
   glm::dvec3 q;
-  do q = {signed_unit(random), signed_unit(random), signed_unit(random)};
-  while (glm::dot(q, q) > 1);
-  q = glm::dvec3(light.position[0], light.position[1], light.position[2]) + light.radius * q;
+  if (light.shape == "rect") {
+    q = c +
+        signed_unit(random) * light.half_size[0] *
+            glm::dvec3(light.axis_u[0], light.axis_u[1], light.axis_u[2]) +
+        signed_unit(random) * light.half_size[1] *
+            glm::dvec3(light.axis_v[0], light.axis_v[1], light.axis_v[2]);
+  } else {
+    do q = {signed_unit(random), signed_unit(random), signed_unit(random)};
+    while (glm::dot(q, q) > 1);
+    q = c + light.radius * q;
+  }
   const glm::dvec3 s = glm::mix(a, b, unit(random));
   return s + unit(random) * t_max * (s - q);
 }
@@ -56,13 +66,14 @@ bool in_box(const Aabb& box, const glm::dvec3& p) {
 
 // Checks every wedge of the box under `light`: samples out to `extrusion` metres, inside
 // the receivers' box when one is given, hold.
-void expect_hulls_hold_the_swept_set(const std::array<double, 3>& position, double radius,
-                                     const Aabb& receivers = {}) {
+void expect_hulls_hold_the_swept_set(const AssetLight& light, const Aabb& receivers = {}) {
   ShadowAsset asset;
   meshprep::CasterReport report;
   asset.meshes.push_back(
       meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
-  asset.lights.push_back(testing::sphere_light("light", position, radius, 0, 40));
+  asset.lights.push_back(light);
+  const std::array<double, 3>& position = light.position;
+  const double radius = light.radius;
   asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
   const double extrusion = 30;
   const std::vector<Wedge> wedges = wedges_for_light(asset, 0, {0}, {extrusion, receivers}).wedges;
@@ -86,17 +97,64 @@ void expect_hulls_hold_the_swept_set(const std::array<double, 3>& position, doub
   }
 }
 
+void expect_hulls_hold_the_swept_set(const std::array<double, 3>& position, double radius,
+                                     const Aabb& receivers = {}) {
+  expect_hulls_hold_the_swept_set(testing::sphere_light("light", position, radius, 0, 40),
+                                  receivers);
+}
+
+// A rectangle light at `position` with half sizes (hu, hv), tilted by `tilt` radians about
+// its u axis (x) from facing straight down.
+AssetLight rect_light(const std::array<double, 3>& position, double hu, double hv, double tilt) {
+  AssetLight light = testing::sphere_light("panel", position, std::hypot(hu, hv), 0, 40);
+  light.shape = "rect";
+  light.axis_u = {1, 0, 0};
+  light.axis_v = {0, std::sin(tilt), -std::cos(tilt)};  // -(u x v) = (0, -cos, -sin)
+  light.half_size = {hu, hv};
+  return light;
+}
+
 TEST(WedgeHulls, HoldTheSweptSetUnderAFarLight) {
   expect_hulls_hold_the_swept_set({0.8, 6, 0.4}, 0.5);
+  expect_hulls_hold_the_swept_set(rect_light({0.8, 6, 0.4}, 0.6, 0.3, 0.0));
 }
 
 // Far out along an edge's line, the swept set leans back past the edge's own end.
 TEST(WedgeHulls, HoldTheSweptSetUnderALowSideLight) {
   expect_hulls_hold_the_swept_set({7, 3.5, 0.3}, 0.5);
+  expect_hulls_hold_the_swept_set(rect_light({7, 3.5, 0.3}, 0.5, 0.4, 1.2));
 }
 
 TEST(WedgeHulls, HoldTheSweptSetUnderALargeCloseLight) {
   expect_hulls_hold_the_swept_set({0.3, 3.2, 0.2}, 0.9);
+  expect_hulls_hold_the_swept_set(rect_light({0.3, 3.2, 0.2}, 1.1, 0.7, 0.3));
+}
+
+// The rectangle's hulls are bounded by its corners, not its bounding sphere: for a long
+// thin panel along the edge's normal they are much thinner than a sphere light's.
+TEST(WedgeHulls, RectangleHullsHugTheOutline) {
+  ShadowAsset asset;
+  meshprep::CasterReport report;
+  asset.meshes.push_back(
+      meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
+  const AssetLight panel = rect_light({0, 6, 0}, 1.5, 0.05, 0.0);  // long in x, thin in z
+  const AssetLight sphere = testing::sphere_light("ball", {0, 6, 0}, panel.radius, 0, 40);
+  const auto volume = [&](const AssetLight& light) {
+    asset.lights = {light};
+    asset.loops = {meshprep::loop_table(asset.meshes[0], light, 0, 0)};
+    double sum = 0;
+    for (const Wedge& wedge : wedges_for_light(asset, 0, {0}, {10, {}}).wedges) {
+      // The hull's box volume, a proxy for its fill.
+      glm::dvec3 lo(1e300), hi(-1e300);
+      for (const auto& corner : wedge.hull) {
+        lo = glm::min(lo, vec(corner));
+        hi = glm::max(hi, vec(corner));
+      }
+      sum += (hi.x - lo.x) * (hi.y - lo.y) * (hi.z - lo.z);
+    }
+    return sum;
+  };
+  EXPECT_LT(volume(panel), 0.7 * volume(sphere));
 }
 
 // Bounded by the receivers' box (a ground slab just under the box), the hulls still

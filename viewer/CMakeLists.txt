@@ -9,6 +9,7 @@ wedge_embed_text(wedge_viewer_charts NAME viewer_charts NAMESPACE wedge::viewer:
 # behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
 add_library(wedge_viewer STATIC
   bench.cpp
+  asset_planar_light.cpp
   bench_growth.cpp
   camera.cpp
   coverage_table.cpp
@@ -23,6 +24,7 @@ add_library(wedge_viewer STATIC
   method_registry.cpp
   methods/hard_shadows.cpp
   methods/horizon_clip.cpp
+  methods/planar_clip.cpp
   methods/prepared_wedges.cpp
   methods/ray_traced_reference.cpp
   methods/split_wedge_passes.cpp

@@ -11,9 +11,50 @@ std::string CoverageMode::name() const {
   return kind == Kind::solid_angle ? "solid" : "analytic";
 }
 
-int CoverageMode::shader_mode() const {
-  if (kind == Kind::table && table != nullptr) return table->shader_mode();
-  return kind == Kind::solid_angle ? gpu::coverage::solid_angle : gpu::coverage::disk;
+CoverageMode::ForLight CoverageMode::for_light(const AssetLight& light,
+                                               CoverageTable* textured_table) const {
+  if (kind == Kind::table && table != nullptr && table->serves(light))
+    return {table->shader_mode(), table};
+  if (light.shape == "rect") {
+    if (!light.texture.png.empty() && textured_table != nullptr)
+      return {textured_table->shader_mode(), textured_table};
+    return {gpu::coverage::rect, nullptr};
+  }
+  return {kind == Kind::solid_angle ? gpu::coverage::solid_angle : gpu::coverage::disk, nullptr};
+}
+
+std::string CoverageTable::light_shape() const {
+  if (const auto* ama = std::get_if<Ama4dTable>(&table_)) return ama->light;
+  return "disk";
+}
+
+bool CoverageTable::serves(const AssetLight& light) const {
+  const std::string shape = light_shape();
+  if (light.shape != "rect") return shape == "disk";
+  if (light.texture.png.empty()) return shape == "rect";
+  return shape == "textured" && std::get<Ama4dTable>(table_).texture_sha256 == light.texture.sha256;
+}
+
+std::string light_shapes_of(const ShadowAsset& asset) {
+  std::string shapes;
+  for (const AssetLight& light : asset.lights) {
+    const std::string shape = light.shape != "rect"       ? "disk"
+                              : light.texture.png.empty() ? "rect"
+                                                          : "textured";
+    shapes += (shapes.empty() ? "'" : ", '") + shape + "' (" + light.name + ")";
+  }
+  return shapes.empty() ? "none" : shapes;
+}
+
+void require_table_serves_a_light(const CoverageTable& table, const ShadowAsset& asset) {
+  for (const AssetLight& light : asset.lights)
+    if (table.serves(light)) return;
+  throw InputError(
+      table.name() + ": a table for a '" + table.light_shape() +
+      "' light (wedge.light), but the scene's lights are " + light_shapes_of(asset) +
+      (table.light_shape() == "textured"
+           ? " (a textured table serves only the light whose texture SHA-256 it records)"
+           : ""));
 }
 
 CoverageTable::CoverageTable(const std::filesystem::path& file) : name_(file.filename().string()) {
@@ -21,9 +62,6 @@ CoverageTable::CoverageTable(const std::filesystem::path& file) : name_(file.fil
   if (auto* sphere = std::get_if<Sphere3dTable>(&loaded.table)) {
     table_ = std::move(*sphere);
   } else if (auto* ama = std::get_if<Ama4dTable>(&loaded.table)) {
-    if (ama->light != "disk")
-      throw InputError(file.string() + ": an ama4d table for a '" + ama->light +
-                       "' light, but the viewer's lights are spheres (wedge.light 'disk')");
     table_ = std::move(*ama);
   } else {
     throw InputError(file.string() + ": expected a sphere3d or ama4d table, found wedge.kind '" +

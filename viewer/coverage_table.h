@@ -13,6 +13,7 @@
 #include <string>
 #include <variant>
 
+#include "formats/shadow_asset.h"
 #include "lutgen/ama4d.h"
 #include "lutgen/sphere3d.h"
 #include "shader_interface.h"
@@ -20,13 +21,13 @@
 
 namespace wedge::viewer {
 
-/// A sphere3d or disk ama4d table read from an EXR, with its GPU texture.
+/// A sphere3d or ama4d table read from an EXR, with its GPU texture.
 class CoverageTable {
  public:
-  /// Reads `file`. Throws InputError naming it when it is neither a sphere3d table nor an
-  /// ama4d table for a disk light (the viewer's lights are spheres).
+  /// Reads `file`. Throws InputError naming it when it is neither a sphere3d nor an ama4d
+  /// table.
   explicit CoverageTable(const std::filesystem::path& file);
-  /// A table already in memory (a disk ama4d table or any sphere3d table), called `name`.
+  /// A table already in memory (an ama4d table or any sphere3d table), called `name`.
   CoverageTable(std::variant<Sphere3dTable, Ama4dTable> table, std::string name);
   ~CoverageTable();
   CoverageTable(const CoverageTable&) = delete;
@@ -40,6 +41,12 @@ class CoverageTable {
   /// ama4d_sector.
   int shader_mode() const;
   const std::string& name() const { return name_; }
+  /// The `wedge.light` it was baked for: `disk` (sphere3d tables too), `rect` or
+  /// `textured`.
+  std::string light_shape() const;
+  /// True when it serves `light`: a disk table a sphere light, a rect table a uniform
+  /// rectangle, a textured table the rectangle whose texture has its SHA-256.
+  bool serves(const AssetLight& light) const;
 
  private:
   void upload();
@@ -61,8 +68,24 @@ struct CoverageMode {
   CoverageTable* table = nullptr;  ///< for Kind::table
   /// "analytic", "solid" or the table's file name.
   std::string name() const;
-  /// The wedge shaders' `coverage_mode` (gpu::coverage).
-  int shader_mode() const;
+
+  /// How one light's E is evaluated: the shader's `coverage_mode` and the table it reads.
+  struct ForLight {
+    int shader_mode = 0;             ///< gpu::coverage
+    CoverageTable* table = nullptr;  ///< the table to bind, if any
+  };
+  /// The mode for `light`: the table where it serves the light; otherwise analytic (the
+  /// disk term, or `solid`, for a sphere; the exact rect term for a uniform rectangle;
+  /// `textured_table`, the light's own baked table, for a textured one).
+  ForLight for_light(const AssetLight& light, CoverageTable* textured_table) const;
 };
+
+/// The shapes of `asset`'s lights as tables name them, e.g. "'disk' (sun), 'textured'
+/// (softbox)".
+std::string light_shapes_of(const ShadowAsset& asset);
+
+/// Throws InputError (exit 2) naming the table's shape and the scene's when `table`
+/// serves none of `asset`'s lights.
+void require_table_serves_a_light(const CoverageTable& table, const ShadowAsset& asset);
 
 }  // namespace wedge::viewer

@@ -16,8 +16,23 @@ FloatImage dump_header(const FrameResult& frame, const ShadowAsset& asset,
   image.width = frame.width;
   image.height = frame.height;
   nlohmann::json lights = nlohmann::json::array();
-  for (const AssetLight& light : asset.lights)
-    lights.push_back({{"center", light.position}, {"radius", light.radius}});
+  for (const AssetLight& light : asset.lights) {
+    if (light.shape != "rect") {
+      lights.push_back({{"shape", "sphere"}, {"center", light.position}, {"radius", light.radius}});
+      continue;
+    }
+    // docs/dumps.md (the contract's section 9).
+    nlohmann::json entry = {{"shape", "rect"},
+                            {"center", light.position},
+                            {"u", light.axis_u},
+                            {"v", light.axis_v},
+                            {"halfSize", light.half_size}};
+    if (!light.texture.png.empty()) {
+      entry["texture"] = light.texture.file_name;
+      entry["textureSha256"] = light.texture.sha256;
+    }
+    lights.push_back(std::move(entry));
+  }
   image.attributes = {
       {"wedge.method", method}, {"wedge.scene", scene_name}, {"wedge.lights", lights.dump()}};
   return image;

@@ -11,6 +11,8 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
+#include "lutgen/planar_light_sampler.h"
+#include "viewer/asset_planar_light.h"
 
 namespace wedge::viewer {
 
@@ -79,6 +81,7 @@ Reference::~Reference() {
 ReferenceResult Reference::visibility(const std::vector<float>& positions,
                                       const std::vector<float>& normals, const glm::dvec3& eye,
                                       const AssetLight& light, int samples) const {
+  if (light.shape == "rect") return planar_visibility(positions, normals, eye, light, samples);
   const size_t pixels = positions.size() / 4;
   ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
   const int rows = std::max(1, int(std::floor(std::sqrt(double(samples)))));
@@ -125,6 +128,59 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions,
       ray.dir_z = float(direction.z);
       ray.tnear = float(epsilon_);
       ray.tfar = float(std::max(epsilon_, reach));
+      ray.mask = 0xffffffffu;
+      rtcOccluded1(scene, &context, &ray);
+      visible += ray.tfar >= 0;  // Embree sets tfar to -inf on a hit
+    }
+    const double fraction = double(visible) / samples;
+    result.visibility[pixel] = float(fraction);
+    result.standard_error[pixel] = float(std::sqrt(fraction * (1 - fraction) / samples));
+  });
+  return result;
+}
+
+ReferenceResult Reference::planar_visibility(const std::vector<float>& positions,
+                                             const std::vector<float>& normals,
+                                             const glm::dvec3& eye, const AssetLight& light,
+                                             int samples) const {
+  const size_t pixels = positions.size() / 4;
+  ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
+  const int rows = std::max(1, int(std::floor(std::sqrt(double(samples)))));
+  const int columns = (samples + rows - 1) / rows;
+  const PlanarLight planar = planar_light_of(light);
+  const PlanarLightSampler sampler(planar);
+  auto* scene = static_cast<RTCScene>(scene_);
+  tbb::parallel_for(size_t{0}, pixels, [&](size_t pixel) {
+    const glm::dvec3 p(positions[4 * pixel], positions[4 * pixel + 1], positions[4 * pixel + 2]);
+    if (std::isnan(p.x)) return;
+    if (!planar.lights(p)) {  // the unlit side
+      result.visibility[pixel] = 0.0f;
+      return;
+    }
+    glm::dvec3 normal(normals[4 * pixel], normals[4 * pixel + 1], normals[4 * pixel + 2]);
+    if (glm::dot(normal, eye - p) < 0) normal = -normal;  // the side the eye sees
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    int visible = 0;
+    for (int s = 0; s < samples; ++s) {
+      // Stratified over the unit square, then through the texture's inverse distribution:
+      // stratified over the area and weighted by the texture, every sample weighing the same.
+      const std::uint32_t seed = hash(std::uint32_t(pixel) * 9781u + std::uint32_t(s) * 6271u + 1u);
+      const glm::dvec2 unit((double(s % columns) + unit_double(seed)) / columns,
+                            (double(s / columns) + unit_double(hash(seed))) / rows);
+      const glm::dvec3 offset = planar.point_at(sampler.sample(unit)) - p;
+      const double distance = glm::length(offset);
+      const glm::dvec3 direction = offset / distance;
+      if (glm::dot(direction, normal) < 0) continue;  // into the surface itself
+      RTCRay ray{};
+      ray.org_x = float(p.x);
+      ray.org_y = float(p.y);
+      ray.org_z = float(p.z);
+      ray.dir_x = float(direction.x);
+      ray.dir_y = float(direction.y);
+      ray.dir_z = float(direction.z);
+      ray.tnear = float(epsilon_);
+      ray.tfar = float(std::max(epsilon_, distance - epsilon_));
       ray.mask = 0xffffffffu;
       rtcOccluded1(scene, &context, &ray);
       visible += ray.tfar >= 0;  // Embree sets tfar to -inf on a hit

@@ -1,6 +1,7 @@
-// The ray-traced reference (Embree 3): each pixel's visible fraction of a sphere light,
-// from the world position the geometry pass stored there, by uniform cone sampling of the
-// light's solid angle with stratified jittered samples; with its standard error.
+// The ray-traced reference (Embree 3): each pixel's visible fraction of a light, from the
+// world position the geometry pass stored there, with its standard error: for a sphere
+// light by uniform cone sampling of its solid angle, for a rectangle by sampling its area
+// in proportion to its texture, both with stratified jittered samples.
 #pragma once
 
 #include <cstdint>
@@ -36,6 +37,13 @@ class Reference {
                              const glm::dvec3& eye, const AssetLight& light, int samples) const;
 
  private:
+  /// visibility() for a rectangle light (docs/scenes.md section 9): samples stratified
+  /// over its area and weighted by its texture (lutgen's PlanarLightSampler), each ray up
+  /// to its sample point; 0 on the unlit side.
+  ReferenceResult planar_visibility(const std::vector<float>& positions,
+                                    const std::vector<float>& normals, const glm::dvec3& eye,
+                                    const AssetLight& light, int samples) const;
+
   void* device_ = nullptr;
   void* scene_ = nullptr;
   double epsilon_ = 1e-4;

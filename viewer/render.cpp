@@ -5,6 +5,7 @@
 #include "viewer/culling.h"
 #include "viewer/gl/debug_output.h"
 #include "viewer/method_registry.h"
+#include "viewer/methods/planar_clip.h"
 
 namespace wedge::viewer {
 
@@ -15,9 +16,11 @@ namespace {
 // whose sphere of influence misses the view is skipped: it reaches no visible pixel, so
 // its buffer is left fully lit. With `cpu_milliseconds`, adds the wall time of the
 // method's light passes to it (for the ray-traced family, whose work is on the CPU).
+// With `planar_clip`, a planar light's buffer is clipped to its lit side (and horizon).
 void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScene& scene,
                    const glm::mat4& view_projection, bool culling, FrameTargets& frame,
-                   FrameResult* out, MethodCounters& counters, double* cpu_milliseconds) {
+                   FrameResult* out, MethodCounters& counters, double* cpu_milliseconds,
+                   const PlanarClip* planar_clip) {
   const meshprep::Frustum frustum = frustum_planes(view_projection);
   std::vector<std::uint32_t> everything(asset.meshes.size());
   for (std::uint32_t m = 0; m < everything.size(); ++m) everything[m] = m;
@@ -35,6 +38,8 @@ void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScen
     if (kept.light_visible) {
       const auto start = std::chrono::steady_clock::now();
       method.render_light(scene, index, kept.casters, view_projection, frame, counters);
+      if (planar_clip != nullptr && light.shape == "rect")
+        planar_clip->apply(light, view_projection, frame, counters);
       if (cpu_milliseconds != nullptr)
         *cpu_milliseconds +=
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
@@ -111,19 +116,20 @@ FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
       MethodCounters counters;
       double traced = 0;
       render_lights(method, asset, scene, view_projection, false, frame,
-                    f + 1 == frames ? &result : nullptr, counters, &traced);
+                    f + 1 == frames ? &result : nullptr, counters, &traced, nullptr);
       result.frame_milliseconds.push_back(traced);
       result.counters = counters;
     }
   } else {
     PassTimer timer;
+    const PlanarClip planar_clip;
     for (int f = 0; f < frames; ++f) {
       MethodCounters counters;
       const double geometry = timer.time([&] { frame.geometry_pass(scene, view_projection); });
       method.begin_frame(frame, options.camera.eye);
       const double shadows = timer.time([&] {
         render_lights(method, asset, scene, view_projection, options.culling, frame, nullptr,
-                      counters, nullptr);
+                      counters, nullptr, &planar_clip);
       });
       result.frame_milliseconds.push_back(geometry + shadows);
       result.shadow_milliseconds.push_back(shadows);
@@ -131,7 +137,7 @@ FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
     frame.geometry_pass(scene, view_projection);
     method.begin_frame(frame, options.camera.eye);
     render_lights(method, asset, scene, view_projection, options.culling, frame, &result,
-                  result.counters, nullptr);
+                  result.counters, nullptr, &planar_clip);
   }
   result.positions = frame.read_positions();
   result.normals = frame.read_normals();

@@ -5,6 +5,7 @@
 
 #include "meshprep/scene_build.h"
 #include "meshprep/shadow_bounds.h"
+#include "viewer/asset_planar_light.h"
 
 namespace wedge::viewer {
 
@@ -112,6 +113,14 @@ GpuScene upload_scene(const ShadowAsset& asset) {
   GpuScene scene;
   scene.asset = &asset;
   scene.tree = std::make_unique<meshprep::SceneTree>(meshprep::scene_tree_of(asset));
+  for (const AssetLight& light : asset.lights) {
+    const bool textured = light.shape == "rect" && !light.texture.png.empty();
+    scene.light_tables.push_back(textured ? std::make_unique<CoverageTable>(
+                                                textured_light_table(light),
+                                                light.name + " (its texture, sector-triangle " +
+                                                    std::to_string(kTexturedLightTableSize) + "^4)")
+                                          : nullptr);
+  }
   for (const AssetMesh& mesh : asset.meshes) scene.bounds.add(mesh.bounds);
   for (const AssetReceiver& receiver : asset.receivers)
     for (const auto& p : receiver.positions)

@@ -10,6 +10,7 @@
 
 #include "formats/shadow_asset.h"
 #include "meshprep/scene_tree.h"
+#include "viewer/coverage_table.h"
 #include "viewer/gl/program.h"
 #include "viewer/wedges.h"
 
@@ -52,6 +53,9 @@ struct GpuScene {
   Aabb bounds;  ///< of every caster and receiver
   /// The asset's scene tree (thesis 5.3), built once at upload for the culling queries.
   std::unique_ptr<meshprep::SceneTree> tree;
+  /// Per light: a textured rectangle's own sector-triangle table (textured_light_table),
+  /// baked at upload for its "analytic" coverage; null for every other light.
+  std::vector<std::unique_ptr<CoverageTable>> light_tables;
 
   /// How far shadow volumes are extruded from `light`: past everything in the scene, so
   /// the light-intensity buffer holds the geometric visible fraction everywhere. (A

@@ -53,7 +53,8 @@ struct LightWedges {
 
 /// The wedges of the silhouette edges in the asset's loop tables for light `light_index`,
 /// of the meshes in `casters` only, in table order, with the loops they form. Each hull holds the
-/// edge and the set of points s + t (s - q), s on the edge, q in the light's sphere, 0 <= t <= T,
+/// edge and the set of points s + t (s - q), s on the edge, q in the light (its sphere, or
+/// its rectangle, docs/scenes.md section 9), 0 <= t <= T,
 /// with T the smaller of the t that reaches `reach.extrusion` metres beyond the edge and the t past
 /// which every such ray has left `reach.receivers`; that set holds every receiver point where the
 /// edge's E is not zero.

@@ -8,6 +8,7 @@ layout(local_size_x = 64) in;
 #include "disk_edge_term.glsl"
 #include "cap_edge_term.glsl"
 #include "coverage_lookup.glsl"
+#include "light_plane.glsl"
 
 // The probe kinds are MATH_PROBE_* of interface.def, which the test reads as
 // gpu::math_probe.
@@ -33,6 +34,9 @@ void main() {
     result.x = ama4d_edge_term(x.xy, x.zw);
   } else if (probe == MATH_PROBE_AMA4D_SECTOR) {
     result.x = ama4d_sector_edge_term(x.xy, x.zw);
+  } else if (probe == MATH_PROBE_RECT) {
+    vec2 A = x.xy, B = x.zw;
+    result.x = A != B && clip_edge_to_square(A, B) ? rect_edge_term(A, B) : 0.0;
   } else if (probe == MATH_PROBE_PROJECTION) {
     vec4 fragment = inputs[2 * i], point = inputs[2 * i + 1];
     CommonPlane frame;

@@ -168,6 +168,7 @@ void run(ViewCommand& command) {
   HeadlessContext context;
   std::unique_ptr<CoverageTable> table;
   command.render.coverage = coverage_for(command, table);
+  if (table) require_table_serves_a_light(*table, asset);
   const GpuScene scene = upload_scene(asset);
   const FrameResult frame = render_frame(asset, scene, command.render);
   write_frame_files(command, frame, asset);
@@ -189,9 +190,11 @@ struct BenchCommand {
   bool check_targets = false;
 };
 
-// The tables in `folder` that the wedge shaders can use (sphere3d, disk ama4d), in name
-// order; the other .exr files are listed in `skipped` with the reason.
+// The tables in `folder` that the wedge shaders can use for a light of `asset` (sphere3d
+// and disk ama4d tables for sphere lights, ama4d tables of a planar light's shape), in
+// name order; the other .exr files are listed in `skipped` with the reason.
 std::vector<std::filesystem::path> usable_tables(const std::filesystem::path& folder,
+                                                 const ShadowAsset& asset,
                                                  nlohmann::json& skipped) {
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(folder))
@@ -202,6 +205,7 @@ std::vector<std::filesystem::path> usable_tables(const std::filesystem::path& fo
   for (const auto& file : files) {
     try {
       CoverageTable table(file);
+      require_table_serves_a_light(table, asset);
       usable.push_back(file);
     } catch (const InputError& error) {
       skipped.push_back({{"file", file.string()}, {"reason", error.what()}});
@@ -220,7 +224,8 @@ void run_bench_command(BenchCommand& command) {
   const ShadowAsset growth = command.growth.empty() ? asset : read_shadow_asset(command.growth);
   nlohmann::json skipped = nlohmann::json::array();
   if (!command.tables.empty())
-    for (auto& file : usable_tables(command.tables, skipped)) command.bench.tables.push_back(file);
+    for (auto& file : usable_tables(command.tables, asset, skipped))
+      command.bench.tables.push_back(file);
   command.bench.camera = camera_for(asset.tree.bounds, command.camera, command.fov);
   HeadlessContext context;
   nlohmann::json report = run_bench(asset, command.bench);

@@ -44,11 +44,12 @@ void SplitWedgePasses::prepare(const GpuScene& scene, const PreparedWedges& wedg
   }
 }
 
-void SplitWedgePasses::draw(std::uint32_t light_index, const std::vector<size_t>& which,
-                            const PreparedWedges& wedges, const AssetLight& light,
+void SplitWedgePasses::draw(const GpuScene& scene, std::uint32_t light_index,
+                            const std::vector<size_t>& which, const PreparedWedges& wedges,
                             const glm::mat4& view_projection, GLuint positions,
                             MethodCounters& counters) {
   if (which.empty()) return;
+  const AssetLight& light = scene.asset->lights[light_index];
   const LightHalves& halves = halves_[light_index];
   glVertexArrayVertexBuffer(vertex_array_, 0, halves.triangles.id(), 0, sizeof(float) * 3);
   glVertexArrayAttribFormat(vertex_array_, 0, 3, GL_FLOAT, GL_FALSE, 0);
@@ -63,7 +64,7 @@ void SplitWedgePasses::draw(std::uint32_t light_index, const std::vector<size_t>
   glUniformMatrix4fv(shader_.uniform("view_projection"), 1, GL_FALSE,
                      glm::value_ptr(view_projection));
   if (common_plane_) {
-    set_wedge_term_uniforms(shader_, light, *common_plane_);
+    set_wedge_term_uniforms(shader_, scene, light_index, *common_plane_);
   } else {
     glUniform3f(shader_.uniform("light_center"), float(light.position[0]), float(light.position[1]),
                 float(light.position[2]));

@@ -40,9 +40,9 @@ class SplitWedgePasses {
   /// stencil is 0 on entry; leaves the stencil 0. Four draws per wedge. `positions` is the
   /// frame's position texture. With the common plane, the light's wedges must be bound as
   /// the wedge storage buffer (PreparedWedges::bind).
-  void draw(std::uint32_t light_index, const std::vector<size_t>& which,
-            const PreparedWedges& wedges, const AssetLight& light, const glm::mat4& view_projection,
-            GLuint positions, MethodCounters& counters);
+  void draw(const GpuScene& scene, std::uint32_t light_index, const std::vector<size_t>& which,
+            const PreparedWedges& wedges, const glm::mat4& view_projection, GLuint positions,
+            MethodCounters& counters);
 
  private:
   void draw_half(GLint first, GLsizei count, float sign, MethodCounters& counters);

@@ -39,14 +39,16 @@ class WedgeBatched : public ShadowMethod {
         wedges_.kept_ranges(light_index, wedges_.kept_loops(light_index, casters));
     if (!ranges.empty()) {
       wedges_.bind(light_index);
-      shader_.begin(light, view_projection, frame);
+      shader_.begin(scene, light_index, view_projection, frame);
       for (const WedgeRange& range : ranges) {
         counters.wedges += range.count;
         shader_.draw(range.first, range.count, counters);
       }
       shader_.end();
     }
-    if (horizon_) horizon_->apply(scene, light, view_projection, frame, counters);
+    // The sphere's horizon; a rectangle's is the planar clip's (render.cpp).
+    if (horizon_ && light.shape != "rect")
+      horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }
 

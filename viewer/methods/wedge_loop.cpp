@@ -70,13 +70,16 @@ class WedgeLoopMethod : public ShadowMethod {
     std::vector<size_t> split_loops;
     for (size_t loop : kept)
       if (!takes_per_loop(wedges.loops[loop])) split_loops.push_back(loop);
-    halves_.draw(light_index, wedges_.wedges_of_loops(light_index, split_loops), wedges_, light,
+    halves_.draw(scene, light_index, wedges_.wedges_of_loops(light_index, split_loops), wedges_,
                  view_projection, frame.position_texture(), counters);
 
     for (size_t loop : kept)
       if (takes_per_loop(wedges.loops[loop]))
-        render_loop(scene, light, wedges, wedges.loops[loop], view_projection, frame, counters);
-    if (horizon_) horizon_->apply(scene, light, view_projection, frame, counters);
+        render_loop(scene, light_index, wedges, wedges.loops[loop], view_projection, frame,
+                    counters);
+    // The sphere's horizon; a rectangle's is the planar clip's (render.cpp).
+    if (horizon_ && light.shape != "rect")
+      horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }
 
@@ -86,9 +89,10 @@ class WedgeLoopMethod : public ShadowMethod {
   }
 
   // Thesis 4.4 steps 2a to 2e for one loop; three draw calls.
-  void render_loop(const GpuScene& scene, const AssetLight& light, const LightWedges& wedges,
+  void render_loop(const GpuScene& scene, std::uint32_t light_index, const LightWedges& wedges,
                    const WedgeLoop& loop, const glm::mat4& view_projection, FrameTargets& frame,
                    MethodCounters& counters) {
+    const AssetLight& light = scene.asset->lights[light_index];
     const ScreenRect rect = screen_rect(loop_box(scene, light, wedges, loop), view_projection,
                                         frame.width(), frame.height());
     if (rect.width <= 0 || rect.height <= 0) return;
@@ -106,7 +110,7 @@ class WedgeLoopMethod : public ShadowMethod {
     volumes_.add_volume_counts(scene, light, {loop.mesh}, view_projection, counters);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     // (c) The loop's wedges, whole, in one draw, summed into the LoopBuffer.
-    shader_.begin(light, view_projection, frame);
+    shader_.begin(scene, light_index, view_projection, frame);
     shader_.draw(loop.first, loop.count, counters);
     shader_.end();
     // (d, e) The coverage transfer: the loop's C taken off the light-intensity buffer.
@@ -120,6 +124,8 @@ class WedgeLoopMethod : public ShadowMethod {
     glUniform1i(transfer_.uniform("wedge_count"), GLint(loop.count));
     glUniform3f(transfer_.uniform("light_center"), float(light.position[0]),
                 float(light.position[1]), float(light.position[2]));
+    glUniform1i(transfer_.uniform("per_loop_inside"),
+                light.shape == "rect" && !light.texture.png.empty() ? 0 : 1);
     volumes_.full_screen(transfer_, counters);
     glDisable(GL_SCISSOR_TEST);
   }

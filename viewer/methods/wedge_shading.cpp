@@ -6,13 +6,27 @@
 
 namespace wedge::viewer {
 
-void set_wedge_term_uniforms(const Program& program, const AssetLight& light,
-                             const CoverageMode& coverage) {
+void set_wedge_term_uniforms(const Program& program, const GpuScene& scene,
+                             std::uint32_t light_index, const CoverageMode& coverage) {
+  const AssetLight& light = scene.asset->lights[light_index];
   glUniform3f(program.uniform("light_center"), float(light.position[0]), float(light.position[1]),
               float(light.position[2]));
   glUniform1f(program.uniform("light_radius"), float(light.radius));
-  glUniform1i(program.uniform("coverage_mode"), coverage.shader_mode());
-  if (coverage.table != nullptr) coverage.table->bind(program);
+  const bool rect = light.shape == "rect";
+  glUniform1i(program.uniform("light_shape"),
+              rect ? gpu::light_shape::rect : gpu::light_shape::sphere);
+  if (rect) {
+    glUniform3f(program.uniform("light_u"), float(light.axis_u[0]), float(light.axis_u[1]),
+                float(light.axis_u[2]));
+    glUniform3f(program.uniform("light_v"), float(light.axis_v[0]), float(light.axis_v[1]),
+                float(light.axis_v[2]));
+    glUniform2f(program.uniform("light_half_size"), float(light.half_size[0]),
+                float(light.half_size[1]));
+  }
+  const CoverageMode::ForLight mode =
+      coverage.for_light(light, scene.light_tables[light_index].get());
+  glUniform1i(program.uniform("coverage_mode"), mode.shader_mode);
+  if (mode.table != nullptr) mode.table->bind(program);
 }
 
 WedgeShader::WedgeShader(const std::string& name, const shaders::StageSource& fragment,
@@ -23,8 +37,8 @@ WedgeShader::WedgeShader(const std::string& name, const shaders::StageSource& fr
 
 WedgeShader::~WedgeShader() { glDeleteVertexArrays(1, &vertex_array_); }
 
-void WedgeShader::begin(const AssetLight& light, const glm::mat4& view_projection,
-                        const FrameTargets& frame) const {
+void WedgeShader::begin(const GpuScene& scene, std::uint32_t light_index,
+                        const glm::mat4& view_projection, const FrameTargets& frame) const {
   glBindTextureUnit(gpu::texture_unit::positions, frame.position_texture());
   glDisable(GL_STENCIL_TEST);
   glEnable(GL_DEPTH_TEST);
@@ -37,7 +51,7 @@ void WedgeShader::begin(const AssetLight& light, const glm::mat4& view_projectio
   program_.use();
   glUniformMatrix4fv(program_.uniform("view_projection"), 1, GL_FALSE,
                      glm::value_ptr(view_projection));
-  set_wedge_term_uniforms(program_, light, coverage_);
+  set_wedge_term_uniforms(program_, scene, light_index, coverage_);
 }
 
 void WedgeShader::draw(size_t first, size_t count, MethodCounters& counters) const {

@@ -17,10 +17,11 @@
 
 namespace wedge::viewer {
 
-/// Sets the uniforms of wedge_term.glsl for `light` and `coverage` in `program`, which is
-/// in use.
-void set_wedge_term_uniforms(const Program& program, const AssetLight& light,
-                             const CoverageMode& coverage);
+/// Sets the uniforms of wedge_term.glsl for light `light_index` of `scene` and `coverage`
+/// in `program`, which is in use: the light's shape and frame, and the coverage mode and
+/// table that serve this light (CoverageMode::for_light).
+void set_wedge_term_uniforms(const Program& program, const GpuScene& scene,
+                             std::uint32_t light_index, const CoverageMode& coverage);
 
 /// A wedge program: the hull draw (wedge_hull.vert.glsl) and a method's fragment stage,
 /// which includes wedge_term.glsl with `flat in int wedge_index`.
@@ -37,10 +38,10 @@ class WedgeShader {
   /// only (each view ray meets one, also from inside a hull), depth test LEQUAL (reversed
   /// depth: at or behind) without writes (far side behind the surface: the point may be
   /// inside; in front: outside, dropped by the early depth test, thesis 4.1.3), depth
-  /// clamp, the uniforms of `light`, and a vertex array without attributes (the hulls come
-  /// from the storage buffer, which the caller binds: PreparedWedges::bind). Blending is
-  /// left as the caller set it.
-  void begin(const AssetLight& light, const glm::mat4& view_projection,
+  /// clamp, the uniforms of light `light_index`, and a vertex array without attributes (the hulls
+  /// come from the storage buffer, which the caller binds: PreparedWedges::bind). Blending is left
+  /// as the caller set it.
+  void begin(const GpuScene& scene, std::uint32_t light_index, const glm::mat4& view_projection,
              const FrameTargets& frame) const;
   /// Draws wedges [first, first + count) of the bound ones in one instanced call.
   void draw(size_t first, size_t count, MethodCounters& counters) const;

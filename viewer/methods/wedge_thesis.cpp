@@ -3,6 +3,7 @@
 // every wedge through the split-half passes, four draws per wedge.
 #include <memory>
 
+#include "core/errors.h"
 #include "viewer/methods/factories.h"
 #include "viewer/methods/split_wedge_passes.h"
 #include "viewer/methods/stencil_volumes.h"
@@ -14,6 +15,14 @@ namespace {
 class WedgeThesis : public ShadowMethod {
  public:
   void prepare(const GpuScene& scene) override {
+    // The thesis's split-half passes project per edge onto a lightPlane through a sphere's
+    // basePoint (thesis 4.2.1); there is no planar light in it to take.
+    for (const AssetLight& light : scene.asset->lights) {
+      if (light.shape == "rect")
+        throw UsageError("wedge-thesis: light '" + light.name +
+                         "' is a rectangle, and the thesis has no planar lights; use "
+                         "wedge-batched or wedge-loop");
+    }
     wedges_.prepare(scene);
     halves_.prepare(scene, wedges_);
   }
@@ -27,7 +36,7 @@ class WedgeThesis : public ShadowMethod {
     const std::vector<size_t> kept =
         wedges_.wedges_of_loops(light_index, wedges_.kept_loops(light_index, casters));
     counters.wedges += kept.size();
-    halves_.draw(light_index, kept, wedges_, light, view_projection, frame.position_texture(),
+    halves_.draw(scene, light_index, kept, wedges_, view_projection, frame.position_texture(),
                  counters);
     StencilVolumes::end_coverage();
   }

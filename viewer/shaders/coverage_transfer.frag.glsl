@@ -11,6 +11,10 @@ layout(binding = TEXTURE_UNIT_POSITIONS) uniform sampler2D positions;
 layout(binding = TEXTURE_UNIT_LOOP_BUFFER) uniform sampler2D loop_buffer;
 uniform int first_wedge, wedge_count;
 uniform vec3 light_center;
+// False for a textured rectangle: its E is 0 wherever the region beyond an edge is dark,
+// so an edge that sees the centre outside may draw nothing there; the volume count,
+// which does not depend on E, decides instead.
+uniform bool per_loop_inside;
 layout(location = 0) out float coverage;
 vec3 loop_vertex(int i, vec3 p) { return wedges[first_wedge + i % wedge_count].a.xyz - p; }
 // Whether the loop, projected from p, is a convex polygon: every vertex in front of p, and
@@ -33,7 +37,8 @@ bool convex_from(vec3 p) {
 void main() {
   vec4 loop = texelFetch(loop_buffer, ivec2(gl_FragCoord.xy), 0);
   float hard = loop.r;
-  if (loop.a > 0.0 && convex_from(texelFetch(positions, ivec2(gl_FragCoord.xy), 0).xyz))
+  if (per_loop_inside && loop.a > 0.0 &&
+      convex_from(texelFetch(positions, ivec2(gl_FragCoord.xy), 0).xyz))
     hard = loop.g == 0.0 ? 1.0 : 0.0;
   float c = hard + loop.b;
   if (c == 0.0) discard;

@@ -8,8 +8,10 @@
 #include "disk_edge_term.glsl"
 #include "cap_edge_term.glsl"
 #include "coverage_lookup.glsl"
+#include "light_plane.glsl"
 
 uniform int coverage_mode;
+uniform int light_shape;  // LIGHT_SHAPE_*
 layout(binding = TEXTURE_UNIT_POSITIONS) uniform sampler2D positions;
 uniform vec3 light_center;
 uniform float light_radius;
@@ -30,9 +32,40 @@ float edge_term(EdgeLine line, CommonPlane frame) {
   return disk_edge_term(line.d0, line.a, line.b);
 }
 
-// Discards the fragment where the wedge adds nothing (no surface, outside the hull,
-// E = 0); otherwise returns E, with sigma = +1 when the light's centre is on the loop's
-// inner side of the edge and -1 when outer.
+// E of edge [a, b] for a sphere light seen from p, through the common plane; -1 where the
+// edge has no projection (p inside the light, the edge behind p or seen end on) or its
+// line misses the disk.
+float sphere_edge_term(vec3 p, vec3 a, vec3 b) {
+  CommonPlane frame;
+  if (!common_plane_frame(p, light_center, light_radius, frame)) return -1.0;
+  // Only the part of the edge in front of p (towards the light) can occlude it.
+  if (!clip_edge_in_front(frame, a, b)) return -1.0;
+  EdgeLine line;
+  if (!edge_line(project_to_common_plane(frame, a), project_to_common_plane(frame, b), line))
+    return -1.0;
+  if (line.d0 >= 1.0) return -1.0;
+  return edge_term(line, frame);
+}
+
+// E of edge [a, b] for a rectangle light seen from p: projected onto the light's plane,
+// clipped to the square along its line, then the exact rect term or a table of the
+// light's shape; -1 where the edge has no projection (p on the unlit side, which the
+// planar clip pass sets to 0; the edge behind p) or its line misses the square.
+float planar_edge_term(vec3 p, vec3 a, vec3 b) {
+  float height = light_height(p, light_center);
+  if (!(height > 0.0)) return -1.0;
+  if (!clip_edge_towards_light(p, height, a, b)) return -1.0;
+  vec2 A = project_to_light_plane(p, height, light_center, a);
+  vec2 B = project_to_light_plane(p, height, light_center, b);
+  if (A == B || !clip_edge_to_square(A, B)) return -1.0;
+  if (coverage_mode == COVERAGE_AMA4D) return ama4d_edge_term(A, B);
+  if (coverage_mode == COVERAGE_AMA4D_SECTOR) return ama4d_sector_edge_term(A, B);
+  return rect_edge_term(A, B);
+}
+
+// Discards the fragment where the wedge adds nothing (no surface, outside the hull, no
+// projection, E = 0); otherwise returns E, with sigma = +1 when the light's centre is on
+// the loop's inner side of the edge and -1 when outer.
 float wedge_term(out float sigma) {
   vec4 surface = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
   if (isnan(surface.x)) discard;
@@ -43,16 +76,8 @@ float wedge_term(out float sigma) {
     vec4 plane = wedges[wedge_index].planes[face];
     if (dot(plane.xyz, p) + plane.w > 1e-4) discard;
   }
-  CommonPlane frame;
-  if (!common_plane_frame(p, light_center, light_radius, frame)) discard;
-  // Only the part of the edge in front of p (towards the light) can occlude it.
   vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
-  if (!clip_edge_in_front(frame, a, b)) discard;
-  EdgeLine line;
-  if (!edge_line(project_to_common_plane(frame, a), project_to_common_plane(frame, b), line))
-    discard;
-  if (line.d0 >= 1.0) discard;
-  float E = edge_term(line, frame);
+  float E = light_shape == LIGHT_SHAPE_RECT ? planar_edge_term(p, a, b) : sphere_edge_term(p, a, b);
   if (E <= 0.0) discard;
   // sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane
   // through p and the edge, which the edge's lit face marks. A tie (O in that plane, as

@@ -1,0 +1,266 @@
+// Planar lights in the viewer (docs/scenes.md section 9): a box over the ground under a
+// rectangle, uniform and textured by the bundled softbox. Every frame is checked against
+// visibility recomputed here, independently, from the frame's own position dump: for each
+// surface point, a grid of points over the rectangle weighted by the texture, each
+// segment tested against the box by a slab test. Also the wedge-thesis refusal, the
+// coverage-table shape check and the dump header.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "core/file_io.h"
+#include "core/sha256.h"
+#include "formats/exr_table.h"
+#include "gl_fixture.h"
+#include "lutgen/ama4d.h"
+#include "meshprep/caster.h"
+#include "meshprep/scene_build.h"
+#include "scratch_folder.h"
+#include "tests/fixtures/asset_fixtures.h"
+#include "tests/fixtures/mesh_fixtures.h"
+#include "viewer/asset_planar_light.h"
+#include "viewer/coverage_table.h"
+#include "viewer/frame_files.h"
+#include "viewer/metrics.h"
+#include "viewer/render.h"
+
+namespace wedge::viewer {
+namespace {
+
+const std::string kSoftbox = WEDGE_DATA_DIR "/textures/softbox.png";
+
+// The box [-1, 1] x [1, 2] x [-1, 1] over a ground square, under a 1.2 x 0.8 m rectangle
+// at height 5 emitting down (u = x, v = -z: -(u x v) = -y), its loops from the centre.
+// The rectangle lies over the box's top, so every face is lit or unlit alike from all of
+// it: the single silhouette is exact here (issue 13 takes on the rest).
+ShadowAsset panel_scene(bool textured) {
+  ShadowAsset asset;
+  meshprep::CasterReport report;
+  asset.meshes.push_back(
+      meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
+  asset.receivers.push_back(
+      {"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
+  AssetLight light = testing::sphere_light("panel", {0.3, 5, 0.2}, std::hypot(0.6, 0.4), 0, 40);
+  light.shape = "rect";
+  light.axis_u = {1, 0, 0};
+  light.axis_v = {0, 0, -1};
+  light.half_size = {0.6, 0.4};
+  if (textured) {
+    light.texture.file_name = "softbox.png";
+    light.texture.png = read_file_bytes(kSoftbox);
+    light.texture.sha256 = sha256_of_file(kSoftbox);
+  }
+  asset.lights.push_back(light);
+  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
+  asset.tree.bounds = asset.meshes[0].bounds;
+  return asset;
+}
+
+RenderOptions panel_view(const std::string& method) {
+  RenderOptions options;
+  options.width = 128;
+  options.height = 96;
+  options.camera.eye = {4, 7, 7};
+  options.camera.target = {-0.5, 0, -0.5};
+  options.method = method;
+  return options;
+}
+
+// Whether the segment from p to q crosses the box's interior (slab test); its first and
+// last 1e-5 are left out, so a point on the box's own face (a float position, off by a
+// few 1e-7) is not blocked by that face.
+bool box_blocks(const glm::dvec3& p, const glm::dvec3& q) {
+  const glm::dvec3 lo(-1, 1, -1), hi(1, 2, 1), d = q - p;
+  double enter = 1e-5, leave = 1 - 1e-5;
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(d[a]) < 1e-15) {
+      if (p[a] <= lo[a] || p[a] >= hi[a]) return false;
+      continue;
+    }
+    double t0 = (lo[a] - p[a]) / d[a], t1 = (hi[a] - p[a]) / d[a];
+    if (t0 > t1) std::swap(t0, t1);
+    enter = std::max(enter, t0);
+    leave = std::min(leave, t1);
+  }
+  return enter < leave;
+}
+
+// V at every surface pixel of `frame`, from its positions: a 24 x 24 grid of cell
+// centres over the light, each weighted by the texture texel it falls in (1 for a
+// uniform light). Background pixels get NaN.
+std::vector<double> independent_visibility(const FrameResult& frame, const AssetLight& light) {
+  const int grid = 24;
+  std::optional<LightTexture> texture;
+  if (!light.texture.png.empty()) texture = load_light_texture(kSoftbox);
+  const glm::dvec3 c(light.position[0], light.position[1], light.position[2]);
+  const glm::dvec3 u(light.axis_u[0], light.axis_u[1], light.axis_u[2]);
+  const glm::dvec3 v(light.axis_v[0], light.axis_v[1], light.axis_v[2]);
+  std::vector<double> visible(frame.positions.size() / 4, std::nan(""));
+  for (size_t pixel = 0; pixel < visible.size(); ++pixel) {
+    const glm::dvec3 p(frame.positions[4 * pixel], frame.positions[4 * pixel + 1],
+                       frame.positions[4 * pixel + 2]);
+    if (std::isnan(p.x)) continue;
+    double lit = 0, total = 0;
+    for (int i = 0; i < grid; ++i) {
+      for (int j = 0; j < grid; ++j) {
+        const double x = -1 + (2 * i + 1.0) / grid, y = -1 + (2 * j + 1.0) / grid;
+        double weight = 1;
+        if (texture) {
+          const int column = std::min(texture->width - 1, int((x + 1) / 2 * texture->width));
+          const int row = std::min(texture->height - 1, int((1 - y) / 2 * texture->height));
+          weight = texture->at(column, row);
+        }
+        const glm::dvec3 q = c + x * light.half_size[0] * u + y * light.half_size[1] * v;
+        total += weight;
+        if (!box_blocks(p, q)) lit += weight;
+      }
+    }
+    visible[pixel] = lit / total;
+  }
+  return visible;
+}
+
+// RMS of `frame` against the independent visibility over surface pixels.
+double rms_against(const FrameResult& frame, const std::vector<double>& truth) {
+  double sum = 0;
+  size_t count = 0;
+  for (size_t pixel = 0; pixel < truth.size(); ++pixel) {
+    if (std::isnan(truth[pixel])) continue;
+    sum += std::pow(frame.visibility[0][pixel] - truth[pixel], 2);
+    ++count;
+  }
+  EXPECT_GT(count, 3000u);
+  return std::sqrt(sum / double(count));
+}
+
+using PlanarGl = GlTest;
+
+TEST_F(PlanarGl, WedgeMethodsAndTheReferenceMatchIndependentVisibility) {
+  const std::filesystem::path folder = testing::scratch_folder("wedge_viewer_planar");
+  for (const bool textured : {false, true}) {
+    const ShadowAsset asset = panel_scene(textured);
+    const GpuScene scene = upload_scene(asset);
+    const FrameResult reference = [&] {
+      RenderOptions options = panel_view("reference");
+      options.samples = 1024;
+      return render_frame(asset, scene, options);
+    }();
+    const std::vector<double> truth = independent_visibility(reference, asset.lights[0]);
+    // The Embree reference samples the rectangle by area and texture.
+    EXPECT_LT(rms_against(reference, truth), 0.01) << (textured ? "textured" : "uniform");
+    size_t penumbra = 0;
+    for (double t : truth) penumbra += t > 0.05 && t < 0.95;
+    EXPECT_GT(penumbra, 300u);
+    // The new 4D table for the light's shape, and the AAM03 layout beside it.
+    const std::unique_ptr<LightShape> shape = planar_light_of(asset.lights[0]).shape();
+    Ama4dTable sector =
+        bake_ama4d(*shape, textured ? 31 : 8, PixelStorage::half, Ama4dLayout::sector_triangle);
+    Ama4dTable endpoints = bake_ama4d(*shape, 32, PixelStorage::half);
+    for (Ama4dTable* table : {&sector, &endpoints}) {
+      table->texture_file = asset.lights[0].texture.file_name;
+      table->texture_sha256 = asset.lights[0].texture.sha256;
+    }
+    CoverageTable sector_table(std::move(sector), "sector-triangle");
+    CoverageTable endpoints_table(std::move(endpoints), "endpoints");
+    struct Run {
+      std::string method;
+      CoverageMode coverage;
+      double bound;
+    };
+    const std::vector<Run> runs = {
+        {"wedge-batched", {}, 0.02},
+        {"wedge-loop", {}, 0.02},
+        {"wedge-batched", {CoverageMode::Kind::table, &sector_table}, 0.02},
+        {"wedge-batched", {CoverageMode::Kind::table, &endpoints_table}, 1.0},  // reported only
+    };
+    for (const Run& run : runs) {
+      RenderOptions options = panel_view(run.method);
+      options.coverage = run.coverage;
+      const FrameResult frame = render_frame(asset, scene, options);
+      const double rms = rms_against(frame, truth);
+      std::printf("%s light: %s, coverage %s: RMS %.4f against independent visibility\n",
+                  textured ? "textured" : "uniform", run.method.c_str(),
+                  run.coverage.name().c_str(), rms);
+      EXPECT_LT(rms, run.bound) << run.method << " " << run.coverage.name();
+      EXPECT_GT(frame.counters.wedges, 0u);
+    }
+    // Hard shadows from the centre: 0 or 1, agreeing with a segment to the centre.
+    const FrameResult hard = render_frame(asset, scene, panel_view("hard"));
+    size_t wrong = 0, surface = 0;
+    for (size_t pixel = 0; pixel < truth.size(); ++pixel) {
+      if (std::isnan(truth[pixel])) continue;
+      ++surface;
+      const glm::dvec3 p(hard.positions[4 * pixel], hard.positions[4 * pixel + 1],
+                         hard.positions[4 * pixel + 2]);
+      const bool blocked = box_blocks(p, {0.3, 5, 0.2});
+      wrong += (hard.visibility[0][pixel] < 0.5f) != blocked;
+    }
+    EXPECT_LT(double(wrong) / double(surface), 0.01);
+  }
+}
+
+TEST_F(PlanarGl, TheUnlitSideIsDark) {
+  ShadowAsset asset = panel_scene(false);
+  // Turn the panel to emit up (v = +z: -(u x v) = +y): the ground and the box are behind it.
+  asset.lights[0].axis_v = {0, 0, 1};
+  asset.loops.clear();
+  const GpuScene scene = upload_scene(asset);
+  for (const char* method : {"wedge-batched", "hard", "reference"}) {
+    const FrameResult frame = render_frame(asset, scene, panel_view(method));
+    size_t surface = 0;
+    for (size_t pixel = 0; pixel < frame.visibility[0].size(); ++pixel) {
+      if (std::isnan(frame.positions[4 * pixel])) continue;
+      ++surface;
+      ASSERT_EQ(frame.visibility[0][pixel], 0.0f) << method << " pixel " << pixel;
+    }
+    EXPECT_GT(surface, 3000u);
+  }
+}
+
+TEST_F(PlanarGl, TheThesisMethodAndTablesOfAnotherShapeAreRefused) {
+  const ShadowAsset asset = panel_scene(true);
+  const GpuScene scene = upload_scene(asset);
+  try {
+    render_frame(asset, scene, panel_view("wedge-thesis"));
+    FAIL() << "wedge-thesis rendered a planar light";
+  } catch (const UsageError& error) {
+    EXPECT_NE(std::string(error.what()).find("no planar lights"), std::string::npos);
+  }
+  const CoverageTable disk(bake_ama4d(DiskLight(), 4, PixelStorage::half), "disk.exr");
+  try {
+    require_table_serves_a_light(disk, asset);
+    FAIL() << "a disk table was accepted for a textured light";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("'disk'"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("'textured' (panel)"), std::string::npos)
+        << error.what();
+  }
+  // A textured table of another texture does not serve it either.
+  Ama4dTable other = textured_light_table(asset.lights[0]);
+  other.texture_sha256 = std::string(64, 'f');
+  EXPECT_THROW(require_table_serves_a_light(CoverageTable(std::move(other), "other.exr"), asset),
+               InputError);
+}
+
+TEST_F(PlanarGl, DumpsDescribeTheRectangle) {
+  const ShadowAsset asset = panel_scene(true);
+  const GpuScene scene = upload_scene(asset);
+  const FrameResult frame = render_frame(asset, scene, panel_view("wedge-batched"));
+  const std::filesystem::path file =
+      testing::scratch_folder("wedge_viewer_planar") / "panel_vis.exr";
+  write_visibility_dump(file, frame, asset, "wedge-batched", "panel.glb");
+  const auto lights = nlohmann::json::parse(read_float_exr(file).attributes.at("wedge.lights"));
+  ASSERT_EQ(lights.size(), 1u);
+  EXPECT_EQ(lights[0]["shape"], "rect");
+  EXPECT_EQ(lights[0]["center"], nlohmann::json({0.3, 5, 0.2}));
+  EXPECT_EQ(lights[0]["u"], nlohmann::json({1, 0, 0}));
+  EXPECT_EQ(lights[0]["v"], nlohmann::json({0, 0, -1}));
+  EXPECT_EQ(lights[0]["halfSize"], nlohmann::json({0.6, 0.4}));
+  EXPECT_EQ(lights[0]["texture"], "softbox.png");
+  EXPECT_EQ(lights[0]["textureSha256"], sha256_of_file(kSoftbox));
+}
+
+}  // namespace
+}  // namespace wedge::viewer

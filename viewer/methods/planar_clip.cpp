@@ -1,0 +1,46 @@
+#include "viewer/methods/planar_clip.h"
+
+#include "shader_interface.h"
+#include "viewer_shaders.h"
+
+namespace wedge::viewer {
+
+PlanarClip::PlanarClip()
+    : program_("planar light clip", {shaders::full_screen_vert, shaders::planar_clip_frag}) {
+  glCreateVertexArrays(1, &vertex_array_);
+}
+
+PlanarClip::~PlanarClip() { glDeleteVertexArrays(1, &vertex_array_); }
+
+void PlanarClip::apply(const AssetLight& light, const glm::mat4& view_projection,
+                       FrameTargets& frame, MethodCounters& counters) const {
+  // The eye: view_projection maps it to (0, 0, c, 0), so it is the inverse image of +z.
+  const glm::dvec4 eye = glm::inverse(glm::dmat4(view_projection)) * glm::dvec4(0, 0, 1, 0);
+  frame.target_intensity();
+  glEnable(GL_BLEND);
+  glBlendEquation(GL_MIN);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_CULL_FACE);
+  glBindTextureUnit(gpu::texture_unit::positions, frame.position_texture());
+  glBindTextureUnit(gpu::texture_unit::normals, frame.normal_texture());
+  program_.use();
+  glUniform3f(program_.uniform("light_center"), float(light.position[0]), float(light.position[1]),
+              float(light.position[2]));
+  glUniform3f(program_.uniform("light_u"), float(light.axis_u[0]), float(light.axis_u[1]),
+              float(light.axis_u[2]));
+  glUniform3f(program_.uniform("light_v"), float(light.axis_v[0]), float(light.axis_v[1]),
+              float(light.axis_v[2]));
+  glUniform2f(program_.uniform("light_half_size"), float(light.half_size[0]),
+              float(light.half_size[1]));
+  glUniform1i(program_.uniform("uniform_light"), light.texture.png.empty() ? 1 : 0);
+  glUniform3f(program_.uniform("eye"), float(eye.x / eye.w), float(eye.y / eye.w),
+              float(eye.z / eye.w));
+  glBindVertexArray(vertex_array_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  ++counters.draw_calls;
+  glBlendEquation(GL_FUNC_ADD);
+  glDisable(GL_BLEND);
+}
+
+}  // namespace wedge::viewer

@@ -1,0 +1,52 @@
+#version 450 core
+// A planar light's limits, min-blended into the intensity buffer (1 - C) over the whole
+// screen (docs/scenes.md section 9): nothing on the unlit side of the light's plane, and
+// for a uniform rectangle at most its share above the surface's own tangent plane (the
+// contract's receiver-as-occluder rule; a bound the truth never exceeds, as for the
+// sphere's horizon clip). The half-plane a tangent plane cuts from the light is
+// alpha + beta x + gamma y > 0 in the light frame; its share of the square is the area of
+// the square clipped to it, over 4.
+#include "interface.glsl"
+#include "light_plane.glsl"
+layout(binding = TEXTURE_UNIT_POSITIONS) uniform sampler2D positions;
+layout(binding = TEXTURE_UNIT_NORMALS) uniform sampler2D normals;
+uniform vec3 light_center;
+uniform vec3 eye;
+uniform bool uniform_light;  // false for a textured one: only the unlit side is clipped
+layout(location = 0) out float visible;
+
+// The area of the square [-1, 1]^2 where alpha + beta x + gamma y > 0, over 4
+// (Sutherland-Hodgman on the four corners, then the shoelace formula).
+float square_share_above(float alpha, float beta, float gamma) {
+  vec2 corners[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0), vec2(-1.0, 1.0));
+  vec2 kept[5];
+  int count = 0;
+  for (int i = 0; i < 4; ++i) {
+    vec2 p = corners[i], q = corners[(i + 1) % 4];
+    float sp = alpha + beta * p.x + gamma * p.y, sq = alpha + beta * q.x + gamma * q.y;
+    if (sp > 0.0) kept[count++] = p;
+    if ((sp > 0.0) != (sq > 0.0)) kept[count++] = mix(p, q, sp / (sp - sq));
+  }
+  float area = 0.0;
+  for (int i = 0; i < count; ++i) area += cross2(kept[i], kept[(i + 1) % count]);
+  return clamp(0.5 * area / 4.0, 0.0, 1.0);
+}
+
+void main() {
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  vec3 p = texelFetch(positions, pixel, 0).xyz;
+  if (isnan(p.x)) discard;
+  float v = 1.0;
+  if (!(light_height(p, light_center) > 0.0)) {
+    v = 0.0;
+  } else if (uniform_light) {
+    vec3 n = texelFetch(normals, pixel, 0).xyz;
+    if (dot(n, n) > 0.0) {
+      if (dot(n, eye - p) < 0.0) n = -n;  // the side the eye sees
+      v = square_share_above(dot(light_center - p, n), light_half_size.x * dot(light_u, n),
+                             light_half_size.y * dot(light_v, n));
+    }
+  }
+  if (v >= 1.0) discard;
+  visible = v;
+}
