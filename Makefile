@@ -93,9 +93,16 @@ demo: build
 	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method wedge-loop --size 480x360 --frames 20 \
 	  --screenshot $(OUT_DIR)/view/wedge-loop.png --compare-to $(OUT_DIR)/view/reference_vis.exr \
 	  --json $(OUT_DIR)/view/wedge-loop.json
+	$(MESHPREP) build data/scenes/courtyard_softbox.gltf -o $(OUT_DIR)/assets --json $(OUT_DIR)/assets/courtyard_softbox.json
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard_softbox.glb --method reference --samples 256 --size 480x360 \
+	  --dump-visibility $(OUT_DIR)/view/softbox_reference_vis.exr --screenshot $(OUT_DIR)/view/softbox_reference.png
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard_softbox.glb --method wedge-batched --size 480x360 --frames 20 \
+	  --screenshot $(OUT_DIR)/view/softbox_wedge-batched.png --dump-visibility $(OUT_DIR)/view/softbox_wedge-batched_vis.exr \
+	  --compare-to $(OUT_DIR)/view/softbox_reference_vis.exr --difference $(OUT_DIR)/view/softbox_wedge-batched_vs_reference.png \
+	  --json $(OUT_DIR)/view/softbox_wedge-batched.json
 	$(MESHPREP) build data/scenes/growth.gltf -o $(OUT_DIR)/assets
 	$(WEDGEVIEW) bench $(OUT_DIR)/assets/courtyard.glb -o $(OUT_DIR)/view/bench --tables $(OUT_DIR) \
-	  --growth $(OUT_DIR)/assets/growth.glb --json $(OUT_DIR)/view/bench/bench.json
+	  --growth $(OUT_DIR)/assets/growth.glb --planar-texture data/textures/softbox.png --json $(OUT_DIR)/view/bench/bench.json
 	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
 
 test: build tools testdata

@@ -2,6 +2,7 @@
 // (docs/tables.md section 3).
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
@@ -10,5 +11,8 @@ namespace wedge {
 /// Lower-case hex SHA-256 of the file's bytes (OpenSSL EVP). Throws InputError if the
 /// file cannot be read.
 std::string sha256_of_file(const std::filesystem::path& file);
+
+/// Lower-case hex SHA-256 of `size` bytes at `data` (an embedded texture's bytes).
+std::string sha256_hex(const void* data, size_t size);
 
 }  // namespace wedge

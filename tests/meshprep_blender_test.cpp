@@ -66,11 +66,33 @@ TEST_F(BlenderExport, BuildsWithTheIntendedCastersAndRadii) {
   EXPECT_EQ(warnings.find("mesh 'Crate' looks like"), std::string::npos) << warnings;
   EXPECT_EQ(warnings.find("mesh 'Pillar' looks like"), std::string::npos) << warnings;
 
+  // The Softbox Empty's extras.wedgeLight (README, "Planar lights from Blender"): a 1.2 x
+  // 0.8 m rectangle at Blender (0, -1, 3), glTF (0, 3, 1), emitting down (-y).
+  const auto& softbox = light_named(report, "Softbox");
+  EXPECT_EQ(softbox["shape"], "rect");
+  EXPECT_EQ(softbox["texture"], "softbox.png");
+  const std::vector<double> centre = softbox["position"], u = softbox["u"], v = softbox["v"],
+                            half = softbox["halfSize"];
+  const std::vector<double> centre_expected{0, 3, 1}, u_expected{1, 0, 0}, v_expected{0, 0, -1},
+      half_expected{0.6, 0.4};
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(centre[i], centre_expected[i], 1e-6);
+    EXPECT_NEAR(u[i], u_expected[i], 1e-6);
+    EXPECT_NEAR(v[i], v_expected[i], 1e-6);
+  }
+  for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(half[i], half_expected[i], 1e-6);
+  EXPECT_EQ(softbox["range"], 10.0);
+
   // The asset agrees: three shadow meshes, two receivers, and the radii stored.
   const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "out/blender_scene.glb");
   EXPECT_EQ(asset.meshes.size(), 3u);
   EXPECT_EQ(asset.receivers.size(), 2u);
-  ASSERT_EQ(asset.lights.size(), 3u);
+  ASSERT_EQ(asset.lights.size(), 4u);
+  const auto rect = std::find_if(asset.lights.begin(), asset.lights.end(),
+                                 [](const AssetLight& l) { return l.shape == "rect"; });
+  ASSERT_NE(rect, asset.lights.end());
+  EXPECT_EQ(rect->texture.file_name, "softbox.png");
+  EXPECT_FALSE(rect->texture.png.empty());
   for (const AssetLight& light : asset.lights)
     EXPECT_EQ(light.radius, light_named(report, light.name)["radius"].get<double>()) << light.name;
   EXPECT_EQ(kMeshprep.run("check out/blender_scene.glb", &output), 0) << output;

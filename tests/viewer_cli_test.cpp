@@ -73,8 +73,15 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
       << output;
   const auto report = testing::read_json(kWedgeview.folder() / "chart/bench.json");
   // hard, wedge-thesis; wedge-loop and wedge-batched each analytic, solid and the table;
-  // the reference at 1 to 1024 samples.
-  ASSERT_EQ(report["runs"].size(), 2u + 2 * 3 + 6);
+  // the reference at 1 to 1024 samples; the planar runs without a texture: the sphere
+  // light, and the rectangle analytic, sector-triangle and endpoints.
+  ASSERT_EQ(report["runs"].size(), 2u + 2 * 3 + 6 + 4);
+  const auto& planar = report["targets"]["planarLights"];
+  for (const char* coverage : {"analytic", "sector-triangle-8"})
+    EXPECT_LE(planar["rms"]["rect"][coverage].get<double>(), 0.02) << coverage;
+  EXPECT_TRUE(planar["rms"]["rect"].contains("endpoints-32"));
+  EXPECT_FALSE(planar["rms"].contains("softbox"));  // no --planar-texture
+  EXPECT_GT(planar["wedgePassWith4dTable"]["ratio"].get<double>(), 0.0);
   ASSERT_EQ(report["skippedTables"].size(), 1u);
   EXPECT_NE(report["skippedTables"][0]["reason"].get<std::string>().find("disk"),
             std::string::npos);

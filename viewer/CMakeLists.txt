@@ -11,6 +11,7 @@ add_library(wedge_viewer STATIC
   bench.cpp
   asset_planar_light.cpp
   bench_growth.cpp
+  bench_planar.cpp
   camera.cpp
   coverage_table.cpp
   culling.cpp

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "lutgen/gnuplot.h"
+#include "viewer/bench_planar.h"
 #include "viewer/method_registry.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
@@ -60,14 +61,20 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
 // The chart's variables: the CSV, the truth's samples, the GPU methods (colours) and the
 // coverage evaluations (markers) in run order, with a legend line per coverage.
 std::vector<GnuplotVariable> chart_variables(const std::vector<Run>& runs,
+                                             const std::vector<PlanarBenchRow>& planar,
                                              const std::filesystem::path& csv, int truth_samples) {
   std::vector<std::string> methods, coverages;
+  const auto add = [](std::vector<std::string>& list, const std::string& word) {
+    if (std::find(list.begin(), list.end(), word) == list.end()) list.push_back(word);
+  };
   for (const Run& run : runs) {
     if (run.kind != "gpu") continue;
-    if (std::find(methods.begin(), methods.end(), run.render.method) == methods.end())
-      methods.push_back(run.render.method);
-    if (std::find(coverages.begin(), coverages.end(), run.coverage) == coverages.end())
-      coverages.push_back(run.coverage);
+    add(methods, run.render.method);
+    add(coverages, run.coverage);
+  }
+  for (const PlanarBenchRow& row : planar) {  // each light its own series
+    add(methods, row.series);
+    add(coverages, row.coverage);
   }
   std::vector<GnuplotVariable> variables = {{"csv", gnuplot_string(readable_path(csv).string())},
                                             {"truth", std::to_string(truth_samples)},
@@ -75,11 +82,12 @@ std::vector<GnuplotVariable> chart_variables(const std::vector<Run>& runs,
                                             {"coverages", gnuplot_words(coverages)}};
   std::string own;  // the GPU methods without a --coverage, for the "own" legend line
   for (const std::string& method : methods)
-    if (!find_method(method).takes_coverage) own += (own.empty() ? "" : ", ") + method;
+    if (method.find('(') == std::string::npos && !find_method(method).takes_coverage)
+      own += (own.empty() ? "" : ", ") + method;
   for (size_t c = 0; c < coverages.size(); ++c) {
     const std::string& coverage = coverages[c];
     const std::string legend = coverage == "own"        ? "the method's own (" + own + ")"
-                               : coverage == "analytic" ? "analytic disk term"
+                               : coverage == "analytic" ? "analytic term (disk, or rectangle)"
                                : coverage == "solid"    ? "solid-angle cap term"
                                                         : "table " + coverage;
     variables.emplace_back("coverage" + std::to_string(c + 1), gnuplot_string(legend));
@@ -195,6 +203,7 @@ ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tra
 
 std::vector<std::string> missed_bench_targets(const nlohmann::json& targets) {
   std::vector<std::string> missed;
+  if (targets.contains("planarLights")) missed = missed_planar_targets(targets["planarLights"]);
   const auto& cost = targets["wedgePassOverHardPass"];
   if (cost["ratio"].get<double>() > cost["limit"].get<double>())
     missed.push_back("wedge pass over hard pass: " + std::to_string(cost["ratio"].get<double>()) +
@@ -259,11 +268,31 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
     }
     report.push_back(row);
   }
+  std::vector<PlanarBenchRow> planar;
+  const nlohmann::json planar_targets =
+      run_planar_bench(options.width, options.height, options.frames, options.planar_texture_png,
+                       options.planar_texture_name, planar);
+  for (const PlanarBenchRow& row : planar) {
+    csv << row.label << ",gpu," << row.frame_ms << ',' << row.rms << ',' << row.max << ','
+        << row.share_over_0_05 << ',' << row.draw_calls << ',' << row.wedges << ',' << row.shadow_ms
+        << ',' << row.series << ',' << row.coverage << '\n';
+    report.push_back({{"method", row.label},
+                      {"kind", "gpu"},
+                      {"light", row.series},
+                      {"frameMilliseconds", row.frame_ms},
+                      {"rms", row.rms},
+                      {"max", row.max},
+                      {"shareOver0.05", row.share_over_0_05},
+                      {"drawCalls", row.draw_calls},
+                      {"wedges", row.wedges},
+                      {"shadowPassMilliseconds", row.shadow_ms}});
+  }
   const std::filesystem::path csv_file = options.output / "speed_vs_accuracy.csv";
   write_text_atomically(csv_file, csv.str());
   render_gnuplot(options.output / "speed_vs_accuracy.png", charts::speed_vs_accuracy,
-                 chart_variables(runs, csv_file, options.truth_samples));
+                 chart_variables(runs, planar, csv_file, options.truth_samples));
   nlohmann::json targets = cost_targets(report);
+  targets["planarLights"] = planar_targets;
   const nlohmann::json equal = equal_error_reference(report, [&](int samples, int frames) {
     RenderOptions traced = render;
     traced.samples = samples;

@@ -5,6 +5,7 @@
 // grows (thesis 4.5), original against per-loop.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -24,6 +25,10 @@ struct BenchOptions {
   Camera camera;
   /// sphere3d or disk ama4d tables: each adds wedge-loop and wedge-batched runs with it.
   std::vector<std::filesystem::path> tables;
+  /// The planar-light runs (viewer/bench_planar.h): their textured light's PNG bytes and
+  /// name; empty leaves the textured runs out (the uniform rectangle still runs).
+  std::vector<std::uint8_t> planar_texture_png;
+  std::string planar_texture_name;
 };
 
 /// wedge-batched's speed-ups over one reference run. The reference starts from the
@@ -43,12 +48,15 @@ ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tra
 /// measured against limit": the wedge pass at most `limit` (3x) the hard pass, and
 /// wedge-batched at least `limit` (100x) faster than the reference at equal error, in
 /// shadow work and in whole frames (the bisected run, else the series run; nothing to
-/// compare when wedge-batched is more accurate than every reference run).
+/// compare when wedge-batched is more accurate than every reference run); and the
+/// planar-light targets, when "planarLights" is there.
 std::vector<std::string> missed_bench_targets(const nlohmann::json& targets);
 
 /// Runs the speed-against-accuracy bench and writes `speed_vs_accuracy.csv` and `.png`
-/// into `options.output`. Returns the JSON report: one entry per run, and the targets
-/// (wedge pass against hard pass, wedge-batched against the reference at equal error).
+/// into `options.output`: every run on `asset`, then the planar-light runs
+/// (viewer/bench_planar.h), each light its own series. Returns the JSON report: one entry
+/// per run, and the targets (wedge pass against hard pass, wedge-batched against the
+/// reference at equal error, and "planarLights").
 /// Needs a current GL context.
 nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options);
 

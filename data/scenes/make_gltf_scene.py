@@ -23,6 +23,17 @@ viewer, over a ground plane that receives shadows:
 - stability_far.gltf: a caster and its shadow 300 m out on a 4 km ground, where depth
   values crowd towards the (infinite) far plane.
 
+Planar lights (docs/scenes.md section 9; an Empty node whose extras.wedgeLight is a
+rectangle, emitting towards its local -Z):
+- courtyard_softbox.gltf: the courtyard lit by the sun and by a textured softbox
+  (softbox.png, a copy of data/textures/softbox.png beside the scene, since a light's
+  texture must lie in the glTF's folder) tilted 20 degrees over the yard;
+- stability_rect_edge_on.gltf: a panel standing upright beside a box, so the ground in
+  front of it sees it edge-on and the ground behind it lies on its unlit side;
+- stability_rect_behind.gltf: a panel tilted 60 degrees over a box, its plane cutting the
+  ground, which it lights on one side only;
+- stability_rect_crossing.gltf: a tall box that passes through the panel's plane.
+
 growth.gltf is the scene of `wedgeview bench --growth`: a grid of 8 x 8 convex casters,
 boxes and UV spheres in turn, under two lights; the bench renders its first 1, 2, 4 ...
 casters to chart frame time against wedge count (thesis 4.5).
@@ -144,10 +155,11 @@ def l_prism():
 
 
 def write_gltf(name, nodes, roots, meshes, lights):
-    gltf = {
-        "asset": {"version": "2.0", "generator": "wedgebake data/scenes/make_gltf_scene.py"},
-        "extensionsUsed": ["KHR_lights_punctual"],
-        "extensions": {"KHR_lights_punctual": {"lights": lights}},
+    gltf = {"asset": {"version": "2.0", "generator": "wedgebake data/scenes/make_gltf_scene.py"}}
+    if lights:
+        gltf["extensionsUsed"] = ["KHR_lights_punctual"]
+        gltf["extensions"] = {"KHR_lights_punctual": {"lights": lights}}
+    gltf.update({
         "scene": 0,
         "scenes": [{"nodes": roots}],
         "nodes": nodes,
@@ -156,7 +168,7 @@ def write_gltf(name, nodes, roots, meshes, lights):
         "bufferViews": buffer_views,
         "buffers": [{"byteLength": len(blob),
                      "uri": "data:application/octet-stream;base64," + base64.b64encode(bytes(blob)).decode()}],
-    }
+    })
     with open(os.path.join(HERE, name), "w") as out:
         json.dump(gltf, out, indent=1)
         out.write("\n")
@@ -178,6 +190,33 @@ def point_light(name, radius, range_m=None):
     return light
 
 
+def rect_light_node(name, position, size, tilt_degrees, texture=None, range_m=None):
+    """An Empty carrying a rectangle light: local X = world x, local Y turned from -z
+    towards +y by the tilt, so it emits down at tilt 0 and sideways (-z) at 90 degrees."""
+    a = math.radians(tilt_degrees)
+    u, v = (1, 0, 0), (0, math.sin(a), -math.cos(a))
+    w = (0, math.cos(a), math.sin(a))  # u x v: the light's local +Z, away from where it emits
+    light = {"shape": "rect", "size": list(size)}
+    if texture:
+        light["texture"] = texture
+    if range_m:
+        light["range"] = range_m
+    matrix = [*u, 0, *[round(c, 12) for c in v], 0, *[round(c, 12) for c in w], 0, *position, 1]
+    return {"name": name, "matrix": matrix, "extras": {"wedgeLight": light}}
+
+
+def rect_stability_scene(name, casters, light_node_args, ground_half=20):
+    """Casters (mesh, translation) over a ground, lit by one rectangle light."""
+    reset()
+    meshes = [ground_mesh(ground_half)]
+    nodes = [{"name": "ground", "mesh": 0, "extras": {"castShadows": False}}]
+    for i, (mesh, translation) in enumerate(casters):
+        meshes.append({"name": "caster%d" % i, "primitives": [add_primitive(*mesh)]})
+        nodes.append({"name": "caster%d" % i, "mesh": len(meshes) - 1, "translation": list(translation)})
+    nodes.append(rect_light_node("panel", *light_node_args))
+    write_gltf(name, nodes, list(range(len(nodes))), meshes, [])
+
+
 def stability_scene(name, casters, light_position, radius, ground_half=20):
     """One or more casters (mesh, translation) over a ground, lit by one point light."""
     reset()
@@ -190,7 +229,7 @@ def stability_scene(name, casters, light_position, radius, ground_half=20):
     write_gltf(name, nodes, list(range(len(nodes))), meshes, [point_light("light", radius)])
 
 
-def courtyard():
+def courtyard(name="courtyard.gltf", softbox=False):
     reset()
     box_positions, box_triangles = box((0.5, 0.5, 0.5))
     meshes = [
@@ -212,13 +251,18 @@ def courtyard():
         {"name": "sun", "translation": [4, 12, 3], "extensions": {"KHR_lights_punctual": {"light": 0}}},
         {"name": "lamp", "translation": [0, 3, 0], "extensions": {"KHR_lights_punctual": {"light": 1}}},
     ]
-    write_gltf("courtyard.gltf", nodes, [0, 6, 7], meshes,
-               [{"name": "sun", "type": "point", "color": [1, 1, 1], "intensity": 800, "extras": {"radius": 0.5}},
-                {"name": "lamp", "type": "point", "color": [1, 0.9, 0.8], "intensity": 60, "range": 6.0,
-                 "extras": {"radius": 0.15}}])
+    sun = {"name": "sun", "type": "point", "color": [1, 1, 1], "intensity": 800, "extras": {"radius": 0.5}}
+    if softbox:
+        nodes[7] = rect_light_node("softbox", (0.5, 3.5, 1.0), (1.6, 1.0), 20, "softbox.png", 12.0)
+        write_gltf(name, nodes, [0, 6, 7], meshes, [sun])
+        return
+    write_gltf(name, nodes, [0, 6, 7], meshes,
+               [sun, {"name": "lamp", "type": "point", "color": [1, 0.9, 0.8], "intensity": 60, "range": 6.0,
+                      "extras": {"radius": 0.15}}])
 
 
 courtyard()
+courtyard("courtyard_softbox.gltf", softbox=True)
 unit_box = box((0.5, 0.5, 0.5))
 stability_scene("stability_light_inside.gltf", [(unit_box, (0, 1.0, 0))], (0, 1.9, 0), 0.6)
 stability_scene("stability_grazing.gltf", [(unit_box, (0, 1.0, 0))], (3, 1.5, 0.2), 0.3)
@@ -228,3 +272,6 @@ stability_scene("stability_tiny_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 4, 0
 stability_scene("stability_huge_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 6, 0.3), 2.5)
 stability_scene("stability_far.gltf", [(box((2, 2, 2)), (0, 2.0, -300))], (3, 12, -296), 1.0, ground_half=2000)
 growth()
+rect_stability_scene("stability_rect_edge_on.gltf", [(unit_box, (0, 0.5, 0))], ((0, 1.0, 1.5), (1.2, 0.8), 90))
+rect_stability_scene("stability_rect_behind.gltf", [(unit_box, (0, 0.8, 0))], ((0.3, 2.5, 0.8), (1.4, 0.9), 60))
+rect_stability_scene("stability_rect_crossing.gltf", [(box((0.4, 1.5, 0.4)), (0.9, 1.5, 0))], ((0, 2.4, 0), (1.2, 1.2), 0))

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes softbox.png, the light texture of the demo's textured ama4d table.
+"""Writes softbox.png, the light texture of the demo's textured ama4d table and softbox scene.
 
 A 32x32 grey-scale PNG made by this project: a rectangular softbox with a brighter
 centre strip and darker rim, the kind of emission profile AAM03's textured lights
@@ -28,5 +28,9 @@ def chunk(kind, data):
 rows = b"".join(b"\x00" + bytes(texel(x, y) for x in range(SIZE)) for y in range(SIZE))
 png = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", SIZE, SIZE, 8, 0, 0, 0, 0)) +
        chunk(b"IDAT", zlib.compress(rows, 9)) + chunk(b"IEND", b""))
-with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "softbox.png"), "wb") as out:
-    out.write(png)
+# The demo's softbox scene needs the texture beside it (a glTF light's texture must lie in
+# the glTF's own folder), so the same bytes go there too.
+HERE = os.path.dirname(os.path.abspath(__file__))
+for folder in (HERE, os.path.join(HERE, "..", "scenes")):
+    with open(os.path.join(folder, "softbox.png"), "wb") as out:
+        out.write(png)

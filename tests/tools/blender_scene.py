@@ -11,6 +11,12 @@
 #   receiver;
 # - Lamp's radius 0.25 is on the light data (the light's extras), Bulb's 0.4 on the
 #   object (the node's extras), and Plain has none (the --light-radius fallback, warned).
+# - Softbox is a planar light authored as the README says: Blender's glTF exporter writes
+#   no area lights, so an Empty carries a custom property "wedgeLight" (a dictionary,
+#   exported as the node's extras.wedgeLight) with shape, size, texture and range. The
+#   rectangle lies in the Empty's local XZ plane and emits along its local +Y (the
+#   exporter turns Blender's local X, Z, +Y into glTF's local X, Y, -Z), so an Empty
+#   rotated -90 degrees about X emits straight down.
 import sys
 
 import bpy
@@ -45,6 +51,11 @@ bulb.name = "Bulb"
 bulb["radius"] = 0.4
 bpy.ops.object.light_add(type='POINT', location=(3, -2, 4))
 bpy.context.active_object.name = "Plain"
+
+bpy.ops.object.empty_add(type='PLAIN_AXES', location=(0, -1, 3), rotation=(-1.5707963267948966, 0, 0))
+softbox = bpy.context.active_object
+softbox.name = "Softbox"
+softbox["wedgeLight"] = {"shape": "rect", "size": [1.2, 0.8], "texture": "softbox.png", "range": 10.0}
 
 # The settings the README's "From Blender" section gives: custom properties (extras)
 # and punctual lights on, +Y up (glTF's convention, Blender's default).

@@ -20,4 +20,6 @@ rm -f "$out/blender_scene.tmp.glb"
 blender -b --factory-startup --python-exit-code 1 --python "$here/blender_scene.py" -- \
   "$out/blender_scene.tmp.glb" >"$out/blender_export.log" 2>&1 ||
   { cat "$out/blender_export.log"; exit 1; }
+# The Softbox light's texture, which must lie beside the export.
+cp "$here/../../data/textures/softbox.png" "$out/softbox.png"
 mv "$out/blender_scene.tmp.glb" "$out/blender_scene.glb"

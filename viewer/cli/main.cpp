@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "core/cli_main.h"
+#include "core/file_io.h"
 #include "core/json_report.h"
 #include "formats/image_files.h"
+#include "formats/light_texture.h"
 #include "viewer/bench.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/context.h"
@@ -182,7 +184,7 @@ void run(ViewCommand& command) {
 }
 
 struct BenchCommand {
-  std::filesystem::path scene, output = "out/bench", json, tables, growth;
+  std::filesystem::path scene, output = "out/bench", json, tables, growth, planar_texture;
   std::string size = "320x240";
   std::string camera;
   double fov = 0;
@@ -227,6 +229,11 @@ void run_bench_command(BenchCommand& command) {
     for (auto& file : usable_tables(command.tables, asset, skipped))
       command.bench.tables.push_back(file);
   command.bench.camera = camera_for(asset.tree.bounds, command.camera, command.fov);
+  if (!command.planar_texture.empty()) {
+    command.bench.planar_texture_png = read_file_bytes(command.planar_texture);
+    command.bench.planar_texture_name = command.planar_texture.filename().string();
+    load_light_texture(command.planar_texture);  // refuses a texture that does not decode
+  }
   HeadlessContext context;
   nlohmann::json report = run_bench(asset, command.bench);
   report["renderer"] = context.renderer();
@@ -237,6 +244,12 @@ void run_bench_command(BenchCommand& command) {
                 run["rms"].get<double>(), run["max"].get<double>(),
                 100 * run["shareOver0.05"].get<double>(), run["drawCalls"].get<size_t>());
   }
+  const auto& planar = report["targets"]["planarLights"]["wedgePassWith4dTable"];
+  std::printf(
+      "planar: %s wedge pass with the 4D table %.2f ms against the sphere light's %.2f ms: "
+      "%.2fx (target <= 1.5x)\n",
+      planar["light"].get<std::string>().c_str(), planar["tableMilliseconds"].get<double>(),
+      planar["sphereMilliseconds"].get<double>(), planar["ratio"].get<double>());
   const auto& cost = report["targets"]["wedgePassOverHardPass"];
   std::printf("wedge pass %.2f ms against hard pass %.2f ms: %.2fx (target <= 3x)\n",
               cost["wedgeBatchedPassMilliseconds"].get<double>(),
@@ -309,6 +322,10 @@ int bench_main(int argc, char** argv) {
                  "a folder of lutgen tables: every usable one as with --table, the others "
                  "listed as skipped in the report")
       ->check(input_folder());
+  app.add_option("--planar-texture", bench.planar_texture,
+                 "a PNG light texture for the planar-light runs' textured rectangle (without "
+                 "it only the uniform one runs)")
+      ->check(CLI::ExistingFile);
   app.add_option("--growth", bench.growth,
                  "the asset whose first 1, 2, 4 ... casters chart frame time against wedge "
                  "count (default: the bench scene)")
