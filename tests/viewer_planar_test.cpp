@@ -21,6 +21,7 @@
 #include "tests/fixtures/asset_fixtures.h"
 #include "tests/fixtures/mesh_fixtures.h"
 #include "viewer/asset_planar_light.h"
+#include "viewer/bench_planar.h"
 #include "viewer/coverage_table.h"
 #include "viewer/frame_files.h"
 #include "viewer/metrics.h"
@@ -31,31 +32,16 @@ namespace {
 
 const std::string kSoftbox = WEDGE_DATA_DIR "/textures/softbox.png";
 
-// The box [-1, 1] x [1, 2] x [-1, 1] over a ground square, under a 1.2 x 0.8 m rectangle
-// at height 5 emitting down (u = x, v = -z: -(u x v) = -y), its loops from the centre.
-// The rectangle lies over the box's top, so every face is lit or unlit alike from all of
-// it: the single silhouette is exact here (issue 13 takes on the rest).
+// The bench's planar scene (viewer/bench_planar.h): the box [-1, 1] x [1, 2] x [-1, 1]
+// over a ground square, under a 1.2 x 0.8 m rectangle at height 5 emitting down (u = x,
+// v = -z: -(u x v) = -y), its loops from the centre. The rectangle lies over the box's
+// top, so every face is lit or unlit alike from all of it: the single silhouette is exact
+// here (issue 13 takes on the rest).
 ShadowAsset panel_scene(bool textured) {
-  ShadowAsset asset;
-  meshprep::CasterReport report;
-  asset.meshes.push_back(
-      meshprep::prepare_caster("box", testing::box_mesh({-1, 1, -1}, {1, 2, 1}), {}, report));
-  asset.receivers.push_back(
-      {"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
-  AssetLight light = testing::sphere_light("panel", {0.3, 5, 0.2}, std::hypot(0.6, 0.4), 0, 40);
-  light.shape = "rect";
-  light.axis_u = {1, 0, 0};
-  light.axis_v = {0, 0, -1};
-  light.half_size = {0.6, 0.4};
-  if (textured) {
-    light.texture.file_name = "softbox.png";
-    light.texture.png = read_file_bytes(kSoftbox);
-    light.texture.sha256 = sha256_of_file(kSoftbox);
-  }
-  asset.lights.push_back(light);
-  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
-  asset.tree.bounds = asset.meshes[0].bounds;
-  return asset;
+  AssetLight light = textured ? planar_bench_panel(read_file_bytes(kSoftbox), "softbox.png")
+                              : planar_bench_panel({}, "");
+  light.name = "panel";
+  return planar_bench_scene(light);
 }
 
 RenderOptions panel_view(const std::string& method) {
@@ -68,23 +54,11 @@ RenderOptions panel_view(const std::string& method) {
   return options;
 }
 
-// Whether the segment from p to q crosses the box's interior (slab test); its first and
-// last 1e-5 are left out, so a point on the box's own face (a float position, off by a
-// few 1e-7) is not blocked by that face.
+// Whether the segment from p to q crosses the box's inside; its first and last 1e-5 are
+// left out, so a point on the box's own face is not blocked by that face.
 bool box_blocks(const glm::dvec3& p, const glm::dvec3& q) {
-  const glm::dvec3 lo(-1, 1, -1), hi(1, 2, 1), d = q - p;
-  double enter = 1e-5, leave = 1 - 1e-5;
-  for (int a = 0; a < 3; ++a) {
-    if (std::abs(d[a]) < 1e-15) {
-      if (p[a] <= lo[a] || p[a] >= hi[a]) return false;
-      continue;
-    }
-    double t0 = (lo[a] - p[a]) / d[a], t1 = (hi[a] - p[a]) / d[a];
-    if (t0 > t1) std::swap(t0, t1);
-    enter = std::max(enter, t0);
-    leave = std::min(leave, t1);
-  }
-  return enter < leave;
+  return testing::segment_crosses_box({p.x, p.y, p.z}, {q.x, q.y, q.z}, {-1, 1, -1}, {1, 2, 1},
+                                      1e-5);
 }
 
 // V at every surface pixel of `frame`, from its positions: a 24 x 24 grid of cell

@@ -44,22 +44,11 @@ ShadowAsset box_over_ground(const std::array<double, 3>& light, double radius) {
   return asset;
 }
 
-// Whether the segment from `p` to the light crosses the box [lo, hi] (slab test).
+// Whether the segment from `p` to the light crosses the box [lo, hi].
 bool box_blocks(const glm::dvec3& p, const glm::dvec3& light, const glm::dvec3& lo,
                 const glm::dvec3& hi) {
-  double enter = 1e-9, leave = 1 - 1e-9;
-  const glm::dvec3 d = light - p;
-  for (int a = 0; a < 3; ++a) {
-    if (std::abs(d[a]) < 1e-15) {
-      if (p[a] < lo[a] || p[a] > hi[a]) return false;
-      continue;
-    }
-    double t0 = (lo[a] - p[a]) / d[a], t1 = (hi[a] - p[a]) / d[a];
-    if (t0 > t1) std::swap(t0, t1);
-    enter = std::max(enter, t0);
-    leave = std::min(leave, t1);
-  }
-  return enter < leave;
+  return testing::segment_crosses_box({p.x, p.y, p.z}, {light.x, light.y, light.z},
+                                      {lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}, 1e-9);
 }
 
 // The box under a large light, with its loops baked as meshprep bakes them.
@@ -404,8 +393,8 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
   EXPECT_LT(ama4d.second, 0.004);
   EXPECT_LT(ama4d.first, 0.1);
   // The new 4D layout holds the disk term to its stored precision.
-  const auto sector = deviation(
-      "sector", ama4d_to_exr(bake_ama4d(*disk, 8, PixelStorage::half, Ama4dLayout::sector_triangle)));
+  const auto sector = deviation("sector", ama4d_to_exr(bake_ama4d(*disk, 8, PixelStorage::half,
+                                                                  Ama4dLayout::sector_triangle)));
   EXPECT_LT(sector.first, 0.01);
   EXPECT_LT(sector.second, ama4d.second);
   // A table for another light shape serves none of this scene's lights: refused.

@@ -15,47 +15,7 @@ namespace wedge::viewer {
 
 namespace {
 
-// A unit-ish box [-1, 1] x [1, 2] x [-1, 1] over a 16 m ground square.
-ShadowAsset box_over_ground(AssetLight light) {
-  ShadowAsset asset;
-  meshprep::CasterReport report;
-  TriangleMesh box;
-  for (int corner = 0; corner < 8; ++corner)
-    box.positions.push_back(
-        {corner & 1 ? 1.0 : -1.0, corner & 2 ? 2.0 : 1.0, corner & 4 ? 1.0 : -1.0});
-  // Outward, counter-clockwise seen from outside.
-  box.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  asset.meshes.push_back(meshprep::prepare_caster("box", box, {}, report));
-  asset.receivers.push_back(
-      {"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
-  light.effective_range = 40;
-  asset.lights.push_back(light);
-  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
-  asset.tree.bounds = asset.meshes[0].bounds;
-  return asset;
-}
-
-// The three lights, all centred over the box's top so that one silhouette serves the
-// whole light (issue 13 takes on the rest): a 1.2 x 0.8 m rectangle emitting down, and a
-// sphere of the rectangle's bounding radius.
-AssetLight panel(const std::vector<std::uint8_t>& png, const std::string& name) {
-  AssetLight light;
-  light.name = png.empty() ? "rect" : "softbox";
-  light.shape = "rect";
-  light.position = {0.3, 5, 0.2};
-  light.axis_u = {1, 0, 0};
-  light.axis_v = {0, 0, -1};
-  light.half_size = {0.6, 0.4};
-  light.radius = std::hypot(0.6, 0.4);
-  if (!png.empty()) {
-    light.texture.png = png;
-    light.texture.file_name = name;
-    light.texture.sha256 = sha256_hex(png.data(), png.size());
-  }
-  return light;
-}
-
+// A sphere of the bench panel's bounding radius at its centre.
 AssetLight sphere() {
   AssetLight light;
   light.name = "sphere";
@@ -75,16 +35,53 @@ RenderOptions view(int width, int height) {
 
 }  // namespace
 
+ShadowAsset planar_bench_scene(AssetLight light) {
+  ShadowAsset asset;
+  meshprep::CasterReport report;
+  TriangleMesh box;
+  for (int corner = 0; corner < 8; ++corner)
+    box.positions.push_back(
+        {corner & 1 ? 1.0 : -1.0, corner & 2 ? 2.0 : 1.0, corner & 4 ? 1.0 : -1.0});
+  // Outward, counter-clockwise seen from outside.
+  box.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  asset.meshes.push_back(meshprep::prepare_caster("box", box, {}, report));
+  asset.receivers.push_back(
+      {"ground", {{-8, 0, -8}, {8, 0, -8}, {8, 0, 8}, {-8, 0, 8}}, {{0, 2, 1}, {0, 3, 2}}});
+  light.effective_range = 40;
+  asset.lights.push_back(light);
+  asset.loops.push_back(meshprep::loop_table(asset.meshes[0], asset.lights[0], 0, 0));
+  asset.tree.bounds = asset.meshes[0].bounds;
+  return asset;
+}
+
+AssetLight planar_bench_panel(const std::vector<std::uint8_t>& png, const std::string& name) {
+  AssetLight light;
+  light.name = png.empty() ? "rect" : "softbox";
+  light.shape = "rect";
+  light.position = {0.3, 5, 0.2};
+  light.axis_u = {1, 0, 0};
+  light.axis_v = {0, 0, -1};
+  light.half_size = {0.6, 0.4};
+  light.radius = std::hypot(0.6, 0.4);
+  if (!png.empty()) {
+    light.texture.png = png;
+    light.texture.file_name = name;
+    light.texture.sha256 = sha256_hex(png.data(), png.size());
+  }
+  return light;
+}
+
 nlohmann::json run_planar_bench(int width, int height, int frames,
                                 const std::vector<std::uint8_t>& texture_png,
                                 const std::string& texture_name,
                                 std::vector<PlanarBenchRow>& rows) {
-  std::vector<AssetLight> lights = {sphere(), panel({}, "")};
-  if (!texture_png.empty()) lights.push_back(panel(texture_png, texture_name));
+  std::vector<AssetLight> lights = {sphere(), planar_bench_panel({}, "")};
+  if (!texture_png.empty()) lights.push_back(planar_bench_panel(texture_png, texture_name));
   nlohmann::json rms = nlohmann::json::object();
   double sphere_pass = 0, table_pass = 0;
   for (const AssetLight& light : lights) {
-    const ShadowAsset asset = box_over_ground(light);
+    const ShadowAsset asset = planar_bench_scene(light);
     const GpuScene scene = upload_scene(asset);
     RenderOptions reference = view(width, height);
     reference.method = "reference";

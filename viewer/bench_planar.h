@@ -11,7 +11,18 @@
 #include <string>
 #include <vector>
 
+#include "formats/shadow_asset.h"
+
 namespace wedge::viewer {
+
+/// The planar bench's scene: the box [-1, 1] x [1, 2] x [-1, 1] over a 16 m ground square
+/// under `light` (effective range 40 m), with the box's loops from the light's centre.
+ShadowAsset planar_bench_scene(AssetLight light);
+
+/// The planar bench's rectangle: 1.2 x 0.8 m, centred at (0.3, 5, 0.2) over the box's top
+/// (so one silhouette serves all of it), emitting down (u = x, v = -z); textured by the
+/// PNG bytes `png`, called `name`, unless `png` is empty.
+AssetLight planar_bench_panel(const std::vector<std::uint8_t>& png, const std::string& name);
 
 /// One planar bench run, as a row of the bench's chart and report.
 struct PlanarBenchRow {

@@ -46,6 +46,30 @@ std::uint32_t hash(std::uint32_t x) {
 
 double unit_double(std::uint32_t bits) { return double(bits >> 8) * (1.0 / 16777216.0); }
 
+// Whether the ray from p along the unit `direction` meets nothing in (near, far).
+bool unoccluded(RTCScene scene, RTCIntersectContext& context, const glm::dvec3& p,
+                const glm::dvec3& direction, double far, double near) {
+  RTCRay ray{};
+  ray.org_x = float(p.x);
+  ray.org_y = float(p.y);
+  ray.org_z = float(p.z);
+  ray.dir_x = float(direction.x);
+  ray.dir_y = float(direction.y);
+  ray.dir_z = float(direction.z);
+  ray.tnear = float(near);
+  ray.tfar = float(far);
+  ray.mask = 0xffffffffu;
+  rtcOccluded1(scene, &context, &ray);
+  return ray.tfar >= 0;  // Embree sets tfar to -inf on a hit
+}
+
+// Stores a pixel's fraction of visible samples and its binomial standard error.
+void record(ReferenceResult& result, size_t pixel, int visible, int samples) {
+  const double fraction = double(visible) / samples;
+  result.visibility[pixel] = float(fraction);
+  result.standard_error[pixel] = float(std::sqrt(fraction * (1 - fraction) / samples));
+}
+
 }  // namespace
 
 Reference::Reference(const ShadowAsset& asset) {
@@ -119,22 +143,9 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions,
       const double disc =
           std::max(0.0, b * b - (distance * distance - light.radius * light.radius));
       const double reach = b - std::sqrt(disc);
-      RTCRay ray{};
-      ray.org_x = float(p.x);
-      ray.org_y = float(p.y);
-      ray.org_z = float(p.z);
-      ray.dir_x = float(direction.x);
-      ray.dir_y = float(direction.y);
-      ray.dir_z = float(direction.z);
-      ray.tnear = float(epsilon_);
-      ray.tfar = float(std::max(epsilon_, reach));
-      ray.mask = 0xffffffffu;
-      rtcOccluded1(scene, &context, &ray);
-      visible += ray.tfar >= 0;  // Embree sets tfar to -inf on a hit
+      visible += unoccluded(scene, context, p, direction, std::max(epsilon_, reach), epsilon_);
     }
-    const double fraction = double(visible) / samples;
-    result.visibility[pixel] = float(fraction);
-    result.standard_error[pixel] = float(std::sqrt(fraction * (1 - fraction) / samples));
+    record(result, pixel, visible, samples);
   });
   return result;
 }
@@ -172,22 +183,10 @@ ReferenceResult Reference::planar_visibility(const std::vector<float>& positions
       const double distance = glm::length(offset);
       const glm::dvec3 direction = offset / distance;
       if (glm::dot(direction, normal) < 0) continue;  // into the surface itself
-      RTCRay ray{};
-      ray.org_x = float(p.x);
-      ray.org_y = float(p.y);
-      ray.org_z = float(p.z);
-      ray.dir_x = float(direction.x);
-      ray.dir_y = float(direction.y);
-      ray.dir_z = float(direction.z);
-      ray.tnear = float(epsilon_);
-      ray.tfar = float(std::max(epsilon_, distance - epsilon_));
-      ray.mask = 0xffffffffu;
-      rtcOccluded1(scene, &context, &ray);
-      visible += ray.tfar >= 0;  // Embree sets tfar to -inf on a hit
+      visible += unoccluded(scene, context, p, direction, std::max(epsilon_, distance - epsilon_),
+                            epsilon_);
     }
-    const double fraction = double(visible) / samples;
-    result.visibility[pixel] = float(fraction);
-    result.standard_error[pixel] = float(std::sqrt(fraction * (1 - fraction) / samples));
+    record(result, pixel, visible, samples);
   });
   return result;
 }

@@ -205,26 +205,27 @@ def rect_light_node(name, position, size, tilt_degrees, texture=None, range_m=No
     return {"name": name, "matrix": matrix, "extras": {"wedgeLight": light}}
 
 
-def rect_stability_scene(name, casters, light_node_args, ground_half=20):
-    """Casters (mesh, translation) over a ground, lit by one rectangle light."""
+def casters_over_ground(casters, ground_half):
+    """A new scene's meshes and nodes: the ground, then casters (mesh, translation)."""
     reset()
     meshes = [ground_mesh(ground_half)]
     nodes = [{"name": "ground", "mesh": 0, "extras": {"castShadows": False}}]
     for i, (mesh, translation) in enumerate(casters):
         meshes.append({"name": "caster%d" % i, "primitives": [add_primitive(*mesh)]})
         nodes.append({"name": "caster%d" % i, "mesh": len(meshes) - 1, "translation": list(translation)})
+    return meshes, nodes
+
+
+def rect_stability_scene(name, casters, light_node_args, ground_half=20):
+    """Casters (mesh, translation) over a ground, lit by one rectangle light."""
+    meshes, nodes = casters_over_ground(casters, ground_half)
     nodes.append(rect_light_node("panel", *light_node_args))
     write_gltf(name, nodes, list(range(len(nodes))), meshes, [])
 
 
 def stability_scene(name, casters, light_position, radius, ground_half=20):
     """One or more casters (mesh, translation) over a ground, lit by one point light."""
-    reset()
-    meshes = [ground_mesh(ground_half)]
-    nodes = [{"name": "ground", "mesh": 0, "extras": {"castShadows": False}}]
-    for i, (mesh, translation) in enumerate(casters):
-        meshes.append({"name": "caster%d" % i, "primitives": [add_primitive(*mesh)]})
-        nodes.append({"name": "caster%d" % i, "mesh": len(meshes) - 1, "translation": list(translation)})
+    meshes, nodes = casters_over_ground(casters, ground_half)
     nodes.append(light_node("light", 0, light_position))
     write_gltf(name, nodes, list(range(len(nodes))), meshes, [point_light("light", radius)])
 

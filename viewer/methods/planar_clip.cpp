@@ -5,6 +5,15 @@
 
 namespace wedge::viewer {
 
+void set_light_plane_uniforms(const Program& program, const AssetLight& light) {
+  glUniform3f(program.uniform("light_u"), float(light.axis_u[0]), float(light.axis_u[1]),
+              float(light.axis_u[2]));
+  glUniform3f(program.uniform("light_v"), float(light.axis_v[0]), float(light.axis_v[1]),
+              float(light.axis_v[2]));
+  glUniform2f(program.uniform("light_half_size"), float(light.half_size[0]),
+              float(light.half_size[1]));
+}
+
 PlanarClip::PlanarClip()
     : program_("planar light clip", {shaders::full_screen_vert, shaders::planar_clip_frag}) {
   glCreateVertexArrays(1, &vertex_array_);
@@ -27,12 +36,7 @@ void PlanarClip::apply(const AssetLight& light, const glm::mat4& view_projection
   program_.use();
   glUniform3f(program_.uniform("light_center"), float(light.position[0]), float(light.position[1]),
               float(light.position[2]));
-  glUniform3f(program_.uniform("light_u"), float(light.axis_u[0]), float(light.axis_u[1]),
-              float(light.axis_u[2]));
-  glUniform3f(program_.uniform("light_v"), float(light.axis_v[0]), float(light.axis_v[1]),
-              float(light.axis_v[2]));
-  glUniform2f(program_.uniform("light_half_size"), float(light.half_size[0]),
-              float(light.half_size[1]));
+  set_light_plane_uniforms(program_, light);
   glUniform1i(program_.uniform("uniform_light"), light.texture.png.empty() ? 1 : 0);
   glUniform3f(program_.uniform("eye"), float(eye.x / eye.w), float(eye.y / eye.w),
               float(eye.z / eye.w));

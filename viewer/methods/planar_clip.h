@@ -12,6 +12,10 @@
 
 namespace wedge::viewer {
 
+/// Sets light_plane.glsl's uniforms (light_u, light_v, light_half_size) for rectangle
+/// `light` in `program`, which is in use.
+void set_light_plane_uniforms(const Program& program, const AssetLight& light);
+
 /// The full-screen pass of viewer/shaders/planar_clip.frag.glsl.
 class PlanarClip {
  public:

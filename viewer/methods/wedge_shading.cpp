@@ -3,6 +3,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "shader_interface.h"
+#include "viewer/methods/planar_clip.h"
 
 namespace wedge::viewer {
 
@@ -15,14 +16,7 @@ void set_wedge_term_uniforms(const Program& program, const GpuScene& scene,
   const bool rect = light.shape == "rect";
   glUniform1i(program.uniform("light_shape"),
               rect ? gpu::light_shape::rect : gpu::light_shape::sphere);
-  if (rect) {
-    glUniform3f(program.uniform("light_u"), float(light.axis_u[0]), float(light.axis_u[1]),
-                float(light.axis_u[2]));
-    glUniform3f(program.uniform("light_v"), float(light.axis_v[0]), float(light.axis_v[1]),
-                float(light.axis_v[2]));
-    glUniform2f(program.uniform("light_half_size"), float(light.half_size[0]),
-                float(light.half_size[1]));
-  }
+  if (rect) set_light_plane_uniforms(program, light);
   const CoverageMode::ForLight mode =
       coverage.for_light(light, scene.light_tables[light_index].get());
   glUniform1i(program.uniform("coverage_mode"), mode.shader_mode);
