@@ -67,6 +67,11 @@ target_link_libraries(viewer_test PRIVATE wedge_viewer GTest::gtest_main)
 target_include_directories(viewer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
+add_executable(viewer_light_outline_test viewer_light_outline_test.cpp)
+target_link_libraries(viewer_light_outline_test PRIVATE wedge_viewer GTest::gtest_main)
+target_include_directories(viewer_light_outline_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(viewer_light_outline_test DISCOVERY_TIMEOUT 60)
+
 add_executable(viewer_planar_test viewer_planar_test.cpp)
 target_link_libraries(viewer_planar_test PRIVATE wedge_viewer GTest::gtest_main)
 target_include_directories(viewer_planar_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

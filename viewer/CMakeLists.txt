@@ -22,6 +22,7 @@ add_library(wedge_viewer STATIC
   gl/program.cpp
   gl/window.cpp
   interactive.cpp
+  light_outline.cpp
   method_registry.cpp
   methods/hard_shadows.cpp
   methods/horizon_clip.cpp

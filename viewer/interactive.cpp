@@ -9,6 +9,7 @@
 #include "meshprep/scene_build.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/window.h"
+#include "viewer/light_outline.h"
 #include "viewer/method_registry.h"
 
 namespace wedge::viewer {
@@ -59,7 +60,10 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
       prepared->prepare(scene);
     }
     const FrameResult result = render_prepared(asset, scene, render, *methods[method], *prepared);
-    window.present(shaded_rgb(result, asset));
+    std::vector<std::uint8_t> rgb = shaded_rgb(result, asset);
+    draw_light_outlines(rgb, result.width, result.height,
+                        render.camera.view_projection(double(result.width) / result.height), asset);
+    window.present(rgb);
     const bool last_frame = options.max_frames > 0 && frame >= options.max_frames;
     if (last_frame && !options.screenshot.empty())
       write_rgb_png(options.screenshot, window.width(), window.height(), window.read_back());
@@ -72,10 +76,13 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
       method = (method + 1) % methods.size();
       prepared.reset();
     }
-    if (!asset.lights.empty() &&
-        (input.light_move[0] != 0 || input.light_move[1] != 0 || input.light_move[2] != 0)) {
+    const bool turned = !asset.lights.empty() && asset.lights[0].shape == "rect" &&
+                        (input.light_yaw != 0 || input.light_tilt != 0);
+    if (!asset.lights.empty() && (turned || input.light_move[0] != 0 || input.light_move[1] != 0 ||
+                                  input.light_move[2] != 0)) {
       for (int a = 0; a < 3; ++a)
         asset.lights[0].position[size_t(a)] += input.light_move[size_t(a)];
+      turn_light(asset.lights[0], input.light_yaw, input.light_tilt);
       recompute_loops(asset, 0);
       prepared.reset();
     }

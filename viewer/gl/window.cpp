@@ -85,6 +85,8 @@ WindowInput WindowContext::poll(double seconds) {
   const bool method_key = held(GLFW_KEY_M) > 0;
   input.next_method = method_key && !method_key_down_;
   method_key_down_ = method_key;
+  input.light_yaw = (held(GLFW_KEY_X) - held(GLFW_KEY_Z)) * seconds;
+  input.light_tilt = (held(GLFW_KEY_F) - held(GLFW_KEY_R)) * seconds;
   input.quit = glfwWindowShouldClose(window_) || held(GLFW_KEY_ESCAPE) > 0;
   return input;
 }

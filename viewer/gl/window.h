@@ -15,6 +15,7 @@ namespace wedge::viewer {
 struct WindowInput {
   double orbit_yaw = 0, orbit_pitch = 0;      ///< arrows: radians to turn the camera this frame
   std::array<double, 3> light_move{0, 0, 0};  ///< W/S, A/D, Q/E: metres to move light 0
+  double light_yaw = 0, light_tilt = 0;       ///< Z/X, R/F: radians to turn light 0
   bool next_method = false;                   ///< M pressed
   bool quit = false;                          ///< Escape, or the window closed
 };
