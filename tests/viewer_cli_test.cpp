@@ -71,6 +71,15 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
                            &output),
             0)
       << output;
+  // A --coverage table for another light shape serves none of the courtyard's spheres:
+  // refused with exit 2, naming both shapes.
+  EXPECT_EQ(kWedgeview.run("--headless bench_assets/courtyard.glb --method wedge-batched "
+                           "--coverage tables/rect.exr --size 32x24",
+                           &output),
+            2)
+      << output;
+  EXPECT_NE(output.find("a table for a 'rect' light"), std::string::npos) << output;
+  EXPECT_NE(output.find("'disk' (sun)"), std::string::npos) << output;
   const auto report = testing::read_json(kWedgeview.folder() / "chart/bench.json");
   // hard, wedge-thesis; wedge-loop and wedge-batched each analytic, solid and the table;
   // the reference at 1 to 1024 samples; the planar runs without a texture: the sphere
