@@ -223,5 +223,31 @@ TEST_F(Stability, LightCuttingIntoItsCasterIsClippedToEachFacesHorizon) {
   EXPECT_GT(unclipped.wedges.max, 0.2);
 }
 
+// Planar lights (docs/scenes.md section 9). Each scene is sound for wedge-batched and
+// wedge-loop; the pinned errors are the two known limits, so a change in them is seen.
+TEST_F(Stability, PlanarLightsStaySoundWhereTheyAreHard) {
+  for (const char* method : {"wedge-batched", "wedge-loop"}) {
+    SCOPED_TRACE(method);
+    // Seen edge-on from the ground in front, the unlit side behind: the box's top face
+    // plane cuts the panel, so the one silhouette from its centre errs on both sides
+    // (issue 13); the unlit ground is exactly dark.
+    const Outcome edge_on = run("stability_rect_edge_on.gltf", method);
+    expect_sound(edge_on);
+    std::printf("%s: edge-on RMS %.4f\n", method, edge_on.wedges.rms);
+    EXPECT_LT(edge_on.wedges.rms, 0.08);
+    // A tilted panel whose plane cuts the ground, which it lights on one side only.
+    const Outcome behind = run("stability_rect_behind.gltf", method);
+    expect_sound(behind);
+    std::printf("%s: behind RMS %.4f\n", method, behind.wedges.rms);
+    EXPECT_LT(behind.wedges.rms, 0.03);
+    // A caster through the panel's plane: its part beyond the plane still darkens, since
+    // a wedge does not know its loop's closing edge on the plane.
+    const Outcome crossing = run("stability_rect_crossing.gltf", method);
+    EXPECT_EQ(crossing.out_of_range, 0u);
+    std::printf("%s: crossing RMS %.4f\n", method, crossing.wedges.rms);
+    EXPECT_LT(crossing.wedges.rms, 0.15);
+  }
+}
+
 }  // namespace
 }  // namespace wedge::viewer

@@ -124,8 +124,7 @@ class WedgeLoopMethod : public ShadowMethod {
     glUniform1i(transfer_.uniform("wedge_count"), GLint(loop.count));
     glUniform3f(transfer_.uniform("light_center"), float(light.position[0]),
                 float(light.position[1]), float(light.position[2]));
-    glUniform1i(transfer_.uniform("per_loop_inside"),
-                light.shape == "rect" && !light.texture.png.empty() ? 0 : 1);
+    glUniform1i(transfer_.uniform("per_loop_inside"), light.shape == "rect" ? 0 : 1);
     volumes_.full_screen(transfer_, counters);
     glDisable(GL_SCISSOR_TEST);
   }

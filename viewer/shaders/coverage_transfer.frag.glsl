@@ -11,9 +11,10 @@ layout(binding = TEXTURE_UNIT_POSITIONS) uniform sampler2D positions;
 layout(binding = TEXTURE_UNIT_LOOP_BUFFER) uniform sampler2D loop_buffer;
 uniform int first_wedge, wedge_count;
 uniform vec3 light_center;
-// False for a textured rectangle: its E is 0 wherever the region beyond an edge is dark,
-// so an edge that sees the centre outside may draw nothing there; the volume count,
-// which does not depend on E, decides instead.
+// False for a rectangle: a textured one's E is 0 wherever the region beyond an edge is
+// dark, so an edge that sees the centre outside may draw nothing there, and a caster
+// through the light's plane projects parts that cannot occlude; the volume count, which
+// depends on neither, decides instead.
 uniform bool per_loop_inside;
 layout(location = 0) out float coverage;
 vec3 loop_vertex(int i, vec3 p) { return wedges[first_wedge + i % wedge_count].a.xyz - p; }
