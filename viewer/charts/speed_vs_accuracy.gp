@@ -15,7 +15,8 @@ set xlabel 'frame time (ms, median; reference: CPU ray casting)'
 set ylabel 'RMS error of the visible fraction against the truth'
 set title sprintf('Speed against accuracy (truth: the Embree reference at %d samples)', truth)
 set offsets graph 0.05, graph 0.3, graph 0.2, graph 0.2
-marker(j) = int(word('7 5 9 11 13 15 4 6 8', j))
+markers = '7 5 9 11 13 15 4 6 8 10 12 14'
+marker(j) = int(word(markers, (j - 1) % words(markers) + 1))
 is(i, j) = strcol(10) eq word(methods, i) && strcol(11) eq word(coverages, j)
 plot for [i=1:words(methods)] for [j=1:words(coverages)] \
     csv u (is(i, j) ? $3 : 1/0):4 w p pt marker(j) ps 2 lc i notitle, \
