@@ -24,11 +24,13 @@ add_library(wedge_lutgen STATIC
   sphere3d_params.cpp
   table_file.cpp
   triangulate.cpp
+  union_coverage.cpp
   verify.cpp
   version.cpp)
 target_include_directories(wedge_lutgen PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wedge_lutgen PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
-target_link_libraries(wedge_lutgen PRIVATE wedge_lutgen_charts PUBLIC wedge_formats glm::glm TBB::tbb nlohmann_json::nlohmann_json)
+# CGAL is confined to union_coverage.cpp (the exact polygon union).
+target_link_libraries(wedge_lutgen PRIVATE wedge_lutgen_charts CGAL::CGAL PUBLIC wedge_formats glm::glm TBB::tbb nlohmann_json::nlohmann_json)
 
 add_executable(lutgen
   cli/bake.cpp

@@ -22,7 +22,8 @@ struct MethodSet {
 
 /// Builds common-exact, thesis-exact, common-alu, thesis-alu, common-solid,
 /// thesis-solid, common-solid-alu, thesis-solid-alu, then common-<stem> and
-/// thesis-<stem> for each table file. Throws InputError for an unusable table.
+/// thesis-<stem> for each table file, then common-union (the exact union of the loops
+/// with the exact term). Throws InputError for an unusable table.
 MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files);
 
 /// Per-method errors against the truth.

@@ -8,6 +8,7 @@
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/edge_line.h"
 #include "lutgen/loop_coverage.h"
+#include "lutgen/union_coverage.h"
 
 namespace wedge {
 
@@ -118,10 +119,13 @@ std::unique_ptr<EdgeTerm> make_table_edge_term(AnyTable table, std::string name)
   return make_table_edge_term(std::move(loaded), std::move(name));
 }
 
-CoverageEstimator::CoverageEstimator(Projection projection, const EdgeTerm& edge_term)
-    : projection_(projection), edge_term_(edge_term) {}
+CoverageEstimator::CoverageEstimator(Projection projection, const EdgeTerm& edge_term,
+                                     Combination combination)
+    : projection_(projection), edge_term_(edge_term), combination_(combination) {}
 
 std::string CoverageEstimator::name() const {
+  if (combination_ == Combination::exact_union)
+    return edge_term_.name() == "exact" ? "common-union" : "common-union-" + edge_term_.name();
   return (projection_ == Projection::common_plane ? "common-" : "thesis-") + edge_term_.name();
 }
 
@@ -138,6 +142,7 @@ double CoverageEstimator::visible_fraction(const Scene& scene, glm::dvec3 receiv
   SphereLight light = scene.light;
   if (tie_break)
     light.center += frame->rho * (kTieBreakOffset.x * frame->u + kTieBreakOffset.y * frame->v);
+  std::vector<Polygon2> projected_loops;  // for the exact union
   const auto add_loop = [&](const Loop3& loop) {
     const Loop3 clipped = clip_in_front(*frame, loop);
     if (clipped.size() < 3) return;
@@ -145,7 +150,9 @@ double CoverageEstimator::visible_fraction(const Scene& scene, glm::dvec3 receiv
     if (tie_break) {
       for (glm::dvec2& vertex : projected) vertex -= kTieBreakOffset;
     }
-    if (projection_ == Projection::common_plane) {
+    if (combination_ == Combination::exact_union) {
+      projected_loops.push_back(std::move(projected));
+    } else if (projection_ == Projection::common_plane) {
       coverage += loop_coverage(projected, [&](size_t, glm::dvec2 a, glm::dvec2 b) {
         return edge_term_.evaluate(a, b, *frame);
       });
@@ -164,7 +171,13 @@ double CoverageEstimator::visible_fraction(const Scene& scene, glm::dvec3 receiv
   for (const Triangle& t : scene.mesh_triangles) {
     if (glm::dot(glm::cross(t.b - t.a, t.c - t.a), receiver - t.a) > 0) add_loop({t.a, t.b, t.c});
   }
-  // The wedge methods' additive rule over loops (docs/scenes.md section 7).
+  if (combination_ == Combination::exact_union) {
+    coverage = union_coverage(projected_loops, [&](size_t, glm::dvec2 a, glm::dvec2 b) {
+      return edge_term_.evaluate(a, b, *frame);
+    });
+  }
+  // The wedge methods' additive rule over loops (docs/scenes.md section 7), or the union's
+  // coverage, in [0, 1] up to rounding.
   return 1.0 - std::clamp(coverage, 0.0, 1.0);
 }
 

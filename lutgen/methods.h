@@ -44,13 +44,21 @@ std::unique_ptr<EdgeTerm> make_table_edge_term(AnyTable table, std::string name)
 /// Which projection a method uses (docs/coverage.md section 6).
 enum class Projection { common_plane, thesis };
 
+/// How a method combines the loops' coverages: the wedge methods' sum, clamped
+/// (docs/scenes.md section 7), or the exact union of the projected loops (issue 13's
+/// `common-union`, lutgen/union_coverage.h), which counts no overlap twice.
+enum class Combination { additive, exact_union };
+
 /// A projection plus an edge term: the visible fraction at a receiver point, on the CPU.
 /// (The viewer's GPU methods are viewer::ShadowMethod; `lutgen compare` evaluates these.)
 class CoverageEstimator {
  public:
-  /// Combines `projection` with `edge_term` (not owned; must outlive the method).
-  CoverageEstimator(Projection projection, const EdgeTerm& edge_term);
-  /// `common-<term>` or `thesis-<term>`.
+  /// Combines `projection` with `edge_term` (not owned; must outlive the method), the
+  /// loops combined by `combination` (exact_union needs the common plane).
+  CoverageEstimator(Projection projection, const EdgeTerm& edge_term,
+                    Combination combination = Combination::additive);
+  /// `common-<term>` or `thesis-<term>`; `common-union` for the exact union with the
+  /// exact term, `common-union-<term>` with another.
   std::string name() const;
   /// The projection it uses.
   Projection projection() const { return projection_; }
@@ -66,6 +74,7 @@ class CoverageEstimator {
  private:
   Projection projection_;
   const EdgeTerm& edge_term_;
+  Combination combination_;
 };
 
 }  // namespace wedge

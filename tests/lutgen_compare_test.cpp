@@ -316,7 +316,7 @@ TEST(Compare, CsvHasTheContractColumns) {
   const std::string csv = result.csv();
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu,common-solid,"
-            "thesis-solid,common-solid-alu,thesis-solid-alu");
+            "thesis-solid,common-solid-alu,thesis-solid-alu,common-union");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10);
   // Orientation of a loop does not matter.
   Scene reversed = scene;
