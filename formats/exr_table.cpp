@@ -117,15 +117,10 @@ TableAttributes read_attributes(const Imf::Header& header, const std::string& fi
   a.rms_error = float_attribute(header, "wedge.rmsError");
   for (auto it = header.begin(); it != header.end(); ++it) {
     const std::string name = it.name();
-    if (name.rfind("wedge.texture", 0) != 0) continue;
-    if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) {
-      a.extra[name] = s->value();
-    }
-  }
-  for (auto it = header.begin(); it != header.end(); ++it) {
-    const std::string name = it.name();
+    const auto* text = dynamic_cast<const Imf::StringAttribute*>(&it.attribute());
+    if (text != nullptr && name.rfind("wedge.texture", 0) == 0) a.extra[name] = text->value();
     const auto* vector = dynamic_cast<const Imf::FloatVectorAttribute*>(&it.attribute());
-    if (name.rfind("wedge.", 0) != 0 || !vector) continue;
+    if (vector == nullptr || name.rfind("wedge.", 0) != 0) continue;
     for (const float value : vector->value()) {
       if (!std::isfinite(value))
         throw InputError(file + ": attribute " + name + " holds " + std::to_string(value) +

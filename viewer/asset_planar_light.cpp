@@ -2,12 +2,17 @@
 
 namespace wedge::viewer {
 
-PlanarLight planar_light_of(const AssetLight& light) {
+PlanarLight planar_frame_of(const AssetLight& light) {
   PlanarLight planar;
   planar.center = {light.position[0], light.position[1], light.position[2]};
   planar.u = {light.axis_u[0], light.axis_u[1], light.axis_u[2]};
   planar.v = {light.axis_v[0], light.axis_v[1], light.axis_v[2]};
   planar.half_size = {light.half_size[0], light.half_size[1]};
+  return planar;
+}
+
+PlanarLight planar_light_of(const AssetLight& light) {
+  PlanarLight planar = planar_frame_of(light);
   if (!light.texture.png.empty()) {
     planar.texture_file = light.texture.file_name;
     planar.texture = std::make_shared<const LightTexture>(decode_png_light_texture(

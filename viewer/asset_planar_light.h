@@ -9,6 +9,9 @@
 
 namespace wedge::viewer {
 
+/// The rectangle of `light` (shape `rect`): its frame only, no texture.
+PlanarLight planar_frame_of(const AssetLight& light);
+
 /// The rectangle of `light` (shape `rect`), its embedded PNG decoded. Throws InputError
 /// naming the light when the PNG does not decode.
 PlanarLight planar_light_of(const AssetLight& light);

@@ -23,6 +23,16 @@ CoverageMode::ForLight CoverageMode::for_light(const AssetLight& light,
   return {kind == Kind::solid_angle ? gpu::coverage::solid_angle : gpu::coverage::disk, nullptr};
 }
 
+namespace {
+
+// The `wedge.light` of the tables that serve `light`.
+std::string table_shape_of(const AssetLight& light) {
+  if (light.shape != "rect") return "disk";
+  return light.texture.png.empty() ? "rect" : "textured";
+}
+
+}  // namespace
+
 std::string CoverageTable::light_shape() const {
   if (const auto* ama = std::get_if<Ama4dTable>(&table_)) return ama->light;
   return "disk";
@@ -30,18 +40,14 @@ std::string CoverageTable::light_shape() const {
 
 bool CoverageTable::serves(const AssetLight& light) const {
   const std::string shape = light_shape();
-  if (light.shape != "rect") return shape == "disk";
-  if (light.texture.png.empty()) return shape == "rect";
-  return shape == "textured" && std::get<Ama4dTable>(table_).texture_sha256 == light.texture.sha256;
+  if (shape != table_shape_of(light)) return false;
+  return shape != "textured" || std::get<Ama4dTable>(table_).texture_sha256 == light.texture.sha256;
 }
 
 std::string light_shapes_of(const ShadowAsset& asset) {
   std::string shapes;
   for (const AssetLight& light : asset.lights) {
-    const std::string shape = light.shape != "rect"       ? "disk"
-                              : light.texture.png.empty() ? "rect"
-                                                          : "textured";
-    shapes += (shapes.empty() ? "'" : ", '") + shape + "' (" + light.name + ")";
+    shapes += (shapes.empty() ? "'" : ", '") + table_shape_of(light) + "' (" + light.name + ")";
   }
   return shapes.empty() ? "none" : shapes;
 }

@@ -11,7 +11,6 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
-#include "lutgen/planar_light_sampler.h"
 #include "viewer/asset_planar_light.h"
 
 namespace wedge::viewer {
@@ -73,6 +72,10 @@ void record(ReferenceResult& result, size_t pixel, int visible, int samples) {
 }  // namespace
 
 Reference::Reference(const ShadowAsset& asset) {
+  // First, so that a texture that does not decode throws before Embree holds anything.
+  for (const AssetLight& light : asset.lights)
+    if (light.shape == "rect" && !samplers_.count(light.texture.sha256))
+      samplers_.emplace(light.texture.sha256, PlanarLightSampler(planar_light_of(light)));
   RTCDevice device = rtcNewDevice(nullptr);
   if (device == nullptr) throw GraphicsError("Embree: could not create a device");
   RTCScene scene = rtcNewScene(device);
@@ -158,8 +161,8 @@ ReferenceResult Reference::planar_visibility(const std::vector<float>& positions
   ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
   const int rows = std::max(1, int(std::floor(std::sqrt(double(samples)))));
   const int columns = (samples + rows - 1) / rows;
-  const PlanarLight planar = planar_light_of(light);
-  const PlanarLightSampler sampler(planar);
+  const PlanarLight planar = planar_frame_of(light);
+  const PlanarLightSampler& sampler = samplers_.at(light.texture.sha256);
   auto* scene = static_cast<RTCScene>(scene_);
   tbb::parallel_for(size_t{0}, pixels, [&](size_t pixel) {
     const glm::dvec3 p(positions[4 * pixel], positions[4 * pixel + 1], positions[4 * pixel + 2]);

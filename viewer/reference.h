@@ -6,9 +6,12 @@
 
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "formats/shadow_asset.h"
+#include "lutgen/planar_light_sampler.h"
 
 namespace wedge::viewer {
 
@@ -47,6 +50,9 @@ class Reference {
   void* device_ = nullptr;
   void* scene_ = nullptr;
   double epsilon_ = 1e-4;
+  /// Per planar light texture (its SHA-256; "" for a uniform rectangle), the area sampler,
+  /// built once: the texture never changes, only the light's frame may (the window).
+  std::map<std::string, PlanarLightSampler> samplers_;
 };
 
 }  // namespace wedge::viewer
