@@ -175,7 +175,10 @@ ChartData method_error_vs_cost(const ChartOptions& options, Progress& progress) 
     const std::string& name = result.errors[m].name;
     const std::string projection =
         set.methods[m].projection() == Projection::common_plane ? "common" : "thesis";
-    const std::string term = set.methods[m].edge_term().name();
+    // The exact union is its own series: its cost is the polygon union, not the term.
+    const std::string term =
+        set.methods[m].edge_term().name() +
+        (set.methods[m].combination() == Combination::exact_union ? "-union" : "");
     if (std::find(terms.begin(), terms.end(), term) == terms.end()) terms.push_back(term);
     std::vector<double> values(scene.receivers.size());
     const double ns = ns_per_item(scene.receivers.size(), [&] {

@@ -64,6 +64,8 @@ class CoverageEstimator {
   Projection projection() const { return projection_; }
   /// The per-edge term it uses.
   const EdgeTerm& edge_term() const { return edge_term_; }
+  /// How it combines the loops.
+  Combination combination() const { return combination_; }
   /// 1 - clamp(sum over loops of C(P), 0, 1). Signs and [O inside P] always come from the
   /// common-plane polygon under the symbolic perturbation, so both projections share one
   /// consistent classification; the thesis projection changes only the E magnitudes.
