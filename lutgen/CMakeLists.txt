@@ -10,8 +10,10 @@ add_library(wedge_lutgen STATIC
   convex_polygon.cpp
   error_stats.cpp
   fit.cpp
+  fused_coverage.cpp
   gnuplot.cpp
   ground_truth.cpp
+  light_samples.cpp
   light_shape.cpp
   loop_coverage.cpp
   methods.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/progress.h"
+#include "lutgen/fused_coverage.h"
 
 namespace wedge {
 
@@ -49,15 +50,33 @@ MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files
   return set;
 }
 
+namespace {
+
+std::vector<ComparedMethod> compared(const std::vector<CoverageEstimator>& methods) {
+  std::vector<ComparedMethod> result;
+  for (const CoverageEstimator& method : methods) {
+    result.push_back({method.name(), [&method](const Scene& s, glm::dvec3 receiver) {
+                        return method.visible_fraction(s, receiver);
+                      }});
+  }
+  return result;
+}
+
+}  // namespace
+
+std::vector<ComparedMethod> sphere_light_methods(const Scene& scene, const MethodSet& set,
+                                                 int fused_samples) {
+  std::vector<ComparedMethod> result = compared(set.methods);
+  auto fused = std::make_shared<const FusedEstimator>(scene, fused_samples);
+  result.push_back({fused->name(), [fused](const Scene&, glm::dvec3 receiver) {
+                      return fused->estimate(receiver).visible;
+                    }});
+  return result;
+}
+
 CompareResult run_compare(const Scene& scene, const std::vector<CoverageEstimator>& methods,
                           int strata) {
-  std::vector<ComparedMethod> compared;
-  for (const CoverageEstimator& method : methods) {
-    compared.push_back({method.name(), [&method](const Scene& s, glm::dvec3 receiver) {
-                          return method.visible_fraction(s, receiver);
-                        }});
-  }
-  return run_compare(scene, compared, strata);
+  return run_compare(scene, compared(methods), strata);
 }
 
 CompareResult run_compare(const Scene& scene, const std::vector<ComparedMethod>& methods,

@@ -26,6 +26,12 @@ struct MethodSet {
 /// with the exact term). Throws InputError for an unusable table.
 MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files);
 
+/// The compare columns for a sphere-light scene: `set`'s methods (which must outlive the
+/// result), then `common-fused` with `fused_samples` samples (lutgen/fused_coverage.h),
+/// prepared for `scene`, which must outlive the result too.
+std::vector<ComparedMethod> sphere_light_methods(const Scene& scene, const MethodSet& set,
+                                                 int fused_samples);
+
 /// Per-method errors against the truth.
 struct MethodErrors {
   std::string name;

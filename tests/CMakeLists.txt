@@ -14,6 +14,8 @@ wedge_test(lutgen_tables_test lutgen_tables_test.cpp)
 wedge_test(lutgen_sector_triangle_test lutgen_sector_triangle_test.cpp)
 wedge_test(lutgen_planar_test lutgen_planar_test.cpp)
 wedge_test(lutgen_union_test lutgen_union_test.cpp)
+wedge_test(lutgen_fused_test lutgen_fused_test.cpp)
+target_compile_definitions(lutgen_fused_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_compile_definitions(lutgen_union_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_compile_definitions(lutgen_planar_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_compile_definitions(lutgen_sector_triangle_test PRIVATE

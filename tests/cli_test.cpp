@@ -131,9 +131,10 @@ TEST(LutgenCli, CompareWritesTheContractCsv) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "x,y,z,truth,truth_stderr,common-exact,thesis-exact,common-alu,thesis-alu,common-solid,"
             "thesis-solid,"
-            "common-solid-alu,thesis-solid-alu,common-thesis16,thesis-thesis16,common-union");
+            "common-solid-alu,thesis-solid-alu,common-thesis16,thesis-thesis16,common-union,"
+            "common-fused");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 121 * 121 + 1);
-  EXPECT_EQ(read_json(work_dir() / "c.json")["methods"].size(), 11u);
+  EXPECT_EQ(read_json(work_dir() / "c.json")["methods"].size(), 12u);
 }
 
 TEST(LutgenCli, FitBakesTheSmallestTables) {

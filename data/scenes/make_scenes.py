@@ -71,6 +71,18 @@ write("l_prism_mesh.json", {
     "meshes": [{"file": "../meshes/l_prism.off", "scale": 1.2, "translate": [0, 0, 2]}],
     "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
 })
+# Stacked crates under a large light (issue 13): four closed cubes at different heights
+# whose penumbrae overlap, and rays that enter two or three of them: the additive rule
+# counts every overlap twice, so only fusing methods get this scene right.
+write("crates_mesh.json", {
+    "light": {"center": [0.2, 0.1, 5], "radius": 1.2},
+    "loops": [],
+    "meshes": [{"file": "../meshes/cube.obj", "scale": 0.5, "translate": [-0.6, -0.4, 1.0]},
+               {"file": "../meshes/cube.obj", "scale": 0.4, "translate": [0.5, 0.2, 1.6]},
+               {"file": "../meshes/cube.obj", "scale": 0.35, "translate": [-0.1, 0.6, 2.4]},
+               {"file": "../meshes/cube.obj", "scale": 0.3, "translate": [0.3, -0.7, 2.0]}],
+    "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
+})
 
 # Planar lights (docs/scenes.md section 9): the square occluder under a 1.2 x 0.8 m
 # rectangle at height 4 emitting down (-(u x v) = -z), uniform and textured by the

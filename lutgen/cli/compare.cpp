@@ -14,6 +14,7 @@ void add_compare_command(CLI::App& app) {
     std::filesystem::path scene, csv, json;
     std::vector<std::filesystem::path> tables;
     int strata = 48;
+    int fused_samples = 64;
     double max_error = -1;
   };
   auto options = std::make_shared<Options>();
@@ -37,15 +38,23 @@ void add_compare_command(CLI::App& app) {
                    "sphere light's cone, or of the planar light's area)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
+  compare
+      ->add_option("--fused-samples", options->fused_samples,
+                   "light samples of the common-fused column (depth-complexity sampling, "
+                   "docs/scenes.md section 10); sphere lights only")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 4096));
   compare->add_option("--max-error", options->max_error,
                       "exit 3 when common-exact's penumbra RMS error exceeds this");
   compare->callback([options] {
     const Scene scene = load_scene(options->scene);
+    const MethodSet set = build_method_set(scene.planar_light ? std::vector<std::filesystem::path>{}
+                                                              : options->tables);
     const CompareResult result =
-        scene.planar_light
-            ? run_compare(scene, build_planar_methods(*scene.planar_light, options->tables),
-                          options->strata)
-            : run_compare(scene, build_method_set(options->tables).methods, options->strata);
+        run_compare(scene,
+                    scene.planar_light ? build_planar_methods(*scene.planar_light, options->tables)
+                                       : sphere_light_methods(scene, set, options->fused_samples),
+                    options->strata);
     std::cout << options->scene.string() << ": " << result.to_text();
     if (!options->csv.empty()) write_text_atomically(options->csv, result.csv());
     nlohmann::json json = result.to_json();

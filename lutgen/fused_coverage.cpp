@@ -1,0 +1,274 @@
+#include "lutgen/fused_coverage.h"
+
+#include <algorithm>
+#include <glm/geometric.hpp>
+#include <map>
+#include <numeric>
+
+#include "core/errors.h"
+#include "lutgen/light_samples.h"
+#include "lutgen/light_shape.h"
+#include "lutgen/loop_coverage.h"
+
+namespace wedge {
+
+namespace {
+
+int sign_of(double value) { return (value > 0) - (value < 0); }
+
+glm::dvec3 newell_normal(const Loop3& loop) {
+  glm::dvec3 normal(0.0);
+  for (size_t i = 0, n = loop.size(); i < n; ++i) normal += glm::cross(loop[i], loop[(i + 1) % n]);
+  return normal;
+}
+
+// A planar loop as a caster: its boundary edges are open, each with a point on the inner
+// side (left of the edge, turning about the Newell normal).
+FusedCaster loop_caster(const Loop3& loop) {
+  FusedCaster caster;
+  caster.faces = {loop};
+  const glm::dvec3 normal = newell_normal(loop);
+  for (size_t i = 0, n = loop.size(); i < n; ++i) {
+    FusedEdge edge;
+    edge.a = loop[i];
+    edge.b = loop[(i + 1) % n];
+    edge.open = true;
+    edge.witness[0] = 0.5 * (edge.a + edge.b) + glm::cross(normal, edge.b - edge.a);
+    caster.edges.push_back(edge);
+  }
+  // A simple planar polygon projects to a simple polygon (or to nothing, edge-on) from
+  // every point: one layer, convex or not.
+  caster.one_layer = true;
+  return caster;
+}
+
+// Union-find over triangles, for the meshes' connected components.
+size_t find_root(std::vector<size_t>& parent, size_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// The closed meshes' connected components as casters. Vertices are welded by exact
+// position (the scene's meshes share positions bit for bit along their edges).
+std::vector<FusedCaster> mesh_casters(const std::vector<Triangle>& triangles) {
+  std::map<std::array<double, 3>, size_t> vertex_index;
+  std::vector<glm::dvec3> vertices;
+  const auto weld = [&](glm::dvec3 p) {
+    const auto [it, added] =
+        vertex_index.emplace(std::array<double, 3>{p.x, p.y, p.z}, vertices.size());
+    if (added) vertices.push_back(p);
+    return it->second;
+  };
+  // Directed edge (from, to) -> (triangle, its third vertex).
+  std::map<std::pair<size_t, size_t>, std::pair<size_t, size_t>> directed;
+  std::vector<size_t> parent(triangles.size());
+  std::iota(parent.begin(), parent.end(), size_t(0));
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const std::array<size_t, 3> v = {weld(triangles[t].a), weld(triangles[t].b),
+                                     weld(triangles[t].c)};
+    for (int k = 0; k < 3; ++k) {
+      if (!directed.emplace(std::pair(v[k], v[(k + 1) % 3]), std::pair(t, v[(k + 2) % 3])).second) {
+        throw InputError("mesh edge at (" + std::to_string(vertices[v[k]].x) + ", " +
+                         std::to_string(vertices[v[k]].y) + ", " +
+                         std::to_string(vertices[v[k]].z) +
+                         ") runs the same way in two faces: the meshes must be consistently "
+                         "oriented 2-manifolds");
+      }
+    }
+  }
+  struct Paired {
+    FusedEdge edge;
+    size_t triangle;
+  };
+  std::vector<Paired> edges;
+  for (const auto& [key, face] : directed) {
+    if (key.first > key.second) continue;
+    const auto twin = directed.find({key.second, key.first});
+    if (twin == directed.end()) {
+      throw InputError("mesh edge at (" + std::to_string(vertices[key.first].x) + ", " +
+                       std::to_string(vertices[key.first].y) + ", " +
+                       std::to_string(vertices[key.first].z) +
+                       ") has one face: the meshes must be closed");
+    }
+    parent[find_root(parent, face.first)] = find_root(parent, twin->second.first);
+    FusedEdge edge;
+    edge.a = vertices[key.first];
+    edge.b = vertices[key.second];
+    edge.witness = {vertices[face.second], vertices[twin->second.second]};
+    edges.push_back({edge, face.first});
+  }
+  std::map<size_t, size_t> caster_of_root;
+  std::vector<FusedCaster> casters;
+  const auto caster_of = [&](size_t triangle) -> FusedCaster& {
+    const auto [it, added] = caster_of_root.emplace(find_root(parent, triangle), casters.size());
+    if (added) {
+      casters.emplace_back();
+      casters.back().mesh = true;
+      casters.back().one_layer = true;
+    }
+    return casters[it->second];
+  };
+  for (size_t t = 0; t < triangles.size(); ++t)
+    caster_of(t).faces.push_back({triangles[t].a, triangles[t].b, triangles[t].c});
+  for (const Paired& paired : edges) {
+    FusedCaster& caster = caster_of(paired.triangle);
+    const FusedEdge& e = paired.edge;
+    // A closed, connected surface that is locally convex at every edge bounds a convex
+    // solid (Tietze's theorem): the face b -> a must not rise above the plane of a -> b.
+    const glm::dvec3 normal = glm::cross(e.b - e.a, e.witness[0] - e.a);
+    const double scale = glm::length(normal) * glm::length(e.witness[1] - e.a);
+    if (glm::dot(normal, e.witness[1] - e.a) > 1e-9 * scale) caster.one_layer = false;
+    caster.edges.push_back(e);
+  }
+  return casters;
+}
+
+// The face normal (not normalized) of face `face` of a mesh edge: (a, b, w0) or (b, a, w1).
+glm::dvec3 face_normal(const FusedEdge& edge, int face) {
+  return face == 0 ? glm::cross(edge.b - edge.a, edge.witness[0] - edge.a)
+                   : glm::cross(edge.a - edge.b, edge.witness[1] - edge.b);
+}
+
+// Sign of orient(O', s, q) for the perturbed centre O' = (eps, eps^2) of loop_coverage.h:
+// cross(s, q) + eps (s.y - q.y) + eps^2 (q.x - s.x), first non-zero coefficient, so a vertex
+// projected exactly onto O (a tie the scenes contain on purpose) is classified as the
+// inside test classifies it.
+int perturbed_orient(glm::dvec2 s, glm::dvec2 q) {
+  if (const int side = sign_of(cross(s, q))) return side;
+  if (const int side = sign_of(s.y - q.y)) return side;
+  return sign_of(q.x - s.x);
+}
+
+// Whether segment O' -> s crosses the projected edge A -> B, for O' on side `centre_side`
+// of the edge's line (perturbed_side): s strictly beyond the line, and A and B on opposite
+// sides of the line through O' and s.
+bool crosses_towards(glm::dvec2 a, glm::dvec2 b, int centre_side, glm::dvec2 s) {
+  const int sample_side = sign_of(cross(b - a, s - a));
+  if (sample_side == 0 || sample_side == centre_side) return false;
+  return perturbed_orient(s, a) != perturbed_orient(s, b);
+}
+
+// Clips [a, b] to depth along w of at least the near distance lutgen's loop clip keeps
+// (clip_in_front); false when nothing is left.
+bool clip_segment_in_front(const CommonPlaneFrame& frame, glm::dvec3& a, glm::dvec3& b) {
+  const double near = 1e-9 * frame.distance;
+  const double da = glm::dot(a - frame.fragment, frame.w) - near;
+  const double db = glm::dot(b - frame.fragment, frame.w) - near;
+  if (da < 0 && db < 0) return false;
+  if (da < 0) a = a + (b - a) * (da / (da - db));
+  if (db < 0) b = b + (a - b) * (db / (db - da));
+  return true;
+}
+
+}  // namespace
+
+std::vector<FusedCaster> fused_casters(const Scene& scene) {
+  std::vector<FusedCaster> casters;
+  for (const Loop3& loop : scene.loops) casters.push_back(loop_caster(loop));
+  std::vector<FusedCaster> meshes = mesh_casters(scene.mesh_triangles);
+  casters.insert(casters.end(), std::make_move_iterator(meshes.begin()),
+                 std::make_move_iterator(meshes.end()));
+  return casters;
+}
+
+int front_faces(const FusedEdge& edge, glm::dvec3 x) {
+  if (edge.open) return 1;
+  int faces = 0;
+  for (int face = 0; face < 2; ++face)
+    if (glm::dot(face_normal(edge, face), x - (face == 0 ? edge.a : edge.b)) > 0)
+      faces |= 1 << face;
+  return faces;
+}
+
+bool potential_silhouette(const FusedEdge& edge, const SphereLight& light) {
+  if (edge.open) return true;
+  int above = 0, below = 0;
+  for (int face = 0; face < 2; ++face) {
+    const glm::dvec3 normal = glm::normalize(face_normal(edge, face));
+    const double height = glm::dot(normal, light.center - edge.a);
+    above += height > light.radius;
+    below += height < -light.radius;
+  }
+  return above < 2 && below < 2;
+}
+
+FusedEstimator::FusedEstimator(const Scene& scene, int samples, FusedRule rule)
+    : scene_(scene), rule_(rule), casters_(fused_casters(scene)), samples_(disk_samples(samples)) {
+  if (scene.planar_light) throw InputError("common-fused: planar lights are not supported yet");
+  for (size_t c = 0; c < casters_.size(); ++c) {
+    for (const FusedEdge& edge : casters_[c].edges)
+      if (potential_silhouette(edge, scene.light)) edges_.push_back({c, &edge});
+  }
+}
+
+FusedEstimate FusedEstimator::estimate(glm::dvec3 receiver) const {
+  FusedEstimate result;
+  const auto frame = common_plane_frame(receiver, scene_.light);
+  if (!frame) return result;  // inside the light
+  // DC(O): the layers between p and the light's centre, which the hard shadow volumes
+  // count (a closed mesh's faces turned towards p, a planar loop either way).
+  for (const FusedCaster& caster : casters_) {
+    for (const Loop3& face : caster.faces) {
+      if (caster.mesh &&
+          glm::dot(glm::cross(face[1] - face[0], face[2] - face[0]), receiver - face[0]) <= 0)
+        continue;
+      const Loop3 clipped = clip_in_front(*frame, face);
+      if (clipped.size() >= 3 && classify_loop(project_to_common_plane(*frame, clipped)).inside)
+        ++result.centre_count;
+    }
+  }
+  const DiskLight disk;
+  std::vector<int> change(samples_.size(), 0);  // DC(s_k) - DC(O)
+  double edge_sum = 0;                          // sum of sigma_e E_e
+  constexpr size_t kNone = ~size_t(0);
+  size_t only_caster = kNone;
+  bool several_casters = false;
+  for (const LightEdge& light_edge : edges_) {
+    const FusedEdge& edge = *light_edge.edge;
+    const int faces = front_faces(edge, receiver);
+    if (faces != 1 && faces != 2) continue;  // not a silhouette from p: DC does not change
+    glm::dvec3 a = edge.a, b = edge.b;
+    if (!clip_segment_in_front(*frame, a, b)) continue;
+    const Polygon2 projected = project_to_common_plane(*frame, {a, b});
+    const glm::dvec2 pa = projected[0], pb = projected[1];
+    if (pa == pb) continue;
+    const double term = perturbed_edge_term(disk, pa, pb);
+    if (!(term > 0)) continue;  // the edge crosses none of the light
+    // sigma = +1 when O is on the caster's side of the plane through p and the edge: the
+    // front face's witness's side in 3D (it may lie behind p, where it does not project;
+    // it is never in that plane, the face being strictly in front), O's side in the
+    // projection under the perturbation, the two related by det(a-p, b-p, q-p) =
+    // orient(A, B, Q) for q in front of p in the right-handed frame.
+    const int centre_side = perturbed_side(pa, pb);
+    const glm::dvec3 normal = glm::cross(a - receiver, b - receiver);
+    const int caster_side = sign_of(glm::dot(normal, edge.witness[faces == 2 ? 1 : 0] - receiver));
+    if (caster_side == 0) continue;  // an open edge seen edge-on: its loop has no area
+    const int sigma = caster_side == centre_side ? 1 : -1;
+    edge_sum += sigma * term;
+    if (only_caster == kNone) only_caster = light_edge.caster;
+    several_casters = several_casters || only_caster != light_edge.caster;
+    for (size_t k = 0; k < samples_.size(); ++k)
+      if (crosses_towards(pa, pb, centre_side, samples_[k])) change[k] -= sigma;
+  }
+  // The samples matter only where layers can overlap on the light: not where the one
+  // caster that crosses it has one layer (the proof in the header).
+  result.sampled = several_casters || (only_caster != kNone && !casters_[only_caster].one_layer);
+  const double mean_depth = result.centre_count - edge_sum;  // exact mean of DC
+  if (!result.sampled) {
+    result.visible = 1.0 - std::clamp(mean_depth, 0.0, 1.0);
+    return result;
+  }
+  double estimate = 0;
+  for (int delta : change) {
+    const int depth = result.centre_count + delta;
+    // [DC = 0] = (1 - DC) + max(DC - 1, 0) for DC >= 0: a share of samples, or the exact
+    // mean of the linear part plus a share of the excess.
+    estimate += rule_ == FusedRule::share ? double(depth <= 0) : double(std::max(depth - 1, 0));
+  }
+  estimate /= double(samples_.size());
+  result.visible =
+      std::clamp(rule_ == FusedRule::share ? estimate : 1.0 - mean_depth + estimate, 0.0, 1.0);
+  return result;
+}
+
+}  // namespace wedge
