@@ -1,6 +1,7 @@
 # lutgen: coverage math, baking, verification, comparison and charts (ARCHITECTURE.md).
 wedge_embed_text(wedge_lutgen_charts NAME lutgen_charts NAMESPACE wedge::charts
-  FILES charts/error_vs_bytes.gp charts/error_vs_cost.gp charts/method_error_vs_cost.gp)
+  FILES charts/error_vs_bytes.gp charts/error_vs_cost.gp charts/method_error_vs_cost.gp
+  charts/fused_error_vs_samples.gp)
 add_library(wedge_lutgen STATIC
   ama4d.cpp
   ama4d_sector_triangle.cpp

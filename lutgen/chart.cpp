@@ -10,6 +10,7 @@
 #include "core/progress.h"
 #include "lutgen/compare.h"
 #include "lutgen/disk_edge_term.h"
+#include "lutgen/fused_coverage.h"
 #include "lutgen/gnuplot.h"
 #include "lutgen/verify.h"
 #include "lutgen_charts.h"
@@ -192,10 +193,58 @@ ChartData method_error_vs_cost(const ChartOptions& options, Progress& progress) 
   return {csv.str(), {{"terms", gnuplot_words(terms)}}};
 }
 
+// ---- fused error against samples -----------------------------------------------------------
+
+// The sample counts the fused chart shows.
+constexpr int kFusedSampleCounts[] = {4, 8, 16, 32, 64, 128, 256};
+
+ChartData fused_error_vs_samples(const ChartOptions& options, Progress& progress) {
+  Scene scene;
+  // data/scenes/two_squares.json: two overlapping squares whose penumbrae overlap under a
+  // 1 m light, on a coarser grid.
+  scene.light = {{0, 0, 4}, 1.0};
+  scene.loops = {{{-1.5, -1, 2}, {0.3, -1, 2}, {0.3, 1, 2}, {-1.5, 1, 2}},
+                 {{-0.3, -1, 2.5}, {1.5, -1, 2.5}, {1.5, 1, 2.5}, {-0.3, 1, 2.5}}};
+  for (int i = 0; i < 41; ++i)
+    for (int j = 0; j < 41; ++j) scene.receivers.emplace_back(-4 + i / 5.0, -4 + j / 5.0, 0);
+  const auto exact_term = make_exact_edge_term();
+  const std::vector<CoverageEstimator> references = {
+      CoverageEstimator(Projection::common_plane, *exact_term),
+      CoverageEstimator(Projection::common_plane, *exact_term, Combination::exact_union)};
+  std::vector<ComparedMethod> methods;
+  for (const CoverageEstimator& reference : references) {
+    methods.push_back({reference.name(), [&reference](const Scene& s, glm::dvec3 p) {
+                         return reference.visible_fraction(s, p);
+                       }});
+  }
+  std::vector<std::shared_ptr<const FusedEstimator>> estimators;
+  for (FusedRule rule : {FusedRule::control_variate, FusedRule::share}) {
+    for (int samples : kFusedSampleCounts) {
+      estimators.push_back(std::make_shared<const FusedEstimator>(scene, samples, rule));
+      methods.push_back({"", [fused = estimators.back()](const Scene&, glm::dvec3 p) {
+                           return fused->estimate(p).visible;
+                         }});
+    }
+  }
+  const CompareResult result = run_compare(scene, methods, options.strata);
+  std::ostringstream csv;
+  csv << "rule,samples,penumbra_rms_error,penumbra_max_error\n";
+  for (size_t m = references.size(); m < methods.size(); ++m) {
+    const FusedEstimator& fused = *estimators[m - references.size()];
+    csv << (m - references.size() < std::size(kFusedSampleCounts) ? "control-variate" : "share")
+        << "," << fused.samples() << "," << number(result.errors[m].penumbra.rms) << ","
+        << number(result.errors[m].penumbra.max) << "\n";
+  }
+  progress.advance(12);
+  return {csv.str(),
+          {{"additive_rms", number(result.errors[0].penumbra.rms)},
+           {"union_rms", number(result.errors[1].penumbra.rms)}}};
+}
+
 }  // namespace
 
 nlohmann::json write_charts(const ChartOptions& options) {
-  Progress progress("chart", 3 * 7 + 2 * 3 * 7 + 6 + 12);
+  Progress progress("chart", 3 * 7 + 2 * 3 * 7 + 6 + 12 + 12);
   nlohmann::json index = nlohmann::json::array();
   const struct {
     const char* stem;
@@ -203,7 +252,8 @@ nlohmann::json write_charts(const ChartOptions& options) {
     std::string_view script;
   } charts[] = {{"error_vs_bytes", error_vs_bytes, charts::error_vs_bytes},
                 {"error_vs_cost", error_vs_cost, charts::error_vs_cost},
-                {"method_error_vs_cost", method_error_vs_cost, charts::method_error_vs_cost}};
+                {"method_error_vs_cost", method_error_vs_cost, charts::method_error_vs_cost},
+                {"fused_error_vs_samples", fused_error_vs_samples, charts::fused_error_vs_samples}};
   for (const auto& chart : charts) {
     const fs::path csv = options.output / (std::string(chart.stem) + ".csv");
     const fs::path png = options.output / (std::string(chart.stem) + ".png");

@@ -1,7 +1,8 @@
 // `lutgen chart`: speed against accuracy, as PNG plots with their data as CSV beside them.
 //  - error (max, RMS) against table bytes, per parameterization and table kind;
 //  - error against CPU cost in ns per lookup: analytic ALU form, 3D table, 4D table;
-//  - method error against cost per receiver point on the square-occluder scene.
+//  - method error against cost per receiver point on the square-occluder scene;
+//  - common-fused's error against its sample count where two casters overlap.
 #pragma once
 
 #include <filesystem>
@@ -21,7 +22,7 @@ struct ChartOptions {
 };
 
 /// Writes error_vs_bytes.{csv,png}, error_vs_cost.{csv,png}, method_error_vs_cost.{csv,png}
-/// into `options.output` and returns a JSON index of what was written.
+/// and fused_error_vs_samples.{csv,png} into `options.output` and returns a JSON index of what was written.
 nlohmann::json write_charts(const ChartOptions& options);
 
 }  // namespace wedge

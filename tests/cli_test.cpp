@@ -178,12 +178,22 @@ TEST(LutgenCli, FitBakesTheSmallestTables) {
 TEST(LutgenCli, ChartWritesPngsWithCsvBeside) {
   std::string output;
   ASSERT_EQ(lutgen("chart -o charts --verify-points 5000 --strata 4", &output), 0) << output;
-  for (const char* stem : {"error_vs_bytes", "error_vs_cost", "method_error_vs_cost"}) {
+  for (const char* stem :
+       {"error_vs_bytes", "error_vs_cost", "method_error_vs_cost", "fused_error_vs_samples"}) {
     const std::string png = read_bytes(work_dir() / "charts" / (std::string(stem) + ".png"));
     ASSERT_GT(png.size(), 1000u) << stem;
     EXPECT_EQ(png.substr(1, 3), "PNG") << stem;
     const std::string csv = read_bytes(work_dir() / "charts" / (std::string(stem) + ".csv"));
     EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 4) << stem;
+  }
+  // The fused chart has both rules at each of its seven sample counts (its convergence is
+  // tested in lutgen_fused_test, against a truth far less noisy than 4^2 samples).
+  const std::string fused = read_bytes(work_dir() / "charts" / "fused_error_vs_samples.csv");
+  for (const char* rule : {"\ncontrol-variate,", "\nshare,"}) {
+    size_t rows = 0;
+    for (size_t at = fused.find(rule); at != std::string::npos; at = fused.find(rule, at + 1))
+      ++rows;
+    EXPECT_EQ(rows, 7u) << rule;
   }
 }
 
