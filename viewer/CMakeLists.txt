@@ -17,6 +17,7 @@ add_library(wedge_viewer STATIC
   culling.cpp
   frame_files.cpp
   frame_targets.cpp
+  fused_wedges.cpp
   gl/context.cpp
   gl/debug_output.cpp
   gl/program.cpp
@@ -32,6 +33,7 @@ add_library(wedge_viewer STATIC
   methods/split_wedge_passes.cpp
   methods/stencil_volumes.cpp
   methods/wedge_batched.cpp
+  methods/wedge_fused.cpp
   methods/wedge_loop.cpp
   methods/wedge_shading.cpp
   methods/wedge_thesis.cpp

@@ -49,6 +49,8 @@ class FrameTargets {
   GLuint framebuffer() const { return framebuffer_; }
   /// The normal texture (RGBA32F, the surface's flat normal), for shaders.
   GLuint normal_texture() const { return normal_; }
+  /// The depth-stencil renderbuffer, for a method's own framebuffer over the same depth.
+  GLuint depth_stencil() const { return depth_stencil_; }
 
  private:
   std::vector<float> read(GLuint texture, int components) const;

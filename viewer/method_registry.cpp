@@ -20,6 +20,10 @@ constexpr MethodEntry kMethods[] = {
      "one draw per silhouette loop and its coverage transfer (thesis 4.4)", make_wedge_loop},
     {"wedge-batched", MethodFamily::penumbra_wedges, true, true, true,
      "every wedge of a light in one draw, float coverage (beyond the thesis)", make_wedge_batched},
+    {"wedge-fused", MethodFamily::penumbra_wedges, true, true, false,
+     "every silhouette seen from the pixel, occluders fused by depth-complexity sampling "
+     "where layers overlap (beyond the thesis, after Laine et al. 2005)",
+     make_wedge_fused},
     {"reference", MethodFamily::ray_traced, false, false, false,
      "the Embree ray-traced ground truth, --samples rays per pixel and light",
      make_ray_traced_reference},

@@ -20,11 +20,18 @@ enum class MethodFamily {
   ray_traced,       ///< the Embree reference on the CPU: every light, no culling, CPU time
 };
 
+/// wedge-fused's light samples (docs/scenes.md section 10).
+struct FusedSampling {
+  int samples = 32;     ///< light samples per pixel: 8, 16, 32, 64 or 128
+  bool rotated = true;  ///< turn the pattern per pixel (interleaved gradient noise)
+};
+
 /// What a factory may use.
 struct MethodSettings {
   CoverageMode coverage;  ///< for methods with takes_coverage
   bool horizon = true;    ///< for methods with takes_coverage: clip to the receiver's horizon
   int samples = 64;       ///< for the ray-traced family: rays per pixel and light
+  FusedSampling fused;    ///< for wedge-fused
 };
 
 /// One registered method.

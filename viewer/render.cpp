@@ -90,7 +90,7 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
                          const RenderOptions& options) {
   const MethodEntry& entry = find_method(options.method);
   const std::unique_ptr<ShadowMethod> method =
-      entry.make({options.coverage, options.horizon, options.samples});
+      entry.make({options.coverage, options.horizon, options.samples, options.fused});
   method->prepare(scene);
   return render_prepared(asset, scene, options, entry, *method);
 }

@@ -25,6 +25,7 @@ struct RenderOptions {
                           ///< (the ray-traced family never culls)
   CoverageMode coverage;  ///< how methods that take a coverage evaluate E
   bool horizon = true;    ///< methods that take a coverage clip to the receiver's horizon
+  FusedSampling fused;    ///< wedge-fused's light samples
   Camera camera;
 };
 

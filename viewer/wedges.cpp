@@ -205,6 +205,11 @@ Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& wit
 
 }  // namespace
 
+Wedge edge_wedge(const AssetLight& light, const glm::dvec3& a, const glm::dvec3& b,
+                 const glm::dvec3& witness, const WedgeReach& reach) {
+  return make_wedge(a, b, witness, outline_of(light), reach);
+}
+
 LightWedges wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
                              const std::vector<std::uint32_t>& casters, const WedgeReach& reach) {
   LightWedges result;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <glm/vec3.hpp>
 #include <vector>
 
 #include "formats/shadow_asset.h"
@@ -60,6 +61,11 @@ struct LightWedges {
 /// edge's E is not zero.
 LightWedges wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
                              const std::vector<std::uint32_t>& casters, const WedgeReach& reach);
+
+/// The wedge of one edge [a, b] for `light`, `witness` a point of the edge's face off its
+/// line, with the hull wedges_for_light builds.
+Wedge edge_wedge(const AssetLight& light, const glm::dvec3& a, const glm::dvec3& b,
+                 const glm::dvec3& witness, const WedgeReach& reach);
 
 }  // namespace wedge::viewer
 

@@ -31,6 +31,7 @@ struct ViewCommand {
   bool headless = false;
   int window_frames = 0;
   std::string coverage = "analytic";
+  std::string fused_pattern = "rotated";
   std::filesystem::path tables;
   RenderOptions render;
 };
@@ -119,6 +120,10 @@ nlohmann::json frame_report(const ViewCommand& command, const FrameResult& frame
     report["coverage"] = command.render.coverage.name();
     report["horizon"] = command.render.horizon;
   }
+  if (method.name == "wedge-fused") {
+    report["fusedSamples"] = command.render.fused.samples;
+    report["fusedPattern"] = command.render.fused.rotated ? "rotated" : "fixed";
+  }
   return report;
 }
 
@@ -158,6 +163,7 @@ CoverageMode coverage_for(const ViewCommand& command, std::unique_ptr<CoverageTa
 
 void run(ViewCommand& command) {
   parse_size(command.size, command.render);
+  command.render.fused.rotated = command.fused_pattern == "rotated";
   if (!command.difference.empty() && command.compare_to.empty())
     throw UsageError("--difference needs --compare-to (the image it differs from)");
   const ShadowAsset asset = read_shadow_asset(command.scene);
@@ -385,6 +391,15 @@ int main(int argc, char** argv) {
   app.add_option("--samples", command.render.samples, "ray-traced rays per pixel and light")
       ->capture_default_str()
       ->check(CLI::Range(1, 65536));
+  app.add_option("--fused-samples", command.render.fused.samples,
+                 "wedge-fused: light samples per pixel where layers overlap (docs/scenes.md "
+                 "section 10)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({8, 16, 32, 64, 128}));
+  app.add_option("--fused-pattern", command.fused_pattern,
+                 "wedge-fused: the samples fixed, or turned per pixel (rotated)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fixed", "rotated"}));
   app.add_option("--size", command.size, "frame size WIDTHxHEIGHT")->capture_default_str();
   app.add_option("--camera", command.camera,
                  "eye and target in metres, ex,ey,ez,tx,ty,tz (default: the whole scene from "

@@ -16,6 +16,8 @@ std::unique_ptr<ShadowMethod> make_wedge_thesis(const MethodSettings& settings);
 std::unique_ptr<ShadowMethod> make_wedge_loop(const MethodSettings& settings);
 /// `wedge-batched`: all wedges of a light in one draw, float coverage.
 std::unique_ptr<ShadowMethod> make_wedge_batched(const MethodSettings& settings);
+/// `wedge-fused`: depth-complexity sampling over potential silhouettes, occluders fused.
+std::unique_ptr<ShadowMethod> make_wedge_fused(const MethodSettings& settings);
 /// `reference`: the Embree ray tracer, `settings.samples` rays per pixel and light.
 std::unique_ptr<ShadowMethod> make_ray_traced_reference(const MethodSettings& settings);
 

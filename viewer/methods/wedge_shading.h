@@ -47,6 +47,8 @@ class WedgeShader {
   void draw(size_t first, size_t count, MethodCounters& counters) const;
   /// Restores face culling and depth clamping to off.
   void end() const;
+  /// The program, for a method's own uniforms (in use after begin()).
+  const Program& program() const { return program_; }
 
  private:
   CoverageMode coverage_;

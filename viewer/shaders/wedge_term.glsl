@@ -63,31 +63,48 @@ float planar_edge_term(vec3 p, vec3 a, vec3 b) {
   return rect_edge_term(A, B);
 }
 
-// Discards the fragment where the wedge adds nothing (no surface, outside the hull, no
-// projection, E = 0); otherwise returns E, with sigma = +1 when the light's centre is on
-// the loop's inner side of the edge and -1 when outer.
-float wedge_term(out float sigma) {
+// The surface point the pixel shows, where it lies inside the wedge's hull; false for no
+// surface or a point outside.
+bool point_in_wedge(out vec3 p) {
   vec4 surface = texelFetch(positions, ivec2(gl_FragCoord.xy), 0);
-  if (isnan(surface.x)) discard;
-  vec3 p = surface.xyz;
+  p = surface.xyz;
+  if (isnan(surface.x)) return false;
   // Points in front of the hull's near side are outside it too: six plane tests are much
   // cheaper than the term they save.
   for (int face = 0; face < 6; ++face) {
     vec4 plane = wedges[wedge_index].planes[face];
-    if (dot(plane.xyz, p) + plane.w > 1e-4) discard;
+    if (dot(plane.xyz, p) + plane.w > 1e-4) return false;
   }
-  vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
-  float E = light_shape == LIGHT_SHAPE_RECT ? planar_edge_term(p, a, b) : sphere_edge_term(p, a, b);
-  if (E <= 0.0) discard;
-  // sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane
-  // through p and the edge, which the edge's lit face marks. A tie (O in that plane, as
-  // on a face whose plane holds the light's centre) counts as inner: the same symbolic
-  // perturbation as the facing test's "coplanar is back-facing" (thesis 6.5), which moves
-  // the light into every face plane's caster side, so the stencil's count agrees
-  // (docs/coverage.md 1, exact ties).
+  return true;
+}
+
+// E of edge [a, b] seen from p for the light's shape; -1 where it has no projection.
+float light_edge_term(vec3 p, vec3 a, vec3 b) {
+  return light_shape == LIGHT_SHAPE_RECT ? planar_edge_term(p, a, b) : sphere_edge_term(p, a, b);
+}
+
+// sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane through p
+// and the edge, which `witness` (a point of the edge's face) marks. A tie (O in that plane,
+// as on a face whose plane holds the light's centre) counts as inner: the same symbolic
+// perturbation as the facing test's "coplanar is back-facing" (thesis 6.5), which moves
+// the light into every face plane's caster side, so the stencil's count agrees
+// (docs/coverage.md 1, exact ties).
+float inner_side(vec3 p, vec3 a, vec3 b, vec3 witness) {
   vec3 normal = cross(a - p, b - p);
   float light_side = dot(normal, light_center - p);
-  float caster_side = dot(normal, wedges[wedge_index].witness.xyz - p);
-  sigma = light_side * caster_side >= 0.0 ? 1.0 : -1.0;
+  float caster_side = dot(normal, witness - p);
+  return light_side * caster_side >= 0.0 ? 1.0 : -1.0;
+}
+
+// Discards the fragment where the wedge adds nothing (no surface, outside the hull, no
+// projection, E = 0); otherwise returns E, with sigma = +1 when the light's centre is on
+// the loop's inner side of the edge and -1 when outer.
+float wedge_term(out float sigma) {
+  vec3 p;
+  if (!point_in_wedge(p)) discard;
+  vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
+  float E = light_edge_term(p, a, b);
+  if (E <= 0.0) discard;
+  sigma = inner_side(p, a, b, wedges[wedge_index].witness.xyz);
   return E;
 }

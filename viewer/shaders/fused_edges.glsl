@@ -1,0 +1,48 @@
+// wedge-fused's per-wedge record beside the Wedge (viewer/fused_wedges.h): the edge's
+// other face, and its caster. wedges[i].witness is the third vertex of the face that runs
+// a -> b, fused_edges[i].other_witness that of the face that runs b -> a.
+#include "interface.glsl"
+struct FusedEdgeInfo {
+  vec4 other_witness;
+  ivec4 caster;  // (caster index, 1 when the caster has one layer, -, -)
+};
+layout(std430, binding = STORAGE_BUFFER_FUSED_EDGES) readonly buffer FusedEdges {
+  FusedEdgeInfo fused_edges[];
+};
+
+layout(binding = TEXTURE_UNIT_NORMALS) uniform sampler2D fused_normals;
+
+// The pixel's surface point lifted off its surface along the normal by 2e-5 of its
+// distance to the light: the point whose silhouettes are taken. On a caster's own face
+// the rays below the face's plane then meet that face, whose edges become silhouettes and
+// count the layer the surface itself is (from the surface point itself the face is seen
+// edge-on, and no edge would mark the horizon).
+vec3 lifted_receiver(vec3 p) {
+  vec3 normal = texelFetch(fused_normals, ivec2(gl_FragCoord.xy), 0).xyz;
+  return p + normal * (2e-5 * distance(p, light_center));
+}
+
+// The point an edge's term and side are taken from: the surface point p itself, whose
+// plane tests are the ones the hard volumes' count at p makes (so the two agree where the
+// centre's ray grazes the edge, as in wedge-batched), unless p lies in the plane of the
+// edge's front face (the receiver's own face, seen edge-on), where the lifted point is.
+vec3 edge_viewpoint(vec3 p, vec3 lifted, vec3 a, vec3 b, vec3 witness) {
+  vec3 normal = cross(a - p, b - p);
+  float side = dot(normal, witness - p);
+  return abs(side) <= 1e-4 * length(normal) * length(witness - p) ? lifted : p;
+}
+
+// Which of the edge's faces p sees from the front (lutgen's front_faces, thesis 6.5's
+// coplanar rule): bit 0 the face a -> b, bit 1 the face b -> a. The edge is a silhouette
+// from p when exactly one bit is set.
+int front_faces(int index, vec3 p) {
+  vec3 a = wedges[index].a.xyz, b = wedges[index].b.xyz;
+  vec3 n0 = cross(b - a, wedges[index].witness.xyz - a);
+  vec3 n1 = cross(a - b, fused_edges[index].other_witness.xyz - b);
+  return (dot(n0, p - a) > 0.0 ? 1 : 0) | (dot(n1, p - b) > 0.0 ? 2 : 0);
+}
+
+// The witness of the face p sees from the front, for an edge that is a silhouette from p.
+vec3 front_witness(int index, int faces) {
+  return faces == 1 ? wedges[index].witness.xyz : fused_edges[index].other_witness.xyz;
+}
