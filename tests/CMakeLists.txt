@@ -118,6 +118,11 @@ target_link_libraries(viewer_stability_test PRIVATE wedge_viewer GTest::gtest_ma
 target_compile_definitions(viewer_stability_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(viewer_stability_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
+add_executable(viewer_fused_test viewer_fused_test.cpp)
+target_link_libraries(viewer_fused_test PRIVATE wedge_viewer GTest::gtest_main)
+target_compile_definitions(viewer_fused_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+gtest_discover_tests(viewer_fused_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
+
 wedge_meshprep_test(meshprep_blender_test meshprep_blender_test.cpp)
 target_compile_definitions(meshprep_blender_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"
   WEDGE_BLENDER_EXPORT="${PROJECT_BINARY_DIR}/testdata-blender/blender_scene.glb")

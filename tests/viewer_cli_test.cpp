@@ -82,9 +82,17 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   EXPECT_NE(output.find("'disk' (sun)"), std::string::npos) << output;
   const auto report = testing::read_json(kWedgeview.folder() / "chart/bench.json");
   // hard, wedge-thesis; wedge-loop and wedge-batched each analytic, solid and the table;
-  // the reference at 1 to 1024 samples; the planar runs without a texture: the sphere
-  // light, and the rectangle analytic, sector-triangle and endpoints.
-  ASSERT_EQ(report["runs"].size(), 2u + 2 * 3 + 6 + 4);
+  // wedge-fused at 8, 16, 32 and 64 samples; the reference at 1 to 1024 samples; the
+  // planar runs without a texture: the sphere light, and the rectangle analytic,
+  // sector-triangle and endpoints.
+  ASSERT_EQ(report["runs"].size(), 2u + 2 * 3 + 4 + 6 + 4);
+  const auto& fused = report["targets"]["wedgeFused"]["bySamples"];
+  ASSERT_EQ(fused.size(), 4u);
+  for (const auto& row : fused) {
+    EXPECT_GT(row["shadowPassOverWedgeBatched"].get<double>(), 0.0);
+    // On the courtyard wedge-fused is as accurate as wedge-batched (issue 13: within 0.002).
+    EXPECT_LE(row["rmsOverWedgeBatched"].get<double>(), 0.002) << row["samples"];
+  }
   const auto& planar = report["targets"]["planarLights"];
   for (const char* coverage : {"analytic", "sector-triangle-8"})
     EXPECT_LE(planar["rms"]["rect"][coverage].get<double>(), 0.02) << coverage;
@@ -135,11 +143,13 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   EXPECT_NE(testing::read_bytes(kWedgeview.folder() / "chart/speed_vs_accuracy.csv")
                 .find("wedge-batched,gpu,"),
             std::string::npos);
-  // The growth chart over the courtyard's 1, 2 and 4 casters: wedge-batched's draws stay
-  // constant, the original's grow four per wedge, the per-loop ones stay below them.
+  // The growth chart over the courtyard's 1, 2 and 4 casters: wedge-batched's and
+  // wedge-fused's draws stay constant, the original's grow four per wedge, the per-loop
+  // ones stay below them.
   std::map<std::string, std::vector<nlohmann::json>> growth;
   for (const auto& row : report["growth"]) growth[row["method"]].push_back(row);
-  ASSERT_EQ(growth.size(), 4u);
+  ASSERT_EQ(growth.size(), 5u);
+  EXPECT_EQ(growth["wedge-fused"].front()["drawCalls"], growth["wedge-fused"].back()["drawCalls"]);
   const auto& batched = growth["wedge-batched"];
   ASSERT_EQ(batched.size(), 3u);
   EXPECT_LT(batched.front()["wedges"].get<size_t>(), batched.back()["wedges"].get<size_t>());

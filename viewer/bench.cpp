@@ -23,9 +23,15 @@ struct Run {
   RenderOptions render;
 };
 
+// The light sample counts the bench runs wedge-fused at.
+constexpr int kFusedBenchSamples[] = {8, 16, 32, 64};
+// The method whose runs go by sample count.
+constexpr std::string_view kFusedMethod = "wedge-fused";
+
 // Every registered method in its order: each method that takes a coverage on every one
-// (wedge-thesis is the baseline with its own projection and the disk term), and the
-// ray-traced reference from 1 to 1024 samples.
+// (wedge-thesis is the baseline with its own projection and the disk term), wedge-fused
+// with the analytic term at each of kFusedBenchSamples, and the ray-traced reference
+// from 1 to 1024 samples.
 std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& options,
                             const std::vector<std::unique_ptr<CoverageTable>>& tables) {
   std::vector<Run> runs;
@@ -47,6 +53,14 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
         run.render.method = name;
         run.render.samples = samples;
         runs.push_back(run);
+      }
+      continue;
+    }
+    if (entry.name == kFusedMethod) {
+      for (int samples : kFusedBenchSamples) {
+        gpu(name, {});
+        runs.back().label += "-" + std::to_string(samples);
+        runs.back().render.fused.samples = samples;
       }
       continue;
     }
@@ -149,6 +163,41 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
   return targets;
 }
 
+// wedge-fused at each sample count against wedge-batched in the same run (shadow pass and
+// RMS) and against the cheapest reference series run with no larger error (issue 13
+// section 3: at most 2x wedge-batched's shadow pass, at most 0.002 more RMS, and on an
+// overlap-heavy scene at least 50x faster than the reference at equal error).
+nlohmann::json fused_targets(const nlohmann::json& runs) {
+  const auto& batched = run_named(runs, std::string(bench_target_method().name));
+  const double batched_pass = batched["shadowPassMilliseconds"], batched_rms = batched["rms"];
+  nlohmann::json samples = nlohmann::json::array();
+  for (int count : kFusedBenchSamples) {
+    const auto& fused = run_named(runs, std::string(kFusedMethod) + "-" + std::to_string(count));
+    const double pass = fused["shadowPassMilliseconds"], rms = fused["rms"];
+    nlohmann::json row = {{"samples", count},
+                          {"rms", rms},
+                          {"shadowPassMilliseconds", pass},
+                          {"shadowPassOverWedgeBatched", pass / batched_pass},
+                          {"rmsOverWedgeBatched", rms - batched_rms}};
+    for (const auto& run : runs) {
+      if (run["kind"] != "reference" || run["rms"].get<double>() > rms) continue;
+      row["reference"] = {{"run", run["method"]},
+                          {"rms", run["rms"]},
+                          {"tracingMilliseconds", run["frameMilliseconds"]},
+                          {"speedupShadowWork", run["frameMilliseconds"].get<double>() / pass}};
+      break;  // the series goes up in samples: the first good enough is the cheapest
+    }
+    samples.push_back(row);
+  }
+  return {{"wedgeBatchedShadowPassMilliseconds", batched_pass},
+          {"wedgeBatchedRms", batched_rms},
+          {"bySamples", samples},
+          {"defaultSamples", FusedSampling{}.samples},
+          {"costLimit", 2.0},
+          {"rmsLimit", 0.002},
+          {"speedupLimit", 50.0}};
+}
+
 // The fewest reference samples whose error is no larger than wedge-batched's, found by
 // bisection between the two series runs that bracket it and measured there (the series
 // steps by 4x in samples, so its own bracket overstates the cost of equal error). When no
@@ -204,6 +253,21 @@ ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tra
 std::vector<std::string> missed_bench_targets(const nlohmann::json& targets) {
   std::vector<std::string> missed;
   if (targets.contains("planarLights")) missed = missed_planar_targets(targets["planarLights"]);
+  if (targets.contains("wedgeFused")) {
+    const auto& fused = targets["wedgeFused"];
+    for (const auto& row : fused["bySamples"]) {
+      if (row["samples"] != fused["defaultSamples"]) continue;
+      const std::string name = "wedge-fused-" + std::to_string(row["samples"].get<int>());
+      if (row["shadowPassOverWedgeBatched"].get<double>() > fused["costLimit"].get<double>())
+        missed.push_back(name + " shadow pass over wedge-batched's: " +
+                         std::to_string(row["shadowPassOverWedgeBatched"].get<double>()) + "x > " +
+                         std::to_string(fused["costLimit"].get<double>()) + "x");
+      if (row["rmsOverWedgeBatched"].get<double>() > fused["rmsLimit"].get<double>())
+        missed.push_back(name + " RMS over wedge-batched's: +" +
+                         std::to_string(row["rmsOverWedgeBatched"].get<double>()) + " > +" +
+                         std::to_string(fused["rmsLimit"].get<double>()));
+    }
+  }
   const auto& cost = targets["wedgePassOverHardPass"];
   if (cost["ratio"].get<double>() > cost["limit"].get<double>())
     missed.push_back("wedge pass over hard pass: " + std::to_string(cost["ratio"].get<double>()) +
@@ -293,6 +357,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
                  chart_variables(runs, planar, csv_file, options.truth_samples));
   nlohmann::json targets = cost_targets(report);
   targets["planarLights"] = planar_targets;
+  targets["wedgeFused"] = fused_targets(report);
   const nlohmann::json equal = equal_error_reference(report, [&](int samples, int frames) {
     RenderOptions traced = render;
     traced.samples = samples;

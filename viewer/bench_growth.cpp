@@ -1,6 +1,7 @@
 // `wedgeview bench`'s second chart: frame time against wedge count as the scene grows,
 // after thesis 4.5, which measured the original algorithm against the per-loop one on
 // scenes of 4 to 756 wedges. Here the scene grows by prefixes of its casters.
+#include <algorithm>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -34,7 +35,7 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
   if (!asset.meshes.empty()) sizes.push_back(asset.meshes.size());
   struct Row {
     size_t casters, wedges, draw_calls;
-    double milliseconds;
+    double milliseconds, shadow_milliseconds;
   };
   std::vector<std::string> methods;  // every GPU method
   for (const MethodEntry& entry : shadow_methods())
@@ -52,23 +53,33 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
       render.frames = options.frames;
       const FrameResult frame = render_frame(part, scene, render);
       rows[m].push_back({count, frame.counters.wedges, frame.counters.draw_calls,
-                         spread_of(frame.frame_milliseconds).median});
+                         spread_of(frame.frame_milliseconds).median,
+                         spread_of(frame.shadow_milliseconds).median});
     }
   }
-  // Every method's x is the scene's wedge count (hard draws none).
-  for (size_t i = 0; i < rows[0].size(); ++i) rows[0][i].wedges = rows.back()[i].wedges;
+  // Every method's x is the scene's silhouette wedge count, wedge-batched's (hard draws
+  // none, wedge-fused draws the potential silhouettes' too).
+  const size_t batched = size_t(
+      std::find(methods.begin(), methods.end(), bench_target_method().name) - methods.begin());
+  for (size_t m = 0; m < methods.size(); ++m) {
+    for (size_t i = 0; i < rows[m].size(); ++i) {
+      if (m == batched) continue;
+      rows[m][i].wedges = rows[batched][i].wedges;
+    }
+  }
   // One block per method, so the chart's lines join only that method's points.
   std::ostringstream csv;
-  csv << "casters,wedges,method,frame_ms,draw_calls\n";
+  csv << "casters,wedges,method,frame_ms,draw_calls,shadow_ms\n";
   nlohmann::json report = nlohmann::json::array();
   for (size_t m = 0; m < methods.size(); ++m) {
     for (const Row& row : rows[m]) {
       csv << row.casters << ',' << row.wedges << ',' << methods[m] << ',' << row.milliseconds << ','
-          << row.draw_calls << '\n';
+          << row.draw_calls << ',' << row.shadow_milliseconds << '\n';
       report.push_back({{"method", methods[m]},
                         {"casters", row.casters},
                         {"wedges", row.wedges},
                         {"frameMilliseconds", row.milliseconds},
+                        {"shadowPassMilliseconds", row.shadow_milliseconds},
                         {"drawCalls", row.draw_calls}});
     }
   }

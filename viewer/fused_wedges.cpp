@@ -19,10 +19,17 @@ FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light
                                    const WedgeReach& reach) {
   const AssetLight& light = asset.lights[light_index];
   const SphereLight sphere{{light.position[0], light.position[1], light.position[2]}, light.radius};
+  // meshprep writes a loop table for each caster that the light reaches (the asset's
+  // culling_light): the others cast nothing from it.
+  std::vector<bool> reached(asset.meshes.size(), false);
+  for (const AssetLoops& table : asset.loops)
+    if (table.light == light_index) reached[table.mesh] = true;
   FusedWedges result;
   std::int32_t caster_index = 0;
-  for (const AssetMesh& mesh : asset.meshes) {
+  for (size_t m = 0; m < asset.meshes.size(); ++m) {
+    const AssetMesh& mesh = asset.meshes[m];
     result.first_of_mesh.push_back(result.wedges.size());
+    if (!reached[m]) continue;
     Scene triangles;
     for (const auto& t : mesh.triangles)
       triangles.mesh_triangles.push_back(

@@ -29,9 +29,10 @@ struct FusedWedges {
   std::vector<size_t> first_of_mesh;  ///< mesh m's wedges: [first_of_mesh[m], [m + 1])
 };
 
-/// The wedges of every potential silhouette edge of every mesh of `asset` for sphere light
-/// `light_index`, hulls to `reach`. Casters are the meshes' connected components; one is of
-/// one layer when it is a convex solid. Throws InputError for an open mesh, naming it.
+/// The wedges of every potential silhouette edge of every mesh of `asset` that the light
+/// reaches (that has a loop table for it) for sphere light `light_index`, hulls to `reach`. Casters
+/// are the meshes' connected components; one is of one layer when it is a convex solid. Throws
+/// InputError for an open mesh, naming it.
 FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
                                    const WedgeReach& reach);
 

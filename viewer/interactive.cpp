@@ -56,7 +56,8 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
   for (int frame = 1;; ++frame) {
     if (!prepared) {
       render.method = methods[method]->name;
-      prepared = methods[method]->make({render.coverage, render.horizon, render.samples, render.fused});
+      prepared =
+          methods[method]->make({render.coverage, render.horizon, render.samples, render.fused});
       prepared->prepare(scene);
     }
     const FrameResult result = render_prepared(asset, scene, render, *methods[method], *prepared);

@@ -24,4 +24,5 @@ plot for [i=1:words(methods)] for [j=1:words(coverages)] \
   for [j=1:words(coverages)] NaN w p pt marker(j) ps 2 lc rgb 'black' \
     t value(sprintf('coverage%d', j)) noenhanced, \
   csv u (strcol(2) eq 'reference' ? $3 : 1/0):4 w lp pt 6 ps 1.5 lc rgb '#d62728' t 'reference, 1 to 1024 samples', \
+  csv u (strcol(10) eq 'wedge-fused' ? $3 : 1/0):4:(substr(strcol(1), 13, 16).' samples') w labels right offset -0.8,0.6 font ',8' noenhanced notitle, \
   csv u (strcol(2) eq 'reference' ? $3 : 1/0):4:1 w labels left rotate by 30 offset 0.8,0.6 font ',8' noenhanced notitle

@@ -1,0 +1,183 @@
+// wedge-fused (issue 13 section 2): its targets on the stability scenes against the
+// 1024-sample Embree reference, beside wedge-batched; its agreement with lutgen's
+// common-fused, which runs the same rule in double on the CPU; and its refusals.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.h"
+#include "gl_fixture.h"
+#include "lutgen/fused_coverage.h"
+#include "meshprep/scene_build.h"
+#include "viewer/metrics.h"
+#include "viewer/render.h"
+
+namespace wedge::viewer {
+namespace {
+
+struct Measured {
+  ErrorMetrics fused, batched;
+  size_t out_of_range = 0;  ///< wedge-fused values that are NaN or outside [0, 1]
+};
+
+class Fused : public GlTest {
+ protected:
+  // wedge-fused and wedge-batched on `scene_name`, both against the 1024-sample reference,
+  // at the stability tests' view and size.
+  static Measured measure(const std::string& scene_name, FusedSampling sampling = {}) {
+    meshprep::SceneReport report;
+    const ShadowAsset asset =
+        meshprep::build_scene(WEDGE_DATA_DIR "/scenes/" + scene_name, {}, report);
+    const GpuScene scene = upload_scene(asset);
+    RenderOptions options = view();
+    options.method = "reference";
+    options.samples = 1024;
+    const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+    options.method = "wedge-fused";
+    options.fused = sampling;
+    const FrameResult fused = render_frame(asset, scene, options);
+    options.method = "wedge-batched";
+    const FrameResult batched = render_frame(asset, scene, options);
+    Measured measured{compare_visibility(fused, truth, asset.lights, "truth"),
+                      compare_visibility(batched, truth, asset.lights, "truth")};
+    for (const auto& light : fused.visibility)
+      for (float v : light) measured.out_of_range += !(v >= 0.0f && v <= 1.0f);
+    std::printf("%s: wedge-fused RMS %.4f max %.3f, %.2f%% over 0.05; wedge-batched RMS %.4f\n",
+                scene_name.c_str(), measured.fused.rms, measured.fused.max,
+                100 * measured.fused.share_over_0_05, measured.batched.rms);
+    return measured;
+  }
+
+  static RenderOptions view() {
+    RenderOptions options;
+    options.width = 128;
+    options.height = 96;
+    options.camera.target = {0, 0.5, 0};
+    options.camera.eye = {3, 4.5, 5};
+    return options;
+  }
+};
+
+// Issue 13 section 3: where penumbrae overlap the additive rule over-darkens (wedge-batched
+// RMS 0.026, max 0.63); wedge-fused fuses the two boxes.
+TEST_F(Fused, OverlappingPenumbraeAreFused) {
+  const Measured m = measure("stability_overlap.gltf");
+  EXPECT_EQ(m.out_of_range, 0u);
+  EXPECT_LE(m.fused.rms, 0.01);  // measured 0.0033
+  EXPECT_LE(m.fused.max, 0.1);   // measured 0.060
+  EXPECT_GT(m.batched.rms, 2 * m.fused.rms);
+}
+
+// A face in the plane of the light's centre is lit by half the light; the centre's
+// silhouette calls it unlit (wedge-batched RMS 0.016, max 0.5).
+TEST_F(Fused, AFaceGrazedByTheLightSeesHalfOfIt) {
+  const Measured m = measure("stability_grazing.gltf");
+  EXPECT_EQ(m.out_of_range, 0u);
+  EXPECT_LE(m.fused.rms, 0.01);  // measured 0.0009
+  EXPECT_LE(m.fused.max, 0.05);  // measured 0.010
+}
+
+// Issue 13 section 3: the other stability scenes no worse than wedge-batched by more than
+// 0.002 RMS; fixed and rotated patterns alike.
+TEST_F(Fused, NoWorseThanWedgeBatchedElsewhere) {
+  for (const char* scene : {"stability_nonconvex.gltf", "stability_tiny_light.gltf",
+                            "stability_huge_light.gltf", "stability_light_inside.gltf"}) {
+    SCOPED_TRACE(scene);
+    for (bool rotated : {true, false}) {
+      const Measured m = measure(scene, {32, rotated});
+      EXPECT_EQ(m.out_of_range, 0u);
+      EXPECT_LE(m.fused.rms, m.batched.rms + 0.002);
+    }
+  }
+}
+
+// The courtyard, two lights, a torus and an L wall among its casters.
+TEST_F(Fused, CourtyardIsNoWorseThanWedgeBatched) {
+  meshprep::SceneReport report;
+  const ShadowAsset asset =
+      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/courtyard.gltf", {}, report);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 160;
+  options.height = 120;
+  options.camera = default_camera(scene.bounds);
+  options.method = "reference";
+  options.samples = 1024;
+  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  options.method = "wedge-fused";
+  const ErrorMetrics fused =
+      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
+  options.method = "wedge-batched";
+  const ErrorMetrics batched =
+      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
+  EXPECT_LE(fused.rms, batched.rms + 0.002);  // measured 0.0009 against 0.0007
+}
+
+// The GPU method and lutgen's common-fused run one rule (the same casters, potential
+// silhouettes, samples and estimator), in float and in double. On the ground, where the
+// CPU sees each pixel's own point, they agree pixel for pixel: within 0.01 at 99% of the
+// pixels, the rest within 2/K (a sample whose crossing test rounds the other way, where
+// layers overlap), and 0.002 on average.
+TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
+  meshprep::SceneReport report;
+  const ShadowAsset asset =
+      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_overlap.gltf", {}, report);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options = view();
+  options.method = "wedge-fused";
+  options.fused = {32, false};  // lutgen's samples are not turned
+  const FrameResult frame = render_frame(asset, scene, options);
+  Scene cpu_scene;
+  const AssetLight& light = asset.lights[0];
+  cpu_scene.light = {{light.position[0], light.position[1], light.position[2]}, light.radius};
+  for (const AssetMesh& mesh : asset.meshes)
+    for (const auto& t : mesh.triangles) {
+      const auto at = [&](std::uint32_t v) {
+        return glm::dvec3(mesh.positions[v][0], mesh.positions[v][1], mesh.positions[v][2]);
+      };
+      cpu_scene.mesh_triangles.push_back({at(t[0]), at(t[1]), at(t[2])});
+    }
+  const FusedEstimator cpu(cpu_scene, 32);
+  size_t ground = 0, close = 0, sampled = 0;
+  double total = 0, worst = 0;
+  for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
+    const float* position = &frame.positions[4 * p];
+    if (std::isnan(position[0]) || position[1] != 0.0f) continue;  // the ground only
+    const FusedEstimate expected = cpu.estimate({position[0], position[1], position[2]});
+    const double off = std::abs(frame.visibility[0][p] - expected.visible);
+    ++ground;
+    sampled += expected.sampled;
+    close += off <= 0.01;
+    total += off;
+    worst = std::max(worst, off);
+  }
+  ASSERT_GT(ground, 5000u);
+  ASSERT_GT(sampled, 100u) << "the overlap must take samples";
+  EXPECT_GE(double(close), 0.99 * double(ground));
+  EXPECT_LE(worst, 2.0 / 32 + 0.01);
+  EXPECT_LE(total / double(ground), 0.002);
+  std::printf("CPU against GPU on %zu ground pixels (%zu sampled): mean %.5f, max %.4f\n", ground,
+              sampled, total / double(ground), worst);
+}
+
+TEST_F(Fused, RefusesPlanarLightsAndOddSampleCounts) {
+  meshprep::SceneReport report;
+  const ShadowAsset planar =
+      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_rect_behind.gltf", {}, report);
+  const GpuScene scene = upload_scene(planar);
+  RenderOptions options = view();
+  options.method = "wedge-fused";
+  EXPECT_THROW(render_frame(planar, scene, options), UsageError);
+  const ShadowAsset sphere =
+      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_overlap.gltf", {}, report);
+  const GpuScene sphere_scene = upload_scene(sphere);
+  options.fused.samples = 24;  // not a power of two
+  EXPECT_THROW(render_frame(sphere, sphere_scene, options), UsageError);
+  options.fused.samples = 256;  // more than the shader's uniform array holds
+  EXPECT_THROW(render_frame(sphere, sphere_scene, options), UsageError);
+}
+
+}  // namespace
+}  // namespace wedge::viewer
