@@ -36,7 +36,7 @@ $(NPM_TOOLS): tests/tools/package.json
 # Real models from Debian's libcgal-demo, and files derived from them by gltfpack and Draco.
 # A scene exported by Blender's own glTF exporter (Blender is installed from Debian here).
 testdata: $(TESTDATA) $(BLENDER_EXPORT)
-$(TESTDATA): tests/tools/make_testdata.sh tests/tools/off_to_obj.py
+$(TESTDATA): tests/tools/make_testdata.sh tests/tools/off_to_obj.py tests/tools/dense_scene.py
 	tests/tools/make_testdata.sh $(BUILD_DIR)/testdata
 $(BLENDER_EXPORT): tests/tools/make_blender_export.sh tests/tools/blender_scene.py
 	tests/tools/make_blender_export.sh $(BUILD_DIR)/testdata-blender
@@ -103,6 +103,20 @@ demo: build
 	$(MESHPREP) build data/scenes/growth.gltf -o $(OUT_DIR)/assets
 	$(WEDGEVIEW) bench $(OUT_DIR)/assets/courtyard.glb -o $(OUT_DIR)/view/bench --tables $(OUT_DIR) \
 	  --growth $(OUT_DIR)/assets/growth.glb --planar-texture data/textures/softbox.png --json $(OUT_DIR)/view/bench/bench.json
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method wedge-fused --size 480x360 --frames 20 \
+	  --screenshot $(OUT_DIR)/view/wedge-fused.png --compare-to $(OUT_DIR)/view/reference_vis.exr \
+	  --difference $(OUT_DIR)/view/wedge-fused_vs_reference.png --json $(OUT_DIR)/view/wedge-fused.json
+	$(MESHPREP) build data/scenes/colonnade.gltf -o $(OUT_DIR)/assets
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/colonnade.glb --method reference --samples 1024 --size 480x360 \
+	  --dump-visibility $(OUT_DIR)/view/colonnade_reference_vis.exr --screenshot $(OUT_DIR)/view/colonnade_reference.png
+	for method in wedge-batched wedge-fused; do \
+	  $(WEDGEVIEW) --headless $(OUT_DIR)/assets/colonnade.glb --method $$method --size 480x360 --frames 5 \
+	    --screenshot $(OUT_DIR)/view/colonnade_$$method.png --compare-to $(OUT_DIR)/view/colonnade_reference_vis.exr \
+	    --difference $(OUT_DIR)/view/colonnade_$${method}_vs_reference.png \
+	    --json $(OUT_DIR)/view/colonnade_$$method.json || exit 1; \
+	done
+	$(WEDGEVIEW) bench $(OUT_DIR)/assets/colonnade.glb -o $(OUT_DIR)/view/bench_colonnade --size 240x180 \
+	  --frames 5 --truth-samples 2048 --json $(OUT_DIR)/view/bench_colonnade/bench.json
 	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
 
 test: build tools testdata

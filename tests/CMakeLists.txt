@@ -120,7 +120,8 @@ gtest_discover_tests(viewer_stability_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIR
 
 add_executable(viewer_fused_test viewer_fused_test.cpp)
 target_link_libraries(viewer_fused_test PRIVATE wedge_viewer GTest::gtest_main)
-target_compile_definitions(viewer_fused_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_compile_definitions(viewer_fused_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  WEDGE_TESTDATA_DIR="${PROJECT_BINARY_DIR}/testdata")
 gtest_discover_tests(viewer_fused_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
 wedge_meshprep_test(meshprep_blender_test meshprep_blender_test.cpp)

@@ -65,8 +65,8 @@ class Fused : public GlTest {
 TEST_F(Fused, OverlappingPenumbraeAreFused) {
   const Measured m = measure("stability_overlap.gltf");
   EXPECT_EQ(m.out_of_range, 0u);
-  EXPECT_LE(m.fused.rms, 0.01);  // measured 0.0033
-  EXPECT_LE(m.fused.max, 0.1);   // measured 0.060
+  EXPECT_LE(m.fused.rms, 0.01);  // measured 0.0022 (0.0033 at 32 samples)
+  EXPECT_LE(m.fused.max, 0.1);   // measured 0.037 (0.060)
   EXPECT_GT(m.batched.rms, 2 * m.fused.rms);
 }
 
@@ -160,6 +160,40 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
   EXPECT_LE(total / double(ground), 0.002);
   std::printf("CPU against GPU on %zu ground pixels (%zu sampled): mean %.5f, max %.4f\n", ground,
               sampled, total / double(ground), worst);
+}
+
+// Issue 13 section 3: a dense closed scan (the 52k-triangle armadillo of Debian's
+// libcgal-demo, 2 m tall on a floor, tests/tools/dense_scene.py) under a light of a third
+// of its height. Its 388 silhouette loops are where wedge-batched errs (2.3% of pixels off
+// by more than 0.05 here, mostly on the statue near its terminator, where the centre's
+// silhouette is not the point's). wedge-fused at its default 64 samples keeps within
+// 0.5%; what remains is sampling noise where the statue's limbs overlap on the light
+// (0.9% at 32 samples, 0.1% at 128, at a closer view).
+TEST_F(Fused, DenseScanStaysWithinHalfAPercentOfPixels) {
+  meshprep::SceneReport report;
+  const ShadowAsset asset =
+      meshprep::build_scene(WEDGE_TESTDATA_DIR "/derived/dense_scan.gltf", {}, report);
+  ASSERT_GE(asset.meshes[0].triangles.size(), 50000u);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 128;
+  options.height = 96;
+  options.camera = default_camera(scene.bounds);
+  options.method = "reference";
+  options.samples = 1024;
+  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  options.method = "wedge-fused";
+  const ErrorMetrics fused =
+      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
+  options.method = "wedge-batched";
+  const ErrorMetrics batched =
+      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
+  std::printf(
+      "dense scan: wedge-fused %.2f%% of pixels over 0.05 (RMS %.4f), wedge-batched %.2f%%\n",
+      100 * fused.share_over_0_05, fused.rms, 100 * batched.share_over_0_05);
+  EXPECT_LE(fused.share_over_0_05, 0.005);  // measured 0.21%
+  EXPECT_GT(batched.share_over_0_05, 0.02);
+  EXPECT_LT(fused.rms, batched.rms / 2);
 }
 
 TEST_F(Fused, RefusesPlanarLightsAndOddSampleCounts) {

@@ -22,7 +22,7 @@ enum class MethodFamily {
 
 /// wedge-fused's light samples (docs/scenes.md section 10).
 struct FusedSampling {
-  int samples = 32;     ///< light samples per pixel: 8, 16, 32, 64 or 128
+  int samples = 64;     ///< light samples per pixel: 8, 16, 32, 64 or 128
   bool rotated = true;  ///< turn the pattern per pixel (interleaved gradient noise)
 };
 

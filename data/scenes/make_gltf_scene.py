@@ -34,6 +34,11 @@ rectangle, emitting towards its local -Z):
   ground, which it lights on one side only;
 - stability_rect_crossing.gltf: a tall box that passes through the panel's plane.
 
+colonnade.gltf is issue 13's overlap-heavy scene: two rows of pillars under a lintel and a
+stack of crates beside them, under a 0.9 m light, so that penumbrae of different casters
+overlap almost everywhere on the ground (the additive rule's worst case, wedge-fused's
+case).
+
 growth.gltf is the scene of `wedgeview bench --growth`: a grid of 8 x 8 convex casters,
 boxes and UV spheres in turn, under two lights; the bench renders its first 1, 2, 4 ...
 casters to chart frame time against wedge count (thesis 4.5).
@@ -152,6 +157,17 @@ def l_prism():
         j = (i + 1) % n
         triangles += [(i, j, n + j), (i, n + j, n + i)]
     return positions, triangles
+
+
+def colonnade():
+    pillars = [(box((0.15, 1.1, 0.15)), (x, 1.1, z)) for x in (-1.6, -0.8, 0.0, 0.8, 1.6)
+               for z in (-0.7, 0.7)]
+    lintels = [(box((2.0, 0.12, 0.2)), (0.0, 2.32, z)) for z in (-0.7, 0.7)]
+    crates = [(box((0.4, 0.4, 0.4)), (2.9, 0.4, 0.3)), (box((0.3, 0.3, 0.3)), (3.0, 1.1, 0.4)),
+              (box((0.35, 0.35, 0.35)), (2.5, 0.35, 1.2)), (box((0.25, 0.25, 0.25)), (2.7, 0.95, 1.0))]
+    meshes, nodes = casters_over_ground(pillars + lintels + crates, 20)
+    nodes.append(light_node("light", 0, (1.2, 4.2, 1.6)))
+    write_gltf("colonnade.gltf", nodes, list(range(len(nodes))), meshes, [point_light("light", 0.9)])
 
 
 def write_gltf(name, nodes, roots, meshes, lights):
@@ -273,6 +289,7 @@ stability_scene("stability_tiny_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 4, 0
 stability_scene("stability_huge_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 6, 0.3), 2.5)
 stability_scene("stability_far.gltf", [(box((2, 2, 2)), (0, 2.0, -300))], (3, 12, -296), 1.0, ground_half=2000)
 growth()
+colonnade()
 rect_stability_scene("stability_rect_edge_on.gltf", [(unit_box, (0, 0.5, 0))], ((0, 1.0, 1.5), (1.2, 0.8), 90))
 rect_stability_scene("stability_rect_behind.gltf", [(unit_box, (0, 0.8, 0))], ((0.3, 2.5, 0.8), (1.4, 0.9), 60))
 rect_stability_scene("stability_rect_crossing.gltf", [(box((0.4, 1.5, 0.4)), (0.9, 1.5, 0))], ((0, 2.4, 0), (1.2, 1.2), 0))

@@ -3,12 +3,12 @@
 # Debian's libcgal-demo data set (several with holes, open borders, inconsistent
 # orientation or degenerate faces), then derived files made by independent tools:
 # a glTF by Debian's gltfpack, a .drc by draco_encoder, a KHR_draco_mesh_compression
-# glTF by draco_transcoder. Usage: make_testdata.sh OUTDIR
+# glTF by draco_transcoder; and issue 13's dense-scan scene (dense_scene.py, the 52k-triangle
+# armadillo). Usage: make_testdata.sh OUTDIR (make runs it when these scripts change)
 set -eu
 mkdir -p "$(dirname "$1")"
 out="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
 here="$(cd "$(dirname "$0")" && pwd)"
-[ -f "$out/.ready" ] && exit 0
 rm -rf "$out.tmp" && mkdir -p "$out.tmp" && cd "$out.tmp"
 # Package lists may be missing or stale on a machine where `make deps` had nothing to install.
 sudo=""
@@ -20,7 +20,7 @@ dpkg-deb -x libcgal-demo_*.deb deb
 meshes="cube.off elephant.off knot1.off blobby.off sphere.ply sphere.stl couplingdown.off
   elephant-with-holes.off mesh_with_border.off blobby_3cc.off cube-ouvert.off open_cube.off fold.off
   tet-shuffled.off mech-holes-shark.off quads_to_stitch.off pig.stl
-  degtri_sliding.off tetra_intersected_by_triangle.off"
+  degtri_sliding.off tetra_intersected_by_triangle.off armadillo.off"
 members=""
 for m in $meshes; do members="$members data/meshes/$m"; done
 tar xzf deb/usr/share/doc/libcgal-dev/data.tar.gz $members
@@ -32,5 +32,6 @@ gltfpack -i derived/elephant.obj -o derived/elephant_gltfpack.glb >/dev/null
 gltfpack -noq -i derived/shark.obj -o derived/shark_gltfpack.glb >/dev/null
 draco_encoder -i derived/elephant.obj -o derived/elephant.drc -qp 16 >/dev/null
 draco_transcoder -i derived/shark_gltfpack.glb -o derived/shark_draco.glb >/dev/null
+python3 "$here/dense_scene.py" meshes/armadillo.off derived/dense_scan.gltf
 rm -rf deb data libcgal-demo_*.deb download.log
 cd / && rm -rf "$out" && mv "$out.tmp" "$out" && touch "$out/.ready"
