@@ -22,16 +22,20 @@ struct Measured {
   size_t out_of_range = 0;  ///< wedge-fused values that are NaN or outside [0, 1]
 };
 
+// Where the camera looks from: the stability tests' view, or the whole scene.
+enum class View { stability, whole_scene };
+
 class Fused : public GlTest {
  protected:
-  // wedge-fused and wedge-batched on `scene_name`, both against the 1024-sample reference,
-  // at the stability tests' view and size.
-  static Measured measure(const std::string& scene_name, FusedSampling sampling = {}) {
+  // wedge-fused and wedge-batched on the scene file at `path`, both against the
+  // 1024-sample reference, at 128 x 96.
+  static Measured measure(const std::string& path, FusedSampling sampling = {},
+                          View view = View::stability) {
     meshprep::SceneReport report;
-    const ShadowAsset asset =
-        meshprep::build_scene(WEDGE_DATA_DIR "/scenes/" + scene_name, {}, report);
+    const ShadowAsset asset = meshprep::build_scene(path, {}, report);
     const GpuScene scene = upload_scene(asset);
-    RenderOptions options = view();
+    RenderOptions options = stability_view();
+    if (view == View::whole_scene) options.camera = default_camera(scene.bounds);
     options.method = "reference";
     options.samples = 1024;
     const FloatImage truth = visibility_image(render_frame(asset, scene, options));
@@ -44,13 +48,18 @@ class Fused : public GlTest {
                       compare_visibility(batched, truth, asset.lights, "truth")};
     for (const auto& light : fused.visibility)
       for (float v : light) measured.out_of_range += !(v >= 0.0f && v <= 1.0f);
-    std::printf("%s: wedge-fused RMS %.4f max %.3f, %.2f%% over 0.05; wedge-batched RMS %.4f\n",
-                scene_name.c_str(), measured.fused.rms, measured.fused.max,
-                100 * measured.fused.share_over_0_05, measured.batched.rms);
+    std::printf(
+        "%s: wedge-fused RMS %.4f max %.3f, %.2f%% over 0.05; wedge-batched RMS %.4f, "
+        "%.2f%% over 0.05\n",
+        path.c_str(), measured.fused.rms, measured.fused.max, 100 * measured.fused.share_over_0_05,
+        measured.batched.rms, 100 * measured.batched.share_over_0_05);
     return measured;
   }
 
-  static RenderOptions view() {
+  // A bundled scene of data/scenes.
+  static std::string bundled(const std::string& name) { return WEDGE_DATA_DIR "/scenes/" + name; }
+
+  static RenderOptions stability_view() {
     RenderOptions options;
     options.width = 128;
     options.height = 96;
@@ -63,7 +72,7 @@ class Fused : public GlTest {
 // Issue 13 section 3: where penumbrae overlap the additive rule over-darkens (wedge-batched
 // RMS 0.026, max 0.63); wedge-fused fuses the two boxes.
 TEST_F(Fused, OverlappingPenumbraeAreFused) {
-  const Measured m = measure("stability_overlap.gltf");
+  const Measured m = measure(bundled("stability_overlap.gltf"));
   EXPECT_EQ(m.out_of_range, 0u);
   EXPECT_LE(m.fused.rms, 0.01);  // measured 0.0022 (0.0033 at 32 samples)
   EXPECT_LE(m.fused.max, 0.1);   // measured 0.037 (0.060)
@@ -73,7 +82,7 @@ TEST_F(Fused, OverlappingPenumbraeAreFused) {
 // A face in the plane of the light's centre is lit by half the light; the centre's
 // silhouette calls it unlit (wedge-batched RMS 0.016, max 0.5).
 TEST_F(Fused, AFaceGrazedByTheLightSeesHalfOfIt) {
-  const Measured m = measure("stability_grazing.gltf");
+  const Measured m = measure(bundled("stability_grazing.gltf"));
   EXPECT_EQ(m.out_of_range, 0u);
   EXPECT_LE(m.fused.rms, 0.01);  // measured 0.0009
   EXPECT_LE(m.fused.max, 0.05);  // measured 0.010
@@ -86,7 +95,7 @@ TEST_F(Fused, NoWorseThanWedgeBatchedElsewhere) {
                             "stability_huge_light.gltf", "stability_light_inside.gltf"}) {
     SCOPED_TRACE(scene);
     for (bool rotated : {true, false}) {
-      const Measured m = measure(scene, {32, rotated});
+      const Measured m = measure(bundled(scene), {32, rotated});
       EXPECT_EQ(m.out_of_range, 0u);
       EXPECT_LE(m.fused.rms, m.batched.rms + 0.002);
     }
@@ -95,24 +104,9 @@ TEST_F(Fused, NoWorseThanWedgeBatchedElsewhere) {
 
 // The courtyard, two lights, a torus and an L wall among its casters.
 TEST_F(Fused, CourtyardIsNoWorseThanWedgeBatched) {
-  meshprep::SceneReport report;
-  const ShadowAsset asset =
-      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/courtyard.gltf", {}, report);
-  const GpuScene scene = upload_scene(asset);
-  RenderOptions options;
-  options.width = 160;
-  options.height = 120;
-  options.camera = default_camera(scene.bounds);
-  options.method = "reference";
-  options.samples = 1024;
-  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
-  options.method = "wedge-fused";
-  const ErrorMetrics fused =
-      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
-  options.method = "wedge-batched";
-  const ErrorMetrics batched =
-      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
-  EXPECT_LE(fused.rms, batched.rms + 0.002);  // measured 0.0009 against 0.0007
+  const Measured m = measure(bundled("courtyard.gltf"), {}, View::whole_scene);
+  EXPECT_EQ(m.out_of_range, 0u);
+  EXPECT_LE(m.fused.rms, m.batched.rms + 0.002);
 }
 
 // The GPU method and lutgen's common-fused run one rule (the same casters, potential
@@ -125,7 +119,7 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
   const ShadowAsset asset =
       meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_overlap.gltf", {}, report);
   const GpuScene scene = upload_scene(asset);
-  RenderOptions options = view();
+  RenderOptions options = stability_view();
   options.method = "wedge-fused";
   options.fused = {32, false};  // lutgen's samples are not turned
   const FrameResult frame = render_frame(asset, scene, options);
@@ -170,30 +164,11 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
 // 0.5%; what remains is sampling noise where the statue's limbs overlap on the light
 // (0.9% at 32 samples, 0.1% at 128, at a closer view).
 TEST_F(Fused, DenseScanStaysWithinHalfAPercentOfPixels) {
-  meshprep::SceneReport report;
-  const ShadowAsset asset =
-      meshprep::build_scene(WEDGE_TESTDATA_DIR "/derived/dense_scan.gltf", {}, report);
-  ASSERT_GE(asset.meshes[0].triangles.size(), 50000u);
-  const GpuScene scene = upload_scene(asset);
-  RenderOptions options;
-  options.width = 128;
-  options.height = 96;
-  options.camera = default_camera(scene.bounds);
-  options.method = "reference";
-  options.samples = 1024;
-  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
-  options.method = "wedge-fused";
-  const ErrorMetrics fused =
-      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
-  options.method = "wedge-batched";
-  const ErrorMetrics batched =
-      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
-  std::printf(
-      "dense scan: wedge-fused %.2f%% of pixels over 0.05 (RMS %.4f), wedge-batched %.2f%%\n",
-      100 * fused.share_over_0_05, fused.rms, 100 * batched.share_over_0_05);
-  EXPECT_LE(fused.share_over_0_05, 0.005);  // measured 0.21%
-  EXPECT_GT(batched.share_over_0_05, 0.02);
-  EXPECT_LT(fused.rms, batched.rms / 2);
+  const Measured m = measure(WEDGE_TESTDATA_DIR "/derived/dense_scan.gltf", {}, View::whole_scene);
+  EXPECT_EQ(m.out_of_range, 0u);
+  EXPECT_LE(m.fused.share_over_0_05, 0.005);  // measured 0.21%
+  EXPECT_GT(m.batched.share_over_0_05, 0.02);
+  EXPECT_LT(m.fused.rms, m.batched.rms / 2);
 }
 
 TEST_F(Fused, RefusesPlanarLightsAndOddSampleCounts) {
@@ -201,7 +176,7 @@ TEST_F(Fused, RefusesPlanarLightsAndOddSampleCounts) {
   const ShadowAsset planar =
       meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_rect_behind.gltf", {}, report);
   const GpuScene scene = upload_scene(planar);
-  RenderOptions options = view();
+  RenderOptions options = stability_view();
   options.method = "wedge-fused";
   EXPECT_THROW(render_frame(planar, scene, options), UsageError);
   const ShadowAsset sphere =

@@ -278,18 +278,23 @@ def courtyard(name="courtyard.gltf", softbox=False):
                       "extras": {"radius": 0.15}}])
 
 
-courtyard()
-courtyard("courtyard_softbox.gltf", softbox=True)
-unit_box = box((0.5, 0.5, 0.5))
-stability_scene("stability_light_inside.gltf", [(unit_box, (0, 1.0, 0))], (0, 1.9, 0), 0.6)
-stability_scene("stability_grazing.gltf", [(unit_box, (0, 1.0, 0))], (3, 1.5, 0.2), 0.3)
-stability_scene("stability_overlap.gltf", [(unit_box, (-0.45, 1.2, 0)), (unit_box, (0.45, 1.5, 0.3))], (0.2, 4, 0.1), 0.8)
-stability_scene("stability_nonconvex.gltf", [(l_prism(), (0, 0.8, 0))], (0.4, 4, 0.6), 0.5)
-stability_scene("stability_tiny_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 4, 0.3), 0.005)
-stability_scene("stability_huge_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 6, 0.3), 2.5)
-stability_scene("stability_far.gltf", [(box((2, 2, 2)), (0, 2.0, -300))], (3, 12, -296), 1.0, ground_half=2000)
-growth()
-colonnade()
-rect_stability_scene("stability_rect_edge_on.gltf", [(unit_box, (0, 0.5, 0))], ((0, 1.0, 1.5), (1.2, 0.8), 90))
-rect_stability_scene("stability_rect_behind.gltf", [(unit_box, (0, 0.8, 0))], ((0.3, 2.5, 0.8), (1.4, 0.9), 60))
-rect_stability_scene("stability_rect_crossing.gltf", [(box((0.4, 1.5, 0.4)), (0.9, 1.5, 0))], ((0, 2.4, 0), (1.2, 1.2), 0))
+def main():
+    courtyard()
+    courtyard("courtyard_softbox.gltf", softbox=True)
+    unit_box = box((0.5, 0.5, 0.5))
+    stability_scene("stability_light_inside.gltf", [(unit_box, (0, 1.0, 0))], (0, 1.9, 0), 0.6)
+    stability_scene("stability_grazing.gltf", [(unit_box, (0, 1.0, 0))], (3, 1.5, 0.2), 0.3)
+    stability_scene("stability_overlap.gltf", [(unit_box, (-0.45, 1.2, 0)), (unit_box, (0.45, 1.5, 0.3))], (0.2, 4, 0.1), 0.8)
+    stability_scene("stability_nonconvex.gltf", [(l_prism(), (0, 0.8, 0))], (0.4, 4, 0.6), 0.5)
+    stability_scene("stability_tiny_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 4, 0.3), 0.005)
+    stability_scene("stability_huge_light.gltf", [(unit_box, (0, 1.0, 0))], (1, 6, 0.3), 2.5)
+    stability_scene("stability_far.gltf", [(box((2, 2, 2)), (0, 2.0, -300))], (3, 12, -296), 1.0, ground_half=2000)
+    growth()
+    colonnade()
+    rect_stability_scene("stability_rect_edge_on.gltf", [(unit_box, (0, 0.5, 0))], ((0, 1.0, 1.5), (1.2, 0.8), 90))
+    rect_stability_scene("stability_rect_behind.gltf", [(unit_box, (0, 0.8, 0))], ((0.3, 2.5, 0.8), (1.4, 0.9), 60))
+    rect_stability_scene("stability_rect_crossing.gltf", [(box((0.4, 1.5, 0.4)), (0.9, 1.5, 0))], ((0, 2.4, 0), (1.2, 1.2), 0))
+
+
+if __name__ == "__main__":
+    main()
