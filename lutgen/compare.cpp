@@ -64,13 +64,17 @@ std::vector<ComparedMethod> compared(const std::vector<CoverageEstimator>& metho
 
 }  // namespace
 
+void add_fused_method(std::vector<ComparedMethod>& methods, const Scene& scene, int fused_samples) {
+  auto fused = std::make_shared<const FusedEstimator>(scene, fused_samples);
+  methods.push_back({fused->name(), [fused](const Scene&, glm::dvec3 receiver) {
+                       return fused->estimate(receiver).visible;
+                     }});
+}
+
 std::vector<ComparedMethod> sphere_light_methods(const Scene& scene, const MethodSet& set,
                                                  int fused_samples) {
   std::vector<ComparedMethod> result = compared(set.methods);
-  auto fused = std::make_shared<const FusedEstimator>(scene, fused_samples);
-  result.push_back({fused->name(), [fused](const Scene&, glm::dvec3 receiver) {
-                      return fused->estimate(receiver).visible;
-                    }});
+  add_fused_method(result, scene, fused_samples);
   return result;
 }
 

@@ -26,9 +26,12 @@ struct MethodSet {
 /// with the exact term). Throws InputError for an unusable table.
 MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files);
 
+/// Appends `common-fused` with `fused_samples` samples (lutgen/fused_coverage.h), prepared
+/// for `scene`, which must outlive `methods`.
+void add_fused_method(std::vector<ComparedMethod>& methods, const Scene& scene, int fused_samples);
+
 /// The compare columns for a sphere-light scene: `set`'s methods (which must outlive the
-/// result), then `common-fused` with `fused_samples` samples (lutgen/fused_coverage.h),
-/// prepared for `scene`, which must outlive the result too.
+/// result), then `common-fused` (add_fused_method).
 std::vector<ComparedMethod> sphere_light_methods(const Scene& scene, const MethodSet& set,
                                                  int fused_samples);
 

@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 #include <map>
 #include <numeric>
+#include <optional>
 
 #include "core/errors.h"
 #include "lutgen/light_samples.h"
@@ -192,19 +193,118 @@ bool potential_silhouette(const FusedEdge& edge, const SphereLight& light) {
   return above < 2 && below < 2;
 }
 
+bool potential_silhouette(const FusedEdge& edge, const PlanarLight& light) {
+  if (edge.open) return true;
+  int above = 0, below = 0;
+  for (int face = 0; face < 2; ++face) {
+    const glm::dvec3 normal = face_normal(edge, face);
+    bool all_above = true, all_below = true;
+    for (const glm::dvec2 corner :
+         {glm::dvec2(-1, -1), glm::dvec2(1, -1), glm::dvec2(1, 1), glm::dvec2(-1, 1)}) {
+      const double height = glm::dot(normal, light.point_at(corner) - edge.a);
+      all_above = all_above && height > 0;
+      all_below = all_below && height < 0;
+    }
+    above += all_above;
+    below += all_below;
+  }
+  return above < 2 && below < 2;
+}
+
+namespace {
+
+// How one receiver point sees the light, in the light's 2D frame with O at the origin:
+// the common plane's unit disk for a sphere light, the square in the light's own plane
+// for a planar one (the slab between p and that plane, docs/scenes.md section 9).
+class LightView {
+ public:
+  LightView(const Scene& scene, glm::dvec3 p) : scene_(scene), p_(p) {
+    if (scene.planar_light) {
+      sees_light_ = scene.planar_light->lights(p);
+      height_ = glm::dot(p - scene.planar_light->center, scene.planar_light->emission());
+    } else {
+      frame_ = common_plane_frame(p, scene.light);
+      sees_light_ = frame_.has_value();
+    }
+  }
+  /// False inside a sphere light or on a planar light's unlit side.
+  bool sees_light() const { return sees_light_; }
+  /// Clips [a, b] to where it can occlude the light from p and projects it; false when
+  /// nothing is left.
+  bool project(glm::dvec3& a, glm::dvec3& b, glm::dvec2& pa, glm::dvec2& pb) const {
+    if (frame_) {
+      if (!clip_segment_in_front(*frame_, a, b)) return false;
+      const Polygon2 projected = project_to_common_plane(*frame_, {a, b});
+      pa = projected[0];
+      pb = projected[1];
+      return true;
+    }
+    // project_to_light_plane's slab, for a segment.
+    const PlanarLight& light = *scene_.planar_light;
+    const glm::dvec3 towards = -light.emission();
+    const double near = 1e-9 * height_;
+    if (!clip_segment(a, b, [&](glm::dvec3 q) { return glm::dot(q - p_, towards) - near; }) ||
+        !clip_segment(a, b, [&](glm::dvec3 q) { return height_ - glm::dot(q - p_, towards); }))
+      return false;
+    const auto onto_plane = [&](glm::dvec3 q) {
+      const glm::dvec3 hit = p_ + (q - p_) * (height_ / glm::dot(q - p_, towards));
+      return glm::dvec2(glm::dot(hit - light.center, light.u) / light.half_size.x,
+                        glm::dot(hit - light.center, light.v) / light.half_size.y);
+    };
+    pa = onto_plane(a);
+    pb = onto_plane(b);
+    return true;
+  }
+  /// A face or loop clipped and projected as the wedge methods do.
+  Polygon2 project(const Loop3& face) const {
+    if (!frame_) return project_to_light_plane(*scene_.planar_light, p_, face);
+    const Loop3 clipped = clip_in_front(*frame_, face);
+    return clipped.size() >= 3 ? project_to_common_plane(*frame_, clipped) : Polygon2{};
+  }
+
+ private:
+  // Clips [a, b] to height(q) >= 0; false when nothing is left.
+  template <typename Height>
+  static bool clip_segment(glm::dvec3& a, glm::dvec3& b, const Height& height) {
+    const double ha = height(a), hb = height(b);
+    if (ha < 0 && hb < 0) return false;
+    if (ha < 0) a = a + (b - a) * (ha / (ha - hb));
+    if (hb < 0) b = b + (a - b) * (hb / (hb - ha));
+    return true;
+  }
+
+  const Scene& scene_;
+  glm::dvec3 p_;
+  std::optional<CommonPlaneFrame> frame_;
+  double height_ = 0;
+  bool sees_light_ = false;
+};
+
+}  // namespace
+
 FusedEstimator::FusedEstimator(const Scene& scene, int samples, FusedRule rule)
-    : scene_(scene), rule_(rule), casters_(fused_casters(scene)), samples_(disk_samples(samples)) {
-  if (scene.planar_light) throw InputError("common-fused: planar lights are not supported yet");
+    : scene_(scene),
+      rule_(rule),
+      shape_(scene.planar_light ? scene.planar_light->shape() : std::make_unique<DiskLight>()),
+      casters_(fused_casters(scene)),
+      samples_(scene.planar_light ? planar_light_samples(*scene.planar_light, samples)
+                                  : disk_samples(samples)) {
   for (size_t c = 0; c < casters_.size(); ++c) {
-    for (const FusedEdge& edge : casters_[c].edges)
-      if (potential_silhouette(edge, scene.light)) edges_.push_back({c, &edge});
+    for (const FusedEdge& edge : casters_[c].edges) {
+      const bool potential = scene.planar_light ? potential_silhouette(edge, *scene.planar_light)
+                                                : potential_silhouette(edge, scene.light);
+      if (potential) edges_.push_back({c, &edge});
+    }
   }
 }
 
 FusedEstimate FusedEstimator::estimate(glm::dvec3 receiver) const {
   FusedEstimate result;
-  const auto frame = common_plane_frame(receiver, scene_.light);
-  if (!frame) return result;  // inside the light
+  const LightView view(scene_, receiver);
+  if (!view.sees_light()) {  // inside a sphere light (lit), or behind a planar one (dark)
+    result.visible = scene_.planar_light ? 0.0 : 1.0;
+    return result;
+  }
   // DC(O): the layers between p and the light's centre, which the hard shadow volumes
   // count (a closed mesh's faces turned towards p, a planar loop either way).
   for (const FusedCaster& caster : casters_) {
@@ -212,12 +312,10 @@ FusedEstimate FusedEstimator::estimate(glm::dvec3 receiver) const {
       if (caster.mesh &&
           glm::dot(glm::cross(face[1] - face[0], face[2] - face[0]), receiver - face[0]) <= 0)
         continue;
-      const Loop3 clipped = clip_in_front(*frame, face);
-      if (clipped.size() >= 3 && classify_loop(project_to_common_plane(*frame, clipped)).inside)
-        ++result.centre_count;
+      const Polygon2 projected = view.project(face);
+      if (projected.size() >= 3 && classify_loop(projected).inside) ++result.centre_count;
     }
   }
-  const DiskLight disk;
   std::vector<int> change(samples_.size(), 0);  // DC(s_k) - DC(O)
   double edge_sum = 0;                          // sum of sigma_e E_e
   constexpr size_t kNone = ~size_t(0);
@@ -228,11 +326,9 @@ FusedEstimate FusedEstimator::estimate(glm::dvec3 receiver) const {
     const int faces = front_faces(edge, receiver);
     if (faces != 1 && faces != 2) continue;  // not a silhouette from p: DC does not change
     glm::dvec3 a = edge.a, b = edge.b;
-    if (!clip_segment_in_front(*frame, a, b)) continue;
-    const Polygon2 projected = project_to_common_plane(*frame, {a, b});
-    const glm::dvec2 pa = projected[0], pb = projected[1];
-    if (pa == pb) continue;
-    const double term = perturbed_edge_term(disk, pa, pb);
+    glm::dvec2 pa, pb;
+    if (!view.project(a, b, pa, pb) || pa == pb) continue;
+    const double term = perturbed_edge_term(*shape_, pa, pb);
     if (!(term > 0)) continue;  // the edge crosses none of the light
     // sigma = +1 when O is on the caster's side of the plane through p and the edge: the
     // front face's witness's side in 3D (it may lie behind p, where it does not project;

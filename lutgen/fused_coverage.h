@@ -29,9 +29,11 @@
 #include <array>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "lutgen/light_shape.h"
 #include "lutgen/scene.h"
 
 namespace wedge {
@@ -71,6 +73,10 @@ int front_faces(const FusedEdge& edge, glm::dvec3 x);
 /// Conservative: an edge that is a silhouette from no light point may pass (it adds nothing).
 bool potential_silhouette(const FusedEdge& edge, const SphereLight& light);
 
+/// The same for a planar light: unless its four corners lie in front of both faces'
+/// planes, or behind both.
+bool potential_silhouette(const FusedEdge& edge, const PlanarLight& light);
+
 /// What the method found at one receiver point.
 struct FusedEstimate {
   double visible = 1;    ///< the visible fraction
@@ -84,12 +90,14 @@ enum class FusedRule {
   share,            ///< the share of samples with DC <= 0
 };
 
-/// `common-fused` for a scene with a sphere light, with `samples` samples (fixed: no
-/// rotation) and the exact disk term E.
+/// `common-fused` for a scene's light, with `samples` samples (fixed: no rotation) and the
+/// exact term E of the light's shape: the disk of the common plane for a sphere light,
+/// the rectangle or the textured rectangle in its own plane for a planar one (docs/scenes.md
+/// section 9), whose unlit side is dark.
 class FusedEstimator {
  public:
   /// Prepares `scene`'s casters and the light's potential silhouettes. `scene` must outlive
-  /// the estimator. Throws InputError as fused_casters does, and for a planar light.
+  /// the estimator. Throws InputError as fused_casters does.
   FusedEstimator(const Scene& scene, int samples, FusedRule rule = FusedRule::control_variate);
   /// `common-fused`.
   std::string name() const { return "common-fused"; }
@@ -105,6 +113,7 @@ class FusedEstimator {
   };
   const Scene& scene_;
   FusedRule rule_;
+  std::unique_ptr<LightShape> shape_;  ///< the light's measure in its frame
   std::vector<FusedCaster> casters_;
   std::vector<LightEdge> edges_;  ///< the potential silhouettes
   std::vector<glm::dvec2> samples_;

@@ -1,11 +1,14 @@
 // The light sample set of the depth-complexity methods (issue 13's `common-fused` and the
-// viewer's `wedge-fused`): K points of equal weight over the light's unit disk, in the
-// light frame with O at the origin. Both sides use this one rule, so the CPU column and
-// the GPU method see the same samples (viewer/shaders/light_samples.glsl restates it).
+// viewer's `wedge-fused`): K points of equal weight over the light, in its frame with O at
+// the origin (the unit disk of a sphere light, the square of a planar one). Both sides use this one
+// rule, so the CPU column and the GPU method see the same samples
+// (viewer/shaders/light_samples.glsl restates it).
 #pragma once
 
 #include <glm/vec2.hpp>
 #include <vector>
+
+#include "lutgen/planar_light.h"
 
 namespace wedge {
 
@@ -22,5 +25,11 @@ glm::dvec2 disk_sample(int k, int count, double rotation = 0.0);
 
 /// All `count` samples, rotated by `rotation` radians.
 std::vector<glm::dvec2> disk_samples(int count, double rotation = 0.0);
+
+/// `count` samples of equal weight over a planar light's square frame [-1, 1]^2, in
+/// proportion to its measure: the golden-ratio lattice ((k + 1/2) / K, frac(k / phi)) of
+/// the unit square, stratified in both axes, through the light's inverse cumulative
+/// distribution (PlanarLightSampler, which keeps strata for a textured light).
+std::vector<glm::dvec2> planar_light_samples(const PlanarLight& light, int count);
 
 }  // namespace wedge

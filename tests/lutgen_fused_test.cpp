@@ -74,7 +74,8 @@ TEST(FusedCasters, RefusesOpenMeshes) {
 // must agree exactly where samples are taken; elsewhere the analytic path must equal the
 // exact union.
 TEST(FusedEstimator, DepthPerSampleMatchesARayCastAndTheAnalyticPathIsExact) {
-  for (const char* name : {"crates_mesh.json", "two_squares.json", "l_prism_mesh.json"}) {
+  for (const char* name :
+       {"crates_mesh.json", "two_squares.json", "l_prism_mesh.json", "softbox_crates_mesh.json"}) {
     const Scene scene = scene_file(name);
     constexpr int kSamples = 32;
     const FusedEstimator share(scene, kSamples, FusedRule::share);
@@ -86,22 +87,30 @@ TEST(FusedEstimator, DepthPerSampleMatchesARayCastAndTheAnalyticPathIsExact) {
     const auto exact_term = make_exact_edge_term();
     const CoverageEstimator exact_union(Projection::common_plane, *exact_term,
                                         Combination::exact_union);
-    const std::vector<glm::dvec2> samples = disk_samples(kSamples);
+    const std::vector<glm::dvec2> samples =
+        scene.planar_light ? planar_light_samples(*scene.planar_light, kSamples)
+                           : disk_samples(kSamples);
     int sampled = 0, analytic = 0;
     for (size_t i = 0; i < scene.receivers.size(); i += 3) {
       const glm::dvec3 p = scene.receivers[i];
       const FusedEstimate estimate = share.estimate(p);
       if (!estimate.sampled) {
         ++analytic;
-        EXPECT_NEAR(estimate.visible, exact_union.visible_fraction(scene, p), 1e-9) << name << i;
+        // The union's exactness is for the disk; a planar light's analytic path is checked
+        // against common-exact by the comparison test below.
+        if (!scene.planar_light) {
+          EXPECT_NEAR(estimate.visible, exact_union.visible_fraction(scene, p), 1e-9) << name << i;
+        }
         continue;
       }
       ++sampled;
       const auto frame = common_plane_frame(p, scene.light);
-      ASSERT_TRUE(frame);
+      ASSERT_TRUE(scene.planar_light || frame);
       int unblocked = 0;
       for (glm::dvec2 s : samples) {
-        const glm::dvec3 q = frame->center + frame->rho * (s.x * frame->u + s.y * frame->v);
+        const glm::dvec3 q = scene.planar_light
+                                 ? scene.planar_light->point_at(s)
+                                 : frame->center + frame->rho * (s.x * frame->u + s.y * frame->v);
         bool blocked = false;
         for (const Triangle& t : occluders) blocked = blocked || segment_hits(p, q, t);
         unblocked += !blocked;
@@ -132,10 +141,25 @@ TEST(FusedEstimator, FusesOverlapsAndKeepsSingleCasters) {
     EXPECT_LT(penumbra_rms(result, "common-union"), 0.01) << name;
     EXPECT_GT(penumbra_rms(result, "common-exact"), 0.03) << name;
   }
+  // Under the textured softbox, a planar light: its samples follow the texture.
+  const Scene softbox = scene_file("softbox_crates_mesh.json");
+  std::vector<ComparedMethod> planar = build_planar_methods(*softbox.planar_light, {});
+  add_fused_method(planar, softbox, 64);
+  const CompareResult under_softbox = run_compare(softbox, planar, 32);
+  EXPECT_LT(penumbra_rms(under_softbox, "common-fused"), 0.01);  // measured 0.0054
+  EXPECT_GT(penumbra_rms(under_softbox, "common-exact"), 0.02);  // the additive rule, 0.028
   for (const char* name :
        {"square_h2_r1.5.json", "cube_mesh.json", "l_prism_mesh.json", "tie_reflex.json"}) {
     const Scene scene = scene_file(name);
     const CompareResult result = run_compare(scene, sphere_light_methods(scene, set, 64), 24);
+    EXPECT_LE(penumbra_rms(result, "common-fused"), penumbra_rms(result, "common-exact") + 0.002)
+        << name;
+  }
+  for (const char* name : {"rect_square.json", "softbox_tilted_cube.json"}) {
+    const Scene scene = scene_file(name);
+    std::vector<ComparedMethod> methods = build_planar_methods(*scene.planar_light, {});
+    add_fused_method(methods, scene, 64);
+    const CompareResult result = run_compare(scene, methods, 24);
     EXPECT_LE(penumbra_rms(result, "common-fused"), penumbra_rms(result, "common-exact") + 0.002)
         << name;
   }

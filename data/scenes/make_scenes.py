@@ -84,6 +84,18 @@ write("crates_mesh.json", {
     "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
 })
 
+# The same crates under the textured softbox, 1.8 x 1.2 m (issue 13 with a planar light).
+write("softbox_crates_mesh.json", {
+    "light": {"shape": "rect", "center": [0.2, 0.1, 4.5], "u": [1, 0, 0], "v": [0, 1, 0],
+              "halfSize": [0.9, 0.6], "texture": "../textures/softbox.png"},
+    "loops": [],
+    "meshes": [{"file": "../meshes/cube.obj", "scale": 0.5, "translate": [-0.6, -0.4, 1.0]},
+               {"file": "../meshes/cube.obj", "scale": 0.4, "translate": [0.5, 0.2, 1.6]},
+               {"file": "../meshes/cube.obj", "scale": 0.35, "translate": [-0.1, 0.6, 2.4]},
+               {"file": "../meshes/cube.obj", "scale": 0.3, "translate": [0.3, -0.7, 2.0]}],
+    "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
+})
+
 # Planar lights (docs/scenes.md section 9): the square occluder under a 1.2 x 0.8 m
 # rectangle at height 4 emitting down (-(u x v) = -z), uniform and textured by the
 # bundled softbox; and the rectangle tilted 30 degrees about x, so the projection's

@@ -41,7 +41,7 @@ void add_compare_command(CLI::App& app) {
   compare
       ->add_option("--fused-samples", options->fused_samples,
                    "light samples of the common-fused column (depth-complexity sampling, "
-                   "docs/scenes.md section 10); sphere lights only")
+                   "docs/scenes.md section 10)")
       ->capture_default_str()
       ->check(CLI::Range(1, 4096));
   compare->add_option("--max-error", options->max_error,
@@ -50,11 +50,12 @@ void add_compare_command(CLI::App& app) {
     const Scene scene = load_scene(options->scene);
     const MethodSet set = build_method_set(scene.planar_light ? std::vector<std::filesystem::path>{}
                                                               : options->tables);
-    const CompareResult result =
-        run_compare(scene,
-                    scene.planar_light ? build_planar_methods(*scene.planar_light, options->tables)
-                                       : sphere_light_methods(scene, set, options->fused_samples),
-                    options->strata);
+    std::vector<ComparedMethod> methods = sphere_light_methods(scene, set, options->fused_samples);
+    if (scene.planar_light) {
+      methods = build_planar_methods(*scene.planar_light, options->tables);
+      add_fused_method(methods, scene, options->fused_samples);
+    }
+    const CompareResult result = run_compare(scene, methods, options->strata);
     std::cout << options->scene.string() << ": " << result.to_text();
     if (!options->csv.empty()) write_text_atomically(options->csv, result.csv());
     nlohmann::json json = result.to_json();
