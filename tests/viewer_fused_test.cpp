@@ -171,21 +171,33 @@ TEST_F(Fused, DenseScanStaysWithinHalfAPercentOfPixels) {
   EXPECT_LT(m.fused.rms, m.batched.rms / 2);
 }
 
-TEST_F(Fused, RefusesPlanarLightsAndOddSampleCounts) {
+// Planar lights (docs/scenes.md section 9): samples over the rectangle through its
+// texture's inverse distribution, silhouettes from the pixel. A panel seen edge-on, and one
+// whose plane cuts the ground, are where the centre's single silhouette fails
+// (wedge-batched RMS 0.060 and 0.012); the caster through the light's plane is the limit
+// both methods share (about 0.1).
+TEST_F(Fused, PlanarLightsSeeEverySilhouette) {
+  const Measured edge_on = measure(bundled("stability_rect_edge_on.gltf"));
+  EXPECT_LE(edge_on.fused.rms, 0.01);  // measured 0.0015
+  const Measured behind = measure(bundled("stability_rect_behind.gltf"));
+  EXPECT_LE(behind.fused.rms, 0.01);  // measured 0.0008
+  const Measured crossing = measure(bundled("stability_rect_crossing.gltf"));
+  EXPECT_LE(crossing.fused.rms, crossing.batched.rms + 0.002);
+  const Measured softbox = measure(bundled("courtyard_softbox.gltf"), {}, View::whole_scene);
+  EXPECT_LE(softbox.fused.rms, softbox.batched.rms + 0.002);
+  for (const Measured* m : {&edge_on, &behind, &crossing, &softbox}) EXPECT_EQ(m->out_of_range, 0u);
+}
+
+TEST_F(Fused, RefusesOddSampleCounts) {
   meshprep::SceneReport report;
-  const ShadowAsset planar =
-      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_rect_behind.gltf", {}, report);
-  const GpuScene scene = upload_scene(planar);
+  const ShadowAsset sphere = meshprep::build_scene(bundled("stability_overlap.gltf"), {}, report);
+  const GpuScene scene = upload_scene(sphere);
   RenderOptions options = stability_view();
   options.method = "wedge-fused";
-  EXPECT_THROW(render_frame(planar, scene, options), UsageError);
-  const ShadowAsset sphere =
-      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_overlap.gltf", {}, report);
-  const GpuScene sphere_scene = upload_scene(sphere);
   options.fused.samples = 24;  // not a power of two
-  EXPECT_THROW(render_frame(sphere, sphere_scene, options), UsageError);
+  EXPECT_THROW(render_frame(sphere, scene, options), UsageError);
   options.fused.samples = 256;  // more than the shader's uniform array holds
-  EXPECT_THROW(render_frame(sphere, sphere_scene, options), UsageError);
+  EXPECT_THROW(render_frame(sphere, scene, options), UsageError);
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 #include "viewer/fused_wedges.h"
 
+#include <optional>
+
 #include "core/errors.h"
 #include "lutgen/fused_coverage.h"
+#include "viewer/asset_planar_light.h"
 
 namespace wedge::viewer {
 
@@ -19,6 +22,8 @@ FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light
                                    const WedgeReach& reach) {
   const AssetLight& light = asset.lights[light_index];
   const SphereLight sphere{{light.position[0], light.position[1], light.position[2]}, light.radius};
+  const std::optional<PlanarLight> planar =
+      light.shape == "rect" ? std::optional<PlanarLight>(planar_frame_of(light)) : std::nullopt;
   // meshprep writes a loop table for each caster that the light reaches (the asset's
   // culling_light): the others cast nothing from it.
   std::vector<bool> reached(asset.meshes.size(), false);
@@ -42,7 +47,8 @@ FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light
     }
     for (const FusedCaster& caster : casters) {
       for (const FusedEdge& edge : caster.edges) {
-        if (!potential_silhouette(edge, sphere)) continue;
+        if (!(planar ? potential_silhouette(edge, *planar) : potential_silhouette(edge, sphere)))
+          continue;
         result.wedges.push_back(edge_wedge(light, edge.a, edge.b, edge.witness[0], reach));
         FusedEdgeInfo info;
         info.other_witness = point4(edge.witness[1]);

@@ -22,6 +22,7 @@
 #include "core/errors.h"
 #include "lutgen/light_samples.h"
 #include "shader_interface.h"
+#include "viewer/asset_planar_light.h"
 #include "viewer/fused_wedges.h"
 #include "viewer/methods/factories.h"
 #include "viewer/methods/horizon_clip.h"
@@ -87,7 +88,6 @@ class WedgeFused : public ShadowMethod {
  public:
   WedgeFused(const CoverageMode& coverage, bool horizon, FusedSampling sampling)
       : sampling_(sampling),
-        disk_(disk_samples(sampling.samples)),
         horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
         marking_("wedge-fused wedges", shaders::wedge_fused_frag, coverage),
         sampling_pass_("wedge-fused samples", shaders::wedge_fused_samples_frag, coverage),
@@ -110,15 +110,18 @@ class WedgeFused : public ShadowMethod {
     lights_.clear();
     for (std::uint32_t light = 0; light < scene.asset->lights.size(); ++light) {
       const AssetLight& asset_light = scene.asset->lights[light];
-      if (asset_light.shape == "rect") {
-        throw UsageError("--method wedge-fused: light " + std::to_string(light) +
-                         " is a rectangle; wedge-fused takes sphere lights (planar lights: "
-                         "wedge-batched or wedge-loop)");
-      }
       FusedWedges wedges =
           fused_wedges_for_light(*scene.asset, light, scene.wedge_reach(asset_light));
-      PreparedLight prepared{Buffer(wedges.wedges), Buffer(wedges.info), wedges.first_of_mesh};
-      lights_.push_back(std::move(prepared));
+      // lutgen's samples, the same code common-fused runs: the unit disk of a sphere
+      // light, or the rectangle through its texture's inverse distribution.
+      const std::vector<glm::dvec2> samples =
+          asset_light.shape == "rect"
+              ? planar_light_samples(planar_light_of(asset_light), sampling_.samples)
+              : disk_samples(sampling_.samples);
+      std::vector<float> flat;
+      for (const glm::dvec2& s : samples) flat.insert(flat.end(), {float(s.x), float(s.y)});
+      lights_.push_back({Buffer(wedges.wedges), Buffer(wedges.info), wedges.first_of_mesh,
+                         std::move(flat), asset_light.shape == "rect"});
     }
   }
 
@@ -146,7 +149,7 @@ class WedgeFused : public ShadowMethod {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::fused_edges,
                      prepared.info.id());
     // 2. The exact terms of the silhouettes from each pixel, and the marks.
-    draw_wedges(marking_, scene, light_index, view_projection, frame, ranges, counters);
+    draw_wedges(marking_, scene, light_index, view_projection, frame, ranges, prepared, counters);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     // 3. The samples' depths, at complex pixels only: marked in the stencil first, so the
     // sample pass's early stencil test drops every other fragment unshaded.
@@ -159,8 +162,8 @@ class WedgeFused : public ShadowMethod {
     glBindVertexArray(empty_vertex_array_);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     ++counters.draw_calls;
-    draw_wedges(sampling_pass_, scene, light_index, view_projection, frame, ranges, counters,
-                /*complex_pixels_only=*/true);
+    draw_wedges(sampling_pass_, scene, light_index, view_projection, frame, ranges, prepared,
+                counters, /*complex_pixels_only=*/true);
     glDisable(GL_STENCIL_TEST);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
@@ -170,7 +173,9 @@ class WedgeFused : public ShadowMethod {
     glBindTextureUnit(gpu::texture_unit::centre_count, targets.centre_count);
     volumes_.full_screen(resolve_, counters);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    if (horizon_) horizon_->apply(scene, light, view_projection, frame, counters);
+    // The sphere's horizon; a rectangle's is the planar clip's (render.cpp).
+    if (horizon_ && light.shape != "rect")
+      horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }
 
@@ -178,6 +183,8 @@ class WedgeFused : public ShadowMethod {
   struct PreparedLight {
     Buffer wedges, info;
     std::vector<size_t> first_of_mesh;
+    std::vector<float> samples;  ///< x, y per light sample, in the light's frame
+    bool planar = false;         ///< a rectangle: samples are not turned per pixel
   };
 
   // The wedges of the kept casters as the fewest runs: one when every caster is kept.
@@ -203,8 +210,8 @@ class WedgeFused : public ShadowMethod {
 
   void draw_wedges(const WedgeShader& shader, const GpuScene& scene, std::uint32_t light_index,
                    const glm::mat4& view_projection, const FrameTargets& frame,
-                   const std::vector<WedgeRange>& ranges, MethodCounters& counters,
-                   bool complex_pixels_only = false) const {
+                   const std::vector<WedgeRange>& ranges, const PreparedLight& light,
+                   MethodCounters& counters, bool complex_pixels_only = false) const {
     if (ranges.empty()) return;
     shader.begin(scene, light_index, view_projection, frame);
     if (complex_pixels_only) {  // the stencil marks them (begin turned the test off)
@@ -214,11 +221,11 @@ class WedgeFused : public ShadowMethod {
     }
     glBindTextureUnit(gpu::texture_unit::normals, frame.normal_texture());
     set_counter_uniforms(shader.program(), frame);
+    // A square is not symmetric under turns, nor a texture: a planar light's samples stay.
     glUniform1i(shader.program().uniform("fused_pattern"),
-                sampling_.rotated ? gpu::fused::rotated : gpu::fused::fixed);
-    std::vector<float> disk;
-    for (const glm::dvec2& s : disk_) disk.insert(disk.end(), {float(s.x), float(s.y)});
-    glUniform2fv(shader.program().uniform("fused_disk"), GLsizei(disk_.size()), disk.data());
+                sampling_.rotated && !light.planar ? gpu::fused::rotated : gpu::fused::fixed);
+    glUniform2fv(shader.program().uniform("fused_light_samples"), GLsizei(sampling_.samples),
+                 light.samples.data());
     for (const WedgeRange& range : ranges) {
       if (!complex_pixels_only) counters.wedges += range.count;  // each wedge once
       shader.draw(range.first, range.count, counters);
@@ -233,7 +240,6 @@ class WedgeFused : public ShadowMethod {
   }
 
   FusedSampling sampling_;
-  std::vector<glm::dvec2> disk_;
   StencilVolumes volumes_;
   std::unique_ptr<HorizonClip> horizon_;
   WedgeShader marking_, sampling_pass_;

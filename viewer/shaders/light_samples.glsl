@@ -1,7 +1,8 @@
-// wedge-fused's light samples: lutgen/light_samples.h's disk_samples(K), uploaded from C++
-// (the same code `common-fused` uses), turned per pixel where the pattern says so.
+// wedge-fused's light samples in the light's frame: lutgen/light_samples.h's
+// disk_samples(K) for a sphere light, planar_light_samples(K) for a rectangle, uploaded
+// from C++ (the same code `common-fused` uses), turned per pixel where the pattern says so.
 #include "interface.glsl"
-uniform vec2 fused_disk[FUSED_MAX_SAMPLES];
+uniform vec2 fused_light_samples[FUSED_MAX_SAMPLES];
 uniform int fused_samples;
 uniform int fused_pattern;
 

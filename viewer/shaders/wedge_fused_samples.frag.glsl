@@ -20,10 +20,21 @@ void main() {
   vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
   vec3 witness = front_witness(wedge_index, faces);
   p = edge_viewpoint(p, lifted, a, b, witness);
-  CommonPlane frame;
-  if (!common_plane_frame(p, light_center, light_radius, frame)) discard;
-  if (!clip_edge_in_front(frame, a, b)) discard;
-  vec2 A = project_to_common_plane(frame, a), B = project_to_common_plane(frame, b);
+  // Into the light's frame as the term of pass 1 projects (wedge_term.glsl): the common
+  // plane of a sphere light, a rectangle's own plane.
+  vec2 A, B;
+  if (light_shape == LIGHT_SHAPE_RECT) {
+    float height = light_height(p, light_center);
+    if (!(height > 0.0) || !clip_edge_towards_light(p, height, a, b)) discard;
+    A = project_to_light_plane(p, height, light_center, a);
+    B = project_to_light_plane(p, height, light_center, b);
+  } else {
+    CommonPlane frame;
+    if (!common_plane_frame(p, light_center, light_radius, frame)) discard;
+    if (!clip_edge_in_front(frame, a, b)) discard;
+    A = project_to_common_plane(frame, a);
+    B = project_to_common_plane(frame, b);
+  }
   if (A == B) discard;
   float sigma = inner_side(p, a, b, witness);
   // O's side of the line A -> B: cross(B - A, O - A).
@@ -35,7 +46,7 @@ void main() {
   for (int word = 0; word < fused_words; ++word) {
     int sum = 0;
     for (int lane = 0; lane < 4; ++lane) {
-      vec2 s = turn * fused_disk[word * 4 + lane];
+      vec2 s = turn * fused_light_samples[word * 4 + lane];
       vec2 from_a = s - A;
       float sample_side = edge.x * from_a.y - edge.y * from_a.x;
       bool beyond = sample_side != 0.0 && (sample_side > 0.0 ? 1.0 : -1.0) != centre_side;
