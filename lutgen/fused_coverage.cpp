@@ -211,6 +211,34 @@ bool potential_silhouette(const FusedEdge& edge, const PlanarLight& light) {
   return above < 2 && below < 2;
 }
 
+std::vector<FusedEdge> light_plane_cuts(const FusedCaster& caster, const PlanarLight& light) {
+  std::vector<FusedEdge> cuts;
+  if (!caster.mesh) return cuts;
+  const glm::dvec3 lit_side = light.emission();
+  const auto height = [&](glm::dvec3 q) { return glm::dot(q - light.center, lit_side); };
+  for (const Loop3& face : caster.faces) {
+    std::vector<glm::dvec3> crossings;
+    glm::dvec3 witness(0.0);
+    for (size_t k = 0; k < 3; ++k) {
+      const glm::dvec3 p = face[k], q = face[(k + 1) % 3];
+      const double hp = height(p), hq = height(q);
+      if (hp > 0) witness = p;
+      if ((hp > 0) != (hq > 0)) crossings.push_back(p + (q - p) * (hp / (hp - hq)));
+    }
+    if (crossings.size() != 2 || crossings[0] == crossings[1]) continue;
+    FusedEdge cut;
+    cut.a = crossings[0];
+    cut.b = crossings[1];
+    // Face a -> b winds as the face does (its normal outward), face b -> a is the cap,
+    // whose normal cross(a - b, w1 - b) = -|a - b|^2 e points to the unlit side.
+    const glm::dvec3 normal = glm::cross(face[1] - face[0], face[2] - face[0]);
+    if (glm::dot(glm::cross(cut.b - cut.a, witness - cut.a), normal) < 0) std::swap(cut.a, cut.b);
+    cut.witness = {witness, cut.b - glm::cross(lit_side, cut.a - cut.b)};
+    cuts.push_back(cut);
+  }
+  return cuts;
+}
+
 namespace {
 
 // How one receiver point sees the light, in the light's 2D frame with O at the origin:
@@ -289,12 +317,17 @@ FusedEstimator::FusedEstimator(const Scene& scene, int samples, FusedRule rule)
       casters_(fused_casters(scene)),
       samples_(scene.planar_light ? planar_light_samples(*scene.planar_light, samples)
                                   : disk_samples(samples)) {
+  for (const FusedCaster& caster : casters_) {
+    cuts_.push_back(scene.planar_light ? light_plane_cuts(caster, *scene.planar_light)
+                                       : std::vector<FusedEdge>{});
+  }
   for (size_t c = 0; c < casters_.size(); ++c) {
     for (const FusedEdge& edge : casters_[c].edges) {
       const bool potential = scene.planar_light ? potential_silhouette(edge, *scene.planar_light)
                                                 : potential_silhouette(edge, scene.light);
       if (potential) edges_.push_back({c, &edge});
     }
+    for (const FusedEdge& cut : cuts_[c]) edges_.push_back({c, &cut});
   }
 }
 

@@ -77,6 +77,14 @@ bool potential_silhouette(const FusedEdge& edge, const SphereLight& light);
 /// planes, or behind both.
 bool potential_silhouette(const FusedEdge& edge, const PlanarLight& light);
 
+/// Where a planar light's plane cuts a closed caster: one edge per face that crosses it,
+/// between the part of the face on the lit side (face a -> b, witness[0] a vertex there)
+/// and the cap that closes the caster in the plane (face b -> a, facing the unlit side, so
+/// no receiver sees it from the front). Beyond the plane a caster occludes nothing, and
+/// rays to light points inside its cut end inside it: these edges close the silhouettes
+/// there, which clipping to the plane leaves open. Empty for a planar loop.
+std::vector<FusedEdge> light_plane_cuts(const FusedCaster& caster, const PlanarLight& light);
+
 /// What the method found at one receiver point.
 struct FusedEstimate {
   double visible = 1;    ///< the visible fraction
@@ -111,6 +119,7 @@ class FusedEstimator {
     size_t caster = 0;
     const FusedEdge* edge = nullptr;
   };
+  std::vector<std::vector<FusedEdge>> cuts_;  ///< per caster, light_plane_cuts
   const Scene& scene_;
   FusedRule rule_;
   std::unique_ptr<LightShape> shape_;  ///< the light's measure in its frame

@@ -74,8 +74,8 @@ TEST(FusedCasters, RefusesOpenMeshes) {
 // must agree exactly where samples are taken; elsewhere the analytic path must equal the
 // exact union.
 TEST(FusedEstimator, DepthPerSampleMatchesARayCastAndTheAnalyticPathIsExact) {
-  for (const char* name :
-       {"crates_mesh.json", "two_squares.json", "l_prism_mesh.json", "softbox_crates_mesh.json"}) {
+  for (const char* name : {"crates_mesh.json", "two_squares.json", "l_prism_mesh.json",
+                           "softbox_crates_mesh.json", "rect_crossing_mesh.json"}) {
     const Scene scene = scene_file(name);
     constexpr int kSamples = 32;
     const FusedEstimator share(scene, kSamples, FusedRule::share);

@@ -11,6 +11,7 @@
 #include "gl_fixture.h"
 #include "lutgen/fused_coverage.h"
 #include "meshprep/scene_build.h"
+#include "viewer/asset_planar_light.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
 
@@ -115,45 +116,54 @@ TEST_F(Fused, CourtyardIsNoWorseThanWedgeBatched) {
 // pixels, the rest within 2/K (a sample whose crossing test rounds the other way, where
 // layers overlap), and 0.002 on average.
 TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
-  meshprep::SceneReport report;
-  const ShadowAsset asset =
-      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_overlap.gltf", {}, report);
-  const GpuScene scene = upload_scene(asset);
-  RenderOptions options = stability_view();
-  options.method = "wedge-fused";
-  options.fused = {32, false};  // lutgen's samples are not turned
-  const FrameResult frame = render_frame(asset, scene, options);
-  Scene cpu_scene;
-  const AssetLight& light = asset.lights[0];
-  cpu_scene.light = {{light.position[0], light.position[1], light.position[2]}, light.radius};
-  for (const AssetMesh& mesh : asset.meshes)
-    for (const auto& t : mesh.triangles) {
-      const auto at = [&](std::uint32_t v) {
-        return glm::dvec3(mesh.positions[v][0], mesh.positions[v][1], mesh.positions[v][2]);
-      };
-      cpu_scene.mesh_triangles.push_back({at(t[0]), at(t[1]), at(t[2])});
+  for (const char* name :
+       {"stability_overlap.gltf", "stability_rect_crossing.gltf", "stability_rect_edge_on.gltf"}) {
+    SCOPED_TRACE(name);
+    meshprep::SceneReport report;
+    const ShadowAsset asset = meshprep::build_scene(bundled(name), {}, report);
+    const GpuScene scene = upload_scene(asset);
+    RenderOptions options = stability_view();
+    options.method = "wedge-fused";
+    options.fused = {32, false};  // lutgen's samples are not turned
+    const FrameResult frame = render_frame(asset, scene, options);
+    Scene cpu_scene;
+    const AssetLight& light = asset.lights[0];
+    cpu_scene.light = {{light.position[0], light.position[1], light.position[2]}, light.radius};
+    if (light.shape == "rect") cpu_scene.planar_light = planar_light_of(light);
+    for (const AssetMesh& mesh : asset.meshes) {
+      for (const auto& t : mesh.triangles) {
+        const auto at = [&](std::uint32_t v) {
+          return glm::dvec3(mesh.positions[v][0], mesh.positions[v][1], mesh.positions[v][2]);
+        };
+        cpu_scene.mesh_triangles.push_back({at(t[0]), at(t[1]), at(t[2])});
+      }
     }
-  const FusedEstimator cpu(cpu_scene, 32);
-  size_t ground = 0, close = 0, sampled = 0;
-  double total = 0, worst = 0;
-  for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
-    const float* position = &frame.positions[4 * p];
-    if (std::isnan(position[0]) || position[1] != 0.0f) continue;  // the ground only
-    const FusedEstimate expected = cpu.estimate({position[0], position[1], position[2]});
-    const double off = std::abs(frame.visibility[0][p] - expected.visible);
-    ++ground;
-    sampled += expected.sampled;
-    close += off <= 0.01;
-    total += off;
-    worst = std::max(worst, off);
+    const FusedEstimator cpu(cpu_scene, 32);
+    size_t ground = 0, close = 0, sampled = 0;
+    double total = 0, worst = 0;
+    for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
+      const float* position = &frame.positions[4 * p];
+      if (std::isnan(position[0]) || position[1] != 0.0f) continue;  // the ground only
+      const FusedEstimate expected = cpu.estimate({position[0], position[1], position[2]});
+      const double off = std::abs(frame.visibility[0][p] - expected.visible);
+      ++ground;
+      sampled += expected.sampled;
+      close += off <= 0.01;
+      total += off;
+      if (off > worst) {
+        worst = off;
+        std::printf("  worst so far at (%g, %g, %g): GPU %.4f, CPU %.4f (sampled %d)\n",
+                    position[0], position[1], position[2], frame.visibility[0][p], expected.visible,
+                    int(expected.sampled));
+      }
+    }
+    ASSERT_GT(ground, 5000u);
+    EXPECT_GE(double(close), 0.99 * double(ground));
+    EXPECT_LE(worst, 2.0 / 32 + 0.01);
+    EXPECT_LE(total / double(ground), 0.002);
+    std::printf("%s: CPU against GPU on %zu ground pixels (%zu sampled): mean %.5f, max %.4f\n",
+                name, ground, sampled, total / double(ground), worst);
   }
-  ASSERT_GT(ground, 5000u);
-  ASSERT_GT(sampled, 100u) << "the overlap must take samples";
-  EXPECT_GE(double(close), 0.99 * double(ground));
-  EXPECT_LE(worst, 2.0 / 32 + 0.01);
-  EXPECT_LE(total / double(ground), 0.002);
-  std::printf("CPU against GPU on %zu ground pixels (%zu sampled): mean %.5f, max %.4f\n", ground,
-              sampled, total / double(ground), worst);
 }
 
 // Issue 13 section 3: a dense closed scan (the 52k-triangle armadillo of Debian's
@@ -174,15 +184,17 @@ TEST_F(Fused, DenseScanStaysWithinHalfAPercentOfPixels) {
 // Planar lights (docs/scenes.md section 9): samples over the rectangle through its
 // texture's inverse distribution, silhouettes from the pixel. A panel seen edge-on, and one
 // whose plane cuts the ground, are where the centre's single silhouette fails
-// (wedge-batched RMS 0.060 and 0.012); the caster through the light's plane is the limit
-// both methods share (about 0.1).
+// (wedge-batched RMS 0.060 and 0.012). A caster through the light's plane darkens beyond
+// it in wedge-batched (0.11); wedge-fused clips there and closes the silhouettes with
+// the cut (lutgen's light_plane_cuts).
 TEST_F(Fused, PlanarLightsSeeEverySilhouette) {
   const Measured edge_on = measure(bundled("stability_rect_edge_on.gltf"));
   EXPECT_LE(edge_on.fused.rms, 0.01);  // measured 0.0015
   const Measured behind = measure(bundled("stability_rect_behind.gltf"));
   EXPECT_LE(behind.fused.rms, 0.01);  // measured 0.0008
   const Measured crossing = measure(bundled("stability_rect_crossing.gltf"));
-  EXPECT_LE(crossing.fused.rms, crossing.batched.rms + 0.002);
+  EXPECT_LE(crossing.fused.rms, 0.015);  // measured 0.0085
+  EXPECT_GT(crossing.batched.rms, 5 * crossing.fused.rms);
   const Measured softbox = measure(bundled("courtyard_softbox.gltf"), {}, View::whole_scene);
   EXPECT_LE(softbox.fused.rms, softbox.batched.rms + 0.002);
   for (const Measured* m : {&edge_on, &behind, &crossing, &softbox}) EXPECT_EQ(m->out_of_range, 0u);

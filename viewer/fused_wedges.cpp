@@ -1,5 +1,6 @@
 #include "viewer/fused_wedges.h"
 
+#include <glm/geometric.hpp>
 #include <optional>
 
 #include "core/errors.h"
@@ -14,6 +15,18 @@ glm::dvec3 vec(const std::array<float, 3>& p) { return {p[0], p[1], p[2]}; }
 
 std::array<float, 4> point4(const glm::dvec3& p) {
   return {float(p.x), float(p.y), float(p.z), 1.0f};
+}
+
+// Clips [a, b] to a planar light's lit side: beyond its plane an edge occludes nothing
+// from any receiver, and its hull must hold the receivers of the part before it. An edge
+// in the plane (a cut) stays. False when nothing is left.
+bool clip_to_lit_side(const PlanarLight& light, glm::dvec3& a, glm::dvec3& b) {
+  const double ha = glm::dot(a - light.center, light.emission());
+  const double hb = glm::dot(b - light.center, light.emission());
+  if (ha < 0 && hb < 0) return false;
+  if (ha < 0) a = a + (b - a) * (ha / (ha - hb));
+  if (hb < 0) b = b + (a - b) * (hb / (hb - ha));
+  return true;
 }
 
 }  // namespace
@@ -46,15 +59,23 @@ FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light
       throw InputError("wedge-fused: mesh " + mesh.name + ": " + error.what());
     }
     for (const FusedCaster& caster : casters) {
-      for (const FusedEdge& edge : caster.edges) {
-        if (!(planar ? potential_silhouette(edge, *planar) : potential_silhouette(edge, sphere)))
-          continue;
-        result.wedges.push_back(edge_wedge(light, edge.a, edge.b, edge.witness[0], reach));
+      const auto add = [&](const FusedEdge& edge, bool on_the_light) {
+        FusedEdge kept = edge;
+        if (planar && !clip_to_lit_side(*planar, kept.a, kept.b)) return;
+        result.wedges.push_back(on_the_light && !reach.receivers.empty()
+                                    ? box_wedge(kept.a, kept.b, kept.witness[0], reach.receivers)
+                                    : edge_wedge(light, kept.a, kept.b, kept.witness[0], reach));
         FusedEdgeInfo info;
-        info.other_witness = point4(edge.witness[1]);
+        info.other_witness = point4(kept.witness[1]);
         info.caster = {caster_index, caster.one_layer ? 1 : 0, 0, 0};
         result.info.push_back(info);
-      }
+      };
+      for (const FusedEdge& edge : caster.edges)
+        if (planar ? potential_silhouette(edge, *planar) : potential_silhouette(edge, sphere))
+          add(edge, false);
+      // Where the light's plane cuts the caster (lutgen's light_plane_cuts).
+      if (planar)
+        for (const FusedEdge& cut : light_plane_cuts(caster, *planar)) add(cut, true);
       ++caster_index;
     }
   }

@@ -31,7 +31,8 @@ struct FusedWedges {
 
 /// The wedges of every potential silhouette edge of every mesh of `asset` that the light
 /// reaches (that has a loop table for it) for light `light_index`, a sphere or a
-/// rectangle, hulls to `reach`. Casters
+/// rectangle, hulls to `reach`; for a rectangle also the edges where its plane cuts a
+/// caster (light_plane_cuts). Casters
 /// are the meshes' connected components; one is of one layer when it is a convex solid. Throws
 /// InputError for an open mesh, naming it.
 FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,

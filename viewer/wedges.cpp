@@ -210,6 +210,22 @@ Wedge edge_wedge(const AssetLight& light, const glm::dvec3& a, const glm::dvec3&
   return make_wedge(a, b, witness, outline_of(light), reach);
 }
 
+Wedge box_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
+                const Aabb& box) {
+  Wedge wedge;
+  wedge.a = point4(a);
+  wedge.b = point4(b);
+  wedge.witness = point4(witness);
+  std::array<glm::dvec3, 8> world;
+  for (size_t corner = 0; corner < 8; ++corner) {
+    world[corner] = {corner & 1 ? box.max[0] : box.min[0], corner & 2 ? box.max[1] : box.min[1],
+                     corner & 4 ? box.max[2] : box.min[2]};
+    wedge.hull[corner] = point4(world[corner]);
+  }
+  wedge.planes = hull_planes(world);
+  return wedge;
+}
+
 LightWedges wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
                              const std::vector<std::uint32_t>& casters, const WedgeReach& reach) {
   LightWedges result;

@@ -67,6 +67,12 @@ LightWedges wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index
 Wedge edge_wedge(const AssetLight& light, const glm::dvec3& a, const glm::dvec3& b,
                  const glm::dvec3& witness, const WedgeReach& reach);
 
+/// The wedge of an edge that lies on the light itself (where a planar light's plane cuts a
+/// caster), whose E is not 0 for any receiver that sees it: its hull is `box`, the
+/// receivers' box, which must not be empty.
+Wedge box_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
+                const Aabb& box);
+
 }  // namespace wedge::viewer
 
 namespace wedge::viewer {

@@ -96,6 +96,18 @@ write("softbox_crates_mesh.json", {
     "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
 })
 
+# Two boxes under a uniform rectangle, one through the light's plane (issue 13): beyond
+# the plane a caster occludes nothing, and where the plane cuts it the silhouettes that
+# clipping leaves open must be closed.
+write("rect_crossing_mesh.json", {
+    "light": {"shape": "rect", "center": [0, 0, 2.4], "u": [1, 0, 0], "v": [0, 1, 0],
+              "halfSize": [0.6, 0.6]},
+    "loops": [],
+    "meshes": [{"file": "../meshes/cube.obj", "scale": 0.3, "translate": [0.3, 0.0, 2.3]},
+               {"file": "../meshes/cube.obj", "scale": 0.3, "translate": [-0.3, 0.2, 1.5]}],
+    "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 41}},
+})
+
 # Planar lights (docs/scenes.md section 9): the square occluder under a 1.2 x 0.8 m
 # rectangle at height 4 emitting down (-(u x v) = -z), uniform and textured by the
 # bundled softbox; and the rectangle tilted 30 degrees about x, so the projection's

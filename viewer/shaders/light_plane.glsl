@@ -26,6 +26,20 @@ bool clip_edge_towards_light(vec3 p, float height, inout vec3 a, inout vec3 b) {
   return true;
 }
 
+// Clips [a, b] to the part before the light's plane as seen from p (wedge-fused: beyond
+// the plane a caster occludes nothing; lutgen clips loops there too), with 1e-5 of the
+// height to spare, so that an edge in the plane itself (where the plane cuts a caster)
+// stays. False when nothing is left.
+bool clip_edge_before_light(vec3 p, float height, inout vec3 a, inout vec3 b) {
+  vec3 towards = -light_emission();
+  float far = height * (1.0 + 1e-5);
+  float da = dot(a - p, towards), db = dot(b - p, towards);
+  if (da > far && db > far) return false;
+  if (da > far) a = mix(a, b, (da - far) / (da - db));
+  if (db > far) b = mix(b, a, (db - far) / (db - da));
+  return true;
+}
+
 // The light-frame point where the ray from p through q (in front of p) meets the plane.
 vec2 project_to_light_plane(vec3 p, float height, vec3 center, vec3 q) {
   vec3 ray = q - p;
@@ -35,23 +49,29 @@ vec2 project_to_light_plane(vec3 p, float height, vec3 center, vec3 q) {
 }
 
 // Clips A and B along their line to the chord it cuts from the square (which leaves E as
-// it is, docs/coverage.md section 1). False when the line misses the square.
+// it is, docs/coverage.md section 1). False when the line misses the square. The line runs
+// from the endpoint nearer the square: the other may lie a million half-sizes away (an
+// endpoint at p's own height, clipped just in front of p), where start + t d would cancel
+// every digit of float that says where the chord lies.
 bool clip_edge_to_square(inout vec2 A, inout vec2 B) {
-  vec2 d = B - A;
+  bool from_b = dot(B, B) < dot(A, A);
+  vec2 start = from_b ? B : A;
+  vec2 d = (from_b ? A : B) - start;
   float enter = -3.0e38, leave = 3.0e38;
   for (int axis = 0; axis < 2; ++axis) {
     if (d[axis] == 0.0) {
-      if (abs(A[axis]) > 1.0) return false;
+      if (abs(start[axis]) > 1.0) return false;
       continue;
     }
-    float t0 = (-1.0 - A[axis]) / d[axis], t1 = (1.0 - A[axis]) / d[axis];
+    float t0 = (-1.0 - start[axis]) / d[axis], t1 = (1.0 - start[axis]) / d[axis];
     enter = max(enter, min(t0, t1));
     leave = min(leave, max(t0, t1));
   }
   if (enter > leave) return false;
-  vec2 start = A;
-  A = start + clamp(0.0, enter, leave) * d;
-  B = start + clamp(1.0, enter, leave) * d;
+  vec2 near_end = start + clamp(0.0, enter, leave) * d;
+  vec2 far_end = start + clamp(1.0, enter, leave) * d;
+  A = from_b ? far_end : near_end;
+  B = from_b ? near_end : far_end;
   return true;
 }
 

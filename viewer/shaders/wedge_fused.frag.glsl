@@ -23,6 +23,8 @@ void main() {
   vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
   vec3 witness = front_witness(wedge_index, faces);
   p = edge_viewpoint(p, lifted, a, b, witness);
+  if (light_shape == LIGHT_SHAPE_RECT && !clip_edge_before_light(p, light_height(p, light_center), a, b))
+    discard;
   float E = light_edge_term(p, a, b);
   if (E <= 0.0) discard;  // crosses none of the light
   ivec2 pixel = ivec2(gl_FragCoord.xy);

@@ -25,7 +25,9 @@ void main() {
   vec2 A, B;
   if (light_shape == LIGHT_SHAPE_RECT) {
     float height = light_height(p, light_center);
-    if (!(height > 0.0) || !clip_edge_towards_light(p, height, a, b)) discard;
+    if (!(height > 0.0) || !clip_edge_towards_light(p, height, a, b) ||
+        !clip_edge_before_light(p, height, a, b))
+      discard;
     A = project_to_light_plane(p, height, light_center, a);
     B = project_to_light_plane(p, height, light_center, b);
   } else {
