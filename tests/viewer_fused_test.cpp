@@ -29,14 +29,16 @@ enum class View { stability, whole_scene };
 class Fused : public GlTest {
  protected:
   // wedge-fused and wedge-batched on the scene file at `path`, both against the
-  // 1024-sample reference, at 128 x 96.
+  // 1024-sample reference, at `width` x `height`.
   static Measured measure(const std::string& path, FusedSampling sampling = {},
-                          View view = View::stability) {
+                          View view = View::stability, int width = 128, int height = 96) {
     meshprep::SceneReport report;
     const ShadowAsset asset = meshprep::build_scene(path, {}, report);
     const GpuScene scene = upload_scene(asset);
     RenderOptions options = stability_view();
     if (view == View::whole_scene) options.camera = default_camera(scene.bounds);
+    options.width = width;
+    options.height = height;
     options.method = "reference";
     options.samples = 1024;
     const FloatImage truth = visibility_image(render_frame(asset, scene, options));
@@ -103,11 +105,15 @@ TEST_F(Fused, NoWorseThanWedgeBatchedElsewhere) {
   }
 }
 
-// The courtyard, two lights, a torus and an L wall among its casters.
+// The courtyard, two lights, a torus and an L wall among its casters, at the bench's size:
+// the lamp's centre lies in the plane of the wall's inner face, which a tie rule for
+// coplanar faces gets wrong one way or the other (RMS 0.010 or 0.0045 before the
+// reference point moved off the centre, wedge_fused.cpp).
 TEST_F(Fused, CourtyardIsNoWorseThanWedgeBatched) {
-  const Measured m = measure(bundled("courtyard.gltf"), {}, View::whole_scene);
+  const Measured m = measure(bundled("courtyard.gltf"), {}, View::whole_scene, 320, 240);
   EXPECT_EQ(m.out_of_range, 0u);
-  EXPECT_LE(m.fused.rms, m.batched.rms + 0.002);
+  EXPECT_LE(m.fused.rms, m.batched.rms + 0.002);  // measured 0.0003 against 0.0004
+  EXPECT_LE(m.fused.max, 0.1);                    // measured 0.017
 }
 
 // The GPU method and lutgen's common-fused run one rule (the same casters, potential

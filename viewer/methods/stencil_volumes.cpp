@@ -78,7 +78,7 @@ void StencilVolumes::sum_hard_shadows(const GpuScene& scene, const AssetLight& l
 void StencilVolumes::add_volume_counts(const GpuScene& scene, const AssetLight& light,
                                        const std::vector<std::uint32_t>& casters,
                                        const glm::mat4& view_projection, MethodCounters& counters,
-                                       const Program* program) {
+                                       const Program* program, const glm::dvec3& reference_offset) {
   if (casters.empty()) return;
   // z-fail in the float buffer: the faces at or behind the surface are the ones a
   // GREATER depth test fails, so LEQUAL passes exactly the stencil's dpfail set.
@@ -89,7 +89,11 @@ void StencilVolumes::add_volume_counts(const GpuScene& scene, const AssetLight& 
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
   use_volumes(program != nullptr ? *program : counted_, scene, light, view_projection);
-  if (program != nullptr) glUniform1i(program->uniform("coplanar_faces_lit"), GL_TRUE);
+  if (program != nullptr) {
+    glUniform3f(program->uniform("light"), float(light.position[0] + reference_offset.x),
+                float(light.position[1] + reference_offset.y),
+                float(light.position[2] + reference_offset.z));
+  }
   counters.shadow_volume_triangles += scene.draw_shadow_meshes(casters);
   ++counters.draw_calls;
   glDisable(GL_DEPTH_CLAMP);

@@ -46,12 +46,13 @@ class StencilVolumes {
   /// +1, front faces -1) into the current colour target's first channel, with the blend
   /// state the caller set; one draw call, none for no casters.
   /// With `program` (shadow_volume.vert.glsl and the caller's fragment stage), the
-  /// fragments of that count run the caller's stage instead, and faces whose plane holds
-  /// the light's centre count as lit (wedge-fused's DC(O), fused_volume_count.frag.glsl).
+  /// fragments of that count run the caller's stage instead, and the volumes are cast
+  /// from the light's centre moved by `reference_offset` (wedge-fused's reference point).
   void add_volume_counts(const GpuScene& scene, const AssetLight& light,
                          const std::vector<std::uint32_t>& casters,
                          const glm::mat4& view_projection, MethodCounters& counters,
-                         const Program* program = nullptr);
+                         const Program* program = nullptr,
+                         const glm::dvec3& reference_offset = glm::dvec3(0.0));
   /// The end of a wedge method's light: blending off. The intensity buffer holds 1 - C
   /// unclamped; its readers saturate it to the visible fraction 1 - clamp(C, 0, 1), as a
   /// lighting shader would, which saves a full-screen resolve pass per light.

@@ -17,6 +17,8 @@
 // Where one caster of one layer alone crosses the light no samples are taken, and the
 // answer is exact (the proof is in lutgen/fused_coverage.h). Six draws per light with the
 // horizon clip, whatever the scene.
+#include <algorithm>
+#include <glm/geometric.hpp>
 #include <memory>
 
 #include "core/errors.h"
@@ -141,7 +143,9 @@ class WedgeFused : public ShadowMethod {
     const float zero[4] = {0, 0, 0, 0};
     glClearNamedFramebufferfv(targets.framebuffer, GL_COLOR, 0, zero);
     glBlendEquation(GL_FUNC_ADD);
-    volumes_.add_volume_counts(scene, light, casters, view_projection, counters, &centre_count_);
+    const glm::dvec3 offset = reference_offset(light);
+    volumes_.add_volume_counts(scene, light, casters, view_projection, counters, &centre_count_,
+                               offset);
     frame.target_intensity();
     glBlendEquation(GL_FUNC_REVERSE_SUBTRACT);
     const std::vector<WedgeRange> ranges = kept_ranges(prepared, casters);
@@ -187,6 +191,20 @@ class WedgeFused : public ShadowMethod {
     bool planar = false;         ///< a rectangle: samples are not turned per pixel
   };
 
+  // O' - O: the reference point, 1e-4 of the light's size from its centre in a direction
+  // no scene face is built along, so that no face plane holds it exactly and the volumes'
+  // count, the sides and the terms all see one point on one side of every plane (a face
+  // whose plane holds the centre would otherwise be counted lit or unlit by a tie rule,
+  // wrong for some receivers either way: a box top grazed by the light, a wall's inner
+  // face). Moving O by 1e-4 of the light changes any visible fraction by at most about
+  // that much.
+  static glm::dvec3 reference_offset(const AssetLight& light) {
+    const double size =
+        light.shape == "rect" ? std::min(light.half_size[0], light.half_size[1]) : light.radius;
+    return 1e-4 * size *
+           glm::normalize(glm::dvec3(0.5773502691896258, 0.6546536707079771, 0.4879500364742666));
+  }
+
   // The wedges of the kept casters as the fewest runs: one when every caster is kept.
   static std::vector<WedgeRange> kept_ranges(const PreparedLight& light,
                                              const std::vector<std::uint32_t>& casters) {
@@ -226,6 +244,9 @@ class WedgeFused : public ShadowMethod {
                 sampling_.rotated && !light.planar ? gpu::fused::rotated : gpu::fused::fixed);
     glUniform2fv(shader.program().uniform("fused_light_samples"), GLsizei(sampling_.samples),
                  light.samples.data());
+    const glm::dvec3 offset = reference_offset(scene.asset->lights[light_index]);
+    glUniform3f(shader.program().uniform("reference_offset"), float(offset.x), float(offset.y),
+                float(offset.z));
     for (const WedgeRange& range : ranges) {
       if (!complex_pixels_only) counters.wedges += range.count;  // each wedge once
       shader.draw(range.first, range.count, counters);

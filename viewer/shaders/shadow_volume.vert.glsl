@@ -9,17 +9,11 @@ layout(location = 1) in vec3 face_normal;
 uniform mat4 view_projection;
 uniform vec3 light;
 uniform float range;
-// wedge-fused takes a face whose plane holds the light's centre as lit: its DC(O) must be
-// the layers between the centre and the point just off the receiver's surface
-// (fused_edges.glsl), which on such a face lies on its lit side.
-uniform bool coplanar_faces_lit;
 void main() {
   vec3 away = position - light;
   float distance_to_light = length(away);
   vec3 moved = position;
-  float facing = dot(face_normal, away);
-  bool turned_away = coplanar_faces_lit ? facing > 0.0 : facing >= 0.0;
-  if (turned_away && distance_to_light > 0.0)
+  if (dot(face_normal, away) >= 0.0 && distance_to_light > 0.0)
     moved = position + away / distance_to_light * max(0.0, range - distance_to_light);
   gl_Position = view_projection * vec4(moved, 1.0);
 }

@@ -22,7 +22,7 @@ void main() {
   p = edge_viewpoint(p, lifted, a, b, witness);
   // Into the light's frame as the term of pass 1 projects (wedge_term.glsl): the common
   // plane of a sphere light, a rectangle's own plane.
-  vec2 A, B;
+  vec2 A, B, reference;  // O' in the light frame: samples and sides are taken from it
   if (light_shape == LIGHT_SHAPE_RECT) {
     float height = light_height(p, light_center);
     if (!(height > 0.0) || !clip_edge_towards_light(p, height, a, b) ||
@@ -30,14 +30,18 @@ void main() {
       discard;
     A = project_to_light_plane(p, height, light_center, a);
     B = project_to_light_plane(p, height, light_center, b);
+    reference = project_to_light_plane(p, height, light_center, light_center + reference_offset);
   } else {
     CommonPlane frame;
     if (!common_plane_frame(p, light_center, light_radius, frame)) discard;
     if (!clip_edge_in_front(frame, a, b)) discard;
     A = project_to_common_plane(frame, a);
     B = project_to_common_plane(frame, b);
+    reference = project_to_common_plane(frame, light_center + reference_offset);
   }
   if (A == B) discard;
+  A -= reference;
+  B -= reference;
   float sigma = inner_side(p, a, b, witness);
   // O's side of the line A -> B: cross(B - A, O - A).
   vec2 edge = B - A;
@@ -48,7 +52,7 @@ void main() {
   for (int word = 0; word < fused_words; ++word) {
     int sum = 0;
     for (int lane = 0; lane < 4; ++lane) {
-      vec2 s = turn * fused_light_samples[word * 4 + lane];
+      vec2 s = turn * fused_light_samples[word * 4 + lane] - reference;
       vec2 from_a = s - A;
       float sample_side = edge.x * from_a.y - edge.y * from_a.x;
       bool beyond = sample_side != 0.0 && (sample_side > 0.0 ? 1.0 : -1.0) != centre_side;

@@ -15,6 +15,11 @@ uniform int light_shape;  // LIGHT_SHAPE_*
 layout(binding = TEXTURE_UNIT_POSITIONS) uniform sampler2D positions;
 uniform vec3 light_center;
 uniform float light_radius;
+// wedge-fused's reference point O', the light's centre moved by this tiny offset in a
+// direction no scene face lies along, so no face plane holds it exactly (the numeric twin
+// of lutgen's symbolic perturbation): the side sigma_e and the terms are taken from O',
+// as the volumes' count is. 0 for the other methods.
+uniform vec3 reference_offset;
 
 // E of the edge for the light's unit disk, from the edge's line (docs/coverage.md 1).
 float edge_term(EdgeLine line, CommonPlane frame) {
@@ -40,8 +45,14 @@ float sphere_edge_term(vec3 p, vec3 a, vec3 b) {
   if (!common_plane_frame(p, light_center, light_radius, frame)) return -1.0;
   // Only the part of the edge in front of p (towards the light) can occlude it.
   if (!clip_edge_in_front(frame, a, b)) return -1.0;
+  // Seen from O': the endpoints moved by O's offset in the light frame (E changes by a
+  // fraction of the offset, except where the edge's line runs between O and O').
+  vec2 reference = reference_offset == vec3(0.0)
+                       ? vec2(0.0)
+                       : project_to_common_plane(frame, light_center + reference_offset);
   EdgeLine line;
-  if (!edge_line(project_to_common_plane(frame, a), project_to_common_plane(frame, b), line))
+  if (!edge_line(project_to_common_plane(frame, a) - reference,
+                 project_to_common_plane(frame, b) - reference, line))
     return -1.0;
   if (line.d0 >= 1.0) return -1.0;
   return edge_term(line, frame);
@@ -55,8 +66,12 @@ float planar_edge_term(vec3 p, vec3 a, vec3 b) {
   float height = light_height(p, light_center);
   if (!(height > 0.0)) return -1.0;
   if (!clip_edge_towards_light(p, height, a, b)) return -1.0;
-  vec2 A = project_to_light_plane(p, height, light_center, a);
-  vec2 B = project_to_light_plane(p, height, light_center, b);
+  vec2 reference = reference_offset == vec3(0.0)
+                       ? vec2(0.0)
+                       : project_to_light_plane(p, height, light_center,
+                                                light_center + reference_offset);
+  vec2 A = project_to_light_plane(p, height, light_center, a) - reference;
+  vec2 B = project_to_light_plane(p, height, light_center, b) - reference;
   if (A == B || !clip_edge_to_square(A, B)) return -1.0;
   if (coverage_mode == COVERAGE_AMA4D) return ama4d_edge_term(A, B);
   if (coverage_mode == COVERAGE_AMA4D_SECTOR) return ama4d_sector_edge_term(A, B);
@@ -91,7 +106,7 @@ float light_edge_term(vec3 p, vec3 a, vec3 b) {
 // (docs/coverage.md 1, exact ties).
 float inner_side(vec3 p, vec3 a, vec3 b, vec3 witness) {
   vec3 normal = cross(a - p, b - p);
-  float light_side = dot(normal, light_center - p);
+  float light_side = dot(normal, light_center + reference_offset - p);
   float caster_side = dot(normal, witness - p);
   return light_side * caster_side >= 0.0 ? 1.0 : -1.0;
 }
