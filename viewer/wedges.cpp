@@ -185,22 +185,28 @@ std::array<std::array<float, 4>, 6> hull_planes(const std::array<glm::dvec3, 8>&
   return planes;
 }
 
-Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
-                 const LightOutline& light, const WedgeReach& reach) {
-  const WedgeFrame frame = wedge_frame(a, b, light, reach);
-  const std::array<glm::dvec3, 8> corners = hull_corners(frame, a, b);
+// The wedge of edge [a, b] with the hull whose world corners are `world`.
+Wedge wedge_with_hull(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
+                      const std::array<glm::dvec3, 8>& world) {
   Wedge wedge;
   wedge.a = point4(a);
   wedge.b = point4(b);
   wedge.witness = point4(witness);
+  for (size_t corner = 0; corner < 8; ++corner) wedge.hull[corner] = point4(world[corner]);
+  wedge.planes = hull_planes(world);
+  return wedge;
+}
+
+Wedge make_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
+                 const LightOutline& light, const WedgeReach& reach) {
+  const WedgeFrame frame = wedge_frame(a, b, light, reach);
+  const std::array<glm::dvec3, 8> corners = hull_corners(frame, a, b);
   std::array<glm::dvec3, 8> world;
   for (size_t corner = 0; corner < 8; ++corner) {
     const glm::dvec3& local = corners[corner];
     world[corner] = local.x * frame.x + local.y * frame.y + local.z * frame.z;
-    wedge.hull[corner] = point4(world[corner]);
   }
-  wedge.planes = hull_planes(world);
-  return wedge;
+  return wedge_with_hull(a, b, witness, world);
 }
 
 }  // namespace
@@ -212,18 +218,12 @@ Wedge edge_wedge(const AssetLight& light, const glm::dvec3& a, const glm::dvec3&
 
 Wedge box_wedge(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& witness,
                 const Aabb& box) {
-  Wedge wedge;
-  wedge.a = point4(a);
-  wedge.b = point4(b);
-  wedge.witness = point4(witness);
   std::array<glm::dvec3, 8> world;
   for (size_t corner = 0; corner < 8; ++corner) {
     world[corner] = {corner & 1 ? box.max[0] : box.min[0], corner & 2 ? box.max[1] : box.min[1],
                      corner & 4 ? box.max[2] : box.min[2]};
-    wedge.hull[corner] = point4(world[corner]);
   }
-  wedge.planes = hull_planes(world);
-  return wedge;
+  return wedge_with_hull(a, b, witness, world);
 }
 
 LightWedges wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,

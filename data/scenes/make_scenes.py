@@ -71,16 +71,17 @@ write("l_prism_mesh.json", {
     "meshes": [{"file": "../meshes/l_prism.off", "scale": 1.2, "translate": [0, 0, 2]}],
     "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
 })
+CRATES = [{"file": "../meshes/cube.obj", "scale": 0.5, "translate": [-0.6, -0.4, 1.0]},
+          {"file": "../meshes/cube.obj", "scale": 0.4, "translate": [0.5, 0.2, 1.6]},
+          {"file": "../meshes/cube.obj", "scale": 0.35, "translate": [-0.1, 0.6, 2.4]},
+          {"file": "../meshes/cube.obj", "scale": 0.3, "translate": [0.3, -0.7, 2.0]}]
 # Stacked crates under a large light (issue 13): four closed cubes at different heights
 # whose penumbrae overlap, and rays that enter two or three of them: the additive rule
 # counts every overlap twice, so only fusing methods get this scene right.
 write("crates_mesh.json", {
     "light": {"center": [0.2, 0.1, 5], "radius": 1.2},
     "loops": [],
-    "meshes": [{"file": "../meshes/cube.obj", "scale": 0.5, "translate": [-0.6, -0.4, 1.0]},
-               {"file": "../meshes/cube.obj", "scale": 0.4, "translate": [0.5, 0.2, 1.6]},
-               {"file": "../meshes/cube.obj", "scale": 0.35, "translate": [-0.1, 0.6, 2.4]},
-               {"file": "../meshes/cube.obj", "scale": 0.3, "translate": [0.3, -0.7, 2.0]}],
+    "meshes": CRATES,
     "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
 })
 
@@ -89,10 +90,7 @@ write("softbox_crates_mesh.json", {
     "light": {"shape": "rect", "center": [0.2, 0.1, 4.5], "u": [1, 0, 0], "v": [0, 1, 0],
               "halfSize": [0.9, 0.6], "texture": "../textures/softbox.png"},
     "loops": [],
-    "meshes": [{"file": "../meshes/cube.obj", "scale": 0.5, "translate": [-0.6, -0.4, 1.0]},
-               {"file": "../meshes/cube.obj", "scale": 0.4, "translate": [0.5, 0.2, 1.6]},
-               {"file": "../meshes/cube.obj", "scale": 0.35, "translate": [-0.1, 0.6, 2.4]},
-               {"file": "../meshes/cube.obj", "scale": 0.3, "translate": [0.3, -0.7, 2.0]}],
+    "meshes": CRATES,
     "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
 })
 
