@@ -1,9 +1,9 @@
 // `wedge-fused`, beyond the thesis: soft shadow volumes that fuse occluders and see every
 // silhouette from the pixel, by depth-complexity sampling (Laine, Aila, Assarsson,
 // Lehtinen and Akenine-Moeller 2005; Forest, Barthe and Paulin 2008), exactly as lutgen's
-// `common-fused` computes it (docs/scenes.md section 10). Per light, in four draws:
+// `common-fused` computes it (docs/scenes.md section 10). Per light:
 //  1. the hard shadow volumes' z-fail count DC(O), blended in float into a target of its
-//     own (exact for integers);
+//     own (exact for integers), cast from the reference point O' a hair off the centre;
 //  2. every potential silhouette's wedge: where the edge is a silhouette from the pixel's
 //     point it adds sigma_e E_e to the float buffer (the exact mean of 1 - DC over the
 //     light, no single-silhouette error) and marks the pixel with its caster, or complex
@@ -36,7 +36,8 @@ namespace wedge::viewer {
 
 namespace {
 
-// A 2D integer texture used as a per-pixel image, cleared to 0 when made.
+// A 2D integer texture used as a per-pixel image, cleared to 0 when made (the resolve
+// leaves it at 0 after each light).
 class PixelImage {
  public:
   PixelImage(int width, int height, GLenum format) : format_(format) {
