@@ -32,7 +32,13 @@ add_library(wedge_lutgen STATIC
   version.cpp)
 target_include_directories(wedge_lutgen PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wedge_lutgen PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
-# CGAL is confined to union_coverage.cpp (the exact polygon union).
+# CGAL is confined to union_coverage.cpp (the exact polygon union). Under the sanitizers
+# its Arrangement_2 face iterators trip UBSan's vptr check: CGAL static_casts its
+# In_place_list iterators to the filtered iterator that wraps them (CGAL's headers, not
+# this code), so that one check is off for that one file.
+if(WEDGE_FUZZ)
+  set_source_files_properties(union_coverage.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 target_link_libraries(wedge_lutgen PRIVATE wedge_lutgen_charts CGAL::CGAL PUBLIC wedge_formats glm::glm TBB::tbb nlohmann_json::nlohmann_json)
 
 add_executable(lutgen
