@@ -22,7 +22,8 @@ struct ChartOptions {
 };
 
 /// Writes error_vs_bytes.{csv,png}, error_vs_cost.{csv,png}, method_error_vs_cost.{csv,png}
-/// and fused_error_vs_samples.{csv,png} into `options.output` and returns a JSON index of what was written.
+/// and fused_error_vs_samples.{csv,png} into `options.output` and returns a JSON index of what was
+/// written.
 nlohmann::json write_charts(const ChartOptions& options);
 
 }  // namespace wedge

@@ -1,6 +1,7 @@
 #include "lutgen/fused_coverage.h"
 
 #include <algorithm>
+#include <functional>
 #include <glm/geometric.hpp>
 #include <map>
 #include <numeric>
@@ -49,9 +50,11 @@ size_t find_root(std::vector<size_t>& parent, size_t i) {
   return i;
 }
 
-// The closed meshes' connected components as casters. Vertices are welded by exact
-// position (the scene's meshes share positions bit for bit along their edges).
-std::vector<FusedCaster> mesh_casters(const std::vector<Triangle>& triangles) {
+}  // namespace
+
+// Vertices are welded by exact position (the scene's meshes share positions bit for bit
+// along their edges).
+std::vector<FusedCaster> fused_mesh_casters(const std::vector<Triangle>& triangles) {
   std::map<std::array<double, 3>, size_t> vertex_index;
   std::vector<glm::dvec3> vertices;
   const auto weld = [&](glm::dvec3 p) {
@@ -124,6 +127,8 @@ std::vector<FusedCaster> mesh_casters(const std::vector<Triangle>& triangles) {
   return casters;
 }
 
+namespace {
+
 // The face normal (not normalized) of face `face` of a mesh edge: (a, b, w0) or (b, a, w1).
 glm::dvec3 face_normal(const FusedEdge& edge, int face) {
   return face == 0 ? glm::cross(edge.b - edge.a, edge.witness[0] - edge.a)
@@ -149,24 +154,12 @@ bool crosses_towards(glm::dvec2 a, glm::dvec2 b, int centre_side, glm::dvec2 s) 
   return perturbed_orient(s, a) != perturbed_orient(s, b);
 }
 
-// Clips [a, b] to depth along w of at least the near distance lutgen's loop clip keeps
-// (clip_in_front); false when nothing is left.
-bool clip_segment_in_front(const CommonPlaneFrame& frame, glm::dvec3& a, glm::dvec3& b) {
-  const double near = 1e-9 * frame.distance;
-  const double da = glm::dot(a - frame.fragment, frame.w) - near;
-  const double db = glm::dot(b - frame.fragment, frame.w) - near;
-  if (da < 0 && db < 0) return false;
-  if (da < 0) a = a + (b - a) * (da / (da - db));
-  if (db < 0) b = b + (a - b) * (db / (db - da));
-  return true;
-}
-
 }  // namespace
 
 std::vector<FusedCaster> fused_casters(const Scene& scene) {
   std::vector<FusedCaster> casters;
   for (const Loop3& loop : scene.loops) casters.push_back(loop_caster(loop));
-  std::vector<FusedCaster> meshes = mesh_casters(scene.mesh_triangles);
+  std::vector<FusedCaster> meshes = fused_mesh_casters(scene.mesh_triangles);
   casters.insert(casters.end(), std::make_move_iterator(meshes.begin()),
                  std::make_move_iterator(meshes.end()));
   return casters;
@@ -181,34 +174,43 @@ int front_faces(const FusedEdge& edge, glm::dvec3 x) {
   return faces;
 }
 
-bool potential_silhouette(const FusedEdge& edge, const SphereLight& light) {
+namespace {
+
+// Whether some light point lies in front of one face's plane and behind the other's:
+// `heights(normal, point)` is the range of n . (x - point) over the light's points x.
+bool faces_can_disagree(
+    const FusedEdge& edge,
+    const std::function<std::pair<double, double>(glm::dvec3, glm::dvec3)>& heights) {
   if (edge.open) return true;
   int above = 0, below = 0;
   for (int face = 0; face < 2; ++face) {
-    const glm::dvec3 normal = glm::normalize(face_normal(edge, face));
-    const double height = glm::dot(normal, light.center - edge.a);
-    above += height > light.radius;
-    below += height < -light.radius;
+    const auto [lowest, highest] = heights(face_normal(edge, face), edge.a);
+    above += lowest > 0;
+    below += highest < 0;
   }
   return above < 2 && below < 2;
 }
 
+}  // namespace
+
+bool potential_silhouette(const FusedEdge& edge, const SphereLight& light) {
+  return faces_can_disagree(edge, [&](glm::dvec3 normal, glm::dvec3 point) {
+    const double centre = glm::dot(normal, light.center - point);
+    const double reach = light.radius * glm::length(normal);
+    return std::pair(centre - reach, centre + reach);
+  });
+}
+
 bool potential_silhouette(const FusedEdge& edge, const PlanarLight& light) {
-  if (edge.open) return true;
-  int above = 0, below = 0;
-  for (int face = 0; face < 2; ++face) {
-    const glm::dvec3 normal = face_normal(edge, face);
-    bool all_above = true, all_below = true;
+  return faces_can_disagree(edge, [&](glm::dvec3 normal, glm::dvec3 point) {
+    std::pair<double, double> range(1e300, -1e300);
     for (const glm::dvec2 corner :
          {glm::dvec2(-1, -1), glm::dvec2(1, -1), glm::dvec2(1, 1), glm::dvec2(-1, 1)}) {
-      const double height = glm::dot(normal, light.point_at(corner) - edge.a);
-      all_above = all_above && height > 0;
-      all_below = all_below && height < 0;
+      const double height = glm::dot(normal, light.point_at(corner) - point);
+      range = {std::min(range.first, height), std::max(range.second, height)};
     }
-    above += all_above;
-    below += all_below;
-  }
-  return above < 2 && below < 2;
+    return range;
+  });
 }
 
 std::vector<FusedEdge> light_plane_cuts(const FusedCaster& caster, const PlanarLight& light) {
@@ -261,7 +263,11 @@ class LightView {
   /// nothing is left.
   bool project(glm::dvec3& a, glm::dvec3& b, glm::dvec2& pa, glm::dvec2& pb) const {
     if (frame_) {
-      if (!clip_segment_in_front(*frame_, a, b)) return false;
+      // The near distance lutgen's loop clip keeps (clip_in_front).
+      const double near = 1e-9 * frame_->distance;
+      if (!clip_segment(
+              a, b, [&](glm::dvec3 q) { return glm::dot(q - frame_->fragment, frame_->w) - near; }))
+        return false;
       const Polygon2 projected = project_to_common_plane(*frame_, {a, b});
       pa = projected[0];
       pb = projected[1];
@@ -291,16 +297,6 @@ class LightView {
   }
 
  private:
-  // Clips [a, b] to height(q) >= 0; false when nothing is left.
-  template <typename Height>
-  static bool clip_segment(glm::dvec3& a, glm::dvec3& b, const Height& height) {
-    const double ha = height(a), hb = height(b);
-    if (ha < 0 && hb < 0) return false;
-    if (ha < 0) a = a + (b - a) * (ha / (ha - hb));
-    if (hb < 0) b = b + (a - b) * (hb / (hb - ha));
-    return true;
-  }
-
   const Scene& scene_;
   glm::dvec3 p_;
   std::optional<CommonPlaneFrame> frame_;
@@ -349,8 +345,13 @@ FusedEstimate FusedEstimator::estimate(glm::dvec3 receiver) const {
       if (projected.size() >= 3 && classify_loop(projected).inside) ++result.centre_count;
     }
   }
-  std::vector<int> change(samples_.size(), 0);  // DC(s_k) - DC(O)
-  double edge_sum = 0;                          // sum of sigma_e E_e
+  // The silhouette edges that cross the light, as the samples see them.
+  struct Crossing {
+    glm::dvec2 a, b;
+    int centre_side, sigma;
+  };
+  std::vector<Crossing> crossings;
+  double edge_sum = 0;  // sum of sigma_e E_e
   constexpr size_t kNone = ~size_t(0);
   size_t only_caster = kNone;
   bool several_casters = false;
@@ -376,8 +377,7 @@ FusedEstimate FusedEstimator::estimate(glm::dvec3 receiver) const {
     edge_sum += sigma * term;
     if (only_caster == kNone) only_caster = light_edge.caster;
     several_casters = several_casters || only_caster != light_edge.caster;
-    for (size_t k = 0; k < samples_.size(); ++k)
-      if (crosses_towards(pa, pb, centre_side, samples_[k])) change[k] -= sigma;
+    crossings.push_back({pa, pb, centre_side, sigma});
   }
   // The samples matter only where layers can overlap on the light: not where the one
   // caster that crosses it has one layer (the proof in the header).
@@ -388,8 +388,10 @@ FusedEstimate FusedEstimator::estimate(glm::dvec3 receiver) const {
     return result;
   }
   double estimate = 0;
-  for (int delta : change) {
-    const int depth = result.centre_count + delta;
+  for (const glm::dvec2 sample : samples_) {
+    int depth = result.centre_count;  // DC(s) = DC(O) - sum over the edges beyond s of sigma
+    for (const Crossing& c : crossings)
+      if (crosses_towards(c.a, c.b, c.centre_side, sample)) depth -= c.sigma;
     // [DC = 0] = (1 - DC) + max(DC - 1, 0) for DC >= 0: a share of samples, or the exact
     // mean of the linear part plus a share of the excess.
     estimate += rule_ == FusedRule::share ? double(depth <= 0) : double(std::max(depth - 1, 0));

@@ -59,8 +59,11 @@ struct FusedCaster {
   bool one_layer = false;
 };
 
-/// The scene's casters: each loop, then each connected component of `mesh_triangles`
-/// (welded by exact position). Throws InputError for a mesh edge with other than two faces.
+/// The casters of closed meshes given as triangles: each connected component (welded by
+/// exact position). Throws InputError for a mesh edge with other than two faces.
+std::vector<FusedCaster> fused_mesh_casters(const std::vector<Triangle>& triangles);
+
+/// The scene's casters: each loop, then fused_mesh_casters of its `mesh_triangles`.
 std::vector<FusedCaster> fused_casters(const Scene& scene);
 
 /// Which faces of `edge` the point x sees from their front (dot(n, x - a) > 0; a face

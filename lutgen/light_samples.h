@@ -15,15 +15,12 @@ namespace wedge {
 /// The golden angle pi (3 - sqrt 5), in radians: the turn between consecutive samples.
 inline constexpr double kGoldenAngle = 2.39996322972865332;
 
-/// Sample k of `count` (0 <= k < count): Vogel's sunflower spiral (H. Vogel, "A better way
-/// to construct the sunflower head", Math. Biosci. 44, 1979), radius sqrt((k + 1/2) / K),
-/// angle k times the golden angle plus `rotation`. Each sample stands for an equal share
-/// of the disk's area, and any K consecutive ones cover it with no cluster and no gap
-/// (stratified in radius by construction, and in angle by the golden ratio's slow
-/// rational approximation), which a jittered grid mapped to the disk does not.
-glm::dvec2 disk_sample(int k, int count, double rotation = 0.0);
-
-/// All `count` samples, rotated by `rotation` radians.
+/// `count` samples of the unit disk: Vogel's sunflower spiral (H. Vogel, "A better way to
+/// construct the sunflower head", Math. Biosci. 44, 1979). Sample k lies at radius
+/// sqrt((k + 1/2) / K) and angle k times the golden angle plus `rotation`. Each stands for
+/// an equal share of the disk's area, and together they cover it with no cluster and no
+/// gap (stratified in radius by construction, in angle by the golden ratio's slow rational
+/// approximation), which a jittered grid mapped to the disk does not.
 std::vector<glm::dvec2> disk_samples(int count, double rotation = 0.0);
 
 /// `count` samples of equal weight over a planar light's square frame [-1, 1]^2, in

@@ -50,6 +50,14 @@ Loop3 clip_loop(const Loop3& loop, const std::function<double(glm::dvec3)>& heig
   return result;
 }
 
+bool clip_segment(glm::dvec3& a, glm::dvec3& b, const std::function<double(glm::dvec3)>& height) {
+  const double ha = height(a), hb = height(b);
+  if (ha < 0 && hb < 0) return false;
+  if (ha < 0) a = a + (b - a) * (ha / (ha - hb));
+  if (hb < 0) b = b + (a - b) * (hb / (hb - ha));
+  return true;
+}
+
 Loop3 clip_in_front(const CommonPlaneFrame& frame, const Loop3& loop) {
   // Keep depth along w of at least a tiny fraction of D so the central projection is
   // finite; a vertex there projects far outside the light, where E no longer changes.

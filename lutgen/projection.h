@@ -43,6 +43,10 @@ std::optional<CommonPlaneFrame> common_plane_frame(glm::dvec3 p, const SphereLig
 /// so two faces sharing an edge get bit-identical crossing points.
 Loop3 clip_loop(const Loop3& loop, const std::function<double(glm::dvec3)>& height);
 
+/// Clips the segment [a, b] in place to where `height` >= 0 (an affine function of the
+/// point). Returns false when nothing of it is left.
+bool clip_segment(glm::dvec3& a, glm::dvec3& b, const std::function<double(glm::dvec3)>& height);
+
 /// Clips a loop to the half-space in front of the fragment (towards the light):
 /// geometry behind the fragment cannot occlude it and cannot be projected centrally.
 Loop3 clip_in_front(const CommonPlaneFrame& frame, const Loop3& loop);

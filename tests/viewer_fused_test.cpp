@@ -12,6 +12,7 @@
 #include "lutgen/fused_coverage.h"
 #include "meshprep/scene_build.h"
 #include "viewer/asset_planar_light.h"
+#include "viewer/fused_wedges.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
 
@@ -137,12 +138,9 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
     cpu_scene.light = {{light.position[0], light.position[1], light.position[2]}, light.radius};
     if (light.shape == "rect") cpu_scene.planar_light = planar_light_of(light);
     for (const AssetMesh& mesh : asset.meshes) {
-      for (const auto& t : mesh.triangles) {
-        const auto at = [&](std::uint32_t v) {
-          return glm::dvec3(mesh.positions[v][0], mesh.positions[v][1], mesh.positions[v][2]);
-        };
-        cpu_scene.mesh_triangles.push_back({at(t[0]), at(t[1]), at(t[2])});
-      }
+      const std::vector<Triangle> triangles = caster_triangles(mesh);
+      cpu_scene.mesh_triangles.insert(cpu_scene.mesh_triangles.end(), triangles.begin(),
+                                      triangles.end());
     }
     const FusedEstimator cpu(cpu_scene, 32);
     size_t ground = 0, close = 0, sampled = 0;
@@ -156,12 +154,7 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
       sampled += expected.sampled;
       close += off <= 0.01;
       total += off;
-      if (off > worst) {
-        worst = off;
-        std::printf("  worst so far at (%g, %g, %g): GPU %.4f, CPU %.4f (sampled %d)\n",
-                    position[0], position[1], position[2], frame.visibility[0][p], expected.visible,
-                    int(expected.sampled));
-      }
+      worst = std::max(worst, off);
     }
     ASSERT_GT(ground, 5000u);
     EXPECT_GE(double(close), 0.99 * double(ground));

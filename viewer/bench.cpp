@@ -135,6 +135,14 @@ int samples_of(const nlohmann::json& reference_run) {
       first_of(MethodFamily::ray_traced).name.size() + 1));
 }
 
+// The cheapest run of the reference's series with an RMS of at most `rms`, or null: the
+// series goes up in samples, so the first that is good enough is the cheapest.
+const nlohmann::json* cheapest_reference_within(const nlohmann::json& runs, double rms) {
+  for (const auto& run : runs)
+    if (run["kind"] == "reference" && run["rms"].get<double>() <= rms) return &run;
+  return nullptr;
+}
+
 // The cost targets from one run's rows: the wedge pass against the hard pass, and
 // wedge-batched against the cheapest series run of the reference with no larger error.
 nlohmann::json cost_targets(const nlohmann::json& runs) {
@@ -153,11 +161,9 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
                               {"wedgeBatchedMilliseconds", batched["frameMilliseconds"]},
                               {"wedgeBatchedShadowMilliseconds", wedge_pass},
                               {"limit", 100.0}};
-  for (const auto& run : runs) {
-    if (run["kind"] != "reference" || run["rms"].get<double>() > batched_rms) continue;
-    reference["series"] = against_reference(batched, run["method"], samples_of(run), run["rms"],
-                                            run["frameMilliseconds"]);
-    break;  // runs go up in samples: the first that is good enough is the cheapest
+  if (const nlohmann::json* run = cheapest_reference_within(runs, batched_rms)) {
+    reference["series"] = against_reference(batched, (*run)["method"], samples_of(*run),
+                                            (*run)["rms"], (*run)["frameMilliseconds"]);
   }
   targets["wedgeBatchedAgainstReference"] = reference;
   return targets;
@@ -179,13 +185,11 @@ nlohmann::json fused_targets(const nlohmann::json& runs) {
                           {"shadowPassMilliseconds", pass},
                           {"shadowPassOverWedgeBatched", pass / batched_pass},
                           {"rmsOverWedgeBatched", rms - batched_rms}};
-    for (const auto& run : runs) {
-      if (run["kind"] != "reference" || run["rms"].get<double>() > rms) continue;
-      row["reference"] = {{"run", run["method"]},
-                          {"rms", run["rms"]},
-                          {"tracingMilliseconds", run["frameMilliseconds"]},
-                          {"speedupShadowWork", run["frameMilliseconds"].get<double>() / pass}};
-      break;  // the series goes up in samples: the first good enough is the cheapest
+    if (const nlohmann::json* run = cheapest_reference_within(runs, rms)) {
+      row["reference"] = {{"run", (*run)["method"]},
+                          {"rms", (*run)["rms"]},
+                          {"tracingMilliseconds", (*run)["frameMilliseconds"]},
+                          {"speedupShadowWork", (*run)["frameMilliseconds"].get<double>() / pass}};
     }
     samples.push_back(row);
   }

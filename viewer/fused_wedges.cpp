@@ -9,27 +9,14 @@
 
 namespace wedge::viewer {
 
-namespace {
-
-glm::dvec3 vec(const std::array<float, 3>& p) { return {p[0], p[1], p[2]}; }
-
-std::array<float, 4> point4(const glm::dvec3& p) {
-  return {float(p.x), float(p.y), float(p.z), 1.0f};
+std::vector<Triangle> caster_triangles(const AssetMesh& mesh) {
+  std::vector<Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles)
+    triangles.push_back(
+        {vec(mesh.positions[t[0]]), vec(mesh.positions[t[1]]), vec(mesh.positions[t[2]])});
+  return triangles;
 }
-
-// Clips [a, b] to a planar light's lit side: beyond its plane an edge occludes nothing
-// from any receiver, and its hull must hold the receivers of the part before it. An edge
-// in the plane (a cut) stays. False when nothing is left.
-bool clip_to_lit_side(const PlanarLight& light, glm::dvec3& a, glm::dvec3& b) {
-  const double ha = glm::dot(a - light.center, light.emission());
-  const double hb = glm::dot(b - light.center, light.emission());
-  if (ha < 0 && hb < 0) return false;
-  if (ha < 0) a = a + (b - a) * (ha / (ha - hb));
-  if (hb < 0) b = b + (a - b) * (hb / (hb - ha));
-  return true;
-}
-
-}  // namespace
 
 FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
                                    const WedgeReach& reach) {
@@ -48,20 +35,22 @@ FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light
     const AssetMesh& mesh = asset.meshes[m];
     result.first_of_mesh.push_back(result.wedges.size());
     if (!reached[m]) continue;
-    Scene triangles;
-    for (const auto& t : mesh.triangles)
-      triangles.mesh_triangles.push_back(
-          {vec(mesh.positions[t[0]]), vec(mesh.positions[t[1]]), vec(mesh.positions[t[2]])});
     std::vector<FusedCaster> casters;
     try {
-      casters = fused_casters(triangles);
+      casters = fused_mesh_casters(caster_triangles(mesh));
     } catch (const InputError& error) {
       throw InputError("wedge-fused: mesh " + mesh.name + ": " + error.what());
     }
     for (const FusedCaster& caster : casters) {
       const auto add = [&](const FusedEdge& edge, bool on_the_light) {
         FusedEdge kept = edge;
-        if (planar && !clip_to_lit_side(*planar, kept.a, kept.b)) return;
+        // Beyond a planar light's plane an edge occludes nothing from any receiver, and its
+        // hull must hold the receivers of the part before it; an edge in the plane (a cut)
+        // stays.
+        if (planar && !clip_segment(kept.a, kept.b, [&](glm::dvec3 q) {
+              return glm::dot(q - planar->center, planar->emission());
+            }))
+          return;
         result.wedges.push_back(on_the_light && !reach.receivers.empty()
                                     ? box_wedge(kept.a, kept.b, kept.witness[0], reach.receivers)
                                     : edge_wedge(light, kept.a, kept.b, kept.witness[0], reach));

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "lutgen/detail/triangulate.h"
 #include "viewer/wedges.h"
 
 namespace wedge::viewer {
@@ -28,6 +29,9 @@ struct FusedWedges {
   std::vector<FusedEdgeInfo> info;
   std::vector<size_t> first_of_mesh;  ///< mesh m's wedges: [first_of_mesh[m], [m + 1])
 };
+
+/// A caster's triangles in lutgen's form, from its welded vertices.
+std::vector<Triangle> caster_triangles(const AssetMesh& mesh);
 
 /// The wedges of every potential silhouette edge of every mesh of `asset` that the light
 /// reaches (that has a loop table for it) for light `light_index`, a sphere or a

@@ -11,12 +11,6 @@ namespace wedge::viewer {
 
 namespace {
 
-std::array<float, 4> point4(const glm::dvec3& p) {
-  return {float(p.x), float(p.y), float(p.z), 1.0f};
-}
-
-glm::dvec3 vec(const std::array<float, 3>& p) { return {p[0], p[1], p[2]}; }
-
 // The closest distance from `c` to the segment [a, b].
 double distance_to_segment(const glm::dvec3& c, const glm::dvec3& a, const glm::dvec3& b) {
   const glm::dvec3 ab = b - a;

@@ -28,6 +28,14 @@ struct Wedge {
 static_assert(sizeof(Wedge) == 16 * gpu::layout::wedge_vec4s,
               "Wedge must match wedge_buffer.glsl's std430 record");
 
+/// A point as a record's vec4 (w = 1).
+inline std::array<float, 4> point4(const glm::dvec3& p) {
+  return {float(p.x), float(p.y), float(p.z), 1.0f};
+}
+
+/// An asset position in double.
+inline glm::dvec3 vec(const std::array<float, 3>& p) { return {p[0], p[1], p[2]}; }
+
 /// The hull's faces as corner indices, each counter-clockwise seen from outside.
 inline constexpr int kHullFaces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                                          {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};

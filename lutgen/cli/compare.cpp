@@ -50,10 +50,12 @@ void add_compare_command(CLI::App& app) {
     const Scene scene = load_scene(options->scene);
     const MethodSet set = build_method_set(scene.planar_light ? std::vector<std::filesystem::path>{}
                                                               : options->tables);
-    std::vector<ComparedMethod> methods = sphere_light_methods(scene, set, options->fused_samples);
+    std::vector<ComparedMethod> methods;
     if (scene.planar_light) {
       methods = build_planar_methods(*scene.planar_light, options->tables);
       add_fused_method(methods, scene, options->fused_samples);
+    } else {
+      methods = sphere_light_methods(scene, set, options->fused_samples);
     }
     const CompareResult result = run_compare(scene, methods, options->strata);
     std::cout << options->scene.string() << ": " << result.to_text();

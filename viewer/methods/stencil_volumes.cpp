@@ -27,12 +27,13 @@ void StencilVolumes::begin_zfail_counting() {
 }
 
 void StencilVolumes::use_volumes(const Program& program, const GpuScene& scene,
-                                 const AssetLight& light, const glm::mat4& view_projection) {
+                                 const AssetLight& light, const glm::mat4& view_projection,
+                                 const glm::dvec3& offset) {
   program.use();
   glUniformMatrix4fv(program.uniform("view_projection"), 1, GL_FALSE,
                      glm::value_ptr(view_projection));
-  glUniform3f(program.uniform("light"), float(light.position[0]), float(light.position[1]),
-              float(light.position[2]));
+  glUniform3f(program.uniform("light"), float(light.position[0] + offset.x),
+              float(light.position[1] + offset.y), float(light.position[2] + offset.z));
   glUniform1f(program.uniform("range"), float(scene.extrusion_length(light)));
 }
 
@@ -88,12 +89,8 @@ void StencilVolumes::add_volume_counts(const GpuScene& scene, const AssetLight& 
   glEnable(GL_DEPTH_CLAMP);
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
-  use_volumes(program != nullptr ? *program : counted_, scene, light, view_projection);
-  if (program != nullptr) {
-    glUniform3f(program->uniform("light"), float(light.position[0] + reference_offset.x),
-                float(light.position[1] + reference_offset.y),
-                float(light.position[2] + reference_offset.z));
-  }
+  use_volumes(program != nullptr ? *program : counted_, scene, light, view_projection,
+              reference_offset);
   counters.shadow_volume_triangles += scene.draw_shadow_meshes(casters);
   ++counters.draw_calls;
   glDisable(GL_DEPTH_CLAMP);

@@ -46,8 +46,8 @@ class StencilVolumes {
   /// +1, front faces -1) into the current colour target's first channel, with the blend
   /// state the caller set; one draw call, none for no casters.
   /// With `program` (shadow_volume.vert.glsl and the caller's fragment stage), the
-  /// fragments of that count run the caller's stage instead, and the volumes are cast
-  /// from the light's centre moved by `reference_offset` (wedge-fused's reference point).
+  /// fragments of that count run the caller's stage instead. The volumes are cast from
+  /// the light's centre moved by `reference_offset` (wedge-fused's reference point).
   void add_volume_counts(const GpuScene& scene, const AssetLight& light,
                          const std::vector<std::uint32_t>& casters,
                          const glm::mat4& view_projection, MethodCounters& counters,
@@ -65,9 +65,11 @@ class StencilVolumes {
   void full_screen(const Program& program, MethodCounters& counters) const;
 
  private:
-  // Sets `program` (the volume vertex stage) in use with `light`'s uniforms.
+  // Sets `program` (the volume vertex stage) in use with `light`'s uniforms, the volumes
+  // cast from its centre moved by `offset`.
   static void use_volumes(const Program& program, const GpuScene& scene, const AssetLight& light,
-                          const glm::mat4& view_projection);
+                          const glm::mat4& view_projection,
+                          const glm::dvec3& offset = glm::dvec3(0.0));
 
   Program volume_, counted_, constant_;
   GLuint empty_vertex_array_ = 0;

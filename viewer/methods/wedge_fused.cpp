@@ -36,27 +36,25 @@ namespace wedge::viewer {
 
 namespace {
 
-// A 2D integer texture used as a per-pixel image, cleared to 0 when made (the resolve
-// leaves it at 0 after each light).
-class PixelImage {
+// The per-pixel marks (R32UI) as an image, cleared to 0 when made (the resolve leaves it
+// at 0 after each light).
+class MarkImage {
  public:
-  PixelImage(int width, int height, GLenum format) : format_(format) {
+  MarkImage(int width, int height) {
     glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
-    glTextureStorage2D(texture_, 1, format, width, height);
-    const GLint zero[4] = {0, 0, 0, 0};
-    glClearTexImage(texture_, 0, GL_RED_INTEGER, format == GL_R32I ? GL_INT : GL_UNSIGNED_INT,
-                    zero);
+    glTextureStorage2D(texture_, 1, GL_R32UI, width, height);
+    const GLuint zero[4] = {0, 0, 0, 0};
+    glClearTexImage(texture_, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, zero);
   }
-  ~PixelImage() { glDeleteTextures(1, &texture_); }
-  PixelImage(const PixelImage&) = delete;
-  PixelImage& operator=(const PixelImage&) = delete;
+  ~MarkImage() { glDeleteTextures(1, &texture_); }
+  MarkImage(const MarkImage&) = delete;
+  MarkImage& operator=(const MarkImage&) = delete;
   void bind(GLuint unit) const {
-    glBindImageTexture(unit, texture_, 0, GL_FALSE, 0, GL_READ_WRITE, format_);
+    glBindImageTexture(unit, texture_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   }
 
  private:
   GLuint texture_ = 0;
-  GLenum format_;
 };
 
 // The per-frame-size state: DC(O) in a float target over the frame's depth (additive
@@ -66,7 +64,7 @@ struct FusedTargets {
   FusedTargets(const FrameTargets& frame, int words)
       : width(frame.width()),
         height(frame.height()),
-        marks(frame.width(), frame.height(), GL_R32UI),
+        marks(frame.width(), frame.height()),
         counters(std::vector<std::uint32_t>(size_t(width) * size_t(height) * size_t(words), 0)) {
     glCreateTextures(GL_TEXTURE_2D, 1, &centre_count);
     glTextureStorage2D(centre_count, 1, GL_R32F, width, height);
@@ -83,7 +81,7 @@ struct FusedTargets {
   FusedTargets& operator=(const FusedTargets&) = delete;
   int width, height;
   GLuint centre_count = 0, framebuffer = 0;
-  PixelImage marks;
+  MarkImage marks;
   Buffer counters;
 };
 
