@@ -199,6 +199,28 @@ TEST_F(Fused, PlanarLightsSeeEverySilhouette) {
   for (const Measured* m : {&edge_on, &behind, &crossing, &softbox}) EXPECT_EQ(m->out_of_range, 0u);
 }
 
+// The lists' pool starts at 1024 nodes here, far fewer than the overlap scene's lights
+// ask for: the light is rendered again with a pool that holds them, and the frame is the
+// one a pool large from the start gives, bit for bit.
+TEST_F(Fused, AFullNodePoolGrowsAndChangesNothing) {
+  meshprep::SceneReport report;
+  const ShadowAsset asset = meshprep::build_scene(bundled("stability_overlap.gltf"), {}, report);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options = stability_view();
+  options.method = "wedge-fused";
+  const FrameResult roomy = render_frame(asset, scene, options);
+  options.fused.list_nodes_per_pixel = 0;  // the smallest pool, 1024 nodes
+  const FrameResult grown = render_frame(asset, scene, options);
+  ASSERT_EQ(grown.visibility.size(), roomy.visibility.size());
+  for (size_t light = 0; light < roomy.visibility.size(); ++light)
+    EXPECT_EQ(grown.visibility[light], roomy.visibility[light]) << "light " << light;
+  EXPECT_EQ(grown.counters.draw_calls, roomy.counters.draw_calls);
+  // The lists were long enough to need growing: a light with no penumbra would prove nothing.
+  size_t penumbra = 0;
+  for (float v : roomy.visibility[0]) penumbra += v > 0.01f && v < 0.99f;
+  EXPECT_GT(penumbra, 1024u);
+}
+
 TEST_F(Fused, RefusesOddSampleCounts) {
   meshprep::SceneReport report;
   const ShadowAsset sphere = meshprep::build_scene(bundled("stability_overlap.gltf"), {}, report);

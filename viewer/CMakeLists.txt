@@ -36,6 +36,7 @@ add_library(wedge_viewer STATIC
   methods/wedge_fused.cpp
   methods/wedge_loop.cpp
   methods/wedge_shading.cpp
+  methods/wedge_term_programs.cpp
   methods/wedge_thesis.cpp
   metrics.cpp
   reference.cpp

@@ -24,6 +24,9 @@ enum class MethodFamily {
 struct FusedSampling {
   int samples = 64;     ///< light samples per pixel: 8, 16, 32, 64 or 128
   bool rotated = true;  ///< turn the pattern per pixel (interleaved gradient noise)
+  /// The first size of the pool of per-pixel list nodes, per pixel of the frame; the pool
+  /// grows to what a light needs (rendering it again) wherever that is more.
+  double list_nodes_per_pixel = 4;
 };
 
 /// What a factory may use.

@@ -43,12 +43,17 @@ std::string name_files(const std::string& log, const shaders::StageSource& sourc
   return named;
 }
 
-GLuint compile(const shaders::StageSource& source, const std::string& name) {
+GLuint compile(const shaders::StageSource& source, const std::string& name,
+               const std::string& defines) {
   const Stage stage = stage_of(source.file);
   const GLuint shader = glCreateShader(stage.type);
-  const char* text = source.source.data();
-  const auto length = GLint(source.source.size());
-  glShaderSource(shader, 1, &text, &length);
+  // The #version line first, the defines, then the rest, whose #line directives keep the
+  // compiler's line numbers those of the files.
+  const size_t first_line = source.source.find('\n') + 1;
+  const char* texts[3] = {source.source.data(), defines.data(), source.source.data() + first_line};
+  const GLint lengths[3] = {GLint(first_line), GLint(defines.size()),
+                            GLint(source.source.size() - first_line)};
+  glShaderSource(shader, 3, texts, lengths);
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -65,10 +70,12 @@ GLuint compile(const shaders::StageSource& source, const std::string& name) {
 }  // namespace
 
 Program::Program(const std::string& name,
-                 std::initializer_list<std::reference_wrapper<const shaders::StageSource>> stages) {
+                 const std::vector<std::reference_wrapper<const shaders::StageSource>>& stages,
+                 const std::string& defines) {
   std::vector<GLuint> shaders;
   try {
-    for (const shaders::StageSource& stage : stages) shaders.push_back(compile(stage, name));
+    for (const shaders::StageSource& stage : stages)
+      shaders.push_back(compile(stage, name, defines));
   } catch (...) {
     for (GLuint shader : shaders) glDeleteShader(shader);
     throw;

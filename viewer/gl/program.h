@@ -4,7 +4,6 @@
 #include <epoxy/gl.h>
 
 #include <functional>
-#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -19,8 +18,10 @@ class Program {
  public:
   /// Compiles and links `stages`, each a stage file whose name says its stage
   /// (NAME.vert.glsl, .frag.glsl, .geom.glsl or .comp.glsl); `name` appears in errors.
+  /// `defines` (lines such as "#define X 1\n") go after each stage's #version line.
   Program(const std::string& name,
-          std::initializer_list<std::reference_wrapper<const shaders::StageSource>> stages);
+          const std::vector<std::reference_wrapper<const shaders::StageSource>>& stages,
+          const std::string& defines = {});
   ~Program();
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;

@@ -11,9 +11,9 @@ namespace wedge::viewer {
 SplitWedgePasses::SplitWedgePasses(const std::optional<CoverageMode>& common_plane)
     : common_plane_(common_plane),
       marker_("wedge half", {shaders::wedge_half_vert, shaders::no_colour_frag}),
-      shader_("wedge half shading",
-              {shaders::wedge_half_vert,
-               common_plane ? shaders::wedge_half_common_frag : shaders::wedge_half_thesis_frag}) {
+      shading_("wedge half shading",
+               {shaders::wedge_half_vert,
+                common_plane ? shaders::wedge_half_common_frag : shaders::wedge_half_thesis_frag}) {
   glCreateVertexArrays(1, &vertex_array_);
 }
 
@@ -60,23 +60,24 @@ void SplitWedgePasses::draw(const GpuScene& scene, std::uint32_t light_index,
   marker_.use();
   glUniformMatrix4fv(marker_.uniform("view_projection"), 1, GL_FALSE,
                      glm::value_ptr(view_projection));
-  shader_.use();
-  glUniformMatrix4fv(shader_.uniform("view_projection"), 1, GL_FALSE,
-                     glm::value_ptr(view_projection));
   if (common_plane_) {
-    set_wedge_term_uniforms(shader_, scene, light_index, *common_plane_);
-  } else {
-    glUniform3f(shader_.uniform("light_center"), float(light.position[0]), float(light.position[1]),
-                float(light.position[2]));
-    glUniform1f(shader_.uniform("light_radius"), float(light.radius));
+    shader_ = &shading_.use(scene, light_index, *common_plane_);
+  } else {  // the thesis's own projection, of a sphere light's disk
+    shader_ = &shading_.variant(gpu::light_shape::sphere, gpu::coverage::disk);
+    shader_->use();
+    glUniform3f(shader_->uniform("light_center"), float(light.position[0]),
+                float(light.position[1]), float(light.position[2]));
+    glUniform1f(shader_->uniform("light_radius"), float(light.radius));
   }
+  glUniformMatrix4fv(shader_->uniform("view_projection"), 1, GL_FALSE,
+                     glm::value_ptr(view_projection));
   for (size_t w : which) {
     const Wedge& wedge = wedges.of(light_index).wedges[w];
     if (common_plane_) {
-      glUniform1i(shader_.uniform("wedge_index"), GLint(w));
+      glUniform1i(shader_->uniform("wedge_index"), GLint(w));
     } else {
-      glUniform3f(shader_.uniform("edge_a"), wedge.a[0], wedge.a[1], wedge.a[2]);
-      glUniform3f(shader_.uniform("edge_b"), wedge.b[0], wedge.b[1], wedge.b[2]);
+      glUniform3f(shader_->uniform("edge_a"), wedge.a[0], wedge.a[1], wedge.a[2]);
+      glUniform3f(shader_->uniform("edge_b"), wedge.b[0], wedge.b[1], wedge.b[2]);
     }
     const std::array<GLint, 4>& range = halves.ranges[w];
     draw_half(range[0], range[1], +1.0f, counters);
@@ -101,8 +102,8 @@ void SplitWedgePasses::draw_half(GLint first, GLsizei count, float sign, MethodC
   glCullFace(GL_FRONT);
   glStencilFunc(GL_EQUAL, 1, 0xff);
   glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
-  shader_.use();
-  glUniform1f(shader_.uniform("sign_of_half"), sign);
+  shader_->use();
+  glUniform1f(shader_->uniform("sign_of_half"), sign);
   glDrawArrays(GL_TRIANGLES, first, count);
   ++counters.draw_calls;
 }

@@ -14,6 +14,7 @@
 #include "viewer/coverage_table.h"
 #include "viewer/gl/program.h"
 #include "viewer/methods/prepared_wedges.h"
+#include "viewer/methods/wedge_term_programs.h"
 #include "viewer/shadow_method.h"
 #include "viewer/wedges.h"
 
@@ -55,7 +56,9 @@ class SplitWedgePasses {
   };
 
   std::optional<CoverageMode> common_plane_;
-  Program marker_, shader_;
+  Program marker_;
+  WedgeTermPrograms shading_;
+  const Program* shader_ = nullptr;  // the shading variant of the light being drawn
   GLuint vertex_array_ = 0;
   std::vector<LightHalves> halves_;
 };

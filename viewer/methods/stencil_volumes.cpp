@@ -52,9 +52,10 @@ void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight&
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-void StencilVolumes::full_screen(const Program& program, MethodCounters& counters) const {
+void StencilVolumes::full_screen(const Program& program, MethodCounters& counters,
+                                 GLenum stencil_pass) const {
   glDisable(GL_DEPTH_TEST);
-  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+  glStencilOp(GL_KEEP, GL_KEEP, stencil_pass);
   program.use();
   glBindVertexArray(empty_vertex_array_);
   glDrawArrays(GL_TRIANGLES, 0, 3);

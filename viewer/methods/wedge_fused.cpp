@@ -5,18 +5,14 @@
 //  1. the hard shadow volumes' z-fail count DC(O), blended in float into a target of its
 //     own (exact for integers), cast from the reference point O' a hair off the centre;
 //  2. every potential silhouette's wedge: where the edge is a silhouette from the pixel's
-//     point it adds sigma_e E_e to the float buffer (the exact mean of 1 - DC over the
-//     light, no single-silhouette error) and marks the pixel with its caster, or complex
-//     where a second caster, or one of more than one layer, crosses the light;
-//  3. a full-screen pass that marks the complex pixels in the stencil, then the same
-//     wedges again, which the early stencil test keeps to complex pixels: each changes the
-//     depth of the light samples beyond it, packed as four signed 8-bit counters per uint
-//     (integer atomics, order-independent);
-//  4. a full-screen resolve that takes DC(O) off the buffer and, at complex pixels, adds
-//     the samples' mean excess max(DC - 1, 0), then clears what it read.
+//     point and crosses the light it adds sigma_e E_e to the float buffer (the exact mean
+//     of 1 - DC over the light, no single-silhouette error) and joins the pixel's list;
+//  3. a full-screen resolve that takes DC(O) off the buffer and, where the pixel's list
+//     holds edges of two casters or of a caster of more than one layer, changes the light
+//     samples' depths by the list's edges and adds their mean excess max(DC - 1, 0).
 // Where one caster of one layer alone crosses the light no samples are taken, and the
-// answer is exact (the proof is in lutgen/fused_coverage.h). Six draws per light with the
-// horizon clip, whatever the scene.
+// answer is exact (the proof is in lutgen/fused_coverage.h). The wedges are drawn once.
+// Four draws per light with the horizon clip, whatever the scene.
 #include <algorithm>
 #include <glm/geometric.hpp>
 #include <memory>
@@ -31,24 +27,25 @@
 #include "viewer/methods/prepared_wedges.h"
 #include "viewer/methods/stencil_volumes.h"
 #include "viewer/methods/wedge_shading.h"
+#include "viewer/methods/wedge_term_programs.h"
 
 namespace wedge::viewer {
 
 namespace {
 
-// The per-pixel marks (R32UI) as an image, cleared to 0 when made (the resolve leaves it
-// at 0 after each light).
-class MarkImage {
+// The per-pixel list heads (R32UI) as an image, cleared to 0 when made (the resolve leaves
+// it at 0 after each light).
+class HeadImage {
  public:
-  MarkImage(int width, int height) {
+  HeadImage(int width, int height) {
     glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
     glTextureStorage2D(texture_, 1, GL_R32UI, width, height);
     const GLuint zero[4] = {0, 0, 0, 0};
     glClearTexImage(texture_, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, zero);
   }
-  ~MarkImage() { glDeleteTextures(1, &texture_); }
-  MarkImage(const MarkImage&) = delete;
-  MarkImage& operator=(const MarkImage&) = delete;
+  ~HeadImage() { glDeleteTextures(1, &texture_); }
+  HeadImage(const HeadImage&) = delete;
+  HeadImage& operator=(const HeadImage&) = delete;
   void bind(GLuint unit) const {
     glBindImageTexture(unit, texture_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   }
@@ -57,15 +54,46 @@ class MarkImage {
   GLuint texture_ = 0;
 };
 
+// The pool of list nodes (fused_lists.glsl): the count, the capacity, then two words per
+// node.
+class NodePool {
+ public:
+  explicit NodePool(std::uint32_t capacity) : capacity_(capacity) {
+    std::vector<std::uint32_t> words(2 + 2 * size_t(capacity), 0);
+    words[1] = capacity;
+    buffer_ = Buffer(words);
+  }
+  std::uint32_t capacity() const { return capacity_; }
+  GLuint id() const { return buffer_.id(); }
+  /// Sets the count to 0, for the next light.
+  void reset() const {
+    const std::uint32_t zero = 0;
+    glClearNamedBufferSubData(buffer_.id(), GL_R32UI, 0, sizeof zero, GL_RED_INTEGER,
+                              GL_UNSIGNED_INT, &zero);
+  }
+  /// The nodes the last light asked for, written or not (waits for its passes).
+  std::uint32_t asked() const {
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::uint32_t count = 0;
+    glGetNamedBufferSubData(buffer_.id(), 0, sizeof count, &count);
+    return count;
+  }
+
+ private:
+  std::uint32_t capacity_;
+  Buffer buffer_;
+};
+
 // The per-frame-size state: DC(O) in a float target over the frame's depth (additive
-// blending counts exactly in float), and the marks and packed sample counters, zero
-// between lights (the resolve clears what it reads).
+// blending counts exactly in float), the list heads, zero between lights (the resolve
+// clears what it reads), and the node pool.
 struct FusedTargets {
-  FusedTargets(const FrameTargets& frame, int words)
+  FusedTargets(const FrameTargets& frame, double nodes_per_pixel)
       : width(frame.width()),
         height(frame.height()),
-        marks(frame.width(), frame.height()),
-        counters(std::vector<std::uint32_t>(size_t(width) * size_t(height) * size_t(words), 0)) {
+        heads(frame.width(), frame.height()),
+        nodes(std::make_unique<NodePool>(std::uint32_t(std::clamp(
+            nodes_per_pixel * double(width) * double(height), 1024.0, double(kMaxNodes))))) {
     glCreateTextures(GL_TEXTURE_2D, 1, &centre_count);
     glTextureStorage2D(centre_count, 1, GL_R32F, width, height);
     glCreateFramebuffers(1, &framebuffer);
@@ -79,33 +107,32 @@ struct FusedTargets {
   }
   FusedTargets(const FusedTargets&) = delete;
   FusedTargets& operator=(const FusedTargets&) = delete;
+  // 2^27 nodes, 1 GiB: a light that asks for more is refused, not rendered wrong.
+  static constexpr std::uint32_t kMaxNodes = 1u << 27;
   int width, height;
   GLuint centre_count = 0, framebuffer = 0;
-  MarkImage marks;
-  Buffer counters;
+  HeadImage heads;
+  std::unique_ptr<NodePool> nodes;
 };
 
 class WedgeFused : public ShadowMethod {
  public:
   WedgeFused(const CoverageMode& coverage, bool horizon, FusedSampling sampling)
-      : sampling_(sampling),
+      : coverage_(coverage),
+        sampling_(sampling),
         horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
-        marking_("wedge-fused wedges", shaders::wedge_fused_frag, coverage),
-        sampling_pass_("wedge-fused samples", shaders::wedge_fused_samples_frag, coverage),
+        wedge_pass_("wedge-fused wedges", shaders::wedge_fused_frag, coverage),
         centre_count_("wedge-fused centre count",
                       {shaders::shadow_volume_vert, shaders::volume_count_frag}),
-        mark_stencil_("wedge-fused complex pixels",
-                      {shaders::full_screen_vert, shaders::fused_mark_stencil_frag}),
+        classify_("wedge-fused classification",
+                  {shaders::full_screen_vert, shaders::fused_classify_frag}),
+        sample_pass_("wedge-fused samples",
+                     {shaders::full_screen_vert, shaders::fused_samples_frag}),
         resolve_("wedge-fused resolve", {shaders::full_screen_vert, shaders::fused_resolve_frag}) {
-    glCreateVertexArrays(1, &empty_vertex_array_);
     const int k = sampling.samples;
     if (k < 8 || k > gpu::fused::max_samples || (k & (k - 1)) != 0)
       throw UsageError("--fused-samples " + std::to_string(k) + ": expected 8, 16, 32, 64 or 128");
   }
-
-  ~WedgeFused() override { glDeleteVertexArrays(1, &empty_vertex_array_); }
-  WedgeFused(const WedgeFused&) = delete;
-  WedgeFused& operator=(const WedgeFused&) = delete;
 
   void prepare(const GpuScene& scene) override {
     lights_.clear();
@@ -126,15 +153,48 @@ class WedgeFused : public ShadowMethod {
     }
   }
 
+  // Renders the light, and again with a larger pool where its lists did not fit: the
+  // count of nodes asked for is read back after the resolve (a wait for the light's
+  // passes), so no frame is ever shown with a list cut short.
   void render_light(const GpuScene& scene, std::uint32_t light_index,
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                     FrameTargets& frame, MethodCounters& counters) override {
+    FusedTargets& targets = targets_for(frame);
+    for (;;) {
+      MethodCounters attempt = counters;
+      draw_light(scene, light_index, casters, view_projection, frame, targets, attempt);
+      const std::uint32_t asked = targets.nodes->asked();
+      if (asked <= targets.nodes->capacity()) {
+        counters = attempt;
+        return;
+      }
+      if (asked > FusedTargets::kMaxNodes)
+        throw GraphicsError("wedge-fused: light " + std::to_string(light_index) + " needs " +
+                            std::to_string(asked) + " list nodes, more than the " +
+                            std::to_string(FusedTargets::kMaxNodes) +
+                            " (1 GiB) it may hold: render a smaller --size");
+      targets.nodes =
+          std::make_unique<NodePool>(std::min(FusedTargets::kMaxNodes, asked + asked / 2));
+    }
+  }
+
+ private:
+  struct PreparedLight {
+    Buffer wedges, info;
+    std::vector<size_t> first_of_mesh;
+    std::vector<float> samples;  ///< x, y per light sample, in the light's frame
+    bool planar = false;         ///< a rectangle: samples are not turned per pixel
+  };
+
+  void draw_light(const GpuScene& scene, std::uint32_t light_index,
+                  const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
+                  FrameTargets& frame, FusedTargets& targets, MethodCounters& counters) {
     const AssetLight& light = scene.asset->lights[light_index];
     const PreparedLight& prepared = lights_[light_index];
-    FusedTargets& targets = targets_for(frame);
-    targets.marks.bind(gpu::image_unit::fused_marks);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::fused_counters,
-                     targets.counters.id());
+    targets.heads.bind(gpu::image_unit::fused_heads);
+    targets.nodes->reset();
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::fused_nodes,
+                     targets.nodes->id());
     // 1. DC(O) into its own float target over the frame's depth; the intensity buffer
     // starts at 1, the stencil at 0.
     StencilVolumes::begin_coverage(frame);
@@ -147,48 +207,46 @@ class WedgeFused : public ShadowMethod {
                                offset);
     frame.target_intensity();
     glBlendEquation(GL_FUNC_REVERSE_SUBTRACT);
-    const std::vector<WedgeRange> ranges = kept_ranges(prepared, casters);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::wedges, prepared.wedges.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::fused_edges,
                      prepared.info.id());
-    // 2. The exact terms of the silhouettes from each pixel, and the marks.
-    draw_wedges(marking_, scene, light_index, view_projection, frame, ranges, prepared, counters);
-    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    // 3. The samples' depths, at complex pixels only: marked in the stencil first, so the
-    // sample pass's early stencil test drops every other fragment unshaded.
+    glBindTextureUnit(gpu::texture_unit::normals, frame.normal_texture());
+    // 2. The exact terms of the silhouettes from each pixel, and the lists.
+    const std::vector<WedgeRange> ranges = kept_ranges(prepared, casters);
+    if (!ranges.empty()) {
+      wedge_pass_.begin(scene, light_index, view_projection, frame);
+      set_reference_offset(wedge_pass_.program(), offset);
+      for (const WedgeRange& range : ranges) {
+        counters.wedges += range.count;
+        wedge_pass_.draw(range.first, range.count, counters);
+      }
+      wedge_pass_.end();
+    }
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    // 3. The pixels whose lists need samples into the stencil, then the samples there
+    // alone: the early stencil test drops every other fragment unshaded.
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glDisable(GL_DEPTH_TEST);
     glEnable(GL_STENCIL_TEST);
     glStencilFunc(GL_ALWAYS, 1, 0xff);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    mark_stencil_.use();
-    glBindVertexArray(empty_vertex_array_);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    ++counters.draw_calls;
-    draw_wedges(sampling_pass_, scene, light_index, view_projection, frame, ranges, prepared,
-                counters, /*complex_pixels_only=*/true);
-    glDisable(GL_STENCIL_TEST);
+    volumes_.full_screen(classify_, counters, GL_REPLACE);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    // 4. Resolve.
-    resolve_.use();
-    set_counter_uniforms(resolve_, frame);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    const Program& sample_pass = sample_pass_.use(scene, light_index, coverage_);
+    set_reference_offset(sample_pass, offset);
+    set_sample_uniforms(sample_pass, prepared);
+    glBindTextureUnit(gpu::texture_unit::positions, frame.position_texture());
     glBindTextureUnit(gpu::texture_unit::centre_count, targets.centre_count);
-    volumes_.full_screen(resolve_, counters);
+    volumes_.full_screen(sample_pass, counters);
+    glDisable(GL_STENCIL_TEST);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    // 4. DC(O) off the buffer.
+    volumes_.full_screen(resolve_, counters);
     // The sphere's horizon; a rectangle's is the planar clip's (render.cpp).
     if (horizon_ && light.shape != "rect")
       horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }
-
- private:
-  struct PreparedLight {
-    Buffer wedges, info;
-    std::vector<size_t> first_of_mesh;
-    std::vector<float> samples;  ///< x, y per light sample, in the light's frame
-    bool planar = false;         ///< a rectangle: samples are not turned per pixel
-  };
 
   // O' - O: the reference point, 1e-4 of the light's size from its centre in a direction
   // no scene face is built along, so that no face plane holds it exactly and the volumes'
@@ -202,6 +260,11 @@ class WedgeFused : public ShadowMethod {
         light.shape == "rect" ? std::min(light.half_size[0], light.half_size[1]) : light.radius;
     return 1e-4 * size *
            glm::normalize(glm::dvec3(0.5773502691896258, 0.6546536707079771, 0.4879500364742666));
+  }
+
+  static void set_reference_offset(const Program& program, const glm::dvec3& offset) {
+    glUniform3f(program.uniform("reference_offset"), float(offset.x), float(offset.y),
+                float(offset.z));
   }
 
   // The wedges of the kept casters as the fewest runs: one when every caster is kept.
@@ -219,54 +282,32 @@ class WedgeFused : public ShadowMethod {
     return ranges;
   }
 
-  void set_counter_uniforms(const Program& program, const FrameTargets& frame) const {
+  // The sample pass's light samples (light_samples.glsl). A square is not symmetric under
+  // turns, nor a texture: a planar light's samples stay as they are.
+  void set_sample_uniforms(const Program& program, const PreparedLight& light) const {
     glUniform1i(program.uniform("fused_samples"), sampling_.samples);
-    glUniform1i(program.uniform("fused_words"), sampling_.samples / 4);
-    glUniform1i(program.uniform("frame_width"), frame.width());
-  }
-
-  void draw_wedges(const WedgeShader& shader, const GpuScene& scene, std::uint32_t light_index,
-                   const glm::mat4& view_projection, const FrameTargets& frame,
-                   const std::vector<WedgeRange>& ranges, const PreparedLight& light,
-                   MethodCounters& counters, bool complex_pixels_only = false) const {
-    if (ranges.empty()) return;
-    shader.begin(scene, light_index, view_projection, frame);
-    if (complex_pixels_only) {  // the stencil marks them (begin turned the test off)
-      glEnable(GL_STENCIL_TEST);
-      glStencilFunc(GL_EQUAL, 1, 0xff);
-      glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    }
-    glBindTextureUnit(gpu::texture_unit::normals, frame.normal_texture());
-    set_counter_uniforms(shader.program(), frame);
-    // A square is not symmetric under turns, nor a texture: a planar light's samples stay.
-    glUniform1i(shader.program().uniform("fused_pattern"),
+    glUniform1i(program.uniform("fused_pattern"),
                 sampling_.rotated && !light.planar ? gpu::fused::rotated : gpu::fused::fixed);
-    glUniform2fv(shader.program().uniform("fused_light_samples"), GLsizei(sampling_.samples),
+    glUniform2fv(program.uniform("fused_light_samples"), GLsizei(sampling_.samples),
                  light.samples.data());
-    const glm::dvec3 offset = reference_offset(scene.asset->lights[light_index]);
-    glUniform3f(shader.program().uniform("reference_offset"), float(offset.x), float(offset.y),
-                float(offset.z));
-    for (const WedgeRange& range : ranges) {
-      if (!complex_pixels_only) counters.wedges += range.count;  // each wedge once
-      shader.draw(range.first, range.count, counters);
-    }
-    shader.end();
   }
 
   FusedTargets& targets_for(const FrameTargets& frame) {
     if (!targets_ || targets_->width != frame.width() || targets_->height != frame.height())
-      targets_ = std::make_unique<FusedTargets>(frame, sampling_.samples / 4);
+      targets_ = std::make_unique<FusedTargets>(frame, sampling_.list_nodes_per_pixel);
     return *targets_;
   }
 
+  CoverageMode coverage_;
   FusedSampling sampling_;
   StencilVolumes volumes_;
   std::unique_ptr<HorizonClip> horizon_;
-  WedgeShader marking_, sampling_pass_;
-  Program centre_count_, mark_stencil_, resolve_;
+  WedgeShader wedge_pass_;
+  Program centre_count_, classify_;
+  WedgeTermPrograms sample_pass_;
+  Program resolve_;
   std::vector<PreparedLight> lights_;
   std::unique_ptr<FusedTargets> targets_;
-  GLuint empty_vertex_array_ = 0;
 };
 
 }  // namespace

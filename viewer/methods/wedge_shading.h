@@ -12,19 +12,15 @@
 #include "viewer/coverage_table.h"
 #include "viewer/frame_targets.h"
 #include "viewer/gl/program.h"
+#include "viewer/methods/wedge_term_programs.h"
 #include "viewer/shadow_method.h"
 #include "viewer/wedges.h"
 
 namespace wedge::viewer {
 
-/// Sets the uniforms of wedge_term.glsl for light `light_index` of `scene` and `coverage`
-/// in `program`, which is in use: the light's shape and frame, and the coverage mode and
-/// table that serve this light (CoverageMode::for_light).
-void set_wedge_term_uniforms(const Program& program, const GpuScene& scene,
-                             std::uint32_t light_index, const CoverageMode& coverage);
-
 /// A wedge program: the hull draw (wedge_hull.vert.glsl) and a method's fragment stage,
-/// which includes wedge_term.glsl with `flat in int wedge_index`.
+/// which includes wedge_term.glsl with `flat in int wedge_index`, in a variant per light
+/// shape and coverage mode (WedgeTermPrograms).
 class WedgeShader {
  public:
   /// `fragment` is the method's fragment stage; E comes as `coverage` says.
@@ -42,17 +38,18 @@ class WedgeShader {
   /// come from the storage buffer, which the caller binds: PreparedWedges::bind). Blending is left
   /// as the caller set it.
   void begin(const GpuScene& scene, std::uint32_t light_index, const glm::mat4& view_projection,
-             const FrameTargets& frame) const;
+             const FrameTargets& frame);
   /// Draws wedges [first, first + count) of the bound ones in one instanced call.
   void draw(size_t first, size_t count, MethodCounters& counters) const;
   /// Restores face culling and depth clamping to off.
   void end() const;
-  /// The program, for a method's own uniforms (in use after begin()).
-  const Program& program() const { return program_; }
+  /// The program begin() put in use, for a method's own uniforms.
+  const Program& program() const { return *current_; }
 
  private:
   CoverageMode coverage_;
-  Program program_;
+  WedgeTermPrograms programs_;
+  const Program* current_ = nullptr;
   GLuint vertex_array_ = 0;
 };
 

@@ -5,7 +5,8 @@
 # exposes `${name}.h` (viewer/shaders/embed_shaders.py says what it holds). With INTERFACE,
 # the shared-constant table also becomes `shader_interface.h` and `interface.glsl`.
 # Under BUILD_TESTING every stage gets a ctest `Glslang.FILE` that runs glslangValidator
-# on exactly the source GL will compile.
+# on exactly the source GL will compile, in every variant it is compiled in
+# (ValidateStage.cmake).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 if(BUILD_TESTING)
   find_program(WEDGE_GLSLANG_VALIDATOR glslangValidator)
@@ -14,6 +15,7 @@ if(BUILD_TESTING)
   endif()
 endif()
 set(WEDGE_EMBED_SHADERS_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/embed_shaders.py)
+set(WEDGE_VALIDATE_STAGE_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/ValidateStage.cmake)
 
 function(wedge_embed_shaders target)
   cmake_parse_arguments(PARSE_ARGV 1 EMBED "" "NAME;INTERFACE" "STAGES;INCLUDE;DEPENDS")
@@ -39,8 +41,18 @@ function(wedge_embed_shaders target)
     list(APPEND outputs ${out}/expanded/${file})
     if(BUILD_TESTING)
       string(REGEX MATCH "\\.(vert|frag|geom|comp)\\.glsl$" kind ${file})
+      set(kind ${CMAKE_MATCH_1})
+      file(READ ${path} text)
+      string(FIND "${text}" "wedge_term.glsl" includes_wedge_term)
+      if(includes_wedge_term EQUAL -1)
+        set(variants OFF)
+      else()
+        set(variants ON)
+      endif()
       add_test(NAME Glslang.${file}
-        COMMAND ${WEDGE_GLSLANG_VALIDATOR} -S ${CMAKE_MATCH_1} ${out}/expanded/${file})
+        COMMAND ${CMAKE_COMMAND} -DVALIDATOR=${WEDGE_GLSLANG_VALIDATOR} -DSTAGE=${kind}
+                -DFILE=${out}/expanded/${file} -DVARIANTS=${variants}
+                -P ${WEDGE_VALIDATE_STAGE_SCRIPT})
     endif()
   endforeach()
   add_custom_command(OUTPUT ${outputs}

@@ -1,14 +1,6 @@
-// wedge-fused's per-wedge record beside the Wedge (viewer/fused_wedges.h): the edge's
-// other face, and its caster. wedges[i].witness is the third vertex of the face that runs
-// a -> b, fused_edges[i].other_witness that of the face that runs b -> a.
-#include "interface.glsl"
-struct FusedEdgeInfo {
-  vec4 other_witness;
-  ivec4 caster;  // (caster index, 1 when the caster has one layer, -, -)
-};
-layout(std430, binding = STORAGE_BUFFER_FUSED_EDGES) readonly buffer FusedEdges {
-  FusedEdgeInfo fused_edges[];
-};
+// wedge-fused's tests of a potential silhouette at the pixel: which faces the point sees,
+// and where the edge's term is taken from. Included after wedge_term.glsl.
+#include "fused_edge_info.glsl"
 
 layout(binding = TEXTURE_UNIT_NORMALS) uniform sampler2D fused_normals;
 
@@ -22,14 +14,14 @@ vec3 lifted_receiver(vec3 p) {
   return p + normal * (2e-5 * distance(p, light_center));
 }
 
-// The point an edge's term and side are taken from: the surface point p itself, whose
-// plane tests are the ones the hard volumes' count at p makes (so the two agree where the
-// centre's ray grazes the edge, as in wedge-batched), unless p lies in the plane of the
-// edge's front face (the receiver's own face, seen edge-on), where the lifted point is.
-vec3 edge_viewpoint(vec3 p, vec3 lifted, vec3 a, vec3 b, vec3 witness) {
+// Whether an edge's term and side are taken from the lifted point rather than from the
+// surface point p itself: p's plane tests are the ones the hard volumes' count at p makes
+// (so the two agree where the centre's ray grazes the edge, as in wedge-batched), unless p
+// lies in the plane of the edge's front face (the receiver's own face, seen edge-on).
+bool seen_from_lifted(vec3 p, vec3 a, vec3 b, vec3 witness) {
   vec3 normal = cross(a - p, b - p);
   float side = dot(normal, witness - p);
-  return abs(side) <= 1e-4 * length(normal) * length(witness - p) ? lifted : p;
+  return abs(side) <= 1e-4 * length(normal) * length(witness - p);
 }
 
 // Which of the edge's faces p sees from the front (lutgen's front_faces, thesis 6.5's

@@ -4,6 +4,7 @@
 // fragments that wrote.
 layout(early_fragment_tests) in;
 flat in int wedge_index;
+#define WEDGE_HULL_DRAW
 #include "wedge_term.glsl"
 layout(location = 0) out vec4 loop_buffer;
 void main() {

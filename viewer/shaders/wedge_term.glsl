@@ -1,7 +1,8 @@
 // The wedge term that wedge-batched, wedge-loop and the common-plane split halves share:
 // for the surface point the pixel shows, the edge's E and its side sigma_e, with the
 // common-plane projection and E as `coverage_mode` says (COVERAGE_*).
-// The including stage declares `int wedge_index` (a flat input or a uniform) first.
+// The including stage declares `int wedge_index` (a flat input, a uniform or a global it
+// sets) first, and defines WEDGE_HULL_DRAW where it is drawn by wedge_hull.vert.glsl.
 #include "interface.glsl"
 #include "wedge_buffer.glsl"
 #include "common_plane.glsl"
@@ -10,8 +11,11 @@
 #include "coverage_lookup.glsl"
 #include "light_plane.glsl"
 
-uniform int coverage_mode;
-uniform int light_shape;  // LIGHT_SHAPE_*
+// How E is evaluated (COVERAGE_*) and the light's shape (LIGHT_SHAPE_*): constants of the
+// program variant (viewer/methods/wedge_term_programs.h), so the compiler drops the paths
+// of the others.
+const int coverage_mode = WEDGE_COVERAGE_MODE;
+const int light_shape = WEDGE_LIGHT_SHAPE;
 layout(binding = TEXTURE_UNIT_POSITIONS) uniform sampler2D positions;
 uniform vec3 light_center;
 uniform float light_radius;
@@ -78,6 +82,16 @@ float planar_edge_term(vec3 p, vec3 a, vec3 b) {
   return rect_edge_term(A, B);
 }
 
+// The hull's face planes (n, d): from the hull draw's vertex stage, flat, where it draws
+// the fragment (a storage-buffer read indexed per fragment costs llvmpipe a gather per
+// lane), else from the wedge's record.
+#ifdef WEDGE_HULL_DRAW
+flat in vec4 hull_planes[6];
+vec4 hull_plane(int face) { return hull_planes[face]; }
+#else
+vec4 hull_plane(int face) { return wedges[wedge_index].planes[face]; }
+#endif
+
 // The surface point the pixel shows, where it lies inside the wedge's hull; false for no
 // surface or a point outside.
 bool point_in_wedge(out vec3 p) {
@@ -87,7 +101,7 @@ bool point_in_wedge(out vec3 p) {
   // Points in front of the hull's near side are outside it too: six plane tests are much
   // cheaper than the term they save.
   for (int face = 0; face < 6; ++face) {
-    vec4 plane = wedges[wedge_index].planes[face];
+    vec4 plane = hull_plane(face);
     if (dot(plane.xyz, p) + plane.w > 1e-4) return false;
   }
   return true;

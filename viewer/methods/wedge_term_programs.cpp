@@ -1,0 +1,39 @@
+#include "viewer/methods/wedge_term_programs.h"
+
+#include "shader_interface.h"
+#include "viewer/methods/planar_clip.h"
+
+namespace wedge::viewer {
+
+WedgeTermPrograms::WedgeTermPrograms(
+    std::string name, std::vector<std::reference_wrapper<const shaders::StageSource>> stages)
+    : name_(std::move(name)), stages_(std::move(stages)) {}
+
+const Program& WedgeTermPrograms::variant(int light_shape, int coverage_mode) {
+  std::unique_ptr<Program>& program = programs_[{light_shape, coverage_mode}];
+  if (!program)
+    program = std::make_unique<Program>(name_, stages_,
+                                        "#define WEDGE_LIGHT_SHAPE " + std::to_string(light_shape) +
+                                            "\n#define WEDGE_COVERAGE_MODE " +
+                                            std::to_string(coverage_mode) + "\n");
+  return *program;
+}
+
+const Program& WedgeTermPrograms::use(const GpuScene& scene, std::uint32_t light_index,
+                                      const CoverageMode& coverage) {
+  const AssetLight& light = scene.asset->lights[light_index];
+  const bool rect = light.shape == "rect";
+  const CoverageMode::ForLight mode =
+      coverage.for_light(light, scene.light_tables[light_index].get());
+  const Program& program =
+      variant(rect ? gpu::light_shape::rect : gpu::light_shape::sphere, mode.shader_mode);
+  program.use();
+  glUniform3f(program.uniform("light_center"), float(light.position[0]), float(light.position[1]),
+              float(light.position[2]));
+  glUniform1f(program.uniform("light_radius"), float(light.radius));
+  if (rect) set_light_plane_uniforms(program, light);
+  if (mode.table != nullptr) mode.table->bind(program);
+  return program;
+}
+
+}  // namespace wedge::viewer

@@ -1,0 +1,52 @@
+// wedge-fused's per-pixel lists of the edges that cross the light there (per-pixel linked
+// lists: Yang, Hensley, Gruen and Thibieroz, "Real-Time Concurrent Linked List
+// Construction on the GPU", EGSR 2010): the head of each pixel's list in an image (0 for
+// none, else its first node + 1), the nodes (record, next node + 1) in one pool whose
+// count each new node is taken from. A node past the capacity is counted but not written:
+// wedge_fused.cpp reads the count back and renders the light again with a pool that holds
+// it, so no list is ever cut short.
+#include "interface.glsl"
+#include "fused_edge_info.glsl"
+layout(binding = IMAGE_UNIT_FUSED_HEADS, r32ui) uniform coherent uimage2D fused_heads;
+layout(std430, binding = STORAGE_BUFFER_FUSED_NODES) coherent buffer FusedNodes {
+  uint fused_node_count;
+  uint fused_node_capacity;
+  uvec2 fused_nodes[];
+};
+
+// A record: the wedge in the low 30 bits, and what the wedge pass decided for it at the
+// pixel, so that the resolve repeats no test that could round the other way: bit 30 set
+// where the edge was seen from the lifted point, bit 31 where its front face is b -> a
+// (fused_edges.glsl).
+const uint kFusedRecordWedge = (1u << 30) - 1u;
+const uint kFusedRecordLifted = 1u << 30;
+const uint kFusedRecordFaceBA = 1u << 31;
+
+uint fused_record(int wedge, int faces, bool lifted) {
+  return uint(wedge) | (lifted ? kFusedRecordLifted : 0u) | (faces == 2 ? kFusedRecordFaceBA : 0u);
+}
+
+// Puts `record` at the head of the pixel's list.
+void fused_list_push(ivec2 pixel, uint record) {
+  uint node = atomicAdd(fused_node_count, 1u);
+  if (node >= fused_node_capacity) return;
+  uint next = imageAtomicExchange(fused_heads, pixel, node + 1u);
+  fused_nodes[node] = uvec2(record, next);
+}
+
+// The record of list node `link` (a head or a next: node + 1, not 0).
+uint fused_list_record(uint link) { return fused_nodes[link - 1u].x; }
+
+// The link after node `link` (0 at the end of the list).
+uint fused_list_next(uint link) { return fused_nodes[link - 1u].y; }
+
+// Whether every edge of the list from `head` (not 0) belongs to one caster of one layer:
+// then the visible fraction is exact without samples (lutgen/fused_coverage.h proves it).
+bool one_caster_of_one_layer(uint head) {
+  int caster = fused_edges[fused_list_record(head) & kFusedRecordWedge].caster.x;
+  for (uint link = head; link != 0u; link = fused_list_next(link)) {
+    ivec4 of_edge = fused_edges[fused_list_record(link) & kFusedRecordWedge].caster;
+    if (of_edge.y == 0 || of_edge.x != caster) return false;
+  }
+  return true;
+}
