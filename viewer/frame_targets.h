@@ -45,6 +45,8 @@ class FrameTargets {
   int height() const { return height_; }
   /// The position texture (RGBA32F, NaN for the background), for shaders.
   GLuint position_texture() const { return position_; }
+  /// The light-intensity texture (R32F), for a method's own framebuffer or image writes.
+  GLuint intensity_texture() const { return intensity_; }
   /// The framebuffer object itself.
   GLuint framebuffer() const { return framebuffer_; }
   /// The normal texture (RGBA32F, the surface's flat normal), for shaders.

@@ -2,17 +2,20 @@
 // silhouette from the pixel, by depth-complexity sampling (Laine, Aila, Assarsson,
 // Lehtinen and Akenine-Moeller 2005; Forest, Barthe and Paulin 2008), exactly as lutgen's
 // `common-fused` computes it (docs/scenes.md section 10). Per light:
-//  1. the hard shadow volumes' z-fail count DC(O), blended in float into a target of its
-//     own (exact for integers), cast from the reference point O' a hair off the centre;
-//  2. every potential silhouette's wedge: where the edge is a silhouette from the pixel's
-//     point and crosses the light it adds sigma_e E_e to the float buffer (the exact mean
-//     of 1 - DC over the light, no single-silhouette error) and joins the pixel's list;
-//  3. a full-screen resolve that takes DC(O) off the buffer and, where the pixel's list
-//     holds edges of two casters or of a caster of more than one layer, changes the light
-//     samples' depths by the list's edges and adds their mean excess max(DC - 1, 0).
+//  1. the hard shadow volumes' z-fail count DC(O), cast from the reference point O' a
+//     hair off the centre, blended in float (exact for integers) into a target of its own
+//     and, at once, off the light's buffer;
+//  2. every potential silhouette's wedge, drawn once: where the edge is a silhouette from
+//     the pixel's point and crosses the light it adds sigma_e E_e to the buffer (the exact
+//     mean of 1 - DC over the light, no single-silhouette error), joins the pixel's list
+//     of edges, and marks the pixel with its caster, or as complex where a second caster,
+//     or one of more than one layer, crosses the light; the first fragment to make a pixel
+//     complex lists the pixel;
+//  3. a compute pass over the complex pixels alone: the light samples' depths from the
+//     pixel's edges, and their mean excess max(DC - 1, 0) added to the buffer.
 // Where one caster of one layer alone crosses the light no samples are taken, and the
-// answer is exact (the proof is in lutgen/fused_coverage.h). The wedges are drawn once.
-// Four draws per light with the horizon clip, whatever the scene.
+// answer is exact (the proof is in lutgen/fused_coverage.h). Three draws and a dispatch
+// per light with the horizon clip, whatever the scene.
 #include <algorithm>
 #include <glm/geometric.hpp>
 #include <memory>
@@ -33,19 +36,21 @@ namespace wedge::viewer {
 
 namespace {
 
-// The per-pixel list heads (R32UI) as an image, cleared to 0 when made (the resolve leaves
-// it at 0 after each light).
-class HeadImage {
+// A per-pixel R32UI image: the list heads, or the marks.
+class PixelImage {
  public:
-  HeadImage(int width, int height) {
+  PixelImage(int width, int height) {
     glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
     glTextureStorage2D(texture_, 1, GL_R32UI, width, height);
+  }
+  ~PixelImage() { glDeleteTextures(1, &texture_); }
+  PixelImage(const PixelImage&) = delete;
+  PixelImage& operator=(const PixelImage&) = delete;
+  /// Sets every pixel to 0.
+  void clear() const {
     const GLuint zero[4] = {0, 0, 0, 0};
     glClearTexImage(texture_, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, zero);
   }
-  ~HeadImage() { glDeleteTextures(1, &texture_); }
-  HeadImage(const HeadImage&) = delete;
-  HeadImage& operator=(const HeadImage&) = delete;
   void bind(GLuint unit) const {
     glBindImageTexture(unit, texture_, 0, GL_FALSE, 0, GL_READ_WRITE, GL_R32UI);
   }
@@ -85,19 +90,25 @@ class NodePool {
 };
 
 // The per-frame-size state: DC(O) in a float target over the frame's depth (additive
-// blending counts exactly in float), the list heads, zero between lights (the resolve
-// clears what it reads), and the node pool.
+// blending counts exactly in float), drawn to beside the frame's own light buffer; the
+// list heads and marks, cleared per light; the node pool; and the complex pixels' list,
+// which holds each pixel at most once.
 struct FusedTargets {
   FusedTargets(const FrameTargets& frame, double nodes_per_pixel)
       : width(frame.width()),
         height(frame.height()),
         heads(frame.width(), frame.height()),
+        marks(frame.width(), frame.height()),
         nodes(std::make_unique<NodePool>(std::uint32_t(std::clamp(
-            nodes_per_pixel * double(width) * double(height), 1024.0, double(kMaxNodes))))) {
+            nodes_per_pixel * double(width) * double(height), 1024.0, double(kMaxNodes))))),
+        complex_pixels(std::vector<std::uint32_t>(1 + size_t(width) * size_t(height), 0)) {
     glCreateTextures(GL_TEXTURE_2D, 1, &centre_count);
     glTextureStorage2D(centre_count, 1, GL_R32F, width, height);
     glCreateFramebuffers(1, &framebuffer);
     glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, centre_count, 0);
+    glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT1, frame.intensity_texture(), 0);
+    const GLenum both[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glNamedFramebufferDrawBuffers(framebuffer, 2, both);
     glNamedFramebufferRenderbuffer(framebuffer, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                    frame.depth_stencil());
   }
@@ -111,8 +122,9 @@ struct FusedTargets {
   static constexpr std::uint32_t kMaxNodes = 1u << 27;
   int width, height;
   GLuint centre_count = 0, framebuffer = 0;
-  HeadImage heads;
+  PixelImage heads, marks;
   std::unique_ptr<NodePool> nodes;
+  Buffer complex_pixels;
 };
 
 class WedgeFused : public ShadowMethod {
@@ -123,12 +135,8 @@ class WedgeFused : public ShadowMethod {
         horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
         wedge_pass_("wedge-fused wedges", shaders::wedge_fused_frag, coverage),
         centre_count_("wedge-fused centre count",
-                      {shaders::shadow_volume_vert, shaders::volume_count_frag}),
-        classify_("wedge-fused classification",
-                  {shaders::full_screen_vert, shaders::fused_classify_frag}),
-        sample_pass_("wedge-fused samples",
-                     {shaders::full_screen_vert, shaders::fused_samples_frag}),
-        resolve_("wedge-fused resolve", {shaders::full_screen_vert, shaders::fused_resolve_frag}) {
+                      {shaders::shadow_volume_vert, shaders::fused_volume_count_frag}),
+        sample_pass_("wedge-fused samples", {shaders::fused_samples_comp}) {
     const int k = sampling.samples;
     if (k < 8 || k > gpu::fused::max_samples || (k & (k - 1)) != 0)
       throw UsageError("--fused-samples " + std::to_string(k) + ": expected 8, 16, 32, 64 or 128");
@@ -153,21 +161,18 @@ class WedgeFused : public ShadowMethod {
     }
   }
 
-  // Renders the light, and again with a larger pool where its lists did not fit: the
-  // count of nodes asked for is read back after the resolve (a wait for the light's
-  // passes), so no frame is ever shown with a list cut short.
+  // Renders the light. The counts of list nodes and complex pixels are read back after the
+  // wedge pass (a wait for it): the sample pass's size, and whether the pool held every
+  // node; where it did not, the light is drawn again with a pool that holds them, so no
+  // frame is ever shown with a list cut short.
   void render_light(const GpuScene& scene, std::uint32_t light_index,
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
                     FrameTargets& frame, MethodCounters& counters) override {
     FusedTargets& targets = targets_for(frame);
-    for (;;) {
-      MethodCounters attempt = counters;
-      draw_light(scene, light_index, casters, view_projection, frame, targets, attempt);
-      const std::uint32_t asked = targets.nodes->asked();
-      if (asked <= targets.nodes->capacity()) {
-        counters = attempt;
-        return;
-      }
+    MethodCounters attempt = counters;
+    std::uint32_t asked =
+        draw_wedges(scene, light_index, casters, view_projection, frame, targets, attempt);
+    while (asked > targets.nodes->capacity()) {
       if (asked > FusedTargets::kMaxNodes)
         throw GraphicsError("wedge-fused: light " + std::to_string(light_index) + " needs " +
                             std::to_string(asked) + " list nodes, more than the " +
@@ -175,7 +180,16 @@ class WedgeFused : public ShadowMethod {
                             " (1 GiB) it may hold: render a smaller --size");
       targets.nodes =
           std::make_unique<NodePool>(std::min(FusedTargets::kMaxNodes, asked + asked / 2));
+      attempt = counters;
+      asked = draw_wedges(scene, light_index, casters, view_projection, frame, targets, attempt);
     }
+    counters = attempt;
+    take_samples(scene, light_index, frame, targets, counters);
+    // The sphere's horizon; a rectangle's is the planar clip's (render.cpp).
+    const AssetLight& light = scene.asset->lights[light_index];
+    if (horizon_ && light.shape != "rect")
+      horizon_->apply(scene, light, view_projection, frame, counters);
+    StencilVolumes::end_coverage();
   }
 
  private:
@@ -186,22 +200,34 @@ class WedgeFused : public ShadowMethod {
     bool planar = false;         ///< a rectangle: samples are not turned per pixel
   };
 
-  void draw_light(const GpuScene& scene, std::uint32_t light_index,
-                  const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,
-                  FrameTargets& frame, FusedTargets& targets, MethodCounters& counters) {
+  // Steps 1 and 2 of the header: the volumes' count and the wedges, with the lists and
+  // marks cleared first. Returns the list nodes the wedges asked for.
+  std::uint32_t draw_wedges(const GpuScene& scene, std::uint32_t light_index,
+                            const std::vector<std::uint32_t>& casters,
+                            const glm::mat4& view_projection, FrameTargets& frame,
+                            FusedTargets& targets, MethodCounters& counters) {
     const AssetLight& light = scene.asset->lights[light_index];
     const PreparedLight& prepared = lights_[light_index];
-    targets.heads.bind(gpu::image_unit::fused_heads);
+    targets.heads.clear();
+    targets.marks.clear();
     targets.nodes->reset();
+    const std::uint32_t zero_count = 0;
+    glClearNamedBufferSubData(targets.complex_pixels.id(), GL_R32UI, 0, sizeof zero_count,
+                              GL_RED_INTEGER, GL_UNSIGNED_INT, &zero_count);
+    targets.heads.bind(gpu::image_unit::fused_heads);
+    targets.marks.bind(gpu::image_unit::fused_marks);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::fused_nodes,
                      targets.nodes->id());
-    // 1. DC(O) into its own float target over the frame's depth; the intensity buffer
-    // starts at 1, the stencil at 0.
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::fused_complex,
+                     targets.complex_pixels.id());
+    // 1. DC(O) into its own float target and off the light's buffer, which starts at 1
+    // (the stencil at 0).
     StencilVolumes::begin_coverage(frame);
     glBindFramebuffer(GL_FRAMEBUFFER, targets.framebuffer);
     const float zero[4] = {0, 0, 0, 0};
     glClearNamedFramebufferfv(targets.framebuffer, GL_COLOR, 0, zero);
-    glBlendEquation(GL_FUNC_ADD);
+    glBlendEquationi(0, GL_FUNC_ADD);
+    glBlendEquationi(1, GL_FUNC_REVERSE_SUBTRACT);
     const glm::dvec3 offset = reference_offset(light);
     volumes_.add_volume_counts(scene, light, casters, view_projection, counters, &centre_count_,
                                offset);
@@ -211,7 +237,7 @@ class WedgeFused : public ShadowMethod {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::fused_edges,
                      prepared.info.id());
     glBindTextureUnit(gpu::texture_unit::normals, frame.normal_texture());
-    // 2. The exact terms of the silhouettes from each pixel, and the lists.
+    // 2. The exact terms of the silhouettes from each pixel, the lists and the marks.
     const std::vector<WedgeRange> ranges = kept_ranges(prepared, casters);
     if (!ranges.empty()) {
       wedge_pass_.begin(scene, light_index, view_projection, frame);
@@ -222,30 +248,27 @@ class WedgeFused : public ShadowMethod {
       }
       wedge_pass_.end();
     }
+    return targets.nodes->asked();
+  }
+
+  // Step 3: the samples at the complex pixels, their count read back (the wedge pass has
+  // finished: draw_wedges waited for it).
+  void take_samples(const GpuScene& scene, std::uint32_t light_index, const FrameTargets& frame,
+                    const FusedTargets& targets, MethodCounters& counters) {
+    std::uint32_t complex = 0;
+    glGetNamedBufferSubData(targets.complex_pixels.id(), 0, sizeof complex, &complex);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    // 3. The pixels whose lists need samples into the stencil, then the samples there
-    // alone: the early stencil test drops every other fragment unshaded.
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, 1, 0xff);
-    volumes_.full_screen(classify_, counters, GL_REPLACE);
-    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glStencilFunc(GL_EQUAL, 1, 0xff);
     const Program& sample_pass = sample_pass_.use(scene, light_index, coverage_);
-    set_reference_offset(sample_pass, offset);
-    set_sample_uniforms(sample_pass, prepared);
+    set_reference_offset(sample_pass, reference_offset(scene.asset->lights[light_index]));
+    set_sample_uniforms(sample_pass, lights_[light_index]);
     glBindTextureUnit(gpu::texture_unit::positions, frame.position_texture());
     glBindTextureUnit(gpu::texture_unit::centre_count, targets.centre_count);
-    volumes_.full_screen(sample_pass, counters);
-    glDisable(GL_STENCIL_TEST);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    // 4. DC(O) off the buffer.
-    volumes_.full_screen(resolve_, counters);
-    // The sphere's horizon; a rectangle's is the planar clip's (render.cpp).
-    if (horizon_ && light.shape != "rect")
-      horizon_->apply(scene, light, view_projection, frame, counters);
-    StencilVolumes::end_coverage();
+    glBindImageTexture(gpu::image_unit::fused_intensity, frame.intensity_texture(), 0, GL_FALSE, 0,
+                       GL_READ_WRITE, GL_R32F);
+    glDispatchCompute((complex + 63) / 64, 1, 1);
+    ++counters.draw_calls;
+    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                    GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
 
   // O' - O: the reference point, 1e-4 of the light's size from its centre in a direction
@@ -303,9 +326,8 @@ class WedgeFused : public ShadowMethod {
   StencilVolumes volumes_;
   std::unique_ptr<HorizonClip> horizon_;
   WedgeShader wedge_pass_;
-  Program centre_count_, classify_;
+  Program centre_count_;
   WedgeTermPrograms sample_pass_;
-  Program resolve_;
   std::vector<PreparedLight> lights_;
   std::unique_ptr<FusedTargets> targets_;
 };

@@ -4,13 +4,13 @@
 
 layout(binding = TEXTURE_UNIT_NORMALS) uniform sampler2D fused_normals;
 
-// The pixel's surface point lifted off its surface along the normal by 2e-5 of its
+// The pixel's surface point p lifted off its surface along the normal by 2e-5 of its
 // distance to the light: the point whose silhouettes are taken. On a caster's own face
 // the rays below the face's plane then meet that face, whose edges become silhouettes and
 // count the layer the surface itself is (from the surface point itself the face is seen
 // edge-on, and no edge would mark the horizon).
-vec3 lifted_receiver(vec3 p) {
-  vec3 normal = texelFetch(fused_normals, ivec2(gl_FragCoord.xy), 0).xyz;
+vec3 lifted_receiver(vec3 p, ivec2 pixel) {
+  vec3 normal = texelFetch(fused_normals, pixel, 0).xyz;
   return p + normal * (2e-5 * distance(p, light_center));
 }
 

@@ -6,12 +6,17 @@
 // wedge_fused.cpp reads the count back and renders the light again with a pool that holds
 // it, so no list is ever cut short.
 #include "interface.glsl"
-#include "fused_edge_info.glsl"
 layout(binding = IMAGE_UNIT_FUSED_HEADS, r32ui) uniform coherent uimage2D fused_heads;
+layout(binding = IMAGE_UNIT_FUSED_MARKS, r32ui) uniform coherent uimage2D fused_marks;
 layout(std430, binding = STORAGE_BUFFER_FUSED_NODES) coherent buffer FusedNodes {
   uint fused_node_count;
   uint fused_node_capacity;
   uvec2 fused_nodes[];
+};
+// The complex pixels, each once, x + 65536 y.
+layout(std430, binding = STORAGE_BUFFER_FUSED_COMPLEX) coherent buffer FusedComplex {
+  uint fused_complex_count;
+  uint fused_complex_pixels[];
 };
 
 // A record: the wedge in the low 30 bits, and what the wedge pass decided for it at the
@@ -40,13 +45,18 @@ uint fused_list_record(uint link) { return fused_nodes[link - 1u].x; }
 // The link after node `link` (0 at the end of the list).
 uint fused_list_next(uint link) { return fused_nodes[link - 1u].y; }
 
-// Whether every edge of the list from `head` (not 0) belongs to one caster of one layer:
-// then the visible fraction is exact without samples (lutgen/fused_coverage.h proves it).
-bool one_caster_of_one_layer(uint head) {
-  int caster = fused_edges[fused_list_record(head) & kFusedRecordWedge].caster.x;
-  for (uint link = head; link != 0u; link = fused_list_next(link)) {
-    ivec4 of_edge = fused_edges[fused_list_record(link) & kFusedRecordWedge].caster;
-    if (of_edge.y == 0 || of_edge.x != caster) return false;
+// Marks the pixel with the caster (index, one layer) of an edge of its list, or as
+// complex where a second caster, or a caster of more than one layer, crosses the light
+// there: then samples are needed, and the fragment that first marks it complex puts it on
+// the complex pixels' list. Elsewhere the visible fraction is exact without samples
+// (lutgen/fused_coverage.h proves it).
+void fused_mark(ivec2 pixel, ivec4 caster) {
+  bool complex = caster.y == 0;
+  if (!complex) {
+    uint mark = uint(caster.x + 1);
+    uint before = imageAtomicCompSwap(fused_marks, pixel, 0u, mark);
+    complex = before != 0u && before != mark;
   }
-  return true;
+  if (complex && imageAtomicExchange(fused_marks, pixel, uint(FUSED_COMPLEX)) != uint(FUSED_COMPLEX))
+    fused_complex_pixels[atomicAdd(fused_complex_count, 1u)] = uint(pixel.x) | (uint(pixel.y) << 16);
 }

@@ -2,7 +2,8 @@
 // for the surface point the pixel shows, the edge's E and its side sigma_e, with the
 // common-plane projection and E as `coverage_mode` says (COVERAGE_*).
 // The including stage declares `int wedge_index` (a flat input, a uniform or a global it
-// sets) first, and defines WEDGE_HULL_DRAW where it is drawn by wedge_hull.vert.glsl.
+// sets) first, and defines WEDGE_HULL_DRAW where it is drawn by wedge_hull.vert.glsl, or
+// WEDGE_TERM_COMPUTE in a compute stage (which has no gl_FragCoord).
 #include "interface.glsl"
 #include "wedge_buffer.glsl"
 #include "common_plane.glsl"
@@ -82,6 +83,26 @@ float planar_edge_term(vec3 p, vec3 a, vec3 b) {
   return rect_edge_term(A, B);
 }
 
+// E of edge [a, b] seen from p for the light's shape; -1 where it has no projection.
+float light_edge_term(vec3 p, vec3 a, vec3 b) {
+  return light_shape == LIGHT_SHAPE_RECT ? planar_edge_term(p, a, b) : sphere_edge_term(p, a, b);
+}
+
+// sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane through p
+// and the edge, which `witness` (a point of the edge's face) marks. A tie (O in that plane,
+// as on a face whose plane holds the light's centre) counts as inner: the same symbolic
+// perturbation as the facing test's "coplanar is back-facing" (thesis 6.5), which moves
+// the light into every face plane's caster side, so the stencil's count agrees
+// (docs/coverage.md 1, exact ties).
+float inner_side(vec3 p, vec3 a, vec3 b, vec3 witness) {
+  vec3 normal = cross(a - p, b - p);
+  float light_side = dot(normal, light_center + reference_offset - p);
+  float caster_side = dot(normal, witness - p);
+  return light_side * caster_side >= 0.0 ? 1.0 : -1.0;
+}
+
+#ifndef WEDGE_TERM_COMPUTE  // the per-fragment functions, whose pixel is gl_FragCoord
+
 // The hull's face planes (n, d): from the hull draw's vertex stage, flat, where it draws
 // the fragment (a storage-buffer read indexed per fragment costs llvmpipe a gather per
 // lane), else from the wedge's record.
@@ -107,24 +128,6 @@ bool point_in_wedge(out vec3 p) {
   return true;
 }
 
-// E of edge [a, b] seen from p for the light's shape; -1 where it has no projection.
-float light_edge_term(vec3 p, vec3 a, vec3 b) {
-  return light_shape == LIGHT_SHAPE_RECT ? planar_edge_term(p, a, b) : sphere_edge_term(p, a, b);
-}
-
-// sigma_e = +1 when O is on the loop's inner side: the caster's side of the plane through p
-// and the edge, which `witness` (a point of the edge's face) marks. A tie (O in that plane,
-// as on a face whose plane holds the light's centre) counts as inner: the same symbolic
-// perturbation as the facing test's "coplanar is back-facing" (thesis 6.5), which moves
-// the light into every face plane's caster side, so the stencil's count agrees
-// (docs/coverage.md 1, exact ties).
-float inner_side(vec3 p, vec3 a, vec3 b, vec3 witness) {
-  vec3 normal = cross(a - p, b - p);
-  float light_side = dot(normal, light_center + reference_offset - p);
-  float caster_side = dot(normal, witness - p);
-  return light_side * caster_side >= 0.0 ? 1.0 : -1.0;
-}
-
 // Discards the fragment where the wedge adds nothing (no surface, outside the hull, no
 // projection, E = 0); otherwise returns E, with sigma = +1 when the light's centre is on
 // the loop's inner side of the edge and -1 when outer.
@@ -137,3 +140,5 @@ float wedge_term(out float sigma) {
   sigma = inner_side(p, a, b, wedges[wedge_index].witness.xyz);
   return E;
 }
+
+#endif

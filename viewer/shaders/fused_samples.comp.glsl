@@ -1,17 +1,17 @@
 #version 450 core
-// wedge-fused's sample pass, full screen, at the pixels the classification left in the
-// stencil (docs/scenes.md section 10): the light samples' depths DC(s_k) = DC(O) + the
-// changes of the edges in the pixel's list, and the mean excess max(DC(s_k) - 1, 0) added
-// to the buffer (for DC >= 0, [DC = 0] = (1 - DC) + max(DC - 1, 0), whose linear part the
-// buffer already holds). It leaves the heads at 0 for the next light.
-layout(early_fragment_tests) in;
+// wedge-fused's sample pass, one invocation per complex pixel (docs/scenes.md section 10):
+// the light samples' depths DC(s_k) = DC(O) + the changes of the edges in the pixel's
+// list, and their mean excess max(DC(s_k) - 1, 0) added to the light's buffer (for
+// DC >= 0, [DC = 0] = (1 - DC) + max(DC - 1, 0), whose linear part the buffer holds).
+layout(local_size_x = 64) in;
+#define WEDGE_TERM_COMPUTE
 int wedge_index;  // the list node's edge, which wedge_term.glsl's functions read
 #include "wedge_term.glsl"
 #include "fused_edges.glsl"
 #include "light_samples.glsl"
 #include "fused_lists.glsl"
 layout(binding = TEXTURE_UNIT_CENTRE_COUNT) uniform sampler2D centre_count;
-layout(location = 0) out float coverage;
+layout(binding = IMAGE_UNIT_FUSED_INTENSITY, r32f) uniform image2D intensity;
 
 int depth_change[FUSED_MAX_SAMPLES];  // DC(s_k) - DC(O), summed over the list
 
@@ -59,17 +59,17 @@ void add_depth_changes(uint record, vec3 surface, vec3 lifted, mat2 turn) {
 }
 
 void main() {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  uint head = imageLoad(fused_heads, pixel).x;
-  imageStore(fused_heads, pixel, uvec4(0));
+  if (gl_GlobalInvocationID.x >= fused_complex_count) return;
+  uint listed = fused_complex_pixels[gl_GlobalInvocationID.x];
+  ivec2 pixel = ivec2(listed & 0xffffu, listed >> 16);
   int centre = int(round(texelFetch(centre_count, pixel, 0).x));
   vec3 surface = texelFetch(positions, pixel, 0).xyz;
-  vec3 lifted = lifted_receiver(surface);
-  mat2 turn = pixel_rotation(gl_FragCoord.xy);
+  vec3 lifted = lifted_receiver(surface, pixel);
+  mat2 turn = pixel_rotation(vec2(pixel) + 0.5);  // the pixel's centre, as gl_FragCoord
   for (int k = 0; k < fused_samples; ++k) depth_change[k] = 0;
-  for (uint link = head; link != 0u; link = fused_list_next(link))
+  for (uint link = imageLoad(fused_heads, pixel).x; link != 0u; link = fused_list_next(link))
     add_depth_changes(fused_list_record(link), surface, lifted, turn);
   float excess = 0.0;
   for (int k = 0; k < fused_samples; ++k) excess += float(max(centre + depth_change[k] - 1, 0));
-  coverage = -excess / float(fused_samples);  // blended as buffer - coverage
+  imageStore(intensity, pixel, imageLoad(intensity, pixel) + excess / float(fused_samples));
 }
