@@ -63,6 +63,20 @@ class Fused : public GlTest {
   // A bundled scene of data/scenes.
   static std::string bundled(const std::string& name) { return WEDGE_DATA_DIR "/scenes/" + name; }
 
+  // The overlap scene, built and uploaded, and wedge-fused's options at the stability view.
+  struct OverlapScene {
+    meshprep::SceneReport report;
+    ShadowAsset asset = meshprep::build_scene(bundled("stability_overlap.gltf"), {}, report);
+    GpuScene scene = upload_scene(asset);
+    RenderOptions options = fused_at_stability_view();
+  };
+
+  static RenderOptions fused_at_stability_view() {
+    RenderOptions options = stability_view();
+    options.method = "wedge-fused";
+    return options;
+  }
+
   static RenderOptions stability_view() {
     RenderOptions options;
     options.width = 128;
@@ -203,14 +217,10 @@ TEST_F(Fused, PlanarLightsSeeEverySilhouette) {
 // ask for: the light is rendered again with a pool that holds them, and the frame is the
 // one a pool large from the start gives, bit for bit.
 TEST_F(Fused, AFullNodePoolGrowsAndChangesNothing) {
-  meshprep::SceneReport report;
-  const ShadowAsset asset = meshprep::build_scene(bundled("stability_overlap.gltf"), {}, report);
-  const GpuScene scene = upload_scene(asset);
-  RenderOptions options = stability_view();
-  options.method = "wedge-fused";
-  const FrameResult roomy = render_frame(asset, scene, options);
-  options.fused.list_nodes_per_pixel = 0;  // the smallest pool, 1024 nodes
-  const FrameResult grown = render_frame(asset, scene, options);
+  OverlapScene overlap;
+  const FrameResult roomy = render_frame(overlap.asset, overlap.scene, overlap.options);
+  overlap.options.fused.list_nodes_per_pixel = 0;  // the smallest pool, 1024 nodes
+  const FrameResult grown = render_frame(overlap.asset, overlap.scene, overlap.options);
   ASSERT_EQ(grown.visibility.size(), roomy.visibility.size());
   for (size_t light = 0; light < roomy.visibility.size(); ++light)
     EXPECT_EQ(grown.visibility[light], roomy.visibility[light]) << "light " << light;
@@ -222,15 +232,11 @@ TEST_F(Fused, AFullNodePoolGrowsAndChangesNothing) {
 }
 
 TEST_F(Fused, RefusesOddSampleCounts) {
-  meshprep::SceneReport report;
-  const ShadowAsset sphere = meshprep::build_scene(bundled("stability_overlap.gltf"), {}, report);
-  const GpuScene scene = upload_scene(sphere);
-  RenderOptions options = stability_view();
-  options.method = "wedge-fused";
-  options.fused.samples = 24;  // not a power of two
-  EXPECT_THROW(render_frame(sphere, scene, options), UsageError);
-  options.fused.samples = 256;  // more than the shader's uniform array holds
-  EXPECT_THROW(render_frame(sphere, scene, options), UsageError);
+  OverlapScene overlap;
+  overlap.options.fused.samples = 24;  // not a power of two
+  EXPECT_THROW(render_frame(overlap.asset, overlap.scene, overlap.options), UsageError);
+  overlap.options.fused.samples = 256;  // more than the shader's uniform array holds
+  EXPECT_THROW(render_frame(overlap.asset, overlap.scene, overlap.options), UsageError);
 }
 
 }  // namespace
