@@ -133,7 +133,8 @@ class WedgeFused : public ShadowMethod {
       : coverage_(coverage),
         sampling_(sampling),
         horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
-        wedge_pass_("wedge-fused wedges", shaders::wedge_fused_frag, coverage),
+        wedge_pass_("wedge-fused wedges", shaders::wedge_fused_frag, coverage,
+                    shaders::wedge_fused_hull_vert),
         centre_count_("wedge-fused centre count",
                       {shaders::shadow_volume_vert, shaders::fused_volume_count_frag}),
         sample_pass_("wedge-fused samples", {shaders::fused_samples_comp}) {

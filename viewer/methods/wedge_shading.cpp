@@ -7,8 +7,8 @@
 namespace wedge::viewer {
 
 WedgeShader::WedgeShader(const std::string& name, const shaders::StageSource& fragment,
-                         const CoverageMode& coverage)
-    : coverage_(coverage), programs_(name, {shaders::wedge_hull_vert, fragment}) {
+                         const CoverageMode& coverage, const shaders::StageSource& vertex)
+    : coverage_(coverage), programs_(name, {vertex, fragment}) {
   glCreateVertexArrays(1, &vertex_array_);
 }
 

@@ -23,9 +23,12 @@ namespace wedge::viewer {
 /// shape and coverage mode (WedgeTermPrograms).
 class WedgeShader {
  public:
-  /// `fragment` is the method's fragment stage; E comes as `coverage` says.
+  /// `fragment` is the method's fragment stage; E comes as `coverage` says. `vertex` is
+  /// wedge_hull.vert.glsl or a stage that does what it does and more
+  /// (wedge_fused_hull.vert.glsl).
   WedgeShader(const std::string& name, const shaders::StageSource& fragment,
-              const CoverageMode& coverage);
+              const CoverageMode& coverage,
+              const shaders::StageSource& vertex = shaders::wedge_hull_vert);
   ~WedgeShader();
   WedgeShader(const WedgeShader&) = delete;
   WedgeShader& operator=(const WedgeShader&) = delete;

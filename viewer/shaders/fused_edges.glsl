@@ -1,5 +1,6 @@
 // wedge-fused's tests of a potential silhouette at the pixel: which faces the point sees,
-// and where the edge's term is taken from. Included after wedge_term.glsl.
+// and where the edge's term is taken from, for the edge `wedge_index`. Included after
+// wedge_term.glsl.
 #include "fused_edge_info.glsl"
 
 layout(binding = TEXTURE_UNIT_NORMALS) uniform sampler2D fused_normals;
@@ -24,17 +25,27 @@ bool seen_from_lifted(vec3 p, vec3 a, vec3 b, vec3 witness) {
   return abs(side) <= 1e-4 * length(normal) * length(witness - p);
 }
 
+// The edge's other face's witness and its caster (index, one layer): flat from
+// wedge_fused_hull.vert.glsl where it draws the fragment, else from the record.
+#ifdef WEDGE_HULL_DRAW
+flat in vec3 hull_other_witness;
+flat in ivec2 hull_caster;
+vec3 edge_other_witness() { return hull_other_witness; }
+ivec2 edge_caster() { return hull_caster; }
+#else
+vec3 edge_other_witness() { return fused_edges[wedge_index].other_witness.xyz; }
+ivec2 edge_caster() { return fused_edges[wedge_index].caster.xy; }
+#endif
+
 // Which of the edge's faces p sees from the front (lutgen's front_faces, thesis 6.5's
 // coplanar rule): bit 0 the face a -> b, bit 1 the face b -> a. The edge is a silhouette
 // from p when exactly one bit is set.
-int front_faces(int index, vec3 p) {
-  vec3 a = wedges[index].a.xyz, b = wedges[index].b.xyz;
-  vec3 n0 = cross(b - a, wedges[index].witness.xyz - a);
-  vec3 n1 = cross(a - b, fused_edges[index].other_witness.xyz - b);
+int front_faces(vec3 p) {
+  vec3 a = edge_a(), b = edge_b();
+  vec3 n0 = cross(b - a, edge_witness() - a);
+  vec3 n1 = cross(a - b, edge_other_witness() - b);
   return (dot(n0, p - a) > 0.0 ? 1 : 0) | (dot(n1, p - b) > 0.0 ? 2 : 0);
 }
 
 // The witness of the face p sees from the front, for an edge that is a silhouette from p.
-vec3 front_witness(int index, int faces) {
-  return faces == 1 ? wedges[index].witness.xyz : fused_edges[index].other_witness.xyz;
-}
+vec3 front_witness(int faces) { return faces == 1 ? edge_witness() : edge_other_witness(); }

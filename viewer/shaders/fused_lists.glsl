@@ -4,17 +4,19 @@
 // none, else its first node + 1), the nodes (record, next node + 1) in one pool whose
 // count each new node is taken from. A node past the capacity is counted but not written:
 // wedge_fused.cpp reads the count back and renders the light again with a pool that holds
-// it, so no list is ever cut short.
+// it, so no list is ever cut short. Nothing here is `coherent`: a pass only writes them
+// (atomics are coherent by themselves), the next only reads, after a memory barrier; the
+// qualifier costs llvmpipe 7% of the wedge pass.
 #include "interface.glsl"
-layout(binding = IMAGE_UNIT_FUSED_HEADS, r32ui) uniform coherent uimage2D fused_heads;
-layout(binding = IMAGE_UNIT_FUSED_MARKS, r32ui) uniform coherent uimage2D fused_marks;
-layout(std430, binding = STORAGE_BUFFER_FUSED_NODES) coherent buffer FusedNodes {
+layout(binding = IMAGE_UNIT_FUSED_HEADS, r32ui) uniform uimage2D fused_heads;
+layout(binding = IMAGE_UNIT_FUSED_MARKS, r32ui) uniform uimage2D fused_marks;
+layout(std430, binding = STORAGE_BUFFER_FUSED_NODES) buffer FusedNodes {
   uint fused_node_count;
   uint fused_node_capacity;
   uvec2 fused_nodes[];
 };
 // The complex pixels, each once, x + 65536 y.
-layout(std430, binding = STORAGE_BUFFER_FUSED_COMPLEX) coherent buffer FusedComplex {
+layout(std430, binding = STORAGE_BUFFER_FUSED_COMPLEX) buffer FusedComplex {
   uint fused_complex_count;
   uint fused_complex_pixels[];
 };
@@ -50,7 +52,7 @@ uint fused_list_next(uint link) { return fused_nodes[link - 1u].y; }
 // there: then samples are needed, and the fragment that first marks it complex puts it on
 // the complex pixels' list. Elsewhere the visible fraction is exact without samples
 // (lutgen/fused_coverage.h proves it).
-void fused_mark(ivec2 pixel, ivec4 caster) {
+void fused_mark(ivec2 pixel, ivec2 caster) {
   bool complex = caster.y == 0;
   if (!complex) {
     uint mark = uint(caster.x + 1);

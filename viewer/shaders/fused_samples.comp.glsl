@@ -22,8 +22,8 @@ int depth_change[FUSED_MAX_SAMPLES];  // DC(s_k) - DC(O), summed over the list
 void add_depth_changes(uint record, vec3 surface, vec3 lifted, mat2 turn) {
   wedge_index = int(record & kFusedRecordWedge);
   vec3 p = (record & kFusedRecordLifted) != 0u ? lifted : surface;
-  vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
-  vec3 witness = front_witness(wedge_index, (record & kFusedRecordFaceBA) != 0u ? 2 : 1);
+  vec3 a = edge_a(), b = edge_b();
+  vec3 witness = front_witness((record & kFusedRecordFaceBA) != 0u ? 2 : 1);
   vec2 A, B, reference;  // O' in the light frame: samples and sides are taken from it
   if (light_shape == LIGHT_SHAPE_RECT) {
     float height = light_height(p, light_center);

@@ -21,10 +21,10 @@ void main() {
   if (!point_in_wedge(p)) discard;
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   vec3 lifted = lifted_receiver(p, pixel);
-  int faces = front_faces(wedge_index, lifted);
+  int faces = front_faces(lifted);
   if (faces != 1 && faces != 2) discard;  // not a silhouette: DC does not change across it
-  vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
-  vec3 witness = front_witness(wedge_index, faces);
+  vec3 a = edge_a(), b = edge_b();
+  vec3 witness = front_witness(faces);
   bool from_lifted = seen_from_lifted(p, a, b, witness);
   if (from_lifted) p = lifted;
   if (light_shape == LIGHT_SHAPE_RECT && !clip_edge_before_light(p, light_height(p, light_center), a, b))
@@ -32,6 +32,6 @@ void main() {
   float E = light_edge_term(p, a, b);
   if (E <= 0.0) discard;  // crosses none of the light: changes no sample's depth
   fused_list_push(pixel, fused_record(wedge_index, faces, from_lifted));
-  fused_mark(pixel, fused_edges[wedge_index].caster);
+  fused_mark(pixel, edge_caster());
   coverage = -inner_side(p, a, b, witness) * E;
 }

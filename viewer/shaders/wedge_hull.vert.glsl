@@ -1,16 +1,4 @@
 #version 450 core
-// The hull draw of wedge-batched, wedge-loop and wedge-fused: each instance is one wedge, its 36
-// vertices the 12 triangles of its hull, read from the storage buffer, and its face
-// planes passed on flat for the fragment stage's inside test (wedge_term.glsl).
-#include "wedge_buffer.glsl"
-uniform mat4 view_projection;
-uniform int first_wedge;
-flat out int wedge_index;
-flat out vec4 hull_planes[6];
-const int kBox[36] = int[36](0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4,
-                             2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5);
-void main() {
-  wedge_index = first_wedge + gl_InstanceID;
-  for (int face = 0; face < 6; ++face) hull_planes[face] = wedges[wedge_index].planes[face];
-  gl_Position = view_projection * vec4(wedges[wedge_index].hull[kBox[gl_VertexID]].xyz, 1.0);
-}
+// The hull draw of wedge-batched and wedge-loop (wedge_hull.glsl).
+#include "wedge_hull.glsl"
+void main() { emit_hull_vertex(); }

@@ -26,6 +26,24 @@ uniform float light_radius;
 // as the volumes' count is. 0 for the other methods.
 uniform vec3 reference_offset;
 
+// The wedge's edge, its witness and its hull's face planes (n, d): flat from the hull
+// draw's vertex stage where it draws the fragment, else from the wedge's record. A
+// storage-buffer read at an index llvmpipe cannot prove uniform is a gather per lane:
+// 7 of the 26 ms of wedge-fused's wedge pass on the colonnade, before they came flat.
+#ifdef WEDGE_HULL_DRAW
+flat in vec4 hull_planes[6];
+flat in vec3 hull_edge[3];
+vec4 hull_plane(int face) { return hull_planes[face]; }
+vec3 edge_a() { return hull_edge[0]; }
+vec3 edge_b() { return hull_edge[1]; }
+vec3 edge_witness() { return hull_edge[2]; }
+#else
+vec4 hull_plane(int face) { return wedges[wedge_index].planes[face]; }
+vec3 edge_a() { return wedges[wedge_index].a.xyz; }
+vec3 edge_b() { return wedges[wedge_index].b.xyz; }
+vec3 edge_witness() { return wedges[wedge_index].witness.xyz; }
+#endif
+
 // E of the edge for the light's unit disk, from the edge's line (docs/coverage.md 1).
 float edge_term(EdgeLine line, CommonPlane frame) {
   if (coverage_mode == COVERAGE_SPHERE3D) return table_edge_term(line.d0, line.a, line.b);
@@ -103,16 +121,6 @@ float inner_side(vec3 p, vec3 a, vec3 b, vec3 witness) {
 
 #ifndef WEDGE_TERM_COMPUTE  // the per-fragment functions, whose pixel is gl_FragCoord
 
-// The hull's face planes (n, d): from the hull draw's vertex stage, flat, where it draws
-// the fragment (a storage-buffer read indexed per fragment costs llvmpipe a gather per
-// lane), else from the wedge's record.
-#ifdef WEDGE_HULL_DRAW
-flat in vec4 hull_planes[6];
-vec4 hull_plane(int face) { return hull_planes[face]; }
-#else
-vec4 hull_plane(int face) { return wedges[wedge_index].planes[face]; }
-#endif
-
 // The surface point the pixel shows, where it lies inside the wedge's hull; false for no
 // surface or a point outside.
 bool point_in_wedge(out vec3 p) {
@@ -134,10 +142,10 @@ bool point_in_wedge(out vec3 p) {
 float wedge_term(out float sigma) {
   vec3 p;
   if (!point_in_wedge(p)) discard;
-  vec3 a = wedges[wedge_index].a.xyz, b = wedges[wedge_index].b.xyz;
+  vec3 a = edge_a(), b = edge_b();
   float E = light_edge_term(p, a, b);
   if (E <= 0.0) discard;
-  sigma = inner_side(p, a, b, wedges[wedge_index].witness.xyz);
+  sigma = inner_side(p, a, b, edge_witness());
   return E;
 }
 
