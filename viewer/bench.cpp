@@ -169,21 +169,55 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
   return targets;
 }
 
-// wedge-fused at each sample count against wedge-batched in the same run (shadow pass and
-// RMS) and against the cheapest reference series run with no larger error (issue 13
-// section 3: at most 2x wedge-batched's shadow pass, at most 0.002 more RMS, and on an
-// overlap-heavy scene at least 50x faster than the reference at equal error).
-nlohmann::json fused_targets(const nlohmann::json& runs) {
+// wedge-fused's shadow pass over wedge-batched's at each of kFusedBenchSamples, measured
+// frame by frame in pairs (wedge-batched, then wedge-fused), after a round that builds the
+// programs: a drift in the machine's speed between runs seconds apart, large on a shared
+// two-core machine, falls on both alike. The median over `frames` pairs of each pair's
+// ratio, by sample count.
+std::vector<double> interleaved_fused_cost(const ShadowAsset& asset, const GpuScene& scene,
+                                           const RenderOptions& base, int frames) {
+  const auto build = [&](std::string_view name, int samples) {
+    RenderOptions options = base;
+    options.fused.samples = samples;
+    std::unique_ptr<ShadowMethod> method =
+        find_method(name).make({options.coverage, options.horizon, options.samples, options.fused});
+    method->prepare(scene);
+    return method;
+  };
+  FrameTargets frame(base.width, base.height);
+  const std::unique_ptr<ShadowMethod> batched = build(bench_target_method().name, 0);
+  std::vector<double> medians;
+  for (int samples : kFusedBenchSamples) {
+    const std::unique_ptr<ShadowMethod> fused = build(kFusedMethod, samples);
+    std::vector<double> ratios;
+    for (int pair = -1; pair < frames; ++pair) {
+      const double batched_ms = time_shadow_pass(asset, scene, base, *batched, frame);
+      const double fused_ms = time_shadow_pass(asset, scene, base, *fused, frame);
+      if (pair >= 0) ratios.push_back(fused_ms / batched_ms);
+    }
+    medians.push_back(spread_of(ratios).median);
+  }
+  return medians;
+}
+
+// wedge-fused at each sample count against wedge-batched (shadow pass, measured in pairs:
+// `paired_cost`, from interleaved_fused_cost; and RMS) and against the cheapest reference
+// series run with no larger error (issue 13 section 3: at most 2x wedge-batched's shadow
+// pass, at most 0.002 more RMS, and on an overlap-heavy scene at least 50x faster than the
+// reference at equal error).
+nlohmann::json fused_targets(const nlohmann::json& runs, const std::vector<double>& paired_cost) {
   const auto& batched = run_named(runs, std::string(bench_target_method().name));
   const double batched_pass = batched["shadowPassMilliseconds"], batched_rms = batched["rms"];
   nlohmann::json samples = nlohmann::json::array();
-  for (int count : kFusedBenchSamples) {
+  for (size_t k = 0; k < std::size(kFusedBenchSamples); ++k) {
+    const int count = kFusedBenchSamples[k];
     const auto& fused = run_named(runs, std::string(kFusedMethod) + "-" + std::to_string(count));
     const double pass = fused["shadowPassMilliseconds"], rms = fused["rms"];
     nlohmann::json row = {{"samples", count},
                           {"rms", rms},
                           {"shadowPassMilliseconds", pass},
-                          {"shadowPassOverWedgeBatched", pass / batched_pass},
+                          {"shadowPassOverWedgeBatched", paired_cost[k]},
+                          {"shadowPassOverWedgeBatchedSeparateRuns", pass / batched_pass},
                           {"rmsOverWedgeBatched", rms - batched_rms}};
     if (const nlohmann::json* run = cheapest_reference_within(runs, rms)) {
       row["reference"] = {{"run", (*run)["method"]},
@@ -361,7 +395,8 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
                  chart_variables(runs, planar, csv_file, options.truth_samples));
   nlohmann::json targets = cost_targets(report);
   targets["planarLights"] = planar_targets;
-  targets["wedgeFused"] = fused_targets(report);
+  targets["wedgeFused"] =
+      fused_targets(report, interleaved_fused_cost(asset, scene, render, options.frames));
   const nlohmann::json equal = equal_error_reference(report, [&](int samples, int frames) {
     RenderOptions traced = render;
     traced.samples = samples;

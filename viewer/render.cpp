@@ -84,7 +84,29 @@ class PassTimer {
   GLuint query_ = 0;
 };
 
+// The lights of one frame over its geometry pass, timed.
+double timed_lights(const ShadowAsset& asset, const GpuScene& scene, const RenderOptions& options,
+                    ShadowMethod& method, FrameTargets& frame, const glm::mat4& view_projection,
+                    PassTimer& timer, const PlanarClip& planar_clip) {
+  method.begin_frame(frame, options.camera.eye);
+  MethodCounters counters;
+  return timer.time([&] {
+    render_lights(method, asset, scene, view_projection, options.culling, frame, nullptr, counters,
+                  nullptr, &planar_clip);
+  });
+}
+
 }  // namespace
+
+double time_shadow_pass(const ShadowAsset& asset, const GpuScene& scene,
+                        const RenderOptions& options, ShadowMethod& method, FrameTargets& frame) {
+  const glm::mat4 view_projection =
+      options.camera.view_projection(double(frame.width()) / frame.height());
+  frame.geometry_pass(scene, view_projection);
+  PassTimer timer;
+  const PlanarClip planar_clip;
+  return timed_lights(asset, scene, options, method, frame, view_projection, timer, planar_clip);
+}
 
 FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
                          const RenderOptions& options) {
@@ -124,13 +146,9 @@ FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
     PassTimer timer;
     const PlanarClip planar_clip;
     for (int f = 0; f < frames; ++f) {
-      MethodCounters counters;
       const double geometry = timer.time([&] { frame.geometry_pass(scene, view_projection); });
-      method.begin_frame(frame, options.camera.eye);
-      const double shadows = timer.time([&] {
-        render_lights(method, asset, scene, view_projection, options.culling, frame, nullptr,
-                      counters, nullptr, &planar_clip);
-      });
+      const double shadows =
+          timed_lights(asset, scene, options, method, frame, view_projection, timer, planar_clip);
       result.frame_milliseconds.push_back(geometry + shadows);
       result.shadow_milliseconds.push_back(shadows);
     }

@@ -58,4 +58,11 @@ FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
                             const RenderOptions& options, const MethodEntry& entry,
                             ShadowMethod& method);
 
+/// One frame of a GPU `method` (built and prepared for `scene`) into `frame`: the geometry
+/// pass, untimed, then the lights as render_prepared draws them (with culling as
+/// options.culling says). Returns the lights' time in milliseconds, as render_prepared
+/// times each frame's shadow passes. For comparisons of two methods frame by frame.
+double time_shadow_pass(const ShadowAsset& asset, const GpuScene& scene,
+                        const RenderOptions& options, ShadowMethod& method, FrameTargets& frame);
+
 }  // namespace wedge::viewer

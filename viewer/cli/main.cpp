@@ -280,11 +280,13 @@ void run_bench_command(BenchCommand& command) {
     std::printf("wedge-batched is more accurate than every reference run\n");
   const auto& fused = report["targets"]["wedgeFused"];
   for (const auto& row : fused["bySamples"]) {
-    std::printf("wedge-fused-%-3d shadow pass %.2f ms, %.2fx wedge-batched's (target <= 2x), RMS "
-                "%+.4f against it (target <= +0.002)",
-                row["samples"].get<int>(), row["shadowPassMilliseconds"].get<double>(),
-                row["shadowPassOverWedgeBatched"].get<double>(),
-                row["rmsOverWedgeBatched"].get<double>());
+    std::printf(
+        "wedge-fused-%-3d shadow pass %.2f ms, %.2fx wedge-batched's frame by frame "
+        "(target <= 2x; %.2fx between the runs), RMS %+.4f against it (target <= +0.002)",
+        row["samples"].get<int>(), row["shadowPassMilliseconds"].get<double>(),
+        row["shadowPassOverWedgeBatched"].get<double>(),
+        row["shadowPassOverWedgeBatchedSeparateRuns"].get<double>(),
+        row["rmsOverWedgeBatched"].get<double>());
     if (row.contains("reference"))
       std::printf(", %.1fx faster than %s at no larger error\n",
                   row["reference"]["speedupShadowWork"].get<double>(),
@@ -296,11 +298,12 @@ void run_bench_command(BenchCommand& command) {
   growth_options.camera = default_camera(growth.tree.bounds);
   report["growth"] = run_growth_bench(growth, growth_options);
   for (const auto& row : report["growth"])
-    std::printf("growth: %-14s %3zu casters %5zu wedges %9.2f ms (shadow pass %8.2f ms) %5zu draw "
-                "calls\n",
-                row["method"].get<std::string>().c_str(), row["casters"].get<size_t>(),
-                row["wedges"].get<size_t>(), row["frameMilliseconds"].get<double>(),
-                row["shadowPassMilliseconds"].get<double>(), row["drawCalls"].get<size_t>());
+    std::printf(
+        "growth: %-14s %3zu casters %5zu wedges %9.2f ms (shadow pass %8.2f ms) %5zu draw "
+        "calls\n",
+        row["method"].get<std::string>().c_str(), row["casters"].get<size_t>(),
+        row["wedges"].get<size_t>(), row["frameMilliseconds"].get<double>(),
+        row["shadowPassMilliseconds"].get<double>(), row["drawCalls"].get<size_t>());
   std::printf("charts: %s, %s\n", (command.output / "speed_vs_accuracy.png").string().c_str(),
               (command.output / "frame_time_vs_wedges.png").string().c_str());
   write_json_report(command.json, report);

@@ -90,8 +90,9 @@ float ama4d_sector_edge_term(vec2 A, vec2 B) {
   if (A == vec2(0.0) || B == vec2(0.0)) return 0.0;
   // cross = 0 with O between A and B takes the counter-clockwise side, as the table does.
   bool counter_clockwise = A.x * B.y - A.y * B.x >= 0.0;
-  float swept = counter_clockwise ? sector_counter_clockwise(A, B)
-                                  : -sector_counter_clockwise(B, A);
-  float difference = swept - ama4d_triangle_term(A, B);
-  return max(0.0, counter_clockwise ? difference : -difference);
+  // One sweep, from the ray that starts it: llvmpipe would run both sides of a choice
+  // between two calls. Clockwise, E = -(-sweep(B, A) - T) = sweep(B, A) + T, exactly.
+  float swept = sector_counter_clockwise(counter_clockwise ? A : B, counter_clockwise ? B : A);
+  float triangle = ama4d_triangle_term(A, B);
+  return max(0.0, counter_clockwise ? swept - triangle : swept + triangle);
 }
