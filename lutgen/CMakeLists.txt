@@ -4,6 +4,8 @@ wedge_embed_text(wedge_lutgen_charts NAME lutgen_charts NAMESPACE wedge::charts
   charts/fused_error_vs_samples.gp)
 add_library(wedge_lutgen STATIC
   ama4d.cpp
+  asset_planar_light.cpp
+  fit_for_asset.cpp
   ama4d_sector_triangle.cpp
   chart.cpp
   compare.cpp

@@ -84,6 +84,14 @@ TEST(LutgenCli, BadInputExitsTwoAndNamesTheFile) {
   std::ofstream(work_dir() / "fake.png", std::ios::binary) << "\x89PNG\r\n\x1a\nnot really";
   EXPECT_EQ(lutgen("bake ama4d --light textured --texture fake.png -n 4 -o t.exr", &output), 2);
   EXPECT_FALSE(fs::exists(work_dir() / "t.exr"));
+  // fit --for: a file that is no shadow asset, named, and no manifest or table left.
+  std::ofstream(work_dir() / "not_an_asset.glb", std::ios::binary) << "glTF but not really";
+  EXPECT_EQ(lutgen("fit --for not_an_asset.glb --max-error 0.01 -o for_tables", &output), 2);
+  EXPECT_NE(output.find("not_an_asset.glb"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(work_dir() / "for_tables/tables.json"));
+  // --for picks the light shapes itself: --texture and --ama-lights are refused beside it.
+  EXPECT_EQ(lutgen("fit --for not_an_asset.glb --texture fake.png --max-error 0.01"), 1);
+  EXPECT_EQ(lutgen("fit --for not_an_asset.glb --ama-lights rect --max-error 0.01"), 1);
 }
 
 TEST(LutgenCli, OutputErrorExitsFourAndLeavesNothing) {

@@ -11,7 +11,7 @@
 #include "gl_fixture.h"
 #include "lutgen/fused_coverage.h"
 #include "meshprep/scene_build.h"
-#include "viewer/asset_planar_light.h"
+#include "lutgen/asset_planar_light.h"
 #include "viewer/fused_wedges.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"

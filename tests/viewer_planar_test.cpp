@@ -20,7 +20,7 @@
 #include "scratch_folder.h"
 #include "tests/fixtures/asset_fixtures.h"
 #include "tests/fixtures/mesh_fixtures.h"
-#include "viewer/asset_planar_light.h"
+#include "lutgen/asset_planar_light.h"
 #include "viewer/bench_planar.h"
 #include "viewer/coverage_table.h"
 #include "viewer/frame_files.h"

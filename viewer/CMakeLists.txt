@@ -9,7 +9,6 @@ wedge_embed_text(wedge_viewer_charts NAME viewer_charts NAMESPACE wedge::viewer:
 # behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
 add_library(wedge_viewer STATIC
   bench.cpp
-  asset_planar_light.cpp
   bench_growth.cpp
   bench_planar.cpp
   camera.cpp

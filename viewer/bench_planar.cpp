@@ -6,7 +6,7 @@
 #include "lutgen/ama4d.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
-#include "viewer/asset_planar_light.h"
+#include "lutgen/asset_planar_light.h"
 #include "viewer/coverage_table.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"

@@ -5,7 +5,7 @@
 
 #include "core/errors.h"
 #include "lutgen/fused_coverage.h"
-#include "viewer/asset_planar_light.h"
+#include "lutgen/asset_planar_light.h"
 
 namespace wedge::viewer {
 

@@ -11,7 +11,7 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
-#include "viewer/asset_planar_light.h"
+#include "lutgen/asset_planar_light.h"
 
 namespace wedge::viewer {
 

@@ -5,7 +5,7 @@
 
 #include "meshprep/scene_build.h"
 #include "meshprep/shadow_bounds.h"
-#include "viewer/asset_planar_light.h"
+#include "lutgen/asset_planar_light.h"
 
 namespace wedge::viewer {
 

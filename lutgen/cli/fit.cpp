@@ -1,4 +1,5 @@
-// `lutgen fit --max-error E -o DIR`: the smallest table per parameterization that meets E.
+// `lutgen fit --max-error E -o DIR`: the smallest table per parameterization that meets E;
+// with --for ASSET.glb, only the tables the asset's lights need, and their manifest.
 #include "lutgen/fit.h"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "core/progress.h"
 #include "core/sha256.h"
 #include "lutgen/cli/commands.h"
+#include "lutgen/fit_for_asset.h"
 #include "lutgen/table_file.h"
 
 namespace wedge::cli {
@@ -19,7 +21,7 @@ void add_fit_command(CLI::App& app) {
     FitOptions fit;
     bool full_float = false;
     std::vector<std::string> ama_lights{"disk", "rect"};
-    std::filesystem::path texture;
+    std::filesystem::path texture, for_asset;
   };
   auto options = std::make_shared<Options>();
   options->fit.verify.random_points = 200000;
@@ -41,18 +43,43 @@ void add_fit_command(CLI::App& app) {
   fit->add_option("--max-ama-size", options->fit.max_ama_size, "largest ama4d N")
       ->capture_default_str()
       ->check(CLI::Range(2, 128));
-  fit->add_option("--ama-lights", options->ama_lights,
-                  "light shapes of the ama4d candidates: disk, rect, textured")
-      ->delimiter(',')
-      ->capture_default_str();
-  fit->add_option("--texture", options->texture,
-                  "light texture (EXR or PNG) of the textured candidates; adds textured to "
-                  "--ama-lights")
-      ->check(input_file());
+  CLI::Option* ama_lights =
+      fit->add_option("--ama-lights", options->ama_lights,
+                      "light shapes of the ama4d candidates: disk, rect, textured")
+          ->delimiter(',')
+          ->capture_default_str();
+  CLI::Option* texture_option =
+      fit->add_option("--texture", options->texture,
+                      "light texture (EXR or PNG) of the textured candidates; adds textured to "
+                      "--ama-lights")
+          ->check(input_file());
+  fit->add_option("--for", options->for_asset,
+                  "a meshprep shadow asset (.glb): only the tables its lights need (a sphere3d "
+                  "table for sphere lights, an ama4d table per planar light shape and texture), "
+                  "each the smallest that meets --max-error, and their manifest DIR/tables.json")
+      ->check(input_file())
+      ->excludes(ama_lights)
+      ->excludes(texture_option);
   fit->add_option("--verify-points", options->fit.verify.random_points, "random points per trial")
       ->capture_default_str();
   fit->callback([options] {
     if (options->full_float) options->fit.storage = PixelStorage::full_float;
+    if (!options->for_asset.empty()) {
+      const ShadowAsset asset = read_shadow_asset(options->for_asset);
+      std::vector<AssetTableFit> fits;
+      {
+        Progress progress("fit", asset_fit_candidates(asset));
+        fits = fit_tables_for_asset(asset, options->fit, [&] { progress.advance(); });
+      }
+      const nlohmann::json manifest = write_asset_tables(
+          fits, options->for_asset.filename().string(), options->fit, options->output);
+      for (const auto& table : manifest["tables"])
+        std::printf("%s for %s: %zu bytes, max error %.3e\n",
+                    table["file"].get<std::string>().c_str(), table["lights"].dump().c_str(),
+                    table["bytes"].get<size_t>(), table["maxAbsError"].get<double>());
+      write_json_report(options->json, manifest);
+      return;
+    }
     std::vector<std::string> lights = options->ama_lights;
     if (!options->texture.empty() &&
         std::find(lights.begin(), lights.end(), "textured") == lights.end())

@@ -23,7 +23,7 @@
 #include "core/errors.h"
 #include "lutgen/light_samples.h"
 #include "shader_interface.h"
-#include "viewer/asset_planar_light.h"
+#include "lutgen/asset_planar_light.h"
 #include "viewer/fused_wedges.h"
 #include "viewer/methods/factories.h"
 #include "viewer/methods/horizon_clip.h"

@@ -1,6 +1,6 @@
-#include "viewer/asset_planar_light.h"
+#include "lutgen/asset_planar_light.h"
 
-namespace wedge::viewer {
+namespace wedge {
 
 PlanarLight planar_frame_of(const AssetLight& light) {
   PlanarLight planar;
@@ -30,4 +30,4 @@ Ama4dTable textured_light_table(const AssetLight& light) {
   return table;
 }
 
-}  // namespace wedge::viewer
+}  // namespace wedge

@@ -7,7 +7,7 @@
 #include "lutgen/ama4d.h"
 #include "lutgen/planar_light.h"
 
-namespace wedge::viewer {
+namespace wedge {
 
 /// The rectangle of `light` (shape `rect`): its frame only, no texture.
 PlanarLight planar_frame_of(const AssetLight& light);
@@ -26,4 +26,4 @@ inline constexpr int kTexturedLightTableSize = 31;
 /// closed form a shader can evaluate, so this stands in for "analytic".
 Ama4dTable textured_light_table(const AssetLight& light);
 
-}  // namespace wedge::viewer
+}  // namespace wedge
