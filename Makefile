@@ -100,6 +100,11 @@ demo: build
 	  --screenshot $(OUT_DIR)/view/softbox_wedge-batched.png --dump-visibility $(OUT_DIR)/view/softbox_wedge-batched_vis.exr \
 	  --compare-to $(OUT_DIR)/view/softbox_reference_vis.exr --difference $(OUT_DIR)/view/softbox_wedge-batched_vs_reference.png \
 	  --json $(OUT_DIR)/view/softbox_wedge-batched.json
+	$(LUTGEN) fit --for $(OUT_DIR)/assets/courtyard_softbox.glb --max-error 0.004 -o $(OUT_DIR)/softbox_tables \
+	  --json $(OUT_DIR)/softbox_tables.json
+	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard_softbox.glb --method wedge-batched --size 480x360 --frames 5 \
+	  --tables $(OUT_DIR)/softbox_tables --screenshot $(OUT_DIR)/view/softbox_fitted_tables.png \
+	  --compare-to $(OUT_DIR)/view/softbox_reference_vis.exr --json $(OUT_DIR)/view/softbox_fitted_tables.json
 	$(MESHPREP) build data/scenes/growth.gltf -o $(OUT_DIR)/assets
 	$(WEDGEVIEW) bench $(OUT_DIR)/assets/courtyard.glb -o $(OUT_DIR)/view/bench --tables $(OUT_DIR) \
 	  --growth $(OUT_DIR)/assets/growth.glb --planar-texture data/textures/softbox.png --json $(OUT_DIR)/view/bench/bench.json

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 
 #include "cli_runner.h"
@@ -166,6 +167,58 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
 
 // --camera and --fov frame a part of the scene; frustum and light culling (thesis 5.4)
 // then drop what the view does not need, and the report's counters say so.
+// `lutgen fit --for` bakes the tables of the softbox courtyard's two lights (a sphere and a
+// textured rectangle); `wedgeview --tables DIR` without --coverage takes each for the light
+// it serves: each light's channel is the one its own table gives alone, bit for bit.
+TEST(WedgeviewCli, TablesOfAFitForManifestServeTheirLights) {
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard_softbox.gltf' -o fit_assets",
+                          &output),
+            0)
+      << output;
+  ASSERT_EQ(kLutgen.run("fit --for fit_assets/courtyard_softbox.glb --max-error 0.02 --max-size 16 "
+                        "--max-ama-size 12 --verify-points 5000 -o fit_tables -q",
+                        &output),
+            0)
+      << output;
+  const auto manifest = testing::read_json(kLutgen.folder() / "fit_tables/tables.json");
+  ASSERT_EQ(manifest["tables"].size(), 2u);
+  const std::string render =
+      "--headless fit_assets/courtyard_softbox.glb --method wedge-batched --size 96x72 "
+      "--tables fit_tables -q ";
+  ASSERT_EQ(kWedgeview.run(render + "--dump-visibility both.exr --json both.json", &output), 0)
+      << output;
+  const std::string first = manifest["tables"][0]["file"], second = manifest["tables"][1]["file"];
+  EXPECT_EQ(testing::read_json(kWedgeview.folder() / "both.json")["coverage"],
+            first + " + " + second);
+  const FloatImage both = read_float_exr(kWedgeview.folder() / "both.exr");
+  ASSERT_EQ(both.channels.size(), 2u);
+  // The sphere light (V0) takes the sphere3d table, the softbox (V1) its textured table.
+  for (size_t light = 0; light < 2; ++light) {
+    const std::string alone = "alone" + std::to_string(light) + ".exr";
+    ASSERT_EQ(kWedgeview.run(render + "--coverage " + (light == 0 ? first : second) +
+                                 " --dump-visibility " + alone,
+                             &output),
+              0)
+        << output;
+    const FloatImage single = read_float_exr(kWedgeview.folder() / alone);
+    EXPECT_EQ(single.channels[light], both.channels[light]) << "V" << light;
+  }
+  // A manifest that does not parse, or names a table that is not there: exit 2, named.
+  fs::create_directories(kWedgeview.folder() / "bad_tables");
+  std::ofstream(kWedgeview.folder() / "bad_tables/tables.json") << "{\"tables\": [";
+  EXPECT_EQ(
+      kWedgeview.run("--headless fit_assets/courtyard_softbox.glb --tables bad_tables", &output),
+      2);
+  EXPECT_NE(output.find("tables.json"), std::string::npos) << output;
+  std::ofstream(kWedgeview.folder() / "bad_tables/tables.json")
+      << R"({"tables": [{"file": "gone.exr"}]})";
+  EXPECT_EQ(
+      kWedgeview.run("--headless fit_assets/courtyard_softbox.glb --tables bad_tables", &output),
+      2);
+  EXPECT_NE(output.find("gone.exr"), std::string::npos) << output;
+}
+
 TEST(WedgeviewCli, CameraFlagsFrameAPartOfTheSceneAndCullingFollows) {
   std::string output;
   ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o assets4", &output),

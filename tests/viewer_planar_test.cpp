@@ -15,12 +15,12 @@
 #include "formats/exr_table.h"
 #include "gl_fixture.h"
 #include "lutgen/ama4d.h"
+#include "lutgen/asset_planar_light.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "scratch_folder.h"
 #include "tests/fixtures/asset_fixtures.h"
 #include "tests/fixtures/mesh_fixtures.h"
-#include "lutgen/asset_planar_light.h"
 #include "viewer/bench_planar.h"
 #include "viewer/coverage_table.h"
 #include "viewer/frame_files.h"
@@ -146,8 +146,8 @@ TEST_F(PlanarGl, WedgeMethodsAndTheReferenceMatchIndependentVisibility) {
     const std::vector<Run> runs = {
         {"wedge-batched", {}, 0.02},
         {"wedge-loop", {}, 0.02},
-        {"wedge-batched", {CoverageMode::Kind::table, &sector_table}, 0.02},
-        {"wedge-batched", {CoverageMode::Kind::table, &endpoints_table}, 1.0},  // reported only
+        {"wedge-batched", {CoverageMode::Kind::table, {&sector_table}}, 0.02},
+        {"wedge-batched", {CoverageMode::Kind::table, {&endpoints_table}}, 1.0},  // reported only
     };
     for (const Run& run : runs) {
       RenderOptions options = panel_view(run.method);

@@ -220,11 +220,11 @@ TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
                                                             {32, 32, 32}, PixelStorage::half)));
   CoverageTable table(table_file);
   options.method = "wedge-batched";
-  options.coverage = {CoverageMode::Kind::table, &table};
+  options.coverage = {CoverageMode::Kind::table, {&table}};
   EXPECT_LT(
       compare_visibility(render_frame(asset, scene, options), dump, asset.lights, "reference").rms,
       0.02);
-  options.coverage = {CoverageMode::Kind::solid_angle, nullptr};
+  options.coverage = {CoverageMode::Kind::solid_angle, {}};
   EXPECT_LT(
       compare_visibility(render_frame(asset, scene, options), dump, asset.lights, "reference").rms,
       0.02);
@@ -364,7 +364,7 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
     const std::filesystem::path file = folder / (name + ".exr");
     write_exr_table(file, image);
     CoverageTable table(file);
-    options.coverage = {CoverageMode::Kind::table, &table};
+    options.coverage = {CoverageMode::Kind::table, {&table}};
     const FrameResult looked_up = render_frame(asset, scene, options);
     options.coverage = {};
     double worst = 0, squared = 0;

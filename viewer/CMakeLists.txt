@@ -41,6 +41,7 @@ add_library(wedge_viewer STATIC
   reference.cpp
   render.cpp
   scene_gpu.cpp
+  table_manifest.cpp
   wedges.cpp)
 target_include_directories(wedge_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_viewer PUBLIC wedge_viewer_shaders wedge_meshprep wedge_lutgen glm::glm PkgConfig::EPOXY PkgConfig::EGL glfw

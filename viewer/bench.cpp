@@ -66,8 +66,8 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
     }
     gpu(name, {});
     if (!entry.takes_coverage) continue;
-    gpu(name, {CoverageMode::Kind::solid_angle, nullptr});
-    for (const auto& table : tables) gpu(name, {CoverageMode::Kind::table, table.get()});
+    gpu(name, {CoverageMode::Kind::solid_angle, {}});
+    for (const auto& table : tables) gpu(name, {CoverageMode::Kind::table, {table.get()}});
   }
   return runs;
 }

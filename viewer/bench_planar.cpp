@@ -4,9 +4,9 @@
 
 #include "core/sha256.h"
 #include "lutgen/ama4d.h"
+#include "lutgen/asset_planar_light.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
-#include "lutgen/asset_planar_light.h"
 #include "viewer/coverage_table.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
@@ -102,7 +102,8 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
       }
     }
     std::vector<CoverageMode> coverages = {{}};
-    for (const auto& table : tables) coverages.push_back({CoverageMode::Kind::table, table.get()});
+    for (const auto& table : tables)
+      coverages.push_back(CoverageMode{CoverageMode::Kind::table, {table.get()}});
     for (const CoverageMode& coverage : coverages) {
       RenderOptions options = view(width, height);
       options.method = "wedge-batched";

@@ -7,14 +7,19 @@
 namespace wedge::viewer {
 
 std::string CoverageMode::name() const {
-  if (kind == Kind::table && table != nullptr) return table->name();
+  if (kind == Kind::table && !tables.empty()) {
+    std::string names;
+    for (const CoverageTable* table : tables) names += (names.empty() ? "" : " + ") + table->name();
+    return names;
+  }
   return kind == Kind::solid_angle ? "solid" : "analytic";
 }
 
 CoverageMode::ForLight CoverageMode::for_light(const AssetLight& light,
                                                CoverageTable* textured_table) const {
-  if (kind == Kind::table && table != nullptr && table->serves(light))
-    return {table->shader_mode(), table};
+  if (kind == Kind::table)
+    for (CoverageTable* table : tables)
+      if (table->serves(light)) return {table->shader_mode(), table};
   if (light.shape == "rect") {
     if (!light.texture.png.empty() && textured_table != nullptr)
       return {textured_table->shader_mode(), textured_table};

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "formats/shadow_asset.h"
 #include "lutgen/ama4d.h"
@@ -65,8 +66,10 @@ struct CoverageMode {
     table,        ///< a sphere3d or ama4d table
   };
   Kind kind = Kind::disk;
-  CoverageTable* table = nullptr;  ///< for Kind::table
-  /// "analytic", "solid" or the table's file name.
+  /// For Kind::table: the tables, each light taking the first that serves it (one
+  /// --coverage table, or a `lutgen fit --for` manifest's).
+  std::vector<CoverageTable*> tables;
+  /// "analytic", "solid", or the tables' file names joined by " + ".
   std::string name() const;
 
   /// How one light's E is evaluated: the shader's `coverage_mode` and the table it reads.
@@ -74,7 +77,7 @@ struct CoverageMode {
     int shader_mode = 0;             ///< gpu::coverage
     CoverageTable* table = nullptr;  ///< the table to bind, if any
   };
-  /// The mode for `light`: the table where it serves the light; otherwise analytic (the
+  /// The mode for `light`: the first table that serves the light; otherwise analytic (the
   /// disk term, or `solid`, for a sphere; the exact rect term for a uniform rectangle;
   /// `textured_table`, the light's own baked table, for a textured one).
   ForLight for_light(const AssetLight& light, CoverageTable* textured_table) const;

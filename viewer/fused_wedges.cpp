@@ -4,8 +4,8 @@
 #include <optional>
 
 #include "core/errors.h"
-#include "lutgen/fused_coverage.h"
 #include "lutgen/asset_planar_light.h"
+#include "lutgen/fused_coverage.h"
 
 namespace wedge::viewer {
 

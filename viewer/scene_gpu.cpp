@@ -3,9 +3,9 @@
 #include <array>
 #include <cmath>
 
+#include "lutgen/asset_planar_light.h"
 #include "meshprep/scene_build.h"
 #include "meshprep/shadow_bounds.h"
-#include "lutgen/asset_planar_light.h"
 
 namespace wedge::viewer {
 

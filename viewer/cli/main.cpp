@@ -17,6 +17,7 @@
 #include "viewer/interactive.h"
 #include "viewer/method_registry.h"
 #include "viewer/metrics.h"
+#include "viewer/table_manifest.h"
 
 namespace {
 
@@ -30,7 +31,7 @@ struct ViewCommand {
   double fov = 0;      ///< --fov degrees; 0: the default
   bool headless = false;
   int window_frames = 0;
-  std::string coverage = "analytic";
+  std::string coverage;  ///< empty: the --tables manifest where there is one, else analytic
   std::string fused_pattern = "rotated";
   std::filesystem::path tables;
   RenderOptions render;
@@ -153,12 +154,21 @@ nlohmann::json compare_report(const ViewCommand& command, const FrameResult& fra
             {"reference", metrics.worst.reference}}}};
 }
 
-// --coverage: analytic, solid, or a table file (kept alive in `table`).
-CoverageMode coverage_for(const ViewCommand& command, std::unique_ptr<CoverageTable>& table) {
-  if (command.coverage == "analytic") return {};
-  if (command.coverage == "solid") return {CoverageMode::Kind::solid_angle, nullptr};
-  table = std::make_unique<CoverageTable>(table_file(command.coverage, command.tables));
-  return {CoverageMode::Kind::table, table.get()};
+// --coverage: analytic, solid, or a table file; without it, the tables of the --tables
+// folder's manifest where it has one, else analytic. The tables are kept alive in `owned`.
+CoverageMode coverage_for(const ViewCommand& command,
+                          std::vector<std::unique_ptr<CoverageTable>>& owned) {
+  if (command.coverage.empty() && !command.tables.empty() && has_table_manifest(command.tables))
+    owned = read_table_manifest(command.tables);
+  else if (command.coverage.empty() || command.coverage == "analytic")
+    return {};
+  else if (command.coverage == "solid")
+    return {CoverageMode::Kind::solid_angle, {}};
+  else
+    owned.push_back(std::make_unique<CoverageTable>(table_file(command.coverage, command.tables)));
+  CoverageMode mode{CoverageMode::Kind::table, {}};
+  for (const auto& table : owned) mode.tables.push_back(table.get());
+  return mode;
 }
 
 void run(ViewCommand& command) {
@@ -174,9 +184,9 @@ void run(ViewCommand& command) {
     return;
   }
   HeadlessContext context;
-  std::unique_ptr<CoverageTable> table;
-  command.render.coverage = coverage_for(command, table);
-  if (table) require_table_serves_a_light(*table, asset);
+  std::vector<std::unique_ptr<CoverageTable>> tables;
+  command.render.coverage = coverage_for(command, tables);
+  for (const auto& table : tables) require_table_serves_a_light(*table, asset);
   const GpuScene scene = upload_scene(asset);
   const FrameResult frame = render_frame(asset, scene, command.render);
   write_frame_files(command, frame, asset);
@@ -428,11 +438,14 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
   app.add_option(
-         "--coverage", command.coverage,
-         "wedge E: analytic (disk, docs/coverage.md section 1), solid (solid angle), or a sphere3d "
-         "or disk ama4d table .exr (a bare name is looked up in --tables)")
-      ->capture_default_str();
-  app.add_option("--tables", command.tables, "the folder of lutgen tables for --coverage")
+      "--coverage", command.coverage,
+      "wedge E: analytic (disk, docs/coverage.md section 1), solid (solid angle), or a sphere3d "
+      "or disk ama4d table .exr (a bare name is looked up in --tables); without it, the "
+      "tables of the --tables folder's `lutgen fit --for` manifest, each for the lights it "
+      "serves, where it has one, else analytic");
+  app.add_option("--tables", command.tables,
+                 "the folder of lutgen tables for --coverage, or of a `lutgen fit --for` "
+                 "manifest (tables.json)")
       ->check(input_folder());
   app.add_flag("!--no-culling", command.render.culling,
                "draw every shadow volume (no thesis 5.4 culling)");
