@@ -28,8 +28,8 @@ uniform vec3 reference_offset;
 
 // The wedge's edge, its witness and its hull's face planes (n, d): flat from the hull
 // draw's vertex stage where it draws the fragment, else from the wedge's record. A
-// storage-buffer read at an index llvmpipe cannot prove uniform is a gather per lane:
-// 7 of the 26 ms of wedge-fused's wedge pass on the colonnade, before they came flat.
+// storage-buffer read at an index llvmpipe cannot prove uniform is a gather per lane (the
+// colonnade's wedge-fused wedge pass: 26.0 ms with the edge read per fragment, 24.7 flat).
 #ifdef WEDGE_HULL_DRAW
 flat in vec4 hull_planes[6];
 flat in vec3 hull_edge[3];
