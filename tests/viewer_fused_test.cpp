@@ -9,10 +9,11 @@
 
 #include "core/errors.h"
 #include "gl_fixture.h"
+#include "lutgen/asset_planar_light.h"
 #include "lutgen/fused_coverage.h"
 #include "meshprep/scene_build.h"
-#include "lutgen/asset_planar_light.h"
 #include "viewer/fused_wedges.h"
+#include "viewer/method_registry.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
 
@@ -229,6 +230,23 @@ TEST_F(Fused, AFullNodePoolGrowsAndChangesNothing) {
   size_t penumbra = 0;
   for (float v : roomy.visibility[0]) penumbra += v > 0.01f && v < 0.99f;
   EXPECT_GT(penumbra, 1024u);
+}
+
+// A method outlives the frames it draws into (the window makes a frame per render): a
+// second frame, whose objects may take the first's deleted names, renders the same.
+TEST_F(Fused, OneMethodRendersEveryFrameItIsGivenAlike) {
+  OverlapScene overlap;
+  const MethodEntry& entry = find_method(overlap.options.method);
+  const std::unique_ptr<ShadowMethod> method =
+      entry.make({overlap.options.coverage, overlap.options.horizon, overlap.options.samples, {}});
+  method->prepare(overlap.scene);
+  const FrameResult first =
+      render_prepared(overlap.asset, overlap.scene, overlap.options, entry, *method);
+  const FrameResult second =
+      render_prepared(overlap.asset, overlap.scene, overlap.options, entry, *method);
+  EXPECT_EQ(second.visibility, first.visibility);
+  EXPECT_EQ(first.visibility,
+            render_frame(overlap.asset, overlap.scene, overlap.options).visibility);
 }
 
 TEST_F(Fused, RefusesOddSampleCounts) {

@@ -21,9 +21,9 @@
 #include <memory>
 
 #include "core/errors.h"
+#include "lutgen/asset_planar_light.h"
 #include "lutgen/light_samples.h"
 #include "shader_interface.h"
-#include "lutgen/asset_planar_light.h"
 #include "viewer/fused_wedges.h"
 #include "viewer/methods/factories.h"
 #include "viewer/methods/horizon_clip.h"
@@ -106,9 +106,14 @@ struct FusedTargets {
     glTextureStorage2D(centre_count, 1, GL_R32F, width, height);
     glCreateFramebuffers(1, &framebuffer);
     glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, centre_count, 0);
-    glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT1, frame.intensity_texture(), 0);
     const GLenum both[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     glNamedFramebufferDrawBuffers(framebuffer, 2, both);
+  }
+  // The frame's light buffer and depth beside DC(O), attached again for every light: a
+  // method outlives the frames it draws into (the window makes one per frame), and a new
+  // frame's objects may even reuse a deleted one's names.
+  void attach(const FrameTargets& frame) const {
+    glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT1, frame.intensity_texture(), 0);
     glNamedFramebufferRenderbuffer(framebuffer, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                    frame.depth_stencil());
   }
@@ -224,6 +229,7 @@ class WedgeFused : public ShadowMethod {
     // 1. DC(O) into its own float target and off the light's buffer, which starts at 1
     // (the stencil at 0).
     StencilVolumes::begin_coverage(frame);
+    targets.attach(frame);
     glBindFramebuffer(GL_FRAMEBUFFER, targets.framebuffer);
     const float zero[4] = {0, 0, 0, 0};
     glClearNamedFramebufferfv(targets.framebuffer, GL_COLOR, 0, zero);
