@@ -15,7 +15,10 @@ void set_light_plane_uniforms(const Program& program, const AssetLight& light) {
 }
 
 PlanarClip::PlanarClip()
-    : program_("planar light clip", {shaders::full_screen_vert, shaders::planar_clip_frag}) {
+    : uniform_light_("planar light clip", {shaders::full_screen_vert, shaders::planar_clip_frag},
+                     "#define PLANAR_CLIP_UNIFORM_LIGHT 1\n"),
+      textured_light_("planar light clip", {shaders::full_screen_vert, shaders::planar_clip_frag},
+                      "#define PLANAR_CLIP_UNIFORM_LIGHT 0\n") {
   glCreateVertexArrays(1, &vertex_array_);
 }
 
@@ -33,12 +36,12 @@ void PlanarClip::apply(const AssetLight& light, const glm::mat4& view_projection
   glDisable(GL_CULL_FACE);
   glBindTextureUnit(gpu::texture_unit::positions, frame.position_texture());
   glBindTextureUnit(gpu::texture_unit::normals, frame.normal_texture());
-  program_.use();
-  glUniform3f(program_.uniform("light_center"), float(light.position[0]), float(light.position[1]),
+  const Program& program = light.texture.png.empty() ? uniform_light_ : textured_light_;
+  program.use();
+  glUniform3f(program.uniform("light_center"), float(light.position[0]), float(light.position[1]),
               float(light.position[2]));
-  set_light_plane_uniforms(program_, light);
-  glUniform1i(program_.uniform("uniform_light"), light.texture.png.empty() ? 1 : 0);
-  glUniform3f(program_.uniform("eye"), float(eye.x / eye.w), float(eye.y / eye.w),
+  set_light_plane_uniforms(program, light);
+  glUniform3f(program.uniform("eye"), float(eye.x / eye.w), float(eye.y / eye.w),
               float(eye.z / eye.w));
   glBindVertexArray(vertex_array_);
   glDrawArrays(GL_TRIANGLES, 0, 3);

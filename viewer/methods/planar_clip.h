@@ -16,7 +16,8 @@ namespace wedge::viewer {
 /// `light` in `program`, which is in use.
 void set_light_plane_uniforms(const Program& program, const AssetLight& light);
 
-/// The full-screen pass of viewer/shaders/planar_clip.frag.glsl.
+/// The full-screen pass of viewer/shaders/planar_clip.frag.glsl, in a variant for uniform
+/// and one for textured rectangles.
 class PlanarClip {
  public:
   PlanarClip();
@@ -30,7 +31,7 @@ class PlanarClip {
              MethodCounters& counters) const;
 
  private:
-  Program program_;
+  Program uniform_light_, textured_light_;
   GLuint vertex_array_ = 0;
 };
 

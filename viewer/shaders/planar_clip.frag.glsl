@@ -12,7 +12,10 @@ layout(binding = TEXTURE_UNIT_POSITIONS) uniform sampler2D positions;
 layout(binding = TEXTURE_UNIT_NORMALS) uniform sampler2D normals;
 uniform vec3 light_center;
 uniform vec3 eye;
-uniform bool uniform_light;  // false for a textured one: only the unlit side is clipped
+// False for a textured light, where only the unlit side is clipped: a constant of the
+// program variant (planar_clip.cpp), since llvmpipe would run the uniform light's clip,
+// masked, for a textured one too.
+const bool uniform_light = PLANAR_CLIP_UNIFORM_LIGHT != 0;
 layout(location = 0) out float visible;
 
 // The area of the square [-1, 1]^2 where alpha + beta x + gamma y > 0, over 4
