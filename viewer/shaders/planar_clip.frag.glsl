@@ -19,20 +19,30 @@ const bool uniform_light = PLANAR_CLIP_UNIFORM_LIGHT != 0;
 layout(location = 0) out float visible;
 
 // The area of the square [-1, 1]^2 where alpha + beta x + gamma y > 0, over 4
-// (Sutherland-Hodgman on the four corners, then the shoelace formula).
+// (Sutherland-Hodgman on the four corners, the shoelace formula summed as each vertex of
+// the clipped polygon comes, in the same order as over a list of them, but with no list:
+// llvmpipe keeps a dynamically indexed local array in memory).
+float twice_area = 0.0;
+vec2 first_kept, last_kept;
+bool kept_any = false;
+
+void keep(vec2 v) {
+  if (kept_any) twice_area += cross2(last_kept, v);
+  else first_kept = v;
+  kept_any = true;
+  last_kept = v;
+}
+
 float square_share_above(float alpha, float beta, float gamma) {
-  vec2 corners[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0), vec2(-1.0, 1.0));
-  vec2 kept[5];
-  int count = 0;
+  const vec2 corners[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0), vec2(-1.0, 1.0));
   for (int i = 0; i < 4; ++i) {
     vec2 p = corners[i], q = corners[(i + 1) % 4];
     float sp = alpha + beta * p.x + gamma * p.y, sq = alpha + beta * q.x + gamma * q.y;
-    if (sp > 0.0) kept[count++] = p;
-    if ((sp > 0.0) != (sq > 0.0)) kept[count++] = mix(p, q, sp / (sp - sq));
+    if (sp > 0.0) keep(p);
+    if ((sp > 0.0) != (sq > 0.0)) keep(mix(p, q, sp / (sp - sq)));
   }
-  float area = 0.0;
-  for (int i = 0; i < count; ++i) area += cross2(kept[i], kept[(i + 1) % count]);
-  return clamp(0.5 * area / 4.0, 0.0, 1.0);
+  if (kept_any) twice_area += cross2(last_kept, first_kept);
+  return clamp(0.5 * twice_area / 4.0, 0.0, 1.0);
 }
 
 void main() {
