@@ -19,36 +19,51 @@ std::string need_of(const AssetLight& light) {
   return "textured " + light.texture.sha256;
 }
 
-// The distinct needs of `asset`'s lights in light order, their tables not yet fitted.
-std::vector<AssetTableFit> needs_of(const ShadowAsset& asset) {
-  std::vector<AssetTableFit> needs;
-  std::vector<std::string> keys;
+// The distinct needs of `asset`'s lights in light order, and per light which it is.
+struct Needs {
+  std::vector<std::string> keys;  ///< need_of, each once
+  std::vector<size_t> of_light;   ///< per light, its index in keys
+};
+
+Needs needs_of(const ShadowAsset& asset) {
+  Needs needs;
   for (const AssetLight& light : asset.lights) {
     const std::string key = need_of(light);
-    auto found = std::find(keys.begin(), keys.end(), key);
-    if (found == keys.end()) {
-      keys.push_back(key);
-      AssetTableFit need;
-      need.shape = key.substr(0, key.find(' '));
-      if (need.shape == "rect") need.light_shape = make_light_shape("rect", nullptr);
-      if (need.shape == "textured") {
-        need.light_shape = planar_light_of(light).shape();
-        need.texture_file = light.texture.file_name;
-        need.texture_sha256 = light.texture.sha256;
-      }
-      needs.push_back(std::move(need));
-      found = keys.end() - 1;
-    }
-    needs[size_t(found - keys.begin())].lights.push_back(light.name);
+    const auto found = std::find(needs.keys.begin(), needs.keys.end(), key);
+    needs.of_light.push_back(size_t(found - needs.keys.begin()));
+    if (found == needs.keys.end()) needs.keys.push_back(key);
   }
   return needs;
 }
 
-// The candidates one need tries: every sphere3d parameterization for a sphere light, both
-// ama4d layouts for a planar one.
-size_t candidates_of(const AssetTableFit& need) {
-  return need.shape == "disk" ? sphere3d_parameterization_names().size()
-                              : ama4d_layout_names().size();
+// The shape a need's key names: sphere3d's `disk`, `rect` or `textured`.
+std::string shape_of(const std::string& key) { return key.substr(0, key.find(' ')); }
+
+// The needs of `asset`, their tables not yet fitted: the lights they serve, and the shape
+// of the ama4d candidates (decoding a textured light's PNG).
+std::vector<AssetTableFit> unfitted(const ShadowAsset& asset, const Needs& needs) {
+  std::vector<AssetTableFit> fits(needs.keys.size());
+  for (size_t l = 0; l < asset.lights.size(); ++l) {
+    const AssetLight& light = asset.lights[l];
+    AssetTableFit& fit = fits[needs.of_light[l]];
+    if (fit.lights.empty()) {
+      fit.shape = shape_of(needs.keys[needs.of_light[l]]);
+      if (fit.shape == "rect") fit.light_shape = make_light_shape("rect", nullptr);
+      if (fit.shape == "textured") {
+        fit.light_shape = planar_light_of(light).shape();
+        fit.texture_file = light.texture.file_name;
+        fit.texture_sha256 = light.texture.sha256;
+      }
+    }
+    fit.lights.push_back(light.name);
+  }
+  return fits;
+}
+
+// The candidates a need of shape `shape` tries: every sphere3d parameterization for a
+// sphere light, both ama4d layouts for a planar one.
+size_t candidates_of(const std::string& shape) {
+  return shape == "disk" ? sphere3d_parameterization_names().size() : ama4d_layout_names().size();
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -66,14 +81,14 @@ std::string AssetTableFit::file_name() const {
 
 size_t asset_fit_candidates(const ShadowAsset& asset) {
   size_t count = 0;
-  for (const AssetTableFit& need : needs_of(asset)) count += candidates_of(need);
+  for (const std::string& key : needs_of(asset).keys) count += candidates_of(shape_of(key));
   return count;
 }
 
 std::vector<AssetTableFit> fit_tables_for_asset(const ShadowAsset& asset, const FitOptions& options,
                                                 const std::function<void()>& advance) {
   if (asset.lights.empty()) throw InputError("the asset has no lights, so it needs no tables");
-  std::vector<AssetTableFit> needs = needs_of(asset);
+  std::vector<AssetTableFit> needs = unfitted(asset, needs_of(asset));
   for (AssetTableFit& need : needs) {
     std::vector<FitCandidate> candidates;
     if (need.shape == "disk") {

@@ -170,32 +170,19 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
 }
 
 // wedge-fused's shadow pass over wedge-batched's at each of kFusedBenchSamples, measured
-// frame by frame in pairs (wedge-batched, then wedge-fused), after a round that builds the
-// programs: a drift in the machine's speed between runs seconds apart, large on a shared
-// two-core machine, falls on both alike. The median over `frames` pairs of each pair's
-// ratio, by sample count.
+// frame by frame in `frames` pairs (paired_shadow_pass_ratio), by sample count.
 std::vector<double> interleaved_fused_cost(const ShadowAsset& asset, const GpuScene& scene,
                                            const RenderOptions& base, int frames) {
-  const auto build = [&](std::string_view name, int samples) {
-    RenderOptions options = base;
-    options.fused.samples = samples;
-    std::unique_ptr<ShadowMethod> method =
-        find_method(name).make({options.coverage, options.horizon, options.samples, options.fused});
-    method->prepare(scene);
-    return method;
-  };
-  FrameTargets frame(base.width, base.height);
-  const std::unique_ptr<ShadowMethod> batched = build(bench_target_method().name, 0);
+  RenderOptions options = base;
+  options.method = bench_target_method().name;
+  const std::unique_ptr<ShadowMethod> batched = prepared_method(options, scene);
+  options.method = kFusedMethod;
   std::vector<double> medians;
   for (int samples : kFusedBenchSamples) {
-    const std::unique_ptr<ShadowMethod> fused = build(kFusedMethod, samples);
-    std::vector<double> ratios;
-    for (int pair = -1; pair < frames; ++pair) {
-      const double batched_ms = time_shadow_pass(asset, scene, base, *batched, frame);
-      const double fused_ms = time_shadow_pass(asset, scene, base, *fused, frame);
-      if (pair >= 0) ratios.push_back(fused_ms / batched_ms);
-    }
-    medians.push_back(spread_of(ratios).median);
+    options.fused.samples = samples;
+    const std::unique_ptr<ShadowMethod> fused = prepared_method(options, scene);
+    medians.push_back(
+        paired_shadow_pass_ratio({asset, scene, *batched}, {asset, scene, *fused}, base, frames));
   }
   return medians;
 }

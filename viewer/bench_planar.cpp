@@ -8,7 +8,6 @@
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "viewer/coverage_table.h"
-#include "viewer/method_registry.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
 
@@ -32,16 +31,6 @@ RenderOptions view(int width, int height) {
   options.camera.eye = {4, 7, 7};
   options.camera.target = {-0.5, 0, -0.5};
   return options;
-}
-
-// wedge-batched on `asset`, with E as `coverage` says, built and prepared.
-std::unique_ptr<ShadowMethod> prepared_wedge_batched(const GpuScene& scene,
-                                                     const CoverageMode& coverage) {
-  MethodSettings settings;
-  settings.coverage = coverage;
-  std::unique_ptr<ShadowMethod> method = find_method("wedge-batched").make(settings);
-  method->prepare(scene);
-  return method;
 }
 
 }  // namespace
@@ -143,25 +132,19 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
     }
     last_tables = std::move(tables);
   }
-  // The cost ratio frame by frame in pairs, after a pair that builds the programs: a drift
-  // in the machine's speed between the runs above falls on both alike.
+  // The cost ratio frame by frame in pairs (paired_shadow_pass_ratio).
   const ShadowAsset sphere_asset = planar_bench_scene(lights.front()),
                     planar_asset = planar_bench_scene(lights.back());
   const GpuScene sphere_scene = upload_scene(sphere_asset),
                  planar_scene = upload_scene(planar_asset);
-  const std::unique_ptr<ShadowMethod> sphere_method = prepared_wedge_batched(sphere_scene, {});
-  const std::unique_ptr<ShadowMethod> table_method = prepared_wedge_batched(
-      planar_scene, CoverageMode{CoverageMode::Kind::table, {last_tables.front().get()}});
-  FrameTargets frame(width, height);
-  const RenderOptions options = view(width, height);
-  std::vector<double> ratios;
-  for (int pair = -1; pair < frames; ++pair) {
-    const double sphere_ms =
-        time_shadow_pass(sphere_asset, sphere_scene, options, *sphere_method, frame);
-    const double table_ms =
-        time_shadow_pass(planar_asset, planar_scene, options, *table_method, frame);
-    if (pair >= 0) ratios.push_back(table_ms / sphere_ms);
-  }
+  RenderOptions options = view(width, height);
+  options.method = "wedge-batched";
+  const std::unique_ptr<ShadowMethod> sphere_method = prepared_method(options, sphere_scene);
+  options.coverage = CoverageMode{CoverageMode::Kind::table, {last_tables.front().get()}};
+  const std::unique_ptr<ShadowMethod> table_method = prepared_method(options, planar_scene);
+  const double paired =
+      paired_shadow_pass_ratio({sphere_asset, sphere_scene, *sphere_method},
+                               {planar_asset, planar_scene, *table_method}, options, frames);
   return {
       {"rms", rms},
       {"rmsLimit", 0.02},
@@ -170,7 +153,7 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
        {{"light", lights.back().name},
         {"tableMilliseconds", table_pass},
         {"sphereMilliseconds", sphere_pass},
-        {"ratio", spread_of(ratios).median},
+        {"ratio", paired},
         {"ratioBetweenTheRuns", table_pass / sphere_pass},
         {"limit", 1.5}}}};
 }

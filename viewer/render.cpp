@@ -6,6 +6,7 @@
 #include "viewer/gl/debug_output.h"
 #include "viewer/method_registry.h"
 #include "viewer/methods/planar_clip.h"
+#include "viewer/metrics.h"
 
 namespace wedge::viewer {
 
@@ -98,23 +99,38 @@ double timed_lights(const ShadowAsset& asset, const GpuScene& scene, const Rende
 
 }  // namespace
 
-double time_shadow_pass(const ShadowAsset& asset, const GpuScene& scene,
-                        const RenderOptions& options, ShadowMethod& method, FrameTargets& frame) {
+std::unique_ptr<ShadowMethod> prepared_method(const RenderOptions& options, const GpuScene& scene) {
+  std::unique_ptr<ShadowMethod> method =
+      find_method(options.method)
+          .make({options.coverage, options.horizon, options.samples, options.fused});
+  method->prepare(scene);
+  return method;
+}
+
+double paired_shadow_pass_ratio(const TimedRender& base, const TimedRender& other,
+                                const RenderOptions& options, int pairs) {
+  FrameTargets frame(options.width, options.height);
   const glm::mat4 view_projection =
-      options.camera.view_projection(double(frame.width()) / frame.height());
-  frame.geometry_pass(scene, view_projection);
+      options.camera.view_projection(double(options.width) / options.height);
   PassTimer timer;
   const PlanarClip planar_clip;
-  return timed_lights(asset, scene, options, method, frame, view_projection, timer, planar_clip);
+  const auto time = [&](const TimedRender& side) {
+    frame.geometry_pass(side.scene, view_projection);
+    return timed_lights(side.asset, side.scene, options, side.method, frame, view_projection, timer,
+                        planar_clip);
+  };
+  std::vector<double> ratios;
+  for (int pair = -1; pair < pairs; ++pair) {
+    const double base_ms = time(base), other_ms = time(other);
+    if (pair >= 0) ratios.push_back(other_ms / base_ms);
+  }
+  return spread_of(ratios).median;
 }
 
 FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
                          const RenderOptions& options) {
-  const MethodEntry& entry = find_method(options.method);
-  const std::unique_ptr<ShadowMethod> method =
-      entry.make({options.coverage, options.horizon, options.samples, options.fused});
-  method->prepare(scene);
-  return render_prepared(asset, scene, options, entry, *method);
+  const std::unique_ptr<ShadowMethod> method = prepared_method(options, scene);
+  return render_prepared(asset, scene, options, find_method(options.method), *method);
 }
 
 FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,

@@ -3,6 +3,7 @@
 // fractions.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,11 +59,23 @@ FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
                             const RenderOptions& options, const MethodEntry& entry,
                             ShadowMethod& method);
 
-/// One frame of a GPU `method` (built and prepared for `scene`) into `frame`: the geometry
-/// pass, untimed, then the lights as render_prepared draws them (with culling as
-/// options.culling says). Returns the lights' time in milliseconds, as render_prepared
-/// times each frame's shadow passes. For comparisons of two methods frame by frame.
-double time_shadow_pass(const ShadowAsset& asset, const GpuScene& scene,
-                        const RenderOptions& options, ShadowMethod& method, FrameTargets& frame);
+/// options.method from the registry, built with the options' coverage, horizon and
+/// samples, and prepared for `scene` (as render_frame builds it).
+std::unique_ptr<ShadowMethod> prepared_method(const RenderOptions& options, const GpuScene& scene);
+
+/// One side of a paired timing: a scene and a GPU method prepared for it.
+struct TimedRender {
+  const ShadowAsset& asset;
+  const GpuScene& scene;
+  ShadowMethod& method;
+};
+
+/// The median over `pairs` pairs of frames of `other`'s shadow-pass time over `base`'s, the
+/// two drawn one after the other into one frame of options' size and camera (lights as
+/// render_prepared draws them, timed as it times them), after one untimed pair that builds
+/// the programs. A drift in the machine's speed between two separate runs, large on a
+/// shared machine, falls on both sides alike.
+double paired_shadow_pass_ratio(const TimedRender& base, const TimedRender& other,
+                                const RenderOptions& options, int pairs);
 
 }  // namespace wedge::viewer

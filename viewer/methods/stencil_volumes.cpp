@@ -52,10 +52,9 @@ void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight&
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-void StencilVolumes::full_screen(const Program& program, MethodCounters& counters,
-                                 GLenum stencil_pass) const {
+void StencilVolumes::full_screen(const Program& program, MethodCounters& counters) const {
   glDisable(GL_DEPTH_TEST);
-  glStencilOp(GL_KEEP, GL_KEEP, stencil_pass);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
   program.use();
   glBindVertexArray(empty_vertex_array_);
   glDrawArrays(GL_TRIANGLES, 0, 3);

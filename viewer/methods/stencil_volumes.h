@@ -61,11 +61,8 @@ class StencilVolumes {
   /// back faces +1, front faces -1), colour and depth writes off, depth clamped.
   static void begin_zfail_counting();
   /// One full-screen triangle drawn with `program` (whose vertex stage is
-  /// full_screen.vert.glsl), depth test off, the stencil test as the caller set it, with
-  /// `stencil_pass` the stencil op where a fragment passes (kept by default); blending as
-  /// the caller set it.
-  void full_screen(const Program& program, MethodCounters& counters,
-                   GLenum stencil_pass = GL_KEEP) const;
+  /// full_screen.vert.glsl), depth test off, stencil kept; blending as the caller set it.
+  void full_screen(const Program& program, MethodCounters& counters) const;
 
  private:
   // Sets `program` (the volume vertex stage) in use with `light`'s uniforms, the volumes

@@ -22,9 +22,9 @@ layout(std430, binding = STORAGE_BUFFER_FUSED_COMPLEX) buffer FusedComplex {
 };
 
 // A record: the wedge in the low 30 bits, and what the wedge pass decided for it at the
-// pixel, so that the resolve repeats no test that could round the other way: bit 30 set
-// where the edge was seen from the lifted point, bit 31 where its front face is b -> a
-// (fused_edges.glsl).
+// pixel, so that the sample pass repeats no test that could round the other way: bit 30
+// set where the edge was seen from the lifted point, bit 31 where its front face is
+// b -> a (fused_edges.glsl).
 const uint kFusedRecordWedge = (1u << 30) - 1u;
 const uint kFusedRecordLifted = 1u << 30;
 const uint kFusedRecordFaceBA = 1u << 31;
