@@ -21,6 +21,10 @@ SplitWedgePasses::~SplitWedgePasses() { glDeleteVertexArrays(1, &vertex_array_);
 
 void SplitWedgePasses::prepare(const GpuScene& scene, const PreparedWedges& wedges,
                                const std::function<bool(const WedgeLoop&)>& needs_halves) {
+  if (common_plane_)
+    shading_.build_for(scene, *common_plane_);
+  else
+    shading_.variant(gpu::light_shape::sphere, gpu::coverage::disk);
   halves_.clear();
   for (std::uint32_t light = 0; light < scene.asset->lights.size(); ++light) {
     const LightWedges& light_wedges = wedges.of(light);

@@ -26,7 +26,10 @@ class WedgeBatched : public ShadowMethod {
       : horizon_(horizon ? std::make_unique<HorizonClip>() : nullptr),
         shader_("wedge-batched wedges", shaders::wedge_batched_frag, coverage) {}
 
-  void prepare(const GpuScene& scene) override { wedges_.prepare(scene); }
+  void prepare(const GpuScene& scene) override {
+    wedges_.prepare(scene);
+    shader_.prepare(scene);
+  }
 
   void render_light(const GpuScene& scene, std::uint32_t light_index,
                     const std::vector<std::uint32_t>& casters, const glm::mat4& view_projection,

@@ -149,6 +149,8 @@ class WedgeFused : public ShadowMethod {
   }
 
   void prepare(const GpuScene& scene) override {
+    wedge_pass_.prepare(scene);
+    sample_pass_.build_for(scene, coverage_);
     lights_.clear();
     for (std::uint32_t light = 0; light < scene.asset->lights.size(); ++light) {
       const AssetLight& asset_light = scene.asset->lights[light];

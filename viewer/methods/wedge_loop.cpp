@@ -44,6 +44,7 @@ class WedgeLoopMethod : public ShadowMethod {
 
   void prepare(const GpuScene& scene) override {
     wedges_.prepare(scene);
+    shader_.prepare(scene);
     // Only the loops the per-loop rule cannot take go through the split halves.
     halves_.prepare(scene, wedges_, [](const WedgeLoop& loop) { return !takes_per_loop(loop); });
   }

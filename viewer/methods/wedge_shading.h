@@ -33,6 +33,8 @@ class WedgeShader {
   WedgeShader(const WedgeShader&) = delete;
   WedgeShader& operator=(const WedgeShader&) = delete;
 
+  /// Builds the programs `scene`'s lights need (WedgeTermPrograms::build_for).
+  void prepare(const GpuScene& scene) { programs_.build_for(scene, coverage_); }
   /// Sets the state for drawing the hulls' far sides over the frame's surface: back faces
   /// only (each view ray meets one, also from inside a hull), depth test LEQUAL (reversed
   /// depth: at or behind) without writes (far side behind the surface: the point may be

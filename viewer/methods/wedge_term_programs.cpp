@@ -19,14 +19,25 @@ const Program& WedgeTermPrograms::variant(int light_shape, int coverage_mode) {
   return *program;
 }
 
+const Program& WedgeTermPrograms::variant_for(const GpuScene& scene, std::uint32_t light_index,
+                                              const CoverageMode::ForLight& mode) {
+  const bool rect = scene.asset->lights[light_index].shape == "rect";
+  return variant(rect ? gpu::light_shape::rect : gpu::light_shape::sphere, mode.shader_mode);
+}
+
+void WedgeTermPrograms::build_for(const GpuScene& scene, const CoverageMode& coverage) {
+  for (std::uint32_t light = 0; light < scene.asset->lights.size(); ++light)
+    variant_for(scene, light,
+                coverage.for_light(scene.asset->lights[light], scene.light_tables[light].get()));
+}
+
 const Program& WedgeTermPrograms::use(const GpuScene& scene, std::uint32_t light_index,
                                       const CoverageMode& coverage) {
   const AssetLight& light = scene.asset->lights[light_index];
   const bool rect = light.shape == "rect";
   const CoverageMode::ForLight mode =
       coverage.for_light(light, scene.light_tables[light_index].get());
-  const Program& program =
-      variant(rect ? gpu::light_shape::rect : gpu::light_shape::sphere, mode.shader_mode);
+  const Program& program = variant_for(scene, light_index, mode);
   program.use();
   glUniform3f(program.uniform("light_center"), float(light.position[0]), float(light.position[1]),
               float(light.position[2]));

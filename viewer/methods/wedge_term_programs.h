@@ -30,6 +30,10 @@ class WedgeTermPrograms {
   /// evaluated as `coverage_mode` (gpu::coverage).
   const Program& variant(int light_shape, int coverage_mode);
 
+  /// Builds the variants every light of `scene` needs with `coverage`, so that no timed
+  /// frame compiles one (methods call it from prepare()).
+  void build_for(const GpuScene& scene, const CoverageMode& coverage);
+
   /// The variant for light `light_index` of `scene` with E as `coverage` says for it
   /// (CoverageMode::for_light), in use, with wedge_term.glsl's uniforms set: the light's
   /// centre, radius and plane, and the table that serves it.
@@ -37,6 +41,9 @@ class WedgeTermPrograms {
                      const CoverageMode& coverage);
 
  private:
+  // The variant for light `light_index` of `scene`, and the mode it evaluates E in.
+  const Program& variant_for(const GpuScene& scene, std::uint32_t light_index,
+                             const CoverageMode::ForLight& mode);
   std::string name_;
   std::vector<std::reference_wrapper<const shaders::StageSource>> stages_;
   std::map<std::pair<int, int>, std::unique_ptr<Program>> programs_;
