@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace wedge {
 
 /// Version of the WEDGE_shadow_asset extension this code writes. Readers also read
 /// kOldestShadowAssetVersion and every version between.
-inline constexpr int kShadowAssetVersion = 2;
+inline constexpr int kShadowAssetVersion = 3;
 /// The oldest version readers still read (version 1: sphere lights only).
 inline constexpr int kOldestShadowAssetVersion = 1;
 
@@ -42,6 +43,16 @@ struct ShadowMeshData {
   bool operator==(const ShadowMeshData&) const = default;
 };
 
+/// A caster whose tables are those of a shadow proxy (`meshprep build --shadow-lod`,
+/// version 3): the full-detail mesh it is drawn with, and the tolerance the proxy kept.
+struct AssetShadowLod {
+  std::vector<std::array<float, 3>> render_positions;          ///< welded vertices
+  std::vector<std::array<std::uint32_t, 3>> render_triangles;  ///< outward, counter-clockwise
+  /// The proxy's tolerance, metres, over the render mesh's vertices (equal for a fixed one).
+  double min_tolerance = 0, max_tolerance = 0;
+  bool operator==(const AssetShadowLod&) const = default;
+};
+
 /// A caster and all of its tables.
 struct AssetMesh {
   std::string name;
@@ -57,8 +68,28 @@ struct AssetMesh {
   /// lies within half a step of the exact `positions` it copies (coincident copies stay
   /// coincident). 0 when stored exactly. Set by the reader.
   double shadow_position_step = 0;
+  /// Set when `positions` and `triangles` (and every table from them) are a shadow proxy
+  /// inside the render mesh; unset when the caster is its own shadow mesh.
+  std::optional<AssetShadowLod> lod;
   bool operator==(const AssetMesh&) const = default;
 };
+
+/// The vertices a caster is drawn and ray traced with: its render mesh's.
+inline const std::vector<std::array<float, 3>>& render_positions(const AssetMesh& mesh) {
+  return mesh.lod ? mesh.lod->render_positions : mesh.positions;
+}
+/// The triangles a caster is drawn and ray traced with, over render_positions.
+inline const std::vector<std::array<std::uint32_t, 3>>& render_triangles(const AssetMesh& mesh) {
+  return mesh.lod ? mesh.lod->render_triangles : mesh.triangles;
+}
+/// The box of render_positions: `bounds` grown by the render mesh around a shadow proxy.
+inline Aabb render_bounds(const AssetMesh& mesh) {
+  Aabb box = mesh.bounds;
+  if (mesh.lod)
+    for (const auto& p : mesh.lod->render_positions)
+      box.add(std::array<double, 3>{p[0], p[1], p[2]});
+  return box;
+}
 
 /// Geometry that receives shadows but casts none (glTF `extras.castShadows` false): an
 /// ordinary glTF mesh in the asset, with no shadow mesh or tables.

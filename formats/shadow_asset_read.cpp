@@ -155,15 +155,17 @@ class AssetDecoder {
     mesh.shadow_position_step = entry.number("shadowPositionStep");
     if (mesh.shadow_position_step < 0)
       throw InputError(entry.at("shadowPositionStep") + ": must not be negative");
+    if (version_ >= 3 && entry.has("shadowLod")) mesh.lod = read_lod(entry.object("shadowLod"));
     return mesh;
   }
 
-  // The one primitive of the glTF mesh that `entry.mesh` names.
-  const tinygltf::Primitive& single_primitive(const ValueReader& entry) const {
-    const auto mesh_index = static_cast<size_t>(
-        entry.count("mesh", model_.meshes.empty() ? 0 : model_.meshes.size() - 1));
+  // The one primitive of the glTF mesh that `entry[key]` names.
+  const tinygltf::Primitive& single_primitive(const ValueReader& entry,
+                                              const std::string& key = "mesh") const {
+    const auto mesh_index =
+        static_cast<size_t>(entry.count(key, model_.meshes.empty() ? 0 : model_.meshes.size() - 1));
     if (mesh_index >= model_.meshes.size() || model_.meshes[mesh_index].primitives.size() != 1)
-      throw InputError(entry.at("mesh") + ": expected a glTF mesh with one primitive");
+      throw InputError(entry.at(key) + ": expected a glTF mesh with one primitive");
     return model_.meshes[mesh_index].primitives[0];
   }
 
@@ -206,23 +208,45 @@ class AssetDecoder {
     return shadow;
   }
 
-  // A receiver is an ordinary glTF mesh with one triangle primitive.
-  AssetReceiver read_receiver(const ValueReader& entry) const {
-    AssetReceiver receiver;
-    receiver.name = entry.string("name");
-    const std::string where = entry.at("mesh");
-    const tinygltf::Primitive& primitive = single_primitive(entry);
+  // An ordinary glTF mesh with one triangle primitive, named by `entry[key]`: a receiver,
+  // or the render mesh of a caster with a shadow proxy.
+  void read_triangle_mesh(const ValueReader& entry, const std::string& key,
+                          std::vector<std::array<float, 3>>& positions,
+                          std::vector<std::array<std::uint32_t, 3>>& triangles) const {
+    const std::string where = entry.at(key);
+    const tinygltf::Primitive& primitive = single_primitive(entry, key);
     const auto position = primitive.attributes.find("POSITION");
     if (position == primitive.attributes.end() || primitive.indices < 0)
-      throw InputError(where + ": the receiver primitive needs POSITION and indices");
-    receiver.positions = read_vec3_accessor(model_, position->second, where);
+      throw InputError(where + ": the primitive needs POSITION and indices");
+    positions = read_vec3_accessor(model_, position->second, where);
     const std::vector<std::uint32_t> indices =
         read_index_accessor(model_, primitive.indices, where);
     if (indices.size() % 3 != 0) throw InputError(where + ": index count is not a multiple of 3");
-    for (std::uint32_t index : indices) check_below(index, receiver.positions.size(), where);
+    for (std::uint32_t index : indices) check_below(index, positions.size(), where);
     for (size_t i = 0; i < indices.size(); i += 3)
-      receiver.triangles.push_back({indices[i], indices[i + 1], indices[i + 2]});
+      triangles.push_back({indices[i], indices[i + 1], indices[i + 2]});
+  }
+
+  AssetReceiver read_receiver(const ValueReader& entry) const {
+    AssetReceiver receiver;
+    receiver.name = entry.string("name");
+    read_triangle_mesh(entry, "mesh", receiver.positions, receiver.triangles);
     return receiver;
+  }
+
+  // Version 3: the render mesh and tolerance of a caster whose tables are a proxy's.
+  AssetShadowLod read_lod(const ValueReader& entry) const {
+    AssetShadowLod lod;
+    read_triangle_mesh(entry, "renderMesh", lod.render_positions, lod.render_triangles);
+    if (entry.count("fullTriangleCount", kMaxElements) != lod.render_triangles.size())
+      throw InputError(entry.at("fullTriangleCount") + ": the render mesh has " +
+                       std::to_string(lod.render_triangles.size()) + " triangles");
+    const ValueReader tolerance = entry.object("tolerance");
+    lod.min_tolerance = tolerance.number("min");
+    lod.max_tolerance = tolerance.number("max");
+    if (!(lod.min_tolerance >= 0 && lod.max_tolerance >= lod.min_tolerance))
+      throw InputError(entry.at("tolerance") + ": expected 0 <= min <= max");
+    return lod;
   }
 
   AssetLight read_light(const ValueReader& entry) const {

@@ -90,8 +90,8 @@ void put_view(JsonObject& object, GlbBuilder& glb, const std::string& key,
   if (!values.empty()) object[key] = tinygltf::Value(glb.add_view(values));
 }
 
-tinygltf::Value mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh, int node,
-                           double step) {
+JsonObject mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh, int node,
+                      double step) {
   JsonObject entry{{"name", tinygltf::Value(mesh.name)},
                    {"mesh", tinygltf::Value(gltf_mesh)},
                    {"node", tinygltf::Value(node)},
@@ -107,7 +107,7 @@ tinygltf::Value mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh
   if (!mesh.edges.empty())
     entry["edges"] = tinygltf::Value(glb.add_owned_view(flatten_edges(mesh.edges)));
   put_view(entry, glb, "faceEdges", mesh.face_edges);
-  return tinygltf::Value(entry);
+  return entry;
 }
 
 tinygltf::Value loops_entry(GlbBuilder& glb, const AssetLoops& loops) {
@@ -215,6 +215,37 @@ std::pair<int, int> add_mesh_node(tinygltf::Model& model, tinygltf::Scene& scene
   return {node.mesh, scene.nodes.back()};
 }
 
+// An ordinary glTF mesh of one TRIANGLES primitive (POSITION and uint32 indices, world
+// space) shown by its own node; returns the mesh's and the node's indices.
+std::pair<int, int> add_triangle_mesh_node(
+    GlbBuilder& glb, tinygltf::Scene& scene, const std::string& name,
+    const std::vector<std::array<float, 3>>& positions,
+    const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  tinygltf::Mesh gltf_mesh;
+  gltf_mesh.name = name;
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  const auto [lo, hi] = float3_range(positions);
+  primitive.attributes["POSITION"] =
+      glb.add_accessor(glb.add_view(positions, kArrayBuffer), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                       TINYGLTF_TYPE_VEC3, positions.size(), lo, hi);
+  primitive.indices = glb.add_accessor(glb.add_view(triangles, kElementArrayBuffer),
+                                       TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
+                                       triangles.size() * 3);
+  gltf_mesh.primitives.push_back(primitive);
+  return add_mesh_node(glb.model(), scene, std::move(gltf_mesh));
+}
+
+// The `shadowLod` object of a caster with a shadow proxy.
+tinygltf::Value lod_entry(const AssetShadowLod& lod, int render_mesh, int render_node) {
+  return tinygltf::Value(JsonObject{
+      {"renderMesh", tinygltf::Value(render_mesh)},
+      {"renderNode", tinygltf::Value(render_node)},
+      {"fullTriangleCount", tinygltf::Value(static_cast<int>(lod.render_triangles.size()))},
+      {"tolerance", tinygltf::Value(JsonObject{{"min", tinygltf::Value(lod.min_tolerance)},
+                                               {"max", tinygltf::Value(lod.max_tolerance)}})}});
+}
+
 // The GLB of `asset` into `glb`, its views pointing into the asset's arrays.
 void build_asset_glb(GlbBuilder& glb, const ShadowAsset& asset, const AssetWriteOptions& options) {
   tinygltf::Model& model = glb.model();
@@ -228,23 +259,19 @@ void build_asset_glb(GlbBuilder& glb, const ShadowAsset& asset, const AssetWrite
     double step = 0;
     gltf_mesh.primitives.push_back(shadow_primitive(glb, mesh.shadow, options.draco, step));
     const auto [gltf_index, node] = add_mesh_node(model, scene, std::move(gltf_mesh));
-    meshes.push_back(mesh_entry(glb, mesh, gltf_index, node, step));
+    JsonObject entry = mesh_entry(glb, mesh, gltf_index, node, step);
+    if (mesh.lod) {
+      const auto [render_mesh, render_node] =
+          add_triangle_mesh_node(glb, scene, mesh.name + " (render)", mesh.lod->render_positions,
+                                 mesh.lod->render_triangles);
+      entry["shadowLod"] = lod_entry(*mesh.lod, render_mesh, render_node);
+    }
+    meshes.push_back(tinygltf::Value(std::move(entry)));
   }
   tinygltf::Value::Array receivers;
   for (const AssetReceiver& receiver : asset.receivers) {
-    tinygltf::Mesh gltf_mesh;
-    gltf_mesh.name = receiver.name;
-    tinygltf::Primitive primitive;
-    primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    const auto [lo, hi] = float3_range(receiver.positions);
-    primitive.attributes["POSITION"] = glb.add_accessor(
-        glb.add_view(receiver.positions, kArrayBuffer), TINYGLTF_COMPONENT_TYPE_FLOAT,
-        TINYGLTF_TYPE_VEC3, receiver.positions.size(), lo, hi);
-    primitive.indices = glb.add_accessor(glb.add_view(receiver.triangles, kElementArrayBuffer),
-                                         TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                         receiver.triangles.size() * 3);
-    gltf_mesh.primitives.push_back(primitive);
-    const auto [gltf_index, node] = add_mesh_node(model, scene, std::move(gltf_mesh));
+    const auto [gltf_index, node] =
+        add_triangle_mesh_node(glb, scene, receiver.name, receiver.positions, receiver.triangles);
     receivers.push_back(tinygltf::Value(JsonObject{{"name", tinygltf::Value(receiver.name)},
                                                    {"mesh", tinygltf::Value(gltf_index)},
                                                    {"node", tinygltf::Value(node)}}));

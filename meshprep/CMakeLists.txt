@@ -1,5 +1,6 @@
 # meshprep: model exports -> closed shadow meshes, adjacency, loops, scene tree (ARCHITECTURE.md).
-# CGAL is confined to the repair, planar_hole, closure_check and facing translation units.
+# CGAL is confined to the repair, planar_hole, closure_check, facing and shadow_lod
+# translation units (shadow_lod's Garland-Heckbert policies need Eigen).
 add_library(wedge_meshprep STATIC
   adjacency.cpp
   asset_check.cpp
@@ -7,19 +8,24 @@ add_library(wedge_meshprep STATIC
   caster.cpp
   closure_check.cpp
   facing.cpp
+  lod_tolerance.cpp
   planar_hole.cpp
   repair.cpp
   report.cpp
   scene_build.cpp
   scene_tree.cpp
   shadow_bounds.cpp
+  shadow_lod.cpp
   shadow_mesh.cpp
   silhouette.cpp
   solid_orientation.cpp
   surface_check.cpp)
+# GCC 12 reports Eigen's own 4x4 matrix copies (inlined from CGAL's Garland-Heckbert
+# quadrics) as maybe-uninitialized; the warning is in Eigen, not in this code.
+set_source_files_properties(shadow_lod.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_include_directories(wedge_meshprep PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_meshprep PUBLIC wedge_formats TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL)
+  PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 
 add_executable(meshprep cli/build.cpp cli/inspect.cpp cli/main.cpp
   ${PROJECT_SOURCE_DIR}/core/huge_page_new.cpp)

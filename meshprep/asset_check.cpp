@@ -8,6 +8,7 @@
 #include "meshprep/scene_build.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"
+#include "meshprep/shadow_lod.h"
 #include "meshprep/shadow_mesh.h"
 
 namespace wedge::meshprep {
@@ -24,6 +25,25 @@ bool same_shadow_mesh(const ShadowMeshData& derived, const ShadowMeshData& store
       if (std::abs(double(derived.positions[v][a]) - double(stored.positions[v][a])) > step)
         return false;
   return true;
+}
+
+// A shadow proxy's render mesh is closed and bounds a volume, and no sample of it (its
+// vertices and six points per face) lies inside the proxy: a lit render face inside the
+// proxy would shadow itself (docs/shadow-lod.md).
+template <typename Fail>
+void check_shadow_proxy(const AssetMesh& mesh, const TriangleMesh& proxy, Fail&& fail) {
+  TriangleMesh render;
+  for (const auto& p : mesh.lod->render_positions) render.positions.push_back({p[0], p[1], p[2]});
+  render.triangles = mesh.lod->render_triangles;
+  const ClosureCheck closure = check_closure(render, false);
+  if (!closure.closed || !closure.bounds_volume) {
+    fail("its render mesh is open, not a 2-manifold, or does not bound a volume");
+    return;
+  }
+  const size_t inside =
+      points_inside(proxy, surface_samples(render, 6), kProxySlack * box_diagonal(render));
+  if (inside > 0)
+    fail(std::to_string(inside) + " samples of its render surface lie inside its shadow proxy");
 }
 
 void check_mesh(const AssetMesh& mesh, const SceneTree& tree, AssetCheck& out) {
@@ -62,6 +82,7 @@ void check_mesh(const AssetMesh& mesh, const SceneTree& tree, AssetCheck& out) {
   if (!(bounds == mesh.bounds)) fail("stored bounds differ from its vertices'");
   if (mesh.tree_node >= tree.node_count() || tree.descend(0, mesh.bounds) != mesh.tree_node)
     fail("not in the tightest scene-tree node");
+  if (mesh.lod && mesh.closed) check_shadow_proxy(mesh, triangles, fail);
 }
 
 }  // namespace

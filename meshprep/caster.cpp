@@ -6,9 +6,11 @@
 
 #include "core/errors.h"
 #include "meshprep/adjacency.h"
-#include "meshprep/shadow_mesh.h"
+#include "meshprep/detail/float_rounding.h"
 #include "meshprep/detail/solid_orientation.h"
 #include "meshprep/detail/surface_check.h"
+#include "meshprep/shadow_lod.h"
+#include "meshprep/shadow_mesh.h"
 
 namespace wedge::meshprep {
 
@@ -16,15 +18,6 @@ namespace {
 
 std::array<float, 3> to_float(const std::array<double, 3>& p) {
   return {static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])};
-}
-
-// x rounded to the nearest float. The volatile is load-bearing: Debian's GCC 12.2 at -O2
-// and -O3 folds the round trip double -> float -> double over std::array elements into
-// nothing (seen with -O2 on `p = {f[0], f[1], f[2]}` and with -O3 on a per-component
-// loop), which left the stored floats and the geometry derived from them out of step.
-double float_rounded(double x) {
-  volatile float rounded = static_cast<float>(x);
-  return rounded;
 }
 
 // The mesh as the asset stores it: float positions, and the doubles those floats are,
@@ -47,8 +40,42 @@ bool looks_like_receiver(double capped_share, double mean_thickness, double diag
   return capped_share > 0.5 || mean_thickness < 1e-3 * diagonal;
 }
 
+namespace {
+
+// Why `proxy` cannot stand in for the caster in the tables, or "" when it can: the checks
+// the full mesh passed (simplify_inside has ruled out crossing faces).
+std::string proxy_defect(const TriangleMesh& proxy) {
+  const ClosureCheck check = check_closure(proxy, false);
+  if (!check.closed || check.boundary_edges > 0 || !check.polygon_mesh)
+    return "it is not a closed 2-manifold";
+  if (!check.bounds_volume) return "it does not bound a volume";
+  return "";
+}
+
+// The shadow proxy of `full` when --shadow-lod gives one that saves triangles and passes
+// every check; otherwise `full` itself, with a warning for a proxy that failed.
+TriangleMesh shadow_geometry(const TriangleMesh& full, const LodTolerance& lod,
+                             const std::string& mesh, CasterReport& report) {
+  StageTimer timer(report.times.shadow_lod);
+  ShadowProxy proxy = simplify_inside(full, lod);
+  report.lod_min_tolerance = proxy.min_tolerance;
+  report.lod_max_tolerance = proxy.max_tolerance;
+  if (proxy.mesh.triangles.size() >= full.triangles.size()) return full;
+  const std::string defect = proxy_defect(proxy.mesh);
+  if (!defect.empty()) {
+    report.warnings.push_back(mesh + ": its shadow proxy was dropped (" + defect +
+                              "); the full mesh casts its shadows");
+    return full;
+  }
+  report.proxy_triangles = proxy.mesh.triangles.size();
+  return std::move(proxy.mesh);
+}
+
+}  // namespace
+
 AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
-                         const CasterOptions& options, CasterReport& report) {
+                         const CasterOptions& options, CasterReport& report,
+                         const LodTolerance* lod) {
   const std::string mesh =
       (options.source.empty() ? "" : options.source + ": ") + "mesh '" + name + "'";
   report.name = name;
@@ -100,11 +127,6 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
     report.warnings.push_back(mesh + " is open (" + std::to_string(report.check.boundary_edges) +
                               " border edges); written with --on-open open");
 
-  Adjacency adjacency;
-  {
-    StageTimer timer(report.times.adjacency);
-    adjacency = build_adjacency(stored, mesh, allow_open);
-  }
   AssetMesh asset;
   asset.name = name;
   asset.closed = !open;
@@ -138,12 +160,35 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
                                 "cast shadows as if solid");
     }
   }
-  asset.triangles = stored.triangles;
+  // The tables belong to the shadow geometry: the proxy when --shadow-lod gives one.
+  const TriangleMesh shadow =
+      lod && !open ? shadow_geometry(stored, *lod, mesh, report) : TriangleMesh{};
+  const bool proxied = report.proxy_triangles > 0;
+  const TriangleMesh& caster = proxied ? shadow : stored;
+  Adjacency adjacency;
+  {
+    StageTimer timer(report.times.adjacency);
+    adjacency = build_adjacency(caster, mesh, allow_open);
+  }
+  if (proxied) {
+    AssetShadowLod& kept = asset.lod.emplace();
+    kept.render_positions = std::move(asset.positions);
+    kept.render_triangles = stored.triangles;
+    kept.min_tolerance = report.lod_min_tolerance;
+    kept.max_tolerance = report.lod_max_tolerance;
+    asset.positions.clear();
+    asset.bounds = Aabb{};
+    for (const auto& p : caster.positions) {
+      asset.positions.push_back(to_float(p));
+      asset.bounds.add(p);
+    }
+  }
+  asset.triangles = caster.triangles;
   asset.edges = adjacency.edges;
   asset.face_edges = adjacency.face_edges;
   {
     StageTimer timer(report.times.shadow_mesh);
-    asset.shadow = build_shadow_mesh(stored, adjacency);
+    asset.shadow = build_shadow_mesh(caster, adjacency);
   }
   report.shadow_triangles = asset.shadow.indices.size() / 3;
   report.shadow_vertices = asset.shadow.positions.size();

@@ -7,8 +7,9 @@
 
 #include "core/errors.h"
 #include "formats/shadow_asset.h"
-#include "meshprep/repair.h"
 #include "meshprep/detail/stage_times.h"
+#include "meshprep/lod_tolerance.h"
+#include "meshprep/repair.h"
 
 namespace wedge::meshprep {
 
@@ -50,6 +51,10 @@ struct CasterReport {
   double capped_share = 0;
   /// 3 x volume / area, metres: the radius of a sphere, 1.5 x the thickness of a slab.
   double mean_thickness = 0;
+  /// --shadow-lod: the proxy's triangles (0 without a proxy) and the tolerance it kept
+  /// (metres, over the render mesh's vertices).
+  size_t proxy_triangles = 0;
+  double lod_min_tolerance = 0, lod_max_tolerance = 0;
 };
 
 /// The rule by which a closed caster looks like a receiver that repair turned into a
@@ -64,7 +69,14 @@ bool looks_like_receiver(double capped_share, double mean_thickness, double diag
 /// (unless OnOpen::open), InputError when --strict or --no-repair finds a defect or when
 /// self-intersections remain and were asked about. Warns (CasterReport::warnings) when
 /// the mesh looks like a receiver (looks_like_receiver). Fills `report` as it goes.
+///
+/// With `lod` (--shadow-lod), a closed caster's tables come from its shadow proxy
+/// (simplify_inside), checked for closure, volume and self-intersections as the full mesh
+/// is; the full mesh is kept as the asset's render mesh. A proxy that fails a check, or
+/// that saves nothing, is dropped with a warning (the first case) and the caster is its
+/// own shadow mesh.
 AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
-                         const CasterOptions& options, CasterReport& report);
+                         const CasterOptions& options, CasterReport& report,
+                         const LodTolerance* lod = nullptr);
 
 }  // namespace wedge::meshprep

@@ -3,24 +3,13 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include "meshprep/detail/cgal_mesh.h"
-#include "meshprep/repair.h"
 #include "meshprep/detail/solid_orientation.h"
 #include "meshprep/detail/surface_check.h"
+#include "meshprep/repair.h"
 
 namespace wedge::meshprep {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
-
-namespace {
-
-SurfaceMesh halfedge_mesh(const TriangleMesh& input) {
-  const PolygonSoup soup = to_soup(input);
-  SurfaceMesh mesh;
-  PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, mesh);
-  return mesh;
-}
-
-}  // namespace
 
 ClosureCheck check_closure(const TriangleMesh& input, bool check_self_intersections) {
   ClosureCheck check;

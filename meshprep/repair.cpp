@@ -190,6 +190,13 @@ PolygonSoup to_soup(const TriangleMesh& mesh) {
   return soup;
 }
 
+SurfaceMesh halfedge_mesh(const TriangleMesh& input) {
+  const PolygonSoup soup = to_soup(input);
+  SurfaceMesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, mesh);
+  return mesh;
+}
+
 TriangleMesh to_triangle_mesh(const SurfaceMesh& mesh) {
   TriangleMesh result;
   result.positions.reserve(mesh.number_of_vertices());

@@ -58,20 +58,24 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
     for (const auto& [light, table] : tables_of(report, c.name))
       loops[light] = {
           {"loops", table->loops}, {"convexLoops", table->convex_loops}, {"edges", table->edges}};
-    meshes.push_back({{"name", c.name},
-                      {"trianglesIn", c.triangles_in},
-                      {"repairs", repairs_json(c.repairs)},
-                      {"closed", c.check.closed},
-                      {"boundsVolume", c.check.bounds_volume},
-                      {"components", c.check.components},
-                      {"nestingTested", c.check.nesting_tested},
-                      {"volume", c.check.volume},
-                      {"area", c.check.area},
-                      {"cappedShare", c.capped_share},
-                      {"shadowTriangles", c.shadow_triangles},
-                      {"shadowVertices", c.shadow_vertices},
-                      {"edges", c.edges},
-                      {"loopsPerLight", loops}});
+    meshes.push_back(
+        {{"name", c.name},
+         {"trianglesIn", c.triangles_in},
+         {"repairs", repairs_json(c.repairs)},
+         {"closed", c.check.closed},
+         {"boundsVolume", c.check.bounds_volume},
+         {"components", c.check.components},
+         {"nestingTested", c.check.nesting_tested},
+         {"volume", c.check.volume},
+         {"area", c.check.area},
+         {"cappedShare", c.capped_share},
+         {"shadowTriangles", c.shadow_triangles},
+         {"shadowVertices", c.shadow_vertices},
+         {"edges", c.edges},
+         {"shadowLod",
+          {{"proxyTriangles", c.proxy_triangles},
+           {"tolerance", {{"min", c.lod_min_tolerance}, {"max", c.lod_max_tolerance}}}}},
+         {"loopsPerLight", loops}});
   }
   nlohmann::json lights = nlohmann::json::array();
   for (const ImportedLight& light : report.light_details) {
@@ -90,10 +94,11 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
     lights.push_back(std::move(entry));
   }
   const StageTimes& t = report.times;
-  const nlohmann::json stages = {
-      {"import", t.import},       {"repair", t.repair},          {"closure", t.closure},
-      {"adjacency", t.adjacency}, {"shadowMesh", t.shadow_mesh}, {"loops", t.loops},
-      {"tree", t.tree},           {"encode", t.encode},          {"write", t.write}};
+  const nlohmann::json stages = {{"import", t.import},       {"repair", t.repair},
+                                 {"closure", t.closure},     {"shadowLod", t.shadow_lod},
+                                 {"adjacency", t.adjacency}, {"shadowMesh", t.shadow_mesh},
+                                 {"loops", t.loops},         {"tree", t.tree},
+                                 {"encode", t.encode},       {"write", t.write}};
   const size_t triangles = input_triangles(report);
   return {{"source", report.source},
           {"meshes", meshes},
@@ -123,6 +128,9 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
     for (const auto& [light, table] : tables_of(report, c.name))
       std::fprintf(out, ", %zu loops for %s", table->loops, light.c_str());
     std::fprintf(out, "\n");
+    if (c.proxy_triangles > 0)
+      std::fprintf(out, "    shadow proxy: %zu of %zu triangles, tolerance %.3g to %.3g m\n",
+                   c.proxy_triangles, c.triangles_in, c.lod_min_tolerance, c.lod_max_tolerance);
     if (r.holes_filled + r.holes_fanned > 0)
       std::fprintf(
           out, "    filled %zu holes with %zu triangles%s\n", r.holes_filled + r.holes_fanned,
@@ -149,10 +157,10 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
     const StageTimes& t = report.times;
     std::fprintf(
         out,
-        "  stages (s): import %.3f, repair %.3f, closure %.3f, adjacency %.3f, shadow mesh "
-        "%.3f, loops %.3f, tree %.3f, encode %.3f, write %.3f\n",
-        t.import, t.repair, t.closure, t.adjacency, t.shadow_mesh, t.loops, t.tree, t.encode,
-        t.write);
+        "  stages (s): import %.3f, repair %.3f, closure %.3f, shadow lod %.3f, adjacency %.3f, "
+        "shadow mesh %.3f, loops %.3f, tree %.3f, encode %.3f, write %.3f\n",
+        t.import, t.repair, t.closure, t.shadow_lod, t.adjacency, t.shadow_mesh, t.loops, t.tree,
+        t.encode, t.write);
   }
   const size_t triangles = input_triangles(report);
   std::fprintf(out, "  %.1f asset bytes and %.0f bytes of peak memory per input triangle\n",
@@ -171,6 +179,11 @@ nlohmann::json asset_info_json(const ShadowAsset& asset) {
                       {"shadowTriangles", m.shadow.indices.size() / 3},
                       {"bounds", {{"min", m.bounds.min}, {"max", m.bounds.max}}},
                       {"treeNode", m.tree_node}});
+    if (m.lod)
+      meshes.back()["shadowLod"] = {
+          {"fullTriangles", m.lod->render_triangles.size()},
+          {"proxyTriangles", m.triangles.size()},
+          {"tolerance", {{"min", m.lod->min_tolerance}, {"max", m.lod->max_tolerance}}}};
   }
   nlohmann::json receivers = nlohmann::json::array();
   for (const AssetReceiver& r : asset.receivers)

@@ -19,7 +19,7 @@ namespace {
 
 Aabb scene_bounds(const ShadowAsset& asset) {
   Aabb bounds;
-  for (const AssetMesh& mesh : asset.meshes) bounds.add(mesh.bounds);
+  for (const AssetMesh& mesh : asset.meshes) bounds.add(render_bounds(mesh));
   for (const AssetLight& light : asset.lights) bounds.add(light.position);
   if (bounds.empty()) bounds.add(std::array<double, 3>{0, 0, 0});
   // A scene flat in X or Z still gets a tree with area.
@@ -111,19 +111,32 @@ AssetReceiver receiver_of(const ImportedMesh& mesh) {
   return receiver;
 }
 
+Aabb box_of(const TriangleMesh& mesh) {
+  Aabb box;
+  for (const auto& p : mesh.positions) box.add(p);
+  return box;
+}
+
 // Every caster is tried, on as many threads as the arena has; each writes only its own
 // slot, so the outcome is the same for any thread count.
 std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& meshes,
-                                           const CasterOptions& options,
-                                           const std::string& source) {
+                                           const CasterOptions& options, const std::string& source,
+                                           const ShadowLod& lod,
+                                           const std::vector<ImportedLight>& lights) {
   std::vector<CasterOutcome> outcomes(meshes.size());
+  std::vector<Aabb> boxes;
+  for (const ImportedMesh& mesh : meshes) boxes.push_back(box_of(mesh.mesh));
   Progress progress("meshprep " + source, meshes.size());
   tbb::parallel_for(size_t{0}, meshes.size(), [&](size_t i) {
     const ImportedMesh& mesh = meshes[i];
     CasterOutcome& outcome = outcomes[i];
     if (mesh.casts_shadows) {
       try {
-        outcome.mesh = prepare_caster(mesh.name, mesh.mesh, options, outcome.report);
+        std::optional<LodTolerance> tolerance;
+        if (lod.mode != ShadowLod::Mode::off)
+          tolerance = caster_lod_tolerance(lod, boxes, i, lights);
+        outcome.mesh = prepare_caster(mesh.name, mesh.mesh, options, outcome.report,
+                                      tolerance ? &*tolerance : nullptr);
       } catch (const UnclosableMeshError& error) {
         outcome.error = error.what();
         outcome.skipped = options.on_open == OnOpen::skip;
@@ -138,6 +151,22 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
 
 }  // namespace
 
+LodTolerance caster_lod_tolerance(const ShadowLod& lod, const std::vector<Aabb>& boxes,
+                                  size_t index, const std::vector<ImportedLight>& lights) {
+  if (lod.mode == ShadowLod::Mode::fixed) return LodTolerance::uniform(lod.metres);
+  std::vector<LodLight> lod_lights;
+  for (const ImportedLight& light : lights) {
+    const double radius =
+        light.shape == "rect" ? std::min(light.half_size[0], light.half_size[1]) : light.radius;
+    lod_lights.push_back({light.position, radius});
+  }
+  std::vector<Aabb> receivers;
+  for (size_t m = 0; m < boxes.size(); ++m)
+    if (m != index) receivers.push_back(boxes[m]);
+  return LodTolerance::from_lights(std::move(lod_lights), std::move(receivers),
+                                   lod.visibility_error);
+}
+
 ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
                         SceneReport& report) {
   report.source = input.filename().string();
@@ -149,8 +178,10 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
   report.warnings = scene.warnings;
   CasterOptions caster_options = options.casters;
   caster_options.source = input.string();
+  std::vector<ImportedLight> lights = scene.lights;
+  lights.insert(lights.end(), options.lights.begin(), options.lights.end());
   std::vector<CasterOutcome> outcomes =
-      prepare_casters(scene.meshes, caster_options, report.source);
+      prepare_casters(scene.meshes, caster_options, report.source, options.shadow_lod, lights);
 
   ShadowAsset asset;
   std::vector<std::string> failures;
@@ -185,8 +216,6 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
     throw InputError(message);
   }
 
-  std::vector<ImportedLight> lights = scene.lights;
-  lights.insert(lights.end(), options.lights.begin(), options.lights.end());
   for (const ImportedLight& light : lights) {
     asset.lights.push_back(asset_light(light));
     report.lights.push_back(light.name);

@@ -23,6 +23,8 @@ struct BuildOptions {
   double leaf_size = 5;  ///< scene-tree leaf side, metres
   /// Static point lights added to every scene (--light), after the scene's own.
   std::vector<ImportedLight> lights;
+  /// --shadow-lod: casters' tables from shadow proxies (docs/shadow-lod.md).
+  ShadowLod shadow_lod;
 };
 
 /// The loops of one caster for one light, in the asset's encoding.
@@ -54,6 +56,12 @@ struct SceneReport {
 /// fails, one InputError (exit 2) lists every failed mesh with its reason.
 ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
                         SceneReport& report);
+
+/// The tolerance field of mesh `index` under --shadow-lod `lod`, given the boxes of every
+/// mesh of the scene: uniform for a fixed tolerance; for auto, the rule of lod_tolerance.h
+/// over `lights` and the boxes of every other mesh (receivers and casters alike).
+LodTolerance caster_lod_tolerance(const ShadowLod& lod, const std::vector<Aabb>& boxes,
+                                  size_t index, const std::vector<ImportedLight>& lights);
 
 /// The asset's record of an imported light: a sphere as it is; a rectangle with its
 /// frame and its PNG texture embedded (read, checked to decode, and hashed). Throws

@@ -214,7 +214,7 @@ TEST(ShadowAssetReader, RefusesTruncatedCorruptForeignAndWrongVersions) {
   EXPECT_NE(read_error(patched(bytes, "\"WEDGE_shadow_asset\":{", "\"WEDGE_shadow_assez\":{"))
                 .find("not a wedgebake shadow asset"),
             std::string::npos);
-  EXPECT_NE(read_error(patched(bytes, "\"version\":2", "\"version\":7")).find("version 7"),
+  EXPECT_NE(read_error(patched(bytes, "\"version\":3", "\"version\":7")).find("version 7"),
             std::string::npos);
   EXPECT_NE(read_error(patched(bytes, "\"treeNode\":", "\"treeNodX\":")).find("treeNode: missing"),
             std::string::npos);

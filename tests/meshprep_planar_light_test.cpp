@@ -107,7 +107,7 @@ TEST(PlanarLightAsset, VersionOneAssetsStillRead) {
     for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
       text.replace(at, from.size(), to);
   };
-  replace_all("\"version\":2", "\"version\":1");
+  replace_all("\"version\":3", "\"version\":1");
   replace_all("\"shape\":\"sphere\"", "\"shapX\":\"sphere\"");
   bytes.assign(text.begin(), text.end());
   const ShadowAsset old = decode_shadow_asset(bytes.data(), bytes.size(), "v1.glb");

@@ -181,7 +181,7 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
 }
 
 // Issue 13 section 3: a dense closed scan (the 52k-triangle armadillo of Debian's
-// libcgal-demo, 2 m tall on a floor, tests/tools/dense_scene.py) under a light of a third
+// libcgal-demo, 2 m tall on a floor, tests/tools/scan_scene.py) under a light of a third
 // of its height. Its 388 silhouette loops are where wedge-batched errs (2.3% of pixels off
 // by more than 0.05 here, mostly on the statue near its terminator, where the centre's
 // silhouette is not the point's). wedge-fused at its default 64 samples keeps within

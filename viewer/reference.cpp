@@ -81,8 +81,8 @@ Reference::Reference(const ShadowAsset& asset) {
   RTCScene scene = rtcNewScene(device);
   Aabb bounds;
   for (const AssetMesh& mesh : asset.meshes) {
-    add_triangles(device, scene, mesh.positions, mesh.triangles);
-    bounds.add(mesh.bounds);
+    add_triangles(device, scene, render_positions(mesh), render_triangles(mesh));
+    bounds.add(render_bounds(mesh));
   }
   for (const AssetReceiver& receiver : asset.receivers) {
     add_triangles(device, scene, receiver.positions, receiver.triangles);

@@ -121,13 +121,13 @@ GpuScene upload_scene(const ShadowAsset& asset) {
                                                     std::to_string(kTexturedLightTableSize) + "^4)")
                                           : nullptr);
   }
-  for (const AssetMesh& mesh : asset.meshes) scene.bounds.add(mesh.bounds);
+  for (const AssetMesh& mesh : asset.meshes) scene.bounds.add(render_bounds(mesh));
   for (const AssetReceiver& receiver : asset.receivers)
     for (const auto& p : receiver.positions)
       scene.bounds.add(std::array<double, 3>{p[0], p[1], p[2]});
   std::vector<Float3> positions, normals;
   for (const AssetMesh& mesh : asset.meshes)
-    append_flat(mesh.positions, mesh.triangles, positions, normals);
+    append_flat(render_positions(mesh), render_triangles(mesh), positions, normals);
   for (const AssetReceiver& receiver : asset.receivers)
     append_flat(receiver.positions, receiver.triangles, positions, normals);
   scene.geometry.positions = Buffer(positions);

@@ -25,6 +25,8 @@ struct BuildCommand {
   std::filesystem::path output, json;
   BuildOptions options;
   std::vector<std::string> lights;
+  std::string shadow_lod = "off";
+  double shadow_lod_error = kLodVisibilityError;
   bool no_repair = false, draco = false, verbose = false, allow_open = false;
   int threads = 1;
 };
@@ -122,6 +124,8 @@ void run(const BuildCommand& command) {
   if (command.allow_open) prepared.options.casters.on_open = OnOpen::open;
   for (size_t i = 0; i < command.lights.size(); ++i)
     prepared.options.lights.push_back(parse_light(command.lights[i], i));
+  prepared.options.shadow_lod = parse_shadow_lod(command.shadow_lod);
+  prepared.options.shadow_lod.visibility_error = command.shadow_lod_error;
   std::vector<SceneResult> results(command.inputs.size());
   // Inputs are independent, so any thread count gives the same bytes (ARCHITECTURE.md,
   // "Determinism").
@@ -205,6 +209,17 @@ void add_build_command(CLI::App& app) {
   build->add_option("--light", command->lights,
                     "add a static point light at x,y,z metres with a radius (and a range) in "
                     "metres: x,y,z,radius[,range]; repeatable");
+  build
+      ->add_option("--shadow-lod", command->shadow_lod,
+                   "shadow proxies inside the casters: auto (a tolerance from the lights and "
+                   "where shadows fall, docs/shadow-lod.md), off, or a tolerance in metres")
+      ->capture_default_str();
+  build
+      ->add_option("--shadow-lod-error", command->shadow_lod_error,
+                   "--shadow-lod auto: the largest change of a receiver's visible fraction that "
+                   "a shadow proxy may cause, per light")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-6, 1.0));
   build->add_flag("--check-self-intersections", command->options.casters.check_self_intersections,
                   "fail when self-intersections remain");
   build->add_flag("--draco", command->draco,

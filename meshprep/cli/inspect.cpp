@@ -26,6 +26,9 @@ void info(const InspectCommand& command) {
         "  mesh %-24s %8zu triangles, %8zu edges, %8zu shadow triangles, %s, tree node %u\n",
         m.name.c_str(), m.triangles.size(), m.edges.size(), m.shadow.indices.size() / 3,
         m.closed ? "closed" : "open", m.tree_node);
+    if (m.lod)
+      std::printf("    shadow proxy of its %zu-triangle render mesh, tolerance %.3g to %.3g m\n",
+                  m.lod->render_triangles.size(), m.lod->min_tolerance, m.lod->max_tolerance);
   }
   for (const AssetReceiver& r : asset.receivers)
     std::printf("  receiver %-20s %8zu triangles, casts no shadow\n", r.name.c_str(),

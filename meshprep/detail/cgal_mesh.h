@@ -25,6 +25,9 @@ struct PolygonSoup {
 /// The soup of `mesh`'s triangles over its positions.
 PolygonSoup to_soup(const TriangleMesh& mesh);
 
+/// `mesh` as a halfedge mesh (vertices and faces in the same order).
+SurfaceMesh halfedge_mesh(const TriangleMesh& mesh);
+
 /// The triangles of a (garbage-free) triangle Surface_mesh, vertices in index order.
 TriangleMesh to_triangle_mesh(const SurfaceMesh& mesh);
 

@@ -14,6 +14,7 @@ struct StageTimes {
   double import = 0;       ///< reading and flattening the input file
   double repair = 0;       ///< CGAL repair, or the linear check that none is needed
   double closure = 0;      ///< the closure, manifold and orientation checks of the stored mesh
+  double shadow_lod = 0;   ///< --shadow-lod: simplification and the proxy's checks
   double adjacency = 0;    ///< the edge table
   double shadow_mesh = 0;  ///< the degenerate-quad mesh
   double loops = 0;        ///< silhouette loops for every light and caster in range
@@ -24,6 +25,7 @@ struct StageTimes {
   /// Adds `other`'s seconds to these.
   void add(const StageTimes& other) {
     import += other.import, repair += other.repair, closure += other.closure;
+    shadow_lod += other.shadow_lod;
     adjacency += other.adjacency, shadow_mesh += other.shadow_mesh, loops += other.loops;
     tree += other.tree, encode += other.encode, write += other.write;
   }

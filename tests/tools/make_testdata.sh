@@ -3,7 +3,7 @@
 # Debian's libcgal-demo data set (several with holes, open borders, inconsistent
 # orientation or degenerate faces), then derived files made by independent tools:
 # a glTF by Debian's gltfpack, a .drc by draco_encoder, a KHR_draco_mesh_compression
-# glTF by draco_transcoder; and issue 13's dense-scan scene (dense_scene.py, the 52k-triangle
+# glTF by draco_transcoder; and issue 13's dense-scan scene (scan_scene.py, the 52k-triangle
 # armadillo). Usage: make_testdata.sh OUTDIR (make runs it when these scripts change)
 set -eu
 mkdir -p "$(dirname "$1")"
@@ -32,6 +32,6 @@ gltfpack -i derived/elephant.obj -o derived/elephant_gltfpack.glb >/dev/null
 gltfpack -noq -i derived/shark.obj -o derived/shark_gltfpack.glb >/dev/null
 draco_encoder -i derived/elephant.obj -o derived/elephant.drc -qp 16 >/dev/null
 draco_transcoder -i derived/shark_gltfpack.glb -o derived/shark_draco.glb >/dev/null
-python3 "$here/dense_scene.py" meshes/armadillo.off derived/dense_scan.gltf
+python3 "$here/scan_scene.py" meshes/armadillo.off derived/dense_scan.gltf
 rm -rf deb data libcgal-demo_*.deb download.log
 cd / && rm -rf "$out" && mv "$out.tmp" "$out" && touch "$out/.ready"

@@ -1,0 +1,80 @@
+#include "meshprep/lod_tolerance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/errors.h"
+
+namespace wedge::meshprep {
+
+std::string ShadowLod::describe() const {
+  switch (mode) {
+    case Mode::off:
+      return "off";
+    case Mode::automatic:
+      return "auto";
+    case Mode::fixed:
+      break;
+  }
+  return std::to_string(metres);
+}
+
+ShadowLod parse_shadow_lod(const std::string& text) {
+  if (text == "off") return {};
+  if (text == "auto") return {ShadowLod::Mode::automatic};
+  size_t used = 0;
+  double metres = 0;
+  try {
+    metres = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(metres > 0) || !std::isfinite(metres))
+    throw UsageError("--shadow-lod " + text +
+                     ": expected auto, off or a positive tolerance in metres");
+  return {ShadowLod::Mode::fixed, metres};
+}
+
+double distance_to_box(const std::array<double, 3>& point, const Aabb& box) {
+  double sum = 0;
+  for (int a = 0; a < 3; ++a) {
+    const double outside = std::max({box.min[a] - point[a], 0.0, point[a] - box.max[a]});
+    sum += outside * outside;
+  }
+  return std::sqrt(sum);
+}
+
+LodTolerance LodTolerance::uniform(double metres) {
+  LodTolerance field;
+  field.uniform_ = metres;
+  return field;
+}
+
+LodTolerance LodTolerance::from_lights(std::vector<LodLight> lights, std::vector<Aabb> receivers,
+                                       double epsilon) {
+  LodTolerance field;
+  field.lights_ = std::move(lights);
+  field.receivers_ = std::move(receivers);
+  field.epsilon_ = epsilon;
+  return field;
+}
+
+double LodTolerance::at(const std::array<double, 3>& point) const {
+  if (uniform_ >= 0) return uniform_;
+  if (lights_.empty()) return 0;
+  double gap = std::numeric_limits<double>::infinity();
+  for (const Aabb& box : receivers_) gap = std::min(gap, distance_to_box(point, box));
+  double tolerance = std::numeric_limits<double>::infinity();
+  for (const LodLight& light : lights_) {
+    double d_o = 0;
+    for (int a = 0; a < 3; ++a) d_o += (point[a] - light.centre[a]) * (point[a] - light.centre[a]);
+    d_o = std::sqrt(d_o);
+    // g / (g + d_o), written so that an unbounded gap gives 1.
+    const double share = std::isinf(gap) ? 1.0 : gap / (gap + d_o);
+    tolerance = std::min(tolerance, epsilon_ * 2 * light.radius * share);
+  }
+  return tolerance;
+}
+
+}  // namespace wedge::meshprep

@@ -1,0 +1,70 @@
+// How far a caster's shadow proxy may lie from its render surface (`meshprep build
+// --shadow-lod`), from the lights that reach it and the geometry its shadows can fall on.
+//
+// The rule (docs/shadow-lod.md). Moving a silhouette point by delta, at distance d_o from
+// a light of radius R, changes the visible fraction on a receiver at distance d_r by about
+// delta d_r / (2 R (d_r - d_o)) (similar triangles through the penumbra wedge, thesis 3.1).
+// A receiver point lies at least g from the caster point, where g is the distance to the
+// nearest other mesh's box, so d_r - d_o >= g and d_r / (d_r - d_o) <= 1 + d_o / g. The
+// change stays under epsilon when delta <= epsilon 2 R g / (g + d_o): far receivers
+// forgive about 2 R epsilon, contact shadows (g -> 0) almost nothing.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "formats/aabb.h"
+
+namespace wedge::meshprep {
+
+/// The largest change of a receiver's visible fraction that `--shadow-lod auto` allows
+/// from one light (docs/shadow-lod.md section 1: chosen by measurement on the LOD scenes).
+inline constexpr double kLodVisibilityError = 1.0 / 16;
+
+/// `--shadow-lod auto|off|METRES`.
+struct ShadowLod {
+  enum class Mode { off, automatic, fixed };
+  Mode mode = Mode::off;
+  double metres = 0;  ///< the fixed tolerance, for Mode::fixed
+  /// auto: the largest change of visible fraction allowed (--shadow-lod-error).
+  double visibility_error = kLodVisibilityError;
+  /// "off", "auto" or the tolerance in metres, as the flag spells it.
+  std::string describe() const;
+};
+
+/// Parses the value of --shadow-lod; throws UsageError for anything but auto, off or a
+/// positive number of metres.
+ShadowLod parse_shadow_lod(const std::string& text);
+
+/// A light as the rule sees it: its centre and the radius of its penumbra, which for a
+/// rectangle is its smaller half side (the narrowest penumbra it casts).
+struct LodLight {
+  std::array<double, 3> centre{};
+  double radius = 0;
+};
+
+/// The tolerance field of one caster, in metres at each point of its surface.
+class LodTolerance {
+ public:
+  /// The same tolerance everywhere (--shadow-lod METRES).
+  static LodTolerance uniform(double metres);
+  /// The rule above for `lights` and the boxes of every other mesh of the scene
+  /// (receivers and other casters; the caster's shadow on itself is not bounded by it).
+  /// With no lights the tolerance is 0 everywhere: nothing casts, nothing is simplified.
+  static LodTolerance from_lights(std::vector<LodLight> lights, std::vector<Aabb> receivers,
+                                  double epsilon = kLodVisibilityError);
+  /// The tolerance at `point`, metres, >= 0.
+  double at(const std::array<double, 3>& point) const;
+
+ private:
+  double uniform_ = -1;  ///< >= 0 for a uniform field
+  std::vector<LodLight> lights_;
+  std::vector<Aabb> receivers_;
+  double epsilon_ = 0;
+};
+
+/// The distance from `point` to `box`, 0 inside it.
+double distance_to_box(const std::array<double, 3>& point, const Aabb& box);
+
+}  // namespace wedge::meshprep

@@ -1,0 +1,537 @@
+#include "meshprep/shadow_lod.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "meshprep/detail/cgal_mesh.h"
+#include "meshprep/detail/float_rounding.h"
+
+namespace wedge::meshprep {
+
+namespace SMS = CGAL::Surface_mesh_simplification;
+
+namespace {
+
+using Vertex = SurfaceMesh::Vertex_index;
+using Face = SurfaceMesh::Face_index;
+using FaceTree = CGAL::AABB_tree<
+    CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>>>;
+using Quadrics = SMS::GarlandHeckbert_plane_policies<SurfaceMesh, Kernel>;
+
+Point stored_point(const Point& p) {
+  return {float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())};
+}
+
+// Progressive hulls (Sander et al. 2000, section 3) turned inward: a collapse of the
+// edge (v0, v1) to `w` keeps the new solid inside the old one when `w` lies on the inner
+// side of, or on, the plane of every face of the two vertices' stars. Exact predicate;
+// an endpoint `w` (`corner`) is skipped against its own faces, whose planes hold it (the
+// exact fallback would only confirm the zero).
+template <typename Profile>
+bool inside_every_star_plane(const Profile& profile, const Point& w, Vertex corner) {
+  const auto& points = profile.vertex_point_map();
+  for (const auto& t : profile.triangles()) {
+    if (t.v0 == corner || t.v1 == corner || t.v2 == corner) continue;
+    if (CGAL::orientation(get(points, t.v0), get(points, t.v1), get(points, t.v2), w) ==
+        CGAL::POSITIVE)
+      return false;
+  }
+  return true;
+}
+
+// Cost and placement in one, as CGAL's own Garland-Heckbert policies are. Placement: the
+// quadric's optimum rounded to float when it keeps the proxy inside, else whichever
+// endpoint does (on a locally convex surface an endpoint always does). Cost: the largest
+// distance from the render vertices merged into the edge to the faces the collapse makes,
+// each over its own tolerance, squared, so that 1 is the budget everywhere (the quadric
+// error sums every merged plane and so outgrows any one distance; it only places).
+class InsideQuadricPolicy {
+ public:
+  using Update_tag = CGAL::Tag_true;
+
+  /// `full` gives the render vertices and `allowed` their tolerances, in vertex order.
+  InsideQuadricPolicy(Quadrics& quadrics, const TriangleMesh& full,
+                      const std::vector<double>& allowed)
+      : quadrics_(quadrics), full_(full), allowed_(allowed), merged_(full.positions.size()) {
+    for (size_t v = 0; v < merged_.size(); ++v) merged_[v].push_back(static_cast<std::uint32_t>(v));
+  }
+
+  template <typename VertexPointMap>
+  void initialize(const SurfaceMesh& mesh, const VertexPointMap points,
+                  const Kernel& kernel) const {
+    quadrics_.get_cost().initialize(mesh, points, kernel);
+  }
+
+  template <typename Profile>
+  void update_after_collapse(const Profile& profile, Vertex kept) const {
+    quadrics_.get_cost().update_after_collapse(profile, kept);
+    const Vertex gone = kept == profile.v0() ? profile.v1() : profile.v0();
+    std::vector<std::uint32_t>& into = merged_[kept.idx()];
+    std::vector<std::uint32_t>& from = merged_[gone.idx()];
+    into.insert(into.end(), from.begin(), from.end());
+    from = {};
+  }
+
+  template <typename Profile>
+  boost::optional<Point> operator()(const Profile& profile) const {
+    const boost::optional<Point> optimum = quadrics_.get_placement()(profile);
+    if (optimum) {
+      const Point w = stored_point(*optimum);
+      if (inside_every_star_plane(profile, w, Vertex())) return w;
+    }
+    if (inside_every_star_plane(profile, profile.p0(), profile.v0())) return profile.p0();
+    if (inside_every_star_plane(profile, profile.p1(), profile.v1())) return profile.p1();
+    return boost::none;
+  }
+
+  template <typename Profile>
+  boost::optional<double> operator()(const Profile& profile,
+                                     const boost::optional<Point>& placement) const {
+    if (!placement) return boost::none;
+    // The faces after the collapse: every star face but the two on the edge, with its
+    // placed vertex (the second, in Edge_profile's order) moved to the placement.
+    const auto& points = profile.vertex_point_map();
+    std::vector<Kernel::Triangle_3> faces;
+    const auto& star = profile.triangles();
+    const size_t edge_faces =
+        (profile.left_face_exists() ? 1 : 0) + (profile.right_face_exists() ? 1 : 0);
+    for (size_t i = edge_faces; i < star.size(); ++i)
+      faces.emplace_back(get(points, star[i].v0), *placement, get(points, star[i].v2));
+    double worst = 0;
+    for (const Vertex v : {profile.v0(), profile.v1()})
+      for (std::uint32_t q : merged_[v.idx()]) {
+        const auto& r = full_.positions[q];
+        const Point point(r[0], r[1], r[2]);
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Kernel::Triangle_3& face : faces)
+          nearest = std::min(nearest, CGAL::squared_distance(point, face));
+        if (nearest == 0) continue;
+        if (allowed_[q] <= 0) return boost::none;
+        worst = std::max(worst, nearest / (allowed_[q] * allowed_[q]));
+      }
+    return worst;
+  }
+
+ private:
+  Quadrics& quadrics_;
+  const TriangleMesh& full_;
+  const std::vector<double>& allowed_;
+  /// The render vertices each vertex stands for, by vertex index (empty once merged).
+  mutable std::vector<std::vector<std::uint32_t>> merged_;
+};
+
+// Collapses go cheapest first; the first over budget ends the simplification. The budget
+// leaves a fifth of each tolerance to the render vertices that a collapse moves away from
+// without merging them (those of the link's vertices, not measured in the cost).
+struct BudgetSpent {
+  static constexpr double kBudget = 0.8 * 0.8;
+  template <typename Profile>
+  bool operator()(const double& cost, const Profile&, size_t, size_t) const {
+    return cost > kBudget;
+  }
+};
+
+// The proxy's faces in a uniform grid of cubes, so that a collapse can test its new faces
+// against the faces near them: CGAL's collapse tests only the faces around the edge, and
+// an inward collapse in a part thinner than the tolerance would cross its far side.
+// Entries go stale as faces move or go; every query reads the mesh as it is.
+class FaceGrid {
+ public:
+  FaceGrid(const SurfaceMesh& mesh, double cell) : mesh_(mesh), cell_(cell) {
+    for (Face f : mesh.faces()) insert(f);
+  }
+
+  /// Files the faces around `v` under the cells their boxes meet (after a collapse).
+  void insert_around(Vertex v) {
+    for (Face f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_))
+      if (f != SurfaceMesh::null_face()) insert(f);
+  }
+
+  /// True when the triangle (a, w, c), a new face after collapsing an edge into w, would
+  /// cross a face of the mesh that survives the collapse (one without v0 or v1).
+  bool crosses(Vertex a, const Point& w, Vertex c, Vertex v0, Vertex v1) {
+    const Point& pa = mesh_.point(a);
+    const Point& pc = mesh_.point(c);
+    const Kernel::Triangle_3 triangle(pa, w, pc);
+    const CGAL::Bbox_3 box = triangle.bbox();
+    ++stamp_;
+    bool found = false;
+    visit_cells(box, [&](std::vector<Face>& faces) {
+      for (Face f : faces) {
+        if (found || mesh_.is_removed(f) || seen_[f.idx()] == stamp_) continue;
+        seen_[f.idx()] = stamp_;
+        std::array<Vertex, 3> corner{};
+        int k = 0, shared = 0;
+        bool in_star = false;
+        for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_)) {
+          in_star = in_star || v == v0 || v == v1;
+          shared += v == a || v == c;
+          corner[static_cast<size_t>(k++)] = v;
+        }
+        if (in_star || shared == 2) continue;  // replaced, or the neighbour across (a, c)
+        const Kernel::Triangle_3 other(mesh_.point(corner[0]), mesh_.point(corner[1]),
+                                       mesh_.point(corner[2]));
+        if (!CGAL::do_overlap(box, other.bbox())) continue;
+        if (shared == 0) {
+          found = CGAL::do_intersect(triangle, other);
+        } else {
+          // Sharing one corner s, they cross where an edge of one opposite s meets the other.
+          const Vertex s = corner[0] == a || corner[0] == c   ? corner[0]
+                           : corner[1] == a || corner[1] == c ? corner[1]
+                                                              : corner[2];
+          const Point& own = s == a ? pc : pa;
+          std::array<Point, 2> far{};
+          int m = 0;
+          for (Vertex v : corner)
+            if (v != s) far[static_cast<size_t>(m++)] = mesh_.point(v);
+          found = CGAL::do_intersect(Kernel::Segment_3(own, w), other) ||
+                  CGAL::do_intersect(Kernel::Segment_3(far[0], far[1]), triangle);
+        }
+      }
+    });
+    return found;
+  }
+
+ private:
+  void insert(Face f) {
+    CGAL::Bbox_3 box;
+    for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_))
+      box += mesh_.point(v).bbox();
+    visit_cells(box, [&](std::vector<Face>& faces) { faces.push_back(f); });
+    if (seen_.size() <= f.idx()) seen_.resize(f.idx() + 1, 0);
+  }
+
+  template <typename Visit>
+  void visit_cells(const CGAL::Bbox_3& box, Visit&& visit) {
+    const auto lo = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell_)); };
+    for (std::int64_t i = lo(box.xmin()); i <= lo(box.xmax()); ++i)
+      for (std::int64_t j = lo(box.ymin()); j <= lo(box.ymax()); ++j)
+        for (std::int64_t k = lo(box.zmin()); k <= lo(box.zmax()); ++k)
+          visit(cells_[static_cast<std::uint64_t>(i) * 73856093u ^
+                       static_cast<std::uint64_t>(j) * 19349663u ^
+                       static_cast<std::uint64_t>(k) * 83492791u]);
+  }
+
+  const SurfaceMesh& mesh_;
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<Face>> cells_;
+  std::vector<std::uint32_t> seen_;
+  std::uint32_t stamp_ = 0;
+};
+
+// Refuses collapses whose new faces would cross the rest of the proxy (FaceGrid), after
+// CGAL's own refusal of faces that turn by more than 90 degrees.
+struct NoCrossing {
+  FaceGrid* grid;
+  template <typename Profile>
+  boost::optional<Point> operator()(const Profile& profile,
+                                    boost::optional<Point> placement) const {
+    placement = SMS::Bounded_normal_change_filter<>()(profile, placement);
+    if (!placement) return placement;
+    const auto& star = profile.triangles();
+    const size_t edge_faces =
+        (profile.left_face_exists() ? 1 : 0) + (profile.right_face_exists() ? 1 : 0);
+    for (size_t i = edge_faces; i < star.size(); ++i)
+      if (grid->crosses(star[i].v0, *placement, star[i].v2, profile.v0(), profile.v1()))
+        return boost::none;
+    return placement;
+  }
+};
+
+// Files each collapse's new faces in the grid.
+struct GridKeeper : SMS::Edge_collapse_visitor_base<SurfaceMesh> {
+  FaceGrid* grid;
+  explicit GridKeeper(FaceGrid* faces) : grid(faces) {}
+  template <typename Profile>
+  void OnCollapsed(const Profile&, Vertex kept) const {
+    grid->insert_around(kept);
+  }
+};
+
+// The grid's cube side: four mean edge lengths, or the largest tolerance when larger, so
+// that a face grown by collapses still meets few cells.
+double cell_size(const TriangleMesh& full, const std::vector<double>& metres) {
+  double length = 0;
+  for (const auto& t : full.triangles) {
+    const auto& a = full.positions[t[0]];
+    const auto& b = full.positions[t[1]];
+    length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                        (a[2] - b[2]) * (a[2] - b[2]));
+  }
+  length /= static_cast<double>(std::max<size_t>(1, full.triangles.size()));
+  const double tolerance = *std::max_element(metres.begin(), metres.end());
+  return std::max({4 * length, tolerance, 1e-9});
+}
+
+// `per_face` points of triangle `t` of `surface`: a triangular lattice of barycentric
+// points strictly inside it, row i of n holding n - i points at (i + 1/3, j + 1/3) / n in
+// the face's (b, c) coordinates, taken row by row.
+std::vector<std::array<double, 3>> face_samples(const TriangleMesh& surface,
+                                                const std::array<std::uint32_t, 3>& t,
+                                                int per_face = 6) {
+  int n = 1;
+  while (n * (n + 1) / 2 < per_face) ++n;
+  const auto& a = surface.positions[t[0]];
+  const auto& b = surface.positions[t[1]];
+  const auto& c = surface.positions[t[2]];
+  std::vector<std::array<double, 3>> points;
+  for (int i = 0; i < n && static_cast<int>(points.size()) < per_face; ++i)
+    for (int j = 0; i + j < n && static_cast<int>(points.size()) < per_face; ++j) {
+      const double u = (i + 1.0 / 3) / n, v = (j + 1.0 / 3) / n;
+      std::array<double, 3> p{};
+      for (size_t k = 0; k < 3; ++k) p[k] = a[k] + u * (b[k] - a[k]) + v * (c[k] - a[k]);
+      points.push_back(p);
+    }
+  return points;
+}
+
+// One simplification of `full` under per-vertex tolerances `metres` (in vertex order).
+SurfaceMesh simplified(const TriangleMesh& full, const std::vector<double>& metres,
+                       size_t& collapses) {
+  SurfaceMesh mesh = halfedge_mesh(full);
+  Quadrics quadrics(mesh);
+  const InsideQuadricPolicy policy(quadrics, full, metres);
+  FaceGrid grid(mesh, cell_size(full, metres));
+  collapses = static_cast<size_t>(SMS::edge_collapse(mesh, BudgetSpent(),
+                                                     CGAL::parameters::get_cost(policy)
+                                                         .get_placement(policy)
+                                                         .filter(NoCrossing{&grid})
+                                                         .visitor(GridKeeper(&grid))));
+  mesh.collect_garbage();
+  return mesh;
+}
+
+// The boxes of the face pairs of `mesh` that intersect, each pair's two boxes.
+std::vector<std::array<CGAL::Bbox_3, 2>> crossing_boxes(const SurfaceMesh& mesh) {
+  std::vector<std::pair<Face, Face>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(mesh.faces(), mesh, std::back_inserter(pairs));
+  std::vector<std::array<CGAL::Bbox_3, 2>> boxes;
+  for (const auto& [a, b] : pairs) {
+    std::array<CGAL::Bbox_3, 2> pair;
+    for (int k = 0; k < 2; ++k)
+      for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(k == 0 ? a : b), mesh))
+        pair[k] += mesh.point(v).bbox();
+    boxes.push_back(pair);
+  }
+  return boxes;
+}
+
+bool overlaps_any(const CGAL::Bbox_3& box, const std::vector<CGAL::Bbox_3>& boxes) {
+  return std::any_of(boxes.begin(), boxes.end(),
+                     [&](const CGAL::Bbox_3& other) { return CGAL::do_overlap(box, other); });
+}
+
+// Where a proxy is not sound: render vertices farther from it than they allow, and boxes
+// about its crossing faces that the full mesh's own crossings do not explain.
+class DefectFinder {
+ public:
+  DefectFinder(const TriangleMesh& full, std::vector<double> allowed)
+      : full_(full), allowed_(std::move(allowed)), lock_radius_(cell_size(full, allowed_)) {}
+
+  /// What to change before the next round: none of either when the proxy is sound.
+  struct Defects {
+    std::vector<size_t> far;  ///< render vertices farther from the proxy than allowed
+    /// Render vertices with their 1-rings about new crossings, and about render faces
+    /// with a sample inside the sunk proxy (an inward collapse in a saddle can still
+    /// poke out: the inner-hull test is exact only for a star that w sees whole).
+    std::vector<size_t> crossing;
+    bool empty() const { return far.empty() && crossing.empty(); }
+  };
+
+  Defects operator()(const SurfaceMesh& proxy, const TriangleMesh& sunk_proxy) {
+    std::vector<CGAL::Bbox_3> fresh;
+    for (const auto& pair : crossing_boxes(proxy)) {
+      if (overlaps_any(pair[0], inherited()) && overlaps_any(pair[1], inherited())) continue;
+      fresh.push_back(pair[0]);
+      fresh.push_back(pair[1]);
+    }
+    FaceTree tree(faces(proxy).first, faces(proxy).second, proxy);
+    tree.accelerate_distance_queries();
+    Defects defects;
+    std::vector<bool> crossing(full_.positions.size(), false);
+    for (size_t v = 0; v < full_.positions.size(); ++v) {
+      const Point p(full_.positions[v][0], full_.positions[v][1], full_.positions[v][2]);
+      if (tree.squared_distance(p) > allowed_[v] * allowed_[v]) defects.far.push_back(v);
+      crossing[v] = overlaps_any(p.bbox(), fresh);
+    }
+    const SurfaceMesh sunk = halfedge_mesh(sunk_proxy);
+    const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> side(sunk);
+    FaceTree surface(faces(sunk).first, faces(sunk).second, sunk);
+    const double slack = kProxySlack * box_diagonal(full_);
+    const auto inside = [&](const std::array<double, 3>& q) {
+      const Point point(q[0], q[1], q[2]);
+      return side(point) == CGAL::ON_BOUNDED_SIDE &&
+             surface.squared_distance(point) > slack * slack;
+    };
+    std::vector<bool> ring(full_.positions.size(), false);
+    std::vector<std::array<double, 3>> covered;  // render samples inside the proxy
+    for (const auto& t : full_.triangles) {
+      if (crossing[t[0]] || crossing[t[1]] || crossing[t[2]])
+        for (std::uint32_t v : t) ring[v] = true;
+      for (const auto& q : face_samples(full_, t))
+        if (inside(q)) covered.push_back(q);
+    }
+    for (const auto& q : full_.positions)
+      if (inside(q)) covered.push_back(q);
+    // The proxy faces over a covered sample may come from vertices merged from anywhere
+    // about it: every render vertex within a lock radius of it is kept.
+    for (const auto& q : covered)
+      for (size_t v = 0; v < full_.positions.size(); ++v) {
+        const auto& p = full_.positions[v];
+        const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                          (p[2] - q[2]) * (p[2] - q[2]);
+        if (d2 <= lock_radius_ * lock_radius_) ring[v] = true;
+      }
+    for (size_t v = 0; v < ring.size(); ++v)
+      if (ring[v]) defects.crossing.push_back(v);
+    return defects;
+  }
+
+  /// Boxes about the full mesh's own crossing faces (a scan may cross itself), which the
+  /// proxy keeps as they are; computed on first use.
+  const std::vector<CGAL::Bbox_3>& inherited() {
+    if (!inherited_) {
+      inherited_.emplace();
+      for (const auto& pair : crossing_boxes(halfedge_mesh(full_)))
+        for (const CGAL::Bbox_3& box : pair) inherited_->push_back(box);
+    }
+    return *inherited_;
+  }
+
+ private:
+  const TriangleMesh& full_;
+  const std::vector<double> allowed_;
+  const double lock_radius_;  ///< about a render sample inside the proxy
+  std::optional<std::vector<CGAL::Bbox_3>> inherited_;
+};
+
+// `proxy` with every vertex moved `depth` inward along its area-weighted normal, rounded
+// to float. Where the proxy keeps render vertices and faces it touches the render surface,
+// and there a shadow volume's cap and the lit surface would tie in the depth test; sunk,
+// the cap lies behind it (docs/shadow-lod.md).
+TriangleMesh sunk(TriangleMesh proxy, double depth) {
+  const auto face_normal = [&](const std::array<std::uint32_t, 3>& t) {
+    const auto& a = proxy.positions[t[0]];
+    const auto& b = proxy.positions[t[1]];
+    const auto& c = proxy.positions[t[2]];
+    const std::array<double, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const std::array<double, 3> v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                                 u[0] * v[1] - u[1] * v[0]};
+  };
+  std::vector<std::array<double, 3>> normals(proxy.positions.size(), {0, 0, 0});
+  for (const auto& t : proxy.triangles) {
+    const std::array<double, 3> n = face_normal(t);
+    for (std::uint32_t corner : t)
+      for (size_t k = 0; k < 3; ++k) normals[corner][k] += n[k];
+  }
+  // A vertex moves only when every face about it then moves inward too: at a spike or a
+  // knife edge the mean normal may face away from one of its faces, which would come out.
+  std::vector<bool> steady(proxy.positions.size(), false);
+  for (const auto& t : proxy.triangles) {
+    const std::array<double, 3> n = face_normal(t);
+    for (std::uint32_t corner : t) {
+      const auto& m = normals[corner];
+      const double cosine = (n[0] * m[0] + n[1] * m[1] + n[2] * m[2]) /
+                            std::sqrt((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) *
+                                      (m[0] * m[0] + m[1] * m[1] + m[2] * m[2]));
+      if (!(cosine > 0.1)) steady[corner] = true;
+    }
+  }
+  for (size_t v = 0; v < proxy.positions.size(); ++v) {
+    if (steady[v]) continue;
+    const auto& n = normals[v];
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (size_t k = 0; k < 3; ++k)
+      proxy.positions[v][k] = float_rounded(proxy.positions[v][k] - depth * n[k] / length);
+  }
+  return proxy;
+}
+
+}  // namespace
+
+ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolerance) {
+  ShadowProxy proxy;
+  std::vector<double> metres;
+  metres.reserve(full.positions.size());
+  for (const auto& p : full.positions) metres.push_back(tolerance.at(p));
+  proxy.mesh = full;
+  if (metres.empty()) return proxy;
+  proxy.min_tolerance = *std::min_element(metres.begin(), metres.end());
+  proxy.max_tolerance = *std::max_element(metres.begin(), metres.end());
+  // Collapses are tested against the faces around them only, so a collapse may still
+  // cross a part of the mesh that is thinner than the tolerance; and the cost bounds the
+  // mean distance to the merged planes, not the largest. Each round measures both and
+  // simplifies again from the full mesh: with the budget halved at each render vertex
+  // that ended too far from the proxy, and with the render vertices about new crossings
+  // locked, 1-rings included (tolerance 0: they stay on the proxy as they are).
+  DefectFinder find_defects(full, metres);
+  constexpr int kRounds = 8;
+  for (int round = 0; round < kRounds && proxy.max_tolerance > 0; ++round) {
+    size_t collapses = 0;
+    SurfaceMesh mesh = simplified(full, metres, collapses);
+    TriangleMesh candidate = sunk(to_triangle_mesh(mesh), kProxyDepthMargin * box_diagonal(full));
+    const DefectFinder::Defects defects = find_defects(mesh, candidate);
+    if (defects.empty()) {
+      proxy.mesh = std::move(candidate);
+      proxy.collapses = collapses;
+      proxy.rounds = round + 1;
+      return proxy;
+    }
+    for (size_t v : defects.far) metres[v] = 0;
+    for (size_t v : defects.crossing) metres[v] = 0;
+    if (round == 0)
+      for (size_t v = 0; v < full.positions.size(); ++v) {
+        const auto& p = full.positions[v];
+        if (overlaps_any(Point(p[0], p[1], p[2]).bbox(), find_defects.inherited())) metres[v] = 0;
+      }
+  }
+  // No sound proxy in kRounds: the caster is its own shadow mesh.
+  return proxy;
+}
+
+double box_diagonal(const TriangleMesh& mesh) {
+  Aabb box;
+  for (const auto& p : mesh.positions) box.add(p);
+  double sum = 0;
+  for (int a = 0; a < 3; ++a) sum += (box.max[a] - box.min[a]) * (box.max[a] - box.min[a]);
+  return std::sqrt(sum);
+}
+
+std::vector<std::array<double, 3>> surface_samples(const TriangleMesh& surface, int per_face) {
+  std::vector<std::array<double, 3>> points = surface.positions;
+  for (const auto& t : surface.triangles)
+    for (const auto& p : face_samples(surface, t, per_face)) points.push_back(p);
+  return points;
+}
+
+size_t points_inside(const TriangleMesh& solid, const std::vector<std::array<double, 3>>& points,
+                     double slack) {
+  const SurfaceMesh mesh = halfedge_mesh(solid);
+  const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> side(mesh);
+  FaceTree tree(faces(mesh).first, faces(mesh).second, mesh);
+  tree.accelerate_distance_queries();
+  size_t inside = 0;
+  for (const auto& p : points) {
+    const Point point(p[0], p[1], p[2]);
+    inside += side(point) == CGAL::ON_BOUNDED_SIDE && tree.squared_distance(point) > slack * slack;
+  }
+  return inside;
+}
+
+}  // namespace wedge::meshprep

@@ -1,0 +1,69 @@
+// Shadow LOD: the coarsest closed, outward 2-manifold inside a caster whose silhouette
+// lies within a tolerance of the full mesh's (`meshprep build --shadow-lod`,
+// docs/shadow-lod.md). Edge collapse by CGAL's Surface_mesh_simplification with
+// Garland-Heckbert plane quadrics (SIGGRAPH 1997), each collapse placed inside the
+// current mesh as in Sander et al.'s progressive hulls ("Silhouette Clipping",
+// SIGGRAPH 2000, section 3), so the proxy never covers a lit face of the render mesh.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "formats/mesh_import.h"
+#include "meshprep/lod_tolerance.h"
+
+namespace wedge::meshprep {
+
+/// How far a proxy sinks below its render surface, as a share of the caster's box
+/// diagonal (2e-4 m for a 2 m statue; a reversed-Z float depth buffer resolves 1e-6 m at
+/// 10 m), so that no shadow-volume cap ties with the lit surface in the depth test.
+inline constexpr double kProxyDepthMargin = 1e-4;
+
+/// How deep a render sample may lie inside its proxy and still count as on it, as a share
+/// of the caster's box diagonal: the rounding of points computed on a face the proxy keeps
+/// (a vertex whose faces could not all sink stays put).
+inline constexpr double kProxySlack = 1e-7;
+
+/// A caster's shadow proxy and how it was made.
+struct ShadowProxy {
+  TriangleMesh mesh;     ///< the proxy, positions exactly representable as floats
+  size_t collapses = 0;  ///< edges collapsed (0: the proxy is the full mesh)
+  double min_tolerance = 0, max_tolerance = 0;  ///< over the render mesh's vertices, metres
+  int rounds = 0;  ///< simplifications run: one more for each that left faces crossing
+};
+
+/// Simplifies `full` (closed, outward, 2-manifold, float positions) into a proxy that:
+/// - lies inside it: every collapse puts its vertex on the inner side of, or on, the plane
+///   of every face around the edge (orientation tested exactly on the float position it
+///   will be stored at), so each step's solid holds the next one's;
+/// - keeps each vertex's Garland-Heckbert error (the sum of squared distances to the
+///   planes of the faces merged into it) below the square of the smallest tolerance
+///   `tolerance` gives at the vertices merged into it;
+/// - keeps the topology: CGAL's link condition refuses collapses that would make the
+///   mesh non-manifold, and no face turns by more than 90 degrees (CGAL's
+///   Bounded_normal_change_filter), so the faces keep their outward orientation;
+/// - has no faces that cross: a simplification that leaves some is run again from the
+///   full mesh with the render vertices near them kept, up to four times, after which
+///   the proxy is `full` itself (collapses 0).
+/// Last, every proxy vertex sinks kProxyDepthMargin x the diagonal inward along its
+/// normal, so the proxy lies within tolerance + that margin of the render surface.
+/// The caller checks the proxy's closure and volume as after repair.
+ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolerance);
+
+/// The diagonal of the box of `mesh`'s positions, metres (0 for no positions).
+double box_diagonal(const TriangleMesh& mesh);
+
+/// Points on `surface`, `per_face` of them on each triangle, at fixed barycentric
+/// coordinates that fill it evenly (per_face 1 is the centroid), plus every vertex.
+std::vector<std::array<double, 3>> surface_samples(const TriangleMesh& surface, int per_face);
+
+/// How many of `points` lie inside the closed mesh `solid` by more than `slack` metres:
+/// inside by CGAL's Side_of_triangle_mesh (ray parity over an AABB tree), and farther
+/// than `slack` from its surface by CGAL's AABB tree. The slack absorbs the rounding of
+/// points computed on a face that both meshes share (a proxy keeps every face it did not
+/// need to change). A shadow proxy is sound when none of its render mesh's samples are.
+size_t points_inside(const TriangleMesh& solid, const std::vector<std::array<double, 3>>& points,
+                     double slack);
+
+}  // namespace wedge::meshprep

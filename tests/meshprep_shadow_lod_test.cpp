@@ -1,0 +1,147 @@
+// Shadow LOD (meshprep/shadow_lod.h, lod_tolerance.h): the tolerance rule against its
+// closed form, and proxies that are closed, outward, smaller, within their tolerance of
+// the render surface and inside it, proven with CGAL's Side_of_triangle_mesh on dense
+// samples of the render surface (a lit render face inside the proxy would shadow itself).
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "formats/mesh_import.h"
+#include "meshprep/detail/cgal_mesh.h"
+#include "meshprep/repair.h"
+#include "meshprep/shadow_lod.h"
+#include "tests/fixtures/mesh_fixtures.h"
+
+namespace wedge::meshprep {
+namespace {
+
+// Rounding slack of points computed on a face: 1e-9 m, far below any tolerance.
+constexpr double kSlack = 1e-9;
+
+// The largest distance from `points` to the surface of `mesh`, by CGAL's AABB tree.
+double largest_distance(const TriangleMesh& mesh,
+                        const std::vector<std::array<double, 3>>& points) {
+  const SurfaceMesh surface = halfedge_mesh(mesh);
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
+  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(faces(surface).first,
+                                                             faces(surface).second, surface);
+  double largest = 0;
+  for (const auto& p : points)
+    largest = std::max(largest, std::sqrt(tree.squared_distance(Point(p[0], p[1], p[2]))));
+  return largest;
+}
+
+void expect_sound_proxy(const TriangleMesh& full, const ShadowProxy& proxy, double tolerance) {
+  const ClosureCheck check = check_closure(proxy.mesh, true);
+  EXPECT_TRUE(check.closed);
+  EXPECT_TRUE(check.polygon_mesh);
+  EXPECT_TRUE(check.bounds_volume);
+  EXPECT_EQ(check.self_intersections, 0u);
+  const std::vector<std::array<double, 3>> samples = surface_samples(full, 6);
+  EXPECT_EQ(points_inside(proxy.mesh, samples, kProxySlack * box_diagonal(full)), 0u)
+      << "render surface inside the proxy";
+  const double sink = kProxyDepthMargin * box_diagonal(full);
+  EXPECT_LE(largest_distance(proxy.mesh, full.positions), tolerance + sink * (1 + 1e-6));
+}
+
+TEST(ShadowLodTolerance, FollowsThePenumbraBound) {
+  // A light of radius 0.5 at height 5 over a ground box whose top is y = 0.
+  const LodTolerance field =
+      LodTolerance::from_lights({{{0, 5, 0}, 0.5}}, {Aabb{{-10, -1, -10}, {10, 0, 10}}}, 0.1);
+  // epsilon 2 R g / (g + d_o): at height 1, g = 1 and d_o = 4.
+  EXPECT_NEAR(field.at({0, 1, 0}), 0.1 * 2 * 0.5 * 1 / (1 + 4), 1e-12);
+  EXPECT_NEAR(field.at({3, 2, 4}), 0.1 * 2 * 0.5 * 2 / (2 + std::sqrt(9 + 9 + 16)), 1e-12);
+  EXPECT_EQ(field.at({0, 0, 0}), 0) << "contact shadows forgive nothing";
+  // No other mesh: far receivers forgive 2 R epsilon.
+  EXPECT_NEAR(LodTolerance::from_lights({{{0, 5, 0}, 0.5}}, {}, 0.1).at({0, 1, 0}), 0.1, 1e-12);
+  // The smallest over the lights.
+  const LodTolerance two = LodTolerance::from_lights({{{0, 5, 0}, 0.5}, {{0, 2, 0}, 0.1}}, {}, 0.1);
+  EXPECT_NEAR(two.at({0, 1, 0}), 0.02, 1e-12);
+  EXPECT_EQ(LodTolerance::from_lights({}, {}, 0.1).at({0, 1, 0}), 0) << "no light, no LOD";
+  EXPECT_EQ(LodTolerance::uniform(0.03).at({7, 8, 9}), 0.03);
+}
+
+TEST(ShadowLodTolerance, ParsesTheFlag) {
+  EXPECT_EQ(parse_shadow_lod("off").mode, ShadowLod::Mode::off);
+  EXPECT_EQ(parse_shadow_lod("auto").mode, ShadowLod::Mode::automatic);
+  const ShadowLod fixed = parse_shadow_lod("0.025");
+  EXPECT_EQ(fixed.mode, ShadowLod::Mode::fixed);
+  EXPECT_EQ(fixed.metres, 0.025);
+  for (const char* bad : {"", "0", "-1", "2cm", "nan", "inf", "Auto"})
+    EXPECT_THROW(parse_shadow_lod(bad), UsageError) << bad;
+}
+
+TEST(ShadowLodContainment, CountsPointsStrictlyInsideACube) {
+  const TriangleMesh cube = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+  EXPECT_EQ(points_inside(cube,
+                          {{0.5, 0.5, 0.5},
+                           {0.1, 0.9, 0.2},
+                           {1.5, 0.5, 0.5},
+                           {0.5, 1, 0.5},
+                           {0, 0, 0},
+                           {-0.1, 0.5, 0.5}},
+                          kSlack),
+            2u);
+  EXPECT_EQ(points_inside(cube, {{0.5, 0.5, 0.5}, {0.05, 0.5, 0.5}}, 0.1), 1u)
+      << "within the slack of the surface";
+  // Samples lie on the surface: none strictly inside; 6 per face plus the vertices.
+  const auto samples = surface_samples(cube, 6);
+  EXPECT_EQ(samples.size(), cube.positions.size() + 6 * cube.triangles.size());
+  EXPECT_EQ(points_inside(cube, samples, kSlack), 0u);
+  for (const auto& p : samples) {
+    const double to_face = std::min({p[0], 1 - p[0], p[1], 1 - p[1], p[2], 1 - p[2]});
+    EXPECT_NEAR(to_face, 0, 1e-12);
+  }
+}
+
+TEST(ShadowLod, ADenseSphereShrinksInsideItselfWithinTheTolerance) {
+  // A unit sphere of 6336 triangles: chords of 0.05 m sag 3e-4 m, so a 1 cm tolerance
+  // leaves room for far fewer.
+  const TriangleMesh sphere = repair_mesh(testing::sphere_mesh({0, 0, 0}, 1, 48, 66)).mesh;
+  const ShadowProxy proxy = simplify_inside(sphere, LodTolerance::uniform(0.01));
+  EXPECT_LT(proxy.mesh.triangles.size() * 5, sphere.triangles.size());
+  EXPECT_EQ(proxy.min_tolerance, 0.01);
+  EXPECT_EQ(proxy.max_tolerance, 0.01);
+  expect_sound_proxy(sphere, proxy, 0.01);
+}
+
+TEST(ShadowLod, ATorusSaddleStaysInsideToo) {
+  // The inner half of a torus is saddle-shaped: there an endpoint collapse would poke
+  // out, and only an inward placement keeps the proxy inside.
+  const TriangleMesh torus = testing::torus_mesh(1, 0.35, 96, 40);
+  const ShadowProxy proxy = simplify_inside(torus, LodTolerance::uniform(0.01));
+  EXPECT_LT(proxy.mesh.triangles.size() * 2, torus.triangles.size());
+  expect_sound_proxy(torus, proxy, 0.01);
+}
+
+TEST(ShadowLod, ZeroToleranceKeepsTheMesh) {
+  const TriangleMesh sphere = testing::sphere_mesh({0, 0, 0}, 1, 12, 16);
+  const ShadowProxy proxy = simplify_inside(sphere, LodTolerance::uniform(0));
+  EXPECT_EQ(proxy.collapses, 0u);
+  EXPECT_EQ(proxy.mesh.triangles, sphere.triangles);
+}
+
+TEST(ShadowLod, AVaryingToleranceKeepsDetailWhereItIsSmall) {
+  // Contact at y = -1: a ground box just under the sphere, a light high above.
+  const TriangleMesh sphere = repair_mesh(testing::sphere_mesh({0, 0, 0}, 1, 48, 66)).mesh;
+  const LodTolerance field =
+      LodTolerance::from_lights({{{0, 6, 0}, 0.5}}, {Aabb{{-5, -2, -5}, {5, -1, 5}}}, 0.1);
+  const ShadowProxy proxy = simplify_inside(sphere, field);
+  EXPECT_LT(proxy.mesh.triangles.size() * 2, sphere.triangles.size());
+  expect_sound_proxy(sphere, proxy, proxy.max_tolerance);
+  // Every render vertex keeps its own tolerance, the ones near the contact the tightest.
+  const SurfaceMesh surface = halfedge_mesh(proxy.mesh);
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
+  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(faces(surface).first,
+                                                             faces(surface).second, surface);
+  const double sink = kProxyDepthMargin * box_diagonal(sphere) * (1 + 1e-6);
+  for (const auto& p : sphere.positions)
+    EXPECT_LE(std::sqrt(tree.squared_distance(Point(p[0], p[1], p[2]))), field.at(p) + sink);
+}
+
+}  // namespace
+}  // namespace wedge::meshprep
