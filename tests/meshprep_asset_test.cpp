@@ -13,13 +13,13 @@
 #include "core/errors.h"
 #include "formats/detail/openmesh_soup.h"
 #include "formats/shadow_asset.h"
-#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/asset_check.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "meshprep/shadow_mesh.h"
 #include "scratch_folder.h"
+#include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -129,12 +129,63 @@ TEST(ShadowAsset, RoundTripsExactly) {
   EXPECT_EQ(encode_shadow_asset(read, {}), bytes);  // and writes the same bytes again
 }
 
+// The courtyard with every caster simplified to a shadow proxy within 5 cm.
+const ShadowAsset& courtyard_with_proxies() {
+  static const ShadowAsset asset = [] {
+    BuildOptions options;
+    options.shadow_lod = parse_shadow_lod("0.05");
+    SceneReport report;
+    ShadowAsset built = build_scene(WEDGE_DATA_DIR "/scenes/courtyard.gltf", options, report);
+    built.generator = "wedgebake test";
+    return built;
+  }();
+  return asset;
+}
+
+TEST(ShadowAsset, AShadowProxyKeepsItsRenderMeshAndPassesTheChecks) {
+  const ShadowAsset& asset = courtyard_with_proxies();
+  const auto ring = std::find_if(asset.meshes.begin(), asset.meshes.end(),
+                                 [](const AssetMesh& m) { return m.name == "ring"; });
+  ASSERT_NE(ring, asset.meshes.end());
+  ASSERT_TRUE(ring->lod.has_value()) << "the 576-triangle ring has room within 5 cm";
+  EXPECT_EQ(ring->lod->render_triangles,
+            courtyard().meshes[size_t(ring - asset.meshes.begin())].triangles);
+  EXPECT_LT(ring->triangles.size(), ring->lod->render_triangles.size());
+  EXPECT_EQ(ring->lod->min_tolerance, 0.05);
+  // Boxes (12 triangles) have nothing to give: they stay their own shadow meshes.
+  for (const AssetMesh& mesh : asset.meshes) {
+    if (mesh.triangles.size() == 12) {
+      EXPECT_FALSE(mesh.lod.has_value()) << mesh.name;
+    }
+  }
+  const AssetCheck check = check_asset(asset);
+  EXPECT_TRUE(check.failures.empty()) << check.failures.front();
+  const std::vector<std::uint8_t> bytes = encode_shadow_asset(asset, {});
+  const ShadowAsset read = decode_shadow_asset(bytes.data(), bytes.size(), "proxies.glb");
+  EXPECT_EQ(read, asset);
+  EXPECT_NE(read_error(patched(bytes, "\"fullTriangleCount\":576", "\"fullTriangleCount\":575"))
+                .find("the render mesh has 576 triangles"),
+            std::string::npos);
+  // A proxy moved out through its render surface is caught by meshprep check.
+  ShadowAsset swollen = asset;
+  AssetMesh& mesh = swollen.meshes[size_t(ring - asset.meshes.begin())];
+  std::swap(mesh.positions, mesh.lod->render_positions);
+  std::swap(mesh.triangles, mesh.lod->render_triangles);
+  for (auto& p : mesh.lod->render_positions)
+    for (float& c : p) c *= 0.9f;
+  bool named = false;
+  for (const std::string& failure : check_asset(swollen).failures)
+    named = named || failure.find("lie inside its shadow proxy") != std::string::npos;
+  EXPECT_TRUE(named);
+}
+
 TEST(ShadowAsset, PassesTheKhronosValidator) {
   for (bool draco : {false, true}) {
     AssetWriteOptions options;
     options.draco = draco;
+    // The plain asset carries shadow proxies and their render meshes.
     const fs::path file = temporary(draco ? "draco.glb" : "plain.glb");
-    write_shadow_asset(courtyard(), file, options);
+    write_shadow_asset(draco ? courtyard() : courtyard_with_proxies(), file, options);
     const fs::path report = temporary("validator.json");
     const std::string command = "NODE_PATH='" WEDGE_NODE_MODULES "' node '" WEDGE_TOOLS_DIR
                                 "/validate_gltf.js' '" +

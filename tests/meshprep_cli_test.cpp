@@ -136,6 +136,11 @@ TEST(MeshprepCli, RefusesBadInputWithExitCodesAndNoPartialOutput) {
   EXPECT_NE(output.find("truncated.glb: the header gives"), std::string::npos) << output;
   EXPECT_EQ(kMeshprep.run("build truncated.glb -o from_truncated", &output), 2);
   EXPECT_FALSE(fs::exists(kMeshprep.folder() / "from_truncated/truncated.glb"));
+  EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o lod --shadow-lod 2cm", &output), 1);
+  EXPECT_NE(output.find("--shadow-lod 2cm: expected auto, off or a positive tolerance"),
+            std::string::npos)
+      << output;
+  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "lod/courtyard.glb"));
   std::ofstream(kMeshprep.folder() / "garbage.obj") << "v 1 2\nf 1 2 9\nthis is not an obj\n";
   EXPECT_EQ(kMeshprep.run("build garbage.obj -o garbage", &output), 2);
   EXPECT_NE(output.find("garbage.obj"), std::string::npos) << output;

@@ -10,9 +10,9 @@
 
 #include "cli_runner.h"
 #include "formats/shadow_asset.h"
+#include "meshprep/detail/solid_orientation.h"
 #include "meshprep/repair.h"
 #include "meshprep/scene_build.h"
-#include "meshprep/detail/solid_orientation.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -87,6 +87,30 @@ INSTANTIATE_TEST_SUITE_P(
 // Both of degtri_sliding's holes are long and far from planar; the bounded fallback, a
 // centroid fan, closes them. Closed, it is a zero-thickness slab, so
 // it is flagged as looking like a receiver.
+// Shadow LOD on real scans under a light with no receiver near (so 2 R epsilon, 6 cm,
+// everywhere): fewer triangles and silhouette edges, and `meshprep check` proves the
+// render surface lies outside the proxy (render samples against Side_of_triangle_mesh).
+TEST(RealModelShadowLod, ProxiesAreSmallerAndLieInsideTheirScans) {
+  for (const std::string name : {"elephant", "knot1"}) {
+    const std::string input = (kTestdata / "meshes" / (name + ".off")).string();
+    ASSERT_TRUE(fs::exists(input)) << input << " is missing: run `make testdata`";
+    std::string output;
+    for (const std::string lod : {"off", "auto"})
+      ASSERT_EQ(kMeshprep.run("build '" + input + "' -o lod_" + lod + ".glb --light 0,3,0,0.5 " +
+                                  "--shadow-lod " + lod + " --json lod_" + lod + ".json",
+                              &output),
+                0)
+          << output;
+    const ShadowAsset full = read_shadow_asset(kMeshprep.folder() / "lod_off.glb");
+    const ShadowAsset proxied = read_shadow_asset(kMeshprep.folder() / "lod_auto.glb");
+    ASSERT_TRUE(proxied.meshes[0].lod.has_value()) << name;
+    EXPECT_EQ(proxied.meshes[0].lod->render_triangles, full.meshes[0].triangles);
+    EXPECT_LT(2 * proxied.meshes[0].triangles.size(), full.meshes[0].triangles.size()) << name;
+    EXPECT_LT(proxied.loops[0].edges.size(), full.loops[0].edges.size()) << name;
+    EXPECT_EQ(kMeshprep.run("check lod_auto.glb", &output), 0) << output;
+  }
+}
+
 TEST(RealModelRepairs, HolesTheDelaunayMethodsGiveUpOnAreClosedByAFan) {
   std::string output;
   const fs::path input = kTestdata / "meshes/degtri_sliding.off";
