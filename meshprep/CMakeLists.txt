@@ -6,6 +6,7 @@ add_library(wedge_meshprep STATIC
   asset_check.cpp
   box_tree.cpp
   caster.cpp
+  caster_cache.cpp
   closure_check.cpp
   facing.cpp
   lod_tolerance.cpp
@@ -24,6 +25,9 @@ add_library(wedge_meshprep STATIC
 # quadrics) as maybe-uninitialized; the warning is in Eigen, not in this code.
 set_source_files_properties(shadow_lod.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 target_include_directories(wedge_meshprep PUBLIC ${PROJECT_SOURCE_DIR})
+# The cache key names the version, so an upgrade never reads an older build's entries.
+set_source_files_properties(caster_cache.cpp PROPERTIES COMPILE_DEFINITIONS
+  WEDGE_VERSION="${WEDGE_VERSION}")
 target_link_libraries(wedge_meshprep PUBLIC wedge_formats TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 

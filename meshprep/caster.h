@@ -55,6 +55,8 @@ struct CasterReport {
   /// (metres, over the render mesh's vertices).
   size_t proxy_triangles = 0;
   double lod_min_tolerance = 0, lod_max_tolerance = 0;
+  /// Read from the --cache folder, not prepared here (its stage times are then 0).
+  bool cached = false;
 };
 
 /// The rule by which a closed caster looks like a receiver that repair turned into a

@@ -60,6 +60,23 @@ LodTolerance LodTolerance::from_lights(std::vector<LodLight> lights, std::vector
   return field;
 }
 
+std::string LodTolerance::fingerprint() const {
+  std::string bytes;
+  const auto put = [&](double value) {
+    bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
+  };
+  put(uniform_);
+  put(epsilon_);
+  for (const LodLight& light : lights_) {
+    for (double c : light.centre) put(c);
+    put(light.radius);
+  }
+  put(-1);  // lights end
+  for (const Aabb& box : receivers_)
+    for (int a = 0; a < 3; ++a) put(box.min[a]), put(box.max[a]);
+  return bytes;
+}
+
 double LodTolerance::at(const std::array<double, 3>& point) const {
   if (uniform_ >= 0) return uniform_;
   if (lights_.empty()) return 0;

@@ -56,6 +56,8 @@ class LodTolerance {
                                   double epsilon = kLodVisibilityError);
   /// The tolerance at `point`, metres, >= 0.
   double at(const std::array<double, 3>& point) const;
+  /// Everything at() depends on, as bytes (the caster cache's key holds them).
+  std::string fingerprint() const;
 
  private:
   double uniform_ = -1;  ///< >= 0 for a uniform field

@@ -75,6 +75,7 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
          {"shadowLod",
           {{"proxyTriangles", c.proxy_triangles},
            {"tolerance", {{"min", c.lod_min_tolerance}, {"max", c.lod_max_tolerance}}}}},
+         {"cached", c.cached},
          {"loopsPerLight", loops}});
   }
   nlohmann::json lights = nlohmann::json::array();
@@ -145,6 +146,11 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
                    light.c_str(), table->loops, table->convex_loops, table->edges);
     }
   }
+  const size_t cached =
+      static_cast<size_t>(std::count_if(report.casters.begin(), report.casters.end(),
+                                        [](const CasterReport& c) { return c.cached; }));
+  if (cached > 0)
+    std::fprintf(out, "  %zu of %zu casters read from the cache\n", cached, report.casters.size());
   for (const std::string& name : report.skipped)
     std::fprintf(
         out, "  %-24s %s: receiver only, no shadow mesh\n", name.c_str(),

@@ -10,6 +10,7 @@
 #include "core/sha256.h"
 #include "formats/light_texture.h"
 #include "meshprep/adjacency.h"
+#include "meshprep/caster_cache.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"
 
@@ -121,8 +122,11 @@ Aabb box_of(const TriangleMesh& mesh) {
 // slot, so the outcome is the same for any thread count.
 std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& meshes,
                                            const CasterOptions& options, const std::string& source,
-                                           const ShadowLod& lod,
+                                           const BuildOptions& build,
                                            const std::vector<ImportedLight>& lights) {
+  const ShadowLod& lod = build.shadow_lod;
+  std::optional<CasterCache> cache;
+  if (!build.cache.empty()) cache.emplace(build.cache);
   std::vector<CasterOutcome> outcomes(meshes.size());
   std::vector<Aabb> boxes;
   for (const ImportedMesh& mesh : meshes) boxes.push_back(box_of(mesh.mesh));
@@ -135,8 +139,17 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
         std::optional<LodTolerance> tolerance;
         if (lod.mode != ShadowLod::Mode::off)
           tolerance = caster_lod_tolerance(lod, boxes, i, lights);
-        outcome.mesh = prepare_caster(mesh.name, mesh.mesh, options, outcome.report,
-                                      tolerance ? &*tolerance : nullptr);
+        const LodTolerance* field = tolerance ? &*tolerance : nullptr;
+        const std::string key =
+            cache ? CasterCache::key(mesh.name, mesh.mesh, options, field) : std::string();
+        std::optional<PreparedCaster> cached = cache ? cache->load(key) : std::nullopt;
+        if (cached) {
+          outcome.mesh = std::move(cached->mesh);
+          outcome.report = std::move(cached->report);
+        } else {
+          outcome.mesh = prepare_caster(mesh.name, mesh.mesh, options, outcome.report, field);
+          if (cache) cache->store(key, {outcome.mesh, outcome.report});
+        }
       } catch (const UnclosableMeshError& error) {
         outcome.error = error.what();
         outcome.skipped = options.on_open == OnOpen::skip;
@@ -181,7 +194,7 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
   std::vector<ImportedLight> lights = scene.lights;
   lights.insert(lights.end(), options.lights.begin(), options.lights.end());
   std::vector<CasterOutcome> outcomes =
-      prepare_casters(scene.meshes, caster_options, report.source, options.shadow_lod, lights);
+      prepare_casters(scene.meshes, caster_options, report.source, options, lights);
 
   ShadowAsset asset;
   std::vector<std::string> failures;

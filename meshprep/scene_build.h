@@ -25,6 +25,8 @@ struct BuildOptions {
   std::vector<ImportedLight> lights;
   /// --shadow-lod: casters' tables from shadow proxies (docs/shadow-lod.md).
   ShadowLod shadow_lod;
+  /// --cache: the folder of prepared casters (caster_cache.h); empty for none.
+  std::filesystem::path cache;
 };
 
 /// The loops of one caster for one light, in the asset's encoding.
@@ -52,7 +54,9 @@ struct SceneReport {
 };
 
 /// Builds the asset of the scene in `input`, its casters in parallel (in the calling TBB
-/// arena; the asset is the same for any thread count). Every caster is tried; when any
+/// arena; the asset is the same for any thread count). With `options.cache`, each caster
+/// is read from the cache when its key is there, and stored there when it was prepared;
+/// the asset is the same bytes either way. Every caster is tried; when any
 /// fails, one InputError (exit 2) lists every failed mesh with its reason.
 ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& options,
                         SceneReport& report);

@@ -63,6 +63,9 @@ target_compile_definitions(meshprep_planar_light_test PRIVATE
 wedge_meshprep_test(meshprep_cli_test meshprep_cli_test.cpp)
 target_compile_definitions(meshprep_cli_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>")
 add_dependencies(meshprep_cli_test meshprep)
+wedge_meshprep_test(meshprep_cache_test meshprep_cache_test.cpp)
+target_compile_definitions(meshprep_cache_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>")
+add_dependencies(meshprep_cache_test meshprep)
 wedge_meshprep_test(meshprep_e2e_test meshprep_e2e_test.cpp)
 target_compile_definitions(meshprep_e2e_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"
   WEDGE_TESTDATA_DIR="${PROJECT_BINARY_DIR}/testdata" WEDGE_NODE_MODULES="${PROJECT_BINARY_DIR}/npm/node_modules"

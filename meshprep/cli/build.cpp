@@ -210,6 +210,11 @@ void add_build_command(CLI::App& app) {
                     "add a static point light at x,y,z metres with a radius (and a range) in "
                     "metres: x,y,z,radius[,range]; repeatable");
   build
+      ->add_option("--cache", command->options.cache,
+                   "a folder of prepared casters, shared safely between jobs, processes and "
+                   "machines: unchanged casters are read from it, new ones stored")
+      ->check(output_folder("--cache"));
+  build
       ->add_option("--shadow-lod", command->shadow_lod,
                    "shadow proxies inside the casters: auto (a tolerance from the lights and "
                    "where shadows fall, docs/shadow-lod.md), off, or a tolerance in metres")

@@ -1,0 +1,139 @@
+#include "meshprep/caster_cache.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "core/errors.h"
+#include "core/sha256.h"
+
+namespace wedge::meshprep {
+
+// The report's fields, for nlohmann's to_json and from_json (the cache's JSON part).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RepairReport, points_merged, polygons_removed,
+                                   polygons_reoriented, points_split, border_edges_stitched,
+                                   non_manifold_vertices_split, degenerate_faces_removed,
+                                   holes_filled, holes_fanned, hole_triangles_added,
+                                   hole_area_added, holes_unfilled, faces_flipped_outward)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ClosureCheck, polygon_mesh, closed, boundary_edges,
+                                   bounds_volume, components, flat_components, nesting_tested,
+                                   volume, area, self_intersections)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CasterReport, name, triangles_in, repairs, check,
+                                   shadow_triangles, shadow_vertices, edges, warnings, capped_share,
+                                   mean_thickness, proxy_triangles, lod_min_tolerance,
+                                   lod_max_tolerance)
+
+namespace {
+
+// Bumped whenever an entry's layout or what prepare_caster computes changes.
+constexpr char kMagic[] = "WEDGECACHE1\n";
+constexpr size_t kMagicSize = sizeof kMagic - 1;
+
+template <typename T>
+void append_raw(std::string& bytes, const T& value) {
+  bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+}  // namespace
+
+CasterCache::CasterCache(std::filesystem::path folder) : folder_(std::move(folder)) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder_, ec);
+  if (!std::filesystem::is_directory(folder_))
+    throw OutputError(folder_.string() + ": cannot create the cache folder" +
+                      (ec ? " (" + ec.message() + ")" : ""));
+}
+
+std::string CasterCache::key(const std::string& name, const TriangleMesh& input,
+                             const CasterOptions& options, const LodTolerance* lod) {
+  std::string bytes(kMagic, kMagicSize);
+  bytes += WEDGE_VERSION;
+  for (const std::string* text : {&name, &options.source}) {
+    append_raw(bytes, text->size());
+    bytes += *text;
+  }
+  append_raw(bytes, input.positions.size());
+  for (const auto& p : input.positions) append_raw(bytes, p);
+  append_raw(bytes, input.triangles.size());
+  for (const auto& t : input.triangles) append_raw(bytes, t);
+  for (bool flag : {options.repair, options.strict, options.check_self_intersections})
+    append_raw(bytes, flag);
+  append_raw(bytes, static_cast<int>(options.on_open));
+  append_raw(bytes, lod != nullptr);
+  if (lod) bytes += lod->fingerprint();
+  return sha256_hex(bytes.data(), bytes.size());
+}
+
+std::filesystem::path CasterCache::entry(const std::string& key) const {
+  return folder_ / key.substr(0, 2) / (key + ".wcache");
+}
+
+std::optional<PreparedCaster> CasterCache::load(const std::string& key) const {
+  std::ifstream in(entry(key), std::ios::binary);
+  if (!in) return std::nullopt;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::uint64_t json_size = 0;
+  if (bytes.size() < kMagicSize + sizeof json_size || bytes.compare(0, kMagicSize, kMagic) != 0)
+    return std::nullopt;
+  std::memcpy(&json_size, bytes.data() + kMagicSize, sizeof json_size);
+  const size_t json_at = kMagicSize + sizeof json_size;
+  if (json_size > bytes.size() - json_at) return std::nullopt;
+  try {
+    PreparedCaster caster;
+    caster.report = nlohmann::json::parse(bytes.substr(json_at, json_size)).get<CasterReport>();
+    const size_t glb_at = json_at + json_size;
+    ShadowAsset asset =
+        decode_shadow_asset(reinterpret_cast<const std::uint8_t*>(bytes.data()) + glb_at,
+                            bytes.size() - glb_at, entry(key).string());
+    if (asset.meshes.size() != 1) return std::nullopt;
+    caster.mesh = std::move(asset.meshes[0]);
+    caster.report.cached = true;
+    return caster;
+  } catch (const std::exception&) {  // a damaged entry is a miss, rebuilt and replaced
+    return std::nullopt;
+  }
+}
+
+void CasterCache::store(const std::string& key, const PreparedCaster& caster) const {
+  ShadowAsset asset;
+  asset.generator = std::string("wedgebake meshprep cache ") + WEDGE_VERSION;
+  asset.meshes.push_back(caster.mesh);
+  asset.meshes[0].tree_node = 0;  // the build places it in its own tree
+  asset.tree.bounds = render_bounds(caster.mesh);
+  const std::vector<std::uint8_t> glb = encode_shadow_asset(asset, {});
+  const std::string json = nlohmann::json(caster.report).dump();
+  const std::filesystem::path target = entry(key);
+  std::error_code ec;
+  std::filesystem::create_directories(target.parent_path(), ec);
+  // A name no other writer uses (process, thread, counter), renamed onto the key: POSIX
+  // rename is atomic within a folder, also on NFS, so readers never see part of an entry.
+  static std::atomic<unsigned> counter{0};
+  std::ostringstream name;
+  name << ".tmp." << ::getpid() << "." << std::this_thread::get_id() << "." << counter++;
+  const std::filesystem::path temporary =
+      target.parent_path() / (target.filename().string() + name.str());
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    const std::uint64_t json_size = json.size();
+    out.write(kMagic, kMagicSize);
+    out.write(reinterpret_cast<const char*>(&json_size), sizeof json_size);
+    out << json;
+    out.write(reinterpret_cast<const char*>(glb.data()), static_cast<std::streamsize>(glb.size()));
+    if (!out.flush()) {
+      std::filesystem::remove(temporary, ec);
+      throw OutputError(temporary.string() + ": cannot write the cache entry");
+    }
+  }
+  std::filesystem::rename(temporary, target, ec);
+  if (ec) {
+    std::filesystem::remove(temporary, ec);
+    throw OutputError(target.string() + ": cannot store the cache entry (" + ec.message() + ")");
+  }
+}
+
+}  // namespace wedge::meshprep

@@ -1,0 +1,56 @@
+// A content-addressed store of prepared casters (`meshprep build --cache DIR`): the
+// repaired mesh with its adjacency, shadow mesh and shadow proxy, and the report of how
+// they were made, keyed by a hash of everything they depend on. A rebuild after one
+// caster changed prepares that caster alone; the asset is byte-identical to a clean
+// build's, because an entry holds exactly what prepare_caster returned (silhouette loops
+// and the scene tree are derived afresh, cheaply, from the meshes and the lights).
+//
+// Entries are written to a temporary file in the cache folder and renamed into place, so
+// any number of threads, processes and machines (one network folder) can share a cache:
+// a reader sees a whole entry or none, and two writers of one key write the same bytes.
+// An entry that cannot be read (truncated, foreign, from another version) is a miss.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "formats/shadow_asset.h"
+#include "meshprep/caster.h"
+
+namespace wedge::meshprep {
+
+/// A caster as prepare_caster left it.
+struct PreparedCaster {
+  AssetMesh mesh;
+  CasterReport report;
+};
+
+/// The cache in one folder.
+class CasterCache {
+ public:
+  /// Uses (and creates when needed) `folder`.
+  explicit CasterCache(std::filesystem::path folder);
+
+  /// The key of a caster: lower-case hex SHA-256 over the cache format and meshprep
+  /// version, the mesh's name, its input file as given (messages name it), its triangles
+  /// (double positions and indices, bit for bit), the caster options and, with
+  /// --shadow-lod, its tolerance field (the lights that reach it and the boxes of the
+  /// other meshes, or the fixed tolerance).
+  static std::string key(const std::string& name, const TriangleMesh& input,
+                         const CasterOptions& options, const LodTolerance* lod);
+
+  /// The entry of `key`, or nullopt when there is none or it cannot be read.
+  std::optional<PreparedCaster> load(const std::string& key) const;
+
+  /// Stores `caster` under `key`, atomically. Throws OutputError when it cannot be written.
+  void store(const std::string& key, const PreparedCaster& caster) const;
+
+  /// The file of `key`: FOLDER/ab/abcdef....wcache.
+  std::filesystem::path entry(const std::string& key) const;
+
+ private:
+  std::filesystem::path folder_;
+};
+
+}  // namespace wedge::meshprep

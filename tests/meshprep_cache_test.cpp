@@ -1,0 +1,134 @@
+// `meshprep build --cache DIR` (meshprep/caster_cache.h): unchanged casters come from the
+// cache, changed ones are prepared and stored, and the asset is byte-identical to a clean
+// build's, also when two builds share one cache at once and when an entry is damaged.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "cli_runner.h"
+#include "gltf_fixture.h"
+#include "tests/fixtures/mesh_fixtures.h"
+
+namespace wedge::meshprep {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::read_bytes;
+using testing::read_json;
+
+const testing::CliRunner kMeshprep(WEDGE_MESHPREP_PATH, "wedge_meshprep_cache");
+
+// A three-part export; the torus's tube radius is the part a test changes.
+fs::path write_parts(const std::string& name, double tube) {
+  const fs::path file = kMeshprep.folder() / name;
+  testing::write_gltf_parts(file, {{"box", testing::box_mesh({0, 0, 0}, {1, 1, 1}), ""},
+                                   {"torus", testing::torus_mesh(2, tube, 24, 12), ""},
+                                   {"sphere", testing::sphere_mesh({5, 1, 0}, 1, 12, 16), ""}});
+  return file;
+}
+
+// How many casters of the build's JSON report came from the cache.
+int cached(const std::string& json) {
+  int count = 0;
+  const auto report = read_json(kMeshprep.folder() / json);  // held: the loop reads into it
+  for (const auto& mesh : report["scenes"][0]["meshes"])
+    count += mesh["cached"].get<bool>() ? 1 : 0;
+  return count;
+}
+
+TEST(CasterCache, RebuildsOnlyTheChangedCasterAndWritesTheSameBytes) {
+  std::string output;
+  const std::string light = " --light 0,6,0,0.5 --shadow-lod 0.02";
+  const fs::path scene = write_parts("parts.gltf", 0.5);
+  ASSERT_EQ(kMeshprep.run("build parts.gltf -o clean.glb" + light, &output), 0) << output;
+  ASSERT_EQ(
+      kMeshprep.run("build parts.gltf -o first.glb --cache c --json first.json" + light, &output),
+      0)
+      << output;
+  EXPECT_EQ(cached("first.json"), 0);
+  ASSERT_EQ(
+      kMeshprep.run("build parts.gltf -o second.glb --cache c --json second.json" + light, &output),
+      0)
+      << output;
+  EXPECT_EQ(cached("second.json"), 3);
+  EXPECT_NE(output.find("3 of 3 casters read from the cache"), std::string::npos) << output;
+  const std::string clean = read_bytes(kMeshprep.folder() / "clean.glb");
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "first.glb"), clean);
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "second.glb"), clean);
+
+  // One part changed: it alone is prepared again, and the asset is a clean build's.
+  write_parts("parts.gltf", 0.6);
+  ASSERT_EQ(kMeshprep.run("build parts.gltf -o changed.glb --cache c --json changed.json" + light,
+                          &output),
+            0)
+      << output;
+  EXPECT_EQ(cached("changed.json"), 2);
+  ASSERT_EQ(kMeshprep.run("build parts.gltf -o changed_clean.glb" + light, &output), 0) << output;
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "changed.glb"),
+            read_bytes(kMeshprep.folder() / "changed_clean.glb"));
+
+  // Options that change a caster are in the key: another tolerance prepares afresh.
+  ASSERT_EQ(kMeshprep.run("build parts.gltf -o other.glb --cache c --json other.json "
+                          "--light 0,6,0,0.5 --shadow-lod 0.05",
+                          &output),
+            0)
+      << output;
+  EXPECT_LT(cached("other.json"), 3);
+}
+
+TEST(CasterCache, TwoBuildsAtOnceOnOneCacheWriteTheSameBytes) {
+  std::string output;
+  write_parts("shared.gltf", 0.5);
+  const std::string build = "'" WEDGE_MESHPREP_PATH
+                            "' build shared.gltf --light 0,6,0,0.5 "
+                            "--shadow-lod 0.02 --cache together -o ";
+  const std::string command = "cd '" + kMeshprep.folder().string() + "' && (" + build + "a.glb & " +
+                              build + "b.glb & " + build + "c.glb & wait)";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  ASSERT_EQ(
+      kMeshprep.run("build shared.gltf --light 0,6,0,0.5 --shadow-lod 0.02 -o alone.glb", &output),
+      0)
+      << output;
+  const std::string alone = read_bytes(kMeshprep.folder() / "alone.glb");
+  for (const char* name : {"a.glb", "b.glb", "c.glb"})
+    EXPECT_EQ(read_bytes(kMeshprep.folder() / name), alone) << name;
+  // No temporary is left behind, and each key has one entry.
+  size_t entries = 0;
+  for (const auto& file : fs::recursive_directory_iterator(kMeshprep.folder() / "together")) {
+    if (!file.is_regular_file()) continue;
+    EXPECT_EQ(file.path().extension(), ".wcache") << file.path();
+    ++entries;
+  }
+  EXPECT_EQ(entries, 3u);
+}
+
+TEST(CasterCache, ADamagedEntryIsAMissAndIsReplaced) {
+  std::string output;
+  write_parts("damaged.gltf", 0.5);
+  ASSERT_EQ(kMeshprep.run("build damaged.gltf -o whole.glb --cache d", &output), 0) << output;
+  for (const auto& file : fs::recursive_directory_iterator(kMeshprep.folder() / "d"))
+    if (file.is_regular_file()) fs::resize_file(file.path(), fs::file_size(file.path()) / 2);
+  ASSERT_EQ(kMeshprep.run("build damaged.gltf -o again.glb --cache d --json again.json", &output),
+            0)
+      << output;
+  EXPECT_EQ(cached("again.json"), 0);
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "again.glb"),
+            read_bytes(kMeshprep.folder() / "whole.glb"));
+  ASSERT_EQ(kMeshprep.run("build damaged.gltf -o third.glb --cache d --json third.json", &output),
+            0)
+      << output;
+  EXPECT_EQ(cached("third.json"), 3) << "the damaged entries were replaced";
+}
+
+// A cache path that is a file is an output error (exit 4), before any output is written.
+TEST(CasterCache, ACacheThatIsAFileIsRefused) {
+  std::string output;
+  write_parts("refused.gltf", 0.5);
+  std::ofstream(kMeshprep.folder() / "not_a_folder") << "x";
+  EXPECT_EQ(kMeshprep.run("build refused.gltf -o refused.glb --cache not_a_folder", &output), 4);
+  EXPECT_NE(output.find("--cache"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "refused.glb"));
+}
+
+}  // namespace
+}  // namespace wedge::meshprep
