@@ -5,6 +5,7 @@ add_library(wedge_meshprep STATIC
   adjacency.cpp
   asset_check.cpp
   box_tree.cpp
+  build_plan.cpp
   caster.cpp
   caster_cache.cpp
   closure_check.cpp
@@ -31,7 +32,7 @@ set_source_files_properties(caster_cache.cpp PROPERTIES COMPILE_DEFINITIONS
 target_link_libraries(wedge_meshprep PUBLIC wedge_formats TBB::tbb nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 
-add_executable(meshprep cli/build.cpp cli/inspect.cpp cli/main.cpp
+add_executable(meshprep cli/build.cpp cli/inspect.cpp cli/main.cpp cli/plan.cpp
   ${PROJECT_SOURCE_DIR}/core/huge_page_new.cpp)
 target_compile_definitions(meshprep PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
 target_link_libraries(meshprep PRIVATE wedge_meshprep CLI11::CLI11)

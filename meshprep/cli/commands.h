@@ -12,5 +12,7 @@ void add_build_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 /// `meshprep check ASSET`.
 void add_check_command(CLI::App& app);
+/// `meshprep plan INPUT... -o build.ninja`.
+void add_plan_command(CLI::App& app);
 
 }  // namespace wedge::meshprep::cli

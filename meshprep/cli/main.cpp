@@ -10,5 +10,6 @@ int main(int argc, char** argv) {
   wedge::meshprep::cli::add_build_command(app);
   wedge::meshprep::cli::add_info_command(app);
   wedge::meshprep::cli::add_check_command(app);
+  wedge::meshprep::cli::add_plan_command(app);
   return wedge::run_cli(app, argc, argv, "meshprep");
 }
