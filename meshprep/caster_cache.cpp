@@ -33,6 +33,8 @@ namespace {
 // Bumped whenever an entry's layout or what prepare_caster computes changes.
 constexpr char kMagic[] = "WEDGECACHE1\n";
 constexpr size_t kMagicSize = sizeof kMagic - 1;
+// Stands for "PATH: " at the start of a stored message (never in a path or a message).
+constexpr char kSourceMark[] = "\x01source\x01";
 
 template <typename T>
 void append_raw(std::string& bytes, const T& value) {
@@ -53,10 +55,8 @@ std::string CasterCache::key(const std::string& name, const TriangleMesh& input,
                              const CasterOptions& options, const LodTolerance* lod) {
   std::string bytes(kMagic, kMagicSize);
   bytes += WEDGE_VERSION;
-  for (const std::string* text : {&name, &options.source}) {
-    append_raw(bytes, text->size());
-    bytes += *text;
-  }
+  append_raw(bytes, name.size());
+  bytes += name;
   append_raw(bytes, input.positions.size());
   for (const auto& p : input.positions) append_raw(bytes, p);
   append_raw(bytes, input.triangles.size());
@@ -73,7 +73,8 @@ std::filesystem::path CasterCache::entry(const std::string& key) const {
   return folder_ / key.substr(0, 2) / (key + ".wcache");
 }
 
-std::optional<PreparedCaster> CasterCache::load(const std::string& key) const {
+std::optional<PreparedCaster> CasterCache::load(const std::string& key,
+                                                const std::string& source) const {
   std::ifstream in(entry(key), std::ios::binary);
   if (!in) return std::nullopt;
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -93,20 +94,28 @@ std::optional<PreparedCaster> CasterCache::load(const std::string& key) const {
     if (asset.meshes.size() != 1) return std::nullopt;
     caster.mesh = std::move(asset.meshes[0]);
     caster.report.cached = true;
+    for (std::string& warning : caster.report.warnings)
+      if (warning.rfind(kSourceMark, 0) == 0)
+        warning = (source.empty() ? "" : source + ": ") + warning.substr(sizeof kSourceMark - 1);
     return caster;
   } catch (const std::exception&) {  // a damaged entry is a miss, rebuilt and replaced
     return std::nullopt;
   }
 }
 
-void CasterCache::store(const std::string& key, const PreparedCaster& caster) const {
+void CasterCache::store(const std::string& key, const PreparedCaster& caster,
+                        const std::string& source) const {
   ShadowAsset asset;
   asset.generator = std::string("wedgebake meshprep cache ") + WEDGE_VERSION;
   asset.meshes.push_back(caster.mesh);
   asset.meshes[0].tree_node = 0;  // the build places it in its own tree
   asset.tree.bounds = render_bounds(caster.mesh);
   const std::vector<std::uint8_t> glb = encode_shadow_asset(asset, {});
-  const std::string json = nlohmann::json(caster.report).dump();
+  CasterReport report = caster.report;
+  const std::string prefix = source.empty() ? "" : source + ": ";
+  for (std::string& warning : report.warnings)
+    if (warning.rfind(prefix, 0) == 0) warning = kSourceMark + warning.substr(prefix.size());
+  const std::string json = nlohmann::json(report).dump();
   const std::filesystem::path target = entry(key);
   std::error_code ec;
   std::filesystem::create_directories(target.parent_path(), ec);

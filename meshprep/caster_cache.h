@@ -33,18 +33,22 @@ class CasterCache {
   explicit CasterCache(std::filesystem::path folder);
 
   /// The key of a caster: lower-case hex SHA-256 over the cache format and meshprep
-  /// version, the mesh's name, its input file as given (messages name it), its triangles
-  /// (double positions and indices, bit for bit), the caster options and, with
-  /// --shadow-lod, its tolerance field (the lights that reach it and the boxes of the
-  /// other meshes, or the fixed tolerance).
+  /// version, the mesh's name, its triangles (double positions and indices, bit for bit),
+  /// the caster options but the input's path and, with --shadow-lod, its tolerance field
+  /// (the lights that reach it and the boxes of the other meshes, or the fixed
+  /// tolerance). The path is left out, so that one caster in two scenes, or a scene moved
+  /// or seen from another machine, shares its entry: the report's messages are stored
+  /// without the "PATH: " they start with, and load() gives them the current one.
   static std::string key(const std::string& name, const TriangleMesh& input,
                          const CasterOptions& options, const LodTolerance* lod);
 
-  /// The entry of `key`, or nullopt when there is none or it cannot be read.
-  std::optional<PreparedCaster> load(const std::string& key) const;
+  /// The entry of `key`, or nullopt when there is none or it cannot be read; its messages
+  /// name `source` (CasterOptions::source).
+  std::optional<PreparedCaster> load(const std::string& key, const std::string& source) const;
 
-  /// Stores `caster` under `key`, atomically. Throws OutputError when it cannot be written.
-  void store(const std::string& key, const PreparedCaster& caster) const;
+  /// Stores `caster`, prepared from `source`, under `key`, atomically. Throws OutputError
+  /// when it cannot be written.
+  void store(const std::string& key, const PreparedCaster& caster, const std::string& source) const;
 
   /// The file of `key`: FOLDER/ab/abcdef....wcache.
   std::filesystem::path entry(const std::string& key) const;

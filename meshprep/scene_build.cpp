@@ -142,13 +142,14 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
         const LodTolerance* field = tolerance ? &*tolerance : nullptr;
         const std::string key =
             cache ? CasterCache::key(mesh.name, mesh.mesh, options, field) : std::string();
-        std::optional<PreparedCaster> cached = cache ? cache->load(key) : std::nullopt;
+        std::optional<PreparedCaster> cached =
+            cache ? cache->load(key, options.source) : std::nullopt;
         if (cached) {
           outcome.mesh = std::move(cached->mesh);
           outcome.report = std::move(cached->report);
         } else {
           outcome.mesh = prepare_caster(mesh.name, mesh.mesh, options, outcome.report, field);
-          if (cache) cache->store(key, {outcome.mesh, outcome.report});
+          if (cache) cache->store(key, {outcome.mesh, outcome.report}, options.source);
         }
       } catch (const UnclosableMeshError& error) {
         outcome.error = error.what();

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Incremental rebuilds through the caster cache (issue 14 section 3): a 256-caster scene,
+each caster a torus with holes that CGAL's repair must fill, built clean (no cache), then
+with a cold cache, then again with a warm cache after one caster changed. Target: the
+rebuild costs at most 10% of the clean build; its asset is byte-identical to a clean
+build of the changed scene. Each timing is the median of RUNS. Usage:
+cache_rebuild.py MESHPREP WORKDIR [RUNS]"""
+import base64
+import filecmp
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "data", "scenes"))
+import make_gltf_scene as gltf  # noqa: E402
+
+meshprep, work = sys.argv[1], os.path.abspath(sys.argv[2])
+runs = int(sys.argv[3]) if len(sys.argv) > 3 else 3
+os.makedirs(work, exist_ok=True)
+
+
+def holed_torus(k, changed):
+    points, triangles = gltf.torus(0.4, 0.12 + (0.02 if changed else 0), 48, 24)
+    # Every 97th triangle removed: small holes, each filled again by repair.
+    return points, [t for i, t in enumerate(triangles) if (i + k) % 97 != 0]
+
+
+def write_scene(name, changed_caster):
+    casters = [(holed_torus(k, k == changed_caster), (1.2 * (k % 16) - 9, 0.5, 1.2 * (k // 16) - 9))
+               for k in range(256)]
+    meshes, nodes = gltf.casters_over_ground(casters, 12)
+    nodes.append(gltf.light_node("sun", 0, (2, 15, 3)))
+    path = os.path.join(work, name)
+    gltf.write_gltf(path, nodes, list(range(len(nodes))), meshes, [gltf.point_light("sun", 0.5)])
+    # As an exporter writes it: the buffer in a .bin beside the .gltf, not a data: URI.
+    document = json.load(open(path))
+    blob = base64.b64decode(document["buffers"][0]["uri"].split(",", 1)[1])
+    with open(path + ".bin", "wb") as out:
+        out.write(blob)
+    document["buffers"][0]["uri"] = os.path.basename(path) + ".bin"
+    with open(path, "w") as out:
+        json.dump(document, out)
+    return path
+
+
+def timed(arguments):
+    start = time.perf_counter()
+    subprocess.run([meshprep, "build", *arguments], check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - start
+
+
+scene = write_scene("scene.gltf", -1)
+clean = statistics.median(timed([scene, "-o", os.path.join(work, "clean.glb")]) for _ in range(runs))
+cold, warm = [], []
+for _ in range(runs):
+    cache = os.path.join(work, "cache")
+    shutil.rmtree(cache, ignore_errors=True)
+    scene = write_scene("scene.gltf", -1)
+    cold.append(timed([scene, "-o", os.path.join(work, "cold.glb"), "--cache", cache]))
+    scene = write_scene("scene.gltf", 100)  # one caster changed
+    warm.append(timed([scene, "-o", os.path.join(work, "rebuilt.glb"), "--cache", cache,
+                       "--json", os.path.join(work, "rebuilt.json")]))
+subprocess.run([meshprep, "build", scene, "-o", os.path.join(work, "changed_clean.glb")], check=True,
+               stdout=subprocess.DEVNULL)
+cached = sum(m["cached"] for m in json.load(open(os.path.join(work, "rebuilt.json")))["scenes"][0]["meshes"])
+report = {
+    "casters": 256,
+    "cleanSeconds": clean,
+    "coldCacheSeconds": statistics.median(cold),
+    "rebuildOneChangedSeconds": statistics.median(warm),
+    "castersFromCache": cached,
+    "rebuildOverClean": statistics.median(warm) / clean,
+    "byteIdentical": filecmp.cmp(os.path.join(work, "rebuilt.glb"),
+                                 os.path.join(work, "changed_clean.glb"), shallow=False),
+}
+report["targets"] = {"rebuildAtMostTenthOfClean": report["rebuildOverClean"] <= 0.1,
+                     "byteIdentical": report["byteIdentical"]}
+print(json.dumps(report, indent=2))
