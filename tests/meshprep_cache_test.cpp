@@ -76,6 +76,28 @@ TEST(CasterCache, RebuildsOnlyTheChangedCasterAndWritesTheSameBytes) {
   EXPECT_LT(cached("other.json"), 3);
 }
 
+// The key leaves the input's path out: the softbox courtyard's casters are the
+// courtyard's, so its build reads all four, and its report still names its own file.
+TEST(CasterCache, CastersSharedByTwoScenesArePreparedOnce) {
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o yard.glb --cache s",
+                          &output),
+            0)
+      << output;
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard_softbox.gltf' -o soft.glb "
+                          "--cache s --json soft.json",
+                          &output),
+            0)
+      << output;
+  EXPECT_EQ(cached("soft.json"), 4);
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard_softbox.gltf' -o clean.glb",
+                          &output),
+            0)
+      << output;
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "soft.glb"),
+            read_bytes(kMeshprep.folder() / "clean.glb"));
+}
+
 TEST(CasterCache, TwoBuildsAtOnceOnOneCacheWriteTheSameBytes) {
   std::string output;
   write_parts("shared.gltf", 0.5);
