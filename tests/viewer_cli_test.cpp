@@ -8,6 +8,7 @@
 
 #include "cli_runner.h"
 #include "formats/image_files.h"
+#include "formats/shadow_asset.h"
 
 namespace wedge::viewer {
 namespace {
@@ -67,8 +68,15 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   // A tables folder with one usable table and one the viewer cannot use.
   ASSERT_EQ(kLutgen.run("bake ama4d --light disk -n 8 -o tables/disk.exr", &output), 0) << output;
   ASSERT_EQ(kLutgen.run("bake ama4d --light rect -n 4 -o tables/rect.exr", &output), 0) << output;
+  // The same scene with shadow proxies, for the growth chart's LOD series.
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/scenes/courtyard.gltf' -o bench_lod "
+                          "--shadow-lod 0.05",
+                          &output),
+            0)
+      << output;
   ASSERT_EQ(kWedgeview.run("bench bench_assets/courtyard.glb -o chart --size 64x48 --frames 2 "
-                           "--truth-samples 256 --tables tables --json chart/bench.json",
+                           "--truth-samples 256 --tables tables --json chart/bench.json "
+                           "--growth-lod bench_lod/courtyard.glb",
                            &output),
             0)
       << output;
@@ -151,7 +159,23 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   // ones stay below them.
   std::map<std::string, std::vector<nlohmann::json>> growth;
   for (const auto& row : report["growth"]) growth[row["method"]].push_back(row);
-  ASSERT_EQ(growth.size(), 5u);
+  ASSERT_EQ(growth.size(), 6u);
+  // LOD off against auto: each series' whole-scene row draws its own asset's silhouette
+  // edges, one wedge each (every caster is in view and in range).
+  const auto loop_edges = [](const fs::path& file) {
+    size_t edges = 0;
+    for (const AssetLoops& table : read_shadow_asset(file).loops) edges += table.edges.size();
+    return edges;
+  };
+  const auto& lod = report["shadowLod"];
+  EXPECT_EQ(lod["auto"], growth["wedge-batched+lod"].back());
+  EXPECT_EQ(lod["off"], growth["wedge-batched"].back());
+  EXPECT_EQ(lod["auto"]["wedges"].get<size_t>(),
+            loop_edges(kWedgeview.folder() / "bench_lod/courtyard.glb"));
+  EXPECT_EQ(lod["off"]["wedges"].get<size_t>(),
+            loop_edges(kWedgeview.folder() / "bench_assets/courtyard.glb"));
+  EXPECT_DOUBLE_EQ(lod["wedgesOffOverAuto"].get<double>(),
+                   lod["off"]["wedges"].get<double>() / lod["auto"]["wedges"].get<double>());
   EXPECT_EQ(growth["wedge-fused"].front()["drawCalls"], growth["wedge-fused"].back()["drawCalls"]);
   const auto& batched = growth["wedge-batched"];
   ASSERT_EQ(batched.size(), 3u);

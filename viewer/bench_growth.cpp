@@ -29,7 +29,8 @@ ShadowAsset with_first_casters(const ShadowAsset& asset, size_t count) {
 
 }  // namespace
 
-nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& options) {
+nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& options,
+                                const ShadowAsset* lod) {
   std::vector<size_t> sizes;
   for (size_t count = 1; count < asset.meshes.size(); count *= 2) sizes.push_back(count);
   if (!asset.meshes.empty()) sizes.push_back(asset.meshes.size());
@@ -41,22 +42,23 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
   for (const MethodEntry& entry : shadow_methods())
     if (entry.family != MethodFamily::ray_traced) methods.emplace_back(entry.name);
   std::vector<std::vector<Row>> rows(methods.size());
-  for (size_t count : sizes) {
-    const ShadowAsset part = with_first_casters(asset, count);
+  const auto measure = [&](const ShadowAsset& whole, size_t count, const std::string& method) {
+    const ShadowAsset part = with_first_casters(whole, count);
     const GpuScene scene = upload_scene(part);
-    for (size_t m = 0; m < methods.size(); ++m) {
-      RenderOptions render;
-      render.width = options.width;
-      render.height = options.height;
-      render.camera = options.camera;
-      render.method = methods[m];
-      render.frames = options.frames;
-      const FrameResult frame = render_frame(part, scene, render);
-      rows[m].push_back({count, frame.counters.wedges, frame.counters.draw_calls,
-                         spread_of(frame.frame_milliseconds).median,
-                         spread_of(frame.shadow_milliseconds).median});
-    }
-  }
+    RenderOptions render;
+    render.width = options.width;
+    render.height = options.height;
+    render.camera = options.camera;
+    render.method = method;
+    render.frames = options.frames;
+    const FrameResult frame = render_frame(part, scene, render);
+    return Row{count, frame.counters.wedges, frame.counters.draw_calls,
+               spread_of(frame.frame_milliseconds).median,
+               spread_of(frame.shadow_milliseconds).median};
+  };
+  for (size_t count : sizes)
+    for (size_t m = 0; m < methods.size(); ++m)
+      rows[m].push_back(measure(asset, count, methods[m]));
   // Every method's x is the scene's silhouette wedge count, wedge-batched's (hard draws
   // none, wedge-fused draws the potential silhouettes' too).
   const size_t batched = size_t(
@@ -66,6 +68,13 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
       if (m == batched) continue;
       rows[m][i].wedges = rows[batched][i].wedges;
     }
+  }
+  if (lod) {
+    methods.emplace_back(kLodSeries);
+    rows.emplace_back();
+    for (size_t count : sizes)
+      rows.back().push_back(measure(*lod, std::min(count, lod->meshes.size()),
+                                    std::string(bench_target_method().name)));
   }
   // One block per method, so the chart's lines join only that method's points.
   std::ostringstream csv;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "core/cli_main.h"
@@ -199,8 +200,26 @@ void run(ViewCommand& command) {
   write_json_report(command.json, report);
 }
 
+// LOD off against auto on the whole growth scene: wedge-batched's rows of both at the
+// largest caster count.
+nlohmann::json lod_summary(const nlohmann::json& growth) {
+  nlohmann::json off, on;
+  for (const auto& row : growth) {
+    const std::string method = row["method"].get<std::string>();
+    if (method == bench_target_method().name) off = row;
+    if (method == kLodSeries) on = row;
+  }
+  return {{"off", off},
+          {"auto", on},
+          {"wedgesOffOverAuto",
+           off["wedges"].get<double>() / std::max(1.0, on["wedges"].get<double>())},
+          {"shadowPassOffOverAuto", off["shadowPassMilliseconds"].get<double>() /
+                                        on["shadowPassMilliseconds"].get<double>()}};
+}
+
 struct BenchCommand {
-  std::filesystem::path scene, output = "out/bench", json, tables, growth, planar_texture;
+  std::filesystem::path scene, output = "out/bench", json, tables, growth, growth_lod,
+                               planar_texture;
   std::string size = "320x240";
   std::string camera;
   double fov = 0;
@@ -306,7 +325,10 @@ void run_bench_command(BenchCommand& command) {
   }
   BenchOptions growth_options = command.bench;
   growth_options.camera = default_camera(growth.tree.bounds);
-  report["growth"] = run_growth_bench(growth, growth_options);
+  std::optional<ShadowAsset> growth_lod;
+  if (!command.growth_lod.empty()) growth_lod = read_shadow_asset(command.growth_lod);
+  report["growth"] = run_growth_bench(growth, growth_options, growth_lod ? &*growth_lod : nullptr);
+  if (growth_lod) report["shadowLod"] = lod_summary(report["growth"]);
   for (const auto& row : report["growth"])
     std::printf(
         "growth: %-14s %3zu casters %5zu wedges %9.2f ms (shadow pass %8.2f ms) %5zu draw "
@@ -314,6 +336,12 @@ void run_bench_command(BenchCommand& command) {
         row["method"].get<std::string>().c_str(), row["casters"].get<size_t>(),
         row["wedges"].get<size_t>(), row["frameMilliseconds"].get<double>(),
         row["shadowPassMilliseconds"].get<double>(), row["drawCalls"].get<size_t>());
+  if (report.contains("shadowLod"))
+    std::printf("shadow LOD: %zu wedges off, %zu auto (%.2fx fewer), shadow pass %.2fx faster\n",
+                report["shadowLod"]["off"]["wedges"].get<size_t>(),
+                report["shadowLod"]["auto"]["wedges"].get<size_t>(),
+                report["shadowLod"]["wedgesOffOverAuto"].get<double>(),
+                report["shadowLod"]["shadowPassOffOverAuto"].get<double>());
   std::printf("charts: %s, %s\n", (command.output / "speed_vs_accuracy.png").string().c_str(),
               (command.output / "frame_time_vs_wedges.png").string().c_str());
   write_json_report(command.json, report);
@@ -363,6 +391,10 @@ int bench_main(int argc, char** argv) {
   app.add_option("--growth", bench.growth,
                  "the asset whose first 1, 2, 4 ... casters chart frame time against wedge "
                  "count (default: the bench scene)")
+      ->check(input_file());
+  app.add_option("--growth-lod", bench.growth_lod,
+                 "the growth scene built with meshprep build --shadow-lod: its prefixes join "
+                 "the growth chart as wedge-batched+lod, LOD off against auto")
       ->check(input_file());
   app.add_option("--json", bench.json, "write the report as JSON")
       ->check(output_file({".json"}, "--json"));
