@@ -40,8 +40,7 @@ void check_shadow_proxy(const AssetMesh& mesh, const TriangleMesh& proxy, Fail&&
     fail("its render mesh is open, not a 2-manifold, or does not bound a volume");
     return;
   }
-  const size_t inside =
-      points_inside(proxy, surface_samples(render, 6), kProxySlack * box_diagonal(render));
+  const size_t inside = render_samples_inside(render, proxy);
   if (inside > 0)
     fail(std::to_string(inside) + " samples of its render surface lie inside its shadow proxy");
 }

@@ -89,6 +89,10 @@ class InsideQuadricPolicy {
 
   template <typename Profile>
   boost::optional<Point> operator()(const Profile& profile) const {
+    // A vertex of tolerance 0 (a contact, or locked by a round) is frozen: it neither
+    // moves nor takes another vertex in, so its faces stay the render mesh's. A vertex
+    // that merged keeps the index of one of its render vertices, never a frozen one.
+    if (allowed_[profile.v0().idx()] <= 0 || allowed_[profile.v1().idx()] <= 0) return boost::none;
     const boost::optional<Point> optimum = quadrics_.get_placement()(profile);
     if (optimum) {
       const Point w = stored_point(*optimum);
@@ -113,17 +117,42 @@ class InsideQuadricPolicy {
     for (size_t i = edge_faces; i < star.size(); ++i)
       faces.emplace_back(get(points, star[i].v0), *placement, get(points, star[i].v2));
     double worst = 0;
-    for (const Vertex v : {profile.v0(), profile.v1()})
+    // The render vertices merged into `v`, each against the nearest of `near`.
+    const auto measure = [&](Vertex v, const std::vector<Kernel::Triangle_3>& near) {
       for (std::uint32_t q : merged_[v.idx()]) {
         const auto& r = full_.positions[q];
         const Point point(r[0], r[1], r[2]);
         double nearest = std::numeric_limits<double>::infinity();
-        for (const Kernel::Triangle_3& face : faces)
+        for (const Kernel::Triangle_3& face : near)
           nearest = std::min(nearest, CGAL::squared_distance(point, face));
         if (nearest == 0) continue;
-        if (allowed_[q] <= 0) return boost::none;
+        if (allowed_[q] <= 0) return false;
         worst = std::max(worst, nearest / (allowed_[q] * allowed_[q]));
       }
+      return true;
+    };
+    if (!measure(profile.v0(), faces) || !measure(profile.v1(), faces)) return boost::none;
+    // The link's vertices keep their place but lose faces: theirs after the collapse are
+    // the new faces they are on and their faces outside the star.
+    const SurfaceMesh& mesh = profile.surface_mesh();
+    for (size_t i = edge_faces; i < star.size(); ++i) {
+      const Vertex a = star[i].v0;
+      std::vector<Kernel::Triangle_3> near;
+      for (size_t j = edge_faces; j < star.size(); ++j)
+        if (star[j].v0 == a || star[j].v2 == a) near.push_back(faces[j - edge_faces]);
+      for (Face f : CGAL::faces_around_target(mesh.halfedge(a), mesh)) {
+        if (f == SurfaceMesh::null_face()) continue;
+        std::array<Point, 3> corner;
+        int k = 0;
+        bool in_star = false;
+        for (Vertex c : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+          in_star = in_star || c == profile.v0() || c == profile.v1();
+          corner[static_cast<size_t>(k++)] = mesh.point(c);
+        }
+        if (!in_star) near.emplace_back(corner[0], corner[1], corner[2]);
+      }
+      if (!measure(a, near)) return boost::none;
+    }
     return worst;
   }
 
@@ -135,11 +164,9 @@ class InsideQuadricPolicy {
   mutable std::vector<std::vector<std::uint32_t>> merged_;
 };
 
-// Collapses go cheapest first; the first over budget ends the simplification. The budget
-// leaves a fifth of each tolerance to the render vertices that a collapse moves away from
-// without merging them (those of the link's vertices, not measured in the cost).
+// Collapses go cheapest first; the first over budget ends the simplification.
 struct BudgetSpent {
-  static constexpr double kBudget = 0.8 * 0.8;
+  static constexpr double kBudget = 1;
   template <typename Profile>
   bool operator()(const double& cost, const Profile&, size_t, size_t) const {
     return cost > kBudget;
@@ -336,6 +363,30 @@ bool overlaps_any(const CGAL::Bbox_3& box, const std::vector<CGAL::Bbox_3>& boxe
                      [&](const CGAL::Bbox_3& other) { return CGAL::do_overlap(box, other); });
 }
 
+// Points inside a closed mesh by more than a slack: Side_of_triangle_mesh's ray parity,
+// then the AABB tree's distance to the surface.
+class SolidInterior {
+ public:
+  SolidInterior(const TriangleMesh& solid, double slack)
+      : mesh_(halfedge_mesh(solid)),
+        side_(mesh_),
+        surface_(faces(mesh_).first, faces(mesh_).second, mesh_),
+        slack_(slack) {
+    surface_.accelerate_distance_queries();
+  }
+  bool operator()(const std::array<double, 3>& q) const {
+    const Point point(q[0], q[1], q[2]);
+    return side_(point) == CGAL::ON_BOUNDED_SIDE &&
+           surface_.squared_distance(point) > slack_ * slack_;
+  }
+
+ private:
+  SurfaceMesh mesh_;
+  CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> side_;
+  FaceTree surface_;
+  double slack_;
+};
+
 // Where a proxy is not sound: render vertices farther from it than they allow, and boxes
 // about its crossing faces that the full mesh's own crossings do not explain.
 class DefectFinder {
@@ -369,14 +420,15 @@ class DefectFinder {
       if (tree.squared_distance(p) > allowed_[v] * allowed_[v]) defects.far.push_back(v);
       crossing[v] = overlaps_any(p.bbox(), fresh);
     }
-    const SurfaceMesh sunk = halfedge_mesh(sunk_proxy);
-    const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> side(sunk);
-    FaceTree surface(faces(sunk).first, faces(sunk).second, sunk);
     const double slack = kProxySlack * box_diagonal(full_);
+    const SolidInterior in_proxy(sunk_proxy, slack);
+    // Where the render mesh crosses itself, its surface lies inside its own solid, and the
+    // proxy may hold it there.
+    std::optional<SolidInterior> in_render;
     const auto inside = [&](const std::array<double, 3>& q) {
-      const Point point(q[0], q[1], q[2]);
-      return side(point) == CGAL::ON_BOUNDED_SIDE &&
-             surface.squared_distance(point) > slack * slack;
+      if (!in_proxy(q)) return false;
+      if (!in_render) in_render.emplace(full_, slack);
+      return !(*in_render)(q);
     };
     std::vector<bool> ring(full_.positions.size(), false);
     std::vector<std::array<double, 3>> covered;  // render samples inside the proxy
@@ -493,7 +545,13 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
       proxy.rounds = round + 1;
       return proxy;
     }
-    for (size_t v : defects.far) metres[v] = 0;
+    // A far render vertex and its 1-ring: the faces that moved away from it were made by
+    // collapses of its neighbours, which a lock of the vertex alone leaves free.
+    std::vector<bool> far(full.positions.size(), false);
+    for (size_t v : defects.far) far[v] = true;
+    for (const auto& t : full.triangles)
+      if (far[t[0]] || far[t[1]] || far[t[2]])
+        for (std::uint32_t v : t) metres[v] = 0;
     for (size_t v : defects.crossing) metres[v] = 0;
     if (round == 0)
       for (size_t v = 0; v < full.positions.size(); ++v) {
@@ -522,14 +580,20 @@ std::vector<std::array<double, 3>> surface_samples(const TriangleMesh& surface, 
 
 size_t points_inside(const TriangleMesh& solid, const std::vector<std::array<double, 3>>& points,
                      double slack) {
-  const SurfaceMesh mesh = halfedge_mesh(solid);
-  const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> side(mesh);
-  FaceTree tree(faces(mesh).first, faces(mesh).second, mesh);
-  tree.accelerate_distance_queries();
+  const SolidInterior inside(solid, slack);
+  return static_cast<size_t>(
+      std::count_if(points.begin(), points.end(), [&](const auto& q) { return inside(q); }));
+}
+
+size_t render_samples_inside(const TriangleMesh& render, const TriangleMesh& proxy) {
+  const double slack = kProxySlack * box_diagonal(render);
+  const SolidInterior in_proxy(proxy, slack);
+  std::optional<SolidInterior> in_render;
   size_t inside = 0;
-  for (const auto& p : points) {
-    const Point point(p[0], p[1], p[2]);
-    inside += side(point) == CGAL::ON_BOUNDED_SIDE && tree.squared_distance(point) > slack * slack;
+  for (const auto& q : surface_samples(render, 6)) {
+    if (!in_proxy(q)) continue;
+    if (!in_render) in_render.emplace(render, slack);
+    inside += (*in_render)(q) ? 0 : 1;
   }
   return inside;
 }

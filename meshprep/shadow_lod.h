@@ -66,4 +66,10 @@ std::vector<std::array<double, 3>> surface_samples(const TriangleMesh& surface, 
 size_t points_inside(const TriangleMesh& solid, const std::vector<std::array<double, 3>>& points,
                      double slack);
 
+/// How many samples of the render surface (its vertices and six points per face) lie
+/// inside `proxy` by more than kProxySlack of the render mesh's diagonal, and not inside
+/// the render mesh itself: where a scan crosses itself its surface lies inside its own
+/// solid, and a proxy inside that solid may hold it. 0 for a sound proxy.
+size_t render_samples_inside(const TriangleMesh& render, const TriangleMesh& proxy);
+
 }  // namespace wedge::meshprep

@@ -7,8 +7,12 @@ stand in a row along x, 1 m apart, as the parts of one multi-part export would.
   third of its height (0.667 m) at (1.6, 4.5, 1.2).
 - Issue 14's shadow-LOD scenes: the dragon, the lion, the elephant and a multi-part export,
   each under one or two lights.
-Usage: scan_scene.py IN.off [IN.off ...] OUT.gltf [--height H] [--light-radius R] [--lights 1|2]"""
+- The dense growth scene of `make bench`: COPIES of the scans on a square grid, each copy
+  its own node and mesh, so that the growth chart's prefixes of casters pass 100k wedges.
+Usage: scan_scene.py IN.off [IN.off ...] OUT.gltf [--height H] [--light-radius R]
+       [--lights 1|2] [--copies N]"""
 import argparse
+import math
 import os
 import sys
 
@@ -22,6 +26,7 @@ parser.add_argument("files", nargs="+")
 parser.add_argument("--height", type=float, default=2.0)
 parser.add_argument("--light-radius", type=float, default=2.0 / 3)
 parser.add_argument("--lights", type=int, choices=(1, 2), default=1)
+parser.add_argument("--copies", type=int, default=1)
 args = parser.parse_args()
 *inputs, output = args.files
 
@@ -45,11 +50,19 @@ def standing_scan(path):
 
 scans = [standing_scan(path) for path in inputs]
 row = sum(width for _, width in scans) + (len(scans) - 1)
-casters, x = [], -row / 2
+placed, x = [], -row / 2
 for mesh, width in scans:
-    casters.append((mesh, (x + width / 2, 0, 0)))
+    placed.append((mesh, x + width / 2))
     x += width + 1
-meshes, nodes = gltf.casters_over_ground(casters, max(6, row))
+# Copies on a square grid of rows, row + 1 m apart in x and 3 m in z.
+side = math.ceil(math.sqrt(args.copies))
+casters = []
+for copy in range(args.copies):
+    dx = (copy % side - (side - 1) / 2) * (row + 1)
+    dz = (copy // side - (side - 1) / 2) * 3
+    casters.extend((mesh, (x + dx, 0, dz)) for mesh, x in placed)
+extent = max(6, row, side * (row + 1) / 2 + 2, side * 1.5 + 2)
+meshes, nodes = gltf.casters_over_ground(casters, extent)
 nodes.append(gltf.light_node("light", 0, (1.6, 4.5, 1.2)))
 lights = [gltf.point_light("light", args.light_radius)]
 if args.lights == 2:
