@@ -12,7 +12,7 @@ NPM_TOOLS := $(BUILD_DIR)/npm/node_modules/gltf-validator/package.json
 TESTDATA  := $(BUILD_DIR)/testdata/.ready
 BLENDER_EXPORT := $(BUILD_DIR)/testdata-blender/blender_scene.glb
 
-.PHONY: deps tools testdata configure build demo test bench sanitize-build sanitize fuzz format readme clean
+.PHONY: deps tools testdata configure build demo test bench bench-lod sanitize-build sanitize fuzz format readme clean
 
 # Installs only the packages that are missing; does nothing when all are present.
 deps:
@@ -132,6 +132,22 @@ bench: build
 	$(BUILD_DIR)/bench/meshprep_bench
 	bench/asset_figures.sh $(MESHPREP) $(BUILD_DIR)/bench-assets
 	bench/end_to_end.py $(MESHPREP) $(BUILD_DIR)/bench-assets
+	bench/cache_rebuild.py $(MESHPREP) $(BUILD_DIR)/bench-assets/cache
+	$(MAKE) bench-lod
+
+# Shadow LOD on the dense growth scene: 64 libcgal-demo lions under two lights (109k
+# wedges), built with --shadow-lod off and auto, charted by wedgeview bench's growth chart.
+LOD_ASSETS := $(BUILD_DIR)/bench-assets/lod
+bench-lod: build testdata
+	mkdir -p $(LOD_ASSETS) $(OUT_DIR)
+	python3 tests/tools/scan_scene.py $(BUILD_DIR)/testdata/meshes/lion.off $(LOD_ASSETS)/lions.gltf \
+	  --light-radius 0.5 --lights 2 --copies 64
+	$(MESHPREP) build $(LOD_ASSETS)/lions.gltf -o $(LOD_ASSETS)/lions_off.glb -q
+	$(MESHPREP) build $(LOD_ASSETS)/lions.gltf -o $(LOD_ASSETS)/lions_auto.glb --shadow-lod auto -v
+	$(MESHPREP) build data/scenes/courtyard.gltf -o $(LOD_ASSETS)/courtyard.glb -q
+	$(WEDGEVIEW) bench $(LOD_ASSETS)/courtyard.glb -o $(OUT_DIR)/bench_lod --size 160x120 --frames 1 \
+	  --growth $(LOD_ASSETS)/lions_off.glb --growth-lod $(LOD_ASSETS)/lions_auto.glb \
+	  --json $(OUT_DIR)/bench_lod/bench.json
 
 # One clang build of everything with ASan and UBSan (WEDGE_FUZZ), the fuzz targets included.
 SANITIZE_DIR := $(BUILD_DIR)-sanitize

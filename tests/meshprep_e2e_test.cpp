@@ -91,7 +91,7 @@ INSTANTIATE_TEST_SUITE_P(
 // everywhere): fewer triangles and silhouette edges, and `meshprep check` proves the
 // render surface lies outside the proxy (render samples against Side_of_triangle_mesh).
 TEST(RealModelShadowLod, ProxiesAreSmallerAndLieInsideTheirScans) {
-  for (const std::string name : {"elephant", "knot1"}) {
+  for (const std::string name : {"elephant", "knot1", "lion"}) {
     const std::string input = (kTestdata / "meshes" / (name + ".off")).string();
     ASSERT_TRUE(fs::exists(input)) << input << " is missing: run `make testdata`";
     std::string output;

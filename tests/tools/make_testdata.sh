@@ -20,7 +20,7 @@ dpkg-deb -x libcgal-demo_*.deb deb
 meshes="cube.off elephant.off knot1.off blobby.off sphere.ply sphere.stl couplingdown.off
   elephant-with-holes.off mesh_with_border.off blobby_3cc.off cube-ouvert.off open_cube.off fold.off
   tet-shuffled.off mech-holes-shark.off quads_to_stitch.off pig.stl
-  degtri_sliding.off tetra_intersected_by_triangle.off armadillo.off"
+  degtri_sliding.off tetra_intersected_by_triangle.off armadillo.off lion.off ChineseDragon-10kv.off"
 members=""
 for m in $meshes; do members="$members data/meshes/$m"; done
 tar xzf deb/usr/share/doc/libcgal-dev/data.tar.gz $members
