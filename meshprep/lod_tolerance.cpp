@@ -45,9 +45,10 @@ double distance_to_box(const std::array<double, 3>& point, const Aabb& box) {
   return std::sqrt(sum);
 }
 
-LodTolerance LodTolerance::uniform(double metres) {
+LodTolerance LodTolerance::uniform(double metres, std::vector<LodLight> lights) {
   LodTolerance field;
   field.uniform_ = metres;
+  field.lights_ = std::move(lights);
   return field;
 }
 

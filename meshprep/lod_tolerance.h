@@ -47,8 +47,8 @@ struct LodLight {
 /// The tolerance field of one caster, in metres at each point of its surface.
 class LodTolerance {
  public:
-  /// The same tolerance everywhere (--shadow-lod METRES).
-  static LodTolerance uniform(double metres);
+  /// The same tolerance everywhere (--shadow-lod METRES), for a scene with `lights`.
+  static LodTolerance uniform(double metres, std::vector<LodLight> lights = {});
   /// The rule above for `lights` and the boxes of every other mesh of the scene
   /// (receivers and other casters; the caster's shadow on itself is not bounded by it).
   /// With no lights the tolerance is 0 everywhere: nothing casts, nothing is simplified.
@@ -56,8 +56,10 @@ class LodTolerance {
                                   double epsilon = kLodVisibilityError);
   /// The tolerance at `point`, metres, >= 0.
   double at(const std::array<double, 3>& point) const;
-  /// Everything at() depends on, as bytes (the caster cache's key holds them).
+  /// Everything at() and lights() depend on, as bytes (the caster cache's key holds them).
   std::string fingerprint() const;
+  /// The lights of the scene: a proxy keeps the render mesh's facing towards each.
+  const std::vector<LodLight>& lights() const { return lights_; }
 
  private:
   double uniform_ = -1;  ///< >= 0 for a uniform field

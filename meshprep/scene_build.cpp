@@ -167,13 +167,13 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
 
 LodTolerance caster_lod_tolerance(const ShadowLod& lod, const std::vector<Aabb>& boxes,
                                   size_t index, const std::vector<ImportedLight>& lights) {
-  if (lod.mode == ShadowLod::Mode::fixed) return LodTolerance::uniform(lod.metres);
   std::vector<LodLight> lod_lights;
   for (const ImportedLight& light : lights) {
     const double radius =
         light.shape == "rect" ? std::min(light.half_size[0], light.half_size[1]) : light.radius;
     lod_lights.push_back({light.position, radius});
   }
+  if (lod.mode == ShadowLod::Mode::fixed) return LodTolerance::uniform(lod.metres, lod_lights);
   std::vector<Aabb> receivers;
   for (size_t m = 0; m < boxes.size(); ++m)
     if (m != index) receivers.push_back(boxes[m]);

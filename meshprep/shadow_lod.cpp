@@ -263,8 +263,14 @@ class FaceGrid {
 
 // Refuses collapses whose new faces would cross the rest of the proxy (FaceGrid), after
 // CGAL's own refusal of faces that turn by more than 90 degrees.
+//
+// And refuses collapses that would turn a face from a light: the silhouette from a light
+// runs where facing changes, and an inner hull left free tilts faces across the
+// terminator into islands of small loops (a torus lit from above went from 2 loops to
+// 272), each edge of which is a wedge.
 struct NoCrossing {
   FaceGrid* grid;
+  const std::vector<Point>* lights;
   template <typename Profile>
   boost::optional<Point> operator()(const Profile& profile,
                                     boost::optional<Point> placement) const {
@@ -273,6 +279,17 @@ struct NoCrossing {
     const auto& star = profile.triangles();
     const size_t edge_faces =
         (profile.left_face_exists() ? 1 : 0) + (profile.right_face_exists() ? 1 : 0);
+    const auto& points = profile.vertex_point_map();
+    // Each new face (a, w, c) replaces the star face (a, v, c) on the same link edge, and
+    // keeps its facing from every light.
+    for (const Point& light : *lights)
+      for (size_t i = edge_faces; i < star.size(); ++i) {
+        const Point& a = get(points, star[i].v0);
+        const Point& c = get(points, star[i].v2);
+        if ((CGAL::orientation(a, get(points, star[i].v1), c, light) == CGAL::POSITIVE) !=
+            (CGAL::orientation(a, *placement, c, light) == CGAL::POSITIVE))
+          return boost::none;
+      }
     for (size_t i = edge_faces; i < star.size(); ++i)
       if (grid->crosses(star[i].v0, *placement, star[i].v2, profile.v0(), profile.v1()))
         return boost::none;
@@ -328,8 +345,9 @@ std::vector<std::array<double, 3>> face_samples(const TriangleMesh& surface,
 }
 
 // One simplification of `full` under per-vertex tolerances `metres` (in vertex order).
+// The light centres of `tolerance`, against which the proxy keeps its facing.
 SurfaceMesh simplified(const TriangleMesh& full, const std::vector<double>& metres,
-                       size_t& collapses) {
+                       const std::vector<Point>& lights, size_t& collapses) {
   SurfaceMesh mesh = halfedge_mesh(full);
   Quadrics quadrics(mesh);
   const InsideQuadricPolicy policy(quadrics, full, metres);
@@ -337,7 +355,7 @@ SurfaceMesh simplified(const TriangleMesh& full, const std::vector<double>& metr
   collapses = static_cast<size_t>(SMS::edge_collapse(mesh, BudgetSpent(),
                                                      CGAL::parameters::get_cost(policy)
                                                          .get_placement(policy)
-                                                         .filter(NoCrossing{&grid})
+                                                         .filter(NoCrossing{&grid, &lights})
                                                          .visitor(GridKeeper(&grid))));
   mesh.collect_garbage();
   return mesh;
@@ -533,10 +551,13 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
   // that ended too far from the proxy, and with the render vertices about new crossings
   // locked, 1-rings included (tolerance 0: they stay on the proxy as they are).
   DefectFinder find_defects(full, metres);
+  std::vector<Point> lights;
+  for (const LodLight& light : tolerance.lights())
+    lights.emplace_back(light.centre[0], light.centre[1], light.centre[2]);
   constexpr int kRounds = 8;
   for (int round = 0; round < kRounds && proxy.max_tolerance > 0; ++round) {
     size_t collapses = 0;
-    SurfaceMesh mesh = simplified(full, metres, collapses);
+    SurfaceMesh mesh = simplified(full, metres, lights, collapses);
     TriangleMesh candidate = sunk(to_triangle_mesh(mesh), kProxyDepthMargin * box_diagonal(full));
     const DefectFinder::Defects defects = find_defects(mesh, candidate);
     if (defects.empty()) {
