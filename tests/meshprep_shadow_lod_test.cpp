@@ -11,9 +11,11 @@
 
 #include "core/errors.h"
 #include "formats/mesh_import.h"
+#include "meshprep/adjacency.h"
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/repair.h"
 #include "meshprep/shadow_lod.h"
+#include "meshprep/silhouette.h"
 #include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {
@@ -116,6 +118,27 @@ TEST(ShadowLod, ATorusSaddleStaysInsideToo) {
   const ShadowProxy proxy = simplify_inside(torus, LodTolerance::uniform(0.01));
   EXPECT_LT(proxy.mesh.triangles.size() * 2, torus.triangles.size());
   expect_sound_proxy(torus, proxy, 0.01);
+}
+
+// Facing kept from the light: a torus lit from above keeps its two silhouette loops (the
+// terminators at the outer and inner equators) give or take a few, and with fewer edges.
+// Left free, the inner hull tilted faces across the terminator into islands: hundreds of
+// tiny loops, more edges than the full mesh.
+TEST(ShadowLod, AProxyKeepsItsFacingFromTheLights) {
+  const TriangleMesh torus = testing::torus_mesh(1, 0.35, 160, 64);
+  const std::array<double, 3> light{0.2, 6, 0.1};
+  const ShadowProxy proxy = simplify_inside(torus, LodTolerance::uniform(0.01, {{light, 0.5}}));
+  const Silhouette full = find_silhouette(torus, build_adjacency(torus, "torus"), light);
+  const Silhouette coarse =
+      find_silhouette(proxy.mesh, build_adjacency(proxy.mesh, "proxy"), light);
+  const auto edges = [](const Silhouette& s) {
+    size_t n = 0;
+    for (const auto& loop : s.loops) n += loop.edges.size();
+    return n;
+  };
+  EXPECT_LT(proxy.mesh.triangles.size() * 2, torus.triangles.size());
+  EXPECT_LE(coarse.loops.size(), full.loops.size() + 4);
+  EXPECT_LT(edges(coarse), edges(full));
 }
 
 TEST(ShadowLod, ZeroToleranceKeepsTheMesh) {
