@@ -122,9 +122,13 @@ class InsideQuadricPolicy {
       for (std::uint32_t q : merged_[v.idx()]) {
         const auto& r = full_.positions[q];
         const Point point(r[0], r[1], r[2]);
+        // Nearer than `enough`, it cannot raise the worst ratio: the scan stops there.
+        const double enough = worst * allowed_[q] * allowed_[q];
         double nearest = std::numeric_limits<double>::infinity();
-        for (const Kernel::Triangle_3& face : near)
+        for (const Kernel::Triangle_3& face : near) {
           nearest = std::min(nearest, CGAL::squared_distance(point, face));
+          if (nearest <= enough || nearest == 0) break;
+        }
         if (nearest == 0) continue;
         if (allowed_[q] <= 0) return false;
         worst = std::max(worst, nearest / (allowed_[q] * allowed_[q]));
