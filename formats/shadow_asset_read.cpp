@@ -108,6 +108,13 @@ class AssetDecoder {
     return records;
   }
 
+  // The same, naming `entry`'s `key`: the message is made only for a bad index (these run
+  // once per stored index, and a message per index cost a third of reading an asset).
+  static void check_below(std::uint32_t value, std::uint64_t limit, const ValueReader& entry,
+                          const char* key) {
+    if (value >= limit) check_below(value, limit, entry.at(key));
+  }
+
   static void check_below(std::uint32_t value, std::uint64_t limit, const std::string& what) {
     if (value >= limit)
       throw InputError(what + ": index " + std::to_string(value) + " out of range [0, " +
@@ -137,20 +144,20 @@ class AssetDecoder {
     mesh.positions = read_records<std::array<float, 3>>(entry, "positions", vertices);
     mesh.triangles = read_records<std::array<std::uint32_t, 3>>(entry, "triangles", triangles);
     for (const auto& t : mesh.triangles)
-      for (std::uint32_t v : t) check_below(v, vertices, entry.at("triangles"));
+      for (std::uint32_t v : t) check_below(v, vertices, entry, "triangles");
     size_t quads = 0;
     for (const auto& w : read_records<std::array<std::uint32_t, 5>>(entry, "edges", edges)) {
-      check_below(w[0], vertices, entry.at("edges"));
-      check_below(w[1], vertices, entry.at("edges"));
-      check_below(w[2], triangles, entry.at("edges"));
-      if (w[3] != kNoFace || mesh.closed) check_below(w[3], triangles, entry.at("edges"));
+      check_below(w[0], vertices, entry, "edges");
+      check_below(w[1], vertices, entry, "edges");
+      check_below(w[2], triangles, entry, "edges");
+      if (w[3] != kNoFace || mesh.closed) check_below(w[3], triangles, entry, "edges");
       if (w[4] > 1) throw InputError(entry.at("edges") + ": orientation flag must be 0 or 1");
       quads += w[3] != kNoFace;
       mesh.edges.push_back({w[0], w[1], w[2], w[3], w[4] == 1});
     }
     mesh.face_edges = read_records<std::array<std::uint32_t, 3>>(entry, "faceEdges", triangles);
     for (const auto& fe : mesh.face_edges)
-      for (std::uint32_t e : fe) check_below(e, edges, entry.at("faceEdges"));
+      for (std::uint32_t e : fe) check_below(e, edges, entry, "faceEdges");
     mesh.shadow = read_shadow_mesh(entry, triangles, quads);
     mesh.shadow_position_step = entry.number("shadowPositionStep");
     if (mesh.shadow_position_step < 0)
@@ -320,7 +327,7 @@ class AssetDecoder {
         throw InputError(entry.at("offsets") + ": loop " + std::to_string(i) +
                          " has fewer than 3 edges, or the offsets go backwards");
     for (std::uint32_t e : loops.edges)
-      check_below(e >> 1, asset.meshes[loops.mesh].edges.size(), entry.at("edges"));
+      check_below(e >> 1, asset.meshes[loops.mesh].edges.size(), entry, "edges");
     return loops;
   }
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <fstream>
@@ -75,9 +76,11 @@ std::filesystem::path CasterCache::entry(const std::string& key) const {
 
 std::optional<PreparedCaster> CasterCache::load(const std::string& key,
                                                 const std::string& source) const {
-  std::ifstream in(entry(key), std::ios::binary);
+  std::ifstream in(entry(key), std::ios::binary | std::ios::ate);
   if (!in) return std::nullopt;
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes(static_cast<size_t>(std::max<std::streamoff>(0, in.tellg())), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) return std::nullopt;
   std::uint64_t json_size = 0;
   if (bytes.size() < kMagicSize + sizeof json_size || bytes.compare(0, kMagicSize, kMagic) != 0)
     return std::nullopt;
