@@ -19,6 +19,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/file_io.h"
+#include "core/finite_number.h"
 #include "core/output_paths.h"
 #include "core/progress.h"
 #include "core/suggest.h"
@@ -106,16 +107,9 @@ inline std::vector<double> comma_separated_numbers(const std::string& text,
   while (start <= text.size()) {
     const size_t end = std::min(text.find(',', start), text.size());
     const std::string field = text.substr(start, end - start);
-    size_t used = 0;
-    double value = 0;
-    try {
-      value = std::stod(field, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != field.size() || !std::isfinite(value))
-      throw UsageError(option + " " + text + ": '" + field + "' is not a number");
-    values.push_back(value);
+    const std::optional<double> value = finite_number(field);
+    if (!value) throw UsageError(option + " " + text + ": '" + field + "' is not a number");
+    values.push_back(*value);
     start = end + 1;
   }
   return values;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/finite_number.h"
 
 namespace wedge::meshprep {
 
@@ -23,17 +24,11 @@ std::string ShadowLod::describe() const {
 ShadowLod parse_shadow_lod(const std::string& text) {
   if (text == "off") return {};
   if (text == "auto") return {ShadowLod::Mode::automatic};
-  size_t used = 0;
-  double metres = 0;
-  try {
-    metres = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !(metres > 0) || !std::isfinite(metres))
+  const std::optional<double> metres = finite_number(text);
+  if (!metres || !(*metres > 0))
     throw UsageError("--shadow-lod " + text +
                      ": expected auto, off or a positive tolerance in metres");
-  return {ShadowLod::Mode::fixed, metres};
+  return {ShadowLod::Mode::fixed, *metres};
 }
 
 double distance_to_box(const std::array<double, 3>& point, const Aabb& box) {

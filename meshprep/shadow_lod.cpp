@@ -348,14 +348,14 @@ std::vector<std::array<double, 3>> face_samples(const TriangleMesh& surface,
   return points;
 }
 
-// One simplification of `full` under per-vertex tolerances `metres` (in vertex order).
-// The light centres of `tolerance`, against which the proxy keeps its facing.
+// One simplification of `full` under per-vertex tolerances `metres` (in vertex order),
+// keeping its facing from `lights`, with a face grid of cubes of side `cell`.
 SurfaceMesh simplified(const TriangleMesh& full, const std::vector<double>& metres,
-                       const std::vector<Point>& lights, size_t& collapses) {
+                       const std::vector<Point>& lights, double cell, size_t& collapses) {
   SurfaceMesh mesh = halfedge_mesh(full);
   Quadrics quadrics(mesh);
   const InsideQuadricPolicy policy(quadrics, full, metres);
-  FaceGrid grid(mesh, cell_size(full, metres));
+  FaceGrid grid(mesh, cell);
   collapses = static_cast<size_t>(SMS::edge_collapse(mesh, BudgetSpent(),
                                                      CGAL::parameters::get_cost(policy)
                                                          .get_placement(policy)
@@ -409,12 +409,43 @@ class SolidInterior {
   double slack_;
 };
 
+// Whether a render sample is covered by a proxy: inside it, and not inside the render
+// mesh itself (where a scan crosses itself, its surface lies inside its own solid, and
+// the proxy may hold it there). The render mesh's interior is built on first need.
+class ProxyCover {
+ public:
+  ProxyCover(const TriangleMesh& render, double slack) : render_(render), slack_(slack) {}
+  double slack() const { return slack_; }
+  bool operator()(const SolidInterior& in_proxy, const std::array<double, 3>& q) {
+    if (!in_proxy(q)) return false;
+    if (!in_render_) in_render_.emplace(render_, slack_);
+    return !(*in_render_)(q);
+  }
+
+ private:
+  const TriangleMesh& render_;
+  double slack_;
+  std::optional<SolidInterior> in_render_;
+};
+
+// `marked` grown by the 1-rings of `mesh`: every vertex of a face with a marked vertex.
+std::vector<bool> with_one_rings(const TriangleMesh& mesh, const std::vector<bool>& marked) {
+  std::vector<bool> ring = marked;
+  for (const auto& t : mesh.triangles)
+    if (marked[t[0]] || marked[t[1]] || marked[t[2]])
+      for (std::uint32_t v : t) ring[v] = true;
+  return ring;
+}
+
 // Where a proxy is not sound: render vertices farther from it than they allow, and boxes
 // about its crossing faces that the full mesh's own crossings do not explain.
 class DefectFinder {
  public:
-  DefectFinder(const TriangleMesh& full, std::vector<double> allowed)
-      : full_(full), allowed_(std::move(allowed)), lock_radius_(cell_size(full, allowed_)) {}
+  /// `lock_radius`: the render vertices kept about a covered sample; `slack`: how deep a
+  /// sample may lie inside the proxy and count as on it.
+  DefectFinder(const TriangleMesh& full, std::vector<double> allowed, double lock_radius,
+               double slack)
+      : full_(full), allowed_(std::move(allowed)), lock_radius_(lock_radius), cover_(full, slack) {}
 
   /// What to change before the next round: none of either when the proxy is sound.
   struct Defects {
@@ -442,26 +473,11 @@ class DefectFinder {
       if (tree.squared_distance(p) > allowed_[v] * allowed_[v]) defects.far.push_back(v);
       crossing[v] = overlaps_any(p.bbox(), fresh);
     }
-    const double slack = kProxySlack * box_diagonal(full_);
-    const SolidInterior in_proxy(sunk_proxy, slack);
-    // Where the render mesh crosses itself, its surface lies inside its own solid, and the
-    // proxy may hold it there.
-    std::optional<SolidInterior> in_render;
-    const auto inside = [&](const std::array<double, 3>& q) {
-      if (!in_proxy(q)) return false;
-      if (!in_render) in_render.emplace(full_, slack);
-      return !(*in_render)(q);
-    };
-    std::vector<bool> ring(full_.positions.size(), false);
+    const SolidInterior in_proxy(sunk_proxy, cover_.slack());
+    std::vector<bool> ring = with_one_rings(full_, crossing);
     std::vector<std::array<double, 3>> covered;  // render samples inside the proxy
-    for (const auto& t : full_.triangles) {
-      if (crossing[t[0]] || crossing[t[1]] || crossing[t[2]])
-        for (std::uint32_t v : t) ring[v] = true;
-      for (const auto& q : face_samples(full_, t))
-        if (inside(q)) covered.push_back(q);
-    }
-    for (const auto& q : full_.positions)
-      if (inside(q)) covered.push_back(q);
+    for (const auto& q : surface_samples(full_, 6))
+      if (cover_(in_proxy, q)) covered.push_back(q);
     // The proxy faces over a covered sample may come from vertices merged from anywhere
     // about it: every render vertex within a lock radius of it is kept.
     for (const auto& q : covered)
@@ -491,6 +507,7 @@ class DefectFinder {
   const TriangleMesh& full_;
   const std::vector<double> allowed_;
   const double lock_radius_;  ///< about a render sample inside the proxy
+  ProxyCover cover_;
   std::optional<std::vector<CGAL::Bbox_3>> inherited_;
 };
 
@@ -508,18 +525,19 @@ TriangleMesh sunk(TriangleMesh proxy, double depth) {
     return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
                                  u[0] * v[1] - u[1] * v[0]};
   };
-  std::vector<std::array<double, 3>> normals(proxy.positions.size(), {0, 0, 0});
+  std::vector<std::array<double, 3>> face_normals, normals(proxy.positions.size(), {0, 0, 0});
+  face_normals.reserve(proxy.triangles.size());
   for (const auto& t : proxy.triangles) {
-    const std::array<double, 3> n = face_normal(t);
+    face_normals.push_back(face_normal(t));
     for (std::uint32_t corner : t)
-      for (size_t k = 0; k < 3; ++k) normals[corner][k] += n[k];
+      for (size_t k = 0; k < 3; ++k) normals[corner][k] += face_normals.back()[k];
   }
   // A vertex moves only when every face about it then moves inward too: at a spike or a
   // knife edge the mean normal may face away from one of its faces, which would come out.
   std::vector<bool> steady(proxy.positions.size(), false);
-  for (const auto& t : proxy.triangles) {
-    const std::array<double, 3> n = face_normal(t);
-    for (std::uint32_t corner : t) {
+  for (size_t f = 0; f < proxy.triangles.size(); ++f) {
+    const std::array<double, 3>& n = face_normals[f];
+    for (std::uint32_t corner : proxy.triangles[f]) {
       const auto& m = normals[corner];
       const double cosine = (n[0] * m[0] + n[1] * m[1] + n[2] * m[2]) /
                             std::sqrt((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) *
@@ -548,21 +566,22 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
   if (metres.empty()) return proxy;
   proxy.min_tolerance = *std::min_element(metres.begin(), metres.end());
   proxy.max_tolerance = *std::max_element(metres.begin(), metres.end());
-  // Collapses are tested against the faces around them only, so a collapse may still
-  // cross a part of the mesh that is thinner than the tolerance; and the cost bounds the
-  // mean distance to the merged planes, not the largest. Each round measures both and
-  // simplifies again from the full mesh: with the budget halved at each render vertex
-  // that ended too far from the proxy, and with the render vertices about new crossings
-  // locked, 1-rings included (tolerance 0: they stay on the proxy as they are).
-  DefectFinder find_defects(full, metres);
+  // What the construction cannot promise is measured after each simplification: the
+  // render vertices' distances (the cost sees the star's, not the faces they end nearest
+  // to), crossings the grid did not see, and render samples inside the proxy. A round
+  // that finds any locks the render vertices there with their 1-rings (tolerance 0: they
+  // stay on the proxy as they are) and simplifies again from the full mesh.
+  const double diagonal = box_diagonal(full);
+  const double cell = cell_size(full, metres);
+  DefectFinder find_defects(full, metres, cell, kProxySlack * diagonal);
   std::vector<Point> lights;
   for (const LodLight& light : tolerance.lights())
     lights.emplace_back(light.centre[0], light.centre[1], light.centre[2]);
   constexpr int kRounds = 8;
   for (int round = 0; round < kRounds && proxy.max_tolerance > 0; ++round) {
     size_t collapses = 0;
-    SurfaceMesh mesh = simplified(full, metres, lights, collapses);
-    TriangleMesh candidate = sunk(to_triangle_mesh(mesh), kProxyDepthMargin * box_diagonal(full));
+    SurfaceMesh mesh = simplified(full, metres, lights, cell, collapses);
+    TriangleMesh candidate = sunk(to_triangle_mesh(mesh), kProxyDepthMargin * diagonal);
     const DefectFinder::Defects defects = find_defects(mesh, candidate);
     if (defects.empty()) {
       proxy.mesh = std::move(candidate);
@@ -574,9 +593,9 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
     // collapses of its neighbours, which a lock of the vertex alone leaves free.
     std::vector<bool> far(full.positions.size(), false);
     for (size_t v : defects.far) far[v] = true;
-    for (const auto& t : full.triangles)
-      if (far[t[0]] || far[t[1]] || far[t[2]])
-        for (std::uint32_t v : t) metres[v] = 0;
+    far = with_one_rings(full, far);
+    for (size_t v = 0; v < far.size(); ++v)
+      if (far[v]) metres[v] = 0;
     for (size_t v : defects.crossing) metres[v] = 0;
     if (round == 0)
       for (size_t v = 0; v < full.positions.size(); ++v) {
@@ -611,15 +630,10 @@ size_t points_inside(const TriangleMesh& solid, const std::vector<std::array<dou
 }
 
 size_t render_samples_inside(const TriangleMesh& render, const TriangleMesh& proxy) {
-  const double slack = kProxySlack * box_diagonal(render);
-  const SolidInterior in_proxy(proxy, slack);
-  std::optional<SolidInterior> in_render;
+  ProxyCover cover(render, kProxySlack * box_diagonal(render));
+  const SolidInterior in_proxy(proxy, cover.slack());
   size_t inside = 0;
-  for (const auto& q : surface_samples(render, 6)) {
-    if (!in_proxy(q)) continue;
-    if (!in_render) in_render.emplace(render, slack);
-    inside += (*in_render)(q) ? 0 : 1;
-  }
+  for (const auto& q : surface_samples(render, 6)) inside += cover(in_proxy, q) ? 1 : 0;
   return inside;
 }
 
