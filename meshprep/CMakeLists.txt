@@ -12,6 +12,7 @@ add_library(wedge_meshprep STATIC
   facing.cpp
   lod_tolerance.cpp
   planar_hole.cpp
+  proxy_sink.cpp
   repair.cpp
   report.cpp
   scene_build.cpp

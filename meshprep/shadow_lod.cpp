@@ -20,6 +20,7 @@
 
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/detail/float_rounding.h"
+#include "meshprep/proxy_sink.h"
 
 namespace wedge::meshprep {
 
@@ -401,6 +402,15 @@ class SolidInterior {
     return side_(point) == CGAL::ON_BOUNDED_SIDE &&
            surface_.squared_distance(point) > slack_ * slack_;
   }
+  /// The vertices (in the solid's order) of the face nearest to `q`.
+  std::array<std::uint32_t, 3> nearest_face(const std::array<double, 3>& q) const {
+    const Face f = surface_.closest_point_and_primitive(Point(q[0], q[1], q[2])).second;
+    std::array<std::uint32_t, 3> corners{};
+    size_t k = 0;
+    for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_))
+      corners[k++] = static_cast<std::uint32_t>(v.idx());
+    return corners;
+  }
 
  private:
   SurfaceMesh mesh_;
@@ -437,27 +447,35 @@ std::vector<bool> with_one_rings(const TriangleMesh& mesh, const std::vector<boo
   return ring;
 }
 
-// Where a proxy is not sound: render vertices farther from it than they allow, and boxes
-// about its crossing faces that the full mesh's own crossings do not explain.
+using Samples = std::vector<std::array<double, 3>>;
+
+// Where a proxy is not sound: render vertices farther from it than they allow, boxes
+// about its crossing faces that the full mesh's own crossings do not explain, and render
+// samples inside it.
 class DefectFinder {
  public:
   /// `lock_radius`: the render vertices kept about a covered sample; `slack`: how deep a
   /// sample may lie inside the proxy and count as on it.
   DefectFinder(const TriangleMesh& full, std::vector<double> allowed, double lock_radius,
                double slack)
-      : full_(full), allowed_(std::move(allowed)), lock_radius_(lock_radius), cover_(full, slack) {}
+      : full_(full),
+        allowed_(std::move(allowed)),
+        samples_(surface_samples(full, 6)),
+        lock_radius_(lock_radius),
+        cover_(full, slack) {}
 
   /// What to change before the next round: none of either when the proxy is sound.
   struct Defects {
     std::vector<size_t> far;  ///< render vertices farther from the proxy than allowed
-    /// Render vertices with their 1-rings about new crossings, and about render faces
-    /// with a sample inside the sunk proxy (an inward collapse in a saddle can still
-    /// poke out: the inner-hull test is exact only for a star that w sees whole).
+    /// Render vertices with their 1-rings about new crossings, and about render samples
+    /// inside the proxy (an inward collapse in a saddle can still poke out: the
+    /// inner-hull test is exact only for a star that the new vertex sees whole).
     std::vector<size_t> crossing;
     bool empty() const { return far.empty() && crossing.empty(); }
   };
 
-  Defects operator()(const SurfaceMesh& proxy, const TriangleMesh& sunk_proxy) {
+  /// The far vertices and the new crossings of `proxy` (`covered` adds the rest).
+  Defects far_and_crossing(const SurfaceMesh& proxy) {
     std::vector<CGAL::Bbox_3> fresh;
     for (const auto& pair : crossing_boxes(proxy)) {
       if (overlaps_any(pair[0], inherited()) && overlaps_any(pair[1], inherited())) continue;
@@ -473,24 +491,48 @@ class DefectFinder {
       if (tree.squared_distance(p) > allowed_[v] * allowed_[v]) defects.far.push_back(v);
       crossing[v] = overlaps_any(p.bbox(), fresh);
     }
-    const SolidInterior in_proxy(sunk_proxy, cover_.slack());
-    std::vector<bool> ring = with_one_rings(full_, crossing);
-    std::vector<std::array<double, 3>> covered;  // render samples inside the proxy
-    for (const auto& q : surface_samples(full_, 6))
-      if (cover_(in_proxy, q)) covered.push_back(q);
-    // The proxy faces over a covered sample may come from vertices merged from anywhere
-    // about it: every render vertex within a lock radius of it is kept.
-    for (const auto& q : covered)
-      for (size_t v = 0; v < full_.positions.size(); ++v) {
-        const auto& p = full_.positions[v];
-        const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-                          (p[2] - q[2]) * (p[2] - q[2]);
-        if (d2 <= lock_radius_ * lock_radius_) ring[v] = true;
-      }
+    const std::vector<bool> ring = with_one_rings(full_, crossing);
     for (size_t v = 0; v < ring.size(); ++v)
       if (ring[v]) defects.crossing.push_back(v);
     return defects;
   }
+
+  /// The render samples (vertices and six points per face) that `in_proxy` covers.
+  Samples covered(const SolidInterior& in_proxy) {
+    Samples inside;
+    for (const auto& q : samples_)
+      if (cover_(in_proxy, q)) inside.push_back(q);
+    return inside;
+  }
+
+  /// Of `samples`, those that `in_proxy` covers.
+  Samples covered(const SolidInterior& in_proxy, const Samples& samples) {
+    Samples inside;
+    for (const auto& q : samples)
+      if (cover_(in_proxy, q)) inside.push_back(q);
+    return inside;
+  }
+
+  /// The render vertices to keep about covered samples: the proxy faces over one may come
+  /// from vertices merged from anywhere about it, so every render vertex within the lock
+  /// radius of it.
+  std::vector<size_t> about(const Samples& samples) const {
+    std::vector<size_t> near;
+    for (size_t v = 0; v < full_.positions.size(); ++v) {
+      const auto& p = full_.positions[v];
+      for (const auto& q : samples) {
+        const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                          (p[2] - q[2]) * (p[2] - q[2]);
+        if (d2 <= lock_radius_ * lock_radius_) {
+          near.push_back(v);
+          break;
+        }
+      }
+    }
+    return near;
+  }
+
+  double slack() const { return cover_.slack(); }
 
   /// Boxes about the full mesh's own crossing faces (a scan may cross itself), which the
   /// proxy keeps as they are; computed on first use.
@@ -506,53 +548,50 @@ class DefectFinder {
  private:
   const TriangleMesh& full_;
   const std::vector<double> allowed_;
+  const Samples samples_;     ///< of the render surface
   const double lock_radius_;  ///< about a render sample inside the proxy
   ProxyCover cover_;
   std::optional<std::vector<CGAL::Bbox_3>> inherited_;
 };
 
-// `proxy` with every vertex moved `depth` inward along its area-weighted normal, rounded
-// to float. Where the proxy keeps render vertices and faces it touches the render surface,
-// and there a shadow volume's cap and the lit surface would tie in the depth test; sunk,
-// the cap lies behind it (docs/shadow-lod.md).
-TriangleMesh sunk(TriangleMesh proxy, double depth) {
-  const auto face_normal = [&](const std::array<std::uint32_t, 3>& t) {
-    const auto& a = proxy.positions[t[0]];
-    const auto& b = proxy.positions[t[1]];
-    const auto& c = proxy.positions[t[2]];
-    const std::array<double, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-    const std::array<double, 3> v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-                                 u[0] * v[1] - u[1] * v[0]};
-  };
-  std::vector<std::array<double, 3>> face_normals, normals(proxy.positions.size(), {0, 0, 0});
-  face_normals.reserve(proxy.triangles.size());
-  for (const auto& t : proxy.triangles) {
-    face_normals.push_back(face_normal(t));
-    for (std::uint32_t corner : t)
-      for (size_t k = 0; k < 3; ++k) normals[corner][k] += face_normals.back()[k];
+// A proxy sunk clear of the render surface, or the render samples the proxy covers
+// before it sinks (which only a lock and a new simplification can free).
+struct SinkOutcome {
+  std::optional<TriangleMesh> sunk;
+  Samples covered_unsunk;
+};
+
+// `proxy` (sound but for covered samples, which this finds) sunk `depth` inward. A vertex
+// whose sinking covers a render sample is held in place and the proxy sunk again: at a
+// twisted saddle the mean normal can point into the solid, and the vertex, sunk along
+// it, pulls its faces over the render surface (seen on the dragon). After kSinkTries the
+// proxy is left unsunk.
+SinkOutcome sink_clear(const TriangleMesh& proxy, double depth, DefectFinder& find_defects) {
+  constexpr int kSinkTries = 4;
+  std::vector<bool> held(proxy.positions.size(), false);
+  std::optional<SolidInterior> unsunk;
+  for (int attempt = 0;; ++attempt) {
+    const bool last = attempt == kSinkTries;
+    TriangleMesh candidate = last ? proxy : sunk(proxy, depth, held);
+    const SolidInterior in_candidate(candidate, find_defects.slack());
+    Samples covered = find_defects.covered(in_candidate);
+    if (covered.empty()) return {std::move(candidate), {}};
+    if (last) return {std::nullopt, std::move(covered)};
+    if (!unsunk) unsunk.emplace(proxy, find_defects.slack());
+    Samples covered_unsunk = find_defects.covered(*unsunk, covered);
+    if (!covered_unsunk.empty()) return {std::nullopt, std::move(covered_unsunk)};
+    // Each covered sample holds the corners of the face nearest to it; where all three
+    // are held already, their 1-rings too.
+    std::vector<bool> corners(held.size(), false);
+    bool grew = false;
+    for (const auto& q : covered)
+      for (std::uint32_t v : in_candidate.nearest_face(q)) {
+        corners[v] = true;
+        grew = grew || !held[v];
+      }
+    if (!grew) corners = with_one_rings(proxy, corners);
+    for (size_t v = 0; v < held.size(); ++v) held[v] = held[v] || corners[v];
   }
-  // A vertex moves only when every face about it then moves inward too: at a spike or a
-  // knife edge the mean normal may face away from one of its faces, which would come out.
-  std::vector<bool> steady(proxy.positions.size(), false);
-  for (size_t f = 0; f < proxy.triangles.size(); ++f) {
-    const std::array<double, 3>& n = face_normals[f];
-    for (std::uint32_t corner : proxy.triangles[f]) {
-      const auto& m = normals[corner];
-      const double cosine = (n[0] * m[0] + n[1] * m[1] + n[2] * m[2]) /
-                            std::sqrt((n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) *
-                                      (m[0] * m[0] + m[1] * m[1] + m[2] * m[2]));
-      if (!(cosine > 0.1)) steady[corner] = true;
-    }
-  }
-  for (size_t v = 0; v < proxy.positions.size(); ++v) {
-    if (steady[v]) continue;
-    const auto& n = normals[v];
-    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (size_t k = 0; k < 3; ++k)
-      proxy.positions[v][k] = float_rounded(proxy.positions[v][k] - depth * n[k] / length);
-  }
-  return proxy;
 }
 
 }  // namespace
@@ -580,14 +619,24 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
   constexpr int kRounds = 8;
   for (int round = 0; round < kRounds && proxy.max_tolerance > 0; ++round) {
     size_t collapses = 0;
-    SurfaceMesh mesh = simplified(full, metres, lights, cell, collapses);
-    TriangleMesh candidate = sunk(to_triangle_mesh(mesh), kProxyDepthMargin * diagonal);
-    const DefectFinder::Defects defects = find_defects(mesh, candidate);
+    const SurfaceMesh mesh = simplified(full, metres, lights, cell, collapses);
+    DefectFinder::Defects defects = find_defects.far_and_crossing(mesh);
     if (defects.empty()) {
-      proxy.mesh = std::move(candidate);
-      proxy.collapses = collapses;
-      proxy.rounds = round + 1;
-      return proxy;
+      SinkOutcome sink =
+          sink_clear(to_triangle_mesh(mesh), kProxyDepthMargin * diagonal, find_defects);
+      if (sink.sunk) {
+        proxy.mesh = std::move(*sink.sunk);
+        proxy.collapses = collapses;
+        proxy.rounds = round + 1;
+        return proxy;
+      }
+      defects.crossing = find_defects.about(sink.covered_unsunk);
+    } else {
+      // The round is lost anyway: lock about the covered samples as well, in one go.
+      const Samples covered =
+          find_defects.covered(SolidInterior(to_triangle_mesh(mesh), find_defects.slack()));
+      const std::vector<size_t> about = find_defects.about(covered);
+      defects.crossing.insert(defects.crossing.end(), about.begin(), about.end());
     }
     // A far render vertex and its 1-ring: the faces that moved away from it were made by
     // collapses of its neighbours, which a lock of the vertex alone leaves free.

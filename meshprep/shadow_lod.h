@@ -43,11 +43,13 @@ struct ShadowProxy {
 /// - keeps the topology: CGAL's link condition refuses collapses that would make the
 ///   mesh non-manifold, and no face turns by more than 90 degrees (CGAL's
 ///   Bounded_normal_change_filter), so the faces keep their outward orientation;
-/// - has no faces that cross: a simplification that leaves some is run again from the
-///   full mesh with the render vertices near them kept, up to four times, after which
-///   the proxy is `full` itself (collapses 0).
+/// - has no faces that cross and covers no render sample: a simplification that leaves
+///   a crossing, a render vertex farther than its tolerance or a covered sample is run
+///   again from the full mesh with the render vertices there kept, up to eight times,
+///   after which the proxy is `full` itself (collapses 0).
 /// Last, every proxy vertex sinks kProxyDepthMargin x the diagonal inward along its
-/// normal, so the proxy lies within tolerance + that margin of the render surface.
+/// normal (meshprep/proxy_sink.h), so the proxy lies within tolerance + that margin of
+/// the render surface; a vertex whose sinking covers a render sample stays where it is.
 /// The caller checks the proxy's closure and volume as after repair.
 ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolerance);
 

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <string>
+#include <utility>
 
 #include "cli_runner.h"
 #include "formats/shadow_asset.h"
@@ -88,26 +90,30 @@ INSTANTIATE_TEST_SUITE_P(
 // centroid fan, closes them. Closed, it is a zero-thickness slab, so
 // it is flagged as looking like a receiver.
 // Shadow LOD on real scans under a light with no receiver near (so 2 R epsilon, 6 cm,
-// everywhere): fewer triangles and silhouette edges, and `meshprep check` proves the
-// render surface lies outside the proxy (render samples against Side_of_triangle_mesh).
+// everywhere; the dragon, about 100 units long, with a uniform 1.5): fewer triangles and
+// silhouette edges, and `meshprep check` proves the render surface lies outside the proxy
+// (render samples against Side_of_triangle_mesh). The dragon's twisted saddles once sank
+// their proxy's vertices over render samples in every round, and it kept no proxy.
 TEST(RealModelShadowLod, ProxiesAreSmallerAndLieInsideTheirScans) {
-  for (const std::string name : {"elephant", "knot1", "lion"}) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"elephant", "auto"}, {"knot1", "auto"}, {"lion", "auto"}, {"ChineseDragon-10kv", "1.5"}};
+  for (const auto& [name, lod_on] : cases) {
     const std::string input = (kTestdata / "meshes" / (name + ".off")).string();
     ASSERT_TRUE(fs::exists(input)) << input << " is missing: run `make testdata`";
     std::string output;
-    for (const std::string lod : {"off", "auto"})
+    for (const std::string lod : {"off", "on"})
       ASSERT_EQ(kMeshprep.run("build '" + input + "' -o lod_" + lod + ".glb --light 0,3,0,0.5 " +
-                                  "--shadow-lod " + lod + " --json lod_" + lod + ".json",
+                                  "--shadow-lod " + (lod == "on" ? lod_on : lod),
                               &output),
                 0)
           << output;
     const ShadowAsset full = read_shadow_asset(kMeshprep.folder() / "lod_off.glb");
-    const ShadowAsset proxied = read_shadow_asset(kMeshprep.folder() / "lod_auto.glb");
+    const ShadowAsset proxied = read_shadow_asset(kMeshprep.folder() / "lod_on.glb");
     ASSERT_TRUE(proxied.meshes[0].lod.has_value()) << name;
     EXPECT_EQ(proxied.meshes[0].lod->render_triangles, full.meshes[0].triangles);
     EXPECT_LT(2 * proxied.meshes[0].triangles.size(), full.meshes[0].triangles.size()) << name;
     EXPECT_LT(proxied.loops[0].edges.size(), full.loops[0].edges.size()) << name;
-    EXPECT_EQ(kMeshprep.run("check lod_auto.glb", &output), 0) << output;
+    EXPECT_EQ(kMeshprep.run("check lod_on.glb", &output), 0) << output;
   }
 }
 
