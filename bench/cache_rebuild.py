@@ -3,7 +3,10 @@
 each caster a torus with holes that CGAL's repair must fill, built clean (no cache), then
 with a cold cache, then again with a warm cache after one caster changed. Target: the
 rebuild costs at most 10% of the clean build; its asset is byte-identical to a clean
-build of the changed scene. Each timing is the median of RUNS. Usage:
+build of the changed scene. Measured with --shadow-lod off, where preparing a caster is
+cheap next to reading the scene and writing its 100 MB asset (which a rebuild pays in
+full), and with --shadow-lod auto, where simplification is most of a clean build. Each
+timing is the median of RUNS. Usage:
 cache_rebuild.py MESHPREP WORKDIR [RUNS]"""
 import base64
 import filecmp
@@ -54,30 +57,38 @@ def timed(arguments):
     return time.perf_counter() - start
 
 
-scene = write_scene("scene.gltf", -1)
-clean = statistics.median(timed([scene, "-o", os.path.join(work, "clean.glb")]) for _ in range(runs))
-cold, warm = [], []
-for _ in range(runs):
-    cache = os.path.join(work, "cache")
-    shutil.rmtree(cache, ignore_errors=True)
+def measure(lod):
+    """Clean, cold-cache and one-changed rebuild timings with --shadow-lod LOD."""
+    flags = ["--shadow-lod", lod]
     scene = write_scene("scene.gltf", -1)
-    cold.append(timed([scene, "-o", os.path.join(work, "cold.glb"), "--cache", cache]))
-    scene = write_scene("scene.gltf", 100)  # one caster changed
-    warm.append(timed([scene, "-o", os.path.join(work, "rebuilt.glb"), "--cache", cache,
-                       "--json", os.path.join(work, "rebuilt.json")]))
-subprocess.run([meshprep, "build", scene, "-o", os.path.join(work, "changed_clean.glb")], check=True,
-               stdout=subprocess.DEVNULL)
-cached = sum(m["cached"] for m in json.load(open(os.path.join(work, "rebuilt.json")))["scenes"][0]["meshes"])
-report = {
-    "casters": 256,
-    "cleanSeconds": clean,
-    "coldCacheSeconds": statistics.median(cold),
-    "rebuildOneChangedSeconds": statistics.median(warm),
-    "castersFromCache": cached,
-    "rebuildOverClean": statistics.median(warm) / clean,
-    "byteIdentical": filecmp.cmp(os.path.join(work, "rebuilt.glb"),
-                                 os.path.join(work, "changed_clean.glb"), shallow=False),
-}
-report["targets"] = {"rebuildAtMostTenthOfClean": report["rebuildOverClean"] <= 0.1,
-                     "byteIdentical": report["byteIdentical"]}
-print(json.dumps(report, indent=2))
+    clean = statistics.median(timed([scene, "-o", os.path.join(work, "clean.glb"), *flags])
+                              for _ in range(runs))
+    cold, warm = [], []
+    for _ in range(runs):
+        cache = os.path.join(work, "cache-" + lod)
+        shutil.rmtree(cache, ignore_errors=True)
+        scene = write_scene("scene.gltf", -1)
+        cold.append(timed([scene, "-o", os.path.join(work, "cold.glb"), "--cache", cache, *flags]))
+        scene = write_scene("scene.gltf", 100)  # one caster changed
+        warm.append(timed([scene, "-o", os.path.join(work, "rebuilt.glb"), "--cache", cache,
+                           "--json", os.path.join(work, "rebuilt.json"), *flags]))
+    subprocess.run([meshprep, "build", scene, "-o", os.path.join(work, "changed_clean.glb"), *flags],
+                   check=True, stdout=subprocess.DEVNULL)
+    meshes = json.load(open(os.path.join(work, "rebuilt.json")))["scenes"][0]["meshes"]
+    report = {
+        "cleanSeconds": clean,
+        "coldCacheSeconds": statistics.median(cold),
+        "rebuildOneChangedSeconds": statistics.median(warm),
+        "castersFromCache": sum(m["cached"] for m in meshes),
+        "proxies": sum(m["shadowLod"]["proxyTriangles"] > 0 for m in meshes),
+        "rebuildOverClean": statistics.median(warm) / clean,
+        "byteIdentical": filecmp.cmp(os.path.join(work, "rebuilt.glb"),
+                                     os.path.join(work, "changed_clean.glb"), shallow=False),
+    }
+    report["targets"] = {"rebuildAtMostTenthOfClean": report["rebuildOverClean"] <= 0.1,
+                         "byteIdentical": report["byteIdentical"]}
+    return report
+
+
+print(json.dumps({"casters": 256, "shadowLodOff": measure("off"), "shadowLodAuto": measure("auto")},
+                 indent=2))

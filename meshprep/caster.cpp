@@ -73,6 +73,28 @@ TriangleMesh shadow_geometry(const TriangleMesh& full, const LodTolerance& lod,
 
 }  // namespace
 
+void add_caster_tables(AssetMesh& asset, const std::string& mesh, bool allow_open,
+                       CasterReport& report) {
+  TriangleMesh caster;
+  caster.positions.reserve(asset.positions.size());
+  for (const auto& p : asset.positions) caster.positions.push_back({p[0], p[1], p[2]});
+  caster.triangles = asset.triangles;
+  Adjacency adjacency;
+  {
+    StageTimer timer(report.times.adjacency);
+    adjacency = build_adjacency(caster, mesh, allow_open);
+  }
+  {
+    StageTimer timer(report.times.shadow_mesh);
+    asset.shadow = build_shadow_mesh(caster, adjacency);
+  }
+  asset.edges = std::move(adjacency.edges);
+  asset.face_edges = std::move(adjacency.face_edges);
+  report.shadow_triangles = asset.shadow.indices.size() / 3;
+  report.shadow_vertices = asset.shadow.positions.size();
+  report.edges = asset.edges.size();
+}
+
 AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
                          const CasterOptions& options, CasterReport& report,
                          const LodTolerance* lod) {
@@ -165,11 +187,6 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
       lod && !open ? shadow_geometry(stored, *lod, mesh, report) : TriangleMesh{};
   const bool proxied = report.proxy_triangles > 0;
   const TriangleMesh& caster = proxied ? shadow : stored;
-  Adjacency adjacency;
-  {
-    StageTimer timer(report.times.adjacency);
-    adjacency = build_adjacency(caster, mesh, allow_open);
-  }
   if (proxied) {
     AssetShadowLod& kept = asset.lod.emplace();
     kept.render_positions = std::move(asset.positions);
@@ -184,15 +201,7 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
     }
   }
   asset.triangles = caster.triangles;
-  asset.edges = adjacency.edges;
-  asset.face_edges = adjacency.face_edges;
-  {
-    StageTimer timer(report.times.shadow_mesh);
-    asset.shadow = build_shadow_mesh(caster, adjacency);
-  }
-  report.shadow_triangles = asset.shadow.indices.size() / 3;
-  report.shadow_vertices = asset.shadow.positions.size();
-  report.edges = asset.edges.size();
+  add_caster_tables(asset, mesh, allow_open, report);
   return asset;
 }
 

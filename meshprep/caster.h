@@ -64,6 +64,15 @@ struct CasterReport {
 /// of its final area, or its mean thickness 3V/A is below 1/1000 of its box diagonal.
 bool looks_like_receiver(double capped_share, double mean_thickness, double diagonal);
 
+/// Fills `asset`'s edges, face edges and shadow mesh from its positions and triangles
+/// (the shadow geometry, float positions as stored), and `report`'s edge and shadow-mesh
+/// counts: the last step of prepare_caster, which the caster cache runs afresh on the
+/// geometry it stores (the tables are a pure function of it, and several times its size).
+/// `mesh` names the mesh in errors; `allow_open` lets edges with one face through
+/// (build_adjacency).
+void add_caster_tables(AssetMesh& asset, const std::string& mesh, bool allow_open,
+                       CasterReport& report);
+
 /// Runs a caster through repair, verification, adjacency and shadow-mesh building. The
 /// checks run on the mesh as stored (float positions), the same ones `meshprep check`
 /// runs, so build never writes a closed mesh that check would refuse. Throws

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -32,7 +33,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CasterReport, name, triangles_in, repairs, ch
 namespace {
 
 // Bumped whenever an entry's layout or what prepare_caster computes changes.
-constexpr char kMagic[] = "WEDGECACHE1\n";
+constexpr char kMagic[] = "WEDGECACHE2\n";
 constexpr size_t kMagicSize = sizeof kMagic - 1;
 // Stands for "PATH: " at the start of a stored message (never in a path or a message).
 constexpr char kSourceMark[] = "\x01source\x01";
@@ -41,6 +42,84 @@ template <typename T>
 void append_raw(std::string& bytes, const T& value) {
   bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
 }
+
+template <typename T>
+void append_array(std::string& bytes, const std::vector<T>& values) {
+  append_raw(bytes, static_cast<std::uint64_t>(values.size()));
+  bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+}
+
+// The geometry an entry stores, in native byte order (an entry is read back by the
+// meshprep version that wrote it, the key says so): closed and LOD flags, the shadow
+// geometry's positions and triangles, and a proxy's render mesh and tolerances. Its
+// tables are derived again on load (add_caster_tables).
+std::string geometry_bytes(const AssetMesh& mesh) {
+  std::string bytes;
+  append_raw(bytes, static_cast<std::uint8_t>(mesh.closed));
+  append_raw(bytes, static_cast<std::uint8_t>(mesh.lod.has_value()));
+  append_array(bytes, mesh.positions);
+  append_array(bytes, mesh.triangles);
+  if (mesh.lod) {
+    append_array(bytes, mesh.lod->render_positions);
+    append_array(bytes, mesh.lod->render_triangles);
+    append_raw(bytes, mesh.lod->min_tolerance);
+    append_raw(bytes, mesh.lod->max_tolerance);
+  }
+  return bytes;
+}
+
+// Reads what geometry_bytes wrote; every read is bounded, and a short or overlong entry,
+// or one whose render triangles name missing vertices, is refused (nullopt: a miss).
+class GeometryReader {
+ public:
+  GeometryReader(const char* data, size_t size) : at_(data), end_(data + size) {}
+
+  std::optional<AssetMesh> mesh() {
+    AssetMesh mesh;
+    std::uint8_t closed = 0, proxied = 0;
+    if (!raw(closed) || !raw(proxied) || closed > 1 || proxied > 1) return std::nullopt;
+    mesh.closed = closed == 1;
+    // The shadow geometry's indices are checked by build_adjacency on load.
+    if (!array(mesh.positions) || !array(mesh.triangles)) return std::nullopt;
+    if (proxied) {
+      AssetShadowLod& lod = mesh.lod.emplace();
+      if (!array(lod.render_positions) || !array(lod.render_triangles) ||
+          !indices_within(lod.render_triangles, lod.render_positions.size()) ||
+          !raw(lod.min_tolerance) || !raw(lod.max_tolerance))
+        return std::nullopt;
+    }
+    if (at_ != end_) return std::nullopt;
+    for (const auto& p : mesh.positions) mesh.bounds.add(std::array<double, 3>{p[0], p[1], p[2]});
+    return mesh;
+  }
+
+ private:
+  template <typename T>
+  bool raw(T& value) {
+    if (static_cast<size_t>(end_ - at_) < sizeof value) return false;
+    std::memcpy(&value, at_, sizeof value);
+    at_ += sizeof value;
+    return true;
+  }
+  template <typename T>
+  bool array(std::vector<T>& values) {
+    std::uint64_t count = 0;
+    if (!raw(count) || count > static_cast<size_t>(end_ - at_) / sizeof(T)) return false;
+    values.resize(count);
+    std::memcpy(values.data(), at_, count * sizeof(T));
+    at_ += count * sizeof(T);
+    return true;
+  }
+  static bool indices_within(const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                             size_t vertices) {
+    return std::all_of(triangles.begin(), triangles.end(), [&](const auto& t) {
+      return t[0] < vertices && t[1] < vertices && t[2] < vertices;
+    });
+  }
+
+  const char* at_;
+  const char* end_;
+};
 
 }  // namespace
 
@@ -89,13 +168,16 @@ std::optional<PreparedCaster> CasterCache::load(const std::string& key,
   if (json_size > bytes.size() - json_at) return std::nullopt;
   try {
     PreparedCaster caster;
-    caster.report = nlohmann::json::parse(bytes.substr(json_at, json_size)).get<CasterReport>();
-    const size_t glb_at = json_at + json_size;
-    ShadowAsset asset =
-        decode_shadow_asset(reinterpret_cast<const std::uint8_t*>(bytes.data()) + glb_at,
-                            bytes.size() - glb_at, entry(key).string());
-    if (asset.meshes.size() != 1) return std::nullopt;
-    caster.mesh = std::move(asset.meshes[0]);
+    caster.report =
+        nlohmann::json::parse(bytes.data() + json_at, bytes.data() + json_at + json_size)
+            .get<CasterReport>();
+    const size_t geometry_at = json_at + json_size;
+    std::optional<AssetMesh> mesh =
+        GeometryReader(bytes.data() + geometry_at, bytes.size() - geometry_at).mesh();
+    if (!mesh) return std::nullopt;
+    mesh->name = caster.report.name;
+    add_caster_tables(*mesh, entry(key).string(), !mesh->closed, caster.report);
+    caster.mesh = std::move(*mesh);
     caster.report.cached = true;
     for (std::string& warning : caster.report.warnings)
       if (warning.rfind(kSourceMark, 0) == 0)
@@ -108,12 +190,7 @@ std::optional<PreparedCaster> CasterCache::load(const std::string& key,
 
 void CasterCache::store(const std::string& key, const PreparedCaster& caster,
                         const std::string& source) const {
-  ShadowAsset asset;
-  asset.generator = std::string("wedgebake meshprep cache ") + WEDGE_VERSION;
-  asset.meshes.push_back(caster.mesh);
-  asset.meshes[0].tree_node = 0;  // the build places it in its own tree
-  asset.tree.bounds = render_bounds(caster.mesh);
-  const std::vector<std::uint8_t> glb = encode_shadow_asset(asset, {});
+  const std::string geometry = geometry_bytes(caster.mesh);
   CasterReport report = caster.report;
   const std::string prefix = source.empty() ? "" : source + ": ";
   for (std::string& warning : report.warnings)
@@ -135,7 +212,7 @@ void CasterCache::store(const std::string& key, const PreparedCaster& caster,
     out.write(kMagic, kMagicSize);
     out.write(reinterpret_cast<const char*>(&json_size), sizeof json_size);
     out << json;
-    out.write(reinterpret_cast<const char*>(glb.data()), static_cast<std::streamsize>(glb.size()));
+    out << geometry;
     if (!out.flush()) {
       std::filesystem::remove(temporary, ec);
       throw OutputError(temporary.string() + ": cannot write the cache entry");

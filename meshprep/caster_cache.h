@@ -1,9 +1,11 @@
 // A content-addressed store of prepared casters (`meshprep build --cache DIR`): the
-// repaired mesh with its adjacency, shadow mesh and shadow proxy, and the report of how
-// they were made, keyed by a hash of everything they depend on. A rebuild after one
-// caster changed prepares that caster alone; the asset is byte-identical to a clean
-// build's, because an entry holds exactly what prepare_caster returned (silhouette loops
-// and the scene tree are derived afresh, cheaply, from the meshes and the lights).
+// repaired mesh or its shadow proxy, the render mesh a proxy stands in for, and the
+// report of how they were made, keyed by a hash of everything they depend on. A rebuild
+// after one caster changed prepares that caster alone; the asset is byte-identical to a
+// clean build's. Repair, the checks and simplification are what an entry saves; its
+// adjacency and shadow mesh, a pure function of the stored geometry and several times
+// its size, are derived again on load (add_caster_tables), as the silhouette loops and
+// the scene tree are, cheaply, from the meshes and the lights.
 //
 // Entries are written to a temporary file in the cache folder and renamed into place, so
 // any number of threads, processes and machines (one network folder) can share a cache:

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 
 #include "cli_runner.h"
 #include "gltf_fixture.h"
@@ -140,6 +141,35 @@ TEST(CasterCache, ADamagedEntryIsAMissAndIsReplaced) {
             0)
       << output;
   EXPECT_EQ(cached("third.json"), 3) << "the damaged entries were replaced";
+}
+
+// Hostile entries, whole in size but with a triangle that names a vertex the entry does
+// not hold, are misses: without a proxy the entry's last index (its last four bytes),
+// which the adjacency derived on load refuses; with one, the render mesh's last index
+// (before the two tolerances), which the reader refuses.
+TEST(CasterCache, AnEntryNamingAMissingVertexIsAMiss) {
+  for (const std::string lod : {"off", "0.02"}) {
+    std::string output;
+    const std::string flags = " --light 0,6,0,0.5 --shadow-lod " + lod;
+    write_parts("hostile.gltf", 0.5);
+    ASSERT_EQ(kMeshprep.run("build hostile.gltf -o whole.glb --cache h" + lod + flags, &output), 0)
+        << output;
+    for (const auto& file : fs::recursive_directory_iterator(kMeshprep.folder() / ("h" + lod)))
+      if (file.is_regular_file()) {
+        std::fstream entry(file.path(), std::ios::in | std::ios::out | std::ios::binary);
+        entry.seekp(lod == "off" ? -4 : -4 - 2 * int{sizeof(double)}, std::ios::end);
+        entry.write("\xff\xff\xff\x7f", 4);
+      }
+    ASSERT_EQ(
+        kMeshprep.run("build hostile.gltf -o again.glb --json again.json --cache h" + lod + flags,
+                      &output),
+        0)
+        << output;
+    EXPECT_EQ(cached("again.json"), 0) << lod;
+    EXPECT_EQ(read_bytes(kMeshprep.folder() / "again.glb"),
+              read_bytes(kMeshprep.folder() / "whole.glb"))
+        << lod;
+  }
 }
 
 // A cache path that is a file is an output error (exit 4), before any output is written.
