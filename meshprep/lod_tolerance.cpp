@@ -40,6 +40,42 @@ double distance_to_box(const std::array<double, 3>& point, const Aabb& box) {
   return std::sqrt(sum);
 }
 
+namespace {
+
+double box_to_box_distance(const Aabb& a, const Aabb& b) {
+  double sum = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double gap = std::max({b.min[axis] - a.max[axis], 0.0, a.min[axis] - b.max[axis]});
+    sum += gap * gap;
+  }
+  return std::sqrt(sum);
+}
+
+}  // namespace
+
+std::vector<Aabb> boxes_that_can_be_nearest(const Aabb& own, const std::vector<Aabb>& boxes) {
+  if (own.empty()) return boxes;
+  double reach = std::numeric_limits<double>::infinity();  // G
+  for (const Aabb& box : boxes) {
+    double farthest = 0;
+    for (int corner = 0; corner < 8; ++corner) {
+      const std::array<double, 3> point{corner & 1 ? own.max[0] : own.min[0],
+                                        corner & 2 ? own.max[1] : own.min[1],
+                                        corner & 4 ? own.max[2] : own.min[2]};
+      farthest = std::max(farthest, distance_to_box(point, box));
+    }
+    reach = std::min(reach, farthest);
+  }
+  double diagonal = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    diagonal += (own.max[axis] - own.min[axis]) * (own.max[axis] - own.min[axis]);
+  reach += 0.01 * std::sqrt(diagonal);
+  std::vector<Aabb> near;
+  for (const Aabb& box : boxes)
+    if (box_to_box_distance(own, box) <= reach) near.push_back(box);
+  return near;
+}
+
 LodTolerance LodTolerance::uniform(double metres, std::vector<LodLight> lights) {
   LodTolerance field;
   field.uniform_ = metres;

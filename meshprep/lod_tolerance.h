@@ -71,4 +71,13 @@ class LodTolerance {
 /// The distance from `point` to `box`, 0 inside it.
 double distance_to_box(const std::array<double, 3>& point, const Aabb& box);
 
+/// Of `boxes`, those that can be the nearest one to a point in `own` (a caster's box):
+/// none is farther from every such point than G, the least over `boxes` of the largest
+/// distance from a corner of `own` to the box (the distance to a box is convex, so over
+/// `own` it peaks at a corner), and a box farther than G from `own` is never the nearest.
+/// LodTolerance::at() is the same for points in `own` with these alone, so a caster's
+/// cache key changes only when a mesh near it does. A margin of 1% of own's diagonal
+/// keeps points rounded just outside `own` exact.
+std::vector<Aabb> boxes_that_can_be_nearest(const Aabb& own, const std::vector<Aabb>& boxes);
+
 }  // namespace wedge::meshprep

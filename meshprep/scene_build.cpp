@@ -177,7 +177,8 @@ LodTolerance caster_lod_tolerance(const ShadowLod& lod, const std::vector<Aabb>&
   std::vector<Aabb> receivers;
   for (size_t m = 0; m < boxes.size(); ++m)
     if (m != index) receivers.push_back(boxes[m]);
-  return LodTolerance::from_lights(std::move(lod_lights), std::move(receivers),
+  return LodTolerance::from_lights(std::move(lod_lights),
+                                   boxes_that_can_be_nearest(boxes[index], receivers),
                                    lod.visibility_error);
 }
 

@@ -63,7 +63,8 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
 
 /// The tolerance field of mesh `index` under --shadow-lod `lod`, given the boxes of every
 /// mesh of the scene: uniform for a fixed tolerance; for auto, the rule of lod_tolerance.h
-/// over `lights` and the boxes of every other mesh (receivers and casters alike).
+/// over `lights` and the boxes of the other meshes (receivers and casters alike) that
+/// can be the nearest to it (boxes_that_can_be_nearest).
 LodTolerance caster_lod_tolerance(const ShadowLod& lod, const std::vector<Aabb>& boxes,
                                   size_t index, const std::vector<ImportedLight>& lights);
 

@@ -67,6 +67,30 @@ TEST(ShadowLodTolerance, FollowsThePenumbraBound) {
   EXPECT_EQ(LodTolerance::uniform(0.03).at({7, 8, 9}), 0.03);
 }
 
+// A caster's key sees only the boxes that can be nearest to it: on a 16 x 16 grid of
+// unit boxes over a ground, a box keeps its neighbours and the ground, drops the far
+// ones, and the tolerance at every point of a grid over the box is the same either way.
+TEST(ShadowLodTolerance, FarBoxesNeverNearestAreLeftOut) {
+  std::vector<Aabb> others{Aabb{{-40, -1, -40}, {40, 0, 40}}};
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j)
+      if (i != 5 || j != 7)
+        others.push_back(Aabb{{2.0 * i, 0.5, 2.0 * j}, {2.0 * i + 1, 1.5, 2.0 * j + 1}});
+  const Aabb own{{10, 0.5, 14}, {11, 1.5, 15}};
+  const std::vector<Aabb> near = boxes_that_can_be_nearest(own, others);
+  EXPECT_LT(near.size(), 12u);
+  EXPECT_GT(near.size(), 4u) << "the ground and the four neighbours";
+  const std::vector<LodLight> lights{{{3, 9, 2}, 0.5}};
+  const LodTolerance all = LodTolerance::from_lights(lights, others, 0.1);
+  const LodTolerance kept = LodTolerance::from_lights(lights, near, 0.1);
+  for (int x = 0; x <= 4; ++x)
+    for (int y = 0; y <= 4; ++y)
+      for (int z = 0; z <= 4; ++z) {
+        const std::array<double, 3> p{10 + x / 4.0, 0.5 + y / 4.0, 14 + z / 4.0};
+        EXPECT_EQ(all.at(p), kept.at(p)) << p[0] << " " << p[1] << " " << p[2];
+      }
+}
+
 TEST(ShadowLodTolerance, ParsesTheFlag) {
   EXPECT_EQ(parse_shadow_lod("off").mode, ShadowLod::Mode::off);
   EXPECT_EQ(parse_shadow_lod("auto").mode, ShadowLod::Mode::automatic);
