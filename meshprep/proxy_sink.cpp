@@ -4,21 +4,12 @@
 #include <cmath>
 #include <cstdint>
 
+#include "meshprep/detail/area_normal.h"
 #include "meshprep/detail/float_rounding.h"
 
 namespace wedge::meshprep {
 
 namespace {
-
-// The face normal of `t`, its length twice the face's area.
-std::array<double, 3> area_normal(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& t) {
-  const auto& a = mesh.positions[t[0]];
-  const auto& b = mesh.positions[t[1]];
-  const auto& c = mesh.positions[t[2]];
-  const std::array<double, 3> u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const std::array<double, 3> v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-}
 
 double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

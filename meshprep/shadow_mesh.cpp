@@ -2,18 +2,14 @@
 
 #include <cmath>
 
+#include "meshprep/detail/area_normal.h"
+
 namespace wedge::meshprep {
 
 namespace {
 
 std::array<float, 3> unit_normal(const TriangleMesh& mesh, const std::array<std::uint32_t, 3>& t) {
-  const auto& a = mesh.positions[t[0]];
-  const auto& b = mesh.positions[t[1]];
-  const auto& c = mesh.positions[t[2]];
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-                       u[0] * v[1] - u[1] * v[0]};
+  const std::array<double, 3> n = area_normal(mesh, t);
   const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (length == 0) return {0, 0, 0};
   return {static_cast<float>(n[0] / length), static_cast<float>(n[1] / length),
