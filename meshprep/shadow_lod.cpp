@@ -498,12 +498,7 @@ class DefectFinder {
   }
 
   /// The render samples (vertices and six points per face) that `in_proxy` covers.
-  Samples covered(const SolidInterior& in_proxy) {
-    Samples inside;
-    for (const auto& q : samples_)
-      if (cover_(in_proxy, q)) inside.push_back(q);
-    return inside;
-  }
+  Samples covered(const SolidInterior& in_proxy) { return covered(in_proxy, samples_); }
 
   /// Of `samples`, those that `in_proxy` covers.
   Samples covered(const SolidInterior& in_proxy, const Samples& samples) {
