@@ -1,6 +1,6 @@
 # meshprep: model exports -> closed shadow meshes, adjacency, loops, scene tree (ARCHITECTURE.md).
-# CGAL is confined to the repair, planar_hole, closure_check, facing and shadow_lod
-# translation units (shadow_lod's Garland-Heckbert policies need Eigen).
+# CGAL is confined to the repair, planar_hole, closure_check, facing, shadow_lod and
+# self_shadow translation units (shadow_lod's Garland-Heckbert policies need Eigen).
 add_library(wedge_meshprep STATIC
   adjacency.cpp
   asset_check.cpp
@@ -17,6 +17,7 @@ add_library(wedge_meshprep STATIC
   report.cpp
   scene_build.cpp
   scene_tree.cpp
+  self_shadow.cpp
   shadow_bounds.cpp
   shadow_lod.cpp
   shadow_mesh.cpp

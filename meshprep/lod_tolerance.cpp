@@ -42,6 +42,9 @@ double distance_to_box(const std::array<double, 3>& point, const Aabb& box) {
 
 namespace {
 
+// Which rule at() applies, in the cache key: 2 bounds the caster's shadow on itself.
+constexpr double kRuleRevision = 2;
+
 double box_to_box_distance(const Aabb& a, const Aabb& b) {
   double sum = 0;
   for (int axis = 0; axis < 3; ++axis) {
@@ -99,6 +102,7 @@ std::string LodTolerance::fingerprint() const {
   };
   put(uniform_);
   put(epsilon_);
+  put(kRuleRevision);
   for (const LodLight& light : lights_) {
     for (double c : light.centre) put(c);
     put(light.radius);
@@ -109,13 +113,16 @@ std::string LodTolerance::fingerprint() const {
   return bytes;
 }
 
-double LodTolerance::at(const std::array<double, 3>& point) const {
+double LodTolerance::at(const std::array<double, 3>& point,
+                        std::span<const double> self_gaps) const {
   if (uniform_ >= 0) return uniform_;
   if (lights_.empty()) return 0;
-  double gap = std::numeric_limits<double>::infinity();
-  for (const Aabb& box : receivers_) gap = std::min(gap, distance_to_box(point, box));
+  double box_gap = std::numeric_limits<double>::infinity();
+  for (const Aabb& box : receivers_) box_gap = std::min(box_gap, distance_to_box(point, box));
   double tolerance = std::numeric_limits<double>::infinity();
-  for (const LodLight& light : lights_) {
+  for (size_t i = 0; i < lights_.size(); ++i) {
+    const LodLight& light = lights_[i];
+    const double gap = i < self_gaps.size() ? std::min(box_gap, self_gaps[i]) : box_gap;
     double d_o = 0;
     for (int a = 0; a < 3; ++a) d_o += (point[a] - light.centre[a]) * (point[a] - light.centre[a]);
     d_o = std::sqrt(d_o);

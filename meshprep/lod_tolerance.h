@@ -7,10 +7,13 @@
 // A receiver point lies at least g from the caster point, where g is the distance to the
 // nearest other mesh's box, so d_r - d_o >= g and d_r / (d_r - d_o) <= 1 + d_o / g. The
 // change stays under epsilon when delta <= epsilon 2 R g / (g + d_o): far receivers
-// forgive about 2 R epsilon, contact shadows (g -> 0) almost nothing.
+// forgive about 2 R epsilon, contact shadows (g -> 0) almost nothing. The caster's own
+// surface is a receiver too: there g is measured by ray casting (self_shadow.h), and the
+// smaller of the two gaps holds.
 #pragma once
 
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,7 +23,7 @@ namespace wedge::meshprep {
 
 /// The largest change of a receiver's visible fraction that `--shadow-lod auto` allows
 /// from one light (docs/shadow-lod.md section 1: chosen by measurement on the LOD scenes).
-inline constexpr double kLodVisibilityError = 1.0 / 16;
+inline constexpr double kLodVisibilityError = 1.0 / 32;
 
 /// `--shadow-lod auto|off|METRES`.
 struct ShadowLod {
@@ -50,12 +53,20 @@ class LodTolerance {
   /// The same tolerance everywhere (--shadow-lod METRES), for a scene with `lights`.
   static LodTolerance uniform(double metres, std::vector<LodLight> lights = {});
   /// The rule above for `lights` and the boxes of every other mesh of the scene
-  /// (receivers and other casters; the caster's shadow on itself is not bounded by it).
-  /// With no lights the tolerance is 0 everywhere: nothing casts, nothing is simplified.
+  /// (receivers and other casters); at() adds the caster's own surface where its caller
+  /// gives the self-shadow gaps. With no lights the tolerance is 0 everywhere: nothing
+  /// casts, nothing is simplified.
   static LodTolerance from_lights(std::vector<LodLight> lights, std::vector<Aabb> receivers,
                                   double epsilon = kLodVisibilityError);
-  /// The tolerance at `point`, metres, >= 0.
-  double at(const std::array<double, 3>& point) const;
+  /// The tolerance at `point`, metres, >= 0, from the other meshes' boxes alone.
+  double at(const std::array<double, 3>& point) const { return at(point, {}); }
+  /// The tolerance at `point` when, behind it, light i's shadow falls on the caster itself
+  /// `self_gaps[i]` metres away (infinity where it does not; self_shadow_gaps() measures
+  /// them, one per light in lights() order, or none). A uniform field ignores them.
+  double at(const std::array<double, 3>& point, std::span<const double> self_gaps) const;
+  /// True when at() depends on the caster's own shape (the rule, not a uniform field), so
+  /// that its caller should measure the self-shadow gaps.
+  bool bounds_self_shadow() const { return uniform_ < 0 && !lights_.empty(); }
   /// Everything at() and lights() depend on, as bytes (the caster cache's key holds them).
   std::string fingerprint() const;
   /// The lights of the scene: a proxy keeps the render mesh's facing towards each.

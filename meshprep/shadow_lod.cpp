@@ -21,6 +21,7 @@
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/detail/float_rounding.h"
 #include "meshprep/proxy_sink.h"
+#include "meshprep/self_shadow.h"
 
 namespace wedge::meshprep {
 
@@ -593,9 +594,18 @@ SinkOutcome sink_clear(const TriangleMesh& proxy, double depth, DefectFinder& fi
 
 ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolerance) {
   ShadowProxy proxy;
+  // The caster's shadow on itself bounds its tolerance as the other meshes' boxes do.
+  const size_t light_count = tolerance.lights().size();
+  const std::vector<double> self_gaps = tolerance.bounds_self_shadow()
+                                            ? self_shadow_gaps(full, tolerance.lights())
+                                            : std::vector<double>{};
   std::vector<double> metres;
   metres.reserve(full.positions.size());
-  for (const auto& p : full.positions) metres.push_back(tolerance.at(p));
+  for (size_t v = 0; v < full.positions.size(); ++v)
+    metres.push_back(tolerance.at(
+        full.positions[v], self_gaps.empty()
+                               ? std::span<const double>{}
+                               : std::span(self_gaps).subspan(v * light_count, light_count)));
   proxy.mesh = full;
   if (metres.empty()) return proxy;
   proxy.min_tolerance = *std::min_element(metres.begin(), metres.end());

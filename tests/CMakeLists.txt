@@ -53,6 +53,7 @@ wedge_meshprep_test(meshprep_orientation_test meshprep_orientation_test.cpp)
 # CGAL's AABB tree measures the shadow proxies' distances from their render surfaces.
 wedge_meshprep_test(meshprep_shadow_lod_test meshprep_shadow_lod_test.cpp)
 target_link_libraries(meshprep_shadow_lod_test PRIVATE CGAL::CGAL)
+wedge_meshprep_test(meshprep_self_shadow_test meshprep_self_shadow_test.cpp)
 wedge_meshprep_test(formats_gltf_test formats_gltf_test.cpp)
 wedge_meshprep_test(meshprep_asset_test meshprep_asset_test.cpp)
 target_link_libraries(meshprep_asset_test PRIVATE OpenMeshCore)
@@ -129,6 +130,12 @@ add_executable(viewer_stability_test viewer_stability_test.cpp)
 target_link_libraries(viewer_stability_test PRIVATE wedge_viewer GTest::gtest_main)
 target_compile_definitions(viewer_stability_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(viewer_stability_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
+
+add_executable(viewer_shadow_lod_test viewer_shadow_lod_test.cpp)
+target_link_libraries(viewer_shadow_lod_test PRIVATE wedge_viewer GTest::gtest_main)
+target_compile_definitions(viewer_shadow_lod_test PRIVATE
+  WEDGE_TESTDATA_DIR="${PROJECT_BINARY_DIR}/testdata")
+gtest_discover_tests(viewer_shadow_lod_test DISCOVERY_TIMEOUT 60)
 
 add_executable(viewer_fused_test viewer_fused_test.cpp)
 target_link_libraries(viewer_fused_test PRIVATE wedge_viewer GTest::gtest_main)

@@ -14,6 +14,7 @@
 #include "meshprep/adjacency.h"
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/repair.h"
+#include "meshprep/self_shadow.h"
 #include "meshprep/shadow_lod.h"
 #include "meshprep/silhouette.h"
 #include "tests/fixtures/mesh_fixtures.h"
@@ -188,6 +189,34 @@ TEST(ShadowLod, AVaryingToleranceKeepsDetailWhereItIsSmall) {
   const double sink = kProxyDepthMargin * box_diagonal(sphere) * (1 + 1e-6);
   for (const auto& p : sphere.positions)
     EXPECT_LE(std::sqrt(tree.squared_distance(Point(p[0], p[1], p[2]))), field.at(p) + sink);
+}
+
+TEST(ShadowLod, TheCastersShadowOnItselfTightensItsTolerance) {
+  // One caster of two solids, a sphere 0.2 m over a plate, under a light; no other mesh.
+  TriangleMesh caster = repair_mesh(testing::sphere_mesh({0, 1.2, 0}, 1, 48, 66)).mesh;
+  const TriangleMesh plate = testing::box_mesh({-3, -0.3, -3}, {3, 0, 3});
+  const auto offset = static_cast<std::uint32_t>(caster.positions.size());
+  caster.positions.insert(caster.positions.end(), plate.positions.begin(), plate.positions.end());
+  for (const auto& t : plate.triangles)
+    caster.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  const LodTolerance field = LodTolerance::from_lights({{{0, 6, 0}, 0.5}}, {}, 0.1);
+  const ShadowProxy proxy = simplify_inside(caster, field);
+  EXPECT_LT(proxy.mesh.triangles.size() * 2, caster.triangles.size());
+  expect_sound_proxy(caster, proxy, proxy.max_tolerance);
+  // The plate receives the whole sphere's shadow: every sphere vertex has less than half
+  // of the 0.1 m that nothing else would bound, and lies within its own tolerance.
+  const std::vector<double> gaps = self_shadow_gaps(caster, field.lights());
+  const SurfaceMesh surface = halfedge_mesh(proxy.mesh);
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh>;
+  CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>> tree(faces(surface).first,
+                                                             faces(surface).second, surface);
+  const double sink = kProxyDepthMargin * box_diagonal(caster) * (1 + 1e-6);
+  for (size_t v = 0; v < offset; ++v) {
+    const auto& p = caster.positions[v];
+    const double allowed = field.at(p, std::span(gaps).subspan(v, 1));
+    EXPECT_LT(allowed, 0.5 * field.at(p));
+    EXPECT_LE(std::sqrt(tree.squared_distance(Point(p[0], p[1], p[2]))), allowed + sink);
+  }
 }
 
 }  // namespace
