@@ -127,12 +127,12 @@ demo: build
 test: build tools testdata
 	cd $(BUILD_DIR) && ctest --output-on-failure --no-tests=error -j $(JOBS)
 
-bench: build
+bench: build testdata
 	$(BUILD_DIR)/bench/wedge_bench
 	$(BUILD_DIR)/bench/meshprep_bench
 	bench/asset_figures.sh $(MESHPREP) $(BUILD_DIR)/bench-assets
 	bench/end_to_end.py $(MESHPREP) $(BUILD_DIR)/bench-assets
-	bench/cache_rebuild.py $(MESHPREP) $(BUILD_DIR)/bench-assets/cache
+	bench/cache_rebuild.py $(MESHPREP) $(BUILD_DIR)/bench-assets/cache $(BUILD_DIR)/testdata/meshes/elephant.off
 	$(MAKE) bench-lod
 
 # Shadow LOD on the dense growth scene: 64 libcgal-demo lions under two lights (109k
