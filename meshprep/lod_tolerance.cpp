@@ -42,8 +42,9 @@ double distance_to_box(const std::array<double, 3>& point, const Aabb& box) {
 
 namespace {
 
-// Which rule at() applies, in the cache key: 2 bounds the caster's shadow on itself.
-constexpr double kRuleRevision = 2;
+// Which rule at() applies, in the cache key: 2 bounds the caster's shadow on itself, 3
+// spends epsilon by the penumbra's width.
+constexpr double kRuleRevision = 3;
 
 double box_to_box_distance(const Aabb& a, const Aabb& b) {
   double sum = 0;
@@ -113,6 +114,12 @@ std::string LodTolerance::fingerprint() const {
   return bytes;
 }
 
+double LodTolerance::pixel_error(double gap, double d_o) const {
+  if (!(gap < d_o)) return epsilon_;
+  return epsilon_ *
+         std::max(1.0, std::min(std::sqrt(d_o / gap), kLodNarrowPenumbraError / epsilon_));
+}
+
 double LodTolerance::at(const std::array<double, 3>& point,
                         std::span<const double> self_gaps) const {
   if (uniform_ >= 0) return uniform_;
@@ -128,7 +135,7 @@ double LodTolerance::at(const std::array<double, 3>& point,
     d_o = std::sqrt(d_o);
     // g / (g + d_o), written so that an unbounded gap gives 1.
     const double share = std::isinf(gap) ? 1.0 : gap / (gap + d_o);
-    tolerance = std::min(tolerance, epsilon_ * 2 * light.radius * share);
+    tolerance = std::min(tolerance, pixel_error(gap, d_o) * 2 * light.radius * share);
   }
   return tolerance;
 }

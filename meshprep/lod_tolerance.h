@@ -6,10 +6,18 @@
 // delta d_r / (2 R (d_r - d_o)) (similar triangles through the penumbra wedge, thesis 3.1).
 // A receiver point lies at least g from the caster point, where g is the distance to the
 // nearest other mesh's box, so d_r - d_o >= g and d_r / (d_r - d_o) <= 1 + d_o / g. The
-// change stays under epsilon when delta <= epsilon 2 R g / (g + d_o): far receivers
-// forgive about 2 R epsilon, contact shadows (g -> 0) almost nothing. The caster's own
-// surface is a receiver too: there g is measured by ray casting (self_shadow.h), and the
-// smaller of the two gaps holds.
+// change stays under e when delta <= e 2 R g / (g + d_o): far receivers forgive about
+// 2 R e, contact shadows (g -> 0) almost nothing. The caster's own surface is a receiver
+// too: there g is measured by ray casting (self_shadow.h), and the smaller of the two
+// gaps holds.
+//
+// What a screen's RMS error sees is the squared change over the area it covers: for a
+// silhouette moved as far as the rule allows, about e^2 w per unit of its length, w =
+// 2 R g / d_o the penumbra's width on the receiver. So e is not one number: it is
+// epsilon sqrt(d_o / g) for receivers nearer than d_o (the same squared error for each
+// unit of silhouette, whatever the receiver's distance), at most kLodNarrowPenumbraError,
+// and epsilon for receivers at d_o or farther (so that a caster with no receiver is still
+// bounded).
 #pragma once
 
 #include <array>
@@ -21,9 +29,14 @@
 
 namespace wedge::meshprep {
 
-/// The largest change of a receiver's visible fraction that `--shadow-lod auto` allows
-/// from one light (docs/shadow-lod.md section 1: chosen by measurement on the LOD scenes).
-inline constexpr double kLodVisibilityError = 1.0 / 32;
+/// epsilon: the largest change of a receiver's visible fraction that `--shadow-lod auto`
+/// allows from one light where the receiver is at least as far behind the caster as the
+/// light is in front (docs/shadow-lod.md section 3: chosen by measurement on seven scans).
+inline constexpr double kLodVisibilityError = 1.0 / 64;
+
+/// The largest change of visible fraction allowed in the narrowest penumbrae, however
+/// near the receiver: a thin band of error, but not a missing shadow.
+inline constexpr double kLodNarrowPenumbraError = 1.0 / 4;
 
 /// `--shadow-lod auto|off|METRES`.
 struct ShadowLod {
@@ -71,6 +84,9 @@ class LodTolerance {
   std::string fingerprint() const;
   /// The lights of the scene: a proxy keeps the render mesh's facing towards each.
   const std::vector<LodLight>& lights() const { return lights_; }
+  /// e above: the change of visible fraction allowed on a receiver `gap` metres behind a
+  /// caster point `d_o` metres from the light (infinite gap: no receiver).
+  double pixel_error(double gap, double d_o) const;
 
  private:
   double uniform_ = -1;  ///< >= 0 for a uniform field

@@ -75,15 +75,17 @@ TEST(ShadowLodTolerance, TheCastersOwnGapBoundsItLikeABox) {
   const LodLight light{{0, 5, 0}, 0.5};
   const LodTolerance field = LodTolerance::from_lights({light}, {}, 0.1);
   const std::array<double, 3> p{0, 1, 0};
-  const double d_o = 4, g = 0.3;
+  const double d_o = 4, g = 1;
   EXPECT_TRUE(field.bounds_self_shadow());
-  EXPECT_NEAR(field.at(p, std::vector<double>{g}), 0.1 * 2 * 0.5 * g / (g + d_o), 1e-12);
+  EXPECT_NEAR(field.at(p, std::vector<double>{g}),
+              0.1 * std::sqrt(d_o / g) * 2 * 0.5 * g / (g + d_o), 1e-12);
   const double far = std::numeric_limits<double>::infinity();
   EXPECT_EQ(field.at(p, std::vector<double>{far}), field.at(p));
   // A box nearer than the caster's own gap is the one that holds.
   const LodTolerance boxed =
       LodTolerance::from_lights({light}, {Aabb{{-1, -1, -1}, {1, 0.9, 1}}}, 0.1);
-  EXPECT_NEAR(boxed.at(p, std::vector<double>{g}), 0.1 * 2 * 0.5 * 0.1 / (0.1 + d_o), 1e-12);
+  EXPECT_NEAR(boxed.at(p, std::vector<double>{g}), 0.25 * 2 * 0.5 * 0.1 / (0.1 + d_o), 1e-12)
+      << "sqrt(d_o / 0.1) = 6.3, so e is 1/4";
   // --shadow-lod METRES is what the user asked for, everywhere.
   const LodTolerance uniform = LodTolerance::uniform(0.03, {light});
   EXPECT_FALSE(uniform.bounds_self_shadow());

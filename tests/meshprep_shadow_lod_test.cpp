@@ -55,10 +55,16 @@ TEST(ShadowLodTolerance, FollowsThePenumbraBound) {
   // A light of radius 0.5 at height 5 over a ground box whose top is y = 0.
   const LodTolerance field =
       LodTolerance::from_lights({{{0, 5, 0}, 0.5}}, {Aabb{{-10, -1, -10}, {10, 0, 10}}}, 0.1);
-  // epsilon 2 R g / (g + d_o): at height 1, g = 1 and d_o = 4.
-  EXPECT_NEAR(field.at({0, 1, 0}), 0.1 * 2 * 0.5 * 1 / (1 + 4), 1e-12);
-  EXPECT_NEAR(field.at({3, 2, 4}), 0.1 * 2 * 0.5 * 2 / (2 + std::sqrt(9 + 9 + 16)), 1e-12);
+  // e 2 R g / (g + d_o), e = epsilon sqrt(d_o / g) for a receiver nearer than d_o: at
+  // height 1, g = 1 and d_o = 4.
+  EXPECT_NEAR(field.at({0, 1, 0}), 0.1 * std::sqrt(4.0) * 2 * 0.5 * 1 / (1 + 4), 1e-12);
+  const double d_o = std::sqrt(9 + 9 + 16);
+  EXPECT_NEAR(field.at({3, 2, 4}), 0.1 * std::sqrt(d_o / 2) * 2 * 0.5 * 2 / (2 + d_o), 1e-12);
+  // e is at most 1/4, however narrow the penumbra (sqrt(d_o / g) = 22 here).
+  EXPECT_NEAR(field.at({0, 0.01, 0}), 0.25 * 2 * 0.5 * 0.01 / (0.01 + 4.99), 1e-12);
   EXPECT_EQ(field.at({0, 0, 0}), 0) << "contact shadows forgive nothing";
+  // A receiver farther behind than the light is in front: e = epsilon.
+  EXPECT_NEAR(field.at({0, 3, 0}), 0.1 * 2 * 0.5 * 3 / (3 + 2), 1e-12);
   // No other mesh: far receivers forgive 2 R epsilon.
   EXPECT_NEAR(LodTolerance::from_lights({{{0, 5, 0}, 0.5}}, {}, 0.1).at({0, 1, 0}), 0.1, 1e-12);
   // The smallest over the lights.

@@ -2,8 +2,9 @@
 // tall on a floor under a 0.5 m light (tests/tools/scan_scene.py), wedge-batched with the
 // shadow proxies stays within 0.005 RMS of wedge-batched with the full meshes, both
 // against the 256-sample Embree reference. The two scans are where the rule once failed:
-// the blob's wide penumbrae at epsilon 1/16 (+0.009), and the dragon's shadows on its own
-// coils before the rule bounded them (+0.007).
+// the blob's wide penumbrae under one change per pixel of 1/16 for every receiver
+// (+0.009), and the dragon's shadows on its own coils before the rule bounded them
+// (+0.007).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -63,7 +64,7 @@ TEST_F(ShadowLodOnScreen, AutoRaisesTheScreenErrorByAtMostFiveThousandths) {
                                                proxied.lights, "truth");
     std::printf("%s: wedge-batched RMS %.4f with LOD off, %.4f auto; %zu -> %zu wedges\n",
                 name.c_str(), off.rms, on.rms, silhouette_edges(full), silhouette_edges(proxied));
-    EXPECT_LE(on.rms, off.rms + 0.005) << name;  // measured +0.0022 (blob), +0.0022 (dragon)
+    EXPECT_LE(on.rms, off.rms + 0.005) << name;  // measured +0.0018 (blob), +0.0025 (dragon)
   }
 }
 

@@ -222,7 +222,9 @@ void add_build_command(CLI::App& app) {
   build
       ->add_option("--shadow-lod-error", command->shadow_lod_error,
                    "--shadow-lod auto: the largest change of a receiver's visible fraction that "
-                   "a shadow proxy may cause, per light")
+                   "a shadow proxy may cause, per light, for receivers as far behind a caster "
+                   "as the light is in front (nearer ones, with narrower penumbrae, may "
+                   "change more, docs/shadow-lod.md)")
       ->capture_default_str()
       ->check(CLI::Range(1e-6, 1.0));
   build->add_flag("--check-self-intersections", command->options.casters.check_self_intersections,
