@@ -89,12 +89,12 @@ INSTANTIATE_TEST_SUITE_P(
 // Both of degtri_sliding's holes are long and far from planar; the bounded fallback, a
 // centroid fan, closes them. Closed, it is a zero-thickness slab, so
 // it is flagged as looking like a receiver.
-// Shadow LOD on real scans under a light with no receiver near (so at most 2 R epsilon, 3 cm,
-// less where a scan shadows itself; the dragon, about 100 units long, with a uniform 1.5):
-// fewer triangles and silhouette edges, and `meshprep check` proves the render surface lies
-// outside the proxy (render samples against Side_of_triangle_mesh). The dragon's twisted
-// saddles once sank their proxy's vertices over render samples in every round, and it kept
-// no proxy.
+// Shadow LOD on real scans under a light with no receiver near (so 2 R epsilon, 1.6 cm,
+// where nothing is behind, less where a scan shadows itself; the dragon, about 100 units
+// long, with a uniform 1.5): fewer triangles and silhouette edges, and `meshprep check`
+// proves the render surface lies outside the proxy (render samples against
+// Side_of_triangle_mesh). The dragon's twisted saddles once sank their proxy's vertices
+// over render samples in every round, and it kept no proxy.
 TEST(RealModelShadowLod, ProxiesAreSmallerAndLieInsideTheirScans) {
   const std::pair<std::string, std::string> cases[] = {
       {"elephant", "auto"}, {"knot1", "auto"}, {"lion", "auto"}, {"ChineseDragon-10kv", "1.5"}};
