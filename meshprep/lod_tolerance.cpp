@@ -133,8 +133,9 @@ double LodTolerance::at(const std::array<double, 3>& point,
     double d_o = 0;
     for (int a = 0; a < 3; ++a) d_o += (point[a] - light.centre[a]) * (point[a] - light.centre[a]);
     d_o = std::sqrt(d_o);
-    // g / (g + d_o), written so that an unbounded gap gives 1.
-    const double share = std::isinf(gap) ? 1.0 : gap / (gap + d_o);
+    // g / (g + d_o), written so that an unbounded gap gives 1, and a light on a receiver
+    // at the point (g = d_o = 0) forgives nothing.
+    const double share = std::isinf(gap) ? 1.0 : gap > 0 ? gap / (gap + d_o) : 0.0;
     tolerance = std::min(tolerance, pixel_error(gap, d_o) * 2 * light.radius * share);
   }
   return tolerance;

@@ -63,6 +63,10 @@ TEST(ShadowLodTolerance, FollowsThePenumbraBound) {
   // e is at most 1/4, however narrow the penumbra (sqrt(d_o / g) = 22 here).
   EXPECT_NEAR(field.at({0, 0.01, 0}), 0.25 * 2 * 0.5 * 0.01 / (0.01 + 4.99), 1e-12);
   EXPECT_EQ(field.at({0, 0, 0}), 0) << "contact shadows forgive nothing";
+  EXPECT_EQ(LodTolerance::from_lights({{{0, 0, 0}, 0.5}}, {Aabb{{-1, -1, -1}, {1, 0, 1}}}, 0.1)
+                .at({0, 0, 0}),
+            0)
+      << "a light on the receiver, at the point";
   // A receiver farther behind than the light is in front: e = epsilon.
   EXPECT_NEAR(field.at({0, 3, 0}), 0.1 * 2 * 0.5 * 3 / (3 + 2), 1e-12);
   // No other mesh: far receivers forgive 2 R epsilon.
