@@ -60,6 +60,7 @@ TriangleMesh shadow_geometry(const TriangleMesh& full, const LodTolerance& lod,
   ShadowProxy proxy = simplify_inside(full, lod);
   report.lod_min_tolerance = proxy.min_tolerance;
   report.lod_max_tolerance = proxy.max_tolerance;
+  report.lod_self_shadowed = proxy.self_shadowed;
   if (proxy.mesh.triangles.size() >= full.triangles.size()) return full;
   const std::string defect = proxy_defect(proxy.mesh);
   if (!defect.empty()) {

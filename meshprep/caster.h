@@ -55,6 +55,8 @@ struct CasterReport {
   /// (metres, over the render mesh's vertices).
   size_t proxy_triangles = 0;
   double lod_min_tolerance = 0, lod_max_tolerance = 0;
+  /// --shadow-lod auto: render vertices whose tolerance the caster's own shadow set.
+  size_t lod_self_shadowed = 0;
   /// Read from the --cache folder, not prepared here (its stage times are then 0).
   bool cached = false;
 };

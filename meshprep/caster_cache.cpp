@@ -28,7 +28,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ClosureCheck, polygon_mesh, closed, boundary_
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CasterReport, name, triangles_in, repairs, check,
                                    shadow_triangles, shadow_vertices, edges, warnings, capped_share,
                                    mean_thickness, proxy_triangles, lod_min_tolerance,
-                                   lod_max_tolerance)
+                                   lod_max_tolerance, lod_self_shadowed)
 
 namespace {
 

@@ -58,25 +58,25 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
     for (const auto& [light, table] : tables_of(report, c.name))
       loops[light] = {
           {"loops", table->loops}, {"convexLoops", table->convex_loops}, {"edges", table->edges}};
-    meshes.push_back(
-        {{"name", c.name},
-         {"trianglesIn", c.triangles_in},
-         {"repairs", repairs_json(c.repairs)},
-         {"closed", c.check.closed},
-         {"boundsVolume", c.check.bounds_volume},
-         {"components", c.check.components},
-         {"nestingTested", c.check.nesting_tested},
-         {"volume", c.check.volume},
-         {"area", c.check.area},
-         {"cappedShare", c.capped_share},
-         {"shadowTriangles", c.shadow_triangles},
-         {"shadowVertices", c.shadow_vertices},
-         {"edges", c.edges},
-         {"shadowLod",
-          {{"proxyTriangles", c.proxy_triangles},
-           {"tolerance", {{"min", c.lod_min_tolerance}, {"max", c.lod_max_tolerance}}}}},
-         {"cached", c.cached},
-         {"loopsPerLight", loops}});
+    meshes.push_back({{"name", c.name},
+                      {"trianglesIn", c.triangles_in},
+                      {"repairs", repairs_json(c.repairs)},
+                      {"closed", c.check.closed},
+                      {"boundsVolume", c.check.bounds_volume},
+                      {"components", c.check.components},
+                      {"nestingTested", c.check.nesting_tested},
+                      {"volume", c.check.volume},
+                      {"area", c.check.area},
+                      {"cappedShare", c.capped_share},
+                      {"shadowTriangles", c.shadow_triangles},
+                      {"shadowVertices", c.shadow_vertices},
+                      {"edges", c.edges},
+                      {"shadowLod",
+                       {{"proxyTriangles", c.proxy_triangles},
+                        {"tolerance", {{"min", c.lod_min_tolerance}, {"max", c.lod_max_tolerance}}},
+                        {"selfShadowedVertices", c.lod_self_shadowed}}},
+                      {"cached", c.cached},
+                      {"loopsPerLight", loops}});
   }
   nlohmann::json lights = nlohmann::json::array();
   for (const ImportedLight& light : report.light_details) {
@@ -130,8 +130,11 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
       std::fprintf(out, ", %zu loops for %s", table->loops, light.c_str());
     std::fprintf(out, "\n");
     if (c.proxy_triangles > 0)
-      std::fprintf(out, "    shadow proxy: %zu of %zu triangles, tolerance %.3g to %.3g m\n",
-                   c.proxy_triangles, c.triangles_in, c.lod_min_tolerance, c.lod_max_tolerance);
+      std::fprintf(out,
+                   "    shadow proxy: %zu of %zu triangles, tolerance %.3g to %.3g m (%zu vertices "
+                   "bounded by its shadow on itself)\n",
+                   c.proxy_triangles, c.triangles_in, c.lod_min_tolerance, c.lod_max_tolerance,
+                   c.lod_self_shadowed);
     if (r.holes_filled + r.holes_fanned > 0)
       std::fprintf(
           out, "    filled %zu holes with %zu triangles%s\n", r.holes_filled + r.holes_fanned,

@@ -601,11 +601,14 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
                                             : std::vector<double>{};
   std::vector<double> metres;
   metres.reserve(full.positions.size());
-  for (size_t v = 0; v < full.positions.size(); ++v)
-    metres.push_back(tolerance.at(
-        full.positions[v], self_gaps.empty()
-                               ? std::span<const double>{}
-                               : std::span(self_gaps).subspan(v * light_count, light_count)));
+  for (size_t v = 0; v < full.positions.size(); ++v) {
+    const double boxed = tolerance.at(full.positions[v]);
+    metres.push_back(self_gaps.empty()
+                         ? boxed
+                         : tolerance.at(full.positions[v], std::span(self_gaps).subspan(
+                                                               v * light_count, light_count)));
+    proxy.self_shadowed += metres.back() < boxed ? 1 : 0;
+  }
   proxy.mesh = full;
   if (metres.empty()) return proxy;
   proxy.min_tolerance = *std::min_element(metres.begin(), metres.end());

@@ -30,6 +30,9 @@ struct ShadowProxy {
   TriangleMesh mesh;     ///< the proxy, positions exactly representable as floats
   size_t collapses = 0;  ///< edges collapsed (0: the proxy is the full mesh)
   double min_tolerance = 0, max_tolerance = 0;  ///< over the render mesh's vertices, metres
+  /// Render vertices whose tolerance the caster's shadow on itself set (lower than the
+  /// other meshes' boxes alone would).
+  size_t self_shadowed = 0;
   int rounds = 0;  ///< simplifications run: one more for each that left faces crossing
 };
 

@@ -104,7 +104,8 @@ TEST(RealModelShadowLod, ProxiesAreSmallerAndLieInsideTheirScans) {
     std::string output;
     for (const std::string lod : {"off", "on"})
       ASSERT_EQ(kMeshprep.run("build '" + input + "' -o lod_" + lod + ".glb --light 0,3,0,0.5 " +
-                                  "--shadow-lod " + (lod == "on" ? lod_on : lod),
+                                  "--shadow-lod " + (lod == "on" ? lod_on : lod) + " --json lod_" +
+                                  lod + ".json",
                               &output),
                 0)
           << output;
@@ -115,6 +116,19 @@ TEST(RealModelShadowLod, ProxiesAreSmallerAndLieInsideTheirScans) {
     EXPECT_LT(2 * proxied.meshes[0].triangles.size(), full.meshes[0].triangles.size()) << name;
     EXPECT_LT(proxied.loops[0].edges.size(), full.loops[0].edges.size()) << name;
     EXPECT_EQ(kMeshprep.run("check lod_on.glb", &output), 0) << output;
+    // The report names the proxy, and how many render vertices the scan's shadow on itself
+    // bounded: every scan here shadows itself somewhere under the light above it; a
+    // uniform tolerance (the dragon's) is the user's, and nothing bounds it.
+    const auto lod = testing::read_json(kMeshprep.folder() /
+                                        "lod_on.json")["scenes"][0]["meshes"][0]["shadowLod"];
+    EXPECT_EQ(lod["proxyTriangles"].get<size_t>(), proxied.meshes[0].triangles.size()) << name;
+    const auto self_shadowed = lod["selfShadowedVertices"].get<size_t>();
+    if (lod_on == "auto") {
+      EXPECT_GT(self_shadowed, 0u) << name;
+      EXPECT_LT(self_shadowed, proxied.meshes[0].lod->render_positions.size()) << name;
+    } else {
+      EXPECT_EQ(self_shadowed, 0u) << name;
+    }
   }
 }
 
