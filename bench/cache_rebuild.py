@@ -10,7 +10,8 @@ byte-identical to a clean build of the changed scene. Two scenes:
   under a 2 m light 8 m up, where each caster gets a shadow proxy and simplification is
   most of a clean build. (The tori's millimetre tolerances under the far light leave
   them no proxy.) The changed elephant is 5% taller.
-Each timing is the median of RUNS. Usage:
+Each timing is the median of RUNS, but the LOD case runs once: each of its builds takes
+minutes here, and its share (about 1%) is far from the target either way. Usage:
 cache_rebuild.py MESHPREP WORKDIR ELEPHANT.off [RUNS]"""
 import base64
 import filecmp
@@ -93,8 +94,8 @@ def timed(arguments):
     return time.perf_counter() - start
 
 
-def measure(lod):
-    """Clean, cold-cache and one-changed rebuild timings with --shadow-lod LOD."""
+def measure(lod, runs):
+    """Clean, cold-cache and one-changed rebuild timings with --shadow-lod LOD, RUNS each."""
     flags = ["--shadow-lod", lod]
     scene = write_scene("scene.gltf", lod, -1)
     clean = statistics.median(timed([scene, "-o", os.path.join(work, "clean.glb"), *flags])
@@ -126,5 +127,5 @@ def measure(lod):
     return report
 
 
-print(json.dumps({"casters": 256, "shadowLodOff": measure("off"), "shadowLodAuto": measure("auto")},
+print(json.dumps({"casters": 256, "shadowLodOff": measure("off", runs), "shadowLodAuto": measure("auto", 1)},
                  indent=2))
