@@ -129,12 +129,13 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
     for (const auto& [light, table] : tables_of(report, c.name))
       std::fprintf(out, ", %zu loops for %s", table->loops, light.c_str());
     std::fprintf(out, "\n");
-    if (c.proxy_triangles > 0)
-      std::fprintf(out,
-                   "    shadow proxy: %zu of %zu triangles, tolerance %.3g to %.3g m (%zu vertices "
-                   "bounded by its shadow on itself)\n",
-                   c.proxy_triangles, c.triangles_in, c.lod_min_tolerance, c.lod_max_tolerance,
-                   c.lod_self_shadowed);
+    if (c.proxy_triangles > 0) {
+      std::fprintf(out, "    shadow proxy: %zu of %zu triangles, tolerance %.3g to %.3g m",
+                   c.proxy_triangles, c.triangles_in, c.lod_min_tolerance, c.lod_max_tolerance);
+      if (c.lod_self_shadowed > 0)
+        std::fprintf(out, " (%zu vertices bounded by its shadow on itself)", c.lod_self_shadowed);
+      std::fprintf(out, "\n");
+    }
     if (r.holes_filled + r.holes_fanned > 0)
       std::fprintf(
           out, "    filled %zu holes with %zu triangles%s\n", r.holes_filled + r.holes_fanned,
