@@ -172,7 +172,10 @@ TEST(ShadowLod, AProxyKeepsItsFacingFromTheLights) {
     return n;
   };
   EXPECT_LT(proxy.mesh.triangles.size() * 2, torus.triangles.size());
-  EXPECT_LE(coarse.loops.size(), full.loops.size() + 4);
+  // Every collapse and the sink keep each face's facing, so no island of small loops is
+  // cut out of the terminator (the sink once turned edge-on faces: the 1M-triangle torus
+  // had 31 loops for the full mesh's 2).
+  EXPECT_EQ(coarse.loops.size(), full.loops.size());
   EXPECT_LT(edges(coarse), edges(full));
 }
 
