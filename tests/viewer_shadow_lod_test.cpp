@@ -64,7 +64,7 @@ TEST_F(ShadowLodOnScreen, AutoRaisesTheScreenErrorByAtMostFiveThousandths) {
                                                proxied.lights, "truth");
     std::printf("%s: wedge-batched RMS %.4f with LOD off, %.4f auto; %zu -> %zu wedges\n",
                 name.c_str(), off.rms, on.rms, silhouette_edges(full), silhouette_edges(proxied));
-    EXPECT_LE(on.rms, off.rms + 0.005) << name;  // measured +0.0018 (blob), +0.0025 (dragon)
+    EXPECT_LE(on.rms, off.rms + 0.005) << name;  // measured +0.0018 (blob), +0.0028 (dragon)
   }
 }
 
