@@ -563,15 +563,15 @@ struct SinkOutcome {
 // corners by different normals can turn it, which would cut an island of small loops
 // (wedges) out of the silhouette. The corners of a face that turned are held and the
 // proxy sunk again; a face with all its corners held is where it was, so this ends.
+// `facing`: the proxy's front_facing_faces for each of `lights`, in order.
 TriangleMesh sunk_keeping_facing(const TriangleMesh& proxy, double depth, std::vector<bool> held,
-                                 const std::vector<std::array<double, 3>>& lights) {
-  std::vector<std::vector<std::uint8_t>> facing;
-  for (const auto& light : lights) facing.push_back(front_facing_faces(proxy, light));
+                                 const std::vector<LodLight>& lights,
+                                 const std::vector<std::vector<std::uint8_t>>& facing) {
   for (;;) {
     TriangleMesh candidate = sunk(proxy, depth, held);
     bool turned = false;
     for (size_t l = 0; l < lights.size(); ++l) {
-      const std::vector<std::uint8_t> now = front_facing_faces(candidate, lights[l]);
+      const std::vector<std::uint8_t> now = front_facing_faces(candidate, lights[l].centre);
       for (size_t f = 0; f < now.size(); ++f) {
         if (now[f] == facing[l][f]) continue;
         for (std::uint32_t v : proxy.triangles[f]) held[v] = true;
@@ -588,13 +588,15 @@ TriangleMesh sunk_keeping_facing(const TriangleMesh& proxy, double depth, std::v
 // it, pulls its faces over the render surface (seen on the dragon). After kSinkTries the
 // proxy is left unsunk.
 SinkOutcome sink_clear(const TriangleMesh& proxy, double depth, DefectFinder& find_defects,
-                       const std::vector<std::array<double, 3>>& lights) {
+                       const std::vector<LodLight>& lights) {
   constexpr int kSinkTries = 4;
+  std::vector<std::vector<std::uint8_t>> facing;
+  for (const LodLight& light : lights) facing.push_back(front_facing_faces(proxy, light.centre));
   std::vector<bool> held(proxy.positions.size(), false);
   std::optional<SolidInterior> unsunk;
   for (int attempt = 0;; ++attempt) {
     const bool last = attempt == kSinkTries;
-    TriangleMesh candidate = last ? proxy : sunk_keeping_facing(proxy, depth, held, lights);
+    TriangleMesh candidate = last ? proxy : sunk_keeping_facing(proxy, depth, held, lights, facing);
     const SolidInterior in_candidate(candidate, find_defects.slack());
     Samples covered = find_defects.covered(in_candidate);
     if (covered.empty()) return {std::move(candidate), {}};
@@ -648,11 +650,8 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
   const double cell = cell_size(full, metres);
   DefectFinder find_defects(full, metres, cell, kProxySlack * diagonal);
   std::vector<Point> lights;
-  std::vector<std::array<double, 3>> light_centres;
-  for (const LodLight& light : tolerance.lights()) {
+  for (const LodLight& light : tolerance.lights())
     lights.emplace_back(light.centre[0], light.centre[1], light.centre[2]);
-    light_centres.push_back(light.centre);
-  }
   constexpr int kRounds = 8;
   for (int round = 0; round < kRounds && proxy.max_tolerance > 0; ++round) {
     size_t collapses = 0;
@@ -660,7 +659,7 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
     DefectFinder::Defects defects = find_defects.far_and_crossing(mesh);
     if (defects.empty()) {
       SinkOutcome sink = sink_clear(to_triangle_mesh(mesh), kProxyDepthMargin * diagonal,
-                                    find_defects, light_centres);
+                                    find_defects, tolerance.lights());
       if (sink.sunk) {
         proxy.mesh = std::move(*sink.sunk);
         proxy.collapses = collapses;

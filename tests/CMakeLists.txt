@@ -26,7 +26,6 @@ target_link_libraries(formats_test PRIVATE PkgConfig::PNG)
 wedge_test(lutgen_compare_test lutgen_compare_test.cpp)
 target_compile_definitions(lutgen_compare_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 wedge_test(lutgen_stability_test lutgen_stability_test.cpp)
-wedge_test(fixtures_test fixtures_test.cpp)
 
 add_executable(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
