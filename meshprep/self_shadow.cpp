@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/geometry.h"
 #include "meshprep/detail/area_normal.h"
 #include "meshprep/detail/cgal_mesh.h"
 
@@ -21,30 +22,15 @@ namespace {
 using Triangles = std::vector<Kernel::Triangle_3>;
 using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-using Vec = std::array<double, 3>;
-
-Vec minus(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec cross(const Vec& a, const Vec& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec unit(const Vec& a) {
-  const double length = std::sqrt(dot(a, a));
-  return {a[0] / length, a[1] / length, a[2] / length};
-}
+glm::dvec3 vec(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
 
 // The light's centre and four points of its rim across `axis` (unit): the penumbra of a
 // point spans the rays from the whole light, and its edge rays from the rim.
-std::array<Vec, 5> ray_origins(const LodLight& light, const Vec& axis) {
-  const Vec helper = std::abs(axis[0]) < 0.9 ? Vec{1, 0, 0} : Vec{0, 1, 0};
-  const Vec u = unit(cross(axis, helper));
-  const Vec w = cross(axis, u);
-  const Vec& c = light.centre;
+std::array<glm::dvec3, 5> ray_origins(const LodLight& light, const glm::dvec3& axis) {
+  const auto [u, w] = orthonormal_basis(axis);
+  const glm::dvec3 c = vec(light.centre);
   const double r = light.radius;
-  return {c, Vec{c[0] + r * u[0], c[1] + r * u[1], c[2] + r * u[2]},
-          Vec{c[0] - r * u[0], c[1] - r * u[1], c[2] - r * u[2]},
-          Vec{c[0] + r * w[0], c[1] + r * w[1], c[2] + r * w[2]},
-          Vec{c[0] - r * w[0], c[1] - r * w[1], c[2] - r * w[2]}};
+  return {c, c + r * u, c - r * u, c + r * w, c - r * w};
 }
 
 }  // namespace
@@ -57,15 +43,15 @@ std::vector<double> self_shadow_gaps(const TriangleMesh& caster,
   // The faces with an area (a zero-area face receives nothing), their outward normals
   // and corners, in one order.
   const auto point = [&](std::uint32_t v) {
-    const Vec& p = caster.positions[v];
+    const std::array<double, 3>& p = caster.positions[v];
     return Point(p[0], p[1], p[2]);
   };
   Triangles triangles;
-  std::vector<Vec> normals;
+  std::vector<glm::dvec3> normals;
   std::vector<std::array<std::uint32_t, 3>> corners;
   for (const auto& t : caster.triangles) {
-    const Vec n = area_normal(caster, t);
-    if (dot(n, n) == 0) continue;
+    const glm::dvec3 n = vec(area_normal(caster, t));
+    if (glm::dot(n, n) == 0) continue;
     triangles.emplace_back(point(t[0]), point(t[1]), point(t[2]));
     normals.push_back(n);
     corners.push_back(t);
@@ -75,21 +61,21 @@ std::vector<double> self_shadow_gaps(const TriangleMesh& caster,
 
   tbb::parallel_for(tbb::blocked_range<size_t>(0, caster.positions.size()), [&](const auto& range) {
     for (size_t v = range.begin(); v != range.end(); ++v) {
-      const Vec& p = caster.positions[v];
+      const glm::dvec3 p = vec(caster.positions[v]);
       for (size_t l = 0; l < light_count; ++l) {
-        const Vec axis = minus(p, lights[l].centre);
-        if (dot(axis, axis) == 0) continue;
+        const glm::dvec3 axis = p - vec(lights[l].centre);
+        if (glm::dot(axis, axis) == 0) continue;
         double& gap = gaps[v * light_count + l];
-        for (const Vec& origin : ray_origins(lights[l], unit(axis))) {
-          const Vec direction = unit(minus(p, origin));
+        for (const glm::dvec3& origin : ray_origins(lights[l], axis / glm::length(axis))) {
+          const glm::dvec3 direction = (p - origin) / glm::length(p - origin);
           // Skipped: v's own faces, which hold the ray's start, and faces the ray leaves by.
           const auto skip = [&](Triangles::const_iterator face) {
             const size_t f = static_cast<size_t>(face - triangles.cbegin());
             const auto& t = corners[f];
-            return t[0] == v || t[1] == v || t[2] == v || dot(normals[f], direction) >= 0;
+            return t[0] == v || t[1] == v || t[2] == v || glm::dot(normals[f], direction) >= 0;
           };
           const Kernel::Ray_3 ray(point(static_cast<std::uint32_t>(v)),
-                                  Kernel::Vector_3(direction[0], direction[1], direction[2]));
+                                  Kernel::Vector_3(direction.x, direction.y, direction.z));
           const auto hit = tree.first_intersection(ray, skip);
           if (!hit) continue;
           // A ray in a face's plane meets it in a segment; its nearer end is where it enters.
