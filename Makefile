@@ -12,7 +12,7 @@ NPM_TOOLS := $(BUILD_DIR)/npm/node_modules/gltf-validator/package.json
 TESTDATA  := $(BUILD_DIR)/testdata/.ready
 BLENDER_EXPORT := $(BUILD_DIR)/testdata-blender/blender_scene.glb
 
-.PHONY: deps tools testdata configure build demo test bench bench-lod sanitize-build sanitize fuzz format readme clean
+.PHONY: deps tools testdata configure build demo demo-lod test bench bench-lod sanitize-build sanitize fuzz format readme clean
 
 # Installs only the packages that are missing; does nothing when all are present.
 deps:
@@ -50,7 +50,7 @@ build: configure
 
 # The main job on embedded defaults: bake every table kind, verify them, compare the
 # methods on the bundled square-occluder scene, and chart speed against accuracy.
-demo: build
+demo: build $(TESTDATA)
 	mkdir -p $(OUT_DIR)
 	$(LUTGEN) bake sphere3d --param thesis -n 32 -o $(OUT_DIR)/sphere3d_thesis_32.exr
 	$(LUTGEN) bake sphere3d --param angle-sorted -n 32 -o $(OUT_DIR)/sphere3d_angle-sorted_32.exr
@@ -122,7 +122,33 @@ demo: build
 	done
 	$(WEDGEVIEW) bench $(OUT_DIR)/assets/colonnade.glb -o $(OUT_DIR)/view/bench_colonnade --size 240x180 \
 	  --frames 5 --truth-samples 2048 --json $(OUT_DIR)/view/bench_colonnade/bench.json
+	$(MAKE) demo-lod
 	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
+
+# Shadow LOD (docs/shadow-lod.md): the libcgal-demo dragon on a floor under a 0.5 m light,
+# built with --shadow-lod off and auto, each drawn by wedge-batched against one Embree
+# reference (a proxy's render mesh is the full one, so one truth serves both), and auto
+# against off: dragon_auto_vs_off.png shows where the proxy alone moved a shadow. Each JSON
+# gives its wedges and screen RMS.
+LOD_DEMO := $(OUT_DIR)/shadow_lod
+LOD_VIEW := --size 480x360 --camera 1.5,2.6,3.4,-0.7,0.5,-0.6
+demo-lod: build $(TESTDATA)
+	mkdir -p $(LOD_DEMO)
+	for lod in off auto; do \
+	  $(MESHPREP) build $(BUILD_DIR)/testdata/derived/dragon_scan.gltf -o $(LOD_DEMO)/dragon_$$lod.glb \
+	    --shadow-lod $$lod --json $(LOD_DEMO)/dragon_$$lod.build.json -q || exit 1; \
+	done
+	$(WEDGEVIEW) --headless $(LOD_DEMO)/dragon_off.glb --method reference --samples 256 $(LOD_VIEW) \
+	  --dump-visibility $(LOD_DEMO)/reference_vis.exr --screenshot $(LOD_DEMO)/reference.png
+	for lod in off auto; do \
+	  $(WEDGEVIEW) --headless $(LOD_DEMO)/dragon_$$lod.glb --method wedge-batched $(LOD_VIEW) --frames 5 \
+	    --screenshot $(LOD_DEMO)/dragon_$$lod.png --compare-to $(LOD_DEMO)/reference_vis.exr \
+	    --difference $(LOD_DEMO)/dragon_$${lod}_vs_reference.png --dump-visibility $(LOD_DEMO)/dragon_$${lod}_vis.exr \
+	    --json $(LOD_DEMO)/dragon_$$lod.json || exit 1; \
+	done
+	$(WEDGEVIEW) --headless $(LOD_DEMO)/dragon_auto.glb --method wedge-batched $(LOD_VIEW) --frames 1 \
+	  --compare-to $(LOD_DEMO)/dragon_off_vis.exr --difference $(LOD_DEMO)/dragon_auto_vs_off.png \
+	  --json $(LOD_DEMO)/dragon_auto_vs_off.json
 
 test: build tools testdata
 	cd $(BUILD_DIR) && ctest --output-on-failure --no-tests=error -j $(JOBS)

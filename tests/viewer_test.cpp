@@ -277,6 +277,37 @@ TEST_F(HeadlessGl, EveryRegisteredMethodRendersThroughTheOneInterface) {
   }
 }
 
+// The reference's --trace shadow: its rays meet the casters' shadow meshes. Without a
+// proxy that is the render mesh, ray for ray; with one (here a box half the size, inside
+// the render box), it lets through light the render mesh blocks and blocks none it lets
+// through, while the surfaces shaded stay the render meshes.
+TEST_F(HeadlessGl, TheReferenceTracesTheShadowMeshesOnRequest) {
+  ShadowAsset asset = soft_box_scene();
+  RenderOptions options = soft_box_view();
+  options.method = "reference";
+  const auto traced = [&](const ShadowAsset& scene_asset, TracedCasters casters) {
+    options.traced_casters = casters;
+    const GpuScene scene = upload_scene(scene_asset);
+    return render_frame(scene_asset, scene, options);
+  };
+  const FrameResult truth = traced(asset, TracedCasters::render);
+  EXPECT_EQ(traced(asset, TracedCasters::shadow).visibility, truth.visibility);
+
+  AssetMesh& box = asset.meshes[0];
+  box.lod = AssetShadowLod{box.positions, box.triangles, 0.25, 0.25};
+  for (auto& p : box.positions)  // about the box's centre (0, 1.5, 0)
+    p = {0.5f * p[0], 1.5f + 0.5f * (p[1] - 1.5f), 0.5f * p[2]};
+  const FrameResult render_traced = traced(asset, TracedCasters::render);
+  EXPECT_EQ(render_traced.visibility, truth.visibility);
+  const FrameResult proxy_traced = traced(asset, TracedCasters::shadow);
+  size_t lighter = 0;
+  for (size_t p = 0; p < truth.visibility[0].size(); ++p) {
+    ASSERT_GE(proxy_traced.visibility[0][p], truth.visibility[0][p]) << p;
+    lighter += proxy_traced.visibility[0][p] > truth.visibility[0][p];
+  }
+  EXPECT_GT(lighter, truth.visibility[0].size() / 50) << "the smaller box's shadow is smaller";
+}
+
 // The thesis's own algorithm as the baseline: four draws per wedge (two per split half),
 // its per-edge lightPlane projection, and a larger error than wedge-batched's common plane.
 TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {

@@ -10,6 +10,7 @@
 
 #include "viewer/coverage_table.h"
 #include "viewer/shadow_method.h"
+#include "viewer/traced_casters.h"
 
 namespace wedge::viewer {
 
@@ -35,6 +36,8 @@ struct MethodSettings {
   bool horizon = true;    ///< for methods with takes_coverage: clip to the receiver's horizon
   int samples = 64;       ///< for the ray-traced family: rays per pixel and light
   FusedSampling fused;    ///< for wedge-fused
+  /// For the ray-traced family: what blocks the rays (viewer/reference.h).
+  TracedCasters traced_casters = TracedCasters::render;
 };
 
 /// One registered method.

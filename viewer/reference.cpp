@@ -71,7 +71,7 @@ void record(ReferenceResult& result, size_t pixel, int visible, int samples) {
 
 }  // namespace
 
-Reference::Reference(const ShadowAsset& asset) {
+Reference::Reference(const ShadowAsset& asset, TracedCasters casters) {
   // First, so that a texture that does not decode throws before Embree holds anything.
   for (const AssetLight& light : asset.lights)
     if (light.shape == "rect" && !samplers_.count(light.texture.sha256))
@@ -81,7 +81,10 @@ Reference::Reference(const ShadowAsset& asset) {
   RTCScene scene = rtcNewScene(device);
   Aabb bounds;
   for (const AssetMesh& mesh : asset.meshes) {
-    add_triangles(device, scene, render_positions(mesh), render_triangles(mesh));
+    if (casters == TracedCasters::shadow)
+      add_triangles(device, scene, mesh.positions, mesh.triangles);
+    else
+      add_triangles(device, scene, render_positions(mesh), render_triangles(mesh));
     bounds.add(render_bounds(mesh));
   }
   for (const AssetReceiver& receiver : asset.receivers) {

@@ -12,6 +12,7 @@
 
 #include "formats/shadow_asset.h"
 #include "lutgen/planar_light_sampler.h"
+#include "viewer/traced_casters.h"
 
 namespace wedge::viewer {
 
@@ -24,7 +25,9 @@ struct ReferenceResult {
 /// Ray-traces every caster and receiver of `asset`.
 class Reference {
  public:
-  explicit Reference(const ShadowAsset& asset);
+  /// The surfaces shaded are always the render meshes (the geometry pass's positions);
+  /// `casters` says what blocks the rays.
+  explicit Reference(const ShadowAsset& asset, TracedCasters casters = TracedCasters::render);
   ~Reference();
   Reference(const Reference&) = delete;
   Reference& operator=(const Reference&) = delete;

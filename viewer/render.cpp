@@ -102,7 +102,8 @@ double timed_lights(const ShadowAsset& asset, const GpuScene& scene, const Rende
 std::unique_ptr<ShadowMethod> prepared_method(const RenderOptions& options, const GpuScene& scene) {
   std::unique_ptr<ShadowMethod> method =
       find_method(options.method)
-          .make({options.coverage, options.horizon, options.samples, options.fused});
+          .make({options.coverage, options.horizon, options.samples, options.fused,
+                 options.traced_casters});
   method->prepare(scene);
   return method;
 }

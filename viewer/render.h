@@ -27,6 +27,8 @@ struct RenderOptions {
   CoverageMode coverage;  ///< how methods that take a coverage evaluate E
   bool horizon = true;    ///< methods that take a coverage clip to the receiver's horizon
   FusedSampling fused;    ///< wedge-fused's light samples
+  /// The ray-traced family's occluders: render meshes (the truth) or shadow meshes.
+  TracedCasters traced_casters = TracedCasters::render;
   Camera camera;
 };
 
@@ -54,13 +56,13 @@ FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
 /// Renders with `method`, the registry's `entry` already built and prepared for `scene`
 /// (ShadowMethod::prepare), so a caller that renders many frames of one scene (the
 /// window) builds the method's per-scene work once. options.method, coverage, horizon
-/// and samples are the method's business and are not read here.
+/// samples and traced_casters are the method's business and are not read here.
 FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
                             const RenderOptions& options, const MethodEntry& entry,
                             ShadowMethod& method);
 
-/// options.method from the registry, built with the options' coverage, horizon and
-/// samples, and prepared for `scene` (as render_frame builds it).
+/// options.method from the registry, built with the options' coverage, horizon, samples
+/// and traced casters, and prepared for `scene` (as render_frame builds it).
 std::unique_ptr<ShadowMethod> prepared_method(const RenderOptions& options, const GpuScene& scene);
 
 /// One side of a paired timing: a scene and a GPU method prepared for it.

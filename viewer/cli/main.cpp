@@ -34,6 +34,7 @@ struct ViewCommand {
   int window_frames = 0;
   std::string coverage;  ///< empty: the --tables manifest where there is one, else analytic
   std::string fused_pattern = "rotated";
+  std::string trace = "render";  ///< --trace: what the reference's rays meet
   std::filesystem::path tables;
   RenderOptions render;
 };
@@ -116,8 +117,10 @@ nlohmann::json frame_report(const ViewCommand& command, const FrameResult& frame
                              {"volumesOutsideView", frame.counters.volumes_outside_view}}}};
   if (method_kind(method) == "gpu")
     report["shadowPassMilliseconds"] = spread_json(spread_of(frame.shadow_milliseconds));
-  else
+  else {
     report["samples"] = command.render.samples;
+    report["trace"] = command.trace;
+  }
   if (method.takes_coverage) {
     report["coverage"] = command.render.coverage.name();
     report["horizon"] = command.render.horizon;
@@ -175,6 +178,8 @@ CoverageMode coverage_for(const ViewCommand& command,
 void run(ViewCommand& command) {
   parse_size(command.size, command.render);
   command.render.fused.rotated = command.fused_pattern == "rotated";
+  command.render.traced_casters =
+      command.trace == "shadow" ? TracedCasters::shadow : TracedCasters::render;
   if (!command.difference.empty() && command.compare_to.empty())
     throw UsageError("--difference needs --compare-to (the image it differs from)");
   const ShadowAsset asset = read_shadow_asset(command.scene);
@@ -451,6 +456,12 @@ int main(int argc, char** argv) {
   app.add_option("--samples", command.render.samples, "ray-traced rays per pixel and light")
       ->capture_default_str()
       ->check(CLI::Range(1, 65536));
+  app.add_option("--trace", command.trace,
+                 "reference: the casters' meshes its rays meet, render (the truth) or shadow "
+                 "(the shadow proxies of meshprep --shadow-lod, as the wedge methods extrude "
+                 "them: against the truth, a proxy's own error apart from any method's)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"render", "shadow"}));
   app.add_option("--fused-samples", command.render.fused.samples,
                  "wedge-fused: light samples per pixel where layers overlap (docs/scenes.md "
                  "section 10)")

@@ -15,10 +15,10 @@ namespace {
 
 class RayTracedReference : public ShadowMethod {
  public:
-  explicit RayTracedReference(int samples) : samples_(samples) {}
+  RayTracedReference(int samples, TracedCasters casters) : samples_(samples), casters_(casters) {}
 
   void prepare(const GpuScene& scene) override {
-    tracer_ = std::make_unique<Reference>(*scene.asset);
+    tracer_ = std::make_unique<Reference>(*scene.asset, casters_);
   }
 
   void begin_frame(const FrameTargets& frame, const glm::dvec3& eye) override {
@@ -40,6 +40,7 @@ class RayTracedReference : public ShadowMethod {
 
  private:
   int samples_;
+  TracedCasters casters_;
   std::unique_ptr<Reference> tracer_;
   std::vector<float> positions_, normals_, standard_error_;
   glm::dvec3 eye_{0.0};
@@ -48,7 +49,7 @@ class RayTracedReference : public ShadowMethod {
 }  // namespace
 
 std::unique_ptr<ShadowMethod> make_ray_traced_reference(const MethodSettings& settings) {
-  return std::make_unique<RayTracedReference>(settings.samples);
+  return std::make_unique<RayTracedReference>(settings.samples, settings.traced_casters);
 }
 
 }  // namespace wedge::viewer
