@@ -43,8 +43,9 @@ double distance_to_box(const std::array<double, 3>& point, const Aabb& box) {
 namespace {
 
 // Which rule at() applies, in the cache key: 2 bounds the caster's shadow on itself, 3
-// spends epsilon by the penumbra's width.
-constexpr double kRuleRevision = 3;
+// spends epsilon by the penumbra's width, 4 measures the caster's gaps from receivers in
+// its penumbra and from face centroids too, and sinks its proxy 1e-5 of the diagonal.
+constexpr double kRuleRevision = 4;
 
 double box_to_box_distance(const Aabb& a, const Aabb& b) {
   double sum = 0;

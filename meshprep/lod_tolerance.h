@@ -31,8 +31,9 @@ namespace wedge::meshprep {
 
 /// epsilon: the largest change of a receiver's visible fraction that `--shadow-lod auto`
 /// allows from one light where the receiver is at least as far behind the caster as the
-/// light is in front (docs/shadow-lod.md section 3: chosen by measurement on seven scans).
-inline constexpr double kLodVisibilityError = 1.0 / 64;
+/// light is in front (docs/shadow-lod.md section 3: chosen by measurement on seven scans,
+/// from wedgeview's default view and two close ones).
+inline constexpr double kLodVisibilityError = 1.0 / 80;
 
 /// The largest change of visible fraction allowed in the narrowest penumbrae, however
 /// near the receiver: a thin band of error, but not a missing shadow.

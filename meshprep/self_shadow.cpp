@@ -4,12 +4,14 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include "core/geometry.h"
 #include "meshprep/detail/area_normal.h"
@@ -26,11 +28,122 @@ glm::dvec3 vec(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
 
 // The light's centre and four points of its rim across `axis` (unit): the penumbra of a
 // point spans the rays from the whole light, and its edge rays from the rim.
-std::array<glm::dvec3, 5> ray_origins(const LodLight& light, const glm::dvec3& axis) {
+std::array<glm::dvec3, 5> light_points(const LodLight& light, const glm::dvec3& axis) {
   const auto [u, w] = orthonormal_basis(axis);
   const glm::dvec3 c = vec(light.centre);
   const double r = light.radius;
   return {c, c + r * u, c - r * u, c + r * w, c - r * w};
+}
+
+// A point of the caster's surface that rays start from: a vertex or a face's centroid,
+// with its outward normal, the faces that hold it (a ray from it meets them only there)
+// and the vertices that move it.
+struct SurfacePoint {
+  glm::dvec3 at, normal;
+  std::uint32_t vertex = kNoIndex;  ///< the vertex it is, or kNoIndex
+  size_t face = kNoFace;            ///< the face it is the centroid of, or kNoFace
+  static constexpr std::uint32_t kNoIndex = ~std::uint32_t{0};
+  static constexpr size_t kNoFace = ~size_t{0};
+};
+
+// The caster's faces with an area (a zero-area face receives and casts nothing) in an
+// AABB tree, with their outward normals and corners, in one order.
+class CasterFaces {
+ public:
+  explicit CasterFaces(const TriangleMesh& caster) {
+    for (const auto& t : caster.triangles) {
+      const glm::dvec3 n = vec(area_normal(caster, t));
+      if (glm::dot(n, n) == 0) continue;
+      const auto point = [&](std::uint32_t v) {
+        const std::array<double, 3>& p = caster.positions[v];
+        return Point(p[0], p[1], p[2]);
+      };
+      triangles_.emplace_back(point(t[0]), point(t[1]), point(t[2]));
+      normals_.push_back(n);
+      corners_.push_back(t);
+    }
+    tree_.insert(triangles_.cbegin(), triangles_.cend());
+    tree_.build();
+  }
+
+  size_t size() const { return triangles_.size(); }
+  const std::array<std::uint32_t, 3>& corners(size_t f) const { return corners_[f]; }
+  const glm::dvec3& normal(size_t f) const { return normals_[f]; }
+  glm::dvec3 centroid(size_t f) const {
+    const Point c = CGAL::centroid(triangles_[f]);
+    return {c.x(), c.y(), c.z()};
+  }
+
+  /// The face nearest `from` along the unit `direction` that does not hold `from`, and the
+  /// distance to where the ray enters it; with `entering`, only faces whose outside
+  /// faces the ray's origin (the ray leaves by the others).
+  struct Hit {
+    size_t face = 0;
+    double distance = std::numeric_limits<double>::infinity();
+  };
+  std::optional<Hit> first_face(const SurfacePoint& from, const glm::dvec3& direction,
+                                bool entering) const {
+    const auto skip = [&](Triangles::const_iterator it) {
+      const size_t f = static_cast<size_t>(it - triangles_.cbegin());
+      const auto& t = corners_[f];
+      const bool holds =
+          f == from.face || t[0] == from.vertex || t[1] == from.vertex || t[2] == from.vertex;
+      return holds || (entering && glm::dot(normals_[f], direction) >= 0);
+    };
+    const Point source(from.at.x, from.at.y, from.at.z);
+    const Kernel::Ray_3 ray(source, Kernel::Vector_3(direction.x, direction.y, direction.z));
+    const auto hit = tree_.first_intersection(ray, skip);
+    if (!hit) return std::nullopt;
+    // A ray in a face's plane meets it in a segment; its nearer end is where it enters.
+    Point entry;
+    if (const Point* at = boost::get<Point>(&hit->first)) {
+      entry = *at;
+    } else if (const auto* along = boost::get<Kernel::Segment_3>(&hit->first)) {
+      entry = CGAL::squared_distance(source, along->source()) <
+                      CGAL::squared_distance(source, along->target())
+                  ? along->source()
+                  : along->target();
+    } else {
+      return std::nullopt;
+    }
+    return Hit{static_cast<size_t>(hit->second - triangles_.cbegin()),
+               std::sqrt(CGAL::squared_distance(source, entry))};
+  }
+
+ private:
+  Triangles triangles_;
+  std::vector<glm::dvec3> normals_;
+  std::vector<std::array<std::uint32_t, 3>> corners_;
+  Tree tree_;
+};
+
+// The caster's vertices, with area-weighted normals, then its faces' centroids.
+std::vector<SurfacePoint> surface_points(const TriangleMesh& caster, const CasterFaces& faces) {
+  std::vector<SurfacePoint> points(caster.positions.size());
+  for (std::uint32_t v = 0; v < points.size(); ++v) {
+    points[v].at = vec(caster.positions[v]);
+    points[v].vertex = v;
+  }
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (std::uint32_t v : faces.corners(f)) points[v].normal += faces.normal(f);
+  for (size_t f = 0; f < faces.size(); ++f) {
+    SurfacePoint centroid;
+    centroid.at = faces.centroid(f);
+    centroid.normal = faces.normal(f);
+    centroid.face = f;
+    points.push_back(centroid);
+  }
+  return points;
+}
+
+// The vertices that move a surface point: the vertex itself, or the face's corners.
+template <typename Visit>
+void movers(const SurfacePoint& point, const CasterFaces& faces, Visit&& visit) {
+  if (point.vertex != SurfacePoint::kNoIndex) {
+    visit(point.vertex);
+  } else {
+    for (std::uint32_t v : faces.corners(point.face)) visit(v);
+  }
 }
 
 }  // namespace
@@ -38,62 +151,56 @@ std::array<glm::dvec3, 5> ray_origins(const LodLight& light, const glm::dvec3& a
 std::vector<double> self_shadow_gaps(const TriangleMesh& caster,
                                      const std::vector<LodLight>& lights) {
   const size_t light_count = lights.size();
-  std::vector<double> gaps(caster.positions.size() * light_count,
-                           std::numeric_limits<double>::infinity());
-  // The faces with an area (a zero-area face receives nothing), their outward normals
-  // and corners, in one order.
-  const auto point = [&](std::uint32_t v) {
-    const std::array<double, 3>& p = caster.positions[v];
-    return Point(p[0], p[1], p[2]);
-  };
-  Triangles triangles;
-  std::vector<glm::dvec3> normals;
-  std::vector<std::array<std::uint32_t, 3>> corners;
-  for (const auto& t : caster.triangles) {
-    const glm::dvec3 n = vec(area_normal(caster, t));
-    if (glm::dot(n, n) == 0) continue;
-    triangles.emplace_back(point(t[0]), point(t[1]), point(t[2]));
-    normals.push_back(n);
-    corners.push_back(t);
-  }
-  if (triangles.empty() || light_count == 0) return gaps;
-  const Tree tree(triangles.cbegin(), triangles.cend());
+  const double unbounded = std::numeric_limits<double>::infinity();
+  std::vector<double> gaps(caster.positions.size() * light_count, unbounded);
+  const CasterFaces faces(caster);
+  if (faces.size() == 0 || light_count == 0) return gaps;
+  const std::vector<SurfacePoint> points = surface_points(caster, faces);
 
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, caster.positions.size()), [&](const auto& range) {
-    for (size_t v = range.begin(); v != range.end(); ++v) {
-      const glm::dvec3 p = vec(caster.positions[v]);
+  // Each thread lowers its own copy; the copies meet by their minimum, which does not
+  // depend on the order, so the gaps are the same for every thread count.
+  tbb::enumerable_thread_specific<std::vector<double>> lowered(gaps);
+  const auto lower = [&](std::vector<double>& into, std::uint32_t v, size_t l, double gap) {
+    double& at = into[v * light_count + l];
+    at = std::min(at, gap);
+  };
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, points.size()), [&](const auto& range) {
+    std::vector<double>& own = lowered.local();
+    for (size_t i = range.begin(); i != range.end(); ++i) {
+      const SurfacePoint& point = points[i];
       for (size_t l = 0; l < light_count; ++l) {
-        const glm::dvec3 axis = p - vec(lights[l].centre);
+        const glm::dvec3 axis = point.at - vec(lights[l].centre);
         if (glm::dot(axis, axis) == 0) continue;
-        double& gap = gaps[v * light_count + l];
-        for (const glm::dvec3& origin : ray_origins(lights[l], axis / glm::length(axis))) {
-          const glm::dvec3 direction = (p - origin) / glm::length(p - origin);
-          // Skipped: v's own faces, which hold the ray's start, and faces the ray leaves by.
-          const auto skip = [&](Triangles::const_iterator face) {
-            const size_t f = static_cast<size_t>(face - triangles.cbegin());
-            const auto& t = corners[f];
-            return t[0] == v || t[1] == v || t[2] == v || glm::dot(normals[f], direction) >= 0;
-          };
-          const Kernel::Ray_3 ray(point(static_cast<std::uint32_t>(v)),
-                                  Kernel::Vector_3(direction.x, direction.y, direction.z));
-          const auto hit = tree.first_intersection(ray, skip);
-          if (!hit) continue;
-          // A ray in a face's plane meets it in a segment; its nearer end is where it enters.
-          Point entry;
-          if (const Point* at = boost::get<Point>(&hit->first)) {
-            entry = *at;
-          } else if (const auto* along = boost::get<Kernel::Segment_3>(&hit->first)) {
-            entry = CGAL::squared_distance(ray.source(), along->source()) <
-                            CGAL::squared_distance(ray.source(), along->target())
-                        ? along->source()
-                        : along->target();
-          } else {
-            continue;
-          }
-          gap = std::min(gap, std::sqrt(CGAL::squared_distance(ray.source(), entry)));
+        // As a receiver: the occluders its rays to the light meet, of those rays above
+        // its tangent plane (its own surface blocks the rest).
+        std::array<std::optional<CasterFaces::Hit>, 5> occluders;
+        size_t open = 0, blocked = 0;
+        const std::array<glm::dvec3, 5> sources = light_points(lights[l], axis / glm::length(axis));
+        for (size_t k = 0; k < sources.size(); ++k) {
+          const glm::dvec3 away = glm::normalize(point.at - sources[k]);
+          // As an occluder: the light's rays through the point go on to the surface they
+          // next enter (the surface they leave by lies in the point's umbra, where a moved
+          // silhouette changes nothing); that surface is the gap behind it.
+          if (const auto behind = faces.first_face(point, away, true))
+            movers(point, faces, [&](std::uint32_t v) { lower(own, v, l, behind->distance); });
+          if (glm::dot(-away, point.normal) <= 0) continue;
+          occluders[k] = faces.first_face(point, -away, false);
+          if (occluders[k] && occluders[k]->distance >= glm::length(sources[k] - point.at))
+            occluders[k].reset();
+          ++(occluders[k] ? blocked : open);
         }
+        // A receiver in penumbra (some rays blocked, some not) changes as its occluders
+        // move, from as close as they are; one in umbra or in full light does not.
+        if (open == 0 || blocked == 0) continue;
+        for (const auto& occluder : occluders)
+          if (occluder)
+            for (std::uint32_t v : faces.corners(occluder->face))
+              lower(own, v, l, occluder->distance);
       }
     }
+  });
+  lowered.combine_each([&](const std::vector<double>& own) {
+    for (size_t k = 0; k < gaps.size(); ++k) gaps[k] = std::min(gaps[k], own[k]);
   });
   return gaps;
 }

@@ -14,14 +14,22 @@
 
 namespace wedge::meshprep {
 
-/// For each vertex v of `caster` (closed, outward) and each light of `lights`, how far
-/// behind v, seen from the light, the caster's own surface next receives its light: the
-/// least distance from v along the rays from the light's centre and from four points of
-/// its rim (at its radius, across the axis from the centre to v) through v, to a face of
-/// the caster that the ray enters (one that faces the ray's origin: a face the ray leaves
-/// through is in v's umbra, where a moved silhouette changes nothing) and that is not one
-/// of v's own faces. Infinity where no ray meets such a face. Flat, vertex-major:
-/// gaps[v * lights.size() + light].
+/// For each vertex v of `caster` (closed, outward) and each light of `lights`, how near
+/// behind a part of the surface that v moves the caster's own surface receives its
+/// shadow: the least of
+/// - as an occluder: the distance from v, and from the centroid of each face of v, along
+///   the rays from the light's centre and from four points of its rim (at its radius,
+///   across the axis) through that point, to a face the ray enters (one that faces the
+///   ray's origin: a face the ray leaves through is in the point's umbra, where a moved
+///   silhouette changes nothing) other than the point's own;
+/// - as the occluder of a receiver: for each vertex and face centroid in penumbra (of its
+///   rays to those five points of the light that are above its tangent plane, some meet
+///   the caster and some do not), the distance to the first face each ray meets, given
+///   to that face's corners. Receiver rays find the occluder of a point that no ray
+///   through a corner or centroid reaches: a point on a face beside a concave vertex, or
+///   under the middle of a long face.
+/// Infinity where nothing bounds it. Flat, vertex-major: gaps[v * lights.size() + light].
+/// The same for every thread count.
 std::vector<double> self_shadow_gaps(const TriangleMesh& caster,
                                      const std::vector<LodLight>& lights);
 

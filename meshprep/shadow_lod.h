@@ -16,9 +16,13 @@
 namespace wedge::meshprep {
 
 /// How far a proxy sinks below its render surface, as a share of the caster's box
-/// diagonal (2e-4 m for a 2 m statue; a reversed-Z float depth buffer resolves 1e-6 m at
-/// 10 m), so that no shadow-volume cap ties with the lit surface in the depth test.
-inline constexpr double kProxyDepthMargin = 1e-4;
+/// diagonal, so that no shadow-volume cap ties with the lit surface in the depth test:
+/// 2.5e-5 m for a 2 m statue, which a reversed-Z float depth buffer (a step of about
+/// 6e-8 of the distance) resolves out to 400 m. The sink moves the silhouette as a
+/// collapse does, outside the tolerance's budget, and a render point a fraction of a
+/// millimetre from its occluder (a crease, a curl over the body) sees that: at 1e-4 it
+/// was most of the proxy's own error on the armadillo's and the dragon's bodies.
+inline constexpr double kProxyDepthMargin = 1e-5;
 
 /// How deep a render sample may lie inside its proxy and still count as on it, as a share
 /// of the caster's box diagonal: the rounding of points computed on a face the proxy keeps
@@ -40,9 +44,11 @@ struct ShadowProxy {
 /// - lies inside it: every collapse puts its vertex on the inner side of, or on, the plane
 ///   of every face around the edge (orientation tested exactly on the float position it
 ///   will be stored at), so each step's solid holds the next one's;
-/// - keeps each vertex's Garland-Heckbert error (the sum of squared distances to the
-///   planes of the faces merged into it) below the square of the smallest tolerance
-///   `tolerance` gives at the vertices merged into it;
+/// - keeps each render vertex within the tolerance `tolerance` gives it (the self
+///   shadow's gaps included, meshprep/self_shadow.h) of the faces around where it was
+///   merged: a collapse costs the largest such distance over its tolerance, and the first
+///   over 1 ends the simplification (the Garland-Heckbert quadric only places the new
+///   vertex);
 /// - keeps the topology: CGAL's link condition refuses collapses that would make the
 ///   mesh non-manifold, and no face turns by more than 90 degrees (CGAL's
 ///   Bounded_normal_change_filter), so the faces keep their outward orientation;

@@ -89,7 +89,7 @@ INSTANTIATE_TEST_SUITE_P(
 // Both of degtri_sliding's holes are long and far from planar; the bounded fallback, a
 // centroid fan, closes them. Closed, it is a zero-thickness slab, so
 // it is flagged as looking like a receiver.
-// Shadow LOD on real scans under a light with no receiver near (so 2 R epsilon, 1.6 cm,
+// Shadow LOD on real scans under a light with no receiver near (so 2 R epsilon, 1.25 cm,
 // where nothing is behind, less where a scan shadows itself; the dragon, about 100 units
 // long, with a uniform 1.5): fewer triangles and silhouette edges, and `meshprep check`
 // proves the render surface lies outside the proxy (render samples against
@@ -113,7 +113,8 @@ TEST(RealModelShadowLod, ProxiesAreSmallerAndLieInsideTheirScans) {
     const ShadowAsset proxied = read_shadow_asset(kMeshprep.folder() / "lod_on.glb");
     ASSERT_TRUE(proxied.meshes[0].lod.has_value()) << name;
     EXPECT_EQ(proxied.meshes[0].lod->render_triangles, full.meshes[0].triangles);
-    EXPECT_LT(2 * proxied.meshes[0].triangles.size(), full.meshes[0].triangles.size()) << name;
+    // Measured: 53% (elephant), 54% (knot1), 29% (lion) of the triangles kept.
+    EXPECT_LT(10 * proxied.meshes[0].triangles.size(), 6 * full.meshes[0].triangles.size()) << name;
     EXPECT_LT(proxied.loops[0].edges.size(), full.loops[0].edges.size()) << name;
     EXPECT_EQ(kMeshprep.run("check lod_on.glb", &output), 0) << output;
     // The report names the proxy, and how many render vertices the scan's shadow on itself

@@ -1,14 +1,18 @@
 // Issue 14 section 2's screen target for `meshprep build --shadow-lod auto`: on scans 2 m
 // tall on a floor under a 0.5 m light (tests/tools/scan_scene.py), wedge-batched with the
 // shadow proxies stays within 0.005 RMS of wedge-batched with the full meshes, both
-// against the 256-sample Embree reference. The two scans are where the rule once failed:
-// the blob's wide penumbrae under one change per pixel of 1/16 for every receiver
-// (+0.009), and the dragon's shadows on its own coils before the rule bounded them
-// (+0.007).
+// against the 256-sample Embree reference, from wedgeview's default view and from a
+// close one. And the proxies' own error, the reference traced with the proxies
+// (wedgeview --trace shadow) against the truth, stays small apart from any method's.
+// The two scans are where the rule once failed: the blob's wide penumbrae under one
+// change per pixel of 1/16 for every receiver (+0.009); the dragon's shadows on its own
+// coils before the rule bounded them (+0.007), and on its body, close, while its proxy
+// sank 1e-4 of its diagonal (its own error 0.0056).
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "gl_fixture.h"
 #include "meshprep/scene_build.h"
@@ -33,6 +37,12 @@ bool has_proxy(const ShadowAsset& asset) {
 class ShadowLodOnScreen : public GlTest {};
 
 TEST_F(ShadowLodOnScreen, AutoRaisesTheScreenErrorByAtMostFiveThousandths) {
+  // wedgeview's own default view of the whole floor, and a close one of the scan and its
+  // shadow from the light's side, where the scan's body (its shadow on itself) fills a
+  // sixth of the frame.
+  Camera close;
+  close.eye = {1.5, 2.6, 3.4};
+  close.target = {-0.7, 0.5, -0.6};
   for (const std::string name : {"blobby_scan", "dragon_scan"}) {
     const std::string path = WEDGE_TESTDATA_DIR "/derived/" + name + ".gltf";
     meshprep::SceneReport report;
@@ -45,26 +55,42 @@ TEST_F(ShadowLodOnScreen, AutoRaisesTheScreenErrorByAtMostFiveThousandths) {
 
     const GpuScene full_scene = upload_scene(full);
     const GpuScene proxied_scene = upload_scene(proxied);
-    RenderOptions options;
-    options.camera = default_camera(full.tree.bounds);  // wedgeview's own default view
-    options.width = 320;
-    options.height = 240;
-    options.method = "reference";
-    options.samples = 256;
-    const FloatImage truth = visibility_image(render_frame(full, full_scene, options));
-    // The reference traces a proxied caster's render mesh: the same truth.
-    const ErrorMetrics truths = compare_visibility(render_frame(proxied, proxied_scene, options),
-                                                   truth, full.lights, "truth");
-    EXPECT_EQ(truths.max, 0) << name;
+    const std::pair<Camera, std::string> views[] = {{default_camera(full.tree.bounds), "default"},
+                                                    {close, "close"}};
+    for (const auto& [camera, label] : views) {
+      const std::string view = name + ", " + label + " view";
+      RenderOptions options;
+      options.camera = camera;
+      options.width = 320;
+      options.height = 240;
+      options.method = "reference";
+      options.samples = 256;
+      const FloatImage truth = visibility_image(render_frame(full, full_scene, options));
+      // The reference traces a proxied caster's render mesh: the same truth.
+      const ErrorMetrics truths = compare_visibility(render_frame(proxied, proxied_scene, options),
+                                                     truth, full.lights, "truth");
+      EXPECT_EQ(truths.max, 0) << view;
+      // Traced with the proxies instead (same rays, same jitter): the proxies' own error.
+      options.traced_casters = TracedCasters::shadow;
+      const ErrorMetrics own = compare_visibility(render_frame(proxied, proxied_scene, options),
+                                                  truth, proxied.lights, "truth");
+      options.traced_casters = TracedCasters::render;
 
-    options.method = "wedge-batched";
-    const ErrorMetrics off =
-        compare_visibility(render_frame(full, full_scene, options), truth, full.lights, "truth");
-    const ErrorMetrics on = compare_visibility(render_frame(proxied, proxied_scene, options), truth,
-                                               proxied.lights, "truth");
-    std::printf("%s: wedge-batched RMS %.4f with LOD off, %.4f auto; %zu -> %zu wedges\n",
-                name.c_str(), off.rms, on.rms, silhouette_edges(full), silhouette_edges(proxied));
-    EXPECT_LE(on.rms, off.rms + 0.005) << name;  // measured +0.0018 (blob), +0.0028 (dragon)
+      options.method = "wedge-batched";
+      const ErrorMetrics off =
+          compare_visibility(render_frame(full, full_scene, options), truth, full.lights, "truth");
+      const ErrorMetrics on = compare_visibility(render_frame(proxied, proxied_scene, options),
+                                                 truth, proxied.lights, "truth");
+      std::printf(
+          "%s: wedge-batched RMS %.4f with LOD off, %.4f auto; the proxies' own %.4f "
+          "(max %.3f); %zu -> %zu wedges\n",
+          view.c_str(), off.rms, on.rms, own.rms, own.max, silhouette_edges(full),
+          silhouette_edges(proxied));
+      EXPECT_LE(on.rms, off.rms + 0.005) << view;  // measured +0.0017 at most (the blob, close)
+      // Measured 0.0022 at most (the blob, close).
+      EXPECT_LE(own.rms, 0.0035) << view;
+      EXPECT_LE(own.max, 0.25) << view;
+    }
   }
 }
 
