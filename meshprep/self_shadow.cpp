@@ -65,6 +65,9 @@ class CasterFaces {
     tree_.insert(triangles_.cbegin(), triangles_.cend());
     tree_.build();
   }
+  // The tree holds iterators into triangles_.
+  CasterFaces(const CasterFaces&) = delete;
+  CasterFaces& operator=(const CasterFaces&) = delete;
 
   size_t size() const { return triangles_.size(); }
   const std::array<std::uint32_t, 3>& corners(size_t f) const { return corners_[f]; }
