@@ -3,8 +3,10 @@
 one run (issue 9's targets): a closed 1M-triangle OBJ with one light, where meshprep must
 take at most 2x gltfpack's time and at most 400 bytes of peak memory per input triangle;
 and a messy 1M-triangle OBJ (holes, flipped faces, unwelded seams) that needs CGAL's
-repair, reported as throughput. Each tool runs RUNS times alternately; medians are
-reported. Usage: end_to_end.py MESHPREP WORKDIR [RUNS]"""
+repair, reported as throughput. Then the closed OBJ with --shadow-lod auto (issue 14's
+target: still at most 2x gltfpack's time), once, as its build takes minutes here. Each
+tool runs RUNS times alternately; medians are reported. Usage: end_to_end.py MESHPREP
+WORKDIR [RUNS]"""
 import json
 import os
 import statistics
@@ -36,7 +38,7 @@ def timed(command):
     return seconds, usage.ru_maxrss * 1024
 
 
-def measure(obj, extra):
+def measure(obj, extra, runs=runs):
     triangles = 2 * 1000 * 500
     rows = {"gltfpack": [], "meshprep": []}
     for _ in range(runs):
@@ -55,19 +57,24 @@ def measure(obj, extra):
 
 
 report = {"runs": runs, "closed": measure(ensure("torus_1m.obj"), []),
-          "messy": measure(ensure("torus_1m_messy.obj", "--messy"), [])}
-closed, messy = report["closed"], report["messy"]
+          "messy": measure(ensure("torus_1m_messy.obj", "--messy"), []),
+          "closedShadowLod": measure(ensure("torus_1m.obj"), ["--shadow-lod", "auto"], runs=1)}
+closed, messy, lod = report["closed"], report["messy"], report["closedShadowLod"]
 report["targets"] = {
     "timeAtMost2xGltfpack": closed["timeRatio"] <= 2.0,
     "peakAtMost400BytesPerTriangle": closed["meshprep"]["peakBytesPerTriangle"] <= 400,
+    "shadowLodTimeAtMost2xGltfpack": lod["timeRatio"] <= 2.0,
 }
-for name, r in (("closed 1M", closed), ("messy 1M", messy)):
+for name, r in (("closed 1M", closed), ("messy 1M", messy), ("LOD 1M", lod)):
     for tool in ("gltfpack", "meshprep"):
         t = r[tool]
         print("%-9s %-8s %6.2f s (median of %d)  %8.2f M tri/s  peak %5.0f B/triangle"
-              % (name, tool, t["seconds"], runs, t["trianglesPerSecond"] / 1e6, t["peakBytesPerTriangle"]))
+              % (name, tool, t["seconds"], len(t["secondsAll"]), t["trianglesPerSecond"] / 1e6,
+                 t["peakBytesPerTriangle"]))
     print("%-9s meshprep / gltfpack time: %.2fx" % (name, r["timeRatio"]))
-print("targets (closed 1M, one light): time <= 2x gltfpack: %s; peak <= 400 B/triangle: %s"
-      % tuple("met" if report["targets"][k] else "MISSED" for k in ("timeAtMost2xGltfpack", "peakAtMost400BytesPerTriangle")))
+print("targets (closed 1M, one light): time <= 2x gltfpack: %s; peak <= 400 B/triangle: %s; "
+      "with --shadow-lod auto, time <= 2x gltfpack: %s"
+      % tuple("met" if report["targets"][k] else "MISSED"
+              for k in ("timeAtMost2xGltfpack", "peakAtMost400BytesPerTriangle", "shadowLodTimeAtMost2xGltfpack")))
 with open(os.path.join(work, "end_to_end.json"), "w") as out:
     json.dump(report, out, indent=2)
