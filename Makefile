@@ -128,8 +128,9 @@ demo: build $(TESTDATA)
 # Shadow LOD (docs/shadow-lod.md): the libcgal-demo dragon on a floor under a 0.5 m light,
 # built with --shadow-lod off and auto, each drawn by wedge-batched against one Embree
 # reference (a proxy's render mesh is the full one, so one truth serves both), and auto
-# against off: dragon_auto_vs_off.png shows where the proxy alone moved a shadow. Each JSON
-# gives its wedges and screen RMS.
+# against off. dragon_auto_own_error.png is the proxies' own error: the reference traced
+# with them (--trace shadow) against the truth, apart from any method's. Each JSON gives
+# its wedges and screen RMS.
 LOD_DEMO := $(OUT_DIR)/shadow_lod
 LOD_VIEW := --size 480x360 --camera 1.5,2.6,3.4,-0.7,0.5,-0.6
 demo-lod: build $(TESTDATA)
@@ -149,6 +150,9 @@ demo-lod: build $(TESTDATA)
 	$(WEDGEVIEW) --headless $(LOD_DEMO)/dragon_auto.glb --method wedge-batched $(LOD_VIEW) --frames 1 \
 	  --compare-to $(LOD_DEMO)/dragon_off_vis.exr --difference $(LOD_DEMO)/dragon_auto_vs_off.png \
 	  --json $(LOD_DEMO)/dragon_auto_vs_off.json
+	$(WEDGEVIEW) --headless $(LOD_DEMO)/dragon_auto.glb --method reference --samples 256 --trace shadow \
+	  $(LOD_VIEW) --compare-to $(LOD_DEMO)/reference_vis.exr --difference $(LOD_DEMO)/dragon_auto_own_error.png \
+	  --json $(LOD_DEMO)/dragon_auto_own_error.json
 
 test: build tools testdata
 	cd $(BUILD_DIR) && ctest --output-on-failure --no-tests=error -j $(JOBS)
