@@ -1,12 +1,16 @@
-// The geometry helpers that baking and runtime share, each written once: an orthonormal
-// basis around a unit vector, and a polygon's Newell normal.
+// The geometry helpers that baking and runtime share, each written once: a point as a
+// glm vector, an orthonormal basis around a unit vector, and a polygon's Newell normal.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 namespace wedge {
+
+/// `p` as a glm vector.
+inline glm::dvec3 to_dvec3(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
 
 /// An orthonormal basis (u, v, n) of a unit vector n, right-handed (u x v = n).
 struct OrthonormalBasis {

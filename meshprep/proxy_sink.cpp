@@ -18,16 +18,10 @@ double dot(const std::array<double, 3>& a, const std::array<double, 3>& b) {
 }  // namespace
 
 TriangleMesh sunk(TriangleMesh proxy, double depth, const std::vector<bool>& held) {
-  std::vector<std::array<double, 3>> face_normals, normals(proxy.positions.size(), {0, 0, 0});
-  face_normals.reserve(proxy.triangles.size());
-  for (const auto& t : proxy.triangles) {
-    face_normals.push_back(area_normal(proxy, t));
-    for (std::uint32_t corner : t)
-      for (size_t k = 0; k < 3; ++k) normals[corner][k] += face_normals.back()[k];
-  }
+  const std::vector<std::array<double, 3>> normals = area_vertex_normals(proxy);
   std::vector<bool> steady = held;
   for (size_t f = 0; f < proxy.triangles.size(); ++f) {
-    const std::array<double, 3>& n = face_normals[f];
+    const std::array<double, 3> n = area_normal(proxy, proxy.triangles[f]);
     for (std::uint32_t corner : proxy.triangles[f]) {
       const auto& m = normals[corner];
       const double cosine = dot(n, m) / std::sqrt(dot(n, n) * dot(m, m));

@@ -24,13 +24,12 @@ namespace {
 using Triangles = std::vector<Kernel::Triangle_3>;
 using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-glm::dvec3 vec(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
 
 // The light's centre and four points of its rim across `axis` (unit): the penumbra of a
 // point spans the rays from the whole light, and its edge rays from the rim.
 std::array<glm::dvec3, 5> light_points(const LodLight& light, const glm::dvec3& axis) {
   const auto [u, w] = orthonormal_basis(axis);
-  const glm::dvec3 c = vec(light.centre);
+  const glm::dvec3 c = to_dvec3(light.centre);
   const double r = light.radius;
   return {c, c + r * u, c - r * u, c + r * w, c - r * w};
 }
@@ -52,7 +51,7 @@ class CasterFaces {
  public:
   explicit CasterFaces(const TriangleMesh& caster) {
     for (const auto& t : caster.triangles) {
-      const glm::dvec3 n = vec(area_normal(caster, t));
+      const glm::dvec3 n = to_dvec3(area_normal(caster, t));
       if (glm::dot(n, n) == 0) continue;
       const auto point = [&](std::uint32_t v) {
         const std::array<double, 3>& p = caster.positions[v];
@@ -122,13 +121,13 @@ class CasterFaces {
 
 // The caster's vertices, with area-weighted normals, then its faces' centroids.
 std::vector<SurfacePoint> surface_points(const TriangleMesh& caster, const CasterFaces& faces) {
+  const std::vector<std::array<double, 3>> normals = area_vertex_normals(caster);
   std::vector<SurfacePoint> points(caster.positions.size());
   for (std::uint32_t v = 0; v < points.size(); ++v) {
-    points[v].at = vec(caster.positions[v]);
+    points[v].at = to_dvec3(caster.positions[v]);
+    points[v].normal = to_dvec3(normals[v]);
     points[v].vertex = v;
   }
-  for (size_t f = 0; f < faces.size(); ++f)
-    for (std::uint32_t v : faces.corners(f)) points[v].normal += faces.normal(f);
   for (size_t f = 0; f < faces.size(); ++f) {
     SurfacePoint centroid;
     centroid.at = faces.centroid(f);
@@ -172,7 +171,7 @@ std::vector<double> self_shadow_gaps(const TriangleMesh& caster,
     for (size_t i = range.begin(); i != range.end(); ++i) {
       const SurfacePoint& point = points[i];
       for (size_t l = 0; l < light_count; ++l) {
-        const glm::dvec3 axis = point.at - vec(lights[l].centre);
+        const glm::dvec3 axis = point.at - to_dvec3(lights[l].centre);
         if (glm::dot(axis, axis) == 0) continue;
         // As a receiver: the occluders its rays to the light meet, of those rays above
         // its tangent plane (its own surface blocks the rest).

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "core/geometry.h"
+
 namespace wedge::viewer {
 
 namespace {
-
-glm::dvec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
 // Draws the segment between world points a and b, clipped to in front of the eye (w > a
 // small epsilon) and rasterized by stepping one pixel at a time.
@@ -43,7 +43,8 @@ void draw_light_outlines(std::vector<std::uint8_t>& rgb, int width, int height,
   const glm::dmat4 vp(view_projection);
   for (const AssetLight& light : asset.lights) {
     if (light.shape != "rect") continue;
-    const glm::dvec3 c = vec(light.position), u = vec(light.axis_u), v = vec(light.axis_v);
+    const glm::dvec3 c = to_dvec3(light.position), u = to_dvec3(light.axis_u),
+                     v = to_dvec3(light.axis_v);
     const glm::dvec3 du = light.half_size[0] * u, dv = light.half_size[1] * v;
     const glm::dvec3 corners[4] = {c - du - dv, c + du - dv, c + du + dv, c - du + dv};
     for (int k = 0; k < 4; ++k)
@@ -55,7 +56,7 @@ void draw_light_outlines(std::vector<std::uint8_t>& rgb, int width, int height,
 
 void turn_light(AssetLight& light, double yaw, double tilt) {
   if (light.shape != "rect") return;
-  glm::dvec3 u = vec(light.axis_u), v = vec(light.axis_v);
+  glm::dvec3 u = to_dvec3(light.axis_u), v = to_dvec3(light.axis_v);
   const glm::dmat4 turn = glm::rotate(glm::dmat4(1), yaw, glm::dvec3(0, 1, 0));
   u = glm::dvec3(turn * glm::dvec4(u, 0));
   v = glm::dvec3(turn * glm::dvec4(v, 0));
