@@ -61,6 +61,9 @@ TriangleMesh shadow_geometry(const TriangleMesh& full, const LodTolerance& lod,
   report.lod_min_tolerance = proxy.min_tolerance;
   report.lod_max_tolerance = proxy.max_tolerance;
   report.lod_self_shadowed = proxy.self_shadowed;
+  report.times.lod_rays += proxy.rays_seconds;
+  report.times.lod_collapses += proxy.collapse_seconds;
+  report.times.lod_checks += proxy.check_seconds;
   if (proxy.mesh.triangles.size() >= full.triangles.size()) return full;
   const std::string defect = proxy_defect(proxy.mesh);
   if (!defect.empty()) {

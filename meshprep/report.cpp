@@ -95,11 +95,19 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
     lights.push_back(std::move(entry));
   }
   const StageTimes& t = report.times;
-  const nlohmann::json stages = {{"import", t.import},       {"repair", t.repair},
-                                 {"closure", t.closure},     {"shadowLod", t.shadow_lod},
-                                 {"adjacency", t.adjacency}, {"shadowMesh", t.shadow_mesh},
-                                 {"loops", t.loops},         {"tree", t.tree},
-                                 {"encode", t.encode},       {"write", t.write}};
+  const nlohmann::json stages = {{"import", t.import},
+                                 {"repair", t.repair},
+                                 {"closure", t.closure},
+                                 {"shadowLod", t.shadow_lod},
+                                 {"shadowLodRays", t.lod_rays},
+                                 {"shadowLodCollapses", t.lod_collapses},
+                                 {"shadowLodChecks", t.lod_checks},
+                                 {"adjacency", t.adjacency},
+                                 {"shadowMesh", t.shadow_mesh},
+                                 {"loops", t.loops},
+                                 {"tree", t.tree},
+                                 {"encode", t.encode},
+                                 {"write", t.write}};
   const size_t triangles = input_triangles(report);
   return {{"source", report.source},
           {"meshes", meshes},
@@ -171,6 +179,9 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
         "shadow mesh %.3f, loops %.3f, tree %.3f, encode %.3f, write %.3f\n",
         t.import, t.repair, t.closure, t.shadow_lod, t.adjacency, t.shadow_mesh, t.loops, t.tree,
         t.encode, t.write);
+    if (t.shadow_lod > 0)
+      std::fprintf(out, "  shadow lod (s): self-shadow rays %.3f, collapses %.3f, checks %.3f\n",
+                   t.lod_rays, t.lod_collapses, t.lod_checks);
   }
   const size_t triangles = input_triangles(report);
   std::fprintf(out, "  %.1f asset bytes and %.0f bytes of peak memory per input triangle\n",

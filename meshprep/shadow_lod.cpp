@@ -21,6 +21,7 @@
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/detail/facing.h"
 #include "meshprep/detail/float_rounding.h"
+#include "meshprep/detail/stage_times.h"
 #include "meshprep/proxy_sink.h"
 #include "meshprep/self_shadow.h"
 
@@ -624,9 +625,11 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
   ShadowProxy proxy;
   // The caster's shadow on itself bounds its tolerance as the other meshes' boxes do.
   const size_t light_count = tolerance.lights().size();
-  const std::vector<double> self_gaps = tolerance.bounds_self_shadow()
-                                            ? self_shadow_gaps(full, tolerance.lights())
-                                            : std::vector<double>{};
+  std::vector<double> self_gaps;
+  if (tolerance.bounds_self_shadow()) {
+    const StageTimer timer(proxy.rays_seconds);
+    self_gaps = self_shadow_gaps(full, tolerance.lights());
+  }
   std::vector<double> metres;
   metres.reserve(full.positions.size());
   for (size_t v = 0; v < full.positions.size(); ++v) {
@@ -655,24 +658,36 @@ ShadowProxy simplify_inside(const TriangleMesh& full, const LodTolerance& tolera
   constexpr int kRounds = 8;
   for (int round = 0; round < kRounds && proxy.max_tolerance > 0; ++round) {
     size_t collapses = 0;
-    const SurfaceMesh mesh = simplified(full, metres, lights, cell, collapses);
-    DefectFinder::Defects defects = find_defects.far_and_crossing(mesh);
-    if (defects.empty()) {
-      SinkOutcome sink = sink_clear(to_triangle_mesh(mesh), kProxyDepthMargin * diagonal,
-                                    find_defects, tolerance.lights());
-      if (sink.sunk) {
-        proxy.mesh = std::move(*sink.sunk);
-        proxy.collapses = collapses;
-        proxy.rounds = round + 1;
-        return proxy;
+    SurfaceMesh mesh;
+    {
+      const StageTimer timer(proxy.collapse_seconds);
+      mesh = simplified(full, metres, lights, cell, collapses);
+    }
+    std::optional<TriangleMesh> accepted;
+    DefectFinder::Defects defects;
+    {
+      const StageTimer timer(proxy.check_seconds);
+      defects = find_defects.far_and_crossing(mesh);
+      if (defects.empty()) {
+        SinkOutcome sink = sink_clear(to_triangle_mesh(mesh), kProxyDepthMargin * diagonal,
+                                      find_defects, tolerance.lights());
+        if (sink.sunk)
+          accepted = std::move(sink.sunk);
+        else
+          defects.crossing = find_defects.about(sink.covered_unsunk);
+      } else {
+        // The round is lost anyway: lock about the covered samples as well, in one go.
+        const Samples covered =
+            find_defects.covered(SolidInterior(to_triangle_mesh(mesh), find_defects.slack()));
+        const std::vector<size_t> about = find_defects.about(covered);
+        defects.crossing.insert(defects.crossing.end(), about.begin(), about.end());
       }
-      defects.crossing = find_defects.about(sink.covered_unsunk);
-    } else {
-      // The round is lost anyway: lock about the covered samples as well, in one go.
-      const Samples covered =
-          find_defects.covered(SolidInterior(to_triangle_mesh(mesh), find_defects.slack()));
-      const std::vector<size_t> about = find_defects.about(covered);
-      defects.crossing.insert(defects.crossing.end(), about.begin(), about.end());
+    }
+    if (accepted) {
+      proxy.mesh = std::move(*accepted);
+      proxy.collapses = collapses;
+      proxy.rounds = round + 1;
+      return proxy;
     }
     // A far render vertex and its 1-ring: the faces that moved away from it were made by
     // collapses of its neighbours, which a lock of the vertex alone leaves free.

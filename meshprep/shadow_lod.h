@@ -38,6 +38,10 @@ struct ShadowProxy {
   /// other meshes' boxes alone would).
   size_t self_shadowed = 0;
   int rounds = 0;  ///< simplifications run: one more for each that left faces crossing
+  /// Wall seconds in the self-shadow rays, in the edge collapses of every round, and in
+  /// the checks after each round with the sink (`meshprep build -v` shows where a slow
+  /// simplification spends its time).
+  double rays_seconds = 0, collapse_seconds = 0, check_seconds = 0;
 };
 
 /// Simplifies `full` (closed, outward, 2-manifold, float positions) into a proxy that:

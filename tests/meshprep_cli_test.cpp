@@ -59,8 +59,9 @@ TEST(MeshprepCli, BuildsTheCourtyardWithASummaryAndAJsonReport) {
   EXPECT_NE(output.find("receiver ground"), std::string::npos) << output;
   // Every stage's time is in the report.
   const auto& stages = report["stageSeconds"];
-  for (const char* stage : {"import", "repair", "closure", "adjacency", "shadowMesh", "loops",
-                            "tree", "encode", "write"}) {
+  for (const char* stage :
+       {"import", "repair", "closure", "shadowLod", "shadowLodRays", "shadowLodCollapses",
+        "shadowLodChecks", "adjacency", "shadowMesh", "loops", "tree", "encode", "write"}) {
     ASSERT_TRUE(stages.contains(stage)) << stage;
     EXPECT_GE(stages[stage].get<double>(), 0.0) << stage;
   }

@@ -105,10 +105,12 @@ TEST(RealModelShadowLod, ProxiesAreSmallerAndLieInsideTheirScans) {
     for (const std::string lod : {"off", "on"})
       ASSERT_EQ(kMeshprep.run("build '" + input + "' -o lod_" + lod + ".glb --light 0,3,0,0.5 " +
                                   "--shadow-lod " + (lod == "on" ? lod_on : lod) + " --json lod_" +
-                                  lod + ".json",
+                                  lod + ".json -v",
                               &output),
                 0)
           << output;
+    // -v splits the simplification's time (the last build's output: LOD on).
+    EXPECT_NE(output.find("shadow lod (s): self-shadow rays "), std::string::npos) << output;
     const ShadowAsset full = read_shadow_asset(kMeshprep.folder() / "lod_off.glb");
     const ShadowAsset proxied = read_shadow_asset(kMeshprep.folder() / "lod_on.glb");
     ASSERT_TRUE(proxied.meshes[0].lod.has_value()) << name;
@@ -120,8 +122,17 @@ TEST(RealModelShadowLod, ProxiesAreSmallerAndLieInsideTheirScans) {
     // The report names the proxy, and how many render vertices the scan's shadow on itself
     // bounded: every scan here shadows itself somewhere under the light above it; a
     // uniform tolerance (the dragon's) is the user's, and nothing bounds it.
-    const auto lod = testing::read_json(kMeshprep.folder() /
-                                        "lod_on.json")["scenes"][0]["meshes"][0]["shadowLod"];
+    const auto scene = testing::read_json(kMeshprep.folder() / "lod_on.json")["scenes"][0];
+    const auto& lod = scene["meshes"][0]["shadowLod"];
+    // The simplification's time, split: its three parts are disjoint spans inside it
+    // (1 us of slack for the rounding of each to seconds).
+    const auto& seconds = scene["stageSeconds"];
+    EXPECT_GT(seconds["shadowLodCollapses"].get<double>(), 0) << name;
+    EXPECT_LE(seconds["shadowLodRays"].get<double>() + seconds["shadowLodCollapses"].get<double>() +
+                  seconds["shadowLodChecks"].get<double>(),
+              seconds["shadowLod"].get<double>() + 1e-6)
+        << name;
+    EXPECT_EQ(seconds["shadowLodRays"].get<double>() > 0, lod_on == "auto") << name;
     EXPECT_EQ(lod["proxyTriangles"].get<size_t>(), proxied.meshes[0].triangles.size()) << name;
     const auto self_shadowed = lod["selfShadowedVertices"].get<size_t>();
     if (lod_on == "auto") {

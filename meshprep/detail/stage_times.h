@@ -11,10 +11,13 @@ namespace wedge::meshprep {
 /// are summed over the casters, which run in parallel, so they may add up to more than
 /// the wall time.
 struct StageTimes {
-  double import = 0;       ///< reading and flattening the input file
-  double repair = 0;       ///< CGAL repair, or the linear check that none is needed
-  double closure = 0;      ///< the closure, manifold and orientation checks of the stored mesh
-  double shadow_lod = 0;   ///< --shadow-lod: simplification and the proxy's checks
+  double import = 0;      ///< reading and flattening the input file
+  double repair = 0;      ///< CGAL repair, or the linear check that none is needed
+  double closure = 0;     ///< the closure, manifold and orientation checks of the stored mesh
+  double shadow_lod = 0;  ///< --shadow-lod: simplification and the proxy's checks, in all
+  /// Of shadow_lod: the self-shadow rays (self_shadow.h), the edge collapses of every
+  /// round, and the checks after each round with the sink (shadow_lod.h).
+  double lod_rays = 0, lod_collapses = 0, lod_checks = 0;
   double adjacency = 0;    ///< the edge table
   double shadow_mesh = 0;  ///< the degenerate-quad mesh
   double loops = 0;        ///< silhouette loops for every light and caster in range
@@ -26,6 +29,8 @@ struct StageTimes {
   void add(const StageTimes& other) {
     import += other.import, repair += other.repair, closure += other.closure;
     shadow_lod += other.shadow_lod;
+    lod_rays += other.lod_rays, lod_collapses += other.lod_collapses;
+    lod_checks += other.lod_checks;
     adjacency += other.adjacency, shadow_mesh += other.shadow_mesh, loops += other.loops;
     tree += other.tree, encode += other.encode, write += other.write;
   }
