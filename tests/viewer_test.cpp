@@ -308,6 +308,97 @@ TEST_F(HeadlessGl, TheReferenceTracesTheShadowMeshesOnRequest) {
   EXPECT_GT(lighter, truth.visibility[0].size() / 50) << "the smaller box's shadow is smaller";
 }
 
+// soft_box_scene()'s box cast by `proxy` as a shadow proxy inside it, as meshprep
+// --shadow-lod stores one: the box stays the render mesh, and the adjacency, shadow mesh
+// and loops come from the proxy.
+ShadowAsset soft_box_cast_by(const TriangleMesh& proxy) {
+  ShadowAsset asset = soft_box_scene();
+  AssetMesh& box = asset.meshes[0];
+  box.lod = AssetShadowLod{box.positions, box.triangles, 0.25, 0.25};
+  box.positions.clear();
+  for (const auto& p : proxy.positions)
+    box.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+  box.triangles = proxy.triangles;
+  meshprep::CasterReport report;
+  meshprep::add_caster_tables(box, box.name, false, report);
+  asset.loops = {meshprep::loop_table(box, asset.lights[0], 0, 0)};
+  return asset;
+}
+
+// With a proxy of half the box's size, the box's faces turned from the light are no
+// longer in any volume where the light's rays from them miss the proxy, so the volumes'
+// count leaves them lit. The light lies wholly below their horizon: every method with the
+// horizon clip must darken them all the same (its geometry shader once dropped them, as
+// the count darkens them when the shadow mesh is the render mesh).
+TEST_F(HeadlessGl, NoFaceTheLightIsWhollyBelowIsLitOverAShadowProxy) {
+  const ShadowAsset asset =
+      soft_box_cast_by(testing::box_mesh({-0.5, 1.25, -0.5}, {0.5, 1.75, 0.5}));
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options = soft_box_view();
+  options.camera.eye = {-5, 3, 3};  // the box's -x and +z faces, turned from the light
+  options.camera.target = {0, 1.5, 0};
+  const glm::dvec3 light(0.8, 5, 0.4), eye(-5, 3, 3);
+  const double radius = 0.6;
+  for (const char* method : {"wedge-loop", "wedge-batched", "wedge-fused"}) {
+    options.method = method;
+    const FrameResult frame = render_frame(asset, scene, options);
+    size_t below = 0;
+    for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
+      const glm::dvec3 x(frame.positions[4 * p], frame.positions[4 * p + 1],
+                         frame.positions[4 * p + 2]);
+      if (std::isnan(x.x)) continue;
+      glm::dvec3 n(frame.normals[4 * p], frame.normals[4 * p + 1], frame.normals[4 * p + 2]);
+      if (glm::dot(n, eye - x) < 0) n = -n;
+      if (glm::dot(glm::normalize(n), light - x) > -1.01 * radius) continue;  // not wholly below
+      ++below;
+      ASSERT_EQ(frame.visibility[0][p], 0.0f) << method << ", pixel " << p;
+    }
+    EXPECT_GT(below, 300u) << method;
+  }
+}
+
+// A proxy face through the lit surface (a vertex the sink held, a contact kept at full
+// detail) is another triangle through the same points: its depth rounds a step either
+// side of the surface's. Here the proxy is the box itself with each face split at its
+// centroid, coplanar with every render face; no pixel of a face the light is wholly
+// above may be counted in the box's own shadow (the box is convex).
+TEST_F(HeadlessGl, AProxyFaceThroughTheLitSurfaceLeavesItLit) {
+  const TriangleMesh box = testing::box_mesh({-1, 1, -1}, {1, 2, 1});
+  TriangleMesh split;
+  split.positions = box.positions;
+  for (const auto& t : box.triangles) {
+    const auto& a = box.positions[t[0]];
+    const auto& b = box.positions[t[1]];
+    const auto& c = box.positions[t[2]];
+    const auto centroid = static_cast<std::uint32_t>(split.positions.size());
+    split.positions.push_back(
+        {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3});
+    for (int k = 0; k < 3; ++k) split.triangles.push_back({t[k], t[(k + 1) % 3], centroid});
+  }
+  const ShadowAsset asset = soft_box_cast_by(split);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options = soft_box_view();
+  options.width = 320;
+  options.height = 240;
+  const glm::dvec3 light(0.8, 5, 0.4), eye = options.camera.eye;
+  for (const char* method : {"hard", "wedge-batched", "wedge-fused"}) {
+    options.method = method;
+    const FrameResult frame = render_frame(asset, scene, options);
+    size_t lit = 0;
+    for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
+      const glm::dvec3 x(frame.positions[4 * p], frame.positions[4 * p + 1],
+                         frame.positions[4 * p + 2]);
+      if (std::isnan(x.x) || x.y < 0.5) continue;  // the box only
+      glm::dvec3 n(frame.normals[4 * p], frame.normals[4 * p + 1], frame.normals[4 * p + 2]);
+      if (glm::dot(n, eye - x) < 0) n = -n;
+      if (glm::dot(glm::normalize(n), light - x) < 1.01 * 0.6) continue;  // not wholly above
+      ++lit;
+      ASSERT_EQ(frame.visibility[0][p], 1.0f) << method << ", pixel " << p;
+    }
+    EXPECT_GT(lit, 1000u) << method;
+  }
+}
+
 // The thesis's own algorithm as the baseline: four draws per wedge (two per split half),
 // its per-edge lightPlane projection, and a larger error than wedge-batched's common plane.
 TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {

@@ -30,9 +30,11 @@ class HorizonClip {
 
   /// Sets each pixel of the intensity buffer (holding 1 - C) to the smaller of its value
   /// and the horizon fraction of `light` at its surface point, with the surface normal
-  /// turned towards the eye. Only triangles whose plane passes within the light's radius
-  /// of its centre are drawn (a geometry shader drops the rest), with the depth test
-  /// picking the visible ones, so the pass costs little where nothing grazes the light.
+  /// turned towards the eye. Triangles whose light is wholly above that side's horizon
+  /// are dropped (a geometry shader), the rest drawn with the depth test picking the
+  /// visible ones: those the light grazes, and those it lies wholly below, which the
+  /// shadow volumes leave lit where a shadow proxy, inside the render mesh, is thinner
+  /// than the render surface's own skin between the point and the light.
   void apply(const GpuScene& scene, const AssetLight& light, const glm::mat4& view_projection,
              FrameTargets& frame, MethodCounters& counters) const;
 

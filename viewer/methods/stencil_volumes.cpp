@@ -11,6 +11,19 @@ StencilVolumes::StencilVolumes()
   glCreateVertexArrays(1, &empty_vertex_array_);
 }
 
+// A face of a volume at the surface's depth counts as behind it (z-fail's depth test
+// fails for it). A cap that is the lit surface's own face is at its depth exactly; a
+// shadow proxy's face that meets the render surface (a vertex the sink held, a contact
+// kept at full detail) is another triangle through the same points, and rounds to a
+// depth a step nearer or farther at random: a lit pixel counted once in shadow. A few
+// steps of float depth (glPolygonOffset's units, the primitive's own depth resolution)
+// farther settle those ties the way exact coincidence does; no slope term, which would
+// move the volumes' sides, seen edge-on, by far more.
+void StencilVolumes::push_volumes_behind_ties() {
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(0, -kTieUnits);  // reversed depth: lower is farther
+}
+
 StencilVolumes::~StencilVolumes() { glDeleteVertexArrays(1, &empty_vertex_array_); }
 
 void StencilVolumes::begin_zfail_counting() {
@@ -43,12 +56,14 @@ void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight&
                                         MethodCounters& counters) {
   glDisable(GL_BLEND);
   begin_zfail_counting();
+  push_volumes_behind_ties();
   use_volumes(volume_, scene, light, view_projection);
   if (!casters.empty()) {
     counters.shadow_volume_triangles += scene.draw_shadow_meshes(casters);
     ++counters.draw_calls;
   }
   glDisable(GL_DEPTH_CLAMP);
+  glDisable(GL_POLYGON_OFFSET_FILL);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
@@ -87,6 +102,7 @@ void StencilVolumes::add_volume_counts(const GpuScene& scene, const AssetLight& 
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   glEnable(GL_DEPTH_CLAMP);
+  push_volumes_behind_ties();
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
   use_volumes(program != nullptr ? *program : counted_, scene, light, view_projection,
@@ -94,6 +110,7 @@ void StencilVolumes::add_volume_counts(const GpuScene& scene, const AssetLight& 
   counters.shadow_volume_triangles += scene.draw_shadow_meshes(casters);
   ++counters.draw_calls;
   glDisable(GL_DEPTH_CLAMP);
+  glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 void StencilVolumes::begin_coverage(FrameTargets& frame) {

@@ -65,6 +65,11 @@ class StencilVolumes {
   void full_screen(const Program& program, MethodCounters& counters) const;
 
  private:
+  /// How many steps of float depth the volumes' faces are drawn farther (stencil_volumes.cpp).
+  static constexpr float kTieUnits = 4;
+  // Polygon offset on: the volumes' faces kTieUnits steps of depth farther, so that a
+  // face that meets the surface counts as behind it, rounded either way.
+  static void push_volumes_behind_ties();
   // Sets `program` (the volume vertex stage) in use with `light`'s uniforms, the volumes
   // cast from its centre moved by `offset`.
   static void use_volumes(const Program& program, const GpuScene& scene, const AssetLight& light,
