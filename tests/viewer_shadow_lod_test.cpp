@@ -1,6 +1,6 @@
 // Issue 14 section 2's screen target for `meshprep build --shadow-lod auto`: on scans 2 m
-// tall on a floor under a 0.5 m light (tests/tools/scan_scene.py), wedge-batched with the
-// shadow proxies stays within 0.005 RMS of wedge-batched with the full meshes, both
+// tall on a floor under a 0.5 m light (tests/tools/scan_scene.py), wedge-batched and
+// wedge-fused with the shadow proxies stay within 0.005 RMS of each with the full meshes, all
 // against the 256-sample Embree reference, from wedgeview's default view and from a
 // close one. And the proxies' own error, the reference traced with the proxies
 // (wedgeview --trace shadow) against the truth, stays small apart from any method's.
@@ -76,17 +76,23 @@ TEST_F(ShadowLodOnScreen, AutoRaisesTheScreenErrorByAtMostFiveThousandths) {
                                                   truth, proxied.lights, "truth");
       options.traced_casters = TracedCasters::render;
 
-      options.method = "wedge-batched";
-      const ErrorMetrics off =
-          compare_visibility(render_frame(full, full_scene, options), truth, full.lights, "truth");
-      const ErrorMetrics on = compare_visibility(render_frame(proxied, proxied_scene, options),
-                                                 truth, proxied.lights, "truth");
-      std::printf(
-          "%s: wedge-batched RMS %.4f with LOD off, %.4f auto; the proxies' own %.4f "
-          "(max %.3f); %zu -> %zu wedges\n",
-          view.c_str(), off.rms, on.rms, own.rms, own.max, silhouette_edges(full),
-          silhouette_edges(proxied));
-      EXPECT_LE(on.rms, off.rms + 0.005) << view;  // measured +0.0017 at most (the blob, close)
+      // The bound holds for wedge-fused too: a proxy, inside the render mesh, once left
+      // lit the render faces past a terminator whose rays to the light cross only a skin
+      // thinner than its tolerance (the horizon clip skipped them), and tied in depth with
+      // the lit surface where it meets it (docs/shadow-lod.md section 3).
+      for (const char* method : {"wedge-batched", "wedge-fused"}) {
+        options.method = method;
+        const ErrorMetrics off = compare_visibility(render_frame(full, full_scene, options), truth,
+                                                    full.lights, "truth");
+        const ErrorMetrics on = compare_visibility(render_frame(proxied, proxied_scene, options),
+                                                   truth, proxied.lights, "truth");
+        std::printf("%s: %s RMS %.4f with LOD off, %.4f auto; %zu -> %zu wedges\n", view.c_str(),
+                    method, off.rms, on.rms, silhouette_edges(full), silhouette_edges(proxied));
+        // Measured: wedge-batched +0.0010 at most (the dragon, default view); wedge-fused
+        // falls in all four (0.0045 -> 0.0020 on the blob, default view).
+        EXPECT_LE(on.rms, off.rms + 0.005) << view << ", " << method;
+      }
+      std::printf("%s: the proxies' own RMS %.4f (max %.3f)\n", view.c_str(), own.rms, own.max);
       // Measured 0.0022 at most (the blob, close).
       EXPECT_LE(own.rms, 0.0035) << view;
       EXPECT_LE(own.max, 0.25) << view;
