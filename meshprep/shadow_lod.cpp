@@ -210,6 +210,9 @@ class FaceGrid {
       for (Face f : faces) {
         if (found || mesh_.is_removed(f) || seen_[f.idx()] == stamp_) continue;
         seen_[f.idx()] = stamp_;
+        // The box first: most faces filed near the new one are not near it, and the box
+        // spares their walk around the half-edges.
+        if (!CGAL::do_overlap(box, boxes_[f.idx()])) continue;
         std::array<Vertex, 3> corner{};
         int k = 0, shared = 0;
         bool in_star = false;
@@ -221,7 +224,6 @@ class FaceGrid {
         if (in_star || shared == 2) continue;  // replaced, or the neighbour across (a, c)
         const Kernel::Triangle_3 other(mesh_.point(corner[0]), mesh_.point(corner[1]),
                                        mesh_.point(corner[2]));
-        if (!CGAL::do_overlap(box, other.bbox())) continue;
         if (shared == 0) {
           found = CGAL::do_intersect(triangle, other);
         } else {
@@ -248,7 +250,11 @@ class FaceGrid {
     for (Vertex v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_))
       box += mesh_.point(v).bbox();
     visit_cells(box, [&](std::vector<Face>& faces) { faces.push_back(f); });
-    if (seen_.size() <= f.idx()) seen_.resize(f.idx() + 1, 0);
+    if (seen_.size() <= f.idx()) {
+      seen_.resize(f.idx() + 1, 0);
+      boxes_.resize(f.idx() + 1);
+    }
+    boxes_[f.idx()] = box;
   }
 
   template <typename Visit>
@@ -266,6 +272,9 @@ class FaceGrid {
   double cell_;
   std::unordered_map<std::uint64_t, std::vector<Face>> cells_;
   std::vector<std::uint32_t> seen_;
+  /// Each face's box as it is now: a face changes only in a collapse about one of its
+  /// corners, after which insert_around files it again.
+  std::vector<CGAL::Bbox_3> boxes_;
   std::uint32_t stamp_ = 0;
 };
 
