@@ -329,7 +329,8 @@ ShadowAsset soft_box_cast_by(const TriangleMesh& proxy) {
 // longer in any volume where the light's rays from them miss the proxy, so the volumes'
 // count leaves them lit. The light lies wholly below their horizon: every method with the
 // horizon clip must darken them all the same (its geometry shader once dropped them, as
-// the count darkens them when the shadow mesh is the render mesh).
+// the count darkens them when the shadow mesh is the render mesh), and `hard`, whose lit
+// pixels must face the light's centre.
 TEST_F(HeadlessGl, NoFaceTheLightIsWhollyBelowIsLitOverAShadowProxy) {
   const ShadowAsset asset =
       soft_box_cast_by(testing::box_mesh({-0.5, 1.25, -0.5}, {0.5, 1.75, 0.5}));
@@ -339,7 +340,7 @@ TEST_F(HeadlessGl, NoFaceTheLightIsWhollyBelowIsLitOverAShadowProxy) {
   options.camera.target = {0, 1.5, 0};
   const glm::dvec3 light(0.8, 5, 0.4), eye(-5, 3, 3);
   const double radius = 0.6;
-  for (const char* method : {"wedge-loop", "wedge-batched", "wedge-fused"}) {
+  for (const char* method : {"hard", "wedge-loop", "wedge-batched", "wedge-fused"}) {
     options.method = method;
     const FrameResult frame = render_frame(asset, scene, options);
     size_t below = 0;

@@ -33,4 +33,9 @@ Camera default_camera(const Aabb& bounds) {
   return camera;
 }
 
+glm::vec3 eye_of(const glm::mat4& view_projection) {
+  const glm::dvec4 eye = glm::inverse(glm::dmat4(view_projection)) * glm::dvec4(0, 0, 1, 0);
+  return glm::vec3(eye / eye.w);
+}
+
 }  // namespace wedge::viewer

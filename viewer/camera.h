@@ -25,6 +25,10 @@ struct Camera {
   glm::dmat4 projection(double aspect) const;
 };
 
+/// The eye point of a camera's `view_projection`: it maps the eye to (0, 0, c, 0), so the
+/// eye is the inverse image of +z.
+glm::vec3 eye_of(const glm::mat4& view_projection);
+
 /// A camera looking at the centre of `bounds` from above and to the side, far enough to
 /// see all of it.
 Camera default_camera(const Aabb& bounds);

@@ -1,5 +1,6 @@
 // `hard`: stencil shadow volumes (thesis 3.2 and 3.3), one pass per light: z-fail with
-// two-sided stencil (StencilVolumes), then 1 where no volume holds the pixel's point.
+// two-sided stencil (StencilVolumes), then 1 where no volume holds the pixel's point and
+// its surface faces the light.
 #include <memory>
 
 #include "viewer/methods/factories.h"
@@ -19,7 +20,7 @@ class HardShadows : public ShadowMethod {
     frame.begin_intensity(0.0f);
     volumes_.count_into_stencil(scene, scene.asset->lights[light], casters, view_projection,
                                 counters);
-    volumes_.write_where_unshadowed(counters);
+    volumes_.write_where_unshadowed(scene.asset->lights[light], view_projection, frame, counters);
     glDepthMask(GL_TRUE);
   }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "shader_interface.h"
+#include "viewer/camera.h"
 
 namespace wedge::viewer {
 
@@ -31,8 +32,7 @@ HorizonClip::HorizonClip()
 void HorizonClip::apply(const GpuScene& scene, const AssetLight& light,
                         const glm::mat4& view_projection, FrameTargets& frame,
                         MethodCounters& counters) const {
-  // The eye: view_projection maps it to (0, 0, c, 0), so it is the inverse image of +z.
-  const glm::dvec4 eye = glm::inverse(glm::dmat4(view_projection)) * glm::dvec4(0, 0, 1, 0);
+  const glm::vec3 eye = eye_of(view_projection);
   frame.target_intensity();
   glEnable(GL_BLEND);
   glBlendEquation(GL_MIN);
@@ -51,8 +51,7 @@ void HorizonClip::apply(const GpuScene& scene, const AssetLight& light,
   glUniform3f(program_.uniform("light_center"), float(light.position[0]), float(light.position[1]),
               float(light.position[2]));
   glUniform1f(program_.uniform("light_radius"), float(light.radius));
-  glUniform3f(program_.uniform("eye"), float(eye.x / eye.w), float(eye.y / eye.w),
-              float(eye.z / eye.w));
+  glUniform3fv(program_.uniform("eye"), 1, glm::value_ptr(eye));
   scene.geometry.draw();
   ++counters.draw_calls;
   glDisable(GL_POLYGON_OFFSET_FILL);

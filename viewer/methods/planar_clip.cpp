@@ -1,6 +1,9 @@
 #include "viewer/methods/planar_clip.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "shader_interface.h"
+#include "viewer/camera.h"
 #include "viewer_shaders.h"
 
 namespace wedge::viewer {
@@ -26,8 +29,7 @@ PlanarClip::~PlanarClip() { glDeleteVertexArrays(1, &vertex_array_); }
 
 void PlanarClip::apply(const AssetLight& light, const glm::mat4& view_projection,
                        FrameTargets& frame, MethodCounters& counters) const {
-  // The eye: view_projection maps it to (0, 0, c, 0), so it is the inverse image of +z.
-  const glm::dvec4 eye = glm::inverse(glm::dmat4(view_projection)) * glm::dvec4(0, 0, 1, 0);
+  const glm::vec3 eye = eye_of(view_projection);
   frame.target_intensity();
   glEnable(GL_BLEND);
   glBlendEquation(GL_MIN);
@@ -41,8 +43,7 @@ void PlanarClip::apply(const AssetLight& light, const glm::mat4& view_projection
   glUniform3f(program.uniform("light_center"), float(light.position[0]), float(light.position[1]),
               float(light.position[2]));
   set_light_plane_uniforms(program, light);
-  glUniform3f(program.uniform("eye"), float(eye.x / eye.w), float(eye.y / eye.w),
-              float(eye.z / eye.w));
+  glUniform3fv(program.uniform("eye"), 1, glm::value_ptr(eye));
   glBindVertexArray(vertex_array_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   ++counters.draw_calls;

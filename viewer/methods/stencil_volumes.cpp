@@ -2,12 +2,15 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "shader_interface.h"
+#include "viewer/camera.h"
+
 namespace wedge::viewer {
 
 StencilVolumes::StencilVolumes()
     : volume_("shadow volume", {shaders::shadow_volume_vert, shaders::no_colour_frag}),
       counted_("shadow volume count", {shaders::shadow_volume_vert, shaders::volume_count_frag}),
-      constant_("lit pixels", {shaders::full_screen_vert, shaders::one_frag}) {
+      lit_facing_("lit pixels", {shaders::full_screen_vert, shaders::lit_facing_frag}) {
   glCreateVertexArrays(1, &empty_vertex_array_);
 }
 
@@ -76,10 +79,18 @@ void StencilVolumes::full_screen(const Program& program, MethodCounters& counter
   ++counters.draw_calls;
 }
 
-void StencilVolumes::write_where_unshadowed(MethodCounters& counters) {
+void StencilVolumes::write_where_unshadowed(const AssetLight& light,
+                                            const glm::mat4& view_projection, FrameTargets& frame,
+                                            MethodCounters& counters) {
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_EQUAL, 0, 0xff);
-  full_screen(constant_, counters);
+  glBindTextureUnit(gpu::texture_unit::positions, frame.position_texture());
+  glBindTextureUnit(gpu::texture_unit::normals, frame.normal_texture());
+  lit_facing_.use();
+  glUniform3f(lit_facing_.uniform("light_center"), float(light.position[0]),
+              float(light.position[1]), float(light.position[2]));
+  glUniform3fv(lit_facing_.uniform("eye"), 1, glm::value_ptr(eye_of(view_projection)));
+  full_screen(lit_facing_, counters);
   glDisable(GL_STENCIL_TEST);
 }
 

@@ -28,8 +28,11 @@ class StencilVolumes {
   void count_into_stencil(const GpuScene& scene, const AssetLight& light,
                           const std::vector<std::uint32_t>& casters,
                           const glm::mat4& view_projection, MethodCounters& counters);
-  /// Writes 1 into colour where the stencil count is 0 (a lit pixel).
-  void write_where_unshadowed(MethodCounters& counters);
+  /// Writes into colour, where the stencil count is 0, 1 for a pixel whose surface faces
+  /// `light`'s centre from the side the eye sees (a lit pixel) and 0 for one turned from
+  /// it (lit_facing.frag.glsl says why); `frame` gives the pixels' points and normals.
+  void write_where_unshadowed(const AssetLight& light, const glm::mat4& view_projection,
+                              FrameTargets& frame, MethodCounters& counters);
   /// The start of a wedge method's light: the intensity buffer set to 1 and blending set
   /// to subtract, so every coverage term drawn after is taken off it (it ends as 1 - C);
   /// the stencil cleared.
@@ -76,7 +79,7 @@ class StencilVolumes {
                           const glm::mat4& view_projection,
                           const glm::dvec3& offset = glm::dvec3(0.0));
 
-  Program volume_, counted_, constant_;
+  Program volume_, counted_, lit_facing_;
   GLuint empty_vertex_array_ = 0;
 };
 
