@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/errors.h"
 #include "formats/exr_table.h"
@@ -325,6 +326,23 @@ ShadowAsset soft_box_cast_by(const TriangleMesh& proxy) {
   return asset;
 }
 
+// Pixel `p`'s surface point in `frame`, and how far `light`'s centre lies above its
+// tangent plane on the side the eye at `eye` sees (negative below); none where nothing is
+// hit.
+struct SeenSurface {
+  glm::dvec3 point;
+  double light_height = 0;
+};
+std::optional<SeenSurface> seen_surface(const FrameResult& frame, size_t p, const glm::dvec3& light,
+                                        const glm::dvec3& eye) {
+  const glm::dvec3 x(frame.positions[4 * p], frame.positions[4 * p + 1],
+                     frame.positions[4 * p + 2]);
+  if (std::isnan(x.x)) return std::nullopt;
+  glm::dvec3 n(frame.normals[4 * p], frame.normals[4 * p + 1], frame.normals[4 * p + 2]);
+  if (glm::dot(n, eye - x) < 0) n = -n;
+  return SeenSurface{x, glm::dot(glm::normalize(n), light - x)};
+}
+
 // With a proxy of half the box's size, the box's faces turned from the light are no
 // longer in any volume where the light's rays from them miss the proxy, so the volumes'
 // count leaves them lit. The light lies wholly below their horizon: every method with the
@@ -345,12 +363,8 @@ TEST_F(HeadlessGl, NoFaceTheLightIsWhollyBelowIsLitOverAShadowProxy) {
     const FrameResult frame = render_frame(asset, scene, options);
     size_t below = 0;
     for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
-      const glm::dvec3 x(frame.positions[4 * p], frame.positions[4 * p + 1],
-                         frame.positions[4 * p + 2]);
-      if (std::isnan(x.x)) continue;
-      glm::dvec3 n(frame.normals[4 * p], frame.normals[4 * p + 1], frame.normals[4 * p + 2]);
-      if (glm::dot(n, eye - x) < 0) n = -n;
-      if (glm::dot(glm::normalize(n), light - x) > -1.01 * radius) continue;  // not wholly below
+      const std::optional<SeenSurface> seen = seen_surface(frame, p, light, eye);
+      if (!seen || seen->light_height > -1.01 * radius) continue;  // not wholly below
       ++below;
       ASSERT_EQ(frame.visibility[0][p], 0.0f) << method << ", pixel " << p;
     }
@@ -387,12 +401,9 @@ TEST_F(HeadlessGl, AProxyFaceThroughTheLitSurfaceLeavesItLit) {
     const FrameResult frame = render_frame(asset, scene, options);
     size_t lit = 0;
     for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
-      const glm::dvec3 x(frame.positions[4 * p], frame.positions[4 * p + 1],
-                         frame.positions[4 * p + 2]);
-      if (std::isnan(x.x) || x.y < 0.5) continue;  // the box only
-      glm::dvec3 n(frame.normals[4 * p], frame.normals[4 * p + 1], frame.normals[4 * p + 2]);
-      if (glm::dot(n, eye - x) < 0) n = -n;
-      if (glm::dot(glm::normalize(n), light - x) < 1.01 * 0.6) continue;  // not wholly above
+      const std::optional<SeenSurface> seen = seen_surface(frame, p, light, eye);
+      if (!seen || seen->point.y < 0.5) continue;     // the box only
+      if (seen->light_height < 1.01 * 0.6) continue;  // not wholly above
       ++lit;
       ASSERT_EQ(frame.visibility[0][p], 1.0f) << method << ", pixel " << p;
     }

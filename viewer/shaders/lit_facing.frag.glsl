@@ -6,17 +6,15 @@
 // --shadow-lod) lies inside it, so a face past the terminator whose ray to the light
 // crosses only the caster's skin, thinner than the proxy's tolerance, is in no volume.
 #include "interface.glsl"
-layout(binding = TEXTURE_UNIT_POSITIONS) uniform sampler2D positions;
-layout(binding = TEXTURE_UNIT_NORMALS) uniform sampler2D normals;
+#include "seen_surface.glsl"
 uniform vec3 light_center;
-uniform vec3 eye;
 layout(location = 0) out float value;
 void main() {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
-  vec3 p = texelFetch(positions, pixel, 0).xyz;
-  vec3 n = texelFetch(normals, pixel, 0).xyz;
+  vec3 p = seen_point(pixel);
   value = 1.0;
-  if (isnan(p.x) || dot(n, n) == 0.0) return;  // no surface, or none with a normal
-  if (dot(n, eye - p) < 0.0) n = -n;           // the side the eye sees
+  if (isnan(p.x)) return;
+  vec3 n = seen_normal(pixel, p);
+  if (dot(n, n) == 0.0) return;  // a surface with no normal
   value = dot(n, light_center - p) > 0.0 ? 1.0 : 0.0;
 }
