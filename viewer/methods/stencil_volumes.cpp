@@ -18,13 +18,29 @@ StencilVolumes::StencilVolumes()
 // fails for it). A cap that is the lit surface's own face is at its depth exactly; a
 // shadow proxy's face that meets the render surface (a vertex the sink held, a contact
 // kept at full detail) is another triangle through the same points, and rounds to a
-// depth a step nearer or farther at random: a lit pixel counted once in shadow. A few
-// steps of float depth (glPolygonOffset's units, the primitive's own depth resolution)
-// farther settle those ties the way exact coincidence does; no slope term, which would
-// move the volumes' sides, seen edge-on, by far more.
-void StencilVolumes::push_volumes_behind_ties() {
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(0, -kTieUnits);  // reversed depth: lower is farther
+// depth a step nearer or farther at random: a lit pixel counted once in shadow. So the
+// proxies' volumes are drawn a few steps of float depth (glPolygonOffset's units, the
+// primitive's own depth resolution; no slope term, which would move the volumes' sides,
+// seen edge-on, by far more) farther, which settles those ties the way exact coincidence
+// does. Only theirs: the other casters' volumes keep their exact ties, such as a wall's
+// sides in the plane of a light's centre (the courtyard's lamp), whose rule the offset
+// would change.
+void StencilVolumes::draw_volumes(const GpuScene& scene, const std::vector<std::uint32_t>& casters,
+                                  MethodCounters& counters) {
+  std::vector<std::uint32_t> exact, proxied;
+  for (std::uint32_t caster : casters)
+    (scene.asset->meshes[caster].lod ? proxied : exact).push_back(caster);
+  if (!exact.empty()) {
+    counters.shadow_volume_triangles += scene.draw_shadow_meshes(exact);
+    ++counters.draw_calls;
+  }
+  if (!proxied.empty()) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(0, -kTieUnits);  // reversed depth: lower is farther
+    counters.shadow_volume_triangles += scene.draw_shadow_meshes(proxied);
+    ++counters.draw_calls;
+    glDisable(GL_POLYGON_OFFSET_FILL);
+  }
 }
 
 StencilVolumes::~StencilVolumes() { glDeleteVertexArrays(1, &empty_vertex_array_); }
@@ -59,14 +75,9 @@ void StencilVolumes::count_into_stencil(const GpuScene& scene, const AssetLight&
                                         MethodCounters& counters) {
   glDisable(GL_BLEND);
   begin_zfail_counting();
-  push_volumes_behind_ties();
   use_volumes(volume_, scene, light, view_projection);
-  if (!casters.empty()) {
-    counters.shadow_volume_triangles += scene.draw_shadow_meshes(casters);
-    ++counters.draw_calls;
-  }
+  draw_volumes(scene, casters, counters);
   glDisable(GL_DEPTH_CLAMP);
-  glDisable(GL_POLYGON_OFFSET_FILL);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
@@ -113,15 +124,12 @@ void StencilVolumes::add_volume_counts(const GpuScene& scene, const AssetLight& 
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   glEnable(GL_DEPTH_CLAMP);
-  push_volumes_behind_ties();
   glDisable(GL_CULL_FACE);
   glDisable(GL_STENCIL_TEST);
   use_volumes(program != nullptr ? *program : counted_, scene, light, view_projection,
               reference_offset);
-  counters.shadow_volume_triangles += scene.draw_shadow_meshes(casters);
-  ++counters.draw_calls;
+  draw_volumes(scene, casters, counters);
   glDisable(GL_DEPTH_CLAMP);
-  glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 void StencilVolumes::begin_coverage(FrameTargets& frame) {

@@ -68,11 +68,14 @@ class StencilVolumes {
   void full_screen(const Program& program, MethodCounters& counters) const;
 
  private:
-  /// How many steps of float depth the volumes' faces are drawn farther (stencil_volumes.cpp).
+  /// How many steps of float depth the shadow proxies' volumes are drawn farther
+  /// (stencil_volumes.cpp says why).
   static constexpr float kTieUnits = 4;
-  // Polygon offset on: the volumes' faces kTieUnits steps of depth farther, so that a
-  // face that meets the surface counts as behind it, rounded either way.
-  static void push_volumes_behind_ties();
+  // Draws `casters`' volumes with the state the caller set: one draw for the casters that
+  // are their own shadow meshes, one for those with a shadow proxy, kTieUnits steps of
+  // depth farther, so that a proxy face through the surface counts as behind it.
+  static void draw_volumes(const GpuScene& scene, const std::vector<std::uint32_t>& casters,
+                           MethodCounters& counters);
   // Sets `program` (the volume vertex stage) in use with `light`'s uniforms, the volumes
   // cast from its centre moved by `offset`.
   static void use_volumes(const Program& program, const GpuScene& scene, const AssetLight& light,
