@@ -52,54 +52,71 @@ size_t find_root(std::vector<size_t>& parent, size_t i) {
 
 }  // namespace
 
-// Vertices are welded by exact position (the scene's meshes share positions bit for bit
-// along their edges).
-std::vector<FusedCaster> fused_mesh_casters(const std::vector<Triangle>& triangles) {
-  std::map<std::array<double, 3>, size_t> vertex_index;
-  std::vector<glm::dvec3> vertices;
-  const auto weld = [&](glm::dvec3 p) {
-    const auto [it, added] =
-        vertex_index.emplace(std::array<double, 3>{p.x, p.y, p.z}, vertices.size());
-    if (added) vertices.push_back(p);
-    return it->second;
-  };
-  // Directed edge (from, to) -> (triangle, its third vertex).
-  std::map<std::pair<size_t, size_t>, std::pair<size_t, size_t>> directed;
-  std::vector<size_t> parent(triangles.size());
-  std::iota(parent.begin(), parent.end(), size_t(0));
-  for (size_t t = 0; t < triangles.size(); ++t) {
-    const std::array<size_t, 3> v = {weld(triangles[t].a), weld(triangles[t].b),
-                                     weld(triangles[t].c)};
+namespace {
+
+std::string at_vertex(const std::vector<glm::dvec3>& vertices, std::uint32_t v) {
+  return "(" + std::to_string(vertices[v].x) + ", " + std::to_string(vertices[v].y) + ", " +
+         std::to_string(vertices[v].z) + ")";
+}
+
+// The vertex of triangle `t` opposite its edge a -> b, or none when t has no such edge.
+std::optional<std::uint32_t> opposite(const std::array<std::uint32_t, 3>& t, std::uint32_t a,
+                                      std::uint32_t b) {
+  for (int k = 0; k < 3; ++k)
+    if (t[k] == a && t[(k + 1) % 3] == b) return t[(k + 2) % 3];
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<MeshEdge> mesh_edges_by_index(const std::vector<glm::dvec3>& vertices,
+                                          const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  // Directed edge (from, to) -> the triangle that runs it.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> directed;
+  for (std::uint32_t t = 0; t < triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
-      if (!directed.emplace(std::pair(v[k], v[(k + 1) % 3]), std::pair(t, v[(k + 2) % 3])).second) {
-        throw InputError("mesh edge at (" + std::to_string(vertices[v[k]].x) + ", " +
-                         std::to_string(vertices[v[k]].y) + ", " +
-                         std::to_string(vertices[v[k]].z) +
-                         ") runs the same way in two faces: the meshes must be consistently "
+      const std::uint32_t from = triangles[t][k], to = triangles[t][(k + 1) % 3];
+      if (!directed.emplace(std::pair(from, to), t).second)
+        throw InputError("mesh edge at " + at_vertex(vertices, from) +
+                         " runs the same way in two faces: the meshes must be consistently "
                          "oriented 2-manifolds");
-      }
     }
-  }
-  struct Paired {
-    FusedEdge edge;
-    size_t triangle;
-  };
-  std::vector<Paired> edges;
+  std::vector<MeshEdge> edges;
   for (const auto& [key, face] : directed) {
     if (key.first > key.second) continue;
     const auto twin = directed.find({key.second, key.first});
-    if (twin == directed.end()) {
-      throw InputError("mesh edge at (" + std::to_string(vertices[key.first].x) + ", " +
-                       std::to_string(vertices[key.first].y) + ", " +
-                       std::to_string(vertices[key.first].z) +
-                       ") has one face: the meshes must be closed");
-    }
-    parent[find_root(parent, face.first)] = find_root(parent, twin->second.first);
-    FusedEdge edge;
-    edge.a = vertices[key.first];
-    edge.b = vertices[key.second];
-    edge.witness = {vertices[face.second], vertices[twin->second.second]};
-    edges.push_back({edge, face.first});
+    if (twin == directed.end())
+      throw InputError("mesh edge at " + at_vertex(vertices, key.first) +
+                       " has one face: the meshes must be closed");
+    edges.push_back({key.first, key.second, face, twin->second});
+  }
+  for (const auto& [key, face] : directed)
+    if (key.first > key.second && !directed.count({key.second, key.first}))
+      throw InputError("mesh edge at " + at_vertex(vertices, key.first) +
+                       " has one face: the meshes must be closed");
+  return edges;
+}
+
+std::vector<FusedCaster> fused_mesh_casters(const std::vector<glm::dvec3>& vertices,
+                                            const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                            const std::vector<MeshEdge>& edges) {
+  std::vector<size_t> parent(triangles.size());
+  std::iota(parent.begin(), parent.end(), size_t(0));
+  std::vector<FusedEdge> fused(edges.size());
+  for (size_t i = 0; i < edges.size(); ++i) {
+    const MeshEdge& e = edges[i];
+    const auto witness = [&](std::uint32_t face, std::uint32_t from, std::uint32_t to) {
+      const std::optional<std::uint32_t> third =
+          face < triangles.size() ? opposite(triangles[face], from, to) : std::nullopt;
+      if (!third)
+        throw InputError("mesh edge at " + at_vertex(vertices, e.a) + " names face " +
+                         std::to_string(face) + ", which does not run it");
+      return vertices[*third];
+    };
+    fused[i].a = vertices[e.a];
+    fused[i].b = vertices[e.b];
+    fused[i].witness = {witness(e.face_ab, e.a, e.b), witness(e.face_ba, e.b, e.a)};
+    parent[find_root(parent, e.face_ab)] = find_root(parent, e.face_ba);
   }
   std::map<size_t, size_t> caster_of_root;
   std::vector<FusedCaster> casters;
@@ -112,13 +129,29 @@ std::vector<FusedCaster> fused_mesh_casters(const std::vector<Triangle>& triangl
     }
     return casters[it->second];
   };
-  for (size_t t = 0; t < triangles.size(); ++t)
-    caster_of(t).faces.push_back({triangles[t].a, triangles[t].b, triangles[t].c});
-  for (const Paired& paired : edges) {
-    FusedCaster& caster = caster_of(paired.triangle);
-    const FusedEdge& e = paired.edge;
-    // A closed, connected surface that is locally convex at every edge bounds a convex
-    // solid (Tietze's theorem): the face b -> a must not rise above the plane of a -> b.
+  // A pinch (one position under two vertex indices of a component, as repair splits a
+  // non-manifold vertex or edge) touches the surface to itself: it is not embedded, so
+  // the convexity test below proves nothing for it (two cubes pinched along an edge can
+  // pass it at every edge).
+  std::map<std::pair<size_t, std::array<double, 3>>, std::uint32_t> index_at;
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    FusedCaster& caster = caster_of(t);
+    for (const std::uint32_t v : triangles[t]) {
+      const auto [it, added] = index_at.emplace(
+          std::pair(find_root(parent, t), std::array<double, 3>{vertices[v].x, vertices[v].y,
+                                                                vertices[v].z}),
+          v);
+      if (!added && it->second != v) caster.one_layer = false;
+    }
+    caster.faces.push_back(
+        {vertices[triangles[t][0]], vertices[triangles[t][1]], vertices[triangles[t][2]]});
+  }
+  for (size_t i = 0; i < edges.size(); ++i) {
+    FusedCaster& caster = caster_of(edges[i].face_ab);
+    const FusedEdge& e = fused[i];
+    // A closed, connected, embedded surface that is locally convex at every edge bounds a
+    // convex solid (Tietze's theorem): the face b -> a must not rise above the plane of
+    // a -> b.
     const glm::dvec3 normal = glm::cross(e.b - e.a, e.witness[0] - e.a);
     const double scale = glm::length(normal) * glm::length(e.witness[1] - e.a);
     if (glm::dot(normal, e.witness[1] - e.a) > 1e-9 * scale) caster.one_layer = false;
@@ -159,7 +192,9 @@ bool crosses_towards(glm::dvec2 a, glm::dvec2 b, int centre_side, glm::dvec2 s) 
 std::vector<FusedCaster> fused_casters(const Scene& scene) {
   std::vector<FusedCaster> casters;
   for (const Loop3& loop : scene.loops) casters.push_back(loop_caster(loop));
-  std::vector<FusedCaster> meshes = fused_mesh_casters(scene.mesh_triangles);
+  std::vector<FusedCaster> meshes = fused_mesh_casters(
+      scene.mesh_vertices, scene.mesh_corners,
+      mesh_edges_by_index(scene.mesh_vertices, scene.mesh_corners));
   casters.insert(casters.end(), std::make_move_iterator(meshes.begin()),
                  std::make_move_iterator(meshes.end()));
   return casters;

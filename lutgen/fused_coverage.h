@@ -27,6 +27,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <memory>
@@ -59,11 +60,28 @@ struct FusedCaster {
   bool one_layer = false;
 };
 
-/// The casters of closed meshes given as triangles: each connected component (welded by
-/// exact position). Throws InputError for a mesh edge with other than two faces.
-std::vector<FusedCaster> fused_mesh_casters(const std::vector<Triangle>& triangles);
+/// One edge of an indexed closed mesh: vertices a and b, the face that runs a -> b and the
+/// one that runs b -> a (indices into the mesh's triangles).
+struct MeshEdge {
+  std::uint32_t a = 0, b = 0;
+  std::uint32_t face_ab = 0, face_ba = 0;
+};
 
-/// The scene's casters: each loop, then fused_mesh_casters of its `mesh_triangles`.
+/// The edges of `triangles` paired by vertex index (never by position: vertices that
+/// repair split apart at a pinch stay apart, as in the asset's own adjacency). Throws
+/// InputError for an edge that runs the same way in two faces or has one face.
+std::vector<MeshEdge> mesh_edges_by_index(const std::vector<glm::dvec3>& vertices,
+                                          const std::vector<std::array<std::uint32_t, 3>>& triangles);
+
+/// The casters of a closed mesh with the topology `edges` gives it (the asset's adjacency,
+/// or mesh_edges_by_index): each connected component over those edges. Pinched vertices
+/// and edges (one position used by several components or sheets, kept apart by their
+/// indices) are allowed. Throws InputError for an edge that names a face not on it.
+std::vector<FusedCaster> fused_mesh_casters(const std::vector<glm::dvec3>& vertices,
+                                            const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                            const std::vector<MeshEdge>& edges);
+
+/// The scene's casters: each loop, then fused_mesh_casters of its indexed meshes.
 std::vector<FusedCaster> fused_casters(const Scene& scene);
 
 /// Which faces of `edge` the point x sees from their front (dot(n, x - a) > 0; a face

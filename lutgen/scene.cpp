@@ -83,6 +83,20 @@ std::vector<glm::dvec3> grid(const json& spec, const std::string& source) {
   return points;
 }
 
+}  // namespace
+
+void add_mesh(Scene& scene, const std::vector<glm::dvec3>& vertices,
+              const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  const auto offset = static_cast<std::uint32_t>(scene.mesh_vertices.size());
+  scene.mesh_vertices.insert(scene.mesh_vertices.end(), vertices.begin(), vertices.end());
+  for (const auto& t : triangles) {
+    scene.mesh_triangles.push_back({vertices[t[0]], vertices[t[1]], vertices[t[2]]});
+    scene.mesh_corners.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+  }
+}
+
+namespace {
+
 void add_meshes(const json& meshes, const std::string& source,
                 const std::filesystem::path& base_folder, Scene& scene) {
   if (!meshes.is_array()) fail(source, "/meshes", "an array of {\"file\": ...}", meshes);
@@ -101,18 +115,19 @@ void add_meshes(const json& meshes, const std::string& source,
                        " is not closed (" + std::to_string(open) +
                        " boundary edges); give open occluders as loops");
     }
-    const auto place = [&](std::uint32_t index) {
-      const auto& p = mesh.positions[index];
-      const glm::dvec3 placed = glm::dvec3(p[0], p[1], p[2]) * scale + translate;
+    std::vector<glm::dvec3> placed;
+    placed.reserve(mesh.positions.size());
+    for (const auto& p : mesh.positions) {
+      placed.push_back(glm::dvec3(p[0], p[1], p[2]) * scale + translate);
       // Finite factors can still overflow (scale 1e300 on a vertex at 1e10).
-      if (!std::isfinite(placed.x) || !std::isfinite(placed.y) || !std::isfinite(placed.z))
+      if (!std::isfinite(placed.back().x) || !std::isfinite(placed.back().y) ||
+          !std::isfinite(placed.back().z))
         fail(source, at + "/scale",
-             "a scale that keeps vertex " + std::to_string(index) + " within double range",
+             "a scale that keeps vertex " + std::to_string(placed.size() - 1) +
+                 " within double range",
              meshes[m]["scale"]);
-      return placed;
-    };
-    for (const auto& t : mesh.triangles)
-      scene.mesh_triangles.push_back({place(t[0]), place(t[1]), place(t[2])});
+    }
+    add_mesh(scene, placed, mesh.triangles);
   }
 }
 

@@ -7,6 +7,8 @@
 // then be empty.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,8 +27,17 @@ struct Scene {
   std::optional<PlanarLight> planar_light;
   std::vector<Loop3> loops;
   std::vector<Triangle> mesh_triangles;  ///< closed meshes, outward-facing winding
-  std::vector<glm::dvec3> receivers;     ///< grid order: x varies slowest
+  /// The meshes' own topology: triangle t is mesh_corners[t] over mesh_vertices, each
+  /// mesh file's indices as it stores them, so that edges pair by vertex, never by position.
+  std::vector<glm::dvec3> mesh_vertices;
+  std::vector<std::array<std::uint32_t, 3>> mesh_corners;
+  std::vector<glm::dvec3> receivers;  ///< grid order: x varies slowest
 };
+
+/// Adds a closed mesh to `scene`: its triangles to mesh_triangles, and its vertices and
+/// indices (offset past the meshes before it) to mesh_vertices and mesh_corners.
+void add_mesh(Scene& scene, const std::vector<glm::dvec3>& vertices,
+              const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
 /// Parses a scene from JSON text; `source` names it in errors, which give the JSON
 /// pointer of the offending value, what was expected and what was found. Mesh files are

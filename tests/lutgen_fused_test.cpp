@@ -65,7 +65,7 @@ TEST(FusedCasters, ComponentsLayersAndPotentialSilhouettes) {
 TEST(FusedCasters, RefusesOpenMeshes) {
   Scene open;
   open.light = {{0, 0, 4}, 0.5};
-  open.mesh_triangles = {{{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}};
+  add_mesh(open, {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}, {{0, 1, 2}});
   EXPECT_THROW(fused_casters(open), InputError);
 }
 

@@ -152,11 +152,7 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
     const AssetLight& light = asset.lights[0];
     cpu_scene.light = {{light.position[0], light.position[1], light.position[2]}, light.radius};
     if (light.shape == "rect") cpu_scene.planar_light = planar_light_of(light);
-    for (const AssetMesh& mesh : asset.meshes) {
-      const std::vector<Triangle> triangles = caster_triangles(mesh);
-      cpu_scene.mesh_triangles.insert(cpu_scene.mesh_triangles.end(), triangles.begin(),
-                                      triangles.end());
-    }
+    for (const AssetMesh& mesh : asset.meshes) add_mesh(cpu_scene, caster_vertices(mesh), mesh.triangles);
     const FusedEstimator cpu(cpu_scene, 32);
     size_t ground = 0, close = 0, sampled = 0;
     double total = 0, worst = 0;

@@ -27,6 +27,7 @@
 #include "viewer/gl/program.h"
 #include "viewer/method_registry.h"
 #include "viewer/metrics.h"
+#include "viewer/reference.h"
 #include "viewer/render.h"
 
 namespace wedge::viewer {
@@ -307,6 +308,43 @@ TEST_F(HeadlessGl, TheReferenceTracesTheShadowMeshesOnRequest) {
     lighter += proxy_traced.visibility[0][p] > truth.visibility[0][p];
   }
   EXPECT_GT(lighter, truth.visibility[0].size() / 50) << "the smaller box's shadow is smaller";
+}
+
+// The truth honours the author: a box marked castShadows false (a receiver) that hangs
+// between the light and the floor blocks no ray, so the floor under it is fully lit, as
+// every wedge method draws it; the same box as a caster shadows those points, and the
+// caster beside it still shadows its own.
+TEST(Reference, ANonCasterBetweenTheLightAndTheFloorCastsNothing) {
+  const std::array<double, 3> light{0, 6, 0};
+  ShadowAsset asset = box_over_ground(light, 0.3);
+  const TriangleMesh hanging = testing::box_mesh({2.8, 3, -0.4}, {3.8, 3.4, 0.4});
+  AssetReceiver banner{"banner", {}, hanging.triangles};
+  for (const auto& p : hanging.positions) banner.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+  asset.receivers.push_back(banner);
+  // Floor points on the rays from the light's centre through the hanging box's bottom
+  // face, and one under the caster box.
+  std::vector<float> positions, normals;
+  for (const double x : {2.9, 3.3, 3.7})
+    for (const double z : {-0.3, 0.0, 0.3}) {
+      const double t = light[1] / (light[1] - 3.0);
+      positions.insert(positions.end(), {float(x * t), 0, float(z * t), 1});
+      normals.insert(normals.end(), {0, 1, 0, 0});
+    }
+  positions.insert(positions.end(), {0, 0, 0, 1});
+  normals.insert(normals.end(), {0, 1, 0, 0});
+  const glm::dvec3 eye(0, 10, 10);
+  const size_t under_caster = positions.size() / 4 - 1;
+
+  const ReferenceResult traced = Reference(asset).visibility(positions, normals, eye, asset.lights[0], 256);
+  for (size_t p = 0; p < under_caster; ++p) EXPECT_EQ(traced.visibility[p], 1.0f) << p;
+  EXPECT_EQ(traced.visibility[under_caster], 0.0f);
+
+  ShadowAsset cast = asset;
+  cast.receivers.pop_back();
+  meshprep::CasterReport report;
+  cast.meshes.push_back(meshprep::prepare_caster("banner", hanging, {}, report));
+  const ReferenceResult blocked = Reference(cast).visibility(positions, normals, eye, cast.lights[0], 256);
+  for (size_t p = 0; p < under_caster; ++p) EXPECT_LT(blocked.visibility[p], 0.5f) << p;
 }
 
 // soft_box_scene()'s box cast by `proxy` as a shadow proxy inside it, as meshprep

@@ -5,17 +5,31 @@
 
 #include "core/errors.h"
 #include "lutgen/asset_planar_light.h"
-#include "lutgen/fused_coverage.h"
 
 namespace wedge::viewer {
 
-std::vector<Triangle> caster_triangles(const AssetMesh& mesh) {
-  std::vector<Triangle> triangles;
-  triangles.reserve(mesh.triangles.size());
-  for (const auto& t : mesh.triangles)
-    triangles.push_back(
-        {vec(mesh.positions[t[0]]), vec(mesh.positions[t[1]]), vec(mesh.positions[t[2]])});
-  return triangles;
+std::vector<glm::dvec3> caster_vertices(const AssetMesh& mesh) {
+  std::vector<glm::dvec3> vertices;
+  vertices.reserve(mesh.positions.size());
+  for (const auto& p : mesh.positions) vertices.push_back(vec(p));
+  return vertices;
+}
+
+std::vector<FusedCaster> asset_mesh_casters(const AssetMesh& mesh) {
+  std::vector<MeshEdge> edges;
+  edges.reserve(mesh.edges.size());
+  for (const EdgeRecord& record : mesh.edges) {
+    if (record.f0 == kNoFace || record.f1 == kNoFace)
+      throw InputError("wedge-fused: mesh " + mesh.name +
+                       ": an edge has one face (the mesh is open)");
+    edges.push_back(record.f0_forward ? MeshEdge{record.v0, record.v1, record.f0, record.f1}
+                                      : MeshEdge{record.v0, record.v1, record.f1, record.f0});
+  }
+  try {
+    return fused_mesh_casters(caster_vertices(mesh), mesh.triangles, edges);
+  } catch (const InputError& error) {
+    throw InputError("wedge-fused: mesh " + mesh.name + ": " + error.what());
+  }
 }
 
 FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light_index,
@@ -35,12 +49,7 @@ FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light
     const AssetMesh& mesh = asset.meshes[m];
     result.first_of_mesh.push_back(result.wedges.size());
     if (!reached[m]) continue;
-    std::vector<FusedCaster> casters;
-    try {
-      casters = fused_mesh_casters(caster_triangles(mesh));
-    } catch (const InputError& error) {
-      throw InputError("wedge-fused: mesh " + mesh.name + ": " + error.what());
-    }
+    const std::vector<FusedCaster> casters = asset_mesh_casters(mesh);
     for (const FusedCaster& caster : casters) {
       const auto add = [&](const FusedEdge& edge, bool on_the_light) {
         FusedEdge kept = edge;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lutgen/detail/triangulate.h"
+#include "lutgen/fused_coverage.h"
 #include "viewer/wedges.h"
 
 namespace wedge::viewer {
@@ -30,8 +31,14 @@ struct FusedWedges {
   std::vector<size_t> first_of_mesh;  ///< mesh m's wedges: [first_of_mesh[m], [m + 1])
 };
 
-/// A caster's triangles in lutgen's form, from its welded vertices.
-std::vector<Triangle> caster_triangles(const AssetMesh& mesh);
+/// A caster's shadow-mesh vertices in lutgen's form (doubles of the stored floats).
+std::vector<glm::dvec3> caster_vertices(const AssetMesh& mesh);
+
+/// lutgen's casters of one shadow mesh, with the topology of the asset's own adjacency
+/// (its edge records, whose quads the volumes extrude), never re-welded by position: a
+/// pinch that repair split apart stays apart. Throws InputError, naming the mesh, for an
+/// open edge or an edge record that does not match its faces.
+std::vector<FusedCaster> asset_mesh_casters(const AssetMesh& mesh);
 
 /// The wedges of every potential silhouette edge of every mesh of `asset` that the light
 /// reaches (that has a loop table for it) for light `light_index`, a sphere or a

@@ -87,10 +87,11 @@ Reference::Reference(const ShadowAsset& asset, TracedCasters casters) {
       add_triangles(device, scene, render_positions(mesh), render_triangles(mesh));
     bounds.add(render_bounds(mesh));
   }
-  for (const AssetReceiver& receiver : asset.receivers) {
-    add_triangles(device, scene, receiver.positions, receiver.triangles);
+  // Receivers (castShadows false, or kept as receivers by --on-open skip) block no ray:
+  // the truth is the shadow of exactly what the author lets cast, as the wedge methods
+  // draw it. Their surfaces still shade through the geometry pass and count for the scale.
+  for (const AssetReceiver& receiver : asset.receivers)
     for (const auto& p : receiver.positions) bounds.add(std::array<double, 3>{p[0], p[1], p[2]});
-  }
   rtcCommitScene(scene);
   device_ = device;
   scene_ = scene;

@@ -22,7 +22,8 @@ struct ReferenceResult {
   std::vector<float> standard_error;
 };
 
-/// Ray-traces every caster and receiver of `asset`.
+/// Ray-traces `asset`'s casters: its receivers (castShadows false) block no ray, so the
+/// truth honours the author's choice of what casts, as every wedge method does.
 class Reference {
  public:
   /// The surfaces shaded are always the render meshes (the geometry pass's positions);
