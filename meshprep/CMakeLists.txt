@@ -21,7 +21,9 @@ add_library(wedge_meshprep STATIC
   shadow_bounds.cpp
   shadow_lod.cpp
   shadow_mesh.cpp
+  sheet_slab.cpp
   silhouette.cpp
+  sliver_zip.cpp
   solid_orientation.cpp
   surface_check.cpp)
 # GCC 12 reports Eigen's own 4x4 matrix copies (inlined from CGAL's Garland-Heckbert

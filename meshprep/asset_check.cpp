@@ -71,6 +71,10 @@ void check_mesh(const AssetMesh& mesh, const SceneTree& tree, AssetCheck& out) {
       break;
     }
   }
+  if (const size_t flat = zero_area_face_count(triangles))
+    fail(std::to_string(flat) +
+         " faces have zero area as stored: they have no normal, so the extrusion of their "
+         "edges is undefined");
   if (mesh.closed) {
     const ClosureCheck closure = check_closure(triangles, false);
     if (!closure.closed || !closure.bounds_volume)

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/detail/float_rounding.h"
+#include "meshprep/detail/sheet_slab.h"
 #include "meshprep/detail/solid_orientation.h"
 #include "meshprep/detail/surface_check.h"
 #include "meshprep/shadow_lod.h"
@@ -49,6 +50,8 @@ std::string proxy_defect(const TriangleMesh& proxy) {
   if (!check.closed || check.boundary_edges > 0 || !check.polygon_mesh)
     return "it is not a closed 2-manifold";
   if (!check.bounds_volume) return "it does not bound a volume";
+  if (zero_area_face_count(rounded_to_float(proxy)) > 0)
+    return "some of its faces have zero area as stored";
   return "";
 }
 
@@ -99,13 +102,19 @@ void add_caster_tables(AssetMesh& asset, const std::string& mesh, bool allow_ope
   report.edges = asset.edges.size();
 }
 
-AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
-                         const CasterOptions& options, CasterReport& report,
-                         const LodTolerance* lod) {
-  const std::string mesh =
-      (options.source.empty() ? "" : options.source + ": ") + "mesh '" + name + "'";
+namespace {
+
+// What a caster's surface is prepared as: the solid it bounds, or the slab that stands
+// for an open sheet (sheet_slab.h), which is thin by construction and takes no proxy.
+enum class Surface { solid, slab };
+
+// prepare_caster for a surface taken as `surface`; `mesh` names it in messages.
+AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
+                          const TriangleMesh& input, const CasterOptions& options,
+                          CasterReport& report, const LodTolerance* lod, Surface surface) {
   report.name = name;
   report.triangles_in = input.triangles.size();
+  const bool allow_open = options.on_open == OnOpen::open;
   // Nothing to repair or orient: CGAL's repair would be handed no geometry at all.
   if (std::all_of(input.triangles.begin(), input.triangles.end(),
                   [&](const auto& t) { return zero_area(input, t); }))
@@ -123,14 +132,45 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
   } else {
     closed = input;
   }
-  // Everything below sees the mesh exactly as the asset stores it.
-  const TriangleMesh stored = rounded_to_float(std::move(closed));
+  // Everything below sees the mesh exactly as the asset stores it. Rounding to floats can
+  // flatten a sliver to zero area: such a face has no normal, so its edges' extrusion is
+  // undefined, and it goes before anything is stored.
+  TriangleMesh stored = rounded_to_float(std::move(closed));
+  if (const size_t flattened = zero_area_face_count(stored)) {
+    const std::string faces = std::to_string(flattened) + " faces have zero area as stored in floats";
+    if (!options.repair) throw UnclosableMeshError(mesh + ": " + faces + " (--no-repair)");
+    if (options.strict) throw InputError(mesh + " needs repair, which --strict forbids: " + faces);
+    const size_t removed = remove_zero_area_faces(stored);
+    report.repairs.degenerate_faces_removed += removed;
+    stored = rounded_to_float(std::move(stored));
+    const size_t left = zero_area_face_count(stored);
+    if (left > 0 && !allow_open)
+      throw UnclosableMeshError(mesh + ": " + std::to_string(left) + " of its " + faces +
+                                ", and repair could not remove them");
+    // Marked open, a face that is a line goes: it casts nothing, and leaves a border.
+    if (left > 0) {
+      std::erase_if(stored.triangles, [&](const auto& t) { return zero_area(stored, t); });
+      report.repairs.degenerate_faces_removed += left;
+    }
+  }
   {
     StageTimer timer(report.times.closure);
     report.check = check_closure(stored, options.check_self_intersections);
+    // Repair oriented the parts in doubles; a part that touches another's surface (a
+    // pane in its frame's groove) can change its nesting when the floats move it across
+    // by a rounding step. The stored mesh is what must bound a volume: orient it again.
+    if (options.repair && report.check.closed && report.check.boundary_edges == 0 &&
+        !report.check.bounds_volume) {
+      if (const size_t flipped = orient_outward(stored)) {
+        report.repairs.faces_flipped_outward += flipped;
+        report.check = check_closure(stored, options.check_self_intersections);
+      }
+    }
   }
-  const bool open = !report.check.closed || report.check.boundary_edges > 0;
-  const bool allow_open = options.on_open == OnOpen::open;
+  const bool bounded = report.check.closed && report.check.boundary_edges == 0 &&
+                       report.check.bounds_volume;
+  const bool open = !report.check.closed || report.check.boundary_edges > 0 ||
+                    (allow_open && !report.check.bounds_volume);
   if (open && !allow_open) {
     if (report.repairs.holes_unfilled > 0)
       throw UnclosableMeshError(mesh + ": " + std::to_string(report.repairs.holes_unfilled) +
@@ -150,8 +190,11 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
         ": does not bound a volume as stored (a component encloses no volume, or "
         "the wrong sign of it for its nesting)");
   if (open)
-    report.warnings.push_back(mesh + " is open (" + std::to_string(report.check.boundary_edges) +
-                              " border edges); written with --on-open open");
+    report.warnings.push_back(
+        mesh + (bounded || report.check.boundary_edges > 0
+                    ? " is open (" + std::to_string(report.check.boundary_edges) + " border edges)"
+                    : " bounds no volume as stored") +
+        "; written marked open (--on-open open)");
 
   AssetMesh asset;
   asset.name = name;
@@ -171,7 +214,10 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
   if (!open && report.check.area > 0) {
     report.capped_share = std::min(1.0, report.repairs.hole_area_added / report.check.area);
     report.mean_thickness = 3 * report.check.volume / report.check.area;
-    if (looks_like_receiver(report.capped_share, report.mean_thickness, diagonal(asset.bounds))) {
+    if (surface == Surface::slab) {
+      // Thin by construction: prepare_caster names it.
+    } else if (looks_like_receiver(report.capped_share, report.mean_thickness,
+                                   diagonal(asset.bounds))) {
       char figures[160];
       std::snprintf(figures, sizeof figures,
                     "repair capped %.0f%% of its area and it is %.3g m thick on average",
@@ -187,8 +233,9 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
     }
   }
   // The tables belong to the shadow geometry: the proxy when --shadow-lod gives one.
-  const TriangleMesh shadow =
-      lod && !open ? shadow_geometry(stored, *lod, mesh, report) : TriangleMesh{};
+  const TriangleMesh shadow = lod && !open && surface == Surface::solid
+                                  ? shadow_geometry(stored, *lod, mesh, report)
+                                  : TriangleMesh{};
   const bool proxied = report.proxy_triangles > 0;
   const TriangleMesh& caster = proxied ? shadow : stored;
   if (proxied) {
@@ -207,6 +254,51 @@ AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
   asset.triangles = caster.triangles;
   add_caster_tables(asset, mesh, allow_open, report);
   return asset;
+}
+
+// `error`'s message without the "FILE: mesh 'NAME': " that starts it.
+std::string reason_of(const std::string& message, const std::string& mesh) {
+  return message.rfind(mesh + ": ", 0) == 0 ? message.substr(mesh.size() + 2) : message;
+}
+
+}  // namespace
+
+AssetMesh prepare_caster(const std::string& name, const TriangleMesh& input,
+                         const CasterOptions& options, CasterReport& report,
+                         const LodTolerance* lod) {
+  const std::string mesh =
+      (options.source.empty() ? "" : options.source + ": ") + "mesh '" + name + "'";
+  try {
+    return prepare_surface(name, mesh, input, options, report, lod, Surface::solid);
+  } catch (const UnclosableMeshError& error) {
+    // A slab is a repair: --strict and --no-repair refuse it as they refuse any.
+    if (options.on_open != OnOpen::slab || options.strict || !options.repair) throw;
+    const std::string why = reason_of(error.what(), mesh);
+    const TriangleMesh sheet = oriented_sheet(input);
+    if (sheet.triangles.empty())
+      throw UnclosableMeshError(mesh + ": " + why + "; nothing with area is left to cast");
+    const double thickness = sheet_slab_thickness(sheet);
+    CasterOptions as_solid = options;
+    as_solid.on_open = OnOpen::fail;
+    CasterReport slab_report;
+    AssetMesh asset;
+    try {
+      asset = prepare_surface(name, mesh, sheet_slab(sheet, thickness), as_solid, slab_report,
+                              nullptr, Surface::slab);
+    } catch (const UnclosableMeshError& slab_error) {
+      throw UnclosableMeshError(mesh + ": " + why + "; nor does its surface close as a slab (" +
+                                reason_of(slab_error.what(), mesh) + ")");
+    }
+    char figures[96];
+    std::snprintf(figures, sizeof figures, "%.3g mm", 1000 * thickness);
+    slab_report.triangles_in = input.triangles.size();
+    slab_report.warnings.insert(
+        slab_report.warnings.begin(),
+        mesh + " is not a solid (" + why + "): it casts two-sided as drawn, thickened into a " +
+            figures + " slab (--on-open fail refuses it, --on-open skip keeps it as a receiver)");
+    report = std::move(slab_report);
+    return asset;
+  }
 }
 
 }  // namespace wedge::meshprep

@@ -13,18 +13,23 @@
 
 namespace wedge::meshprep {
 
-/// What `meshprep build --on-open` does with a caster that cannot be closed.
+/// What `meshprep build --on-open` does with a caster that cannot be closed into a solid
+/// (open after repair, not a 2-manifold, bounding no volume, or keeping faces of zero area).
 enum class OnOpen {
   fail,  ///< the build fails, after every caster was tried, listing all of them
   skip,  ///< the mesh is kept as a receiver (drawn, casting nothing), with a warning
-  open,  ///< the mesh is written marked open (--allow-open)
+  open,  ///< the mesh is written marked open (--allow-open), with a warning
+  /// the default: its surface, as drawn, is thickened into a thin closed slab that casts
+  /// from both sides (sheet_slab.h), with a warning; it fails only when even the slab
+  /// does not close
+  slab,
 };
 
 /// How strictly casters are treated (the meshprep build flags).
 struct CasterOptions {
   bool repair = true;                     ///< false: --no-repair, fail instead
   bool strict = false;                    ///< --strict: fail when any repair would be needed
-  OnOpen on_open = OnOpen::fail;          ///< --on-open
+  OnOpen on_open = OnOpen::slab;          ///< --on-open
   bool check_self_intersections = false;  ///< --check-self-intersections
   /// The input file, which starts every message about a mesh ("scene.glb: mesh 'x'").
   std::string source;
@@ -82,6 +87,11 @@ void add_caster_tables(AssetMesh& asset, const std::string& mesh, bool allow_ope
 /// (unless OnOpen::open), InputError when --strict or --no-repair finds a defect or when
 /// self-intersections remain and were asked about. Warns (CasterReport::warnings) when
 /// the mesh looks like a receiver (looks_like_receiver). Fills `report` as it goes.
+///
+/// A caster that cannot be closed into a solid goes as `options.on_open` says: under
+/// OnOpen::slab (the default) its surface is thickened into a slab (oriented_sheet,
+/// sheet_slab) that is checked as any caster is and casts without a shadow proxy; under
+/// OnOpen::open it is written marked open, its faces of zero area dropped.
 ///
 /// With `lod` (--shadow-lod), a closed caster's tables come from its shadow proxy
 /// (simplify_inside), checked for closure, volume and self-intersections as the full mesh

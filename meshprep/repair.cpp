@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
@@ -17,6 +18,7 @@
 
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/detail/planar_hole.h"
+#include "meshprep/detail/sliver_zip.h"
 #include "meshprep/detail/solid_orientation.h"
 #include "meshprep/detail/surface_check.h"
 
@@ -37,6 +39,7 @@ using Face = SurfaceMesh::Face_index;
 constexpr size_t kMaxCubicHoleLength = 200;
 constexpr double kCubicBudgetPerTriangle = 1024;
 using Halfedge = SurfaceMesh::Halfedge_index;
+constexpr std::uint32_t kUnused = 0xffffffffu;
 
 // A polygon's points, for telling which polygons orient_polygon_soup reversed.
 std::vector<Point> polygon_points(const PolygonSoup& soup, size_t polygon) {
@@ -213,6 +216,61 @@ TriangleMesh to_triangle_mesh(const SurfaceMesh& mesh) {
     result.triangles.push_back(t);
   }
   return result;
+}
+
+size_t zero_area_face_count(const TriangleMesh& mesh) {
+  return static_cast<size_t>(std::count_if(mesh.triangles.begin(), mesh.triangles.end(),
+                                           [&](const auto& t) { return zero_area(mesh, t); }));
+}
+
+size_t remove_zero_area_faces(TriangleMesh& mesh) {
+  const size_t flat = zero_area_face_count(mesh);
+  if (flat == 0) return 0;
+  // CGAL's flips and collapses first, kept where they leave the mesh closed even when
+  // some faces remain; chains of caps along one line, which no flip removes, are zipped.
+  SurfaceMesh halfedges = halfedge_mesh(mesh);
+  PMP::remove_degenerate_faces(halfedges);
+  halfedges.collect_garbage();
+  TriangleMesh repaired = to_triangle_mesh(halfedges);
+  const SurfaceDefects defects = check_surface(repaired);
+  if (!defects.polygon_mesh() || defects.boundary_edges > 0) repaired = mesh;
+  if (zero_area_face_count(repaired) > 0 && zip_collinear_slivers(repaired) == 0) return 0;
+  mesh = std::move(repaired);
+  return flat;
+}
+
+TriangleMesh oriented_sheet(const TriangleMesh& input) {
+  PolygonSoup soup = to_soup(input);
+  RepairReport steps;
+  repair_soup(soup, steps);
+  SurfaceMesh mesh;
+  PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, mesh);
+  PMP::stitch_borders(mesh);
+  PMP::remove_degenerate_faces(mesh);
+  // Whatever stays degenerate is a line, which casts nothing: it goes, and the fans it
+  // leaves meeting at a vertex are split apart.
+  std::vector<Face> degenerate;
+  for (Face f : mesh.faces())
+    if (PMP::is_degenerate_triangle_face(f, mesh)) degenerate.push_back(f);
+  for (Face f : degenerate) CGAL::Euler::remove_face(mesh.halfedge(f), mesh);
+  PMP::duplicate_non_manifold_vertices(mesh);
+  mesh.collect_garbage();
+  PMP::triangulate_faces(mesh);
+  mesh.collect_garbage();
+  TriangleMesh sheet = to_triangle_mesh(mesh);
+  // Removing faces leaves their isolated vertices behind; the slab has no use for them.
+  std::vector<std::uint32_t> index(sheet.positions.size(), kUnused);
+  TriangleMesh compact;
+  for (auto& t : sheet.triangles)
+    for (std::uint32_t& v : t) {
+      if (index[v] == kUnused) {
+        index[v] = static_cast<std::uint32_t>(compact.positions.size());
+        compact.positions.push_back(sheet.positions[v]);
+      }
+      v = index[v];
+    }
+  compact.triangles = std::move(sheet.triangles);
+  return compact;
 }
 
 RepairResult repair_mesh(const TriangleMesh& input) {

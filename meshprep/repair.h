@@ -45,6 +45,27 @@ struct RepairResult {
 /// be filled. Never throws for a repairable mesh; the caller verifies the result.
 RepairResult repair_mesh(const TriangleMesh& input);
 
+/// The faces of `mesh` whose area is exactly zero in its own coordinates (zero_area).
+size_t zero_area_face_count(const TriangleMesh& mesh);
+
+/// Removes the faces of zero area that `mesh` has as its positions stand (the floats an
+/// asset stores: a sliver whose apex rounds onto its base's line, a needle whose two
+/// vertices round together, a CAD T-junction's caps): CGAL's remove_degenerate_faces
+/// flips a cap's base away and collapses a needle's short edge, and chains of caps along
+/// one line are zipped (sliver_zip.h), all onto existing vertices, so every face keeps a
+/// normal for the shadow volume's extrusion (thesis 3.3.3). Returns the number of
+/// zero-area faces removed, with `mesh` left closed and free of them, or 0 with `mesh`
+/// unchanged when they cannot all be removed. The caller rounds the result to floats
+/// again (a collapse may keep a vertex's double position) and checks it.
+size_t remove_zero_area_faces(TriangleMesh& mesh);
+
+/// `input` as a sheet to thicken (sheet_slab.h): points merged, duplicate faces (a
+/// double-sided card's two copies) made one, faces oriented consistently, non-manifold
+/// edges and vertices split apart, borders stitched, and degenerate faces removed (flipped
+/// or collapsed away where CGAL can, dropped where it cannot: a line casts nothing). Its
+/// borders stay open. Empty when nothing with area is left.
+TriangleMesh oriented_sheet(const TriangleMesh& input);
+
 /// The outcome of the checks a shadow mesh needs (ARCHITECTURE.md, CGAL's PMP).
 struct ClosureCheck {
   bool polygon_mesh = false;  ///< the triangles form a valid halfedge mesh

@@ -227,7 +227,7 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
     for (const std::string& failure : failures) message += "\n  " + failure;
     message +=
         "\n  (--on-open skip keeps unclosable meshes as receivers, --on-open open writes them "
-        "marked open)";
+        "marked open, --on-open slab casts them two-sided as thin slabs)";
     throw InputError(message);
   }
 

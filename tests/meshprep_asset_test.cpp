@@ -16,6 +16,8 @@
 #include "meshprep/adjacency.h"
 #include "meshprep/asset_check.h"
 #include "meshprep/caster.h"
+#include "meshprep/detail/float_rounding.h"
+#include "meshprep/repair.h"
 #include "meshprep/scene_build.h"
 #include "meshprep/shadow_mesh.h"
 #include "scratch_folder.h"
@@ -177,6 +179,65 @@ TEST(ShadowAsset, AShadowProxyKeepsItsRenderMeshAndPassesTheChecks) {
   for (const std::string& failure : check_asset(swollen).failures)
     named = named || failure.find("lie inside its shadow proxy") != std::string::npos;
   EXPECT_TRUE(named);
+}
+
+// A box [1, 2]^3 whose front face bulges to a vertex 1e-9 m past its top edge, joined to
+// the top face by a sliver: closed, with every face of non-zero area in doubles, but the
+// floats an asset stores put the vertex on the edge and give the sliver zero area.
+TriangleMesh box_with_float_sliver() {
+  TriangleMesh mesh;
+  mesh.positions = {{1, 1, 1}, {2, 1, 1}, {2, 2, 1}, {1, 2, 1}, {1, 1, 2},
+                    {2, 1, 2}, {2, 2, 2}, {1, 2, 2}, {1.5, 2 + 1e-9, 1 - 1e-9}};
+  mesh.triangles = {{0, 2, 1}, {0, 3, 8}, {0, 8, 2}, {3, 2, 8},             // front, sliver
+                    {3, 7, 6}, {3, 6, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5},  // top, back, bottom
+                    {0, 5, 4}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};  // sides
+  return mesh;
+}
+
+TEST(ShadowAsset, NoStoredFaceHasZeroArea) {
+  const TriangleMesh sliver = box_with_float_sliver();
+  ASSERT_EQ(zero_area_face_count(sliver), 0u);
+  ASSERT_TRUE(check_closure(sliver, false).bounds_volume);
+  TriangleMesh as_floats = sliver;
+  for (auto& p : as_floats.positions)
+    for (double& c : p) c = float_rounded(c);
+  ASSERT_EQ(zero_area_face_count(as_floats), 1u) << "the floats flatten the sliver";
+
+  CasterReport report;
+  AssetMesh built = prepare_caster("sliver", sliver, {}, report);
+  EXPECT_EQ(zero_area_face_count(stored_mesh(built)), 0u);
+  EXPECT_EQ(report.repairs.degenerate_faces_removed, 1u);
+  EXPECT_TRUE(built.closed);
+  for (size_t f = 0; f < built.triangles.size(); ++f) {
+    const auto& n = built.shadow.face_normals[3 * f];
+    EXPECT_GT(std::abs(n[0]) + std::abs(n[1]) + std::abs(n[2]), 0.5f) << "face " << f;
+  }
+  ShadowAsset asset;
+  built.tree_node = 0;
+  asset.tree.bounds = built.bounds;
+  asset.meshes.push_back(built);
+  AssetCheck check = check_asset(asset);
+  EXPECT_TRUE(check.failures.empty()) << check.failures.front();
+
+  // The same mesh stored with its flat sliver, as a builder that skips the step would:
+  // meshprep check refuses it, naming the faces.
+  AssetMesh& flat = asset.meshes[0];
+  flat.positions.clear();
+  for (const auto& p : as_floats.positions) flat.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+  flat.triangles = as_floats.triangles;
+  add_caster_tables(flat, "sliver", false, report);
+  check = check_asset(asset);
+  ASSERT_FALSE(check.failures.empty());
+  EXPECT_NE(check.failures.front().find("1 faces have zero area as stored"), std::string::npos)
+      << check.failures.front();
+
+  // --no-repair and --strict refuse to change it.
+  CasterOptions strict;
+  strict.strict = true;
+  EXPECT_THROW(prepare_caster("sliver", sliver, strict, report), InputError);
+  CasterOptions no_repair;
+  no_repair.repair = false;
+  EXPECT_THROW(prepare_caster("sliver", sliver, no_repair, report), UnclosableMeshError);
 }
 
 TEST(ShadowAsset, PassesTheKhronosValidator) {

@@ -197,6 +197,61 @@ TEST(MeshprepCli, AllUnclosablePartsAreListedOnceAndSkipBuildsTheRest) {
   EXPECT_NE(output.find("--on-open"), std::string::npos) << output;
 }
 
+// A window pane (an open quad) and a card (one triangle) in an export with a solid box:
+// by default both cast as drawn, closed by repair into zero-thickness slabs, as a mesh
+// that holds a solid part and a pane does; each is named once in a warning, and meshprep
+// check accepts them. --on-open fail refuses nothing that repair closes; --on-open open
+// writes an open sheet marked open when it is not repaired.
+TEST(MeshprepCli, OpenSheetsCastAsDrawnByDefault) {
+  TriangleMesh pane;
+  pane.positions = {{4, 0, 0}, {6, 0, 0}, {6, 2, 0}, {4, 2, 0}};
+  pane.triangles = {{0, 1, 2}, {0, 2, 3}};
+  TriangleMesh card;
+  card.positions = {{8, 0, 1}, {9, 0, 1}, {8, 1, 1}};
+  card.triangles = {{0, 1, 2}};
+  TriangleMesh framed = testing::box_mesh({10, 0, 0}, {11, 1, 1});
+  for (const auto& p : pane.positions) framed.positions.push_back({p[0] + 8, p[1], p[2]});
+  framed.triangles.push_back({8, 9, 10});
+  framed.triangles.push_back({8, 10, 11});
+  const fs::path scene = kMeshprep.folder() / "panes.gltf";
+  testing::write_gltf_parts(scene, {{"box", testing::box_mesh({0, 0, 0}, {1, 1, 1}), ""},
+                                    {"pane", pane, ""},
+                                    {"card", card, ""},
+                                    {"framed", framed, ""}});
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build panes.gltf -o slabs", &output), 0) << output;
+  for (const char* name : {"pane", "card", "framed"}) {
+    const std::string warning = std::string("warning: panes.gltf: mesh '") + name + "'";
+    const size_t at = output.find(warning);
+    EXPECT_NE(at, std::string::npos) << output;
+    EXPECT_EQ(output.find(warning, at + 1), std::string::npos) << "named once: " << output;
+  }
+  EXPECT_EQ(output.find("mesh 'box'"), std::string::npos) << output;
+  const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "slabs/panes.glb");
+  ASSERT_EQ(asset.meshes.size(), 4u);
+  EXPECT_EQ(asset.receivers.size(), 0u);
+  // Each sheet and its copy turned the other way: the pane 2 + 2 faces, the card 1 + 1,
+  // the framed mesh's box its 12 and its pane 2 + 2.
+  EXPECT_EQ(asset.meshes[1].triangles.size(), 4u);
+  EXPECT_EQ(asset.meshes[2].triangles.size(), 2u);
+  EXPECT_EQ(asset.meshes[3].triangles.size(), 16u);
+  for (const AssetMesh& mesh : asset.meshes) EXPECT_TRUE(mesh.closed) << mesh.name;
+  EXPECT_EQ(kMeshprep.run("check slabs/panes.glb", &output), 0) << output;
+  EXPECT_EQ(kMeshprep.run("build panes.gltf -o strict --on-open fail", &output), 0) << output;
+
+  const fs::path card_file = write_obj("card.obj", card);
+  EXPECT_EQ(kMeshprep.run("build '" + card_file.string() + "' -o card_fail --no-repair", &output), 2);
+  ASSERT_EQ(kMeshprep.run("build '" + card_file.string() +
+                              "' -o card_open --no-repair --on-open open",
+                          &output),
+            0)
+      << output;
+  EXPECT_NE(output.find("mesh 'card' is open (3 border edges); written marked open"),
+            std::string::npos)
+      << output;
+  EXPECT_FALSE(read_shadow_asset(kMeshprep.folder() / "card_open/card.glb").meshes[0].closed);
+}
+
 // Lights from the command line join the scene's own; a scene left without lights warns
 // that it has no loop tables.
 TEST(MeshprepCli, LightsFromTheCommandLineAndAWarningWithoutAny) {

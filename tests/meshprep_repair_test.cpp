@@ -10,6 +10,9 @@
 #include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/detail/planar_hole.h"
+#include "meshprep/detail/sheet_slab.h"
+#include "meshprep/detail/sliver_zip.h"
+#include "meshprep/detail/surface_check.h"
 #include "meshprep/repair.h"
 
 namespace wedge::meshprep {
@@ -192,6 +195,71 @@ TEST(Repair, SplitsANonManifoldEdgeIntoClosedPieces) {
   EXPECT_TRUE(check.bounds_volume);
   EXPECT_NO_THROW(build_adjacency(result.mesh, "repaired"));
   EXPECT_NEAR(signed_volume(result.mesh), 2.0, 1e-9);
+}
+
+// A CAD T-junction: the unit box [1, 2]^3 whose front face meets the top face's edge at
+// two extra vertices on that edge, bridged by a chain of two caps whose corners are
+// collinear. No flip removes the chain (each flip leaves a cap on the line); zipping
+// splits the top face at the two vertices and leaves a closed box of volume 1.
+TEST(SliverZip, ZipsAChainOfCapsAlongOneEdge) {
+  TriangleMesh mesh;
+  mesh.positions = {{1, 1, 1},    {2, 1, 1}, {2, 2, 1}, {1, 2, 1}, {1, 1, 2},
+                    {2, 1, 2},    {2, 2, 2}, {1, 2, 2}, {1.25, 2, 1}, {1.75, 2, 1}};
+  mesh.triangles = {{0, 2, 1}, {0, 3, 8}, {0, 8, 9}, {0, 9, 2},  // front, to the edge's vertices
+                    {3, 2, 9}, {3, 9, 8},                        // the caps
+                    {3, 7, 6}, {3, 6, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5},
+                    {0, 5, 4}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};
+  ASSERT_EQ(zero_area_face_count(mesh), 2u);
+  ASSERT_EQ(check_surface(mesh).boundary_edges, 0u);
+  EXPECT_EQ(zip_collinear_slivers(mesh), 2u);
+  EXPECT_EQ(mesh.triangles.size(), 16u);
+  EXPECT_EQ(mesh.positions.size(), 10u);
+  EXPECT_EQ(zero_area_face_count(mesh), 0u);
+  expect_sound(mesh, 1.0);
+  // remove_zero_area_faces reaches the same end, CGAL's flips first.
+  TriangleMesh again = mesh;
+  EXPECT_EQ(remove_zero_area_faces(again), 0u) << "nothing left to remove";
+}
+
+// An open sheet thickened into a slab: a 2 m square pane becomes a closed, outward box
+// of exactly its area times the thickness (its vertex normals all agree), with no face of
+// zero area; a closed part beside it stays one layer, as it was.
+TEST(SheetSlab, ThickensOpenPartsAndKeepsClosedOnes) {
+  TriangleMesh sheet;
+  sheet.positions = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+  sheet.triangles = {{0, 1, 2}, {0, 2, 3}};
+  const TriangleMesh box = testing::box_mesh({5, 0, 0}, {6, 1, 1});
+  for (const auto& t : box.triangles) sheet.triangles.push_back({t[0] + 4, t[1] + 4, t[2] + 4});
+  sheet.positions.insert(sheet.positions.end(), box.positions.begin(), box.positions.end());
+  const double thickness = sheet_slab_thickness(sheet);
+  EXPECT_DOUBLE_EQ(thickness, std::hypot(6.0, 2.0, 1.0) / 2000);
+  const TriangleMesh slab = sheet_slab(sheet, thickness);
+  EXPECT_EQ(slab.triangles.size(), 2u + 12u + 2u + 4u * 2u);
+  EXPECT_EQ(slab.positions.size(), 4u + 8u + 4u);
+  expect_sound(slab, 4 * thickness + 1);
+  EXPECT_EQ(zero_area_face_count(slab), 0u);
+  for (size_t v = 0; v < 4; ++v) {
+    EXPECT_DOUBLE_EQ(slab.positions[v][2], thickness / 2);
+    EXPECT_DOUBLE_EQ(slab.positions[12 + v][2], -thickness / 2);
+  }
+  // Far from the origin the floats' step sets the floor: 2^-12 of the largest coordinate.
+  TriangleMesh far = sheet;
+  for (auto& p : far.positions) p[0] += 4096;
+  EXPECT_DOUBLE_EQ(sheet_slab_thickness(far), 4102.0 / 4096);
+}
+
+// oriented_sheet turns a soup that repair cannot close into one sheet: a double-sided
+// card's two copies become one, faces agree in orientation, and a zero-area face goes.
+TEST(SheetSlab, OrientedSheetMergesCopiesAndDropsLines) {
+  TriangleMesh card;
+  card.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 2, 0}, {0, 0, 0}};
+  card.triangles = {{0, 1, 2}, {2, 1, 5}, {1, 3, 2}, {2, 3, 1}, {0, 3, 4}};
+  const TriangleMesh sheet = oriented_sheet(card);
+  EXPECT_EQ(sheet.triangles.size(), 2u);
+  EXPECT_EQ(sheet.positions.size(), 4u);
+  EXPECT_EQ(zero_area_face_count(sheet), 0u);
+  const TriangleMesh slab = sheet_slab(sheet, sheet_slab_thickness(sheet));
+  expect_sound(slab, 1.0 * sheet_slab_thickness(sheet));
 }
 
 TEST(ClosureCheck, CountsSelfIntersections) {

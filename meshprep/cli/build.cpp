@@ -198,13 +198,17 @@ void add_build_command(CLI::App& app) {
                   "fail when any repair would be needed");
   build
       ->add_option("--on-open", command->options.casters.on_open,
-                   "meshes that cannot be closed: fail (after listing all), skip (keep as "
-                   "receivers), open (write marked open)")
+                   "meshes that cannot be closed into solids (window panes, cards, open "
+                   "CAD parts): slab (cast two-sided as drawn, thickened into a thin closed "
+                   "slab), fail (after listing all), skip (keep as receivers), open (write "
+                   "marked open)")
       ->transform(CLI::CheckedTransformer(
-          std::map<std::string, OnOpen>{
-              {"fail", OnOpen::fail}, {"skip", OnOpen::skip}, {"open", OnOpen::open}},
+          std::map<std::string, OnOpen>{{"fail", OnOpen::fail},
+                                        {"skip", OnOpen::skip},
+                                        {"open", OnOpen::open},
+                                        {"slab", OnOpen::slab}},
           CLI::ignore_case))
-      ->default_str("fail");
+      ->default_str("slab");
   build->add_flag("--allow-open", command->allow_open, "the same as --on-open open");
   build->add_option("--light", command->lights,
                     "add a static point light at x,y,z metres with a radius (and a range) in "
