@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "core/errors.h"
 #include "core/file_io.h"
@@ -60,6 +61,16 @@ class ObjCursor {
     while (at_ < end_ && *at_ != ' ' && *at_ != '\t' && *at_ != '\n' && *at_ != '\r' && *at_ != '#')
       ++at_;
     return {start, static_cast<size_t>(at_ - start)};
+  }
+
+  // The rest of the statement as text, blanks trimmed at both ends (a part's name).
+  std::string rest_of_statement() {
+    skip_blanks();
+    const char* start = at_;
+    while (at_ < end_ && *at_ != '\n' && *at_ != '#') ++at_;
+    const char* stop = at_;
+    while (stop > start && (stop[-1] == ' ' || stop[-1] == '\t' || stop[-1] == '\r')) --stop;
+    return {start, static_cast<size_t>(stop - start)};
   }
 
   // A number token; a non-finite one is refused unless `keep_non_finite`.
@@ -124,9 +135,16 @@ ObjGeometry parse_obj(const char* text, size_t size, const std::string& name,
   ObjGeometry geometry;
   ObjCursor cursor(text, size, name);
   std::vector<std::uint32_t> corners;
+  std::map<std::string, std::uint32_t> part_index{{"", 0}};
+  std::uint32_t part = 0;
   while (!cursor.done()) {
     const std::string_view keyword = cursor.keyword();
-    if (keyword == "v") {
+    if (keyword == "o" || keyword == "g") {
+      const auto [it, added] = part_index.emplace(
+          cursor.rest_of_statement(), static_cast<std::uint32_t>(geometry.part_names.size()));
+      if (added) geometry.part_names.push_back(it->first);
+      part = it->second;
+    } else if (keyword == "v") {
       const bool keep = lenient != nullptr;
       const double x = cursor.number("an x coordinate after 'v'", keep);
       const double y = cursor.number("a y coordinate", keep);
@@ -153,8 +171,10 @@ ObjGeometry parse_obj(const char* text, size_t size, const std::string& name,
       if (corners.size() < 3) {
         if (!dropped) ++geometry.short_faces;
       } else if (!dropped) {
-        for (size_t k = 1; k + 1 < corners.size(); ++k)
+        for (size_t k = 1; k + 1 < corners.size(); ++k) {
           geometry.triangles.push_back({corners[0], corners[k], corners[k + 1]});
+          geometry.part_of.push_back(part);
+        }
       }
     }
     cursor.next_line();

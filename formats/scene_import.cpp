@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <fstream>
+#include <set>
 
 #include "core/errors.h"
 #include "core/file_io.h"
 #include "formats/detail/draco_codec.h"
 #include "formats/detail/gltf_import.h"
+#include "formats/detail/obj_reader.h"
 
 namespace wedge {
 
@@ -63,6 +65,37 @@ ImportedScene import_draco(const fs::path& file, const ImportOptions& options) {
   return scene;
 }
 
+// An OBJ export: one caster per `o` or `g` part that holds faces, named after it (the
+// faces before any part, or a file of one part, after the file's stem), so that one part
+// that cannot be closed leaves the others as they are.
+ImportedScene import_obj(const fs::path& file, const ImportOptions& options) {
+  const std::string name = file.string();
+  check_file_size(file, options);
+  LenientDrops drops;
+  const ObjGeometry obj = read_obj(file, options.lenient ? &drops : nullptr);
+  check_triangle_limit(obj.triangles.size(), name, options);
+  std::vector<std::vector<std::array<std::uint32_t, 3>>> parts(obj.part_names.size());
+  for (size_t t = 0; t < obj.triangles.size(); ++t) parts[obj.part_of[t]].push_back(obj.triangles[t]);
+  const size_t filled = static_cast<size_t>(
+      std::count_if(parts.begin(), parts.end(), [](const auto& part) { return !part.empty(); }));
+  ImportedScene scene;
+  std::set<std::string> names;
+  for (size_t p = 0; p < parts.size(); ++p) {
+    if (parts[p].empty()) continue;
+    std::string mesh = filled == 1 || obj.part_names[p].empty() ? file.stem().string()
+                                                                 : obj.part_names[p];
+    for (int copy = 1; !names.insert(mesh).second; ++copy)
+      mesh = (filled == 1 || obj.part_names[p].empty() ? file.stem().string() : obj.part_names[p]) +
+             "#" + std::to_string(copy);
+    TriangleMesh welded = make_welded_mesh(obj.positions, parts[p], name + ": part '" + mesh + "'",
+                                           options.lenient ? &drops : nullptr);
+    if (!welded.triangles.empty()) scene.meshes.push_back({mesh, std::move(welded), true});
+  }
+  if (scene.meshes.empty()) throw InputError(name + ": the mesh holds no faces");
+  warn_of_drops(drops, name, scene);
+  return scene;
+}
+
 }  // namespace
 
 size_t estimated_memory_bytes(size_t triangles) {
@@ -82,7 +115,8 @@ ImportedScene import_scene(const fs::path& file, const ImportOptions& options) {
     return import_gltf(file, options);
   }
   if (extension == ".drc") return import_draco(file, options);
-  if (extension == ".obj" || extension == ".ply" || extension == ".off" || extension == ".stl") {
+  if (extension == ".obj") return import_obj(file, options);
+  if (extension == ".ply" || extension == ".off" || extension == ".stl") {
     check_file_size(file, options);
     ImportedScene scene;
     LenientDrops drops;

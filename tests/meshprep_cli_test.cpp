@@ -2,6 +2,8 @@
 // with the exit codes of ARCHITECTURE.md (0 ok, 1 usage, 2 bad input, 3 check failed).
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "cli_runner.h"
 #include "formats/shadow_asset.h"
 #include "gltf_fixture.h"
@@ -250,6 +252,50 @@ TEST(MeshprepCli, OpenSheetsCastAsDrawnByDefault) {
             std::string::npos)
       << output;
   EXPECT_FALSE(read_shadow_asset(kMeshprep.folder() / "card_open/card.glb").meshes[0].closed);
+}
+
+// An OBJ export keeps its `o` and `g` parts as separate casters, named after them (a
+// `g` that names a part again resumes it): the one part whose faces all have zero area
+// fails alone, by name, and --on-open skip keeps it as a receiver beside the others.
+TEST(MeshprepCli, ObjPartsAreSeparateCasters) {
+  const fs::path file = kMeshprep.folder() / "parts.obj";
+  {
+    std::ofstream obj(file);
+    const TriangleMesh box = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+    for (const double x : {0.0, 3.0})
+      for (const auto& p : box.positions) obj << "v " << p[0] + x << ' ' << p[1] << ' ' << p[2] << '\n';
+    obj << "v 6 0 0\nv 7 0 0\nv 8 0 0\n";
+    const auto faces = [&](std::uint32_t base, size_t from, size_t to) {
+      for (size_t t = from; t < to; ++t)
+        obj << "f " << box.triangles[t][0] + base << ' ' << box.triangles[t][1] + base << ' '
+            << box.triangles[t][2] + base << '\n';
+    };
+    obj << "o left box\n";
+    faces(1, 0, 6);
+    obj << "g line\nf 17 18 19\n";
+    obj << "g right\n";
+    faces(9, 0, 12);
+    obj << "g left box\n";  // resumes the first part
+    faces(1, 6, 12);
+  }
+  std::string output;
+  EXPECT_EQ(kMeshprep.run("build '" + file.string() + "' -o obj_failed", &output), 2);
+  EXPECT_NE(output.find("parts.obj: 1 of 3 meshes failed"), std::string::npos) << output;
+  EXPECT_NE(output.find("mesh 'line': all 1 faces have zero area"), std::string::npos) << output;
+  ASSERT_EQ(kMeshprep.run("build '" + file.string() + "' -o obj_skip --on-open skip", &output), 0)
+      << output;
+  const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "obj_skip/parts.glb");
+  ASSERT_EQ(asset.meshes.size(), 2u);
+  EXPECT_EQ(asset.meshes[0].name, "left box");
+  EXPECT_EQ(asset.meshes[0].triangles.size(), 12u);
+  EXPECT_TRUE(asset.meshes[0].closed);
+  EXPECT_EQ(asset.meshes[1].name, "right");
+  ASSERT_EQ(asset.receivers.size(), 1u);
+  EXPECT_EQ(asset.receivers[0].name, "line");
+  // A file of one part is one caster named after the file, as before.
+  const fs::path single = write_obj("single.obj", testing::box_mesh({0, 0, 0}, {1, 1, 1}));
+  ASSERT_EQ(kMeshprep.run("build '" + single.string() + "' -o obj_single", &output), 0) << output;
+  EXPECT_EQ(read_shadow_asset(kMeshprep.folder() / "obj_single/single.glb").meshes[0].name, "single");
 }
 
 // Lights from the command line join the scene's own; a scene left without lights warns

@@ -22,11 +22,17 @@ namespace wedge {
 struct ObjGeometry {
   std::vector<std::array<double, 3>> positions;
   std::vector<std::array<std::uint32_t, 3>> triangles;
+  /// The file's parts: each `o NAME` or `g NAME` statement starts (or, for a name seen
+  /// before, resumes) the part of that name; faces before any belong to the part named "".
+  /// Names in the order of their first statement.
+  std::vector<std::string> part_names{""};
+  /// Per triangle, its part (an index into part_names).
+  std::vector<std::uint32_t> part_of;
   /// Faces with fewer than three corners, skipped (as OpenMesh's reader skips them).
   size_t short_faces = 0;
 };
 
-/// Parses OBJ text; `name` starts every error. Throws InputError naming the line for a
+/// Parses OBJ text (`o` and `g` statements name the parts); `name` starts every error. Throws InputError naming the line for a
 /// `v` without three numbers, a corner that is not an index, an index of 0, or one that
 /// refers past the file's vertices, and for a non-finite coordinate. With `lenient`, a
 /// face with a bad index is dropped and counted there, and a non-finite coordinate is
