@@ -115,8 +115,12 @@ std::vector<FusedCaster> fused_mesh_casters(const std::vector<glm::dvec3>& verti
     };
     fused[i].a = vertices[e.a];
     fused[i].b = vertices[e.b];
-    fused[i].witness = {witness(e.face_ab, e.a, e.b), witness(e.face_ba, e.b, e.a)};
-    parent[find_root(parent, e.face_ab)] = find_root(parent, e.face_ba);
+    fused[i].open = e.face_ba == kNoMeshFace;
+    // An open edge's one face lies on its inner side, in its plane (a loop's rule); it
+    // is its witness from both sides, so that the viewer's two-face test sees a fin.
+    const glm::dvec3 front = witness(e.face_ab, e.a, e.b);
+    fused[i].witness = {front, fused[i].open ? front : witness(e.face_ba, e.b, e.a)};
+    if (!fused[i].open) parent[find_root(parent, e.face_ab)] = find_root(parent, e.face_ba);
   }
   std::map<size_t, size_t> caster_of_root;
   std::vector<FusedCaster> casters;
@@ -149,13 +153,18 @@ std::vector<FusedCaster> fused_mesh_casters(const std::vector<glm::dvec3>& verti
   for (size_t i = 0; i < edges.size(); ++i) {
     FusedCaster& caster = caster_of(edges[i].face_ab);
     const FusedEdge& e = fused[i];
+    caster.edges.push_back(e);
+    // A surface with a border has no inside to be convex about.
+    if (e.open) {
+      caster.one_layer = false;
+      continue;
+    }
     // A closed, connected, embedded surface that is locally convex at every edge bounds a
     // convex solid (Tietze's theorem): the face b -> a must not rise above the plane of
     // a -> b.
     const glm::dvec3 normal = glm::cross(e.b - e.a, e.witness[0] - e.a);
     const double scale = glm::length(normal) * glm::length(e.witness[1] - e.a);
     if (glm::dot(normal, e.witness[1] - e.a) > 1e-9 * scale) caster.one_layer = false;
-    caster.edges.push_back(e);
   }
   return casters;
 }

@@ -43,8 +43,9 @@ namespace wedge {
 struct FusedEdge {
   glm::dvec3 a, b;
   /// A point of each face on the edge, off its line: the face that runs a -> b, then the
-  /// one that runs b -> a. For an open edge (a planar loop's boundary) witness[0] is a point
-  /// on the loop's inner side in its plane, and witness[1] is unused.
+  /// one that runs b -> a. For an open edge (a planar loop's boundary, a border of a mesh
+  /// written open) witness[0] is a point on the inner side in its plane, and witness[1] is
+  /// unused for a loop and witness[0] again for a mesh.
   std::array<glm::dvec3, 2> witness{};
   bool open = false;
 };
@@ -60,8 +61,12 @@ struct FusedCaster {
   bool one_layer = false;
 };
 
-/// One edge of an indexed closed mesh: vertices a and b, the face that runs a -> b and the
-/// one that runs b -> a (indices into the mesh's triangles).
+/// Marks the missing face of a border edge (MeshEdge::face_ba).
+inline constexpr std::uint32_t kNoMeshFace = 0xffffffffu;
+
+/// One edge of an indexed mesh: vertices a and b, the face that runs a -> b and the one
+/// that runs b -> a (indices into the mesh's triangles; kNoMeshFace for the second when
+/// the edge is a border of a mesh written open).
 struct MeshEdge {
   std::uint32_t a = 0, b = 0;
   std::uint32_t face_ab = 0, face_ba = 0;
@@ -76,7 +81,9 @@ std::vector<MeshEdge> mesh_edges_by_index(const std::vector<glm::dvec3>& vertice
 /// The casters of a closed mesh with the topology `edges` gives it (the asset's adjacency,
 /// or mesh_edges_by_index): each connected component over those edges. Pinched vertices
 /// and edges (one position used by several components or sheets, kept apart by their
-/// indices) are allowed. Throws InputError for an edge that names a face not on it.
+/// indices) are allowed. A border edge (an asset mesh written open) is an open FusedEdge,
+/// as a planar loop's is, and its caster is never one layer. Throws InputError for an
+/// edge that names a face not on it.
 std::vector<FusedCaster> fused_mesh_casters(const std::vector<glm::dvec3>& vertices,
                                             const std::vector<std::array<std::uint32_t, 3>>& triangles,
                                             const std::vector<MeshEdge>& edges);

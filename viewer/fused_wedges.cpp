@@ -19,11 +19,14 @@ std::vector<FusedCaster> asset_mesh_casters(const AssetMesh& mesh) {
   std::vector<MeshEdge> edges;
   edges.reserve(mesh.edges.size());
   for (const EdgeRecord& record : mesh.edges) {
-    if (record.f0 == kNoFace || record.f1 == kNoFace)
-      throw InputError("wedge-fused: mesh " + mesh.name +
-                       ": an edge has one face (the mesh is open)");
-    edges.push_back(record.f0_forward ? MeshEdge{record.v0, record.v1, record.f0, record.f1}
-                                      : MeshEdge{record.v0, record.v1, record.f1, record.f0});
+    // A mesh written open (--on-open open) has border edges of one face, f0.
+    const std::uint32_t f1 = record.f1 == kNoFace ? kNoMeshFace : record.f1;
+    if (record.f1 == kNoFace)
+      edges.push_back(record.f0_forward ? MeshEdge{record.v0, record.v1, record.f0, f1}
+                                        : MeshEdge{record.v1, record.v0, record.f0, f1});
+    else
+      edges.push_back(record.f0_forward ? MeshEdge{record.v0, record.v1, record.f0, f1}
+                                        : MeshEdge{record.v0, record.v1, f1, record.f0});
   }
   try {
     return fused_mesh_casters(caster_vertices(mesh), mesh.triangles, edges);

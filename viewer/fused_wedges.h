@@ -36,8 +36,9 @@ std::vector<glm::dvec3> caster_vertices(const AssetMesh& mesh);
 
 /// lutgen's casters of one shadow mesh, with the topology of the asset's own adjacency
 /// (its edge records, whose quads the volumes extrude), never re-welded by position: a
-/// pinch that repair split apart stays apart. Throws InputError, naming the mesh, for an
-/// open edge or an edge record that does not match its faces.
+/// pinch that repair split apart stays apart; the border edges of a mesh written open are
+/// open edges. Throws InputError, naming the mesh, for an edge record that does not match
+/// its faces.
 std::vector<FusedCaster> asset_mesh_casters(const AssetMesh& mesh);
 
 /// The wedges of every potential silhouette edge of every mesh of `asset` that the light

@@ -3,7 +3,8 @@
 # Debian's libcgal-demo data set (several with holes, open borders, inconsistent
 # orientation or degenerate faces), then derived files made by independent tools:
 # a glTF by Debian's gltfpack, a .drc by draco_encoder, a KHR_draco_mesh_compression
-# glTF by draco_transcoder; and scan scenes (scan_scene.py): issue 13's dense 52k-triangle
+# glTF by draco_transcoder; models of Debian's assimp-testmodels and its IFC building
+# converted by assimp; and scan scenes (scan_scene.py): issue 13's dense 52k-triangle
 # armadillo, issue 14's blob and dragon. Usage: make_testdata.sh OUTDIR (make runs it when these scripts change)
 set -eu
 mkdir -p "$(dirname "$1")"
@@ -36,5 +37,18 @@ python3 "$here/scan_scene.py" meshes/armadillo.off derived/dense_scan.gltf
 # Issue 14's shadow-LOD screen target: a wide blob and a coiled dragon under a 0.5 m light.
 python3 "$here/scan_scene.py" meshes/blobby.off derived/blobby_scan.gltf --light-radius 0.5
 python3 "$here/scan_scene.py" meshes/ChineseDragon-10kv.off derived/dragon_scan.gltf --light-radius 0.5
-rm -rf deb data libcgal-demo_*.deb download.log
+# Real models from Debian's assimp-testmodels in every format meshprep reads (the ones an
+# outside run found wedge-fused refusing among them), and its IFC building AC14-FZK-Haus
+# converted to glTF 2.0 by assimp's own command-line tool: real architectural CAD.
+apt-get download assimp-testmodels >>download.log 2>&1 || { cat download.log; exit 1; }
+dpkg-deb -x assimp-testmodels_*.deb assimp-deb
+models=assimp-deb/usr/share/assimp/models
+mkdir -p assimp
+for m in OBJ/WusonOBJ.obj OBJ/concave_polygon.obj OBJ/regr01.obj OBJ/spider.obj PLY/Wuson.ply \
+  PLY/cube_binary.ply OFF/Wuson.off STL/sphereWithHole.stl STL/Spider_binary.stl STL/Wuson.stl \
+  glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb; do
+  cp "$models/$m" assimp/
+done
+assimp export "$models/IFC/AC14-FZK-Haus.ifc" derived/fzk_haus.glb -fglb2 >/dev/null
+rm -rf deb data libcgal-demo_*.deb assimp-deb assimp-testmodels_*.deb download.log
 cd / && rm -rf "$out" && mv "$out.tmp" "$out" && touch "$out/.ready"
