@@ -218,8 +218,12 @@ ChartData fused_error_vs_samples(const ChartOptions& options, Progress& progress
                        }});
   }
   std::vector<std::shared_ptr<const FusedEstimator>> estimators;
-  for (FusedRule rule : {FusedRule::control_variate, FusedRule::share}) {
+  std::vector<const char*> rule_names;
+  for (const auto& [rule, rule_name] : {std::pair(FusedRule::regression, "regression"),
+                                        std::pair(FusedRule::control_variate, "control-variate"),
+                                        std::pair(FusedRule::share, "share")}) {
     for (int samples : kFusedSampleCounts) {
+      rule_names.push_back(rule_name);
       estimators.push_back(std::make_shared<const FusedEstimator>(scene, samples, rule));
       methods.push_back({"", [fused = estimators.back()](const Scene&, glm::dvec3 p) {
                            return fused->estimate(p).visible;
@@ -231,8 +235,7 @@ ChartData fused_error_vs_samples(const ChartOptions& options, Progress& progress
   csv << "rule,samples,penumbra_rms_error,penumbra_max_error\n";
   for (size_t m = references.size(); m < methods.size(); ++m) {
     const FusedEstimator& fused = *estimators[m - references.size()];
-    csv << (m - references.size() < std::size(kFusedSampleCounts) ? "control-variate" : "share")
-        << "," << fused.samples() << "," << number(result.errors[m].penumbra.rms) << ","
+    csv << rule_names[m - references.size()] << "," << fused.samples() << "," << number(result.errors[m].penumbra.rms) << ","
         << number(result.errors[m].penumbra.max) << "\n";
   }
   progress.advance(12);

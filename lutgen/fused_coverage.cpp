@@ -1,6 +1,7 @@
 #include "lutgen/fused_coverage.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <functional>
 #include <glm/geometric.hpp>
 #include <map>
@@ -350,6 +351,42 @@ class LightView {
 
 }  // namespace
 
+double sampled_visible(FusedRule rule, const std::vector<int>& depths, double mean_depth) {
+  const double count = double(depths.size());
+  double lit = 0, depth_sum = 0, excess = 0;
+  for (const int depth : depths) {
+    lit += depth <= 0;
+    depth_sum += depth;
+    excess += std::max(depth - 1, 0);
+  }
+  switch (rule) {
+    case FusedRule::share:
+      return lit / count;
+    case FusedRule::control_variate:
+      // [DC = 0] = (1 - DC) + max(DC - 1, 0) for DC >= 0: the exact mean of the linear
+      // part plus the samples' mean excess.
+      return 1.0 - mean_depth + excess / count;
+    case FusedRule::regression:
+      break;
+  }
+  // The regression estimator (Rubinstein and Kroese, "Simulation and the Monte Carlo
+  // Method", section 5.3): Y = [DC <= 0], control X = DC of known mean mu, Y's mean minus
+  // beta (X's sample mean - mu), beta the samples' own least-squares slope of Y on X. The
+  // moments are sums of integers, exact in doubles, as the viewer's sample pass sums them.
+  double squares = 0, lit_depths = 0;
+  for (const int depth : depths) {
+    squares += double(depth) * depth;
+    lit_depths += depth <= 0 ? depth : 0;
+  }
+  const double mean_lit = lit / count, mean_sampled = depth_sum / count;
+  const double variance = squares - depth_sum * mean_sampled;
+  const double covariance = lit_depths - depth_sum * mean_lit;
+  // Samples that all see one depth give no slope: the one-layer relation Y = 1 - X where
+  // they are lit or in one layer (the control variate's -1), none deeper.
+  const double slope = variance > 0 ? covariance / variance : mean_sampled <= 1 ? -1.0 : 0.0;
+  return mean_lit - slope * (mean_sampled - mean_depth);
+}
+
 FusedEstimator::FusedEstimator(const Scene& scene, int samples, FusedRule rule)
     : scene_(scene),
       rule_(rule),
@@ -431,18 +468,15 @@ FusedEstimate FusedEstimator::estimate(glm::dvec3 receiver) const {
     result.visible = 1.0 - std::clamp(mean_depth, 0.0, 1.0);
     return result;
   }
-  double estimate = 0;
+  std::vector<int> depths;
+  depths.reserve(samples_.size());
   for (const glm::dvec2 sample : samples_) {
     int depth = result.centre_count;  // DC(s) = DC(O) - sum over the edges beyond s of sigma
     for (const Crossing& c : crossings)
       if (crosses_towards(c.a, c.b, c.centre_side, sample)) depth -= c.sigma;
-    // [DC = 0] = (1 - DC) + max(DC - 1, 0) for DC >= 0: a share of samples, or the exact
-    // mean of the linear part plus a share of the excess.
-    estimate += rule_ == FusedRule::share ? double(depth <= 0) : double(std::max(depth - 1, 0));
+    depths.push_back(depth);
   }
-  estimate /= double(samples_.size());
-  result.visible =
-      std::clamp(rule_ == FusedRule::share ? estimate : 1.0 - mean_depth + estimate, 0.0, 1.0);
+  result.visible = std::clamp(sampled_visible(rule_, depths, mean_depth), 0.0, 1.0);
   return result;
 }
 

@@ -122,9 +122,19 @@ struct FusedEstimate {
 
 /// How the samples give the visible fraction.
 enum class FusedRule {
+  /// the share of samples with DC <= 0, less the least-squares slope of that on DC times
+  /// the samples' error in mean DC (a regression estimator, with DC's exact mean as its
+  /// control). Where no layers overlap the slope is -1 and the answer exact, as the
+  /// control variate's; over deep stacks the slope falls towards 0, so DC's large spread
+  /// adds no noise (the control variate's error grows with it).
+  regression,
   control_variate,  ///< the exact mean of 1 - DC plus the sampled mean of max(DC - 1, 0)
   share,            ///< the share of samples with DC <= 0
 };
+
+/// The visible fraction that `rule` gives from the samples' depths DC(s_k) and the exact
+/// mean depth, unclamped (FusedEstimator and the viewer's sample pass compute the same).
+double sampled_visible(FusedRule rule, const std::vector<int>& depths, double mean_depth);
 
 /// `common-fused` for a scene's light, with `samples` samples (fixed: no rotation) and the
 /// exact term E of the light's shape: the disk of the common plane for a sphere light,
@@ -134,7 +144,7 @@ class FusedEstimator {
  public:
   /// Prepares `scene`'s casters and the light's potential silhouettes. `scene` must outlive
   /// the estimator. Throws InputError as fused_casters does.
-  FusedEstimator(const Scene& scene, int samples, FusedRule rule = FusedRule::control_variate);
+  FusedEstimator(const Scene& scene, int samples, FusedRule rule = FusedRule::regression);
   /// `common-fused`.
   std::string name() const { return "common-fused"; }
   /// The visible fraction at `receiver`.

@@ -142,6 +142,12 @@ target_compile_definitions(viewer_real_models_test PRIVATE
   WEDGE_TESTDATA_DIR="${PROJECT_BINARY_DIR}/testdata")
 gtest_discover_tests(viewer_real_models_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
+add_executable(viewer_architecture_test viewer_architecture_test.cpp)
+target_link_libraries(viewer_architecture_test PRIVATE wedge_viewer GTest::gtest_main)
+target_compile_definitions(viewer_architecture_test PRIVATE
+  WEDGE_TESTDATA_DIR="${PROJECT_BINARY_DIR}/testdata")
+gtest_discover_tests(viewer_architecture_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
+
 add_executable(viewer_fused_test viewer_fused_test.cpp)
 target_link_libraries(viewer_fused_test PRIVATE wedge_viewer GTest::gtest_main)
 target_compile_definitions(viewer_fused_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

@@ -189,3 +189,76 @@ TEST(FusedEstimator, ConvergesToTheUnionWithSamples) {
 
 }  // namespace
 }  // namespace wedge
+
+namespace wedge {
+namespace {
+
+// Two unit cubes that touch along the edge x = y = 1, given as one indexed mesh whose
+// shared edge has its own vertices in each cube (as repair splits it): by index they are
+// two convex casters of 18 edges each. Welded by position, as the casters once were, the
+// edge had four faces and the mesh was refused.
+TEST(FusedCasters, APinchedEdgeStaysTwoCasters) {
+  Scene scene;
+  scene.light = {{0, 0, 6}, 0.5};
+  for (const double offset : {0.0, 1.0}) {
+    std::vector<glm::dvec3> vertices;
+    for (int corner = 0; corner < 8; ++corner)
+      vertices.emplace_back(offset + (corner & 1), offset + ((corner >> 1) & 1), (corner >> 2) & 1);
+    add_mesh(scene, vertices,
+             {{0, 2, 1},
+              {1, 2, 3},
+              {4, 5, 6},
+              {5, 7, 6},
+              {0, 1, 4},
+              {1, 5, 4},
+              {2, 6, 3},
+              {3, 6, 7},
+              {0, 4, 2},
+              {2, 4, 6},
+              {1, 3, 5},
+              {3, 7, 5}});
+  }
+  const std::vector<FusedCaster> casters = fused_casters(scene);
+  ASSERT_EQ(casters.size(), 2u);
+  for (const FusedCaster& caster : casters) {
+    EXPECT_EQ(caster.edges.size(), 18u);
+    EXPECT_TRUE(caster.one_layer);
+  }
+}
+
+// The regression estimator is exact wherever the samples see at most one layer (the
+// slope is -1 and the answer the exact mean's), whatever the samples; over a deep stack,
+// where DC spreads far more than the lit share does, it has less error than the control
+// variate's fixed slope, and than the plain share of samples.
+TEST(FusedEstimator, TheRegressionIsExactInOneLayerAndHoldsOverDeepStacks) {
+  EXPECT_DOUBLE_EQ(sampled_visible(FusedRule::regression, {0, 1, 1, 0, 1}, 0.55), 0.45);
+  EXPECT_DOUBLE_EQ(sampled_visible(FusedRule::regression, {1, 1, 1, 1}, 0.3), 0.7);
+  EXPECT_DOUBLE_EQ(sampled_visible(FusedRule::regression, {0, 0}, 0.1), 0.9);
+  EXPECT_DOUBLE_EQ(sampled_visible(FusedRule::regression, {3, 3, 3}, 2.6), 0.0);
+  // A light of 4096 points: a quarter lit (DC 0), the rest under 1 to 12 layers.
+  std::vector<int> light;
+  std::uint32_t state = 12345;
+  const auto next = [&] { return (state = state * 1664525u + 1013904223u) >> 8; };
+  for (int i = 0; i < 4096; ++i) light.push_back(i % 4 == 0 ? 0 : 1 + int(next() % 12));
+  double mean = 0;
+  for (int depth : light) mean += depth;
+  mean /= double(light.size());
+  const double truth = 0.25;
+  double squared[3] = {0, 0, 0};
+  const FusedRule rules[3] = {FusedRule::regression, FusedRule::control_variate, FusedRule::share};
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<int> depths;
+    for (int k = 0; k < 64; ++k) depths.push_back(light[next() % light.size()]);
+    for (int r = 0; r < 3; ++r)
+      squared[r] +=
+          std::pow(std::clamp(sampled_visible(rules[r], depths, mean), 0.0, 1.0) - truth, 2);
+  }
+  EXPECT_LT(squared[0], squared[2]);
+  EXPECT_LT(squared[0], squared[1] / 4);
+  std::printf(
+      "64 samples over a deep stack, RMS: regression %.4f, control variate %.4f, share %.4f\n",
+      std::sqrt(squared[0] / 400), std::sqrt(squared[1] / 400), std::sqrt(squared[2] / 400));
+}
+
+}  // namespace
+}  // namespace wedge

@@ -152,7 +152,8 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
     const AssetLight& light = asset.lights[0];
     cpu_scene.light = {{light.position[0], light.position[1], light.position[2]}, light.radius};
     if (light.shape == "rect") cpu_scene.planar_light = planar_light_of(light);
-    for (const AssetMesh& mesh : asset.meshes) add_mesh(cpu_scene, caster_vertices(mesh), mesh.triangles);
+    for (const AssetMesh& mesh : asset.meshes)
+      add_mesh(cpu_scene, caster_vertices(mesh), mesh.triangles);
     const FusedEstimator cpu(cpu_scene, 32);
     size_t ground = 0, close = 0, sampled = 0;
     double total = 0, worst = 0;
@@ -249,8 +250,103 @@ TEST_F(Fused, RefusesOddSampleCounts) {
   OverlapScene overlap;
   overlap.options.fused.samples = 24;  // not a power of two
   EXPECT_THROW(render_frame(overlap.asset, overlap.scene, overlap.options), UsageError);
-  overlap.options.fused.samples = 256;  // more than the shader's uniform array holds
+  overlap.options.fused.samples = 256;  // more than the offered counts
   EXPECT_THROW(render_frame(overlap.asset, overlap.scene, overlap.options), UsageError);
+}
+
+}  // namespace
+}  // namespace wedge::viewer
+
+namespace wedge::viewer {
+namespace {
+
+// The dense scan of DenseScanStaysWithinHalfAPercentOfPixels, built and uploaded, with
+// lutgen's common-fused over the same casters and topology.
+struct DenseScan {
+  meshprep::SceneReport report;
+  ShadowAsset asset =
+      meshprep::build_scene(WEDGE_TESTDATA_DIR "/derived/dense_scan.gltf", {}, report);
+  GpuScene scene = upload_scene(asset);
+  Scene cpu_scene() const {
+    Scene cpu;
+    const AssetLight& light = asset.lights[0];
+    cpu.light = {{light.position[0], light.position[1], light.position[2]}, light.radius};
+    for (const AssetMesh& mesh : asset.meshes) add_mesh(cpu, caster_vertices(mesh), mesh.triangles);
+    return cpu;
+  }
+};
+
+// GPU and CPU run one rule at every offered sample count, pixel for pixel on the scan's
+// floor, where the statue's limbs overlap on the light. (At 128 samples a private array
+// of per-sample depths in the sample pass once came out wrong under llvmpipe: at
+// 128 x 96, 32 of the 76 sampled floor pixels off by more than 0.05; none at 128 now.)
+TEST_F(Fused, AgreesWithCommonFusedOnADenseScanAtEverySampleCount) {
+  const DenseScan dense;
+  const Scene cpu_scene = dense.cpu_scene();
+  for (const int samples : {8, 16, 32, 64, 128}) {
+    SCOPED_TRACE(samples);
+    RenderOptions options;
+    options.width = 96;
+    options.height = 72;
+    options.camera = default_camera(dense.scene.bounds);
+    options.method = "wedge-fused";
+    options.fused = {samples, false};
+    const FrameResult frame = render_frame(dense.asset, dense.scene, options);
+    const FusedEstimator cpu(cpu_scene, samples);
+    size_t floor = 0, close = 0, far = 0, sampled = 0;
+    for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
+      const float* q = &frame.positions[4 * p];
+      if (std::isnan(q[0]) || q[1] != 0.0f) continue;
+      const FusedEstimate expected = cpu.estimate({q[0], q[1], q[2]});
+      const double off = std::abs(frame.visibility[0][p] - expected.visible);
+      ++floor;
+      sampled += expected.sampled;
+      close += off <= 0.01;
+      far += off > 0.05;
+    }
+    ASSERT_GT(floor, 1000u);
+    EXPECT_GT(sampled, 30u) << "the samples are what is compared";
+    // Float against double: a sample on an edge's line can fall to either side (one
+    // pixel at 32 samples).
+    EXPECT_LE(far, floor / 1000);
+    EXPECT_GE(double(close), 0.99 * double(floor));
+    std::printf("%d samples: %zu floor pixels, %zu sampled, %zu within 0.01, %zu past 0.05\n",
+                samples, floor, sampled, close, far);
+  }
+}
+
+// More samples are never worse: the scan from its default view, from close up and from
+// the side, at 32, 64 and 128 samples against one 1024-ray reference per view.
+TEST_F(Fused, MoreSamplesAreNeverWorseOnADenseScan) {
+  const DenseScan dense;
+  std::vector<Camera> views = {default_camera(dense.scene.bounds)};
+  views.push_back({{1.2, 1.4, 2.2}, {-0.3, 0.3, -0.6}});
+  views.push_back({{-3.0, 2.0, 2.5}, {0.2, 0.6, -0.3}});
+  for (size_t v = 0; v < views.size(); ++v) {
+    SCOPED_TRACE(v);
+    RenderOptions options;
+    options.width = 128;
+    options.height = 96;
+    options.camera = views[v];
+    options.method = "reference";
+    options.samples = 1024;
+    const FloatImage truth = visibility_image(render_frame(dense.asset, dense.scene, options));
+    options.method = "wedge-fused";
+    std::optional<ErrorMetrics> fewer;
+    for (const int samples : {32, 64, 128}) {
+      options.fused.samples = samples;
+      const ErrorMetrics m = compare_visibility(render_frame(dense.asset, dense.scene, options),
+                                                truth, dense.asset.lights, "truth");
+      std::printf("view %zu, %d samples: RMS %.4f, %.2f%% over 0.05\n", v, samples, m.rms,
+                  100 * m.share_over_0_05);
+      if (fewer) {
+        EXPECT_LE(m.rms, fewer->rms + 0.0002) << samples;
+        EXPECT_LE(m.share_over_0_05, fewer->share_over_0_05 + 0.0005) << samples;
+      }
+      fewer = m;
+    }
+    EXPECT_LE(fewer->share_over_0_05, 0.005) << "128 samples";
+  }
 }
 
 }  // namespace

@@ -165,7 +165,7 @@ class WedgeFused : public ShadowMethod {
       std::vector<float> flat;
       for (const glm::dvec2& s : samples) flat.insert(flat.end(), {float(s.x), float(s.y)});
       lights_.push_back({Buffer(wedges.wedges), Buffer(wedges.info), wedges.first_of_mesh,
-                         std::move(flat), asset_light.shape == "rect"});
+                         Buffer(flat), asset_light.shape == "rect"});
     }
   }
 
@@ -204,7 +204,7 @@ class WedgeFused : public ShadowMethod {
   struct PreparedLight {
     Buffer wedges, info;
     std::vector<size_t> first_of_mesh;
-    std::vector<float> samples;  ///< x, y per light sample, in the light's frame
+    Buffer samples;              ///< x, y per light sample, in the light's frame
     bool planar = false;         ///< a rectangle: samples are not turned per pixel
   };
 
@@ -320,8 +320,8 @@ class WedgeFused : public ShadowMethod {
     glUniform1i(program.uniform("fused_samples"), sampling_.samples);
     glUniform1i(program.uniform("fused_pattern"),
                 sampling_.rotated && !light.planar ? gpu::fused::rotated : gpu::fused::fixed);
-    glUniform2fv(program.uniform("fused_light_samples"), GLsizei(sampling_.samples),
-                 light.samples.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, gpu::storage_buffer::fused_samples,
+                     light.samples.id());
   }
 
   FusedTargets& targets_for(const FrameTargets& frame) {

@@ -1,8 +1,8 @@
 #version 450 core
 // wedge-fused's sample pass, one invocation per complex pixel (docs/scenes.md section 10):
 // the light samples' depths DC(s_k) = DC(O) + the changes of the edges in the pixel's
-// list, and their mean excess max(DC(s_k) - 1, 0) added to the light's buffer (for
-// DC >= 0, [DC = 0] = (1 - DC) + max(DC - 1, 0), whose linear part the buffer holds).
+// list, and the visible fraction they give with the exact mean DC, which the light's
+// buffer holds as 1 - mean DC, as its control (lutgen's regression estimator).
 layout(local_size_x = 64) in;
 #define WEDGE_TERM_COMPUTE
 int wedge_index;  // the list node's edge, which wedge_term.glsl's functions read
@@ -13,13 +13,20 @@ int wedge_index;  // the list node's edge, which wedge_term.glsl's functions rea
 layout(binding = TEXTURE_UNIT_CENTRE_COUNT) uniform sampler2D centre_count;
 layout(binding = IMAGE_UNIT_FUSED_INTENSITY, r32f) uniform image2D intensity;
 
-int depth_change[FUSED_MAX_SAMPLES];  // DC(s_k) - DC(O), summed over the list
+// Samples are taken four at a time, their depth changes in a vector: the list is walked
+// once per four samples, with no array. (A private array of the changes of every sample,
+// indexed per sample, came out wrong in llvmpipe where the invocations of a work group
+// walk lists of different lengths: at 128 samples, on a dense scan's floor, a sixth of
+// the complex pixels saw depths that lutgen's common-fused, the same rule in double,
+// does not.)
+int first_sample;  // the first of the four samples
 
-// Adds the changes of the edge of list record `record`, a silhouette from the pixel's
-// point as the wedge pass saw it: DC(s) - DC(O) -= sigma_e for the samples s in the sector
-// between O's rays through its endpoints, past its line, in the light's frame as the term
-// projects (wedge_term.glsl): the common plane of a sphere light, a rectangle's own plane.
-void add_depth_changes(uint record, vec3 surface, vec3 lifted, mat2 turn) {
+// The changes of the edge of list record `record`, a silhouette from the pixel's point as
+// the wedge pass saw it, for samples first_sample .. + 3: DC(s) - DC(O) -= sigma_e for the
+// samples s in the sector between O's rays through its endpoints, past its line, in the
+// light's frame as the term projects (wedge_term.glsl): the common plane of a sphere
+// light, a rectangle's own plane.
+ivec4 depth_changes(uint record, vec3 surface, vec3 lifted, mat2 turn) {
   wedge_index = int(record & kFusedRecordWedge);
   vec3 p = (record & kFusedRecordLifted) != 0u ? lifted : surface;
   vec3 a = edge_a(), b = edge_b();
@@ -29,33 +36,35 @@ void add_depth_changes(uint record, vec3 surface, vec3 lifted, mat2 turn) {
     float height = light_height(p, light_center);
     if (!(height > 0.0) || !clip_edge_towards_light(p, height, a, b) ||
         !clip_edge_before_light(p, height, a, b))
-      return;
+      return ivec4(0);
     A = project_to_light_plane(p, height, light_center, a);
     B = project_to_light_plane(p, height, light_center, b);
     reference = project_to_light_plane(p, height, light_center, light_center + reference_offset);
   } else {
     CommonPlane frame;
-    if (!common_plane_frame(p, light_center, light_radius, frame)) return;
-    if (!clip_edge_in_front(frame, a, b)) return;
+    if (!common_plane_frame(p, light_center, light_radius, frame)) return ivec4(0);
+    if (!clip_edge_in_front(frame, a, b)) return ivec4(0);
     A = project_to_common_plane(frame, a);
     B = project_to_common_plane(frame, b);
     reference = project_to_common_plane(frame, light_center + reference_offset);
   }
-  if (A == B) return;
+  if (A == B) return ivec4(0);
   A -= reference;
   B -= reference;
   int step = inner_side(p, a, b, witness) > 0.0 ? -1 : 1;
   // O's side of the line A -> B: cross(B - A, O - A).
   vec2 edge = B - A;
   float centre_side = edge.y * A.x - edge.x * A.y >= 0.0 ? 1.0 : -1.0;
-  for (int k = 0; k < fused_samples; ++k) {
-    vec2 s = turn * fused_light_samples[k] - reference;
+  ivec4 changes = ivec4(0);
+  for (int k = 0; k < 4; ++k) {
+    vec2 s = turn * fused_light_samples[first_sample + k] - reference;
     vec2 from_a = s - A;
     float sample_side = edge.x * from_a.y - edge.y * from_a.x;
     bool beyond = sample_side != 0.0 && (sample_side > 0.0 ? 1.0 : -1.0) != centre_side;
     bool between = (s.x * A.y - s.y * A.x > 0.0) != (s.x * B.y - s.y * B.x > 0.0);
-    if (beyond && between) depth_change[k] += step;
+    if (beyond && between) changes[k] = step;
   }
+  return changes;
 }
 
 void main() {
@@ -66,10 +75,26 @@ void main() {
   vec3 surface = texelFetch(positions, pixel, 0).xyz;
   vec3 lifted = lifted_receiver(surface, pixel);
   mat2 turn = pixel_rotation(vec2(pixel) + 0.5);  // the pixel's centre, as gl_FragCoord
-  for (int k = 0; k < fused_samples; ++k) depth_change[k] = 0;
-  for (uint link = imageLoad(fused_heads, pixel).x; link != 0u; link = fused_list_next(link))
-    add_depth_changes(fused_list_record(link), surface, lifted, turn);
-  float excess = 0.0;
-  for (int k = 0; k < fused_samples; ++k) excess += float(max(centre + depth_change[k] - 1, 0));
-  imageStore(intensity, pixel, imageLoad(intensity, pixel) + excess / float(fused_samples));
+  // The samples' moments, exact integers held in doubles: sums of DC, [DC <= 0], DC^2 and
+  // DC [DC <= 0].
+  dvec4 sums = dvec4(0.0);
+  for (first_sample = 0; first_sample < fused_samples; first_sample += 4) {
+    ivec4 changes = ivec4(0);
+    for (uint link = imageLoad(fused_heads, pixel).x; link != 0u; link = fused_list_next(link))
+      changes += depth_changes(fused_list_record(link), surface, lifted, turn);
+    for (int k = 0; k < 4; ++k) {
+      double depth = double(centre + changes[k]), lit = depth <= 0.0 ? 1.0 : 0.0;
+      sums += dvec4(depth, lit, depth * depth, depth * lit);
+    }
+  }
+  // lutgen's regression estimator (sampled_visible, FusedRule::regression): the share of
+  // samples at depth 0, less the least-squares slope of that share on DC times the
+  // samples' error in mean DC, whose exact value 1 - buffer the wedge pass left.
+  double samples = double(fused_samples);
+  double mean_depth = 1.0 - double(imageLoad(intensity, pixel).x);
+  double mean_sampled = sums.x / samples, mean_lit = sums.y / samples;
+  double variance = sums.z - sums.x * mean_sampled, covariance = sums.w - sums.x * mean_lit;
+  // One depth over all samples gives no slope: -1 where they are lit or in one layer.
+  double slope = variance > 0.0 ? covariance / variance : (mean_sampled <= 1.0 ? -1.0 : 0.0);
+  imageStore(intensity, pixel, vec4(float(mean_lit - slope * (mean_sampled - mean_depth))));
 }

@@ -2,7 +2,11 @@
 // disk_samples(K) for a sphere light, planar_light_samples(K) for a rectangle, uploaded
 // from C++ (the same code `common-fused` uses), turned per pixel where the pattern says so.
 #include "interface.glsl"
-uniform vec2 fused_light_samples[FUSED_MAX_SAMPLES];
+// In a storage buffer: read from a default-block uniform array, llvmpipe's sample pass
+// saw wrong depths for samples past the 64th on a dense scan, where lutgen's agree.
+layout(std430, binding = STORAGE_BUFFER_FUSED_SAMPLES) readonly buffer FusedSamples {
+  vec2 fused_light_samples[];
+};
 uniform int fused_samples;
 uniform int fused_pattern;
 
