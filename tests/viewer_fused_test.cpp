@@ -9,9 +9,12 @@
 
 #include "core/errors.h"
 #include "gl_fixture.h"
+#include "gltf_fixture.h"
 #include "lutgen/asset_planar_light.h"
 #include "lutgen/fused_coverage.h"
 #include "meshprep/scene_build.h"
+#include "scratch_folder.h"
+#include "tests/fixtures/mesh_fixtures.h"
 #include "viewer/fused_wedges.h"
 #include "viewer/method_registry.h"
 #include "viewer/metrics.h"
@@ -347,6 +350,65 @@ TEST_F(Fused, MoreSamplesAreNeverWorseOnADenseScan) {
     }
     EXPECT_LE(fewer->share_over_0_05, 0.005) << "128 samples";
   }
+}
+
+// A louvre: 18 slats 2 m wide, 15 cm deep and 1.5 cm thick, 10 cm apart and tilted 40
+// degrees, so that from the ground behind it the slats overlap on the light many deep,
+// under a light 0.8 m across. Each slat is its own caster (a glTF node).
+ShadowAsset louvre() {
+  std::vector<testing::GltfPart> parts;
+  const double tilt = 40 * std::acos(-1.0) / 180;
+  for (int slat = 0; slat < 18; ++slat) {
+    TriangleMesh mesh = testing::box_mesh({-1, -0.0075, -0.075}, {1, 0.0075, 0.075});
+    for (auto& p : mesh.positions) {
+      const double y = p[1] * std::cos(tilt) - p[2] * std::sin(tilt);
+      const double z = p[1] * std::sin(tilt) + p[2] * std::cos(tilt);
+      p = {p[0], 0.4 + 0.1 * slat + y, z};
+    }
+    parts.push_back({"slat" + std::to_string(slat), mesh, ""});
+  }
+  TriangleMesh ground;
+  ground.positions = {{-6, 0, -8}, {6, 0, -8}, {6, 0, 4}, {-6, 0, 4}};
+  ground.triangles = {{0, 2, 1}, {0, 3, 2}};
+  parts.push_back({"ground", ground, R"(,"extras":{"castShadows":false})"});
+  const auto file = testing::scratch_folder("wedge_louvre") / "louvre.gltf";
+  testing::write_gltf_parts(file, parts);
+  meshprep::BuildOptions options;
+  ImportedLight light;
+  light.name = "light";
+  light.position = {0.3, 3.2, 2.4};
+  light.radius = 0.4;
+  light.radius_source = "--light";
+  options.lights.push_back(light);
+  meshprep::SceneReport report;
+  return meshprep::build_scene(file, options, report);
+}
+
+// Deep stacks: behind the louvre most of the ground sees the light through several
+// slats at once, where the samples carry the answer.
+// Measured: wedge-fused RMS 0.0061, 0.06% of pixels off by more than 0.05;
+// wedge-batched 0.0760 and 14.7%.
+TEST_F(Fused, ALouvreOfThinTiltedSlatsStaysWithinHalfAPercentOfPixels) {
+  const ShadowAsset asset = louvre();
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 160;
+  options.height = 120;
+  options.camera.eye = {2.5, 3.0, 2.0};
+  options.camera.target = {-0.3, 0, -2.2};
+  options.method = "reference";
+  options.samples = 1024;
+  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  options.method = "wedge-fused";
+  const ErrorMetrics fused =
+      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
+  options.method = "wedge-batched";
+  const ErrorMetrics batched =
+      compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
+  std::printf("louvre: wedge-fused RMS %.4f, %.2f%% over 0.05; wedge-batched RMS %.4f, %.2f%%\n",
+              fused.rms, 100 * fused.share_over_0_05, batched.rms, 100 * batched.share_over_0_05);
+  EXPECT_LE(fused.share_over_0_05, 0.005);
+  EXPECT_LT(fused.rms, batched.rms / 4);
 }
 
 }  // namespace
