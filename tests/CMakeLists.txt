@@ -81,6 +81,7 @@ add_subdirectory(fuzz)
 add_executable(viewer_test viewer_test.cpp)
 target_link_libraries(viewer_test PRIVATE wedge_viewer GTest::gtest_main)
 target_include_directories(viewer_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(viewer_test PRIVATE WEDGE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 gtest_discover_tests(viewer_test DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT WEDGE_GL_DEBUG=1)
 
 add_executable(viewer_light_outline_test viewer_light_outline_test.cpp)

@@ -14,10 +14,8 @@
 
 #include "formats/scene_import.h"
 #include "gl_fixture.h"
-#include "gltf_fixture.h"
 #include "meshprep/asset_check.h"
-#include "meshprep/scene_build.h"
-#include "scratch_folder.h"
+#include "scene_fixture.h"
 #include "viewer/reference.h"
 #include "viewer/render.h"
 
@@ -31,10 +29,7 @@ namespace fs = std::filesystem;
 std::vector<testing::GltfPart> building_on_ground(const std::vector<ImportedMesh>& meshes) {
   std::vector<testing::GltfPart> parts;
   for (const ImportedMesh& mesh : meshes) parts.push_back({mesh.name, mesh.mesh, ""});
-  TriangleMesh ground;
-  ground.positions = {{-34, -0.01, -45}, {46, -0.01, -45}, {46, -0.01, 35}, {-34, -0.01, 35}};
-  ground.triangles = {{0, 2, 1}, {0, 3, 2}};
-  parts.push_back({"ground", ground, R"(,"extras":{"castShadows":false})"});
+  parts.push_back(testing::ground_part(-34, -45, 46, 35, -0.01));
   return parts;
 }
 
@@ -66,12 +61,8 @@ Measured measure(const std::string& name, const ImportedLight& light, const Came
   const fs::path export_file = fs::path(WEDGE_TESTDATA_DIR) / "derived/fzk_haus.glb";
   EXPECT_TRUE(fs::exists(export_file)) << export_file << " is missing: run `make testdata`";
   const std::vector<ImportedMesh> meshes = import_scene(export_file, {}).meshes;
-  const fs::path scene = testing::scratch_folder("wedge_architecture") / (name + ".gltf");
-  testing::write_gltf_parts(scene, building_on_ground(meshes));
-  meshprep::BuildOptions options;
-  options.lights = {light};
-  meshprep::SceneReport report;
-  const ShadowAsset asset = meshprep::build_scene(scene, options, report);
+  const ShadowAsset asset =
+      testing::build_parts("wedge_architecture", name, building_on_ground(meshes), {light});
   EXPECT_EQ(asset.meshes.size(), meshes.size()) << "every part casts";
   const meshprep::AssetCheck check = meshprep::check_asset(asset);
   EXPECT_TRUE(check.failures.empty()) << check.failures.front();
@@ -107,15 +98,6 @@ Measured measure(const std::string& name, const ImportedLight& light, const Came
   return measured;
 }
 
-ImportedLight sphere_light(const std::string& name, std::array<double, 3> at, double radius) {
-  ImportedLight light;
-  light.name = name;
-  light.position = at;
-  light.radius = radius;
-  light.radius_source = "--light";
-  return light;
-}
-
 // The sun 15 degrees over the horizon, 300 m away, 0.53 degrees across (radius 1.39 m);
 // the camera looks down on the far end of the roof's 24 m shadow, where its penumbra is
 // widest (22 cm). Measured: penumbra RMS 0.0086, no pixel off by more than 0.05.
@@ -127,7 +109,7 @@ TEST_F(Architecture, LowSun) {
   Camera camera;
   camera.eye = {-2, 11, -4};
   camera.target = {-12, 0, -19};
-  const Measured sun_light = measure("sun", sphere_light("sun", sun, 1.39), camera);
+  const Measured sun_light = measure("sun", testing::sphere_light_at("sun", sun, 1.39), camera);
   EXPECT_GT(sun_light.penumbra, 200u);
   EXPECT_LE(sun_light.penumbra_rms, 0.03);
   EXPECT_LE(sun_light.share_over_0_05, 0.01);
@@ -140,7 +122,7 @@ TEST_F(Architecture, SoftLight) {
   Camera camera;
   camera.eye = {26, 18, 16};
   camera.target = {0, 0, -12};
-  const Measured soft = measure("soft", sphere_light("soft", {16, 9, 7}, 1.5), camera);
+  const Measured soft = measure("soft", testing::sphere_light_at("soft", {16, 9, 7}, 1.5), camera);
   EXPECT_GT(soft.penumbra, 1000u);
   EXPECT_LE(soft.penumbra_rms, 0.03);
   EXPECT_LE(soft.share_over_0_05, 0.01);

@@ -127,8 +127,9 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   ASSERT_TRUE(against.contains("series"));
   const auto& series = against["series"];
   EXPECT_LE(series["rms"].get<double>(), against["wedgeBatchedRms"].get<double>());
-  // The equal-error run exists exactly when two series runs bracket wedge-batched's error
-  // (errors, unlike times, do not depend on load); it is bisected inside that bracket.
+  // The equal-error point exists exactly when two series runs bracket wedge-batched's
+  // error (errors, unlike times, do not depend on load); it is interpolated inside that
+  // bracket, at wedge-batched's error.
   const double batched_rms = against["wedgeBatchedRms"];
   bool some_worse = false, some_better = false;
   for (const auto& run : report["runs"]) {
@@ -139,9 +140,10 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   const auto& equal = against["equalError"];
   if (some_worse && some_better) {
     ASSERT_FALSE(equal.contains("skipped")) << equal.dump();
-    EXPECT_LE(equal["rms"].get<double>(), batched_rms);
-    EXPECT_LE(equal["samples"].get<int>(), series["samples"].get<int>());
-    EXPECT_GT(equal["samples"].get<int>(), series["samples"].get<int>() / 4);
+    EXPECT_EQ(equal["rms"].get<double>(), batched_rms);
+    EXPECT_TRUE(equal.contains("interpolated"));
+    EXPECT_LE(equal["samples"].get<double>(), series["samples"].get<double>());
+    EXPECT_GE(equal["samples"].get<double>(), series["samples"].get<double>() / 4);
     // Whole frames add the same geometry pass to both sides: always between 1 and the
     // shadow-work ratio, whatever the timings (the arithmetic: WedgeviewBench tests).
     const double shadow = equal["speedupShadowWork"], whole = equal["speedupWholeFrame"];

@@ -9,11 +9,10 @@
 
 #include "core/errors.h"
 #include "gl_fixture.h"
-#include "gltf_fixture.h"
 #include "lutgen/asset_planar_light.h"
 #include "lutgen/fused_coverage.h"
 #include "meshprep/scene_build.h"
-#include "scratch_folder.h"
+#include "scene_fixture.h"
 #include "tests/fixtures/mesh_fixtures.h"
 #include "viewer/fused_wedges.h"
 #include "viewer/method_registry.h"
@@ -367,21 +366,9 @@ ShadowAsset louvre() {
     }
     parts.push_back({"slat" + std::to_string(slat), mesh, ""});
   }
-  TriangleMesh ground;
-  ground.positions = {{-6, 0, -8}, {6, 0, -8}, {6, 0, 4}, {-6, 0, 4}};
-  ground.triangles = {{0, 2, 1}, {0, 3, 2}};
-  parts.push_back({"ground", ground, R"(,"extras":{"castShadows":false})"});
-  const auto file = testing::scratch_folder("wedge_louvre") / "louvre.gltf";
-  testing::write_gltf_parts(file, parts);
-  meshprep::BuildOptions options;
-  ImportedLight light;
-  light.name = "light";
-  light.position = {0.3, 3.2, 2.4};
-  light.radius = 0.4;
-  light.radius_source = "--light";
-  options.lights.push_back(light);
-  meshprep::SceneReport report;
-  return meshprep::build_scene(file, options, report);
+  parts.push_back(testing::ground_part(-6, -8, 6, 4));
+  return testing::build_parts("wedge_louvre", "louvre", parts,
+                              {testing::sphere_light_at("light", {0.3, 3.2, 2.4}, 0.4)});
 }
 
 // Deep stacks: behind the louvre most of the ground sees the light through several

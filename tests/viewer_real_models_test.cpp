@@ -11,10 +11,9 @@
 
 #include "formats/scene_import.h"
 #include "gl_fixture.h"
-#include "gltf_fixture.h"
 #include "meshprep/asset_check.h"
 #include "meshprep/scene_build.h"
-#include "scratch_folder.h"
+#include "scene_fixture.h"
 #include "tests/fixtures/mesh_fixtures.h"
 #include "viewer/method_registry.h"
 #include "viewer/metrics.h"
@@ -65,21 +64,9 @@ ShadowAsset model_scene(const std::string& name, const std::vector<TriangleMesh>
            (p[2] - (box.min[2] + box.max[2]) / 2) / size};
     parts.push_back({"part" + std::to_string(m), placed, ""});
   }
-  TriangleMesh ground;
-  ground.positions = {{-3, 0, -3}, {3, 0, -3}, {3, 0, 3}, {-3, 0, 3}};
-  ground.triangles = {{0, 2, 1}, {0, 3, 2}};
-  parts.push_back({"ground", ground, R"(,"extras":{"castShadows":false})"});
-  const fs::path file = testing::scratch_folder("wedge_real_models") / (name + ".gltf");
-  testing::write_gltf_parts(file, parts);
-  meshprep::BuildOptions options;
-  ImportedLight light;
-  light.name = "light";
-  light.position = {1.2, 3.0, 0.9};
-  light.radius = 0.4;
-  light.radius_source = "--light";
-  options.lights.push_back(light);
-  meshprep::SceneReport report;
-  return meshprep::build_scene(file, options, report);
+  parts.push_back(testing::ground_part(-3, -3, 3, 3));
+  return testing::build_parts("wedge_real_models", name, parts,
+                              {testing::sphere_light_at("light", {1.2, 3.0, 0.9}, 0.4)});
 }
 
 // Builds `meshes` as a scene, checks it as `meshprep check` does, and renders it with

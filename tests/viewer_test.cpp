@@ -27,6 +27,7 @@
 #include "viewer/gl/program.h"
 #include "viewer/method_registry.h"
 #include "viewer/metrics.h"
+#include "viewer/owen_sobol.h"
 #include "viewer/reference.h"
 #include "viewer/render.h"
 
@@ -191,6 +192,14 @@ TEST_F(HeadlessGl, HardShadowsAgreeWithTheEmbreeReferenceOnAPointLikeLight) {
       const size_t p = size_t(y * hard.width + x);
       if (std::isnan(hard.positions[4 * p]) || std::abs(hard.visibility[0][p] - truth[p]) <= 0.05f)
         continue;
+      // The box's face z = 1 holds the light's centre: half of the light is above it, which
+      // the reference's stratified samples see in every pixel, and hard shadows' tie rule
+      // counts as unlit. Not an edge, not a wrong volume: a tie.
+      const glm::dvec3 at(hard.positions[4 * p], hard.positions[4 * p + 1],
+                          hard.positions[4 * p + 2]);
+      const glm::dvec3 normal(hard.normals[4 * p], hard.normals[4 * p + 1],
+                              hard.normals[4 * p + 2]);
+      if (std::abs(glm::dot(normal, glm::dvec3(-2, 5, 1) - at)) < 1e-3) continue;
       bool edge = false;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
@@ -319,7 +328,8 @@ TEST(Reference, ANonCasterBetweenTheLightAndTheFloorCastsNothing) {
   ShadowAsset asset = box_over_ground(light, 0.3);
   const TriangleMesh hanging = testing::box_mesh({2.8, 3, -0.4}, {3.8, 3.4, 0.4});
   AssetReceiver banner{"banner", {}, hanging.triangles};
-  for (const auto& p : hanging.positions) banner.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+  for (const auto& p : hanging.positions)
+    banner.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
   asset.receivers.push_back(banner);
   // Floor points on the rays from the light's centre through the hanging box's bottom
   // face, and one under the caster box.
@@ -335,7 +345,8 @@ TEST(Reference, ANonCasterBetweenTheLightAndTheFloorCastsNothing) {
   const glm::dvec3 eye(0, 10, 10);
   const size_t under_caster = positions.size() / 4 - 1;
 
-  const ReferenceResult traced = Reference(asset).visibility(positions, normals, eye, asset.lights[0], 256);
+  const ReferenceResult traced =
+      Reference(asset).visibility(positions, normals, eye, asset.lights[0], 256);
   for (size_t p = 0; p < under_caster; ++p) EXPECT_EQ(traced.visibility[p], 1.0f) << p;
   EXPECT_EQ(traced.visibility[under_caster], 0.0f);
 
@@ -343,8 +354,61 @@ TEST(Reference, ANonCasterBetweenTheLightAndTheFloorCastsNothing) {
   cast.receivers.pop_back();
   meshprep::CasterReport report;
   cast.meshes.push_back(meshprep::prepare_caster("banner", hanging, {}, report));
-  const ReferenceResult blocked = Reference(cast).visibility(positions, normals, eye, cast.lights[0], 256);
+  const ReferenceResult blocked =
+      Reference(cast).visibility(positions, normals, eye, cast.lights[0], 256);
   for (size_t p = 0; p < under_caster; ++p) EXPECT_LT(blocked.visibility[p], 0.5f) << p;
+}
+
+// The reference's samples stratify at every count: the first 2^m points of any pixel's
+// scrambled Sobol sequence are a (0, m, 2)-net, one point in each of the 2^m dyadic boxes
+// of every shape 2^-a x 2^-(m - a); and distinct pixels get distinct points.
+TEST(Reference, SamplesAreAScrambledNetAtEveryPowerOfTwo) {
+  for (const std::uint32_t pixel : {0u, 1u, 4711u}) {
+    for (int m = 0; m <= 8; ++m) {
+      const std::uint32_t count = 1u << m;
+      for (int a = 0; a <= m; ++a) {
+        std::vector<int> boxes(count, 0);
+        for (std::uint32_t i = 0; i < count; ++i) {
+          const auto [u, v] = owen_sobol_sample(i, pixel);
+          ASSERT_GE(u, 0.0);
+          ASSERT_LT(v, 1.0);
+          const auto column = std::uint32_t(u * double(1u << a));
+          const auto row = std::uint32_t(v * double(1u << (m - a)));
+          ++boxes[(row << a) | column];
+        }
+        for (int in_box : boxes)
+          ASSERT_EQ(in_box, 1) << "pixel " << pixel << ", m " << m << ", a " << a;
+      }
+    }
+  }
+  EXPECT_NE(owen_sobol_sample(3, 0), owen_sobol_sample(3, 1));
+}
+
+// The reference converges: on the overlap scene its error against 16384 rays falls with
+// every step in the count, squares or not (a jittered grid gave 512 rays more error than
+// 256 on an overlap-heavy scene).
+TEST_F(HeadlessGl, TheReferenceErrorFallsWithEveryStepInTheCount) {
+  meshprep::SceneReport report;
+  const ShadowAsset asset =
+      meshprep::build_scene(WEDGE_DATA_DIR "/scenes/stability_overlap.gltf", {}, report);
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 64;
+  options.height = 48;
+  options.camera.eye = {3, 4.5, 5};
+  options.camera.target = {0, 0.5, 0};
+  options.method = "reference";
+  options.samples = 16384;
+  const FloatImage truth = visibility_image(render_frame(asset, scene, options));
+  double previous = 1;
+  for (const int samples : {48, 64, 96, 128, 256, 384, 512, 1024}) {
+    options.samples = samples;
+    const double rms =
+        compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth").rms;
+    std::printf("reference-%d: RMS %.5f against 16384 rays\n", samples, rms);
+    EXPECT_LT(rms, previous) << samples;
+    previous = rms;
+  }
 }
 
 // soft_box_scene()'s box cast by `proxy` as a shadow proxy inside it, as meshprep
@@ -640,6 +704,41 @@ TEST(WedgeviewBench, SpeedupArithmeticOnFixedNumbers) {
 }
 
 // bench --check-targets exits 3 exactly when this list is not empty.
+// The equal-error reference is read off the series' error curve: wedge-batched's RMS
+// 0.01 lies halfway, in log, between 16 rays (0.02) and 64 (0.005), so at 32 rays, whose
+// tracing time is interpolated linearly in the rays: 20 ms.
+TEST(WedgeviewBench, EqualErrorIsInterpolatedOnTheReferencesErrorCurve) {
+  nlohmann::json runs = nlohmann::json::array({{{"method", "wedge-batched"},
+                                                {"kind", "gpu"},
+                                                {"rms", 0.01},
+                                                {"frameMilliseconds", 10.0},
+                                                {"shadowPassMilliseconds", 4.0}},
+                                               {{"method", "reference-4"},
+                                                {"kind", "reference"},
+                                                {"rms", 0.04},
+                                                {"frameMilliseconds", 2.5}},
+                                               {{"method", "reference-16"},
+                                                {"kind", "reference"},
+                                                {"rms", 0.02},
+                                                {"frameMilliseconds", 10.0}},
+                                               {{"method", "reference-64"},
+                                                {"kind", "reference"},
+                                                {"rms", 0.005},
+                                                {"frameMilliseconds", 40.0}}});
+  const nlohmann::json equal = reference_at_equal_error(runs);
+  EXPECT_NEAR(equal["samples"].get<double>(), 32.0, 1e-9);
+  EXPECT_NEAR(equal["tracingMilliseconds"].get<double>(), 10.0 + 30.0 * 16 / 48, 1e-9);
+  EXPECT_EQ(equal["rms"].get<double>(), 0.01);
+  EXPECT_NEAR(equal["speedupShadowWork"].get<double>(), 20.0 / 4, 1e-9);
+  EXPECT_NEAR(equal["speedupWholeFrame"].get<double>(), (20.0 + 6) / 10, 1e-9);
+  EXPECT_EQ(equal["interpolated"]["between"],
+            nlohmann::json::array({"reference-16", "reference-64"}));
+  runs[0]["rms"] = 0.001;  // more accurate than every reference run
+  EXPECT_TRUE(reference_at_equal_error(runs).contains("skipped"));
+  runs[0]["rms"] = 0.05;  // the cheapest reference run is already as good
+  EXPECT_TRUE(reference_at_equal_error(runs).contains("skipped"));
+}
+
 TEST(WedgeviewBench, MissedTargetsOnFixedNumbers) {
   nlohmann::json targets = {{"wedgePassOverHardPass", {{"ratio", 2.5}, {"limit", 3.0}}},
                             {"wedgeBatchedAgainstReference",

@@ -38,6 +38,7 @@ add_library(wedge_viewer STATIC
   methods/wedge_term_programs.cpp
   methods/wedge_thesis.cpp
   metrics.cpp
+  owen_sobol.cpp
   reference.cpp
   render.cpp
   scene_gpu.cpp

@@ -119,7 +119,7 @@ const nlohmann::json& run_named(const nlohmann::json& runs, const std::string& l
 // from the positions of the GL geometry pass, so the consistent ratios either leave that
 // pass out on both sides (shadow work) or count it on both (whole frames).
 nlohmann::json against_reference(const nlohmann::json& batched, const std::string& label,
-                                 int samples, double rms, double tracing_ms) {
+                                 double samples, double rms, double tracing_ms) {
   const ReferenceSpeedup speedup = reference_speedup(batched["frameMilliseconds"],
                                                      batched["shadowPassMilliseconds"], tracing_ms);
   return {{"reference", label},
@@ -223,49 +223,44 @@ nlohmann::json fused_targets(const nlohmann::json& runs, const std::vector<doubl
           {"speedupLimit", 50.0}};
 }
 
-// The fewest reference samples whose error is no larger than wedge-batched's, found by
-// bisection between the two series runs that bracket it and measured there (the series
-// steps by 4x in samples, so its own bracket overstates the cost of equal error). When no
-// two series runs bracket it, {"skipped": why}. `trace(samples, frames)` renders and returns (RMS,
-// the median time over `frames` traces).
-template <typename Trace>
-nlohmann::json equal_error_reference(const nlohmann::json& runs, const Trace& trace) {
+}  // namespace
+
+nlohmann::json reference_at_equal_error(const nlohmann::json& runs) {
   const auto& batched = run_named(runs, std::string(bench_target_method().name));
   const double target = batched["rms"];
-  int worse = 0, better = 0;  // sample counts: RMS above, and at or below, the target
-  double better_rms = 0, better_ms = 0;
+  const nlohmann::json* worse = nullptr;   // the last series run above the target
+  const nlohmann::json* better = nullptr;  // the first at or below it
   for (const auto& run : runs) {
     if (run["kind"] != "reference") continue;
     if (run["rms"].get<double>() > target) {
-      worse = samples_of(run);
+      worse = &run;
       continue;
     }
-    better = samples_of(run);
-    better_rms = run["rms"];
-    better_ms = run["frameMilliseconds"];
+    better = &run;
     break;
   }
-  if (worse == 0)
+  if (worse == nullptr)
     return {{"skipped", "reference-1 already has no larger error than wedge-batched"}};
-  if (better == 0)
+  if (better == nullptr)
     return {{"skipped", "no reference run has an error as small as wedge-batched's"}};
-  while (better - worse > 1) {
-    const int middle = (worse + better) / 2;
-    const double rms = trace(middle, 1).first;
-    if (rms <= target) {
-      better = middle;
-      better_rms = rms;
-    } else {
-      worse = middle;
-    }
-  }
-  better_ms = trace(better, 3).second;  // the median of three traces
-  return against_reference(
-      batched, std::string(first_of(MethodFamily::ray_traced).name) + "-" + std::to_string(better),
-      better, better_rms, better_ms);
+  // The reference's error falls as a power of its sample count between two runs
+  // (owen_sobol.h: it falls with every step in the count), so log RMS is interpolated
+  // linearly in log samples; tracing is linear in the rays, so its time linearly in them.
+  const double fewer = samples_of(*worse), more = samples_of(*better);
+  const double fewer_rms = (*worse)["rms"], more_rms = (*better)["rms"];
+  const double along = more_rms < fewer_rms && more_rms > 0
+                           ? std::log(target / fewer_rms) / std::log(more_rms / fewer_rms)
+                           : 1.0;
+  const double samples = fewer * std::pow(more / fewer, std::clamp(along, 0.0, 1.0));
+  const double fewer_ms = (*worse)["frameMilliseconds"], more_ms = (*better)["frameMilliseconds"];
+  const double tracing_ms = fewer_ms + (more_ms - fewer_ms) * (samples - fewer) / (more - fewer);
+  nlohmann::json equal = against_reference(
+      batched, std::string(first_of(MethodFamily::ray_traced).name) + " at wedge-batched's error",
+      samples, target, tracing_ms);
+  equal["interpolated"] = {{"between", {(*worse)["method"], (*better)["method"]}},
+                           {"how", "log RMS linear in log samples, time linear in samples"}};
+  return equal;
 }
-
-}  // namespace
 
 ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tracing_ms) {
   // A frame shorter than its own shadow pass (two medians of different samples) counts
@@ -384,14 +379,7 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   targets["planarLights"] = planar_targets;
   targets["wedgeFused"] =
       fused_targets(report, interleaved_fused_cost(asset, scene, render, options.frames));
-  const nlohmann::json equal = equal_error_reference(report, [&](int samples, int frames) {
-    RenderOptions traced = render;
-    traced.samples = samples;
-    traced.frames = frames;
-    const FrameResult frame = render_frame(asset, scene, traced);
-    return std::make_pair(compare_visibility(frame, truth_image, asset.lights, "truth").rms,
-                          spread_of(frame.frame_milliseconds).median);
-  });
+  const nlohmann::json equal = reference_at_equal_error(report);
   targets["wedgeBatchedAgainstReference"]["equalError"] = equal;
   return {{"truthSamples", options.truth_samples},
           {"width", options.width},

@@ -47,10 +47,19 @@ ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tra
 /// The cost targets that `targets` (run_bench's "targets") misses, each as "what:
 /// measured against limit": the wedge pass at most `limit` (3x) the hard pass, and
 /// wedge-batched at least `limit` (100x) faster than the reference at equal error, in
-/// shadow work and in whole frames (the bisected run, else the series run; nothing to
+/// shadow work and in whole frames (the interpolated equal-error point, else the series
+/// run; nothing to
 /// compare when wedge-batched is more accurate than every reference run); and the
 /// planar-light targets, when "planarLights" is there.
 std::vector<std::string> missed_bench_targets(const nlohmann::json& targets);
+
+/// The reference at wedge-batched's error, read off the error curve of `runs` (run_bench's
+/// rows; the reference series steps by 4x in samples): between the two series runs that
+/// bracket that error, the sample count where log RMS, interpolated linearly in log
+/// samples, meets it, and the tracing time there, interpolated linearly in samples; with
+/// wedge-batched's speed-ups over that time, and "interpolated" saying between which runs
+/// and how. {"skipped": why} when no two series runs bracket the error.
+nlohmann::json reference_at_equal_error(const nlohmann::json& runs);
 
 /// Runs the speed-against-accuracy bench and writes `speed_vs_accuracy.csv` and `.png`
 /// into `options.output`: every run on `asset`, then the planar-light runs

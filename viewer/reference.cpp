@@ -12,6 +12,7 @@
 #include "core/errors.h"
 #include "core/geometry.h"
 #include "lutgen/asset_planar_light.h"
+#include "viewer/owen_sobol.h"
 
 namespace wedge::viewer {
 
@@ -35,15 +36,6 @@ void add_triangles(RTCDevice device, RTCScene scene,
   rtcAttachGeometry(scene, geometry);
   rtcReleaseGeometry(geometry);
 }
-
-// A 32-bit hash (PCG output permutation) for deterministic jitter.
-std::uint32_t hash(std::uint32_t x) {
-  x = x * 747796405u + 2891336453u;
-  x = ((x >> ((x >> 28u) + 4u)) ^ x) * 277803737u;
-  return (x >> 22u) ^ x;
-}
-
-double unit_double(std::uint32_t bits) { return double(bits >> 8) * (1.0 / 16777216.0); }
 
 // Whether the ray from p along the unit `direction` meets nothing in (near, far).
 bool unoccluded(RTCScene scene, RTCIntersectContext& context, const glm::dvec3& p,
@@ -115,8 +107,6 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions,
   if (light.shape == "rect") return planar_visibility(positions, normals, eye, light, samples);
   const size_t pixels = positions.size() / 4;
   ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
-  const int rows = std::max(1, int(std::floor(std::sqrt(double(samples)))));
-  const int columns = (samples + rows - 1) / rows;
   const glm::dvec3 center(light.position[0], light.position[1], light.position[2]);
   auto* scene = static_cast<RTCScene>(scene_);
   tbb::parallel_for(size_t{0}, pixels, [&](size_t pixel) {
@@ -135,9 +125,7 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions,
     rtcInitIntersectContext(&context);
     int visible = 0;
     for (int s = 0; s < samples; ++s) {
-      const std::uint32_t seed = hash(std::uint32_t(pixel) * 9781u + std::uint32_t(s) * 6271u + 1u);
-      const double u = (double(s % columns) + unit_double(seed)) / columns;
-      const double v = (double(s / columns) + unit_double(hash(seed))) / rows;
+      const auto [u, v] = owen_sobol_sample(std::uint32_t(s), std::uint32_t(pixel));
       // Uniform in solid angle: cos theta uniform in [cos_max, 1].
       const double cos_theta = samples == 1 ? 1.0 : 1.0 - u * (1.0 - cos_max);
       const double sin_theta = std::sqrt(std::max(0.0, 1 - cos_theta * cos_theta));
@@ -163,8 +151,6 @@ ReferenceResult Reference::planar_visibility(const std::vector<float>& positions
                                              int samples) const {
   const size_t pixels = positions.size() / 4;
   ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
-  const int rows = std::max(1, int(std::floor(std::sqrt(double(samples)))));
-  const int columns = (samples + rows - 1) / rows;
   const PlanarLight planar = planar_frame_of(light);
   const PlanarLightSampler& sampler = samplers_.at(light.texture.sha256);
   auto* scene = static_cast<RTCScene>(scene_);
@@ -183,9 +169,8 @@ ReferenceResult Reference::planar_visibility(const std::vector<float>& positions
     for (int s = 0; s < samples; ++s) {
       // Stratified over the unit square, then through the texture's inverse distribution:
       // stratified over the area and weighted by the texture, every sample weighing the same.
-      const std::uint32_t seed = hash(std::uint32_t(pixel) * 9781u + std::uint32_t(s) * 6271u + 1u);
-      const glm::dvec2 unit((double(s % columns) + unit_double(seed)) / columns,
-                            (double(s / columns) + unit_double(hash(seed))) / rows);
+      const auto [u, v] = owen_sobol_sample(std::uint32_t(s), std::uint32_t(pixel));
+      const glm::dvec2 unit(u, v);
       const glm::dvec3 offset = planar.point_at(sampler.sample(unit)) - p;
       const double distance = glm::length(offset);
       const glm::dvec3 direction = offset / distance;

@@ -1,7 +1,7 @@
 // The ray-traced reference (Embree 3): each pixel's visible fraction of a light, from the
 // world position the geometry pass stored there, with its standard error: for a sphere
 // light by uniform cone sampling of its solid angle, for a rectangle by sampling its area
-// in proportion to its texture, both with stratified jittered samples.
+// in proportion to its texture, both with Owen-scrambled Sobol samples (owen_sobol.h).
 #pragma once
 
 #include <cstdint>
@@ -35,9 +35,9 @@ class Reference {
 
   /// `positions` holds xyzw per pixel (NaN for background, which gets visibility 1), and
   /// `normals` the surface's normal there (xyz0; zero for none). Samples per pixel:
-  /// `samples`, stratified over a near-square grid of the cone's (cos theta, phi) domain
-  /// and jittered by a hash of pixel and sample, so results are the same on every run and
-  /// thread count. The surface itself is opaque: a direction below the tangent plane of
+  /// `samples` over the cone's (cos theta, phi) domain, the first points of Sobol's
+  /// sequence Owen-scrambled by a hash of the pixel (owen_sobol.h): stratified at every
+  /// count, and the same on every run and thread count. The surface itself is opaque: a direction below the tangent plane of
   /// the side that `eye` sees is blocked. (A ray that starts into the surface would skip
   /// it within the ray offset, and see the part of a light that lies inside a caster.)
   ReferenceResult visibility(const std::vector<float>& positions, const std::vector<float>& normals,
@@ -45,7 +45,7 @@ class Reference {
 
  private:
   /// visibility() for a rectangle light (docs/scenes.md section 9): samples stratified
-  /// over its area and weighted by its texture (lutgen's PlanarLightSampler), each ray up
+  /// (owen_sobol.h) over its area and weighted by its texture (lutgen's PlanarLightSampler), each ray up
   /// to its sample point; 0 on the unlit side.
   ReferenceResult planar_visibility(const std::vector<float>& positions,
                                     const std::vector<float>& normals, const glm::dvec3& eye,

@@ -307,7 +307,7 @@ void run_bench_command(BenchCommand& command) {
         against["wedgeBatchedRms"].get<double>(), r["reference"].get<std::string>().c_str(),
         r["rms"].get<double>(), r["tracingMilliseconds"].get<double>(),
         std::string(pick) == "series" ? "cheapest series run at no larger error"
-                                      : "fewest samples at no larger error",
+                                      : "interpolated on its error curve",
         r["speedupShadowWork"].get<double>(), r["speedupWholeFrame"].get<double>());
   }
   if (!against.contains("series"))
