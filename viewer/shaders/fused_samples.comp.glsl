@@ -21,43 +21,68 @@ layout(binding = IMAGE_UNIT_FUSED_INTENSITY, r32f) uniform image2D intensity;
 // does not.)
 int first_sample;  // the first of the four samples
 
+// How one point of the pixel (its surface point, or the point lifted off it) sees the
+// light, the same for every edge of its list: the light's frame and O' in it.
+struct PointView {
+  vec3 p;
+  bool sees;          // outside a sphere light, or on a rectangle's lit side
+  CommonPlane frame;  // a sphere light's common plane
+  float height;       // a rectangle's height over p
+  vec2 reference;     // O' in the light frame: samples and sides are taken from it
+};
+
+PointView point_view(vec3 p) {
+  PointView view;
+  view.p = p;
+  view.height = 0.0;
+  view.reference = vec2(0.0);
+  if (light_shape == LIGHT_SHAPE_RECT) {
+    view.height = light_height(p, light_center);
+    view.sees = view.height > 0.0;
+    if (view.sees)
+      view.reference =
+          project_to_light_plane(p, view.height, light_center, light_center + reference_offset);
+  } else {
+    view.sees = common_plane_frame(p, light_center, light_radius, view.frame);
+    if (view.sees)
+      view.reference = project_to_common_plane(view.frame, light_center + reference_offset);
+  }
+  return view;
+}
+
 // The changes of the edge of list record `record`, a silhouette from the pixel's point as
 // the wedge pass saw it, for samples first_sample .. + 3: DC(s) - DC(O) -= sigma_e for the
 // samples s in the sector between O's rays through its endpoints, past its line, in the
 // light's frame as the term projects (wedge_term.glsl): the common plane of a sphere
 // light, a rectangle's own plane.
-ivec4 depth_changes(uint record, vec3 surface, vec3 lifted, mat2 turn) {
+ivec4 depth_changes(uint record, PointView surface, PointView lifted, mat2 turn) {
   wedge_index = int(record & kFusedRecordWedge);
-  vec3 p = (record & kFusedRecordLifted) != 0u ? lifted : surface;
+  PointView view = (record & kFusedRecordLifted) != 0u ? lifted : surface;
+  if (!view.sees) return ivec4(0);
   vec3 a = edge_a(), b = edge_b();
   vec3 witness = front_witness((record & kFusedRecordFaceBA) != 0u ? 2 : 1);
-  vec2 A, B, reference;  // O' in the light frame: samples and sides are taken from it
+  vec2 A, B;
   if (light_shape == LIGHT_SHAPE_RECT) {
-    float height = light_height(p, light_center);
-    if (!(height > 0.0) || !clip_edge_towards_light(p, height, a, b) ||
-        !clip_edge_before_light(p, height, a, b))
+    if (!clip_edge_towards_light(view.p, view.height, a, b) ||
+        !clip_edge_before_light(view.p, view.height, a, b))
       return ivec4(0);
-    A = project_to_light_plane(p, height, light_center, a);
-    B = project_to_light_plane(p, height, light_center, b);
-    reference = project_to_light_plane(p, height, light_center, light_center + reference_offset);
+    A = project_to_light_plane(view.p, view.height, light_center, a);
+    B = project_to_light_plane(view.p, view.height, light_center, b);
   } else {
-    CommonPlane frame;
-    if (!common_plane_frame(p, light_center, light_radius, frame)) return ivec4(0);
-    if (!clip_edge_in_front(frame, a, b)) return ivec4(0);
-    A = project_to_common_plane(frame, a);
-    B = project_to_common_plane(frame, b);
-    reference = project_to_common_plane(frame, light_center + reference_offset);
+    if (!clip_edge_in_front(view.frame, a, b)) return ivec4(0);
+    A = project_to_common_plane(view.frame, a);
+    B = project_to_common_plane(view.frame, b);
   }
   if (A == B) return ivec4(0);
-  A -= reference;
-  B -= reference;
-  int step = inner_side(p, a, b, witness) > 0.0 ? -1 : 1;
+  A -= view.reference;
+  B -= view.reference;
+  int step = inner_side(view.p, a, b, witness) > 0.0 ? -1 : 1;
   // O's side of the line A -> B: cross(B - A, O - A).
   vec2 edge = B - A;
   float centre_side = edge.y * A.x - edge.x * A.y >= 0.0 ? 1.0 : -1.0;
   ivec4 changes = ivec4(0);
   for (int k = 0; k < 4; ++k) {
-    vec2 s = turn * fused_light_samples[first_sample + k] - reference;
+    vec2 s = turn * fused_light_samples[first_sample + k] - view.reference;
     vec2 from_a = s - A;
     float sample_side = edge.x * from_a.y - edge.y * from_a.x;
     bool beyond = sample_side != 0.0 && (sample_side > 0.0 ? 1.0 : -1.0) != centre_side;
@@ -72,8 +97,9 @@ void main() {
   uint listed = fused_complex_pixels[gl_GlobalInvocationID.x];
   ivec2 pixel = ivec2(listed & 0xffffu, listed >> 16);
   int centre = int(round(texelFetch(centre_count, pixel, 0).x));
-  vec3 surface = texelFetch(positions, pixel, 0).xyz;
-  vec3 lifted = lifted_receiver(surface, pixel);
+  vec3 surface_point = texelFetch(positions, pixel, 0).xyz;
+  PointView surface = point_view(surface_point);
+  PointView lifted = point_view(lifted_receiver(surface_point, pixel));
   mat2 turn = pixel_rotation(vec2(pixel) + 0.5);  // the pixel's centre, as gl_FragCoord
   // The samples' moments, exact integers held in doubles: sums of DC, [DC <= 0], DC^2 and
   // DC [DC <= 0].
