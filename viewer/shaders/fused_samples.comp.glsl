@@ -13,13 +13,13 @@ int wedge_index;  // the list node's edge, which wedge_term.glsl's functions rea
 layout(binding = TEXTURE_UNIT_CENTRE_COUNT) uniform sampler2D centre_count;
 layout(binding = IMAGE_UNIT_FUSED_INTENSITY, r32f) uniform image2D intensity;
 
-// Samples are taken four at a time, their depth changes in a vector: the list is walked
-// once per four samples, with no array. (A private array of the changes of every sample,
+// Samples are taken eight at a time, their depth changes in two vectors: the list is
+// walked once per eight samples, with no array. (A private array of the changes of every sample,
 // indexed per sample, came out wrong in llvmpipe where the invocations of a work group
 // walk lists of different lengths: at 128 samples, on a dense scan's floor, a sixth of
 // the complex pixels saw depths that lutgen's common-fused, the same rule in double,
 // does not.)
-int first_sample;  // the first of the four samples
+int first_sample;  // the first of the eight samples
 
 // How one point of the pixel (its surface point, or the point lifted off it) sees the
 // light, the same for every edge of its list: the light's frame and O' in it.
@@ -51,45 +51,49 @@ PointView point_view(vec3 p) {
 }
 
 // The changes of the edge of list record `record`, a silhouette from the pixel's point as
-// the wedge pass saw it, for samples first_sample .. + 3: DC(s) - DC(O) -= sigma_e for the
+// the wedge pass saw it, for samples first_sample .. + 7 (low: the first four): DC(s) - DC(O) -= sigma_e for the
 // samples s in the sector between O's rays through its endpoints, past its line, in the
 // light's frame as the term projects (wedge_term.glsl): the common plane of a sphere
 // light, a rectangle's own plane.
-ivec4 depth_changes(uint record, PointView surface, PointView lifted, mat2 turn) {
+void add_depth_changes(uint record, PointView surface, PointView lifted, mat2 turn,
+                       inout ivec4 low, inout ivec4 high) {
   wedge_index = int(record & kFusedRecordWedge);
   PointView view = (record & kFusedRecordLifted) != 0u ? lifted : surface;
-  if (!view.sees) return ivec4(0);
+  if (!view.sees) return;
   vec3 a = edge_a(), b = edge_b();
   vec3 witness = front_witness((record & kFusedRecordFaceBA) != 0u ? 2 : 1);
   vec2 A, B;
   if (light_shape == LIGHT_SHAPE_RECT) {
     if (!clip_edge_towards_light(view.p, view.height, a, b) ||
         !clip_edge_before_light(view.p, view.height, a, b))
-      return ivec4(0);
+      return;
     A = project_to_light_plane(view.p, view.height, light_center, a);
     B = project_to_light_plane(view.p, view.height, light_center, b);
   } else {
-    if (!clip_edge_in_front(view.frame, a, b)) return ivec4(0);
+    if (!clip_edge_in_front(view.frame, a, b)) return;
     A = project_to_common_plane(view.frame, a);
     B = project_to_common_plane(view.frame, b);
   }
-  if (A == B) return ivec4(0);
+  if (A == B) return;
   A -= view.reference;
   B -= view.reference;
   int step = inner_side(view.p, a, b, witness) > 0.0 ? -1 : 1;
   // O's side of the line A -> B: cross(B - A, O - A).
   vec2 edge = B - A;
   float centre_side = edge.y * A.x - edge.x * A.y >= 0.0 ? 1.0 : -1.0;
-  ivec4 changes = ivec4(0);
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 8; ++k) {
     vec2 s = turn * fused_light_samples[first_sample + k] - view.reference;
     vec2 from_a = s - A;
     float sample_side = edge.x * from_a.y - edge.y * from_a.x;
     bool beyond = sample_side != 0.0 && (sample_side > 0.0 ? 1.0 : -1.0) != centre_side;
     bool between = (s.x * A.y - s.y * A.x > 0.0) != (s.x * B.y - s.y * B.x > 0.0);
-    if (beyond && between) changes[k] = step;
+    if (beyond && between) {
+      if (k < 4)
+        low[k] += step;
+      else
+        high[k - 4] += step;
+    }
   }
-  return changes;
 }
 
 void main() {
@@ -104,12 +108,13 @@ void main() {
   // The samples' moments, exact integers held in doubles: sums of DC, [DC <= 0], DC^2 and
   // DC [DC <= 0].
   dvec4 sums = dvec4(0.0);
-  for (first_sample = 0; first_sample < fused_samples; first_sample += 4) {
-    ivec4 changes = ivec4(0);
+  for (first_sample = 0; first_sample < fused_samples; first_sample += 8) {
+    ivec4 low = ivec4(0), high = ivec4(0);
     for (uint link = imageLoad(fused_heads, pixel).x; link != 0u; link = fused_list_next(link))
-      changes += depth_changes(fused_list_record(link), surface, lifted, turn);
-    for (int k = 0; k < 4; ++k) {
-      double depth = double(centre + changes[k]), lit = depth <= 0.0 ? 1.0 : 0.0;
+      add_depth_changes(fused_list_record(link), surface, lifted, turn, low, high);
+    for (int k = 0; k < 8; ++k) {
+      double depth = double(centre + (k < 4 ? low[k] : high[k - 4]));
+      double lit = depth <= 0.0 ? 1.0 : 0.0;
       sums += dvec4(depth, lit, depth * depth, depth * lit);
     }
   }
