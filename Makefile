@@ -36,9 +36,9 @@ $(NPM_TOOLS): tests/tools/package.json
 # Real models from Debian's libcgal-demo, and files derived from them by gltfpack and Draco.
 # A scene exported by Blender's own glTF exporter (Blender is installed from Debian here).
 testdata: $(TESTDATA) $(BLENDER_EXPORT)
-$(TESTDATA): tests/tools/make_testdata.sh tests/tools/off_to_obj.py tests/tools/scan_scene.py
+$(TESTDATA): tests/tools/make_testdata.sh tests/tools/off_to_obj.py tests/tools/scan_scene.py | deps
 	tests/tools/make_testdata.sh $(BUILD_DIR)/testdata
-$(BLENDER_EXPORT): tests/tools/make_blender_export.sh tests/tools/blender_scene.py
+$(BLENDER_EXPORT): tests/tools/make_blender_export.sh tests/tools/blender_scene.py | deps
 	tests/tools/make_blender_export.sh $(BUILD_DIR)/testdata-blender
 
 configure: deps
