@@ -75,15 +75,16 @@ ImportedScene import_obj(const fs::path& file, const ImportOptions& options) {
   const ObjGeometry obj = read_obj(file, options.lenient ? &drops : nullptr);
   check_triangle_limit(obj.triangles.size(), name, options);
   std::vector<std::vector<std::array<std::uint32_t, 3>>> parts(obj.part_names.size());
-  for (size_t t = 0; t < obj.triangles.size(); ++t) parts[obj.part_of[t]].push_back(obj.triangles[t]);
+  for (size_t t = 0; t < obj.triangles.size(); ++t)
+    parts[obj.part_of[t]].push_back(obj.triangles[t]);
   const size_t filled = static_cast<size_t>(
       std::count_if(parts.begin(), parts.end(), [](const auto& part) { return !part.empty(); }));
   ImportedScene scene;
   std::set<std::string> names;
   for (size_t p = 0; p < parts.size(); ++p) {
     if (parts[p].empty()) continue;
-    std::string mesh = filled == 1 || obj.part_names[p].empty() ? file.stem().string()
-                                                                 : obj.part_names[p];
+    std::string mesh =
+        filled == 1 || obj.part_names[p].empty() ? file.stem().string() : obj.part_names[p];
     for (int copy = 1; !names.insert(mesh).second; ++copy)
       mesh = (filled == 1 || obj.part_names[p].empty() ? file.stem().string() : obj.part_names[p]) +
              "#" + std::to_string(copy);

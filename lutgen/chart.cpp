@@ -235,8 +235,9 @@ ChartData fused_error_vs_samples(const ChartOptions& options, Progress& progress
   csv << "rule,samples,penumbra_rms_error,penumbra_max_error\n";
   for (size_t m = references.size(); m < methods.size(); ++m) {
     const FusedEstimator& fused = *estimators[m - references.size()];
-    csv << rule_names[m - references.size()] << "," << fused.samples() << "," << number(result.errors[m].penumbra.rms) << ","
-        << number(result.errors[m].penumbra.max) << "\n";
+    csv << rule_names[m - references.size()] << "," << fused.samples() << ","
+        << number(result.errors[m].penumbra.rms) << "," << number(result.errors[m].penumbra.max)
+        << "\n";
   }
   progress.advance(12);
   return {csv.str(),

@@ -70,8 +70,9 @@ std::optional<std::uint32_t> opposite(const std::array<std::uint32_t, 3>& t, std
 
 }  // namespace
 
-std::vector<MeshEdge> mesh_edges_by_index(const std::vector<glm::dvec3>& vertices,
-                                          const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+std::vector<MeshEdge> mesh_edges_by_index(
+    const std::vector<glm::dvec3>& vertices,
+    const std::vector<std::array<std::uint32_t, 3>>& triangles) {
   // Directed edge (from, to) -> the triangle that runs it.
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> directed;
   for (std::uint32_t t = 0; t < triangles.size(); ++t)
@@ -98,9 +99,10 @@ std::vector<MeshEdge> mesh_edges_by_index(const std::vector<glm::dvec3>& vertice
   return edges;
 }
 
-std::vector<FusedCaster> fused_mesh_casters(const std::vector<glm::dvec3>& vertices,
-                                            const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                                            const std::vector<MeshEdge>& edges) {
+std::vector<FusedCaster> fused_mesh_casters(
+    const std::vector<glm::dvec3>& vertices,
+    const std::vector<std::array<std::uint32_t, 3>>& triangles,
+    const std::vector<MeshEdge>& edges) {
   std::vector<size_t> parent(triangles.size());
   std::iota(parent.begin(), parent.end(), size_t(0));
   std::vector<FusedEdge> fused(edges.size());
@@ -143,8 +145,8 @@ std::vector<FusedCaster> fused_mesh_casters(const std::vector<glm::dvec3>& verti
     FusedCaster& caster = caster_of(t);
     for (const std::uint32_t v : triangles[t]) {
       const auto [it, added] = index_at.emplace(
-          std::pair(find_root(parent, t), std::array<double, 3>{vertices[v].x, vertices[v].y,
-                                                                vertices[v].z}),
+          std::pair(find_root(parent, t),
+                    std::array<double, 3>{vertices[v].x, vertices[v].y, vertices[v].z}),
           v);
       if (!added && it->second != v) caster.one_layer = false;
     }
@@ -202,9 +204,9 @@ bool crosses_towards(glm::dvec2 a, glm::dvec2 b, int centre_side, glm::dvec2 s) 
 std::vector<FusedCaster> fused_casters(const Scene& scene) {
   std::vector<FusedCaster> casters;
   for (const Loop3& loop : scene.loops) casters.push_back(loop_caster(loop));
-  std::vector<FusedCaster> meshes = fused_mesh_casters(
-      scene.mesh_vertices, scene.mesh_corners,
-      mesh_edges_by_index(scene.mesh_vertices, scene.mesh_corners));
+  std::vector<FusedCaster> meshes =
+      fused_mesh_casters(scene.mesh_vertices, scene.mesh_corners,
+                         mesh_edges_by_index(scene.mesh_vertices, scene.mesh_corners));
   casters.insert(casters.end(), std::make_move_iterator(meshes.begin()),
                  std::make_move_iterator(meshes.end()));
   return casters;

@@ -75,8 +75,9 @@ struct MeshEdge {
 /// The edges of `triangles` paired by vertex index (never by position: vertices that
 /// repair split apart at a pinch stay apart, as in the asset's own adjacency). Throws
 /// InputError for an edge that runs the same way in two faces or has one face.
-std::vector<MeshEdge> mesh_edges_by_index(const std::vector<glm::dvec3>& vertices,
-                                          const std::vector<std::array<std::uint32_t, 3>>& triangles);
+std::vector<MeshEdge> mesh_edges_by_index(
+    const std::vector<glm::dvec3>& vertices,
+    const std::vector<std::array<std::uint32_t, 3>>& triangles);
 
 /// The casters of a closed mesh with the topology `edges` gives it (the asset's adjacency,
 /// or mesh_edges_by_index): each connected component over those edges. Pinched vertices
@@ -84,9 +85,9 @@ std::vector<MeshEdge> mesh_edges_by_index(const std::vector<glm::dvec3>& vertice
 /// indices) are allowed. A border edge (an asset mesh written open) is an open FusedEdge,
 /// as a planar loop's is, and its caster is never one layer. Throws InputError for an
 /// edge that names a face not on it.
-std::vector<FusedCaster> fused_mesh_casters(const std::vector<glm::dvec3>& vertices,
-                                            const std::vector<std::array<std::uint32_t, 3>>& triangles,
-                                            const std::vector<MeshEdge>& edges);
+std::vector<FusedCaster> fused_mesh_casters(
+    const std::vector<glm::dvec3>& vertices,
+    const std::vector<std::array<std::uint32_t, 3>>& triangles, const std::vector<MeshEdge>& edges);
 
 /// The scene's casters: each loop, then fused_mesh_casters of its indexed meshes.
 std::vector<FusedCaster> fused_casters(const Scene& scene);

@@ -137,7 +137,8 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
   // undefined, and it goes before anything is stored.
   TriangleMesh stored = rounded_to_float(std::move(closed));
   if (const size_t flattened = zero_area_face_count(stored)) {
-    const std::string faces = std::to_string(flattened) + " faces have zero area as stored in floats";
+    const std::string faces =
+        std::to_string(flattened) + " faces have zero area as stored in floats";
     if (!options.repair) throw UnclosableMeshError(mesh + ": " + faces + " (--no-repair)");
     if (options.strict) throw InputError(mesh + " needs repair, which --strict forbids: " + faces);
     const size_t removed = remove_zero_area_faces(stored);
@@ -145,8 +146,8 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
     stored = rounded_to_float(std::move(stored));
     const size_t left = zero_area_face_count(stored);
     if (left > 0 && !allow_open)
-      throw UnclosableMeshError(mesh + ": " + std::to_string(left) + " of its " + faces +
-                                ", and repair could not remove them");
+      throw UnclosableMeshError(mesh + ": " + faces + ", and repair could not remove " +
+                                (left == flattened ? "them" : std::to_string(left) + " of them"));
     // Marked open, a face that is a line goes: it casts nothing, and leaves a border.
     if (left > 0) {
       std::erase_if(stored.triangles, [&](const auto& t) { return zero_area(stored, t); });
@@ -167,8 +168,6 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
       }
     }
   }
-  const bool bounded = report.check.closed && report.check.boundary_edges == 0 &&
-                       report.check.bounds_volume;
   const bool open = !report.check.closed || report.check.boundary_edges > 0 ||
                     (allow_open && !report.check.bounds_volume);
   if (open && !allow_open) {
@@ -191,9 +190,10 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
         "the wrong sign of it for its nesting)");
   if (open)
     report.warnings.push_back(
-        mesh + (bounded || report.check.boundary_edges > 0
-                    ? " is open (" + std::to_string(report.check.boundary_edges) + " border edges)"
-                    : " bounds no volume as stored") +
+        mesh +
+        (!report.check.closed || report.check.boundary_edges > 0
+             ? " is open (" + std::to_string(report.check.boundary_edges) + " border edges)"
+             : " bounds no volume as stored") +
         "; written marked open (--on-open open)");
 
   AssetMesh asset;

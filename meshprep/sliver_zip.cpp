@@ -45,8 +45,9 @@ std::optional<Fans> zip_cluster(const TriangleMesh& mesh, const std::vector<Bord
   const auto chain = [&](std::vector<BorderEdge>& run, bool rising) -> std::vector<std::uint32_t> {
     const auto low = [&](const BorderEdge& e) { return rising ? e.from : e.to; };
     const auto high = [&](const BorderEdge& e) { return rising ? e.to : e.from; };
-    std::sort(run.begin(), run.end(),
-              [&](const BorderEdge& a, const BorderEdge& b) { return along(low(a)) < along(low(b)); });
+    std::sort(run.begin(), run.end(), [&](const BorderEdge& a, const BorderEdge& b) {
+      return along(low(a)) < along(low(b));
+    });
     std::vector<std::uint32_t> points;
     for (const BorderEdge& e : run) {
       if (!points.empty() && points.back() != low(e)) return {};  // a gap or an overlap
@@ -80,9 +81,9 @@ std::optional<Fans> zip_cluster(const TriangleMesh& mesh, const std::vector<Bord
     std::vector<std::uint32_t> run{e.to};
     for (std::uint32_t p : points)
       if ((along(p) - start) * (along(p) - end) < 0) run.push_back(p);
-    if (start > end) std::sort(run.begin() + 1, run.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return along(a) > along(b);
-      });
+    if (start > end)
+      std::sort(run.begin() + 1, run.end(),
+                [&](std::uint32_t a, std::uint32_t b) { return along(a) > along(b); });
     run.push_back(e.from);
     std::vector<Face> fan;
     for (size_t i = 0; i + 1 < run.size(); ++i) fan.push_back({run[i], run[i + 1], apex});
@@ -100,7 +101,8 @@ std::optional<size_t> zip_pass(TriangleMesh& mesh) {
   face_of.reserve(size_t(face_count) * 3);
   for (std::uint32_t f = 0; f < face_count; ++f)
     for (int k = 0; k < 3; ++k)
-      face_of[directed_key(mesh.triangles[f][size_t(k)], mesh.triangles[f][size_t((k + 1) % 3)])] = f;
+      face_of[directed_key(mesh.triangles[f][size_t(k)], mesh.triangles[f][size_t((k + 1) % 3)])] =
+          f;
   const auto twin = [&](std::uint32_t from, std::uint32_t to) -> std::optional<std::uint32_t> {
     const auto it = face_of.find(directed_key(to, from));
     return it == face_of.end() ? std::nullopt : std::optional(it->second);

@@ -186,10 +186,11 @@ TEST(ShadowAsset, AShadowProxyKeepsItsRenderMeshAndPassesTheChecks) {
 // floats an asset stores put the vertex on the edge and give the sliver zero area.
 TriangleMesh box_with_float_sliver() {
   TriangleMesh mesh;
-  mesh.positions = {{1, 1, 1}, {2, 1, 1}, {2, 2, 1}, {1, 2, 1}, {1, 1, 2},
-                    {2, 1, 2}, {2, 2, 2}, {1, 2, 2}, {1.5, 2 + 1e-9, 1 - 1e-9}};
-  mesh.triangles = {{0, 2, 1}, {0, 3, 8}, {0, 8, 2}, {3, 2, 8},             // front, sliver
-                    {3, 7, 6}, {3, 6, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5},  // top, back, bottom
+  mesh.positions = {{1, 1, 1}, {2, 1, 1}, {2, 2, 1},
+                    {1, 2, 1}, {1, 1, 2}, {2, 1, 2},
+                    {2, 2, 2}, {1, 2, 2}, {1.5, 2 + 1e-9, 1 - 1e-9}};
+  mesh.triangles = {{0, 2, 1}, {0, 3, 8}, {0, 8, 2}, {3, 2, 8},              // front, sliver
+                    {3, 7, 6}, {3, 6, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5},   // top, back, bottom
                     {0, 5, 4}, {0, 4, 7}, {0, 7, 3}, {1, 2, 6}, {1, 6, 5}};  // sides
   return mesh;
 }
@@ -223,7 +224,8 @@ TEST(ShadowAsset, NoStoredFaceHasZeroArea) {
   // meshprep check refuses it, naming the faces.
   AssetMesh& flat = asset.meshes[0];
   flat.positions.clear();
-  for (const auto& p : as_floats.positions) flat.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+  for (const auto& p : as_floats.positions)
+    flat.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
   flat.triangles = as_floats.triangles;
   add_caster_tables(flat, "sliver", false, report);
   check = check_asset(asset);

@@ -242,11 +242,12 @@ TEST(MeshprepCli, OpenSheetsCastAsDrawnByDefault) {
   EXPECT_EQ(kMeshprep.run("build panes.gltf -o strict --on-open fail", &output), 0) << output;
 
   const fs::path card_file = write_obj("card.obj", card);
-  EXPECT_EQ(kMeshprep.run("build '" + card_file.string() + "' -o card_fail --no-repair", &output), 2);
-  ASSERT_EQ(kMeshprep.run("build '" + card_file.string() +
-                              "' -o card_open --no-repair --on-open open",
-                          &output),
-            0)
+  EXPECT_EQ(kMeshprep.run("build '" + card_file.string() + "' -o card_fail --no-repair", &output),
+            2);
+  ASSERT_EQ(
+      kMeshprep.run("build '" + card_file.string() + "' -o card_open --no-repair --on-open open",
+                    &output),
+      0)
       << output;
   EXPECT_NE(output.find("mesh 'card' is open (3 border edges); written marked open"),
             std::string::npos)
@@ -263,7 +264,8 @@ TEST(MeshprepCli, ObjPartsAreSeparateCasters) {
     std::ofstream obj(file);
     const TriangleMesh box = testing::box_mesh({0, 0, 0}, {1, 1, 1});
     for (const double x : {0.0, 3.0})
-      for (const auto& p : box.positions) obj << "v " << p[0] + x << ' ' << p[1] << ' ' << p[2] << '\n';
+      for (const auto& p : box.positions)
+        obj << "v " << p[0] + x << ' ' << p[1] << ' ' << p[2] << '\n';
     obj << "v 6 0 0\nv 7 0 0\nv 8 0 0\n";
     const auto faces = [&](std::uint32_t base, size_t from, size_t to) {
       for (size_t t = from; t < to; ++t)
@@ -295,7 +297,8 @@ TEST(MeshprepCli, ObjPartsAreSeparateCasters) {
   // A file of one part is one caster named after the file, as before.
   const fs::path single = write_obj("single.obj", testing::box_mesh({0, 0, 0}, {1, 1, 1}));
   ASSERT_EQ(kMeshprep.run("build '" + single.string() + "' -o obj_single", &output), 0) << output;
-  EXPECT_EQ(read_shadow_asset(kMeshprep.folder() / "obj_single/single.glb").meshes[0].name, "single");
+  EXPECT_EQ(read_shadow_asset(kMeshprep.folder() / "obj_single/single.glb").meshes[0].name,
+            "single");
 }
 
 // Lights from the command line join the scene's own; a scene left without lights warns

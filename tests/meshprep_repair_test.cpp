@@ -7,13 +7,13 @@
 #include <numbers>
 
 #include "core/errors.h"
-#include "tests/fixtures/mesh_fixtures.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/detail/planar_hole.h"
 #include "meshprep/detail/sheet_slab.h"
 #include "meshprep/detail/sliver_zip.h"
 #include "meshprep/detail/surface_check.h"
 #include "meshprep/repair.h"
+#include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -203,8 +203,8 @@ TEST(Repair, SplitsANonManifoldEdgeIntoClosedPieces) {
 // splits the top face at the two vertices and leaves a closed box of volume 1.
 TEST(SliverZip, ZipsAChainOfCapsAlongOneEdge) {
   TriangleMesh mesh;
-  mesh.positions = {{1, 1, 1},    {2, 1, 1}, {2, 2, 1}, {1, 2, 1}, {1, 1, 2},
-                    {2, 1, 2},    {2, 2, 2}, {1, 2, 2}, {1.25, 2, 1}, {1.75, 2, 1}};
+  mesh.positions = {{1, 1, 1}, {2, 1, 1}, {2, 2, 1}, {1, 2, 1},    {1, 1, 2},
+                    {2, 1, 2}, {2, 2, 2}, {1, 2, 2}, {1.25, 2, 1}, {1.75, 2, 1}};
   mesh.triangles = {{0, 2, 1}, {0, 3, 8}, {0, 8, 9}, {0, 9, 2},  // front, to the edge's vertices
                     {3, 2, 9}, {3, 9, 8},                        // the caps
                     {3, 7, 6}, {3, 6, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5},

@@ -37,16 +37,17 @@ class Reference {
   /// `normals` the surface's normal there (xyz0; zero for none). Samples per pixel:
   /// `samples` over the cone's (cos theta, phi) domain, the first points of Sobol's
   /// sequence Owen-scrambled by a hash of the pixel (owen_sobol.h): stratified at every
-  /// count, and the same on every run and thread count. The surface itself is opaque: a direction below the tangent plane of
-  /// the side that `eye` sees is blocked. (A ray that starts into the surface would skip
-  /// it within the ray offset, and see the part of a light that lies inside a caster.)
+  /// count, and the same on every run and thread count. The surface itself is opaque: a direction
+  /// below the tangent plane of the side that `eye` sees is blocked. (A ray that starts into the
+  /// surface would skip it within the ray offset, and see the part of a light that lies inside a
+  /// caster.)
   ReferenceResult visibility(const std::vector<float>& positions, const std::vector<float>& normals,
                              const glm::dvec3& eye, const AssetLight& light, int samples) const;
 
  private:
   /// visibility() for a rectangle light (docs/scenes.md section 9): samples stratified
-  /// (owen_sobol.h) over its area and weighted by its texture (lutgen's PlanarLightSampler), each ray up
-  /// to its sample point; 0 on the unlit side.
+  /// (owen_sobol.h) over its area and weighted by its texture (lutgen's PlanarLightSampler), each
+  /// ray up to its sample point; 0 on the unlit side.
   ReferenceResult planar_visibility(const std::vector<float>& positions,
                                     const std::vector<float>& normals, const glm::dvec3& eye,
                                     const AssetLight& light, int samples) const;

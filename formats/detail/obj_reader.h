@@ -32,10 +32,10 @@ struct ObjGeometry {
   size_t short_faces = 0;
 };
 
-/// Parses OBJ text (`o` and `g` statements name the parts); `name` starts every error. Throws InputError naming the line for a
-/// `v` without three numbers, a corner that is not an index, an index of 0, or one that
-/// refers past the file's vertices, and for a non-finite coordinate. With `lenient`, a
-/// face with a bad index is dropped and counted there, and a non-finite coordinate is
+/// Parses OBJ text (`o` and `g` statements name the parts); `name` starts every error. Throws
+/// InputError naming the line for a `v` without three numbers, a corner that is not an index, an
+/// index of 0, or one that refers past the file's vertices, and for a non-finite coordinate. With
+/// `lenient`, a face with a bad index is dropped and counted there, and a non-finite coordinate is
 /// kept for make_welded_mesh to drop the faces that use it.
 ObjGeometry parse_obj(const char* text, size_t size, const std::string& name,
                       LenientDrops* lenient = nullptr);

@@ -202,12 +202,11 @@ void add_build_command(CLI::App& app) {
                    "CAD parts): slab (cast two-sided as drawn, thickened into a thin closed "
                    "slab), fail (after listing all), skip (keep as receivers), open (write "
                    "marked open)")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, OnOpen>{{"fail", OnOpen::fail},
-                                        {"skip", OnOpen::skip},
-                                        {"open", OnOpen::open},
-                                        {"slab", OnOpen::slab}},
-          CLI::ignore_case))
+      ->transform(CLI::CheckedTransformer(std::map<std::string, OnOpen>{{"fail", OnOpen::fail},
+                                                                        {"skip", OnOpen::skip},
+                                                                        {"open", OnOpen::open},
+                                                                        {"slab", OnOpen::slab}},
+                                          CLI::ignore_case))
       ->default_str("slab");
   build->add_flag("--allow-open", command->allow_open, "the same as --on-open open");
   build->add_option("--light", command->lights,

@@ -204,8 +204,8 @@ class WedgeFused : public ShadowMethod {
   struct PreparedLight {
     Buffer wedges, info;
     std::vector<size_t> first_of_mesh;
-    Buffer samples;              ///< x, y per light sample, in the light's frame
-    bool planar = false;         ///< a rectangle: samples are not turned per pixel
+    Buffer samples;       ///< x, y per light sample, in the light's frame
+    bool planar = false;  ///< a rectangle: samples are not turned per pixel
   };
 
   // Steps 1 and 2 of the header: the volumes' count and the wedges, with the lists and
