@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Incremental rebuilds through the caster cache (issue 14 section 3): a 256-caster scene
+"""Incremental rebuilds through the caster cache (meshprep --cache): a 256-caster scene
 built clean (no cache), then with a cold cache, then again with a warm cache after one
 caster changed. Target: the rebuild costs at most 10% of the clean build; its asset is
 byte-identical to a clean build of the changed scene. Two scenes:

@@ -143,7 +143,7 @@ void BM_Bake_Sphere3dAngleSorted32(benchmark::State& state) {
 }
 BENCHMARK(BM_Bake_Sphere3dAngleSorted32)->Unit(benchmark::kMillisecond);
 
-// The 32^4 ama4d bakes: textured against disk, the ratio (about 23x before the
+// The 32^4 ama4d bakes: textured against disk, the target ratio (about 23x before the
 // Green's-theorem measure), in both layouts (argument 0: light, 1: layout).
 void BM_Bake_Ama4d32(benchmark::State& state) {
   const LightTexture texture = softbox_texture();

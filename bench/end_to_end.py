@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """End-to-end build speed and memory of meshprep against gltfpack on the same files, in
-one run (issue 9's targets): a closed 1M-triangle OBJ with one light, where meshprep must
+one run: a closed 1M-triangle OBJ with one light, where meshprep must
 take at most 2x gltfpack's time and at most 400 bytes of peak memory per input triangle;
 and a messy 1M-triangle OBJ (holes, flipped faces, unwelded seams) that needs CGAL's
-repair, reported as throughput. Then the closed OBJ with --shadow-lod auto (issue 14's
-target: still at most 2x gltfpack's time), once, as its build takes minutes here. Each
+repair, reported as throughput. Then the closed OBJ with --shadow-lod auto (target:
+still at most 2x gltfpack's time), once, as its build takes minutes here. Each
 tool runs RUNS times alternately; medians are reported. Usage: end_to_end.py MESHPREP
 WORKDIR [RUNS]"""
 import json

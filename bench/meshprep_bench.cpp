@@ -45,7 +45,7 @@ void BM_Adjacency_Wedgebake_1M(benchmark::State& state) {
 }
 BENCHMARK(BM_Adjacency_Wedgebake_1M)->Unit(benchmark::kMillisecond);
 
-// The issue's target: adjacency, shadow mesh and the loops for one light, one core.
+// The target: adjacency, shadow mesh and the loops for one light, one core.
 void BM_ShadowMeshAdjacencyLoops_1M(benchmark::State& state) {
   const TriangleMesh& mesh = million();
   for (auto _ : state) {
@@ -76,7 +76,7 @@ void BM_Silhouette_1M(benchmark::State& state) {
 }
 BENCHMARK(BM_Silhouette_1M)->Unit(benchmark::kMillisecond);
 
-// Repair of unstructured soups (issue 10): items per second should hold steady from 3k
+// Repair of unstructured soups: items per second should hold steady from 3k
 // to 100k triangles; before nesting used a box tree it fell by 30x over that range.
 void BM_RepairRandomSoup(benchmark::State& state) {
   const TriangleMesh soup = testing::random_soup(static_cast<size_t>(state.range(0)), 1);

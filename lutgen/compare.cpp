@@ -45,7 +45,7 @@ MethodSet build_method_set(const std::vector<std::filesystem::path>& table_files
     set.methods.emplace_back(Projection::common_plane, *term);
     set.methods.emplace_back(Projection::thesis, *term);
   }
-  // Issue 13: the exact union of the projected loops, with the exact term.
+  // Occluder fusion: the exact union of the projected loops, with the exact term.
   set.methods.emplace_back(Projection::common_plane, *set.terms.front(), Combination::exact_union);
   return set;
 }

@@ -1,4 +1,4 @@
-// `lutgen fit --for ASSET.glb` (issue 14 section 4): only the tables a shadow asset's
+// `lutgen fit --for ASSET.glb`: only the tables a shadow asset's
 // lights need, each the smallest that meets the accuracy asked for, and a manifest that
 // says which light uses which (docs/tables.md section 6).
 #pragma once

@@ -1,4 +1,4 @@
-// Occluder fusion by depth-complexity sampling (issue 13's `common-fused`), exactly as the
+// Occluder fusion by depth-complexity sampling (`common-fused`), exactly as the
 // viewer's `wedge-fused` runs it on the GPU. After Laine, Aila, Assarsson, Lehtinen and
 // Akenine-Moeller, "Soft Shadow Volumes for Ray Tracing" (SIGGRAPH 2005), and Forest,
 // Barthe and Paulin, "Accurate Shadows by Depth Complexity Sampling" (EG 2008):

@@ -1,4 +1,4 @@
-// The light sample set of the depth-complexity methods (issue 13's `common-fused` and the
+// The light sample set of the depth-complexity methods (`common-fused` and the
 // viewer's `wedge-fused`): K points of equal weight over the light, in its frame with O at
 // the origin (the unit disk of a sphere light, the square of a planar one). Both sides use this one
 // rule, so the CPU column and the GPU method see the same samples

@@ -45,7 +45,7 @@ std::unique_ptr<EdgeTerm> make_table_edge_term(AnyTable table, std::string name)
 enum class Projection { common_plane, thesis };
 
 /// How a method combines the loops' coverages: the wedge methods' sum, clamped
-/// (docs/scenes.md section 7), or the exact union of the projected loops (issue 13's
+/// (docs/scenes.md section 7), or the exact union of the projected loops (the
 /// `common-union`, lutgen/union_coverage.h), which counts no overlap twice.
 enum class Combination { additive, exact_union };
 

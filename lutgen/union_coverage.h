@@ -1,4 +1,4 @@
-// Occluder fusion under the common-plane projection (issue 13, `common-union`): the
+// Occluder fusion under the common-plane projection (`common-union`): the
 // light's coverage by the union of projected occluder polygons, exactly. The union is
 // computed with exact predicates and constructions (CGAL's Boolean set operations on
 // Epeck), and its coverage is the sum over its boundary of the per-edge terms

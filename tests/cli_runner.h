@@ -47,7 +47,7 @@ class CliRunner {
   ///
   /// A property every test holds without asking: after a `meshprep build` that succeeds,
   /// `meshprep check` must accept every asset it wrote (a glTF with no `scenes` used to
-  /// build and then be refused by check and wedgeview; issue 10). So every asset any test
+  /// build and then be refused by check and wedgeview). So every asset any test
   /// builds through the CLI is round-tripped through the reader and the analyzer.
   int run(const std::string& arguments, std::string* output = nullptr,
           const std::string& prefix = "") const {

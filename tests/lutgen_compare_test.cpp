@@ -185,7 +185,7 @@ TEST(Compare, ExactTiesOnClosedMeshesAreContinuous) {
   // agree with points 1e-7 away. Before the fix, rounding left the tied corner ~1e-16
   // off O, E was not symmetric in its endpoints, and faces sharing an edge stopped
   // cancelling: 0.1 to 0.5 off at ties, and up to 0.03 off beside them where a clipped
-  // vertex projected to 1e9 (issue 10, exact ties on loops taken from meshes).
+  // vertex projected to 1e9 (exact ties on loops taken from meshes).
   const MethodSet set = build_method_set({});
   struct Case {
     glm::dvec3 light;

@@ -1,4 +1,4 @@
-// `lutgen fit --for ASSET` (issue 14 section 4): the tables an asset's lights need and no
+// `lutgen fit --for ASSET`: the tables an asset's lights need and no
 // more, each meeting the target, and the manifest that names them.
 #include <gtest/gtest.h>
 

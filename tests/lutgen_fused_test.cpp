@@ -1,4 +1,4 @@
-// Depth-complexity sampling (issue 13, `common-fused`): the casters and potential
+// Depth-complexity sampling (`common-fused`): the casters and potential
 // silhouettes it is built from, its per-sample depth against an independent ray cast, its
 // analytic path against the exact union, and the comparison's targets.
 #include <gtest/gtest.h>
@@ -129,7 +129,7 @@ double penumbra_rms(const CompareResult& result, const std::string& name) {
   return 1.0;
 }
 
-// Issue 13 section 1's targets at the default 64 samples: within 0.01 RMS of truth in the
+// The fusion targets at the default 64 samples: within 0.01 RMS of truth in the
 // penumbra where casters overlap (where the additive rule is far off), and no worse than
 // common-exact by more than 0.002 on single casters, convex or not.
 TEST(FusedEstimator, FusesOverlapsAndKeepsSingleCasters) {

@@ -121,7 +121,7 @@ TEST(PlanarCompare, TruthAndExactEMatchTheClosedFormForAUniformRectangle) {
   }
   EXPECT_LT(std::sqrt(truth_square / double(result.points.size())), 0.01);
   EXPECT_GT(result.penumbra_points, 500u);
-  EXPECT_LT(result.errors[0].penumbra.rms, 0.01);  // the target
+  EXPECT_LT(result.errors[0].penumbra.rms, 0.01);  // the target
 }
 
 TEST(PlanarCompare, SoftboxExactAndTableWithinOnePercentOfTruth) {

@@ -101,7 +101,7 @@ TEST(SectorTriangle, NodeTexelsHoldTheTriangleTermAndLookupsAreExactThere) {
   EXPECT_EQ(ama4d_grid_node(n - 1, n), 1.0);
 }
 
-// The target: max error (random and adversarial points) at most 1/256 within
+// The target: max error (random and adversarial points) at most 1/256 within
 // 2 MiB for disk, rect and the softbox; the endpoints layout stays near 0.2 at any size.
 TEST(SectorTriangle, MeetsOneIn256WithinTwoMebibytes) {
   const DiskLight disk;

@@ -1,4 +1,4 @@
-// Stability sweeps over the known failure points (issue 2, section 6): every result must
+// Stability sweeps over the known failure points (docs/accuracy.md): every result must
 // be finite and inside its documented range, never NaN or inf.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Occluder fusion under the common plane (issue 13, `common-union`): the exact union's
+// Occluder fusion under the common plane (`common-union`): the exact union's
 // boundary loops, its coverage against closed forms, and the comparison's targets on the
 // overlap scene and on single casters.
 #include <gtest/gtest.h>
@@ -48,7 +48,7 @@ TEST(UnionCoverage, CountsOverlapsOnceAndHolesAsHoles) {
   EXPECT_NEAR(union_coverage({box(-1, -1, -0.5, -0.5), box(0.5, 0.5, 1, 1)}, exact), 0.125, 1e-12);
 }
 
-// The targets of issue 13 section 1 for common-union: within 0.01 RMS of truth in the
+// The fusion targets for common-union: within 0.01 RMS of truth in the
 // penumbra where loops overlap (the additive rule is 0.075 there), and no worse than
 // common-exact by more than 0.002 on a single caster.
 TEST(UnionCoverage, FusesOverlappingOccludersAndKeepsSingleCasters) {

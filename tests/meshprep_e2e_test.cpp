@@ -181,7 +181,7 @@ TEST(RealModelRepairs, SelfIntersectingPartsAreOrientedAndFailWhenAskedAbout) {
 // Outputs are byte-identical whatever -j, the order of the inputs and what the process
 // built before. Every model here goes through CGAL's repair, hole filling included;
 // pig.stl used to differ between a lone build and a -j 4 batch, because CGAL's 3D
-// Delaunay hole filler visits cells in heap-address order (issue 10).
+// Delaunay hole filler visits cells in heap-address order.
 TEST(RealModelRepairs, OutputsAreByteIdenticalForAnyJobsAndOrder) {
   const std::vector<std::string> models = {
       "pig.stl",       "elephant-with-holes.off", "mech-holes-shark.off", "cube-ouvert.off",

@@ -101,7 +101,7 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
     // Frame by frame in pairs, and between the two runs: both are timings, positive.
     EXPECT_GT(row["shadowPassOverWedgeBatched"].get<double>(), 0.0);
     EXPECT_GT(row["shadowPassOverWedgeBatchedSeparateRuns"].get<double>(), 0.0);
-    // On the courtyard wedge-fused is as accurate as wedge-batched (issue 13: within 0.002).
+    // On the courtyard wedge-fused is as accurate as wedge-batched (within 0.002).
     EXPECT_LE(row["rmsOverWedgeBatched"].get<double>(), 0.002) << row["samples"];
   }
   const auto& planar = report["targets"]["planarLights"];

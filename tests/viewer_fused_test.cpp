@@ -1,4 +1,4 @@
-// wedge-fused (issue 13 section 2): its targets on the stability scenes against the
+// wedge-fused (docs/scenes.md section 10): its targets on the stability scenes against the
 // 1024-sample Embree reference, beside wedge-batched; its agreement with lutgen's
 // common-fused, which runs the same rule in double on the CPU; and its refusals.
 #include <gtest/gtest.h>
@@ -90,7 +90,7 @@ class Fused : public GlTest {
   }
 };
 
-// Issue 13 section 3: where penumbrae overlap the additive rule over-darkens (wedge-batched
+// Where penumbrae overlap the additive rule over-darkens (wedge-batched
 // RMS 0.026, max 0.63); wedge-fused fuses the two boxes.
 TEST_F(Fused, OverlappingPenumbraeAreFused) {
   const Measured m = measure(bundled("stability_overlap.gltf"));
@@ -109,7 +109,7 @@ TEST_F(Fused, AFaceGrazedByTheLightSeesHalfOfIt) {
   EXPECT_LE(m.fused.max, 0.05);  // measured 0.010
 }
 
-// Issue 13 section 3: the other stability scenes no worse than wedge-batched by more than
+// The other stability scenes no worse than wedge-batched by more than
 // 0.002 RMS; fixed and rotated patterns alike.
 TEST_F(Fused, NoWorseThanWedgeBatchedElsewhere) {
   for (const char* scene : {"stability_nonconvex.gltf", "stability_tiny_light.gltf",
@@ -179,7 +179,7 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
   }
 }
 
-// Issue 13 section 3: a dense closed scan (the 52k-triangle armadillo of Debian's
+// A dense closed scan (the 52k-triangle armadillo of Debian's
 // libcgal-demo, 2 m tall on a floor, tests/tools/scan_scene.py) under a light of a third
 // of its height. Its 388 silhouette loops are where wedge-batched errs (2.3% of pixels off
 // by more than 0.05 here, mostly on the statue near its terminator, where the centre's

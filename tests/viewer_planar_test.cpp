@@ -36,7 +36,7 @@ const std::string kSoftbox = WEDGE_DATA_DIR "/textures/softbox.png";
 // over a ground square, under a 1.2 x 0.8 m rectangle at height 5 emitting down (u = x,
 // v = -z: -(u x v) = -y), its loops from the centre. The rectangle lies over the box's
 // top, so every face is lit or unlit alike from all of it: the single silhouette is exact
-// here (issue 13 takes on the rest).
+// here (wedge-fused takes on the rest).
 ShadowAsset panel_scene(bool textured) {
   AssetLight light = textured ? planar_bench_panel(read_file_bytes(kSoftbox), "softbox.png")
                               : planar_bench_panel({}, "");

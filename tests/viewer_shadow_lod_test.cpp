@@ -1,4 +1,4 @@
-// Issue 14 section 2's screen target for `meshprep build --shadow-lod auto`: on scans 2 m
+// The screen target for `meshprep build --shadow-lod auto`: on scans 2 m
 // tall on a floor under a 0.5 m light (tests/tools/scan_scene.py), wedge-batched and
 // wedge-fused with the shadow proxies stay within 0.005 RMS of each with the full meshes, all
 // against the 256-sample Embree reference, from wedgeview's default view and from a

@@ -1,4 +1,4 @@
-// The stability scenes of data/scenes/stability_*.gltf (issue 4 section 6): each states
+// The stability scenes of data/scenes/stability_*.gltf: each states
 // what must hold for wedge-batched against the 256-sample Embree reference, in pixels
 // and in error, and how it compares with hard shadows. Limits are the measured values
 // with a margin; where the method is known to err (the additive rule under overlapping
@@ -230,7 +230,7 @@ TEST_F(Stability, PlanarLightsStaySoundWhereTheyAreHard) {
     SCOPED_TRACE(method);
     // Seen edge-on from the ground in front, the unlit side behind: the box's top face
     // plane cuts the panel, so the one silhouette from its centre errs on both sides
-    // (issue 13); the unlit ground is exactly dark.
+    // (wedge-fused's case); the unlit ground is exactly dark.
     const Outcome edge_on = run("stability_rect_edge_on.gltf", method);
     expect_sound(edge_on);
     std::printf("%s: edge-on RMS %.4f\n", method, edge_on.wedges.rms);

@@ -211,7 +211,7 @@ TEST_F(HeadlessGl, HardShadowsAgreeWithTheEmbreeReferenceOnAPointLikeLight) {
   for (float e : reference.standard_error[0]) EXPECT_LE(e, 0.5f);
 }
 
-// The issue's accuracy target: wedge-batched with analytic coverage within 0.02 RMS of the
+// The accuracy target: wedge-batched with analytic coverage within 0.02 RMS of the
 // 1024-sample reference, for a single convex caster over a plane.
 TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
   const ShadowAsset asset = soft_box_scene();
@@ -675,7 +675,7 @@ TEST_F(HeadlessGl, SolidAngleCoverageBeatsTheFlatDiskUnderALargeLight) {
 // The bench's ratios against the reference, on fixed numbers: a 10 ms frame with a 4 ms
 // shadow pass (so a 6 ms geometry pass) against 100 ms of tracing.
 TEST(WedgeviewBench, SpreadIsATrueMedian) {
-  // Two frames: the median is their mean, not the larger (issue 11).
+  // Two frames: the median is their mean, not the larger.
   const Spread two = spread_of({4.0, 2.0});
   EXPECT_EQ(two.median, 3.0);
   EXPECT_EQ(two.min, 2.0);

@@ -143,7 +143,7 @@ const nlohmann::json* cheapest_reference_within(const nlohmann::json& runs, doub
   return nullptr;
 }
 
-// The issue's cost targets from one run's rows: the wedge pass against the hard pass, and
+// The cost targets from one run's rows: the wedge pass against the hard pass, and
 // wedge-batched against the cheapest series run of the reference with no larger error.
 nlohmann::json cost_targets(const nlohmann::json& runs) {
   const auto& hard = run_named(runs, std::string(first_of(MethodFamily::shadow_volumes).name));
@@ -189,7 +189,7 @@ std::vector<double> interleaved_fused_cost(const ShadowAsset& asset, const GpuSc
 
 // wedge-fused at each sample count against wedge-batched (shadow pass, measured in pairs:
 // `paired_cost`, from interleaved_fused_cost; and RMS) and against the cheapest reference
-// series run with no larger error (issue 13 section 3: at most 2x wedge-batched's shadow
+// series run with no larger error (the targets: at most 2x wedge-batched's shadow
 // pass, at most 0.002 more RMS, and on an overlap-heavy scene at least 50x faster than the
 // reference at equal error).
 nlohmann::json fused_targets(const nlohmann::json& runs, const std::vector<double>& paired_cost) {

@@ -1,6 +1,6 @@
 // `wedgeview bench`: every method on every coverage evaluation on one scene against a
 // high-sample reference, charted as error against frame time (the speed-against-accuracy
-// chart of the mission), with the data as CSV beside the PNG and the cost
+// chart of the mission), with the data as CSV beside the PNG and the cost
 // targets measured in the same run; and frame time against wedge count as the scene
 // grows (thesis 4.5), original against per-loop.
 #pragma once

@@ -2,7 +2,7 @@
 // ground plane, the same view, under a sphere light, a uniform rectangle and a textured
 // one of the same size and place. wedge-batched runs with the analytic term, the
 // sector-triangle 4D table and the AAM03 endpoints table, each against a 1024-sample
-// Embree reference of its own light; the targets (RMS, and the 4D table's wedge
+// Embree reference of its own light; the targets (RMS, and the 4D table's wedge
 // pass against the sphere light's) are measured in the same run.
 #pragma once
 

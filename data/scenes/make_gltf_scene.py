@@ -11,7 +11,7 @@ What it exercises:
   "lamp" with range 6 m, which leaves the far casters out of its range.
 Units are metres, Y is up (glTF 2.0).
 
-The stability scenes (issue 4, section 6) each put one known hard case in front of the
+The stability scenes each put one known hard case in front of the
 viewer, over a ground plane that receives shadows:
 - stability_light_inside.gltf: the light's sphere cuts into a box (the light touches and
   enters the caster);
@@ -34,7 +34,7 @@ rectangle, emitting towards its local -Z):
   ground, which it lights on one side only;
 - stability_rect_crossing.gltf: a tall box that passes through the panel's plane.
 
-colonnade.gltf is issue 13's overlap-heavy scene: two rows of pillars under a lintel and a
+colonnade.gltf is the overlap-heavy scene: two rows of pillars under a lintel and a
 stack of crates beside them, under a 0.9 m light, so that penumbrae of different casters
 overlap almost everywhere on the ground (the additive rule's worst case, wedge-fused's
 case).

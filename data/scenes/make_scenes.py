@@ -75,7 +75,7 @@ CRATES = [{"file": "../meshes/cube.obj", "scale": 0.5, "translate": [-0.6, -0.4,
           {"file": "../meshes/cube.obj", "scale": 0.4, "translate": [0.5, 0.2, 1.6]},
           {"file": "../meshes/cube.obj", "scale": 0.35, "translate": [-0.1, 0.6, 2.4]},
           {"file": "../meshes/cube.obj", "scale": 0.3, "translate": [0.3, -0.7, 2.0]}]
-# Stacked crates under a large light (issue 13): four closed cubes at different heights
+# Stacked crates under a large light (occluder fusion): four closed cubes at different heights
 # whose penumbrae overlap, and rays that enter two or three of them: the additive rule
 # counts every overlap twice, so only fusing methods get this scene right.
 write("crates_mesh.json", {
@@ -85,7 +85,7 @@ write("crates_mesh.json", {
     "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
 })
 
-# The same crates under the textured softbox, 1.8 x 1.2 m (issue 13 with a planar light).
+# The same crates under the textured softbox, 1.8 x 1.2 m (occluder fusion under a planar light).
 write("softbox_crates_mesh.json", {
     "light": {"shape": "rect", "center": [0.2, 0.1, 4.5], "u": [1, 0, 0], "v": [0, 1, 0],
               "halfSize": [0.9, 0.6], "texture": "../textures/softbox.png"},
@@ -94,7 +94,7 @@ write("softbox_crates_mesh.json", {
     "receivers": {"grid": {"z": 0, "min": [-3, -3], "max": [3, 3], "n": 61}},
 })
 
-# Two boxes under a uniform rectangle, one through the light's plane (issue 13): beyond
+# Two boxes under a uniform rectangle, one through the light's plane: beyond
 # the plane a caster occludes nothing, and where the plane cuts it the silhouettes that
 # clipping leaves open must be closed.
 write("rect_crossing_mesh.json", {

@@ -3,9 +3,9 @@
 // polygons fan-triangulated, `\` line continuations); every other statement is skipped.
 // It replaces OpenMesh's OBJ reader on the build path because that reader parses through
 // iostreams and per-line string streams at about 17 MB/s, which alone took twice
-// gltfpack's whole run on a 1M-triangle export (issue 9's end-to-end target); this one
-// parses the bytes with std::from_chars in one pass. OpenMesh stays the reader of PLY,
-// OFF and STL, and the independent reference the tests hold this reader to.
+// gltfpack's whole run on a 1M-triangle export (against an end-to-end target of 2x gltfpack); this
+// one parses the bytes with std::from_chars in one pass. OpenMesh stays the reader of PLY, OFF and
+// STL, and the independent reference the tests hold this reader to.
 #pragma once
 
 #include <array>

@@ -1,7 +1,7 @@
 // A static bounding-volume hierarchy over boxes, for one query: which boxes contain a
 // given box. Nesting tests in solid_orientation.cpp ask it for each component, so a mesh
 // of many parts costs O(n log n) box tests instead of comparing every pair, which made
-// repairing a 100k-triangle soup take minutes (issue 10, random soups).
+// repairing a 100k-triangle soup take minutes (random soups).
 #pragma once
 
 #include <cstdint>

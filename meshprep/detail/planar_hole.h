@@ -3,7 +3,7 @@
 // average normal flips each fan triangle's normal into the +x half-space (so the normals
 // of a hole facing along y or z cancel, and caps such as pig.stl's feet fail it), and
 // whose fallback, the 3D Delaunay search, visits cells in heap-address order: outputs
-// then depended on what else the process had allocated (issue 10, determinism).
+// then depended on what else the process had allocated, and outputs must be byte-identical.
 #pragma once
 
 #include <array>

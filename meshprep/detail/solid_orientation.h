@@ -49,7 +49,7 @@ inline constexpr double kFlatFloatUlps = 4;
 /// The nesting tests' work budget, in triangle visits of winding-number sums: this many
 /// per triangle of the mesh, and never less than kNestingBudgetFloor. Real models use a
 /// small share of it (a shell inside another costs 9 visits of the outer's triangles);
-/// a soup of thousands of overlapping pieces would need minutes (issue 10).
+/// a soup of thousands of overlapping pieces would need minutes.
 inline constexpr double kNestingBudgetPerTriangle = 64;
 inline constexpr double kNestingBudgetFloor = 1 << 24;
 

@@ -4,8 +4,8 @@
 # orientation or degenerate faces), then derived files made by independent tools:
 # a glTF by Debian's gltfpack, a .drc by draco_encoder, a KHR_draco_mesh_compression
 # glTF by draco_transcoder; models of Debian's assimp-testmodels and its IFC building
-# converted by assimp; and scan scenes (scan_scene.py): issue 13's dense 52k-triangle
-# armadillo, issue 14's blob and dragon. Usage: make_testdata.sh OUTDIR (make runs it when these scripts change)
+# converted by assimp; and scan scenes (scan_scene.py): the dense 52k-triangle
+# armadillo, the shadow-LOD blob and dragon. Usage: make_testdata.sh OUTDIR (make runs it when these scripts change)
 set -eu
 mkdir -p "$(dirname "$1")"
 out="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"
@@ -34,7 +34,7 @@ gltfpack -noq -i derived/shark.obj -o derived/shark_gltfpack.glb >/dev/null
 draco_encoder -i derived/elephant.obj -o derived/elephant.drc -qp 16 >/dev/null
 draco_transcoder -i derived/shark_gltfpack.glb -o derived/shark_draco.glb >/dev/null
 python3 "$here/scan_scene.py" meshes/armadillo.off derived/dense_scan.gltf
-# Issue 14's shadow-LOD screen target: a wide blob and a coiled dragon under a 0.5 m light.
+# The shadow-LOD screen target: a wide blob and a coiled dragon under a 0.5 m light.
 python3 "$here/scan_scene.py" meshes/blobby.off derived/blobby_scan.gltf --light-radius 0.5
 python3 "$here/scan_scene.py" meshes/ChineseDragon-10kv.off derived/dragon_scan.gltf --light-radius 0.5
 # Real models from Debian's assimp-testmodels in every format meshprep reads (the ones an

@@ -3,9 +3,9 @@
 no shadow, under one or two sphere lights, with the glTF helpers of
 data/scenes/make_gltf_scene.py. Each scan is scaled to stand HEIGHT metres tall; several
 stand in a row along x, 1 m apart, as the parts of one multi-part export would.
-- Issue 13's dense-mesh stability scene: the armadillo, 2 m tall, one light of radius a
+- The dense-mesh stability scene: the armadillo, 2 m tall, one light of radius a
   third of its height (0.667 m) at (1.6, 4.5, 1.2).
-- Issue 14's shadow-LOD scenes: the dragon, the lion, the elephant and a multi-part export,
+- The shadow-LOD scenes: the dragon, the lion, the elephant and a multi-part export,
   each under one or two lights.
 - The dense growth scene of `make bench`: COPIES of the scans on a square grid, each copy
   its own node and mesh, so that the growth chart's prefixes of casters pass 100k wedges.
