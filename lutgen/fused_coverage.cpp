@@ -5,9 +5,9 @@
 #include <functional>
 #include <glm/geometric.hpp>
 #include <map>
-#include <numeric>
 #include <optional>
 
+#include "core/disjoint_sets.h"
 #include "core/errors.h"
 #include "lutgen/light_samples.h"
 #include "lutgen/light_shape.h"
@@ -45,16 +45,6 @@ FusedCaster loop_caster(const Loop3& loop) {
   return caster;
 }
 
-// Union-find over triangles, for the meshes' connected components.
-size_t find_root(std::vector<size_t>& parent, size_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-}  // namespace
-
-namespace {
-
 std::string at_vertex(const std::vector<glm::dvec3>& vertices, std::uint32_t v) {
   return "(" + std::to_string(vertices[v].x) + ", " + std::to_string(vertices[v].y) + ", " +
          std::to_string(vertices[v].z) + ")";
@@ -85,17 +75,12 @@ std::vector<MeshEdge> mesh_edges_by_index(
     }
   std::vector<MeshEdge> edges;
   for (const auto& [key, face] : directed) {
-    if (key.first > key.second) continue;
     const auto twin = directed.find({key.second, key.first});
     if (twin == directed.end())
       throw InputError("mesh edge at " + at_vertex(vertices, key.first) +
                        " has one face: the meshes must be closed");
-    edges.push_back({key.first, key.second, face, twin->second});
+    if (key.first < key.second) edges.push_back({key.first, key.second, face, twin->second});
   }
-  for (const auto& [key, face] : directed)
-    if (key.first > key.second && !directed.count({key.second, key.first}))
-      throw InputError("mesh edge at " + at_vertex(vertices, key.first) +
-                       " has one face: the meshes must be closed");
   return edges;
 }
 
@@ -103,8 +88,7 @@ std::vector<FusedCaster> fused_mesh_casters(
     const std::vector<glm::dvec3>& vertices,
     const std::vector<std::array<std::uint32_t, 3>>& triangles,
     const std::vector<MeshEdge>& edges) {
-  std::vector<size_t> parent(triangles.size());
-  std::iota(parent.begin(), parent.end(), size_t(0));
+  DisjointSets components(triangles.size());  // faces joined by their edges
   std::vector<FusedEdge> fused(edges.size());
   for (size_t i = 0; i < edges.size(); ++i) {
     const MeshEdge& e = edges[i];
@@ -123,12 +107,13 @@ std::vector<FusedCaster> fused_mesh_casters(
     // is its witness from both sides, so that the viewer's two-face test sees a fin.
     const glm::dvec3 front = witness(e.face_ab, e.a, e.b);
     fused[i].witness = {front, fused[i].open ? front : witness(e.face_ba, e.b, e.a)};
-    if (!fused[i].open) parent[find_root(parent, e.face_ab)] = find_root(parent, e.face_ba);
+    if (!fused[i].open) components.join(e.face_ab, e.face_ba);
   }
   std::map<size_t, size_t> caster_of_root;
   std::vector<FusedCaster> casters;
   const auto caster_of = [&](size_t triangle) -> FusedCaster& {
-    const auto [it, added] = caster_of_root.emplace(find_root(parent, triangle), casters.size());
+    const auto [it, added] =
+        caster_of_root.emplace(components.find(std::uint32_t(triangle)), casters.size());
     if (added) {
       casters.emplace_back();
       casters.back().mesh = true;
@@ -145,7 +130,7 @@ std::vector<FusedCaster> fused_mesh_casters(
     FusedCaster& caster = caster_of(t);
     for (const std::uint32_t v : triangles[t]) {
       const auto [it, added] = index_at.emplace(
-          std::pair(find_root(parent, t),
+          std::pair(components.find(std::uint32_t(t)),
                     std::array<double, 3>{vertices[v].x, vertices[v].y, vertices[v].z}),
           v);
       if (!added && it->second != v) caster.one_layer = false;

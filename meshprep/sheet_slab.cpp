@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
-#include <unordered_set>
 #include <vector>
 
+#include "core/disjoint_sets.h"
 #include "meshprep/detail/area_normal.h"
+#include "meshprep/detail/directed_edges.h"
 
 namespace wedge::meshprep {
 
@@ -29,50 +29,33 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
-std::uint64_t directed_key(std::uint32_t from, std::uint32_t to) {
-  return std::uint64_t(from) << 32 | to;
-}
-
-std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
 // Per face of `sheet`, whether its connected component has a border (is a sheet to
 // thicken) rather than being closed (a solid part, kept as it is).
-std::vector<bool> faces_of_open_parts(const TriangleMesh& sheet) {
+std::vector<bool> faces_of_open_parts(const TriangleMesh& sheet, const DirectedEdges& directed) {
   const auto faces = static_cast<std::uint32_t>(sheet.triangles.size());
-  std::unordered_map<std::uint64_t, std::uint32_t> face_of;
-  for (std::uint32_t f = 0; f < faces; ++f)
-    for (size_t k = 0; k < 3; ++k)
-      face_of[directed_key(sheet.triangles[f][k], sheet.triangles[f][(k + 1) % 3])] = f;
-  std::vector<std::uint32_t> parent(faces);
-  for (std::uint32_t f = 0; f < faces; ++f) parent[f] = f;
+  DisjointSets parts(faces);
   std::vector<bool> bordered(faces, false);
   for (std::uint32_t f = 0; f < faces; ++f)
     for (size_t k = 0; k < 3; ++k) {
       const std::uint32_t u = sheet.triangles[f][k], v = sheet.triangles[f][(k + 1) % 3];
-      const auto twin = face_of.find(directed_key(v, u));
-      if (twin == face_of.end())
-        bordered[f] = true;
+      if (const auto twin = directed.face_running(v, u))
+        parts.join(f, *twin);
       else
-        parent[find_root(parent, f)] = find_root(parent, twin->second);
+        bordered[f] = true;
     }
   std::vector<bool> open_root(faces, false);
   for (std::uint32_t f = 0; f < faces; ++f)
-    if (bordered[f]) open_root[find_root(parent, f)] = true;
+    if (bordered[f]) open_root[parts.find(f)] = true;
   std::vector<bool> open(faces);
-  for (std::uint32_t f = 0; f < faces; ++f) open[f] = open_root[find_root(parent, f)];
+  for (std::uint32_t f = 0; f < faces; ++f) open[f] = open_root[parts.find(f)];
   return open;
 }
 
 }  // namespace
 
 TriangleMesh sheet_slab(const TriangleMesh& sheet, double thickness) {
-  std::unordered_set<std::uint64_t> directed;
-  for (const auto& t : sheet.triangles)
-    for (size_t k = 0; k < 3; ++k) directed.insert(directed_key(t[k], t[(k + 1) % 3]));
-  const std::vector<bool> open = faces_of_open_parts(sheet);
+  const DirectedEdges directed(sheet);
+  const std::vector<bool> open = faces_of_open_parts(sheet, directed);
   const std::vector<std::array<double, 3>> normals = area_vertex_normals(sheet);
   TriangleMesh slab;
   // Front vertices keep the sheet's indices; a sheet vertex gets a back copy when an open
@@ -108,7 +91,7 @@ TriangleMesh sheet_slab(const TriangleMesh& sheet, double thickness) {
   for (const auto& t : sheet.triangles)
     for (size_t k = 0; k < 3; ++k) {
       const std::uint32_t u = t[k], v = t[(k + 1) % 3];
-      if (directed.count(directed_key(v, u))) continue;
+      if (directed.face_running(v, u)) continue;
       slab.triangles.push_back({v, u, back[u]});
       slab.triangles.push_back({v, back[u], back[v]});
     }

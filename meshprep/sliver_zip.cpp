@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <numeric>
 #include <optional>
 #include <unordered_map>
 #include <vector>
 
+#include "core/disjoint_sets.h"
+#include "meshprep/detail/directed_edges.h"
 #include "meshprep/detail/surface_check.h"
 
 namespace wedge::meshprep {
@@ -14,15 +15,6 @@ namespace wedge::meshprep {
 namespace {
 
 using Face = std::array<std::uint32_t, 3>;
-
-std::uint64_t directed_key(std::uint32_t from, std::uint32_t to) {
-  return std::uint64_t(from) << 32 | to;
-}
-
-std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
 
 // A border half-edge of a cluster: it runs from -> to in a cluster face, and `outside`
 // (not in the cluster) runs to -> from.
@@ -97,31 +89,24 @@ std::optional<Fans> zip_cluster(const TriangleMesh& mesh, const std::vector<Bord
 // zipped.
 std::optional<size_t> zip_pass(TriangleMesh& mesh) {
   const auto face_count = static_cast<std::uint32_t>(mesh.triangles.size());
-  std::unordered_map<std::uint64_t, std::uint32_t> face_of;
-  face_of.reserve(size_t(face_count) * 3);
-  for (std::uint32_t f = 0; f < face_count; ++f)
-    for (int k = 0; k < 3; ++k)
-      face_of[directed_key(mesh.triangles[f][size_t(k)], mesh.triangles[f][size_t((k + 1) % 3)])] =
-          f;
-  const auto twin = [&](std::uint32_t from, std::uint32_t to) -> std::optional<std::uint32_t> {
-    const auto it = face_of.find(directed_key(to, from));
-    return it == face_of.end() ? std::nullopt : std::optional(it->second);
+  const DirectedEdges directed(mesh);
+  const auto twin = [&](std::uint32_t from, std::uint32_t to) {
+    return directed.face_running(to, from);
   };
   std::vector<bool> flat(face_count);
-  std::vector<std::uint32_t> parent(face_count);
-  std::iota(parent.begin(), parent.end(), 0u);
+  DisjointSets clusters_of(face_count);
   for (std::uint32_t f = 0; f < face_count; ++f) flat[f] = zero_area(mesh, mesh.triangles[f]);
   for (std::uint32_t f = 0; f < face_count; ++f) {
     if (!flat[f]) continue;
     for (int k = 0; k < 3; ++k) {
       const auto g = twin(mesh.triangles[f][size_t(k)], mesh.triangles[f][size_t((k + 1) % 3)]);
       if (!g) return std::nullopt;  // open: not this function's mesh
-      if (flat[*g]) parent[find_root(parent, f)] = find_root(parent, *g);
+      if (flat[*g]) clusters_of.join(f, *g);
     }
   }
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> clusters;
   for (std::uint32_t f = 0; f < face_count; ++f)
-    if (flat[f]) clusters[find_root(parent, f)].push_back(f);
+    if (flat[f]) clusters[clusters_of.find(f)].push_back(f);
   std::vector<bool> removed(face_count), split(face_count);
   std::vector<std::vector<Face>> replacement(face_count);
   size_t zipped = 0;
@@ -144,7 +129,7 @@ std::optional<size_t> zip_pass(TriangleMesh& mesh) {
         }
         first = false;
         const std::uint32_t g = *twin(t[size_t(k)], t[size_t((k + 1) % 3)]);
-        if (find_root(parent, g) == root && flat[g]) continue;
+        if (clusters_of.find(g) == root && flat[g]) continue;
         touched = touched || split[g];
         border.push_back({t[size_t(k)], t[size_t((k + 1) % 3)], g});
       }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 
+#include "core/disjoint_sets.h"
 #include "formats/aabb.h"
 #include "meshprep/detail/box_tree.h"
 
@@ -21,26 +21,9 @@ Vec cross(const Vec& a, const Vec& b) {
 }
 double length(const Vec& a) { return std::sqrt(dot(a, a)); }
 
-// Union-find over vertices: faces that share a vertex belong to one component.
-class VertexSets {
- public:
-  explicit VertexSets(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0u); }
-  std::uint32_t find(std::uint32_t v) {
-    while (parent_[v] != v) v = parent_[v] = parent_[parent_[v]];
-    return v;
-  }
-  void join(std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<std::uint32_t> parent_;
-};
-
 // Components in order of their first face, so the analysis is the same on every run.
 std::vector<SolidComponent> split_components(const TriangleMesh& mesh) {
-  VertexSets sets(mesh.positions.size());
+  DisjointSets sets(mesh.positions.size());  // faces that share a vertex: one component
   for (const auto& t : mesh.triangles) sets.join(t[0], t[1]), sets.join(t[1], t[2]);
   std::vector<std::uint32_t> component_of_root(mesh.positions.size(), UINT32_MAX);
   std::vector<SolidComponent> components;

@@ -369,7 +369,7 @@ TEST(Reference, SamplesAreAScrambledNetAtEveryPowerOfTwo) {
       for (int a = 0; a <= m; ++a) {
         std::vector<int> boxes(count, 0);
         for (std::uint32_t i = 0; i < count; ++i) {
-          const auto [u, v] = owen_sobol_sample(i, pixel);
+          const auto [u, v] = OwenSobol(pixel)(i);
           ASSERT_GE(u, 0.0);
           ASSERT_LT(v, 1.0);
           const auto column = std::uint32_t(u * double(1u << a));
@@ -381,7 +381,7 @@ TEST(Reference, SamplesAreAScrambledNetAtEveryPowerOfTwo) {
       }
     }
   }
-  EXPECT_NE(owen_sobol_sample(3, 0), owen_sobol_sample(3, 1));
+  EXPECT_NE(OwenSobol(0)(3), OwenSobol(1)(3));
 }
 
 // The reference converges: on the overlap scene its error against 16384 rays falls with

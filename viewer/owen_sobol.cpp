@@ -48,10 +48,13 @@ double unit(std::uint32_t bits) { return double(bits) * (1.0 / 4294967296.0); }
 
 }  // namespace
 
-std::pair<double, double> owen_sobol_sample(std::uint32_t index, std::uint32_t seed) {
+OwenSobol::OwenSobol(std::uint32_t seed)
+    : first_seed_(hash(seed)), second_seed_(hash(seed ^ 0x9e3779b9u)) {}
+
+std::pair<double, double> OwenSobol::operator()(std::uint32_t index) const {
   const std::uint32_t first = reverse_bits(index);  // Sobol's first dimension: van der Corput
-  return {unit(nested_uniform_scramble(first, hash(seed))),
-          unit(nested_uniform_scramble(sobol_second(index), hash(seed ^ 0x9e3779b9u)))};
+  return {unit(nested_uniform_scramble(first, first_seed_)),
+          unit(nested_uniform_scramble(sobol_second(index), second_seed_))};
 }
 
 }  // namespace wedge::viewer

@@ -13,7 +13,17 @@
 
 namespace wedge::viewer {
 
-/// Sample `index` of the pixel whose scramble is `seed`, in [0, 1)^2.
-std::pair<double, double> owen_sobol_sample(std::uint32_t index, std::uint32_t seed);
+/// One pixel's scrambled sequence: its two dimensions' scramble seeds, hashed once from
+/// the pixel's seed.
+class OwenSobol {
+ public:
+  /// The sequence of the pixel whose scramble is `seed`.
+  explicit OwenSobol(std::uint32_t seed);
+  /// Sample `index`, in [0, 1)^2.
+  std::pair<double, double> operator()(std::uint32_t index) const;
+
+ private:
+  std::uint32_t first_seed_, second_seed_;
+};
 
 }  // namespace wedge::viewer

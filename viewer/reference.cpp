@@ -123,9 +123,10 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions,
     const double cos_max = std::sqrt(std::max(0.0, 1 - sin_max * sin_max));
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
+    const OwenSobol pattern{static_cast<std::uint32_t>(pixel)};
     int visible = 0;
     for (int s = 0; s < samples; ++s) {
-      const auto [u, v] = owen_sobol_sample(std::uint32_t(s), std::uint32_t(pixel));
+      const auto [u, v] = pattern(std::uint32_t(s));
       // Uniform in solid angle: cos theta uniform in [cos_max, 1].
       const double cos_theta = samples == 1 ? 1.0 : 1.0 - u * (1.0 - cos_max);
       const double sin_theta = std::sqrt(std::max(0.0, 1 - cos_theta * cos_theta));
@@ -165,11 +166,12 @@ ReferenceResult Reference::planar_visibility(const std::vector<float>& positions
     if (glm::dot(normal, eye - p) < 0) normal = -normal;  // the side the eye sees
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
+    const OwenSobol pattern{static_cast<std::uint32_t>(pixel)};
     int visible = 0;
     for (int s = 0; s < samples; ++s) {
       // Stratified over the unit square, then through the texture's inverse distribution:
       // stratified over the area and weighted by the texture, every sample weighing the same.
-      const auto [u, v] = owen_sobol_sample(std::uint32_t(s), std::uint32_t(pixel));
+      const auto [u, v] = pattern(std::uint32_t(s));
       const glm::dvec2 unit(u, v);
       const glm::dvec3 offset = planar.point_at(sampler.sample(unit)) - p;
       const double distance = glm::length(offset);
