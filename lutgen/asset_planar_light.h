@@ -16,14 +16,16 @@ PlanarLight planar_frame_of(const AssetLight& light);
 /// naming the light when the PNG does not decode.
 PlanarLight planar_light_of(const AssetLight& light);
 
-/// Texels per axis of the table a textured light gets when no --coverage table serves it:
-/// the smallest sector-triangle size that meets 1/256 for the bundled softbox within
-/// 2 MiB (docs/tables.md section 3).
+/// Texels per axis of the table a textured light with a large texture gets when no
+/// --coverage table serves it (a small texture's E is evaluated exactly instead): the
+/// largest sector-triangle size within 2 MiB as HALF with its sector table (32^4 texels
+/// alone fill 2 MiB), which meets 1/256 for a smooth texture such as the bundled softbox
+/// but not for hard texel edges (docs/tables.md section 3).
 inline constexpr int kTexturedLightTableSize = 31;
 
 /// The sector-triangle ama4d table of a textured rect light, from its exact measure,
-/// with the texture's file name and SHA-256 recorded. A textured light's measure has no
-/// closed form a shader can evaluate, so this stands in for "analytic".
+/// with the texture's file name and SHA-256 recorded: what stands in for "analytic" where
+/// the texture is too large for the exact term's texel walk.
 Ama4dTable textured_light_table(const AssetLight& light);
 
 }  // namespace wedge

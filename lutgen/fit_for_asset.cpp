@@ -105,6 +105,11 @@ std::vector<AssetTableFit> fit_tables_for_asset(const ShadowAsset& asset, const 
     const FitCandidate* best = nullptr;
     for (const FitCandidate& candidate : candidates)
       if (candidate.met && (best == nullptr || candidate.bytes < best->bytes)) best = &candidate;
+    if (need.shape == "textured" && (best == nullptr || best->bytes > kTexturedTableBudgetBytes)) {
+      need.exact = true;
+      need.chosen = best != nullptr ? *best : candidates.back();
+      continue;
+    }
     if (best == nullptr)
       throw VerificationError(
           "fit: no " + need.shape + " table of the sizes tried meets max error " +
@@ -119,6 +124,17 @@ nlohmann::json write_asset_tables(const std::vector<AssetTableFit>& fits,
                                   const std::filesystem::path& folder) {
   nlohmann::json tables = nlohmann::json::array();
   for (const AssetTableFit& fit : fits) {
+    if (fit.exact) {
+      tables.push_back({{"kind", "exact"},
+                        {"light", "textured"},
+                        {"textureSha256", fit.texture_sha256},
+                        {"lights", fit.lights},
+                        {"reason", "no ama4d table of at most " +
+                                       std::to_string(kTexturedTableBudgetBytes >> 20) +
+                                       " MiB meets the target, so E comes from the texels, "
+                                       "exactly"}});
+      continue;
+    }
     const std::filesystem::path file = folder / fit.file_name();
     VerifyReport report;
     if (fit.chosen.sphere) {

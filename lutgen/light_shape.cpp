@@ -162,6 +162,17 @@ double TexturedLight::boundary_integral(glm::dvec2 p, glm::dvec2 q) const {
   return integral;
 }
 
+std::vector<glm::dvec2> TexturedLight::normalized_texels() const {
+  const int w = texture_.width;
+  std::vector<glm::dvec2> texels;
+  texels.reserve(texture_.texels.size());
+  for (int r = 0; r < texture_.height; ++r)
+    for (int c = 0; c < w; ++c)
+      texels.emplace_back(texture_.at(c, r) / total_,
+                          row_prefix_[static_cast<size_t>(r) * (w + 1) + c] / total_);
+  return texels;
+}
+
 double TexturedLight::fraction_of(const Polygon2& polygon_inside_square) const {
   // Green's theorem: the integral of T over P is the boundary integral of G dy, with
   // G(x, y) = integral of T(s, y) ds from -1 to x. T is constant per texel, so G is

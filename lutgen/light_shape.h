@@ -123,6 +123,14 @@ class TexturedLight final : public SquareLightBase {
   /// the whole light's, by Green's theorem (see light_shape.cpp).
   double fraction_of(const Polygon2& polygon_inside_square) const override;
 
+  /// What the exact shader term reads (viewer/shaders/textured_light_term.glsl): per
+  /// texel (column c, row r) at index r * W + c, its weight per unit area and G at its left
+  /// edge, both over the whole light's measure, so that the light's measure is 1.
+  std::vector<glm::dvec2> normalized_texels() const;
+
+  int width() const { return texture_.width; }
+  int height() const { return texture_.height; }
+
  private:
   /// The integral of G dy along the edge from p to q, G(x, y) = integral of T(s, y) ds
   /// from -1 to x.

@@ -6,9 +6,11 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/sha256.h"
 #include "lutgen/fit_for_asset.h"
 #include "meshprep/scene_build.h"
 #include "scratch_folder.h"
+#include "tests/fixtures/asset_fixtures.h"
 
 namespace wedge {
 namespace {
@@ -73,6 +75,36 @@ TEST(FitForAsset, AUniformRectangleGetsARectTable) {
   ASSERT_EQ(fits.size(), 1u);
   EXPECT_EQ(fits[0].shape, "rect");
   EXPECT_EQ(fits[0].chosen.light, "rect");
+}
+
+// A window light at 1/256: no table of at most 2 MiB meets it, so the manifest marks the
+// light exact (its E from the texels in the shader) and no table is written for it.
+TEST(FitForAsset, AHardEdgedTextureNoTableReachesIsMarkedExact) {
+  const std::filesystem::path folder = testing::scratch_folder("fit_for_asset_window");
+  ShadowAsset window = built("courtyard_softbox.gltf");
+  AssetLight& light = window.lights[1];
+  light.texture.png = testing::window_png(folder);
+  light.texture.sha256 = sha256_hex(light.texture.png.data(), light.texture.png.size());
+  FitOptions options = quick_fit();
+  options.max_error = 1.0 / 256;
+  options.max_sphere_size = 24;
+  options.verify.random_points = 200000;  // the default: fewer points miss the worst edges
+  options.max_ama_size = 40;              // past 2 MiB (32^4 HALF texels alone fill it)
+  const std::vector<AssetTableFit> fits = fit_tables_for_asset(window, options, [] {});
+  ASSERT_EQ(fits.size(), 2u);
+  EXPECT_FALSE(fits[0].exact);
+  EXPECT_TRUE(fits[1].exact);
+  const nlohmann::json manifest = write_asset_tables(fits, "window.glb", options, folder / "out");
+  ASSERT_EQ(manifest["tables"].size(), 2u);
+  const auto& exact = manifest["tables"][1];
+  EXPECT_EQ(exact["kind"], "exact");
+  EXPECT_EQ(exact["textureSha256"], light.texture.sha256);
+  EXPECT_EQ(exact["lights"][0], light.name);
+  EXPECT_FALSE(exact.contains("file"));
+  size_t written = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder / "out"))
+    written += entry.path().extension() == ".exr";
+  EXPECT_EQ(written, 1u);  // the sun's sphere3d table only
 }
 
 TEST(FitForAsset, RefusesAnAssetWithoutLightsAndATargetNoTableMeets) {

@@ -110,6 +110,8 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   EXPECT_TRUE(planar["rms"]["rect"].contains("endpoints-32"));
   EXPECT_FALSE(planar["rms"].contains("softbox"));  // no --planar-texture
   EXPECT_GT(planar["wedgePassWith4dTable"]["ratio"].get<double>(), 0.0);
+  EXPECT_GT(planar["analyticAgainst4dTable"]["ratio"].get<double>(), 0.0);
+  EXPECT_EQ(planar["analyticAgainst4dTable"]["coverage"], "analytic");  // the uniform rectangle
   ASSERT_EQ(report["skippedTables"].size(), 1u);
   EXPECT_NE(report["skippedTables"][0]["reason"].get<std::string>().find("disk"),
             std::string::npos);

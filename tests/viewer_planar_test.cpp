@@ -7,15 +7,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
 #include "core/file_io.h"
 #include "core/sha256.h"
 #include "formats/exr_table.h"
+#include "formats/image_files.h"
 #include "gl_fixture.h"
 #include "lutgen/ama4d.h"
 #include "lutgen/asset_planar_light.h"
+#include "lutgen/planar_methods.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
 #include "scratch_folder.h"
@@ -26,6 +29,7 @@
 #include "viewer/frame_files.h"
 #include "viewer/metrics.h"
 #include "viewer/render.h"
+#include "viewer/table_manifest.h"
 
 namespace wedge::viewer {
 namespace {
@@ -172,6 +176,104 @@ TEST_F(PlanarGl, WedgeMethodsAndTheReferenceMatchIndependentVisibility) {
       wrong += (hard.visibility[0][pixel] < 0.5f) != blocked;
     }
     EXPECT_LT(double(wrong) / double(surface), 0.01);
+  }
+}
+
+// A window (testing::window_png), whose hard texel edges no 4D table within 2 MiB follows
+// to 1/256 (lutgen fit finds 45^4, 8 MB, the smallest). The
+// viewer evaluates such a light exactly from its texels (textured_light_term.glsl), so
+// wedge-batched and wedge-loop agree at every pixel with lutgen's exact term in double
+// (common-exact: the box's faces turned to the point, each projected and summed with
+// TexturedLight's E) from the frame's own ground points. The single silhouette is exact
+// in this scene, and the rest is float rounding of the projection (4e-7; bound 1e-4). The
+// 31^4 sector-triangle table, the largest within 2 MiB, is off by more than 1/256 here.
+TEST_F(PlanarGl, AWindowsHardTexelEdgesAreExactWithNoTable) {
+  const std::filesystem::path folder = testing::scratch_folder("wedge_viewer_planar_window");
+  const AssetLight light = planar_bench_panel(testing::window_png(folder), "window.png");
+  const ShadowAsset asset = planar_bench_scene(light);
+  const GpuScene scene = upload_scene(asset);
+  ASSERT_EQ(scene.light_tables[0]->shader_mode(), gpu::coverage::textured);
+  Scene exact_scene;
+  exact_scene.planar_light = planar_light_of(asset.lights[0]);
+  const AssetMesh& box = asset.meshes[0];
+  std::vector<glm::dvec3> vertices;
+  for (const auto& p : render_positions(box)) vertices.emplace_back(p[0], p[1], p[2]);
+  add_mesh(exact_scene, vertices, render_triangles(box));
+  const ComparedMethod exact = build_planar_methods(*exact_scene.planar_light, {})[0];
+  Ama4dTable table = bake_ama4d(*exact_scene.planar_light->shape(), 31, PixelStorage::half,
+                                Ama4dLayout::sector_triangle);
+  table.texture_sha256 = asset.lights[0].texture.sha256;
+  CoverageTable sector(std::move(table), "sector-triangle-31");
+  struct Run {
+    std::string method;
+    CoverageMode coverage;
+  };
+  for (const Run& run : {Run{"wedge-batched", {}}, Run{"wedge-loop", {}},
+                         Run{"wedge-batched", {CoverageMode::Kind::table, {&sector}}}}) {
+    RenderOptions options = panel_view(run.method);
+    options.coverage = run.coverage;
+    const FrameResult frame = render_frame(asset, scene, options);
+    double worst = 0;
+    size_t penumbra = 0, surface = 0;
+    for (size_t pixel = 0; pixel < frame.visibility[0].size(); ++pixel) {
+      const glm::dvec3 p(frame.positions[4 * pixel], frame.positions[4 * pixel + 1],
+                         frame.positions[4 * pixel + 2]);
+      // The ground only: lutgen's term leaves out the receiver's own horizon, which hides
+      // the whole light from the box's sides.
+      if (std::isnan(p.x) || std::abs(p.y) > 1e-4) continue;
+      ++surface;
+      const double truth = exact.visible_fraction(exact_scene, p);
+      penumbra += truth > 0.05 && truth < 0.95;
+      worst = std::max(worst, std::abs(double(frame.visibility[0][pixel]) - truth));
+    }
+    std::printf("window light: %s, coverage %s: largest difference %.2e from the exact term\n",
+                run.method.c_str(), run.coverage.name().c_str(), worst);
+    EXPECT_GT(penumbra, 300u);
+    EXPECT_GT(surface, 3000u);
+    if (run.coverage.kind == CoverageMode::Kind::table)
+      EXPECT_GT(worst, 1.0 / 256);  // why the exact term is the default
+    else
+      EXPECT_LT(worst, 1e-4) << run.method;
+  }
+}
+
+// A textured light's own coverage: its exact texels up to kExactLightTexelsMaxSide texels
+// on a side, where the texel walk costs at most about twice the table, and its 31^4
+// sector-triangle table beyond.
+TEST_F(PlanarGl, ATexturedLightIsExactUnlessItsTextureIsLarge) {
+  const std::filesystem::path folder = testing::scratch_folder("wedge_viewer_planar_sizes");
+  for (const int width : {kExactLightTexelsMaxSide, kExactLightTexelsMaxSide + 1}) {
+    std::vector<std::uint8_t> rgb(size_t(width) * 4 * 3);
+    for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = std::uint8_t(i % 251);
+    write_rgb_png(folder / "strip.png", width, 4, rgb);
+    const AssetLight light = planar_bench_panel(read_file_bytes(folder / "strip.png"), "strip.png");
+    EXPECT_EQ(own_coverage_of(light)->shader_mode(), width <= kExactLightTexelsMaxSide
+                                                         ? gpu::coverage::textured
+                                                         : gpu::coverage::ama4d_sector)
+        << width;
+  }
+}
+
+// A `lutgen fit --for` manifest's exact entry gives the light with that texture its exact
+// texels; an entry for a texture no light has is refused, naming the manifest.
+TEST_F(PlanarGl, AManifestsExactEntryServesItsLightFromTheTexels) {
+  const std::filesystem::path folder = testing::scratch_folder("wedge_viewer_planar_manifest");
+  const AssetLight light = planar_bench_panel(testing::window_png(folder), "window.png");
+  const ShadowAsset asset = planar_bench_scene(light);
+  for (const bool known : {true, false}) {
+    std::ofstream(folder / "tables.json") << nlohmann::json{
+        {"tables",
+         {{{"kind", "exact"},
+           {"textureSha256", known ? light.texture.sha256 : std::string(64, '0')},
+           {"lights", {light.name}}}}}}.dump();
+    if (!known) {
+      EXPECT_THROW(read_table_manifest(folder, asset), InputError);
+      continue;
+    }
+    const auto tables = read_table_manifest(folder, asset);
+    ASSERT_EQ(tables.size(), 1u);
+    EXPECT_EQ(tables[0]->shader_mode(), gpu::coverage::textured);
+    EXPECT_TRUE(tables[0]->serves(asset.lights[0]));
   }
 }
 

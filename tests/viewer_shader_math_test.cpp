@@ -300,37 +300,89 @@ TEST_F(ShaderMath, SectorTriangleLookupsMatchTheCppSampler) {
   }
 }
 
-// The uniform rectangle's exact term in GLSL (light_plane.glsl: the square clip along the
-// line, the swept square sector minus the triangle) against RectLight's polygon clipping
-// in double, for endpoints inside, across and outside the square, with lines through O
-// (ties) left out as above. Both are exact; the GPU's float rounding of areas of order 1
-// is a few 1e-7, and the atan that picks the next corner only chooses between two
-// corners that the cross product then checks. Tolerance 2e-5.
-TEST_F(ShaderMath, RectTermMatchesTheExactPolygonMeasure) {
-  const RectLight rect;
-  std::mt19937_64 random(17);
+// Endpoint pairs for a square light's exact term: `shape`'s adversarial probes, then
+// endpoints inside, across and outside the square, rounded to float as the GPU reads them.
+std::vector<EdgeProbe> square_probes(const LightShape& shape, unsigned seed) {
+  std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> inside(-1, 1), wide(-2.5, 2.5);
-  std::vector<EdgeProbe> probes = ama4d_adversarial_probes(rect, 29);
+  std::vector<EdgeProbe> probes = ama4d_adversarial_probes(shape, 29);
   while (probes.size() < 20000) {
     const bool far = probes.size() % 3 == 0;
     probes.push_back({{far ? wide(random) : inside(random), far ? wide(random) : inside(random)},
                       {wide(random), inside(random)}});
   }
-  std::vector<glm::vec4> inputs;
-  for (EdgeProbe& p : probes) {
-    p = {glm::dvec2(glm::vec2(p.a)), glm::dvec2(glm::vec2(p.b))};
-    inputs.emplace_back(p.a.x, p.a.y, p.b.x, p.b.y);
-  }
-  const std::vector<glm::vec4> shader = run(gpu::math_probe::rect, inputs, inputs.size());
+  for (EdgeProbe& p : probes) p = {glm::dvec2(glm::vec2(p.a)), glm::dvec2(glm::vec2(p.b))};
+  return probes;
+}
+
+// The largest difference between `shader`'s results and `shape`'s exact E over `probes`,
+// asserted within `tolerance` at each, lines through O (ties) left out as above.
+double largest_difference_from_exact(const LightShape& shape, const std::vector<EdgeProbe>& probes,
+                                     const std::vector<glm::vec4>& shader, double tolerance) {
   size_t checked = 0;
+  double worst = 0;
   for (size_t i = 0; i < probes.size(); ++i) {
     const EdgeProbe& p = probes[i];
     if (std::abs(cross(p.a, p.b)) < 1e-4) continue;
-    ASSERT_NEAR(shader[i].x, rect.edge_term(p.a, p.b), 2e-5)
+    const double exact = shape.edge_term(p.a, p.b);
+    worst = std::max(worst, std::abs(shader[i].x - exact));
+    EXPECT_NEAR(shader[i].x, exact, tolerance)
         << "A=(" << p.a.x << ", " << p.a.y << ") B=(" << p.b.x << ", " << p.b.y << ")";
     ++checked;
   }
   EXPECT_GT(checked, 19000u);
+  return worst;
+}
+
+std::vector<glm::vec4> inputs_of(const std::vector<EdgeProbe>& probes) {
+  std::vector<glm::vec4> inputs;
+  for (const EdgeProbe& p : probes) inputs.emplace_back(p.a.x, p.a.y, p.b.x, p.b.y);
+  return inputs;
+}
+
+// The uniform rectangle's exact term in GLSL (light_plane.glsl: the square clip along the
+// line, the swept square sector minus the triangle) against RectLight's polygon clipping
+// in double. Both are exact; the GPU's float rounding of areas of order 1 is a few 1e-7,
+// and the atan that picks the next corner only chooses between two corners that the
+// cross product then checks. Tolerance 2e-5.
+TEST_F(ShaderMath, RectTermMatchesTheExactPolygonMeasure) {
+  const RectLight rect;
+  const std::vector<EdgeProbe> probes = square_probes(rect, 17);
+  const std::vector<glm::vec4> inputs = inputs_of(probes);
+  largest_difference_from_exact(rect, probes, run(gpu::math_probe::rect, inputs, inputs.size()),
+                                2e-5);
+}
+
+// A textured light's exact term in GLSL (textured_light_term.glsl: Green's theorem over the
+// texels the region's boundary crosses) against TexturedLight's exact polygon measure in
+// double, for a window of four panes behind dark bars (hard texel edges, half the light
+// dark), a single lit texel off centre and a lopsided 4 x 3 texture. Both sides are
+// exact; the GPU sums a few dozen trapezoids of float rounding each, of order 1e-7 of the
+// light's measure (5e-7 at most, measured), and its texel walk starts each piece from
+// float texel coordinates, so a piece can be taken in the neighbouring texel for a float
+// ulp of the texel coordinate, which weighs at most the brightest texel's weight over that
+// distance. Tolerance 1e-5.
+TEST_F(ShaderMath, TexturedTermMatchesTheExactPolygonMeasure) {
+  LightTexture window{8, 8, std::vector<double>(64, 1.0)};
+  for (int i = 0; i < 8; ++i)
+    for (const int bar : {0, 3, 4, 7})
+      window.texels[size_t(bar * 8 + i)] = window.texels[size_t(i * 8 + bar)] = 0;
+  LightTexture single{5, 4, std::vector<double>(20, 0.0)};
+  single.texels[7] = 3;
+  const LightTexture lopsided{4, 3, {1, 2, 3, 4, 0.5, 6, 1, 2, 9, 1, 0.2, 3}};
+  for (const LightTexture& texture : {window, single, lopsided}) {
+    const TexturedLight light(texture);
+    CoverageTable table(LightTexels{light.width(), light.height(), light.normalized_texels(), "-"},
+                        "texels");
+    const std::vector<EdgeProbe> probes = square_probes(light, 19);
+    const std::vector<glm::vec4> inputs = inputs_of(probes);
+    const double worst =
+        largest_difference_from_exact(light, probes,
+                                      run(gpu::math_probe::textured, inputs, inputs.size(),
+                                          [&](const Program& program) { table.bind(program); }),
+                                      1e-5);
+    std::printf("%dx%d texture: largest difference %.2e\n", texture.width, texture.height, worst);
+  }
 }
 
 // The common-plane projection. The GPU projects in float what lutgen projects in double,

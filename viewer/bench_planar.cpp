@@ -145,6 +145,13 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
   const double paired =
       paired_shadow_pass_ratio({sphere_asset, sphere_scene, *sphere_method},
                                {planar_asset, planar_scene, *table_method}, options, frames);
+  // The last light's own "analytic" E (a textured light's exact texel term, a uniform
+  // rectangle's closed form) against its sector-triangle table, paired the same way.
+  options.coverage = {};
+  const std::unique_ptr<ShadowMethod> analytic_method = prepared_method(options, planar_scene);
+  const double analytic_over_table =
+      paired_shadow_pass_ratio({planar_asset, planar_scene, *table_method},
+                               {planar_asset, planar_scene, *analytic_method}, options, frames);
   return {
       {"rms", rms},
       {"rmsLimit", 0.02},
@@ -155,7 +162,12 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
         {"sphereMilliseconds", sphere_pass},
         {"ratio", paired},
         {"ratioBetweenTheRuns", table_pass / sphere_pass},
-        {"limit", 1.5}}}};
+        {"limit", 1.5}}},
+      {"analyticAgainst4dTable",
+       {{"light", lights.back().name},
+        {"coverage",
+         planar_scene.light_tables[0] ? planar_scene.light_tables[0]->name() : "analytic"},
+        {"ratio", analytic_over_table}}}};
 }
 
 std::vector<std::string> missed_planar_targets(const nlohmann::json& targets) {

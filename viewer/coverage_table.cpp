@@ -1,6 +1,10 @@
 #include "viewer/coverage_table.h"
 
+#include <algorithm>
+
 #include "core/errors.h"
+#include "lutgen/asset_planar_light.h"
+#include "lutgen/light_shape.h"
 #include "lutgen/table_file.h"
 #include "shader_interface.h"
 
@@ -38,15 +42,33 @@ std::string table_shape_of(const AssetLight& light) {
 
 }  // namespace
 
+LightTexels light_texels_of(const AssetLight& light) {
+  const TexturedLight shape(*planar_light_of(light).texture);
+  return {shape.width(), shape.height(), shape.normalized_texels(), light.texture.sha256};
+}
+
+std::unique_ptr<CoverageTable> own_coverage_of(const AssetLight& light) {
+  LightTexels texels = light_texels_of(light);
+  if (std::max(texels.width, texels.height) <= kExactLightTexelsMaxSide)
+    return std::make_unique<CoverageTable>(std::move(texels), light.name + " (its texels, exact)");
+  return std::make_unique<CoverageTable>(textured_light_table(light),
+                                         light.name + " (its texture, sector-triangle " +
+                                             std::to_string(kTexturedLightTableSize) + "^4)");
+}
+
 std::string CoverageTable::light_shape() const {
   if (const auto* ama = std::get_if<Ama4dTable>(&table_)) return ama->light;
+  if (std::holds_alternative<LightTexels>(table_)) return "textured";
   return "disk";
 }
 
 bool CoverageTable::serves(const AssetLight& light) const {
   const std::string shape = light_shape();
   if (shape != table_shape_of(light)) return false;
-  return shape != "textured" || std::get<Ama4dTable>(table_).texture_sha256 == light.texture.sha256;
+  if (shape != "textured") return true;
+  if (const auto* texels = std::get_if<LightTexels>(&table_))
+    return texels->texture_sha256 == light.texture.sha256;
+  return std::get<Ama4dTable>(table_).texture_sha256 == light.texture.sha256;
 }
 
 std::string light_shapes_of(const ShadowAsset& asset) {
@@ -80,7 +102,8 @@ CoverageTable::CoverageTable(const std::filesystem::path& file) : name_(file.fil
   }
 }
 
-CoverageTable::CoverageTable(std::variant<Sphere3dTable, Ama4dTable> table, std::string name)
+CoverageTable::CoverageTable(std::variant<Sphere3dTable, Ama4dTable, LightTexels> table,
+                             std::string name)
     : table_(std::move(table)), name_(std::move(name)) {}
 
 CoverageTable::~CoverageTable() {
@@ -90,6 +113,7 @@ CoverageTable::~CoverageTable() {
 
 int CoverageTable::shader_mode() const {
   if (std::holds_alternative<Sphere3dTable>(table_)) return gpu::coverage::sphere3d;
+  if (std::holds_alternative<LightTexels>(table_)) return gpu::coverage::textured;
   return std::get<Ama4dTable>(table_).layout == Ama4dLayout::endpoints
              ? gpu::coverage::ama4d
              : gpu::coverage::ama4d_sector;
@@ -108,6 +132,17 @@ void CoverageTable::upload() {
     glTextureStorage3D(texture_, 1, GL_RG32F, d.n0, d.n1, d.n2);
     // The atlas (i, k*N1 + j) is texel (i, j, k) of the 3D texture, in memory order.
     glTextureSubImage3D(texture_, 0, 0, 0, 0, d.n0, d.n1, d.n2, GL_RG, GL_FLOAT,
+                        interleaved.data());
+  } else if (const auto* light = std::get_if<LightTexels>(&table_)) {
+    // Read with texelFetch only: the filter never applies.
+    std::vector<float> interleaved;
+    for (const glm::dvec2& texel : light->texels) {
+      interleaved.push_back(float(texel.x));
+      interleaved.push_back(float(texel.y));
+    }
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
+    glTextureStorage2D(texture_, 1, GL_RG32F, light->width, light->height);
+    glTextureSubImage2D(texture_, 0, 0, 0, light->width, light->height, GL_RG, GL_FLOAT,
                         interleaved.data());
   } else {
     const Ama4dTable& ama = std::get<Ama4dTable>(table_);
@@ -142,6 +177,8 @@ void CoverageTable::bind(const Program& program) {
                                                              : gpu::param::angle_sorted);
     glUniform3f(program.uniform("dims"), float(sphere->dims.n0), float(sphere->dims.n1),
                 float(sphere->dims.n2));
+  } else if (std::holds_alternative<LightTexels>(table_)) {
+    glBindTextureUnit(gpu::texture_unit::light_texels, texture_);
   } else {
     glBindTextureUnit(gpu::texture_unit::ama4d_table, texture_);
     if (sector_texture_ != 0) glBindTextureUnit(gpu::texture_unit::ama4d_sector, sector_texture_);

@@ -115,11 +115,7 @@ GpuScene upload_scene(const ShadowAsset& asset) {
   scene.tree = std::make_unique<meshprep::SceneTree>(meshprep::scene_tree_of(asset));
   for (const AssetLight& light : asset.lights) {
     const bool textured = light.shape == "rect" && !light.texture.png.empty();
-    scene.light_tables.push_back(textured ? std::make_unique<CoverageTable>(
-                                                textured_light_table(light),
-                                                light.name + " (its texture, sector-triangle " +
-                                                    std::to_string(kTexturedLightTableSize) + "^4)")
-                                          : nullptr);
+    scene.light_tables.push_back(textured ? own_coverage_of(light) : nullptr);
   }
   for (const AssetMesh& mesh : asset.meshes) scene.bounds.add(render_bounds(mesh));
   for (const AssetReceiver& receiver : asset.receivers)

@@ -53,8 +53,9 @@ struct GpuScene {
   Aabb bounds;  ///< of every caster and receiver
   /// The asset's scene tree (thesis 5.3), built once at upload for the culling queries.
   std::unique_ptr<meshprep::SceneTree> tree;
-  /// Per light: a textured rectangle's own sector-triangle table (textured_light_table),
-  /// baked at upload for its "analytic" coverage; null for every other light.
+  /// Per light: a textured rectangle's own coverage (own_coverage_of: its exact texels, or
+  /// for a large texture its sector-triangle table) for its "analytic" E; null for every
+  /// other light.
   std::vector<std::unique_ptr<CoverageTable>> light_tables;
 
   /// How far shadow volumes are extruded from `light`: past everything in the scene, so

@@ -20,8 +20,23 @@ bool has_table_manifest(const std::filesystem::path& folder) {
   return std::filesystem::is_regular_file(manifest_of(folder));
 }
 
-std::vector<std::unique_ptr<CoverageTable>> read_table_manifest(
-    const std::filesystem::path& folder) {
+namespace {
+
+// The texels of `asset`'s textured light whose texture has SHA-256 `sha`.
+std::unique_ptr<CoverageTable> exact_texels(const std::filesystem::path& file,
+                                            const ShadowAsset& asset, const std::string& sha) {
+  for (const AssetLight& light : asset.lights)
+    if (light.shape == "rect" && !light.texture.png.empty() && light.texture.sha256 == sha)
+      return std::make_unique<CoverageTable>(light_texels_of(light),
+                                             light.name + " (its texels, exact)");
+  throw InputError(file.string() + ": an exact entry for texture " + sha +
+                   ", which no light of the scene has");
+}
+
+}  // namespace
+
+std::vector<std::unique_ptr<CoverageTable>> read_table_manifest(const std::filesystem::path& folder,
+                                                                const ShadowAsset& asset) {
   const std::filesystem::path file = manifest_of(folder);
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
@@ -33,6 +48,12 @@ std::vector<std::unique_ptr<CoverageTable>> read_table_manifest(
     throw InputError(file.string() + ": expected a non-empty \"tables\" array");
   std::vector<std::unique_ptr<CoverageTable>> tables;
   for (const auto& entry : manifest["tables"]) {
+    if (entry.is_object() && entry.value("kind", "") == "exact") {
+      if (!entry.contains("textureSha256") || !entry["textureSha256"].is_string())
+        throw InputError(file.string() + ": an exact entry without a \"textureSha256\"");
+      tables.push_back(exact_texels(file, asset, entry["textureSha256"].get<std::string>()));
+      continue;
+    }
     if (!entry.is_object() || !entry.contains("file") || !entry["file"].is_string())
       throw InputError(file.string() + ": a table without a \"file\" name");
     const std::filesystem::path name = entry["file"].get<std::string>();

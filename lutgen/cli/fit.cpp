@@ -74,9 +74,13 @@ void add_fit_command(CLI::App& app) {
       const nlohmann::json manifest = write_asset_tables(
           fits, options->for_asset.filename().string(), options->fit, options->output);
       for (const auto& table : manifest["tables"])
-        std::printf("%s for %s: %zu bytes, max error %.3e\n",
-                    table["file"].get<std::string>().c_str(), table["lights"].dump().c_str(),
-                    table["bytes"].get<size_t>(), table["maxAbsError"].get<double>());
+        if (table["kind"] == "exact")
+          std::printf("exact texels for %s: %s\n", table["lights"].dump().c_str(),
+                      table["reason"].get<std::string>().c_str());
+        else
+          std::printf("%s for %s: %zu bytes, max error %.3e\n",
+                      table["file"].get<std::string>().c_str(), table["lights"].dump().c_str(),
+                      table["bytes"].get<size_t>(), table["maxAbsError"].get<double>());
       write_json_report(options->json, manifest);
       return;
     }

@@ -9,6 +9,7 @@ layout(local_size_x = 64) in;
 #include "cap_edge_term.glsl"
 #include "coverage_lookup.glsl"
 #include "light_plane.glsl"
+#include "textured_light_term.glsl"
 
 // The probe kinds are MATH_PROBE_* of interface.def, which the test reads as
 // gpu::math_probe.
@@ -37,6 +38,9 @@ void main() {
   } else if (probe == MATH_PROBE_RECT) {
     vec2 A = x.xy, B = x.zw;
     result.x = A != B && clip_edge_to_square(A, B) ? rect_edge_term(A, B) : 0.0;
+  } else if (probe == MATH_PROBE_TEXTURED) {
+    vec2 A = x.xy, B = x.zw;
+    result.x = A != B && clip_edge_to_square(A, B) ? textured_edge_term(A, B) : 0.0;
   } else if (probe == MATH_PROBE_PROJECTION) {
     vec4 fragment = inputs[2 * i], point = inputs[2 * i + 1];
     CommonPlane frame;

@@ -160,10 +160,10 @@ nlohmann::json compare_report(const ViewCommand& command, const FrameResult& fra
 
 // --coverage: analytic, solid, or a table file; without it, the tables of the --tables
 // folder's manifest where it has one, else analytic. The tables are kept alive in `owned`.
-CoverageMode coverage_for(const ViewCommand& command,
+CoverageMode coverage_for(const ViewCommand& command, const ShadowAsset& asset,
                           std::vector<std::unique_ptr<CoverageTable>>& owned) {
   if (command.coverage.empty() && !command.tables.empty() && has_table_manifest(command.tables))
-    owned = read_table_manifest(command.tables);
+    owned = read_table_manifest(command.tables, asset);
   else if (command.coverage.empty() || command.coverage == "analytic")
     return {};
   else if (command.coverage == "solid")
@@ -191,7 +191,7 @@ void run(ViewCommand& command) {
   }
   HeadlessContext context;
   std::vector<std::unique_ptr<CoverageTable>> tables;
-  command.render.coverage = coverage_for(command, tables);
+  command.render.coverage = coverage_for(command, asset, tables);
   for (const auto& table : tables) require_table_serves_a_light(*table, asset);
   const GpuScene scene = upload_scene(asset);
   const FrameResult frame = render_frame(asset, scene, command.render);
@@ -290,6 +290,10 @@ void run_bench_command(BenchCommand& command) {
       "%.2fx (target <= 1.5x)\n",
       planar["light"].get<std::string>().c_str(), planar["tableMilliseconds"].get<double>(),
       planar["sphereMilliseconds"].get<double>(), planar["ratio"].get<double>());
+  const auto& analytic = report["targets"]["planarLights"]["analyticAgainst4dTable"];
+  std::printf("planar: %s wedge pass with E from %s over the 4D table's: %.2fx\n",
+              analytic["light"].get<std::string>().c_str(),
+              analytic["coverage"].get<std::string>().c_str(), analytic["ratio"].get<double>());
   const auto& cost = report["targets"]["wedgePassOverHardPass"];
   std::printf("wedge pass %.2f ms against hard pass %.2f ms: %.2fx (target <= 3x)\n",
               cost["wedgeBatchedPassMilliseconds"].get<double>(),

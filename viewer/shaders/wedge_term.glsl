@@ -11,6 +11,7 @@
 #include "cap_edge_term.glsl"
 #include "coverage_lookup.glsl"
 #include "light_plane.glsl"
+#include "textured_light_term.glsl"
 
 // How E is evaluated (COVERAGE_*) and the light's shape (LIGHT_SHAPE_*): constants of the
 // program variant (viewer/methods/wedge_term_programs.h), so the compiler drops the paths
@@ -82,9 +83,10 @@ float sphere_edge_term(vec3 p, vec3 a, vec3 b) {
 }
 
 // E of edge [a, b] for a rectangle light seen from p: projected onto the light's plane,
-// clipped to the square along its line, then the exact rect term or a table of the
-// light's shape; -1 where the edge has no projection (p on the unlit side, which the
-// planar clip pass sets to 0; the edge behind p) or its line misses the square.
+// clipped to the square along its line, then the exact rect term, a table of the light's
+// shape, or a textured light's exact term; -1 where the edge has no projection (p on the
+// unlit side, which the planar clip pass sets to 0; the edge behind p) or its line misses
+// the square.
 float planar_edge_term(vec3 p, vec3 a, vec3 b) {
   float height = light_height(p, light_center);
   if (!(height > 0.0)) return -1.0;
@@ -98,6 +100,7 @@ float planar_edge_term(vec3 p, vec3 a, vec3 b) {
   if (A == B || !clip_edge_to_square(A, B)) return -1.0;
   if (coverage_mode == COVERAGE_AMA4D) return ama4d_edge_term(A, B);
   if (coverage_mode == COVERAGE_AMA4D_SECTOR) return ama4d_sector_edge_term(A, B);
+  if (coverage_mode == COVERAGE_TEXTURED) return textured_edge_term(A, B);
   return rect_edge_term(A, B);
 }
 
