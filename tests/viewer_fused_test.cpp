@@ -318,7 +318,8 @@ TEST_F(Fused, AgreesWithCommonFusedOnADenseScanAtEverySampleCount) {
 }
 
 // More samples are never worse: the scan from its default view, from close up and from
-// the side, at 32, 64 and 128 samples against one 1024-ray reference per view.
+// the side, at 32, 64 and 128 samples against one 1024-ray reference per view; at 64, the
+// default, and at 128 at most 0.5% of pixels are off by more than 0.05.
 TEST_F(Fused, MoreSamplesAreNeverWorseOnADenseScan) {
   const DenseScan dense;
   std::vector<Camera> views = {default_camera(dense.scene.bounds)};
@@ -335,12 +336,14 @@ TEST_F(Fused, MoreSamplesAreNeverWorseOnADenseScan) {
     const FloatImage truth = visibility_image(render_frame(dense.asset, dense.scene, options));
     options.method = "wedge-fused";
     std::optional<ErrorMetrics> fewer;
+    double at_default = 1;
     for (const int samples : {32, 64, 128}) {
       options.fused.samples = samples;
       const ErrorMetrics m = compare_visibility(render_frame(dense.asset, dense.scene, options),
                                                 truth, dense.asset.lights, "truth");
       std::printf("view %zu, %d samples: RMS %.4f, %.2f%% over 0.05\n", v, samples, m.rms,
                   100 * m.share_over_0_05);
+      if (samples == 64) at_default = m.share_over_0_05;
       if (fewer) {
         EXPECT_LE(m.rms, fewer->rms + 0.0002) << samples;
         EXPECT_LE(m.share_over_0_05, fewer->share_over_0_05 + 0.0005) << samples;
@@ -348,6 +351,42 @@ TEST_F(Fused, MoreSamplesAreNeverWorseOnADenseScan) {
       fewer = m;
     }
     EXPECT_LE(fewer->share_over_0_05, 0.005) << "128 samples";
+    EXPECT_LE(at_default, 0.005) << "64 samples, the default";
+  }
+}
+
+// A caster's own terminator: a 48 x 96 UV sphere lit from the side by a 0.4 m light,
+// where the light straddles the surface's tangent planes, so each point there sees part
+// of the light over its own horizon. The point whose silhouettes are taken is lifted only
+// past float rounding (fused_edges.glsl); lifted by 2e-5 of the light's distance, 2.7% of
+// the ball's pixels came out dark there, against the reference's 1024 rays.
+TEST_F(Fused, ACastersOwnTerminatorIsNotDarkened) {
+  const ShadowAsset asset =
+      testing::build_parts("fused_terminator", "sphere",
+                           {testing::ground_part(-4, -4, 4, 4),
+                            {"ball", testing::sphere_mesh({0, 1, 0}, 0.5, 48, 96), ""}},
+                           {testing::sphere_light_at("lamp", {2.5, 1.2, 0.3}, 0.4)});
+  const GpuScene scene = upload_scene(asset);
+  RenderOptions options;
+  options.width = 160;
+  options.height = 120;
+  options.camera = {{1.5, 1.5, 2.0}, {0, 1, 0}};
+  options.method = "reference";
+  options.samples = 1024;
+  const FrameResult truth = render_frame(asset, scene, options);
+  for (const char* method : {"wedge-fused", "wedge-batched"}) {
+    options.method = method;
+    const FrameResult frame = render_frame(asset, scene, options);
+    size_t ball = 0, off = 0;
+    for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
+      const float* q = &frame.positions[4 * p];
+      if (std::isnan(q[0]) || q[1] == 0.0f) continue;  // the ball only
+      ++ball;
+      off += std::abs(frame.visibility[0][p] - truth.visibility[0][p]) > 0.05;
+    }
+    std::printf("%s: %zu of %zu ball pixels off by more than 0.05\n", method, off, ball);
+    ASSERT_GT(ball, 1500u);
+    EXPECT_LE(double(off), 0.01 * double(ball)) << method;
   }
 }
 

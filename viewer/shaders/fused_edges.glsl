@@ -5,14 +5,21 @@
 
 layout(binding = TEXTURE_UNIT_NORMALS) uniform sampler2D fused_normals;
 
-// The pixel's surface point p lifted off its surface along the normal by 2e-5 of its
-// distance to the light: the point whose silhouettes are taken. On a caster's own face
-// the rays below the face's plane then meet that face, whose edges become silhouettes and
-// count the layer the surface itself is (from the surface point itself the face is seen
-// edge-on, and no edge would mark the horizon).
+// The pixel's surface point p lifted off its surface along the normal: the point whose
+// silhouettes are taken. On a caster's own face the rays below the face's plane then meet
+// that face, whose edges become silhouettes and count the layer the surface itself is
+// (from the surface point itself the face is seen edge-on, and no edge would mark the
+// horizon). The lift must clear the float rounding of p and of the plane tests, a few
+// ulps of p's largest coordinate, and no more: the higher the point, the more of the faces
+// around p's own it sees from the front, and the edges around that patch lie beside p,
+// outside the wedge hulls that p's pixel is drawn in, so their terms go missing and the
+// caster's own terminator turns dark. Measured on a 48 x 96 UV sphere's terminator
+// (pixels off by more than 0.05 of 2080): lift 2e-4 of the light's distance, 97; 2e-5,
+// 56; 2e-6, 18; 5e-7, 7; 1e-7, 11 (the rounding).
 vec3 lifted_receiver(vec3 p, ivec2 pixel) {
   vec3 normal = texelFetch(fused_normals, pixel, 0).xyz;
-  return p + normal * (2e-5 * distance(p, light_center));
+  float largest = max(max(abs(p.x), abs(p.y)), abs(p.z));
+  return p + normal * max(5e-7 * distance(p, light_center), 1e-6 * largest);
 }
 
 // Whether an edge's term and side are taken from the lifted point rather than from the
