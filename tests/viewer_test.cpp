@@ -733,6 +733,14 @@ TEST(WedgeviewBench, EqualErrorIsInterpolatedOnTheReferencesErrorCurve) {
   EXPECT_NEAR(equal["speedupWholeFrame"].get<double>(), (20.0 + 6) / 10, 1e-9);
   EXPECT_EQ(equal["interpolated"]["between"],
             nlohmann::json::array({"reference-16", "reference-64"}));
+  // wedge-fused's rows read the same curve at their own errors: 0.02 is reference-16's,
+  // and 0.02 / sqrt(2) lies a quarter of the way, in log, from 16 rays' 0.02 to 64's 0.005,
+  // so at 16 * 4^(1/4) rays.
+  EXPECT_NEAR(reference_at_error(runs, 0.02)["samples"].get<double>(), 16.0, 1e-9);
+  EXPECT_NEAR(reference_at_error(runs, 0.02)["tracingMilliseconds"].get<double>(), 10.0, 1e-9);
+  EXPECT_NEAR(reference_at_error(runs, 0.02 / std::sqrt(2.0))["samples"].get<double>(),
+              16.0 * std::pow(4.0, 0.25), 1e-9);
+  EXPECT_TRUE(reference_at_error(runs, 0.001).contains("skipped"));
   runs[0]["rms"] = 0.001;  // more accurate than every reference run
   EXPECT_TRUE(reference_at_equal_error(runs).contains("skipped"));
   runs[0]["rms"] = 0.05;  // the cheapest reference run is already as good

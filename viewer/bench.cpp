@@ -188,10 +188,10 @@ std::vector<double> interleaved_fused_cost(const ShadowAsset& asset, const GpuSc
 }
 
 // wedge-fused at each sample count against wedge-batched (shadow pass, measured in pairs:
-// `paired_cost`, from interleaved_fused_cost; and RMS) and against the cheapest reference
-// series run with no larger error (the targets: at most 2x wedge-batched's shadow
-// pass, at most 0.002 more RMS, and on an overlap-heavy scene at least 50x faster than the
-// reference at equal error).
+// `paired_cost`, from interleaved_fused_cost; and RMS) and against the reference at its
+// error, read off the reference's error curve (reference_at_error). The targets: at most
+// 2x wedge-batched's shadow pass, at most 0.002 more RMS, and on an overlap-heavy scene at
+// least 50x faster than the reference at equal error.
 nlohmann::json fused_targets(const nlohmann::json& runs, const std::vector<double>& paired_cost) {
   const auto& batched = run_named(runs, std::string(bench_target_method().name));
   const double batched_pass = batched["shadowPassMilliseconds"], batched_rms = batched["rms"];
@@ -206,11 +206,10 @@ nlohmann::json fused_targets(const nlohmann::json& runs, const std::vector<doubl
                           {"shadowPassOverWedgeBatched", paired_cost[k]},
                           {"shadowPassOverWedgeBatchedSeparateRuns", pass / batched_pass},
                           {"rmsOverWedgeBatched", rms - batched_rms}};
-    if (const nlohmann::json* run = cheapest_reference_within(runs, rms)) {
-      row["reference"] = {{"run", (*run)["method"]},
-                          {"rms", (*run)["rms"]},
-                          {"tracingMilliseconds", (*run)["frameMilliseconds"]},
-                          {"speedupShadowWork", (*run)["frameMilliseconds"].get<double>() / pass}};
+    nlohmann::json reference = reference_at_error(runs, rms);
+    if (!reference.contains("skipped")) {
+      reference["speedupShadowWork"] = reference["tracingMilliseconds"].get<double>() / pass;
+      row["reference"] = reference;
     }
     samples.push_back(row);
   }
@@ -225,9 +224,7 @@ nlohmann::json fused_targets(const nlohmann::json& runs, const std::vector<doubl
 
 }  // namespace
 
-nlohmann::json reference_at_equal_error(const nlohmann::json& runs) {
-  const auto& batched = run_named(runs, std::string(bench_target_method().name));
-  const double target = batched["rms"];
+nlohmann::json reference_at_error(const nlohmann::json& runs, double target) {
   const nlohmann::json* worse = nullptr;   // the last series run above the target
   const nlohmann::json* better = nullptr;  // the first at or below it
   for (const auto& run : runs) {
@@ -239,10 +236,8 @@ nlohmann::json reference_at_equal_error(const nlohmann::json& runs) {
     better = &run;
     break;
   }
-  if (worse == nullptr)
-    return {{"skipped", "reference-1 already has no larger error than wedge-batched"}};
-  if (better == nullptr)
-    return {{"skipped", "no reference run has an error as small as wedge-batched's"}};
+  if (worse == nullptr) return {{"skipped", "reference-1 already has no larger error"}};
+  if (better == nullptr) return {{"skipped", "no reference run has an error as small"}};
   // The reference's error falls as a power of its sample count between two runs
   // (owen_sobol.h: it falls with every step in the count), so log RMS is interpolated
   // linearly in log samples; tracing is linear in the rays, so its time linearly in them.
@@ -253,12 +248,24 @@ nlohmann::json reference_at_equal_error(const nlohmann::json& runs) {
                            : 1.0;
   const double samples = fewer * std::pow(more / fewer, std::clamp(along, 0.0, 1.0));
   const double fewer_ms = (*worse)["frameMilliseconds"], more_ms = (*better)["frameMilliseconds"];
-  const double tracing_ms = fewer_ms + (more_ms - fewer_ms) * (samples - fewer) / (more - fewer);
+  return {
+      {"samples", samples},
+      {"rms", target},
+      {"tracingMilliseconds", fewer_ms + (more_ms - fewer_ms) * (samples - fewer) / (more - fewer)},
+      {"interpolated",
+       {{"between", {(*worse)["method"], (*better)["method"]}},
+        {"how", "log RMS linear in log samples, time linear in samples"}}}};
+}
+
+nlohmann::json reference_at_equal_error(const nlohmann::json& runs) {
+  const auto& batched = run_named(runs, std::string(bench_target_method().name));
+  const nlohmann::json at = reference_at_error(runs, batched["rms"].get<double>());
+  if (at.contains("skipped"))
+    return {{"skipped", at["skipped"].get<std::string>() + " than wedge-batched"}};
   nlohmann::json equal = against_reference(
       batched, std::string(first_of(MethodFamily::ray_traced).name) + " at wedge-batched's error",
-      samples, target, tracing_ms);
-  equal["interpolated"] = {{"between", {(*worse)["method"], (*better)["method"]}},
-                           {"how", "log RMS linear in log samples, time linear in samples"}};
+      at["samples"], at["rms"], at["tracingMilliseconds"]);
+  equal["interpolated"] = at["interpolated"];
   return equal;
 }
 

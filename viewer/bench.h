@@ -53,12 +53,16 @@ ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tra
 /// planar-light targets, when "planarLights" is there.
 std::vector<std::string> missed_bench_targets(const nlohmann::json& targets);
 
-/// The reference at wedge-batched's error, read off the error curve of `runs` (run_bench's
-/// rows; the reference series steps by 4x in samples): between the two series runs that
-/// bracket that error, the sample count where log RMS, interpolated linearly in log
-/// samples, meets it, and the tracing time there, interpolated linearly in samples; with
-/// wedge-batched's speed-ups over that time, and "interpolated" saying between which runs
-/// and how. {"skipped": why} when no two series runs bracket the error.
+/// The reference at RMS `target`, read off the error curve of `runs` (run_bench's rows;
+/// the reference series steps by 4x in samples): between the two series runs that bracket
+/// that error, the sample count where log RMS, interpolated linearly in log samples, meets
+/// it, and the tracing time there, interpolated linearly in samples. {"samples", "rms",
+/// "tracingMilliseconds", "interpolated": {"between", "how"}}, or {"skipped": why} when no
+/// two series runs bracket the error.
+nlohmann::json reference_at_error(const nlohmann::json& runs, double target);
+
+/// The reference at wedge-batched's error (reference_at_error), with wedge-batched's
+/// speed-ups over its tracing time.
 nlohmann::json reference_at_equal_error(const nlohmann::json& runs);
 
 /// Runs the speed-against-accuracy bench and writes `speed_vs_accuracy.csv` and `.png`

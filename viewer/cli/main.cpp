@@ -326,9 +326,9 @@ void run_bench_command(BenchCommand& command) {
         row["shadowPassOverWedgeBatchedSeparateRuns"].get<double>(),
         row["rmsOverWedgeBatched"].get<double>());
     if (row.contains("reference"))
-      std::printf(", %.1fx faster than %s at no larger error\n",
+      std::printf(", %.1fx faster than the reference at its error (%.0f rays, interpolated)\n",
                   row["reference"]["speedupShadowWork"].get<double>(),
-                  row["reference"]["run"].get<std::string>().c_str());
+                  row["reference"]["samples"].get<double>());
     else
       std::printf(", more accurate than every reference run\n");
   }
