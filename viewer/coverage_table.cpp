@@ -47,10 +47,22 @@ LightTexels light_texels_of(const AssetLight& light) {
   return {shape.width(), shape.height(), shape.normalized_texels(), light.texture.sha256};
 }
 
+namespace {
+
+std::unique_ptr<CoverageTable> exact_coverage(const AssetLight& light, LightTexels texels) {
+  return std::make_unique<CoverageTable>(std::move(texels), light.name + " (its texels, exact)");
+}
+
+}  // namespace
+
+std::unique_ptr<CoverageTable> exact_coverage_of(const AssetLight& light) {
+  return exact_coverage(light, light_texels_of(light));
+}
+
 std::unique_ptr<CoverageTable> own_coverage_of(const AssetLight& light) {
   LightTexels texels = light_texels_of(light);
   if (std::max(texels.width, texels.height) <= kExactLightTexelsMaxSide)
-    return std::make_unique<CoverageTable>(std::move(texels), light.name + " (its texels, exact)");
+    return exact_coverage(light, std::move(texels));
   return std::make_unique<CoverageTable>(textured_light_table(light),
                                          light.name + " (its texture, sector-triangle " +
                                              std::to_string(kTexturedLightTableSize) + "^4)");

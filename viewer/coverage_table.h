@@ -81,6 +81,11 @@ class CoverageTable {
 /// and 3.2x with 512^2 (docs/tables.md section 3).
 inline constexpr int kExactLightTexelsMaxSide = 128;
 
+/// `light`'s exact texels (light_texels_of) as the coverage that serves it, named
+/// "LIGHT (its texels, exact)". Throws InputError naming the light when its PNG does not
+/// decode.
+std::unique_ptr<CoverageTable> exact_coverage_of(const AssetLight& light);
+
 /// The coverage a textured rectangle light gets where no table given to the viewer serves
 /// it: its exact texels when neither side of its texture exceeds
 /// kExactLightTexelsMaxSide, else its own sector-triangle table (textured_light_table).

@@ -27,8 +27,7 @@ std::unique_ptr<CoverageTable> exact_texels(const std::filesystem::path& file,
                                             const ShadowAsset& asset, const std::string& sha) {
   for (const AssetLight& light : asset.lights)
     if (light.shape == "rect" && !light.texture.png.empty() && light.texture.sha256 == sha)
-      return std::make_unique<CoverageTable>(light_texels_of(light),
-                                             light.name + " (its texels, exact)");
+      return exact_coverage_of(light);
   throw InputError(file.string() + ": an exact entry for texture " + sha +
                    ", which no light of the scene has");
 }
@@ -48,7 +47,7 @@ std::vector<std::unique_ptr<CoverageTable>> read_table_manifest(const std::files
     throw InputError(file.string() + ": expected a non-empty \"tables\" array");
   std::vector<std::unique_ptr<CoverageTable>> tables;
   for (const auto& entry : manifest["tables"]) {
-    if (entry.is_object() && entry.value("kind", "") == "exact") {
+    if (entry.is_object() && entry.contains("kind") && entry["kind"] == "exact") {
       if (!entry.contains("textureSha256") || !entry["textureSha256"].is_string())
         throw InputError(file.string() + ": an exact entry without a \"textureSha256\"");
       tables.push_back(exact_texels(file, asset, entry["textureSha256"].get<std::string>()));
