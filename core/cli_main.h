@@ -13,6 +13,9 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <functional>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -64,6 +67,37 @@ inline CLI::Validator input_file() {
         return std::string();
       },
       "FILE");
+}
+
+/// A number option that must be finite and pass `accepts`, which `wanted` describes
+/// ("positive"). CLI11's own numeric checks compare, and NaN fails no comparison, so they
+/// let `--leaf nan` through. A usage error (exit 1) naming the value otherwise.
+inline CLI::Validator finite_number_that(std::function<bool(double)> accepts, std::string wanted) {
+  return CLI::Validator(
+      [accepts, wanted](std::string& text) {
+        const std::optional<double> value = finite_number(text);
+        if (!value) return "'" + text + "' is not a finite number";
+        if (!accepts(*value)) return "'" + text + "' is not " + wanted;
+        return std::string();
+      },
+      "FINITE");
+}
+
+/// A finite number > 0.
+inline CLI::Validator finite_positive() {
+  return finite_number_that([](double v) { return v > 0; }, "positive");
+}
+
+/// A finite number >= 0.
+inline CLI::Validator finite_non_negative() {
+  return finite_number_that([](double v) { return v >= 0; }, "zero or more");
+}
+
+/// A finite number in [low, high].
+inline CLI::Validator finite_within(double low, double high) {
+  std::ostringstream range;
+  range << "in [" << low << ", " << high << "]";
+  return finite_number_that([low, high](double v) { return v >= low && v <= high; }, range.str());
 }
 
 /// An input folder argument: missing or not a folder is bad input (exit 2).

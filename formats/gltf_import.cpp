@@ -249,6 +249,7 @@ class SceneFlattener {
       scene_.lights.push_back(place_wedge_light(
           *extra, world, folder_, where,
           unique_name(!node.name.empty() ? node.name : "light" + std::to_string(index))));
+      require_light_within_bounds(scene_.lights.back(), where);
     }
     for (int child : node.children) visit(child, world, depth + 1);
     on_path_.erase(index);
@@ -358,6 +359,7 @@ class SceneFlattener {
     }
     if (light.range < 0) throw InputError(where + ": light range must not be negative");
     imported.range = light.range;
+    require_light_within_bounds(imported, where);
     scene_.lights.push_back(std::move(imported));
   }
 

@@ -1,6 +1,8 @@
 #include "formats/detail/gltf_wedge_light.h"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "core/errors.h"
 #include "formats/detail/gltf_load.h"
@@ -60,6 +62,38 @@ ImportedLight place_wedge_light(const WedgeLightExtra& extra, const Imath::M44d&
     light.texture = std::filesystem::weakly_canonical(file);
   }
   return light;
+}
+
+namespace {
+
+bool within_bounds(double value) {
+  return std::isfinite(value) && std::abs(value) <= kMaxLightExtent;
+}
+
+std::string triple(const std::array<double, 3>& v) {
+  std::ostringstream text;
+  text << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")";
+  return text.str();
+}
+
+}  // namespace
+
+void require_light_within_bounds(const ImportedLight& light, const std::string& where) {
+  const std::string limit = " (at most 1e12 m)";
+  if (!std::all_of(light.position.begin(), light.position.end(), within_bounds))
+    throw InputError(where + ": the light's world position " + triple(light.position) +
+                     " is not a finite point within reach" + limit +
+                     "; check the node's matrix (its w, its translation)");
+  if (!within_bounds(light.radius) ||
+      !std::all_of(light.half_size.begin(), light.half_size.end(), within_bounds)) {
+    std::ostringstream size;
+    size << (light.shape == "rect" ? "half size " : "radius ");
+    if (light.shape == "rect")
+      size << light.half_size[0] << " x " << light.half_size[1];
+    else
+      size << light.radius;
+    throw InputError(where + ": the light's world " + size.str() + " m is too large" + limit);
+  }
 }
 
 }  // namespace wedge

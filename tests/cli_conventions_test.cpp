@@ -55,6 +55,33 @@ TEST(CliConventions, AMissingInputIsBadInputInEveryTool) {
   EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o out -j 0", &output), 1);
 }
 
+// NaN fails no comparison, so a range check alone lets it through: every number option
+// refuses NaN and infinity as a usage error naming the option, before any work.
+TEST(CliConventions, NumberOptionsRefuseNaNAndInfinity) {
+  std::string output;
+  for (const char* value : {"nan", "inf", "1e999"}) {
+    SCOPED_TRACE(value);
+    const std::string v = value;
+    EXPECT_EQ(
+        kMeshprep.run("build '" + kCourtyard + "' -o out --shadow-lod auto --shadow-lod-error " + v,
+                      &output),
+        1);
+    EXPECT_NE(output.find("--shadow-lod-error: '" + v + "' is not a finite number"),
+              std::string::npos)
+        << output;
+    EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o out --leaf " + v, &output), 1);
+    EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o out --light-radius " + v, &output), 1);
+    EXPECT_EQ(kLutgen.run("fit --max-error " + v, &output), 1);
+    EXPECT_NE(output.find("--max-error: '" + v + "' is not a finite number"), std::string::npos)
+        << output;
+    EXPECT_EQ(kLutgen.run("verify '" + kCourtyard + "' --max-error " + v, &output), 1);
+    EXPECT_EQ(kLutgen.run("compare '" + kCourtyard + "' --max-error " + v, &output), 1);
+    EXPECT_EQ(kWedgeview.run("--headless '" + kCourtyard + "' --fov " + v, &output), 1);
+    EXPECT_EQ(kWedgeview.run("bench '" + kCourtyard + "' --fov " + v, &output), 1);
+  }
+  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "out"));
+}
+
 TEST(CliConventions, OutputExtensionsMustMatchTheirFormat) {
   std::string output;
   EXPECT_EQ(kLutgen.run("bake atan2cube -n 8 -o table.png", &output), 1);

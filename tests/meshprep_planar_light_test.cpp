@@ -148,6 +148,35 @@ TEST(PlanarLightAsset, RefusesSkewedMirroredAndUnsandboxedLights) {
                  "shape");
 }
 
+// Lights the viewer's float arithmetic cannot hold: a size of 1.7e308 or 1e30, a matrix
+// whose w is 0 (the position divides by it) or a translation of 1e300. Each is refused,
+// naming the node, for rectangles and spheres alike.
+TEST(PlanarLightAsset, RefusesLightsBeyondFloatReach) {
+  expect_refused(
+      "huge.gltf",
+      kLightMatrix + R"(,"extras":{"wedgeLight":{"shape":"rect","size":[1.7e308,1.7e308]}})",
+      "too large");
+  expect_refused("large.gltf",
+                 kLightMatrix + R"(,"extras":{"wedgeLight":{"shape":"rect","size":[1e30,1e30]}})",
+                 "too large");
+  expect_refused("w0.gltf",
+                 R"("matrix":[1,0,0,0, 0,0,-1,0, 0,1,0,0, 0,4,0,0],)"
+                 R"("extras":{"wedgeLight":{"shape":"rect","size":[1,1]}})",
+                 "world position");
+  expect_refused("far.gltf",
+                 R"("matrix":[1,0,0,0, 0,0,-1,0, 0,1,0,0, 1e300,4,0,1],)"
+                 R"("extras":{"wedgeLight":{"shape":"rect","size":[1,1]}})",
+                 "world position");
+  expect_refused(
+      "far_sphere.gltf",
+      R"("translation":[0,1e300,0],"extras":{"wedgeLight":{"shape":"sphere","radius":0.5}})",
+      "world position");
+  expect_refused(
+      "big_sphere.gltf",
+      R"("translation":[0,4,0],"extras":{"wedgeLight":{"shape":"sphere","radius":1e30}})",
+      "too large");
+}
+
 // {"shape": "sphere", "radius": r} stands in for a KHR_lights_punctual point light.
 TEST(PlanarLightAsset, ASphereWedgeLightIsASphereLight) {
   const ShadowAsset asset = build(write_scene(

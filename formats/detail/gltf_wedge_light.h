@@ -22,4 +22,15 @@ ImportedLight place_wedge_light(const WedgeLightExtra& extra, const Imath::M44d&
                                 const std::filesystem::path& folder, const std::string& where,
                                 const std::string& name);
 
+/// The largest light coordinate, half size or radius accepted, in metres. The viewer works
+/// in float, where products of two lengths (the cross and dot products of its
+/// projections) must stay finite and keep some digits: 1e12 m is far beyond any scene, and
+/// its square, 1e24, far from float's 3.4e38.
+inline constexpr double kMaxLightExtent = 1e12;
+
+/// Throws InputError naming `where` when `light`'s position, half size or radius is not
+/// finite or exceeds kMaxLightExtent (a world matrix whose w is 0, a translation of
+/// 1e300, a size of 1e30).
+void require_light_within_bounds(const ImportedLight& light, const std::string& where);
+
 }  // namespace wedge

@@ -44,8 +44,10 @@ void add_compare_command(CLI::App& app) {
                    "docs/scenes.md section 10)")
       ->capture_default_str()
       ->check(CLI::Range(1, 4096));
-  compare->add_option("--max-error", options->max_error,
-                      "exit 3 when common-exact's penumbra RMS error exceeds this");
+  compare
+      ->add_option("--max-error", options->max_error,
+                   "exit 3 when common-exact's penumbra RMS error exceeds this")
+      ->check(finite_non_negative());
   compare->callback([options] {
     const Scene scene = load_scene(options->scene);
     const MethodSet set = build_method_set(scene.planar_light ? std::vector<std::filesystem::path>{}

@@ -30,7 +30,7 @@ void add_fit_command(CLI::App& app) {
   fit->add_option("--max-error", options->fit.max_error,
                   "target max abs error (random and adversarial points)")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   fit->add_option("-o,--output", options->output, "output folder")
       ->capture_default_str()
       ->check(output_folder("--output"));

@@ -21,8 +21,10 @@ void add_verify_command(CLI::App& app) {
   verify->add_option("file", options->file, "table EXR")->required()->check(input_file());
   verify->add_option("--json", options->json, "write the report as JSON")
       ->check(output_file({".json"}, "--json"));
-  verify->add_option("--max-error", options->max_error,
-                     "exit 3 when the max error (random and adversarial points) exceeds this");
+  verify
+      ->add_option("--max-error", options->max_error,
+                   "exit 3 when the max error (random and adversarial points) exceeds this")
+      ->check(finite_non_negative());
   verify->add_option("--points", options->points, "random points")->capture_default_str();
   verify->add_option("--seed", options->seed, "random seed")->capture_default_str();
   verify->add_option("--texture", options->texture, "texture of a textured ama4d table")

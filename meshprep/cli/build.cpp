@@ -179,12 +179,12 @@ void add_build_command(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   build->add_option("--leaf", command->options.leaf_size, "scene-tree leaf size in metres")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   build
       ->add_option("--light-radius", command->options.import.default_light_radius,
                    "radius in metres of lights without extras.radius (on the node or the light)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive());
   build
       ->add_option("--max-triangles", command->options.import.max_triangles,
                    "refuse inputs with more triangles")
@@ -229,7 +229,7 @@ void add_build_command(CLI::App& app) {
                    "as the light is in front (nearer ones, with narrower penumbrae, may "
                    "change more, docs/shadow-lod.md)")
       ->capture_default_str()
-      ->check(CLI::Range(1e-6, 1.0));
+      ->check(finite_within(1e-6, 1.0));
   build->add_flag("--check-self-intersections", command->options.casters.check_self_intersections,
                   "fail when self-intersections remain");
   build->add_flag("--draco", command->draco,

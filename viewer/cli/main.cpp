@@ -377,7 +377,7 @@ int bench_main(int argc, char** argv) {
   app.add_option("--size", bench.size, "frame size WIDTHxHEIGHT")->capture_default_str();
   app.add_option("--camera", bench.camera, "eye and target in metres, ex,ey,ez,tx,ty,tz");
   app.add_option("--fov", bench.fov, "vertical field of view in degrees (default 50)")
-      ->check(CLI::Range(1.0, 170.0));
+      ->check(finite_within(1.0, 170.0));
   app.add_option("--frames", bench.bench.frames, "timed frames per GPU method")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
@@ -480,7 +480,7 @@ int main(int argc, char** argv) {
                  "eye and target in metres, ex,ey,ez,tx,ty,tz (default: the whole scene from "
                  "above and to the side)");
   app.add_option("--fov", command.fov, "vertical field of view in degrees (default 50)")
-      ->check(CLI::Range(1.0, 170.0));
+      ->check(finite_within(1.0, 170.0));
   app.add_option("--frames", command.render.frames, "frames timed")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
