@@ -232,6 +232,16 @@ TEST(WedgeviewCli, TablesOfAFitForManifestServeTheirLights) {
     const FloatImage single = read_float_exr(kWedgeview.folder() / alone);
     EXPECT_EQ(single.channels[light], both.channels[light]) << "V" << light;
   }
+  // A folder with no manifest: analytic, and a warning that says so.
+  fs::create_directories(kWedgeview.folder() / "no_manifest");
+  EXPECT_EQ(kWedgeview.run("--headless fit_assets/courtyard_softbox.glb --method wedge-batched "
+                           "--size 32x24 --tables "
+                           "no_manifest --json none.json",
+                           &output),
+            0);
+  EXPECT_NE(output.find("warning: --tables no_manifest has no tables.json"), std::string::npos)
+      << output;
+  EXPECT_EQ(testing::read_json(kWedgeview.folder() / "none.json")["coverage"], "analytic");
   // A manifest that does not parse, or names a table that is not there: exit 2, named.
   fs::create_directories(kWedgeview.folder() / "bad_tables");
   std::ofstream(kWedgeview.folder() / "bad_tables/tables.json") << "{\"tables\": [";

@@ -162,14 +162,25 @@ nlohmann::json compare_report(const ViewCommand& command, const FrameResult& fra
 // folder's manifest where it has one, else analytic. The tables are kept alive in `owned`.
 CoverageMode coverage_for(const ViewCommand& command, const ShadowAsset& asset,
                           std::vector<std::unique_ptr<CoverageTable>>& owned) {
-  if (command.coverage.empty() && !command.tables.empty() && has_table_manifest(command.tables))
+  const bool from_manifest = command.coverage.empty() && !command.tables.empty();
+  if (from_manifest && has_table_manifest(command.tables)) {
     owned = read_table_manifest(command.tables, asset);
-  else if (command.coverage.empty() || command.coverage == "analytic")
+  } else if (from_manifest) {
+    // A folder without a manifest serves only tables --coverage names: say so, or the run
+    // looks as though it used them.
+    if (!cli_settings().quiet)
+      std::fprintf(stderr,
+                   "wedgeview: warning: --tables %s has no tables.json (lutgen fit --for writes "
+                   "one) and --coverage names no table in it, so E is analytic\n",
+                   command.tables.string().c_str());
     return {};
-  else if (command.coverage == "solid")
+  } else if (command.coverage.empty() || command.coverage == "analytic") {
+    return {};
+  } else if (command.coverage == "solid") {
     return {CoverageMode::Kind::solid_angle, {}};
-  else
+  } else {
     owned.push_back(std::make_unique<CoverageTable>(table_file(command.coverage, command.tables)));
+  }
   CoverageMode mode{CoverageMode::Kind::table, {}};
   for (const auto& table : owned) mode.tables.push_back(table.get());
   return mode;
