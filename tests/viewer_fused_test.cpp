@@ -231,6 +231,24 @@ TEST_F(Fused, AFullNodePoolGrowsAndChangesNothing) {
   EXPECT_GT(penumbra, 1024u);
 }
 
+// The pool's limit: a light whose lists need more nodes than the pool may hold is refused
+// with a GraphicsError that says so (exit 5 from the CLI), never drawn with lists cut
+// short. The limit is 2^27 nodes by default; 2048 here, which the overlap scene passes.
+TEST_F(Fused, ALightThatNeedsMoreNodesThanThePoolMayHoldIsRefused) {
+  OverlapScene overlap;
+  overlap.options.fused.list_nodes_per_pixel = 0;
+  overlap.options.fused.max_list_nodes = 2048;
+  try {
+    render_frame(overlap.asset, overlap.scene, overlap.options);
+    FAIL() << "rendered with a pool of 2048 nodes";
+  } catch (const GraphicsError& error) {
+    EXPECT_NE(std::string(error.what()).find("list nodes, more than the 2048"), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("render a smaller --size"), std::string::npos)
+        << error.what();
+  }
+}
+
 // A method outlives the frames it draws into (the window makes a frame per render): a
 // second frame, whose objects may take the first's deleted names, renders the same.
 TEST_F(Fused, OneMethodRendersEveryFrameItIsGivenAlike) {

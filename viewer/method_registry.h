@@ -3,6 +3,7 @@
 // help, the bench's runs, the window's M key, the reports and the tests all read it.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -28,6 +29,9 @@ struct FusedSampling {
   /// The first size of the pool of per-pixel list nodes, per pixel of the frame; the pool
   /// grows to what a light needs (rendering it again) wherever that is more.
   double list_nodes_per_pixel = 4;
+  /// The most list nodes the pool may hold: 2^27, 1 GiB. A light that asks for more is
+  /// refused with a GraphicsError (exit 5) that says so, not rendered wrong.
+  std::uint32_t max_list_nodes = 1u << 27;
 };
 
 /// What a factory may use.

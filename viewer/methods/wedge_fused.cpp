@@ -94,13 +94,15 @@ class NodePool {
 // list heads and marks, cleared per light; the node pool; and the complex pixels' list,
 // which holds each pixel at most once.
 struct FusedTargets {
-  FusedTargets(const FrameTargets& frame, double nodes_per_pixel)
-      : width(frame.width()),
+  FusedTargets(const FrameTargets& frame, double nodes_per_pixel, std::uint32_t most_nodes)
+      : max_nodes(most_nodes),
+        width(frame.width()),
         height(frame.height()),
         heads(frame.width(), frame.height()),
         marks(frame.width(), frame.height()),
-        nodes(std::make_unique<NodePool>(std::uint32_t(std::clamp(
-            nodes_per_pixel * double(width) * double(height), 1024.0, double(kMaxNodes))))),
+        nodes(std::make_unique<NodePool>(
+            std::uint32_t(std::clamp(nodes_per_pixel * double(width) * double(height),
+                                     std::min(1024.0, double(max_nodes)), double(max_nodes))))),
         complex_pixels(std::vector<std::uint32_t>(1 + size_t(width) * size_t(height), 0)) {
     glCreateTextures(GL_TEXTURE_2D, 1, &centre_count);
     glTextureStorage2D(centre_count, 1, GL_R32F, width, height);
@@ -123,8 +125,7 @@ struct FusedTargets {
   }
   FusedTargets(const FusedTargets&) = delete;
   FusedTargets& operator=(const FusedTargets&) = delete;
-  // 2^27 nodes, 1 GiB: a light that asks for more is refused, not rendered wrong.
-  static constexpr std::uint32_t kMaxNodes = 1u << 27;
+  std::uint32_t max_nodes;  ///< FusedSampling::max_list_nodes
   int width, height;
   GLuint centre_count = 0, framebuffer = 0;
   PixelImage heads, marks;
@@ -181,13 +182,12 @@ class WedgeFused : public ShadowMethod {
     std::uint32_t asked =
         draw_wedges(scene, light_index, casters, view_projection, frame, targets, attempt);
     while (asked > targets.nodes->capacity()) {
-      if (asked > FusedTargets::kMaxNodes)
+      if (asked > targets.max_nodes)
         throw GraphicsError("wedge-fused: light " + std::to_string(light_index) + " needs " +
                             std::to_string(asked) + " list nodes, more than the " +
-                            std::to_string(FusedTargets::kMaxNodes) +
-                            " (1 GiB) it may hold: render a smaller --size");
-      targets.nodes =
-          std::make_unique<NodePool>(std::min(FusedTargets::kMaxNodes, asked + asked / 2));
+                            std::to_string(targets.max_nodes) +
+                            " it may hold (8 bytes each): render a smaller --size");
+      targets.nodes = std::make_unique<NodePool>(std::min(targets.max_nodes, asked + asked / 2));
       attempt = counters;
       asked = draw_wedges(scene, light_index, casters, view_projection, frame, targets, attempt);
     }
@@ -326,7 +326,8 @@ class WedgeFused : public ShadowMethod {
 
   FusedTargets& targets_for(const FrameTargets& frame) {
     if (!targets_ || targets_->width != frame.width() || targets_->height != frame.height())
-      targets_ = std::make_unique<FusedTargets>(frame, sampling_.list_nodes_per_pixel);
+      targets_ = std::make_unique<FusedTargets>(frame, sampling_.list_nodes_per_pixel,
+                                                sampling_.max_list_nodes);
     return *targets_;
   }
 
