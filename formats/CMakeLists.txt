@@ -16,6 +16,7 @@ add_library(wedge_formats STATIC
   json_nesting.cpp
   light_texture.cpp
   mesh_header_check.cpp
+  ply_list_check.cpp
   mesh_import.cpp
   obj_reader.cpp
   openmesh_soup.cpp

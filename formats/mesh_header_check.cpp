@@ -1,5 +1,6 @@
 #include "formats/detail/mesh_header_check.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 
 #include "core/errors.h"
 #include "core/file_io.h"
+#include "formats/detail/ply_list_check.h"
 
 namespace wedge {
 
@@ -62,6 +64,17 @@ DeclaredCounts check_ply(const std::string& head, std::uint64_t size, const std:
     words >> keyword;
     if (number == 1 && keyword != "ply") throw InputError(name + ": not a PLY file (no 'ply')");
     if (keyword == "end_header") return declared;
+    if (keyword == "format") {
+      // PLY has one version, 1.0 (Turk, "The PLY Polygon File Format", 1994); a reader
+      // cannot know what another would change.
+      std::string encoding, version;
+      words >> encoding >> version;
+      if (encoding != "ascii" && encoding != "binary_little_endian" &&
+          encoding != "binary_big_endian")
+        throw InputError(where + ": unknown PLY format '" + encoding + "'");
+      if (version != "1.0")
+        throw InputError(where + ": PLY version '" + version + "' (only 1.0 exists)");
+    }
     if (keyword == "element") {
       std::string element, count;
       words >> element >> count;
@@ -129,6 +142,41 @@ DeclaredCounts check_off(const std::string& head, std::uint64_t size, const std:
   return declared;
 }
 
+// Each face line of an ASCII OFF `file` starts with its vertex count, which OpenMesh's
+// reader sizes its index list from: a count more than the bytes left can hold (two per
+// index at least) is refused, naming the face.
+void check_off_valences(const std::filesystem::path& file, const DeclaredCounts& declared,
+                        std::uint64_t size) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line;
+  const auto data_line = [&] {
+    while (std::getline(in, line))
+      if (line.find_first_not_of(" \t\r") != std::string::npos && line[0] != '#') return true;
+    return false;
+  };
+  data_line();  // the keyword, maybe with the counts
+  std::istringstream keyword_line(line);
+  std::string keyword, counts;
+  keyword_line >> keyword >> counts;
+  if (counts.empty()) data_line();  // the counts on a line of their own
+  for (std::uint64_t v = 0; v < declared.vertices.value_or(0); ++v)
+    if (!data_line()) return;  // short: check_off or the reader names it
+  for (std::uint64_t face = 0; face < declared.faces.value_or(0) && data_line(); ++face) {
+    std::istringstream words(line);
+    std::string valence;
+    words >> valence;
+    const std::uint64_t left =
+        size - std::min(size, std::uint64_t(std::max<std::streamoff>(0, in.tellg())));
+    const bool number = !valence.empty() && valence.size() <= 18 &&
+                        valence.find_first_not_of("0123456789") == std::string::npos;
+    // Only a plain count is judged; anything else is the reader's to refuse.
+    if (!number || std::stoull(valence) <= (line.size() + left) / 2 + 1) continue;
+    throw InputError(file.string() + ": face " + std::to_string(face) + " has '" + valence +
+                     "' vertices, which the " + std::to_string(line.size() + left) +
+                     " bytes from it to the end cannot hold");
+  }
+}
+
 // An ASCII STL's facets whose `vertex` lines do not hold three finite numbers.
 DeclaredCounts check_ascii_stl(const std::filesystem::path& file) {
   DeclaredCounts found;
@@ -182,8 +230,16 @@ DeclaredCounts check_mesh_header(const std::filesystem::path& file) {
   const std::uint64_t size = std::filesystem::file_size(file);
   const std::string head = head_of(file, kMaxHeaderBytes);
   const std::string name = file.string();
-  if (extension == ".ply") return check_ply(head, size, name);
-  if (extension == ".off") return check_off(head, size, name);
+  if (extension == ".ply") {
+    const DeclaredCounts declared = check_ply(head, size, name);
+    check_ply_lists(file, size);
+    return declared;
+  }
+  if (extension == ".off") {
+    const DeclaredCounts declared = check_off(head, size, name);
+    if (head.find("BINARY") == std::string::npos) check_off_valences(file, declared, size);
+    return declared;
+  }
   return check_stl(file, head, size, name);
 }
 

@@ -209,6 +209,19 @@ std::string tetra_stl_with_a_nan_facet() {
   return stl + "endsolid t\n";
 }
 
+// A binary PLY of three vertices and one face whose index list claims two billion
+// entries, with 12 bytes of indices after it: what a reader must not allocate for.
+std::string hostile_list_ply() {
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list int int vertex_indices\nend_header\n";
+  ply += std::string(36, '\0');  // three vertices at the origin
+  const std::uint32_t count = 2000000000;
+  for (int k = 0; k < 4; ++k) ply += char((count >> (8 * k)) & 0xff);
+  return ply + std::string(12, '\0');
+}
+
 // Hostile and corrupt inputs, as data: each is bad input (exit 2), named in the message,
 // with no output left behind.
 TEST(CliFaults, HostileAndCorruptInputsAreBadInputNamingTheFile) {
@@ -256,6 +269,17 @@ TEST(CliFaults, HostileAndCorruptInputsAreBadInputNamingTheFile) {
        "0 0 0\n1 0 0\n0 1 0\n3 0 1 300000\n",
        "build index.ply -o index.glb", "index.ply: the header declares 1 faces, but 0",
        "index.glb"},
+      {kMeshprep, "list.ply", hostile_list_ply(), "build list.ply -o list.glb",
+       "list.ply: face 0 has a list of 2000000000 entries, which the 12 bytes left",
+       "list.glb"},
+      {kMeshprep, "valence.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n",
+       "build valence.off -o valence.glb", "valence.off: face 0 has '2000000000' vertices",
+       "valence.glb"},
+      {kMeshprep, "v7.ply",
+       "ply\nformat ascii 7.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n",
+       "build v7.ply -o v7.glb", "v7.ply: header line 2: PLY version '7.0' (only 1.0 exists)",
+       "v7.glb"},
       {kMeshprep, "v3.gltf", R"({"asset":{"version":"3.0"}})", "build v3.gltf -o v3.glb",
        "v3.gltf: asset.version is '3.0'; expected 2.x", "v3.glb"},
       {kMeshprep, "inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n", "build inf.obj -o inf.glb",
