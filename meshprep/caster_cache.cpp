@@ -1,18 +1,15 @@
 #include "meshprep/caster_cache.h"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
 #include "core/errors.h"
 #include "core/sha256.h"
+#include "core/temporary_files.h"
 
 namespace wedge::meshprep {
 
@@ -33,8 +30,12 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CasterReport, name, triangles_in, repairs, ch
 namespace {
 
 // Bumped whenever an entry's layout or what prepare_caster computes changes.
-constexpr char kMagic[] = "WEDGECACHE2\n";
+constexpr char kMagic[] = "WEDGECACHE3\n";
 constexpr size_t kMagicSize = sizeof kMagic - 1;
+// After the magic: the entry's key and the SHA-256 of everything after them, both as
+// 64 hex digits, then the JSON report's size, the report and the geometry.
+constexpr size_t kHexSize = 64;
+constexpr size_t kBodyAt = kMagicSize + 2 * kHexSize;
 // Stands for "PATH: " at the start of a stored message (never in a path or a message).
 constexpr char kSourceMark[] = "\x01source\x01";
 
@@ -153,19 +154,33 @@ std::filesystem::path CasterCache::entry(const std::string& key) const {
   return folder_ / key.substr(0, 2) / (key + ".wcache");
 }
 
-std::optional<PreparedCaster> CasterCache::load(const std::string& key,
-                                                const std::string& source) const {
-  std::ifstream in(entry(key), std::ios::binary | std::ios::ate);
-  if (!in) return std::nullopt;
-  std::string bytes(static_cast<size_t>(std::max<std::streamoff>(0, in.tellg())), '\0');
+CacheLookup CasterCache::load(const std::string& key, const std::string& source) const {
+  const std::filesystem::path file = entry(key);
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(file, ec);
+  if (status.type() == std::filesystem::file_type::not_found) return {};
+  const auto refused = [&](const std::string& why) {
+    return CacheLookup{std::nullopt, file.string() + ": " + why + "; rebuilt"};
+  };
+  // A FIFO would block the read, a folder cannot be read: neither is opened.
+  if (status.type() != std::filesystem::file_type::regular) return refused("not a regular file");
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  const std::streamoff size = in ? std::streamoff(in.tellg()) : -1;
+  if (size < 0) return refused("cannot be read");
+  std::string bytes(static_cast<size_t>(size), '\0');
   in.seekg(0);
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()))) return std::nullopt;
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    return refused("cannot be read");
   std::uint64_t json_size = 0;
-  if (bytes.size() < kMagicSize + sizeof json_size || bytes.compare(0, kMagicSize, kMagic) != 0)
-    return std::nullopt;
-  std::memcpy(&json_size, bytes.data() + kMagicSize, sizeof json_size);
-  const size_t json_at = kMagicSize + sizeof json_size;
-  if (json_size > bytes.size() - json_at) return std::nullopt;
+  if (bytes.size() < kBodyAt + sizeof json_size || bytes.compare(0, kMagicSize, kMagic) != 0)
+    return refused("not an entry of this meshprep version");
+  if (bytes.compare(kMagicSize, kHexSize, key) != 0) return refused("the entry of another caster");
+  if (bytes.compare(kMagicSize + kHexSize, kHexSize,
+                    sha256_hex(bytes.data() + kBodyAt, bytes.size() - kBodyAt)) != 0)
+    return refused("its contents do not match their SHA-256");
+  std::memcpy(&json_size, bytes.data() + kBodyAt, sizeof json_size);
+  const size_t json_at = kBodyAt + sizeof json_size;
+  if (json_size > bytes.size() - json_at) return refused("damaged");
   try {
     PreparedCaster caster;
     caster.report =
@@ -174,55 +189,57 @@ std::optional<PreparedCaster> CasterCache::load(const std::string& key,
     const size_t geometry_at = json_at + json_size;
     std::optional<AssetMesh> mesh =
         GeometryReader(bytes.data() + geometry_at, bytes.size() - geometry_at).mesh();
-    if (!mesh) return std::nullopt;
+    if (!mesh) return refused("damaged");
     mesh->name = caster.report.name;
-    add_caster_tables(*mesh, entry(key).string(), !mesh->closed, caster.report);
+    add_caster_tables(*mesh, file.string(), !mesh->closed, caster.report);
     caster.mesh = std::move(*mesh);
     caster.report.cached = true;
     for (std::string& warning : caster.report.warnings)
       if (warning.rfind(kSourceMark, 0) == 0)
         warning = (source.empty() ? "" : source + ": ") + warning.substr(sizeof kSourceMark - 1);
-    return caster;
+    return {std::move(caster), {}};
   } catch (const std::exception&) {  // a damaged entry is a miss, rebuilt and replaced
-    return std::nullopt;
+    return refused("damaged");
   }
 }
 
-void CasterCache::store(const std::string& key, const PreparedCaster& caster,
-                        const std::string& source) const {
+std::string CasterCache::store(const std::string& key, const PreparedCaster& caster,
+                               const std::string& source) const {
   const std::string geometry = geometry_bytes(caster.mesh);
   CasterReport report = caster.report;
   const std::string prefix = source.empty() ? "" : source + ": ";
   for (std::string& warning : report.warnings)
     if (warning.rfind(prefix, 0) == 0) warning = kSourceMark + warning.substr(prefix.size());
   const std::string json = nlohmann::json(report).dump();
+  std::string body;
+  const std::uint64_t json_size = json.size();
+  append_raw(body, json_size);
+  body += json;
+  body += geometry;
   const std::filesystem::path target = entry(key);
   std::error_code ec;
   std::filesystem::create_directories(target.parent_path(), ec);
-  // A name no other writer uses (process, thread, counter), renamed onto the key: POSIX
+  remove_stale_temporaries(target.parent_path());
+  // A name no other writer uses (its PID and a counter), renamed onto the key: POSIX
   // rename is atomic within a folder, also on NFS, so readers never see part of an entry.
-  static std::atomic<unsigned> counter{0};
-  std::ostringstream name;
-  name << ".tmp." << ::getpid() << "." << std::this_thread::get_id() << "." << counter++;
-  const std::filesystem::path temporary =
-      target.parent_path() / (target.filename().string() + name.str());
+  const std::filesystem::path temporary = temporary_for(target);
+  track_temporary(temporary);
+  const auto failed = [&](const std::string& why) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    untrack_temporary(temporary);
+    return target.string() + ": " + why;
+  };
   {
     std::ofstream out(temporary, std::ios::binary);
-    const std::uint64_t json_size = json.size();
     out.write(kMagic, kMagicSize);
-    out.write(reinterpret_cast<const char*>(&json_size), sizeof json_size);
-    out << json;
-    out << geometry;
-    if (!out.flush()) {
-      std::filesystem::remove(temporary, ec);
-      throw OutputError(temporary.string() + ": cannot write the cache entry");
-    }
+    out << key << sha256_hex(body.data(), body.size()) << body;
+    if (!out.flush()) return failed("cannot write the cache entry");
   }
   std::filesystem::rename(temporary, target, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw OutputError(target.string() + ": cannot store the cache entry (" + ec.message() + ")");
-  }
+  if (ec) return failed("cannot store the cache entry (" + ec.message() + ")");
+  untrack_temporary(temporary);
+  return {};
 }
 
 }  // namespace wedge::meshprep

@@ -10,7 +10,14 @@
 // Entries are written to a temporary file in the cache folder and renamed into place, so
 // any number of threads, processes and machines (one network folder) can share a cache:
 // a reader sees a whole entry or none, and two writers of one key write the same bytes.
-// An entry that cannot be read (truncated, foreign, from another version) is a miss.
+// An entry records its own key and the SHA-256 of its contents: one that cannot be read
+// (truncated, foreign, from another version), that is another key's (entries swapped
+// among their names) or whose bytes changed (a vertex moved, a bit flipped) is a miss, said
+// in a warning, and rebuilt and replaced. So is anything but a regular file at its path (a
+// FIFO is never opened). The cache is an optimisation: where it cannot be written (a full
+// or read-only disk) the build goes on without it. Temporaries are removed on SIGTERM,
+// SIGINT and SIGHUP, and a later run's store removes those a SIGKILL left
+// (temporary_files.h).
 #pragma once
 
 #include <filesystem>
@@ -28,10 +35,17 @@ struct PreparedCaster {
   CasterReport report;
 };
 
+/// What CasterCache::load found.
+struct CacheLookup {
+  std::optional<PreparedCaster> caster;  ///< the entry, when it is whole and the key's
+  /// Why an entry at the key's path was not used; empty when there was none (or it was).
+  std::string problem;
+};
+
 /// The cache in one folder.
 class CasterCache {
  public:
-  /// Uses (and creates when needed) `folder`.
+  /// Uses (and creates when needed) `folder`. Throws OutputError when it cannot be made.
   explicit CasterCache(std::filesystem::path folder);
 
   /// The key of a caster: lower-case hex SHA-256 over the cache format and meshprep
@@ -44,13 +58,14 @@ class CasterCache {
   static std::string key(const std::string& name, const TriangleMesh& input,
                          const CasterOptions& options, const LodTolerance* lod);
 
-  /// The entry of `key`, or nullopt when there is none or it cannot be read; its messages
-  /// name `source` (CasterOptions::source).
-  std::optional<PreparedCaster> load(const std::string& key, const std::string& source) const;
+  /// The entry of `key`, whose messages name `source` (CasterOptions::source); no caster
+  /// when there is none, or when the one there cannot be used (the problem says why).
+  CacheLookup load(const std::string& key, const std::string& source) const;
 
-  /// Stores `caster`, prepared from `source`, under `key`, atomically. Throws OutputError
-  /// when it cannot be written.
-  void store(const std::string& key, const PreparedCaster& caster, const std::string& source) const;
+  /// Stores `caster`, prepared from `source`, under `key`, atomically. Returns an empty
+  /// string, or why the entry could not be written (the build goes on without it).
+  std::string store(const std::string& key, const PreparedCaster& caster,
+                    const std::string& source) const;
 
   /// The file of `key`: FOLDER/ab/abcdef....wcache.
   std::filesystem::path entry(const std::string& key) const;

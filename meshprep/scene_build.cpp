@@ -2,7 +2,10 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <mutex>
 #include <optional>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/file_io.h"
@@ -119,14 +122,30 @@ Aabb box_of(const TriangleMesh& mesh) {
 }
 
 // Every caster is tried, on as many threads as the arena has; each writes only its own
-// slot, so the outcome is the same for any thread count.
+// slot, so the outcome is the same for any thread count. What the cache could not do goes
+// to `cache_warnings`.
 std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& meshes,
                                            const CasterOptions& options, const std::string& source,
                                            const BuildOptions& build,
-                                           const std::vector<ImportedLight>& lights) {
+                                           const std::vector<ImportedLight>& lights,
+                                           std::vector<std::string>& cache_warnings) {
   const ShadowLod& lod = build.shadow_lod;
   std::optional<CasterCache> cache;
-  if (!build.cache.empty()) cache.emplace(build.cache);
+  // The cache is an optimisation: where it cannot be used, the build goes on without it
+  // and says so once.
+  std::mutex cache_mutex;
+  bool store_failed = false;
+  const auto cache_warning = [&](const std::string& warning) {
+    std::lock_guard<std::mutex> lock(cache_mutex);
+    cache_warnings.push_back(warning);
+  };
+  if (!build.cache.empty()) {
+    try {
+      cache.emplace(build.cache);
+    } catch (const OutputError& error) {
+      cache_warning(std::string(error.what()) + "; building without the cache");
+    }
+  }
   std::vector<CasterOutcome> outcomes(meshes.size());
   std::vector<Aabb> boxes;
   for (const ImportedMesh& mesh : meshes) boxes.push_back(box_of(mesh.mesh));
@@ -142,14 +161,19 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
         const LodTolerance* field = tolerance ? &*tolerance : nullptr;
         const std::string key =
             cache ? CasterCache::key(mesh.name, mesh.mesh, options, field) : std::string();
-        std::optional<PreparedCaster> cached =
-            cache ? cache->load(key, options.source) : std::nullopt;
-        if (cached) {
-          outcome.mesh = std::move(cached->mesh);
-          outcome.report = std::move(cached->report);
+        CacheLookup cached = cache ? cache->load(key, options.source) : CacheLookup{};
+        if (!cached.problem.empty()) cache_warning("cache entry " + cached.problem);
+        if (cached.caster) {
+          outcome.mesh = std::move(cached.caster->mesh);
+          outcome.report = std::move(cached.caster->report);
         } else {
           outcome.mesh = prepare_caster(mesh.name, mesh.mesh, options, outcome.report, field);
-          if (cache) cache->store(key, {outcome.mesh, outcome.report}, options.source);
+          const std::string problem =
+              cache ? cache->store(key, {outcome.mesh, outcome.report}, options.source) : "";
+          std::lock_guard<std::mutex> lock(cache_mutex);
+          if (!problem.empty() && !std::exchange(store_failed, true))
+            cache_warnings.push_back(problem + "; the cache " + build.cache.string() +
+                                     " takes no new entries in this build");
         }
       } catch (const UnclosableMeshError& error) {
         outcome.error = error.what();
@@ -191,12 +215,22 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
     scene = import_scene(input, options.import);
   }
   report.warnings = scene.warnings;
+  // An asset needs something to draw: an empty scene graph (no meshes, only points or
+  // lines) would be written, then refused by check and the viewer. Refuse it here, once.
+  if (std::none_of(scene.meshes.begin(), scene.meshes.end(),
+                   [](const ImportedMesh& mesh) { return !mesh.mesh.triangles.empty(); }))
+    throw InputError(input.string() +
+                     ": no triangles to cast or receive shadows (meshes of points or lines, "
+                     "and nodes without meshes, are skipped), so there is no asset to build");
   CasterOptions caster_options = options.casters;
   caster_options.source = input.string();
   std::vector<ImportedLight> lights = scene.lights;
   lights.insert(lights.end(), options.lights.begin(), options.lights.end());
+  std::vector<std::string> cache_warnings;
   std::vector<CasterOutcome> outcomes =
-      prepare_casters(scene.meshes, caster_options, report.source, options, lights);
+      prepare_casters(scene.meshes, caster_options, report.source, options, lights, cache_warnings);
+  std::sort(cache_warnings.begin(), cache_warnings.end());  // threads finish in any order
+  report.warnings.insert(report.warnings.end(), cache_warnings.begin(), cache_warnings.end());
 
   ShadowAsset asset;
   std::vector<std::string> failures;

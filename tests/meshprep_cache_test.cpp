@@ -2,11 +2,16 @@
 // cache, changed ones are prepared and stored, and the asset is byte-identical to a clean
 // build's, also when two builds share one cache at once and when an entry is damaged.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 
 #include "cli_runner.h"
+#include "core/sha256.h"
 #include "gltf_fixture.h"
 #include "tests/fixtures/mesh_fixtures.h"
 
@@ -125,6 +130,126 @@ TEST(CasterCache, TwoBuildsAtOnceOnOneCacheWriteTheSameBytes) {
   EXPECT_EQ(entries, 3u);
 }
 
+// An entry's layout (caster_cache.cpp): a 12-byte magic, its key and the SHA-256 of the
+// rest as 64 hex digits each, then the rest.
+constexpr size_t kMagic = 12, kHex = 64;
+
+// Writes the SHA-256 of `entry`'s body into its header again, as a forger would.
+void reseal(const fs::path& entry) {
+  std::string bytes = read_bytes(entry);
+  const std::string hash =
+      sha256_hex(bytes.data() + kMagic + 2 * kHex, bytes.size() - kMagic - 2 * kHex);
+  bytes.replace(kMagic + kHex, kHex, hash);
+  std::ofstream(entry, std::ios::binary) << bytes;
+}
+
+// The cache's entry files, in name order.
+std::vector<fs::path> entries_of(const fs::path& cache) {
+  std::vector<fs::path> files;
+  for (const auto& file : fs::recursive_directory_iterator(cache))
+    if (file.is_regular_file()) files.push_back(file.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Entries swapped among their names, and one with a single byte of geometry changed, are
+// misses said in a warning, and are rebuilt and replaced: the asset is the clean one.
+TEST(CasterCache, SwappedAndChangedEntriesAreMissesWithAWarning) {
+  std::string output;
+  write_parts("swapped.gltf", 0.5);
+  ASSERT_EQ(kMeshprep.run("build swapped.gltf -o whole.glb --cache s", &output), 0) << output;
+  const std::vector<fs::path> files = entries_of(kMeshprep.folder() / "s");
+  ASSERT_EQ(files.size(), 3u);
+  const std::string first = read_bytes(files[0]);
+  std::ofstream(files[0], std::ios::binary) << read_bytes(files[1]);
+  std::ofstream(files[1], std::ios::binary) << first;
+  std::string changed = read_bytes(files[2]);
+  changed[changed.size() - 9] ^= 1;  // a bit of the last vertex's coordinates
+  std::ofstream(files[2], std::ios::binary) << changed;
+  ASSERT_EQ(kMeshprep.run("build swapped.gltf -o again.glb --cache s --json again.json", &output),
+            0)
+      << output;
+  EXPECT_EQ(cached("again.json"), 0);
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "again.glb"),
+            read_bytes(kMeshprep.folder() / "whole.glb"));
+  for (const fs::path& file : {files[0], files[1]})
+    EXPECT_NE(output.find(file.filename().string() + ": the entry of another caster; rebuilt"),
+              std::string::npos)
+        << output;
+  EXPECT_NE(output.find(files[2].filename().string() +
+                        ": its contents do not match their SHA-256; rebuilt"),
+            std::string::npos)
+      << output;
+  ASSERT_EQ(kMeshprep.run("build swapped.gltf -o third.glb --cache s --json third.json", &output),
+            0)
+      << output;
+  EXPECT_EQ(cached("third.json"), 3) << "the entries were replaced";
+}
+
+// Anything but a regular file at an entry's path is a miss with a warning: a FIFO is
+// never opened (a read would block the build), and a folder, which no entry can replace,
+// leaves that caster uncached with one warning naming the cache.
+TEST(CasterCache, AFifoOrAFolderAtAnEntryIsAMiss) {
+  std::string output;
+  write_parts("fifo.gltf", 0.5);
+  ASSERT_EQ(kMeshprep.run("build fifo.gltf -o whole.glb --cache f", &output), 0) << output;
+  const std::vector<fs::path> files = entries_of(kMeshprep.folder() / "f");
+  ASSERT_EQ(files.size(), 3u);
+  fs::remove(files[0]);
+  ASSERT_EQ(::mkfifo(files[0].c_str(), 0600), 0);
+  fs::remove(files[1]);
+  fs::create_directory(files[1]);
+  ASSERT_EQ(kMeshprep.run("build fifo.gltf -o again.glb --cache f --json again.json", &output), 0)
+      << output;
+  EXPECT_EQ(cached("again.json"), 1);
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "again.glb"),
+            read_bytes(kMeshprep.folder() / "whole.glb"));
+  EXPECT_NE(output.find(files[0].filename().string() + ": not a regular file; rebuilt"),
+            std::string::npos)
+      << output;
+  EXPECT_NE(output.find("cannot store the cache entry"), std::string::npos) << output;
+  EXPECT_NE(output.find("takes no new entries in this build"), std::string::npos) << output;
+  EXPECT_TRUE(fs::is_regular_file(files[0])) << "the FIFO was replaced by the entry";
+}
+
+// A cache that takes no entries (here every entry's folder is a file; a full or read-only
+// disk acts alike) is an optimisation lost, not a failed build: the build succeeds with
+// one warning naming the cache.
+TEST(CasterCache, ACacheThatCannotBeWrittenIsLeftOutWithOneWarning) {
+  std::string output;
+  write_parts("full.gltf", 0.5);
+  ASSERT_EQ(kMeshprep.run("build full.gltf -o whole.glb --cache full", &output), 0) << output;
+  for (const fs::path& file : entries_of(kMeshprep.folder() / "full")) {
+    fs::remove_all(file.parent_path());
+    std::ofstream(file.parent_path()) << "not a folder";
+  }
+  ASSERT_EQ(kMeshprep.run("build full.gltf -o again.glb --cache full", &output), 0) << output;
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "again.glb"),
+            read_bytes(kMeshprep.folder() / "whole.glb"));
+  const std::string warning = "the cache full takes no new entries in this build";
+  ASSERT_NE(output.find(warning), std::string::npos) << output;
+  EXPECT_EQ(output.find(warning), output.rfind(warning)) << "warned once";
+}
+
+// What a SIGKILL leaves while an entry is written, a temporary named by its writer's PID,
+// is removed by the next store into its folder once that writer no longer runs.
+TEST(CasterCache, AKilledWritersTemporaryIsRemovedByALaterStore) {
+  std::string output;
+  write_parts("killed.gltf", 0.5);
+  ASSERT_EQ(kMeshprep.run("build killed.gltf -o whole.glb --cache k", &output), 0) << output;
+  const fs::path entry = entries_of(kMeshprep.folder() / "k")[0];
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  ASSERT_GT(gone, 0);
+  ::waitpid(gone, nullptr, 0);  // a PID that no longer runs
+  const fs::path left = entry.string() + ".tmp-" + std::to_string(gone) + "-0";
+  std::ofstream(left) << "half an entry";
+  fs::remove(entry);
+  ASSERT_EQ(kMeshprep.run("build killed.gltf -o again.glb --cache k", &output), 0) << output;
+  EXPECT_FALSE(fs::exists(left));
+  EXPECT_TRUE(fs::is_regular_file(entry));
+}
+
 TEST(CasterCache, ADamagedEntryIsAMissAndIsReplaced) {
   std::string output;
   write_parts("damaged.gltf", 0.5);
@@ -143,10 +268,11 @@ TEST(CasterCache, ADamagedEntryIsAMissAndIsReplaced) {
   EXPECT_EQ(cached("third.json"), 3) << "the damaged entries were replaced";
 }
 
-// Hostile entries, whole in size but with a triangle that names a vertex the entry does
-// not hold, are misses: without a proxy the entry's last index (its last four bytes),
-// which the adjacency derived on load refuses; with one, the render mesh's last index
-// (before the two tolerances), which the reader refuses.
+// Hostile entries, whole in size and sealed with a correct hash of their changed bytes
+// (a hash is no signature), but with a triangle that names a vertex the entry does not
+// hold, are misses: without a proxy the entry's last index (its last four bytes), which
+// the adjacency derived on load refuses; with one, the render mesh's last index (before
+// the two tolerances), which the reader refuses.
 TEST(CasterCache, AnEntryNamingAMissingVertexIsAMiss) {
   for (const std::string lod : {"off", "0.02"}) {
     std::string output;
@@ -159,6 +285,8 @@ TEST(CasterCache, AnEntryNamingAMissingVertexIsAMiss) {
         std::fstream entry(file.path(), std::ios::in | std::ios::out | std::ios::binary);
         entry.seekp(lod == "off" ? -4 : -4 - 2 * int{sizeof(double)}, std::ios::end);
         entry.write("\xff\xff\xff\x7f", 4);
+        entry.close();
+        reseal(file.path());
       }
     ASSERT_EQ(
         kMeshprep.run("build hostile.gltf -o again.glb --json again.json --cache h" + lod + flags,
