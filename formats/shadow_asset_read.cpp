@@ -8,10 +8,12 @@
 
 #include "core/errors.h"
 #include "core/file_io.h"
+#include "core/sha256.h"
 #include "formats/detail/draco_codec.h"
 #include "formats/detail/gltf_accessors.h"
 #include "formats/detail/gltf_load.h"
 #include "formats/detail/gltf_values.h"
+#include "formats/light_texture.h"
 #include "formats/shadow_asset.h"
 
 namespace wedge {
@@ -303,6 +305,14 @@ class AssetDecoder {
     if (gltf_image.bufferView < 0 || gltf_image.mimeType != "image/png")
       throw InputError(texture.at("image") + ": expected a PNG image in a buffer view");
     light.texture.png = read_buffer_view(model_, gltf_image.bufferView, texture.at("image"));
+    // The hash is what tables are matched by (a textured table serves the light whose
+    // texture it records), so it must be the bytes', and the bytes must be a texture.
+    const std::string actual = sha256_hex(light.texture.png.data(), light.texture.png.size());
+    if (actual != light.texture.sha256)
+      throw InputError(texture.at("sha256") + ": records " + light.texture.sha256 +
+                       ", but the embedded PNG's SHA-256 is " + actual);
+    decode_png_light_texture(light.texture.png, texture.at("image") + " (light '" + light.name +
+                                                    "' texture " + light.texture.file_name + ")");
   }
 
   AssetLoops read_loops(const ValueReader& entry, const ShadowAsset& asset) const {

@@ -97,6 +97,36 @@ TEST(PlanarLightAsset, RoundTripsAsVersionTwoAndPassesTheKhronosValidator) {
   EXPECT_NE(text.find("image/png"), std::string::npos) << text.substr(0, 2000);
 }
 
+// A texture's recorded SHA-256 is what tables are matched by: an asset whose hash was
+// edited, or whose embedded PNG does not decode, is refused on read, so check, fit --for
+// and the viewer all refuse it, naming the texture.
+TEST(PlanarLightAsset, AnEditedTextureHashOrACorruptPngIsRefused) {
+  const ShadowAsset built = build(write_scene("hash.gltf", kLightMatrix + "," + kSoftboxExtras));
+  ShadowAsset edited = built;
+  edited.lights[0].texture.sha256 = std::string(64, '0');
+  const fs::path file = folder() / "hash.glb";
+  write_shadow_asset(edited, file, {});
+  try {
+    read_shadow_asset(file);
+    ADD_FAILURE() << "an edited hash was read";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("but the embedded PNG's SHA-256 is"),
+              std::string::npos)
+        << error.what();
+  }
+  ShadowAsset corrupt = built;
+  std::vector<std::uint8_t>& png = corrupt.lights[0].texture.png;
+  png.resize(png.size() / 2);  // the signature stays, the image data is cut
+  corrupt.lights[0].texture.sha256 = sha256_hex(png.data(), png.size());
+  write_shadow_asset(corrupt, file, {});
+  try {
+    read_shadow_asset(file);
+    ADD_FAILURE() << "a corrupt PNG was read";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("softbox.png"), std::string::npos) << error.what();
+  }
+}
+
 // A version 1 asset (sphere lights, no "shape") still reads.
 TEST(PlanarLightAsset, VersionOneAssetsStillRead) {
   ShadowAsset asset = build(WEDGE_DATA_DIR "/scenes/courtyard.gltf");
