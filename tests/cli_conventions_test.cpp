@@ -5,6 +5,7 @@
 
 #include <array>
 #include <fstream>
+#include <map>
 
 #include "cli_runner.h"
 
@@ -190,6 +191,29 @@ TEST(CliConventions, AWriteThatFailsIsAnOutputErrorAndKeepsThePreviousFile) {
   }
 }
 
+// gnuplot's PNG terminal ignores a failed write and exits 0 with part of a chart: under a
+// file-size limit that the charts' CSVs fit in (8 KiB) but no PNG does, `lutgen chart`
+// over complete charts is exit 4, naming the chart, and every chart stays as it was.
+TEST(CliConventions, AChartGnuplotCouldNotFinishIsAnOutputError) {
+  const std::string arguments = "chart -o charts --verify-points 2000 --strata 8";
+  std::string output;
+  ASSERT_EQ(kLutgen.run(arguments, &output), 0) << output;
+  std::map<std::string, std::string> before;
+  for (const auto& name : files_under(kLutgen.folder() / "charts"))
+    before[name] = testing::read_bytes(kLutgen.folder() / "charts" / name);
+  ASSERT_GT(before["error_vs_bytes.png"].size(), 8192u);
+  EXPECT_EQ(kLutgen.run(arguments, &output, "ulimit -f 16; trap '' XFSZ; "), 4) << output;
+  EXPECT_NE(output.find(".png: gnuplot wrote no whole PNG"), std::string::npos) << output;
+  // Without the trap the limit's SIGXFSZ kills gnuplot: said as such, not "cannot start".
+  EXPECT_EQ(kLutgen.run(arguments, &output, "ulimit -f 16; "), 4) << output;
+  EXPECT_NE(output.find("gnuplot was killed by signal"), std::string::npos) << output;
+  EXPECT_NE(output.find("the file-size limit"), std::string::npos) << output;
+  for (const auto& [name, bytes] : before)
+    EXPECT_EQ(testing::read_bytes(kLutgen.folder() / "charts" / name), bytes) << name;
+  for (const auto& name : files_under(kLutgen.folder() / "charts"))
+    EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
+}
+
 // A closed tetrahedron as ASCII STL plus a fifth facet with a NaN coordinate, which
 // OpenMesh's reader drops without a word.
 std::string tetra_stl_with_a_nan_facet() {
@@ -270,8 +294,7 @@ TEST(CliFaults, HostileAndCorruptInputsAreBadInputNamingTheFile) {
        "build index.ply -o index.glb", "index.ply: the header declares 1 faces, but 0",
        "index.glb"},
       {kMeshprep, "list.ply", hostile_list_ply(), "build list.ply -o list.glb",
-       "list.ply: face 0 has a list of 2000000000 entries, which the 12 bytes left",
-       "list.glb"},
+       "list.ply: face 0 has a list of 2000000000 entries, which the 12 bytes left", "list.glb"},
       {kMeshprep, "valence.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2000000000 0 1 2\n",
        "build valence.off -o valence.glb", "valence.off: face 0 has '2000000000' vertices",
        "valence.glb"},

@@ -337,6 +337,19 @@ TEST(WedgeviewCli, RefusesBadInputAndUsage) {
             0)
       << output;
   EXPECT_EQ(kWedgeview.run("--headless assets2/courtyard.glb --size 0x5", &output), 1);
+  // A scene without lights renders, but has no visibility to dump or compare, nor shadows
+  // to bench: bad input (2) that says so, and no file.
+  ASSERT_EQ(kMeshprep.run("build '" WEDGE_DATA_DIR "/meshes/cube.obj' -o dark.glb", &output), 0)
+      << output;
+  EXPECT_EQ(kWedgeview.run("--headless dark.glb --size 16x12", &output), 0) << output;
+  EXPECT_EQ(kWedgeview.run("--headless dark.glb --size 16x12 --dump-visibility dark.exr", &output),
+            2);
+  EXPECT_NE(output.find("dark.glb: the scene has no lights, so it has no visibility to dump"),
+            std::string::npos)
+      << output;
+  EXPECT_FALSE(fs::exists(kWedgeview.folder() / "dark.exr"));
+  EXPECT_EQ(kWedgeview.run("bench dark.glb -o dark_bench --size 16x12", &output), 2);
+  EXPECT_NE(output.find("no shadows to bench"), std::string::npos) << output;
   // A file that is not a sphere3d table (here a visibility dump) is refused as coverage.
   ASSERT_EQ(
       kWedgeview.run("--headless assets2/courtyard.glb --size 16x12 --dump-visibility dump.exr",

@@ -194,6 +194,11 @@ void run(ViewCommand& command) {
   if (!command.difference.empty() && command.compare_to.empty())
     throw UsageError("--difference needs --compare-to (the image it differs from)");
   const ShadowAsset asset = read_shadow_asset(command.scene);
+  // A visibility dump holds one channel per light (docs/dumps.md): with no light there is
+  // nothing to write or to compare.
+  if (asset.lights.empty() && (!command.visibility.empty() || !command.compare_to.empty()))
+    throw InputError(command.scene.string() + ": the scene has no lights, so it has no " +
+                     "visibility to " + (command.visibility.empty() ? "compare" : "dump"));
   command.render.camera = camera_for(asset.tree.bounds, command.camera, command.fov);
   if (!command.headless) {
     InteractiveOptions interactive{command.render, command.window_frames, command.screenshot};
@@ -274,6 +279,9 @@ void run_bench_command(BenchCommand& command) {
   command.bench.height = size.height;
   command.bench.output = command.output;
   const ShadowAsset asset = read_shadow_asset(command.scene);
+  if (asset.lights.empty())
+    throw InputError(command.scene.string() +
+                     ": the scene has no lights, so it has no shadows to bench");
   const ShadowAsset growth = command.growth.empty() ? asset : read_shadow_asset(command.growth);
   nlohmann::json skipped = nlohmann::json::array();
   if (!command.tables.empty())
