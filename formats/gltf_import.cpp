@@ -197,6 +197,12 @@ class SceneFlattener {
         throw InputError(file_ + ": the default scene does not exist");
       roots = model_.scenes[scene].nodes;
     } else {
+      // No scenes: glTF 2.0 (3.5.1) has such a file treated as a library of entities. Asked
+      // to build one, meshprep builds all of it, every root node, and says so (README,
+      // meshprep).
+      scene_.warnings.push_back(file_ +
+                                ": no scenes (glTF 2.0 3.5.1: a library of entities); every "
+                                "root node is built");
       std::set<int> children;
       for (const auto& node : model_.nodes)
         children.insert(node.children.begin(), node.children.end());

@@ -122,6 +122,24 @@ double signed_volume(const TriangleMesh& mesh) {
   return v;
 }
 
+// A glTF with no scenes, which glTF 2.0 (3.5.1) has treated as a library of entities, is
+// built whole, every root node, with a warning that says so.
+TEST_F(GltfFiles, AFileWithoutScenesBuildsEveryRootNodeAndSaysSo) {
+  const fs::path file = write(R"([{"name":"a","mesh":0},{"name":"b","mesh":0,"children":[2]},)"
+                              R"({"name":"c","mesh":0,"translation":[3,0,0]}])");
+  std::string text = testing::read_bytes(file);
+  const std::string scenes = R"("scene":0,"scenes":[{"nodes":[0]}],)";
+  text.erase(text.find(scenes), scenes.size());
+  std::ofstream(file) << text;
+  const ImportedScene scene = import_scene(file, {});
+  ASSERT_EQ(scene.meshes.size(), 3u);  // a, b and c, the child of b
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_NE(scene.warnings[0].find("no scenes (glTF 2.0 3.5.1: a library of entities); every "
+                                   "root node is built"),
+            std::string::npos)
+      << scene.warnings[0];
+}
+
 TEST_F(GltfFiles, MirroredNodesKeepTheirFacesOutward) {
   const ImportedScene plain = import_scene(write(R"([{"mesh":0}])"), {});
   const ImportedScene mirrored = import_scene(write(R"([{"mesh":0,"scale":[-1,1,1]}])"), {});
