@@ -1,5 +1,6 @@
 #include "meshprep/build_plan.h"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -45,13 +46,36 @@ std::string shell_word(const std::string& text) {
   return out + "'";
 }
 
-// Relative URIs (not data: URIs) of `key`'s entries, and of planar lights' textures.
+// `uri` with its percent-encoded octets decoded (RFC 3986, 2.1), as a glTF reader resolves
+// a relative URI to a file (glTF 2.0, 2.8: "enc%20b.bin" is the file "enc b.bin").
+std::string percent_decoded(const std::string& uri) {
+  const auto hex = [](char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  std::string out;
+  for (size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && hex(uri[i + 1]) >= 0 && hex(uri[i + 2]) >= 0) {
+      out += char(hex(uri[i + 1]) * 16 + hex(uri[i + 2]));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// Relative URIs (not data: URIs) of `key`'s entries, decoded, and planar lights' textures
+// (file names, docs/scenes.md section 9).
 void collect_uris(const nlohmann::json& gltf, std::vector<std::string>& uris) {
   for (const char* key : {"buffers", "images"})
     if (gltf.contains(key) && gltf[key].is_array())
       for (const auto& entry : gltf[key])
-        if (entry.is_object() && entry.contains("uri") && entry["uri"].is_string())
-          uris.push_back(entry["uri"].get<std::string>());
+        if (entry.is_object() && entry.contains("uri") && entry["uri"].is_string() &&
+            entry["uri"].get<std::string>().rfind("data:", 0) != 0)
+          uris.push_back(percent_decoded(entry["uri"].get<std::string>()));
   if (gltf.contains("nodes") && gltf["nodes"].is_array())
     for (const auto& node : gltf["nodes"]) {
       const auto extras = node.is_object() ? node.find("extras") : node.end();
@@ -75,10 +99,15 @@ std::vector<fs::path> input_dependencies(const fs::path& input) {
   } catch (const nlohmann::json::exception& error) {
     throw InputError(input.string() + ": not a glTF JSON file (" + error.what() + ")");
   }
+  // JSON is not yet glTF: a file the build would refuse is refused here, before a job.
+  const auto asset = gltf.is_object() ? gltf.find("asset") : gltf.end();
+  if (asset == gltf.end() || !asset->is_object() || !asset->contains("version") ||
+      !(*asset)["version"].is_string() ||
+      (*asset)["version"].get<std::string>().rfind("2.", 0) != 0)
+    throw InputError(input.string() + ": not a glTF 2.x file (no asset.version \"2.x\")");
   std::vector<std::string> uris;
   collect_uris(gltf, uris);
-  for (const std::string& uri : uris)
-    if (uri.rfind("data:", 0) != 0) files.push_back(fs::absolute(input).parent_path() / uri);
+  for (const std::string& uri : uris) files.push_back(fs::absolute(input).parent_path() / uri);
   return files;
 }
 
@@ -87,6 +116,22 @@ std::string ninja_plan(const BuildPlan& plan) {
   for (const fs::path& input : plan.inputs)
     if (!stems.insert(input.stem().string()).second)
       throw UsageError("two inputs would both write " + input.stem().string() + ".glb; rename one");
+  // A Ninja file is line-based, and no escape carries a line break or another control
+  // character (ninja_syntax, "Lexical syntax").
+  const auto require_plain = [](const std::string& text, const std::string& what) {
+    if (std::any_of(text.begin(), text.end(), [](char c) { return (unsigned char)c < 0x20; }))
+      throw InputError(what + " '" + text +
+                       "' holds a line break or another control character, which a Ninja "
+                       "file cannot hold; rename it");
+  };
+  for (const fs::path& input : plan.inputs) {
+    require_plain(input.string(), "input");
+    for (const fs::path& file : input_dependencies(input))
+      require_plain(file.string(), "dependency");
+  }
+  require_plain(plan.assets.string(), "--assets");
+  require_plain(plan.cache.string(), "--cache");
+  require_plain(plan.build_flags, "the build flags");
   std::ostringstream out;
   out << "# Written by `meshprep plan`: one `meshprep build` job per scene, all over the\n"
          "# shared caster cache. Run it with `ninja -f FILE`; each job is one command line.\n"

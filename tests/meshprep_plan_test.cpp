@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 
 #include "cli_runner.h"
 #include "gltf_fixture.h"
@@ -69,6 +70,45 @@ TEST(BuildPlan, ListsAGltfsExternalFilesAsDependencies) {
   ASSERT_EQ(files.size(), 1u);
   EXPECT_EQ(files[0].lexically_normal(), fs::absolute(kMeshprep.folder() / "deps.gltf.bin"));
   EXPECT_TRUE(input_dependencies(WEDGE_DATA_DIR "/meshes/l_prism.off").empty());
+}
+
+// A buffer URI is percent-encoded (glTF 2.0, 2.8): "enc%20b.bin" is the file "enc b.bin",
+// which the plan lists and ninja then finds, building what meshprep builds.
+TEST(BuildPlan, APercentEncodedBufferUriIsTheFileItNames) {
+  const fs::path scene = kMeshprep.folder() / "enc.gltf";
+  write_parts(scene, 1);
+  fs::rename(kMeshprep.folder() / "enc.gltf.bin", kMeshprep.folder() / "enc b.bin");
+  std::string text = read_bytes(scene);
+  text.replace(text.find("enc.gltf.bin"), std::string("enc.gltf.bin").size(), "enc%20b.bin");
+  std::ofstream(scene) << text;
+  const std::vector<fs::path> files = input_dependencies(scene);
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files[0].filename(), "enc b.bin");
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("plan enc.gltf -o build.ninja --assets enc_assets --cache enc_cache "
+                          "--build-flags '" +
+                              kFlags + "'",
+                          &output),
+            0)
+      << output;
+  ASSERT_EQ(ninja(output), 0) << output;
+  ASSERT_EQ(kMeshprep.run("build enc.gltf -o enc_direct.glb " + kFlags, &output), 0) << output;
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "enc_assets" / "enc.glb"),
+            read_bytes(kMeshprep.folder() / "enc_direct.glb"));
+}
+
+// What the build would refuse is refused when the plan is made, with no plan written: a
+// JSON file that is not glTF, and a name with a line break (which no Ninja file holds).
+TEST(BuildPlan, RefusesNonGltfJsonAndNamesWithLineBreaks) {
+  std::string output;
+  std::ofstream(kMeshprep.folder() / "notgltf.gltf") << R"({"hello": "world"})";
+  EXPECT_EQ(kMeshprep.run("plan notgltf.gltf -o bad.ninja --assets a --cache c", &output), 2);
+  EXPECT_NE(output.find("notgltf.gltf: not a glTF 2.x file"), std::string::npos) << output;
+  fs::copy_file(WEDGE_DATA_DIR "/meshes/l_prism.off", kMeshprep.folder() / "line\nbreak.off",
+                fs::copy_options::overwrite_existing);
+  EXPECT_EQ(kMeshprep.run("plan 'line\nbreak.off' -o bad.ninja --assets a --cache c", &output), 2);
+  EXPECT_NE(output.find("holds a line break"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "bad.ninja"));
 }
 
 TEST(BuildPlan, RefusesInputsThatWouldWriteOneAsset) {
