@@ -86,6 +86,40 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+// A CAD model compressed with KHR_draco_mesh_compression (draco_transcoder, positions
+// quantized) builds as its uncompressed source does: every one of Khronos' 2CylinderEngine
+// parts, the same casters closed and the same ones cast as slabs, and `check` accepts it.
+TEST(RealModelDraco, ACompressedCadModelBuildsAsItsSource) {
+  std::map<std::string, std::string> built;
+  for (const std::string model :
+       {"assimp/2CylinderEngine.glb", "derived/2CylinderEngine_draco.glb"}) {
+    const fs::path input = kTestdata / model;
+    ASSERT_TRUE(fs::exists(input)) << input << " is missing: run `make testdata`";
+    const std::string stem = input.stem().string();
+    std::string output;
+    ASSERT_EQ(kMeshprep.run("build '" + input.string() + "' -o draco_out --json 'draco_out/" +
+                                stem + ".json'",
+                            &output),
+              0)
+        << output;
+    const auto report =
+        testing::read_json(kMeshprep.folder() / "draco_out" / (stem + ".json"))["scenes"][0];
+    std::string summary;
+    for (const auto& mesh : report["meshes"])
+      summary +=
+          mesh["name"].get<std::string>() + (mesh["closed"].get<bool>() ? " closed\n" : " open\n");
+    for (const auto& warning : report["warnings"]) {
+      const std::string text = warning.get<std::string>();
+      if (text.find("slabs") != std::string::npos)
+        summary += text.substr(text.find("mesh '")) + "\n";
+    }
+    built[model] = summary;
+    EXPECT_EQ(report["meshes"].size(), 67u) << model;
+    EXPECT_EQ(kMeshprep.run("check 'draco_out/" + stem + ".glb'", &output), 0) << output;
+  }
+  EXPECT_EQ(built["derived/2CylinderEngine_draco.glb"], built["assimp/2CylinderEngine.glb"]);
+}
+
 // Both of degtri_sliding's holes are long and far from planar; the bounded fallback, a
 // centroid fan, closes them. Closed, it is a zero-thickness slab, so
 // it is flagged as looking like a receiver.

@@ -50,5 +50,7 @@ for m in OBJ/WusonOBJ.obj OBJ/concave_polygon.obj OBJ/regr01.obj OBJ/spider.obj 
   cp "$models/$m" assimp/
 done
 assimp export "$models/IFC/AC14-FZK-Haus.ifc" derived/fzk_haus.glb -fglb2 >/dev/null
+# The engine compressed with KHR_draco_mesh_compression, to build as its source does.
+draco_transcoder -i assimp/2CylinderEngine.glb -o derived/2CylinderEngine_draco.glb >/dev/null
 rm -rf deb data libcgal-demo_*.deb assimp-deb assimp-testmodels_*.deb download.log
 cd / && rm -rf "$out" && mv "$out.tmp" "$out" && touch "$out/.ready"
