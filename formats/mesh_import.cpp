@@ -1,6 +1,7 @@
 #include "formats/mesh_import.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -162,6 +163,16 @@ TriangleMesh load_triangle_mesh_with_openmesh(const std::filesystem::path& file,
   check_mesh_file(file);
   const DeclaredCounts declared = check_mesh_header(file);
   const std::string name = file.string();
+  // OpenMesh's readers print to their own streams ("Unsupported keyword : obj_info" for
+  // lines real exporters write); every fault the tools report is said in their own
+  // messages (the header checks, the counts below, the refusal when read fails).
+  static const bool silenced = [] {
+    omerr().disable();
+    omlog().disable();
+    omout().disable();
+    return true;
+  }();
+  (void)silenced;
   SoupImporter soup;
   OpenMesh::IO::Options options;
   if (!OpenMesh::IO::IOManager().read(name, soup, options))

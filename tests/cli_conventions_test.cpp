@@ -214,6 +214,19 @@ TEST(CliConventions, AChartGnuplotCouldNotFinishIsAnOutputError) {
     EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
 }
 
+// The tools speak only in their own messages: the `comment` and `obj_info` lines real
+// exporters write in a PLY header made OpenMesh's reader print "Unsupported keyword".
+TEST(CliConventions, ReadersOfOtherLibrariesPrintNothing) {
+  std::ofstream(kMeshprep.folder() / "noisy.ply")
+      << "ply\nformat ascii 1.0\ncomment Created by an exporter\nobj_info generated\n"
+         "element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
+         "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build noisy.ply -o noisy.glb -q", &output), 0) << output;
+  EXPECT_EQ(output, "");
+}
+
 // A closed tetrahedron as ASCII STL plus a fifth facet with a NaN coordinate, which
 // OpenMesh's reader drops without a word.
 std::string tetra_stl_with_a_nan_facet() {
