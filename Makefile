@@ -181,7 +181,7 @@ bench-lod: build testdata
 
 # One clang build of everything with ASan and UBSan (WEDGE_FUZZ), the fuzz targets included.
 SANITIZE_DIR := $(BUILD_DIR)-sanitize
-FUZZ_TARGETS := asset_reader table_reader scene_reader
+FUZZ_TARGETS := asset_reader table_reader scene_reader cache_entry wedge_light
 sanitize-build: deps
 	@command -v clang++ >/dev/null || DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq clang libclang-rt-14-dev
 	CC=clang CXX=clang++ cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWEDGE_FUZZ=ON \

@@ -10,6 +10,17 @@ namespace wedge {
 
 namespace {
 
+bool refuse_exists(const std::string&, void*) { return false; }
+std::string keep_path(const std::string& path, void*) { return path; }
+bool refuse_read(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
+  *err = "the file refers to the external file '" + path + "'; only self-contained files are read here";
+  return false;
+}
+bool refuse_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  *err = "read-only";
+  return false;
+}
+
 // Images play no part in shadows; they are neither decoded nor required to exist.
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int,
                 const unsigned char*, int, void*) {
@@ -83,6 +94,10 @@ bool regular_file_inside(const std::filesystem::path& path, const std::filesyste
   const auto relative = resolved.lexically_relative(folder);
   return !relative.empty() && *relative.begin() != ".." &&
          std::filesystem::is_regular_file(resolved, error);
+}
+
+tinygltf::FsCallbacks no_external_files() {
+  return {&refuse_exists, &keep_path, &refuse_read, &refuse_write, nullptr};
 }
 
 tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,

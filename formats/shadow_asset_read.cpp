@@ -23,16 +23,6 @@ namespace {
 constexpr std::uint64_t kMaxElements = std::uint64_t{1} << 31;
 constexpr std::uint32_t kMaxTreeDepth = 16;
 
-bool refuse_exists(const std::string&, void*) { return false; }
-std::string keep_path(const std::string& path, void*) { return path; }
-bool refuse_read(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
-  *err = "the asset refers to the external file '" + path + "'; assets are self-contained";
-  return false;
-}
-bool refuse_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
-  *err = "read-only";
-  return false;
-}
 
 std::uint32_t read_u32(const std::uint8_t* p) {
   std::uint32_t v;
@@ -352,7 +342,7 @@ ShadowAsset decode_shadow_asset(const std::uint8_t* data, size_t size, const std
   check_glb_header(data, size, name);
   const tinygltf::Model model =
       load_gltf(std::vector<std::uint8_t>(data, data + size), true, "",
-                {&refuse_exists, &keep_path, &refuse_read, &refuse_write, nullptr}, name);
+                no_external_files(), name);
   return AssetDecoder(model, name).decode();
 }
 

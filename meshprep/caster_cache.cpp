@@ -171,6 +171,14 @@ CacheLookup CasterCache::load(const std::string& key, const std::string& source)
   in.seekg(0);
   if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
     return refused("cannot be read");
+  return decode(bytes, key, file.string(), source);
+}
+
+CacheLookup CasterCache::decode(const std::string& bytes, const std::string& key,
+                                const std::string& file, const std::string& source) {
+  const auto refused = [&](const std::string& why) {
+    return CacheLookup{std::nullopt, file + ": " + why + "; rebuilt"};
+  };
   std::uint64_t json_size = 0;
   if (bytes.size() < kBodyAt + sizeof json_size || bytes.compare(0, kMagicSize, kMagic) != 0)
     return refused("not an entry of this meshprep version");
@@ -191,7 +199,7 @@ CacheLookup CasterCache::load(const std::string& key, const std::string& source)
         GeometryReader(bytes.data() + geometry_at, bytes.size() - geometry_at).mesh();
     if (!mesh) return refused("damaged");
     mesh->name = caster.report.name;
-    add_caster_tables(*mesh, file.string(), !mesh->closed, caster.report);
+    add_caster_tables(*mesh, file, !mesh->closed, caster.report);
     caster.mesh = std::move(*mesh);
     caster.report.cached = true;
     for (std::string& warning : caster.report.warnings)

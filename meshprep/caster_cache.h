@@ -62,6 +62,11 @@ class CasterCache {
   /// when there is none, or when the one there cannot be used (the problem says why).
   CacheLookup load(const std::string& key, const std::string& source) const;
 
+  /// What load makes of the entry bytes `bytes`, read from `file`, for `key` (also the
+  /// cache fuzz target's entry point).
+  static CacheLookup decode(const std::string& bytes, const std::string& key,
+                            const std::string& file, const std::string& source);
+
   /// Stores `caster`, prepared from `source`, under `key`, atomically. Returns an empty
   /// string, or why the entry could not be written (the build goes on without it).
   std::string store(const std::string& key, const PreparedCaster& caster,

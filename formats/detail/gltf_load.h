@@ -20,6 +20,10 @@ tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,
                           const std::string& base_dir, const tinygltf::FsCallbacks& files,
                           const std::string& name);
 
+/// File callbacks that refuse every external file (a self-contained asset, a fuzz
+/// input): a URI is named in the error tinygltf reports.
+tinygltf::FsCallbacks no_external_files();
+
 /// True when `path` names a regular file inside `folder` (an absolute, canonical folder)
 /// once symbolic links and ".." are resolved: the sandbox of external glTF files, so a
 /// hostile URI cannot pull in /etc/passwd or a device.

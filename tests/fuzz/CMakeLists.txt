@@ -20,6 +20,8 @@ endfunction()
 wedge_fuzz_target(asset_reader wedge_formats)
 wedge_fuzz_target(table_reader wedge_lutgen)
 wedge_fuzz_target(scene_reader wedge_lutgen WEDGE_FUZZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/data/scenes")
+wedge_fuzz_target(cache_entry wedge_meshprep)
+wedge_fuzz_target(wedge_light wedge_formats)
 
 if(BUILD_TESTING)
   set(corpus_script ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.py)
@@ -31,6 +33,13 @@ if(BUILD_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_test(NAME SceneReaderFuzzCorpus
     COMMAND sh -c "python3 '${corpus_script}' scene '${PROJECT_SOURCE_DIR}'/data/scenes/*.json scene_reader_corpus && $<TARGET_FILE:scene_reader_replay> scene_reader_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/scene_reader/*"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # The cache's entries of the courtyard's casters, and wedgeLight extras of each shape.
+  add_test(NAME CacheEntryFuzzCorpus
+    COMMAND sh -c "rm -rf cache_seed && mkdir -p cache_seed && $<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o cache_seed/courtyard.glb --cache cache_seed/cache --shadow-lod 0.05 > /dev/null && python3 '${corpus_script}' cache cache_seed/cache/*/*.wcache cache_entry_corpus && $<TARGET_FILE:cache_entry_replay> cache_entry_corpus/*"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME WedgeLightFuzzCorpus
+    COMMAND sh -c "python3 '${corpus_script}' wedge_light wedge_light_corpus && $<TARGET_FILE:wedge_light_replay> wedge_light_corpus/*"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set(bake "$<TARGET_FILE:lutgen> bake")
   add_test(NAME TableReaderFuzzCorpus

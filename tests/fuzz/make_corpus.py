@@ -5,6 +5,8 @@ truncations, bit flips, and edits aimed at the checks each reader makes.
 Usage: make_corpus.py asset ASSET.glb OUTDIR
        make_corpus.py scene SCENE.json... OUTDIR
        make_corpus.py table TABLE.exr... OUTDIR
+       make_corpus.py cache ENTRY.wcache... OUTDIR
+       make_corpus.py wedge_light OUTDIR
 Deterministic (seeded), so a replay failure in `make test` reproduces."""
 import json
 import os
@@ -127,12 +129,67 @@ def table_seeds(path):
     return seeds
 
 
+def cache_seeds(path):
+    """Each entry, damaged (the fuzz target seals every input with its own hash, so flips
+    reach the body's readers), plus a report size past the body and a geometry array that
+    claims more elements than the entry holds."""
+    name = os.path.basename(path).split(".")[0][:12]
+    data = open(path, "rb").read()
+    seeds = damaged_copies(name, data, flips=12)
+    body = 12 + 2 * 64
+    if len(data) >= body + 8:
+        json_size = struct.unpack_from("<Q", data, body)[0]
+        seeds[name + "_json_size"] = data[:body] + struct.pack("<Q", json_size + 10**9) + data[body + 8 :]
+        geometry = body + 8 + json_size
+        if len(data) >= geometry + 10:
+            # The positions' count, after the closed and LOD flags.
+            seeds[name + "_positions_huge"] = data[: geometry + 2] + struct.pack("<Q", 2**62) + data[geometry + 10 :]
+    return seeds
+
+
+def wedge_light_seeds():
+    """extras objects with a wedgeLight of each shape, and edits each check must refuse:
+    wrong types, signs and sizes past float's range, a texture escaping its folder, a
+    shape that does not exist, and nesting past the limit."""
+    valid = {
+        "rect": {"shape": "rect", "size": [1.2, 0.8], "range": 10},
+        "rect_textured": {"shape": "rect", "size": [1, 1], "texture": "softbox.png"},
+        "sphere": {"shape": "sphere", "radius": 0.5},
+    }
+    edits = {
+        "size_huge": {"shape": "rect", "size": [1.7e308, 1.7e308]},
+        "size_large": {"shape": "rect", "size": [1e30, 1e30]},
+        "size_negative": {"shape": "rect", "size": [1, -2]},
+        "size_short": {"shape": "rect", "size": [1]},
+        "size_strings": {"shape": "rect", "size": ["1", "1"]},
+        "radius_zero": {"shape": "sphere", "radius": 0},
+        "radius_huge": {"shape": "sphere", "radius": 1e300},
+        "range_negative": {"shape": "rect", "size": [1, 1], "range": -1},
+        "texture_escape": {"shape": "rect", "size": [1, 1], "texture": "../../etc/passwd"},
+        "texture_number": {"shape": "rect", "size": [1, 1], "texture": 7},
+        "shape_tube": {"shape": "tube"},
+        "not_an_object": [1, 2, 3],
+    }
+    seeds = {}
+    for name, light in {**valid, **edits}.items():
+        seeds["light_" + name] = json.dumps({"wedgeLight": light}).encode()
+    seeds["light_overflow"] = b'{"wedgeLight": {"shape": "rect", "size": [1e999, 1]}}'
+    seeds["light_deep"] = b'{"wedgeLight": ' + b"[" * 100000 + b"]" * 100000 + b"}"
+    for name, blob in list(seeds.items())[:3]:
+        seeds.update(damaged_copies(name, blob, flips=6))
+    return seeds
+
+
 def main():
     kind, inputs, out = sys.argv[1], sys.argv[2:-1], sys.argv[-1]
-    make = {"asset": asset_seeds, "scene": scene_seeds, "table": table_seeds}[kind]
     os.makedirs(out, exist_ok=True)
-    for path in inputs:
-        for name, blob in make(path).items():
+    if kind == "wedge_light":
+        batches = [wedge_light_seeds()]
+    else:
+        make = {"asset": asset_seeds, "scene": scene_seeds, "table": table_seeds, "cache": cache_seeds}[kind]
+        batches = [make(path) for path in inputs]
+    for seeds in batches:
+        for name, blob in seeds.items():
             with open(os.path.join(out, name + ".seed"), "wb") as f:
                 f.write(blob)
 
