@@ -2,6 +2,7 @@
 // cache, changed ones are prepared and stored, and the asset is byte-identical to a clean
 // build's, also when two builds share one cache at once and when an entry is damaged.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,7 +13,9 @@
 
 #include "cli_runner.h"
 #include "core/sha256.h"
+#include "core/temporary_files.h"
 #include "gltf_fixture.h"
+#include "meshprep/caster_cache.h"
 #include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {
@@ -157,8 +160,8 @@ std::vector<fs::path> entries_of(const fs::path& cache) {
 TEST(CasterCache, SwappedAndChangedEntriesAreMissesWithAWarning) {
   std::string output;
   write_parts("swapped.gltf", 0.5);
-  ASSERT_EQ(kMeshprep.run("build swapped.gltf -o whole.glb --cache s", &output), 0) << output;
-  const std::vector<fs::path> files = entries_of(kMeshprep.folder() / "s");
+  ASSERT_EQ(kMeshprep.run("build swapped.gltf -o whole.glb --cache swap", &output), 0) << output;
+  const std::vector<fs::path> files = entries_of(kMeshprep.folder() / "swap");
   ASSERT_EQ(files.size(), 3u);
   const std::string first = read_bytes(files[0]);
   std::ofstream(files[0], std::ios::binary) << read_bytes(files[1]);
@@ -166,8 +169,8 @@ TEST(CasterCache, SwappedAndChangedEntriesAreMissesWithAWarning) {
   std::string changed = read_bytes(files[2]);
   changed[changed.size() - 9] ^= 1;  // a bit of the last vertex's coordinates
   std::ofstream(files[2], std::ios::binary) << changed;
-  ASSERT_EQ(kMeshprep.run("build swapped.gltf -o again.glb --cache s --json again.json", &output),
-            0)
+  ASSERT_EQ(
+      kMeshprep.run("build swapped.gltf -o again.glb --cache swap --json again.json", &output), 0)
       << output;
   EXPECT_EQ(cached("again.json"), 0);
   EXPECT_EQ(read_bytes(kMeshprep.folder() / "again.glb"),
@@ -180,8 +183,8 @@ TEST(CasterCache, SwappedAndChangedEntriesAreMissesWithAWarning) {
                         ": its contents do not match their SHA-256; rebuilt"),
             std::string::npos)
       << output;
-  ASSERT_EQ(kMeshprep.run("build swapped.gltf -o third.glb --cache s --json third.json", &output),
-            0)
+  ASSERT_EQ(
+      kMeshprep.run("build swapped.gltf -o third.glb --cache swap --json third.json", &output), 0)
       << output;
   EXPECT_EQ(cached("third.json"), 3) << "the entries were replaced";
 }
@@ -248,6 +251,52 @@ TEST(CasterCache, AKilledWritersTemporaryIsRemovedByALaterStore) {
   ASSERT_EQ(kMeshprep.run("build killed.gltf -o again.glb --cache k", &output), 0) << output;
   EXPECT_FALSE(fs::exists(left));
   EXPECT_TRUE(fs::is_regular_file(entry));
+}
+
+// A SIGTERM while an entry is written removes its temporary, and the run still ends by
+// the signal. To hold the writer mid-entry without timing, the name its temporary will
+// take (temporary_for's next: the PID and the counter after a probe's) is made a FIFO
+// first: the write blocks once the pipe is full, after the temporary is tracked, and the
+// first bytes read prove it got there.
+TEST(CasterCache, ASignalWhileAnEntryIsWrittenRemovesItsTemporary) {
+  const fs::path folder = kMeshprep.folder() / "signalled";
+  fs::remove_all(folder);
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    remove_temporaries_on_signals();
+    const CasterCache cache(folder);
+    const std::string key(64, 'a');
+    fs::create_directories(cache.entry(key).parent_path());
+    const std::string probe = temporary_for(cache.entry(key)).string();
+    const size_t dash = probe.rfind('-');
+    const std::string temporary =
+        probe.substr(0, dash + 1) + std::to_string(std::stoul(probe.substr(dash + 1)) + 1);
+    if (::mkfifo(temporary.c_str(), 0600) != 0) ::_exit(2);
+    const std::string line = temporary + "\n";
+    if (::write(ready[1], line.data(), line.size()) != ssize_t(line.size())) ::_exit(2);
+    PreparedCaster caster;
+    caster.mesh.positions.assign(100000, {1, 2, 3});  // far more than a pipe holds
+    cache.store(key, caster, "");
+    ::_exit(3);  // not reached: the signal ends the store
+  }
+  ::close(ready[1]);
+  std::string line;
+  for (char c = 0; ::read(ready[0], &c, 1) == 1 && c != '\n';) line += c;
+  ASSERT_FALSE(line.empty()) << "the writer could not make its FIFO";
+  const fs::path temporary = line;
+  std::ifstream fifo(temporary, std::ios::binary);  // unblocks the writer's open
+  char head[12];
+  ASSERT_TRUE(fifo.read(head, sizeof head));  // the writer is in its entry
+  ::kill(child, SIGTERM);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_FALSE(fs::exists(temporary));
+  EXPECT_FALSE(fs::exists(folder / "aa" / (std::string(64, 'a') + ".wcache")));
 }
 
 TEST(CasterCache, ADamagedEntryIsAMissAndIsReplaced) {
