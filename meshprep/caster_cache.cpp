@@ -107,7 +107,8 @@ class GeometryReader {
     std::uint64_t count = 0;
     if (!raw(count) || count > static_cast<size_t>(end_ - at_) / sizeof(T)) return false;
     values.resize(count);
-    std::memcpy(values.data(), at_, count * sizeof(T));
+    // An empty vector's data() may be null, which memcpy may not be given even for 0 bytes.
+    if (count > 0) std::memcpy(values.data(), at_, count * sizeof(T));
     at_ += count * sizeof(T);
     return true;
   }

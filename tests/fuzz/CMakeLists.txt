@@ -36,7 +36,7 @@ if(BUILD_TESTING)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   # The cache's entries of the courtyard's casters, and wedgeLight extras of each shape.
   add_test(NAME CacheEntryFuzzCorpus
-    COMMAND sh -c "rm -rf cache_seed && mkdir -p cache_seed && $<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o cache_seed/courtyard.glb --cache cache_seed/cache --shadow-lod 0.05 > /dev/null && python3 '${corpus_script}' cache cache_seed/cache/*/*.wcache cache_entry_corpus && $<TARGET_FILE:cache_entry_replay> cache_entry_corpus/*"
+    COMMAND sh -c "rm -rf cache_seed && mkdir -p cache_seed && $<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o cache_seed/courtyard.glb --cache cache_seed/cache --shadow-lod 0.05 > /dev/null && python3 '${corpus_script}' cache cache_seed/cache/*/*.wcache cache_entry_corpus && $<TARGET_FILE:cache_entry_replay> cache_entry_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/cache_entry/*"
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_test(NAME WedgeLightFuzzCorpus
     COMMAND sh -c "python3 '${corpus_script}' wedge_light wedge_light_corpus && $<TARGET_FILE:wedge_light_replay> wedge_light_corpus/*"
