@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "core/errors.h"
 #include "core/file_io.h"
@@ -124,10 +125,12 @@ std::string ninja_plan(const BuildPlan& plan) {
                        "' holds a line break or another control character, which a Ninja "
                        "file cannot hold; rename it");
   };
+  // Each input's files, read once: its JSON is parsed for them here and nowhere else.
+  std::vector<std::vector<fs::path>> dependencies;
   for (const fs::path& input : plan.inputs) {
     require_plain(input.string(), "input");
-    for (const fs::path& file : input_dependencies(input))
-      require_plain(file.string(), "dependency");
+    dependencies.push_back(input_dependencies(fs::absolute(input)));
+    for (const fs::path& file : dependencies.back()) require_plain(file.string(), "dependency");
   }
   require_plain(plan.assets.string(), "--assets");
   require_plain(plan.cache.string(), "--cache");
@@ -143,12 +146,13 @@ std::string ninja_plan(const BuildPlan& plan) {
          "  command = $meshprep build $input -o $output --cache $cache $flags -q\n"
          "  description = meshprep build $input\n\n";
   std::vector<std::string> assets;
-  for (const fs::path& input : plan.inputs) {
+  for (size_t i = 0; i < plan.inputs.size(); ++i) {
+    const fs::path& input = plan.inputs[i];
     const fs::path source = fs::absolute(input);
     const fs::path asset = fs::absolute(plan.assets) / (input.stem().string() + ".glb");
     assets.push_back(ninja_path(asset));
     out << "build " << assets.back() << ": build_scene " << ninja_path(source);
-    const std::vector<fs::path> extra = input_dependencies(source);
+    const std::vector<fs::path>& extra = dependencies[i];
     if (!extra.empty()) {
       out << " |";
       for (const fs::path& file : extra) out << " " << ninja_path(file.lexically_normal());
