@@ -74,6 +74,7 @@ add_subdirectory(formats)
 add_subdirectory(lutgen)
 add_subdirectory(meshprep)
 add_subdirectory(viewer)
+include(cmake/Install.cmake)
 
 if(BUILD_TESTING)
   wedge_require(GTest libgtest-dev)

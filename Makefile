@@ -12,7 +12,9 @@ NPM_TOOLS := $(BUILD_DIR)/npm/node_modules/gltf-validator/package.json
 TESTDATA  := $(BUILD_DIR)/testdata/.ready
 BLENDER_EXPORT := $(BUILD_DIR)/testdata-blender/blender_scene.glb
 
-.PHONY: deps tools testdata configure build demo demo-lod test bench bench-lod sanitize-build sanitize fuzz format readme clean
+PREFIX    ?= /usr/local
+
+.PHONY: deps tools testdata configure build install demo demo-lod test bench bench-lod sanitize-build sanitize fuzz format readme clean
 
 # Installs only the packages that are missing; does nothing when all are present.
 deps:
@@ -47,6 +49,10 @@ configure: deps
 
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The three tools into PREFIX/bin, and the asset reader's CMake package (find_package(wedgebake)).
+install: build
+	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
 
 # The main job on embedded defaults: bake every table kind, verify them, compare the
 # methods on the bundled square-occluder scene, and chart speed against accuracy.

@@ -13,6 +13,6 @@ add_library(wedge_core STATIC
   sha256.cpp
   suggest.cpp
   temporary_files.cpp)
-target_include_directories(wedge_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(wedge_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(wedge_core PUBLIC nlohmann_json::nlohmann_json glm::glm
   PRIVATE PkgConfig::CRYPTO)

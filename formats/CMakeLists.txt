@@ -23,7 +23,7 @@ add_library(wedge_formats STATIC
   scene_import.cpp
   shadow_asset_read.cpp
   shadow_asset_write.cpp)
-target_include_directories(wedge_formats PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(wedge_formats PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(wedge_formats PUBLIC wedge_core OpenEXR::OpenEXR Imath::Imath nlohmann_json::nlohmann_json
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF draco::draco
   PRIVATE PkgConfig::PNG)

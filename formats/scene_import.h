@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/mesh_import.h"
+#include "mesh_import.h"
 
 namespace wedge {
 

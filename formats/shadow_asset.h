@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "formats/aabb.h"
+#include "aabb.h"
 
 namespace wedge {
 

@@ -1,0 +1,35 @@
+#!/bin/sh
+# Installs wedgebake from BUILD into a scratch prefix, builds tests/consumer against the
+# installed CMake package alone (no path into the source or build tree), and reads ASSET
+# with it: every mesh and light it prints must match `meshprep info --json`, a missing
+# file must exit 2 with the file named, and the three tools must be installed and run.
+# Usage: install_consumer.sh SOURCE BUILD WORK ASSET
+set -eu
+source_dir="$1" build_dir="$2" work="$3" asset="$4"
+rm -rf "$work" && mkdir -p "$work"
+work="$(cd "$work" && pwd)" asset="$(cd "$(dirname "$asset")" && pwd)/$(basename "$asset")"
+cmake --install "$build_dir" --prefix "$work/prefix" >"$work/install.log"
+for tool in lutgen meshprep wedgeview; do
+  "$work/prefix/bin/$tool" --version | grep -q "wedgebake $tool" || { echo "$tool not installed"; exit 1; }
+done
+[ ! -e "$work/prefix/include/wedgebake/formats/detail" ] || { echo "private headers installed"; exit 1; }
+# The consumer is copied out so that nothing in it can reach the source tree.
+cp -r "$source_dir/tests/consumer" "$work/consumer"
+cmake -S "$work/consumer" -B "$work/consumer-build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_BUILD_TYPE=Release >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
+cmake --build "$work/consumer-build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
+"$work/consumer-build/read_asset" "$asset" >"$work/read.txt"
+"$work/prefix/bin/meshprep" info "$asset" --json "$work/info.json" >/dev/null
+python3 - "$work/info.json" "$work/read.txt" <<'PY'
+import json, sys
+info = json.load(open(sys.argv[1]))
+expected = [f"mesh {m['name']} {m['triangles']} {m['edges']}" for m in info["meshes"]]
+expected += [f"light {l['name']} {l['radius']:.6g}" for l in info["lights"]]
+got = open(sys.argv[2]).read().split("\n")[:-1]
+if got != expected or not info["meshes"]:
+    sys.exit(f"the consumer read {got}, meshprep info says {expected}")
+print(f"the installed package read {len(info['meshes'])} meshes and {len(info['lights'])} lights")
+PY
+status=0
+"$work/consumer-build/read_asset" "$work/missing.glb" 2>"$work/missing.txt" || status=$?
+[ "$status" = 2 ] && grep -q missing.glb "$work/missing.txt" || { echo "missing file: exit $status"; exit 1; }
