@@ -40,7 +40,8 @@ $(NPM_TOOLS): tests/tools/package.json
 testdata: $(TESTDATA) $(BLENDER_EXPORT)
 $(TESTDATA): tests/tools/make_testdata.sh tests/tools/off_to_obj.py tests/tools/scan_scene.py | deps
 	tests/tools/make_testdata.sh $(BUILD_DIR)/testdata
-$(BLENDER_EXPORT): tests/tools/make_blender_export.sh tests/tools/blender_scene.py | deps
+$(BLENDER_EXPORT): tests/tools/make_blender_export.sh tests/tools/blender_scene.py \
+  tests/tools/blender_addon_scene.py integrations/blender/wedgebake_gltf.py | deps
 	tests/tools/make_blender_export.sh $(BUILD_DIR)/testdata-blender
 
 configure: deps

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "cli_runner.h"
 #include "formats/shadow_asset.h"
@@ -16,6 +17,13 @@ namespace fs = std::filesystem;
 
 const testing::CliRunner kMeshprep(WEDGE_MESHPREP_PATH, "wedge_meshprep_blender");
 const fs::path kExport = WEDGE_BLENDER_EXPORT;
+const fs::path kAddonExport = kExport.parent_path() / "blender_addon_scene.glb";
+
+void expect_near(const std::vector<double>& got, const std::vector<double>& expected,
+                 const std::string& what) {
+  ASSERT_EQ(got.size(), expected.size()) << what;
+  for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i], 1e-6) << what << " " << i;
+}
 
 std::vector<std::string> names(const nlohmann::json& list, const char* key = nullptr) {
   std::vector<std::string> result;
@@ -96,6 +104,55 @@ TEST_F(BlenderExport, BuildsWithTheIntendedCastersAndRadii) {
   for (const AssetLight& light : asset.lights)
     EXPECT_EQ(light.radius, light_named(report, light.name)["radius"].get<double>()) << light.name;
   EXPECT_EQ(kMeshprep.run("check out/blender_scene.glb", &output), 0) << output;
+}
+
+// The same kind of scene made with Blender's own settings alone and exported with the
+// add-on (integrations/blender/wedgebake_gltf.py, tests/tools/blender_addon_scene.py):
+// Radius, area lights and Visibility > Shadow arrive as the artist set them.
+TEST_F(BlenderExport, TheAddonWritesBlendersOwnLightAndShadowSettings) {
+  ASSERT_TRUE(fs::exists(kAddonExport)) << kAddonExport << " is missing: run `make testdata`";
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build '" + kAddonExport.string() + "' -o out --json out/addon.json",
+                          &output),
+            0)
+      << output;
+  const auto report = testing::read_json(kMeshprep.folder() / "out/addon.json")["scenes"][0];
+  EXPECT_EQ(names(report["meshes"], "name"), (std::vector<std::string>{"Crate"}));
+  EXPECT_EQ(names(report["skippedNoShadows"]), (std::vector<std::string>{"Ground"}));
+  // No light fell back to --light-radius.
+  EXPECT_EQ(report["warnings"].dump().find("--light-radius"), std::string::npos)
+      << report["warnings"].dump();
+
+  const auto& lamp = light_named(report, "Lamp");
+  EXPECT_EQ(lamp["shape"], "sphere");
+  EXPECT_NEAR(lamp["radius"].get<double>(), 0.3, 1e-6);
+  EXPECT_EQ(lamp["radiusSource"], "node extras.radius");
+
+  // A 1.2 x 0.8 m rectangle at Blender (0, -1, 3), glTF (0, 3, 1), shining straight down:
+  // Blender's size along its local X, size_y along its local Y (glTF -Z).
+  const auto& softbox = light_named(report, "Softbox");
+  EXPECT_EQ(softbox["shape"], "rect");
+  EXPECT_EQ(softbox["texture"], "softbox.png");
+  expect_near(softbox["position"], {0, 3, 1}, "Softbox centre");
+  expect_near(softbox["u"], {1, 0, 0}, "Softbox u");
+  expect_near(softbox["v"], {0, 0, -1}, "Softbox v");
+  expect_near(softbox["halfSize"], {0.6, 0.4}, "Softbox half size");
+
+  // A disk of diameter 1 becomes the square of its area, side sqrt(pi) / 2; tilted 0.4 rad
+  // about X, its local Y (glTF v) turns from -Z towards +Y. Its custom distance is its range.
+  const double half_side = std::sqrt(3.14159265358979323846) / 4;
+  const auto& disk = light_named(report, "Disk");
+  EXPECT_EQ(disk["shape"], "rect");
+  expect_near(disk["position"], {3, 4, 0}, "Disk centre");
+  expect_near(disk["halfSize"], {half_side, half_side}, "Disk half size");
+  expect_near(disk["u"], {1, 0, 0}, "Disk u");
+  expect_near(disk["v"], {0, std::sin(0.4), -std::cos(0.4)}, "Disk v");
+  EXPECT_DOUBLE_EQ(disk["range"].get<double>(), 12.0);
+
+  const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "out/blender_addon_scene.glb");
+  EXPECT_EQ(asset.meshes.size(), 1u);
+  EXPECT_EQ(asset.receivers.size(), 1u);
+  EXPECT_EQ(asset.lights.size(), 3u);
 }
 
 }  // namespace
