@@ -209,7 +209,7 @@ class SceneFlattener {
       for (int n = 0; n < static_cast<int>(model_.nodes.size()); ++n)
         if (!children.count(n)) roots.push_back(n);
     }
-    for (int root : roots) visit(root, Imath::M44d(), 0);
+    for (int root : roots) visit(root, Imath::M44d(), 0, true);
     return std::move(scene_);
   }
 
@@ -236,7 +236,10 @@ class SceneFlattener {
     }
   }
 
-  void visit(int index, const Imath::M44d& parent, size_t depth) {
+  // `ancestors_cast` is false under a node whose castShadows is false: the flag is
+  // inherited down the node tree (gltfpack -kn keeps extras on a parent and merges the
+  // meshes below it), and false at any level wins.
+  void visit(int index, const Imath::M44d& parent, size_t depth, bool ancestors_cast) {
     if (index < 0 || static_cast<size_t>(index) >= model_.nodes.size())
       throw InputError(file_ + ": node " + std::to_string(index) + " does not exist");
     if (depth > kMaxNodeDepth || !on_path_.insert(index).second)
@@ -245,7 +248,9 @@ class SceneFlattener {
     const std::string where = file_ + ": node " + std::to_string(index) +
                               (node.name.empty() ? "" : " '" + node.name + "'");
     const Imath::M44d world = local_transform(node, where) * parent;
-    if (node.mesh >= 0) add_mesh(node, world, where);
+    const bool casts =
+        cast_shadows_extra(node.extras, where, scene_.warnings).value_or(true) && ancestors_cast;
+    if (node.mesh >= 0) add_mesh(node, world, where, casts);
     const auto light = node.extensions.find("KHR_lights_punctual");
     if (light != node.extensions.end()) add_light(node, light->second, world, where);
     if (const auto extra = wedge_light_extra(node.extras, where)) {
@@ -257,11 +262,12 @@ class SceneFlattener {
           unique_name(!node.name.empty() ? node.name : "light" + std::to_string(index))));
       require_light_within_bounds(scene_.lights.back(), where);
     }
-    for (int child : node.children) visit(child, world, depth + 1);
+    for (int child : node.children) visit(child, world, depth + 1, casts);
     on_path_.erase(index);
   }
 
-  void add_mesh(const tinygltf::Node& node, const Imath::M44d& world, const std::string& where) {
+  void add_mesh(const tinygltf::Node& node, const Imath::M44d& world, const std::string& where,
+                bool node_and_ancestors_cast) {
     if (static_cast<size_t>(node.mesh) >= model_.meshes.size())
       throw InputError(where + ": mesh " + std::to_string(node.mesh) + " does not exist");
     const tinygltf::Mesh& mesh = model_.meshes[static_cast<size_t>(node.mesh)];
@@ -269,12 +275,13 @@ class SceneFlattener {
     const bool mirrored = world.determinant() < 0;
     // Casting primitives form the node's caster; the others form a receiver, drawn but
     // casting no shadow. castShadows false on the node, its mesh or the primitive makes a
-    // primitive a receiver: false at any level wins, because an explicit "does not cast"
-    // is the only thing a user ever has to say (true is the default).
+    // primitive a receiver, as does false on any ancestor node: false at any level wins,
+    // because an explicit "does not cast" is the only thing a user ever has to say (true
+    // is the default).
     const std::string mesh_what =
         "mesh " + std::to_string(node.mesh) + (mesh.name.empty() ? "" : " '" + mesh.name + "'");
     const bool node_casts =
-        cast_shadows_extra(node.extras, where, scene_.warnings).value_or(true) &&
+        node_and_ancestors_cast &&
         cast_shadows_extra(mesh.extras, file_ + ": " + mesh_what, scene_.warnings).value_or(true);
     Geometry parts[2];  // [0] receiver, [1] caster
     for (size_t p = 0; p < mesh.primitives.size(); ++p) {

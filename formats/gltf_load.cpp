@@ -85,6 +85,28 @@ std::vector<std::uint8_t> rewrite_glb(const std::vector<std::uint8_t>& glb,
   return out;
 }
 
+constexpr const char* kReexportAdvice =
+    " is not supported; re-export it as glTF 2.0 (Blender, or the Khronos gltf1-to-gltf2 "
+    "converter)";
+
+// glTF 1.0 keyed its objects by name ("meshes": {"box": ...}) where 2.0 has arrays, and
+// may carry asset.version "1.x" or no asset at all; tinygltf would only say that an
+// "asset" object is missing.
+void refuse_gltf1(const nlohmann::json& document, const std::string& name) {
+  if (!document.is_object()) return;
+  const auto asset = document.find("asset");
+  const bool says_1 = asset != document.end() && asset->is_object() && asset->contains("version") &&
+                      (*asset)["version"].is_string() &&
+                      (*asset)["version"].get<std::string>().rfind("1.", 0) == 0;
+  bool keyed_by_name = false;
+  for (const char* list : {"meshes", "nodes", "accessors", "buffers", "scenes"}) {
+    const auto found = document.find(list);
+    keyed_by_name = keyed_by_name || (found != document.end() && found->is_object());
+  }
+  if (says_1 || (asset == document.end() && keyed_by_name))
+    throw InputError(name + ": glTF 1.0" + kReexportAdvice);
+}
+
 }  // namespace
 
 bool regular_file_inside(const std::filesystem::path& path, const std::filesystem::path& folder) {
@@ -113,6 +135,8 @@ tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,
   if (binary) {
     // The JSON chunk only (GLB header, then chunk length and type); a broken header is
     // left for the loader to refuse.
+    if (bytes.size() >= 8 && read_u32(bytes.data() + 4) == 1)
+      throw InputError(name + ": glTF 1.0 binary (KHR_binary_glTF)" + kReexportAdvice);
     if (bytes.size() >= 8 && read_u32(bytes.data() + 4) != 2)
       throw InputError(name + ": GLB container version " +
                        std::to_string(read_u32(bytes.data() + 4)) + "; expected 2");
@@ -128,6 +152,7 @@ tinygltf::Model load_gltf(const std::vector<std::uint8_t>& bytes, bool binary,
     check_json_nesting(raw, raw + bytes.size(), name);
     nlohmann::json document = nlohmann::json::parse(bytes.begin(), bytes.end(), nullptr, false);
     if (document.is_discarded()) throw InputError(name + ": not valid JSON");
+    refuse_gltf1(document, name);
     drop_draco_indices(document);
     const std::string text = document.dump();
     ok = loader.LoadASCIIFromString(&model, &error, &warning, text.c_str(),

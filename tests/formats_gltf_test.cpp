@@ -208,6 +208,46 @@ TEST_F(GltfFiles, ReadsCastShadowsAsBooleansOrZeroAndOneAtEveryLevel) {
       << on_mesh.warnings[0];
 }
 
+// castShadows is inherited down the node tree: false on a parent (what gltfpack -kn keeps
+// when it merges the meshes below a node) makes every mesh under it a receiver, however
+// deep, and a child's true cannot undo it; siblings outside the subtree still cast.
+TEST_F(GltfFiles, CastShadowsFalseOnAParentHoldsForEveryNodeBelowIt) {
+  const ImportedScene scene = import_scene(
+      write(R"([{"name":"group","extras":{"castShadows":false},"children":[1]},)"
+            R"({"name":"middle","children":[2,3]},{"mesh":0,"name":"deep"},)"
+            R"({"mesh":0,"name":"insists","extras":{"castShadows":true}},)"
+            R"({"mesh":0,"name":"outside"}])"),
+      {});
+  // Only node 0 is a scene root here; the scene below lists the outside node too.
+  ASSERT_EQ(scene.meshes.size(), 2u);
+  for (const ImportedMesh& mesh : scene.meshes) EXPECT_FALSE(mesh.casts_shadows) << mesh.name;
+  const ImportedScene flagged_middle = import_scene(
+      write(R"([{"name":"root","children":[1,4]},)"
+            R"({"name":"middle","extras":{"castShadows":0},"children":[2,3]},)"
+            R"({"mesh":0,"name":"deep"},{"mesh":0,"name":"insists","extras":{"castShadows":1}},)"
+            R"({"mesh":0,"name":"outside"}])"),
+      {});
+  ASSERT_EQ(flagged_middle.meshes.size(), 3u);
+  for (const ImportedMesh& mesh : flagged_middle.meshes)
+    EXPECT_EQ(mesh.casts_shadows, mesh.name == "outside") << mesh.name;
+}
+
+// A glTF 1.0 file is named as such, whether JSON (asset.version "1.0", or objects keyed by
+// name as 1.0 has them) or binary (KHR_binary_glTF's container version 1).
+TEST_F(GltfFiles, AGltf1FileIsNamedAsUnsupported) {
+  const fs::path versioned = folder_ / "old.gltf";
+  std::ofstream(versioned) << R"({"asset":{"version":"1.0"},"meshes":{"box":{"primitives":[]}}})";
+  const fs::path unversioned = folder_ / "older.gltf";
+  std::ofstream(unversioned) << R"({"meshes":{"box":{"primitives":[]}},"scene":"defaultScene"})";
+  const fs::path binary = folder_ / "old.glb";
+  std::ofstream(binary, std::ios::binary) << std::string("glTF\x01\0\0\0\x18\0\0\0\x02\0\0\0\0\0\0\0{}  ", 24);
+  for (const fs::path& file : {versioned, unversioned, binary}) {
+    const std::string error = import_error(file);
+    EXPECT_NE(error.find(file.filename().string() + ": glTF 1.0"), std::string::npos) << error;
+    EXPECT_NE(error.find("re-export it as glTF 2.0"), std::string::npos) << error;
+  }
+}
+
 // A light's radius on the node's extras wins over the light's own; with neither, the
 // default applies and a warning names the light.
 TEST_F(GltfFiles, ReadsTheLightRadiusFromTheNodeOrTheLightAndWarnsOnTheDefault) {
