@@ -175,6 +175,23 @@ inline bool has_positionals(const CLI::App* app) {
   return false;
 }
 
+/// "usage: TOOL SUB COMMAND [OPTIONS] (commands: a, b)" for the deepest (sub)command the
+/// parser reached when it has subcommands of its own, else "usage: TOOL SUB [OPTIONS] ...":
+/// the line a refused command line ends with.
+inline std::string usage_line(const CLI::App& app, const char* tool) {
+  std::string path = tool;
+  const CLI::App* current = &app;
+  while (!current->get_subcommands().empty()) {
+    current = current->get_subcommands().front();
+    path += " " + current->get_name();
+  }
+  std::string commands;
+  for (const CLI::App* sub : current->get_subcommands([](const CLI::App*) { return true; }))
+    commands += (commands.empty() ? "" : ", ") + sub->get_name();
+  if (commands.empty()) return "usage: " + path + " [OPTIONS] ...";
+  return "usage: " + path + " COMMAND [OPTIONS] (commands: " + commands + ")";
+}
+
 }  // namespace detail
 
 /// A hint for a command line CLI11 refused: "did you mean ..." for the first unknown
@@ -268,12 +285,8 @@ inline int run_cli(CLI::App& app, int argc, char** argv, const char* tool) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
     const std::string hint = typo_hint(app, argc, argv);
-    if (!hint.empty()) {
-      std::fprintf(stderr, "%s: error: %s\nRun with --help for more information.\n", tool,
-                   hint.c_str());
-    } else {
-      app.exit(error);
-    }
+    std::fprintf(stderr, "%s: error: %s\n%s\nRun with --help for more information.\n", tool,
+                 hint.empty() ? error.what() : hint.c_str(), detail::usage_line(app, tool).c_str());
     return static_cast<int>(ExitCode::usage);
   } catch (const WedgeError& error) {
     return fail(error);

@@ -14,7 +14,10 @@ void check_folder_may_exist(const fs::path& folder, const std::string& what, boo
   if (folder.empty() || fs::is_directory(folder, ec)) return;
   if (fs::exists(folder, ec))
     throw OutputError(what + ": " + folder.string() + " exists and is not a folder");
-  const fs::path parent = folder.parent_path();
+  // "out/" names the folder out, whose parent is the working folder: parent_path() of
+  // "out/" is "out" itself, so the trailing separator goes first.
+  const fs::path parent = folder.has_filename() ? folder.parent_path()
+                                                : folder.parent_path().parent_path();
   if (allow_mkdir || parent.empty() || fs::is_directory(parent, ec)) return;
   throw OutputError(what + ": neither " + folder.string() + " nor its parent " + parent.string() +
                     " exists; pass --mkdir to create them");

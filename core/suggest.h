@@ -15,4 +15,8 @@ size_t edit_distance(const std::string& a, const std::string& b);
 /// the first in the list); else an empty string.
 std::string nearest_word(const std::string& word, const std::vector<std::string>& candidates);
 
+/// " (did you mean 'angle-sorted'?)" when one of `candidates` lies near `word` (as
+/// nearest_word decides), else "": the tail of an error about a mistyped value.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+
 }  // namespace wedge

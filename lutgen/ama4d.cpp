@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/errors.h"
+#include "core/suggest.h"
 #include "core/progress.h"
 #include "lutgen/detail/texture_sampling.h"
 #include "lutgen/version.h"
@@ -20,8 +21,9 @@ std::string ama4d_layout_name(Ama4dLayout layout) {
 Ama4dLayout ama4d_layout(const std::string& name) {
   if (name == "endpoints") return Ama4dLayout::endpoints;
   if (name == "sector-triangle") return Ama4dLayout::sector_triangle;
-  throw UsageError("unknown ama4d parameterization '" + name +
-                   "': expected endpoints or sector-triangle");
+  throw UsageError("unknown ama4d parameterization '" + name + "'" +
+                   did_you_mean(name, {"endpoints", "sector-triangle"}) +
+                   ": expected endpoints or sector-triangle");
 }
 
 std::vector<std::string> ama4d_layout_names() { return {"endpoints", "sector-triangle"}; }

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/errors.h"
+#include "core/suggest.h"
 #include "lutgen/cap_edge_term.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/edge_line.h"
@@ -191,7 +192,9 @@ std::unique_ptr<LightShape> make_light_shape(const std::string& name, const Ligh
     if (!texture) throw UsageError("light 'textured' needs a texture (--texture IMG)");
     return std::make_unique<TexturedLight>(*texture);
   }
-  throw UsageError("unknown light shape '" + name + "': expected disk, rect or textured");
+  throw UsageError("unknown light shape '" + name + "'" +
+                   did_you_mean(name, {"disk", "rect", "textured"}) +
+                   ": expected disk, rect or textured");
 }
 
 }  // namespace wedge

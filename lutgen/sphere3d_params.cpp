@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "core/errors.h"
+#include "core/suggest.h"
 #include "lutgen/disk_edge_term.h"
 #include "lutgen/sphere3d.h"
 
@@ -119,8 +120,9 @@ const Sphere3dParameterization& sphere3d_parameterization(const std::string& nam
   for (const Sphere3dParameterization* param : kAll) {
     if (param->name() == name) return *param;
   }
-  throw UsageError("unknown sphere3d parameterization '" + name +
-                   "': expected thesis, angle or angle-sorted");
+  throw UsageError("unknown sphere3d parameterization '" + name + "'" +
+                   did_you_mean(name, {"thesis", "angle", "angle-sorted"}) +
+                   ": expected thesis, angle or angle-sorted");
 }
 
 std::vector<std::string> sphere3d_parameterization_names() {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/errors.h"
+#include "core/file_io.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/detail/float_rounding.h"
 #include "meshprep/detail/sheet_slab.h"
@@ -33,6 +34,17 @@ double diagonal(const Aabb& box) {
   double sum = 0;
   for (int a = 0; a < 3; ++a) sum += (box.max[a] - box.min[a]) * (box.max[a] - box.min[a]);
   return std::sqrt(sum);
+}
+
+// How to mark a mesh as casting no shadow, in the terms of its input's format: only glTF
+// carries extras; an OBJ, PLY, OFF, STL or Draco file has no place for the flag.
+std::string receiver_advice(const std::string& source) {
+  const std::string extension = lowercase_extension(source);
+  if (extension == ".gltf" || extension == ".glb")
+    return "set extras.castShadows false on it if it should cast no shadow";
+  return "if it should cast no shadow, export the scene as glTF with extras.castShadows false "
+         "on it (" + extension + " files cannot mark a mesh), or build it apart from the "
+         "casters";
 }
 
 }  // namespace
@@ -222,9 +234,8 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
       std::snprintf(figures, sizeof figures,
                     "repair capped %.0f%% of its area and it is %.3g m thick on average",
                     100 * report.capped_share, report.mean_thickness / 1.5);
-      report.warnings.push_back(mesh + " looks like a receiver, not a solid (" + figures +
-                                "); set extras.castShadows false on it if it should cast no "
-                                "shadow");
+      report.warnings.push_back(mesh + " looks like a receiver, not a solid (" + figures + "); " +
+                                receiver_advice(options.source));
     } else if (report.check.flat_components > 0) {
       report.warnings.push_back(mesh + ": " + std::to_string(report.check.flat_components) +
                                 " of its " + std::to_string(report.check.components) +

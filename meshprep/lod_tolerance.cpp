@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/suggest.h"
 #include "core/finite_number.h"
 
 namespace wedge::meshprep {
@@ -26,7 +27,7 @@ ShadowLod parse_shadow_lod(const std::string& text) {
   if (text == "auto") return {ShadowLod::Mode::automatic};
   const std::optional<double> metres = finite_number(text);
   if (!metres || !(*metres > 0))
-    throw UsageError("--shadow-lod " + text +
+    throw UsageError("--shadow-lod " + text + did_you_mean(text, {"auto", "off"}) +
                      ": expected auto, off or a positive tolerance in metres");
   return {ShadowLod::Mode::fixed, *metres};
 }

@@ -39,6 +39,10 @@ std::map<std::string, const LoopTableReport*> tables_of(const SceneReport& repor
   return tables;
 }
 
+// Below this many input triangles the process's own memory (its libraries, about 20 MiB)
+// outweighs the build's, so peak memory per triangle would say nothing about the build.
+constexpr size_t kPeakMemoryPerTriangleFrom = 100000;
+
 double per_triangle(size_t bytes, size_t triangles) {
   return triangles == 0 ? 0.0 : double(bytes) / double(triangles);
 }
@@ -184,9 +188,15 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
                    t.lod_rays, t.lod_collapses, t.lod_checks);
   }
   const size_t triangles = input_triangles(report);
-  std::fprintf(out, "  %.1f asset bytes and %.0f bytes of peak memory per input triangle\n",
-               per_triangle(figures.asset_bytes, triangles),
-               per_triangle(figures.peak_memory_bytes, triangles));
+  if (triangles >= kPeakMemoryPerTriangleFrom) {
+    std::fprintf(out, "  %.1f asset bytes and %.0f bytes of peak memory per input triangle\n",
+                 per_triangle(figures.asset_bytes, triangles),
+                 per_triangle(figures.peak_memory_bytes, triangles));
+  } else {
+    std::fprintf(out, "  %.1f asset bytes per input triangle, %.0f MiB of peak memory\n",
+                 per_triangle(figures.asset_bytes, triangles),
+                 double(figures.peak_memory_bytes) / double(1 << 20));
+  }
 }
 
 nlohmann::json asset_info_json(const ShadowAsset& asset) {

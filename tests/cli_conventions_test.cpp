@@ -116,6 +116,13 @@ TEST(CliConventions, OutputFileOrFolderAndTheMkdirRule) {
   build_courtyard_for_wedgeview();
   EXPECT_EQ(kWedgeview.run("--headless courtyard.glb --size 8x6 --json a/b/r.json", &output), 4);
   EXPECT_EQ(kWedgeview.run("bench courtyard.glb -o x/y/bench", &output), 4);
+  // A folder named with a trailing separator is the same folder: its parent is the
+  // working folder, so it is created.
+  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o slashed/", &output), 0) << output;
+  EXPECT_TRUE(fs::exists(kMeshprep.folder() / "slashed/courtyard.glb"));
+  EXPECT_EQ(kLutgen.run("chart -o charted/", &output), 0) << output;
+  EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o no/such/", &output), 4);
+  EXPECT_NE(output.find("nor its parent no exists"), std::string::npos) << output;
 }
 
 TEST(CliConventions, AFailedRunLeavesNoNewFile) {
@@ -410,6 +417,55 @@ TEST(CliConventions, VersionHelpAndDidYouMean) {
       << output;
   EXPECT_EQ(kWedgeview.run("x.glb --headles", &output), 1);
   EXPECT_NE(output.find("did you mean '--headless'?"), std::string::npos) << output;
+
+  // Mistyped values get the nearest valid one too.
+  EXPECT_EQ(kLutgen.run("bake sphere3d --param angle-sortd -n 8 -o t.exr", &output), 1);
+  EXPECT_NE(output.find("'angle-sortd' (did you mean 'angle-sorted'?)"), std::string::npos)
+      << output;
+  EXPECT_EQ(kLutgen.run("bake ama4d --light rct -n 4 -o t.exr", &output), 1);
+  EXPECT_NE(output.find("(did you mean 'rect'?)"), std::string::npos) << output;
+  EXPECT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o out --shadow-lod aut", &output), 1);
+  EXPECT_NE(output.find("(did you mean 'auto'?)"), std::string::npos) << output;
+  EXPECT_EQ(kWedgeview.run("--headless '" + kCourtyard + "' --method wedge-fusd", &output), 1);
+  EXPECT_NE(output.find("(did you mean 'wedge-fused'?)"), std::string::npos) << output;
+}
+
+// A refused command line says which tool refused it and how that (sub)command is used.
+TEST(CliConventions, ARefusedCommandLineIsPrefixedAndEndsWithItsUsage) {
+  std::string output;
+  EXPECT_EQ(kMeshprep.run("", &output), 1);
+  EXPECT_EQ(output.rfind("meshprep: error: ", 0), 0u) << output;
+  EXPECT_NE(output.find("usage: meshprep COMMAND [OPTIONS] (commands: build, info, check, plan)"),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(kLutgen.run("bake", &output), 1);
+  EXPECT_EQ(output.rfind("lutgen: error: ", 0), 0u) << output;
+  EXPECT_NE(output.find("usage: lutgen bake COMMAND"), std::string::npos) << output;
+  EXPECT_EQ(kMeshprep.run("build", &output), 1);
+  EXPECT_NE(output.find("usage: meshprep build [OPTIONS]"), std::string::npos) << output;
+  EXPECT_EQ(kWedgeview.run("", &output), 1);
+  EXPECT_EQ(output.rfind("wedgeview: error: ", 0), 0u) << output;
+}
+
+// Help shows each option as a user types it: no parser internals (a negated flag's
+// "{false}", an enum's "ENUM:value in {fail->0,...}").
+TEST(CliConventions, HelpTextShowsNoParserNoise) {
+  const std::vector<std::pair<const CliRunner*, std::string>> commands = {
+      {&kLutgen, ""},          {&kLutgen, "bake sphere3d"}, {&kLutgen, "bake ama4d"},
+      {&kLutgen, "bake atan2cube"}, {&kLutgen, "verify"},   {&kLutgen, "fit"},
+      {&kLutgen, "compare"},   {&kLutgen, "chart"},         {&kMeshprep, ""},
+      {&kMeshprep, "build"},   {&kMeshprep, "check"},       {&kMeshprep, "info"},
+      {&kMeshprep, "plan"},    {&kWedgeview, ""},           {&kWedgeview, "bench"}};
+  for (const auto& [tool, command] : commands) {
+    std::string output;
+    ASSERT_EQ(tool->run(command + " --help", &output), 0) << command;
+    for (const char* noise : {"{false}", "{true}", "ENUM", "->"})
+      EXPECT_EQ(output.find(noise), std::string::npos) << command << ": " << noise << "\n" << output;
+  }
+  std::string build_help;
+  ASSERT_EQ(kMeshprep.run("build --help", &build_help), 0);
+  EXPECT_NE(build_help.find("--on-open TEXT:{slab,fail,skip,open}=slab"), std::string::npos)
+      << build_help;
 }
 
 }  // namespace

@@ -48,6 +48,10 @@ TEST(MeshprepCli, BuildsTheCourtyardWithASummaryAndAJsonReport) {
   EXPECT_FALSE(report["meshes"][1]["loopsPerLight"].contains("lamp"));  // out of the lamp's range
   EXPECT_GT(report["peakMemoryBytesPerTriangle"].get<double>(), 0);
   EXPECT_GT(report["assetBytesPerTriangle"].get<double>(), 0);
+  // 620 triangles: the process's own memory is most of the peak, so the summary gives it
+  // in MiB, not per triangle.
+  EXPECT_EQ(output.find("peak memory per input triangle"), std::string::npos) << output;
+  EXPECT_NE(output.find("MiB of peak memory"), std::string::npos) << output;
 
   ASSERT_EQ(kMeshprep.run("check out/courtyard.glb --json out/check.json", &output), 0) << output;
   EXPECT_TRUE(read_json(kMeshprep.folder() / "out/check.json")["ok"].get<bool>());

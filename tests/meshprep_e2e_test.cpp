@@ -186,6 +186,9 @@ TEST(RealModelRepairs, HolesTheDelaunayMethodsGiveUpOnAreClosedByAFan) {
   EXPECT_NE(output.find("degtri_sliding.off: mesh 'degtri_sliding' looks like a receiver"),
             std::string::npos)
       << output;
+  // An OFF file cannot carry extras.castShadows, so the advice is not to set it there.
+  EXPECT_EQ(output.find("set extras.castShadows false on it"), std::string::npos) << output;
+  EXPECT_NE(output.find(".off files cannot mark a mesh"), std::string::npos) << output;
   EXPECT_TRUE(read_shadow_asset(kMeshprep.folder() / "fanned/degtri_sliding.glb").meshes[0].closed);
   EXPECT_EQ(kMeshprep.run("check fanned/degtri_sliding.glb", &output), 0) << output;
 }

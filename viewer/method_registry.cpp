@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/errors.h"
+#include "core/suggest.h"
 #include "viewer/methods/factories.h"
 
 namespace wedge::viewer {
@@ -45,7 +46,10 @@ std::string method_name_list() {
 const MethodEntry& find_method(std::string_view name) {
   for (const MethodEntry& entry : kMethods)
     if (entry.name == name) return entry;
-  throw UsageError("--method " + std::string(name) + ": expected " + method_name_list());
+  std::vector<std::string> names;
+  for (const MethodEntry& entry : kMethods) names.emplace_back(entry.name);
+  throw UsageError("--method " + std::string(name) + did_you_mean(std::string(name), names) +
+                   ": expected " + method_name_list());
 }
 
 const MethodEntry& first_of(MethodFamily family) {

@@ -207,7 +207,7 @@ void add_build_command(CLI::App& app) {
                                                                         {"open", OnOpen::open},
                                                                         {"slab", OnOpen::slab}},
                                           CLI::ignore_case))
-      ->default_str("slab");
+      ->option_text("TEXT:{slab,fail,skip,open}=slab");
   build->add_flag("--allow-open", command->allow_open, "the same as --on-open open");
   build->add_option("--light", command->lights,
                     "add a static point light at x,y,z metres with a radius (and a range) in "

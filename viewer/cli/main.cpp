@@ -513,10 +513,12 @@ int main(int argc, char** argv) {
                  "the folder of lutgen tables for --coverage, or of a `lutgen fit --for` "
                  "manifest (tables.json)")
       ->check(input_folder());
-  app.add_flag("!--no-culling", command.render.culling,
-               "draw every shadow volume (no thesis 5.4 culling)");
-  app.add_flag("!--no-horizon", command.render.horizon,
-               "methods with --coverage: do not clip the light to the receiver's horizon");
+  app.add_flag_callback(
+      "--no-culling", [&command] { command.render.culling = false; },
+      "draw every shadow volume (no thesis 5.4 culling)");
+  app.add_flag_callback(
+      "--no-horizon", [&command] { command.render.horizon = false; },
+      "methods with --coverage: do not clip the light to the receiver's horizon");
   app.add_option("--screenshot", command.screenshot, "write a shaded PNG")
       ->check(output_file({".png"}, "--screenshot"));
   app.add_option("--dump-visibility", command.visibility, "write VIS.exr (docs/dumps.md section 8)")
