@@ -199,6 +199,13 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
   }
 }
 
+std::array<double, 3> emission_direction(const AssetLight& light) {
+  const auto& u = light.axis_u;
+  const auto& v = light.axis_v;
+  // A rectangle emits towards -(u x v) (formats/shadow_asset.h).
+  return {-(u[1] * v[2] - u[2] * v[1]), -(u[2] * v[0] - u[0] * v[2]), -(u[0] * v[1] - u[1] * v[0])};
+}
+
 nlohmann::json asset_info_json(const ShadowAsset& asset) {
   nlohmann::json meshes = nlohmann::json::array();
   for (const AssetMesh& m : asset.meshes) {
@@ -223,10 +230,22 @@ nlohmann::json asset_info_json(const ShadowAsset& asset) {
   nlohmann::json lights = nlohmann::json::array();
   for (const AssetLight& l : asset.lights) {
     lights.push_back({{"name", l.name},
+                      {"shape", l.shape},
                       {"position", l.position},
                       {"radius", l.radius},
                       {"range", l.range},
                       {"effectiveRange", l.effective_range}});
+    if (l.shape == "rect") {
+      nlohmann::json& rect = lights.back();
+      rect["u"] = l.axis_u;
+      rect["v"] = l.axis_v;
+      rect["halfSize"] = l.half_size;
+      rect["emits"] = emission_direction(l);
+      if (!l.texture.png.empty())
+        rect["texture"] = {{"file", l.texture.file_name},
+                           {"sha256", l.texture.sha256},
+                           {"bytes", l.texture.png.size()}};
+    }
   }
   nlohmann::json loops = nlohmann::json::array();
   for (const AssetLoops& t : asset.loops) {

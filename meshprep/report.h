@@ -28,6 +28,9 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
 /// The JSON description of an asset (`meshprep info`).
 nlohmann::json asset_info_json(const ShadowAsset& asset);
 
+/// The direction a rectangle light emits towards, -(u x v), a unit vector.
+std::array<double, 3> emission_direction(const AssetLight& light);
+
 /// The process's peak resident memory in bytes (getrusage).
 size_t peak_memory_bytes();
 

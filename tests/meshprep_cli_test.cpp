@@ -2,6 +2,7 @@
 // with the exit codes of ARCHITECTURE.md (0 ok, 1 usage, 2 bad input, 3 check failed).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "cli_runner.h"
@@ -351,6 +352,43 @@ TEST(MeshprepCli, CheckFailsWithExitThreeOnATamperedAsset) {
             std::string::npos)
       << output;
   EXPECT_NE(output.find("non-zero area"), std::string::npos) << output;
+}
+
+// `meshprep info` shows a rectangle light whole: its size, axes, the direction it emits
+// towards, and its embedded texture, in text and in JSON.
+TEST(MeshprepCli, InfoShowsAPlanarLightWhole) {
+  std::string output;
+  const std::string softbox = WEDGE_DATA_DIR "/scenes/courtyard_softbox.gltf";
+  ASSERT_EQ(kMeshprep.run("build '" + softbox + "' -o info_softbox", &output), 0) << output;
+  ASSERT_EQ(kMeshprep.run("info info_softbox/courtyard_softbox.glb --json info_softbox/info.json",
+                          &output),
+            0)
+      << output;
+  const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "info_softbox/courtyard_softbox.glb");
+  const auto rect = std::find_if(asset.lights.begin(), asset.lights.end(),
+                                 [](const AssetLight& l) { return l.shape == "rect"; });
+  ASSERT_NE(rect, asset.lights.end());
+  EXPECT_NE(output.find("rectangle 1.6 x 1 m"), std::string::npos) << output;
+  EXPECT_NE(output.find("texture softbox.png, " + std::to_string(rect->texture.png.size()) +
+                        " bytes, SHA-256 " + rect->texture.sha256),
+            std::string::npos)
+      << output;
+  const auto info = read_json(kMeshprep.folder() / "info_softbox/info.json");
+  for (const auto& light : info["lights"]) {
+    if (light["name"] != rect->name) {
+      EXPECT_EQ(light["shape"], "sphere");
+      continue;
+    }
+    EXPECT_EQ(light["shape"], "rect");
+    EXPECT_EQ(light["halfSize"].get<std::vector<double>>()[0], rect->half_size[0]);
+    EXPECT_EQ(light["texture"]["sha256"], rect->texture.sha256);
+    // The emission direction is a unit vector perpendicular to both axes, -(u x v).
+    const std::vector<double> n = light["emits"], u = light["u"], v = light["v"];
+    EXPECT_NEAR(n[0] * n[0] + n[1] * n[1] + n[2] * n[2], 1, 1e-12);
+    EXPECT_NEAR(n[0] * u[0] + n[1] * u[1] + n[2] * u[2], 0, 1e-12);
+    EXPECT_NEAR(n[0] * v[0] + n[1] * v[1] + n[2] * v[2], 0, 1e-12);
+    EXPECT_NEAR(n[0], -(u[1] * v[2] - u[2] * v[1]), 1e-12);
+  }
 }
 
 }  // namespace

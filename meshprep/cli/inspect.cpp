@@ -34,8 +34,20 @@ void info(const InspectCommand& command) {
     std::printf("  receiver %-20s %8zu triangles, casts no shadow\n", r.name.c_str(),
                 r.triangles.size());
   for (const AssetLight& l : asset.lights) {
-    std::printf("  light %-23s at (%g, %g, %g), radius %g m, range %g m\n", l.name.c_str(),
-                l.position[0], l.position[1], l.position[2], l.radius, l.range);
+    if (l.shape != "rect") {
+      std::printf("  light %-23s at (%g, %g, %g), radius %g m, range %g m\n", l.name.c_str(),
+                  l.position[0], l.position[1], l.position[2], l.radius, l.range);
+      continue;
+    }
+    const std::array<double, 3> emits = emission_direction(l);
+    std::printf("  light %-23s at (%g, %g, %g), rectangle %g x %g m along u (%g, %g, %g) and "
+                "v (%g, %g, %g), emits towards (%g, %g, %g), range %g m\n",
+                l.name.c_str(), l.position[0], l.position[1], l.position[2], 2 * l.half_size[0],
+                2 * l.half_size[1], l.axis_u[0], l.axis_u[1], l.axis_u[2], l.axis_v[0],
+                l.axis_v[1], l.axis_v[2], emits[0], emits[1], emits[2], l.range);
+    if (!l.texture.png.empty())
+      std::printf("    texture %s, %zu bytes, SHA-256 %s\n", l.texture.file_name.c_str(),
+                  l.texture.png.size(), l.texture.sha256.c_str());
   }
   for (const AssetLoops& t : asset.loops) {
     std::printf("  loops %s / %s: %zu loops, %zu edges\n", asset.lights[t.light].name.c_str(),
