@@ -10,6 +10,8 @@ add_library(wedge_meshprep STATIC
   caster_cache.cpp
   closure_check.cpp
   facing.cpp
+  ground_plane.cpp
+  light_placement.cpp
   lod_tolerance.cpp
   planar_hole.cpp
   proxy_sink.cpp

@@ -14,12 +14,25 @@
 #include "formats/light_texture.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/caster_cache.h"
+#include "meshprep/ground_plane.h"
+#include "meshprep/light_placement.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"
 
 namespace wedge::meshprep {
 
 namespace {
+
+// "ground", or "ground#N" when the scene has a mesh of that name already.
+std::string ground_name(const ImportedScene& scene) {
+  auto taken = [&](const std::string& name) {
+    return std::any_of(scene.meshes.begin(), scene.meshes.end(),
+                       [&](const ImportedMesh& mesh) { return mesh.name == name; });
+  };
+  std::string name = "ground";
+  for (int n = 1; taken(name); ++n) name = "ground#" + std::to_string(n);
+  return name;
+}
 
 Aabb scene_bounds(const ShadowAsset& asset) {
   Aabb bounds;
@@ -226,6 +239,7 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
   caster_options.source = input.string();
   std::vector<ImportedLight> lights = scene.lights;
   lights.insert(lights.end(), options.lights.begin(), options.lights.end());
+  if (options.ground) scene.meshes.push_back(ground_plane(scene.meshes, lights, ground_name(scene)));
   std::vector<std::string> cache_warnings;
   std::vector<CasterOutcome> outcomes =
       prepare_casters(scene.meshes, caster_options, report.source, options, lights, cache_warnings);
@@ -285,6 +299,8 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
   report.tree_depth = tree.depth();
   tree_timer.reset();
   StageTimer loops_timer(report.times.loops);
+  for (std::string& warning : light_placement_warnings(asset, input.string()))
+    report.warnings.push_back(std::move(warning));
 
   for (std::uint32_t l = 0; l < asset.lights.size(); ++l) {
     const AssetLight& light = asset.lights[l];

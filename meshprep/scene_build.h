@@ -27,6 +27,8 @@ struct BuildOptions {
   ShadowLod shadow_lod;
   /// --cache: the folder of prepared casters (caster_cache.h); empty for none.
   std::filesystem::path cache;
+  /// --ground: add a receiver plane under the scene (ground_plane.h).
+  bool ground = false;
 };
 
 /// The loops of one caster for one light, in the asset's encoding.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "cli_runner.h"
@@ -16,6 +17,10 @@ namespace {
 namespace fs = std::filesystem;
 using testing::read_bytes;
 using testing::read_json;
+using testing::box_mesh;
+using testing::cross3;
+using testing::sub;
+using testing::Vec3;
 
 const testing::CliRunner kMeshprep(WEDGE_MESHPREP_PATH, "wedge_meshprep_cli");
 const std::string kCourtyard = WEDGE_DATA_DIR "/scenes/courtyard.gltf";
@@ -389,6 +394,85 @@ TEST(MeshprepCli, InfoShowsAPlanarLightWhole) {
     EXPECT_NEAR(n[0] * v[0] + n[1] * v[1] + n[2] * v[2], 0, 1e-12);
     EXPECT_NEAR(n[0], -(u[1] * v[2] - u[2] * v[1]), 1e-12);
   }
+}
+
+// --ground on a lone model: a receiver plane just under it, facing up, that holds the
+// whole shadow of its box from every light (each corner's projection grown by the light's
+// radius times the projection's spread), and no more than ten box diagonals out.
+TEST(MeshprepCli, GroundCatchesTheShadowOfALoneModel) {
+  write_obj("lone.obj", box_mesh({-0.5, 0.2, -0.3}, {0.5, 1.2, 0.3}));
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build lone.obj --ground --light 1.5,3,1,0.25 --light -2,4,-1,0.1 "
+                          "-o ground.glb --json ground.json",
+                          &output),
+            0)
+      << output;
+  const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "ground.glb");
+  ASSERT_EQ(asset.meshes.size(), 1u);
+  ASSERT_EQ(asset.receivers.size(), 1u);
+  const AssetReceiver& ground = asset.receivers[0];
+  EXPECT_EQ(ground.name, "ground");
+  EXPECT_EQ(read_json(kMeshprep.folder() / "ground.json")["scenes"][0]["skippedNoShadows"],
+            nlohmann::json::array({"ground"}));
+  const double diagonal = std::sqrt(1.0 + 1.0 + 0.36);
+  float x0 = INFINITY, x1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
+  for (const auto& p : ground.positions) {
+    EXPECT_NEAR(p[1], 0.2 - 1e-4 * diagonal, 1e-6);
+    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), z0 = std::min(z0, p[2]), z1 = std::max(z1, p[2]);
+  }
+  for (const auto& t : ground.triangles) {
+    const Vec3 a{ground.positions[t[0]][0], 0, ground.positions[t[0]][2]};
+    const Vec3 b{ground.positions[t[1]][0], 0, ground.positions[t[1]][2]};
+    const Vec3 c{ground.positions[t[2]][0], 0, ground.positions[t[2]][2]};
+    EXPECT_GT(cross3(sub(b, a), sub(c, a))[1], 0) << "the ground faces +Y";
+  }
+  const double height = 0.2 - 1e-4 * diagonal;
+  for (const AssetLight& light : asset.lights) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 c{corner & 1 ? 0.5 : -0.5, corner & 2 ? 1.2 : 0.2, corner & 4 ? 0.3 : -0.3};
+      const auto& p = light.position;
+      const double t = (p[1] - height) / (p[1] - c[1]);
+      const double grow = light.radius * (t - 1);
+      const double x = p[0] + t * (c[0] - p[0]), z = p[2] + t * (c[2] - p[2]);
+      EXPECT_LE(x1 - x0, 2 * 10 * diagonal + 1e-4);
+      EXPECT_TRUE(x - grow >= x0 && x + grow <= x1 && z - grow >= z0 && z + grow <= z1)
+          << light.name << " corner " << corner << " shadow at " << x << ", " << z;
+    }
+  }
+  // A light level with the model casts to the horizon: the plane stops at ten diagonals.
+  ASSERT_EQ(kMeshprep.run("build lone.obj --ground --light 3,0.7,0,0.1 -o low.glb", &output), 0)
+      << output;
+  const ShadowAsset low = read_shadow_asset(kMeshprep.folder() / "low.glb");
+  float low_x0 = INFINITY;
+  for (const auto& p : low.receivers[0].positions) low_x0 = std::min(low_x0, p[0]);
+  EXPECT_NEAR(low_x0, -10 * diagonal, 1e-4);
+}
+
+// The mistakes of a first export: a light inside a caster, and a model in millimetres lit
+// as if it were in metres. Each gets a warning naming the light or the sizes; a sound
+// scene gets neither.
+TEST(MeshprepCli, WarnsOfALightInsideACasterAndOfUnitsThatAreNotMetres) {
+  std::string output;
+  write_obj("room.obj", box_mesh({-1, 0, -1}, {1, 2, 1}));
+  ASSERT_EQ(kMeshprep.run("build room.obj --light 0.2,1,0,0.1 -o inside.glb", &output), 0)
+      << output;
+  EXPECT_NE(output.find("light 'cli-light-1' at (0.2, 1, 0) lies inside caster 'room'"),
+            std::string::npos)
+      << output;
+  // A 1.8 m statue exported in millimetres, with the light placed in metres.
+  write_obj("statue_mm.obj", box_mesh({-300, 0, -300}, {300, 1800, 300}));
+  ASSERT_EQ(kMeshprep.run("build statue_mm.obj --light 3,8,4,0.1 -o mm.glb", &output), 0)
+      << output;
+  EXPECT_NE(output.find("lies inside caster 'statue_mm'"), std::string::npos) << output;
+  EXPECT_NE(output.find("glTF's unit is the metre"), std::string::npos) << output;
+  // Lit from outside, in metres: no placement warning.
+  write_obj("statue.obj", box_mesh({-0.3, 0, -0.3}, {0.3, 1.8, 0.3}));
+  ASSERT_EQ(kMeshprep.run("build statue.obj --light 3,8,4,0.1 -o m.glb", &output), 0) << output;
+  EXPECT_EQ(output.find("lies inside"), std::string::npos) << output;
+  EXPECT_EQ(output.find("unit"), std::string::npos) << output;
+  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o courtyard_placement", &output), 0);
+  EXPECT_EQ(output.find("lies inside"), std::string::npos) << output;
+  EXPECT_EQ(output.find("unit"), std::string::npos) << output;
 }
 
 }  // namespace

@@ -33,6 +33,14 @@ Camera default_camera(const Aabb& bounds) {
   return camera;
 }
 
+Aabb drawn_bounds(const ShadowAsset& asset) {
+  Aabb bounds;
+  for (const AssetMesh& mesh : asset.meshes) bounds.add(render_bounds(mesh));
+  for (const AssetReceiver& receiver : asset.receivers)
+    for (const auto& p : receiver.positions) bounds.add(std::array<double, 3>{p[0], p[1], p[2]});
+  return bounds.empty() ? asset.tree.bounds : bounds;
+}
+
 glm::vec3 eye_of(const glm::mat4& view_projection) {
   const glm::dvec4 eye = glm::inverse(glm::dmat4(view_projection)) * glm::dvec4(0, 0, 1, 0);
   return glm::vec3(eye / eye.w);

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "formats/aabb.h"
+#include "formats/shadow_asset.h"
 
 namespace wedge::viewer {
 
@@ -32,5 +33,10 @@ glm::vec3 eye_of(const glm::mat4& view_projection);
 /// A camera looking at the centre of `bounds` from above and to the side, far enough to
 /// see all of it.
 Camera default_camera(const Aabb& bounds);
+
+/// The box of what a frame draws: every caster's render mesh and every receiver. Unlike
+/// the scene tree's bounds it leaves the lights out, so a model lit from far above still
+/// fills the default view.
+Aabb drawn_bounds(const ShadowAsset& asset);
 
 }  // namespace wedge::viewer

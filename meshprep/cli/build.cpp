@@ -209,6 +209,10 @@ void add_build_command(CLI::App& app) {
                                           CLI::ignore_case))
       ->option_text("TEXT:{slab,fail,skip,open}=slab");
   build->add_flag("--allow-open", command->allow_open, "the same as --on-open open");
+  build->add_flag("--ground", command->options.ground,
+                  "add a receiver plane under the scene (below its lowest point, facing +Y), "
+                  "sized to catch the shadows of its lights: for a single model with nothing "
+                  "to cast on");
   build->add_option("--light", command->lights,
                     "add a static point light at x,y,z metres with a radius (and a range) in "
                     "metres: x,y,z,radius[,range]; repeatable");

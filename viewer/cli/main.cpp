@@ -199,7 +199,7 @@ void run(ViewCommand& command) {
   if (asset.lights.empty() && (!command.visibility.empty() || !command.compare_to.empty()))
     throw InputError(command.scene.string() + ": the scene has no lights, so it has no " +
                      "visibility to " + (command.visibility.empty() ? "compare" : "dump"));
-  command.render.camera = camera_for(asset.tree.bounds, command.camera, command.fov);
+  command.render.camera = camera_for(drawn_bounds(asset), command.camera, command.fov);
   if (!command.headless) {
     InteractiveOptions interactive{command.render, command.window_frames, command.screenshot};
     run_interactive(asset, interactive);
@@ -287,7 +287,7 @@ void run_bench_command(BenchCommand& command) {
   if (!command.tables.empty())
     for (auto& file : usable_tables(command.tables, asset, skipped))
       command.bench.tables.push_back(file);
-  command.bench.camera = camera_for(asset.tree.bounds, command.camera, command.fov);
+  command.bench.camera = camera_for(drawn_bounds(asset), command.camera, command.fov);
   if (!command.planar_texture.empty()) {
     command.bench.planar_texture_png = read_file_bytes(command.planar_texture);
     command.bench.planar_texture_name = command.planar_texture.filename().string();
