@@ -1,6 +1,7 @@
 #include "meshprep/build_plan.h"
 
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -88,18 +89,77 @@ void collect_uris(const nlohmann::json& gltf, std::vector<std::string>& uris) {
     }
 }
 
-}  // namespace
-
-std::vector<fs::path> input_dependencies(const fs::path& input) {
-  std::vector<fs::path> files;
-  if (lowercase_extension(input) != ".gltf") return files;
-  nlohmann::json gltf;
+// The JSON of a .gltf, or of a .glb's first chunk (glTF 2.0, 4.4: a 12-byte header, then
+// the JSON chunk's length and type).
+nlohmann::json gltf_json(const fs::path& input, bool binary) {
+  const std::vector<std::uint8_t> bytes = read_file_bytes(input);
+  std::string text(bytes.begin(), bytes.end());
+  if (binary) {
+    std::uint32_t length = 0;
+    if (text.size() < 20 || text.compare(0, 4, "glTF") != 0 || text.compare(16, 4, "JSON") != 0)
+      throw InputError(input.string() + ": not a GLB file (no glTF header and JSON chunk)");
+    std::memcpy(&length, text.data() + 12, 4);
+    if (length > text.size() - 20)
+      throw InputError(input.string() + ": the JSON chunk runs past the end of the file");
+    text = text.substr(20, length);
+  }
   try {
-    std::ifstream in(input);
-    gltf = nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {
     throw InputError(input.string() + ": not a glTF JSON file (" + error.what() + ")");
   }
+}
+
+// `path` as written in the plan: relative to the plan's folder where one leads there.
+fs::path from_folder(const fs::path& path, const fs::path& folder) {
+  const fs::path absolute = fs::absolute(path).lexically_normal();
+  const fs::path relative = absolute.lexically_relative(fs::absolute(folder).lexically_normal());
+  return relative.empty() ? absolute : relative;
+}
+
+}  // namespace
+
+std::vector<std::string> shell_words(const std::string& text, const std::string& what) {
+  std::vector<std::string> words;
+  std::string word;
+  bool in_word = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ' ' || c == '\t' || c == '\n') {
+      if (in_word) words.push_back(word);
+      word.clear();
+      in_word = false;
+      continue;
+    }
+    in_word = true;
+    if (c == '\\' && i + 1 < text.size()) {
+      word += text[++i];
+    } else if (c == '\'' || c == '"') {
+      size_t j = i + 1;
+      for (; j < text.size() && text[j] != c; ++j) {
+        // Inside double quotes a backslash escapes only these four.
+        if (c == '"' && text[j] == '\\' && j + 1 < text.size() &&
+            std::string("\"\\$`").find(text[j + 1]) != std::string::npos)
+          ++j;
+        word += text[j];
+      }
+      if (j == text.size())
+        throw UsageError(what + " '" + text + "': the " + (c == '"' ? "double" : "single") +
+                         " quote is not closed");
+      i = j;
+    } else {
+      word += c;
+    }
+  }
+  if (in_word) words.push_back(word);
+  return words;
+}
+
+std::vector<fs::path> input_dependencies(const fs::path& input) {
+  std::vector<fs::path> files;
+  const std::string extension = lowercase_extension(input);
+  if (extension != ".gltf" && extension != ".glb") return files;
+  const nlohmann::json gltf = gltf_json(input, extension == ".glb");
   // JSON is not yet glTF: a file the build would refuse is refused here, before a job.
   const auto asset = gltf.is_object() ? gltf.find("asset") : gltf.end();
   if (asset == gltf.end() || !asset->is_object() || !asset->contains("version") ||
@@ -135,27 +195,33 @@ std::string ninja_plan(const BuildPlan& plan) {
   require_plain(plan.assets.string(), "--assets");
   require_plain(plan.cache.string(), "--cache");
   require_plain(plan.build_flags, "the build flags");
+  require_plain(plan.meshprep, "--meshprep");
+  const fs::path& folder = plan.folder;
   std::ostringstream out;
-  out << "# Written by `meshprep plan`: one `meshprep build` job per scene, all over the\n"
-         "# shared caster cache. Run it with `ninja -f FILE`; each job is one command line.\n"
+  out << "# Written by `meshprep plan`: one `meshprep build` job per scene"
+      << (plan.cache.empty() ? "" : ", all over the\n# shared caster cache") << ".\n"
+      << "# Every path is relative to this file's folder: run `ninja -C FOLDER` (and `-f NAME`\n"
+         "# when it is not build.ninja). Each job is one command line; its warnings show.\n"
          "ninja_required_version = 1.3\n\n"
-      << "meshprep = " << shell_word(fs::absolute(plan.meshprep).string()) << "\n"
-      << "cache = " << shell_word(fs::absolute(plan.cache).string()) << "\n"
+      << "meshprep = " << shell_word(plan.meshprep) << "\n"
+      << "cache_flag = "
+      << (plan.cache.empty() ? "" : "--cache " + shell_word(from_folder(plan.cache, folder).string()))
+      << "\n"
       << "flags = " << ninja_text(plan.build_flags) << "\n\n"
       << "rule build_scene\n"
-         "  command = $meshprep build $input -o $output --cache $cache $flags -q\n"
+         "  command = $meshprep build $input -o $output $cache_flag $flags\n"
          "  description = meshprep build $input\n\n";
   std::vector<std::string> assets;
   for (size_t i = 0; i < plan.inputs.size(); ++i) {
     const fs::path& input = plan.inputs[i];
-    const fs::path source = fs::absolute(input);
-    const fs::path asset = fs::absolute(plan.assets) / (input.stem().string() + ".glb");
+    const fs::path source = from_folder(input, folder);
+    const fs::path asset = from_folder(plan.assets / (input.stem().string() + ".glb"), folder);
     assets.push_back(ninja_path(asset));
     out << "build " << assets.back() << ": build_scene " << ninja_path(source);
     const std::vector<fs::path>& extra = dependencies[i];
     if (!extra.empty()) {
       out << " |";
-      for (const fs::path& file : extra) out << " " << ninja_path(file.lexically_normal());
+      for (const fs::path& file : extra) out << " " << ninja_path(from_folder(file, folder));
     }
     out << "\n  input = " << shell_word(source.string())
         << "\n  output = " << shell_word(asset.string()) << "\n";

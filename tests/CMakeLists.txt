@@ -68,7 +68,8 @@ wedge_meshprep_test(meshprep_cache_test meshprep_cache_test.cpp)
 target_compile_definitions(meshprep_cache_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>")
 add_dependencies(meshprep_cache_test meshprep)
 wedge_meshprep_test(meshprep_plan_test meshprep_plan_test.cpp)
-target_compile_definitions(meshprep_plan_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>")
+target_compile_definitions(meshprep_plan_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"
+  WEDGE_BLENDER_EXPORT_DIR="${PROJECT_BINARY_DIR}/testdata-blender")
 add_dependencies(meshprep_plan_test meshprep)
 wedge_meshprep_test(meshprep_e2e_test meshprep_e2e_test.cpp)
 target_compile_definitions(meshprep_e2e_test PRIVATE WEDGE_MESHPREP_PATH="$<TARGET_FILE:meshprep>"

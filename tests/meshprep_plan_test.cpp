@@ -3,6 +3,7 @@
 // inputs changed, and survives paths with spaces.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 
@@ -20,11 +21,13 @@ using testing::read_bytes;
 const testing::CliRunner kMeshprep(WEDGE_MESHPREP_PATH, "wedge_meshprep_plan");
 const std::string kFlags = "--light 0.5,4,0.5,0.3";
 
-// Runs ninja on the plan in the working folder; returns its exit code and output.
-int ninja(std::string& output) {
+// Runs ninja on the plan in `folder` (the working folder by default), with this build's
+// meshprep first on PATH, as a user's install would be; returns its exit code and output.
+int ninja(std::string& output, const fs::path& folder = kMeshprep.folder()) {
   const fs::path log = kMeshprep.folder() / "ninja.log";
-  const std::string command = "cd '" + kMeshprep.folder().string() +
-                              "' && ninja -f build.ninja > '" + log.string() + "' 2>&1";
+  const std::string command = "PATH='" + fs::path(WEDGE_MESHPREP_PATH).parent_path().string() +
+                              "':\"$PATH\" ninja -C '" + folder.string() + "' > '" +
+                              log.string() + "' 2>&1";
   const int status = std::system(command.c_str());
   output = read_bytes(log);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -122,6 +125,99 @@ TEST(BuildPlan, RefusesInputsThatWouldWriteOneAsset) {
             1);
   EXPECT_NE(output.find("two inputs would both write l_prism.glb"), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(kMeshprep.folder() / "twice.ninja"));
+}
+
+// The plan names meshprep by name and every path relative to its own folder: the folder,
+// moved with its inputs, still builds the same assets, with no cache (it is optional).
+TEST(BuildPlan, AMovedFolderWithItsPlanStillBuilds) {
+  const fs::path travel = kMeshprep.folder() / "travel";
+  fs::remove_all(travel);
+  fs::remove_all(kMeshprep.folder() / "moved");
+  fs::create_directories(travel / "scenes");
+  write_parts(travel / "scenes" / "parts.gltf", 1);
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("plan travel/scenes/parts.gltf -o travel/build.ninja --assets "
+                          "travel/assets --build-flags '" + kFlags + "'",
+                          &output),
+            0)
+      << output;
+  const std::string plan = read_bytes(travel / "build.ninja");
+  EXPECT_EQ(plan.find(kMeshprep.folder().string()), std::string::npos) << plan;
+  EXPECT_NE(plan.find("meshprep = 'meshprep'"), std::string::npos) << plan;
+  EXPECT_NE(plan.find("build assets/parts.glb: build_scene scenes/parts.gltf | "
+                      "scenes/parts.gltf.bin"),
+            std::string::npos)
+      << plan;
+  EXPECT_EQ(plan.find("--cache"), std::string::npos) << plan;
+  fs::rename(travel, kMeshprep.folder() / "moved");
+  ASSERT_EQ(ninja(output, kMeshprep.folder() / "moved"), 0) << output;
+  ASSERT_EQ(kMeshprep.run("build moved/scenes/parts.gltf -o moved_direct.glb " + kFlags, &output),
+            0)
+      << output;
+  EXPECT_EQ(read_bytes(kMeshprep.folder() / "moved/assets/parts.glb"),
+            read_bytes(kMeshprep.folder() / "moved_direct.glb"));
+}
+
+// A .glb's external files are dependencies too: the Blender export's planar light names
+// its texture, so touching the texture reruns that job.
+TEST(BuildPlan, AGlbInputsExternalTextureIsADependency) {
+  const fs::path blender = fs::path(WEDGE_BLENDER_EXPORT_DIR);
+  ASSERT_TRUE(fs::exists(blender / "blender_scene.glb")) << "run `make testdata`";
+  const fs::path folder = kMeshprep.folder() / "glb_deps";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  fs::copy_file(blender / "blender_scene.glb", folder / "blender_scene.glb");
+  fs::copy_file(blender / "softbox.png", folder / "softbox.png");
+  const std::vector<fs::path> files = input_dependencies(folder / "blender_scene.glb");
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files[0].lexically_normal(), fs::absolute(folder / "softbox.png"));
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("plan glb_deps/blender_scene.glb -o glb_deps/build.ninja --assets "
+                          "glb_deps/assets --cache glb_deps/cache",
+                          &output),
+            0)
+      << output;
+  ASSERT_EQ(ninja(output, folder), 0) << output;
+  ASSERT_EQ(ninja(output, folder), 0) << output;
+  EXPECT_NE(output.find("no work to do"), std::string::npos) << output;
+  fs::last_write_time(folder / "softbox.png",
+                      fs::last_write_time(folder / "assets/blender_scene.glb") +
+                          std::chrono::seconds(2));
+  ASSERT_EQ(ninja(output, folder), 0) << output;
+  EXPECT_NE(output.find("[1/1]"), std::string::npos) << output;
+  // The job's warnings reach ninja's output (the Plain light's default radius).
+  EXPECT_NE(output.find("warning: light 'Plain'"), std::string::npos) << output;
+}
+
+// --build-flags go through `meshprep build`'s own parser when the plan is made: a typo
+// or a bad value is a usage error naming the flags, and no plan is written.
+TEST(BuildPlan, BuildFlagsAreCheckedWhenThePlanIsMade) {
+  const std::string input = "'" WEDGE_DATA_DIR "/meshes/l_prism.off'";
+  std::string output;
+  EXPECT_EQ(kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags '--drco'",
+                          &output),
+            1);
+  EXPECT_NE(output.find("--build-flags '--drco': unknown flag '--drco'; did you mean '--draco'?"),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags "
+                          "'--leaf nan'",
+                          &output),
+            1);
+  EXPECT_NE(output.find("is not a finite number"), std::string::npos) << output;
+  EXPECT_EQ(kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags "
+                          "'--light \"0,1'",
+                          &output),
+            1);
+  EXPECT_NE(output.find("quote is not closed"), std::string::npos) << output;
+  EXPECT_FALSE(fs::exists(kMeshprep.folder() / "flags.ninja"));
+  EXPECT_EQ(kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags "
+                          "'--light \"0, 4, 0, 0.3\" --draco'",
+                          &output),
+            0)
+      << output;
+  EXPECT_EQ(shell_words(R"(--light "0, 4,0,0.3" a\ b 'c "d"' "e\"f")", "x"),
+            (std::vector<std::string>{"--light", "0, 4,0,0.3", "a b", "c \"d\"", "e\"f"}));
 }
 
 }  // namespace

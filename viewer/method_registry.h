@@ -59,6 +59,20 @@ struct MethodEntry {
 /// Every method, baseline first: hard, wedge-thesis, wedge-loop, wedge-batched, reference.
 std::span<const MethodEntry> shadow_methods();
 
+/// The method wedgeview draws unless told otherwise, chosen by `wedgeview bench` on the
+/// courtyard (320 x 240, llvmpipe, against 1024 rays): wedge-batched is soft, 0.0018 RMS
+/// from the truth where hard shadows are 0.027, at 1.1x hard's frame time; wedge-fused is
+/// more accurate again (0.0002) but costs 1.5x wedge-batched there and 4.2x on the
+/// colonnade, and refuses meshes its fused adjacency cannot take. wedge-batched draws
+/// every asset and every light shape.
+inline constexpr std::string_view kDefaultMethod = "wedge-batched";
+
+/// Why kDefaultMethod is the default, in one sentence for --help.
+inline constexpr std::string_view kDefaultMethodReason =
+    "the default, wedge-batched, is soft and 15x closer to the ray-traced truth than hard "
+    "shadows at 1.1x their frame time, and draws every asset and light; wedge-fused is more "
+    "accurate where shadows overlap, at 1.5x to 4x its cost";
+
 /// The method called `name`. Throws UsageError listing every name for another.
 const MethodEntry& find_method(std::string_view name);
 

@@ -17,8 +17,8 @@ namespace wedge::viewer {
 
 /// What to render.
 struct RenderOptions {
-  /// A registered method's name (viewer/method_registry.h); the first is the default.
-  std::string method{shadow_methods().front().name};
+  /// A registered method's name (viewer/method_registry.h).
+  std::string method{kDefaultMethod};
   int width = 320, height = 240;
   int samples = 64;       ///< ray-traced rays per pixel and light
   int frames = 1;         ///< frames timed (the last one is read back)

@@ -464,7 +464,8 @@ int main(int argc, char** argv) {
   std::string methods_help;
   for (const MethodEntry& entry : shadow_methods())
     methods_help += "\n  " + std::string(entry.name) + ": " + std::string(entry.summary);
-  app.add_option("--method", command.render.method, method_name_list() + ":" + methods_help)
+  app.add_option("--method", command.render.method,
+                 method_name_list() + "; " + std::string(kDefaultMethodReason) + ":" + methods_help)
       ->capture_default_str()
       ->check(
           [](const std::string& name) {
