@@ -61,7 +61,7 @@ Ama4dTable bake_ama4d(const LightShape& shape, int n, PixelStorage storage, Ama4
   table.coverage.resize(static_cast<size_t>(side) * side);
   const bool endpoints = layout == Ama4dLayout::endpoints;
   const auto coordinate = endpoints ? ama4d_texel_centre : ama4d_grid_node;
-  Progress progress("bake ama4d", static_cast<size_t>(side));
+  Progress progress("bake ama4d " + ama4d_layout_name(layout), static_cast<size_t>(side));
   tbb::parallel_for(0, side, [&](int y) {
     const int j1 = y / n;
     const int j2 = y % n;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/progress.h"
 #include "lutgen/detail/texture_sampling.h"
 #include "lutgen/light_shape.h"
 #include "lutgen/version.h"
@@ -42,6 +43,7 @@ Sphere3dTable bake_sphere3d(const Sphere3dParameterization& param, Sphere3dDims 
   table.storage = storage;
   table.same.resize(dims.texels());
   table.diff.resize(dims.texels());
+  Progress progress("bake sphere3d " + param.name(), static_cast<size_t>(dims.n2));
   tbb::parallel_for(0, dims.n2, [&](int k) {
     for (int j = 0; j < dims.n1; ++j) {
       for (int i = 0; i < dims.n0; ++i) {
@@ -52,6 +54,7 @@ Sphere3dTable bake_sphere3d(const Sphere3dParameterization& param, Sphere3dDims 
             round_to_storage(static_cast<float>(param.texel_value(i, j, k, false, dims)), storage);
       }
     }
+    progress.advance();
   });
   return table;
 }

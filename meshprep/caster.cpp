@@ -36,6 +36,13 @@ double diagonal(const Aabb& box) {
   return std::sqrt(sum);
 }
 
+// "mesh 'name': STAGE", the label of a caster's stage on the progress line: `mesh` without
+// the input file that starts it ("scene.glb: mesh 'name'").
+std::string progress_stage(const std::string& mesh, const char* stage) {
+  const size_t at = mesh.rfind(": mesh '");
+  return (at == std::string::npos ? mesh : mesh.substr(at + 2)) + ": " + stage;
+}
+
 // How to mark a mesh as casting no shadow, in the terms of its input's format: only glTF
 // carries extras; an OBJ, PLY, OFF, STL or Draco file has no place for the flag.
 std::string receiver_advice(const std::string& source) {
@@ -71,7 +78,7 @@ std::string proxy_defect(const TriangleMesh& proxy) {
 // every check; otherwise `full` itself, with a warning for a proxy that failed.
 TriangleMesh shadow_geometry(const TriangleMesh& full, const LodTolerance& lod,
                              const std::string& mesh, CasterReport& report) {
-  StageTimer timer(report.times.shadow_lod);
+  StageTimer timer(report.times.shadow_lod, progress_stage(mesh, "shadow lod"));
   ShadowProxy proxy = simplify_inside(full, lod);
   report.lod_min_tolerance = proxy.min_tolerance;
   report.lod_max_tolerance = proxy.max_tolerance;
@@ -100,11 +107,11 @@ void add_caster_tables(AssetMesh& asset, const std::string& mesh, bool allow_ope
   caster.triangles = asset.triangles;
   Adjacency adjacency;
   {
-    StageTimer timer(report.times.adjacency);
+    StageTimer timer(report.times.adjacency, progress_stage(mesh, "adjacency"));
     adjacency = build_adjacency(caster, mesh, allow_open);
   }
   {
-    StageTimer timer(report.times.shadow_mesh);
+    StageTimer timer(report.times.shadow_mesh, progress_stage(mesh, "shadow mesh"));
     asset.shadow = build_shadow_mesh(caster, adjacency);
   }
   asset.edges = std::move(adjacency.edges);
@@ -134,7 +141,7 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
                               " faces have zero area; nothing to close");
   TriangleMesh closed;
   if (options.repair) {
-    StageTimer timer(report.times.repair);
+    StageTimer timer(report.times.repair, progress_stage(mesh, "repair"));
     RepairResult repaired = repair_mesh(input);
     report.repairs = repaired.report;
     if (options.strict && report.repairs.changed())
@@ -167,7 +174,7 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
     }
   }
   {
-    StageTimer timer(report.times.closure);
+    StageTimer timer(report.times.closure, progress_stage(mesh, "closure"));
     report.check = check_closure(stored, options.check_self_intersections);
     // Repair oriented the parts in doubles; a part that touches another's surface (a
     // pane in its frame's groove) can change its nesting when the floats move it across

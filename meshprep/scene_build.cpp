@@ -162,7 +162,10 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
   std::vector<CasterOutcome> outcomes(meshes.size());
   std::vector<Aabb> boxes;
   for (const ImportedMesh& mesh : meshes) boxes.push_back(box_of(mesh.mesh));
-  Progress progress("meshprep " + source, meshes.size());
+  // Weighted by triangles: a scene of one large mesh and many small ones moves evenly.
+  size_t triangles = 0;
+  for (const ImportedMesh& mesh : meshes) triangles += mesh.casts_shadows ? mesh.mesh.triangles.size() : 0;
+  Progress progress("meshprep " + source + ": casters", triangles);
   tbb::parallel_for(size_t{0}, meshes.size(), [&](size_t i) {
     const ImportedMesh& mesh = meshes[i];
     CasterOutcome& outcome = outcomes[i];
@@ -195,7 +198,7 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
         outcome.error = error.what();
       }
     }
-    progress.advance();
+    if (mesh.casts_shadows) progress.advance(mesh.mesh.triangles.size());
   });
   return outcomes;
 }
@@ -224,7 +227,7 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
   report.source = input.filename().string();
   ImportedScene scene;
   {
-    StageTimer timer(report.times.import);
+    StageTimer timer(report.times.import, "meshprep " + report.source + ": import");
     scene = import_scene(input, options.import);
   }
   report.warnings = scene.warnings;
@@ -298,7 +301,7 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
   asset.tree = {bounds, options.leaf_size, tree.depth()};
   report.tree_depth = tree.depth();
   tree_timer.reset();
-  StageTimer loops_timer(report.times.loops);
+  StageTimer loops_timer(report.times.loops, "meshprep " + report.source + ": loops");
   for (std::string& warning : light_placement_warnings(asset, input.string()))
     report.warnings.push_back(std::move(warning));
 

@@ -3,6 +3,7 @@
 // --mkdir rule, no partial outputs, -q, --version, help and "did you mean".
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <map>
@@ -466,6 +467,83 @@ TEST(CliConventions, HelpTextShowsNoParserNoise) {
   ASSERT_EQ(kMeshprep.run("build --help", &build_help), 0);
   EXPECT_NE(build_help.find("--on-open TEXT:{slab,fail,skip,open}=slab"), std::string::npos)
       << build_help;
+}
+
+// The lines of a run's output, split at carriage returns (progress redraws) and newlines.
+std::vector<std::string> progress_lines(const std::string& output) {
+  std::vector<std::string> lines;
+  std::string line;
+  for (char c : output) {
+    if (c == '\r' || c == '\n') {
+      if (!line.empty()) lines.push_back(line);
+      line.clear();
+    } else {
+      line += c;
+    }
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+// The percentages a progress line showed for `label`, in order.
+std::vector<int> percentages(const std::vector<std::string>& lines, const std::string& label) {
+  std::vector<int> shown;
+  for (const std::string& line : lines) {
+    if (line.rfind(label + ": [", 0) != 0) continue;
+    shown.push_back(std::stoi(line.substr(line.find(']') + 1)));
+  }
+  return shown;
+}
+
+size_t count_containing(const std::vector<std::string>& lines, const std::string& text) {
+  return static_cast<size_t>(std::count_if(lines.begin(), lines.end(), [&](const std::string& l) {
+    return l.find(text) != std::string::npos;
+  }));
+}
+
+// Progress (WEDGE_PROGRESS=always stands in for a terminal): one line per stage, ended once
+// by "done in"; percentages that only rise; a nested task (a bake inside fit, a caster's
+// stage inside a build) shown after its owner's figures, never with a line of its own.
+TEST(CliConventions, ProgressShowsOneLinePerStageThatOnlyMovesForward) {
+  const std::string force = "WEDGE_PROGRESS=always ";
+  std::string output;
+  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o progress_assets", &output, force), 0)
+      << output;
+  std::vector<std::string> lines = progress_lines(output);
+  for (const char* stage : {"import", "casters", "loops", "encode", "write"}) {
+    const std::string label = std::string("meshprep courtyard.gltf: ") + stage;
+    EXPECT_EQ(count_containing(lines, label + ": done in "), 1u) << stage << "\n" << output;
+  }
+  EXPECT_EQ(count_containing(lines, "done in"), 5u) << output;
+  EXPECT_GT(count_containing(lines, "casters: [") , 0u) << output;
+  EXPECT_GT(count_containing(lines, " | mesh 'ring': adjacency: "), 0u) << output;
+  const std::vector<int> casters = percentages(lines, "meshprep courtyard.gltf: casters");
+  ASSERT_FALSE(casters.empty());
+  EXPECT_TRUE(std::is_sorted(casters.begin(), casters.end())) << output;
+  EXPECT_EQ(casters.back(), 100);
+
+  ASSERT_EQ(kLutgen.run("fit --max-error 0.01 -o progress_fit", &output, force), 0) << output;
+  lines = progress_lines(output);
+  EXPECT_EQ(count_containing(lines, "done in"), 1u) << output;
+  EXPECT_EQ(count_containing(lines, "fit: done in "), 1u) << output;
+  EXPECT_GT(count_containing(lines, " | bake sphere3d thesis: ["), 0u) << output;
+  const std::vector<int> fit = percentages(lines, "fit");
+  EXPECT_TRUE(std::is_sorted(fit.begin(), fit.end())) << output;
+
+  build_courtyard_for_wedgeview();
+  ASSERT_EQ(kWedgeview.run("--headless courtyard.glb --method reference --samples 2 --size 32x24",
+                           &output, force),
+            0)
+      << output;
+  lines = progress_lines(output);
+  EXPECT_EQ(count_containing(lines, "reference: light sun: done in "), 1u) << output;
+  EXPECT_EQ(count_containing(lines, "reference: light lamp: done in "), 1u) << output;
+
+  // Not a terminal, or -q: no progress at all.
+  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o progress_assets", &output), 0);
+  EXPECT_EQ(output.find("done in"), std::string::npos) << output;
+  ASSERT_EQ(kMeshprep.run("build '" + kCourtyard + "' -o progress_assets -q", &output, force), 0);
+  EXPECT_EQ(output, "");
 }
 
 }  // namespace

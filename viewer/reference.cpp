@@ -11,6 +11,7 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
+#include "core/progress.h"
 #include "lutgen/asset_planar_light.h"
 #include "viewer/owen_sobol.h"
 
@@ -109,7 +110,9 @@ ReferenceResult Reference::visibility(const std::vector<float>& positions,
   ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
   const glm::dvec3 center(light.position[0], light.position[1], light.position[2]);
   auto* scene = static_cast<RTCScene>(scene_);
+  Progress progress("reference: light " + light.name, pixels);
   tbb::parallel_for(size_t{0}, pixels, [&](size_t pixel) {
+    progress.advance();
     const glm::dvec3 p(positions[4 * pixel], positions[4 * pixel + 1], positions[4 * pixel + 2]);
     if (std::isnan(p.x)) return;
     const glm::dvec3 to_light = center - p;
@@ -155,7 +158,9 @@ ReferenceResult Reference::planar_visibility(const std::vector<float>& positions
   const PlanarLight planar = planar_frame_of(light);
   const PlanarLightSampler& sampler = samplers_.at(light.texture.sha256);
   auto* scene = static_cast<RTCScene>(scene_);
+  Progress progress("reference: light " + light.name, pixels);
   tbb::parallel_for(size_t{0}, pixels, [&](size_t pixel) {
+    progress.advance();
     const glm::dvec3 p(positions[4 * pixel], positions[4 * pixel + 1], positions[4 * pixel + 2]);
     if (std::isnan(p.x)) return;
     if (!planar.lights(p)) {  // the unlit side

@@ -93,10 +93,10 @@ SceneResult build_one(const BuildCommand& command, const std::filesystem::path& 
     write.draco = command.draco;
     std::optional<EncodedAsset> encoded;
     {
-      StageTimer timer(result.report.times.encode);
+      StageTimer timer(result.report.times.encode, "meshprep " + result.report.source + ": encode");
       encoded.emplace(named, write);
     }
-    StageTimer timer(result.report.times.write);
+    StageTimer timer(result.report.times.write, "meshprep " + result.report.source + ": write");
     result.figures.asset_bytes = encoded->write(file);
   } catch (const WedgeError& error) {
     result.error = error.what();

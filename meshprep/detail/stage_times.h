@@ -4,6 +4,10 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
+#include <string>
+
+#include "core/progress.h"
 
 namespace wedge::meshprep {
 
@@ -36,10 +40,14 @@ struct StageTimes {
   }
 };
 
-/// Adds the wall time from its construction to its destruction to `seconds`.
+/// Adds the wall time from its construction to its destruction to `seconds`; with a
+/// `stage` label, the stage also shows on the progress line (core/progress.h) while it runs.
 class StageTimer {
  public:
   explicit StageTimer(double& seconds) : seconds_(seconds), start_(Clock::now()) {}
+  StageTimer(double& seconds, std::string stage) : StageTimer(seconds) {
+    progress_.emplace(std::move(stage), 0);
+  }
   ~StageTimer() { seconds_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
   StageTimer(const StageTimer&) = delete;
   StageTimer& operator=(const StageTimer&) = delete;
@@ -48,6 +56,7 @@ class StageTimer {
   using Clock = std::chrono::steady_clock;
   double& seconds_;
   Clock::time_point start_;
+  std::optional<Progress> progress_;
 };
 
 }  // namespace wedge::meshprep
