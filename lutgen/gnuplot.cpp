@@ -102,9 +102,10 @@ bool is_whole_png(const std::filesystem::path& file) {
 }  // namespace
 
 void render_gnuplot(const std::filesystem::path& png, std::string_view script,
-                    const std::vector<GnuplotVariable>& variables) {
+                    const std::vector<GnuplotVariable>& variables, std::pair<int, int> size) {
   write_atomically(png, [&](const std::filesystem::path& temporary) {
-    std::string assignments = "set terminal pngcairo size 1200,750 enhanced font 'sans,11'; ";
+    std::string assignments = "set terminal pngcairo size " + std::to_string(size.first) + "," +
+                              std::to_string(size.second) + " enhanced font 'sans,11'; ";
     assignments += "set output " + gnuplot_string(temporary.string());
     for (const auto& [name, value] : variables) assignments += "; " + name + " = " + value;
     const GnuplotEnd end = run_gnuplot(assignments, std::string(script) + "\nset output\n");

@@ -24,8 +24,9 @@ std::string gnuplot_words(const std::vector<std::string>& words);
 /// Runs `script` (a .gp file's text) in gnuplot with `variables` assigned through -e, the
 /// terminal set to pngcairo and the output to a temporary PNG, then moves it onto `png`
 /// atomically. The script must not set the terminal or the output. Throws OutputError
-/// naming `png` when gnuplot is missing or fails.
+/// naming `png` when gnuplot is missing or fails. `size` is the PNG's width and height.
 void render_gnuplot(const std::filesystem::path& png, std::string_view script,
-                    const std::vector<GnuplotVariable>& variables);
+                    const std::vector<GnuplotVariable>& variables,
+                    std::pair<int, int> size = {1200, 750});
 
 }  // namespace wedge

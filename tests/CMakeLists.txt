@@ -111,6 +111,10 @@ target_link_libraries(viewer_wedges_test PRIVATE wedge_viewer GTest::gtest_main)
 target_include_directories(viewer_wedges_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(viewer_wedges_test DISCOVERY_TIMEOUT 60)
 
+add_executable(viewer_difference_test viewer_difference_test.cpp)
+target_link_libraries(viewer_difference_test PRIVATE wedge_viewer GTest::gtest_main)
+gtest_discover_tests(viewer_difference_test DISCOVERY_TIMEOUT 60)
+
 add_executable(viewer_cli_test viewer_cli_test.cpp)
 target_link_libraries(viewer_cli_test PRIVATE wedge_formats GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(viewer_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -2,6 +2,9 @@
 // report, comparison against its own reference dump, and the exit codes for bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -57,7 +60,53 @@ TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
   const FloatImage hard = read_float_exr(kWedgeview.folder() / "hard.exr");
   EXPECT_EQ(hard.channel_names, (std::vector<std::string>{"V0", "V1"}));
   EXPECT_TRUE(fs::file_size(kWedgeview.folder() / "hard.png") > 1000);
-  EXPECT_TRUE(fs::exists(kWedgeview.folder() / "diff.png"));
+  // The difference picture: one panel per light side by side, and the colour bar's scale
+  // reported, a nice number no smaller than the 99.5th percentile of the visible errors
+  // (soft shadows against the one-ray reference differ across every penumbra).
+  ASSERT_EQ(kWedgeview.run("--headless assets/courtyard.glb --method wedge-batched --size 160x120 "
+                           "--dump-visibility soft.exr --compare-to ref.exr --difference diff.png "
+                           "--json soft.json",
+                           &output),
+            0)
+      << output;
+  const FloatImage soft = read_float_exr(kWedgeview.folder() / "soft.exr");
+  const std::string diff = testing::read_bytes(kWedgeview.folder() / "diff.png");
+  ASSERT_GT(diff.size(), 24u);
+  ASSERT_EQ(diff.substr(12, 4), "IHDR");
+  auto be32 = [&](size_t at) {
+    return (std::uint32_t(std::uint8_t(diff[at])) << 24) | (std::uint32_t(std::uint8_t(diff[at + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(diff[at + 2])) << 8) | std::uint32_t(std::uint8_t(diff[at + 3]));
+  };
+  EXPECT_GE(be32(16), 2u * 160u);
+  EXPECT_GT(be32(20), 120u);
+  const double scale =
+      testing::read_json(kWedgeview.folder() / "soft.json")["compare"]["differenceScale"];
+  const FloatImage truth = read_float_exr(kWedgeview.folder() / "ref.exr");
+  const FloatImage where = read_float_exr(kWedgeview.folder() / "pos.exr");
+  const ShadowAsset asset = read_shadow_asset(kWedgeview.folder() / "assets/courtyard.glb");
+  std::vector<double> errors;
+  for (size_t l = 0; l < 2; ++l) {
+    const AssetLight& light = asset.lights[l];
+    for (size_t p = 0; p < truth.channels[l].size(); ++p) {
+      const double x = where.channels[0][p], y = where.channels[1][p], z = where.channels[2][p];
+      if (std::isnan(x)) continue;  // no surface
+      const double distance = std::hypot(x - light.position[0], y - light.position[1],
+                                         z - light.position[2]);
+      if (light.range > 0 && distance > light.range) continue;  // out of the light's reach
+      if (const double e = std::abs(double(soft.channels[l][p]) - truth.channels[l][p]); e > 1e-3)
+        errors.push_back(e);
+    }
+  }
+  ASSERT_GT(errors.size(), 10u);
+  std::sort(errors.begin(), errors.end());
+  const double percentile = errors[size_t(0.995 * double(errors.size()))];
+  EXPECT_GE(scale, percentile * (1 - 1e-6)) << scale;
+  EXPECT_LT(scale, 5 * percentile) << scale;
+  const double decade = std::pow(10.0, std::floor(std::log10(scale) + 1e-9));
+  const double mantissa = scale / decade;
+  EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 ||
+              std::abs(mantissa - 5) < 1e-9)
+      << scale;
 }
 
 TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {

@@ -3,7 +3,7 @@ wedge_embed_shaders(wedge_viewer_shaders NAME viewer_shaders STAGES ${WEDGE_VIEW
   INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/shaders INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/shaders/interface.def)
 
 wedge_embed_text(wedge_viewer_charts NAME viewer_charts NAMESPACE wedge::viewer::charts
-  FILES charts/frame_time_vs_wedges.gp charts/speed_vs_accuracy.gp)
+  FILES charts/difference.gp charts/frame_time_vs_wedges.gp charts/speed_vs_accuracy.gp)
 
 # viewer: the GL 4.5 renderer (EGL surfaceless for headless runs), the shadow methods
 # behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
@@ -37,6 +37,7 @@ add_library(wedge_viewer STATIC
   methods/wedge_shading.cpp
   methods/wedge_term_programs.cpp
   methods/wedge_thesis.cpp
+  difference_chart.cpp
   metrics.cpp
   owen_sobol.cpp
   reference.cpp

@@ -7,9 +7,6 @@
 
 namespace wedge::viewer {
 
-namespace {
-
-// A light with a range does not reach pixels beyond it; their visibility does not count.
 bool within_range(const FrameResult& frame, size_t pixel, const AssetLight& light) {
   if (light.range <= 0) return true;
   double squared = 0;
@@ -19,8 +16,6 @@ bool within_range(const FrameResult& frame, size_t pixel, const AssetLight& ligh
   }
   return squared <= light.range * light.range;
 }
-
-}  // namespace
 
 std::string visibility_channel(size_t light) {
   std::string name = "V";  // appended, not "V" + ...: GCC 12 warns falsely (-Wrestrict) on that
@@ -80,25 +75,6 @@ ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& refe
     metrics.share_over_0_05 = double(over) / double(metrics.pixels);
   }
   return metrics;
-}
-
-std::vector<std::uint8_t> difference_image(const FrameResult& frame, const FloatImage& reference) {
-  const size_t pixels = size_t(frame.width) * size_t(frame.height);
-  std::vector<std::uint8_t> rgb(3 * pixels, 96);
-  const auto it = std::find(reference.channel_names.begin(), reference.channel_names.end(), "V0");
-  if (it == reference.channel_names.end() || frame.visibility.empty()) return rgb;
-  const std::vector<float>& truth =
-      reference.channels[size_t(it - reference.channel_names.begin())];
-  for (size_t p = 0; p < pixels && p < truth.size(); ++p) {
-    if (std::isnan(frame.positions[4 * p])) continue;
-    const double d = std::clamp((double(frame.visibility[0][p]) - truth[p]) / 0.25, -1.0, 1.0);
-    const auto strong = std::uint8_t(std::lround(255 * std::abs(d)));
-    const auto weak = std::uint8_t(std::lround(255 * (1 - std::abs(d)) * 0.2));
-    rgb[3 * p] = d > 0 ? strong : weak;
-    rgb[3 * p + 1] = weak;
-    rgb[3 * p + 2] = d < 0 ? strong : weak;
-  }
-  return rgb;
 }
 
 Spread spread_of(std::vector<double> values) {

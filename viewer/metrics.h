@@ -1,6 +1,6 @@
 // Error metrics of a frame against a reference visibility dump (pbrt's imgtool in spirit):
 // RMS and max absolute error over the surface pixels, the share of pixels off by more
-// than 0.05, and a false-colour difference image.
+// than 0.05 (the difference picture is viewer/difference_chart.h).
 #pragma once
 
 #include <array>
@@ -16,6 +16,10 @@ namespace wedge::viewer {
 
 /// "V0", "V1", ...: the dump channel of light `light` (docs/dumps.md section 8).
 std::string visibility_channel(size_t light);
+
+/// Whether `light` reaches the surface at `pixel` of `frame`: a light with a range does
+/// not reach beyond it, and the error metrics do not count a pixel there.
+bool within_range(const FrameResult& frame, size_t pixel, const AssetLight& light);
 
 /// The frame's visible fractions as an in-memory VIS image (channels V0, V1, ...).
 FloatImage visibility_image(const FrameResult& frame);
@@ -40,10 +44,6 @@ struct ErrorMetrics {
 ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& reference,
                                 const std::vector<AssetLight>& lights,
                                 const std::string& reference_name);
-
-/// Signed difference frame - reference of light 0 as RGB: blue where the frame is too
-/// dark, red where too bright, white-ish at 0.25 and beyond; grey for the background.
-std::vector<std::uint8_t> difference_image(const FrameResult& frame, const FloatImage& reference);
 
 /// The median, minimum and maximum of a set of values.
 struct Spread {

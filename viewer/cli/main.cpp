@@ -17,6 +17,7 @@
 #include "viewer/gl/context.h"
 #include "viewer/interactive.h"
 #include "viewer/method_registry.h"
+#include "viewer/difference_chart.h"
 #include "viewer/metrics.h"
 #include "viewer/table_manifest.h"
 
@@ -142,10 +143,7 @@ nlohmann::json compare_report(const ViewCommand& command, const FrameResult& fra
   std::printf("  against %s: RMS %.4f, max %.4f, %.2f%% of pixels off by more than 0.05\n",
               command.compare_to.string().c_str(), metrics.rms, metrics.max,
               100 * metrics.share_over_0_05);
-  if (!command.difference.empty())
-    write_rgb_png(command.difference, frame.width, frame.height,
-                  difference_image(frame, reference));
-  return {{"reference", command.compare_to.string()},
+  nlohmann::json report = {{"reference", command.compare_to.string()},
           {"rms", metrics.rms},
           {"max", metrics.max},
           {"shareOver0.05", metrics.share_over_0_05},
@@ -156,6 +154,10 @@ nlohmann::json compare_report(const ViewCommand& command, const FrameResult& fra
             {"position", metrics.worst.position},
             {"value", metrics.worst.value},
             {"reference", metrics.worst.reference}}}};
+  if (!command.difference.empty())
+    report["differenceScale"] =
+        write_difference_chart(command.difference, frame, reference, asset.lights);
+  return report;
 }
 
 // --coverage: analytic, solid, or a table file; without it, the tables of the --tables
