@@ -4,14 +4,15 @@
 #   each row's method label.
 set datafile separator ','
 set key outside right top box
-set logscale y
+set logscale xy
 set format y '10^{%L}'
 set grid
-set xrange [0:*]
-set offsets 0, graph 0.1, graph 0.1, graph 0.1
+set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1
 set xlabel 'CPU cost per edge term (ns, single thread, includes the line set-up)'
 set ylabel 'abs error against the closed form'
-set title 'Per-edge coverage: error against cost on the CPU (filled: max, open: RMS)'
+set title 'Per-edge coverage: error against cost on the CPU (filled: RMS, open: max)'
 term(i) = value(sprintf('term%d', i))
-plot for [i=1:terms] csv u (strcol(1) eq term(i) ? $2 : 1/0):3 w p pt 7 ps 2 lc i t term(i), \
-  for [i=1:terms] csv u (strcol(1) eq term(i) ? $2 : 1/0):4 w p pt 6 ps 2 lc i notitle
+plot for [i=1:terms] csv u (strcol(1) eq term(i) ? $2 : 1/0):4 w p pt 7 ps 2 lc i t term(i), \
+  for [i=1:terms] csv u (strcol(1) eq term(i) ? $2 : 1/0):3 w p pt 6 ps 2 lc i notitle, \
+  NaN w p pt 7 ps 2 lc rgb 'black' t 'RMS', \
+  NaN w p pt 6 ps 2 lc rgb 'black' t 'max'

@@ -5,11 +5,11 @@
 #   terms, the edge terms as words.
 set datafile separator ','
 set key outside right top box
-set logscale y
+# Costs span decades (a table lookup to a ray-traced sum), so both axes are logarithmic.
+set logscale xy
 set format y '10^{%L}'
 set grid
-set xrange [0:*]
-set offsets 0, graph 0.1, graph 0.1, graph 0.1
+set offsets graph 0.1, graph 0.1, graph 0.1, graph 0.1
 set xlabel 'CPU cost per receiver point (ns, single thread)'
 set ylabel 'visible-fraction error against ray-traced truth (penumbra)'
 set title "Shadow methods, square occluder under a light of radius 1.5: error against cost\n(colour: edge term; circle: common plane, triangle: thesis projection; filled: RMS, open: max)"
@@ -20,5 +20,7 @@ plot for [i=1:words(terms)] csv u (is(i, 'common') ? $2 : 1/0):3 w p pt 7 ps 2 l
   for [i=1:words(terms)] csv u (is(i, 'common') ? $2 : 1/0):4 w p pt 6 ps 2 lc rgb colour(i) notitle, \
   for [i=1:words(terms)] csv u (is(i, 'thesis') ? $2 : 1/0):3 w p pt 9 ps 2 lc rgb colour(i) notitle, \
   for [i=1:words(terms)] csv u (is(i, 'thesis') ? $2 : 1/0):4 w p pt 8 ps 2 lc rgb colour(i) notitle, \
-  NaN w p pt 7 ps 2 lc rgb 'black' t 'common plane', \
-  NaN w p pt 9 ps 2 lc rgb 'black' t 'thesis projection'
+  NaN w p pt 7 ps 2 lc rgb 'black' t 'common plane, RMS', \
+  NaN w p pt 6 ps 2 lc rgb 'black' t 'common plane, max', \
+  NaN w p pt 9 ps 2 lc rgb 'black' t 'thesis projection, RMS', \
+  NaN w p pt 8 ps 2 lc rgb 'black' t 'thesis projection, max'

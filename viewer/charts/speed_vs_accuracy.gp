@@ -1,6 +1,7 @@
 # wedgeview bench chart: RMS error against frame time for every method and coverage.
-# One colour per method, one marker per coverage evaluation; the reference's sample
-# series is a labelled line.
+# One colour per method (a line in the key), one marker per coverage evaluation (a black
+# marker in the key); the reference's sample series is a labelled line with a marker,
+# the open circle, that no coverage uses.
 # Variables (gnuplot -e): csv, the speed_vs_accuracy.csv file
 #   (method,kind,frame_ms,rms,...,family,coverage); truth, the truth's samples;
 #   methods, the GPU methods as words; coverages, the coverage evaluations as words
@@ -15,12 +16,12 @@ set xlabel 'frame time (ms, median; reference: CPU ray casting)'
 set ylabel 'RMS error of the visible fraction against the truth'
 set title sprintf('Speed against accuracy (truth: the Embree reference at %d samples)', truth)
 set offsets graph 0.05, graph 0.3, graph 0.2, graph 0.2
-markers = '7 5 9 11 13 15 4 6 8 10 12 14'
+markers = '7 5 9 11 13 15 4 8 10 12 14'
 marker(j) = int(word(markers, (j - 1) % words(markers) + 1))
 is(i, j) = strcol(10) eq word(methods, i) && strcol(11) eq word(coverages, j)
 plot for [i=1:words(methods)] for [j=1:words(coverages)] \
     csv u (is(i, j) ? $3 : 1/0):4 w p pt marker(j) ps 2 lc i notitle, \
-  for [i=1:words(methods)] NaN w p pt 7 ps 2 lc i t word(methods, i), \
+  for [i=1:words(methods)] NaN w l lw 4 lc i t word(methods, i), \
   for [j=1:words(coverages)] NaN w p pt marker(j) ps 2 lc rgb 'black' \
     t value(sprintf('coverage%d', j)) noenhanced, \
   csv u (strcol(2) eq 'reference' ? $3 : 1/0):4 w lp pt 6 ps 1.5 lc rgb '#d62728' t 'reference, 1 to 1024 samples', \
