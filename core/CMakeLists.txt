@@ -1,4 +1,4 @@
-# core: the plumbing every tool shares, below every other room (ARCHITECTURE.md): errors
+# core: the plumbing every tool shares, below every other room (docs/architecture.md): errors
 # with their exit codes, the CLI main, progress, atomic and durable writes, temporary and
 # output paths, JSON reports, file checks, SHA-256, and the few geometry helpers (one
 # orthonormal basis, one Newell normal) that both the baking and the runtime use.

@@ -1,5 +1,5 @@
 // Atomic file output: write to a temporary file beside the target, then rename, so a
-// failed run never leaves a half-written output (ARCHITECTURE.md, "CLI behaviour"). Inside
+// failed run never leaves a half-written output (docs/architecture.md, "CLI behaviour"). Inside
 // an OutputTransaction the renames wait until the whole run has succeeded, so a failed
 // run leaves no new file at all.
 #pragma once

@@ -1,4 +1,4 @@
-// The shared CLI of every wedgebake tool (gltfpack's conventions, ARCHITECTURE.md):
+// The shared CLI of every wedgebake tool (gltfpack's conventions, docs/architecture.md):
 // parsing with CLI11, the common flags (--version, -q, --mkdir), validators that give
 // each kind of bad argument its exit code, "did you mean" for typos, all-or-nothing
 // outputs, and the mapping of errors to exit codes (errors.h):

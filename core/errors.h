@@ -1,5 +1,5 @@
 // Error types shared by every wedgebake tool. Each carries the process exit code that
-// ARCHITECTURE.md's CLI conventions assign to it, so the CLIs map failures uniformly.
+// docs/architecture.md's CLI conventions assign to it, so the CLIs map failures uniformly.
 #pragma once
 
 #include <stdexcept>
@@ -7,7 +7,7 @@
 
 namespace wedge {
 
-/// Process exit codes (ARCHITECTURE.md, "CLI behaviour").
+/// Process exit codes (docs/architecture.md, "CLI behaviour").
 enum class ExitCode : int {
   ok = 0,
   usage = 1,

@@ -1,4 +1,4 @@
-// JSON reports of the CLIs (`--json FILE`, ARCHITECTURE.md "CLI behaviour"): stable,
+// JSON reports of the CLIs (`--json FILE`, docs/architecture.md "CLI behaviour"): stable,
 // pretty-printed, written atomically.
 #pragma once
 

@@ -16,8 +16,8 @@ void check_folder_may_exist(const fs::path& folder, const std::string& what, boo
     throw OutputError(what + ": " + folder.string() + " exists and is not a folder");
   // "out/" names the folder out, whose parent is the working folder: parent_path() of
   // "out/" is "out" itself, so the trailing separator goes first.
-  const fs::path parent = folder.has_filename() ? folder.parent_path()
-                                                : folder.parent_path().parent_path();
+  const fs::path parent =
+      folder.has_filename() ? folder.parent_path() : folder.parent_path().parent_path();
   if (allow_mkdir || parent.empty() || fs::is_directory(parent, ec)) return;
   throw OutputError(what + ": neither " + folder.string() + " nor its parent " + parent.string() +
                     " exists; pass --mkdir to create them");

@@ -42,7 +42,8 @@ std::string figures(const Progress& task) {
     const size_t done = std::min(task.done(), task.total());
     const int filled = static_cast<int>(kBarWidth * done / task.total());
     const int percent = static_cast<int>(100 * done / task.total());
-    std::snprintf(text, sizeof text, "[%s%s] %3d%% %5.1f s", std::string(size_t(filled), '#').c_str(),
+    std::snprintf(text, sizeof text, "[%s%s] %3d%% %5.1f s",
+                  std::string(size_t(filled), '#').c_str(),
                   std::string(size_t(kBarWidth - filled), '.').c_str(), percent, elapsed);
   }
   return task.label() + ": " + text;

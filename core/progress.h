@@ -1,4 +1,4 @@
-// Progress on long work, on stderr when stderr is a terminal (ARCHITECTURE.md, "CLI
+// Progress on long work, on stderr when stderr is a terminal (docs/architecture.md, "CLI
 // behaviour"; WEDGE_PROGRESS=always forces it, for tests and logs). One line per stage:
 // the first Progress alive owns the line, which shows its bar, percentage and elapsed
 // seconds, refreshed four times a second even while no unit completes, and ends as

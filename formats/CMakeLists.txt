@@ -1,4 +1,4 @@
-# formats: every on-disk format (ARCHITECTURE.md). Nothing here includes lutgen/meshprep/viewer.
+# formats: every on-disk format (docs/architecture.md). Nothing here includes lutgen/meshprep/viewer.
 add_library(wedge_formats STATIC
   draco_codec.cpp
   exr_channels.cpp

@@ -198,8 +198,8 @@ class SceneFlattener {
       roots = model_.scenes[scene].nodes;
     } else {
       // No scenes: glTF 2.0 (3.5.1) has such a file treated as a library of entities. Asked
-      // to build one, meshprep builds all of it, every root node, and says so (README,
-      // meshprep).
+      // to build one, meshprep builds all of it, every root node, and says so
+      // (docs/meshprep.md).
       scene_.warnings.push_back(file_ +
                                 ": no scenes (glTF 2.0 3.5.1: a library of entities); every "
                                 "root node is built");

@@ -13,7 +13,8 @@ namespace {
 bool refuse_exists(const std::string&, void*) { return false; }
 std::string keep_path(const std::string& path, void*) { return path; }
 bool refuse_read(std::vector<unsigned char>*, std::string* err, const std::string& path, void*) {
-  *err = "the file refers to the external file '" + path + "'; only self-contained files are read here";
+  *err = "the file refers to the external file '" + path +
+         "'; only self-contained files are read here";
   return false;
 }
 bool refuse_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {

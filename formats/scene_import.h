@@ -20,8 +20,8 @@ struct ImportedMesh {
   /// Welded triangles of the node's primitives of this kind (casting or not).
   TriangleMesh mesh;
   /// False for a receiver: primitives whose `extras.castShadows` is false (or 0) on the
-  /// node, its mesh or the primitive itself; false at any of the three wins. Receivers
-  /// are drawn but cast no shadow.
+  /// node, on any node above it, on its mesh or on the primitive itself; false at any of
+  /// them wins. Receivers are drawn but cast no shadow.
   bool casts_shadows = true;
 };
 

@@ -1,4 +1,4 @@
-# lutgen: coverage math, baking, verification, comparison and charts (ARCHITECTURE.md).
+# lutgen: coverage math, baking, verification, comparison and charts (docs/architecture.md).
 wedge_embed_text(wedge_lutgen_charts NAME lutgen_charts NAMESPACE wedge::charts
   FILES charts/error_vs_bytes.gp charts/error_vs_cost.gp charts/method_error_vs_cost.gp
   charts/fused_error_vs_samples.gp)

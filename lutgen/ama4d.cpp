@@ -5,8 +5,8 @@
 #include <algorithm>
 
 #include "core/errors.h"
-#include "core/suggest.h"
 #include "core/progress.h"
+#include "core/suggest.h"
 #include "lutgen/detail/texture_sampling.h"
 #include "lutgen/version.h"
 

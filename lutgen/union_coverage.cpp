@@ -1,4 +1,4 @@
-// One of the few CGAL translation units (ARCHITECTURE.md): the exact polygon union.
+// One of the few CGAL translation units (docs/architecture.md): the exact polygon union.
 #include "lutgen/union_coverage.h"
 
 #include <CGAL/Boolean_set_operations_2.h>

@@ -1,4 +1,4 @@
-# meshprep: model exports -> closed shadow meshes, adjacency, loops, scene tree (ARCHITECTURE.md).
+# meshprep: model exports -> closed shadow meshes, adjacency, loops, scene tree (docs/architecture.md).
 # CGAL is confined to the repair, planar_hole, closure_check, facing, shadow_lod and
 # self_shadow translation units (shadow_lod's Garland-Heckbert policies need Eigen).
 add_library(wedge_meshprep STATIC

@@ -1,4 +1,4 @@
-// The analyzer beside the builder (ARCHITECTURE.md, after meshoptimizer): re-derives
+// The analyzer beside the builder (docs/architecture.md, after meshoptimizer): re-derives
 // every table of an asset from its stored triangles and compares, and checks the
 // invariants the shadow volume needs (closed, zero-area quads, tight tree nodes, and a
 // shadow proxy that lies inside its render mesh).

@@ -205,7 +205,8 @@ std::string ninja_plan(const BuildPlan& plan) {
          "ninja_required_version = 1.3\n\n"
       << "meshprep = " << shell_word(plan.meshprep) << "\n"
       << "cache_flag = "
-      << (plan.cache.empty() ? "" : "--cache " + shell_word(from_folder(plan.cache, folder).string()))
+      << (plan.cache.empty() ? ""
+                             : "--cache " + shell_word(from_folder(plan.cache, folder).string()))
       << "\n"
       << "flags = " << ninja_text(plan.build_flags) << "\n\n"
       << "rule build_scene\n"

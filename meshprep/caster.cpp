@@ -50,7 +50,9 @@ std::string receiver_advice(const std::string& source) {
   if (extension == ".gltf" || extension == ".glb")
     return "set extras.castShadows false on it if it should cast no shadow";
   return "if it should cast no shadow, export the scene as glTF with extras.castShadows false "
-         "on it (" + extension + " files cannot mark a mesh), or build it apart from the "
+         "on it (" +
+         extension +
+         " files cannot mark a mesh), or build it apart from the "
          "casters";
 }
 

@@ -34,8 +34,7 @@ ImportedMesh ground_plane(const std::vector<ImportedMesh>& meshes,
   for (const ImportedMesh& mesh : meshes)
     for (const auto& p : mesh.mesh.positions) box.add(p);
   const double diagonal = std::max(
-      std::hypot(box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2]),
-      1e-3);
+      std::hypot(box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2]), 1e-3);
   const double height = box.min[1] - kDropDiagonals * diagonal;
   const double centre_x = 0.5 * (box.min[0] + box.max[0]);
   const double centre_z = 0.5 * (box.min[2] + box.max[2]);
@@ -64,8 +63,8 @@ ImportedMesh ground_plane(const std::vector<ImportedMesh>& meshes,
       footprint.add(x, z, std::min(light.radius * (t - 1), limit));
     }
   }
-  const double margin = kMargin * std::max(footprint.max_x - footprint.min_x,
-                                           footprint.max_z - footprint.min_z);
+  const double margin =
+      kMargin * std::max(footprint.max_x - footprint.min_x, footprint.max_z - footprint.min_z);
   const double x0 = std::max(footprint.min_x - margin, centre_x - reach);
   const double x1 = std::min(footprint.max_x + margin, centre_x + reach);
   const double z0 = std::max(footprint.min_z - margin, centre_z - reach);

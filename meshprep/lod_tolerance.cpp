@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "core/errors.h"
-#include "core/suggest.h"
 #include "core/finite_number.h"
+#include "core/suggest.h"
 
 namespace wedge::meshprep {
 

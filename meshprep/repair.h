@@ -66,7 +66,7 @@ size_t remove_zero_area_faces(TriangleMesh& mesh);
 /// borders stay open. Empty when nothing with area is left.
 TriangleMesh oriented_sheet(const TriangleMesh& input);
 
-/// The outcome of the checks a shadow mesh needs (ARCHITECTURE.md, CGAL's PMP).
+/// The outcome of the checks a shadow mesh needs (docs/architecture.md, CGAL's PMP).
 struct ClosureCheck {
   bool polygon_mesh = false;  ///< the triangles form a valid halfedge mesh
   bool closed = false;        ///< CGAL::is_closed

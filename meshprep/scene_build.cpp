@@ -164,7 +164,8 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
   for (const ImportedMesh& mesh : meshes) boxes.push_back(box_of(mesh.mesh));
   // Weighted by triangles: a scene of one large mesh and many small ones moves evenly.
   size_t triangles = 0;
-  for (const ImportedMesh& mesh : meshes) triangles += mesh.casts_shadows ? mesh.mesh.triangles.size() : 0;
+  for (const ImportedMesh& mesh : meshes)
+    triangles += mesh.casts_shadows ? mesh.mesh.triangles.size() : 0;
   Progress progress("meshprep " + source + ": casters", triangles);
   tbb::parallel_for(size_t{0}, meshes.size(), [&](size_t i) {
     const ImportedMesh& mesh = meshes[i];
@@ -242,7 +243,8 @@ ShadowAsset build_scene(const std::filesystem::path& input, const BuildOptions& 
   caster_options.source = input.string();
   std::vector<ImportedLight> lights = scene.lights;
   lights.insert(lights.end(), options.lights.begin(), options.lights.end());
-  if (options.ground) scene.meshes.push_back(ground_plane(scene.meshes, lights, ground_name(scene)));
+  if (options.ground)
+    scene.meshes.push_back(ground_plane(scene.meshes, lights, ground_name(scene)));
   std::vector<std::string> cache_warnings;
   std::vector<CasterOutcome> outcomes =
       prepare_casters(scene.meshes, caster_options, report.source, options, lights, cache_warnings);

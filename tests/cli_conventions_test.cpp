@@ -1,4 +1,4 @@
-// One set of CLI conventions for lutgen, meshprep and wedgeview (gltfpack's, ARCHITECTURE.md
+// One set of CLI conventions for lutgen, meshprep and wedgeview (gltfpack's, docs/architecture.md
 // "CLI behaviour"), each checked on all three tools: exit codes, output paths and the
 // --mkdir rule, no partial outputs, -q, --version, help and "did you mean".
 #include <gtest/gtest.h>
@@ -452,16 +452,20 @@ TEST(CliConventions, ARefusedCommandLineIsPrefixedAndEndsWithItsUsage) {
 // "{false}", an enum's "ENUM:value in {fail->0,...}").
 TEST(CliConventions, HelpTextShowsNoParserNoise) {
   const std::vector<std::pair<const CliRunner*, std::string>> commands = {
-      {&kLutgen, ""},          {&kLutgen, "bake sphere3d"}, {&kLutgen, "bake ama4d"},
-      {&kLutgen, "bake atan2cube"}, {&kLutgen, "verify"},   {&kLutgen, "fit"},
-      {&kLutgen, "compare"},   {&kLutgen, "chart"},         {&kMeshprep, ""},
-      {&kMeshprep, "build"},   {&kMeshprep, "check"},       {&kMeshprep, "info"},
-      {&kMeshprep, "plan"},    {&kWedgeview, ""},           {&kWedgeview, "bench"}};
+      {&kLutgen, ""},           {&kLutgen, "bake sphere3d"},
+      {&kLutgen, "bake ama4d"}, {&kLutgen, "bake atan2cube"},
+      {&kLutgen, "verify"},     {&kLutgen, "fit"},
+      {&kLutgen, "compare"},    {&kLutgen, "chart"},
+      {&kMeshprep, ""},         {&kMeshprep, "build"},
+      {&kMeshprep, "check"},    {&kMeshprep, "info"},
+      {&kMeshprep, "plan"},     {&kWedgeview, ""},
+      {&kWedgeview, "bench"}};
   for (const auto& [tool, command] : commands) {
     std::string output;
     ASSERT_EQ(tool->run(command + " --help", &output), 0) << command;
     for (const char* noise : {"{false}", "{true}", "ENUM", "->"})
-      EXPECT_EQ(output.find(noise), std::string::npos) << command << ": " << noise << "\n" << output;
+      EXPECT_EQ(output.find(noise), std::string::npos) << command << ": " << noise << "\n"
+                                                       << output;
   }
   std::string build_help;
   ASSERT_EQ(kMeshprep.run("build --help", &build_help), 0);
@@ -515,7 +519,7 @@ TEST(CliConventions, ProgressShowsOneLinePerStageThatOnlyMovesForward) {
     EXPECT_EQ(count_containing(lines, label + ": done in "), 1u) << stage << "\n" << output;
   }
   EXPECT_EQ(count_containing(lines, "done in"), 5u) << output;
-  EXPECT_GT(count_containing(lines, "casters: [") , 0u) << output;
+  EXPECT_GT(count_containing(lines, "casters: ["), 0u) << output;
   EXPECT_GT(count_containing(lines, " | mesh 'ring': adjacency: "), 0u) << output;
   const std::vector<int> casters = percentages(lines, "meshprep courtyard.gltf: casters");
   ASSERT_FALSE(casters.empty());

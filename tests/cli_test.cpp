@@ -1,4 +1,4 @@
-// End-to-end: the lutgen CLI's outputs, exit codes (ARCHITECTURE.md: 0 ok, 1 usage, 2 bad
+// End-to-end: the lutgen CLI's outputs, exit codes (docs/architecture.md: 0 ok, 1 usage, 2 bad
 // input, 3 verification failed, 4 output error) and its refusal to leave partial files.
 #include <gtest/gtest.h>
 

@@ -212,12 +212,12 @@ TEST_F(GltfFiles, ReadsCastShadowsAsBooleansOrZeroAndOneAtEveryLevel) {
 // when it merges the meshes below a node) makes every mesh under it a receiver, however
 // deep, and a child's true cannot undo it; siblings outside the subtree still cast.
 TEST_F(GltfFiles, CastShadowsFalseOnAParentHoldsForEveryNodeBelowIt) {
-  const ImportedScene scene = import_scene(
-      write(R"([{"name":"group","extras":{"castShadows":false},"children":[1]},)"
-            R"({"name":"middle","children":[2,3]},{"mesh":0,"name":"deep"},)"
-            R"({"mesh":0,"name":"insists","extras":{"castShadows":true}},)"
-            R"({"mesh":0,"name":"outside"}])"),
-      {});
+  const ImportedScene scene =
+      import_scene(write(R"([{"name":"group","extras":{"castShadows":false},"children":[1]},)"
+                         R"({"name":"middle","children":[2,3]},{"mesh":0,"name":"deep"},)"
+                         R"({"mesh":0,"name":"insists","extras":{"castShadows":true}},)"
+                         R"({"mesh":0,"name":"outside"}])"),
+                   {});
   // Only node 0 is a scene root here; the scene below lists the outside node too.
   ASSERT_EQ(scene.meshes.size(), 2u);
   for (const ImportedMesh& mesh : scene.meshes) EXPECT_FALSE(mesh.casts_shadows) << mesh.name;
@@ -240,7 +240,8 @@ TEST_F(GltfFiles, AGltf1FileIsNamedAsUnsupported) {
   const fs::path unversioned = folder_ / "older.gltf";
   std::ofstream(unversioned) << R"({"meshes":{"box":{"primitives":[]}},"scene":"defaultScene"})";
   const fs::path binary = folder_ / "old.glb";
-  std::ofstream(binary, std::ios::binary) << std::string("glTF\x01\0\0\0\x18\0\0\0\x02\0\0\0\0\0\0\0{}  ", 24);
+  std::ofstream(binary, std::ios::binary)
+      << std::string("glTF\x01\0\0\0\x18\0\0\0\x02\0\0\0\0\0\0\0{}  ", 24);
   for (const fs::path& file : {versioned, unversioned, binary}) {
     const std::string error = import_error(file);
     EXPECT_NE(error.find(file.filename().string() + ": glTF 1.0"), std::string::npos) << error;

@@ -22,7 +22,8 @@ const fs::path kAddonExport = kExport.parent_path() / "blender_addon_scene.glb";
 void expect_near(const std::vector<double>& got, const std::vector<double>& expected,
                  const std::string& what) {
   ASSERT_EQ(got.size(), expected.size()) << what;
-  for (size_t i = 0; i < got.size(); ++i) EXPECT_NEAR(got[i], expected[i], 1e-6) << what << " " << i;
+  for (size_t i = 0; i < got.size(); ++i)
+    EXPECT_NEAR(got[i], expected[i], 1e-6) << what << " " << i;
 }
 
 std::vector<std::string> names(const nlohmann::json& list, const char* key = nullptr) {
@@ -74,7 +75,7 @@ TEST_F(BlenderExport, BuildsWithTheIntendedCastersAndRadii) {
   EXPECT_EQ(warnings.find("mesh 'Crate' looks like"), std::string::npos) << warnings;
   EXPECT_EQ(warnings.find("mesh 'Pillar' looks like"), std::string::npos) << warnings;
 
-  // The Softbox Empty's extras.wedgeLight (README, "Planar lights from Blender"): a 1.2 x
+  // The Softbox Empty's extras.wedgeLight (docs/blender.md, "Planar lights"): a 1.2 x
   // 0.8 m rectangle at Blender (0, -1, 3), glTF (0, 3, 1), emitting down (-y).
   const auto& softbox = light_named(report, "Softbox");
   EXPECT_EQ(softbox["shape"], "rect");
@@ -112,9 +113,9 @@ TEST_F(BlenderExport, BuildsWithTheIntendedCastersAndRadii) {
 TEST_F(BlenderExport, TheAddonWritesBlendersOwnLightAndShadowSettings) {
   ASSERT_TRUE(fs::exists(kAddonExport)) << kAddonExport << " is missing: run `make testdata`";
   std::string output;
-  ASSERT_EQ(kMeshprep.run("build '" + kAddonExport.string() + "' -o out --json out/addon.json",
-                          &output),
-            0)
+  ASSERT_EQ(
+      kMeshprep.run("build '" + kAddonExport.string() + "' -o out --json out/addon.json", &output),
+      0)
       << output;
   const auto report = testing::read_json(kMeshprep.folder() / "out/addon.json")["scenes"][0];
   EXPECT_EQ(names(report["meshes"], "name"), (std::vector<std::string>{"Crate"}));

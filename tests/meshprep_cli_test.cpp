@@ -1,5 +1,5 @@
 // End-to-end: meshprep build / info / check on the bundled scene and on planted defects,
-// with the exit codes of ARCHITECTURE.md (0 ok, 1 usage, 2 bad input, 3 check failed).
+// with the exit codes of docs/architecture.md (0 ok, 1 usage, 2 bad input, 3 check failed).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,10 +15,10 @@ namespace wedge::meshprep {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::read_bytes;
-using testing::read_json;
 using testing::box_mesh;
 using testing::cross3;
+using testing::read_bytes;
+using testing::read_json;
 using testing::sub;
 using testing::Vec3;
 
@@ -369,7 +369,8 @@ TEST(MeshprepCli, InfoShowsAPlanarLightWhole) {
                           &output),
             0)
       << output;
-  const ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "info_softbox/courtyard_softbox.glb");
+  const ShadowAsset asset =
+      read_shadow_asset(kMeshprep.folder() / "info_softbox/courtyard_softbox.glb");
   const auto rect = std::find_if(asset.lights.begin(), asset.lights.end(),
                                  [](const AssetLight& l) { return l.shape == "rect"; });
   ASSERT_NE(rect, asset.lights.end());
@@ -418,7 +419,8 @@ TEST(MeshprepCli, GroundCatchesTheShadowOfALoneModel) {
   float x0 = INFINITY, x1 = -INFINITY, z0 = INFINITY, z1 = -INFINITY;
   for (const auto& p : ground.positions) {
     EXPECT_NEAR(p[1], 0.2 - 1e-4 * diagonal, 1e-6);
-    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), z0 = std::min(z0, p[2]), z1 = std::max(z1, p[2]);
+    x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), z0 = std::min(z0, p[2]),
+    z1 = std::max(z1, p[2]);
   }
   for (const auto& t : ground.triangles) {
     const Vec3 a{ground.positions[t[0]][0], 0, ground.positions[t[0]][2]};
@@ -461,8 +463,7 @@ TEST(MeshprepCli, WarnsOfALightInsideACasterAndOfUnitsThatAreNotMetres) {
       << output;
   // A 1.8 m statue exported in millimetres, with the light placed in metres.
   write_obj("statue_mm.obj", box_mesh({-300, 0, -300}, {300, 1800, 300}));
-  ASSERT_EQ(kMeshprep.run("build statue_mm.obj --light 3,8,4,0.1 -o mm.glb", &output), 0)
-      << output;
+  ASSERT_EQ(kMeshprep.run("build statue_mm.obj --light 3,8,4,0.1 -o mm.glb", &output), 0) << output;
   EXPECT_NE(output.find("lies inside caster 'statue_mm'"), std::string::npos) << output;
   EXPECT_NE(output.find("glTF's unit is the metre"), std::string::npos) << output;
   // Lit from outside, in metres: no placement warning.

@@ -26,8 +26,8 @@ const std::string kFlags = "--light 0.5,4,0.5,0.3";
 int ninja(std::string& output, const fs::path& folder = kMeshprep.folder()) {
   const fs::path log = kMeshprep.folder() / "ninja.log";
   const std::string command = "PATH='" + fs::path(WEDGE_MESHPREP_PATH).parent_path().string() +
-                              "':\"$PATH\" ninja -C '" + folder.string() + "' > '" +
-                              log.string() + "' 2>&1";
+                              "':\"$PATH\" ninja -C '" + folder.string() + "' > '" + log.string() +
+                              "' 2>&1";
   const int status = std::system(command.c_str());
   output = read_bytes(log);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -137,7 +137,8 @@ TEST(BuildPlan, AMovedFolderWithItsPlanStillBuilds) {
   write_parts(travel / "scenes" / "parts.gltf", 1);
   std::string output;
   ASSERT_EQ(kMeshprep.run("plan travel/scenes/parts.gltf -o travel/build.ninja --assets "
-                          "travel/assets --build-flags '" + kFlags + "'",
+                          "travel/assets --build-flags '" +
+                              kFlags + "'",
                           &output),
             0)
       << output;
@@ -180,9 +181,9 @@ TEST(BuildPlan, AGlbInputsExternalTextureIsADependency) {
   ASSERT_EQ(ninja(output, folder), 0) << output;
   ASSERT_EQ(ninja(output, folder), 0) << output;
   EXPECT_NE(output.find("no work to do"), std::string::npos) << output;
-  fs::last_write_time(folder / "softbox.png",
-                      fs::last_write_time(folder / "assets/blender_scene.glb") +
-                          std::chrono::seconds(2));
+  fs::last_write_time(
+      folder / "softbox.png",
+      fs::last_write_time(folder / "assets/blender_scene.glb") + std::chrono::seconds(2));
   ASSERT_EQ(ninja(output, folder), 0) << output;
   EXPECT_NE(output.find("[1/1]"), std::string::npos) << output;
   // The job's warnings reach ninja's output (the Plain light's default radius).
@@ -194,25 +195,28 @@ TEST(BuildPlan, AGlbInputsExternalTextureIsADependency) {
 TEST(BuildPlan, BuildFlagsAreCheckedWhenThePlanIsMade) {
   const std::string input = "'" WEDGE_DATA_DIR "/meshes/l_prism.off'";
   std::string output;
-  EXPECT_EQ(kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags '--drco'",
-                          &output),
-            1);
+  EXPECT_EQ(
+      kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags '--drco'", &output),
+      1);
   EXPECT_NE(output.find("--build-flags '--drco': unknown flag '--drco'; did you mean '--draco'?"),
             std::string::npos)
       << output;
-  EXPECT_EQ(kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags "
-                          "'--leaf nan'",
+  EXPECT_EQ(kMeshprep.run("plan " + input +
+                              " -o flags.ninja --assets a --build-flags "
+                              "'--leaf nan'",
                           &output),
             1);
   EXPECT_NE(output.find("is not a finite number"), std::string::npos) << output;
-  EXPECT_EQ(kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags "
-                          "'--light \"0,1'",
+  EXPECT_EQ(kMeshprep.run("plan " + input +
+                              " -o flags.ninja --assets a --build-flags "
+                              "'--light \"0,1'",
                           &output),
             1);
   EXPECT_NE(output.find("quote is not closed"), std::string::npos) << output;
   EXPECT_FALSE(fs::exists(kMeshprep.folder() / "flags.ninja"));
-  EXPECT_EQ(kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags "
-                          "'--light \"0, 4, 0, 0.3\" --draco'",
+  EXPECT_EQ(kMeshprep.run("plan " + input +
+                              " -o flags.ninja --assets a --build-flags "
+                              "'--light \"0, 4, 0, 0.3\" --draco'",
                           &output),
             0)
       << output;

@@ -4,8 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include <cmath>
 #include <fstream>
 #include <map>
 
@@ -74,8 +72,10 @@ TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
   ASSERT_GT(diff.size(), 24u);
   ASSERT_EQ(diff.substr(12, 4), "IHDR");
   auto be32 = [&](size_t at) {
-    return (std::uint32_t(std::uint8_t(diff[at])) << 24) | (std::uint32_t(std::uint8_t(diff[at + 1])) << 16) |
-           (std::uint32_t(std::uint8_t(diff[at + 2])) << 8) | std::uint32_t(std::uint8_t(diff[at + 3]));
+    return (std::uint32_t(std::uint8_t(diff[at])) << 24) |
+           (std::uint32_t(std::uint8_t(diff[at + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(diff[at + 2])) << 8) |
+           std::uint32_t(std::uint8_t(diff[at + 3]));
   };
   EXPECT_GE(be32(16), 2u * 160u);
   EXPECT_GT(be32(20), 120u);
@@ -90,8 +90,8 @@ TEST(WedgeviewCli, RendersTheCourtyardHeadlessAndComparesWithTheReference) {
     for (size_t p = 0; p < truth.channels[l].size(); ++p) {
       const double x = where.channels[0][p], y = where.channels[1][p], z = where.channels[2][p];
       if (std::isnan(x)) continue;  // no surface
-      const double distance = std::hypot(x - light.position[0], y - light.position[1],
-                                         z - light.position[2]);
+      const double distance =
+          std::hypot(x - light.position[0], y - light.position[1], z - light.position[2]);
       if (light.range > 0 && distance > light.range) continue;  // out of the light's reach
       if (const double e = std::abs(double(soft.channels[l][p]) - truth.channels[l][p]); e > 1e-3)
         errors.push_back(e);

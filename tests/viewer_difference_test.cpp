@@ -25,7 +25,7 @@ TEST(DifferenceChart, EachSignHasItsOwnHueAndDarkensMonotonically) {
       EXPECT_LT(colour[0] + colour[1] + colour[2], previous[0] + previous[1] + previous[2] + 1);
       // Too dark is blue-dominant, too bright red-dominant, from the first visible step.
       if (step >= 10) {
-        EXPECT_EQ(sign < 0, colour[2] > colour[0]) << step;
+        EXPECT_EQ(sign<0, colour[2]> colour[0]) << step;
       }
       previous = colour;
     }

@@ -6,7 +6,7 @@ wedge_embed_text(wedge_viewer_charts NAME viewer_charts NAMESPACE wedge::viewer:
   FILES charts/difference.gp charts/frame_time_vs_wedges.gp charts/speed_vs_accuracy.gp)
 
 # viewer: the GL 4.5 renderer (EGL surfaceless for headless runs), the shadow methods
-# behind one interface, the Embree reference and the metrics (ARCHITECTURE.md).
+# behind one interface, the Embree reference and the metrics (docs/architecture.md).
 add_library(wedge_viewer STATIC
   bench.cpp
   bench_growth.cpp

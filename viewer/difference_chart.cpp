@@ -105,11 +105,12 @@ double write_difference_chart(const std::filesystem::path& png, const FrameResul
     if (const std::vector<float>* truth = truth_of(reference, l)) {
       for (size_t p = 0; p < pixels && p < truth->size(); ++p) {
         if (std::isnan(frame.positions[4 * p]) || !within_range(frame, p, lights[l])) continue;
-        const auto colour = difference_colour((double(frame.visibility[l][p]) - (*truth)[p]) / scale);
+        const auto colour =
+            difference_colour((double(frame.visibility[l][p]) - (*truth)[p]) / scale);
         std::copy(colour.begin(), colour.end(), rgb.begin() + std::ptrdiff_t(3 * p));
       }
     }
-  const std::filesystem::path panel = temporary("light" + std::to_string(l));
+    const std::filesystem::path panel = temporary("light" + std::to_string(l));
     write_raw(panel, rgb, png);
     if (!panels.empty()) panels += ' ';
     panels += panel.string();

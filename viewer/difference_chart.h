@@ -20,8 +20,8 @@ namespace wedge::viewer {
 std::array<std::uint8_t, 3> difference_colour(double fraction);
 
 /// The colour bar's end: the 99.5th percentile of the errors |frame - reference| above
-/// 1/1000 over the surface pixels each light of `lights` reaches, rounded up to 1, 2 or 5 times a power of ten,
-/// from 0.01 to 1. A few outliers past it are drawn at the end colour (the chart says
+/// 1/1000 over the surface pixels each light of `lights` reaches, rounded up to 1, 2 or 5 times a
+/// power of ten, from 0.01 to 1. A few outliers past it are drawn at the end colour (the chart says
 /// "clipped at").
 double difference_scale(const FrameResult& frame, const FloatImage& reference,
                         const std::vector<AssetLight>& lights);

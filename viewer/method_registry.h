@@ -51,7 +51,7 @@ struct MethodEntry {
   bool takes_coverage;       ///< evaluates E as --coverage says (and takes --no-horizon)
   bool in_window;            ///< one of the window's M-key cycle (fast enough to orbit)
   bool bench_target;         ///< the method `wedgeview bench`'s cost targets measure
-  std::string_view summary;  ///< one line for --help and the README
+  std::string_view summary;  ///< one line for --help and docs/wedgeview.md
   /// Builds the method; needs a current GL context.
   std::unique_ptr<ShadowMethod> (*make)(const MethodSettings& settings);
 };

@@ -1,4 +1,4 @@
-// The one interface every shadow method implements (ARCHITECTURE.md, after RenderPark's
+// The one interface every shadow method implements (docs/architecture.md, after RenderPark's
 // plug-ins): given the frame's geometry pass, fill the light-intensity buffer with each
 // pixel's visible fraction of one light. The GPU methods and the Embree reference sit
 // behind it alike; viewer/method_registry.h lists them.

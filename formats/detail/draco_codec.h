@@ -1,6 +1,6 @@
 // Draco mesh coding (Draco 1.5): decoding .drc files and KHR_draco_mesh_compression
 // primitives, and encoding shadow meshes with the sequential method, which keeps the
-// vertex and face order (ARCHITECTURE.md, "Dependencies").
+// vertex and face order (docs/architecture.md, "Dependencies").
 #pragma once
 
 #include <array>

@@ -127,7 +127,7 @@ void run(const BuildCommand& command) {
   prepared.options.shadow_lod = parse_shadow_lod(command.shadow_lod);
   prepared.options.shadow_lod.visibility_error = command.shadow_lod_error;
   std::vector<SceneResult> results(command.inputs.size());
-  // Inputs are independent, so any thread count gives the same bytes (ARCHITECTURE.md,
+  // Inputs are independent, so any thread count gives the same bytes (docs/architecture.md,
   // "Determinism").
   // The global limit first: an arena wider than TBB's worker pool only prints a warning.
   tbb::global_control width(tbb::global_control::max_allowed_parallelism,

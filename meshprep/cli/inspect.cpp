@@ -40,11 +40,12 @@ void info(const InspectCommand& command) {
       continue;
     }
     const std::array<double, 3> emits = emission_direction(l);
-    std::printf("  light %-23s at (%g, %g, %g), rectangle %g x %g m along u (%g, %g, %g) and "
-                "v (%g, %g, %g), emits towards (%g, %g, %g), range %g m\n",
-                l.name.c_str(), l.position[0], l.position[1], l.position[2], 2 * l.half_size[0],
-                2 * l.half_size[1], l.axis_u[0], l.axis_u[1], l.axis_u[2], l.axis_v[0],
-                l.axis_v[1], l.axis_v[2], emits[0], emits[1], emits[2], l.range);
+    std::printf(
+        "  light %-23s at (%g, %g, %g), rectangle %g x %g m along u (%g, %g, %g) and "
+        "v (%g, %g, %g), emits towards (%g, %g, %g), range %g m\n",
+        l.name.c_str(), l.position[0], l.position[1], l.position[2], 2 * l.half_size[0],
+        2 * l.half_size[1], l.axis_u[0], l.axis_u[1], l.axis_u[2], l.axis_v[0], l.axis_v[1],
+        l.axis_v[2], emits[0], emits[1], emits[2], l.range);
     if (!l.texture.png.empty())
       std::printf("    texture %s, %zu bytes, SHA-256 %s\n", l.texture.file_name.c_str(),
                   l.texture.png.size(), l.texture.sha256.c_str());

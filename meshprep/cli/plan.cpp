@@ -53,8 +53,9 @@ void run(PlanCommand command) {
 void add_plan_command(CLI::App& app) {
   auto command = std::make_shared<PlanCommand>();
   CLI::App* plan = app.add_subcommand(
-      "plan", "write a Ninja file with one `meshprep build` job per scene, every path relative "
-              "to its folder (run it with `ninja -C FOLDER`)");
+      "plan",
+      "write a Ninja file with one `meshprep build` job per scene, every path relative "
+      "to its folder (run it with `ninja -C FOLDER`)");
   plan->add_option("inputs", command->plan.inputs, ".obj .ply .off .stl .gltf .glb .drc files")
       ->required()
       ->check(input_file());

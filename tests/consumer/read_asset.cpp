@@ -1,9 +1,10 @@
 // Reads a shadow asset through the installed package's public headers and prints, one line
 // each, every mesh's name, triangle and edge counts, and every light's name and radius, so
 // that the test can hold them against `meshprep info --json`.
-#include <cstdio>
 #include <wedgebake/core/errors.h>
 #include <wedgebake/formats/shadow_asset.h>
+
+#include <cstdio>
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -11,7 +11,7 @@
 #   receiver;
 # - Lamp's radius 0.25 is on the light data (the light's extras), Bulb's 0.4 on the
 #   object (the node's extras), and Plain has none (the --light-radius fallback, warned).
-# - Softbox is a planar light authored as the README says: Blender's glTF exporter writes
+# - Softbox is a planar light authored as docs/blender.md says: Blender's glTF exporter writes
 #   no area lights, so an Empty carries a custom property "wedgeLight" (a dictionary,
 #   exported as the node's extras.wedgeLight) with shape, size, texture and range. The
 #   rectangle lies in the Empty's local XZ plane and emits along its local +Y (the
@@ -57,7 +57,7 @@ softbox = bpy.context.active_object
 softbox.name = "Softbox"
 softbox["wedgeLight"] = {"shape": "rect", "size": [1.2, 0.8], "texture": "softbox.png", "range": 10.0}
 
-# The settings the README's "From Blender" section gives: custom properties (extras)
+# The settings docs/blender.md gives: custom properties (extras)
 # and punctual lights on, +Y up (glTF's convention, Blender's default).
 bpy.ops.export_scene.gltf(filepath=sys.argv[-1], export_format='GLB', export_extras=True,
                           export_lights=True, export_yup=True, export_apply=True)

@@ -2,8 +2,8 @@
 """Runs every example command of the READMEs, in the order shown, and checks or rewrites
 the sample output shown under each one.
 
-The examples are the lines of ```sh blocks in README.md, meshprep/README.md and
-viewer/README.md (```text blocks are synopses and are not run). A line starting with "$ "
+The examples are the lines of ```sh blocks in README.md, docs/lutgen.md, docs/meshprep.md,
+docs/wedgeview.md, meshprep/README.md and viewer/README.md, in that order (```text blocks are synopses and are not run). A line starting with "$ "
 is a command whose output follows it in the block, up to the next command; any other line
 of a sh block is a command whose output is not shown. A trailing backslash continues a
 command; "  # comment" ends one; "# exit N" in the comment says the command must exit
@@ -26,7 +26,8 @@ import shutil
 import subprocess
 import sys
 
-READMES = ["README.md", "meshprep/README.md", "viewer/README.md"]
+READMES = ["README.md", "docs/lutgen.md", "docs/meshprep.md", "docs/wedgeview.md",
+           "meshprep/README.md", "viewer/README.md"]
 VOLATILE = re.compile(r"( ms\b| s \(| s$|tri/s|peak memory|faster|\d+(\.\d+)?x\b|frame |stages \(s\))")
 NUMBER = re.compile(r"[-+]?\d+(\.\d+)?(e[-+]?\d+)?")
 

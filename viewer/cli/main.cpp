@@ -13,11 +13,11 @@
 #include "formats/image_files.h"
 #include "formats/light_texture.h"
 #include "viewer/bench.h"
+#include "viewer/difference_chart.h"
 #include "viewer/frame_files.h"
 #include "viewer/gl/context.h"
 #include "viewer/interactive.h"
 #include "viewer/method_registry.h"
-#include "viewer/difference_chart.h"
 #include "viewer/metrics.h"
 #include "viewer/table_manifest.h"
 
@@ -144,16 +144,16 @@ nlohmann::json compare_report(const ViewCommand& command, const FrameResult& fra
               command.compare_to.string().c_str(), metrics.rms, metrics.max,
               100 * metrics.share_over_0_05);
   nlohmann::json report = {{"reference", command.compare_to.string()},
-          {"rms", metrics.rms},
-          {"max", metrics.max},
-          {"shareOver0.05", metrics.share_over_0_05},
-          {"pixels", metrics.pixels},
-          {"worst",
-           {{"pixel", {metrics.worst.x, metrics.worst.y}},
-            {"light", metrics.worst.light},
-            {"position", metrics.worst.position},
-            {"value", metrics.worst.value},
-            {"reference", metrics.worst.reference}}}};
+                           {"rms", metrics.rms},
+                           {"max", metrics.max},
+                           {"shareOver0.05", metrics.share_over_0_05},
+                           {"pixels", metrics.pixels},
+                           {"worst",
+                            {{"pixel", {metrics.worst.x, metrics.worst.y}},
+                             {"light", metrics.worst.light},
+                             {"position", metrics.worst.position},
+                             {"value", metrics.worst.value},
+                             {"reference", metrics.worst.reference}}}};
   if (!command.difference.empty())
     report["differenceScale"] =
         write_difference_chart(command.difference, frame, reference, asset.lights);
