@@ -550,5 +550,17 @@ TEST(CliConventions, ProgressShowsOneLinePerStageThatOnlyMovesForward) {
   EXPECT_EQ(output, "");
 }
 
+// Without --method, wedgeview draws soft shadows (wedge-batched), and its help says why.
+TEST(CliConventions, WedgeviewDrawsSoftShadowsByDefault) {
+  build_courtyard_for_wedgeview();
+  std::string output;
+  ASSERT_EQ(kWedgeview.run("--headless courtyard.glb --size 16x12 --json default.json", &output), 0)
+      << output;
+  EXPECT_EQ(testing::read_json(kWedgeview.folder() / "default.json")["method"], "wedge-batched");
+  EXPECT_NE(output.find("courtyard.glb: wedge-batched,"), std::string::npos) << output;
+  ASSERT_EQ(kWedgeview.run("--help", &output), 0);
+  EXPECT_NE(output.find("the default, wedge-batched, is soft"), std::string::npos) << output;
+}
+
 }  // namespace
 }  // namespace wedge

@@ -19,11 +19,18 @@ set offsets graph 0.05, graph 0.3, graph 0.2, graph 0.2
 markers = '7 5 9 11 13 15 4 8 10 12 14'
 marker(j) = int(word(markers, (j - 1) % words(markers) + 1))
 is(i, j) = strcol(10) eq word(methods, i) && strcol(11) eq word(coverages, j)
+# wedge-fused's points lie at nearly one frame time, where text labels would overlap, so
+# its sample count is the marker's size (8 to 128 samples: 1.65 to 3.05), said in the key.
+fused_samples(row) = int(substr(strcol(1), 13, 16))
+fused_size(row) = strcol(10) eq 'wedge-fused' ? 0.6 + 0.35 * log(fused_samples(row)) / log(2) : 1
 plot for [i=1:words(methods)] for [j=1:words(coverages)] \
-    csv u (is(i, j) ? $3 : 1/0):4 w p pt marker(j) ps 2 lc i notitle, \
+    csv u (is(i, j) && strcol(10) ne 'wedge-fused' ? $3 : 1/0):4 w p pt marker(j) ps 2 lc i notitle, \
+  for [i=1:words(methods)] for [j=1:words(coverages)] \
+    csv u (is(i, j) && strcol(10) eq 'wedge-fused' ? $3 : 1/0):4:(fused_size(0)) \
+    w p pt marker(j) ps variable lc i notitle, \
   for [i=1:words(methods)] NaN w l lw 4 lc i t word(methods, i), \
   for [j=1:words(coverages)] NaN w p pt marker(j) ps 2 lc rgb 'black' \
     t value(sprintf('coverage%d', j)) noenhanced, \
+  NaN w p pt 4 ps 1.65 lc rgb 'black' t 'wedge-fused: the larger, the more samples (8 to 128)', \
   csv u (strcol(2) eq 'reference' ? $3 : 1/0):4 w lp pt 6 ps 1.5 lc rgb '#d62728' t 'reference, 1 to 1024 samples', \
-  csv u (strcol(10) eq 'wedge-fused' ? $3 : 1/0):4:(substr(strcol(1), 13, 16).' samples') w labels right offset -0.8,0.6 font ',8' noenhanced notitle, \
   csv u (strcol(2) eq 'reference' ? $3 : 1/0):4:1 w labels left rotate by 30 offset 0.8,0.6 font ',8' noenhanced notitle
