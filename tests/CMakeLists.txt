@@ -186,7 +186,12 @@ add_test(NAME ReadmeCheckFailsOnAStaleOutput
   COMMAND sh -c "rm -rf stale_readme && mkdir -p stale_readme && ln -s '${PROJECT_SOURCE_DIR}/data' stale_readme/data && printf '%s\\n' '```sh' 'meshprep build missing.obj -o x   # exit 2' '$ lutgen --version' 'wedgebake lutgen 0.0.0' '```' > stale_readme/README.md && ! python3 '${CMAKE_CURRENT_SOURCE_DIR}/tools/readme_examples.py' --check stale_readme '${PROJECT_BINARY_DIR}' stale_readme_work > stale_readme/log && grep -q 'lutgen --version' stale_readme/log && grep -q '1 of 2 README examples' stale_readme/log && rm -rf stale_readme stale_readme_work"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
-# The installed CMake package builds a project outside the tree that reads an asset.
+# The installed CMake package builds a project outside the tree that reads an asset, with
+# this build's compiler (and, in the sanitizer build, its sanitizers, which the installed
+# static libraries need at link time).
+if(WEDGE_FUZZ)
+  set(WEDGE_CONSUMER_FLAGS "-fsanitize=address,undefined")
+endif()
 add_test(NAME InstalledPackageReadsAnAsset
-  COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o install_asset -q && '${CMAKE_CURRENT_SOURCE_DIR}/tools/install_consumer.sh' '${PROJECT_SOURCE_DIR}' '${PROJECT_BINARY_DIR}' install_work install_asset/courtyard.glb"
+  COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o install_asset -q && '${CMAKE_CURRENT_SOURCE_DIR}/tools/install_consumer.sh' '${PROJECT_SOURCE_DIR}' '${PROJECT_BINARY_DIR}' install_work install_asset/courtyard.glb '${CMAKE_CXX_COMPILER}' '${WEDGE_CONSUMER_FLAGS}'"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -3,9 +3,11 @@
 # installed CMake package alone (no path into the source or build tree), and reads ASSET
 # with it: every mesh and light it prints must match `meshprep info --json`, a missing
 # file must exit 2 with the file named, and the three tools must be installed and run.
-# Usage: install_consumer.sh SOURCE BUILD WORK ASSET
+# COMPILER and FLAGS (optional) are the build's C++ compiler and the flags its libraries
+# need at the consumer's compile and link (the sanitizers of `make sanitize`).
+# Usage: install_consumer.sh SOURCE BUILD WORK ASSET [COMPILER [FLAGS]]
 set -eu
-source_dir="$1" build_dir="$2" work="$3" asset="$4"
+source_dir="$1" build_dir="$2" work="$3" asset="$4" compiler="${5:-c++}" flags="${6:-}"
 rm -rf "$work" && mkdir -p "$work"
 work="$(cd "$work" && pwd)" asset="$(cd "$(dirname "$asset")" && pwd)/$(basename "$asset")"
 cmake --install "$build_dir" --prefix "$work/prefix" >"$work/install.log"
@@ -16,7 +18,8 @@ done
 # The consumer is copied out so that nothing in it can reach the source tree.
 cp -r "$source_dir/tests/consumer" "$work/consumer"
 cmake -S "$work/consumer" -B "$work/consumer-build" -DCMAKE_PREFIX_PATH="$work/prefix" \
-  -DCMAKE_BUILD_TYPE=Release >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
+  -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$compiler" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="$flags" >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; exit 1; }
 cmake --build "$work/consumer-build" >"$work/build.log" 2>&1 || { cat "$work/build.log"; exit 1; }
 "$work/consumer-build/read_asset" "$asset" >"$work/read.txt"
 "$work/prefix/bin/meshprep" info "$asset" --json "$work/info.json" >/dev/null
