@@ -1,13 +1,15 @@
 // Speed of meshprep's per-mesh work on an already closed 1M-triangle mesh (a 1000 x 500
 // torus), measured with Google Benchmark (`make bench`). Read the results as ratios:
 // adjacency against meshoptimizer's meshopt_generateAdjacencyIndexBuffer in the same
-// run; the shadow-mesh + adjacency + loops pipeline as input triangles per second; soup
-// repair as triangles per second at three sizes.
+// run; the shadow-mesh + adjacency + loops pipeline as input triangles per second; shadow
+// LOD's self-shadow rays against that pipeline; soup repair as triangles per second at
+// three sizes.
 #include <benchmark/benchmark.h>
 #include <meshoptimizer.h>
 
 #include "meshprep/adjacency.h"
 #include "meshprep/repair.h"
+#include "meshprep/self_shadow.h"
 #include "meshprep/shadow_mesh.h"
 #include "meshprep/silhouette.h"
 #include "tests/fixtures/mesh_fixtures.h"
@@ -75,6 +77,17 @@ void BM_Silhouette_1M(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
 }
 BENCHMARK(BM_Silhouette_1M)->Unit(benchmark::kMillisecond);
+
+// Shadow LOD's self-shadow rays (docs/shadow-lod.md section 1) on the 1M torus under one
+// light, read against BM_ShadowMeshAdjacencyLoops_1M, the plain build's tables of the same
+// mesh: --shadow-lod auto's budget is 3x a plain build, and these rays are one part of it.
+void BM_SelfShadowGaps_1M(benchmark::State& state) {
+  const TriangleMesh& mesh = million();
+  const std::vector<LodLight> lights = {{{4, 30, 2}, 0.5}};
+  for (auto _ : state) benchmark::DoNotOptimize(self_shadow_gaps(mesh, lights).data());
+  state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
+}
+BENCHMARK(BM_SelfShadowGaps_1M)->Unit(benchmark::kMillisecond);
 
 // Repair of unstructured soups: items per second should hold steady from 3k
 // to 100k triangles; before nesting used a box tree it fell by 30x over that range.

@@ -1,6 +1,7 @@
 # meshprep: model exports -> closed shadow meshes, adjacency, loops, scene tree (docs/architecture.md).
-# CGAL is confined to the repair, planar_hole, closure_check, facing, shadow_lod and
-# self_shadow translation units (shadow_lod's Garland-Heckbert policies need Eigen).
+# CGAL is confined to the repair, planar_hole, closure_check, facing and shadow_lod
+# translation units (shadow_lod's Garland-Heckbert policies need Eigen); self_shadow casts
+# its rays with Embree.
 add_library(wedge_meshprep STATIC
   adjacency.cpp
   asset_check.cpp
@@ -36,7 +37,7 @@ target_include_directories(wedge_meshprep PUBLIC ${PROJECT_SOURCE_DIR})
 set_source_files_properties(caster_cache.cpp PROPERTIES COMPILE_DEFINITIONS
   WEDGE_VERSION="${WEDGE_VERSION}")
 target_link_libraries(wedge_meshprep PUBLIC wedge_formats TBB::tbb nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL CGAL::Eigen3_support)
+  PRIVATE CGAL::CGAL CGAL::Eigen3_support embree)
 
 add_executable(meshprep cli/build.cpp cli/inspect.cpp cli/main.cpp cli/plan.cpp
   ${PROJECT_SOURCE_DIR}/core/huge_page_new.cpp)

@@ -15,6 +15,9 @@
 namespace wedge::meshprep {
 namespace {
 
+// The rays are Embree's, in float: a gap of about a metre is good to a few 1e-8.
+constexpr double kFloatRay = 1e-6;
+
 using testing::Vec3;
 
 // One caster of two solids: a plate whose top is y = 0 and a cube over it, 1 <= y <= 2.
@@ -65,13 +68,13 @@ TEST(SelfShadowGaps, AreTheDropToTheLitFaceBehind) {
   // onto the plate.
   const Vec3 bottom{-0.5, 1, -0.5};
   EXPECT_NEAR(gaps[vertex_at(caster, bottom)], least_drop(caster, vertex_at(caster, bottom), light),
-              1e-9);
+              kFloatRay);
   // A top corner's rays go through the cube: their way out through the cube's bottom or
   // sides is in the umbra and does not count; the plate's top, where they enter, does.
   // Its lowest face centroid is on a side, a third of the way up.
   const Vec3 top{0.5, 2, 0.5};
   const size_t v = vertex_at(caster, top);
-  EXPECT_NEAR(gaps[v], least_drop(caster, v, light), 1e-9);
+  EXPECT_NEAR(gaps[v], least_drop(caster, v, light), kFloatRay);
   EXPECT_GT(gaps[v], drop_to_plate({0.5, 4.0 / 3, 0.5}, light) - 0.1)
       << "the cube's own bottom was taken";
   // The plate's corners shadow nothing of the caster.
@@ -87,7 +90,7 @@ TEST(SelfShadowGaps, TakeTheNearestRayOfTheLightsRim) {
   const std::vector<double> gaps = self_shadow_gaps(caster, {{light, 1e-12}, {light, 0.5}});
   const size_t v = vertex_at(caster, bottom);
   const double centre_drop = least_drop(caster, v, light);
-  EXPECT_NEAR(gaps[2 * v], centre_drop, 1e-9);
+  EXPECT_NEAR(gaps[2 * v], centre_drop, kFloatRay);
   // A rim ray from the light's side nearer the cube falls more steeply, so reaches the
   // plate sooner (of four rim points a quarter turn apart, one is at least 0.35 m nearer
   // across); no ray reaches it sooner than straight down, 1 m.
