@@ -36,6 +36,44 @@ double diagonal(const Aabb& box) {
   return std::sqrt(sum);
 }
 
+// `mesh` without its faces `drop` (sorted), and without the vertices only they used; the
+// other vertices and faces keep their order.
+TriangleMesh without_faces(const TriangleMesh& mesh, const std::vector<std::uint32_t>& drop) {
+  std::vector<bool> dropped(mesh.triangles.size(), false);
+  for (std::uint32_t f : drop) dropped[f] = true;
+  constexpr std::uint32_t kUnused = ~std::uint32_t{0};
+  std::vector<std::uint32_t> index(mesh.positions.size(), kUnused);
+  for (size_t f = 0; f < mesh.triangles.size(); ++f)
+    if (!dropped[f])
+      for (std::uint32_t v : mesh.triangles[f]) index[v] = 0;
+  TriangleMesh kept;
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    if (index[v] == kUnused) continue;
+    index[v] = static_cast<std::uint32_t>(kept.positions.size());
+    kept.positions.push_back(mesh.positions[v]);
+  }
+  for (size_t f = 0; f < mesh.triangles.size(); ++f)
+    if (!dropped[f])
+      kept.triangles.push_back(
+          {index[mesh.triangles[f][0]], index[mesh.triangles[f][1]], index[mesh.triangles[f][2]]});
+  return kept;
+}
+
+// Shells sealed inside another shell of the caster cast nothing the outer one does not
+// (enclosed_shell_faces): their wedges would only cost. They go before any table is made;
+// the check describes what is left.
+void drop_enclosed_shells(TriangleMesh& stored, const CasterOptions& options,
+                          CasterReport& report) {
+  if (report.check.components < 2) return;
+  size_t shells = 0;
+  const std::vector<std::uint32_t> faces = enclosed_shell_faces(stored, shells);
+  if (shells == 0) return;
+  stored = without_faces(stored, faces);
+  report.enclosed_shells = shells;
+  report.enclosed_triangles = faces.size();
+  report.check = check_closure(stored, options.check_self_intersections);
+}
+
 // "mesh 'name': STAGE", the label of a caster's stage on the progress line: `mesh` without
 // the input file that starts it ("scene.glb: mesh 'name'").
 std::string progress_stage(const std::string& mesh, const char* stage) {
@@ -216,6 +254,8 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
              ? " is open (" + std::to_string(report.check.boundary_edges) + " border edges)"
              : " bounds no volume as stored") +
         "; written marked open (--on-open open)");
+
+  if (!open && surface == Surface::solid) drop_enclosed_shells(stored, options, report);
 
   AssetMesh asset;
   asset.name = name;

@@ -62,6 +62,9 @@ struct CasterReport {
   double lod_min_tolerance = 0, lod_max_tolerance = 0;
   /// --shadow-lod auto: render vertices whose tolerance the caster's own shadow set.
   size_t lod_self_shadowed = 0;
+  /// Shells sealed inside another shell of the caster, dropped (enclosed_shell_faces in
+  /// repair.h), and their triangles.
+  size_t enclosed_shells = 0, enclosed_triangles = 0;
   /// Read from the --cache folder, not prepared here (its stage times are then 0).
   bool cached = false;
 };

@@ -1,6 +1,9 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/box_intersection_d.h>
+
+#include <algorithm>
 
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/detail/solid_orientation.h"
@@ -10,6 +13,54 @@
 namespace wedge::meshprep {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
+
+std::vector<std::uint32_t> enclosed_shell_faces(const TriangleMesh& mesh, size_t& shells) {
+  shells = 0;
+  const SolidOrientation orientation = analyze_orientation(mesh);
+  if (!orientation.nesting_tested) return {};
+  const std::vector<SolidComponent>& components = orientation.components;
+  std::vector<std::uint32_t> component_of(mesh.triangles.size());
+  std::vector<bool> candidate(components.size(), false);
+  for (std::uint32_t c = 0; c < components.size(); ++c) {
+    for (std::uint32_t f : components[c].faces) component_of[f] = c;
+    candidate[c] = components[c].nesting > 0;
+  }
+  if (std::none_of(candidate.begin(), candidate.end(), [](bool b) { return b; })) return {};
+  // Every face of a candidate against every face of the mesh whose box meets its box: a
+  // candidate that crosses another shell pokes out of it, and stays.
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
+  const auto triangle = [&](std::uint32_t f) {
+    const auto& t = mesh.triangles[f];
+    const auto point = [&](std::uint32_t v) {
+      const auto& p = mesh.positions[v];
+      return Point(p[0], p[1], p[2]);
+    };
+    return Kernel::Triangle_3(point(t[0]), point(t[1]), point(t[2]));
+  };
+  std::vector<Box> nested_boxes, all_boxes;
+  for (std::uint32_t f = 0; f < mesh.triangles.size(); ++f) {
+    const Box box(triangle(f).bbox(), f);
+    all_boxes.push_back(box);
+    if (candidate[component_of[f]]) nested_boxes.push_back(box);
+  }
+  std::vector<bool> crosses(components.size(), false);
+  CGAL::box_intersection_d(nested_boxes.begin(), nested_boxes.end(), all_boxes.begin(),
+                           all_boxes.end(), [&](const Box& a, const Box& b) {
+                             const std::uint32_t ca = component_of[a.info()],
+                                                 cb = component_of[b.info()];
+                             if (ca == cb || crosses[ca]) return;
+                             if (CGAL::do_intersect(triangle(a.info()), triangle(b.info())))
+                               crosses[ca] = crosses[cb] = true;
+                           });
+  std::vector<std::uint32_t> faces;
+  for (std::uint32_t c = 0; c < components.size(); ++c) {
+    if (!candidate[c] || crosses[c]) continue;
+    ++shells;
+    faces.insert(faces.end(), components[c].faces.begin(), components[c].faces.end());
+  }
+  std::sort(faces.begin(), faces.end());
+  return faces;
+}
 
 ClosureCheck check_closure(const TriangleMesh& input, bool check_self_intersections) {
   ClosureCheck check;

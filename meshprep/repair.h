@@ -89,6 +89,15 @@ struct ClosureCheck {
 /// (they cost a box-intersection pass).
 ClosureCheck check_closure(const TriangleMesh& mesh, bool check_self_intersections);
 
+/// The shells of a closed, outward `mesh` that lie wholly inside another of its shells:
+/// nested by the generalized winding number (detail/solid_orientation.h, every sample
+/// point inside) and crossing no face of any other shell (CGAL's exact triangle
+/// intersection tests, over a box-intersection pass). Such a shell (a part sealed inside
+/// another, a cavity's wall) casts nothing that the shell around it does not: every ray
+/// from outside to it meets the outer shell first. Returns the faces of those shells, in
+/// order, and their count in `shells`; none when the nesting tests ran out of budget.
+std::vector<std::uint32_t> enclosed_shell_faces(const TriangleMesh& mesh, size_t& shells);
+
 /// CGAL's own verdicts on a mesh, the independent check the tests hold check_closure to.
 struct CgalClosure {
   bool polygon_mesh = false;     ///< is_polygon_soup_a_polygon_mesh

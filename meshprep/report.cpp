@@ -79,6 +79,8 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
                        {{"proxyTriangles", c.proxy_triangles},
                         {"tolerance", {{"min", c.lod_min_tolerance}, {"max", c.lod_max_tolerance}}},
                         {"selfShadowedVertices", c.lod_self_shadowed}}},
+                      {"enclosedShellsDropped",
+                       {{"shells", c.enclosed_shells}, {"triangles", c.enclosed_triangles}}},
                       {"cached", c.cached},
                       {"loopsPerLight", loops}});
   }
@@ -148,6 +150,10 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
         std::fprintf(out, " (%zu vertices bounded by its shadow on itself)", c.lod_self_shadowed);
       std::fprintf(out, "\n");
     }
+    if (c.enclosed_shells > 0)
+      std::fprintf(out,
+                   "    dropped %zu shells sealed inside it (%zu triangles): they cast nothing\n",
+                   c.enclosed_shells, c.enclosed_triangles);
     if (r.holes_filled + r.holes_fanned > 0)
       std::fprintf(
           out, "    filled %zu holes with %zu triangles%s\n", r.holes_filled + r.holes_fanned,

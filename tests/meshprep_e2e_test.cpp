@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <regex>
 #include <string>
 #include <utility>
 
@@ -108,10 +109,16 @@ TEST(RealModelDraco, ACompressedCadModelBuildsAsItsSource) {
     for (const auto& mesh : report["meshes"])
       summary +=
           mesh["name"].get<std::string>() + (mesh["closed"].get<bool>() ? " closed\n" : " open\n");
+    // The parts left to count may differ: a shell sealed inside another is dropped only
+    // when it touches nothing (repair.h, enclosed_shell_faces), and Draco's quantization
+    // can move one onto its neighbour's surface.
+    const std::regex part_total(" of its [0-9]+ parts");
     for (const auto& warning : report["warnings"]) {
       const std::string text = warning.get<std::string>();
       if (text.find("slabs") != std::string::npos)
-        summary += text.substr(text.find("mesh '")) + "\n";
+        summary +=
+            std::regex_replace(text.substr(text.find("mesh '")), part_total, " of its parts") +
+            "\n";
     }
     built[model] = summary;
     EXPECT_EQ(report["meshes"].size(), 67u) << model;

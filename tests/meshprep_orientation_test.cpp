@@ -3,13 +3,14 @@
 // none: nested shells, crossing parts, inside-out parts, and flat slabs.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
-#include "tests/fixtures/mesh_fixtures.h"
-#include "meshprep/detail/box_tree.h"
 #include "meshprep/caster.h"
-#include "meshprep/repair.h"
+#include "meshprep/detail/box_tree.h"
 #include "meshprep/detail/solid_orientation.h"
+#include "meshprep/repair.h"
+#include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {
@@ -203,6 +204,78 @@ TEST(ReceiverRule, FlagsSheetsClosedIntoSlabsAndNotOpenSolids) {
   EXPECT_TRUE(open_crate.warnings.empty());
   EXPECT_NEAR(open_crate.capped_share, 1.0 / 6, 1e-12);
   EXPECT_NEAR(open_crate.mean_thickness, 0.5, 1e-12);  // 3 V / A = 3 / 6
+}
+
+// A prism 10 m tall over the L of (0,0) (10,0) (10,4) (4,4) (4,10) (0,10), outward.
+TriangleMesh l_prism() {
+  const double xy[6][2] = {{0, 0}, {10, 0}, {10, 4}, {4, 4}, {4, 10}, {0, 10}};
+  TriangleMesh prism;
+  for (double z : {0.0, 10.0})
+    for (const auto& p : xy) prism.positions.push_back({p[0], p[1], z});
+  for (std::uint32_t i = 2; i < 6; ++i) {
+    prism.triangles.push_back({0, i, i - 1});      // the floor, facing down
+    prism.triangles.push_back({6, i + 5, i + 6});  // the roof, facing up
+  }
+  for (std::uint32_t i = 0; i < 6; ++i) {
+    const std::uint32_t j = (i + 1) % 6;
+    prism.triangles.push_back({i, j, j + 6});
+    prism.triangles.push_back({i, j + 6, i + 6});
+  }
+  return prism;
+}
+
+// A bar 0.6 m wide and 1 m high along the diagonal from (1, 7) to (7, 1) at z = 5: across
+// the L's inner corner (4, 4), so its middle passes out through the notch.
+TriangleMesh corner_bar() {
+  const double half = std::sqrt(72.0) / 2;
+  TriangleMesh bar = testing::box_mesh({-half, -0.3, -0.5}, {half, 0.3, 0.5});
+  const double c = std::sqrt(0.5);
+  for (auto& p : bar.positions) p = {4 + c * (p[0] + p[1]), 4 + c * (p[1] - p[0]), 5 + p[2]};
+  return bar;
+}
+
+// Shells sealed inside another cast nothing the outer one does not: a part inside the box
+// and the wall of a cavity go, before any table is made; the caster is then the box alone,
+// with the box's own tables. A shell that pokes out of the box stays, even when every
+// face centroid (the nesting test's sample points) lies inside.
+TEST(EnclosedShells, ASealedPartAndACavityWallAreDroppedAndAPokingPartIsKept) {
+  const TriangleMesh box = testing::box_mesh({0, 0, 0}, {10, 10, 10});
+  const TriangleMesh sealed = joined(joined(box, testing::box_mesh({2, 2, 2}, {4, 4, 4})),
+                                     reversed(testing::box_mesh({6, 6, 6}, {8, 8, 8})));
+  size_t shells = 0;
+  const std::vector<std::uint32_t> faces = enclosed_shell_faces(sealed, shells);
+  EXPECT_EQ(shells, 2u);
+  std::vector<std::uint32_t> expected(24);
+  for (std::uint32_t f = 0; f < 24; ++f) expected[f] = 12 + f;
+  EXPECT_EQ(faces, expected);
+
+  CasterReport report;
+  const AssetMesh built = prepare_caster("sealed", sealed, {}, report);
+  EXPECT_EQ(report.enclosed_shells, 2u);
+  EXPECT_EQ(report.enclosed_triangles, 24u);
+  EXPECT_EQ(built.triangles.size(), 12u);
+  EXPECT_EQ(built.positions.size(), 8u);
+  EXPECT_EQ(report.check.components, 1u);
+  CasterReport alone_report;
+  const AssetMesh alone = prepare_caster("sealed", box, {}, alone_report);
+  EXPECT_EQ(built.edges, alone.edges);
+  EXPECT_EQ(built.shadow, alone.shadow);
+  EXPECT_EQ(alone_report.enclosed_shells, 0u);
+
+  // In a concave shell, a part whose box and face centroids are all inside can still pass
+  // out through the notch: the crossing test keeps it.
+  const TriangleMesh poking = joined(l_prism(), corner_bar());
+  const SolidOrientation sampled = analyze_orientation(poking);
+  ASSERT_EQ(sampled.components.size(), 2u);
+  EXPECT_EQ(sampled.components[1].nesting, 1u) << "the crossing test is what keeps it";
+  EXPECT_EQ(enclosed_shell_faces(poking, shells).size(), 0u);
+  EXPECT_EQ(shells, 0u);
+  const TriangleMesh in_the_arm = joined(l_prism(), testing::box_mesh({6, 1, 1}, {9, 3, 3}));
+  EXPECT_EQ(enclosed_shell_faces(in_the_arm, shells).size(), 12u);
+  EXPECT_EQ(shells, 1u);
+  // Side by side, nothing is enclosed.
+  const TriangleMesh apart = joined(box, testing::box_mesh({20, 0, 0}, {22, 2, 2}));
+  EXPECT_TRUE(enclosed_shell_faces(apart, shells).empty());
 }
 
 }  // namespace
