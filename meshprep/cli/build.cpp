@@ -109,7 +109,9 @@ SceneResult build_one(const BuildCommand& command, const std::filesystem::path& 
   return result;
 }
 
-void run(const BuildCommand& command) {
+// The command with its flags' values parsed into options (lights, --shadow-lod); throws
+// UsageError for a value that parses as no option does.
+BuildCommand prepared_command(const BuildCommand& command) {
   if (names_one_file(command.output) && command.inputs.size() != 1)
     throw UsageError("-o " + command.output.string() + " names one file, but " +
                      std::to_string(command.inputs.size()) +
@@ -126,6 +128,11 @@ void run(const BuildCommand& command) {
     prepared.options.lights.push_back(parse_light(command.lights[i], i));
   prepared.options.shadow_lod = parse_shadow_lod(command.shadow_lod);
   prepared.options.shadow_lod.visibility_error = command.shadow_lod_error;
+  return prepared;
+}
+
+void run(const BuildCommand& command) {
+  const BuildCommand prepared = prepared_command(command);
   std::vector<SceneResult> results(command.inputs.size());
   // Inputs are independent, so any thread count gives the same bytes (docs/architecture.md,
   // "Determinism").
@@ -161,7 +168,7 @@ void run(const BuildCommand& command) {
 
 }  // namespace
 
-void add_build_command(CLI::App& app) {
+void add_build_command(CLI::App& app, BuildMode mode) {
   auto command = std::make_shared<BuildCommand>();
   CLI::App* build = app.add_subcommand("build", "build one shadow asset (.glb) per input scene");
   build->add_option("inputs", command->inputs, ".obj .ply .off .stl .gltf .glb .drc files")
@@ -240,7 +247,12 @@ void add_build_command(CLI::App& app) {
                   "compress shadow meshes with KHR_draco_mesh_compression");
   build->add_flag("-v,--verbose", command->verbose,
                   "also print each repair step's counts and each loop table");
-  build->callback([command] { run(*command); });
+  build->callback([command, mode] {
+    if (mode == BuildMode::parse_only)
+      prepared_command(*command);
+    else
+      run(*command);
+  });
 }
 
 }  // namespace wedge::meshprep::cli

@@ -6,8 +6,14 @@
 
 namespace wedge::meshprep::cli {
 
+/// What `meshprep build`'s callback does once its command line parsed.
+enum class BuildMode {
+  run,         ///< build the assets
+  parse_only,  ///< check the flags' values and build nothing (`meshprep plan --build-flags`)
+};
+
 /// `meshprep build INPUT... -o OUTDIR`.
-void add_build_command(CLI::App& app);
+void add_build_command(CLI::App& app, BuildMode mode = BuildMode::run);
 /// `meshprep info ASSET`.
 void add_info_command(CLI::App& app);
 /// `meshprep check ASSET`.

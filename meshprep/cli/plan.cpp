@@ -16,15 +16,14 @@ struct PlanCommand {
   std::filesystem::path output;
 };
 
-// Parses the jobs' command line, the first input's, with `meshprep build`'s own parser
-// (its callback, which would build, replaced): a typo in --build-flags is a usage error
-// now, not a failed job when ninja runs.
+// Parses the jobs' command line, the first input's, with `meshprep build`'s own parser and
+// the checks of its values (BuildMode::parse_only builds nothing): a typo in --build-flags
+// is a usage error now, not a failed job when ninja runs.
 void check_build_flags(const BuildPlan& plan) {
   if (plan.build_flags.empty()) return;
   CLI::App parser{"meshprep"};
   add_common_flags(parser, "meshprep", WEDGE_VERSION);
-  add_build_command(parser);
-  parser.get_subcommand("build")->callback([] {});
+  add_build_command(parser, BuildMode::parse_only);
   std::vector<std::string> words = {"meshprep", "build", plan.inputs.front().string(), "-o",
                                     plan.assets.string()};
   for (std::string& word : shell_words(plan.build_flags, "--build-flags"))
