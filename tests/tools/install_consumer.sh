@@ -1,7 +1,8 @@
 #!/bin/sh
 # Installs wedgebake from BUILD into a scratch prefix, builds tests/consumer against the
 # installed CMake package alone (no path into the source or build tree), and reads ASSET
-# with it: every mesh and light it prints must match `meshprep info --json`, a missing
+# with it: the tables must keep the asset format's invariants (the consumer checks them),
+# every mesh and light it prints must match `meshprep info --json`, a missing
 # file must exit 2 with the file named, and the three tools must be installed and run.
 # COMPILER and FLAGS (optional) are the build's C++ compiler and the flags its libraries
 # need at the consumer's compile and link (the sanitizers of `make sanitize`).
