@@ -62,11 +62,12 @@ TriangleMesh without_faces(const TriangleMesh& mesh, const std::vector<std::uint
 // Shells sealed inside another shell of the caster cast nothing the outer one does not
 // (enclosed_shell_faces): their wedges would only cost. They go before any table is made;
 // the check describes what is left.
-void drop_enclosed_shells(TriangleMesh& stored, const CasterOptions& options,
-                          CasterReport& report) {
+// `orientation` is the stored mesh's analysis, from its closure check.
+void drop_enclosed_shells(TriangleMesh& stored, const SolidOrientation& orientation,
+                          const CasterOptions& options, CasterReport& report) {
   if (report.check.components < 2) return;
   size_t shells = 0;
-  const std::vector<std::uint32_t> faces = enclosed_shell_faces(stored, shells);
+  const std::vector<std::uint32_t> faces = enclosed_shell_faces(stored, orientation, shells);
   if (shells == 0) return;
   stored = without_faces(stored, faces);
   report.enclosed_shells = shells;
@@ -213,9 +214,10 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
       report.repairs.degenerate_faces_removed += left;
     }
   }
+  SolidOrientation orientation;  // the closure check's analysis of the stored mesh
   {
     StageTimer timer(report.times.closure, progress_stage(mesh, "closure"));
-    report.check = check_closure(stored, options.check_self_intersections);
+    report.check = check_closure(stored, options.check_self_intersections, &orientation);
     // Repair oriented the parts in doubles; a part that touches another's surface (a
     // pane in its frame's groove) can change its nesting when the floats move it across
     // by a rounding step. The stored mesh is what must bound a volume: orient it again.
@@ -223,7 +225,7 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
         !report.check.bounds_volume) {
       if (const size_t flipped = orient_outward(stored)) {
         report.repairs.faces_flipped_outward += flipped;
-        report.check = check_closure(stored, options.check_self_intersections);
+        report.check = check_closure(stored, options.check_self_intersections, &orientation);
       }
     }
   }
@@ -255,7 +257,8 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
              : " bounds no volume as stored") +
         "; written marked open (--on-open open)");
 
-  if (!open && surface == Surface::solid) drop_enclosed_shells(stored, options, report);
+  if (!open && surface == Surface::solid)
+    drop_enclosed_shells(stored, orientation, options, report);
 
   AssetMesh asset;
   asset.name = name;

@@ -14,9 +14,10 @@ namespace wedge::meshprep {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-std::vector<std::uint32_t> enclosed_shell_faces(const TriangleMesh& mesh, size_t& shells) {
+std::vector<std::uint32_t> enclosed_shell_faces(const TriangleMesh& mesh,
+                                                const SolidOrientation& orientation,
+                                                size_t& shells) {
   shells = 0;
-  const SolidOrientation orientation = analyze_orientation(mesh);
   if (!orientation.nesting_tested) return {};
   const std::vector<SolidComponent>& components = orientation.components;
   std::vector<std::uint32_t> component_of(mesh.triangles.size());
@@ -62,7 +63,8 @@ std::vector<std::uint32_t> enclosed_shell_faces(const TriangleMesh& mesh, size_t
   return faces;
 }
 
-ClosureCheck check_closure(const TriangleMesh& input, bool check_self_intersections) {
+ClosureCheck check_closure(const TriangleMesh& input, bool check_self_intersections,
+                           SolidOrientation* kept) {
   ClosureCheck check;
   const SurfaceDefects defects = check_surface(input);
   check.boundary_edges = defects.boundary_edges;
@@ -78,6 +80,7 @@ ClosureCheck check_closure(const TriangleMesh& input, bool check_self_intersecti
       check.flat_components += component.flat ? 1 : 0;
     check.volume = orientation.volume;
     check.area = orientation.area;
+    if (kept != nullptr) *kept = orientation;
   }
   if (check_self_intersections) {
     const SurfaceMesh mesh = halfedge_mesh(input);

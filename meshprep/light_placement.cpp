@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <optional>
 
 #include "meshprep/detail/solid_orientation.h"
 #include "meshprep/scene_build.h"
@@ -24,12 +25,6 @@ std::string point(const std::array<double, 3>& p) {
   return text;
 }
 
-bool inside_box(const Aabb& box, const std::array<double, 3>& p) {
-  for (int a = 0; a < 3; ++a)
-    if (p[a] < box.min[a] || p[a] > box.max[a]) return false;
-  return true;
-}
-
 }  // namespace
 
 std::vector<std::string> light_placement_warnings(const ShadowAsset& asset,
@@ -39,13 +34,18 @@ std::vector<std::string> light_placement_warnings(const ShadowAsset& asset,
   for (const AssetMesh& mesh : asset.meshes) box.add(render_bounds(mesh));
   if (asset.lights.empty() || box.empty()) return warnings;
 
+  // Each caster widened once, for the first light in its box.
+  std::vector<std::optional<TriangleMesh>> solids(asset.meshes.size());
   for (const AssetLight& light : asset.lights) {
-    for (const AssetMesh& mesh : asset.meshes) {
-      if (!mesh.closed || !inside_box(mesh.bounds, light.position)) continue;
-      const TriangleMesh solid = stored_mesh(mesh);
-      std::vector<std::uint32_t> faces(solid.triangles.size());
+    Aabb at;
+    at.add(light.position);
+    for (size_t m = 0; m < asset.meshes.size(); ++m) {
+      const AssetMesh& mesh = asset.meshes[m];
+      if (!mesh.closed || !mesh.bounds.contains(at)) continue;
+      if (!solids[m]) solids[m] = stored_mesh(mesh);
+      std::vector<std::uint32_t> faces(solids[m]->triangles.size());
       std::iota(faces.begin(), faces.end(), 0u);
-      if (winding_number(solid, faces, light.position) > 0.5)
+      if (winding_number(*solids[m], faces, light.position) > 0.5)
         warnings.push_back(source + ": light '" + light.name + "' at " + point(light.position) +
                            " lies inside caster '" + mesh.name +
                            "', so it lights nothing outside it (is the light misplaced, or the "

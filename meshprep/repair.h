@@ -10,6 +10,8 @@
 
 namespace wedge::meshprep {
 
+struct SolidOrientation;  // detail/solid_orientation.h
+
 /// What each repair step changed, as counts (zero everywhere for a mesh that was sound).
 struct RepairReport {
   size_t points_merged = 0;        ///< repair_polygon_soup: duplicate points merged
@@ -87,16 +89,21 @@ struct ClosureCheck {
 /// build runs on what it stores and `meshprep check` runs on what it reads. Self-
 /// intersections are counted, with CGAL, only when `check_self_intersections` is set
 /// (they cost a box-intersection pass).
-ClosureCheck check_closure(const TriangleMesh& mesh, bool check_self_intersections);
+/// With `orientation`, the analysis the check made of a closed mesh is kept there.
+ClosureCheck check_closure(const TriangleMesh& mesh, bool check_self_intersections,
+                           SolidOrientation* orientation = nullptr);
 
 /// The shells of a closed, outward `mesh` that lie wholly inside another of its shells:
 /// nested by the generalized winding number (detail/solid_orientation.h, every sample
 /// point inside) and crossing no face of any other shell (CGAL's exact triangle
 /// intersection tests, over a box-intersection pass). Such a shell (a part sealed inside
 /// another, a cavity's wall) casts nothing that the shell around it does not: every ray
-/// from outside to it meets the outer shell first. Returns the faces of those shells, in
-/// order, and their count in `shells`; none when the nesting tests ran out of budget.
-std::vector<std::uint32_t> enclosed_shell_faces(const TriangleMesh& mesh, size_t& shells);
+/// from outside to it meets the outer shell first. `orientation` is the mesh's analysis
+/// (check_closure keeps it). Returns the faces of those shells, in order, and their count
+/// in `shells`; none when the nesting tests ran out of budget.
+std::vector<std::uint32_t> enclosed_shell_faces(const TriangleMesh& mesh,
+                                                const SolidOrientation& orientation,
+                                                size_t& shells);
 
 /// CGAL's own verdicts on a mesh, the independent check the tests hold check_closure to.
 struct CgalClosure {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <map>
 
+#include "core/geometry.h"
+
 namespace wedge::meshprep {
 
 namespace {
@@ -206,10 +208,9 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
 }
 
 std::array<double, 3> emission_direction(const AssetLight& light) {
-  const auto& u = light.axis_u;
-  const auto& v = light.axis_v;
   // A rectangle emits towards -(u x v) (formats/shadow_asset.h).
-  return {-(u[1] * v[2] - u[2] * v[1]), -(u[2] * v[0] - u[0] * v[2]), -(u[0] * v[1] - u[1] * v[0])};
+  const glm::dvec3 n = -glm::cross(to_dvec3(light.axis_u), to_dvec3(light.axis_v));
+  return {n.x, n.y, n.z};
 }
 
 nlohmann::json asset_info_json(const ShadowAsset& asset) {

@@ -243,7 +243,8 @@ TEST(EnclosedShells, ASealedPartAndACavityWallAreDroppedAndAPokingPartIsKept) {
   const TriangleMesh sealed = joined(joined(box, testing::box_mesh({2, 2, 2}, {4, 4, 4})),
                                      reversed(testing::box_mesh({6, 6, 6}, {8, 8, 8})));
   size_t shells = 0;
-  const std::vector<std::uint32_t> faces = enclosed_shell_faces(sealed, shells);
+  const std::vector<std::uint32_t> faces =
+      enclosed_shell_faces(sealed, analyze_orientation(sealed), shells);
   EXPECT_EQ(shells, 2u);
   std::vector<std::uint32_t> expected(24);
   for (std::uint32_t f = 0; f < 24; ++f) expected[f] = 12 + f;
@@ -268,14 +269,14 @@ TEST(EnclosedShells, ASealedPartAndACavityWallAreDroppedAndAPokingPartIsKept) {
   const SolidOrientation sampled = analyze_orientation(poking);
   ASSERT_EQ(sampled.components.size(), 2u);
   EXPECT_EQ(sampled.components[1].nesting, 1u) << "the crossing test is what keeps it";
-  EXPECT_EQ(enclosed_shell_faces(poking, shells).size(), 0u);
+  EXPECT_EQ(enclosed_shell_faces(poking, sampled, shells).size(), 0u);
   EXPECT_EQ(shells, 0u);
   const TriangleMesh in_the_arm = joined(l_prism(), testing::box_mesh({6, 1, 1}, {9, 3, 3}));
-  EXPECT_EQ(enclosed_shell_faces(in_the_arm, shells).size(), 12u);
+  EXPECT_EQ(enclosed_shell_faces(in_the_arm, analyze_orientation(in_the_arm), shells).size(), 12u);
   EXPECT_EQ(shells, 1u);
   // Side by side, nothing is enclosed.
   const TriangleMesh apart = joined(box, testing::box_mesh({20, 0, 0}, {22, 2, 2}));
-  EXPECT_TRUE(enclosed_shell_faces(apart, shells).empty());
+  EXPECT_TRUE(enclosed_shell_faces(apart, analyze_orientation(apart), shells).empty());
 }
 
 }  // namespace

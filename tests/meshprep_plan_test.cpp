@@ -193,32 +193,23 @@ TEST(BuildPlan, AGlbInputsExternalTextureIsADependency) {
 // --build-flags go through `meshprep build`'s own parser when the plan is made: a typo
 // or a bad value is a usage error naming the flags, and no plan is written.
 TEST(BuildPlan, BuildFlagsAreCheckedWhenThePlanIsMade) {
-  const std::string input = "'" WEDGE_DATA_DIR "/meshes/l_prism.off'";
-  std::string output;
-  EXPECT_EQ(
-      kMeshprep.run("plan " + input + " -o flags.ninja --assets a --build-flags '--drco'", &output),
-      1);
-  EXPECT_NE(output.find("--build-flags '--drco': unknown flag '--drco'; did you mean '--draco'?"),
-            std::string::npos)
-      << output;
-  EXPECT_EQ(kMeshprep.run("plan " + input +
-                              " -o flags.ninja --assets a --build-flags "
-                              "'--leaf nan'",
-                          &output),
-            1);
-  EXPECT_NE(output.find("is not a finite number"), std::string::npos) << output;
-  EXPECT_EQ(kMeshprep.run("plan " + input +
-                              " -o flags.ninja --assets a --build-flags "
-                              "'--light \"0,1'",
-                          &output),
-            1);
-  EXPECT_NE(output.find("quote is not closed"), std::string::npos) << output;
+  const std::string plan = "plan '" WEDGE_DATA_DIR "/meshes/l_prism.off' -o flags.ninja --assets a";
+  // Each refused with exit 1 and a message that says why, before any plan is written.
+  const std::pair<std::string, std::string> refused[] = {
+      {"--drco", "--build-flags '--drco': unknown flag '--drco'; did you mean '--draco'?"},
+      {"--leaf nan", "is not a finite number"},
+      {"--light \"0,1", "quote is not closed"},
+      // Values that only the build's own checks refuse are refused too.
+      {"--shadow-lod aut", "(did you mean 'auto'?)"},
+      {"--light 1,2", "expected x,y,z,radius"}};
+  for (const auto& [flags, message] : refused) {
+    std::string output;
+    EXPECT_EQ(kMeshprep.run(plan + " --build-flags '" + flags + "'", &output), 1) << flags;
+    EXPECT_NE(output.find(message), std::string::npos) << flags << "\n" << output;
+  }
   EXPECT_FALSE(fs::exists(kMeshprep.folder() / "flags.ninja"));
-  EXPECT_EQ(kMeshprep.run("plan " + input +
-                              " -o flags.ninja --assets a --build-flags "
-                              "'--light \"0, 4, 0, 0.3\" --draco'",
-                          &output),
-            0)
+  std::string output;
+  EXPECT_EQ(kMeshprep.run(plan + " --build-flags '--light \"0, 4, 0, 0.3\" --draco'", &output), 0)
       << output;
   EXPECT_EQ(shell_words(R"(--light "0, 4,0,0.3" a\ b 'c "d"' "e\"f")", "x"),
             (std::vector<std::string>{"--light", "0, 4,0,0.3", "a b", "c \"d\"", "e\"f"}));

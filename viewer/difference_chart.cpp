@@ -28,14 +28,6 @@ constexpr double kVisibleError = 1e-3;
 constexpr int kGap = 24, kBarWidth = 24, kBarLabels = 90, kTop = 90, kBottom = 16;
 constexpr int kTitleWidth = 760;  // room for the two title lines
 
-// The reference's channel of light `l`, or null when it has none.
-const std::vector<float>* truth_of(const FloatImage& reference, size_t l) {
-  const auto it = std::find(reference.channel_names.begin(), reference.channel_names.end(),
-                            visibility_channel(l));
-  if (it == reference.channel_names.end()) return nullptr;
-  return &reference.channels[size_t(it - reference.channel_names.begin())];
-}
-
 double nice_ceiling(double value) {
   const double power = std::pow(10.0, std::floor(std::log10(value)));
   for (double step : {1.0, 2.0, 5.0, 10.0})
@@ -65,7 +57,7 @@ double difference_scale(const FrameResult& frame, const FloatImage& reference,
                         const std::vector<AssetLight>& lights) {
   std::vector<double> errors;
   for (size_t l = 0; l < frame.visibility.size() && l < lights.size(); ++l) {
-    const std::vector<float>* truth = truth_of(reference, l);
+    const std::vector<float>* truth = light_visibility(reference, l);
     if (truth == nullptr) continue;
     for (size_t p = 0; p < truth->size() && p < frame.visibility[l].size(); ++p)
       if (!std::isnan(frame.positions[4 * p]) && within_range(frame, p, lights[l])) {
@@ -102,7 +94,7 @@ double write_difference_chart(const std::filesystem::path& png, const FrameResul
   } cleanup{files};
   for (size_t l = 0; l < lights.size() && l < frame.visibility.size(); ++l) {
     std::vector<std::uint8_t> rgb(3 * pixels, kBackground);
-    if (const std::vector<float>* truth = truth_of(reference, l)) {
+    if (const std::vector<float>* truth = light_visibility(reference, l)) {
       for (size_t p = 0; p < pixels && p < truth->size(); ++p) {
         if (std::isnan(frame.positions[4 * p]) || !within_range(frame, p, lights[l])) continue;
         const auto colour =

@@ -7,6 +7,13 @@
 
 namespace wedge::viewer {
 
+const std::vector<float>* light_visibility(const FloatImage& dump, size_t light) {
+  const auto it =
+      std::find(dump.channel_names.begin(), dump.channel_names.end(), visibility_channel(light));
+  if (it == dump.channel_names.end()) return nullptr;
+  return &dump.channels[size_t(it - dump.channel_names.begin())];
+}
+
 bool within_range(const FrameResult& frame, size_t pixel, const AssetLight& light) {
   if (light.range <= 0) return true;
   double squared = 0;
@@ -45,13 +52,10 @@ ErrorMetrics compare_visibility(const FrameResult& frame, const FloatImage& refe
   double squared = 0;
   size_t over = 0;
   for (size_t l = 0; l < frame.visibility.size(); ++l) {
-    const std::string channel = visibility_channel(l);
-    const auto it =
-        std::find(reference.channel_names.begin(), reference.channel_names.end(), channel);
-    if (it == reference.channel_names.end())
-      throw InputError(reference_name + ": no channel " + channel);
-    const std::vector<float>& truth =
-        reference.channels[size_t(it - reference.channel_names.begin())];
+    const std::vector<float>* channel = light_visibility(reference, l);
+    if (channel == nullptr)
+      throw InputError(reference_name + ": no channel " + visibility_channel(l));
+    const std::vector<float>& truth = *channel;
     for (size_t p = 0; p < truth.size(); ++p) {
       if (std::isnan(frame.positions[4 * p]) || !within_range(frame, p, lights[l])) continue;
       const double error = std::abs(double(frame.visibility[l][p]) - truth[p]);

@@ -17,6 +17,10 @@ namespace wedge::viewer {
 /// "V0", "V1", ...: the dump channel of light `light` (docs/dumps.md section 8).
 std::string visibility_channel(size_t light);
 
+/// The visibility channel of light `light` in `dump` (a VIS image), or null when the dump
+/// has none.
+const std::vector<float>* light_visibility(const FloatImage& dump, size_t light);
+
 /// Whether `light` reaches the surface at `pixel` of `frame`: a light with a range does
 /// not reach beyond it, and the error metrics do not count a pixel there.
 bool within_range(const FrameResult& frame, size_t pixel, const AssetLight& light);

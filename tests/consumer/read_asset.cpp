@@ -3,11 +3,12 @@
 // each, every mesh's name, triangle and edge counts, and every light's name and radius,
 // so that the test can also hold them against `meshprep info --json`. Exits 3 naming the
 // first broken invariant.
+#include <wedgebake/core/errors.h>
+#include <wedgebake/formats/shadow_asset.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <string>
-#include <wedgebake/core/errors.h>
-#include <wedgebake/formats/shadow_asset.h>
 
 namespace {
 
