@@ -18,6 +18,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/geometry.h"
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/detail/facing.h"
 #include "meshprep/detail/float_rounding.h"
@@ -63,8 +64,25 @@ bool inside_every_star_plane(const Profile& profile, const Point& w, Vertex corn
 // endpoint does (on a locally convex surface an endpoint always does). Cost: the largest
 // distance from the render vertices merged into the edge to the faces the collapse makes,
 // each over its own tolerance, squared, so that 1 is the budget everywhere (the quadric
-// error sums every merged plane and so outgrows any one distance; it only places).
+// error sums every merged plane and so outgrows any one distance; it only places). A
+// collapse over the budget has no cost: it is refused.
+// The few faces about an edge (a dozen or two), looked up by a scan.
+class SmallFaceSet {
+ public:
+  void clear() { faces_.clear(); }
+  void insert(Face f) {
+    if (!contains(f)) faces_.push_back(f);
+  }
+  bool contains(Face f) const { return std::find(faces_.begin(), faces_.end(), f) != faces_.end(); }
+
+ private:
+  std::vector<Face> faces_;
+};
+
 class InsideQuadricPolicy {
+  using Corners = std::array<glm::dvec3, 3>;
+  static glm::dvec3 as_dvec3(const Point& p) { return {p.x(), p.y(), p.z()}; }
+
  public:
   using Update_tag = CGAL::Tag_true;
 
@@ -79,6 +97,9 @@ class InsideQuadricPolicy {
   void initialize(const SurfaceMesh& mesh, const VertexPointMap points,
                   const Kernel& kernel) const {
     quadrics_.get_cost().initialize(mesh, points, kernel);
+    // Each render vertex is a corner of its own faces: at distance 0 from any of them.
+    nearest_.assign(merged_.size(), Nearest{0, Face()});
+    for (Vertex v : mesh.vertices()) nearest_[v.idx()].face = mesh.face(mesh.halfedge(v));
   }
 
   template <typename Profile>
@@ -89,6 +110,21 @@ class InsideQuadricPolicy {
     std::vector<std::uint32_t>& from = merged_[gone.idx()];
     into.insert(into.end(), from.begin(), from.end());
     from = {};
+    // Every face about `kept` moved or is new; a face without it is as it was. So the
+    // render vertices of `kept` are measured afresh, and those of its neighbours afresh
+    // where their nearest face went or moved, else against the faces they gained alone.
+    const SurfaceMesh& mesh = profile.surface_mesh();
+    for (std::uint32_t q : into) nearest_[q] = nearest_about(mesh, q, kept, Vertex());
+    for (Vertex a : CGAL::vertices_around_target(mesh.halfedge(kept), mesh))
+      for (std::uint32_t q : merged_[a.idx()]) {
+        const Face f = nearest_[q].face;
+        if (mesh.is_removed(f) || has_corner(mesh, f, kept)) {
+          nearest_[q] = nearest_about(mesh, q, a, Vertex());
+        } else {
+          const Nearest gained = nearest_about(mesh, q, a, kept);
+          if (gained.squared < nearest_[q].squared) nearest_[q] = gained;
+        }
+      }
   }
 
   template <typename Profile>
@@ -114,70 +150,122 @@ class InsideQuadricPolicy {
     // The faces after the collapse: every star face but the two on the edge, with its
     // placed vertex (the second, in Edge_profile's order) moved to the placement.
     const auto& points = profile.vertex_point_map();
-    std::vector<Kernel::Triangle_3> faces;
     const auto& star = profile.triangles();
     const size_t edge_faces =
         (profile.left_face_exists() ? 1 : 0) + (profile.right_face_exists() ? 1 : 0);
+    const glm::dvec3 w = as_dvec3(*placement);
+    made_.clear();
     for (size_t i = edge_faces; i < star.size(); ++i)
-      faces.emplace_back(get(points, star[i].v0), *placement, get(points, star[i].v2));
+      made_.push_back({as_dvec3(get(points, star[i].v0)), w, as_dvec3(get(points, star[i].v2))});
     double worst = 0;
-    // The render vertices merged into `v`, each against the nearest of `near`.
-    const auto measure = [&](Vertex v, const std::vector<Kernel::Triangle_3>& near) {
+    // The render vertices merged into `v`, each against the nearest of `near`; false as
+    // soon as one lies beyond its tolerance, which refuses the collapse. Refusing it
+    // here, rather than costing it over the budget, ends the simplification at the same
+    // point (the cheapest collapse left would be over budget), and spares measuring the
+    // rest of the lists.
+    // A render vertex whose nearest face is outside the star keeps that face, so only the
+    // first `gained` faces of `near` (the new ones about it) can bring it nearer.
+    const auto measure = [&](Vertex v, const std::vector<Corners>& near, size_t gained) {
       for (std::uint32_t q : merged_[v.idx()]) {
-        const auto& r = full_.positions[q];
-        const Point point(r[0], r[1], r[2]);
+        const glm::dvec3 point = to_dvec3(full_.positions[q]);
+        const double allowed = allowed_[q] * allowed_[q];
         // Nearer than `enough`, it cannot raise the worst ratio: the scan stops there.
-        const double enough = worst * allowed_[q] * allowed_[q];
-        double nearest = std::numeric_limits<double>::infinity();
-        for (const Kernel::Triangle_3& face : near) {
-          nearest = std::min(nearest, CGAL::squared_distance(point, face));
-          if (nearest <= enough || nearest == 0) break;
-        }
-        if (nearest == 0) continue;
-        if (allowed_[q] <= 0) return false;
-        worst = std::max(worst, nearest / (allowed_[q] * allowed_[q]));
+        const double enough = worst * allowed;
+        const bool kept_face = gained < near.size() && !star_faces_.contains(nearest_[q].face);
+        if (kept_face && nearest_[q].squared <= enough) continue;
+        double nearest = kept_face ? nearest_[q].squared : std::numeric_limits<double>::infinity();
+        const size_t scanned = kept_face ? gained : near.size();
+        for (size_t i = 0; i < scanned && nearest > enough; ++i)
+          nearest = std::min(
+              nearest, squared_distance_to_triangle(point, near[i][0], near[i][1], near[i][2]));
+        if (nearest <= enough) continue;
+        if (nearest > allowed) return false;
+        worst = nearest / allowed;
       }
       return true;
     };
-    if (!measure(profile.v0(), faces) || !measure(profile.v1(), faces)) return boost::none;
+    const SurfaceMesh& mesh = profile.surface_mesh();
+    star_faces_.clear();
+    for (Vertex end : {profile.v0(), profile.v1()})
+      for (Face f : CGAL::faces_around_target(mesh.halfedge(end), mesh))
+        if (f != SurfaceMesh::null_face()) star_faces_.insert(f);
+    if (!measure(profile.v0(), made_, made_.size()) || !measure(profile.v1(), made_, made_.size()))
+      return boost::none;
     // The link's vertices keep their place but lose faces: theirs after the collapse are
     // the new faces they are on and their faces outside the star.
-    const SurfaceMesh& mesh = profile.surface_mesh();
     for (size_t i = edge_faces; i < star.size(); ++i) {
       const Vertex a = star[i].v0;
-      std::vector<Kernel::Triangle_3> near;
+      near_.clear();
       for (size_t j = edge_faces; j < star.size(); ++j)
-        if (star[j].v0 == a || star[j].v2 == a) near.push_back(faces[j - edge_faces]);
+        if (star[j].v0 == a || star[j].v2 == a) near_.push_back(made_[j - edge_faces]);
+      const size_t gained = near_.size();
       for (Face f : CGAL::faces_around_target(mesh.halfedge(a), mesh)) {
         if (f == SurfaceMesh::null_face()) continue;
-        std::array<Point, 3> corner;
+        Corners corner;
         int k = 0;
         bool in_star = false;
         for (Vertex c : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
           in_star = in_star || c == profile.v0() || c == profile.v1();
-          corner[static_cast<size_t>(k++)] = mesh.point(c);
+          corner[static_cast<size_t>(k++)] = as_dvec3(mesh.point(c));
         }
-        if (!in_star) near.emplace_back(corner[0], corner[1], corner[2]);
+        if (!in_star) near_.push_back(corner);
       }
-      if (!measure(a, near)) return boost::none;
+      if (!measure(a, near_, gained)) return boost::none;
     }
     return worst;
   }
 
  private:
+  /// A render vertex's squared distance to the faces of the vertex it is merged into, and
+  /// the face at that distance.
+  struct Nearest {
+    double squared;
+    Face face;
+  };
+
+  static bool has_corner(const SurfaceMesh& mesh, Face f, Vertex v) {
+    for (Vertex c : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      if (c == v) return true;
+    return false;
+  }
+
+  /// The nearest to render vertex `q` of the faces about `v` (only those with corner
+  /// `with` unless that is null).
+  Nearest nearest_about(const SurfaceMesh& mesh, std::uint32_t q, Vertex v, Vertex with) const {
+    const glm::dvec3 point = to_dvec3(full_.positions[q]);
+    Nearest best{std::numeric_limits<double>::infinity(), Face()};
+    for (Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
+      if (f == SurfaceMesh::null_face() || (with != Vertex() && !has_corner(mesh, f, with)))
+        continue;
+      Corners corner;
+      size_t k = 0;
+      for (Vertex c : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        corner[k++] = as_dvec3(mesh.point(c));
+      const double d = squared_distance_to_triangle(point, corner[0], corner[1], corner[2]);
+      if (d < best.squared) best = {d, f};
+    }
+    return best;
+  }
+
   Quadrics& quadrics_;
   const TriangleMesh& full_;
   const std::vector<double>& allowed_;
   /// The render vertices each vertex stands for, by vertex index (empty once merged).
   mutable std::vector<std::vector<std::uint32_t>> merged_;
+  /// Each render vertex's nearest face, kept exact after every collapse.
+  mutable std::vector<Nearest> nearest_;
+  /// Scratch lists of a cost: the faces a collapse makes, those about one link vertex,
+  /// and the faces about the edge.
+  mutable std::vector<Corners> made_, near_;
+  mutable SmallFaceSet star_faces_;
 };
 
-// Collapses go cheapest first; the first over budget ends the simplification.
-struct BudgetSpent {
-  static constexpr double kBudget = 1;
+// Collapses go cheapest first until none is left: the cost refuses every collapse over
+// the budget, so none of those enters the queue.
+struct UntilNoneLeft {
   template <typename Profile>
-  bool operator()(const double& cost, const Profile&, size_t, size_t) const {
-    return cost > kBudget;
+  bool operator()(const double&, const Profile&, size_t, size_t) const {
+    return false;
   }
 };
 
@@ -369,7 +457,7 @@ SurfaceMesh simplified(const TriangleMesh& full, const std::vector<double>& metr
   Quadrics quadrics(mesh);
   const InsideQuadricPolicy policy(quadrics, full, metres);
   FaceGrid grid(mesh, cell);
-  collapses = static_cast<size_t>(SMS::edge_collapse(mesh, BudgetSpent(),
+  collapses = static_cast<size_t>(SMS::edge_collapse(mesh, UntilNoneLeft(),
                                                      CGAL::parameters::get_cost(policy)
                                                          .get_placement(policy)
                                                          .filter(NoCrossing{&grid, &lights})

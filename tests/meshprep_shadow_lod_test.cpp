@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "core/errors.h"
+#include "core/geometry.h"
 #include "formats/mesh_import.h"
 #include "meshprep/adjacency.h"
 #include "meshprep/detail/cgal_mesh.h"
@@ -110,6 +112,32 @@ TEST(ShadowLodTolerance, ParsesTheFlag) {
   EXPECT_EQ(fixed.metres, 0.025);
   for (const char* bad : {"", "0", "-1", "2cm", "nan", "inf", "Auto"})
     EXPECT_THROW(parse_shadow_lod(bad), UsageError) << bad;
+}
+
+// The collapse's own point-to-triangle distance (core/geometry.h) against CGAL's, over
+// random points about random triangles, slivers, needles and points of zero area, so
+// every Voronoi region and the degenerate fallback are reached.
+TEST(ShadowLodDistance, PointToTriangleMatchesCgal) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  const auto point = [&] {
+    return glm::dvec3(coordinate(random), coordinate(random), coordinate(random));
+  };
+  const auto as_point = [](const glm::dvec3& p) { return Point(p.x, p.y, p.z); };
+  for (int shape = 0; shape < 4; ++shape)
+    for (int trial = 0; trial < 5000; ++trial) {
+      glm::dvec3 a = point(), b = point(), c = point();
+      if (shape == 1) c = a + 0.3 * (b - a);   // collinear: zero area
+      if (shape == 2) b = c = a;               // a point
+      if (shape == 3) c = b + 1e-9 * point();  // a needle
+      const glm::dvec3 p = point();
+      const double ours = squared_distance_to_triangle(p, a, b, c);
+      const double theirs = CGAL::to_double(CGAL::squared_distance(
+          as_point(p), Kernel::Triangle_3(as_point(a), as_point(b), as_point(c))));
+      // A needle 1e-9 wide is measured as its sides: up to 1e-9 nearer.
+      const double slack = shape == 3 ? 4e-9 : 1e-12 + 1e-9 * theirs;
+      ASSERT_NEAR(ours, theirs, slack) << "shape " << shape << " trial " << trial;
+    }
 }
 
 TEST(ShadowLodContainment, CountsPointsStrictlyInsideACube) {
