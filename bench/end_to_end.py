@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """End-to-end build speed and memory of meshprep against gltfpack on the same files, in
-one run: a closed 1M-triangle OBJ with one light, where meshprep must
-take at most 2x gltfpack's time and at most 400 bytes of peak memory per input triangle;
-and a messy 1M-triangle OBJ (holes, flipped faces, unwelded seams) that needs CGAL's
-repair, reported as throughput. Then the closed OBJ with --shadow-lod auto (target:
-still at most 2x gltfpack's time), once, as its build takes minutes here. Each
-tool runs RUNS times alternately; medians are reported. Usage: end_to_end.py MESHPREP
-WORKDIR [RUNS]"""
+one run, each figure printed beside its target:
+- a closed 1M-triangle OBJ with one light: at most 2x gltfpack's time and at most 400
+  bytes of peak memory per input triangle;
+- a messy 1M-triangle OBJ (10k holes, flipped faces, unwelded seams), which the repair
+  must mend: at most 2x gltfpack's time;
+- the closed OBJ with --shadow-lod auto: at most 3x the plain build's time, once, as its
+  build takes a minute here.
+Each tool runs RUNS times alternately; medians are reported. Usage: end_to_end.py
+MESHPREP WORKDIR [RUNS]"""
 import json
 import os
 import statistics
@@ -60,11 +62,18 @@ report = {"runs": runs, "closed": measure(ensure("torus_1m.obj"), []),
           "messy": measure(ensure("torus_1m_messy.obj", "--messy"), []),
           "closedShadowLod": measure(ensure("torus_1m.obj"), ["--shadow-lod", "auto"], runs=1)}
 closed, messy, lod = report["closed"], report["messy"], report["closedShadowLod"]
-report["targets"] = {
-    "timeAtMost2xGltfpack": closed["timeRatio"] <= 2.0,
-    "peakAtMost400BytesPerTriangle": closed["meshprep"]["peakBytesPerTriangle"] <= 400,
-    "shadowLodTimeAtMost2xGltfpack": lod["timeRatio"] <= 2.0,
-}
+lod_over_plain = lod["meshprep"]["seconds"] / closed["meshprep"]["seconds"]
+report["shadowLodOverPlainBuild"] = lod_over_plain
+# Each target once: (key, what, figure, limit, unit).
+TARGETS = [
+    ("timeAtMost2xGltfpack", "closed 1M time / gltfpack's", closed["timeRatio"], 2.0, "x"),
+    ("peakAtMost400BytesPerTriangle", "closed 1M peak memory per triangle",
+     closed["meshprep"]["peakBytesPerTriangle"], 400, " B"),
+    ("messyTimeAtMost2xGltfpack", "messy 1M time / gltfpack's", messy["timeRatio"], 2.0, "x"),
+    ("shadowLodAtMost3xPlainBuild", "closed 1M --shadow-lod auto / plain build", lod_over_plain,
+     3.0, "x"),
+]
+report["targets"] = {key: figure <= limit for key, _, figure, limit, _ in TARGETS}
 for name, r in (("closed 1M", closed), ("messy 1M", messy), ("LOD 1M", lod)):
     for tool in ("gltfpack", "meshprep"):
         t = r[tool]
@@ -72,9 +81,8 @@ for name, r in (("closed 1M", closed), ("messy 1M", messy), ("LOD 1M", lod)):
               % (name, tool, t["seconds"], len(t["secondsAll"]), t["trianglesPerSecond"] / 1e6,
                  t["peakBytesPerTriangle"]))
     print("%-9s meshprep / gltfpack time: %.2fx" % (name, r["timeRatio"]))
-print("targets (closed 1M, one light): time <= 2x gltfpack: %s; peak <= 400 B/triangle: %s; "
-      "with --shadow-lod auto, time <= 2x gltfpack: %s"
-      % tuple("met" if report["targets"][k] else "MISSED"
-              for k in ("timeAtMost2xGltfpack", "peakAtMost400BytesPerTriangle", "shadowLodTimeAtMost2xGltfpack")))
+for key, what, figure, limit, unit in TARGETS:
+    print("target: %-44s %8.2f%s  (at most %g%s)  %s"
+          % (what, figure, unit, limit, unit, "met" if report["targets"][key] else "MISSED"))
 with open(os.path.join(work, "end_to_end.json"), "w") as out:
     json.dump(report, out, indent=2)

@@ -13,6 +13,7 @@ add_library(wedge_meshprep STATIC
   facing.cpp
   ground_plane.cpp
   light_placement.cpp
+  linear_repair.cpp
   lod_tolerance.cpp
   planar_hole.cpp
   proxy_sink.cpp

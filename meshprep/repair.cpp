@@ -15,8 +15,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "meshprep/detail/cgal_mesh.h"
+#include "meshprep/detail/linear_repair.h"
 #include "meshprep/detail/planar_hole.h"
 #include "meshprep/detail/sliver_zip.h"
 #include "meshprep/detail/solid_orientation.h"
@@ -121,12 +123,29 @@ std::vector<Face> fill_planar_hole(SurfaceMesh& mesh, Halfedge border) {
   return added;
 }
 
+// What is left of the cubic hole search's budget over a mesh's holes.
+class CubicBudget {
+ public:
+  explicit CubicBudget(size_t input_triangles)
+      : left_(std::max(kLongest * kLongest * kLongest,
+                       kCubicBudgetPerTriangle * static_cast<double>(input_triangles))) {}
+  /// Whether a hole of `length` border edges may be searched; if so, its share is spent.
+  bool take(size_t length) {
+    const double cube = std::pow(static_cast<double>(length), 3);
+    if (static_cast<double>(length) > kLongest || cube > left_) return false;
+    left_ -= cube;
+    return true;
+  }
+
+ private:
+  static constexpr double kLongest = kMaxCubicHoleLength;
+  double left_;
+};
+
 void fill_holes(SurfaceMesh& mesh, size_t input_triangles, RepairReport& report) {
   std::vector<Halfedge> borders;
   PMP::extract_boundary_cycles(mesh, std::back_inserter(borders));
-  const double cubic_length = static_cast<double>(kMaxCubicHoleLength);
-  double cubic_budget = std::max(cubic_length * cubic_length * cubic_length,
-                                 kCubicBudgetPerTriangle * static_cast<double>(input_triangles));
+  CubicBudget cubic(input_triangles);
   for (Halfedge border : borders) {
     // Near-planar holes, the usual ones in exports, get a constrained Delaunay
     // triangulation on their own plane. Others go to CGAL's search over all
@@ -134,9 +153,7 @@ void fill_holes(SurfaceMesh& mesh, size_t input_triangles, RepairReport& report)
     // get a centroid fan. Every step is a function of the mesh alone: CGAL's 3D Delaunay
     // step is off, since its result depends on heap addresses (planar_hole.h).
     std::vector<Face> added = fill_planar_hole(mesh, border);
-    const double length = static_cast<double>(CGAL::halfedges_around_face(border, mesh).size());
-    if (added.empty() && length <= cubic_length && length * length * length <= cubic_budget) {
-      cubic_budget -= length * length * length;
+    if (added.empty() && cubic.take(CGAL::halfedges_around_face(border, mesh).size())) {
       PMP::triangulate_hole(mesh, border, std::back_inserter(added),
                             CGAL::parameters::use_delaunay_triangulation(false));
     }
@@ -283,6 +300,29 @@ RepairResult repair_mesh(const TriangleMesh& input) {
     report.faces_flipped_outward = orient_outward(result.mesh);
     return result;
   }
+  // CGAL's search over a non-planar hole's triangulations, as fill_holes runs it, on the
+  // border's points alone; each triple in increasing border order runs with the border.
+  CubicBudget cubic(input.triangles.size());
+  const auto search = [&](const std::vector<std::array<double, 3>>& ring,
+                          const std::vector<std::array<double, 3>>& third) {
+    std::vector<std::array<std::uint32_t, 3>> patch;
+    if (!cubic.take(ring.size())) return patch;
+    std::vector<Point> points, far;
+    for (const auto& p : ring) points.emplace_back(p[0], p[1], p[2]);
+    for (const auto& p : third) far.emplace_back(p[0], p[1], p[2]);
+    std::vector<CGAL::Triple<int, int, int>> triples;
+    PMP::triangulate_hole_polyline(points, far, std::back_inserter(triples),
+                                   CGAL::parameters::use_delaunay_triangulation(false));
+    for (const auto& t : triples) {
+      std::array<std::uint32_t, 3> face{static_cast<std::uint32_t>(t.first),
+                                        static_cast<std::uint32_t>(t.second),
+                                        static_cast<std::uint32_t>(t.third)};
+      std::sort(face.begin(), face.end());
+      patch.push_back(face);
+    }
+    return patch;
+  };
+  if (std::optional<RepairResult> linear = repair_linear(input, search)) return std::move(*linear);
   PolygonSoup soup = to_soup(input);
   repair_soup(soup, report);
   SurfaceMesh mesh;

@@ -3,11 +3,14 @@
 // closed, outward mesh that the independent O(n) adjacency accepts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/errors.h"
 #include "meshprep/adjacency.h"
+#include "meshprep/detail/linear_repair.h"
 #include "meshprep/detail/planar_hole.h"
 #include "meshprep/detail/sheet_slab.h"
 #include "meshprep/detail/sliver_zip.h"
@@ -195,6 +198,108 @@ TEST(Repair, SplitsANonManifoldEdgeIntoClosedPieces) {
   EXPECT_TRUE(check.bounds_volume);
   EXPECT_NO_THROW(build_adjacency(result.mesh, "repaired"));
   EXPECT_NEAR(signed_volume(result.mesh), 2.0, 1e-9);
+}
+
+// A hole search that finds nothing.
+const HoleSearch kNoSearch = [](const auto&, const auto&) {
+  return std::vector<std::array<std::uint32_t, 3>>{};
+};
+
+// An export's usual defects on a torus: every 13th face wound the wrong way and every
+// 97th dropped, holes apart from each other. The linear repair turns back exactly the
+// faces turned (the minority), fills each hole with the triangle that was there, and
+// CGAL's own checks accept the result as a closed, outward, self-intersection-free solid.
+TEST(LinearRepair, TurnsStrayFacesAndFillsPlanarHolesAsCgalWould) {
+  const TriangleMesh torus = testing::torus_mesh(3, 1, 48, 24);
+  TriangleMesh messy;
+  messy.positions = torus.positions;
+  size_t turned = 0, dropped = 0;
+  for (size_t f = 0; f < torus.triangles.size(); ++f) {
+    auto t = torus.triangles[f];
+    if ((f + 1) % 97 == 0) {
+      ++dropped;
+      continue;
+    }
+    if ((f + 1) % 13 == 0) {
+      std::swap(t[1], t[2]);
+      ++turned;
+    }
+    messy.triangles.push_back(t);
+  }
+  const std::optional<RepairResult> result = repair_linear(messy, kNoSearch);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(result->report.polygons_reoriented, turned);
+  EXPECT_EQ(result->report.holes_filled, dropped);
+  EXPECT_EQ(result->report.hole_triangles_added, dropped);
+  EXPECT_EQ(result->report.faces_flipped_outward, 0u);
+  EXPECT_EQ(result->mesh.triangles.size(), torus.triangles.size());
+  expect_sound(result->mesh, signed_volume(torus));
+  const CgalClosure cgal = check_closure_with_cgal(result->mesh);
+  EXPECT_TRUE(cgal.polygon_mesh);
+  EXPECT_TRUE(cgal.closed);
+  EXPECT_FALSE(cgal.self_intersects);
+  EXPECT_TRUE(cgal.bounds_volume);
+  // repair_mesh takes this path: the same counts.
+  EXPECT_EQ(repair_mesh(messy).report.polygons_reoriented, turned);
+}
+
+// What the linear repair leaves to CGAL's, each of which repair_mesh still closes: an
+// edge with four faces, a duplicate face and a Moebius strip (no consistent orientation
+// exists). A hole whose border is a saddle goes to the search it is given.
+TEST(LinearRepair, LeavesToCgalWhatItCannotRepairInLinearTime) {
+  TriangleMesh four_faces = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+  const TriangleMesh second = testing::box_mesh({1, 1, 0}, {2, 2, 1});
+  std::vector<std::uint32_t> remap;
+  for (const auto& p : second.positions) {
+    const auto it = std::find(four_faces.positions.begin(), four_faces.positions.end(), p);
+    remap.push_back(static_cast<std::uint32_t>(it - four_faces.positions.begin()));
+    if (it == four_faces.positions.end()) four_faces.positions.push_back(p);
+  }
+  for (const auto& t : second.triangles)
+    four_faces.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  EXPECT_FALSE(repair_linear(four_faces, kNoSearch).has_value());
+
+  TriangleMesh duplicate = testing::box_mesh({0, 0, 0}, {1, 1, 1});
+  duplicate.triangles.push_back(duplicate.triangles[4]);
+  EXPECT_FALSE(repair_linear(duplicate, kNoSearch).has_value());
+  expect_sound(repair_mesh(duplicate).mesh, 1.0);
+
+  // A regular tetrahedron without two faces: its border is the saddle that
+  // triangulate_planar_hole refuses; CGAL's search closes it again.
+  TriangleMesh saddle;
+  saddle.positions = {{0, 0, 0}, {1, 0, 1}, {1, 1, 0}, {0, 1, 1}};
+  saddle.triangles = {{0, 2, 1}, {0, 3, 2}};
+  EXPECT_TRUE(triangulate_planar_hole({saddle.positions[0], saddle.positions[1],
+                                       saddle.positions[2], saddle.positions[3]})
+                  .empty());
+  // Without a search it gets a fan about the tetrahedron's centre: the two pyramids on
+  // the lost faces, a quarter of the volume each, are missing.
+  const std::optional<RepairResult> fanned = repair_linear(saddle, kNoSearch);
+  ASSERT_TRUE(fanned.has_value());
+  EXPECT_EQ(fanned->report.holes_fanned, 1u);
+  EXPECT_EQ(fanned->report.hole_triangles_added, 4u);
+  expect_sound(fanned->mesh, 1.0 / 6);
+  const RepairResult closed = repair_mesh(saddle);
+  EXPECT_EQ(closed.report.holes_filled, 1u);
+  expect_sound(closed.mesh, 1.0 / 3);
+
+  // A band of 12 quads whose ends join with a half twist.
+  TriangleMesh moebius;
+  constexpr int kQuads = 12;
+  for (int i = 0; i < kQuads; ++i) {
+    const double u = 2 * std::numbers::pi * i / kQuads;
+    for (double w : {-0.3, 0.3})
+      moebius.positions.push_back({(2 + w * std::cos(u / 2)) * std::cos(u),
+                                   (2 + w * std::cos(u / 2)) * std::sin(u), w * std::sin(u / 2)});
+  }
+  for (std::uint32_t i = 0; i < kQuads; ++i) {
+    const std::uint32_t a = 2 * i, b = 2 * i + 1;
+    const bool last = i + 1 == kQuads;
+    const std::uint32_t c = last ? 1 : 2 * i + 2, d = last ? 0 : 2 * i + 3;
+    moebius.triangles.push_back({a, c, d});
+    moebius.triangles.push_back({a, d, b});
+  }
+  EXPECT_FALSE(repair_linear(moebius, kNoSearch).has_value());
 }
 
 // A CAD T-junction: the unit box [1, 2]^3 whose front face meets the top face's edge at
