@@ -173,23 +173,23 @@ TEST(Repair, StitchesBordersOfUnweldedCopies) {
   expect_sound(result.mesh, 1.0);
 }
 
-TEST(Repair, SplitsANonManifoldEdgeIntoClosedPieces) {
-  // Two boxes sharing one edge: that edge has four faces.
+// Two unit boxes sharing the edge x = y = 1, welded there: that edge has four faces.
+TriangleMesh boxes_sharing_an_edge() {
   TriangleMesh pair = testing::box_mesh({0, 0, 0}, {1, 1, 1});
   const TriangleMesh second = testing::box_mesh({1, 1, 0}, {2, 2, 1});
-  // Weld the shared edge x = y = 1 by reusing the first box's vertices.
   std::vector<std::uint32_t> remap;
   for (const auto& p : second.positions) {
-    auto it = std::find(pair.positions.begin(), pair.positions.end(), p);
-    if (it == pair.positions.end()) {
-      pair.positions.push_back(p);
-      remap.push_back(static_cast<std::uint32_t>(pair.positions.size() - 1));
-    } else {
-      remap.push_back(static_cast<std::uint32_t>(it - pair.positions.begin()));
-    }
+    const auto it = std::find(pair.positions.begin(), pair.positions.end(), p);
+    remap.push_back(static_cast<std::uint32_t>(it - pair.positions.begin()));
+    if (it == pair.positions.end()) pair.positions.push_back(p);
   }
   for (const auto& t : second.triangles)
     pair.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
+  return pair;
+}
+
+TEST(Repair, SplitsANonManifoldEdgeIntoClosedPieces) {
+  const TriangleMesh pair = boxes_sharing_an_edge();
   EXPECT_THROW(build_adjacency(pair, "pair"), InputError);
   const RepairResult result = repair_mesh(pair);
   EXPECT_GT(result.report.points_split + result.report.non_manifold_vertices_split, 0u);
@@ -247,17 +247,7 @@ TEST(LinearRepair, TurnsStrayFacesAndFillsPlanarHolesAsCgalWould) {
 // edge with four faces, a duplicate face and a Moebius strip (no consistent orientation
 // exists). A hole whose border is a saddle goes to the search it is given.
 TEST(LinearRepair, LeavesToCgalWhatItCannotRepairInLinearTime) {
-  TriangleMesh four_faces = testing::box_mesh({0, 0, 0}, {1, 1, 1});
-  const TriangleMesh second = testing::box_mesh({1, 1, 0}, {2, 2, 1});
-  std::vector<std::uint32_t> remap;
-  for (const auto& p : second.positions) {
-    const auto it = std::find(four_faces.positions.begin(), four_faces.positions.end(), p);
-    remap.push_back(static_cast<std::uint32_t>(it - four_faces.positions.begin()));
-    if (it == four_faces.positions.end()) four_faces.positions.push_back(p);
-  }
-  for (const auto& t : second.triangles)
-    four_faces.triangles.push_back({remap[t[0]], remap[t[1]], remap[t[2]]});
-  EXPECT_FALSE(repair_linear(four_faces, kNoSearch).has_value());
+  EXPECT_FALSE(repair_linear(boxes_sharing_an_edge(), kNoSearch).has_value());
 
   TriangleMesh duplicate = testing::box_mesh({0, 0, 0}, {1, 1, 1});
   duplicate.triangles.push_back(duplicate.triangles[4]);
