@@ -2,15 +2,19 @@
 // torus), measured with Google Benchmark (`make bench`). Read the results as ratios:
 // adjacency against meshoptimizer's meshopt_generateAdjacencyIndexBuffer in the same
 // run; the shadow-mesh + adjacency + loops pipeline as input triangles per second; shadow
-// LOD's self-shadow rays against that pipeline; soup repair as triangles per second at
-// three sizes.
+// LOD's self-shadow rays against that pipeline; an asset's load time in its two layouts;
+// soup repair as triangles per second at three sizes.
 #include <benchmark/benchmark.h>
 #include <meshoptimizer.h>
 
-#include "meshprep/adjacency.h"
+#include <array>
+#include <filesystem>
+
+#include "formats/adjacency.h"
+#include "formats/shadow_asset.h"
+#include "formats/shadow_mesh.h"
 #include "meshprep/repair.h"
 #include "meshprep/self_shadow.h"
-#include "meshprep/shadow_mesh.h"
 #include "meshprep/silhouette.h"
 #include "tests/fixtures/mesh_fixtures.h"
 
@@ -88,6 +92,49 @@ void BM_SelfShadowGaps_1M(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(mesh.triangles.size()));
 }
 BENCHMARK(BM_SelfShadowGaps_1M)->Unit(benchmark::kMillisecond);
+
+// Loading the 1M torus's asset from a file (the page cache warm): version 4, whose edge
+// table and shadow mesh the reader derives from 18 MB, against version 3, which reads
+// them stored in 180 MB. Read the two as a ratio: the derived layout's load time.
+const std::filesystem::path& asset_file(ShadowMeshLayout layout) {
+  static const std::array<std::filesystem::path, 2> files = [] {
+    const TriangleMesh& mesh = million();
+    ShadowAsset asset;
+    AssetMesh caster;
+    caster.name = "torus";
+    for (const auto& p : mesh.positions) {
+      caster.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+      caster.bounds.add(p);
+    }
+    caster.triangles = mesh.triangles;
+    Adjacency adjacency = build_adjacency(mesh, "torus");
+    caster.shadow = build_shadow_mesh(mesh, adjacency);
+    caster.edges = std::move(adjacency.edges);
+    caster.face_edges = std::move(adjacency.face_edges);
+    asset.tree.bounds = caster.bounds;
+    asset.meshes.push_back(std::move(caster));
+    const std::filesystem::path folder = std::filesystem::temp_directory_path();
+    std::array<std::filesystem::path, 2> paths = {folder / "wedge_bench_derived.glb",
+                                                  folder / "wedge_bench_stored.glb"};
+    for (int k = 0; k < 2; ++k) {
+      AssetWriteOptions options;
+      options.layout = k == 0 ? ShadowMeshLayout::derived : ShadowMeshLayout::stored;
+      write_shadow_asset(asset, paths[static_cast<size_t>(k)], options);
+    }
+    return paths;
+  }();
+  return files[layout == ShadowMeshLayout::derived ? 0 : 1];
+}
+
+void BM_ReadAsset(benchmark::State& state, ShadowMeshLayout layout) {
+  const std::filesystem::path& file = asset_file(layout);
+  for (auto _ : state) benchmark::DoNotOptimize(read_shadow_asset(file).meshes.data());
+  state.SetItemsProcessed(state.iterations() * std::int64_t(million().triangles.size()));
+  state.counters["fileBytes"] = double(std::filesystem::file_size(file));
+}
+BENCHMARK_CAPTURE(BM_ReadAsset, Derived_1M, ShadowMeshLayout::derived)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadAsset, Stored_1M, ShadowMeshLayout::stored)->Unit(benchmark::kMillisecond);
 
 // Repair of unstructured soups: items per second should hold steady from 3k
 // to 100k triangles; before nesting used a box tree it fell by 30x over that range.

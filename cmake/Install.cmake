@@ -11,7 +11,7 @@ install(TARGETS wedge_formats wedge_core EXPORT wedgebakeTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The public headers only: formats/detail/ stays private.
-install(FILES formats/aabb.h formats/exr_table.h formats/image_files.h formats/json_nesting.h
+install(FILES formats/adjacency.h formats/area_normal.h formats/shadow_mesh.h formats/aabb.h formats/exr_table.h formats/image_files.h formats/json_nesting.h
   formats/light_texture.h formats/mesh_import.h formats/scene_import.h formats/shadow_asset.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wedgebake/formats)
 install(FILES formats/WEDGE_shadow_asset.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

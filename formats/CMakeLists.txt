@@ -1,5 +1,6 @@
 # formats: every on-disk format (docs/architecture.md). Nothing here includes lutgen/meshprep/viewer.
 add_library(wedge_formats STATIC
+  adjacency.cpp
   draco_codec.cpp
   exr_channels.cpp
   exr_header_check.cpp
@@ -22,7 +23,8 @@ add_library(wedge_formats STATIC
   openmesh_soup.cpp
   scene_import.cpp
   shadow_asset_read.cpp
-  shadow_asset_write.cpp)
+  shadow_asset_write.cpp
+  shadow_mesh.cpp)
 target_include_directories(wedge_formats PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(wedge_formats PUBLIC wedge_core OpenEXR::OpenEXR Imath::Imath nlohmann_json::nlohmann_json
   PRIVATE OpenMeshCore TinyGLTF::TinyGLTF draco::draco

@@ -1,6 +1,7 @@
-// The shadow asset: one glTF 2.0 binary (.glb) per scene, whose shadow meshes are ordinary
-// primitives (POSITION plus _FACE_NORMAL) and whose adjacency, silhouette loops, scene
-// tree and bounds live in buffer views described by the WEDGE_shadow_asset extension.
+// The shadow asset: one glTF 2.0 binary (.glb) per scene, whose casters are ordinary
+// primitives (their welded meshes, or, in version 3, their shadow meshes with
+// _FACE_NORMAL) and whose adjacency, silhouette loops, scene tree and bounds live in
+// buffer views described by the WEDGE_shadow_asset extension.
 // The format is specified, with its version history, in formats/WEDGE_shadow_asset.md.
 #pragma once
 
@@ -16,9 +17,12 @@
 
 namespace wedge {
 
-/// Version of the WEDGE_shadow_asset extension this code writes. Readers also read
-/// kOldestShadowAssetVersion and every version between.
-inline constexpr int kShadowAssetVersion = 3;
+/// The newest version of the WEDGE_shadow_asset extension, which this code writes unless
+/// told to store the shadow meshes (ShadowMeshLayout::stored writes version 3). Readers
+/// also read kOldestShadowAssetVersion and every version between.
+inline constexpr int kShadowAssetVersion = 4;
+/// The version ShadowMeshLayout::stored writes: the newest that stores shadow meshes.
+inline constexpr int kStoredShadowMeshAssetVersion = 3;
 /// The oldest version readers still read (version 1: sphere lights only).
 inline constexpr int kOldestShadowAssetVersion = 1;
 
@@ -147,6 +151,9 @@ struct AssetTree {
 
 /// A whole scene's asset.
 struct ShadowAsset {
+  /// The WEDGE_shadow_asset version it was read from (the reader sets it); the writer
+  /// writes the version of its layout (AssetWriteOptions).
+  int version = kShadowAssetVersion;
   std::string generator;
   std::vector<AssetMesh> meshes;
   std::vector<AssetReceiver> receivers;
@@ -156,10 +163,25 @@ struct ShadowAsset {
   bool operator==(const ShadowAsset&) const = default;
 };
 
+/// How an asset holds each caster's edge table and shadow mesh.
+enum class ShadowMeshLayout {
+  /// Version 4: the welded mesh alone, as the caster's glTF primitive; a reader derives
+  /// the edge table and the shadow mesh from it by the documented rules (about a tenth
+  /// of the bytes of `stored`).
+  derived,
+  /// Version 3: the edge table, the face edges and the 3t-vertex, 4t-triangle shadow
+  /// mesh stored as they are drawn, for readers that upload them without deriving.
+  stored,
+};
+
 /// Options of the writer.
 struct AssetWriteOptions {
-  /// Shadow meshes as KHR_draco_mesh_compression (sequential, order-preserving).
+  /// Shadow meshes as KHR_draco_mesh_compression (sequential, order-preserving); Draco
+  /// compresses the stored shadow mesh, so it implies ShadowMeshLayout::stored.
   bool draco = false;
+  ShadowMeshLayout layout = ShadowMeshLayout::derived;
+  /// The layout written: `stored` with Draco, else `layout`.
+  ShadowMeshLayout written_layout() const { return draco ? ShadowMeshLayout::stored : layout; }
 };
 
 /// Writes `asset` to `file` atomically and returns its size in bytes. Throws OutputError
@@ -191,7 +213,10 @@ std::vector<std::uint8_t> encode_shadow_asset(const ShadowAsset& asset,
                                               const AssetWriteOptions& options);
 
 /// Reads an asset. Throws InputError naming the file and the problem for a truncated,
-/// corrupt or foreign file, a wrong version, or any size or index out of bounds.
+/// corrupt or foreign file, a wrong version, or any size or index out of bounds. From a
+/// version 4 asset it derives each caster's edges, face edges and shadow mesh
+/// (adjacency.h, shadow_mesh.h), and refuses a welded mesh that they do not fit (an edge
+/// of three faces, an edge count other than `edgeCount`).
 ShadowAsset read_shadow_asset(const std::filesystem::path& file);
 
 /// Decodes asset bytes; `name` is used in error messages.

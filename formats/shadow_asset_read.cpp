@@ -9,12 +9,14 @@
 #include "core/errors.h"
 #include "core/file_io.h"
 #include "core/sha256.h"
+#include "formats/adjacency.h"
 #include "formats/detail/draco_codec.h"
 #include "formats/detail/gltf_accessors.h"
 #include "formats/detail/gltf_load.h"
 #include "formats/detail/gltf_values.h"
 #include "formats/light_texture.h"
 #include "formats/shadow_asset.h"
+#include "formats/shadow_mesh.h"
 
 namespace wedge {
 
@@ -22,7 +24,6 @@ namespace {
 
 constexpr std::uint64_t kMaxElements = std::uint64_t{1} << 31;
 constexpr std::uint32_t kMaxTreeDepth = 16;
-
 
 std::uint32_t read_u32(const std::uint8_t* p) {
   std::uint32_t v;
@@ -67,6 +68,7 @@ class AssetDecoder {
     }
     version_ = version;
     ShadowAsset asset;
+    asset.version = static_cast<int>(version);
     asset.generator = model_.asset.generator;
     asset.tree = read_tree(root.object("sceneTree"));
     for (size_t i = 0; i < root.array_size("meshes"); ++i)
@@ -137,6 +139,14 @@ class AssetDecoder {
     mesh.triangles = read_records<std::array<std::uint32_t, 3>>(entry, "triangles", triangles);
     for (const auto& t : mesh.triangles)
       for (std::uint32_t v : t) check_below(v, vertices, entry, "triangles");
+    mesh.shadow_position_step = entry.number("shadowPositionStep");
+    if (mesh.shadow_position_step < 0)
+      throw InputError(entry.at("shadowPositionStep") + ": must not be negative");
+    if (version_ >= 3 && entry.has("shadowLod")) mesh.lod = read_lod(entry.object("shadowLod"));
+    if (version_ >= 4) {
+      derive_tables(entry, mesh, edges);
+      return mesh;
+    }
     size_t quads = 0;
     for (const auto& w : read_records<std::array<std::uint32_t, 5>>(entry, "edges", edges)) {
       check_below(w[0], vertices, entry, "edges");
@@ -151,11 +161,27 @@ class AssetDecoder {
     for (const auto& fe : mesh.face_edges)
       for (std::uint32_t e : fe) check_below(e, edges, entry, "faceEdges");
     mesh.shadow = read_shadow_mesh(entry, triangles, quads);
-    mesh.shadow_position_step = entry.number("shadowPositionStep");
-    if (mesh.shadow_position_step < 0)
-      throw InputError(entry.at("shadowPositionStep") + ": must not be negative");
-    if (version_ >= 3 && entry.has("shadowLod")) mesh.lod = read_lod(entry.object("shadowLod"));
     return mesh;
+  }
+
+  // Version 4: the edge table, the face edges and the shadow mesh, derived from the
+  // welded mesh by the rules that built them (adjacency.h, shadow_mesh.h), so they are
+  // the writer's bit for bit. The caster's primitive draws the welded mesh itself.
+  void derive_tables(const ValueReader& entry, AssetMesh& mesh, std::uint64_t edges) const {
+    single_primitive(entry);
+    TriangleMesh welded;
+    welded.positions.reserve(mesh.positions.size());
+    for (const auto& p : mesh.positions) welded.positions.push_back({p[0], p[1], p[2]});
+    welded.triangles = mesh.triangles;
+    Adjacency adjacency = build_adjacency(welded, entry.at("triangles"), !mesh.closed);
+    if (adjacency.edges.size() != edges) {
+      throw InputError(entry.at("edgeCount") + ": " + std::to_string(edges) +
+                       ", but the triangles have " + std::to_string(adjacency.edges.size()) +
+                       " edges");
+    }
+    mesh.shadow = build_shadow_mesh(welded, adjacency);
+    mesh.edges = std::move(adjacency.edges);
+    mesh.face_edges = std::move(adjacency.face_edges);
   }
 
   // The one primitive of the glTF mesh that `entry[key]` names.
@@ -341,8 +367,7 @@ class AssetDecoder {
 ShadowAsset decode_shadow_asset(const std::uint8_t* data, size_t size, const std::string& name) {
   check_glb_header(data, size, name);
   const tinygltf::Model model =
-      load_gltf(std::vector<std::uint8_t>(data, data + size), true, "",
-                no_external_files(), name);
+      load_gltf(std::vector<std::uint8_t>(data, data + size), true, "", no_external_files(), name);
   return AssetDecoder(model, name).decode();
 }
 

@@ -3,6 +3,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -90,8 +91,33 @@ void put_view(JsonObject& object, GlbBuilder& glb, const std::string& key,
   if (!values.empty()) object[key] = tinygltf::Value(glb.add_view(values));
 }
 
-JsonObject mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh, int node,
-                      double step) {
+// The buffer views of a triangle mesh drawn as a glTF primitive.
+struct TriangleViews {
+  int positions = -1, triangles = -1;
+};
+
+// A TRIANGLES primitive of POSITION and uint32 indices over `positions` and `triangles`;
+// `views` gets the two buffer views it reads.
+tinygltf::Primitive triangle_primitive(GlbBuilder& glb,
+                                       const std::vector<std::array<float, 3>>& positions,
+                                       const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                                       TriangleViews& views) {
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  const auto [lo, hi] = float3_range(positions);
+  views.positions = glb.add_view(positions, kArrayBuffer);
+  views.triangles = glb.add_view(triangles, kElementArrayBuffer);
+  primitive.attributes["POSITION"] = glb.add_accessor(
+      views.positions, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, positions.size(), lo, hi);
+  primitive.indices = glb.add_accessor(views.triangles, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                                       TINYGLTF_TYPE_SCALAR, triangles.size() * 3);
+  return primitive;
+}
+
+// The extension's entry of a caster. `welded` names the views of its welded mesh when its
+// primitive draws them (version 4: the edge tables are derived, not stored).
+JsonObject mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh, int node, double step,
+                      const std::optional<TriangleViews>& welded) {
   JsonObject entry{{"name", tinygltf::Value(mesh.name)},
                    {"mesh", tinygltf::Value(gltf_mesh)},
                    {"node", tinygltf::Value(node)},
@@ -102,6 +128,11 @@ JsonObject mesh_entry(GlbBuilder& glb, const AssetMesh& mesh, int gltf_mesh, int
                    {"bounds", aabb_value(mesh.bounds)},
                    {"treeNode", tinygltf::Value(static_cast<int>(mesh.tree_node))},
                    {"shadowPositionStep", tinygltf::Value(step)}};
+  if (welded) {
+    entry["positions"] = tinygltf::Value(welded->positions);
+    entry["triangles"] = tinygltf::Value(welded->triangles);
+    return entry;
+  }
   put_view(entry, glb, "positions", mesh.positions);
   put_view(entry, glb, "triangles", mesh.triangles);
   if (!mesh.edges.empty())
@@ -223,16 +254,8 @@ std::pair<int, int> add_triangle_mesh_node(
     const std::vector<std::array<std::uint32_t, 3>>& triangles) {
   tinygltf::Mesh gltf_mesh;
   gltf_mesh.name = name;
-  tinygltf::Primitive primitive;
-  primitive.mode = TINYGLTF_MODE_TRIANGLES;
-  const auto [lo, hi] = float3_range(positions);
-  primitive.attributes["POSITION"] =
-      glb.add_accessor(glb.add_view(positions, kArrayBuffer), TINYGLTF_COMPONENT_TYPE_FLOAT,
-                       TINYGLTF_TYPE_VEC3, positions.size(), lo, hi);
-  primitive.indices = glb.add_accessor(glb.add_view(triangles, kElementArrayBuffer),
-                                       TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                       triangles.size() * 3);
-  gltf_mesh.primitives.push_back(primitive);
+  TriangleViews views;
+  gltf_mesh.primitives.push_back(triangle_primitive(glb, positions, triangles, views));
   return add_mesh_node(glb.model(), scene, std::move(gltf_mesh));
 }
 
@@ -253,13 +276,21 @@ void build_asset_glb(GlbBuilder& glb, const ShadowAsset& asset, const AssetWrite
   model.asset.generator = asset.generator;
   tinygltf::Scene scene;
   tinygltf::Value::Array meshes, lights, loops;
+  const bool derived = options.written_layout() == ShadowMeshLayout::derived;
   for (const AssetMesh& mesh : asset.meshes) {
     tinygltf::Mesh gltf_mesh;
     gltf_mesh.name = mesh.name;
     double step = 0;
-    gltf_mesh.primitives.push_back(shadow_primitive(glb, mesh.shadow, options.draco, step));
+    std::optional<TriangleViews> welded;
+    if (derived) {
+      welded.emplace();
+      gltf_mesh.primitives.push_back(
+          triangle_primitive(glb, mesh.positions, mesh.triangles, *welded));
+    } else {
+      gltf_mesh.primitives.push_back(shadow_primitive(glb, mesh.shadow, options.draco, step));
+    }
     const auto [gltf_index, node] = add_mesh_node(model, scene, std::move(gltf_mesh));
-    JsonObject entry = mesh_entry(glb, mesh, gltf_index, node, step);
+    JsonObject entry = mesh_entry(glb, mesh, gltf_index, node, step, welded);
     if (mesh.lod) {
       const auto [render_mesh, render_node] =
           add_triangle_mesh_node(glb, scene, mesh.name + " (render)", mesh.lod->render_positions,
@@ -286,7 +317,7 @@ void build_asset_glb(GlbBuilder& glb, const ShadowAsset& asset, const AssetWrite
   model.defaultScene = 0;
   const AssetTree& tree = asset.tree;
   model.extensions["WEDGE_shadow_asset"] = tinygltf::Value(JsonObject{
-      {"version", tinygltf::Value(kShadowAssetVersion)},
+      {"version", tinygltf::Value(derived ? kShadowAssetVersion : kStoredShadowMeshAssetVersion)},
       {"meshes", tinygltf::Value(meshes)},
       {"receivers", tinygltf::Value(receivers)},
       {"lights", tinygltf::Value(lights)},

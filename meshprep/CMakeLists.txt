@@ -3,7 +3,6 @@
 # translation units (shadow_lod's Garland-Heckbert policies need Eigen); self_shadow casts
 # its rays with Embree.
 add_library(wedge_meshprep STATIC
-  adjacency.cpp
   asset_check.cpp
   box_tree.cpp
   build_plan.cpp
@@ -24,7 +23,6 @@ add_library(wedge_meshprep STATIC
   self_shadow.cpp
   shadow_bounds.cpp
   shadow_lod.cpp
-  shadow_mesh.cpp
   sheet_slab.cpp
   silhouette.cpp
   sliver_zip.cpp

@@ -3,13 +3,13 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "meshprep/adjacency.h"
+#include "formats/adjacency.h"
+#include "formats/shadow_mesh.h"
 #include "meshprep/repair.h"
 #include "meshprep/scene_build.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"
 #include "meshprep/shadow_lod.h"
-#include "meshprep/shadow_mesh.h"
 
 namespace wedge::meshprep {
 

@@ -6,13 +6,13 @@
 
 #include "core/errors.h"
 #include "core/file_io.h"
-#include "meshprep/adjacency.h"
+#include "formats/adjacency.h"
+#include "formats/shadow_mesh.h"
 #include "meshprep/detail/float_rounding.h"
 #include "meshprep/detail/sheet_slab.h"
 #include "meshprep/detail/solid_orientation.h"
 #include "meshprep/detail/surface_check.h"
 #include "meshprep/shadow_lod.h"
-#include "meshprep/shadow_mesh.h"
 
 namespace wedge::meshprep {
 

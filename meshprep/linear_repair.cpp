@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "meshprep/detail/area_normal.h"
+#include "formats/area_normal.h"
 #include "meshprep/detail/planar_hole.h"
 #include "meshprep/detail/solid_orientation.h"
 #include "meshprep/detail/surface_check.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "meshprep/detail/area_normal.h"
+#include "formats/area_normal.h"
 #include "meshprep/detail/float_rounding.h"
 
 namespace wedge::meshprep {

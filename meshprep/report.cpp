@@ -263,7 +263,7 @@ nlohmann::json asset_info_json(const ShadowAsset& asset) {
                      {"edges", t.edges.size()}});
   }
   return {{"generator", asset.generator},
-          {"formatVersion", kShadowAssetVersion},
+          {"formatVersion", asset.version},
           {"meshes", meshes},
           {"receivers", receivers},
           {"lights", lights},

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "formats/adjacency.h"
 #include "formats/scene_import.h"
 #include "formats/shadow_asset.h"
-#include "meshprep/adjacency.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/silhouette.h"

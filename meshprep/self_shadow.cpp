@@ -13,7 +13,7 @@
 #include <stdexcept>
 
 #include "core/geometry.h"
-#include "meshprep/detail/area_normal.h"
+#include "formats/area_normal.h"
 
 namespace wedge::meshprep {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/disjoint_sets.h"
-#include "meshprep/detail/area_normal.h"
+#include "formats/area_normal.h"
 #include "meshprep/detail/directed_edges.h"
 
 namespace wedge::meshprep {

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "formats/adjacency.h"
 #include "formats/mesh_import.h"
-#include "meshprep/adjacency.h"
 
 namespace wedge::meshprep {
 

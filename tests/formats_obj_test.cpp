@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "core/errors.h"
-#include "formats/mesh_import.h"
 #include "formats/detail/obj_reader.h"
+#include "formats/mesh_import.h"
 #include "scratch_folder.h"
 
 namespace wedge {

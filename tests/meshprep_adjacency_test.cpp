@@ -7,9 +7,9 @@
 #include <random>
 
 #include "core/errors.h"
+#include "formats/adjacency.h"
+#include "formats/shadow_mesh.h"
 #include "tests/fixtures/mesh_fixtures.h"
-#include "meshprep/adjacency.h"
-#include "meshprep/shadow_mesh.h"
 
 namespace wedge::meshprep {
 namespace {

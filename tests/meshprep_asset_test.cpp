@@ -11,15 +11,15 @@
 #include <random>
 
 #include "core/errors.h"
+#include "formats/adjacency.h"
 #include "formats/detail/openmesh_soup.h"
 #include "formats/shadow_asset.h"
-#include "meshprep/adjacency.h"
+#include "formats/shadow_mesh.h"
 #include "meshprep/asset_check.h"
 #include "meshprep/caster.h"
 #include "meshprep/detail/float_rounding.h"
 #include "meshprep/repair.h"
 #include "meshprep/scene_build.h"
-#include "meshprep/shadow_mesh.h"
 #include "scratch_folder.h"
 #include "tests/fixtures/mesh_fixtures.h"
 
@@ -243,12 +243,13 @@ TEST(ShadowAsset, NoStoredFaceHasZeroArea) {
 }
 
 TEST(ShadowAsset, PassesTheKhronosValidator) {
-  for (bool draco : {false, true}) {
+  for (const char* kind : {"derived", "stored", "draco"}) {
     AssetWriteOptions options;
-    options.draco = draco;
-    // The plain asset carries shadow proxies and their render meshes.
-    const fs::path file = temporary(draco ? "draco.glb" : "plain.glb");
-    write_shadow_asset(draco ? courtyard() : courtyard_with_proxies(), file, options);
+    options.draco = std::string(kind) == "draco";
+    if (std::string(kind) == "stored") options.layout = ShadowMeshLayout::stored;
+    // The plain assets carry shadow proxies and their render meshes.
+    const fs::path file = temporary(std::string(kind) + ".glb");
+    write_shadow_asset(options.draco ? courtyard() : courtyard_with_proxies(), file, options);
     const fs::path report = temporary("validator.json");
     const std::string command = "NODE_PATH='" WEDGE_NODE_MODULES "' node '" WEDGE_TOOLS_DIR
                                 "/validate_gltf.js' '" +
@@ -260,6 +261,78 @@ TEST(ShadowAsset, PassesTheKhronosValidator) {
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("\"numErrors\": 0"), std::string::npos) << text.substr(0, 2000);
   }
+}
+
+// `mesh` as an asset's caster, with its tables (closed or, open, with border edges).
+AssetMesh caster_of(const std::string& name, const TriangleMesh& mesh, bool closed) {
+  AssetMesh caster;
+  caster.name = name;
+  caster.closed = closed;
+  for (const auto& p : mesh.positions)
+    caster.positions.push_back({float(p[0]), float(p[1]), float(p[2])});
+  caster.triangles = mesh.triangles;
+  Adjacency adjacency = build_adjacency(mesh, name, !closed);
+  caster.shadow = build_shadow_mesh(mesh, adjacency);
+  caster.edges = adjacency.edges;
+  caster.face_edges = adjacency.face_edges;
+  for (const auto& p : mesh.positions) caster.bounds.add(p);
+  return caster;
+}
+
+// The courtyard with shadow proxies and an open caster beside it (a box without its top):
+// the version 4 reader derives every edge table, face edge and shadow mesh bit for bit as
+// the build made them, as the version 3 reader reads them stored.
+TEST(ShadowAssetLayouts, DerivedTablesAreTheStoredOnes) {
+  ShadowAsset asset = courtyard_with_proxies();
+  TriangleMesh lidless = testing::box_mesh({20, 0, 20}, {21, 1, 21});
+  lidless.triangles.erase(lidless.triangles.begin() + 2, lidless.triangles.begin() + 4);
+  asset.meshes.push_back(caster_of("lidless", lidless, false));
+  AssetWriteOptions stored;
+  stored.layout = ShadowMeshLayout::stored;
+  const std::vector<std::uint8_t> compact = encode_shadow_asset(asset, {});
+  const std::vector<std::uint8_t> full = encode_shadow_asset(asset, stored);
+  const ShadowAsset derived = decode_shadow_asset(compact.data(), compact.size(), "v4.glb");
+  const ShadowAsset read = decode_shadow_asset(full.data(), full.size(), "v3.glb");
+  EXPECT_EQ(derived.version, 4);
+  EXPECT_EQ(read.version, 3);
+  EXPECT_EQ(derived.meshes, asset.meshes);
+  EXPECT_EQ(read.meshes, asset.meshes);
+  EXPECT_EQ(derived.loops, read.loops);
+  EXPECT_EQ(derived.lights, read.lights);
+  EXPECT_EQ(derived.receivers, read.receivers);
+  EXPECT_EQ(derived.tree, read.tree);
+}
+
+// A caster's bytes: 12 per welded vertex and 12 per triangle in version 4, against 72 per
+// triangle more for the shadow mesh's vertices, 48 for its indices, 20 per edge and 12
+// per triangle for the face edges in version 3: 10x for a closed mesh (v = t / 2 + 2 -
+// 2g, e = 3t / 2), here within the JSON's few hundred bytes.
+TEST(ShadowAssetLayouts, ADerivedCasterTakesATenthOfTheBytes) {
+  ShadowAsset asset;
+  asset.meshes.push_back(caster_of("torus", testing::torus_mesh(3, 1, 96, 48), true));
+  const size_t t = asset.meshes[0].triangles.size(), v = asset.meshes[0].positions.size();
+  AssetWriteOptions stored;
+  stored.layout = ShadowMeshLayout::stored;
+  const size_t compact = encode_shadow_asset(asset, {}).size();
+  const size_t full = encode_shadow_asset(asset, stored).size();
+  EXPECT_NEAR(double(compact), double(12 * v + 12 * t), 2000);
+  EXPECT_NEAR(double(full), double(12 * v + 12 * t + 72 * t + 48 * t + 30 * t + 12 * t), 2000);
+  EXPECT_GT(full, 9 * compact);
+}
+
+// A version 4 asset's welded mesh must fit its tables: an edge count other than the
+// triangles', or two faces that run an edge the same way, is refused by name.
+TEST(ShadowAssetLayouts, AWeldedMeshThatDoesNotFitIsRefused) {
+  ShadowAsset short_count = courtyard();
+  short_count.meshes[1].edges.pop_back();
+  const std::string counted = read_error(encode_shadow_asset(short_count, {}));
+  EXPECT_NE(counted.find("edgeCount: "), std::string::npos) << counted;
+  EXPECT_NE(counted.find("but the triangles have"), std::string::npos) << counted;
+  ShadowAsset turned = courtyard();
+  std::swap(turned.meshes[1].triangles[0][1], turned.meshes[1].triangles[0][2]);
+  const std::string orientation = read_error(encode_shadow_asset(turned, {}));
+  EXPECT_NE(orientation.find("meshes[1].triangles"), std::string::npos) << orientation;
+  EXPECT_NE(orientation.find("inconsistent orientation"), std::string::npos) << orientation;
 }
 
 // Draco's own decoder (the draco_decoder tool) reads the compressed shadow mesh back:
@@ -328,7 +401,7 @@ TEST(ShadowAssetReader, RefusesTruncatedCorruptForeignAndWrongVersions) {
   EXPECT_NE(read_error(patched(bytes, "\"WEDGE_shadow_asset\":{", "\"WEDGE_shadow_assez\":{"))
                 .find("not a wedgebake shadow asset"),
             std::string::npos);
-  EXPECT_NE(read_error(patched(bytes, "\"version\":3", "\"version\":7")).find("version 7"),
+  EXPECT_NE(read_error(patched(bytes, "\"version\":4", "\"version\":7")).find("version 7"),
             std::string::npos);
   EXPECT_NE(read_error(patched(bytes, "\"treeNode\":", "\"treeNodX\":")).find("treeNode: missing"),
             std::string::npos);

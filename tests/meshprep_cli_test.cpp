@@ -351,7 +351,9 @@ TEST(MeshprepCli, CheckFailsWithExitThreeOnATamperedAsset) {
   ShadowAsset asset = read_shadow_asset(kMeshprep.folder() / "tamper/courtyard.glb");
   asset.loops[0].flags[0] ^= 1;                     // a loop's convexity flag
   asset.meshes[1].shadow.positions[7][0] += 0.25f;  // and a shadow vertex moved off its copy
-  write_shadow_asset(asset, kMeshprep.folder() / "tampered.glb", {});
+  AssetWriteOptions stored;  // so that the shadow mesh is stored as tampered with
+  stored.layout = ShadowMeshLayout::stored;
+  write_shadow_asset(asset, kMeshprep.folder() / "tampered.glb", stored);
   EXPECT_EQ(kMeshprep.run("check tampered.glb", &output), 3);
   EXPECT_NE(output.find("check failed: tampered.glb: mesh 'crate_far': stored shadow mesh differs"),
             std::string::npos)

@@ -130,7 +130,9 @@ TEST(PlanarLightAsset, AnEditedTextureHashOrACorruptPngIsRefused) {
 // A version 1 asset (sphere lights, no "shape") still reads.
 TEST(PlanarLightAsset, VersionOneAssetsStillRead) {
   ShadowAsset asset = build(WEDGE_DATA_DIR "/scenes/courtyard.gltf");
-  std::vector<std::uint8_t> bytes = encode_shadow_asset(asset, {});
+  AssetWriteOptions stored;  // version 3's layout, as version 1 stored it
+  stored.layout = ShadowMeshLayout::stored;
+  std::vector<std::uint8_t> bytes = encode_shadow_asset(asset, stored);
   std::string text(bytes.begin(), bytes.end());
   const auto replace_all = [&](const std::string& from, const std::string& to) {
     ASSERT_EQ(from.size(), to.size());

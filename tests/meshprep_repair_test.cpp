@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "core/errors.h"
-#include "meshprep/adjacency.h"
+#include "formats/adjacency.h"
 #include "meshprep/detail/linear_repair.h"
 #include "meshprep/detail/planar_hole.h"
 #include "meshprep/detail/sheet_slab.h"

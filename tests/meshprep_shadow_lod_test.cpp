@@ -12,8 +12,8 @@
 
 #include "core/errors.h"
 #include "core/geometry.h"
+#include "formats/adjacency.h"
 #include "formats/mesh_import.h"
-#include "meshprep/adjacency.h"
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/repair.h"
 #include "meshprep/self_shadow.h"

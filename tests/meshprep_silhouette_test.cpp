@@ -6,11 +6,11 @@
 #include <numbers>
 #include <set>
 
+#include "formats/adjacency.h"
 #include "formats/mesh_import.h"
-#include "tests/fixtures/mesh_fixtures.h"
-#include "meshprep/adjacency.h"
 #include "meshprep/detail/facing.h"
 #include "meshprep/silhouette.h"
+#include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {
 namespace {

@@ -4,10 +4,10 @@
 
 #include <random>
 
-#include "meshprep/adjacency.h"
+#include "formats/adjacency.h"
+#include "formats/shadow_mesh.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"
-#include "meshprep/shadow_mesh.h"
 #include "tests/fixtures/mesh_fixtures.h"
 
 namespace wedge::meshprep {

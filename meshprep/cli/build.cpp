@@ -27,7 +27,8 @@ struct BuildCommand {
   std::vector<std::string> lights;
   std::string shadow_lod = "off";
   double shadow_lod_error = kLodVisibilityError;
-  bool no_repair = false, draco = false, verbose = false, allow_open = false;
+  bool no_repair = false, draco = false, stored_shadow_meshes = false, verbose = false,
+       allow_open = false;
   int threads = 1;
 };
 
@@ -91,6 +92,7 @@ SceneResult build_one(const BuildCommand& command, const std::filesystem::path& 
                                            : command.output / (input.stem().string() + ".glb");
     AssetWriteOptions write;
     write.draco = command.draco;
+    if (command.stored_shadow_meshes) write.layout = ShadowMeshLayout::stored;
     std::optional<EncodedAsset> encoded;
     {
       StageTimer timer(result.report.times.encode, "meshprep " + result.report.source + ": encode");
@@ -244,7 +246,12 @@ void add_build_command(CLI::App& app, BuildMode mode) {
   build->add_flag("--check-self-intersections", command->options.casters.check_self_intersections,
                   "fail when self-intersections remain");
   build->add_flag("--draco", command->draco,
-                  "compress shadow meshes with KHR_draco_mesh_compression");
+                  "compress shadow meshes with KHR_draco_mesh_compression (implies "
+                  "--stored-shadow-meshes)");
+  build->add_flag("--stored-shadow-meshes", command->stored_shadow_meshes,
+                  "write version 3 assets, which store each caster's edge table and 4t-triangle "
+                  "shadow mesh as drawn, for readers that do not derive them (about 10x the "
+                  "bytes of the default version 4)");
   build->add_flag("-v,--verbose", command->verbose,
                   "also print each repair step's counts and each loop table");
   build->callback([command, mode] {

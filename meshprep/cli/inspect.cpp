@@ -20,7 +20,7 @@ void info(const InspectCommand& command) {
   const ShadowAsset asset = read_shadow_asset(command.asset);
   const nlohmann::json report = asset_info_json(asset);
   std::printf("%s: %s, WEDGE_shadow_asset version %d\n", command.asset.string().c_str(),
-              asset.generator.c_str(), kShadowAssetVersion);
+              asset.generator.c_str(), asset.version);
   for (const AssetMesh& m : asset.meshes) {
     std::printf(
         "  mesh %-24s %8zu triangles, %8zu edges, %8zu shadow triangles, %s, tree node %u\n",

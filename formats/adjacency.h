@@ -10,7 +10,7 @@
 #include "formats/mesh_import.h"
 #include "formats/shadow_asset.h"
 
-namespace wedge::meshprep {
+namespace wedge {
 
 /// Every undirected edge once, and each face's three edges.
 struct Adjacency {
@@ -31,4 +31,4 @@ Adjacency build_adjacency(const TriangleMesh& mesh, const std::string& where,
 /// The corner k (0..2) of face `face` at which `edge` starts, in that face's direction.
 int edge_corner(const Adjacency& adjacency, std::uint32_t face, std::uint32_t edge);
 
-}  // namespace wedge::meshprep
+}  // namespace wedge

@@ -1,8 +1,8 @@
-#include "meshprep/adjacency.h"
+#include "formats/adjacency.h"
 
 #include "core/errors.h"
 
-namespace wedge::meshprep {
+namespace wedge {
 
 namespace {
 
@@ -97,4 +97,4 @@ int edge_corner(const Adjacency& adjacency, std::uint32_t face, std::uint32_t ed
   return edges[0] == edge ? 0 : edges[1] == edge ? 1 : 2;
 }
 
-}  // namespace wedge::meshprep
+}  // namespace wedge

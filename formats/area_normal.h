@@ -1,5 +1,5 @@
-// The normal of a mesh triangle, and the area-weighted normal of a vertex, for the sink,
-// the shadow mesh and the self-shadow rays alike.
+// The normal of a mesh triangle, and the area-weighted normal of a vertex, for the shadow
+// mesh, the proxy sink and the self-shadow rays alike.
 #pragma once
 
 #include <array>
@@ -8,7 +8,7 @@
 
 #include "formats/mesh_import.h"
 
-namespace wedge::meshprep {
+namespace wedge {
 
 /// (b - a) x (c - a) for triangle `t` = (a, b, c) of `mesh`: outward for a
 /// counter-clockwise face, its length twice the face's area.
@@ -34,4 +34,4 @@ inline std::vector<std::array<double, 3>> area_vertex_normals(const TriangleMesh
   return normals;
 }
 
-}  // namespace wedge::meshprep
+}  // namespace wedge

@@ -1,10 +1,10 @@
-#include "meshprep/shadow_mesh.h"
+#include "formats/shadow_mesh.h"
 
 #include <cmath>
 
-#include "meshprep/detail/area_normal.h"
+#include "formats/area_normal.h"
 
-namespace wedge::meshprep {
+namespace wedge {
 
 namespace {
 
@@ -65,4 +65,4 @@ std::vector<std::array<double, 3>> extrude_shadow_mesh(const ShadowMeshData& sha
   return moved;
 }
 
-}  // namespace wedge::meshprep
+}  // namespace wedge

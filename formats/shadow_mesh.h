@@ -3,11 +3,11 @@
 // stretches into a side of the shadow volume when one of its triangles faces away.
 #pragma once
 
+#include "formats/adjacency.h"
 #include "formats/mesh_import.h"
 #include "formats/shadow_asset.h"
-#include "meshprep/adjacency.h"
 
-namespace wedge::meshprep {
+namespace wedge {
 
 /// Builds the shadow mesh of a closed, consistently oriented mesh: 3t vertices (corner k
 /// of face f is vertex 3f + k, with f's unit normal), the t triangles, then for each edge
@@ -26,4 +26,4 @@ std::vector<std::array<double, 3>> extrude_shadow_mesh(const ShadowMeshData& sha
                                                        const std::array<double, 3>& light,
                                                        double range);
 
-}  // namespace wedge::meshprep
+}  // namespace wedge
