@@ -141,7 +141,7 @@ TriangleMesh shadow_geometry(const TriangleMesh& full, const LodTolerance& lod,
 }  // namespace
 
 void add_caster_tables(AssetMesh& asset, const std::string& mesh, bool allow_open,
-                       CasterReport& report) {
+                       CasterReport& report, bool shadow_mesh) {
   TriangleMesh caster;
   caster.positions.reserve(asset.positions.size());
   for (const auto& p : asset.positions) caster.positions.push_back({p[0], p[1], p[2]});
@@ -151,14 +151,17 @@ void add_caster_tables(AssetMesh& asset, const std::string& mesh, bool allow_ope
     StageTimer timer(report.times.adjacency, progress_stage(mesh, "adjacency"));
     adjacency = build_adjacency(caster, mesh, allow_open);
   }
-  {
+  if (shadow_mesh) {
     StageTimer timer(report.times.shadow_mesh, progress_stage(mesh, "shadow mesh"));
     asset.shadow = build_shadow_mesh(caster, adjacency);
   }
   asset.edges = std::move(adjacency.edges);
   asset.face_edges = std::move(adjacency.face_edges);
-  report.shadow_triangles = asset.shadow.indices.size() / 3;
-  report.shadow_vertices = asset.shadow.positions.size();
+  // A face's own triangle, and two per edge with two faces (build_shadow_mesh).
+  const auto quads = static_cast<size_t>(std::count_if(
+      asset.edges.begin(), asset.edges.end(), [](const EdgeRecord& e) { return e.f1 != kNoFace; }));
+  report.shadow_triangles = asset.triangles.size() + 2 * quads;
+  report.shadow_vertices = 3 * asset.triangles.size();
   report.edges = asset.edges.size();
 }
 
@@ -315,7 +318,7 @@ AssetMesh prepare_surface(const std::string& name, const std::string& mesh,
     }
   }
   asset.triangles = caster.triangles;
-  add_caster_tables(asset, mesh, allow_open, report);
+  add_caster_tables(asset, mesh, allow_open, report, options.shadow_mesh);
   return asset;
 }
 

@@ -31,6 +31,9 @@ struct CasterOptions {
   bool strict = false;                    ///< --strict: fail when any repair would be needed
   OnOpen on_open = OnOpen::slab;          ///< --on-open
   bool check_self_intersections = false;  ///< --check-self-intersections
+  /// Build the shadow mesh: off where the asset derives it on read (version 4), so that a
+  /// build neither computes nor holds it (`AssetMesh::shadow` stays empty).
+  bool shadow_mesh = true;
   /// The input file, which starts every message about a mesh ("scene.glb: mesh 'x'").
   std::string source;
 };
@@ -79,9 +82,10 @@ bool looks_like_receiver(double capped_share, double mean_thickness, double diag
 /// counts: the last step of prepare_caster, which the caster cache runs afresh on the
 /// geometry it stores (the tables are a pure function of it, and several times its size).
 /// `mesh` names the mesh in errors; `allow_open` lets edges with one face through
-/// (build_adjacency).
+/// (build_adjacency); without `shadow_mesh` the shadow mesh is left empty (its counts are
+/// still reported).
 void add_caster_tables(AssetMesh& asset, const std::string& mesh, bool allow_open,
-                       CasterReport& report);
+                       CasterReport& report, bool shadow_mesh = true);
 
 /// Runs a caster through repair, verification, adjacency and shadow-mesh building. The
 /// checks run on the mesh as stored (float positions), the same ones `meshprep check`

@@ -156,7 +156,8 @@ std::filesystem::path CasterCache::entry(const std::string& key) const {
   return folder_ / key.substr(0, 2) / (key + ".wcache");
 }
 
-CacheLookup CasterCache::load(const std::string& key, const std::string& source) const {
+CacheLookup CasterCache::load(const std::string& key, const std::string& source,
+                              bool shadow_mesh) const {
   const std::filesystem::path file = entry(key);
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(file, ec);
@@ -173,11 +174,12 @@ CacheLookup CasterCache::load(const std::string& key, const std::string& source)
   in.seekg(0);
   if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
     return refused("cannot be read");
-  return decode(bytes, key, file.string(), source);
+  return decode(bytes, key, file.string(), source, shadow_mesh);
 }
 
 CacheLookup CasterCache::decode(const std::string& bytes, const std::string& key,
-                                const std::string& file, const std::string& source) {
+                                const std::string& file, const std::string& source,
+                                bool shadow_mesh) {
   const auto refused = [&](const std::string& why) {
     return CacheLookup{std::nullopt, file + ": " + why + "; rebuilt"};
   };
@@ -201,7 +203,7 @@ CacheLookup CasterCache::decode(const std::string& bytes, const std::string& key
         GeometryReader(bytes.data() + geometry_at, bytes.size() - geometry_at).mesh();
     if (!mesh) return refused("damaged");
     mesh->name = caster.report.name;
-    add_caster_tables(*mesh, file, !mesh->closed, caster.report);
+    add_caster_tables(*mesh, file, !mesh->closed, caster.report, shadow_mesh);
     caster.mesh = std::move(*mesh);
     caster.report.cached = true;
     for (std::string& warning : caster.report.warnings)

@@ -59,13 +59,17 @@ class CasterCache {
                          const CasterOptions& options, const LodTolerance* lod);
 
   /// The entry of `key`, whose messages name `source` (CasterOptions::source); no caster
-  /// when there is none, or when the one there cannot be used (the problem says why).
-  CacheLookup load(const std::string& key, const std::string& source) const;
+  /// when there is none, or when the one there cannot be used (the problem says why). Its
+  /// tables are derived again, the shadow mesh only with `shadow_mesh`
+  /// (CasterOptions::shadow_mesh).
+  CacheLookup load(const std::string& key, const std::string& source,
+                   bool shadow_mesh = true) const;
 
   /// What load makes of the entry bytes `bytes`, read from `file`, for `key` (also the
   /// cache fuzz target's entry point).
   static CacheLookup decode(const std::string& bytes, const std::string& key,
-                            const std::string& file, const std::string& source);
+                            const std::string& file, const std::string& source,
+                            bool shadow_mesh = true);
 
   /// Stores `caster`, prepared from `source`, under `key`, atomically. Returns an empty
   /// string, or why the entry could not be written (the build goes on without it).

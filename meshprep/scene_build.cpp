@@ -178,7 +178,8 @@ std::vector<CasterOutcome> prepare_casters(const std::vector<ImportedMesh>& mesh
         const LodTolerance* field = tolerance ? &*tolerance : nullptr;
         const std::string key =
             cache ? CasterCache::key(mesh.name, mesh.mesh, options, field) : std::string();
-        CacheLookup cached = cache ? cache->load(key, options.source) : CacheLookup{};
+        CacheLookup cached =
+            cache ? cache->load(key, options.source, options.shadow_mesh) : CacheLookup{};
         if (!cached.problem.empty()) cache_warning("cache entry " + cached.problem);
         if (cached.caster) {
           outcome.mesh = std::move(cached.caster->mesh);

@@ -320,6 +320,26 @@ TEST(ShadowAssetLayouts, ADerivedCasterTakesATenthOfTheBytes) {
   EXPECT_GT(full, 9 * compact);
 }
 
+// A build for a version 4 asset leaves the shadow mesh to the reader: the caster holds
+// none, reports the same counts, and the asset is byte for byte the one a build with the
+// shadow mesh writes.
+TEST(ShadowAssetLayouts, ABuildForADerivedAssetMakesNoShadowMesh) {
+  const TriangleMesh torus = testing::torus_mesh(1.3, 0.37, 30, 14);
+  CasterReport with_report, without_report;
+  CasterOptions without;
+  without.shadow_mesh = false;
+  ShadowAsset with_mesh, without_mesh;
+  with_mesh.meshes.push_back(prepare_caster("torus", torus, {}, with_report));
+  without_mesh.meshes.push_back(prepare_caster("torus", torus, without, without_report));
+  EXPECT_TRUE(without_mesh.meshes[0].shadow.indices.empty());
+  EXPECT_EQ(without_report.shadow_triangles, with_mesh.meshes[0].shadow.indices.size() / 3);
+  EXPECT_EQ(without_report.shadow_vertices, with_mesh.meshes[0].shadow.positions.size());
+  with_mesh.tree.bounds = without_mesh.tree.bounds = with_mesh.meshes[0].bounds;
+  const std::vector<std::uint8_t> bytes = encode_shadow_asset(without_mesh, {});
+  EXPECT_EQ(bytes, encode_shadow_asset(with_mesh, {}));
+  EXPECT_EQ(decode_shadow_asset(bytes.data(), bytes.size(), "v4.glb").meshes, with_mesh.meshes);
+}
+
 // A version 4 asset's welded mesh must fit its tables: an edge count other than the
 // triangles', or two faces that run an edge the same way, is refused by name.
 TEST(ShadowAssetLayouts, AWeldedMeshThatDoesNotFitIsRefused) {

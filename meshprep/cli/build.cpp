@@ -85,14 +85,16 @@ CLI::Validator asset_output() {
 SceneResult build_one(const BuildCommand& command, const std::filesystem::path& input) {
   SceneResult result;
   try {
-    ShadowAsset named = build_scene(input, command.options, result.report);
+    AssetWriteOptions write;
+    write.draco = command.draco;
+    if (command.stored_shadow_meshes) write.layout = ShadowMeshLayout::stored;
+    BuildOptions options = command.options;
+    options.casters.shadow_mesh = write.written_layout() == ShadowMeshLayout::stored;
+    ShadowAsset named = build_scene(input, options, result.report);
     named.generator = std::string("wedgebake meshprep ") + WEDGE_VERSION;
     const std::filesystem::path file = names_one_file(command.output)
                                            ? command.output
                                            : command.output / (input.stem().string() + ".glb");
-    AssetWriteOptions write;
-    write.draco = command.draco;
-    if (command.stored_shadow_meshes) write.layout = ShadowMeshLayout::stored;
     std::optional<EncodedAsset> encoded;
     {
       StageTimer timer(result.report.times.encode, "meshprep " + result.report.source + ": encode");
