@@ -212,7 +212,8 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
   // ones stay below them.
   std::map<std::string, std::vector<nlohmann::json>> growth;
   for (const auto& row : report["growth"]) growth[row["method"]].push_back(row);
-  ASSERT_EQ(growth.size(), 6u);
+  // Five methods with LOD off, and the four penumbra-wedge ones with LOD auto.
+  ASSERT_EQ(growth.size(), 9u);
   // LOD off against auto: each series' whole-scene row draws its own asset's silhouette
   // edges, one wedge each (every caster is in view and in range).
   const auto loop_edges = [](const fs::path& file) {
@@ -229,6 +230,18 @@ TEST(WedgeviewCli, BenchChartsErrorAgainstFrameTimeAndFrameTimeAgainstWedges) {
             loop_edges(kWedgeview.folder() / "bench_assets/courtyard.glb"));
   EXPECT_DOUBLE_EQ(lod["wedgesOffOverAuto"].get<double>(),
                    lod["off"]["wedges"].get<double>() / lod["auto"]["wedges"].get<double>());
+  // Each penumbra-wedge method's own shadow pass, LOD off against auto, at the same wedges.
+  ASSERT_EQ(lod["methods"].size(), 4u);
+  for (const auto& method : lod["methods"]) {
+    const std::string name = method["method"];
+    EXPECT_EQ(method["off"], growth[name].back()) << name;
+    EXPECT_EQ(method["auto"], growth[name + "+lod"].back()) << name;
+    EXPECT_EQ(method["auto"]["wedges"], lod["auto"]["wedges"]) << name;
+    EXPECT_DOUBLE_EQ(method["shadowPassOffOverAuto"].get<double>(),
+                     method["off"]["shadowPassMilliseconds"].get<double>() /
+                         method["auto"]["shadowPassMilliseconds"].get<double>())
+        << name;
+  }
   EXPECT_EQ(growth["wedge-fused"].front()["drawCalls"], growth["wedge-fused"].back()["drawCalls"]);
   const auto& batched = growth["wedge-batched"];
   ASSERT_EQ(batched.size(), 3u);

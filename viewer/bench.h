@@ -77,13 +77,13 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options);
 /// hard, wedge-thesis, wedge-loop and wedge-batched, and writes `frame_time_vs_wedges.csv`
 /// and `.png` into `options.output`: thesis 4.5's table of the original algorithm against
 /// the per-loop one as the wedge count grows. With `lod` (the same scene built with
-/// `meshprep build --shadow-lod`), its prefixes are rendered with wedge-batched too, as the
-/// series "wedge-batched+lod" at its own wedge counts: where LOD puts the same scene.
-/// Returns the JSON rows.
+/// `meshprep build --shadow-lod`), its prefixes are rendered with every penumbra-wedge
+/// method too, each as the series lod_series(method) at its own wedge counts: where LOD
+/// puts the same scene, in wedges and in shadow-pass time. Returns the JSON rows.
 nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& options,
                                 const ShadowAsset* lod = nullptr);
 
-/// The series name of run_growth_bench's LOD rows.
-inline constexpr const char* kLodSeries = "wedge-batched+lod";
+/// The series name of run_growth_bench's LOD rows of `method`: "wedge-batched+lod".
+inline std::string lod_series(std::string_view method) { return std::string(method) + "+lod"; }
 
 }  // namespace wedge::viewer

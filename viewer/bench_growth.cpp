@@ -59,22 +59,27 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
   for (size_t count : sizes)
     for (size_t m = 0; m < methods.size(); ++m)
       rows[m].push_back(measure(asset, count, methods[m]));
-  // Every method's x is the scene's silhouette wedge count, wedge-batched's (hard draws
-  // none, wedge-fused draws the potential silhouettes' too).
-  const size_t batched = size_t(
-      std::find(methods.begin(), methods.end(), bench_target_method().name) - methods.begin());
-  for (size_t m = 0; m < methods.size(); ++m) {
-    for (size_t i = 0; i < rows[m].size(); ++i) {
-      if (m == batched) continue;
-      rows[m][i].wedges = rows[batched][i].wedges;
+  // With LOD, every penumbra-wedge method again on the LOD asset's prefixes.
+  const size_t plain_methods = methods.size();
+  if (lod) {
+    for (size_t m = 0; m < plain_methods; ++m) {
+      if (find_method(methods[m]).family != MethodFamily::penumbra_wedges) continue;
+      rows.emplace_back();
+      for (size_t count : sizes)
+        rows.back().push_back(measure(*lod, std::min(count, lod->meshes.size()), methods[m]));
+      methods.push_back(lod_series(methods[m]));
     }
   }
-  if (lod) {
-    methods.emplace_back(kLodSeries);
-    rows.emplace_back();
-    for (size_t count : sizes)
-      rows.back().push_back(measure(*lod, std::min(count, lod->meshes.size()),
-                                    std::string(bench_target_method().name)));
+  // Every method's x is its asset's silhouette wedge count, wedge-batched's (hard draws
+  // none, wedge-fused draws the potential silhouettes' too).
+  const auto row_of = [&](const std::string& name) {
+    return size_t(std::find(methods.begin(), methods.end(), name) - methods.begin());
+  };
+  const std::string target(bench_target_method().name);
+  for (size_t m = 0; m < methods.size(); ++m) {
+    const size_t counted = row_of(m < plain_methods ? target : lod_series(target));
+    if (m == counted) continue;
+    for (size_t i = 0; i < rows[m].size(); ++i) rows[m][i].wedges = rows[counted][i].wedges;
   }
   // One block per method, so the chart's lines join only that method's points.
   std::ostringstream csv;

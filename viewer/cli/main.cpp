@@ -223,21 +223,33 @@ void run(ViewCommand& command) {
   write_json_report(command.json, report);
 }
 
-// LOD off against auto on the whole growth scene: wedge-batched's rows of both at the
+// LOD off against auto on the whole growth scene, for `method`: its rows of both at the
 // largest caster count.
-nlohmann::json lod_summary(const nlohmann::json& growth) {
+nlohmann::json lod_summary(const nlohmann::json& growth, std::string_view method) {
   nlohmann::json off, on;
   for (const auto& row : growth) {
-    const std::string method = row["method"].get<std::string>();
-    if (method == bench_target_method().name) off = row;
-    if (method == kLodSeries) on = row;
+    const std::string name = row["method"].get<std::string>();
+    if (name == method) off = row;
+    if (name == lod_series(method)) on = row;
   }
-  return {{"off", off},
+  return {{"method", method},
+          {"off", off},
           {"auto", on},
           {"wedgesOffOverAuto",
            off["wedges"].get<double>() / std::max(1.0, on["wedges"].get<double>())},
           {"shadowPassOffOverAuto", off["shadowPassMilliseconds"].get<double>() /
                                         on["shadowPassMilliseconds"].get<double>()}};
+}
+
+// lod_summary for the bench's target method, with `methods` holding every penumbra-wedge
+// method's.
+nlohmann::json lod_summaries(const nlohmann::json& growth) {
+  nlohmann::json summary = lod_summary(growth, bench_target_method().name);
+  summary["methods"] = nlohmann::json::array();
+  for (const MethodEntry& entry : shadow_methods())
+    if (entry.family == MethodFamily::penumbra_wedges)
+      summary["methods"].push_back(lod_summary(growth, entry.name));
+  return summary;
 }
 
 struct BenchCommand {
@@ -358,7 +370,7 @@ void run_bench_command(BenchCommand& command) {
   std::optional<ShadowAsset> growth_lod;
   if (!command.growth_lod.empty()) growth_lod = read_shadow_asset(command.growth_lod);
   report["growth"] = run_growth_bench(growth, growth_options, growth_lod ? &*growth_lod : nullptr);
-  if (growth_lod) report["shadowLod"] = lod_summary(report["growth"]);
+  if (growth_lod) report["shadowLod"] = lod_summaries(report["growth"]);
   for (const auto& row : report["growth"])
     std::printf(
         "growth: %-14s %3zu casters %5zu wedges %9.2f ms (shadow pass %8.2f ms) %5zu draw "
@@ -367,11 +379,15 @@ void run_bench_command(BenchCommand& command) {
         row["wedges"].get<size_t>(), row["frameMilliseconds"].get<double>(),
         row["shadowPassMilliseconds"].get<double>(), row["drawCalls"].get<size_t>());
   if (report.contains("shadowLod"))
-    std::printf("shadow LOD: %zu wedges off, %zu auto (%.2fx fewer), shadow pass %.2fx faster\n",
-                report["shadowLod"]["off"]["wedges"].get<size_t>(),
-                report["shadowLod"]["auto"]["wedges"].get<size_t>(),
-                report["shadowLod"]["wedgesOffOverAuto"].get<double>(),
-                report["shadowLod"]["shadowPassOffOverAuto"].get<double>());
+    for (const auto& lod : report["shadowLod"]["methods"])
+      std::printf(
+          "shadow LOD, %-13s %zu wedges off, %zu auto (%.2fx fewer), shadow pass %.2f against "
+          "%.2f ms: %.2fx faster\n",
+          lod["method"].get<std::string>().c_str(), lod["off"]["wedges"].get<size_t>(),
+          lod["auto"]["wedges"].get<size_t>(), lod["wedgesOffOverAuto"].get<double>(),
+          lod["off"]["shadowPassMilliseconds"].get<double>(),
+          lod["auto"]["shadowPassMilliseconds"].get<double>(),
+          lod["shadowPassOffOverAuto"].get<double>());
   std::printf("charts: %s, %s\n", (command.output / "speed_vs_accuracy.png").string().c_str(),
               (command.output / "frame_time_vs_wedges.png").string().c_str());
   write_json_report(command.json, report);
@@ -424,7 +440,8 @@ int bench_main(int argc, char** argv) {
       ->check(input_file());
   app.add_option("--growth-lod", bench.growth_lod,
                  "the growth scene built with meshprep build --shadow-lod: its prefixes join "
-                 "the growth chart as wedge-batched+lod, LOD off against auto")
+                 "the growth chart as each penumbra-wedge method's +lod series, LOD off against "
+                 "auto in wedges and shadow-pass time")
       ->check(input_file());
   app.add_option("--json", bench.json, "write the report as JSON")
       ->check(output_file({".json"}, "--json"));
