@@ -99,9 +99,18 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
   }
   const std::filesystem::path csv_file = options.output / "frame_time_vs_wedges.csv";
   write_text_atomically(csv_file, csv.str());
+  // Each series' colour is its method's, LOD off or on.
+  std::vector<std::string> bases;
+  for (const std::string& method : methods) {
+    size_t base = 0;
+    while (base < plain_methods && lod_series(methods[base]) != method && methods[base] != method)
+      ++base;
+    bases.push_back(std::to_string(base + 1));
+  }
   render_gnuplot(options.output / "frame_time_vs_wedges.png", charts::frame_time_vs_wedges,
                  {{"csv", gnuplot_string(readable_path(csv_file).string())},
-                  {"methods", gnuplot_words(methods)}});
+                  {"methods", gnuplot_words(methods)},
+                  {"bases", gnuplot_words(bases)}});
   return report;
 }
 
