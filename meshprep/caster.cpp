@@ -124,6 +124,7 @@ TriangleMesh shadow_geometry(const TriangleMesh& full, const LodTolerance& lod,
   report.lod_min_tolerance = proxy.min_tolerance;
   report.lod_max_tolerance = proxy.max_tolerance;
   report.lod_self_shadowed = proxy.self_shadowed;
+  report.lod_rounds = static_cast<size_t>(proxy.rounds);
   report.times.lod_rays += proxy.rays_seconds;
   report.times.lod_collapses += proxy.collapse_seconds;
   report.times.lod_checks += proxy.check_seconds;

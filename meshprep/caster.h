@@ -65,6 +65,8 @@ struct CasterReport {
   double lod_min_tolerance = 0, lod_max_tolerance = 0;
   /// --shadow-lod auto: render vertices whose tolerance the caster's own shadow set.
   size_t lod_self_shadowed = 0;
+  /// --shadow-lod: simplifications run (ShadowProxy::rounds), 0 without one.
+  size_t lod_rounds = 0;
   /// Shells sealed inside another shell of the caster, dropped (enclosed_shell_faces in
   /// repair.h), and their triangles.
   size_t enclosed_shells = 0, enclosed_triangles = 0;

@@ -25,13 +25,13 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ClosureCheck, polygon_mesh, closed, boundary_
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(CasterReport, name, triangles_in, repairs, check,
                                    shadow_triangles, shadow_vertices, edges, warnings, capped_share,
                                    mean_thickness, proxy_triangles, lod_min_tolerance,
-                                   lod_max_tolerance, lod_self_shadowed, enclosed_shells,
-                                   enclosed_triangles)
+                                   lod_max_tolerance, lod_self_shadowed, lod_rounds,
+                                   enclosed_shells, enclosed_triangles)
 
 namespace {
 
 // Bumped whenever an entry's layout or what prepare_caster computes changes.
-constexpr char kMagic[] = "WEDGECACHE4\n";
+constexpr char kMagic[] = "WEDGECACHE5\n";
 constexpr size_t kMagicSize = sizeof kMagic - 1;
 // After the magic: the entry's key and the SHA-256 of everything after them, both as
 // 64 hex digits, then the JSON report's size, the report and the geometry.

@@ -80,7 +80,8 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
                       {"shadowLod",
                        {{"proxyTriangles", c.proxy_triangles},
                         {"tolerance", {{"min", c.lod_min_tolerance}, {"max", c.lod_max_tolerance}}},
-                        {"selfShadowedVertices", c.lod_self_shadowed}}},
+                        {"selfShadowedVertices", c.lod_self_shadowed},
+                        {"rounds", c.lod_rounds}}},
                       {"enclosedShellsDropped",
                        {{"shells", c.enclosed_shells}, {"triangles", c.enclosed_triangles}}},
                       {"cached", c.cached},
@@ -150,6 +151,7 @@ void print_scene_summary(std::FILE* out, const SceneReport& report, const BuildF
                    c.proxy_triangles, c.triangles_in, c.lod_min_tolerance, c.lod_max_tolerance);
       if (c.lod_self_shadowed > 0)
         std::fprintf(out, " (%zu vertices bounded by its shadow on itself)", c.lod_self_shadowed);
+      if (c.lod_rounds > 1) std::fprintf(out, ", %zu simplifications", c.lod_rounds);
       std::fprintf(out, "\n");
     }
     if (c.enclosed_shells > 0)

@@ -5,10 +5,8 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
-#include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_filter.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/GarlandHeckbert_plane_policies.h>
-#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +20,7 @@
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/detail/facing.h"
 #include "meshprep/detail/float_rounding.h"
+#include "meshprep/detail/lazy_collapse.h"
 #include "meshprep/detail/stage_times.h"
 #include "meshprep/proxy_sink.h"
 #include "meshprep/self_shadow.h"
@@ -260,15 +259,6 @@ class InsideQuadricPolicy {
   mutable SmallFaceSet star_faces_;
 };
 
-// Collapses go cheapest first until none is left: the cost refuses every collapse over
-// the budget, so none of those enters the queue.
-struct UntilNoneLeft {
-  template <typename Profile>
-  bool operator()(const double&, const Profile&, size_t, size_t) const {
-    return false;
-  }
-};
-
 // The proxy's faces in a uniform grid of cubes, so that a collapse can test its new faces
 // against the faces near them: CGAL's collapse tests only the faces around the edge, and
 // an inward collapse in a part thinner than the tolerance would cross its far side.
@@ -295,8 +285,15 @@ class FaceGrid {
     ++stamp_;
     bool found = false;
     visit_cells(box, [&](std::vector<Face>& faces) {
-      for (Face f : faces) {
-        if (found || mesh_.is_removed(f) || seen_[f.idx()] == stamp_) continue;
+      // The cell drops, as it is read, the faces that went and the second filing of a
+      // face filed again after a collapse about it: otherwise cells fill up with them.
+      ++cell_stamp_;
+      size_t kept = 0;
+      for (const Face f : faces) {
+        if (mesh_.is_removed(f) || filed_[f.idx()] == cell_stamp_) continue;
+        filed_[f.idx()] = cell_stamp_;
+        faces[kept++] = f;
+        if (found || seen_[f.idx()] == stamp_) continue;
         seen_[f.idx()] = stamp_;
         // The box first: most faces filed near the new one are not near it, and the box
         // spares their walk around the half-edges.
@@ -328,6 +325,7 @@ class FaceGrid {
                   CGAL::do_intersect(Kernel::Segment_3(far[0], far[1]), triangle);
         }
       }
+      faces.resize(kept);
     });
     return found;
   }
@@ -340,6 +338,7 @@ class FaceGrid {
     visit_cells(box, [&](std::vector<Face>& faces) { faces.push_back(f); });
     if (seen_.size() <= f.idx()) {
       seen_.resize(f.idx() + 1, 0);
+      filed_.resize(f.idx() + 1, 0);
       boxes_.resize(f.idx() + 1);
     }
     boxes_[f.idx()] = box;
@@ -360,10 +359,11 @@ class FaceGrid {
   double cell_;
   std::unordered_map<std::uint64_t, std::vector<Face>> cells_;
   std::vector<std::uint32_t> seen_;
+  std::vector<std::uint32_t> filed_;  ///< per face: the cell visit that last kept it
   /// Each face's box as it is now: a face changes only in a collapse about one of its
   /// corners, after which insert_around files it again.
   std::vector<CGAL::Bbox_3> boxes_;
-  std::uint32_t stamp_ = 0;
+  std::uint32_t stamp_ = 0, cell_stamp_ = 0;
 };
 
 // Refuses collapses whose new faces would cross the rest of the proxy (FaceGrid), after
@@ -399,16 +399,6 @@ struct NoCrossing {
       if (grid->crosses(star[i].v0, *placement, star[i].v2, profile.v0(), profile.v1()))
         return boost::none;
     return placement;
-  }
-};
-
-// Files each collapse's new faces in the grid.
-struct GridKeeper : SMS::Edge_collapse_visitor_base<SurfaceMesh> {
-  FaceGrid* grid;
-  explicit GridKeeper(FaceGrid* faces) : grid(faces) {}
-  template <typename Profile>
-  void OnCollapsed(const Profile&, Vertex kept) const {
-    grid->insert_around(kept);
   }
 };
 
@@ -457,11 +447,10 @@ SurfaceMesh simplified(const TriangleMesh& full, const std::vector<double>& metr
   Quadrics quadrics(mesh);
   const InsideQuadricPolicy policy(quadrics, full, metres);
   FaceGrid grid(mesh, cell);
-  collapses = static_cast<size_t>(SMS::edge_collapse(mesh, UntilNoneLeft(),
-                                                     CGAL::parameters::get_cost(policy)
-                                                         .get_placement(policy)
-                                                         .filter(NoCrossing{&grid, &lights})
-                                                         .visitor(GridKeeper(&grid))));
+  // Collapses go cheapest first until none is left: the cost refuses every collapse over
+  // the budget. Each collapse files its new faces in the grid.
+  collapses = collapse_lazily(mesh, policy, NoCrossing{&grid, &lights},
+                              [&](Vertex kept) { grid.insert_around(kept); });
   mesh.collect_garbage();
   return mesh;
 }

@@ -1,9 +1,9 @@
 // Shadow LOD: the coarsest closed, outward 2-manifold inside a caster whose silhouette
 // lies within a tolerance of the full mesh's (`meshprep build --shadow-lod`,
-// docs/shadow-lod.md). Edge collapse by CGAL's Surface_mesh_simplification with
-// Garland-Heckbert plane quadrics (SIGGRAPH 1997), each collapse placed inside the
-// current mesh as in Sander et al.'s progressive hulls ("Silhouette Clipping",
-// SIGGRAPH 2000, section 3), so the proxy never covers a lit face of the render mesh.
+// docs/shadow-lod.md). Edge collapse with lazy costs (detail/lazy_collapse.h) over CGAL's
+// Surface_mesh and its Garland-Heckbert plane quadrics (SIGGRAPH 1997), each collapse placed inside
+// the current mesh as in Sander et al.'s progressive hulls ("Silhouette Clipping", SIGGRAPH 2000,
+// section 3), so the proxy never covers a lit face of the render mesh.
 #pragma once
 
 #include <array>

@@ -15,6 +15,7 @@
 #include "formats/adjacency.h"
 #include "formats/mesh_import.h"
 #include "meshprep/detail/cgal_mesh.h"
+#include "meshprep/detail/lazy_collapse.h"
 #include "meshprep/repair.h"
 #include "meshprep/self_shadow.h"
 #include "meshprep/shadow_lod.h"
@@ -138,6 +139,65 @@ TEST(ShadowLodDistance, PointToTriangleMatchesCgal) {
       const double slack = shape == 3 ? 4e-9 : 1e-12 + 1e-9 * theirs;
       ASSERT_NEAR(ours, theirs, slack) << "shape " << shape << " trial " << trial;
     }
+}
+
+// The lazy collapse loop (detail/lazy_collapse.h) under a plain policy: edges shorter than
+// 0.3 collapse to their midpoints. Each collapse takes one vertex, three edges and two
+// faces, the mesh stays a closed 2-manifold of the sphere's Euler characteristic, and no
+// edge shorter than 0.3 is left that CGAL's tests would let collapse.
+struct ShortEdges {
+  static constexpr double kLongest = 0.3;
+  mutable size_t updates = 0;
+  template <typename Points>
+  void initialize(const SurfaceMesh&, Points, const Kernel&) const {}
+  template <typename Profile>
+  void update_after_collapse(const Profile&, SurfaceMesh::Vertex_index) const {
+    ++updates;
+  }
+  template <typename Profile>
+  boost::optional<Point> operator()(const Profile& profile) const {
+    return CGAL::midpoint(profile.p0(), profile.p1());
+  }
+  template <typename Profile>
+  boost::optional<double> operator()(const Profile& profile, const boost::optional<Point>&) const {
+    const double length2 = CGAL::squared_distance(profile.p0(), profile.p1());
+    if (length2 > kLongest * kLongest) return boost::none;
+    return length2;
+  }
+};
+
+TEST(LazyCollapse, KeepsAClosedManifoldAndCollapsesEveryShortEdgeItMay) {
+  SurfaceMesh mesh = halfedge_mesh(testing::sphere_mesh({0, 0, 0}, 1, 24, 48));
+  const auto vertices = mesh.number_of_vertices(), edges = mesh.number_of_edges(),
+             faces = mesh.number_of_faces();
+  const ShortEdges policy;
+  size_t reported = 0;
+  const auto pass = [](const auto&, const boost::optional<Point>& placement) { return placement; };
+  const size_t collapses = collapse_lazily(mesh, policy, pass, [&](auto) { ++reported; });
+  ASSERT_GT(collapses, 100u);
+  EXPECT_EQ(reported, collapses);
+  EXPECT_EQ(policy.updates, collapses);
+  EXPECT_EQ(mesh.number_of_vertices(), vertices - collapses);
+  EXPECT_EQ(mesh.number_of_edges(), edges - 3 * collapses);
+  EXPECT_EQ(mesh.number_of_faces(), faces - 2 * collapses);
+  mesh.collect_garbage();
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+  EXPECT_TRUE(CGAL::is_closed(mesh));
+  EXPECT_EQ(static_cast<long>(mesh.number_of_vertices()) -
+                static_cast<long>(mesh.number_of_edges()) +
+                static_cast<long>(mesh.number_of_faces()),
+            2);
+  // What is left short, CGAL's own tests refuse.
+  using Profile = lazy_collapse_detail::Profile;
+  for (const auto e : mesh.edges()) {
+    const Profile profile(mesh.halfedge(e), mesh, Kernel(), get(CGAL::vertex_index, mesh),
+                          mesh.points(), get(CGAL::halfedge_index, mesh), false);
+    if (!policy(profile, boost::none)) continue;
+    const Point middle = CGAL::midpoint(profile.p0(), profile.p1());
+    EXPECT_FALSE(lazy_collapse_detail::topologically_valid(mesh, profile) &&
+                 lazy_collapse_detail::geometrically_valid(mesh, profile, middle))
+        << "edge " << e.idx() << " could still collapse";
+  }
 }
 
 TEST(ShadowLodContainment, CountsPointsStrictlyInsideACube) {
