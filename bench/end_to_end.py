@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """End-to-end build speed and memory of meshprep against gltfpack on the same files, in
 one run, each figure printed beside its target:
-- a closed 1M-triangle OBJ with one light: at most 2x gltfpack's time and at most 400
-  bytes of peak memory per input triangle;
+- a closed 1M-triangle OBJ with one light: at most 2x gltfpack's time, at most 400
+  bytes of peak memory per input triangle, and an asset of at most 2x gltfpack's bytes;
 - a messy 1M-triangle OBJ (10k holes, flipped faces, unwelded seams), which the repair
   must mend: at most 2x gltfpack's time;
 - the closed OBJ with --shadow-lod auto: at most 3x the plain build's time, once, as its
@@ -55,6 +55,9 @@ def measure(obj, extra, runs=runs):
                         "peakBytesPerTriangle": peak / triangles,
                         "trianglesPerSecond": triangles / seconds}
     result["timeRatio"] = result["meshprep"]["seconds"] / result["gltfpack"]["seconds"]
+    for tool in ("gltfpack", "meshprep"):
+        result[tool]["assetBytes"] = os.path.getsize(os.path.join(work, tool + ".glb"))
+    result["bytesRatio"] = result["meshprep"]["assetBytes"] / result["gltfpack"]["assetBytes"]
     return result
 
 
@@ -69,6 +72,7 @@ TARGETS = [
     ("timeAtMost2xGltfpack", "closed 1M time / gltfpack's", closed["timeRatio"], 2.0, "x"),
     ("peakAtMost400BytesPerTriangle", "closed 1M peak memory per triangle",
      closed["meshprep"]["peakBytesPerTriangle"], 400, " B"),
+    ("assetAtMost2xGltfpack", "closed 1M asset bytes / gltfpack's", closed["bytesRatio"], 2.0, "x"),
     ("messyTimeAtMost2xGltfpack", "messy 1M time / gltfpack's", messy["timeRatio"], 2.0, "x"),
     ("shadowLodAtMost3xPlainBuild", "closed 1M --shadow-lod auto / plain build", lod_over_plain,
      3.0, "x"),
