@@ -83,6 +83,10 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options);
 nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& options,
                                 const ShadowAsset* lod = nullptr);
 
+/// How many times fewer wedges `--shadow-lod auto` should leave on dense scans than LOD
+/// off: the growth bench's LOD target, reported beside each method's figure.
+inline constexpr double kLodWedgesTarget = 2;
+
 /// The series name of run_growth_bench's LOD rows of `method`: "wedge-batched+lod".
 inline std::string lod_series(std::string_view method) { return std::string(method) + "+lod"; }
 

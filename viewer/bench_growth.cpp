@@ -56,6 +56,11 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
                spread_of(frame.frame_milliseconds).median,
                spread_of(frame.shadow_milliseconds).median};
   };
+  // One frame of each method first, unmeasured: a method's first frame in a process pays
+  // for compiling its shaders (llvmpipe compiles each variant at its first draw and keeps
+  // it), which would count against whichever series ran first.
+  if (!sizes.empty())
+    for (const std::string& method : methods) measure(asset, sizes.front(), method);
   for (size_t count : sizes)
     for (size_t m = 0; m < methods.size(); ++m)
       rows[m].push_back(measure(asset, count, methods[m]));

@@ -381,10 +381,12 @@ void run_bench_command(BenchCommand& command) {
   if (report.contains("shadowLod"))
     for (const auto& lod : report["shadowLod"]["methods"])
       std::printf(
-          "shadow LOD, %-13s %zu wedges off, %zu auto (%.2fx fewer), shadow pass %.2f against "
-          "%.2f ms: %.2fx faster\n",
+          "shadow LOD, %-13s %zu wedges off, %zu auto (%.2fx fewer, target >= %gx: %s), shadow "
+          "pass %.2f against %.2f ms: %.2fx faster\n",
           lod["method"].get<std::string>().c_str(), lod["off"]["wedges"].get<size_t>(),
           lod["auto"]["wedges"].get<size_t>(), lod["wedgesOffOverAuto"].get<double>(),
+          kLodWedgesTarget,
+          lod["wedgesOffOverAuto"].get<double>() >= kLodWedgesTarget ? "met" : "MISSED",
           lod["off"]["shadowPassMilliseconds"].get<double>(),
           lod["auto"]["shadowPassMilliseconds"].get<double>(),
           lod["shadowPassOffOverAuto"].get<double>());
