@@ -1,37 +1,90 @@
 // Reads a shadow asset through the installed package's public headers, checks the tables
-// it gets against the invariants of formats/WEDGE_shadow_asset.md, and prints, one line
-// each, every mesh's name, triangle and edge counts, and every light's name and radius,
-// so that the test can also hold them against `meshprep info --json`. Exits 3 naming the
-// first broken invariant.
+// it gets against the rules of formats/WEDGE_shadow_asset.md (written again here from the
+// specification, as an engine would), and prints, one line each, every mesh's name,
+// triangle and edge counts, and every light's name and radius, so that the test can also
+// hold them against `meshprep info --json`. Exits 3 naming the first broken rule.
 #include <wedgebake/core/errors.h>
 #include <wedgebake/formats/shadow_asset.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace {
 
-// The first invariant `mesh` breaks, or an empty string: 3t shadow vertices, t caps and
-// two zero-area triangles per edge, one edge triple per face, and edges whose ends are a
-// side of both their faces (a closed mesh has no missing face).
-std::string broken_invariant(const wedge::AssetMesh& mesh) {
-  const size_t t = mesh.triangles.size(), e = mesh.edges.size();
-  if (mesh.shadow.positions.size() != 3 * t) return "shadow positions are not 3 per triangle";
-  if (mesh.shadow.indices.size() != 3 * (t + 2 * e))
-    return "shadow indices are not the caps plus two triangles per edge";
-  if (mesh.face_edges.size() != t) return "face_edges is not one triple per triangle";
-  if (mesh.closed && 2 * e != 3 * t) return "a closed mesh with 2e != 3t";
-  for (const wedge::EdgeRecord& edge : mesh.edges) {
+// The corner of face `t` at which the side from -> to starts, or 3 when the face has no
+// such side.
+size_t corner_running(const std::array<std::uint32_t, 3>& t, std::uint32_t from, std::uint32_t to) {
+  for (size_t k = 0; k < 3; ++k)
+    if (t[k] == from && t[(k + 1) % 3] == to) return k;
+  return 3;
+}
+
+// The first rule of formats/WEDGE_shadow_asset.md that `mesh` breaks, or an empty
+// string, each checked from the specification itself, not from the reader's code:
+// - edges: v0 < v1, and f0 runs v0 -> v1 exactly when `forward`, f1 the other way (a
+//   closed mesh has both faces); the face's faceEdges entry at that corner is the edge;
+// - shadow mesh: vertex 3f + k is corner k of face f, bit for bit, carrying f's unit
+//   normal; then f's cap, then for each edge with two faces the quad (b0, a0, a1), (b0,
+//   a1, b1), where f0 runs a -> b, whose copies coincide so that it has zero area.
+std::string broken_rule(const wedge::AssetMesh& mesh) {
+  const size_t t = mesh.triangles.size();
+  if (mesh.face_edges.size() != t) return "faceEdges is not one triple per triangle";
+  if (mesh.shadow.positions.size() != 3 * t || mesh.shadow.face_normals.size() != 3 * t)
+    return "the shadow mesh is not 3 vertices per triangle";
+  std::vector<std::uint32_t> quads;  // indices of the expected edge quads, in edge order
+  for (std::uint32_t e = 0; e < mesh.edges.size(); ++e) {
+    const wedge::EdgeRecord& edge = mesh.edges[e];
     if (edge.v0 >= edge.v1) return "an edge with v0 >= v1";
-    for (std::uint32_t f : {edge.f0, edge.f1}) {
-      if (f == wedge::kNoFace && !mesh.closed) continue;
-      if (f >= t) return "an edge naming a face past the triangles";
-      int ends = 0;
-      for (std::uint32_t v : mesh.triangles[f]) ends += v == edge.v0 || v == edge.v1;
-      if (ends != 2) return "an edge that is not a side of its face";
+    const std::uint32_t a = edge.f0_forward ? edge.v0 : edge.v1;
+    const std::uint32_t b = edge.f0_forward ? edge.v1 : edge.v0;
+    if (edge.f0 >= t) return "an edge naming a face past the triangles";
+    const size_t k0 = corner_running(mesh.triangles[edge.f0], a, b);
+    if (k0 == 3) return "an edge whose f0 does not run it as its forward flag says";
+    if (mesh.face_edges[edge.f0][k0] != e) return "a faceEdges entry that is not its edge";
+    if (edge.f1 == wedge::kNoFace) {
+      if (mesh.closed) return "an edge of a closed mesh with one face";
+      continue;
+    }
+    if (edge.f1 >= t) return "an edge naming a face past the triangles";
+    const size_t k1 = corner_running(mesh.triangles[edge.f1], b, a);
+    if (k1 == 3) return "an edge whose f1 does not run it opposite to f0";
+    if (mesh.face_edges[edge.f1][k1] != e) return "a faceEdges entry that is not its edge";
+    const auto a0 = static_cast<std::uint32_t>(3 * edge.f0 + k0);
+    const auto b0 = static_cast<std::uint32_t>(3 * edge.f0 + (k0 + 1) % 3);
+    const auto b1 = static_cast<std::uint32_t>(3 * edge.f1 + k1);
+    const auto a1 = static_cast<std::uint32_t>(3 * edge.f1 + (k1 + 1) % 3);
+    quads.insert(quads.end(), {b0, a0, a1, b0, a1, b1});
+    if (mesh.shadow.positions[a0] != mesh.shadow.positions[a1] ||
+        mesh.shadow.positions[b0] != mesh.shadow.positions[b1])
+      return "an edge quad whose copies do not coincide";
+  }
+  for (size_t f = 0; f < t; ++f) {
+    const auto& p = mesh.positions;
+    const auto& c = mesh.triangles[f];
+    const std::array<double, 3> u{p[c[1]][0] - p[c[0]][0], p[c[1]][1] - p[c[0]][1],
+                                  p[c[1]][2] - p[c[0]][2]};
+    const std::array<double, 3> w{p[c[2]][0] - p[c[0]][0], p[c[2]][1] - p[c[0]][1],
+                                  p[c[2]][2] - p[c[0]][2]};
+    const std::array<double, 3> n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                                  u[0] * w[1] - u[1] * w[0]};
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (size_t k = 0; k < 3; ++k) {
+      if (mesh.shadow.positions[3 * f + k] != p[c[k]]) return "a shadow vertex off its corner";
+      if (mesh.shadow.indices[3 * f + k] != 3 * f + k) return "a cap that is not its face";
+      const auto& m = mesh.shadow.face_normals[3 * f + k];
+      for (size_t axis = 0; axis < 3; ++axis)
+        if (std::abs(m[axis] - n[axis] / length) > 1e-6) return "a face normal off its face's";
     }
   }
+  if (!std::equal(quads.begin(), quads.end(), mesh.shadow.indices.begin() + 3 * t,
+                  mesh.shadow.indices.end()) ||
+      mesh.shadow.indices.size() != 3 * t + quads.size())
+    return "the edge quads are not (b0, a0, a1), (b0, a1, b1) in edge order";
   return "";
 }
 
@@ -45,7 +98,7 @@ int main(int argc, char** argv) {
   try {
     const wedge::ShadowAsset asset = wedge::read_shadow_asset(argv[1]);
     for (const wedge::AssetMesh& mesh : asset.meshes) {
-      if (const std::string broken = broken_invariant(mesh); !broken.empty()) {
+      if (const std::string broken = broken_rule(mesh); !broken.empty()) {
         std::fprintf(stderr, "%s: mesh %s: %s\n", argv[1], mesh.name.c_str(), broken.c_str());
         return 3;
       }
