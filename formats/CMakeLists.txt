@@ -13,6 +13,7 @@ add_library(wedge_formats STATIC
   gltf_wedge_light.cpp
   gltf_load.cpp
   gltf_values.cpp
+  half_edges.cpp
   image_files.cpp
   json_nesting.cpp
   light_texture.cpp

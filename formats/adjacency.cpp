@@ -1,6 +1,7 @@
 #include "formats/adjacency.h"
 
 #include "core/errors.h"
+#include "formats/half_edges.h"
 
 namespace wedge {
 
@@ -18,28 +19,13 @@ Adjacency build_adjacency(const TriangleMesh& mesh, const std::string& where, bo
   const auto& triangles = mesh.triangles;
   const size_t vertex_count = mesh.positions.size();
   const size_t halfedge_count = triangles.size() * 3;
-  // Half-edge h = 3f + k runs from corner k to corner k + 1 of face f. Bucket every
-  // half-edge by its smaller vertex (a counting sort): the twin of a half-edge is then
-  // in the same short bucket, whatever the mesh size.
-  std::vector<std::uint32_t> bucket_start(vertex_count + 1, 0);
-  for (const auto& t : triangles) {
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
-      if (a >= vertex_count || b >= vertex_count)
-        throw InputError(where + ": index past the vertices");
-      ++bucket_start[std::min(a, b) + 1];
-    }
-  }
-  for (size_t v = 0; v < vertex_count; ++v) bucket_start[v + 1] += bucket_start[v];
-  std::vector<std::uint32_t> bucket(halfedge_count);
-  {
-    std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
-    for (std::uint32_t h = 0; h < halfedge_count; ++h) {
-      const auto& t = triangles[h / 3];
-      const std::uint32_t a = t[h % 3], b = t[(h % 3 + 1) % 3];
-      bucket[fill[std::min(a, b)]++] = h;
-    }
-  }
+  for (const auto& t : triangles)
+    for (std::uint32_t v : t)
+      if (v >= vertex_count) throw InputError(where + ": index past the vertices");
+  // The twin of a half-edge is in the same short bucket (half_edges.h).
+  const HalfEdgeBuckets buckets = bucket_half_edges(triangles, vertex_count);
+  const auto& bucket_start = buckets.start;
+  const auto& bucket = buckets.half_edges;
 
   Adjacency adjacency;
   adjacency.face_edges.assign(triangles.size(), {kUnassigned, kUnassigned, kUnassigned});

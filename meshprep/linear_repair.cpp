@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "formats/area_normal.h"
+#include "formats/half_edges.h"
 #include "meshprep/detail/planar_hole.h"
 #include "meshprep/detail/solid_orientation.h"
 #include "meshprep/detail/surface_check.h"
@@ -16,11 +17,12 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
-// Half-edge h = 3 f + k of a mesh runs from corner k of face f to corner k + 1.
+// Half-edge h = 3 f + k of a mesh runs from corner k of face f to corner k + 1
+// (half_edges.h), opposite its apex.
 struct HalfEdges {
   const std::vector<std::array<std::uint32_t, 3>>& triangles;
-  std::uint32_t from(std::uint32_t h) const { return triangles[h / 3][h % 3]; }
-  std::uint32_t to(std::uint32_t h) const { return triangles[h / 3][(h % 3 + 1) % 3]; }
+  std::uint32_t from(std::uint32_t h) const { return half_edge_from(triangles, h); }
+  std::uint32_t to(std::uint32_t h) const { return half_edge_to(triangles, h); }
   std::uint32_t apex(std::uint32_t h) const { return triangles[h / 3][(h % 3 + 2) % 3]; }
 };
 
@@ -35,17 +37,11 @@ struct EdgePartners {
 std::optional<EdgePartners> edge_partners(const TriangleMesh& mesh) {
   const HalfEdges half{mesh.triangles};
   const auto count = static_cast<std::uint32_t>(mesh.triangles.size() * 3);
-  // Half-edges bucketed by their smaller vertex, a counting sort (as surface_check.cpp).
-  std::vector<std::uint32_t> start(mesh.positions.size() + 1, 0);
-  const auto low = [&](std::uint32_t h) { return std::min(half.from(h), half.to(h)); };
+  // The half-edges of one edge share a bucket (half_edges.h).
+  const HalfEdgeBuckets buckets = bucket_half_edges(mesh.triangles, mesh.positions.size());
+  const std::vector<std::uint32_t>& start = buckets.start;
+  const std::vector<std::uint32_t>& bucket = buckets.half_edges;
   const auto high = [&](std::uint32_t h) { return std::max(half.from(h), half.to(h)); };
-  for (std::uint32_t h = 0; h < count; ++h) ++start[low(h) + 1];
-  for (size_t v = 0; v + 1 < start.size(); ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> bucket(count);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t h = 0; h < count; ++h) bucket[fill[low(h)]++] = h;
-  }
   EdgePartners partners{std::vector<std::uint32_t>(count, kNone),
                         std::vector<std::uint8_t>(count, 0)};
   std::vector<bool> matched(count, false);
@@ -184,7 +180,8 @@ std::optional<RepairResult> repair_linear(const TriangleMesh& input, const HoleS
   const std::optional<size_t> turned = orient_components(result.mesh, *partners);
   if (!turned) return std::nullopt;
   result.report.polygons_reoriented = *turned;
-  if (!check_surface(result.mesh).polygon_mesh()) return std::nullopt;
+  // A vertex of two fans the filling refuses where it is on a border, and the last check
+  // where it is not.
   if (!fill_holes(result.mesh, search, result.report)) return std::nullopt;
   if (!check_surface(result.mesh).sound()) return std::nullopt;
   result.report.faces_flipped_outward = orient_outward(result.mesh);

@@ -12,6 +12,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/embree_triangles.h"
 #include "core/geometry.h"
 #include "formats/area_normal.h"
 
@@ -57,22 +58,7 @@ class CasterFaces {
     if (device_ == nullptr) throw std::runtime_error("Embree: could not create a device");
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
-    if (!corners_.empty()) {
-      RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vertices = static_cast<float*>(
-          rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                  3 * sizeof(float), caster.positions.size()));
-      for (size_t v = 0; v < caster.positions.size(); ++v)
-        for (size_t a = 0; a < 3; ++a) vertices[3 * v + a] = float(caster.positions[v][a]);
-      auto* indices = static_cast<unsigned*>(
-          rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                  3 * sizeof(unsigned), corners_.size()));
-      for (size_t f = 0; f < corners_.size(); ++f)
-        for (size_t k = 0; k < 3; ++k) indices[3 * f + k] = corners_[f][k];
-      rtcCommitGeometry(geometry);
-      rtcAttachGeometry(scene_, geometry);
-      rtcReleaseGeometry(geometry);
-    }
+    add_embree_triangles(device_, scene_, caster.positions, corners_);
     rtcCommitScene(scene_);
     for (size_t f = 0; f < corners_.size(); ++f) {
       glm::dvec3 sum(0);

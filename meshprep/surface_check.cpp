@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "formats/half_edges.h"
+
 namespace wedge::meshprep {
 
 namespace {
@@ -27,23 +29,18 @@ SurfaceDefects check_surface(const TriangleMesh& mesh) {
   const auto& triangles = mesh.triangles;
   const size_t vertex_count = mesh.positions.size();
   const auto halfedge_count = static_cast<std::uint32_t>(triangles.size() * 3);
-  auto from = [&](std::uint32_t h) { return triangles[h / 3][h % 3]; };
-  auto to = [&](std::uint32_t h) { return triangles[h / 3][(h % 3 + 1) % 3]; };
+  auto from = [&](std::uint32_t h) { return half_edge_from(triangles, h); };
+  auto to = [&](std::uint32_t h) { return half_edge_to(triangles, h); };
   for (const auto& t : triangles) {
     if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
       ++defects.repeated_index_faces;
     else if (zero_area(mesh, t))
       ++defects.zero_area_faces;
   }
-  // Half-edges bucketed by their smaller vertex (a counting sort, as in adjacency.cpp).
-  std::vector<std::uint32_t> start(vertex_count + 1, 0);
-  for (std::uint32_t h = 0; h < halfedge_count; ++h) ++start[std::min(from(h), to(h)) + 1];
-  for (size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
-  std::vector<std::uint32_t> bucket(halfedge_count);
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t h = 0; h < halfedge_count; ++h) bucket[fill[std::min(from(h), to(h))]++] = h;
-  }
+  // The half-edges of one edge share a bucket (half_edges.h).
+  const HalfEdgeBuckets buckets = bucket_half_edges(triangles, vertex_count);
+  const std::vector<std::uint32_t>& start = buckets.start;
+  const std::vector<std::uint32_t>& bucket = buckets.half_edges;
   // Each undirected edge once (at its first half-edge in the bucket): its faces and the
   // twin of each half-edge where the edge is manifold and consistent.
   std::vector<std::uint32_t> twin(halfedge_count, kNone);

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/embree_triangles.h"
 #include "core/errors.h"
 #include "core/geometry.h"
 #include "core/progress.h"
@@ -18,25 +19,6 @@
 namespace wedge::viewer {
 
 namespace {
-
-void add_triangles(RTCDevice device, RTCScene scene,
-                   const std::vector<std::array<float, 3>>& positions,
-                   const std::vector<std::array<std::uint32_t, 3>>& triangles) {
-  if (triangles.empty()) return;
-  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size()));
-  for (size_t i = 0; i < positions.size(); ++i)
-    for (int a = 0; a < 3; ++a) vertices[3 * i + size_t(a)] = positions[i][size_t(a)];
-  auto* indices = static_cast<std::uint32_t*>(
-      rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                              3 * sizeof(std::uint32_t), triangles.size()));
-  for (size_t t = 0; t < triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) indices[3 * t + size_t(k)] = triangles[t][size_t(k)];
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(scene, geometry);
-  rtcReleaseGeometry(geometry);
-}
 
 // Whether the ray from p along the unit `direction` meets nothing in (near, far).
 bool unoccluded(RTCScene scene, RTCIntersectContext& context, const glm::dvec3& p,
@@ -75,9 +57,9 @@ Reference::Reference(const ShadowAsset& asset, TracedCasters casters) {
   Aabb bounds;
   for (const AssetMesh& mesh : asset.meshes) {
     if (casters == TracedCasters::shadow)
-      add_triangles(device, scene, mesh.positions, mesh.triangles);
+      add_embree_triangles(device, scene, mesh.positions, mesh.triangles);
     else
-      add_triangles(device, scene, render_positions(mesh), render_triangles(mesh));
+      add_embree_triangles(device, scene, render_positions(mesh), render_triangles(mesh));
     bounds.add(render_bounds(mesh));
   }
   // Receivers (castShadows false, or kept as receivers by --on-open skip) block no ray:
