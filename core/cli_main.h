@@ -3,20 +3,25 @@
 // each kind of bad argument its exit code, "did you mean" for typos, all-or-nothing
 // outputs, and the mapping of errors to exit codes (errors.h):
 //   0 ok, 1 usage, 2 bad input, 3 verification failed, 4 output error,
-//   5 graphics unavailable (EGL, GLFW, shaders).
+//   5 graphics unavailable (EGL, GLFW, shaders), 6 internal error (anything unexpected).
 // Header-only, so only the executables that include it depend on CLI11.
 #pragma once
+
+#include <cxxabi.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <typeinfo>
 #include <vector>
 
 #include "core/atomic_file.h"
@@ -237,12 +242,54 @@ inline std::string typo_hint(const CLI::App& app, int argc, char** argv, bool fl
   return "";
 }
 
+namespace detail {
+
+/// The name of the exception being handled, demangled ("std::out_of_range"), or "an
+/// exception of unknown type" outside a handler.
+inline std::string current_exception_type() {
+  const std::type_info* type = abi::__cxa_current_exception_type();
+  if (type == nullptr) return "an exception of unknown type";
+  int status = 0;
+  char* name = abi::__cxa_demangle(type->name(), nullptr, nullptr, &status);
+  std::string readable = status == 0 && name != nullptr ? name : type->name();
+  std::free(name);
+  return readable;
+}
+
+/// The command line's tool and the subcommands it ran, as the user typed them
+/// ("meshprep build").
+inline std::string command_path(const CLI::App& app, const char* tool) {
+  std::string path = tool;
+  for (const CLI::App* sub = &app;;) {
+    const std::vector<CLI::App*> parsed = sub->get_subcommands();
+    if (parsed.empty()) break;
+    sub = parsed.front();
+    path += " " + sub->get_name();
+  }
+  return path;
+}
+
+/// Reports an exception that no wedgebake error type names, a fault of the tool rather
+/// than of its input or outputs, as "TOOL: internal error: ..." with its type and the
+/// command it came from, and returns exit code 6.
+inline int internal_error(const CLI::App& app, const char* tool, const char* what) {
+  std::fprintf(stderr,
+               "%s: internal error: %s (%s, thrown in '%s'); please report it with the "
+               "command line and its inputs\n",
+               tool, what, current_exception_type().c_str(), command_path(app, tool).c_str());
+  return static_cast<int>(ExitCode::internal_error);
+}
+
+}  // namespace detail
+
 /// Parses `argv` into `app` (whose subcommands do the work in their callbacks) and returns
 /// the process exit code. Every output of the run is staged and written only when the
 /// run succeeds, or when it ends in a VerificationError (whose reports are the result);
 /// any other error leaves no new file. Help and version print as CLI11 prints them; a
 /// parse error is a usage error (1) with a "did you mean" where one is near; a WedgeError
-/// returns its own code with its message as "TOOL: error: ..."; anything else is 4.
+/// returns its own code with its message as "TOOL: error: ..."; a filesystem error is an
+/// output error (4), with the paths it names; anything else is an internal error (6),
+/// reported with its type and the command it came from.
 inline int run_cli(CLI::App& app, int argc, char** argv, const char* tool) {
   remove_temporaries_on_signals();
   CliSettings& settings = cli_settings();
@@ -290,9 +337,15 @@ inline int run_cli(CLI::App& app, int argc, char** argv, const char* tool) {
     return static_cast<int>(ExitCode::usage);
   } catch (const WedgeError& error) {
     return fail(error);
-  } catch (const std::exception& error) {
+  } catch (const std::filesystem::filesystem_error& error) {
     std::fprintf(stderr, "%s: error: %s\n", tool, error.what());
     return static_cast<int>(ExitCode::output_error);
+  } catch (const std::bad_alloc&) {
+    return detail::internal_error(app, tool, "out of memory");
+  } catch (const std::exception& error) {
+    return detail::internal_error(app, tool, error.what());
+  } catch (...) {
+    return detail::internal_error(app, tool, "an exception that is not a std::exception");
   }
   return static_cast<int>(ExitCode::ok);
 }

@@ -15,6 +15,7 @@ enum class ExitCode : int {
   verification_failed = 3,
   output_error = 4,
   graphics_unavailable = 5,
+  internal_error = 6,  ///< a fault of wedgebake itself: any exception no error type names
 };
 
 /// Base of all wedgebake errors: a message that names the file and the problem.
