@@ -3,7 +3,10 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS lutgen meshprep wedgeview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS lutgen meshprep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(WEDGE_BUILD_VIEWER)
+  install(TARGETS wedgeview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
 set_target_properties(wedge_formats PROPERTIES EXPORT_NAME formats)
 set_target_properties(wedge_core PROPERTIES EXPORT_NAME core)
@@ -12,7 +15,7 @@ install(TARGETS wedge_formats wedge_core EXPORT wedgebakeTargets
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The public headers only: formats/detail/ stays private.
 install(FILES formats/adjacency.h formats/area_normal.h formats/shadow_mesh.h formats/aabb.h formats/exr_table.h formats/image_files.h formats/json_nesting.h
-  formats/light_texture.h formats/mesh_import.h formats/scene_import.h formats/shadow_asset.h
+  formats/light_shape.h formats/light_texture.h formats/mesh_import.h formats/scene_import.h formats/shadow_asset.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wedgebake/formats)
 install(FILES formats/WEDGE_shadow_asset.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES core/errors.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wedgebake/core)

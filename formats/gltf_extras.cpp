@@ -68,8 +68,13 @@ std::optional<WedgeLightExtra> wedge_light_extra(const tinygltf::Value& extras,
     throw InputError(what + ": extras.wedgeLight must be an object, found " + describe(light));
   WedgeLightExtra extra;
   const tinygltf::Value& shape = light.Get("shape");
-  extra.shape = shape.IsString() ? shape.Get<std::string>() : "";
-  if (extra.shape == "rect") {
+  const std::optional<AssetLightShape> parsed =
+      shape.IsString() ? parse_light_shape(shape.Get<std::string>()) : std::nullopt;
+  if (!parsed)
+    throw InputError(what + ": extras.wedgeLight.shape must be \"rect\" or \"sphere\", found " +
+                     describe(shape));
+  extra.shape = *parsed;
+  if (extra.shape == AssetLightShape::rect) {
     const tinygltf::Value& size = light.Get("size");
     if (!size.IsArray() || size.ArrayLen() != 2)
       throw InputError(what + ": extras.wedgeLight.size must be [width, height], found " +
@@ -82,11 +87,8 @@ std::optional<WedgeLightExtra> wedge_light_extra(const tinygltf::Value& extras,
                          describe(light.Get("texture")));
       extra.texture = light.Get("texture").Get<std::string>();
     }
-  } else if (extra.shape == "sphere") {
-    extra.radius = positive_number(light.Get("radius"), what, "radius");
   } else {
-    throw InputError(what + ": extras.wedgeLight.shape must be \"rect\" or \"sphere\", found " +
-                     describe(shape));
+    extra.radius = positive_number(light.Get("radius"), what, "radius");
   }
   if (light.Has("range")) {
     const tinygltf::Value& range = light.Get("range");

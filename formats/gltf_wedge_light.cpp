@@ -20,7 +20,7 @@ ImportedLight place_wedge_light(const WedgeLightExtra& extra, const Imath::M44d&
   Imath::V3d origin(0, 0, 0);
   world.multVecMatrix(origin, origin);
   light.position = {origin.x, origin.y, origin.z};
-  if (extra.shape == "sphere") {
+  if (extra.shape == AssetLightShape::sphere) {
     light.radius = extra.radius;
     light.radius_source = "extras.wedgeLight";
     return light;
@@ -87,8 +87,8 @@ void require_light_within_bounds(const ImportedLight& light, const std::string& 
   if (!within_bounds(light.radius) ||
       !std::all_of(light.half_size.begin(), light.half_size.end(), within_bounds)) {
     std::ostringstream size;
-    size << (light.shape == "rect" ? "half size " : "radius ");
-    if (light.shape == "rect")
+    size << (light.shape == AssetLightShape::rect ? "half size " : "radius ");
+    if (light.shape == AssetLightShape::rect)
       size << light.half_size[0] << " x " << light.half_size[1];
     else
       size << light.radius;

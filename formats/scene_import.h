@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "light_shape.h"
 #include "mesh_import.h"
 
 namespace wedge {
@@ -29,8 +30,8 @@ struct ImportedMesh {
 /// section 9), placed by its node's world transform.
 struct ImportedLight {
   std::string name;
-  /// `sphere`, or `rect` for a planar light.
-  std::string shape = "sphere";
+  /// A sphere, or a rectangle for a planar light.
+  AssetLightShape shape = AssetLightShape::sphere;
   /// The sphere's centre, or the rectangle's.
   std::array<double, 3> position{};
   /// Sphere radius in metres: the node's `extras.radius`, else the light's, else

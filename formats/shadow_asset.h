@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "aabb.h"
+#include "light_shape.h"
 
 namespace wedge {
 
@@ -116,7 +117,7 @@ struct AssetLightTexture {
 /// version 2, a rectangle (docs/scenes.md section 9), uniform or textured.
 struct AssetLight {
   std::string name;
-  std::string shape = "sphere";      ///< `sphere` or `rect`
+  AssetLightShape shape = AssetLightShape::sphere;
   std::array<double, 3> position{};  ///< the centre
   /// The sphere's radius; for a rectangle, its bounding sphere's, |half_size|.
   double radius = 0;

@@ -278,12 +278,16 @@ class AssetDecoder {
     AssetLight light;
     light.name = entry.string("name");
     // Version 1 has sphere lights only, and no `shape`.
-    if (version_ >= 2) light.shape = entry.string("shape");
-    if (light.shape != "sphere" && light.shape != "rect")
-      throw InputError(entry.at("shape") + ": expected \"sphere\" or \"rect\", found \"" +
-                       light.shape + "\"");
+    if (version_ >= 2) {
+      const std::string shape = entry.string("shape");
+      const std::optional<AssetLightShape> parsed = parse_light_shape(shape);
+      if (!parsed)
+        throw InputError(entry.at("shape") + ": expected \"sphere\" or \"rect\", found \"" + shape +
+                         "\"");
+      light.shape = *parsed;
+    }
     light.position = entry.vec3("position");
-    if (light.shape == "rect") read_rectangle(entry, light);
+    if (light.shape == AssetLightShape::rect) read_rectangle(entry, light);
     light.radius = entry.number("radius");
     light.range = entry.number("range");
     light.effective_range = entry.number("effectiveRange");

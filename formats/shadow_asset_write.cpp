@@ -155,13 +155,13 @@ tinygltf::Value loops_entry(GlbBuilder& glb, const AssetLoops& loops) {
 
 tinygltf::Value light_entry(const AssetLight& light, int node, int image) {
   JsonObject entry{{"name", tinygltf::Value(light.name)},
-                   {"shape", tinygltf::Value(light.shape)},
+                   {"shape", tinygltf::Value(std::string(light_shape_name(light.shape)))},
                    {"node", tinygltf::Value(node)},
                    {"position", number_array(light.position)},
                    {"radius", tinygltf::Value(light.radius)},
                    {"range", tinygltf::Value(light.range)},
                    {"effectiveRange", tinygltf::Value(light.effective_range)}};
-  if (light.shape == "rect") {
+  if (light.shape == AssetLightShape::rect) {
     entry["u"] = number_array(light.axis_u);
     entry["v"] = number_array(light.axis_v);
     entry["halfSize"] = number_array(light.half_size);
@@ -181,7 +181,7 @@ tinygltf::Value light_entry(const AssetLight& light, int node, int image) {
 tinygltf::Node light_node(tinygltf::Model& model, const AssetLight& light) {
   tinygltf::Node node;
   node.name = light.name;
-  if (light.shape == "rect") {
+  if (light.shape == AssetLightShape::rect) {
     const auto& u = light.axis_u;
     const auto& v = light.axis_v;
     const std::array<double, 3> w = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
@@ -202,7 +202,7 @@ tinygltf::Node light_node(tinygltf::Model& model, const AssetLight& light) {
                    light.position[1],
                    light.position[2],
                    1};
-    JsonObject extra{{"shape", tinygltf::Value(std::string("rect"))},
+    JsonObject extra{{"shape", tinygltf::Value(std::string(light_shape_name(light.shape)))},
                      {"size", number_array(std::array<double, 2>{2 * light.half_size[0],
                                                                  2 * light.half_size[1]})},
                      {"range", tinygltf::Value(light.range)}};

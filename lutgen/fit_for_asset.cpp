@@ -14,7 +14,7 @@ namespace {
 // The shape a light needs a table of, and for a textured light its texture's hash (one
 // table per distinct texture).
 std::string need_of(const AssetLight& light) {
-  if (light.shape != "rect") return "disk";
+  if (light.shape != AssetLightShape::rect) return "disk";
   if (light.texture.png.empty()) return "rect";
   return "textured " + light.texture.sha256;
 }

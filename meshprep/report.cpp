@@ -90,12 +90,12 @@ nlohmann::json scene_report_json(const SceneReport& report, const BuildFigures& 
   nlohmann::json lights = nlohmann::json::array();
   for (const ImportedLight& light : report.light_details) {
     nlohmann::json entry = {{"name", light.name},
-                            {"shape", light.shape},
+                            {"shape", light_shape_name(light.shape)},
                             {"position", light.position},
                             {"radius", light.radius},
                             {"radiusSource", light.radius_source},
                             {"range", light.range}};
-    if (light.shape == "rect") {
+    if (light.shape == AssetLightShape::rect) {
       entry["u"] = light.axis_u;
       entry["v"] = light.axis_v;
       entry["halfSize"] = light.half_size;
@@ -239,12 +239,12 @@ nlohmann::json asset_info_json(const ShadowAsset& asset) {
   nlohmann::json lights = nlohmann::json::array();
   for (const AssetLight& l : asset.lights) {
     lights.push_back({{"name", l.name},
-                      {"shape", l.shape},
+                      {"shape", light_shape_name(l.shape)},
                       {"position", l.position},
                       {"radius", l.radius},
                       {"range", l.range},
                       {"effectiveRange", l.effective_range}});
-    if (l.shape == "rect") {
+    if (l.shape == AssetLightShape::rect) {
       nlohmann::json& rect = lights.back();
       rect["u"] = l.axis_u;
       rect["v"] = l.axis_v;

@@ -58,7 +58,7 @@ AssetLight asset_light(const ImportedLight& light) {
   asset.position = light.position;
   asset.radius = light.radius;
   asset.range = light.range;
-  if (light.shape != "rect") return asset;
+  if (light.shape != AssetLightShape::rect) return asset;
   asset.axis_u = light.axis_u;
   asset.axis_v = light.axis_v;
   asset.half_size = light.half_size;
@@ -211,8 +211,9 @@ LodTolerance caster_lod_tolerance(const ShadowLod& lod, const std::vector<Aabb>&
                                   size_t index, const std::vector<ImportedLight>& lights) {
   std::vector<LodLight> lod_lights;
   for (const ImportedLight& light : lights) {
-    const double radius =
-        light.shape == "rect" ? std::min(light.half_size[0], light.half_size[1]) : light.radius;
+    const double radius = light.shape == AssetLightShape::rect
+                              ? std::min(light.half_size[0], light.half_size[1])
+                              : light.radius;
     lod_lights.push_back({light.position, radius});
   }
   if (lod.mode == ShadowLod::Mode::fixed) return LodTolerance::uniform(lod.metres, lod_lights);

@@ -70,7 +70,7 @@ bool light_affects_frustum(const CullingLight& light, const Frustum& frustum) {
 
 CullingLight culling_light(const AssetLight& light, double range) {
   CullingLight culling{light.position, range, 0, std::nullopt};
-  if (light.shape != "rect") return culling;
+  if (light.shape != AssetLightShape::rect) return culling;
   culling.radius = light.radius;
   const auto& u = light.axis_u;
   const auto& v = light.axis_v;

@@ -70,7 +70,7 @@ TEST(FitForAsset, OneTablePerLightShapeAndTextureEachMeetingTheTarget) {
 TEST(FitForAsset, AUniformRectangleGetsARectTable) {
   const ShadowAsset rect = built("stability_rect_edge_on.gltf");
   ASSERT_EQ(rect.lights.size(), 1u);
-  ASSERT_EQ(rect.lights[0].shape, "rect");
+  ASSERT_EQ(rect.lights[0].shape, AssetLightShape::rect);
   const std::vector<AssetTableFit> fits = fit_tables_for_asset(rect, quick_fit(), [] {});
   ASSERT_EQ(fits.size(), 1u);
   EXPECT_EQ(fits[0].shape, "rect");

@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const testing::CliRunner kMeshprep(WEDGE_MESHPREP_PATH, "wedge_meshprep_blender");
-const fs::path kExport = WEDGE_BLENDER_EXPORT;
+const fs::path kExport = fs::path(WEDGE_BLENDER_EXPORT_DIR) / "blender_scene.glb";
 const fs::path kAddonExport = kExport.parent_path() / "blender_addon_scene.glb";
 
 void expect_near(const std::vector<double>& got, const std::vector<double>& expected,
@@ -97,8 +97,9 @@ TEST_F(BlenderExport, BuildsWithTheIntendedCastersAndRadii) {
   EXPECT_EQ(asset.meshes.size(), 3u);
   EXPECT_EQ(asset.receivers.size(), 2u);
   ASSERT_EQ(asset.lights.size(), 4u);
-  const auto rect = std::find_if(asset.lights.begin(), asset.lights.end(),
-                                 [](const AssetLight& l) { return l.shape == "rect"; });
+  const auto rect = std::find_if(asset.lights.begin(), asset.lights.end(), [](const AssetLight& l) {
+    return l.shape == AssetLightShape::rect;
+  });
   ASSERT_NE(rect, asset.lights.end());
   EXPECT_EQ(rect->texture.file_name, "softbox.png");
   EXPECT_FALSE(rect->texture.png.empty());

@@ -373,8 +373,9 @@ TEST(MeshprepCli, InfoShowsAPlanarLightWhole) {
       << output;
   const ShadowAsset asset =
       read_shadow_asset(kMeshprep.folder() / "info_softbox/courtyard_softbox.glb");
-  const auto rect = std::find_if(asset.lights.begin(), asset.lights.end(),
-                                 [](const AssetLight& l) { return l.shape == "rect"; });
+  const auto rect = std::find_if(asset.lights.begin(), asset.lights.end(), [](const AssetLight& l) {
+    return l.shape == AssetLightShape::rect;
+  });
   ASSERT_NE(rect, asset.lights.end());
   EXPECT_NE(output.find("rectangle 1.6 x 1 m"), std::string::npos) << output;
   EXPECT_NE(output.find("texture softbox.png, " + std::to_string(rect->texture.png.size()) +

@@ -58,7 +58,7 @@ TEST(PlanarLightAsset, PlacesTheRectangleEmbedsItsTextureAndCullsBehindIt) {
   const ShadowAsset asset = build(write_scene("softbox.gltf", kLightMatrix + "," + kSoftboxExtras));
   ASSERT_EQ(asset.lights.size(), 1u);
   const AssetLight& light = asset.lights[0];
-  EXPECT_EQ(light.shape, "rect");
+  EXPECT_EQ(light.shape, AssetLightShape::rect);
   EXPECT_EQ(light.position, (std::array<double, 3>{0.5, 4, 0}));
   EXPECT_EQ(light.axis_u, (std::array<double, 3>{1, 0, 0}));
   EXPECT_EQ(light.axis_v, (std::array<double, 3>{0, 0, -1}));
@@ -215,7 +215,7 @@ TEST(PlanarLightAsset, ASphereWedgeLightIsASphereLight) {
       "sphere.gltf",
       R"("translation":[0,4,0],"extras":{"wedgeLight":{"shape":"sphere","radius":0.3}})"));
   ASSERT_EQ(asset.lights.size(), 1u);
-  EXPECT_EQ(asset.lights[0].shape, "sphere");
+  EXPECT_EQ(asset.lights[0].shape, AssetLightShape::sphere);
   EXPECT_EQ(asset.lights[0].radius, 0.3);
   EXPECT_EQ(asset.loops.size(), 2u);  // a sphere light lights both crates
 }

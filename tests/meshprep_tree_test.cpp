@@ -190,7 +190,7 @@ TEST(LightCulling, PlanarLightsCullBehindTheirPlaneAndReachWithTheirOutline) {
                                    box_at(14, 4.5, 10, 1), box_at(10, 0, 25, 1)};
   for (const auto& box : boxes) tree.insert(box);
   AssetLight light;
-  light.shape = "rect";
+  light.shape = AssetLightShape::rect;
   light.position = {10, 5, 10};
   light.axis_u = {1, 0, 0};
   light.axis_v = {0, 0, -1};  // -(u x v) = (0, -1, 0): it emits down
@@ -203,7 +203,7 @@ TEST(LightCulling, PlanarLightsCullBehindTheirPlaneAndReachWithTheirOutline) {
   EXPECT_EQ(casters_in_range(tree, culling), (std::vector<SceneTree::Handle>{0, 2, 3}));
   // A sphere light at the same place culls by distance alone.
   AssetLight sphere = light;
-  sphere.shape = "sphere";
+  sphere.shape = AssetLightShape::sphere;
   EXPECT_EQ(casters_in_range(tree, culling_light(sphere, 14)),
             (std::vector<SceneTree::Handle>{0, 1, 2}));
 }

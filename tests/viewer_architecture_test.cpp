@@ -72,7 +72,7 @@ Measured measure(const std::string& name, const ImportedLight& light, const Came
   render.width = 160;
   render.height = 120;
   render.camera = camera;
-  render.method = "wedge-fused";
+  render.method = &find_method("wedge-fused");
   const FrameResult frame = render_frame(asset, gpu, render);
   const ReferenceResult truth =
       Reference(original_triangles(meshes))

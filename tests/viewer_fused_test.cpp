@@ -43,13 +43,13 @@ class Fused : public GlTest {
     if (view == View::whole_scene) options.camera = default_camera(scene.bounds);
     options.width = width;
     options.height = height;
-    options.method = "reference";
-    options.samples = 1024;
+    options.method = &find_method("reference");
+    options.settings.samples = 1024;
     const FloatImage truth = visibility_image(render_frame(asset, scene, options));
-    options.method = "wedge-fused";
-    options.fused = sampling;
+    options.method = &find_method("wedge-fused");
+    options.settings.fused = sampling;
     const FrameResult fused = render_frame(asset, scene, options);
-    options.method = "wedge-batched";
+    options.method = &find_method("wedge-batched");
     const FrameResult batched = render_frame(asset, scene, options);
     Measured measured{compare_visibility(fused, truth, asset.lights, "truth"),
                       compare_visibility(batched, truth, asset.lights, "truth")};
@@ -76,7 +76,7 @@ class Fused : public GlTest {
 
   static RenderOptions fused_at_stability_view() {
     RenderOptions options = stability_view();
-    options.method = "wedge-fused";
+    options.method = &find_method("wedge-fused");
     return options;
   }
 
@@ -147,13 +147,13 @@ TEST_F(Fused, AgreesWithCommonFusedPixelForPixel) {
     const ShadowAsset asset = meshprep::build_scene(bundled(name), {}, report);
     const GpuScene scene = upload_scene(asset);
     RenderOptions options = stability_view();
-    options.method = "wedge-fused";
-    options.fused = {32, false};  // lutgen's samples are not turned
+    options.method = &find_method("wedge-fused");
+    options.settings.fused = {32, false};  // lutgen's samples are not turned
     const FrameResult frame = render_frame(asset, scene, options);
     Scene cpu_scene;
     const AssetLight& light = asset.lights[0];
     cpu_scene.light = {{light.position[0], light.position[1], light.position[2]}, light.radius};
-    if (light.shape == "rect") cpu_scene.planar_light = planar_light_of(light);
+    if (light.shape == AssetLightShape::rect) cpu_scene.planar_light = planar_light_of(light);
     for (const AssetMesh& mesh : asset.meshes)
       add_mesh(cpu_scene, caster_vertices(mesh), mesh.triangles);
     const FusedEstimator cpu(cpu_scene, 32);
@@ -219,7 +219,7 @@ TEST_F(Fused, PlanarLightsSeeEverySilhouette) {
 TEST_F(Fused, AFullNodePoolGrowsAndChangesNothing) {
   OverlapScene overlap;
   const FrameResult roomy = render_frame(overlap.asset, overlap.scene, overlap.options);
-  overlap.options.fused.list_nodes_per_pixel = 0;  // the smallest pool, 1024 nodes
+  overlap.options.settings.fused.list_nodes_per_pixel = 0;  // the smallest pool, 1024 nodes
   const FrameResult grown = render_frame(overlap.asset, overlap.scene, overlap.options);
   ASSERT_EQ(grown.visibility.size(), roomy.visibility.size());
   for (size_t light = 0; light < roomy.visibility.size(); ++light)
@@ -236,8 +236,8 @@ TEST_F(Fused, AFullNodePoolGrowsAndChangesNothing) {
 // short. The limit is 2^27 nodes by default; 2048 here, which the overlap scene passes.
 TEST_F(Fused, ALightThatNeedsMoreNodesThanThePoolMayHoldIsRefused) {
   OverlapScene overlap;
-  overlap.options.fused.list_nodes_per_pixel = 0;
-  overlap.options.fused.max_list_nodes = 2048;
+  overlap.options.settings.fused.list_nodes_per_pixel = 0;
+  overlap.options.settings.fused.max_list_nodes = 2048;
   try {
     render_frame(overlap.asset, overlap.scene, overlap.options);
     FAIL() << "rendered with a pool of 2048 nodes";
@@ -253,14 +253,10 @@ TEST_F(Fused, ALightThatNeedsMoreNodesThanThePoolMayHoldIsRefused) {
 // second frame, whose objects may take the first's deleted names, renders the same.
 TEST_F(Fused, OneMethodRendersEveryFrameItIsGivenAlike) {
   OverlapScene overlap;
-  const MethodEntry& entry = find_method(overlap.options.method);
-  const std::unique_ptr<ShadowMethod> method =
-      entry.make({overlap.options.coverage, overlap.options.horizon, overlap.options.samples, {}});
-  method->prepare(overlap.scene);
-  const FrameResult first =
-      render_prepared(overlap.asset, overlap.scene, overlap.options, entry, *method);
+  const std::unique_ptr<ShadowMethod> method = prepared_method(overlap.options, overlap.scene);
+  const FrameResult first = render_prepared(overlap.asset, overlap.scene, overlap.options, *method);
   const FrameResult second =
-      render_prepared(overlap.asset, overlap.scene, overlap.options, entry, *method);
+      render_prepared(overlap.asset, overlap.scene, overlap.options, *method);
   EXPECT_EQ(second.visibility, first.visibility);
   EXPECT_EQ(first.visibility,
             render_frame(overlap.asset, overlap.scene, overlap.options).visibility);
@@ -268,9 +264,9 @@ TEST_F(Fused, OneMethodRendersEveryFrameItIsGivenAlike) {
 
 TEST_F(Fused, RefusesOddSampleCounts) {
   OverlapScene overlap;
-  overlap.options.fused.samples = 24;  // not a power of two
+  overlap.options.settings.fused.samples = 24;  // not a power of two
   EXPECT_THROW(render_frame(overlap.asset, overlap.scene, overlap.options), UsageError);
-  overlap.options.fused.samples = 256;  // more than the offered counts
+  overlap.options.settings.fused.samples = 256;  // more than the offered counts
   EXPECT_THROW(render_frame(overlap.asset, overlap.scene, overlap.options), UsageError);
 }
 
@@ -309,8 +305,8 @@ TEST_F(Fused, AgreesWithCommonFusedOnADenseScanAtEverySampleCount) {
     options.width = 96;
     options.height = 72;
     options.camera = default_camera(dense.scene.bounds);
-    options.method = "wedge-fused";
-    options.fused = {samples, false};
+    options.method = &find_method("wedge-fused");
+    options.settings.fused = {samples, false};
     const FrameResult frame = render_frame(dense.asset, dense.scene, options);
     const FusedEstimator cpu(cpu_scene, samples);
     size_t floor = 0, close = 0, far = 0, sampled = 0;
@@ -349,14 +345,14 @@ TEST_F(Fused, MoreSamplesAreNeverWorseOnADenseScan) {
     options.width = 128;
     options.height = 96;
     options.camera = views[v];
-    options.method = "reference";
-    options.samples = 1024;
+    options.method = &find_method("reference");
+    options.settings.samples = 1024;
     const FloatImage truth = visibility_image(render_frame(dense.asset, dense.scene, options));
-    options.method = "wedge-fused";
+    options.method = &find_method("wedge-fused");
     std::optional<ErrorMetrics> fewer;
     double at_default = 1;
     for (const int samples : {32, 64, 128}) {
-      options.fused.samples = samples;
+      options.settings.fused.samples = samples;
       const ErrorMetrics m = compare_visibility(render_frame(dense.asset, dense.scene, options),
                                                 truth, dense.asset.lights, "truth");
       std::printf("view %zu, %d samples: RMS %.4f, %.2f%% over 0.05\n", v, samples, m.rms,
@@ -389,11 +385,11 @@ TEST_F(Fused, ACastersOwnTerminatorIsNotDarkened) {
   options.width = 160;
   options.height = 120;
   options.camera = {{1.5, 1.5, 2.0}, {0, 1, 0}};
-  options.method = "reference";
-  options.samples = 1024;
+  options.method = &find_method("reference");
+  options.settings.samples = 1024;
   const FrameResult truth = render_frame(asset, scene, options);
   for (const char* method : {"wedge-fused", "wedge-batched"}) {
-    options.method = method;
+    options.method = &find_method(method);
     const FrameResult frame = render_frame(asset, scene, options);
     size_t ball = 0, off = 0;
     for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
@@ -440,13 +436,13 @@ TEST_F(Fused, ALouvreOfThinTiltedSlatsStaysWithinHalfAPercentOfPixels) {
   options.height = 120;
   options.camera.eye = {2.5, 3.0, 2.0};
   options.camera.target = {-0.3, 0, -2.2};
-  options.method = "reference";
-  options.samples = 1024;
+  options.method = &find_method("reference");
+  options.settings.samples = 1024;
   const FloatImage truth = visibility_image(render_frame(asset, scene, options));
-  options.method = "wedge-fused";
+  options.method = &find_method("wedge-fused");
   const ErrorMetrics fused =
       compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
-  options.method = "wedge-batched";
+  options.method = &find_method("wedge-batched");
   const ErrorMetrics batched =
       compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
   std::printf("louvre: wedge-fused RMS %.4f, %.2f%% over 0.05; wedge-batched RMS %.4f, %.2f%%\n",

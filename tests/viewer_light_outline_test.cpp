@@ -16,7 +16,7 @@ namespace {
 
 AssetLight panel() {
   AssetLight light = testing::sphere_light("panel", {0, 2, 0}, std::hypot(1.0, 0.5), 0, 40);
-  light.shape = "rect";
+  light.shape = AssetLightShape::rect;
   light.axis_u = {1, 0, 0};
   light.axis_v = {0, 1, 0};  // in the plane z = 0, emitting away from a camera on +z
   light.half_size = {1.0, 0.5};

@@ -54,7 +54,7 @@ RenderOptions panel_view(const std::string& method) {
   options.height = 96;
   options.camera.eye = {4, 7, 7};
   options.camera.target = {-0.5, 0, -0.5};
-  options.method = method;
+  options.method = &find_method(method);
   return options;
 }
 
@@ -122,7 +122,7 @@ TEST_F(PlanarGl, WedgeMethodsAndTheReferenceMatchIndependentVisibility) {
     const GpuScene scene = upload_scene(asset);
     const FrameResult reference = [&] {
       RenderOptions options = panel_view("reference");
-      options.samples = 1024;
+      options.settings.samples = 1024;
       return render_frame(asset, scene, options);
     }();
     const std::vector<double> truth = independent_visibility(reference, asset.lights[0]);
@@ -155,7 +155,7 @@ TEST_F(PlanarGl, WedgeMethodsAndTheReferenceMatchIndependentVisibility) {
     };
     for (const Run& run : runs) {
       RenderOptions options = panel_view(run.method);
-      options.coverage = run.coverage;
+      options.settings.coverage = run.coverage;
       const FrameResult frame = render_frame(asset, scene, options);
       const double rms = rms_against(frame, truth);
       std::printf("%s light: %s, coverage %s: RMS %.4f against independent visibility\n",
@@ -211,7 +211,7 @@ TEST_F(PlanarGl, AWindowsHardTexelEdgesAreExactWithNoTable) {
   for (const Run& run : {Run{"wedge-batched", {}}, Run{"wedge-loop", {}},
                          Run{"wedge-batched", {CoverageMode::Kind::table, {&sector}}}}) {
     RenderOptions options = panel_view(run.method);
-    options.coverage = run.coverage;
+    options.settings.coverage = run.coverage;
     const FrameResult frame = render_frame(asset, scene, options);
     double worst = 0;
     size_t penumbra = 0, surface = 0;

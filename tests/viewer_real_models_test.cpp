@@ -82,11 +82,11 @@ void expect_every_method_renders(const std::string& name, const std::vector<Tria
   options.height = 48;
   options.camera.eye = {2.0, 2.2, 2.4};
   options.camera.target = {0, 0.4, 0};
-  options.samples = 256;
+  options.settings.samples = 256;
   std::optional<FrameResult> truth;
   for (const MethodEntry& entry : shadow_methods()) {
     SCOPED_TRACE(std::string(entry.name));
-    options.method = std::string(entry.name);
+    options.method = &entry;
     FrameResult frame;
     ASSERT_NO_THROW(frame = render_frame(asset, scene, options));
     ASSERT_EQ(frame.visibility.size(), 1u);
@@ -96,7 +96,7 @@ void expect_every_method_renders(const std::string& name, const std::vector<Tria
     if (entry.family == MethodFamily::ray_traced) truth = std::move(frame);
   }
   ASSERT_TRUE(truth.has_value());
-  options.method = "wedge-fused";
+  options.method = &find_method("wedge-fused");
   const ErrorMetrics fused = compare_visibility(render_frame(asset, scene, options),
                                                 visibility_image(*truth), asset.lights, "truth");
   std::printf("%s: %zu casters, wedge-fused RMS %.4f, %.2f%% of pixels over 0.05\n", name.c_str(),

@@ -63,25 +63,25 @@ TEST_F(ShadowLodOnScreen, AutoRaisesTheScreenErrorByAtMostFiveThousandths) {
       options.camera = camera;
       options.width = 320;
       options.height = 240;
-      options.method = "reference";
-      options.samples = 256;
+      options.method = &find_method("reference");
+      options.settings.samples = 256;
       const FloatImage truth = visibility_image(render_frame(full, full_scene, options));
       // The reference traces a proxied caster's render mesh: the same truth.
       const ErrorMetrics truths = compare_visibility(render_frame(proxied, proxied_scene, options),
                                                      truth, full.lights, "truth");
       EXPECT_EQ(truths.max, 0) << view;
       // Traced with the proxies instead (same rays, same jitter): the proxies' own error.
-      options.traced_casters = TracedCasters::shadow;
+      options.settings.traced_casters = TracedCasters::shadow;
       const ErrorMetrics own = compare_visibility(render_frame(proxied, proxied_scene, options),
                                                   truth, proxied.lights, "truth");
-      options.traced_casters = TracedCasters::render;
+      options.settings.traced_casters = TracedCasters::render;
 
       // The bound holds for wedge-fused too: a proxy, inside the render mesh, once left
       // lit the render faces past a terminator whose rays to the light cross only a skin
       // thinner than its tolerance (the horizon clip skipped them), and tied in depth with
       // the lit surface where it meets it (docs/shadow-lod.md section 3).
       for (const char* method : {"wedge-batched", "wedge-fused"}) {
-        options.method = method;
+        options.method = &find_method(method);
         const ErrorMetrics off = compare_visibility(render_frame(full, full_scene, options), truth,
                                                     full.lights, "truth");
         const ErrorMetrics on = compare_visibility(render_frame(proxied, proxied_scene, options),

@@ -37,13 +37,13 @@ class Stability : public GlTest {
     options.camera.target = {0, 0.5, 0};
     options.camera.eye = {3, 4.5, 5};
     if (camera != nullptr) options.camera = *camera;
-    options.method = "reference";
-    options.samples = 256;
+    options.method = &find_method("reference");
+    options.settings.samples = 256;
     const FrameResult truth = render_frame(asset, scene, options);
-    options.method = method;
-    options.horizon = horizon;
+    options.method = &find_method(method);
+    options.settings.horizon = horizon;
     const FrameResult wedges = render_frame(asset, scene, options);
-    options.method = "hard";
+    options.method = &find_method("hard");
     const FrameResult hard = render_frame(asset, scene, options);
     const FloatImage truth_image = visibility_image(truth);
     Outcome outcome{compare_visibility(wedges, truth_image, asset.lights, "truth"),
@@ -126,8 +126,8 @@ TEST_F(Stability, OverlappingPenumbraeOverDarkenByAMeasuredAmount) {
   options.camera.eye = {3, 4.5, 5};
   auto render = [&](const ShadowAsset& asset, const std::string& method) {
     const GpuScene scene = upload_scene(asset);
-    options.method = method;
-    options.samples = 256;
+    options.method = &find_method(method);
+    options.settings.samples = 256;
     return render_frame(asset, scene, options).visibility[0];
   };
   const auto truth = render(both, "reference"), wedges = render(both, "wedge-batched");

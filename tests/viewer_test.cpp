@@ -68,14 +68,14 @@ RenderOptions soft_box_view() {
   options.height = 72;
   options.camera.eye = {4, 7, 7};
   options.camera.target = {-0.5, 0, -0.5};
-  options.method = "wedge-batched";
+  options.method = &find_method("wedge-batched");
   return options;
 }
 
 // The 1024-sample Embree reference of `asset` through `options`' camera and size.
 FloatImage reference_truth(const ShadowAsset& asset, const GpuScene& scene, RenderOptions options) {
-  options.method = "reference";
-  options.samples = 1024;
+  options.method = &find_method("reference");
+  options.settings.samples = 1024;
   return visibility_image(render_frame(asset, scene, options));
 }
 
@@ -177,8 +177,8 @@ TEST_F(HeadlessGl, HardShadowsAgreeWithTheEmbreeReferenceOnAPointLikeLight) {
   options.camera.eye = {5, 6, 8};
   options.camera.target = {0, 0, 0};
   const FrameResult hard = render_frame(asset, scene, options);
-  options.method = "reference";
-  options.samples = 4;
+  options.method = &find_method("reference");
+  options.settings.samples = 4;
   const FrameResult reference = render_frame(asset, scene, options);
   const FloatImage dump = visibility_image(reference);
   const ErrorMetrics metrics = compare_visibility(hard, dump, asset.lights, "reference");
@@ -218,8 +218,8 @@ TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
   const GpuScene scene = upload_scene(asset);
   RenderOptions options = soft_box_view();
   const FrameResult wedges = render_frame(asset, scene, options);
-  options.method = "reference";
-  options.samples = 1024;
+  options.method = &find_method("reference");
+  options.settings.samples = 1024;
   const FrameResult reference = render_frame(asset, scene, options);
   const FloatImage dump = visibility_image(reference);
   const ErrorMetrics metrics = compare_visibility(wedges, dump, asset.lights, "reference");
@@ -230,12 +230,12 @@ TEST_F(HeadlessGl, WedgeBatchedMatchesTheReferenceWithinTwoPercentRms) {
   write_exr_table(table_file, sphere3d_to_exr(bake_sphere3d(sphere3d_parameterization("thesis"),
                                                             {32, 32, 32}, PixelStorage::half)));
   CoverageTable table(table_file);
-  options.method = "wedge-batched";
-  options.coverage = {CoverageMode::Kind::table, {&table}};
+  options.method = &find_method("wedge-batched");
+  options.settings.coverage = {CoverageMode::Kind::table, {&table}};
   EXPECT_LT(
       compare_visibility(render_frame(asset, scene, options), dump, asset.lights, "reference").rms,
       0.02);
-  options.coverage = {CoverageMode::Kind::solid_angle, {}};
+  options.settings.coverage = {CoverageMode::Kind::solid_angle, {}};
   EXPECT_LT(
       compare_visibility(render_frame(asset, scene, options), dump, asset.lights, "reference").rms,
       0.02);
@@ -265,7 +265,7 @@ TEST_F(HeadlessGl, EveryRegisteredMethodRendersThroughTheOneInterface) {
     EXPECT_NE(entry.make({}), nullptr);
     EXPECT_EQ(&find_method(entry.name), &entry);
     RenderOptions options = soft_box_view();
-    options.method = entry.name;
+    options.method = &entry;
     const FrameResult one = render_frame(asset, scene, options);
     options.frames = 3;
     const FrameResult three = render_frame(asset, scene, options);
@@ -295,9 +295,9 @@ TEST_F(HeadlessGl, EveryRegisteredMethodRendersThroughTheOneInterface) {
 TEST_F(HeadlessGl, TheReferenceTracesTheShadowMeshesOnRequest) {
   ShadowAsset asset = soft_box_scene();
   RenderOptions options = soft_box_view();
-  options.method = "reference";
+  options.method = &find_method("reference");
   const auto traced = [&](const ShadowAsset& scene_asset, TracedCasters casters) {
-    options.traced_casters = casters;
+    options.settings.traced_casters = casters;
     const GpuScene scene = upload_scene(scene_asset);
     return render_frame(scene_asset, scene, options);
   };
@@ -397,12 +397,12 @@ TEST_F(HeadlessGl, TheReferenceErrorFallsWithEveryStepInTheCount) {
   options.height = 48;
   options.camera.eye = {3, 4.5, 5};
   options.camera.target = {0, 0.5, 0};
-  options.method = "reference";
-  options.samples = 16384;
+  options.method = &find_method("reference");
+  options.settings.samples = 16384;
   const FloatImage truth = visibility_image(render_frame(asset, scene, options));
   double previous = 1;
   for (const int samples : {48, 64, 96, 128, 256, 384, 512, 1024}) {
-    options.samples = samples;
+    options.settings.samples = samples;
     const double rms =
         compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth").rms;
     std::printf("reference-%d: RMS %.5f against 16384 rays\n", samples, rms);
@@ -461,7 +461,7 @@ TEST_F(HeadlessGl, NoFaceTheLightIsWhollyBelowIsLitOverAShadowProxy) {
   const glm::dvec3 light(0.8, 5, 0.4), eye(-5, 3, 3);
   const double radius = 0.6;
   for (const char* method : {"hard", "wedge-loop", "wedge-batched", "wedge-fused"}) {
-    options.method = method;
+    options.method = &find_method(method);
     const FrameResult frame = render_frame(asset, scene, options);
     size_t below = 0;
     for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
@@ -499,7 +499,7 @@ TEST_F(HeadlessGl, AProxyFaceThroughTheLitSurfaceLeavesItLit) {
   options.height = 240;
   const glm::dvec3 light(0.8, 5, 0.4), eye = options.camera.eye;
   for (const char* method : {"hard", "wedge-batched", "wedge-fused"}) {
-    options.method = method;
+    options.method = &find_method(method);
     const FrameResult frame = render_frame(asset, scene, options);
     size_t lit = 0;
     for (size_t p = 0; p < frame.visibility[0].size(); ++p) {
@@ -520,9 +520,9 @@ TEST_F(HeadlessGl, WedgeThesisDrawsFourTimesPerWedgeAndTrailsWedgeBatched) {
   const GpuScene scene = upload_scene(asset);
   RenderOptions options = soft_box_view();
   const FloatImage truth = reference_truth(asset, scene, options);
-  options.method = "wedge-thesis";
+  options.method = &find_method("wedge-thesis");
   const FrameResult thesis = render_frame(asset, scene, options);
-  options.method = "wedge-batched";
+  options.method = &find_method("wedge-batched");
   const FrameResult batched = render_frame(asset, scene, options);
   ASSERT_GT(thesis.counters.wedges, 0u);
   // Per light: the volumes' float count, then 4 draws per wedge (or one for all, and the
@@ -546,9 +546,9 @@ TEST_F(HeadlessGl, WedgeLoopDrawsThreeTimesPerConvexLoopAndMatchesTheReference) 
   const GpuScene scene = upload_scene(asset);
   RenderOptions options = soft_box_view();
   const FloatImage truth = reference_truth(asset, scene, options);
-  options.method = "wedge-loop";
+  options.method = &find_method("wedge-loop");
   const FrameResult loop = render_frame(asset, scene, options);
-  options.method = "wedge-batched";
+  options.method = &find_method("wedge-batched");
   const FrameResult batched = render_frame(asset, scene, options);
   EXPECT_EQ(loop.counters.draw_calls, 4u);
   EXPECT_EQ(loop.counters.wedges, batched.counters.wedges);
@@ -577,7 +577,7 @@ TEST_F(HeadlessGl, WedgeBatchedDrawCallsDoNotGrowWithTheWedgeCount) {
     options.width = 32;
     options.height = 24;
     options.camera.eye = {4, 7, 7};
-    options.method = "wedge-batched";
+    options.method = &find_method("wedge-batched");
     const FrameResult frame = render_frame(asset, scene, options);
     return std::make_pair(frame.counters.draw_calls, frame.counters.wedges);
   };
@@ -600,9 +600,9 @@ TEST_F(HeadlessGl, TableCoverageMatchesTheAnalyticTermWithinTheTablesError) {
     const std::filesystem::path file = folder / (name + ".exr");
     write_exr_table(file, image);
     CoverageTable table(file);
-    options.coverage = {CoverageMode::Kind::table, {&table}};
+    options.settings.coverage = {CoverageMode::Kind::table, {&table}};
     const FrameResult looked_up = render_frame(asset, scene, options);
-    options.coverage = {};
+    options.settings.coverage = {};
     double worst = 0, squared = 0;
     for (size_t p = 0; p < analytic.visibility[0].size(); ++p) {
       const double d = std::abs(double(looked_up.visibility[0][p]) - analytic.visibility[0][p]);
@@ -661,10 +661,10 @@ TEST_F(HeadlessGl, SolidAngleCoverageBeatsTheFlatDiskUnderALargeLight) {
   options.camera.eye = {4.5, 3, 1.5};  // close over the penumbra beside the slab
   options.camera.target = {2.2, 0, 0.5};
   const FloatImage truth = reference_truth(asset, scene, options);
-  options.method = "wedge-batched";
+  options.method = &find_method("wedge-batched");
   const ErrorMetrics disk =
       compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
-  options.coverage.kind = CoverageMode::Kind::solid_angle;
+  options.settings.coverage.kind = CoverageMode::Kind::solid_angle;
   const ErrorMetrics solid =
       compare_visibility(render_frame(asset, scene, options), truth, asset.lights, "truth");
   EXPECT_LT(solid.rms, disk.rms);

@@ -43,7 +43,7 @@ glm::dvec3 sample_swept_point(const glm::dvec3& a, const glm::dvec3& b, const As
   std::uniform_real_distribution<double> unit(0, 1), signed_unit(-1, 1);
   const glm::dvec3 c(light.position[0], light.position[1], light.position[2]);
   glm::dvec3 q;
-  if (light.shape == "rect") {
+  if (light.shape == AssetLightShape::rect) {
     q = c +
         signed_unit(random) * light.half_size[0] *
             glm::dvec3(light.axis_u[0], light.axis_u[1], light.axis_u[2]) +
@@ -107,7 +107,7 @@ void expect_hulls_hold_the_swept_set(const std::array<double, 3>& position, doub
 // its u axis (x) from facing straight down.
 AssetLight rect_light(const std::array<double, 3>& position, double hu, double hv, double tilt) {
   AssetLight light = testing::sphere_light("panel", position, std::hypot(hu, hv), 0, 40);
-  light.shape = "rect";
+  light.shape = AssetLightShape::rect;
   light.axis_u = {1, 0, 0};
   light.axis_v = {0, std::sin(tilt), -std::cos(tilt)};  // -(u x v) = (0, -cos, -sin)
   light.half_size = {hu, hv};

@@ -49,6 +49,7 @@ target_include_directories(wedge_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_viewer PUBLIC wedge_viewer_shaders wedge_meshprep wedge_lutgen glm::glm PkgConfig::EPOXY PkgConfig::EGL glfw
   PRIVATE wedge_viewer_charts embree TBB::tbb nlohmann_json::nlohmann_json)
 
-add_executable(wedgeview cli/main.cpp ${PROJECT_SOURCE_DIR}/core/huge_page_new.cpp)
+add_executable(wedgeview cli/main.cpp cli/view.cpp cli/bench.cpp cli/options.cpp
+  ${PROJECT_SOURCE_DIR}/core/huge_page_new.cpp)
 target_compile_definitions(wedgeview PRIVATE WEDGE_VERSION="${WEDGE_VERSION}")
 target_link_libraries(wedgeview PRIVATE wedge_viewer CLI11::CLI11)

@@ -25,8 +25,6 @@ struct Run {
 
 // The light sample counts the bench runs wedge-fused at.
 constexpr int kFusedBenchSamples[] = {8, 16, 32, 64};
-// The method whose runs go by sample count.
-constexpr std::string_view kFusedMethod = "wedge-fused";
 
 // Every registered method in its order: each method that takes a coverage on every one
 // (wedge-thesis is the baseline with its own projection and the disk term), wedge-fused
@@ -35,14 +33,13 @@ constexpr std::string_view kFusedMethod = "wedge-fused";
 std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& options,
                             const std::vector<std::unique_ptr<CoverageTable>>& tables) {
   std::vector<Run> runs;
-  auto gpu = [&](const std::string& method, const CoverageMode& coverage) {
-    const MethodEntry& entry = find_method(method);
-    Run run{method, std::string(method_kind(entry)), entry.takes_coverage ? coverage.name() : "own",
-            base};
-    if (coverage.kind != CoverageMode::Kind::disk) run.label += " " + coverage.name();
-    run.render.method = method;
+  auto gpu = [&](const MethodEntry& entry, const CoverageMode& coverage) {
+    Run run{std::string(entry.name), std::string(method_kind(entry)),
+            entry.takes_coverage ? coverage.name() : "own", base};
+    if (coverage.kind != CoverageMode::Kind::disk) run.label.append(" ").append(coverage.name());
+    run.render.method = &entry;
     run.render.frames = options.frames;
-    run.render.coverage = coverage;
+    run.render.settings.coverage = coverage;
     runs.push_back(run);
   };
   for (const MethodEntry& entry : shadow_methods()) {
@@ -50,24 +47,24 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
     if (entry.family == MethodFamily::ray_traced) {
       for (int samples : {1, 4, 16, 64, 256, 1024}) {
         Run run{name + "-" + std::to_string(samples), std::string(method_kind(entry)), "own", base};
-        run.render.method = name;
-        run.render.samples = samples;
+        run.render.method = &entry;
+        run.render.settings.samples = samples;
         runs.push_back(run);
       }
       continue;
     }
-    if (entry.name == kFusedMethod) {
+    if (entry.samples_the_light) {
       for (int samples : kFusedBenchSamples) {
-        gpu(name, {});
-        runs.back().label += "-" + std::to_string(samples);
-        runs.back().render.fused.samples = samples;
+        gpu(entry, {});
+        runs.back().label.append("-").append(std::to_string(samples));
+        runs.back().render.settings.fused.samples = samples;
       }
       continue;
     }
-    gpu(name, {});
+    gpu(entry, {});
     if (!entry.takes_coverage) continue;
-    gpu(name, {CoverageMode::Kind::solid_angle, {}});
-    for (const auto& table : tables) gpu(name, {CoverageMode::Kind::table, {table.get()}});
+    gpu(entry, {CoverageMode::Kind::solid_angle, {}});
+    for (const auto& table : tables) gpu(entry, {CoverageMode::Kind::table, {table.get()}});
   }
   return runs;
 }
@@ -83,7 +80,7 @@ std::vector<GnuplotVariable> chart_variables(const std::vector<Run>& runs,
   };
   for (const Run& run : runs) {
     if (run.kind != "gpu") continue;
-    add(methods, run.render.method);
+    add(methods, std::string(run.render.method->name));
     add(coverages, run.coverage);
   }
   for (const PlanarBenchRow& row : planar) {  // each light its own series
@@ -174,12 +171,12 @@ nlohmann::json cost_targets(const nlohmann::json& runs) {
 std::vector<double> interleaved_fused_cost(const ShadowAsset& asset, const GpuScene& scene,
                                            const RenderOptions& base, int frames) {
   RenderOptions options = base;
-  options.method = bench_target_method().name;
+  options.method = &bench_target_method();
   const std::unique_ptr<ShadowMethod> batched = prepared_method(options, scene);
-  options.method = kFusedMethod;
+  options.method = &light_sampling_method();
   std::vector<double> medians;
   for (int samples : kFusedBenchSamples) {
-    options.fused.samples = samples;
+    options.settings.fused.samples = samples;
     const std::unique_ptr<ShadowMethod> fused = prepared_method(options, scene);
     medians.push_back(
         paired_shadow_pass_ratio({asset, scene, *batched}, {asset, scene, *fused}, base, frames));
@@ -198,7 +195,8 @@ nlohmann::json fused_targets(const nlohmann::json& runs, const std::vector<doubl
   nlohmann::json samples = nlohmann::json::array();
   for (size_t k = 0; k < std::size(kFusedBenchSamples); ++k) {
     const int count = kFusedBenchSamples[k];
-    const auto& fused = run_named(runs, std::string(kFusedMethod) + "-" + std::to_string(count));
+    const auto& fused =
+        run_named(runs, std::string(light_sampling_method().name) + "-" + std::to_string(count));
     const double pass = fused["shadowPassMilliseconds"], rms = fused["rms"];
     nlohmann::json row = {{"samples", count},
                           {"rms", rms},
@@ -323,8 +321,8 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   render.width = options.width;
   render.height = options.height;
   render.camera = options.camera;
-  render.method = first_of(MethodFamily::ray_traced).name;
-  render.samples = options.truth_samples;
+  render.method = &first_of(MethodFamily::ray_traced);
+  render.settings.samples = options.truth_samples;
   const FrameResult truth = render_frame(asset, scene, render);
   const FloatImage truth_image = visibility_image(truth);
   std::vector<std::unique_ptr<CoverageTable>> tables;
@@ -342,8 +340,8 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
     const double milliseconds = frame_times.median, shadow = shadow_times.median;
     csv << run.label << ',' << run.kind << ',' << milliseconds << ',' << metrics.rms << ','
         << metrics.max << ',' << metrics.share_over_0_05 << ',' << frame.counters.draw_calls << ','
-        << frame.counters.wedges << ',' << shadow << ',' << run.render.method << ',' << run.coverage
-        << '\n';
+        << frame.counters.wedges << ',' << shadow << ',' << run.render.method->name << ','
+        << run.coverage << '\n';
     nlohmann::json row = {{"method", run.label},
                           {"kind", run.kind},
                           {"frameMilliseconds", milliseconds},

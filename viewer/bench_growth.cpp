@@ -49,7 +49,7 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
     render.width = options.width;
     render.height = options.height;
     render.camera = options.camera;
-    render.method = method;
+    render.method = &find_method(method);
     render.frames = options.frames;
     const FrameResult frame = render_frame(part, scene, render);
     return Row{count, frame.counters.wedges, frame.counters.draw_calls,

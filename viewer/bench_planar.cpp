@@ -58,7 +58,7 @@ ShadowAsset planar_bench_scene(AssetLight light) {
 AssetLight planar_bench_panel(const std::vector<std::uint8_t>& png, const std::string& name) {
   AssetLight light;
   light.name = png.empty() ? "rect" : "softbox";
-  light.shape = "rect";
+  light.shape = AssetLightShape::rect;
   light.position = {0.3, 5, 0.2};
   light.axis_u = {1, 0, 0};
   light.axis_v = {0, 0, -1};
@@ -86,12 +86,12 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
     const ShadowAsset asset = planar_bench_scene(light);
     const GpuScene scene = upload_scene(asset);
     RenderOptions reference = view(width, height);
-    reference.method = "reference";
-    reference.samples = 1024;
+    reference.method = &first_of(MethodFamily::ray_traced);
+    reference.settings.samples = 1024;
     const FloatImage truth = visibility_image(render_frame(asset, scene, reference));
     // The coverages: analytic, and for a rectangle its sector-triangle table and AAM03's.
     std::vector<std::unique_ptr<CoverageTable>> tables;
-    if (light.shape == "rect") {
+    if (light.shape == AssetLightShape::rect) {
       const std::unique_ptr<LightShape> shape = planar_light_of(light).shape();
       const int n = light.texture.png.empty() ? 8 : kTexturedLightTableSize;
       for (const Ama4dLayout layout : {Ama4dLayout::sector_triangle, Ama4dLayout::endpoints}) {
@@ -108,15 +108,16 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
       coverages.push_back(CoverageMode{CoverageMode::Kind::table, {table.get()}});
     for (const CoverageMode& coverage : coverages) {
       RenderOptions options = view(width, height);
-      options.method = "wedge-batched";
+      options.method = &bench_target_method();
       options.frames = frames;
-      options.coverage = coverage;
+      options.settings.coverage = coverage;
       const FrameResult frame = render_frame(asset, scene, options);
       const ErrorMetrics metrics = compare_visibility(frame, truth, asset.lights, "truth");
       PlanarBenchRow row;
-      row.series = "wedge-batched(" + light.name + ")";
+      const std::string method_name(options.method->name);
+      row.series = method_name + "(" + light.name + ")";
       row.coverage = coverage.name();
-      row.label = "wedge-batched " + light.name + " " + row.coverage;
+      row.label = method_name + " " + light.name + " " + row.coverage;
       row.frame_ms = spread_of(frame.frame_milliseconds).median;
       row.shadow_ms = spread_of(frame.shadow_milliseconds).median;
       row.rms = metrics.rms;
@@ -126,7 +127,7 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
       row.wedges = frame.counters.wedges;
       rows.push_back(row);
       rms[light.name][row.coverage] = metrics.rms;
-      if (light.shape != "rect") sphere_pass = row.shadow_ms;
+      if (light.shape != AssetLightShape::rect) sphere_pass = row.shadow_ms;
       if (light.name == lights.back().name && row.coverage.rfind("sector-triangle", 0) == 0)
         table_pass = row.shadow_ms;
     }
@@ -138,16 +139,16 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
   const GpuScene sphere_scene = upload_scene(sphere_asset),
                  planar_scene = upload_scene(planar_asset);
   RenderOptions options = view(width, height);
-  options.method = "wedge-batched";
+  options.method = &bench_target_method();
   const std::unique_ptr<ShadowMethod> sphere_method = prepared_method(options, sphere_scene);
-  options.coverage = CoverageMode{CoverageMode::Kind::table, {last_tables.front().get()}};
+  options.settings.coverage = CoverageMode{CoverageMode::Kind::table, {last_tables.front().get()}};
   const std::unique_ptr<ShadowMethod> table_method = prepared_method(options, planar_scene);
   const double paired =
       paired_shadow_pass_ratio({sphere_asset, sphere_scene, *sphere_method},
                                {planar_asset, planar_scene, *table_method}, options, frames);
   // The last light's own "analytic" E (a textured light's exact texel term, a uniform
   // rectangle's closed form) against its sector-triangle table, paired the same way.
-  options.coverage = {};
+  options.settings.coverage = {};
   const std::unique_ptr<ShadowMethod> analytic_method = prepared_method(options, planar_scene);
   const double analytic_over_table =
       paired_shadow_pass_ratio({planar_asset, planar_scene, *table_method},

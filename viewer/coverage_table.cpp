@@ -24,7 +24,7 @@ CoverageMode::ForLight CoverageMode::for_light(const AssetLight& light,
   if (kind == Kind::table)
     for (CoverageTable* table : tables)
       if (table->serves(light)) return {table->shader_mode(), table};
-  if (light.shape == "rect") {
+  if (light.shape == AssetLightShape::rect) {
     if (!light.texture.png.empty() && textured_table != nullptr)
       return {textured_table->shader_mode(), textured_table};
     return {gpu::coverage::rect, nullptr};
@@ -36,7 +36,7 @@ namespace {
 
 // The `wedge.light` of the tables that serve `light`.
 std::string table_shape_of(const AssetLight& light) {
-  if (light.shape != "rect") return "disk";
+  if (light.shape != AssetLightShape::rect) return "disk";
   return light.texture.png.empty() ? "rect" : "textured";
 }
 

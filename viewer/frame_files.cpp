@@ -17,7 +17,7 @@ FloatImage dump_header(const FrameResult& frame, const ShadowAsset& asset,
   image.height = frame.height;
   nlohmann::json lights = nlohmann::json::array();
   for (const AssetLight& light : asset.lights) {
-    if (light.shape != "rect") {
+    if (light.shape != AssetLightShape::rect) {
       lights.push_back({{"shape", "sphere"}, {"center", light.position}, {"radius", light.radius}});
       continue;
     }

@@ -39,8 +39,9 @@ FusedWedges fused_wedges_for_light(const ShadowAsset& asset, std::uint32_t light
                                    const WedgeReach& reach) {
   const AssetLight& light = asset.lights[light_index];
   const SphereLight sphere{{light.position[0], light.position[1], light.position[2]}, light.radius};
-  const std::optional<PlanarLight> planar =
-      light.shape == "rect" ? std::optional<PlanarLight>(planar_frame_of(light)) : std::nullopt;
+  const std::optional<PlanarLight> planar = light.shape == AssetLightShape::rect
+                                                ? std::optional<PlanarLight>(planar_frame_of(light))
+                                                : std::nullopt;
   // meshprep writes a loop table for each caster that the light reaches (the asset's
   // culling_light): the others cast nothing from it.
   std::vector<bool> reached(asset.meshes.size(), false);

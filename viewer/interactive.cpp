@@ -45,9 +45,8 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
   std::vector<const MethodEntry*> methods;  // the M key's cycle
   for (const MethodEntry& entry : shadow_methods())
     if (entry.in_window) methods.push_back(&entry);
-  const auto start = std::find_if(methods.begin(), methods.end(), [&](const MethodEntry* entry) {
-    return entry->name == render.method;
-  });
+  const auto start = std::find_if(methods.begin(), methods.end(),
+                                  [&](const MethodEntry* entry) { return entry == render.method; });
   size_t method = start == methods.end() ? 0 : size_t(start - methods.begin());
   // The method in use, prepared once for the scene, and again only when M switches
   // method or light 0 moves (its loops, so its wedges, change).
@@ -55,12 +54,10 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
   auto last = std::chrono::steady_clock::now();
   for (int frame = 1;; ++frame) {
     if (!prepared) {
-      render.method = methods[method]->name;
-      prepared =
-          methods[method]->make({render.coverage, render.horizon, render.samples, render.fused});
-      prepared->prepare(scene);
+      render.method = methods[method];
+      prepared = prepared_method(render, scene);
     }
-    const FrameResult result = render_prepared(asset, scene, render, *methods[method], *prepared);
+    const FrameResult result = render_prepared(asset, scene, render, *prepared);
     std::vector<std::uint8_t> rgb = shaded_rgb(result, asset);
     draw_light_outlines(rgb, result.width, result.height,
                         render.camera.view_projection(double(result.width) / result.height), asset);
@@ -77,7 +74,7 @@ void run_interactive(ShadowAsset asset, const InteractiveOptions& options) {
       method = (method + 1) % methods.size();
       prepared.reset();
     }
-    const bool turned = !asset.lights.empty() && asset.lights[0].shape == "rect" &&
+    const bool turned = !asset.lights.empty() && asset.lights[0].shape == AssetLightShape::rect &&
                         (input.light_yaw != 0 || input.light_tilt != 0);
     if (!asset.lights.empty() && (turned || input.light_move[0] != 0 || input.light_move[1] != 0 ||
                                   input.light_move[2] != 0)) {

@@ -42,7 +42,7 @@ void draw_light_outlines(std::vector<std::uint8_t>& rgb, int width, int height,
                          const glm::mat4& view_projection, const ShadowAsset& asset) {
   const glm::dmat4 vp(view_projection);
   for (const AssetLight& light : asset.lights) {
-    if (light.shape != "rect") continue;
+    if (light.shape != AssetLightShape::rect) continue;
     const glm::dvec3 c = to_dvec3(light.position), u = to_dvec3(light.axis_u),
                      v = to_dvec3(light.axis_v);
     const glm::dvec3 du = light.half_size[0] * u, dv = light.half_size[1] * v;
@@ -55,7 +55,7 @@ void draw_light_outlines(std::vector<std::uint8_t>& rgb, int width, int height,
 }
 
 void turn_light(AssetLight& light, double yaw, double tilt) {
-  if (light.shape != "rect") return;
+  if (light.shape != AssetLightShape::rect) return;
   glm::dvec3 u = to_dvec3(light.axis_u), v = to_dvec3(light.axis_v);
   const glm::dmat4 turn = glm::rotate(glm::dmat4(1), yaw, glm::dvec3(0, 1, 0));
   u = glm::dvec3(turn * glm::dvec4(u, 0));

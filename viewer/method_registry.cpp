@@ -11,23 +11,42 @@ namespace wedge::viewer {
 namespace {
 
 constexpr MethodEntry kMethods[] = {
-    {"hard", MethodFamily::shadow_volumes, false, true, false,
-     "stencil shadow volumes, z-fail (thesis 3.2, 3.3)", make_hard_shadows},
-    {"wedge-thesis", MethodFamily::penumbra_wedges, false, true, false,
-     "the original penumbra wedges: split halves, four draws per wedge, the thesis's "
-     "projection (thesis 4.1 to 4.3)",
-     make_wedge_thesis},
-    {"wedge-loop", MethodFamily::penumbra_wedges, true, true, false,
-     "one draw per silhouette loop and its coverage transfer (thesis 4.4)", make_wedge_loop},
-    {"wedge-batched", MethodFamily::penumbra_wedges, true, true, true,
-     "every wedge of a light in one draw, float coverage (beyond the thesis)", make_wedge_batched},
-    {"wedge-fused", MethodFamily::penumbra_wedges, true, true, false,
-     "every silhouette seen from the pixel, occluders fused by depth-complexity sampling "
-     "where layers overlap (beyond the thesis, after Laine et al. 2005)",
-     make_wedge_fused},
-    {"reference", MethodFamily::ray_traced, false, false, false,
-     "the Embree ray-traced ground truth, --samples rays per pixel and light",
-     make_ray_traced_reference},
+    {.name = "hard",
+     .family = MethodFamily::shadow_volumes,
+     .summary = "stencil shadow volumes, z-fail (thesis 3.2, 3.3)",
+     .in_window = true,
+     .make = make_hard_shadows},
+    {.name = "wedge-thesis",
+     .family = MethodFamily::penumbra_wedges,
+     .summary = "the original penumbra wedges: split halves, four draws per wedge, the "
+                "thesis's projection (thesis 4.1 to 4.3)",
+     .in_window = true,
+     .make = make_wedge_thesis},
+    {.name = "wedge-loop",
+     .family = MethodFamily::penumbra_wedges,
+     .summary = "one draw per silhouette loop and its coverage transfer (thesis 4.4)",
+     .takes_coverage = true,
+     .in_window = true,
+     .make = make_wedge_loop},
+    {.name = "wedge-batched",
+     .family = MethodFamily::penumbra_wedges,
+     .summary = "every wedge of a light in one draw, float coverage (beyond the thesis)",
+     .takes_coverage = true,
+     .in_window = true,
+     .bench_target = true,
+     .make = make_wedge_batched},
+    {.name = "wedge-fused",
+     .family = MethodFamily::penumbra_wedges,
+     .summary = "every silhouette seen from the pixel, occluders fused by depth-complexity "
+                "sampling where layers overlap (beyond the thesis, after Laine et al. 2005)",
+     .takes_coverage = true,
+     .samples_the_light = true,
+     .in_window = true,
+     .make = make_wedge_fused},
+    {.name = "reference",
+     .family = MethodFamily::ray_traced,
+     .summary = "the Embree ray-traced ground truth, --samples rays per pixel and light",
+     .make = make_ray_traced_reference},
 };
 
 }  // namespace
@@ -62,6 +81,12 @@ const MethodEntry& bench_target_method() {
   for (const MethodEntry& entry : kMethods)
     if (entry.bench_target) return entry;
   throw std::logic_error("the method registry names no bench target");
+}
+
+const MethodEntry& light_sampling_method() {
+  for (const MethodEntry& entry : kMethods)
+    if (entry.samples_the_light) return entry;
+  throw std::logic_error("the method registry has no method that samples the light");
 }
 
 std::string_view method_kind(const MethodEntry& entry) {

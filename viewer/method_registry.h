@@ -44,16 +44,18 @@ struct MethodSettings {
   TracedCasters traced_casters = TracedCasters::render;
 };
 
-/// One registered method.
+/// One registered method. Rows name their fields (method_registry.cpp), and a flag left
+/// out is false.
 struct MethodEntry {
-  std::string_view name;     ///< the --method value
-  MethodFamily family;       ///< what kind of method it is
-  bool takes_coverage;       ///< evaluates E as --coverage says (and takes --no-horizon)
-  bool in_window;            ///< one of the window's M-key cycle (fast enough to orbit)
-  bool bench_target;         ///< the method `wedgeview bench`'s cost targets measure
-  std::string_view summary;  ///< one line for --help and docs/wedgeview.md
+  std::string_view name;           ///< the --method value
+  MethodFamily family;             ///< what kind of method it is
+  std::string_view summary;        ///< one line for --help and docs/wedgeview.md
+  bool takes_coverage = false;     ///< evaluates E as --coverage says (and takes --no-horizon)
+  bool samples_the_light = false;  ///< takes FusedSampling (--fused-samples, --fused-pattern)
+  bool in_window = false;          ///< one of the window's M-key cycle (fast enough to orbit)
+  bool bench_target = false;       ///< the method `wedgeview bench`'s cost targets measure
   /// Builds the method; needs a current GL context.
-  std::unique_ptr<ShadowMethod> (*make)(const MethodSettings& settings);
+  std::unique_ptr<ShadowMethod> (*make)(const MethodSettings& settings) = nullptr;
 };
 
 /// Every method, baseline first: hard, wedge-thesis, wedge-loop, wedge-batched, reference.
@@ -85,6 +87,9 @@ const MethodEntry& first_of(MethodFamily family);
 /// The method the bench's cost targets measure (wedge-batched): its pass against the hard
 /// pass, and its speed against the reference at equal error.
 const MethodEntry& bench_target_method();
+
+/// The method that samples the light (wedge-fused), whose sample counts the bench sweeps.
+const MethodEntry& light_sampling_method();
 
 /// "gpu" or "reference": the bench's and the reports' `kind` of a method.
 std::string_view method_kind(const MethodEntry& entry);

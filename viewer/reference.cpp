@@ -49,7 +49,7 @@ void record(ReferenceResult& result, size_t pixel, int visible, int samples) {
 Reference::Reference(const ShadowAsset& asset, TracedCasters casters) {
   // First, so that a texture that does not decode throws before Embree holds anything.
   for (const AssetLight& light : asset.lights)
-    if (light.shape == "rect" && !samplers_.count(light.texture.sha256))
+    if (light.shape == AssetLightShape::rect && !samplers_.count(light.texture.sha256))
       samplers_.emplace(light.texture.sha256, PlanarLightSampler(planar_light_of(light)));
   RTCDevice device = rtcNewDevice(nullptr);
   if (device == nullptr) throw GraphicsError("Embree: could not create a device");
@@ -87,7 +87,8 @@ Reference::~Reference() {
 ReferenceResult Reference::visibility(const std::vector<float>& positions,
                                       const std::vector<float>& normals, const glm::dvec3& eye,
                                       const AssetLight& light, int samples) const {
-  if (light.shape == "rect") return planar_visibility(positions, normals, eye, light, samples);
+  if (light.shape == AssetLightShape::rect)
+    return planar_visibility(positions, normals, eye, light, samples);
   const size_t pixels = positions.size() / 4;
   ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
   const glm::dvec3 center(light.position[0], light.position[1], light.position[2]);

@@ -39,7 +39,7 @@ void render_lights(ShadowMethod& method, const ShadowAsset& asset, const GpuScen
     if (kept.light_visible) {
       const auto start = std::chrono::steady_clock::now();
       method.render_light(scene, index, kept.casters, view_projection, frame, counters);
-      if (planar_clip != nullptr && light.shape == "rect")
+      if (planar_clip != nullptr && light.shape == AssetLightShape::rect)
         planar_clip->apply(light, view_projection, frame, counters);
       if (cpu_milliseconds != nullptr)
         *cpu_milliseconds +=
@@ -100,10 +100,7 @@ double timed_lights(const ShadowAsset& asset, const GpuScene& scene, const Rende
 }  // namespace
 
 std::unique_ptr<ShadowMethod> prepared_method(const RenderOptions& options, const GpuScene& scene) {
-  std::unique_ptr<ShadowMethod> method =
-      find_method(options.method)
-          .make({options.coverage, options.horizon, options.samples, options.fused,
-                 options.traced_casters});
+  std::unique_ptr<ShadowMethod> method = options.method->make(options.settings);
   method->prepare(scene);
   return method;
 }
@@ -131,12 +128,12 @@ double paired_shadow_pass_ratio(const TimedRender& base, const TimedRender& othe
 FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
                          const RenderOptions& options) {
   const std::unique_ptr<ShadowMethod> method = prepared_method(options, scene);
-  return render_prepared(asset, scene, options, find_method(options.method), *method);
+  return render_prepared(asset, scene, options, *method);
 }
 
 FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
-                            const RenderOptions& options, const MethodEntry& entry,
-                            ShadowMethod& method) {
+                            const RenderOptions& options, ShadowMethod& method) {
+  const MethodEntry& entry = *options.method;
   FrameResult result;
   result.width = options.width;
   result.height = options.height;
@@ -176,7 +173,7 @@ FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
   }
   result.positions = frame.read_positions();
   result.normals = frame.read_normals();
-  throw_on_gl_errors(options.method);
+  throw_on_gl_errors(std::string(options.method->name));
   return result;
 }
 

@@ -17,18 +17,14 @@ namespace wedge::viewer {
 
 /// What to render.
 struct RenderOptions {
-  /// A registered method's name (viewer/method_registry.h).
-  std::string method{kDefaultMethod};
+  /// The method, from the registry (viewer/method_registry.h).
+  const MethodEntry* method = &find_method(kDefaultMethod);
+  /// What the method's factory is given: coverage, horizon clip, rays, fused sampling.
+  MethodSettings settings;
   int width = 320, height = 240;
-  int samples = 64;       ///< ray-traced rays per pixel and light
-  int frames = 1;         ///< frames timed (the last one is read back)
-  bool culling = true;    ///< thesis 5.4; off draws every shadow volume of every light
-                          ///< (the ray-traced family never culls)
-  CoverageMode coverage;  ///< how methods that take a coverage evaluate E
-  bool horizon = true;    ///< methods that take a coverage clip to the receiver's horizon
-  FusedSampling fused;    ///< wedge-fused's light samples
-  /// The ray-traced family's occluders: render meshes (the truth) or shadow meshes.
-  TracedCasters traced_casters = TracedCasters::render;
+  int frames = 1;       ///< frames timed (the last one is read back)
+  bool culling = true;  ///< thesis 5.4; off draws every shadow volume of every light
+                        ///< (the ray-traced family never culls)
   Camera camera;
 };
 
@@ -53,16 +49,15 @@ struct FrameResult {
 FrameResult render_frame(const ShadowAsset& asset, const GpuScene& scene,
                          const RenderOptions& options);
 
-/// Renders with `method`, the registry's `entry` already built and prepared for `scene`
+/// Renders with `method`, built from options.method and already prepared for `scene`
 /// (ShadowMethod::prepare), so a caller that renders many frames of one scene (the
-/// window) builds the method's per-scene work once. options.method, coverage, horizon
-/// samples and traced_casters are the method's business and are not read here.
+/// window) builds the method's per-scene work once. options.settings are the method's
+/// business and are not read here.
 FrameResult render_prepared(const ShadowAsset& asset, const GpuScene& scene,
-                            const RenderOptions& options, const MethodEntry& entry,
-                            ShadowMethod& method);
+                            const RenderOptions& options, ShadowMethod& method);
 
-/// options.method from the registry, built with the options' coverage, horizon, samples
-/// and traced casters, and prepared for `scene` (as render_frame builds it).
+/// options.method built with options.settings, and prepared for `scene` (as render_frame
+/// builds it).
 std::unique_ptr<ShadowMethod> prepared_method(const RenderOptions& options, const GpuScene& scene);
 
 /// One side of a paired timing: a scene and a GPU method prepared for it.

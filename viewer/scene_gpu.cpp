@@ -114,7 +114,7 @@ GpuScene upload_scene(const ShadowAsset& asset) {
   scene.asset = &asset;
   scene.tree = std::make_unique<meshprep::SceneTree>(meshprep::scene_tree_of(asset));
   for (const AssetLight& light : asset.lights) {
-    const bool textured = light.shape == "rect" && !light.texture.png.empty();
+    const bool textured = light.shape == AssetLightShape::rect && !light.texture.png.empty();
     scene.light_tables.push_back(textured ? own_coverage_of(light) : nullptr);
   }
   for (const AssetMesh& mesh : asset.meshes) scene.bounds.add(render_bounds(mesh));

@@ -26,7 +26,8 @@ namespace {
 std::unique_ptr<CoverageTable> exact_texels(const std::filesystem::path& file,
                                             const ShadowAsset& asset, const std::string& sha) {
   for (const AssetLight& light : asset.lights)
-    if (light.shape == "rect" && !light.texture.png.empty() && light.texture.sha256 == sha)
+    if (light.shape == AssetLightShape::rect && !light.texture.png.empty() &&
+        light.texture.sha256 == sha)
       return exact_coverage_of(light);
   throw InputError(file.string() + ": an exact entry for texture " + sha +
                    ", which no light of the scene has");

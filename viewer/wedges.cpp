@@ -33,7 +33,7 @@ LightOutline outline_of(const AssetLight& light) {
   LightOutline outline;
   outline.center = {light.position[0], light.position[1], light.position[2]};
   outline.bound = light.radius;
-  if (light.shape == "rect") {
+  if (light.shape == AssetLightShape::rect) {
     const glm::dvec3 u(light.axis_u[0], light.axis_u[1], light.axis_u[2]);
     const glm::dvec3 v(light.axis_v[0], light.axis_v[1], light.axis_v[2]);
     for (const double x : {-1.0, 1.0})

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "formats/light_shape.h"
+
 namespace wedge {
 
 /// `extras.castShadows` of the object that `what` names ("node 3 'crate'", "mesh 0"):
@@ -25,7 +27,7 @@ std::optional<double> radius_extra(const tinygltf::Value& extras, const std::str
 
 /// A node's `extras.wedgeLight` (docs/scenes.md section 9), as authored.
 struct WedgeLightExtra {
-  std::string shape;             ///< `rect` or `sphere`
+  AssetLightShape shape = AssetLightShape::sphere;
   double width = 0, height = 0;  ///< rect: `size`, in the node's local units
   std::string texture;           ///< rect: the texture's path relative to the glTF; may be empty
   double radius = 0;             ///< sphere: its radius, metres

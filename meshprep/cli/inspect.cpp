@@ -34,7 +34,7 @@ void info(const InspectCommand& command) {
     std::printf("  receiver %-20s %8zu triangles, casts no shadow\n", r.name.c_str(),
                 r.triangles.size());
   for (const AssetLight& l : asset.lights) {
-    if (l.shape != "rect") {
+    if (l.shape != AssetLightShape::rect) {
       std::printf("  light %-23s at (%g, %g, %g), radius %g m, range %g m\n", l.name.c_str(),
                   l.position[0], l.position[1], l.position[2], l.radius, l.range);
       continue;

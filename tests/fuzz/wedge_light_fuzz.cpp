@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
         *extra, world, "/nonexistent-wedge-fuzz-folder", "fuzz node", "light");
     wedge::require_light_within_bounds(light, "fuzz node");
     FUZZ_CHECK(std::isfinite(light.radius) && light.radius > 0);
-    if (light.shape == "rect") {
+    if (light.shape == wedge::AssetLightShape::rect) {
       FUZZ_CHECK(light.half_size[0] > 0 && light.half_size[1] > 0);
       FUZZ_CHECK(std::abs(light.axis_u[0] * light.axis_u[0] + light.axis_u[1] * light.axis_u[1] +
                           light.axis_u[2] * light.axis_u[2] - 1) < 1e-9);

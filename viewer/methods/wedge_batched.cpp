@@ -50,7 +50,7 @@ class WedgeBatched : public ShadowMethod {
       shader_.end();
     }
     // The sphere's horizon; a rectangle's is the planar clip's (render.cpp).
-    if (horizon_ && light.shape != "rect")
+    if (horizon_ && light.shape != AssetLightShape::rect)
       horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }

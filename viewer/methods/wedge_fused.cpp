@@ -160,13 +160,13 @@ class WedgeFused : public ShadowMethod {
       // lutgen's samples, the same code common-fused runs: the unit disk of a sphere
       // light, or the rectangle through its texture's inverse distribution.
       const std::vector<glm::dvec2> samples =
-          asset_light.shape == "rect"
+          asset_light.shape == AssetLightShape::rect
               ? planar_light_samples(planar_light_of(asset_light), sampling_.samples)
               : disk_samples(sampling_.samples);
       std::vector<float> flat;
       for (const glm::dvec2& s : samples) flat.insert(flat.end(), {float(s.x), float(s.y)});
       lights_.push_back({Buffer(wedges.wedges), Buffer(wedges.info), wedges.first_of_mesh,
-                         Buffer(flat), asset_light.shape == "rect"});
+                         Buffer(flat), asset_light.shape == AssetLightShape::rect});
     }
   }
 
@@ -195,7 +195,7 @@ class WedgeFused : public ShadowMethod {
     take_samples(scene, light_index, frame, targets, counters);
     // The sphere's horizon; a rectangle's is the planar clip's (render.cpp).
     const AssetLight& light = scene.asset->lights[light_index];
-    if (horizon_ && light.shape != "rect")
+    if (horizon_ && light.shape != AssetLightShape::rect)
       horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }
@@ -288,8 +288,9 @@ class WedgeFused : public ShadowMethod {
   // face). Moving O by 1e-4 of the light changes any visible fraction by at most about
   // that much.
   static glm::dvec3 reference_offset(const AssetLight& light) {
-    const double size =
-        light.shape == "rect" ? std::min(light.half_size[0], light.half_size[1]) : light.radius;
+    const double size = light.shape == AssetLightShape::rect
+                            ? std::min(light.half_size[0], light.half_size[1])
+                            : light.radius;
     return 1e-4 * size *
            glm::normalize(glm::dvec3(0.5773502691896258, 0.6546536707079771, 0.4879500364742666));
   }

@@ -79,7 +79,7 @@ class WedgeLoopMethod : public ShadowMethod {
         render_loop(scene, light_index, wedges, wedges.loops[loop], view_projection, frame,
                     counters);
     // The sphere's horizon; a rectangle's is the planar clip's (render.cpp).
-    if (horizon_ && light.shape != "rect")
+    if (horizon_ && light.shape != AssetLightShape::rect)
       horizon_->apply(scene, light, view_projection, frame, counters);
     StencilVolumes::end_coverage();
   }
@@ -125,7 +125,7 @@ class WedgeLoopMethod : public ShadowMethod {
     glUniform1i(transfer_.uniform("wedge_count"), GLint(loop.count));
     glUniform3f(transfer_.uniform("light_center"), float(light.position[0]),
                 float(light.position[1]), float(light.position[2]));
-    glUniform1i(transfer_.uniform("per_loop_inside"), light.shape == "rect" ? 0 : 1);
+    glUniform1i(transfer_.uniform("per_loop_inside"), light.shape == AssetLightShape::rect ? 0 : 1);
     volumes_.full_screen(transfer_, counters);
     glDisable(GL_SCISSOR_TEST);
   }

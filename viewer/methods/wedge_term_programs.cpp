@@ -21,7 +21,7 @@ const Program& WedgeTermPrograms::variant(int light_shape, int coverage_mode) {
 
 const Program& WedgeTermPrograms::variant_for(const GpuScene& scene, std::uint32_t light_index,
                                               const CoverageMode::ForLight& mode) {
-  const bool rect = scene.asset->lights[light_index].shape == "rect";
+  const bool rect = scene.asset->lights[light_index].shape == AssetLightShape::rect;
   return variant(rect ? gpu::light_shape::rect : gpu::light_shape::sphere, mode.shader_mode);
 }
 
@@ -34,7 +34,7 @@ void WedgeTermPrograms::build_for(const GpuScene& scene, const CoverageMode& cov
 const Program& WedgeTermPrograms::use(const GpuScene& scene, std::uint32_t light_index,
                                       const CoverageMode& coverage) {
   const AssetLight& light = scene.asset->lights[light_index];
-  const bool rect = light.shape == "rect";
+  const bool rect = light.shape == AssetLightShape::rect;
   const CoverageMode::ForLight mode =
       coverage.for_light(light, scene.light_tables[light_index].get());
   const Program& program = variant_for(scene, light_index, mode);

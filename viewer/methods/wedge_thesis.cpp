@@ -18,7 +18,7 @@ class WedgeThesis : public ShadowMethod {
     // The thesis's split-half passes project per edge onto a lightPlane through a sphere's
     // basePoint (thesis 4.2.1); there is no planar light in it to take.
     for (const AssetLight& light : scene.asset->lights) {
-      if (light.shape == "rect")
+      if (light.shape == AssetLightShape::rect)
         throw UsageError("wedge-thesis: light '" + light.name +
                          "' is a rectangle, and the thesis has no planar lights; use "
                          "wedge-batched or wedge-loop");
