@@ -1,7 +1,8 @@
 # meshprep: model exports -> closed shadow meshes, adjacency, loops, scene tree (docs/architecture.md).
-# CGAL is confined to the repair, planar_hole, closure_check, facing and shadow_lod
-# translation units (shadow_lod's Garland-Heckbert policies need Eigen); self_shadow casts
-# its rays with Embree.
+# CGAL is confined to the repair, planar_hole, closure_check, facing, shadow_lod (with its
+# collapse policy and face grid, detail/inside_collapse.h and detail/face_grid.h),
+# proxy_checks and proxy_sink translation units (shadow_lod's Garland-Heckbert policies
+# need Eigen); self_shadow casts its rays with Embree.
 add_library(wedge_meshprep STATIC
   asset_check.cpp
   box_tree.cpp
@@ -15,6 +16,7 @@ add_library(wedge_meshprep STATIC
   linear_repair.cpp
   lod_tolerance.cpp
   planar_hole.cpp
+  proxy_checks.cpp
   proxy_sink.cpp
   repair.cpp
   report.cpp

@@ -5,11 +5,11 @@
 #include "core/errors.h"
 #include "formats/adjacency.h"
 #include "formats/shadow_mesh.h"
+#include "meshprep/proxy_checks.h"
 #include "meshprep/repair.h"
 #include "meshprep/scene_build.h"
 #include "meshprep/scene_tree.h"
 #include "meshprep/shadow_bounds.h"
-#include "meshprep/shadow_lod.h"
 
 namespace wedge::meshprep {
 

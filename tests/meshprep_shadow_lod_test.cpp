@@ -16,6 +16,7 @@
 #include "formats/mesh_import.h"
 #include "meshprep/detail/cgal_mesh.h"
 #include "meshprep/detail/lazy_collapse.h"
+#include "meshprep/proxy_checks.h"
 #include "meshprep/repair.h"
 #include "meshprep/self_shadow.h"
 #include "meshprep/shadow_lod.h"
