@@ -13,6 +13,9 @@ namespace wedge {
 /// `p` as a glm vector.
 inline glm::dvec3 to_dvec3(const std::array<double, 3>& p) { return {p[0], p[1], p[2]}; }
 
+/// -1, 0 or +1: the sign of `value` (0 for 0 and -0).
+inline int sign_of(double value) { return (value > 0) - (value < 0); }
+
 /// An orthonormal basis (u, v, n) of a unit vector n, right-handed (u x v = n).
 struct OrthonormalBasis {
   glm::dvec3 u, v;

@@ -13,6 +13,7 @@ add_library(wedge_lutgen STATIC
   convex_polygon.cpp
   error_stats.cpp
   fit.cpp
+  fused_casters.cpp
   fused_coverage.cpp
   gnuplot.cpp
   ground_truth.cpp

@@ -8,8 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "lutgen/detail/triangulate.h"
-#include "lutgen/fused_coverage.h"
+#include "lutgen/fused_casters.h"
 #include "viewer/wedges.h"
 
 namespace wedge::viewer {
