@@ -68,11 +68,15 @@ double Ama4dTable::sector_counter_clockwise(glm::dvec2 from, glm::dvec2 to) cons
   const double theta_from = std::atan2(from.y, from.x);
   const double theta_to = std::atan2(to.y, to.x);
   const double swept = sector_cumulative(theta_to) - sector_cumulative(theta_from);
-  if (theta_to >= theta_from) return swept;
-  // theta_to below theta_from: the sweep crosses the cut at -pi when the rays are at
-  // least pi apart; closer, the angles only came out of order by rounding, and the
-  // sector is empty.
-  return theta_from - theta_to >= kPi ? swept + 1 : 0.0;
+  // The sweep's angle, in [0, 2 pi): past the cut at -pi when theta_to is below
+  // theta_from. A counter-clockwise sweep between the endpoints of an edge is at most pi
+  // (pi itself, give or take rounding, when O lies on the edge). Near 2 pi the two rays
+  // are one: out of order by rounding, or one ray's -pi and +pi (atan2 of y = -0 and +0
+  // on the negative x axis). That sector is empty.
+  const bool crosses_cut = theta_to < theta_from;
+  const double angle = theta_to - theta_from + (crosses_cut ? 2 * kPi : 0.0);
+  if (angle > 1.5 * kPi) return 0.0;
+  return crosses_cut ? swept + 1 : swept;
 }
 
 double Ama4dTable::triangle_term(glm::dvec2 a, glm::dvec2 b) const {

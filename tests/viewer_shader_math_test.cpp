@@ -340,6 +340,26 @@ std::vector<glm::vec4> inputs_of(const std::vector<EdgeProbe>& probes) {
   return inputs;
 }
 
+// The ties the test above leaves out, against the closed form: endpoints on one ray
+// through O (on the negative x axis with y = +0 and -0, where atan gives pi and -pi, and
+// elsewhere), and on a line through O, where the sweep is a half-turn. The rule for a
+// sweep past pi (docs/tables.md section 3) gives 0 on one ray, not 1.
+TEST_F(ShaderMath, SectorTriangleLookupsHoldOnRaysThroughTheCentre) {
+  const std::unique_ptr<LightShape> shape = make_light_shape("disk", nullptr);
+  CoverageTable table(bake_ama4d(*shape, 9, PixelStorage::half, Ama4dLayout::sector_triangle),
+                      "disk");
+  const std::vector<glm::vec4> inputs = {{-0.5f, 0.0f, -0.7f, -0.0f}, {-0.7f, -0.0f, -0.5f, 0.0f},
+                                         {-0.6f, 0.0f, -0.2f, 0.0f},  {0.2f, 0.3f, 0.4f, 0.6f},
+                                         {0.3f, 0.2f, -0.6f, -0.4f},  {-0.5f, 0.0f, 0.5f, -0.0f}};
+  const std::vector<glm::vec4> shader = run(gpu::math_probe::ama4d_sector, inputs, inputs.size(),
+                                            [&](const Program& program) { table.bind(program); });
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const glm::vec4& p = inputs[i];
+    EXPECT_NEAR(shader[i].x, shape->edge_term({p.x, p.y}, {p.z, p.w}), 1.0 / 128)
+        << "A=(" << p.x << ", " << p.y << ") B=(" << p.z << ", " << p.w << ")";
+  }
+}
+
 // The uniform rectangle's exact term in GLSL (light_plane.glsl: the square clip along the
 // line, the swept square sector minus the triangle) against RectLight's polygon clipping
 // in double. Both are exact; the GPU's float rounding of areas of order 1 is a few 1e-7,

@@ -62,12 +62,15 @@ float sector_cumulative(float theta) {
 }
 
 // The light's measure swept counter-clockwise from ray `from` to ray `to`, which are less
-// than pi apart or exactly pi. Out-of-order angles closer than pi are rounding: empty.
+// than pi apart or exactly pi. A sweep near 2 pi is one ray: its angles out of order by
+// rounding, or at -pi and +pi. Empty (lutgen/ama4d_sector_triangle.cpp).
 float sector_counter_clockwise(vec2 from, vec2 to) {
   float theta_from = atan(from.y, from.x), theta_to = atan(to.y, to.x);
   float swept = sector_cumulative(theta_to) - sector_cumulative(theta_from);
-  if (theta_to >= theta_from) return swept;
-  return theta_from - theta_to >= kPi ? swept + 1.0 : 0.0;
+  bool crosses_cut = theta_to < theta_from;
+  float angle = theta_to - theta_from + (crosses_cut ? 2.0 * kPi : 0.0);
+  if (angle > 1.5 * kPi) return 0.0;
+  return crosses_cut ? swept + 1.0 : swept;
 }
 
 // T(A, B) from the grid-node atlas: bilinear in A over four tiles (weights in float),
