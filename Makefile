@@ -14,7 +14,7 @@ BLENDER_EXPORT := $(BUILD_DIR)/testdata-blender/blender_scene.glb
 
 PREFIX    ?= /usr/local
 
-.PHONY: deps tools testdata configure build install demo demo-lod test bench bench-lod sanitize-build sanitize fuzz format readme clean
+.PHONY: deps tools testdata configure build install demo demo-lod test test-fast bench bench-lod sanitize-build sanitize fuzz format readme clean
 
 # Installs only the packages that are missing; does nothing when all are present.
 deps:
@@ -55,114 +55,22 @@ build: configure
 install: build
 	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
 
-# The main job on embedded defaults: bake every table kind, verify them, compare the
-# methods on the bundled square-occluder scene, and chart speed against accuracy.
+# The main job on embedded defaults: every table kind baked and verified, the methods
+# compared and drawn against the reference, the bench and shadow LOD (demo/run.sh).
 demo: build $(TESTDATA)
-	mkdir -p $(OUT_DIR)
-	$(LUTGEN) bake sphere3d --param thesis -n 32 -o $(OUT_DIR)/sphere3d_thesis_32.exr
-	$(LUTGEN) bake sphere3d --param angle-sorted -n 32 -o $(OUT_DIR)/sphere3d_angle-sorted_32.exr
-	$(LUTGEN) bake ama4d --light disk --param endpoints -n 32 -o $(OUT_DIR)/ama4d_disk_32.exr
-	$(LUTGEN) bake ama4d --light disk -n 8 -o $(OUT_DIR)/ama4d_sector-triangle_disk_8.exr
-	$(LUTGEN) bake ama4d --light rect -n 8 -o $(OUT_DIR)/ama4d_sector-triangle_rect_8.exr
-	cp data/textures/softbox.png $(OUT_DIR)/softbox.png
-	$(LUTGEN) bake ama4d --light textured --texture $(OUT_DIR)/softbox.png --param endpoints -n 32 -o $(OUT_DIR)/ama4d_textured_32.exr
-	$(LUTGEN) bake ama4d --light textured --texture $(OUT_DIR)/softbox.png -n 30 -o $(OUT_DIR)/ama4d_sector-triangle_textured_30.exr
-	$(LUTGEN) bake atan2cube -n 64 -o $(OUT_DIR)/atan2cube_64.exr
-	$(LUTGEN) verify $(OUT_DIR)/sphere3d_angle-sorted_32.exr --json $(OUT_DIR)/verify_angle-sorted_32.json
-	$(LUTGEN) verify $(OUT_DIR)/sphere3d_thesis_32.exr --json $(OUT_DIR)/verify_thesis_32.json
-	$(LUTGEN) verify $(OUT_DIR)/ama4d_textured_32.exr --json $(OUT_DIR)/verify_ama4d_textured_32.json
-	$(LUTGEN) verify $(OUT_DIR)/ama4d_sector-triangle_textured_30.exr --max-error 0.00390625 \
-	  --json $(OUT_DIR)/verify_ama4d_sector-triangle_textured_30.json
-	$(LUTGEN) verify $(OUT_DIR)/atan2cube_64.exr --json $(OUT_DIR)/verify_atan2cube_64.json
-	$(LUTGEN) fit --max-error 0.002 --texture $(OUT_DIR)/softbox.png -o $(OUT_DIR)/fit --json $(OUT_DIR)/fit.json
-	$(LUTGEN) compare data/scenes/square_h2_r0.5.json --table $(OUT_DIR)/sphere3d_thesis_32.exr \
-	  --table $(OUT_DIR)/sphere3d_angle-sorted_32.exr --table $(OUT_DIR)/ama4d_disk_32.exr \
-	  --table $(OUT_DIR)/ama4d_sector-triangle_disk_8.exr \
-	  --csv $(OUT_DIR)/compare_square.csv --json $(OUT_DIR)/compare_square.json
-	$(LUTGEN) compare data/scenes/two_squares.json --csv $(OUT_DIR)/compare_two_squares.csv --json $(OUT_DIR)/compare_two_squares.json
-	$(LUTGEN) compare data/scenes/l_prism_mesh.json --csv $(OUT_DIR)/compare_l_prism.csv --json $(OUT_DIR)/compare_l_prism.json
-	$(LUTGEN) compare data/scenes/softbox_square.json --table $(OUT_DIR)/ama4d_sector-triangle_textured_30.exr \
-	  --table $(OUT_DIR)/ama4d_textured_32.exr --max-error 0.01 \
-	  --csv $(OUT_DIR)/compare_softbox_square.csv --json $(OUT_DIR)/compare_softbox_square.json
-	$(LUTGEN) chart --texture $(OUT_DIR)/softbox.png -o $(OUT_DIR)/charts
-	$(MESHPREP) build data/scenes/courtyard.gltf -o $(OUT_DIR)/assets --json $(OUT_DIR)/assets/courtyard.json
-	$(MESHPREP) check $(OUT_DIR)/assets/courtyard.glb
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method reference --samples 256 --size 480x360 \
-	  --dump-visibility $(OUT_DIR)/view/reference_vis.exr --screenshot $(OUT_DIR)/view/reference.png --json $(OUT_DIR)/view/reference.json
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method hard --size 480x360 --frames 20 \
-	  --screenshot $(OUT_DIR)/view/hard.png --dump-visibility $(OUT_DIR)/view/hard_vis.exr \
-	  --dump-position $(OUT_DIR)/view/position.exr --compare-to $(OUT_DIR)/view/reference_vis.exr \
-	  --difference $(OUT_DIR)/view/hard_vs_reference.png --json $(OUT_DIR)/view/hard.json
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method wedge-batched --size 480x360 --frames 20 \
-	  --screenshot $(OUT_DIR)/view/wedge-batched.png --dump-visibility $(OUT_DIR)/view/wedge-batched_vis.exr \
-	  --compare-to $(OUT_DIR)/view/reference_vis.exr --difference $(OUT_DIR)/view/wedge-batched_vs_reference.png \
-	  --json $(OUT_DIR)/view/wedge-batched.json
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method wedge-loop --size 480x360 --frames 20 \
-	  --screenshot $(OUT_DIR)/view/wedge-loop.png --compare-to $(OUT_DIR)/view/reference_vis.exr \
-	  --json $(OUT_DIR)/view/wedge-loop.json
-	$(MESHPREP) build data/scenes/courtyard_softbox.gltf -o $(OUT_DIR)/assets --json $(OUT_DIR)/assets/courtyard_softbox.json
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard_softbox.glb --method reference --samples 256 --size 480x360 \
-	  --dump-visibility $(OUT_DIR)/view/softbox_reference_vis.exr --screenshot $(OUT_DIR)/view/softbox_reference.png
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard_softbox.glb --method wedge-batched --size 480x360 --frames 20 \
-	  --screenshot $(OUT_DIR)/view/softbox_wedge-batched.png --dump-visibility $(OUT_DIR)/view/softbox_wedge-batched_vis.exr \
-	  --compare-to $(OUT_DIR)/view/softbox_reference_vis.exr --difference $(OUT_DIR)/view/softbox_wedge-batched_vs_reference.png \
-	  --json $(OUT_DIR)/view/softbox_wedge-batched.json
-	$(LUTGEN) fit --for $(OUT_DIR)/assets/courtyard_softbox.glb --max-error 0.004 -o $(OUT_DIR)/softbox_tables \
-	  --json $(OUT_DIR)/softbox_tables.json
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard_softbox.glb --method wedge-batched --size 480x360 --frames 5 \
-	  --tables $(OUT_DIR)/softbox_tables --screenshot $(OUT_DIR)/view/softbox_fitted_tables.png \
-	  --compare-to $(OUT_DIR)/view/softbox_reference_vis.exr --json $(OUT_DIR)/view/softbox_fitted_tables.json
-	$(MESHPREP) build data/scenes/growth.gltf -o $(OUT_DIR)/assets
-	$(WEDGEVIEW) bench $(OUT_DIR)/assets/courtyard.glb -o $(OUT_DIR)/view/bench --tables $(OUT_DIR) \
-	  --growth $(OUT_DIR)/assets/growth.glb --planar-texture data/textures/softbox.png --json $(OUT_DIR)/view/bench/bench.json
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/courtyard.glb --method wedge-fused --size 480x360 --frames 20 \
-	  --screenshot $(OUT_DIR)/view/wedge-fused.png --compare-to $(OUT_DIR)/view/reference_vis.exr \
-	  --difference $(OUT_DIR)/view/wedge-fused_vs_reference.png --json $(OUT_DIR)/view/wedge-fused.json
-	$(MESHPREP) build data/scenes/colonnade.gltf -o $(OUT_DIR)/assets
-	$(WEDGEVIEW) --headless $(OUT_DIR)/assets/colonnade.glb --method reference --samples 1024 --size 480x360 \
-	  --dump-visibility $(OUT_DIR)/view/colonnade_reference_vis.exr --screenshot $(OUT_DIR)/view/colonnade_reference.png
-	for method in wedge-batched wedge-fused; do \
-	  $(WEDGEVIEW) --headless $(OUT_DIR)/assets/colonnade.glb --method $$method --size 480x360 --frames 5 \
-	    --screenshot $(OUT_DIR)/view/colonnade_$$method.png --compare-to $(OUT_DIR)/view/colonnade_reference_vis.exr \
-	    --difference $(OUT_DIR)/view/colonnade_$${method}_vs_reference.png \
-	    --json $(OUT_DIR)/view/colonnade_$$method.json || exit 1; \
-	done
-	$(WEDGEVIEW) bench $(OUT_DIR)/assets/colonnade.glb -o $(OUT_DIR)/view/bench_colonnade --size 240x180 \
-	  --frames 5 --truth-samples 2048 --json $(OUT_DIR)/view/bench_colonnade/bench.json
-	$(MAKE) demo-lod
-	@echo "wedgebake: demo outputs are in $(OUT_DIR)/"
+	demo/run.sh $(BUILD_DIR) $(OUT_DIR)
 
-# Shadow LOD (docs/shadow-lod.md): the libcgal-demo dragon on a floor under a 0.5 m light,
-# built with --shadow-lod off and auto, each drawn by wedge-batched against one Embree
-# reference (a proxy's render mesh is the full one, so one truth serves both), and auto
-# against off. dragon_auto_own_error.png is the proxies' own error: the reference traced
-# with them (--trace shadow) against the truth, apart from any method's. Each JSON gives
-# its wedges and screen RMS.
-LOD_DEMO := $(OUT_DIR)/shadow_lod
-LOD_VIEW := --size 480x360 --camera 1.5,2.6,3.4,-0.7,0.5,-0.6
+# Shadow LOD alone: the dragon scan with --shadow-lod off and auto (demo/run.sh, lod).
 demo-lod: build $(TESTDATA)
-	mkdir -p $(LOD_DEMO)
-	for lod in off auto; do \
-	  $(MESHPREP) build $(BUILD_DIR)/testdata/derived/dragon_scan.gltf -o $(LOD_DEMO)/dragon_$$lod.glb \
-	    --shadow-lod $$lod --json $(LOD_DEMO)/dragon_$$lod.build.json -q || exit 1; \
-	done
-	$(WEDGEVIEW) --headless $(LOD_DEMO)/dragon_off.glb --method reference --samples 256 $(LOD_VIEW) \
-	  --dump-visibility $(LOD_DEMO)/reference_vis.exr --screenshot $(LOD_DEMO)/reference.png
-	for lod in off auto; do \
-	  $(WEDGEVIEW) --headless $(LOD_DEMO)/dragon_$$lod.glb --method wedge-batched $(LOD_VIEW) --frames 5 \
-	    --screenshot $(LOD_DEMO)/dragon_$$lod.png --compare-to $(LOD_DEMO)/reference_vis.exr \
-	    --difference $(LOD_DEMO)/dragon_$${lod}_vs_reference.png --dump-visibility $(LOD_DEMO)/dragon_$${lod}_vis.exr \
-	    --json $(LOD_DEMO)/dragon_$$lod.json || exit 1; \
-	done
-	$(WEDGEVIEW) --headless $(LOD_DEMO)/dragon_auto.glb --method wedge-batched $(LOD_VIEW) --frames 1 \
-	  --compare-to $(LOD_DEMO)/dragon_off_vis.exr --difference $(LOD_DEMO)/dragon_auto_vs_off.png \
-	  --json $(LOD_DEMO)/dragon_auto_vs_off.json
-	$(WEDGEVIEW) --headless $(LOD_DEMO)/dragon_auto.glb --method reference --samples 256 --trace shadow \
-	  $(LOD_VIEW) --compare-to $(LOD_DEMO)/reference_vis.exr --difference $(LOD_DEMO)/dragon_auto_own_error.png \
-	  --json $(LOD_DEMO)/dragon_auto_own_error.json
+	demo/run.sh $(BUILD_DIR) $(OUT_DIR) lod
 
 test: build tools testdata
 	cd $(BUILD_DIR) && ctest --output-on-failure --no-tests=error -j $(JOBS)
+
+# The unit tier alone (hermetic: no GL, no other program, no installed tool or data), for
+# the edit-compile-test loop; labels in cmake/WedgeTests.cmake.
+test-fast: build
+	cd $(BUILD_DIR) && ctest --output-on-failure --no-tests=error -j $(JOBS) -L '^unit$$'
 
 bench: build testdata
 	$(BUILD_DIR)/bench/wedge_bench

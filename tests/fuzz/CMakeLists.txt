@@ -28,21 +28,16 @@ if(BUILD_TESTING)
   # Seeds come from the asset meshprep builds of the courtyard, the bundled compare
   # scenes, and one small table of each kind and storage, baked here; regressions/ keeps
   # the inputs the fuzzers found, each replayed for good.
-  add_test(NAME AssetReaderFuzzCorpus
-    COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o asset_seed > /dev/null && python3 '${corpus_script}' asset asset_seed/courtyard.glb asset_reader_corpus && $<TARGET_FILE:asset_reader_replay> asset_reader_corpus/*"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  add_test(NAME SceneReaderFuzzCorpus
-    COMMAND sh -c "python3 '${corpus_script}' scene '${PROJECT_SOURCE_DIR}'/data/scenes/*.json scene_reader_corpus && $<TARGET_FILE:scene_reader_replay> scene_reader_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/scene_reader/*"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  wedge_add_test(AssetReaderFuzzCorpus TOOLS meshprep
+    COMMAND sh -c "$<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o asset_seed > /dev/null && python3 '${corpus_script}' asset asset_seed/courtyard.glb asset_reader_corpus && $<TARGET_FILE:asset_reader_replay> asset_reader_corpus/*")
+  wedge_add_test(SceneReaderFuzzCorpus UNIT
+    COMMAND sh -c "python3 '${corpus_script}' scene '${PROJECT_SOURCE_DIR}'/data/scenes/*.json scene_reader_corpus && $<TARGET_FILE:scene_reader_replay> scene_reader_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/scene_reader/*")
   # The cache's entries of the courtyard's casters, and wedgeLight extras of each shape.
-  add_test(NAME CacheEntryFuzzCorpus
-    COMMAND sh -c "rm -rf cache_seed && mkdir -p cache_seed && $<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o cache_seed/courtyard.glb --cache cache_seed/cache --shadow-lod 0.05 > /dev/null && python3 '${corpus_script}' cache cache_seed/cache/*/*.wcache cache_entry_corpus && $<TARGET_FILE:cache_entry_replay> cache_entry_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/cache_entry/*"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  add_test(NAME WedgeLightFuzzCorpus
-    COMMAND sh -c "python3 '${corpus_script}' wedge_light wedge_light_corpus && $<TARGET_FILE:wedge_light_replay> wedge_light_corpus/*"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  wedge_add_test(CacheEntryFuzzCorpus TOOLS meshprep
+    COMMAND sh -c "rm -rf cache_seed && mkdir -p cache_seed && $<TARGET_FILE:meshprep> build '${PROJECT_SOURCE_DIR}/data/scenes/courtyard.gltf' -o cache_seed/courtyard.glb --cache cache_seed/cache --shadow-lod 0.05 > /dev/null && python3 '${corpus_script}' cache cache_seed/cache/*/*.wcache cache_entry_corpus && $<TARGET_FILE:cache_entry_replay> cache_entry_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/cache_entry/*")
+  wedge_add_test(WedgeLightFuzzCorpus UNIT
+    COMMAND sh -c "python3 '${corpus_script}' wedge_light wedge_light_corpus && $<TARGET_FILE:wedge_light_replay> wedge_light_corpus/*")
   set(bake "$<TARGET_FILE:lutgen> bake")
-  add_test(NAME TableReaderFuzzCorpus
-    COMMAND sh -c "mkdir -p table_seed && ${bake} sphere3d -n 6 --verify-points 1000 -o table_seed/sphere3d.exr && ${bake} sphere3d --param thesis --float -n 4 --verify-points 1000 -o table_seed/sphere3d_thesis.exr && ${bake} ama4d --light disk -n 4 --verify-points 1000 -o table_seed/ama4d_disk.exr && ${bake} ama4d --light rect --float -n 3 --verify-points 1000 -o table_seed/ama4d_rect.exr && ${bake} atan2cube -n 8 --verify-points 1000 -o table_seed/atan2cube.exr && python3 '${corpus_script}' table table_seed/*.exr table_reader_corpus && $<TARGET_FILE:table_reader_replay> table_reader_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/table_reader/*"
-    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  wedge_add_test(TableReaderFuzzCorpus TOOLS lutgen
+    COMMAND sh -c "mkdir -p table_seed && ${bake} sphere3d -n 6 --verify-points 1000 -o table_seed/sphere3d.exr && ${bake} sphere3d --param thesis --float -n 4 --verify-points 1000 -o table_seed/sphere3d_thesis.exr && ${bake} ama4d --light disk -n 4 --verify-points 1000 -o table_seed/ama4d_disk.exr && ${bake} ama4d --light rect --float -n 3 --verify-points 1000 -o table_seed/ama4d_rect.exr && ${bake} atan2cube -n 8 --verify-points 1000 -o table_seed/atan2cube.exr && python3 '${corpus_script}' table table_seed/*.exr table_reader_corpus && $<TARGET_FILE:table_reader_replay> table_reader_corpus/* '${CMAKE_CURRENT_SOURCE_DIR}'/regressions/table_reader/*")
 endif()

@@ -52,7 +52,7 @@ function(wedge_embed_shaders target)
       else()
         set(variants OFF)
       endif()
-      add_test(NAME Glslang.${file}
+      wedge_add_test(Glslang.${file} USES glslang
         COMMAND ${CMAKE_COMMAND} -DVALIDATOR=${WEDGE_GLSLANG_VALIDATOR} -DSTAGE=${kind}
                 -DFILE=${out}/expanded/${file} -DVARIANTS=${variants}
                 -P ${WEDGE_VALIDATE_STAGE_SCRIPT})
