@@ -16,7 +16,7 @@
 #include "gl_fixture.h"
 #include "meshprep/asset_check.h"
 #include "scene_fixture.h"
-#include "viewer/reference.h"
+#include "viewer/reference/traced_visibility.h"
 #include "viewer/render.h"
 
 namespace wedge::viewer {

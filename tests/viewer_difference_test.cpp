@@ -1,11 +1,11 @@
-// The difference picture's colours and scale (viewer/difference_chart.h): one colour map
+// The difference picture's colours and scale (viewer/frame/difference_chart.h): one colour map
 // per sign that only darkens as the error grows, white at none, and a scale read off the
 // errors themselves.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "viewer/difference_chart.h"
+#include "viewer/frame/difference_chart.h"
 
 namespace wedge::viewer {
 namespace {

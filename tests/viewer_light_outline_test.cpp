@@ -1,4 +1,4 @@
-// The window's light outline and light turning (viewer/light_outline.h), on the CPU: the
+// The window's light outline and light turning (viewer/frame/light_outline.h), on the CPU: the
 // outline's pixels are where the camera projects the rectangle's edges, and turning keeps
 // the light's frame orthonormal and turns its emission as asked.
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 
 #include "tests/fixtures/asset_fixtures.h"
 #include "viewer/camera.h"
-#include "viewer/light_outline.h"
+#include "viewer/frame/light_outline.h"
 
 namespace wedge::viewer {
 namespace {

@@ -24,19 +24,19 @@
 #include "scratch_folder.h"
 #include "tests/fixtures/asset_fixtures.h"
 #include "tests/fixtures/mesh_fixtures.h"
-#include "viewer/bench_planar.h"
-#include "viewer/coverage_table.h"
-#include "viewer/frame_files.h"
-#include "viewer/metrics.h"
+#include "viewer/bench/planar.h"
+#include "viewer/frame/frame_files.h"
+#include "viewer/frame/metrics.h"
 #include "viewer/render.h"
-#include "viewer/table_manifest.h"
+#include "viewer/scene/coverage_table.h"
+#include "viewer/scene/table_manifest.h"
 
 namespace wedge::viewer {
 namespace {
 
 const std::string kSoftbox = WEDGE_DATA_DIR "/textures/softbox.png";
 
-// The bench's planar scene (viewer/bench_planar.h): the box [-1, 1] x [1, 2] x [-1, 1]
+// The bench's planar scene (viewer/bench/planar.h): the box [-1, 1] x [1, 2] x [-1, 1]
 // over a ground square, under a 1.2 x 0.8 m rectangle at height 5 emitting down (u = x,
 // v = -z: -(u x v) = -y), its loops from the centre. The rectangle lies over the box's
 // top, so every face is lit or unlit alike from all of it: the single silhouette is exact

@@ -15,8 +15,8 @@
 #include "meshprep/scene_build.h"
 #include "scene_fixture.h"
 #include "tests/fixtures/mesh_fixtures.h"
-#include "viewer/method_registry.h"
-#include "viewer/metrics.h"
+#include "viewer/frame/metrics.h"
+#include "viewer/methods/method_registry.h"
 #include "viewer/render.h"
 
 namespace wedge::viewer {

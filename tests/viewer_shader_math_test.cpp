@@ -23,8 +23,8 @@
 #include "lutgen/verify.h"
 #include "shader_interface.h"
 #include "test_shaders.h"
-#include "viewer/coverage_table.h"
 #include "viewer/gl/program.h"
+#include "viewer/scene/coverage_table.h"
 
 namespace wedge::viewer {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "gl_fixture.h"
 #include "meshprep/scene_build.h"
-#include "viewer/metrics.h"
+#include "viewer/frame/metrics.h"
 #include "viewer/render.h"
 
 namespace wedge::viewer {

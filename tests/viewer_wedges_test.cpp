@@ -1,8 +1,7 @@
-// The wedge hulls (viewer/wedges.h) against their contract, and the horizon fraction
-// (viewer/methods/horizon_clip.h) against sampling. Hulls: every point s + t (s - q),
-// s on the edge, q in the light (a sphere, or a rectangle's area), 0 <= t <= T, lies
-// inside the hull, for lights far from and close to the edge; and the split halves tile
-// the hull.
+// The wedge hulls (viewer/geometry/penumbra_wedges.h) against their contract, and the horizon
+// fraction (viewer/passes/horizon_clip.h) against sampling. Hulls: every point s + t (s - q), s on
+// the edge, q in the light (a sphere, or a rectangle's area), 0 <= t <= T, lies inside the hull,
+// for lights far from and close to the edge; and the split halves tile the hull.
 #include <gtest/gtest.h>
 
 #include <glm/glm.hpp>
@@ -13,8 +12,8 @@
 #include "meshprep/scene_build.h"
 #include "tests/fixtures/asset_fixtures.h"
 #include "tests/fixtures/mesh_fixtures.h"
-#include "viewer/methods/horizon_clip.h"
-#include "viewer/wedges.h"
+#include "viewer/geometry/penumbra_wedges.h"
+#include "viewer/passes/horizon_clip.h"
 
 namespace wedge::viewer {
 namespace {

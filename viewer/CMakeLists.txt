@@ -8,43 +8,44 @@ wedge_embed_text(wedge_viewer_charts NAME viewer_charts NAMESPACE wedge::viewer:
 # viewer: the GL 4.5 renderer (EGL surfaceless for headless runs), the shadow methods
 # behind one interface, the Embree reference and the metrics (docs/architecture.md).
 add_library(wedge_viewer STATIC
-  bench.cpp
-  bench_growth.cpp
-  bench_planar.cpp
+  bench/bench.cpp
+  bench/growth.cpp
+  bench/planar.cpp
   camera.cpp
-  coverage_table.cpp
-  culling.cpp
-  frame_files.cpp
-  frame_targets.cpp
-  fused_wedges.cpp
+  frame/difference_chart.cpp
+  frame/frame_files.cpp
+  frame/frame_targets.cpp
+  frame/light_outline.cpp
+  frame/metrics.cpp
+  geometry/penumbra_wedges.cpp
+  geometry/potential_silhouette_wedges.cpp
+  geometry/split_wedges.cpp
   gl/context.cpp
   gl/debug_output.cpp
   gl/program.cpp
   gl/window.cpp
   interactive.cpp
-  light_outline.cpp
-  method_registry.cpp
   methods/hard_shadows.cpp
-  methods/horizon_clip.cpp
-  methods/planar_clip.cpp
-  methods/prepared_wedges.cpp
+  methods/method_registry.cpp
   methods/ray_traced_reference.cpp
-  methods/split_wedge_passes.cpp
-  methods/stencil_volumes.cpp
   methods/wedge_batched.cpp
   methods/wedge_fused.cpp
   methods/wedge_loop.cpp
-  methods/wedge_shading.cpp
-  methods/wedge_term_programs.cpp
   methods/wedge_thesis.cpp
-  difference_chart.cpp
-  metrics.cpp
-  owen_sobol.cpp
-  reference.cpp
+  passes/horizon_clip.cpp
+  passes/planar_clip.cpp
+  passes/prepared_wedges.cpp
+  passes/split_wedge_passes.cpp
+  passes/stencil_volumes.cpp
+  passes/wedge_shading.cpp
+  passes/wedge_term_programs.cpp
+  reference/owen_sobol.cpp
+  reference/traced_visibility.cpp
   render.cpp
-  scene_gpu.cpp
-  table_manifest.cpp
-  wedges.cpp)
+  scene/coverage_table.cpp
+  scene/culling.cpp
+  scene/scene_gpu.cpp
+  scene/table_manifest.cpp)
 target_include_directories(wedge_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wedge_viewer PUBLIC wedge_viewer_shaders wedge_meshprep wedge_lutgen glm::glm PkgConfig::EPOXY PkgConfig::EGL glfw
   PRIVATE wedge_viewer_charts embree TBB::tbb nlohmann_json::nlohmann_json)

@@ -7,10 +7,10 @@
 
 #include "formats/image_files.h"
 #include "meshprep/scene_build.h"
-#include "viewer/frame_files.h"
+#include "viewer/frame/frame_files.h"
+#include "viewer/frame/light_outline.h"
 #include "viewer/gl/window.h"
-#include "viewer/light_outline.h"
-#include "viewer/method_registry.h"
+#include "viewer/methods/method_registry.h"
 
 namespace wedge::viewer {
 

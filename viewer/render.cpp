@@ -2,11 +2,11 @@
 
 #include <chrono>
 
-#include "viewer/culling.h"
+#include "viewer/frame/metrics.h"
 #include "viewer/gl/debug_output.h"
-#include "viewer/method_registry.h"
-#include "viewer/methods/planar_clip.h"
-#include "viewer/metrics.h"
+#include "viewer/methods/method_registry.h"
+#include "viewer/passes/planar_clip.h"
+#include "viewer/scene/culling.h"
 
 namespace wedge::viewer {
 

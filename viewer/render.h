@@ -9,15 +9,15 @@
 
 #include "formats/shadow_asset.h"
 #include "viewer/camera.h"
-#include "viewer/coverage_table.h"
-#include "viewer/method_registry.h"
-#include "viewer/shadow_method.h"
+#include "viewer/methods/method_registry.h"
+#include "viewer/methods/shadow_method.h"
+#include "viewer/scene/coverage_table.h"
 
 namespace wedge::viewer {
 
 /// What to render.
 struct RenderOptions {
-  /// The method, from the registry (viewer/method_registry.h).
+  /// The method, from the registry (viewer/methods/method_registry.h).
   const MethodEntry* method = &find_method(kDefaultMethod);
   /// What the method's factory is given: coverage, horizon clip, rays, fused sampling.
   MethodSettings settings;

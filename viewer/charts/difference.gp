@@ -1,6 +1,6 @@
 # wedgeview --difference: one panel per light of a frame's signed error against the
 # reference, drawn at one pixel per frame pixel, and a colour bar with its scale. The
-# colours come from the viewer (viewer/difference_chart.h); this script only lays out.
+# colours come from the viewer (viewer/frame/difference_chart.h); this script only lays out.
 # Variables (gnuplot -e): panels, the raw RGB files of the panels as words; names, the
 # lights' names as words; width, height, the frame's size; scale, the colour bar's end;
 # bar, the raw RGB file of the bar (2 x 256, from -scale up); gap, bar_width, top, bottom,

@@ -1,7 +1,7 @@
 // `wedgeview bench SCENE.glb -o DIR`: every method against the Embree reference, error
-// against frame time, the growth chart and the cost targets (viewer/bench.h), printed
+// against frame time, the growth chart and the cost targets (viewer/bench/bench.h), printed
 // and written as JSON.
-#include "viewer/bench.h"
+#include "viewer/bench/bench.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,13 +15,13 @@
 #include "formats/image_files.h"
 #include "formats/light_texture.h"
 #include "viewer/cli/commands.h"
-#include "viewer/difference_chart.h"
-#include "viewer/frame_files.h"
+#include "viewer/frame/difference_chart.h"
+#include "viewer/frame/frame_files.h"
+#include "viewer/frame/metrics.h"
 #include "viewer/gl/context.h"
 #include "viewer/interactive.h"
-#include "viewer/method_registry.h"
-#include "viewer/metrics.h"
-#include "viewer/table_manifest.h"
+#include "viewer/methods/method_registry.h"
+#include "viewer/scene/table_manifest.h"
 
 namespace wedge::viewer::cli {
 
@@ -124,17 +124,19 @@ void run_bench_command(BenchCommand& command) {
   const auto& planar = report["targets"]["planarLights"]["wedgePassWith4dTable"];
   std::printf(
       "planar: %s wedge pass with the 4D table %.2f ms against the sphere light's %.2f ms: "
-      "%.2fx (target <= 1.5x)\n",
+      "%.2fx (target <= %gx)\n",
       planar["light"].get<std::string>().c_str(), planar["tableMilliseconds"].get<double>(),
-      planar["sphereMilliseconds"].get<double>(), planar["ratio"].get<double>());
+      planar["sphereMilliseconds"].get<double>(), planar["ratio"].get<double>(),
+      kPlanarTablePassLimit);
   const auto& analytic = report["targets"]["planarLights"]["analyticAgainst4dTable"];
   std::printf("planar: %s wedge pass with E from %s over the 4D table's: %.2fx\n",
               analytic["light"].get<std::string>().c_str(),
               analytic["coverage"].get<std::string>().c_str(), analytic["ratio"].get<double>());
   const auto& cost = report["targets"]["wedgePassOverHardPass"];
-  std::printf("wedge pass %.2f ms against hard pass %.2f ms: %.2fx (target <= 3x)\n",
+  std::printf("wedge pass %.2f ms against hard pass %.2f ms: %.2fx (target <= %gx)\n",
               cost["wedgeBatchedPassMilliseconds"].get<double>(),
-              cost["hardPassMilliseconds"].get<double>(), cost["ratio"].get<double>());
+              cost["hardPassMilliseconds"].get<double>(), cost["ratio"].get<double>(),
+              kWedgePassOverHardPassLimit);
   const auto& against = report["targets"]["wedgeBatchedAgainstReference"];
   if (against["equalError"].contains("skipped"))
     std::printf("equal-error reference skipped: %s\n",
@@ -144,12 +146,13 @@ void run_bench_command(BenchCommand& command) {
     const auto& r = against[pick];
     std::printf(
         "wedge-batched (RMS %.4f) against %s (RMS %.4f, %.1f ms, %s): %.1fx faster in "
-        "shadow work, %.1fx in whole frames (target >= 100x)\n",
+        "shadow work, %.1fx in whole frames (target >= %gx)\n",
         against["wedgeBatchedRms"].get<double>(), r["reference"].get<std::string>().c_str(),
         r["rms"].get<double>(), r["tracingMilliseconds"].get<double>(),
         std::string(pick) == "series" ? "cheapest series run at no larger error"
                                       : "interpolated on its error curve",
-        r["speedupShadowWork"].get<double>(), r["speedupWholeFrame"].get<double>());
+        r["speedupShadowWork"].get<double>(), r["speedupWholeFrame"].get<double>(),
+        kReferenceSpeedupLimit);
   }
   if (!against.contains("series"))
     std::printf("wedge-batched is more accurate than every reference run\n");
@@ -157,11 +160,11 @@ void run_bench_command(BenchCommand& command) {
   for (const auto& row : fused["bySamples"]) {
     std::printf(
         "wedge-fused-%-3d shadow pass %.2f ms, %.2fx wedge-batched's frame by frame "
-        "(target <= 2x; %.2fx between the runs), RMS %+.4f against it (target <= +0.002)",
+        "(target <= %gx; %.2fx between the runs), RMS %+.4f against it (target <= %+g)",
         row["samples"].get<int>(), row["shadowPassMilliseconds"].get<double>(),
-        row["shadowPassOverWedgeBatched"].get<double>(),
+        row["shadowPassOverWedgeBatched"].get<double>(), kFusedPassOverBatchedLimit,
         row["shadowPassOverWedgeBatchedSeparateRuns"].get<double>(),
-        row["rmsOverWedgeBatched"].get<double>());
+        row["rmsOverWedgeBatched"].get<double>(), kFusedRmsRiseLimit);
     if (row.contains("reference"))
       std::printf(", %.1fx faster than the reference at its error (%.0f rays, interpolated)\n",
                   row["reference"]["speedupShadowWork"].get<double>(),

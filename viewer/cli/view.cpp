@@ -13,15 +13,15 @@
 #include "core/json_report.h"
 #include "formats/image_files.h"
 #include "formats/light_texture.h"
-#include "viewer/bench.h"
+#include "viewer/bench/bench.h"
 #include "viewer/cli/commands.h"
-#include "viewer/difference_chart.h"
-#include "viewer/frame_files.h"
+#include "viewer/frame/difference_chart.h"
+#include "viewer/frame/frame_files.h"
+#include "viewer/frame/metrics.h"
 #include "viewer/gl/context.h"
 #include "viewer/interactive.h"
-#include "viewer/method_registry.h"
-#include "viewer/metrics.h"
-#include "viewer/table_manifest.h"
+#include "viewer/methods/method_registry.h"
+#include "viewer/scene/table_manifest.h"
 
 namespace wedge::viewer::cli {
 

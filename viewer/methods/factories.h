@@ -1,10 +1,10 @@
 // The constructors of the shadow methods, one per source file in methods/; only
-// viewer/method_registry.cpp calls them.
+// viewer/methods/method_registry.cpp calls them.
 #pragma once
 
 #include <memory>
 
-#include "viewer/method_registry.h"
+#include "viewer/methods/method_registry.h"
 
 namespace wedge::viewer {
 

@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "viewer/methods/factories.h"
-#include "viewer/methods/stencil_volumes.h"
+#include "viewer/passes/stencil_volumes.h"
 
 namespace wedge::viewer {
 

@@ -1,13 +1,13 @@
-// `reference`: the Embree ray tracer (viewer/reference.h) behind the same interface as the
-// GPU methods. Per frame it reads the geometry pass's positions and normals once; per
-// light it traces every pixel on the CPU and hands the visible fraction in through the
+// `reference`: the Embree ray tracer (viewer/reference/traced_visibility.h) behind the same
+// interface as the GPU methods. Per frame it reads the geometry pass's positions and normals once;
+// per light it traces every pixel on the CPU and hands the visible fraction in through the
 // intensity buffer, so the frame is read back exactly as a GPU method's. The registry's
 // ray-traced family makes render_frame give it every light and caster (no culling: the
 // truth must not depend on the view) and time it on the CPU clock.
 #include <memory>
 
 #include "viewer/methods/factories.h"
-#include "viewer/reference.h"
+#include "viewer/reference/traced_visibility.h"
 
 namespace wedge::viewer {
 

@@ -11,10 +11,10 @@
 #include <memory>
 
 #include "viewer/methods/factories.h"
-#include "viewer/methods/horizon_clip.h"
-#include "viewer/methods/prepared_wedges.h"
-#include "viewer/methods/stencil_volumes.h"
-#include "viewer/methods/wedge_shading.h"
+#include "viewer/passes/horizon_clip.h"
+#include "viewer/passes/prepared_wedges.h"
+#include "viewer/passes/stencil_volumes.h"
+#include "viewer/passes/wedge_shading.h"
 
 namespace wedge::viewer {
 

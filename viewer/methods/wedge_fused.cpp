@@ -24,13 +24,13 @@
 #include "lutgen/asset_planar_light.h"
 #include "lutgen/light_samples.h"
 #include "shader_interface.h"
-#include "viewer/fused_wedges.h"
+#include "viewer/geometry/potential_silhouette_wedges.h"
 #include "viewer/methods/factories.h"
-#include "viewer/methods/horizon_clip.h"
-#include "viewer/methods/prepared_wedges.h"
-#include "viewer/methods/stencil_volumes.h"
-#include "viewer/methods/wedge_shading.h"
-#include "viewer/methods/wedge_term_programs.h"
+#include "viewer/passes/horizon_clip.h"
+#include "viewer/passes/prepared_wedges.h"
+#include "viewer/passes/stencil_volumes.h"
+#include "viewer/passes/wedge_shading.h"
+#include "viewer/passes/wedge_term_programs.h"
 
 namespace wedge::viewer {
 

@@ -21,13 +21,13 @@
 
 #include "meshprep/shadow_bounds.h"
 #include "shader_interface.h"
-#include "viewer/culling.h"
 #include "viewer/methods/factories.h"
-#include "viewer/methods/horizon_clip.h"
-#include "viewer/methods/prepared_wedges.h"
-#include "viewer/methods/split_wedge_passes.h"
-#include "viewer/methods/stencil_volumes.h"
-#include "viewer/methods/wedge_shading.h"
+#include "viewer/passes/horizon_clip.h"
+#include "viewer/passes/prepared_wedges.h"
+#include "viewer/passes/split_wedge_passes.h"
+#include "viewer/passes/stencil_volumes.h"
+#include "viewer/passes/wedge_shading.h"
+#include "viewer/scene/culling.h"
 
 namespace wedge::viewer {
 

@@ -5,8 +5,8 @@
 
 #include "core/errors.h"
 #include "viewer/methods/factories.h"
-#include "viewer/methods/split_wedge_passes.h"
-#include "viewer/methods/stencil_volumes.h"
+#include "viewer/passes/split_wedge_passes.h"
+#include "viewer/passes/stencil_volumes.h"
 
 namespace wedge::viewer {
 

@@ -2,7 +2,7 @@
 #
 # Runs glslangValidator on one expanded stage, once per program variant the viewer
 # compiles it in. VARIANTS names them: `wedge_term` for a stage that includes
-# wedge_term.glsl (viewer/methods/wedge_term_programs.h: every light shape with every
+# wedge_term.glsl (viewer/passes/wedge_term_programs.h: every light shape with every
 # coverage mode), `planar_clip` for planar_clip.frag.glsl (uniform and textured lights),
 # anything else for a stage compiled as it is.
 if(VARIANTS STREQUAL "wedge_term")

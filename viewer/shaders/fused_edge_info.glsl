@@ -1,4 +1,4 @@
-// wedge-fused's per-wedge record beside the Wedge (viewer/fused_wedges.h): the edge's
+// wedge-fused's per-wedge record beside the Wedge (viewer/geometry/potential_silhouette_wedges.h): the edge's
 // other face, and its caster. wedges[i].witness is the third vertex of the face that runs
 // a -> b, fused_edges[i].other_witness that of the face that runs b -> a.
 #include "interface.glsl"

@@ -12,7 +12,7 @@
 #include "light_plane.glsl"
 
 // Per texel (column, row), normalized so the whole light's measure is 1: the weight per
-// unit area, and G at the texel's left edge (viewer/coverage_table.cpp).
+// unit area, and G at the texel's left edge (viewer/scene/coverage_table.cpp).
 layout(binding = TEXTURE_UNIT_LIGHT_TEXELS) uniform sampler2D light_texels;
 
 // The integral of G dy along the segment from p to q inside the square: a walk over the

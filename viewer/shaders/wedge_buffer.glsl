@@ -1,4 +1,4 @@
-// The light's wedges: viewer/wedges.h's Wedge record (LAYOUT_WEDGE_VEC4S vec4s, std430).
+// The light's wedges: viewer/geometry/penumbra_wedges.h's Wedge record (LAYOUT_WEDGE_VEC4S vec4s, std430).
 #include "interface.glsl"
 struct Wedge {
   vec4 a, b, witness;

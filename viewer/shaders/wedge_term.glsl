@@ -14,7 +14,7 @@
 #include "textured_light_term.glsl"
 
 // How E is evaluated (COVERAGE_*) and the light's shape (LIGHT_SHAPE_*): constants of the
-// program variant (viewer/methods/wedge_term_programs.h), so the compiler drops the paths
+// program variant (viewer/passes/wedge_term_programs.h), so the compiler drops the paths
 // of the others.
 const int coverage_mode = WEDGE_COVERAGE_MODE;
 const int light_shape = WEDGE_LIGHT_SHAPE;
