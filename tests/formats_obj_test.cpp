@@ -1,4 +1,4 @@
-// The streaming OBJ reader (formats/obj_reader.h) against OpenMesh's, the independent
+// The streaming OBJ reader (formats/detail/obj_reader.h) against OpenMesh's, the independent
 // reader, on real exports and on every statement form OBJ allows; and its refusals.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Orientation by enclosed volume and nesting (meshprep/solid_orientation.h), the test
+// Orientation by enclosed volume and nesting (meshprep/detail/solid_orientation.h), the test
 // that holds for self-intersecting CAD parts where CGAL's does_bound_a_volume assumes
 // none: nested shells, crossing parts, inside-out parts, and flat slabs.
 #include <gtest/gtest.h>
