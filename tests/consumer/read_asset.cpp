@@ -2,7 +2,7 @@
 // it gets against the rules of formats/WEDGE_shadow_asset.md (written again here from the
 // specification, as an engine would), and prints, one line each, every mesh's name,
 // triangle and edge counts, and every light's name and radius, so that the test can also
-// hold them against `meshprep info --json`. Exits 3 naming the first broken rule.
+// hold them against `meshprep info --json`. Exits 3 naming every broken rule.
 #include <wedgebake/core/errors.h>
 #include <wedgebake/formats/shadow_asset.h>
 
@@ -24,45 +24,67 @@ size_t corner_running(const std::array<std::uint32_t, 3>& t, std::uint32_t from,
   return 3;
 }
 
-// The first rule of formats/WEDGE_shadow_asset.md that `mesh` breaks, or an empty
-// string, each checked from the specification itself, not from the reader's code:
+// The rules of formats/WEDGE_shadow_asset.md, each an assertion on what the reader
+// returned: require(holds, rule) records `rule` when it does not hold, once per rule, and
+// says whether it held, so that a check whose indices depend on an earlier one is skipped
+// when that one failed. Every broken rule of an asset is reported, not just the first.
+class Rules {
+ public:
+  bool require(bool holds, const std::string& rule) {
+    if (!holds && std::find(broken_.begin(), broken_.end(), rule) == broken_.end())
+      broken_.push_back(rule);
+    return holds;
+  }
+  const std::vector<std::string>& broken() const { return broken_; }
+
+ private:
+  std::vector<std::string> broken_;
+};
+
+// Checks `mesh` against the specification itself, not the reader's code:
 // - edges: v0 < v1, and f0 runs v0 -> v1 exactly when `forward`, f1 the other way (a
 //   closed mesh has both faces); the face's faceEdges entry at that corner is the edge;
 // - shadow mesh: vertex 3f + k is corner k of face f, bit for bit, carrying f's unit
 //   normal; then f's cap, then for each edge with two faces the quad (b0, a0, a1), (b0,
 //   a1, b1), where f0 runs a -> b, whose copies coincide so that it has zero area.
-std::string broken_rule(const wedge::AssetMesh& mesh) {
+void check_mesh(const wedge::AssetMesh& mesh, Rules& rules) {
   const size_t t = mesh.triangles.size();
-  if (mesh.face_edges.size() != t) return "faceEdges is not one triple per triangle";
-  if (mesh.shadow.positions.size() != 3 * t || mesh.shadow.face_normals.size() != 3 * t)
-    return "the shadow mesh is not 3 vertices per triangle";
+  if (!rules.require(mesh.face_edges.size() == t, "faceEdges is not one triple per triangle") ||
+      !rules.require(
+          mesh.shadow.positions.size() == 3 * t && mesh.shadow.face_normals.size() == 3 * t,
+          "the shadow mesh is not 3 vertices per triangle"))
+    return;
   std::vector<std::uint32_t> quads;  // indices of the expected edge quads, in edge order
   for (std::uint32_t e = 0; e < mesh.edges.size(); ++e) {
     const wedge::EdgeRecord& edge = mesh.edges[e];
-    if (edge.v0 >= edge.v1) return "an edge with v0 >= v1";
+    rules.require(edge.v0 < edge.v1, "an edge with v0 >= v1");
     const std::uint32_t a = edge.f0_forward ? edge.v0 : edge.v1;
     const std::uint32_t b = edge.f0_forward ? edge.v1 : edge.v0;
-    if (edge.f0 >= t) return "an edge naming a face past the triangles";
+    if (!rules.require(edge.f0 < t, "an edge naming a face past the triangles")) continue;
     const size_t k0 = corner_running(mesh.triangles[edge.f0], a, b);
-    if (k0 == 3) return "an edge whose f0 does not run it as its forward flag says";
-    if (mesh.face_edges[edge.f0][k0] != e) return "a faceEdges entry that is not its edge";
+    if (!rules.require(k0 != 3, "an edge whose f0 does not run it as its forward flag says"))
+      continue;
+    rules.require(mesh.face_edges[edge.f0][k0] == e, "a faceEdges entry that is not its edge");
     if (edge.f1 == wedge::kNoFace) {
-      if (mesh.closed) return "an edge of a closed mesh with one face";
+      rules.require(!mesh.closed, "an edge of a closed mesh with one face");
       continue;
     }
-    if (edge.f1 >= t) return "an edge naming a face past the triangles";
+    if (!rules.require(edge.f1 < t, "an edge naming a face past the triangles")) continue;
     const size_t k1 = corner_running(mesh.triangles[edge.f1], b, a);
-    if (k1 == 3) return "an edge whose f1 does not run it opposite to f0";
-    if (mesh.face_edges[edge.f1][k1] != e) return "a faceEdges entry that is not its edge";
+    if (!rules.require(k1 != 3, "an edge whose f1 does not run it opposite to f0")) continue;
+    rules.require(mesh.face_edges[edge.f1][k1] == e, "a faceEdges entry that is not its edge");
     const auto a0 = static_cast<std::uint32_t>(3 * edge.f0 + k0);
     const auto b0 = static_cast<std::uint32_t>(3 * edge.f0 + (k0 + 1) % 3);
     const auto b1 = static_cast<std::uint32_t>(3 * edge.f1 + k1);
     const auto a1 = static_cast<std::uint32_t>(3 * edge.f1 + (k1 + 1) % 3);
     quads.insert(quads.end(), {b0, a0, a1, b0, a1, b1});
-    if (mesh.shadow.positions[a0] != mesh.shadow.positions[a1] ||
-        mesh.shadow.positions[b0] != mesh.shadow.positions[b1])
-      return "an edge quad whose copies do not coincide";
+    rules.require(mesh.shadow.positions[a0] == mesh.shadow.positions[a1] &&
+                      mesh.shadow.positions[b0] == mesh.shadow.positions[b1],
+                  "an edge quad whose copies do not coincide");
   }
+  if (!rules.require(mesh.shadow.indices.size() >= 3 * t,
+                     "the shadow mesh has no cap for each face"))
+    return;
   for (size_t f = 0; f < t; ++f) {
     const auto& p = mesh.positions;
     const auto& c = mesh.triangles[f];
@@ -74,18 +96,16 @@ std::string broken_rule(const wedge::AssetMesh& mesh) {
                                   u[0] * w[1] - u[1] * w[0]};
     const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
     for (size_t k = 0; k < 3; ++k) {
-      if (mesh.shadow.positions[3 * f + k] != p[c[k]]) return "a shadow vertex off its corner";
-      if (mesh.shadow.indices[3 * f + k] != 3 * f + k) return "a cap that is not its face";
+      rules.require(mesh.shadow.positions[3 * f + k] == p[c[k]], "a shadow vertex off its corner");
+      rules.require(mesh.shadow.indices[3 * f + k] == 3 * f + k, "a cap that is not its face");
       const auto& m = mesh.shadow.face_normals[3 * f + k];
       for (size_t axis = 0; axis < 3; ++axis)
-        if (std::abs(m[axis] - n[axis] / length) > 1e-6) return "a face normal off its face's";
+        rules.require(std::abs(m[axis] - n[axis] / length) <= 1e-6, "a face normal off its face's");
     }
   }
-  if (!std::equal(quads.begin(), quads.end(), mesh.shadow.indices.begin() + 3 * t,
-                  mesh.shadow.indices.end()) ||
-      mesh.shadow.indices.size() != 3 * t + quads.size())
-    return "the edge quads are not (b0, a0, a1), (b0, a1, b1) in edge order";
-  return "";
+  rules.require(mesh.shadow.indices.size() == 3 * t + quads.size() &&
+                    std::equal(quads.begin(), quads.end(), mesh.shadow.indices.begin() + 3 * t),
+                "the edge quads are not (b0, a0, a1), (b0, a1, b1) in edge order");
 }
 
 }  // namespace
@@ -97,13 +117,16 @@ int main(int argc, char** argv) {
   }
   try {
     const wedge::ShadowAsset asset = wedge::read_shadow_asset(argv[1]);
+    bool sound = true;
     for (const wedge::AssetMesh& mesh : asset.meshes) {
-      if (const std::string broken = broken_rule(mesh); !broken.empty()) {
-        std::fprintf(stderr, "%s: mesh %s: %s\n", argv[1], mesh.name.c_str(), broken.c_str());
-        return 3;
-      }
+      Rules rules;
+      check_mesh(mesh, rules);
+      for (const std::string& rule : rules.broken())
+        std::fprintf(stderr, "%s: mesh %s: %s\n", argv[1], mesh.name.c_str(), rule.c_str());
+      sound = sound && rules.broken().empty();
       std::printf("mesh %s %zu %zu\n", mesh.name.c_str(), mesh.triangles.size(), mesh.edges.size());
     }
+    if (!sound) return 3;
     for (const wedge::AssetLight& light : asset.lights)
       std::printf("light %s %.6g\n", light.name.c_str(), light.radius);
   } catch (const wedge::WedgeError& error) {
