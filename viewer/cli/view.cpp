@@ -37,7 +37,7 @@ struct ViewCommand {
   std::string coverage;  ///< empty: the --tables manifest where there is one, else analytic
   std::string fused_pattern = "rotated";
   std::string trace = "render";        ///< --trace: what the reference's rays meet
-  std::string method{kDefaultMethod};  ///< --method, checked against the registry
+  std::string method{kDefaultMethod};  ///< --method as given; run() looks it up into render
   std::filesystem::path tables;
   RenderOptions render;
 };
@@ -53,10 +53,11 @@ std::filesystem::path table_file(const std::filesystem::path& name,
 void write_frame_files(const ViewCommand& command, const FrameResult& frame,
                        const ShadowAsset& asset) {
   const std::string scene_name = command.scene.filename().string();
+  const std::string method_name(command.render.method->name);
   if (!command.visibility.empty())
-    write_visibility_dump(command.visibility, frame, asset, command.method, scene_name);
+    write_visibility_dump(command.visibility, frame, asset, method_name, scene_name);
   if (!command.position.empty())
-    write_position_dump(command.position, frame, asset, command.method, scene_name);
+    write_position_dump(command.position, frame, asset, method_name, scene_name);
   if (!command.screenshot.empty()) write_screenshot(command.screenshot, frame, asset);
 }
 
@@ -70,7 +71,7 @@ nlohmann::json frame_report(const ViewCommand& command, const FrameResult& frame
   const MethodEntry& method = *command.render.method;
   const Camera& camera = command.render.camera;
   nlohmann::json report = {{"scene", command.scene.filename().string()},
-                           {"method", command.method},
+                           {"method", std::string(method.name)},
                            {"renderer", context.renderer()},
                            {"eglPlatform", context.platform()},
                            {"width", frame.width},
@@ -191,8 +192,9 @@ void run(ViewCommand& command) {
   write_frame_files(command, frame, asset);
   nlohmann::json report = frame_report(command, frame, asset, context);
   std::printf("%s: %s, %d x %d, %zu lights, frame %.2f ms (median of %zu), %zu draw calls\n",
-              command.scene.filename().string().c_str(), command.method.c_str(), frame.width,
-              frame.height, asset.lights.size(), spread_of(frame.frame_milliseconds).median,
+              command.scene.filename().string().c_str(),
+              std::string(command.render.method->name).c_str(), frame.width, frame.height,
+              asset.lights.size(), spread_of(frame.frame_milliseconds).median,
               frame.frame_milliseconds.size(), frame.counters.draw_calls);
   if (!command.compare_to.empty()) report["compare"] = compare_report(command, frame, asset);
   write_json_report(command.json, report);
