@@ -85,6 +85,8 @@ wedge_add_test(viewer_shader_math_test SOURCES viewer_shader_math_test.cpp
 
 wedge_add_test(viewer_wedges_test SOURCES viewer_wedges_test.cpp LIBS wedge_viewer UNIT)
 wedge_add_test(viewer_difference_test SOURCES viewer_difference_test.cpp LIBS wedge_viewer UNIT)
+wedge_add_test(viewer_bench_report_test SOURCES viewer_bench_report_test.cpp LIBS wedge_viewer
+  UNIT)
 wedge_add_test(viewer_stability_test SOURCES viewer_stability_test.cpp LIBS wedge_viewer
   USES data GL)
 wedge_add_test(viewer_shadow_lod_test SOURCES viewer_shadow_lod_test.cpp LIBS wedge_viewer

@@ -20,7 +20,6 @@
 #include "scratch_folder.h"
 #include "tests/fixtures/asset_fixtures.h"
 #include "tests/fixtures/mesh_fixtures.h"
-#include "viewer/bench/bench.h"
 #include "viewer/frame/frame_files.h"
 #include "viewer/frame/metrics.h"
 #include "viewer/gl/program.h"
@@ -670,108 +669,6 @@ TEST_F(HeadlessGl, SolidAngleCoverageBeatsTheFlatDiskUnderALargeLight) {
   EXPECT_LT(solid.rms, disk.rms);
   EXPECT_LT(solid.rms, 0.01);
   std::printf("large light: disk RMS %.4f, solid-angle RMS %.4f\n", disk.rms, solid.rms);
-}
-
-// The bench's ratios against the reference, on fixed numbers: a 10 ms frame with a 4 ms
-// shadow pass (so a 6 ms geometry pass) against 100 ms of tracing.
-TEST(WedgeviewBench, SpreadIsATrueMedian) {
-  // Two frames: the median is their mean, not the larger.
-  const Spread two = spread_of({4.0, 2.0});
-  EXPECT_EQ(two.median, 3.0);
-  EXPECT_EQ(two.min, 2.0);
-  EXPECT_EQ(two.max, 4.0);
-  EXPECT_EQ(spread_of({5.0, 1.0, 3.0}).median, 3.0);
-  EXPECT_EQ(spread_of({7.0, 1.0, 3.0, 5.0}).median, 4.0);
-  EXPECT_EQ(spread_of({}).median, 0.0);
-}
-
-TEST(WedgeviewBench, SpeedupArithmeticOnFixedNumbers) {
-  const ReferenceSpeedup s = reference_speedup(10, 4, 100);
-  EXPECT_DOUBLE_EQ(s.shadow_work, 25.0);        // 100 / 4
-  EXPECT_DOUBLE_EQ(s.whole_frame, 106.0 / 10);  // (100 + 6) / (4 + 6)
-  // Whole frames lie between 1 and the shadow-work ratio, on either side of 1: when the
-  // trace is the slower (above) and when it is the faster (below).
-  const ReferenceSpeedup slower_trace = reference_speedup(10, 9, 2);
-  EXPECT_DOUBLE_EQ(slower_trace.shadow_work, 2.0 / 9);
-  EXPECT_DOUBLE_EQ(slower_trace.whole_frame, 3.0 / 10);
-  EXPECT_GT(slower_trace.whole_frame, slower_trace.shadow_work);
-  EXPECT_LT(slower_trace.whole_frame, 1.0);
-  EXPECT_LT(s.whole_frame, s.shadow_work);
-  // A shadow-pass median above the frame median counts as the whole frame.
-  const ReferenceSpeedup clamped = reference_speedup(5, 6, 50);
-  EXPECT_DOUBLE_EQ(clamped.shadow_work, 10.0);
-  EXPECT_DOUBLE_EQ(clamped.whole_frame, 10.0);
-}
-
-// bench --check-targets exits 3 exactly when this list is not empty.
-// The equal-error reference is read off the series' error curve: wedge-batched's RMS
-// 0.01 lies halfway, in log, between 16 rays (0.02) and 64 (0.005), so at 32 rays, whose
-// tracing time is interpolated linearly in the rays: 20 ms.
-TEST(WedgeviewBench, EqualErrorIsInterpolatedOnTheReferencesErrorCurve) {
-  nlohmann::json runs = nlohmann::json::array({{{"method", "wedge-batched"},
-                                                {"kind", "gpu"},
-                                                {"rms", 0.01},
-                                                {"frameMilliseconds", 10.0},
-                                                {"shadowPassMilliseconds", 4.0}},
-                                               {{"method", "reference-4"},
-                                                {"kind", "reference"},
-                                                {"rms", 0.04},
-                                                {"frameMilliseconds", 2.5}},
-                                               {{"method", "reference-16"},
-                                                {"kind", "reference"},
-                                                {"rms", 0.02},
-                                                {"frameMilliseconds", 10.0}},
-                                               {{"method", "reference-64"},
-                                                {"kind", "reference"},
-                                                {"rms", 0.005},
-                                                {"frameMilliseconds", 40.0}}});
-  const nlohmann::json equal = reference_at_equal_error(runs);
-  EXPECT_NEAR(equal["samples"].get<double>(), 32.0, 1e-9);
-  EXPECT_NEAR(equal["tracingMilliseconds"].get<double>(), 10.0 + 30.0 * 16 / 48, 1e-9);
-  EXPECT_EQ(equal["rms"].get<double>(), 0.01);
-  EXPECT_NEAR(equal["speedupShadowWork"].get<double>(), 20.0 / 4, 1e-9);
-  EXPECT_NEAR(equal["speedupWholeFrame"].get<double>(), (20.0 + 6) / 10, 1e-9);
-  EXPECT_EQ(equal["interpolated"]["between"],
-            nlohmann::json::array({"reference-16", "reference-64"}));
-  // wedge-fused's rows read the same curve at their own errors: 0.02 is reference-16's,
-  // and 0.02 / sqrt(2) lies a quarter of the way, in log, from 16 rays' 0.02 to 64's 0.005,
-  // so at 16 * 4^(1/4) rays.
-  EXPECT_NEAR(reference_at_error(runs, 0.02)["samples"].get<double>(), 16.0, 1e-9);
-  EXPECT_NEAR(reference_at_error(runs, 0.02)["tracingMilliseconds"].get<double>(), 10.0, 1e-9);
-  EXPECT_NEAR(reference_at_error(runs, 0.02 / std::sqrt(2.0))["samples"].get<double>(),
-              16.0 * std::pow(4.0, 0.25), 1e-9);
-  EXPECT_TRUE(reference_at_error(runs, 0.001).contains("skipped"));
-  runs[0]["rms"] = 0.001;  // more accurate than every reference run
-  EXPECT_TRUE(reference_at_equal_error(runs).contains("skipped"));
-  runs[0]["rms"] = 0.05;  // the cheapest reference run is already as good
-  EXPECT_TRUE(reference_at_equal_error(runs).contains("skipped"));
-}
-
-TEST(WedgeviewBench, MissedTargetsOnFixedNumbers) {
-  nlohmann::json targets = {{"wedgePassOverHardPass", {{"ratio", 2.5}, {"limit", 3.0}}},
-                            {"wedgeBatchedAgainstReference",
-                             {{"limit", 100.0},
-                              {"series",
-                               {{"reference", "reference-256"},
-                                {"speedupShadowWork", 90.0},
-                                {"speedupWholeFrame", 80.0}}},
-                              {"equalError",
-                               {{"reference", "reference-189"},
-                                {"speedupShadowWork", 150.0},
-                                {"speedupWholeFrame", 120.0}}}}}};
-  EXPECT_TRUE(missed_bench_targets(targets).empty());  // the bisected run decides
-  targets["wedgeBatchedAgainstReference"]["equalError"]["speedupWholeFrame"] = 99.0;
-  ASSERT_EQ(missed_bench_targets(targets).size(), 1u);
-  EXPECT_NE(missed_bench_targets(targets)[0].find("reference-189, speedupWholeFrame"),
-            std::string::npos);
-  // Without a bisected run, the series run decides.
-  targets["wedgeBatchedAgainstReference"]["equalError"] = {{"skipped", "no bracket"}};
-  EXPECT_EQ(missed_bench_targets(targets).size(), 2u);
-  targets["wedgePassOverHardPass"]["ratio"] = 3.5;
-  EXPECT_EQ(missed_bench_targets(targets).size(), 3u);
-  // More accurate than every reference run: nothing to compare against.
-  targets["wedgeBatchedAgainstReference"].erase("series");
-  EXPECT_EQ(missed_bench_targets(targets).size(), 1u);
 }
 
 TEST(Culling, FrustumPlanesHoldWhatTheCameraSees) {

@@ -11,6 +11,10 @@ add_library(wedge_viewer STATIC
   bench/bench.cpp
   bench/growth.cpp
   bench/planar.cpp
+  bench/reference_curve.cpp
+  bench/report_json.cpp
+  bench/report_text.cpp
+  bench/targets.cpp
   camera.cpp
   frame/difference_chart.cpp
   frame/frame_files.cpp

@@ -1,13 +1,13 @@
 #include "viewer/bench/bench.h"
 
 #include <algorithm>
-#include <cmath>
 #include <memory>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "lutgen/gnuplot.h"
 #include "viewer/bench/planar.h"
+#include "viewer/bench/reference_curve.h"
 #include "viewer/frame/metrics.h"
 #include "viewer/methods/method_registry.h"
 #include "viewer/render.h"
@@ -18,13 +18,19 @@ namespace wedge::viewer {
 namespace {
 
 struct Run {
-  std::string label, kind;
-  std::string coverage;  ///< the chart's marker: "analytic", "solid", a table, or "own"
+  std::string label;
   RenderOptions render;
 };
 
-// The light sample counts the bench runs wedge-fused at.
+// The light sample counts the bench runs wedge-fused at, and the reference's series.
 constexpr int kFusedBenchSamples[] = {8, 16, 32, 64};
+constexpr int kReferenceBenchSamples[] = {1, 4, 16, 64, 256, 1024};
+
+// "8 to 64": the span of a sample series, for the chart's key.
+template <size_t count>
+std::string sample_range(const int (&samples)[count]) {
+  return std::to_string(samples[0]) + " to " + std::to_string(samples[count - 1]);
+}
 
 // Every registered method in its order: each method that takes a coverage on every one
 // (wedge-thesis is the baseline with its own projection and the disk term), wedge-fused
@@ -34,8 +40,7 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
                             const std::vector<std::unique_ptr<CoverageTable>>& tables) {
   std::vector<Run> runs;
   auto gpu = [&](const MethodEntry& entry, const CoverageMode& coverage) {
-    Run run{std::string(entry.name), std::string(method_kind(entry)),
-            entry.takes_coverage ? coverage.name() : "own", base};
+    Run run{std::string(entry.name), base};
     if (coverage.kind != CoverageMode::Kind::disk) run.label.append(" ").append(coverage.name());
     run.render.method = &entry;
     run.render.frames = options.frames;
@@ -45,8 +50,8 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
   for (const MethodEntry& entry : shadow_methods()) {
     const std::string name(entry.name);
     if (entry.family == MethodFamily::ray_traced) {
-      for (int samples : {1, 4, 16, 64, 256, 1024}) {
-        Run run{name + "-" + std::to_string(samples), std::string(method_kind(entry)), "own", base};
+      for (int samples : kReferenceBenchSamples) {
+        Run run{name + "-" + std::to_string(samples), base};
         run.render.method = &entry;
         run.render.settings.samples = samples;
         runs.push_back(run);
@@ -71,26 +76,25 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
 
 // The chart's variables: the CSV, the truth's samples, the GPU methods (colours) and the
 // coverage evaluations (markers) in run order, with a legend line per coverage.
-std::vector<GnuplotVariable> chart_variables(const std::vector<Run>& runs,
-                                             const std::vector<PlanarBenchRow>& planar,
+std::vector<GnuplotVariable> chart_variables(const std::vector<BenchRun>& runs,
                                              const std::filesystem::path& csv, int truth_samples) {
   std::vector<std::string> methods, coverages;
   const auto add = [](std::vector<std::string>& list, const std::string& word) {
     if (std::find(list.begin(), list.end(), word) == list.end()) list.push_back(word);
   };
-  for (const Run& run : runs) {
-    if (run.kind != "gpu") continue;
-    add(methods, std::string(run.render.method->name));
+  for (const BenchRun& run : runs) {
+    if (!run.shadow_pass_ms) continue;  // the reference is the chart's own series
+    add(methods, run.light.empty() ? run.method : run.light);  // each planar light its own
     add(coverages, run.coverage);
   }
-  for (const PlanarBenchRow& row : planar) {  // each light its own series
-    add(methods, row.series);
-    add(coverages, row.coverage);
-  }
-  std::vector<GnuplotVariable> variables = {{"csv", gnuplot_string(readable_path(csv).string())},
-                                            {"truth", std::to_string(truth_samples)},
-                                            {"methods", gnuplot_words(methods)},
-                                            {"coverages", gnuplot_words(coverages)}};
+  std::vector<GnuplotVariable> variables = {
+      {"csv", gnuplot_string(readable_path(csv).string())},
+      {"truth", std::to_string(truth_samples)},
+      {"methods", gnuplot_words(methods)},
+      {"coverages", gnuplot_words(coverages)},
+      {"fused", gnuplot_string(std::string(light_sampling_method().name))},
+      {"fused_range", gnuplot_string(sample_range(kFusedBenchSamples))},
+      {"reference_range", gnuplot_string(sample_range(kReferenceBenchSamples))}};
   std::string own;  // the GPU methods without a --coverage, for the "own" legend line
   for (const std::string& method : methods)
     if (method.find('(') == std::string::npos && !find_method(method).takes_coverage)
@@ -104,66 +108,6 @@ std::vector<GnuplotVariable> chart_variables(const std::vector<Run>& runs,
     variables.emplace_back("coverage" + std::to_string(c + 1), gnuplot_string(legend));
   }
   return variables;
-}
-
-const nlohmann::json& run_named(const nlohmann::json& runs, const std::string& label) {
-  for (const auto& run : runs)
-    if (run["method"] == label) return run;
-  throw std::logic_error("bench: no run " + label);
-}
-
-// wedge-batched against a reference run that traced in `tracing_ms`. The reference starts
-// from the positions of the GL geometry pass, so the consistent ratios either leave that
-// pass out on both sides (shadow work) or count it on both (whole frames).
-nlohmann::json against_reference(const nlohmann::json& batched, const std::string& label,
-                                 double samples, double rms, double tracing_ms) {
-  const ReferenceSpeedup speedup = reference_speedup(batched["frameMilliseconds"],
-                                                     batched["shadowPassMilliseconds"], tracing_ms);
-  return {{"reference", label},
-          {"samples", samples},
-          {"rms", rms},
-          {"tracingMilliseconds", tracing_ms},
-          {"speedupShadowWork", speedup.shadow_work},
-          {"speedupWholeFrame", speedup.whole_frame}};
-}
-
-int samples_of(const nlohmann::json& reference_run) {
-  return std::stoi(reference_run["method"].get<std::string>().substr(
-      first_of(MethodFamily::ray_traced).name.size() + 1));
-}
-
-// The cheapest run of the reference's series with an RMS of at most `rms`, or null: the
-// series goes up in samples, so the first that is good enough is the cheapest.
-const nlohmann::json* cheapest_reference_within(const nlohmann::json& runs, double rms) {
-  for (const auto& run : runs)
-    if (run["kind"] == "reference" && run["rms"].get<double>() <= rms) return &run;
-  return nullptr;
-}
-
-// The cost targets from one run's rows: the wedge pass against the hard pass, and
-// wedge-batched against the cheapest series run of the reference with no larger error.
-nlohmann::json cost_targets(const nlohmann::json& runs) {
-  const auto& hard = run_named(runs, std::string(first_of(MethodFamily::shadow_volumes).name));
-  const auto& batched = run_named(runs, std::string(bench_target_method().name));
-  // Medians on both sides of every ratio (minima are in the rows too).
-  const double hard_pass = hard["shadowPassMilliseconds"];
-  const double wedge_pass = batched["shadowPassMilliseconds"];
-  nlohmann::json targets = {{"wedgePassOverHardPass",
-                             {{"hardPassMilliseconds", hard_pass},
-                              {"wedgeBatchedPassMilliseconds", wedge_pass},
-                              {"ratio", wedge_pass / hard_pass},
-                              {"limit", kWedgePassOverHardPassLimit}}}};
-  const double batched_rms = batched["rms"];
-  nlohmann::json reference = {{"wedgeBatchedRms", batched_rms},
-                              {"wedgeBatchedMilliseconds", batched["frameMilliseconds"]},
-                              {"wedgeBatchedShadowMilliseconds", wedge_pass},
-                              {"limit", kReferenceSpeedupLimit}};
-  if (const nlohmann::json* run = cheapest_reference_within(runs, batched_rms)) {
-    reference["series"] = against_reference(batched, (*run)["method"], samples_of(*run),
-                                            (*run)["rms"], (*run)["frameMilliseconds"]);
-  }
-  targets["wedgeBatchedAgainstReference"] = reference;
-  return targets;
 }
 
 // wedge-fused's shadow pass over wedge-batched's at each of kFusedBenchSamples, measured
@@ -186,136 +130,57 @@ std::vector<double> interleaved_fused_cost(const ShadowAsset& asset, const GpuSc
 
 // wedge-fused at each sample count against wedge-batched (shadow pass, measured in pairs:
 // `paired_cost`, from interleaved_fused_cost; and RMS) and against the reference at its
-// error, read off the reference's error curve (reference_at_error). The targets: at most
-// 2x wedge-batched's shadow pass, at most 0.002 more RMS, and on an overlap-heavy scene at
-// least 50x faster than the reference at equal error.
-nlohmann::json fused_targets(const nlohmann::json& runs, const std::vector<double>& paired_cost) {
-  const auto& batched = run_named(runs, std::string(bench_target_method().name));
-  const double batched_pass = batched["shadowPassMilliseconds"], batched_rms = batched["rms"];
-  nlohmann::json samples = nlohmann::json::array();
+// error, read off the reference's error curve (reference_at_error). The limits are
+// limits.h's: the shadow pass (kFusedPassOverBatchedLimit), the RMS (kFusedRmsRiseLimit)
+// and, on an overlap-heavy scene, the speed-up (kFusedReferenceSpeedupLimit).
+FusedTargets fused_targets(const std::vector<BenchRun>& runs,
+                           const std::vector<double>& paired_cost) {
+  const BenchRun& batched = run_labelled(runs, std::string(bench_target_method().name));
+  FusedTargets targets{batched.shadow_pass_ms->median, batched.rms, {}, FusedSampling{}.samples};
   for (size_t k = 0; k < std::size(kFusedBenchSamples); ++k) {
     const int count = kFusedBenchSamples[k];
-    const auto& fused =
-        run_named(runs, std::string(light_sampling_method().name) + "-" + std::to_string(count));
-    const double pass = fused["shadowPassMilliseconds"], rms = fused["rms"];
-    nlohmann::json row = {{"samples", count},
-                          {"rms", rms},
-                          {"shadowPassMilliseconds", pass},
-                          {"shadowPassOverWedgeBatched", paired_cost[k]},
-                          {"shadowPassOverWedgeBatchedSeparateRuns", pass / batched_pass},
-                          {"rmsOverWedgeBatched", rms - batched_rms}};
-    nlohmann::json reference = reference_at_error(runs, rms);
-    if (!reference.contains("skipped")) {
-      reference["speedupShadowWork"] = reference["tracingMilliseconds"].get<double>() / pass;
-      row["reference"] = reference;
-    }
-    samples.push_back(row);
+    const BenchRun& fused =
+        run_labelled(runs, std::string(light_sampling_method().name) + "-" + std::to_string(count));
+    FusedSampleRow row;
+    row.samples = count;
+    row.rms = fused.rms;
+    row.shadow_pass_ms = fused.shadow_pass_ms->median;
+    row.pass_over_batched = paired_cost[k];
+    row.pass_over_batched_separate = row.shadow_pass_ms / targets.batched_shadow_pass_ms;
+    row.rms_over_batched = row.rms - targets.batched_rms;
+    row.reference = reference_at_error(runs, row.rms).value;
+    if (row.reference) row.reference_speedup = row.reference->tracing_ms / row.shadow_pass_ms;
+    targets.by_samples.push_back(row);
   }
-  return {{"wedgeBatchedShadowPassMilliseconds", batched_pass},
-          {"wedgeBatchedRms", batched_rms},
-          {"bySamples", samples},
-          {"defaultSamples", FusedSampling{}.samples},
-          {"costLimit", kFusedPassOverBatchedLimit},
-          {"rmsLimit", kFusedRmsRiseLimit},
-          {"speedupLimit", kFusedReferenceSpeedupLimit}};
+  return targets;
 }
 
 }  // namespace
 
-nlohmann::json reference_at_error(const nlohmann::json& runs, double target) {
-  const nlohmann::json* worse = nullptr;   // the last series run above the target
-  const nlohmann::json* better = nullptr;  // the first at or below it
-  for (const auto& run : runs) {
-    if (run["kind"] != "reference") continue;
-    if (run["rms"].get<double>() > target) {
-      worse = &run;
-      continue;
-    }
-    better = &run;
-    break;
-  }
-  if (worse == nullptr) return {{"skipped", "reference-1 already has no larger error"}};
-  if (better == nullptr) return {{"skipped", "no reference run has an error as small"}};
-  // The reference's error falls as a power of its sample count between two runs
-  // (owen_sobol.h: it falls with every step in the count), so log RMS is interpolated
-  // linearly in log samples; tracing is linear in the rays, so its time linearly in them.
-  const double fewer = samples_of(*worse), more = samples_of(*better);
-  const double fewer_rms = (*worse)["rms"], more_rms = (*better)["rms"];
-  const double along = more_rms < fewer_rms && more_rms > 0
-                           ? std::log(target / fewer_rms) / std::log(more_rms / fewer_rms)
-                           : 1.0;
-  const double samples = fewer * std::pow(more / fewer, std::clamp(along, 0.0, 1.0));
-  const double fewer_ms = (*worse)["frameMilliseconds"], more_ms = (*better)["frameMilliseconds"];
-  return {
-      {"samples", samples},
-      {"rms", target},
-      {"tracingMilliseconds", fewer_ms + (more_ms - fewer_ms) * (samples - fewer) / (more - fewer)},
-      {"interpolated",
-       {{"between", {(*worse)["method"], (*better)["method"]}},
-        {"how", "log RMS linear in log samples, time linear in samples"}}}};
+BenchRun bench_row(const RenderOptions& render, const FrameResult& frame,
+                   const ErrorMetrics& metrics) {
+  const MethodEntry& method = *render.method;
+  BenchRun row;
+  row.label = method.name;
+  row.kind = method_kind(method);
+  row.method = method.name;
+  row.coverage = method.takes_coverage ? render.settings.coverage.name() : "own";
+  if (method.family == MethodFamily::ray_traced)
+    row.samples = render.settings.samples;
+  else if (method.samples_the_light)
+    row.samples = render.settings.fused.samples;
+  row.frame_ms = spread_of(frame.frame_milliseconds);
+  if (method.family != MethodFamily::ray_traced)
+    row.shadow_pass_ms = spread_of(frame.shadow_milliseconds);
+  row.rms = metrics.rms;
+  row.max = metrics.max;
+  row.share_over_0_05 = metrics.share_over_0_05;
+  row.draw_calls = frame.counters.draw_calls;
+  row.wedges = frame.counters.wedges;
+  return row;
 }
 
-nlohmann::json reference_at_equal_error(const nlohmann::json& runs) {
-  const auto& batched = run_named(runs, std::string(bench_target_method().name));
-  const nlohmann::json at = reference_at_error(runs, batched["rms"].get<double>());
-  if (at.contains("skipped"))
-    return {{"skipped", at["skipped"].get<std::string>() + " than wedge-batched"}};
-  nlohmann::json equal = against_reference(
-      batched, std::string(first_of(MethodFamily::ray_traced).name) + " at wedge-batched's error",
-      at["samples"], at["rms"], at["tracingMilliseconds"]);
-  equal["interpolated"] = at["interpolated"];
-  return equal;
-}
-
-ReferenceSpeedup reference_speedup(double frame_ms, double shadow_ms, double tracing_ms) {
-  // A frame shorter than its own shadow pass (two medians of different samples) counts
-  // as all shadow pass, so the geometry share is never negative.
-  const double shadow = std::min(shadow_ms, frame_ms);
-  const double geometry = frame_ms - shadow;
-  return {tracing_ms / shadow, (tracing_ms + geometry) / frame_ms};
-}
-
-std::vector<std::string> missed_bench_targets(const nlohmann::json& targets) {
-  std::vector<std::string> missed;
-  if (targets.contains("planarLights")) missed = missed_planar_targets(targets["planarLights"]);
-  if (targets.contains("wedgeFused")) {
-    const auto& fused = targets["wedgeFused"];
-    for (const auto& row : fused["bySamples"]) {
-      if (row["samples"] != fused["defaultSamples"]) continue;
-      const std::string name = "wedge-fused-" + std::to_string(row["samples"].get<int>());
-      if (row["shadowPassOverWedgeBatched"].get<double>() > fused["costLimit"].get<double>())
-        missed.push_back(name + " shadow pass over wedge-batched's: " +
-                         std::to_string(row["shadowPassOverWedgeBatched"].get<double>()) + "x > " +
-                         std::to_string(fused["costLimit"].get<double>()) + "x");
-      if (row["rmsOverWedgeBatched"].get<double>() > fused["rmsLimit"].get<double>())
-        missed.push_back(name + " RMS over wedge-batched's: +" +
-                         std::to_string(row["rmsOverWedgeBatched"].get<double>()) + " > +" +
-                         std::to_string(fused["rmsLimit"].get<double>()));
-    }
-  }
-  const auto& cost = targets["wedgePassOverHardPass"];
-  if (cost["ratio"].get<double>() > cost["limit"].get<double>())
-    missed.push_back("wedge pass over hard pass: " + std::to_string(cost["ratio"].get<double>()) +
-                     "x > " + std::to_string(cost["limit"].get<double>()) + "x");
-  const auto& against = targets["wedgeBatchedAgainstReference"];
-  const nlohmann::json* measured = nullptr;
-  if (against.contains("equalError") && !against["equalError"].contains("skipped"))
-    measured = &against["equalError"];
-  else if (against.contains("series"))
-    measured = &against["series"];
-  if (measured != nullptr) {
-    for (const char* ratio : {"speedupShadowWork", "speedupWholeFrame"}) {
-      if ((*measured)[ratio].get<double>() < against["limit"].get<double>())
-        missed.push_back(std::string("wedge-batched against ") +
-                         (*measured)["reference"].get<std::string>() + ", " + ratio + ": " +
-                         std::to_string((*measured)[ratio].get<double>()) + "x < " +
-                         std::to_string(against["limit"].get<double>()) + "x");
-    }
-  }
-  return missed;
-}
-
-nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) {
+BenchReport run_bench(const ShadowAsset& asset, const BenchOptions& options) {
   const GpuScene scene = upload_scene(asset);
   RenderOptions render;
   render.width = options.width;
@@ -327,70 +192,41 @@ nlohmann::json run_bench(const ShadowAsset& asset, const BenchOptions& options) 
   const FloatImage truth_image = visibility_image(truth);
   std::vector<std::unique_ptr<CoverageTable>> tables;
   for (const auto& file : options.tables) tables.push_back(std::make_unique<CoverageTable>(file));
+  BenchReport report;
+  report.truth_samples = options.truth_samples;
+  report.width = options.width;
+  report.height = options.height;
+  for (const Run& run : bench_runs(render, options, tables)) {
+    const FrameResult frame = render_frame(asset, scene, run.render);
+    const ErrorMetrics metrics = compare_visibility(frame, truth_image, asset.lights, "truth");
+    report.runs.push_back(bench_row(run.render, frame, metrics));
+    report.runs.back().label = run.label;
+  }
+  report.targets.planar =
+      run_planar_bench(options.width, options.height, options.frames, options.planar_texture_png,
+                       options.planar_texture_name, report.runs);
   std::ostringstream csv;
   csv << "method,kind,frame_ms,rms,max,share_over_0.05,draw_calls,wedges,shadow_ms,family,"
          "coverage\n";
-  nlohmann::json report = nlohmann::json::array();
-  const std::vector<Run> runs = bench_runs(render, options, tables);
-  for (const Run& run : runs) {
-    const FrameResult frame = render_frame(asset, scene, run.render);
-    const ErrorMetrics metrics = compare_visibility(frame, truth_image, asset.lights, "truth");
-    const Spread frame_times = spread_of(frame.frame_milliseconds);
-    const Spread shadow_times = spread_of(frame.shadow_milliseconds);
-    const double milliseconds = frame_times.median, shadow = shadow_times.median;
-    csv << run.label << ',' << run.kind << ',' << milliseconds << ',' << metrics.rms << ','
-        << metrics.max << ',' << metrics.share_over_0_05 << ',' << frame.counters.draw_calls << ','
-        << frame.counters.wedges << ',' << shadow << ',' << run.render.method->name << ','
-        << run.coverage << '\n';
-    nlohmann::json row = {{"method", run.label},
-                          {"kind", run.kind},
-                          {"frameMilliseconds", milliseconds},
-                          {"frameMillisecondsMin", frame_times.min},
-                          {"rms", metrics.rms},
-                          {"max", metrics.max},
-                          {"shareOver0.05", metrics.share_over_0_05},
-                          {"drawCalls", frame.counters.draw_calls},
-                          {"wedges", frame.counters.wedges}};
-    if (run.kind == "gpu") {
-      row["shadowPassMilliseconds"] = shadow;
-      row["shadowPassMillisecondsMin"] = shadow_times.min;
-    }
-    report.push_back(row);
-  }
-  std::vector<PlanarBenchRow> planar;
-  const nlohmann::json planar_targets =
-      run_planar_bench(options.width, options.height, options.frames, options.planar_texture_png,
-                       options.planar_texture_name, planar);
-  for (const PlanarBenchRow& row : planar) {
-    csv << row.label << ",gpu," << row.frame_ms << ',' << row.rms << ',' << row.max << ','
-        << row.share_over_0_05 << ',' << row.draw_calls << ',' << row.wedges << ',' << row.shadow_ms
-        << ',' << row.series << ',' << row.coverage << '\n';
-    report.push_back({{"method", row.label},
-                      {"kind", "gpu"},
-                      {"light", row.series},
-                      {"frameMilliseconds", row.frame_ms},
-                      {"rms", row.rms},
-                      {"max", row.max},
-                      {"shareOver0.05", row.share_over_0_05},
-                      {"drawCalls", row.draw_calls},
-                      {"wedges", row.wedges},
-                      {"shadowPassMilliseconds", row.shadow_ms}});
+  for (const BenchRun& run : report.runs) {
+    csv << run.label << ',' << run.kind << ',' << run.frame_ms.median << ',' << run.rms << ','
+        << run.max << ',' << run.share_over_0_05 << ',' << run.draw_calls << ',' << run.wedges
+        << ',' << (run.shadow_pass_ms ? run.shadow_pass_ms->median : 0.0) << ','
+        << (run.light.empty() ? run.method : run.light) << ',' << run.coverage << '\n';
   }
   const std::filesystem::path csv_file = options.output / "speed_vs_accuracy.csv";
   write_text_atomically(csv_file, csv.str());
   render_gnuplot(options.output / "speed_vs_accuracy.png", charts::speed_vs_accuracy,
-                 chart_variables(runs, planar, csv_file, options.truth_samples));
-  nlohmann::json targets = cost_targets(report);
-  targets["planarLights"] = planar_targets;
-  targets["wedgeFused"] =
-      fused_targets(report, interleaved_fused_cost(asset, scene, render, options.frames));
-  const nlohmann::json equal = reference_at_equal_error(report);
-  targets["wedgeBatchedAgainstReference"]["equalError"] = equal;
-  return {{"truthSamples", options.truth_samples},
-          {"width", options.width},
-          {"height", options.height},
-          {"runs", report},
-          {"targets", targets}};
+                 chart_variables(report.runs, csv_file, options.truth_samples));
+  const BenchRun& hard =
+      run_labelled(report.runs, std::string(first_of(MethodFamily::shadow_volumes).name));
+  const BenchRun& batched = run_labelled(report.runs, std::string(bench_target_method().name));
+  // Medians on both sides of every ratio (minima are in the rows too).
+  report.targets.hard_pass = {hard.shadow_pass_ms->median, batched.shadow_pass_ms->median};
+  report.targets.reference = reference_target(report.runs);
+  report.targets.fused =
+      fused_targets(report.runs, interleaved_fused_cost(asset, scene, render, options.frames));
+  return report;
 }
 
 }  // namespace wedge::viewer

@@ -29,19 +29,15 @@ ShadowAsset with_first_casters(const ShadowAsset& asset, size_t count) {
 
 }  // namespace
 
-nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& options,
-                                const ShadowAsset* lod) {
+std::vector<GrowthRow> run_growth_bench(const ShadowAsset& asset, const BenchOptions& options,
+                                        const ShadowAsset* lod) {
   std::vector<size_t> sizes;
   for (size_t count = 1; count < asset.meshes.size(); count *= 2) sizes.push_back(count);
   if (!asset.meshes.empty()) sizes.push_back(asset.meshes.size());
-  struct Row {
-    size_t casters, wedges, draw_calls;
-    double milliseconds, shadow_milliseconds;
-  };
   std::vector<std::string> methods;  // every GPU method
   for (const MethodEntry& entry : shadow_methods())
     if (entry.family != MethodFamily::ray_traced) methods.emplace_back(entry.name);
-  std::vector<std::vector<Row>> rows(methods.size());
+  std::vector<std::vector<GrowthRow>> rows(methods.size());
   const auto measure = [&](const ShadowAsset& whole, size_t count, const std::string& method) {
     const ShadowAsset part = with_first_casters(whole, count);
     const GpuScene scene = upload_scene(part);
@@ -52,9 +48,12 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
     render.method = &find_method(method);
     render.frames = options.frames;
     const FrameResult frame = render_frame(part, scene, render);
-    return Row{count, frame.counters.wedges, frame.counters.draw_calls,
-               spread_of(frame.frame_milliseconds).median,
-               spread_of(frame.shadow_milliseconds).median};
+    return GrowthRow{method,
+                     count,
+                     frame.counters.wedges,
+                     frame.counters.draw_calls,
+                     spread_of(frame.frame_milliseconds).median,
+                     spread_of(frame.shadow_milliseconds).median};
   };
   // One frame of each method first, unmeasured: a method's first frame in a process pays
   // for compiling its shaders (llvmpipe compiles each variant at its first draw and keeps
@@ -70,8 +69,10 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
     for (size_t m = 0; m < plain_methods; ++m) {
       if (find_method(methods[m]).family != MethodFamily::penumbra_wedges) continue;
       rows.emplace_back();
-      for (size_t count : sizes)
+      for (size_t count : sizes) {
         rows.back().push_back(measure(*lod, std::min(count, lod->meshes.size()), methods[m]));
+        rows.back().back().method = lod_series(methods[m]);
+      }
       methods.push_back(lod_series(methods[m]));
     }
   }
@@ -89,17 +90,12 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
   // One block per method, so the chart's lines join only that method's points.
   std::ostringstream csv;
   csv << "casters,wedges,method,frame_ms,draw_calls,shadow_ms\n";
-  nlohmann::json report = nlohmann::json::array();
-  for (size_t m = 0; m < methods.size(); ++m) {
-    for (const Row& row : rows[m]) {
-      csv << row.casters << ',' << row.wedges << ',' << methods[m] << ',' << row.milliseconds << ','
-          << row.draw_calls << ',' << row.shadow_milliseconds << '\n';
-      report.push_back({{"method", methods[m]},
-                        {"casters", row.casters},
-                        {"wedges", row.wedges},
-                        {"frameMilliseconds", row.milliseconds},
-                        {"shadowPassMilliseconds", row.shadow_milliseconds},
-                        {"drawCalls", row.draw_calls}});
+  std::vector<GrowthRow> report;
+  for (const std::vector<GrowthRow>& series : rows) {
+    for (const GrowthRow& row : series) {
+      csv << row.casters << ',' << row.wedges << ',' << row.method << ',' << row.frame_ms << ','
+          << row.draw_calls << ',' << row.shadow_pass_ms << '\n';
+      report.push_back(row);
     }
   }
   const std::filesystem::path csv_file = options.output / "frame_time_vs_wedges.csv";
@@ -117,6 +113,31 @@ nlohmann::json run_growth_bench(const ShadowAsset& asset, const BenchOptions& op
                   {"methods", gnuplot_words(methods)},
                   {"bases", gnuplot_words(bases)}});
   return report;
+}
+
+double LodComparison::wedges_off_over_auto() const {
+  return double(off.wedges) / std::max(1.0, double(on.wedges));
+}
+
+double LodComparison::shadow_pass_off_over_auto() const {
+  return off.shadow_pass_ms / on.shadow_pass_ms;
+}
+
+ShadowLodSummary shadow_lod_summary(const std::vector<GrowthRow>& growth) {
+  // Each series' rows go up in casters, so the last row of a method is the whole scene.
+  const auto compare = [&growth](std::string_view method) {
+    LodComparison lod{std::string(method), {}, {}};
+    for (const GrowthRow& row : growth) {
+      if (row.method == method) lod.off = row;
+      if (row.method == lod_series(method)) lod.on = row;
+    }
+    return lod;
+  };
+  ShadowLodSummary summary{compare(bench_target_method().name), {}};
+  for (const MethodEntry& entry : shadow_methods())
+    if (entry.family == MethodFamily::penumbra_wedges)
+      summary.methods.push_back(compare(entry.name));
+  return summary;
 }
 
 }  // namespace wedge::viewer

@@ -1,6 +1,6 @@
-// The targets `wedgeview bench` measures, each defined here once: the reports write them
-// as their limit fields, missed_bench_targets checks against those fields, and the CLI
-// prints them from here.
+// The targets `wedgeview bench` measures, each defined here once: to_json writes them as
+// the report's limit fields, missed_bench_targets checks the report's figures against
+// them, and the CLI's summary prints them (viewer/bench/report.h).
 #pragma once
 
 namespace wedge::viewer {

@@ -7,8 +7,9 @@
 #include "lutgen/asset_planar_light.h"
 #include "meshprep/caster.h"
 #include "meshprep/scene_build.h"
-#include "viewer/bench/limits.h"
+#include "viewer/bench/bench.h"
 #include "viewer/frame/metrics.h"
+#include "viewer/methods/method_registry.h"
 #include "viewer/render.h"
 #include "viewer/scene/coverage_table.h"
 
@@ -73,13 +74,12 @@ AssetLight planar_bench_panel(const std::vector<std::uint8_t>& png, const std::s
   return light;
 }
 
-nlohmann::json run_planar_bench(int width, int height, int frames,
-                                const std::vector<std::uint8_t>& texture_png,
-                                const std::string& texture_name,
-                                std::vector<PlanarBenchRow>& rows) {
+PlanarTargets run_planar_bench(int width, int height, int frames,
+                               const std::vector<std::uint8_t>& texture_png,
+                               const std::string& texture_name, std::vector<BenchRun>& rows) {
   std::vector<AssetLight> lights = {sphere(), planar_bench_panel({}, "")};
   if (!texture_png.empty()) lights.push_back(planar_bench_panel(texture_png, texture_name));
-  nlohmann::json rms = nlohmann::json::object();
+  PlanarTargets targets;
   double sphere_pass = 0, table_pass = 0;
   // The last light's tables, its sector-triangle table first, kept for the paired cost.
   std::vector<std::unique_ptr<CoverageTable>> last_tables;
@@ -114,23 +114,14 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
       options.settings.coverage = coverage;
       const FrameResult frame = render_frame(asset, scene, options);
       const ErrorMetrics metrics = compare_visibility(frame, truth, asset.lights, "truth");
-      PlanarBenchRow row;
-      const std::string method_name(options.method->name);
-      row.series = method_name + "(" + light.name + ")";
-      row.coverage = coverage.name();
-      row.label = method_name + " " + light.name + " " + row.coverage;
-      row.frame_ms = spread_of(frame.frame_milliseconds).median;
-      row.shadow_ms = spread_of(frame.shadow_milliseconds).median;
-      row.rms = metrics.rms;
-      row.max = metrics.max;
-      row.share_over_0_05 = metrics.share_over_0_05;
-      row.draw_calls = frame.counters.draw_calls;
-      row.wedges = frame.counters.wedges;
+      BenchRun row = bench_row(options, frame, metrics);
+      row.light = row.method + "(" + light.name + ")";
+      row.label = row.method + " " + light.name + " " + row.coverage;
       rows.push_back(row);
-      rms[light.name][row.coverage] = metrics.rms;
-      if (light.shape != AssetLightShape::rect) sphere_pass = row.shadow_ms;
+      targets.rms[light.name][row.coverage] = metrics.rms;
+      if (light.shape != AssetLightShape::rect) sphere_pass = row.shadow_pass_ms->median;
       if (light.name == lights.back().name && row.coverage.rfind("sector-triangle", 0) == 0)
-        table_pass = row.shadow_ms;
+        table_pass = row.shadow_pass_ms->median;
     }
     last_tables = std::move(tables);
   }
@@ -154,41 +145,13 @@ nlohmann::json run_planar_bench(int width, int height, int frames,
   const double analytic_over_table =
       paired_shadow_pass_ratio({planar_asset, planar_scene, *table_method},
                                {planar_asset, planar_scene, *analytic_method}, options, frames);
-  return {
-      {"rms", rms},
-      {"rmsLimit", kPlanarRmsLimit},
-      {"rmsTargets", "analytic and sector-triangle of every rectangle; endpoints reported only"},
-      {"wedgePassWith4dTable",
-       {{"light", lights.back().name},
-        {"tableMilliseconds", table_pass},
-        {"sphereMilliseconds", sphere_pass},
-        {"ratio", paired},
-        {"ratioBetweenTheRuns", table_pass / sphere_pass},
-        {"limit", kPlanarTablePassLimit}}},
-      {"analyticAgainst4dTable",
-       {{"light", lights.back().name},
-        {"coverage",
-         planar_scene.light_tables[0] ? planar_scene.light_tables[0]->name() : "analytic"},
-        {"ratio", analytic_over_table}}}};
-}
-
-std::vector<std::string> missed_planar_targets(const nlohmann::json& targets) {
-  std::vector<std::string> missed;
-  const double limit = targets["rmsLimit"];
-  for (const auto& [light, coverages] : targets["rms"].items()) {
-    if (light == "sphere") continue;
-    for (const auto& [coverage, rms] : coverages.items()) {
-      if (coverage.rfind("endpoints", 0) == 0 || rms.get<double>() <= limit) continue;
-      missed.push_back("planar " + light + " " + coverage + " RMS: " +
-                       std::to_string(rms.get<double>()) + " > " + std::to_string(limit));
-    }
-  }
-  const auto& cost = targets["wedgePassWith4dTable"];
-  if (cost["ratio"].get<double>() > cost["limit"].get<double>())
-    missed.push_back("planar wedge pass with the 4D table over the sphere light's: " +
-                     std::to_string(cost["ratio"].get<double>()) + "x > " +
-                     std::to_string(cost["limit"].get<double>()) + "x");
-  return missed;
+  targets.table_pass = {lights.back().name, table_pass, sphere_pass, paired,
+                        table_pass / sphere_pass};
+  targets.analytic_pass = {
+      lights.back().name,
+      planar_scene.light_tables[0] ? planar_scene.light_tables[0]->name() : "analytic",
+      analytic_over_table};
+  return targets;
 }
 
 }  // namespace wedge::viewer

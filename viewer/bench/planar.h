@@ -7,11 +7,11 @@
 #pragma once
 
 #include <cstdint>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "formats/shadow_asset.h"
+#include "viewer/bench/report.h"
 
 namespace wedge::viewer {
 
@@ -24,26 +24,14 @@ ShadowAsset planar_bench_scene(AssetLight light);
 /// PNG bytes `png`, called `name`, unless `png` is empty.
 AssetLight planar_bench_panel(const std::vector<std::uint8_t>& png, const std::string& name);
 
-/// One planar bench run, as a row of the bench's chart and report.
-struct PlanarBenchRow {
-  std::string label;     ///< e.g. "wedge-batched softbox sector-triangle-31"
-  std::string series;    ///< the chart's colour: "wedge-batched (sphere)", "(rect)", "(softbox)"
-  std::string coverage;  ///< the chart's marker
-  double frame_ms = 0, shadow_ms = 0, rms = 0, max = 0, share_over_0_05 = 0;
-  size_t draw_calls = 0, wedges = 0;
-};
-
 /// Runs the planar bench at `width` x `height` with `frames` timed frames per run. The
 /// textured light uses `texture_png` (a PNG's bytes, called `texture_name`); when it is
-/// empty the textured runs are left out. Fills `rows` and returns the targets:
-/// {"rms": per light and coverage, "limit": 0.02}, {"wedgePassWith4dTable": ratio to the
-/// sphere light's, "limit": 1.5}. Needs a current GL context.
-nlohmann::json run_planar_bench(int width, int height, int frames,
-                                const std::vector<std::uint8_t>& texture_png,
-                                const std::string& texture_name, std::vector<PlanarBenchRow>& rows);
-
-/// The planar targets that `targets` (run_planar_bench's) misses, as "what: measured
-/// against limit".
-std::vector<std::string> missed_planar_targets(const nlohmann::json& targets);
+/// empty the textured runs are left out. Appends a row per light and coverage to `rows`
+/// (each with its light's series in BenchRun::light) and returns the targets: the RMS per
+/// light and coverage, and the wedge pass with the 4D table against the sphere light's.
+/// Needs a current GL context.
+PlanarTargets run_planar_bench(int width, int height, int frames,
+                               const std::vector<std::uint8_t>& texture_png,
+                               const std::string& texture_name, std::vector<BenchRun>& rows);
 
 }  // namespace wedge::viewer
