@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "core/embree_triangles.h"
@@ -37,11 +38,140 @@ bool unoccluded(RTCScene scene, RTCIntersectContext& context, const glm::dvec3& 
   return ray.tfar >= 0;  // Embree sets tfar to -inf on a hit
 }
 
-// Stores a pixel's fraction of visible samples and its binomial standard error.
-void record(ReferenceResult& result, size_t pixel, int visible, int samples) {
-  const double fraction = double(visible) / samples;
-  result.visibility[pixel] = float(fraction);
-  result.standard_error[pixel] = float(std::sqrt(fraction * (1 - fraction) / samples));
+// One sample's shadow ray from a surface point: its unit direction, and how far it
+// reaches before it meets the light.
+struct ShadowRay {
+  glm::dvec3 direction;
+  double reach = 0;
+};
+
+// A sphere light seen from surface points: directions uniform in the solid angle of its
+// cone, each ray up to the sphere's near side.
+class SphereLightRays {
+ public:
+  SphereLightRays(const AssetLight& light, int samples)
+      : center_(light.position[0], light.position[1], light.position[2]),
+        radius_(light.radius),
+        single_(samples == 1) {}
+
+  // The light from `p`: `fixed`, the visibility inside the light (fully lit), or else the
+  // cone of directions that ray() samples.
+  struct View {
+    std::optional<float> fixed;
+    glm::dvec3 to_light{}, axis{}, tangent{}, bitangent{};
+    double distance = 0, radius = 0, cos_max = 1;
+    bool single = false;
+
+    // The sample at (u, v) of the unit square. One sample aims at the centre.
+    ShadowRay ray(double u, double v) const {
+      // Uniform in solid angle: cos theta uniform in [cos_max, 1].
+      const double cos_theta = single ? 1.0 : 1.0 - u * (1.0 - cos_max);
+      const double sin_theta = std::sqrt(std::max(0.0, 1 - cos_theta * cos_theta));
+      const double phi = 2 * std::numbers::pi * v;
+      const glm::dvec3 direction =
+          cos_theta * axis + sin_theta * (std::cos(phi) * tangent + std::sin(phi) * bitangent);
+      // Up to where the direction meets the light's sphere (nearest root).
+      const double b = glm::dot(direction, to_light);
+      const double disc = std::max(0.0, b * b - (distance * distance - radius * radius));
+      return {direction, b - std::sqrt(disc)};
+    }
+  };
+
+  View from(const glm::dvec3& p) const {
+    View view;
+    view.to_light = center_ - p;
+    view.distance = glm::length(view.to_light);
+    if (view.distance <= radius_) {
+      view.fixed = 1.0f;
+      return view;
+    }
+    view.axis = view.to_light / view.distance;
+    const OrthonormalBasis basis = orthonormal_basis(view.axis);
+    view.tangent = basis.u;
+    view.bitangent = basis.v;
+    const double sin_max = radius_ / view.distance;
+    view.cos_max = std::sqrt(std::max(0.0, 1 - sin_max * sin_max));
+    view.radius = radius_;
+    view.single = single_;
+    return view;
+  }
+
+ private:
+  glm::dvec3 center_;
+  double radius_;
+  bool single_;
+};
+
+// A rectangle light (docs/scenes.md section 9) seen from surface points: samples
+// stratified over its area and weighted by its texture (lutgen's PlanarLightSampler), every
+// sample weighing the same, each ray up to its sample point; unlit on the side it faces
+// away from.
+class PlanarLightRays {
+ public:
+  PlanarLightRays(const AssetLight& light, const PlanarLightSampler& sampler, double epsilon)
+      : planar_(planar_frame_of(light)), sampler_(sampler), epsilon_(epsilon) {}
+
+  struct View {
+    std::optional<float> fixed;
+    const PlanarLightRays* light = nullptr;
+    glm::dvec3 p{};
+
+    ShadowRay ray(double u, double v) const {
+      const glm::dvec3 offset = light->planar_.point_at(light->sampler_.sample({u, v})) - p;
+      const double distance = glm::length(offset);
+      return {offset / distance, distance - light->epsilon_};
+    }
+  };
+
+  View from(const glm::dvec3& p) const {
+    if (!planar_.lights(p)) return {0.0f, this, p};
+    return {std::nullopt, this, p};
+  }
+
+ private:
+  PlanarLight planar_;
+  const PlanarLightSampler& sampler_;
+  double epsilon_;
+};
+
+// The visible fraction of `light` (a SphereLightRays or PlanarLightRays) at every pixel of
+// `positions` (NaN where no surface), with its binomial standard error: `samples` rays
+// each, stratified per pixel (owen_sobol.h), each one leaving the surface `epsilon` above
+// it and blocked when it points below the tangent plane of the side that `eye` sees.
+template <class LightRays>
+ReferenceResult trace_pixels(RTCScene scene, double epsilon, const std::vector<float>& positions,
+                             const std::vector<float>& normals, const glm::dvec3& eye,
+                             const std::string& name, const LightRays& light, int samples) {
+  const size_t pixels = positions.size() / 4;
+  ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
+  Progress progress("reference: light " + name, pixels);
+  tbb::parallel_for(size_t{0}, pixels, [&](size_t pixel) {
+    progress.advance();
+    const glm::dvec3 p(positions[4 * pixel], positions[4 * pixel + 1], positions[4 * pixel + 2]);
+    if (std::isnan(p.x)) return;
+    const auto view = light.from(p);
+    if (view.fixed) {
+      result.visibility[pixel] = *view.fixed;
+      return;
+    }
+    glm::dvec3 normal(normals[4 * pixel], normals[4 * pixel + 1], normals[4 * pixel + 2]);
+    if (glm::dot(normal, eye - p) < 0) normal = -normal;  // the side the eye sees
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    const OwenSobol pattern{static_cast<std::uint32_t>(pixel)};
+    int visible = 0;
+    for (int s = 0; s < samples; ++s) {
+      const auto [u, v] = pattern(std::uint32_t(s));
+      const ShadowRay ray = view.ray(u, v);
+      if (glm::dot(ray.direction, normal) < 0) continue;  // into the surface itself
+      visible +=
+          unoccluded(scene, context, p, ray.direction, std::max(epsilon, ray.reach), epsilon);
+    }
+    const double fraction = double(visible) / samples;
+    result.visibility[pixel] = float(fraction);
+    result.standard_error[pixel] = float(std::sqrt(fraction * (1 - fraction) / samples));
+  });
+  return result;
 }
 
 }  // namespace
@@ -87,90 +217,13 @@ Reference::~Reference() {
 ReferenceResult Reference::visibility(const std::vector<float>& positions,
                                       const std::vector<float>& normals, const glm::dvec3& eye,
                                       const AssetLight& light, int samples) const {
+  auto* scene = static_cast<RTCScene>(scene_);
   if (light.shape == AssetLightShape::rect)
-    return planar_visibility(positions, normals, eye, light, samples);
-  const size_t pixels = positions.size() / 4;
-  ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
-  const glm::dvec3 center(light.position[0], light.position[1], light.position[2]);
-  auto* scene = static_cast<RTCScene>(scene_);
-  Progress progress("reference: light " + light.name, pixels);
-  tbb::parallel_for(size_t{0}, pixels, [&](size_t pixel) {
-    progress.advance();
-    const glm::dvec3 p(positions[4 * pixel], positions[4 * pixel + 1], positions[4 * pixel + 2]);
-    if (std::isnan(p.x)) return;
-    const glm::dvec3 to_light = center - p;
-    const double distance = glm::length(to_light);
-    if (distance <= light.radius) return;  // inside the light: fully lit
-    glm::dvec3 normal(normals[4 * pixel], normals[4 * pixel + 1], normals[4 * pixel + 2]);
-    if (glm::dot(normal, eye - p) < 0) normal = -normal;  // the side the eye sees
-    const glm::dvec3 axis = to_light / distance;
-    const auto [tangent, bitangent] = orthonormal_basis(axis);
-    const double sin_max = light.radius / distance;
-    const double cos_max = std::sqrt(std::max(0.0, 1 - sin_max * sin_max));
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    const OwenSobol pattern{static_cast<std::uint32_t>(pixel)};
-    int visible = 0;
-    for (int s = 0; s < samples; ++s) {
-      const auto [u, v] = pattern(std::uint32_t(s));
-      // Uniform in solid angle: cos theta uniform in [cos_max, 1].
-      const double cos_theta = samples == 1 ? 1.0 : 1.0 - u * (1.0 - cos_max);
-      const double sin_theta = std::sqrt(std::max(0.0, 1 - cos_theta * cos_theta));
-      const double phi = 2 * std::numbers::pi * v;
-      const glm::dvec3 direction =
-          cos_theta * axis + sin_theta * (std::cos(phi) * tangent + std::sin(phi) * bitangent);
-      if (glm::dot(direction, normal) < 0) continue;  // into the surface itself
-      // Up to where the direction meets the light's sphere (nearest root).
-      const double b = glm::dot(direction, to_light);
-      const double disc =
-          std::max(0.0, b * b - (distance * distance - light.radius * light.radius));
-      const double reach = b - std::sqrt(disc);
-      visible += unoccluded(scene, context, p, direction, std::max(epsilon_, reach), epsilon_);
-    }
-    record(result, pixel, visible, samples);
-  });
-  return result;
-}
-
-ReferenceResult Reference::planar_visibility(const std::vector<float>& positions,
-                                             const std::vector<float>& normals,
-                                             const glm::dvec3& eye, const AssetLight& light,
-                                             int samples) const {
-  const size_t pixels = positions.size() / 4;
-  ReferenceResult result{std::vector<float>(pixels, 1.0f), std::vector<float>(pixels, 0.0f)};
-  const PlanarLight planar = planar_frame_of(light);
-  const PlanarLightSampler& sampler = samplers_.at(light.texture.sha256);
-  auto* scene = static_cast<RTCScene>(scene_);
-  Progress progress("reference: light " + light.name, pixels);
-  tbb::parallel_for(size_t{0}, pixels, [&](size_t pixel) {
-    progress.advance();
-    const glm::dvec3 p(positions[4 * pixel], positions[4 * pixel + 1], positions[4 * pixel + 2]);
-    if (std::isnan(p.x)) return;
-    if (!planar.lights(p)) {  // the unlit side
-      result.visibility[pixel] = 0.0f;
-      return;
-    }
-    glm::dvec3 normal(normals[4 * pixel], normals[4 * pixel + 1], normals[4 * pixel + 2]);
-    if (glm::dot(normal, eye - p) < 0) normal = -normal;  // the side the eye sees
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    const OwenSobol pattern{static_cast<std::uint32_t>(pixel)};
-    int visible = 0;
-    for (int s = 0; s < samples; ++s) {
-      // Stratified over the unit square, then through the texture's inverse distribution:
-      // stratified over the area and weighted by the texture, every sample weighing the same.
-      const auto [u, v] = pattern(std::uint32_t(s));
-      const glm::dvec2 unit(u, v);
-      const glm::dvec3 offset = planar.point_at(sampler.sample(unit)) - p;
-      const double distance = glm::length(offset);
-      const glm::dvec3 direction = offset / distance;
-      if (glm::dot(direction, normal) < 0) continue;  // into the surface itself
-      visible += unoccluded(scene, context, p, direction, std::max(epsilon_, distance - epsilon_),
-                            epsilon_);
-    }
-    record(result, pixel, visible, samples);
-  });
-  return result;
+    return trace_pixels(scene, epsilon_, positions, normals, eye, light.name,
+                        PlanarLightRays(light, samplers_.at(light.texture.sha256), epsilon_),
+                        samples);
+  return trace_pixels(scene, epsilon_, positions, normals, eye, light.name,
+                      SphereLightRays(light, samples), samples);
 }
 
 }  // namespace wedge::viewer

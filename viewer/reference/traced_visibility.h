@@ -45,13 +45,6 @@ class Reference {
                              const glm::dvec3& eye, const AssetLight& light, int samples) const;
 
  private:
-  /// visibility() for a rectangle light (docs/scenes.md section 9): samples stratified
-  /// (owen_sobol.h) over its area and weighted by its texture (lutgen's PlanarLightSampler), each
-  /// ray up to its sample point; 0 on the unlit side.
-  ReferenceResult planar_visibility(const std::vector<float>& positions,
-                                    const std::vector<float>& normals, const glm::dvec3& eye,
-                                    const AssetLight& light, int samples) const;
-
   void* device_ = nullptr;
   void* scene_ = nullptr;
   double epsilon_ = 1e-4;
