@@ -35,9 +35,12 @@ class Reference {
 
   /// `positions` holds xyzw per pixel (NaN for background, which gets visibility 1), and
   /// `normals` the surface's normal there (xyz0; zero for none). Samples per pixel:
-  /// `samples` over the cone's (cos theta, phi) domain, the first points of Sobol's
-  /// sequence Owen-scrambled by a hash of the pixel (owen_sobol.h): stratified at every
-  /// count, and the same on every run and thread count. The surface itself is opaque: a direction
+  /// `samples`, the first points of Sobol's sequence Owen-scrambled by a hash of the pixel
+  /// (owen_sobol.h): stratified at every count, and the same on every run and thread count.
+  /// A sphere light maps them over its cone's (cos theta, phi) domain, each ray up to the
+  /// sphere; a rectangle light (docs/scenes.md section 9) over its area, weighted by its
+  /// texture (lutgen's PlanarLightSampler), each ray up to its sample point, and 0 on the
+  /// side it does not light. The surface itself is opaque: a direction
   /// below the tangent plane of the side that `eye` sees is blocked. (A ray that starts into the
   /// surface would skip it within the ray offset, and see the part of a light that lies inside a
   /// caster.)
