@@ -115,14 +115,6 @@ std::vector<GrowthRow> run_growth_bench(const ShadowAsset& asset, const BenchOpt
   return report;
 }
 
-double LodComparison::wedges_off_over_auto() const {
-  return double(off.wedges) / std::max(1.0, double(on.wedges));
-}
-
-double LodComparison::shadow_pass_off_over_auto() const {
-  return off.shadow_pass_ms / on.shadow_pass_ms;
-}
-
 ShadowLodSummary shadow_lod_summary(const std::vector<GrowthRow>& growth) {
   // Each series' rows go up in casters, so the last row of a method is the whole scene.
   const auto compare = [&growth](std::string_view method) {

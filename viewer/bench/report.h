@@ -5,6 +5,7 @@
 // place where the report's JSON fields are named. The limits are viewer/bench/limits.h's.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <map>
@@ -78,7 +79,10 @@ struct ReferenceTarget {
   Measured<ReferenceComparison> equal_error;
   /// The comparison that decides the target: the equal-error point, else the series run,
   /// else none.
-  const ReferenceComparison* deciding() const;
+  const ReferenceComparison* deciding() const {
+    if (equal_error.value) return &*equal_error.value;
+    return series ? &*series : nullptr;
+  }
 };
 
 /// wedge-fused at one light sample count against wedge-batched.
@@ -142,8 +146,12 @@ struct GrowthRow {
 struct LodComparison {
   std::string method;
   GrowthRow off, on;
-  double wedges_off_over_auto() const;
-  double shadow_pass_off_over_auto() const;
+  /// How many times fewer wedges auto leaves (auto's count taken as at least 1).
+  double wedges_off_over_auto() const {
+    return double(off.wedges) / std::max(1.0, double(on.wedges));
+  }
+  /// How many times faster auto's shadow pass is.
+  double shadow_pass_off_over_auto() const { return off.shadow_pass_ms / on.shadow_pass_ms; }
 };
 
 /// LOD off against auto for the bench's target method, and for every penumbra-wedge

@@ -49,12 +49,6 @@ void add_missed_fused(const FusedTargets& fused, std::vector<std::string>& misse
 
 }  // namespace
 
-const ReferenceComparison* ReferenceTarget::deciding() const {
-  if (equal_error.value) return &*equal_error.value;
-  if (series) return &*series;
-  return nullptr;
-}
-
 std::vector<std::string> missed_bench_targets(const BenchTargets& targets) {
   std::vector<std::string> missed;
   add_missed_planar(targets.planar, missed);
