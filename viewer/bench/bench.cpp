@@ -74,18 +74,27 @@ std::vector<Run> bench_runs(const RenderOptions& base, const BenchOptions& optio
   return runs;
 }
 
+// "hard, wedge-thesis": the words of a legend line.
+std::string listed(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& word : words) text.append(text.empty() ? "" : ", ").append(word);
+  return text;
+}
+
 // The chart's variables: the CSV, the truth's samples, the GPU methods (colours) and the
 // coverage evaluations (markers) in run order, with a legend line per coverage.
 std::vector<GnuplotVariable> chart_variables(const std::vector<BenchRun>& runs,
                                              const std::filesystem::path& csv, int truth_samples) {
   std::vector<std::string> methods, coverages;
+  std::vector<std::string> own;  // the GPU methods without a --coverage, for the "own" legend
   const auto add = [](std::vector<std::string>& list, const std::string& word) {
     if (std::find(list.begin(), list.end(), word) == list.end()) list.push_back(word);
   };
   for (const BenchRun& run : runs) {
     if (!run.shadow_pass_ms) continue;  // the reference is the chart's own series
-    add(methods, run.light.empty() ? run.method : run.light);  // each planar light its own
+    add(methods, run.series());
     add(coverages, run.coverage);
+    if (run.coverage == "own") add(own, run.series());
   }
   std::vector<GnuplotVariable> variables = {
       {"csv", gnuplot_string(readable_path(csv).string())},
@@ -95,13 +104,9 @@ std::vector<GnuplotVariable> chart_variables(const std::vector<BenchRun>& runs,
       {"fused", gnuplot_string(std::string(light_sampling_method().name))},
       {"fused_range", gnuplot_string(sample_range(kFusedBenchSamples))},
       {"reference_range", gnuplot_string(sample_range(kReferenceBenchSamples))}};
-  std::string own;  // the GPU methods without a --coverage, for the "own" legend line
-  for (const std::string& method : methods)
-    if (method.find('(') == std::string::npos && !find_method(method).takes_coverage)
-      own += (own.empty() ? "" : ", ") + method;
   for (size_t c = 0; c < coverages.size(); ++c) {
     const std::string& coverage = coverages[c];
-    const std::string legend = coverage == "own"        ? "the method's own (" + own + ")"
+    const std::string legend = coverage == "own"        ? "the method's own (" + listed(own) + ")"
                                : coverage == "analytic" ? "analytic term (disk, or rectangle)"
                                : coverage == "solid"    ? "solid-angle cap term"
                                                         : "table " + coverage;
@@ -211,8 +216,8 @@ BenchReport run_bench(const ShadowAsset& asset, const BenchOptions& options) {
   for (const BenchRun& run : report.runs) {
     csv << run.label << ',' << run.kind << ',' << run.frame_ms.median << ',' << run.rms << ','
         << run.max << ',' << run.share_over_0_05 << ',' << run.draw_calls << ',' << run.wedges
-        << ',' << (run.shadow_pass_ms ? run.shadow_pass_ms->median : 0.0) << ','
-        << (run.light.empty() ? run.method : run.light) << ',' << run.coverage << '\n';
+        << ',' << (run.shadow_pass_ms ? run.shadow_pass_ms->median : 0.0) << ',' << run.series()
+        << ',' << run.coverage << '\n';
   }
   const std::filesystem::path csv_file = options.output / "speed_vs_accuracy.csv";
   write_text_atomically(csv_file, csv.str());

@@ -37,6 +37,8 @@ struct BenchRun {
   std::optional<Spread> shadow_pass_ms;          ///< the shadow pass alone, for GPU runs
   double rms = 0, max = 0, share_over_0_05 = 0;  ///< against the truth (ErrorMetrics)
   size_t draw_calls = 0, wedges = 0;
+  /// The chart's colour: a planar bench run's light series, else its method.
+  const std::string& series() const { return light.empty() ? method : light; }
 };
 
 /// A point on the reference's error curve (reference_at_error): its interpolated sample
