@@ -2,18 +2,14 @@
 // llvmpipe) with a shadow method or the ray-traced reference, and writes a screenshot,
 // the dumps of docs/dumps.md section 8, error metrics against a reference dump, and a
 // JSON report.
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <optional>
-#include <sstream>
 
 #include "core/cli_main.h"
 #include "core/file_io.h"
 #include "core/json_report.h"
 #include "formats/image_files.h"
 #include "formats/light_texture.h"
-#include "viewer/bench/bench.h"
 #include "viewer/cli/commands.h"
 #include "viewer/frame/difference_chart.h"
 #include "viewer/frame/frame_files.h"
@@ -91,7 +87,7 @@ nlohmann::json frame_report(const ViewCommand& command, const FrameResult& frame
                              {"lightsCulled", frame.counters.lights_culled},
                              {"castersOutOfRange", frame.counters.casters_out_of_range},
                              {"volumesOutsideView", frame.counters.volumes_outside_view}}}};
-  if (method_kind(method) == "gpu")
+  if (method.family != MethodFamily::ray_traced)
     report["shadowPassMilliseconds"] = spread_json(spread_of(frame.shadow_milliseconds));
   else {
     report["samples"] = command.render.settings.samples;
